@@ -1,0 +1,247 @@
+"""Typed configuration models and YAML loading with one-line errors.
+
+Every choice the paper leaves open (SPEC section 8) is a field here, with its reason in the
+YAML file under ``configs/``. A bad value raises :class:`ConfigError` whose message names the
+file, the field and the allowed range; the CLI prints it and exits with code 2.
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any, Literal, TypeVar
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+REPO_ROOT = Path(__file__).resolve().parent.parent
+CONFIG_DIR = REPO_ROOT / "configs"
+
+
+class ConfigError(ValueError):
+    """A configuration file is missing, unreadable or holds an invalid value."""
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Interval(_Model):
+    low: float
+    high: float
+
+    @model_validator(mode="after")
+    def _ordered(self) -> "Interval":
+        if not self.low < self.high:
+            raise ValueError(f"low must be < high (got low={self.low}, high={self.high})")
+        return self
+
+
+class RobotConfig(_Model):
+    """The mecanum platform: geometry, wheel motor limit, drive dynamics, command limits."""
+
+    urdf: str = "urdf/mecanum.urdf"
+    wheel_radius: float = Field(0.076, gt=0, le=0.5)
+    half_length: float = Field(0.20, gt=0, le=2.0)
+    half_width: float = Field(0.23, gt=0, le=2.0)
+    max_wheel_speed: float = Field(40.0, gt=0, le=500.0)
+    max_linear_accel: float = Field(3.0, gt=0, le=100.0)
+    max_angular_accel: float = Field(6.0, gt=0, le=200.0)
+    drive_time_constant: float = Field(0.05, gt=0, le=2.0)
+    vx: Interval = Interval(low=-2.0, high=2.0)
+    vy: Interval = Interval(low=-2.0, high=2.0)
+    wz: Interval = Interval(low=-1.5, high=1.5)
+
+
+class Obstacle(_Model):
+    name: str
+    kind: Literal["rack", "pillar"]
+    x: float
+    y: float
+    size_x: float = Field(gt=0)
+    size_y: float = Field(gt=0)
+    height: float = Field(gt=0)
+
+
+class WorldConfig(_Model):
+    """The factory floor and the physics stepping."""
+
+    control_hz: float = Field(10.0, gt=0, le=1000)
+    substeps: int = Field(5, ge=1, le=100)
+    floor_half_size: float = Field(40.0, gt=5, le=500)
+    floor_friction: float = Field(0.8, ge=0, le=2)
+    wall_height: float = Field(1.0, gt=0, le=10)
+    wall_thickness: float = Field(0.3, gt=0, le=5)
+    obstacles: list[Obstacle] = []
+
+    @property
+    def control_dt(self) -> float:
+        return 1.0 / self.control_hz
+
+    @property
+    def physics_dt(self) -> float:
+        return self.control_dt / self.substeps
+
+
+class SensingConfig(_Model):
+    """What the follower measures of its leader (paper 4.4: error <= 0.01 m, delay <= 0.1 s)."""
+
+    position_noise_std: float = Field(0.005, ge=0, le=1)
+    angle_noise_std: float = Field(0.005, ge=0, le=1)
+    delay_s: float = Field(0.1, ge=0, le=5)
+
+
+class LeaderConfig(_Model):
+    """Motion augmentation (paper 3.1): five modes, two-stage random draw per episode."""
+
+    modes: list[Literal["straight", "lateral", "diagonal", "rotational", "mixed"]] = [
+        "straight", "lateral", "diagonal", "rotational", "mixed"]
+    speed_min: float = Field(0.1, ge=0, le=10)
+    speed_max: float = Field(1.5, gt=0, le=10)
+    eval_speed_min_fraction: float = Field(0.5, ge=0, le=1)
+    yaw_rate_per_speed: float = Field(0.5, ge=0, le=10)
+    diagonal_angle_deg: Interval = Interval(low=30.0, high=60.0)
+    mixed_segment_s: float = Field(5.0, gt=0, le=1000)
+
+    @model_validator(mode="after")
+    def _speeds(self) -> "LeaderConfig":
+        if self.speed_min > self.speed_max:
+            raise ValueError(f"speed_min must be <= speed_max (got {self.speed_min} > {self.speed_max})")
+        if not self.modes:
+            raise ValueError("modes must list at least one of straight, lateral, diagonal, rotational, mixed")
+        return self
+
+
+class TaskConfig(_Model):
+    """The leader-follower task: Eq. (9)-(12) bounds, reward constant, episodes."""
+
+    bound_x: float = Field(1.5, gt=0, le=100)
+    bound_y: float = Field(1.5, gt=0, le=100)
+    bound_theta: float = Field(math.pi / 2, gt=0, le=math.pi)
+    reward_offset: float = Field(1.0, ge=0, le=100)
+    episode_s: float = Field(20.0, gt=0, le=3600)
+    terminate_on_bounds: bool = True
+    desired_distance: float = Field(2.0, gt=0, le=50)
+    desired_bearing_deg: Interval = Interval(low=-45.0, high=45.0)
+    desired_heading_deg: float = Field(0.0, ge=-180, le=180)
+    init_offset_xy: float = Field(0.5, ge=0, le=50)
+    init_offset_theta: float = Field(0.3, ge=0, le=math.pi)
+
+
+class EnvConfig(_Model):
+    robot: RobotConfig = RobotConfig()
+    world: WorldConfig = WorldConfig()
+    sensing: SensingConfig = SensingConfig()
+    leader: LeaderConfig = LeaderConfig()
+    task: TaskConfig = TaskConfig()
+
+
+class Pose2D(_Model):
+    x: float
+    y: float
+    theta_deg: float = 0.0
+
+
+class FormationEdge(_Model):
+    leader: str
+    follower: str
+    distance: float = Field(gt=0, le=50)
+    bearing_deg: float = Field(ge=-180, le=180)
+    heading_deg: float = Field(0.0, ge=-180, le=180)
+
+
+class LeaderSegment(_Model):
+    duration_s: float = Field(gt=0)
+    vx: float = 0.0
+    vy: float = 0.0
+    wz: float = 0.0
+
+
+class FormationConfig(_Model):
+    """N robots on a leader->follower tree (Fig. 7)."""
+
+    name: str
+    robots: list[str]
+    edges: list[FormationEdge]
+    initial_poses: dict[str, Pose2D]
+    leader_path: list[LeaderSegment]
+    duration_s: float = Field(gt=0, le=3600)
+
+
+class TrainConfig(_Model):
+    """Learning hyperparameters (paper 4.3.1 where given, SPEC section 8 otherwise)."""
+
+    algo: Literal["rsac", "sac", "td3", "ddpg", "sb3_sac"]
+    episodes: int = Field(ge=1, le=100000)
+    warmup_steps: int = Field(2000, ge=0)
+    buffer_transitions: int = Field(200_000, ge=100)
+    batch_size: int = Field(64, ge=1, le=4096)
+    seq_len: int = Field(32, ge=1, le=2000)
+    burn_in: int = Field(0, ge=0, le=2000)
+    hidden: int = Field(64, ge=4, le=1024)
+    lr: float = Field(3e-4, gt=0, le=1)
+    gamma: float = Field(0.99, gt=0, lt=1)
+    tau: float = Field(0.005, gt=0, le=1)
+    updates_per_step: float = Field(0.25, gt=0, le=16)
+    reward_scale: float = Field(1.0, gt=0, le=1000)
+    grad_clip: float = Field(1.0, gt=0)
+    prev_action: bool = False
+    eval_every: int = Field(20, ge=1)
+    eval_episodes: int = Field(5, ge=1)
+    eval_max_speed: float = Field(1.0, gt=0, le=10)
+    checkpoint_every: int = Field(20, ge=1)
+    torch_threads: int = Field(1, ge=1, le=64)
+
+
+M = TypeVar("M", bound=BaseModel)
+
+
+def _format_error(path: Path, err: ValidationError) -> str:
+    first = err.errors()[0]
+    field = ".".join(str(p) for p in first["loc"]) or "(top level)"
+    got = first.get("input")
+    got_txt = "" if isinstance(got, dict) else f" (got {got!r})"
+    return f"{path}: {field}: {first['msg']}{got_txt}"
+
+
+def read_yaml(path: str | Path) -> dict[str, Any]:
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError(f"{path}: file not found")
+    try:
+        data = yaml.safe_load(path.read_text()) or {}
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{path}: not valid YAML ({str(exc).splitlines()[0]})") from None
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: expected a mapping at the top level")
+    return data
+
+
+def parse_model(model: type[M], data: dict[str, Any], source: str | Path) -> M:
+    try:
+        return model.model_validate(data)
+    except ValidationError as err:
+        raise ConfigError(_format_error(Path(source), err)) from None
+
+
+def load_env_config(path: str | Path | None = None) -> EnvConfig:
+    """Load ``configs/env.yaml``; its ``robot`` and ``world`` keys may name other YAML files."""
+    path = Path(path) if path else CONFIG_DIR / "env.yaml"
+    data = read_yaml(path)
+    for key, model in (("robot", RobotConfig), ("world", WorldConfig)):
+        if isinstance(data.get(key), str):
+            sub = (path.parent / data[key]).resolve()
+            data[key] = parse_model(model, read_yaml(sub), sub).model_dump()
+    return parse_model(EnvConfig, data, path)
+
+
+def load_formation_config(path: str | Path) -> FormationConfig:
+    return parse_model(FormationConfig, read_yaml(path), path)
+
+
+def load_train_config(path: str | Path) -> TrainConfig:
+    return parse_model(TrainConfig, read_yaml(path), path)
+
+
+def resolve_repo_path(p: str) -> Path:
+    q = Path(p)
+    return q if q.is_absolute() else REPO_ROOT / q

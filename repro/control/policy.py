@@ -1,0 +1,51 @@
+"""Load a trained SAC-MLP / RSAC policy from ``policy.pt`` + ``policy.json`` as a controller."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from repro.learn.checkpoint import CheckpointError, load_tensors, read_json
+from repro.learn.networks import build_networks
+
+
+class PolicyController:
+    """Deterministic (mean) action of a trained actor; carries (h, c) for RSAC."""
+
+    def __init__(self, actor: torch.nn.Module, name: str, act_dim: int, prev_action: bool, meta: dict | None = None):
+        self.actor, self.name, self.act_dim, self.prev_action = actor.eval(), name, act_dim, prev_action
+        self.meta = meta or {}
+        self.reset()
+
+    def reset(self) -> None:
+        self._hc = None
+        self._last = np.zeros(self.act_dim, np.float32)
+
+    @torch.no_grad()
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        x = np.asarray(obs, np.float32)
+        if self.prev_action:
+            x = np.concatenate([x, self._last])
+        a, _, self._hc = self.actor(torch.from_numpy(x).view(1, 1, -1), self._hc, True, with_logp=False)
+        self._last = a.view(-1).numpy().astype(np.float32)
+        return self._last.copy()
+
+
+def load_policy(policy_dir: str | Path, which: str = "best") -> PolicyController:
+    """Load ``policy_dir/policy_{which}.pt`` described by ``policy_dir/policy.json``."""
+    policy_dir = Path(policy_dir)
+    meta = read_json(policy_dir / "policy.json")
+    try:
+        arch = meta["architecture"]
+        recurrent, hidden = bool(arch["recurrent"]), int(arch["hidden"])
+        obs_dim, act_dim, prev = int(arch["obs_dim"]), int(arch["act_dim"]), bool(arch["prev_action"])
+    except (KeyError, TypeError, ValueError):
+        raise CheckpointError(f"{policy_dir / 'policy.json'}: missing or bad 'architecture' section") from None
+    sd = load_tensors(policy_dir / f"policy_{which}.pt", required=("actor",))
+    actor, _ = build_networks(recurrent, obs_dim + (act_dim if prev else 0), act_dim, hidden)
+    try:
+        actor.load_state_dict(sd["actor"])
+    except RuntimeError as exc:
+        raise CheckpointError(f"{policy_dir / f'policy_{which}.pt'}: weights do not match policy.json ({str(exc).splitlines()[0][:120]})") from None
+    return PolicyController(actor, meta.get("algo", "policy"), act_dim, prev, meta)

@@ -1,0 +1,137 @@
+"""Actor and critic networks for SAC-MLP and recurrent SAC (RSAC).
+
+All networks take sequences shaped (batch, time, features); an MLP simply ignores time, so
+SAC-MLP and RSAC share one SAC update (``repro.learn.sac``) and the LSTM is the only
+difference. RSAC uses two independent LSTMs (SPEC section 3): one inside the actor, one
+inside the critic; the critic's LSTM output is concatenated with the encoded action and
+feeds both soft-Q heads.
+"""
+from __future__ import annotations
+
+import math
+
+import torch
+from torch import nn
+
+LOG_STD_MIN, LOG_STD_MAX = -5.0, 2.0
+Hidden = tuple[torch.Tensor, torch.Tensor] | None
+
+
+def mlp(sizes: list[int]) -> nn.Sequential:
+    layers: list[nn.Module] = []
+    for a, b in zip(sizes[:-1], sizes[1:]):
+        layers += [nn.Linear(a, b), nn.ReLU()]
+    return nn.Sequential(*layers)
+
+
+def init_lstm(lstm: nn.LSTM) -> None:
+    """Orthogonal recurrent weights, Xavier input weights, forget-gate bias 1."""
+    for name, p in lstm.named_parameters():
+        if "weight_hh" in name:
+            nn.init.orthogonal_(p)
+        elif "weight_ih" in name:
+            nn.init.xavier_uniform_(p)
+        elif "bias" in name:
+            nn.init.zeros_(p)
+            h = p.shape[0] // 4
+            p.data[h:2 * h] = 0.5  # ih + hh biases sum to a forget bias of 1
+    
+
+class SquashedGaussianHead(nn.Module):
+    def __init__(self, hidden: int, act_dim: int):
+        super().__init__()
+        self.mean = nn.Linear(hidden, act_dim)
+        self.log_std = nn.Linear(hidden, act_dim)
+
+    def forward(self, z: torch.Tensor, deterministic: bool = False, with_logp: bool = True):
+        mean = self.mean(z)
+        log_std = self.log_std(z).clamp(LOG_STD_MIN, LOG_STD_MAX)
+        std = log_std.exp()
+        u = mean if deterministic else mean + std * torch.randn_like(mean)
+        a = torch.tanh(u)
+        if not with_logp:
+            return a, None
+        logp = (-0.5 * ((u - mean) / std) ** 2 - log_std - 0.5 * math.log(2 * math.pi)).sum(-1)
+        logp = logp - (2 * (math.log(2) - u - nn.functional.softplus(-2 * u))).sum(-1)
+        return a, logp
+
+
+class MLPActor(nn.Module):
+    """The paper's "common network controller": 4 fully connected feature layers, mean and log-std heads."""
+
+    recurrent = False
+
+    def __init__(self, in_dim: int, act_dim: int, hidden: int, layers: int = 4):
+        super().__init__()
+        self.body = mlp([in_dim] + [hidden] * layers)
+        self.head = SquashedGaussianHead(hidden, act_dim)
+
+    def forward(self, x, hc: Hidden = None, deterministic=False, with_logp=True):
+        a, logp = self.head(self.body(x), deterministic, with_logp)
+        return a, logp, None
+
+
+class RecurrentActor(nn.Module):
+    """Observation encoder -> LSTM -> fully connected -> squashed Gaussian."""
+
+    recurrent = True
+
+    def __init__(self, in_dim: int, act_dim: int, hidden: int):
+        super().__init__()
+        self.enc = mlp([in_dim, hidden])
+        self.lstm = nn.LSTM(hidden, hidden, batch_first=True)
+        init_lstm(self.lstm)
+        self.post = mlp([hidden, hidden])
+        self.head = SquashedGaussianHead(hidden, act_dim)
+
+    def forward(self, x, hc: Hidden = None, deterministic=False, with_logp=True):
+        z, hc = self.lstm(self.enc(x), hc)
+        a, logp = self.head(self.post(z), deterministic, with_logp)
+        return a, logp, hc
+
+
+class MLPCritic(nn.Module):
+    """Twin soft-Q networks on (observation, action)."""
+
+    recurrent = False
+
+    def __init__(self, in_dim: int, act_dim: int, hidden: int, layers: int = 3):
+        super().__init__()
+        self.q1 = nn.Sequential(mlp([in_dim + act_dim] + [hidden] * layers), nn.Linear(hidden, 1))
+        self.q2 = nn.Sequential(mlp([in_dim + act_dim] + [hidden] * layers), nn.Linear(hidden, 1))
+
+    def features(self, x, hc: Hidden = None) -> torch.Tensor:
+        return x
+
+    def q(self, feat: torch.Tensor, act: torch.Tensor):
+        xa = torch.cat([feat, act], -1)
+        return self.q1(xa).squeeze(-1), self.q2(xa).squeeze(-1)
+
+
+class RecurrentCritic(nn.Module):
+    """Observation encoder -> LSTM; concatenated with the encoded action; two soft-Q heads."""
+
+    recurrent = True
+
+    def __init__(self, in_dim: int, act_dim: int, hidden: int):
+        super().__init__()
+        self.enc = mlp([in_dim, hidden])
+        self.lstm = nn.LSTM(hidden, hidden, batch_first=True)
+        init_lstm(self.lstm)
+        self.act_enc = mlp([act_dim, hidden])
+        self.q1 = nn.Sequential(mlp([2 * hidden, hidden]), nn.Linear(hidden, 1))
+        self.q2 = nn.Sequential(mlp([2 * hidden, hidden]), nn.Linear(hidden, 1))
+
+    def features(self, x, hc: Hidden = None) -> torch.Tensor:
+        z, _ = self.lstm(self.enc(x), hc)
+        return z
+
+    def q(self, feat: torch.Tensor, act: torch.Tensor):
+        za = torch.cat([feat, self.act_enc(act)], -1)
+        return self.q1(za).squeeze(-1), self.q2(za).squeeze(-1)
+
+
+def build_networks(recurrent: bool, in_dim: int, act_dim: int, hidden: int):
+    if recurrent:
+        return RecurrentActor(in_dim, act_dim, hidden), RecurrentCritic(in_dim, act_dim, hidden)
+    return MLPActor(in_dim, act_dim, hidden), MLPCritic(in_dim, act_dim, hidden)

@@ -1,0 +1,143 @@
+"""Soft actor-critic on sequences: one code path for RSAC (LSTM) and SAC-MLP.
+
+Relation to the paper's Algorithm 1: it is written in the original SAC form with a separate
+state-value net V_psi and its target. We implement the now-standard form (Haarnoja et al.
+2018b, "SAC: algorithms and applications"): no V network; the soft value of the next state is
+computed from the twin target Q networks, V(s') = min_i Q_target_i(s', a') - alpha log pi(a'|s')
+with a' ~ pi, and the temperature alpha is learned (the paper's 4.3.1 gives it a learning
+rate). Both forms have the same fixed point; the V-less one has one network fewer.
+
+Every sampled sequence starts from a zero LSTM state (SPEC section 3); losses are averaged
+over the valid (masked) steps only; a time-limit truncation bootstraps.
+"""
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+import torch
+from torch import nn
+
+from repro.learn.buffer import SequenceBatch
+from repro.learn.networks import build_networks
+
+
+class SACAgent:
+    def __init__(self, obs_dim: int, act_dim: int, *, recurrent: bool, hidden: int, lr: float = 3e-4,
+                 gamma: float = 0.99, tau: float = 0.005, reward_scale: float = 1.0, grad_clip: float = 1.0,
+                 prev_action: bool = False, seed: int = 0):
+        torch.manual_seed(seed)
+        self.obs_dim, self.act_dim = obs_dim, act_dim
+        self.recurrent, self.hidden, self.prev_action = recurrent, hidden, prev_action
+        self.in_dim = obs_dim + (act_dim if prev_action else 0)
+        self.actor, self.critic = build_networks(recurrent, self.in_dim, act_dim, hidden)
+        self.critic_target = copy.deepcopy(self.critic).requires_grad_(False)
+        self.log_alpha = torch.zeros(1, requires_grad=True)
+        self.target_entropy = -float(act_dim)
+        self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=lr)
+        self.critic_opt = torch.optim.Adam(self.critic.parameters(), lr=lr)
+        self.alpha_opt = torch.optim.Adam([self.log_alpha], lr=lr)
+        self.gamma, self.tau, self.reward_scale, self.grad_clip = gamma, tau, reward_scale, grad_clip
+        self.updates = 0
+        self._hc = None
+        self._last_action = np.zeros(act_dim, np.float32)
+
+    # ----------------------------------------------------------------- acting
+    def reset_state(self) -> None:
+        """Zero (h, c) and the previous action: call at every episode start."""
+        self._hc = None
+        self._last_action = np.zeros(self.act_dim, np.float32)
+
+    @torch.no_grad()
+    def act(self, obs: np.ndarray, deterministic: bool = True) -> np.ndarray:
+        """One step: observation in, action in [-1, 1]^3 out; (h, c) carried to the next call."""
+        x = np.asarray(obs, np.float32)
+        if self.prev_action:
+            x = np.concatenate([x, self._last_action])
+        a, _, self._hc = self.actor(torch.from_numpy(x).view(1, 1, -1), self._hc, deterministic, with_logp=False)
+        action = a.view(-1).numpy()
+        self._last_action = action.astype(np.float32)
+        return action
+
+    # --------------------------------------------------------------- learning
+    def _inputs(self, batch: SequenceBatch) -> torch.Tensor:
+        obs = torch.from_numpy(batch.obs)
+        if self.prev_action:
+            obs = torch.cat([obs, torch.from_numpy(batch.prev_act)], -1)
+        return obs
+
+    def update(self, batch: SequenceBatch) -> dict[str, float]:
+        x = self._inputs(batch)  # (B, W+1, in)
+        act = torch.from_numpy(batch.act)
+        rew = torch.from_numpy(batch.rew) * self.reward_scale
+        done = torch.from_numpy(batch.done)
+        mask = torch.from_numpy(batch.mask)
+        n_valid = mask.sum().clamp(min=1.0)
+        alpha = self.log_alpha.exp().detach()
+
+        with torch.no_grad():
+            a_next, logp_next, _ = self.actor(x)
+            q1_t, q2_t = self.critic_target.q(self.critic_target.features(x)[:, 1:], a_next[:, 1:])
+            v_next = torch.min(q1_t, q2_t) - alpha * logp_next[:, 1:]
+            target = rew + self.gamma * (1.0 - done) * v_next
+
+        feat = self.critic.features(x)
+        q1, q2 = self.critic.q(feat[:, :-1], act)
+        critic_loss = ((((q1 - target) ** 2 + (q2 - target) ** 2) * mask).sum()) / n_valid
+        self.critic_opt.zero_grad()
+        critic_loss.backward()
+        critic_lstm_norm = self._lstm_grad_norm(self.critic)
+        nn.utils.clip_grad_norm_(self.critic.parameters(), self.grad_clip)
+        self.critic_opt.step()
+
+        a_new, logp, _ = self.actor(x[:, :-1])
+        q1_pi, q2_pi = self.critic.q(feat[:, :-1].detach(), a_new)
+        actor_loss = ((alpha * logp - torch.min(q1_pi, q2_pi)) * mask).sum() / n_valid
+        self.actor_opt.zero_grad()
+        actor_loss.backward()
+        actor_lstm_norm = self._lstm_grad_norm(self.actor)
+        nn.utils.clip_grad_norm_(self.actor.parameters(), self.grad_clip)
+        self.actor_opt.step()
+
+        alpha_loss = -(self.log_alpha * ((logp.detach() + self.target_entropy) * mask)).sum() / n_valid
+        self.alpha_opt.zero_grad()
+        alpha_loss.backward()
+        self.alpha_opt.step()
+
+        with torch.no_grad():
+            for p, pt in zip(self.critic.parameters(), self.critic_target.parameters()):
+                pt.mul_(1.0 - self.tau).add_(p, alpha=self.tau)
+        self.updates += 1
+        return {
+            "critic_loss": float(critic_loss.detach()), "actor_loss": float(actor_loss.detach()), "alpha": float(alpha),
+            "q_mean": float((q1 * mask).sum() / n_valid), "entropy": float(-(logp.detach() * mask).sum() / n_valid),
+            "actor_lstm_grad_norm": actor_lstm_norm, "critic_lstm_grad_norm": critic_lstm_norm,
+        }
+
+    @staticmethod
+    def _lstm_grad_norm(net: nn.Module) -> float:
+        lstm = getattr(net, "lstm", None)
+        if lstm is None:
+            return 0.0
+        grads = [p.grad.norm() for p in lstm.parameters() if p.grad is not None]
+        return float(torch.stack(grads).norm()) if grads else 0.0
+
+    # ------------------------------------------------------------ persistence
+    def state_dict(self) -> dict:
+        return {
+            "actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
+            "critic_target": self.critic_target.state_dict(), "log_alpha": self.log_alpha.detach().clone(),
+            "actor_opt": self.actor_opt.state_dict(), "critic_opt": self.critic_opt.state_dict(),
+            "alpha_opt": self.alpha_opt.state_dict(), "updates": self.updates,
+        }
+
+    def load_state_dict(self, sd: dict) -> None:
+        self.actor.load_state_dict(sd["actor"])
+        self.critic.load_state_dict(sd["critic"])
+        self.critic_target.load_state_dict(sd["critic_target"])
+        with torch.no_grad():
+            self.log_alpha.copy_(sd["log_alpha"])
+        self.actor_opt.load_state_dict(sd["actor_opt"])
+        self.critic_opt.load_state_dict(sd["critic_opt"])
+        self.alpha_opt.load_state_dict(sd["alpha_opt"])
+        self.updates = int(sd["updates"])

@@ -1,0 +1,194 @@
+"""Training loop for RSAC and SAC-MLP (``repro train rsac|sac``), CleanRL style.
+
+Every episode is motion-augmented (random leader mode and speeds, random desired bearing,
+random start offset). Acting carries (h, c) across the episode and zeroes it at each reset.
+Gradient updates interleave with environment steps at ``updates_per_step`` after
+``warmup_steps`` of uniform random actions. Writes, under ``out_dir``:
+
+- ``log.jsonl``      one line per episode (return, losses, alpha, grad norms, steps/s, wall time)
+                     plus ``eval_*`` fields every ``eval_every`` episodes;
+- ``policy_best.pt`` / ``policy_final.pt`` actor weights (best on the fixed eval seeds, last);
+- ``policy.json``    architecture, configs, seed, commit, wall time, final metrics, command;
+- ``resume.pt``      full state (networks, optimisers, buffer, RNGs) for ``--resume``.
+"""
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from repro.config import EnvConfig, TrainConfig
+from repro.envs.leader_follower import LeaderFollowerEnv
+from repro.experiments.rollout import run_episode
+from repro.learn.buffer import EpisodeReplayBuffer
+from repro.learn.checkpoint import git_commit, load_tensors, save_tensors, write_json
+from repro.learn.sac import SACAgent
+
+EVAL_SEEDS_BASE = 900_000  # training-time evaluation seeds; experiments use their own seed lists
+
+
+@dataclass
+class TrainResult:
+    out_dir: Path
+    episodes: int
+    env_steps: int
+    wall_time_s: float
+    best_eval_return: float
+    final_eval: dict
+
+
+class AgentController:
+    """Deterministic evaluation view of a training agent (the controller protocol)."""
+
+    def __init__(self, agent: SACAgent, name: str):
+        self.agent, self.name = agent, name
+
+    def reset(self) -> None:
+        self.agent.reset_state()
+
+    def act(self, obs):
+        return self.agent.act(obs, deterministic=True)
+
+
+def eval_env_config(env_cfg: EnvConfig) -> EnvConfig:
+    """Evaluation runs whole episodes: no termination when the follower leaves the bounds."""
+    return env_cfg.model_copy(update={"task": env_cfg.task.model_copy(update={"terminate_on_bounds": False})})
+
+
+def evaluate(controller, env: LeaderFollowerEnv, seeds: list[int]) -> dict:
+    rolls = [run_episode(env, controller, s) for s in seeds]
+    return {
+        "eval_return": float(np.mean([r.episode_return for r in rolls])),
+        "eval_distance_error_m": float(np.mean([r.distance_error.mean() for r in rolls])),
+        "eval_angle_error_deg": float(np.rad2deg(np.mean([r.angle_error.mean() for r in rolls]))),
+    }
+
+
+def make_agent(cfg: TrainConfig, seed: int) -> SACAgent:
+    return SACAgent(3, 3, recurrent=cfg.algo == "rsac", hidden=cfg.hidden, lr=cfg.lr, gamma=cfg.gamma, tau=cfg.tau,
+                    reward_scale=cfg.reward_scale, grad_clip=cfg.grad_clip, prev_action=cfg.prev_action, seed=seed)
+
+
+def policy_metadata(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, agent: SACAgent, command: str) -> dict:
+    return {
+        "algo": cfg.algo,
+        "architecture": {"recurrent": agent.recurrent, "hidden": agent.hidden, "obs_dim": agent.obs_dim,
+                         "act_dim": agent.act_dim, "prev_action": agent.prev_action},
+        "seed": seed, "git_commit": git_commit(), "command": command,
+        "train_config": cfg.model_dump(), "env_config": env_cfg.model_dump(),
+    }
+
+
+def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume: bool = False,
+          progress: bool = True, command: str = "") -> TrainResult:
+    torch.set_num_threads(cfg.torch_threads)
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    env = LeaderFollowerEnv(env_cfg)
+    eval_env = LeaderFollowerEnv(eval_env_config(env_cfg), max_speed=cfg.eval_max_speed)
+    eval_seeds = [EVAL_SEEDS_BASE + i for i in range(cfg.eval_episodes)]
+    agent = make_agent(cfg, seed)
+    buffer = EpisodeReplayBuffer(cfg.buffer_transitions, 3, 3)
+    rng = np.random.default_rng(seed)
+    seq_len, burn_in = (cfg.seq_len, cfg.burn_in) if agent.recurrent else (1, 0)
+    start_ep, env_steps, wall_before, best, update_debt = 0, 0, 0.0, -np.inf, 0.0
+    meta = policy_metadata(cfg, env_cfg, seed, agent, command)
+    log_path = out_dir / "log.jsonl"
+
+    if resume and (out_dir / "resume.pt").is_file():
+        st = load_tensors(out_dir / "resume.pt", required=("agent", "episode", "buffer"))
+        agent.load_state_dict(st["agent"])
+        for o, a, r, term in zip(st["buffer"]["obs"], st["buffer"]["act"], st["buffer"]["rew"], st["buffer"]["terminal"].tolist()):
+            buffer.add(o.numpy(), a.numpy(), r.numpy(), bool(term))
+        start_ep, env_steps, wall_before = int(st["episode"]), int(st["env_steps"]), float(st["wall_time_s"])
+        best, update_debt = float(st["best"]), float(st["update_debt"])
+        rng.bit_generator.state = json.loads(st["np_rng"])
+        torch.set_rng_state(st["torch_rng"])
+        lines = log_path.read_text().splitlines() if log_path.exists() else []
+        log_path.write_text("".join(l + "\n" for l in lines if json.loads(l)["episode"] < start_ep))
+    elif log_path.exists():
+        log_path.unlink()
+
+    t_start = time.perf_counter()
+    last: dict = {}
+    final_eval: dict = {}
+    bar = _progress(progress)
+    task = bar.add_task(f"{cfg.algo} seed {seed}", total=cfg.episodes, completed=start_ep, ret=float("nan"), sps=0.0) if bar else None
+    if bar:
+        bar.start()
+    try:
+        for ep in range(start_ep, cfg.episodes):
+            t_ep = time.perf_counter()
+            obs, _ = env.reset(seed=seed * 1_000_003 + ep)
+            agent.reset_state()
+            ep_obs, ep_act, ep_rew = [obs], [], []
+            while True:
+                if env_steps < cfg.warmup_steps:
+                    action = rng.uniform(-1, 1, 3).astype(np.float32)
+                    agent.act(obs, deterministic=False)  # keep (h, c) and the previous action consistent
+                    agent._last_action = action
+                else:
+                    action = agent.act(obs, deterministic=False)
+                obs, reward, terminated, truncated, _ = env.step(action)
+                ep_obs.append(obs)
+                ep_act.append(action)
+                ep_rew.append(reward)
+                env_steps += 1
+                if env_steps >= cfg.warmup_steps and len(buffer) > 0:
+                    update_debt += cfg.updates_per_step
+                    while update_debt >= 1.0:
+                        last = agent.update(buffer.sample(cfg.batch_size, seq_len, burn_in, rng))
+                        update_debt -= 1.0
+                if terminated or truncated:
+                    break
+            buffer.add(np.array(ep_obs), np.array(ep_act), np.array(ep_rew), terminated)
+            wall = wall_before + time.perf_counter() - t_start
+            row = {"episode": ep, "env_steps": env_steps, "return": float(np.sum(ep_rew)), "length": len(ep_rew),
+                   "terminated": bool(terminated), "updates": agent.updates, "steps_per_s": len(ep_rew) / (time.perf_counter() - t_ep),
+                   "wall_time_s": wall, **last}
+            if (ep + 1) % cfg.eval_every == 0 or ep + 1 == cfg.episodes:
+                ev = evaluate(AgentController(agent, cfg.algo), eval_env, eval_seeds)
+                row.update(ev)
+                final_eval = ev
+                save_tensors({"actor": agent.actor.state_dict()}, out_dir / "policy_final.pt")
+                if ev["eval_return"] > best:
+                    best = ev["eval_return"]
+                    save_tensors({"actor": agent.actor.state_dict()}, out_dir / "policy_best.pt")
+                    meta["best"] = {"episode": ep, **ev}
+            with log_path.open("a") as f:
+                f.write(json.dumps(row) + "\n")
+            if (ep + 1) % cfg.checkpoint_every == 0 or ep + 1 == cfg.episodes:
+                _save_resume(out_dir, agent, buffer, ep + 1, env_steps, wall, best, update_debt, rng)
+            if bar:
+                bar.update(task, advance=1, ret=row["return"], sps=row["steps_per_s"])
+    finally:
+        if bar:
+            bar.stop()
+    wall = wall_before + time.perf_counter() - t_start
+    meta.update({"wall_time_s": wall, "episodes": cfg.episodes, "env_steps": env_steps, "updates": agent.updates,
+                 "final": final_eval, "eval_seeds": eval_seeds, "eval_max_speed": cfg.eval_max_speed})
+    write_json(meta, out_dir / "policy.json")
+    return TrainResult(out_dir, cfg.episodes, env_steps, wall, best, final_eval)
+
+
+def _save_resume(out_dir, agent, buffer, episode, env_steps, wall, best, update_debt, rng) -> None:
+    eps = list(buffer.episodes)
+    save_tensors({
+        "agent": agent.state_dict(), "episode": episode, "env_steps": env_steps, "wall_time_s": wall, "best": best,
+        "update_debt": update_debt, "np_rng": json.dumps(rng.bit_generator.state), "torch_rng": torch.get_rng_state(),
+        "buffer": {"obs": [torch.from_numpy(e.obs) for e in eps], "act": [torch.from_numpy(e.act) for e in eps],
+                   "rew": [torch.from_numpy(e.rew) for e in eps], "terminal": torch.tensor([e.terminal for e in eps])},
+    }, out_dir / "resume.pt")
+
+
+def _progress(enabled: bool):
+    if not enabled:
+        return None
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+    return Progress(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
+                    TextColumn("return {task.fields[ret]:7.1f}"), TextColumn("{task.fields[sps]:6.0f} steps/s"),
+                    TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn())

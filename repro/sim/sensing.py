@@ -1,0 +1,40 @@
+"""What a follower measures of its leader: pose noise and a communication delay.
+
+Paper 4.4 assumes positioning error <= 0.01 m and delay <= 0.1 s; the defaults (sigma 5 mm,
+5 mrad, one 0.1 s control period) sit inside those. Both are off when set to zero.
+"""
+from __future__ import annotations
+
+from collections import deque
+
+import numpy as np
+
+from repro.config import SensingConfig
+from repro.sim.kinematics import wrap_scalar
+
+
+class RelativePoseSensor:
+    """Delays and corrupts the true relative pose (x_lf, y_lf, theta_lf)."""
+
+    def __init__(self, cfg: SensingConfig, control_dt: float):
+        self.cfg = cfg
+        self.delay_steps = int(round(cfg.delay_s / control_dt))
+        self._queue: deque[np.ndarray] = deque(maxlen=self.delay_steps + 1)
+
+    def reset(self, true_rel: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+        self._queue.clear()
+        for _ in range(self.delay_steps + 1):
+            self._queue.append(np.array(true_rel, float))
+        return self.measure(rng)
+
+    def push(self, true_rel: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+        self._queue.append(np.array(true_rel, float))
+        return self.measure(rng)
+
+    def measure(self, rng: np.random.Generator) -> np.ndarray:
+        rel = self._queue[0].copy()
+        if self.cfg.position_noise_std > 0:
+            rel[:2] += rng.normal(0.0, self.cfg.position_noise_std, 2)
+        if self.cfg.angle_noise_std > 0:
+            rel[2] = wrap_scalar(rel[2] + rng.normal(0.0, self.cfg.angle_noise_std))
+        return rel
