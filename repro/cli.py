@@ -83,7 +83,7 @@ def train_cmd(algo: str = typer.Argument(..., help="rsac | sac | td3 | ddpg | sb
               seed: int = typer.Option(0, help="Seed."),
               out: Optional[Path] = typer.Option(None, help="Output folder; default runs/ALGO/seedN."),
               resume: bool = typer.Option(False, help="Continue a killed run from out/resume.pt."),
-              episodes: Optional[int] = typer.Option(None, help="Override the episode budget (smoke runs)."),
+              steps: Optional[int] = typer.Option(None, help="Override the env-step budget (smoke runs)."),
               progress: bool = typer.Option(True, help="Show a progress bar.")):
     """Train a controller with motion-augmented episodes; writes weights, log and provenance."""
     if algo not in ALGOS:
@@ -91,8 +91,8 @@ def train_cmd(algo: str = typer.Argument(..., help="rsac | sac | td3 | ddpg | sb
     cfg = load_train_config(config or CONFIG_DIR / "train" / f"{algo}.yaml")
     if cfg.algo != algo:
         fail(f"{config}: algo: is {cfg.algo!r} but the command asked for {algo!r}")
-    if episodes is not None:
-        cfg = cfg.model_copy(update={"episodes": episodes})
+    if steps is not None:
+        cfg = cfg.model_copy(update={"total_steps": steps, "eval_every_steps": min(cfg.eval_every_steps, steps)})
     env_cfg = load_env_config(env_config)
     out = out or Path("runs") / algo / f"seed{seed}"
     command = "repro " + " ".join(shlex.quote(a) for a in sys.argv[1:])

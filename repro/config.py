@@ -171,7 +171,7 @@ class TrainConfig(_Model):
     """Learning hyperparameters (paper 4.3.1 where given, SPEC section 8 otherwise)."""
 
     algo: Literal["rsac", "sac", "td3", "ddpg", "sb3_sac"]
-    episodes: int = Field(ge=1, le=100000)
+    total_steps: int = Field(ge=1, le=10_000_000)
     warmup_steps: int = Field(2000, ge=0)
     buffer_transitions: int = Field(200_000, ge=100)
     batch_size: int = Field(64, ge=1, le=4096)
@@ -185,10 +185,9 @@ class TrainConfig(_Model):
     reward_scale: float = Field(1.0, gt=0, le=1000)
     grad_clip: float = Field(1.0, gt=0)
     prev_action: bool = False
-    eval_every: int = Field(20, ge=1)
+    eval_every_steps: int = Field(5000, ge=1)
     eval_episodes: int = Field(5, ge=1)
     eval_max_speed: float = Field(1.0, gt=0, le=10)
-    checkpoint_every: int = Field(20, ge=1)
     torch_threads: int = Field(1, ge=1, le=64)
 
 

@@ -1,7 +1,7 @@
 # SAC-MLP, the paper's "common network controller" (paper 4.3.1). Same reward, observation,
 # action and hyperparameters as RSAC; only the LSTM is missing.
 algo: sac
-episodes: 250            # x 200 steps = 50k env steps (our choice; the paper gives no budget)
+total_steps: 50000       # env steps (our choice; the paper gives no budget)
 warmup_steps: 2000       # uniform random actions before learning starts
 buffer_transitions: 200000
 batch_size: 64           # paper 4.3.1
@@ -12,8 +12,7 @@ tau: 0.005               # paper 4.3.1
 updates_per_step: 1.0    # one gradient step per env step
 reward_scale: 1.0        # the paper's reward as written
 grad_clip: 1.0
-eval_every: 25
+eval_every_steps: 5000   # evaluation on 5 fixed seeds at 1.0 m/s, checkpoint, resume point
 eval_episodes: 5
 eval_max_speed: 1.0
-checkpoint_every: 25
 torch_threads: 1

@@ -3,13 +3,13 @@
 Every episode is motion-augmented (random leader mode and speeds, random desired bearing,
 random start offset). Acting carries (h, c) across the episode and zeroes it at each reset.
 Gradient updates interleave with environment steps at ``updates_per_step`` after
-``warmup_steps`` of uniform random actions. Writes, under ``out_dir``:
+``warmup_steps`` of uniform random actions, until ``total_steps`` environment steps. Writes, under ``out_dir``:
 
 - ``log.jsonl``      one line per episode (return, losses, alpha, grad norms, steps/s, wall time)
-                     plus ``eval_*`` fields every ``eval_every`` episodes;
+                     plus ``eval_*`` fields every ``eval_every_steps`` env steps;
 - ``policy_best.pt`` / ``policy_final.pt`` actor weights (best on the fixed eval seeds, last);
 - ``policy.json``    architecture, configs, seed, commit, wall time, final metrics, command;
-- ``resume.pt``      full state (networks, optimisers, buffer, RNGs) for ``--resume``.
+- ``resume.pt``      full state (networks, optimisers, buffer, RNGs) for ``--resume``, saved at each evaluation.
 """
 from __future__ import annotations
 
@@ -106,6 +106,8 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
             buffer.add(o.numpy(), a.numpy(), r.numpy(), bool(term))
         start_ep, env_steps, wall_before = int(st["episode"]), int(st["env_steps"]), float(st["wall_time_s"])
         best, update_debt = float(st["best"]), float(st["update_debt"])
+        if json.loads(st["best_meta"]) is not None:
+            meta["best"] = json.loads(st["best_meta"])
         rng.bit_generator.state = json.loads(st["np_rng"])
         torch.set_rng_state(st["torch_rng"])
         lines = log_path.read_text().splitlines() if log_path.exists() else []
@@ -117,11 +119,13 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
     last: dict = {}
     final_eval: dict = {}
     bar = _progress(progress)
-    task = bar.add_task(f"{cfg.algo} seed {seed}", total=cfg.episodes, completed=start_ep, ret=float("nan"), sps=0.0) if bar else None
+    task = bar.add_task(f"{cfg.algo} seed {seed}", total=cfg.total_steps, completed=env_steps, ret=float("nan"), sps=0.0) if bar else None
     if bar:
         bar.start()
     try:
-        for ep in range(start_ep, cfg.episodes):
+        ep = start_ep
+        next_eval = (env_steps // cfg.eval_every_steps + 1) * cfg.eval_every_steps
+        while env_steps < cfg.total_steps:
             t_ep = time.perf_counter()
             obs, _ = env.reset(seed=seed * 1_000_003 + ep)
             agent.reset_state()
@@ -150,7 +154,9 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
             row = {"episode": ep, "env_steps": env_steps, "return": float(np.sum(ep_rew)), "length": len(ep_rew),
                    "terminated": bool(terminated), "updates": agent.updates, "steps_per_s": len(ep_rew) / (time.perf_counter() - t_ep),
                    "wall_time_s": wall, **last}
-            if (ep + 1) % cfg.eval_every == 0 or ep + 1 == cfg.episodes:
+            evaluated = env_steps >= next_eval or env_steps >= cfg.total_steps
+            if evaluated:
+                next_eval += cfg.eval_every_steps
                 ev = evaluate(AgentController(agent, cfg.algo), eval_env, eval_seeds)
                 row.update(ev)
                 final_eval = ev
@@ -161,23 +167,24 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
                     meta["best"] = {"episode": ep, **ev}
             with log_path.open("a") as f:
                 f.write(json.dumps(row) + "\n")
-            if (ep + 1) % cfg.checkpoint_every == 0 or ep + 1 == cfg.episodes:
-                _save_resume(out_dir, agent, buffer, ep + 1, env_steps, wall, best, update_debt, rng)
+            if evaluated:
+                _save_resume(out_dir, agent, buffer, ep + 1, env_steps, wall, best, update_debt, rng, meta.get("best"))
             if bar:
-                bar.update(task, advance=1, ret=row["return"], sps=row["steps_per_s"])
+                bar.update(task, completed=env_steps, ret=row["return"], sps=row["steps_per_s"])
+            ep += 1
     finally:
         if bar:
             bar.stop()
     wall = wall_before + time.perf_counter() - t_start
-    meta.update({"wall_time_s": wall, "episodes": cfg.episodes, "env_steps": env_steps, "updates": agent.updates,
+    meta.update({"wall_time_s": wall, "episodes": ep, "env_steps": env_steps, "updates": agent.updates,
                  "final": final_eval, "eval_seeds": eval_seeds, "eval_max_speed": cfg.eval_max_speed})
     write_json(meta, out_dir / "policy.json")
-    return TrainResult(out_dir, cfg.episodes, env_steps, wall, best, final_eval)
+    return TrainResult(out_dir, ep, env_steps, wall, best, final_eval)
 
 
-def _save_resume(out_dir, agent, buffer, episode, env_steps, wall, best, update_debt, rng) -> None:
+def _save_resume(out_dir, agent, buffer, episode, env_steps, wall, best, update_debt, rng, best_meta) -> None:
     eps = list(buffer.episodes)
-    save_tensors({
+    save_tensors({"best_meta": json.dumps(best_meta),
         "agent": agent.state_dict(), "episode": episode, "env_steps": env_steps, "wall_time_s": wall, "best": best,
         "update_debt": update_debt, "np_rng": json.dumps(rng.bit_generator.state), "torch_rng": torch.get_rng_state(),
         "buffer": {"obs": [torch.from_numpy(e.obs) for e in eps], "act": [torch.from_numpy(e.act) for e in eps],
