@@ -110,7 +110,7 @@ class SACAgent:
         self.updates += 1
         return {
             "critic_loss": float(critic_loss.detach()), "actor_loss": float(actor_loss.detach()), "alpha": float(alpha),
-            "q_mean": float((q1 * mask).sum() / n_valid), "entropy": float(-(logp.detach() * mask).sum() / n_valid),
+            "q_mean": float((q1.detach() * mask).sum() / n_valid), "entropy": float(-(logp.detach() * mask).sum() / n_valid),
             "actor_lstm_grad_norm": actor_lstm_norm, "critic_lstm_grad_norm": critic_lstm_norm,
         }
 

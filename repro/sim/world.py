@@ -4,7 +4,7 @@ How a robot moves (the ManiSkill3 / Gazebo planar-move practice, see README "Rob
 the robot URDF (``urdf/mecanum.urdf``) is wrapped at load time in three virtual joints --
 prismatic x, prismatic y, revolute yaw -- from a fixed world root. A body twist command goes
 through mecanum inverse kinematics, is scaled down when a wheel would exceed its motor limit,
-and is turned into world-frame velocity targets (rotated by the current yaw every physics
+and is turned into world-frame velocity targets (rotated by the mid-substep yaw every physics
 substep) for PhysX velocity drives whose force/torque limits come from mass x acceleration
 limit, so the base has finite acceleration and mass matters. The wheel joints are driven at
 the commanded wheel speeds (they turn, for the recording) but have no collision shapes and
@@ -194,9 +194,11 @@ class World:
 
     def step(self) -> None:
         """Advance one control period (``substeps`` physics steps)."""
+        half_dt = 0.5 * self.world_cfg.physics_dt
         for _ in range(self.world_cfg.substeps):
             for r in self.robots:
-                th = float(r.articulation.get_qpos()[2])
+                # rotate the body twist by the heading at the middle of the substep
+                th = float(r.articulation.get_qpos()[2]) + half_dt * float(r.articulation.get_qvel()[2])
                 c, s = math.cos(th), math.sin(th)
                 vx, vy, wz = r.twist_cmd.tolist()
                 r.planar[0].set_drive_velocity_target(vx * c - vy * s)

@@ -1,0 +1,93 @@
+"""DDPG, TD3 (Fig. 6 training curves) and stable-baselines3's SAC (an outside check of our SAC).
+
+These use stable-baselines3 on the same ``LeaderFollowerEnv``, same reward, budget in env
+steps, learning rate, batch, gamma and tau as our own runs, and write the same ``log.jsonl``
+(episode returns, periodic evaluations on the same fixed seeds) and ``policy.json``
+provenance. Weights are saved as a tensor-only state dict of the SB3 policy
+(``policy_final.pt``); SB3's own zip format is not used because loading it unpickles code.
+"""
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+from gymnasium.wrappers import RecordEpisodeStatistics
+
+from repro.config import EnvConfig, TrainConfig
+from repro.envs.leader_follower import LeaderFollowerEnv
+from repro.learn.checkpoint import git_commit, save_tensors, write_json
+from repro.learn.train import EVAL_SEEDS_BASE, TrainResult, eval_env_config, evaluate
+
+
+class SB3Controller:
+    def __init__(self, model, name: str):
+        self.model, self.name = model, name
+
+    def reset(self) -> None:
+        pass
+
+    def act(self, obs):
+        return self.model.predict(obs, deterministic=True)[0]
+
+
+def build_model(cfg: TrainConfig, env, seed: int):
+    from stable_baselines3 import DDPG, SAC, TD3
+    from stable_baselines3.common.noise import NormalActionNoise
+
+    common = dict(learning_rate=cfg.lr, batch_size=cfg.batch_size, gamma=cfg.gamma, tau=cfg.tau,
+                  buffer_size=cfg.buffer_transitions, learning_starts=cfg.warmup_steps, seed=seed, verbose=0,
+                  policy_kwargs={"net_arch": [cfg.hidden] * 3}, device="cpu",
+                  train_freq=1, gradient_steps=max(1, int(round(cfg.updates_per_step))))
+    if cfg.algo == "sb3_sac":
+        return SAC("MlpPolicy", env, **common)
+    noise = NormalActionNoise(np.zeros(3), 0.1 * np.ones(3))
+    return (TD3 if cfg.algo == "td3" else DDPG)("MlpPolicy", env, action_noise=noise, **common)
+
+
+def train_sb3(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, progress: bool = True, command: str = "") -> TrainResult:
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    torch.set_num_threads(cfg.torch_threads)
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    env = RecordEpisodeStatistics(LeaderFollowerEnv(env_cfg))
+    env.reset(seed=seed * 1_000_003)
+    eval_env = LeaderFollowerEnv(eval_env_config(env_cfg), max_speed=cfg.eval_max_speed)
+    eval_seeds = [EVAL_SEEDS_BASE + i for i in range(cfg.eval_episodes)]
+    model = build_model(cfg, env, seed)
+    log_path = out_dir / "log.jsonl"
+    t0 = time.perf_counter()
+    state = {"episode": 0, "next_eval": cfg.eval_every_steps, "final": {}}
+
+    class Logger(BaseCallback):
+        def _on_step(self) -> bool:
+            for info in self.locals["infos"]:
+                if "episode" not in info:
+                    continue
+                row = {"episode": state["episode"], "env_steps": self.num_timesteps, "return": float(info["episode"]["r"]),
+                       "length": int(info["episode"]["l"]), "wall_time_s": time.perf_counter() - t0}
+                if self.num_timesteps >= state["next_eval"]:
+                    state["next_eval"] += cfg.eval_every_steps
+                    state["final"] = evaluate(SB3Controller(self.model, cfg.algo), eval_env, eval_seeds)
+                    row.update(state["final"])
+                with log_path.open("a") as f:
+                    f.write(json.dumps(row) + "\n")
+                state["episode"] += 1
+            return True
+
+    if log_path.exists():
+        log_path.unlink()
+    model.learn(total_timesteps=cfg.total_steps, callback=Logger(), progress_bar=progress)
+    final = evaluate(SB3Controller(model, cfg.algo), eval_env, eval_seeds)
+    wall = time.perf_counter() - t0
+    save_tensors({"policy": model.policy.state_dict()}, out_dir / "policy_final.pt")
+    import stable_baselines3
+    write_json({"algo": cfg.algo, "library": f"stable-baselines3 {stable_baselines3.__version__}", "seed": seed,
+                "git_commit": git_commit(), "command": command, "train_config": cfg.model_dump(),
+                "env_config": env_cfg.model_dump(), "wall_time_s": wall, "episodes": state["episode"],
+                "env_steps": cfg.total_steps, "final": final, "eval_seeds": eval_seeds, "eval_max_speed": cfg.eval_max_speed},
+               out_dir / "policy.json")
+    return TrainResult(out_dir, state["episode"], cfg.total_steps, wall, final["eval_return"], final)
