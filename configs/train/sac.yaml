@@ -10,7 +10,7 @@ lr: 0.0003               # paper 4.3.1 (actor, critic, temperature)
 gamma: 0.99              # paper 4.3.1
 tau: 0.005               # paper 4.3.1
 updates_per_step: 1.0    # one gradient step per env step
-reward_scale: 1.0        # the paper's reward as written
+reward_scale: 10.0       # reward (11) x 10 in the critic target: original SAC tunes this (Haarnoja 2018a); see README
 grad_clip: 1.0
 eval_every_steps: 5000   # evaluation on 5 fixed seeds at 1.0 m/s, checkpoint, resume point
 eval_episodes: 5
