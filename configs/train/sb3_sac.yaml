@@ -9,6 +9,7 @@ lr: 0.0003               # paper 4.3.1
 gamma: 0.99              # paper 4.3.1
 tau: 0.005               # paper 4.3.1
 updates_per_step: 1.0
+reward_scale: 10.0       # as for SAC-MLP and RSAC (logged returns are unscaled)
 eval_every_steps: 5000
 eval_episodes: 5
 eval_max_speed: 1.0

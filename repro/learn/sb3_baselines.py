@@ -14,12 +14,32 @@ from pathlib import Path
 
 import numpy as np
 import torch
-from gymnasium.wrappers import RecordEpisodeStatistics
+import gymnasium as gym
 
 from repro.config import EnvConfig, TrainConfig
 from repro.envs.leader_follower import LeaderFollowerEnv
 from repro.learn.checkpoint import git_commit, save_tensors, write_json
 from repro.learn.train import EVAL_SEEDS_BASE, TrainResult, eval_env_config, evaluate
+
+
+class ScaledReward(gym.Wrapper):
+    """Hands the learner ``scale * reward``; reports the unscaled episode return in ``info["repro_episode"]``."""
+
+    def __init__(self, env, scale: float):
+        super().__init__(env)
+        self.scale, self._ret, self._len = scale, 0.0, 0
+
+    def reset(self, **kw):
+        self._ret, self._len = 0.0, 0
+        return self.env.reset(**kw)
+
+    def step(self, action):
+        obs, r, term, trunc, info = self.env.step(action)
+        self._ret += r
+        self._len += 1
+        if term or trunc:
+            info = {**info, "repro_episode": {"r": self._ret, "l": self._len}}
+        return obs, self.scale * r, term, trunc, info
 
 
 class SB3Controller:
@@ -53,7 +73,7 @@ def train_sb3(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, pr
     torch.set_num_threads(cfg.torch_threads)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    env = RecordEpisodeStatistics(LeaderFollowerEnv(env_cfg))
+    env = ScaledReward(LeaderFollowerEnv(env_cfg), cfg.reward_scale)  # as our own SAC scales it
     env.reset(seed=seed * 1_000_003)
     eval_env = LeaderFollowerEnv(eval_env_config(env_cfg), max_speed=cfg.eval_max_speed)
     eval_seeds = [EVAL_SEEDS_BASE + i for i in range(cfg.eval_episodes)]
@@ -65,10 +85,11 @@ def train_sb3(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, pr
     class Logger(BaseCallback):
         def _on_step(self) -> bool:
             for info in self.locals["infos"]:
-                if "episode" not in info:
+                if "repro_episode" not in info:
                     continue
-                row = {"episode": state["episode"], "env_steps": self.num_timesteps, "return": float(info["episode"]["r"]),
-                       "length": int(info["episode"]["l"]), "wall_time_s": time.perf_counter() - t0}
+                ep = info["repro_episode"]
+                row = {"episode": state["episode"], "env_steps": self.num_timesteps, "return": float(ep["r"]),
+                       "length": int(ep["l"]), "wall_time_s": time.perf_counter() - t0}
                 if self.num_timesteps >= state["next_eval"]:
                     state["next_eval"] += cfg.eval_every_steps
                     state["final"] = evaluate(SB3Controller(self.model, cfg.algo), eval_env, eval_seeds)

@@ -60,11 +60,11 @@ def eval_env_config(env_cfg: EnvConfig) -> EnvConfig:
 
 
 def evaluate(controller, env: LeaderFollowerEnv, seeds: list[int]) -> dict:
-    rolls = [run_episode(env, controller, s) for s in seeds]
+    traces = [run_episode(env, controller, s) for s in seeds]
     return {
-        "eval_return": float(np.mean([r.episode_return for r in rolls])),
-        "eval_distance_error_m": float(np.mean([r.distance_error.mean() for r in rolls])),
-        "eval_angle_error_deg": float(np.rad2deg(np.mean([r.angle_error.mean() for r in rolls]))),
+        "eval_return": float(np.mean([t.meta["episode_return"] for t in traces])),
+        "eval_distance_error_m": float(np.mean([t.distance_error["follower"].mean() for t in traces])),
+        "eval_angle_error_deg": float(np.rad2deg(np.mean([t.angle_error["follower"].mean() for t in traces]))),
     }
 
 

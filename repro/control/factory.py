@@ -1,0 +1,29 @@
+"""Build any of the paper's controllers by name, wrapped in the same safety layer."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from repro.config import REPO_ROOT, EnvConfig
+from repro.control.base import SafeController
+from repro.control.pid import PIDController
+from repro.envs import task as T
+
+CONTROLLERS = ("rsac", "sac", "pid")
+DEFAULT_CHECKPOINTS = REPO_ROOT / "checkpoints"
+
+
+def make_controller(name: str, env_cfg: EnvConfig, checkpoint: Path | None = None) -> SafeController:
+    """``pid`` with the paper's gains, or a trained ``rsac`` / ``sac`` policy.
+
+    Trained policies see observations clipped to the bounds they were trained in (|s| <= 0.5,
+    i.e. the termination bounds of Eq. 9); the PID reads the error unclipped.
+    """
+    stop = T.normalize_action([0.0, 0.0, 0.0], env_cfg.robot)
+    if name == "pid":
+        return SafeController(PIDController(env_cfg.robot, env_cfg.task, env_cfg.world.control_dt), stop)
+    if name in ("rsac", "sac"):
+        from repro.control.policy import load_policy
+        policy = load_policy(checkpoint or DEFAULT_CHECKPOINTS / name / "seed0")
+        policy.name = name
+        return SafeController(policy, stop, obs_bound=0.5)
+    raise ValueError(f"unknown controller {name!r}; choose one of {', '.join(CONTROLLERS)}")

@@ -1,0 +1,42 @@
+"""Fig. 8 / 9: two robots, the leader in random motion (SPEC section 2) at a given max speed.
+
+Every controller runs the same ``episodes`` on the same seed list (``seed, seed+1, ...``), so
+each sees the same leader modes, speeds and start poses. The follower's slot is directly
+behind the leader (bearing 0, r = 2 m, theta = 0). Episodes run their full length: leaving
+the bounds does not end them (it is counted in ``lost_leader_episodes``).
+"""
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+
+from repro.config import EnvConfig
+from repro.control.factory import make_controller
+from repro.envs.leader_follower import LeaderFollowerEnv
+from repro.experiments.rollout import run_episode
+from repro.experiments.summary import summarize
+from repro.experiments.trace import Trace
+from repro.learn.train import eval_env_config
+
+
+def random_motion_env(env_cfg: EnvConfig, max_speed: float) -> LeaderFollowerEnv:
+    return LeaderFollowerEnv(eval_env_config(env_cfg), max_speed=max_speed, desired_bearing_deg=0.0)
+
+
+def run_random_motion(controller: str, max_speed: float, episodes: int, seed: int, env_cfg: EnvConfig,
+                      checkpoint: Path | None = None) -> tuple[list[Trace], dict]:
+    env = random_motion_env(env_cfg, max_speed)
+    ctrl = make_controller(controller, env_cfg, checkpoint)
+    seeds = [seed + i for i in range(episodes)]
+    cpu0, t0 = time.process_time(), time.perf_counter()
+    traces = [run_episode(env, ctrl, s) for s in seeds]
+    cpu = (time.process_time() - cpu0) / max(time.perf_counter() - t0, 1e-9)
+    tk = env_cfg.task
+    lost = sum(int(np.any(np.abs(t.relative["follower"][:, :2] - t.desired["follower"][:2]) > [tk.bound_x, tk.bound_y]))
+               for t in traces)
+    summary = summarize(traces, "random-motion", controller, env_cfg.model_dump(), {
+        "max_speed": max_speed, "lost_leader_episodes": lost, "cpu_percent": 100.0 * cpu,
+        "leader_modes": [t.meta["leader_mode"] for t in traces]})
+    return traces, summary

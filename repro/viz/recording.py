@@ -1,0 +1,165 @@
+"""Rerun recordings of formation traces: the robots on the factory floor beside the plots.
+
+What a recording holds (entity paths):
+- ``world/floor``, ``world/walls/*``, ``world/obstacles/*``   static scene, frame ``world``, Z up
+- ``<robot>/...``            the robot URDF's visuals (chassis, wheels, rollers), via ``rr.urdf``
+- ``tf/<robot>``             base pose every step (``world`` -> ``<robot>/base_link``)
+- ``tf/<robot>/<joint>``     wheel joint transforms every step (wheels turn at the simulated speed)
+- ``world/trajectories/<robot>``  whole path (static line strip)
+- ``world/slots/<follower>``      ghost box where the follower should be, every step
+- ``metrics/distance_error/<f>``, ``metrics/angle_error_deg/<f>``, ``metrics/latency_us/<f>``
+- ``velocity/<f>/commanded``, ``velocity/<f>/achieved``   (vx, vy, wz)
+- ``relative_pose/<f>``      raw (x_lf, y_lf, theta_lf)
+- ``leader/speed``, ``leader/mode``                        leader motion
+- ``meta``                   text: experiment, controller, seed, commit, config; also recording properties
+Timelines: ``sim_time`` (duration) and ``step`` (sequence). All time-varying data is written in
+bulk with ``send_columns``; a default blueprint (3D view + error and latency plots) is stored.
+"""
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+import rerun as rr
+import rerun.blueprint as rrb
+
+from repro.config import REPO_ROOT, EnvConfig
+from repro.experiments.trace import Trace
+from repro.learn.checkpoint import git_commit
+from repro.sim.world import factory_obstacles, wall_boxes
+
+URDF = REPO_ROOT / "urdf" / "mecanum.urdf"
+PALETTE = [(230, 110, 30), (40, 120, 220), (40, 170, 90), (200, 60, 160), (150, 110, 40), (90, 90, 200)]
+
+
+def _yaw_quat(theta: np.ndarray) -> np.ndarray:
+    """xyzw quaternions of rotations about z."""
+    z = np.zeros_like(theta)
+    return np.stack([z, z, np.sin(theta / 2), np.cos(theta / 2)], axis=-1)
+
+
+def camera(trace: Trace) -> rrb.EyeControls3D:
+    """An orbit camera behind and above the area the robots cover."""
+    xy = trace.poses[:, :, :2].reshape(-1, 2)
+    lo, hi = xy.min(0), xy.max(0)
+    centre = (lo + hi) / 2
+    ext = max(float(np.max(hi - lo)), 6.0)
+    heading = float(trace.poses[0, 0, 2])
+    back = -np.array([np.cos(heading), np.sin(heading)]) * 0.7 * ext + np.array([np.sin(heading), -np.cos(heading)]) * 0.35 * ext
+    return rrb.EyeControls3D(kind="Orbital", position=[centre[0] + back[0], centre[1] + back[1], 0.6 * ext],
+                             look_target=[centre[0], centre[1], 0.0], eye_up=[0, 0, 1])
+
+
+def blueprint(trace: Trace) -> rrb.Blueprint:
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Spatial3DView(name="factory floor", origin="/", spatial_information=rrb.SpatialInformation(target_frame="world"),
+                              contents=["/world/**", "/tf/**", "/tf_static/**"] + [f"/{n}/**" for n in trace.names],
+                              eye_controls=camera(trace)),
+            rrb.Vertical(
+                rrb.TimeSeriesView(name="distance error [m]", origin="/metrics/distance_error"),
+                rrb.TimeSeriesView(name="angle error [deg]", origin="/metrics/angle_error_deg"),
+                rrb.TimeSeriesView(name="controller latency [us]", origin="/metrics/latency_us"),
+            ),
+            column_shares=[3, 2],
+        ),
+        rrb.TimePanel(state="collapsed"),
+        collapse_panels=True,
+    )
+
+
+def _scene(rec: rr.RecordingStream, env_cfg: EnvConfig) -> None:
+    wc = env_cfg.world
+    rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, rr.CoordinateFrame("world"), static=True)
+    h = wc.floor_half_size
+    rec.log("world/floor", rr.Boxes3D(centers=[[0, 0, -0.01]], half_sizes=[[h, h, 0.01]], colors=[(120, 124, 128)],
+                                      fill_mode="solid"), rr.CoordinateFrame("world"), static=True)
+    # painted aisle grid every 5 m
+    lines = [[[x, -h, 0.001], [x, h, 0.001]] for x in np.arange(-h, h + 1e-6, 5.0)]
+    lines += [[[-h, y, 0.001], [h, y, 0.001]] for y in np.arange(-h, h + 1e-6, 5.0)]
+    rec.log("world/floor_grid", rr.LineStrips3D(lines, colors=[(230, 200, 60)], radii=0.015), rr.CoordinateFrame("world"), static=True)
+    for name, c, half in wall_boxes(wc):
+        rec.log(f"world/walls/{name}", rr.Boxes3D(centers=[c], half_sizes=[half], colors=[(170, 170, 175)], fill_mode="solid"),
+                rr.CoordinateFrame("world"), static=True)
+    for ob in factory_obstacles(wc):
+        color = (60, 90, 160) if ob.kind == "rack" else (200, 200, 40)
+        rec.log(f"world/obstacles/{ob.name}", rr.Boxes3D(centers=[[ob.x, ob.y, ob.height / 2]],
+                half_sizes=[[ob.size_x / 2, ob.size_y / 2, ob.height / 2]], colors=[color], fill_mode="solid"),
+                rr.CoordinateFrame("world"), static=True)
+
+
+def write_recording(trace: Trace, path: str | Path, env_cfg: EnvConfig, extra_meta: dict | None = None) -> dict:
+    """Write ``trace`` to an .rrd file at ``path``; returns {"path", "bytes", "seconds"}."""
+    t0 = time.perf_counter()
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    rid = f"{trace.experiment}-{trace.controller}-seed{trace.seed}"
+    rec = rr.RecordingStream("repro", recording_id=rid)
+    rec.save(str(tmp), default_blueprint=blueprint(trace))
+    try:
+        _write(rec, trace, env_cfg, extra_meta or {})
+        rec.flush()
+    finally:
+        rec.disconnect()
+    tmp.replace(path)
+    return {"path": str(path), "bytes": path.stat().st_size, "seconds": time.perf_counter() - t0}
+
+
+def _write(rec: rr.RecordingStream, trace: Trace, env_cfg: EnvConfig, extra: dict) -> None:
+    n = len(trace.times)
+    idx = [rr.TimeColumn("sim_time", duration=trace.times), rr.TimeColumn("step", sequence=np.arange(n))]
+    idx_act = [rr.TimeColumn("sim_time", duration=trace.times[:-1]), rr.TimeColumn("step", sequence=np.arange(n - 1))]
+    meta = {"experiment": trace.experiment, "controller": trace.controller, "seed": trace.seed, "commit": git_commit(),
+            "robots": trace.names, "leader_of": trace.leader_of, **{k: v for k, v in trace.meta.items()}, **extra}
+    rec.send_recording_name(f"{trace.experiment} / {trace.controller} / seed {trace.seed}")
+    rec.send_property("repro", rr.AnyValues(**{k: json.dumps(v, default=str) for k, v in meta.items()}))
+    rec.log("meta", rr.TextDocument("```json\n" + json.dumps({**meta, "config": env_cfg.model_dump()}, indent=2, default=str)
+                                    + "\n```", media_type="text/markdown"), static=True)
+    _scene(rec, env_cfg)
+
+    for i, name in enumerate(trace.names):
+        tree = rr.urdf.UrdfTree.from_file_path(URDF, entity_path_prefix=name, frame_prefix=f"{name}/",
+                                               static_transform_entity_path=f"/tf_static/{name}")
+        tree.log_urdf_to_recording(rec)
+        p = trace.poses[:, i]
+        rec.send_columns(f"tf/{name}", indexes=idx, columns=rr.Transform3D.columns(
+            translation=np.stack([p[:, 0], p[:, 1], np.zeros(n)], 1), quaternion=_yaw_quat(p[:, 2]),
+            parent_frame=["world"] * n, child_frame=[f"{name}/base_link"] * n))
+        for j, joint in enumerate(tree.joints()):
+            rec.send_columns(f"tf/{name}/{joint.name}", indexes=idx,
+                             columns=joint.compute_transform_columns(trace.wheel_angles[:, i, j].tolist(), clamp=False))
+        color = PALETTE[i % len(PALETTE)]
+        rec.log(f"world/trajectories/{name}", rr.LineStrips3D([np.stack([p[:, 0], p[:, 1], np.full(n, 0.02)], 1)],
+                colors=[color], radii=0.02, labels=[name]), rr.CoordinateFrame("world"), static=True)
+
+    for k, f in enumerate(trace.followers):
+        color = PALETTE[(trace.names.index(f)) % len(PALETTE)]
+        slots = trace.slots(f)
+        rec.log(f"world/slots/{f}", rr.Boxes3D.from_fields(half_sizes=[[0.25, 0.2, 0.1]], colors=[(*color, 90)], fill_mode="solid",
+                                                           labels=[f"{f} slot"]), rr.CoordinateFrame("world"), static=True)
+        rec.send_columns(f"world/slots/{f}", indexes=idx, columns=rr.Boxes3D.columns(
+            centers=np.stack([slots[:, 0], slots[:, 1], np.full(n, 0.1)], 1),
+            quaternions=_yaw_quat(slots[:, 2])).partition([1] * n))
+        for ent, values in ((f"metrics/distance_error/{f}", trace.distance_error[f]),
+                            (f"metrics/angle_error_deg/{f}", np.rad2deg(trace.angle_error[f]))):
+            rec.log(ent, rr.SeriesLines(colors=[color], names=[f]), static=True)
+            rec.send_columns(ent, indexes=idx, columns=rr.Scalars.columns(scalars=values))
+        rec.log(f"metrics/latency_us/{f}", rr.SeriesLines(colors=[color], names=[f]), static=True)
+        rec.send_columns(f"metrics/latency_us/{f}", indexes=idx_act, columns=rr.Scalars.columns(scalars=trace.latency_ns[f] / 1e3))
+        names3 = ["vx [m/s]", "vy [m/s]", "wz [rad/s]"]
+        rec.log(f"velocity/{f}/commanded", rr.SeriesLines(names=[f"cmd {s}" for s in names3]), static=True)
+        rec.send_columns(f"velocity/{f}/commanded", indexes=idx_act, columns=rr.Scalars.columns(scalars=trace.commands[f]))
+        rec.log(f"velocity/{f}/achieved", rr.SeriesLines(names=[f"achieved {s}" for s in names3]), static=True)
+        rec.send_columns(f"velocity/{f}/achieved", indexes=idx, columns=rr.Scalars.columns(scalars=trace.achieved[f]))
+        rec.log(f"relative_pose/{f}", rr.SeriesLines(names=["x_lf [m]", "y_lf [m]", "theta_lf [rad]"]), static=True)
+        rec.send_columns(f"relative_pose/{f}", indexes=idx, columns=rr.Scalars.columns(scalars=trace.relative[f]))
+
+    root = trace.names[0]
+    lp = trace.poses[:, 0]
+    speed = np.hypot(np.gradient(lp[:, 0], trace.times), np.gradient(lp[:, 1], trace.times)) if n > 1 else np.zeros(n)
+    rec.send_columns("leader/speed", indexes=idx, columns=rr.Scalars.columns(scalars=speed))
+    modes = trace.leader_modes if len(trace.leader_modes) == n else [trace.meta.get("leader_mode", "")] * n
+    rec.send_columns("leader/mode", indexes=idx, columns=rr.TextLog.columns(text=[f"{root}: {m}" for m in modes]))
