@@ -106,6 +106,168 @@ def train_cmd(algo: str = typer.Argument(..., help="rsac | sac | td3 | ddpg | sb
                   f"final eval {res.final_eval}; outputs in {out}")
 
 
+def _print_summary(summary: dict, title: str) -> None:
+    t = Table(title=title)
+    t.add_column("metric")
+    t.add_column("value", justify="right")
+    for k, v in summary.items():
+        if k in ("config", "per_follower", "seeds", "leader_modes"):
+            continue
+        t.add_row(k, f"{v:.4g}" if isinstance(v, float) else str(v))
+    console.print(t)
+
+
+@eval_app.command("v-shape")
+@guarded
+def eval_v_shape(controller: str = typer.Option("rsac", help="rsac | sac | pid"),
+                 record: Optional[Path] = typer.Option(None, help="Write a Rerun recording (.rrd) here."),
+                 seed: int = typer.Option(0, help="Seed (sensor noise)."),
+                 out: Path = typer.Option(Path("out/v_shape"), help="Folder for summary.json and steps.csv."),
+                 formation: Path = typer.Option(CONFIG_DIR / "formations" / "v_shape.yaml", help="Formation config."),
+                 env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
+                 checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
+                 spawn: bool = typer.Option(False, help="Also open the Rerun viewer (needs a display).")):
+    """Fig. 7: five robots form a V; each follower sees only its own leader."""
+    from repro.config import load_formation_config
+    from repro.experiments.summary import write_outputs
+    from repro.experiments.v_shape import run_v_shape
+    _check_controller(controller)
+    env_cfg = load_env_config(env_config)
+    trace, summary = run_v_shape(controller, env_cfg, load_formation_config(formation), seed, checkpoint, source=str(formation))
+    write_outputs(out, summary, [trace])
+    _print_summary(summary, f"V shape - {controller}")
+    if record:
+        _record(trace, record, env_cfg, spawn)
+    console.print(f"outputs in {out}")
+
+
+@eval_app.command("random-motion")
+@guarded
+def eval_random_motion(controller: str = typer.Option("rsac", help="rsac | sac | pid"),
+                       max_speed: float = typer.Option(1.0, min=0.05, max=3.0, help="Leader max speed [m/s] (Fig. 8: 0.4 ... 1.5)."),
+                       episodes: int = typer.Option(10, min=1, help="Episodes, on seeds seed, seed+1, ..."),
+                       seed: int = typer.Option(0, help="First seed."),
+                       record: Optional[Path] = typer.Option(None, help="Recording of the first episode (.rrd)."),
+                       record_dir: Optional[Path] = typer.Option(None, help="One recording per episode in this folder."),
+                       out: Path = typer.Option(Path("out/random_motion"), help="Folder for summary.json and steps.csv."),
+                       env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
+                       checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
+                       spawn: bool = typer.Option(False, help="Also open the Rerun viewer (needs a display).")):
+    """Fig. 8/9: two robots, the leader in random motion at a given max speed."""
+    from repro.experiments.random_motion import run_random_motion
+    from repro.experiments.summary import write_outputs
+    _check_controller(controller)
+    env_cfg = load_env_config(env_config)
+    traces, summary = run_random_motion(controller, max_speed, episodes, seed, env_cfg, checkpoint)
+    write_outputs(out, summary, traces)
+    _print_summary(summary, f"random motion - {controller} at {max_speed} m/s")
+    if record:
+        _record(traces[0], record, env_cfg, spawn, {"max_speed": max_speed})
+    if record_dir:
+        for tr in traces:
+            _record(tr, Path(record_dir) / f"{controller}_v{max_speed:.1f}_seed{tr.seed}.rrd", env_cfg, False, {"max_speed": max_speed})
+    console.print(f"outputs in {out}")
+
+
+def _check_controller(name: str) -> None:
+    from repro.control.factory import CONTROLLERS
+    if name not in CONTROLLERS:
+        fail(f"--controller: unknown controller {name!r}; choose one of {', '.join(CONTROLLERS)}")
+
+
+def _record(trace, path: Path, env_cfg, spawn: bool, extra: dict | None = None) -> None:
+    from repro.viz.recording import write_recording
+    info = write_recording(trace, path, env_cfg, extra)
+    console.print(f"recording {info['path']} ({info['bytes']/1e6:.2f} MB, {info['seconds']:.2f} s); open it with: rerun {info['path']}")
+    if spawn:
+        import subprocess
+        subprocess.Popen(["rerun", str(path)])
+
+
+@app.command("figure")
+@guarded
+def figure_cmd(which: str = typer.Argument(..., help="fig6 | fig7 | fig8 | fig9"),
+               out: Path = typer.Option(Path("results"), help="Output folder."),
+               episodes: int = typer.Option(10, min=1, help="Episodes per speed and controller (fig8/fig9)."),
+               seed: int = typer.Option(0, help="First seed (same for every controller)."),
+               speeds: Optional[str] = typer.Option(None, help="Comma-separated speeds (default 0.4,0.5,...,1.5)."),
+               workers: Optional[int] = typer.Option(None, help="Parallel worker processes (default: CPU count)."),
+               record: bool = typer.Option(True, help="Save Rerun recordings next to the figures."),
+               force: bool = typer.Option(False, help="Re-run cached random-motion runs."),
+               env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config.")):
+    """Regenerate one of the paper's figures (PNG + table) from the shipped controllers."""
+    from repro.experiments import paper
+    t0 = time.perf_counter()
+    if which == "fig6":
+        png = paper.figure6(out)
+    elif which == "fig7":
+        png = paper.figure7(out, seed=seed, env_path=env_config, workers=workers, record=record)[0]
+    elif which in ("fig8", "fig9"):
+        try:
+            sp = tuple(float(x) for x in speeds.split(",")) if speeds else paper.FIG8_SPEEDS
+        except ValueError:
+            fail(f"--speeds: expected comma-separated numbers, got {speeds!r}")
+        fn = paper.figure8 if which == "fig8" else paper.figure9
+        png = fn(out, episodes=episodes, seed=seed, speeds=sp, env_path=env_config, workers=workers, record=record, force=force)
+    else:
+        fail(f"unknown figure {which!r}; choose one of fig6, fig7, fig8, fig9")
+    console.print(f"{which}: {png} (and its table) in {time.perf_counter() - t0:.0f} s; recordings under {out}")
+
+
+@record_app.command("inspect")
+@guarded
+def record_inspect(path: Path = typer.Argument(..., help="A .rrd file.")):
+    """Print what a recording holds: entities, rows, timelines, duration, summary numbers."""
+    from repro.viz.inspect import inspect_recording
+    info = inspect_recording(path)
+    t = Table(title=str(path))
+    t.add_column("entity")
+    t.add_column("rows", justify="right")
+    for ent, rows in sorted(info["entities"].items()):
+        t.add_row(ent, str(rows))
+    console.print(t)
+    console.print(f"timelines: {', '.join(info['timelines'])}; steps: {info['steps']}; sim_time: {info['duration_s']:.2f} s")
+    for k, v in info["properties"].items():
+        console.print(f"  {k}: {v}")
+    for k, v in info["errors"].items():
+        console.print(f"  {k}: mean {v['mean']:.4f}, max {v['max']:.4f} over {v['n']} samples")
+
+
+@record_app.command("screenshot")
+@guarded
+def record_screenshot(path: Path = typer.Argument(..., help="A .rrd file."),
+                      time_s: Optional[float] = typer.Option(None, "--time", help="sim_time to show [s]."),
+                      output: Path = typer.Option(Path("shot.png"), "-o", "--output", help="PNG to write."),
+                      size: str = typer.Option("1600x900", help="Window size WxH.")):
+    """Render a recording with the real Rerun viewer, headless, to a PNG."""
+    from repro.viz.screenshot import ViewerUnavailable, screenshot
+    if not path.is_file():
+        fail(f"{path}: recording not found")
+    try:
+        console.print(f"screenshot: {screenshot(path, output, time_s, size)}")
+    except ViewerUnavailable as exc:
+        fail(str(exc))
+
+
+@app.command("bench")
+@guarded
+def bench_cmd(out: Path = typer.Option(Path("results/bench.json"), help="Where to write the per-frame cost table."),
+              episodes: int = typer.Option(3, min=1, help="Episodes per controller."),
+              max_speed: float = typer.Option(1.0, help="Leader max speed [m/s].")):
+    """Per-frame cost (paper 4.2): controller latency p50/p99, peak memory, CPU, per controller."""
+    from repro.experiments.cost import measure_costs
+    from repro.learn.checkpoint import write_json
+    res = measure_costs(load_env_config(), episodes, max_speed)
+    write_json(res, out)
+    t = Table(title="per-frame cost (observation in -> action out)")
+    for c in ("controller", "p50 [us]", "p99 [us]", "peak RSS [MB]", "CPU [%]"):
+        t.add_column(c)
+    for name, r in res["controllers"].items():
+        t.add_row(name, f"{r['latency_p50_us']:.0f}", f"{r['latency_p99_us']:.0f}", f"{r['peak_rss_mb']:.0f}", f"{r['cpu_percent']:.0f}")
+    console.print(t)
+    console.print(f"paper (ROS, i9-14900K, RTX 4090): 3.2 ms per frame, ~2.7 GB, 41.6 % CPU; written {out}")
+
+
 def main() -> None:  # pragma: no cover
     app()
 

@@ -169,6 +169,9 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
                 f.write(json.dumps(row) + "\n")
             if evaluated:
                 _save_resume(out_dir, agent, buffer, ep + 1, env_steps, wall, best, update_debt, rng, meta.get("best"))
+                meta.update({"wall_time_s": wall, "episodes": ep + 1, "env_steps": env_steps, "updates": agent.updates,
+                             "final": final_eval, "complete": env_steps >= cfg.total_steps})
+                write_json(meta, out_dir / "policy.json")  # partial runs are loadable too
             if bar:
                 bar.update(task, completed=env_steps, ret=row["return"], sps=row["steps_per_s"])
             ep += 1
@@ -177,7 +180,7 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
             bar.stop()
     wall = wall_before + time.perf_counter() - t_start
     meta.update({"wall_time_s": wall, "episodes": ep, "env_steps": env_steps, "updates": agent.updates,
-                 "final": final_eval, "eval_seeds": eval_seeds, "eval_max_speed": cfg.eval_max_speed})
+                 "final": final_eval, "eval_seeds": eval_seeds, "eval_max_speed": cfg.eval_max_speed, "complete": True})
     write_json(meta, out_dir / "policy.json")
     return TrainResult(out_dir, ep, env_steps, wall, best, final_eval)
 

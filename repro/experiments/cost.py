@@ -1,0 +1,42 @@
+"""Per-frame cost (paper 4.2): controller time, process memory and CPU for each controller.
+
+Measured in-process around ``controller.act`` (observation in -> action out), like the paper's
+per-frame processing time. Each controller runs in its own fresh process so that peak
+memory is its own.
+"""
+from __future__ import annotations
+
+import time
+from concurrent.futures import ProcessPoolExecutor
+
+import numpy as np
+
+from repro.config import EnvConfig
+
+
+def _one(args) -> dict:
+    name, env_cfg_json, episodes, max_speed = args
+    import torch
+    torch.set_num_threads(1)
+    from repro.experiments.random_motion import run_random_motion
+    from repro.experiments.summary import peak_rss_mb
+    env_cfg = EnvConfig.model_validate_json(env_cfg_json)
+    c0, t0 = time.process_time(), time.perf_counter()
+    traces, summary = run_random_motion(name, max_speed, episodes, 1000, env_cfg)
+    cpu = 100.0 * (time.process_time() - c0) / (time.perf_counter() - t0)
+    lat = np.concatenate([t.latency_ns["follower"] for t in traces]) / 1e3
+    return {"latency_p50_us": float(np.percentile(lat, 50)), "latency_p99_us": float(np.percentile(lat, 99)),
+            "latency_mean_us": float(lat.mean()), "frames": int(len(lat)), "peak_rss_mb": peak_rss_mb(),
+            "cpu_percent": cpu, "cpu_percent_note": "whole process (simulation + controller), one core = 100 %"}
+
+
+def measure_costs(env_cfg: EnvConfig, episodes: int = 3, max_speed: float = 1.0,
+                  controllers=("rsac", "sac", "pid")) -> dict:
+    jobs = [(c, env_cfg.model_dump_json(), episodes, max_speed) for c in controllers]
+    with ProcessPoolExecutor(max_workers=1) as ex:  # one at a time: no competition for the cores
+        results = list(ex.map(_one, jobs))
+    import platform
+    return {"machine": f"{platform.processor() or platform.machine()}, {__import__('os').cpu_count()} cores",
+            "controllers": dict(zip(controllers, results)),
+            "paper": {"per_frame_ms": 3.2, "memory_gb": 2.7, "cpu_percent": 41.6,
+                      "setup": "ROS Noetic, i9-14900K, 32 GB, RTX 4090, 2 robots, 10 Hz"}}

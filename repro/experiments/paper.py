@@ -1,0 +1,151 @@
+"""The paper's experiments end to end: runs, recordings, figures and tables (``repro figure``).
+
+Layout under ``out`` (default ``results/``):
+  random_motion/<controller>/v<speed>/summary.json, errors.npz, steps.csv, episode0.rrd
+  v_shape/<controller>/summary.json, steps.csv, v_shape.rrd
+  fig6.png fig7.png fig8.png fig9.png and fig*_table.{md,csv}
+Fig. 8 and 9 share the random-motion runs: a run whose summary matches (episodes, seed,
+checkpoints) is reused unless ``force``.
+"""
+from __future__ import annotations
+
+import json
+import os
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import numpy as np
+
+from repro.config import CONFIG_DIR, REPO_ROOT, EnvConfig, load_env_config, load_formation_config
+
+FIG8_SPEEDS = tuple(round(0.4 + 0.1 * i, 1) for i in range(12))
+CONTROLLERS = ("rsac", "sac", "pid")
+TRAIN_ALGOS = ("ddpg", "td3", "sac", "rsac", "sb3_sac")
+
+
+def _run_dir(out: Path, controller: str, speed: float) -> Path:
+    return out / "random_motion" / controller / f"v{speed:.1f}"
+
+
+def random_motion_job(args: tuple) -> dict:
+    """One (controller, speed) cell: K episodes, outputs on disk; runs in a worker process."""
+    controller, speed, episodes, seed, out, env_path, record = args
+    import torch
+    torch.set_num_threads(1)
+    from repro.experiments.random_motion import run_random_motion
+    from repro.experiments.summary import write_outputs
+    env_cfg = load_env_config(env_path)
+    traces, summary = run_random_motion(controller, speed, episodes, seed, env_cfg)
+    d = _run_dir(Path(out), controller, speed)
+    write_outputs(d, summary, traces)
+    t = traces[0]
+    np.savez_compressed(d / "errors.npz", times=t.times,
+                        distance=np.stack([tr.distance_error["follower"] for tr in traces]),
+                        angle=np.rad2deg(np.stack([tr.angle_error["follower"] for tr in traces])))
+    if record:
+        from repro.viz.recording import write_recording
+        write_recording(t, d / "episode0.rrd", env_cfg, {"max_speed": speed})
+    return {"controller": controller, "speed": speed, "dir": str(d)}
+
+
+def _cached(d: Path, episodes: int, seed: int) -> bool:
+    try:
+        s = json.loads((d / "summary.json").read_text())
+        return s["episodes"] == episodes and s["seeds"][0] == seed and (d / "errors.npz").is_file()
+    except (OSError, ValueError, KeyError, IndexError):
+        return False
+
+
+def speed_sweep(out: Path, episodes: int = 10, seed: int = 0, speeds=FIG8_SPEEDS, controllers=CONTROLLERS,
+                env_path: Path | None = None, workers: int | None = None, record: bool = True, force: bool = False,
+                progress: bool = True) -> dict[str, dict[float, dict]]:
+    env_path = env_path or CONFIG_DIR / "env.yaml"
+    load_env_config(env_path)  # fail early with a clear error
+    jobs = [(c, v, episodes, seed, str(out), str(env_path), record) for c in controllers for v in speeds
+            if force or not _cached(_run_dir(out, c, v), episodes, seed)]
+    if jobs:
+        workers = workers or min(len(jobs), os.cpu_count() or 1)
+        _run_parallel(random_motion_job, jobs, workers, progress, "random-motion runs")
+    runs: dict[str, dict[float, dict]] = {}
+    for c in controllers:
+        runs[c] = {}
+        for v in speeds:
+            d = _run_dir(out, c, v)
+            e = np.load(d / "errors.npz")
+            s = json.loads((d / "summary.json").read_text())
+            runs[c][v] = {"times": e["times"], "distance": e["distance"], "angle": e["angle"], "summary": s}
+    return runs
+
+
+def _run_parallel(fn, jobs, workers, progress, label):
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+    cols = (TextColumn(f"[bold]{label}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn())
+    with Progress(*cols, disable=not progress) as bar:
+        task = bar.add_task(label, total=len(jobs))
+        if workers <= 1:
+            for j in jobs:
+                fn(j)
+                bar.advance(task)
+        else:
+            with ProcessPoolExecutor(max_workers=workers) as ex:
+                for _ in ex.map(fn, jobs):
+                    bar.advance(task)
+
+
+def sweep_panels(runs, quantity: str) -> dict[str, dict[float, dict]]:
+    key = "distance" if quantity == "distance" else "angle"
+    return {c: {v: {"times": r["times"], "curve": r[key][0], "mean": float(r[key].mean()), "std": float(r[key].std())}
+                for v, r in by.items()} for c, by in runs.items()}
+
+
+def figure8(out: Path, **kw) -> Path:
+    from repro.viz.figures import figure_speed_sweep
+    return figure_speed_sweep(sweep_panels(speed_sweep(out, **kw), "distance"), out, "distance")[0]
+
+
+def figure9(out: Path, **kw) -> Path:
+    from repro.viz.figures import figure_speed_sweep
+    return figure_speed_sweep(sweep_panels(speed_sweep(out, **kw), "angle"), out, "angle")[0]
+
+
+def v_shape_job(args: tuple) -> dict:
+    controller, seed, out, env_path, formation_path, record = args
+    import torch
+    torch.set_num_threads(1)
+    from repro.experiments.summary import write_outputs
+    from repro.experiments.v_shape import run_v_shape
+    env_cfg = load_env_config(env_path)
+    trace, summary = run_v_shape(controller, env_cfg, load_formation_config(formation_path), seed, source=str(formation_path))
+    d = Path(out) / "v_shape" / controller
+    write_outputs(d, summary, [trace])
+    if record:
+        from repro.viz.recording import write_recording
+        write_recording(trace, d / "v_shape.rrd", env_cfg)
+    import pickle  # traces are our own plain dataclasses; the cache is written and read by this function only
+    (d / "trace.pkl").write_bytes(pickle.dumps(trace))
+    return {"controller": controller, "dir": str(d)}
+
+
+def figure7(out: Path, seed: int = 0, controllers=CONTROLLERS, env_path: Path | None = None,
+            formation_path: Path | None = None, workers: int | None = None, record: bool = True, progress: bool = True) -> list[Path]:
+    import pickle
+
+    from repro.viz.figures import figure7 as draw
+    env_path = env_path or CONFIG_DIR / "env.yaml"
+    formation_path = formation_path or CONFIG_DIR / "formations" / "v_shape.yaml"
+    load_env_config(env_path)
+    load_formation_config(formation_path)
+    jobs = [(c, seed, str(out), str(env_path), str(formation_path), record) for c in controllers]
+    _run_parallel(v_shape_job, jobs, workers or min(len(jobs), os.cpu_count() or 1), progress, "V-shape runs")
+    pngs = []
+    for c in controllers:
+        trace = pickle.loads((Path(out) / "v_shape" / c / "trace.pkl").read_bytes())
+        pngs.append(draw(trace, Path(out), stem="fig7" if c == controllers[0] else f"fig7_{c}"))
+    return pngs
+
+
+def figure6(out: Path, checkpoints: Path | None = None) -> Path:
+    from repro.viz.figures import figure6 as draw
+    ck = checkpoints or REPO_ROOT / "checkpoints"
+    logs = {a: sorted((ck / a).glob("seed*/log.jsonl")) for a in TRAIN_ALGOS}
+    return draw({a: p for a, p in logs.items() if p}, Path(out))[0]

@@ -1,0 +1,191 @@
+"""Matplotlib figures laid out like the paper's panels (Fig. 6-9), plus their tables.
+
+Every figure is a function of logs or traces the project produced; nothing here invents data.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.patches import Polygon  # noqa: E402
+
+from repro.experiments.trace import Trace  # noqa: E402
+from repro.learn.checkpoint import atomic_write_bytes  # noqa: E402
+
+COLORS = {"rsac": "#d62728", "sac": "#1f77b4", "pid": "#2ca02c", "td3": "#9467bd", "ddpg": "#8c564b", "sb3_sac": "#17becf"}
+LABELS = {"rsac": "RSAC", "sac": "SAC-MLP", "pid": "PID", "td3": "TD3", "ddpg": "DDPG", "sb3_sac": "SB3 SAC"}
+
+
+def _save(fig, path: Path) -> Path:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    atomic_write_bytes(path, lambda tmp: fig.savefig(tmp, dpi=130, bbox_inches="tight", format="png"))
+    plt.close(fig)
+    return path
+
+
+def _write_text(path: Path, text: str) -> None:
+    atomic_write_bytes(path, lambda tmp: Path(tmp).write_text(text))
+
+
+# ----------------------------------------------------------------------------- Fig. 6
+def read_log(path: Path) -> list[dict]:
+    return [json.loads(line) for line in Path(path).read_text().splitlines() if line.strip()]
+
+
+def curve_on_grid(rows: list[dict], grid: np.ndarray, window: int = 20) -> np.ndarray:
+    """Episode return vs env steps, moving-averaged over ``window`` episodes, sampled on ``grid``."""
+    steps = np.array([r["env_steps"] for r in rows], float)
+    ret = np.array([r["return"] for r in rows], float)
+    k = min(window, len(ret))
+    smooth = np.convolve(ret, np.ones(k) / k, mode="valid")
+    return np.interp(grid, steps[k - 1:], smooth, left=np.nan, right=np.nan)
+
+
+def figure6(logs: dict[str, list[Path]], out: Path) -> tuple[Path, str]:
+    """Training curves: return per episode (moving average), mean and min-max over seeds."""
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    rows_md = ["| algorithm | seeds | env steps | final return (last 20 episodes, mean over seeds) | spread (min-max over seeds) |", "|---|---|---|---|---|"]
+    csv = ["algorithm,seeds,env_steps,final_return_mean,final_return_min,final_return_max"]
+    for algo, paths in logs.items():
+        runs = [read_log(p) for p in paths if Path(p).is_file()]
+        runs = [r for r in runs if r]
+        if not runs:
+            continue
+        top = min(r[-1]["env_steps"] for r in runs)
+        grid = np.linspace(0, top, 200)
+        curves = np.stack([curve_on_grid(r, grid) for r in runs])
+        mean = np.nanmean(curves, 0)
+        ax.plot(grid, mean, color=COLORS.get(algo), label=f"{LABELS.get(algo, algo)} ({len(runs)} seed{'s' if len(runs) > 1 else ''})")
+        if len(runs) > 1:
+            ax.fill_between(grid, np.nanmin(curves, 0), np.nanmax(curves, 0), color=COLORS.get(algo), alpha=0.2)
+        finals = [np.mean([x["return"] for x in r[-20:]]) for r in runs]
+        rows_md.append(f"| {LABELS.get(algo, algo)} | {len(runs)} | {top} | {np.mean(finals):.1f} | {min(finals):.1f} to {max(finals):.1f} |")
+        csv.append(f"{algo},{len(runs)},{top},{np.mean(finals):.3f},{min(finals):.3f},{max(finals):.3f}")
+    ax.set_xlabel("environment steps")
+    ax.set_ylabel("episode return (20-episode moving average)")
+    ax.set_title("Fig. 6 - training reward (episodes end early when the follower leaves its bounds)")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    png = _save(fig, out / "fig6.png")
+    _write_text(out / "fig6_table.csv", "\n".join(csv) + "\n")
+    md = "\n".join(rows_md) + "\n"
+    _write_text(out / "fig6_table.md", md)
+    return png, md
+
+
+# ----------------------------------------------------------------------------- Fig. 7
+def _robot_polygon(pose, length=0.5, width=0.4):
+    x, y, th = pose
+    c, s = np.cos(th), np.sin(th)
+    pts = np.array([[length / 2, width / 2], [length / 2, -width / 2], [-length / 2, -width / 2], [-length / 2, width / 2]])
+    return pts @ np.array([[c, s], [-s, c]]) + [x, y]
+
+
+def _draw_robots(ax, trace: Trace, k: int):
+    for i, n in enumerate(trace.names):
+        color = f"C{i}"
+        ax.add_patch(Polygon(_robot_polygon(trace.poses[k, i]), closed=True, fc=color, ec="k", alpha=0.8))
+        x, y, th = trace.poses[k, i]
+        ax.arrow(x, y, 0.45 * np.cos(th), 0.45 * np.sin(th), head_width=0.12, color="k", length_includes_head=True)
+        ax.annotate(n, (x, y), xytext=(4, 6), textcoords="offset points", fontsize=7)
+    for f in trace.followers:
+        s = trace.slots(f)[k]
+        ax.plot(s[0], s[1], "x", color="grey", ms=6)
+
+
+def figure7(trace: Trace, out: Path, stem: str = "fig7") -> Path:
+    fig = plt.figure(figsize=(13, 8))
+    gs = fig.add_gridspec(2, 4)
+    ax = fig.add_subplot(gs[0, :2])
+    for i, n in enumerate(trace.names):
+        ax.plot(trace.poses[:, i, 0], trace.poses[:, i, 1], color=f"C{i}", label=n)
+    _draw_robots(ax, trace, len(trace.times) - 1)
+    ax.set_aspect("equal")
+    ax.set_title(f"(a) trajectories - {LABELS.get(trace.controller, trace.controller)}")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.legend(fontsize=7)
+    axd = fig.add_subplot(gs[0, 2])
+    axa = fig.add_subplot(gs[0, 3])
+    for f in trace.followers:
+        c = f"C{trace.names.index(f)}"
+        axd.plot(trace.times, trace.distance_error[f], color=c, label=f"{trace.leader_of[f]}->{f}")
+        axa.plot(trace.times, np.rad2deg(trace.angle_error[f]), color=c, label=f"{trace.leader_of[f]}->{f}")
+    axd.set_title("(b) distance error")
+    axd.set_xlabel("t [s]")
+    axd.set_ylabel("|r_lf - r*_lf| [m]")
+    axa.set_title("(c) angle error")
+    axa.set_xlabel("t [s]")
+    axa.set_ylabel("|theta_lf - theta*| [deg]")
+    for a in (axd, axa):
+        a.grid(alpha=0.3)
+        a.legend(fontsize=7)
+    for j, (t, letter) in enumerate(zip((0, 2, 4, 6), "defg")):
+        axs = fig.add_subplot(gs[1, j])
+        k = int(np.argmin(np.abs(trace.times - t)))
+        _draw_robots(axs, trace, k)
+        p = trace.poses[k, :, :2]
+        c = p.mean(0)
+        axs.set_xlim(c[0] - 4, c[0] + 4)
+        axs.set_ylim(c[1] - 4, c[1] + 4)
+        axs.set_aspect("equal")
+        axs.grid(alpha=0.3)
+        axs.set_title(f"({letter}) t = {trace.times[k]:.0f} s")
+    form, settle = trace.meta.get("time_to_form_s"), trace.meta.get("time_to_settle_s")
+    fig.suptitle(f"Fig. 7 - V shape, 5 robots, {LABELS.get(trace.controller, trace.controller)}: "
+                 f"formed (all < 0.1 m) at {form if form is not None else 'never'} s, "
+                 f"settled (< 0.05 m and < 2 deg) at {settle if settle is not None else 'never'} s")
+    fig.tight_layout()
+    return _save(fig, out / f"{stem}.png")
+
+
+# ----------------------------------------------------------------------------- Fig. 8 / 9
+def figure_speed_sweep(runs: dict[str, dict[float, dict]], out: Path, quantity: str) -> tuple[Path, str]:
+    """``runs[controller][speed] = {"times", "curve" (episode 0), "mean", "std"}``; quantity 'distance' | 'angle'."""
+    fig_no, unit, name = ("8", "m", "distance") if quantity == "distance" else ("9", "deg", "angle")
+    speeds = sorted({s for r in runs.values() for s in r})
+    fig = plt.figure(figsize=(16, 12))
+    gs = fig.add_gridspec(4, 4)
+    letters = "abcdefghijkl"
+    for j, v in enumerate(speeds[:12]):
+        ax = fig.add_subplot(gs[j // 4, j % 4])
+        for c, by_speed in runs.items():
+            if v in by_speed:
+                ax.plot(by_speed[v]["times"], by_speed[v]["curve"], color=COLORS.get(c), label=LABELS.get(c, c), lw=1)
+        ax.set_title(f"({letters[j]}) leader max speed {v:.1f} m/s", fontsize=9)
+        ax.set_xlabel("t [s]", fontsize=8)
+        ax.set_ylabel(f"{name} error [{unit}]", fontsize=8)
+        ax.grid(alpha=0.3)
+        if j == 0:
+            ax.legend(fontsize=7)
+    ax = fig.add_subplot(gs[3, :])
+    width = 0.8 / max(len(runs), 1)
+    for i, (c, by_speed) in enumerate(runs.items()):
+        xs = np.arange(len(speeds)) + (i - (len(runs) - 1) / 2) * width
+        ax.bar(xs, [by_speed[v]["mean"] for v in speeds], width, yerr=[by_speed[v]["std"] for v in speeds],
+               color=COLORS.get(c), label=LABELS.get(c, c), capsize=2)
+    ax.set_xticks(np.arange(len(speeds)), [f"{v:.1f}" for v in speeds])
+    ax.set_xlabel("leader max speed [m/s]")
+    ax.set_ylabel(f"mean +- std {name} error [{unit}]")
+    ax.set_title(f"(m) mean and std of the {name} error over all steps of all episodes")
+    ax.grid(alpha=0.3, axis="y")
+    ax.legend()
+    fig.suptitle(f"Fig. {fig_no} - relative {name}, leader in random motion (panels a-l: first episode; m: all episodes)")
+    fig.tight_layout()
+    png = _save(fig, out / f"fig{fig_no}.png")
+    ctrl = list(runs)
+    header = "| max speed [m/s] | " + " | ".join(f"{LABELS.get(c, c)} mean +- std [{unit}]" for c in ctrl) + " |"
+    lines = [header, "|" + "---|" * (len(ctrl) + 1)]
+    csv = ["max_speed," + ",".join(f"{c}_mean,{c}_std" for c in ctrl)]
+    for v in speeds:
+        lines.append(f"| {v:.1f} | " + " | ".join(f"{runs[c][v]['mean']:.3f} +- {runs[c][v]['std']:.3f}" for c in ctrl) + " |")
+        csv.append(f"{v}," + ",".join(f"{runs[c][v]['mean']:.5f},{runs[c][v]['std']:.5f}" for c in ctrl))
+    md = "\n".join(lines) + "\n"
+    _write_text(out / f"fig{fig_no}_table.md", md)
+    _write_text(out / f"fig{fig_no}_table.csv", "\n".join(csv) + "\n")
+    return png, md

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# One command per job; sets itself up on a fresh machine.
+#   ./reproduce.sh test            run the test suite (what CI runs)
+#   ./reproduce.sh fig6|fig7|fig8|fig9|all [--retrain] [extra repro figure options]
+#   ./reproduce.sh bench           pytest-benchmark suite (JSON in results/benchmarks/)
+#   ./reproduce.sh setup           only create .venv and install
+set -euo pipefail
+cd "$(dirname "$0")"
+export CI="${CI:-1}"            # keeps Rerun analytics off
+export OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}"
+VENV=.venv
+PY="$VENV/bin/python"
+TARGETS="test fig6 fig7 fig8 fig9 all bench setup"
+
+setup() {
+  if [ ! -x "$PY" ]; then
+    echo "[setup] creating $VENV"
+    python3 -m venv "$VENV"
+  fi
+  if ! "$PY" -c "import repro, sapien, torch, rerun, gymnasium, stable_baselines3, pytest, pytest_benchmark, yourdfpy" 2>/dev/null; then
+    echo "[setup] installing (CPU torch first, then the package)"
+    "$PY" -m pip install -q --upgrade pip
+    # the pinned CPU wheel: an unpinned torch would pull a multi-GB CUDA build
+    "$PY" -m pip install -q "torch==2.13.0"
+    "$PY" -m pip install -q -e ".[test]"
+  fi
+}
+
+vulkan() {
+  # the headless Rerun viewer (screenshots, viewer tests) needs a Vulkan driver
+  if [ ! -d /usr/share/vulkan/icd.d ] || ! ls /usr/share/vulkan/icd.d/*.json >/dev/null 2>&1; then
+    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+      echo "[setup] installing mesa-vulkan-drivers for the headless viewer"
+      (apt-get update -qq && apt-get install -y -qq mesa-vulkan-drivers) >/dev/null 2>&1 || echo "[setup] no Vulkan driver: viewer tests will skip"
+    fi
+  fi
+}
+
+retrain() {
+  for s in 0 1 2; do "$VENV/bin/repro" train rsac --seed "$s" --out "checkpoints/rsac/seed$s"; done
+  for s in 0 1 2; do "$VENV/bin/repro" train sac --seed "$s" --out "checkpoints/sac/seed$s"; done
+  for a in td3 ddpg sb3_sac; do "$VENV/bin/repro" train "$a" --seed 0 --out "checkpoints/$a/seed0"; done
+}
+
+target="${1:-}"
+if [ -z "$target" ] || ! echo " $TARGETS " | grep -q " $target "; then
+  echo "usage: ./reproduce.sh {$(echo $TARGETS | tr ' ' '|')} [--retrain] [options for repro figure]" >&2
+  exit 2
+fi
+shift
+RETRAIN=0
+ARGS=()
+for a in "$@"; do
+  if [ "$a" = "--retrain" ]; then RETRAIN=1; else ARGS+=("$a"); fi
+done
+
+setup
+case "$target" in
+  setup) exit 0 ;;
+  test)
+    vulkan
+    exec "$PY" -m pytest -q tests "${ARGS[@]+"${ARGS[@]}"}" ;;
+  bench)
+    mkdir -p results/benchmarks
+    exec "$PY" -m pytest -q benchmarks --benchmark-only --benchmark-json=results/benchmarks/benchmarks.json "${ARGS[@]+"${ARGS[@]}"}" ;;
+esac
+[ "$RETRAIN" = 1 ] && retrain
+vulkan
+figs="$target"
+[ "$target" = all ] && figs="fig6 fig7 fig8 fig9"
+for f in $figs; do
+  "$VENV/bin/repro" figure "$f" --out results "${ARGS[@]+"${ARGS[@]}"}"
+done
+echo "outputs: results/ (figures fig*.png, tables fig*_table.md, recordings results/**/*.rrd; open one with: $VENV/bin/rerun FILE.rrd)"

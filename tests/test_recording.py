@@ -1,0 +1,106 @@
+"""Recordings hold what they should, read back without the viewer, and never change a rollout."""
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from repro.config import EnvConfig, FormationConfig, TaskConfig, load_formation_config
+from repro.experiments.random_motion import run_random_motion
+from repro.experiments.v_shape import run_v_shape
+from repro.viz.inspect import inspect_recording, read_chunks, scalar_series
+from repro.viz.recording import write_recording
+
+RERUN = str(Path(sys.executable).with_name("rerun"))
+SHORT = EnvConfig(task=TaskConfig(episode_s=3.0))
+
+
+@pytest.fixture(scope="module")
+def v_trace():
+    f = load_formation_config("configs/formations/v_shape.yaml")
+    f = FormationConfig(**{**f.model_dump(), "duration_s": 3.0})
+    return run_v_shape("pid", SHORT, f)
+
+
+def test_random_motion_recording_contents(tmp_path):
+    traces, summary = run_random_motion("pid", 1.0, 1, 0, SHORT)
+    t = traces[0]
+    path = write_recording(t, tmp_path / "rm.rrd", SHORT)["path"]
+    info = inspect_recording(path)
+    n = len(t.times)
+    assert n == 31  # 30 control steps + the initial state
+    for robot in ("leader", "follower"):
+        assert info["entities"][f"/tf/{robot}"] == n
+        assert info["entities"][f"/tf/{robot}/wheel_fl_joint"] == n
+        assert any(e.startswith(f"/{robot}/") for e in info["entities"])  # URDF visuals
+    assert info["steps"] == n and info["timelines"] == ["sim_time", "step"]
+    assert info["duration_s"] == pytest.approx(3.0)
+    assert info["blueprints"] == 1
+    assert info["properties"]["controller"].strip('"') == "pid"
+    steps, d = scalar_series(read_chunks(path), "/metrics/distance_error/follower")
+    assert np.array_equal(steps, np.arange(n))
+    assert np.allclose(d, t.distance_error["follower"])
+    assert d.mean() == pytest.approx(summary["distance_error_mean_m"])
+    _, lat = scalar_series(read_chunks(path), "/metrics/latency_us/follower")
+    assert len(lat) == n - 1  # one controller call per control step
+
+
+def test_v_shape_recording_contents_and_verify(tmp_path, v_trace):
+    trace, summary = v_trace
+    path = write_recording(trace, tmp_path / "v.rrd", SHORT)["path"]
+    info = inspect_recording(path)
+    for r in trace.names:
+        assert info["entities"][f"/tf/{r}"] == len(trace.times)
+    chunks = read_chunks(path)
+    for f in trace.followers:
+        _, d = scalar_series(chunks, f"/metrics/distance_error/{f}")
+        assert np.allclose(d, trace.distance_error[f])
+        assert info["entities"][f"/world/slots/{f}"] >= len(trace.times)
+    all_d = np.concatenate([scalar_series(chunks, f"/metrics/distance_error/{f}")[1] for f in trace.followers])
+    assert all_d.mean() == pytest.approx(summary["distance_error_mean_m"])
+    r = subprocess.run([RERUN, "rrd", "verify", path], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+
+
+def test_same_seed_recordings_compare_equal(tmp_path, v_trace):
+    trace, _ = v_trace
+    a = write_recording(trace, tmp_path / "a.rrd", SHORT)["path"]
+    f = load_formation_config("configs/formations/v_shape.yaml")
+    again, _ = run_v_shape("pid", SHORT, FormationConfig(**{**f.model_dump(), "duration_s": 3.0}))
+    again.latency_ns = trace.latency_ns  # wall-clock latency is the one thing a seed cannot fix
+    b = write_recording(again, tmp_path / "b.rrd", SHORT)["path"]
+    r = subprocess.run([RERUN, "rrd", "compare", "--unordered", a, b], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr[-2000:]
+
+
+def test_recording_does_not_change_the_rollout(tmp_path):
+    (t1,), _ = run_random_motion("pid", 1.2, 1, 3, SHORT)
+    write_recording(t1, tmp_path / "x.rrd", SHORT)
+    (t2,), _ = run_random_motion("pid", 1.2, 1, 3, SHORT)
+    assert np.array_equal(t1.poses, t2.poses) and np.array_equal(t1.distance_error["follower"], t2.distance_error["follower"])
+
+
+def test_inspect_rejects_garbage(tmp_path):
+    from repro.learn.checkpoint import CheckpointError
+    p = tmp_path / "bad.rrd"
+    p.write_bytes(b"not a recording")
+    with pytest.raises(CheckpointError):
+        inspect_recording(p)
+
+
+@pytest.mark.viewer
+def test_headless_viewer_shows_the_robots(tmp_path, v_trace):
+    from repro.viz.screenshot import screenshot, vulkan_available
+    if not vulkan_available():
+        pytest.skip("no Vulkan driver (install mesa-vulkan-drivers) for the headless Rerun viewer")
+    trace, _ = v_trace
+    path = write_recording(trace, tmp_path / "v.rrd", SHORT)["path"]
+    png = screenshot(path, tmp_path / "shot.png", time_s=2.0, size="800x450")
+    from PIL import Image
+    img = np.asarray(Image.open(png).convert("RGB")).astype(int)
+    assert img.shape[0] >= 450
+    # the chassis colour (orange, from the URDF) must be on screen in the 3D view
+    orange = (img[..., 0] > 180) & (img[..., 1] > 80) & (img[..., 1] < 170) & (img[..., 2] < 90)
+    assert orange.sum() > 50
