@@ -185,6 +185,7 @@ class TrainConfig(_Model):
     reward_scale: float = Field(1.0, gt=0, le=1000)
     grad_clip: float = Field(1.0, gt=0)
     prev_action: bool = False
+    obs_scale: float = Field(1.0, gt=0, le=1000)
     eval_every_steps: int = Field(5000, ge=1)
     eval_episodes: int = Field(5, ge=1)
     eval_max_speed: float = Field(1.0, gt=0, le=10)

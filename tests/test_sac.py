@@ -32,6 +32,12 @@ def test_hidden_state_resets_on_episode_start():
     assert np.allclose(a.act(obs), first)
 
 
+def test_input_scale_multiplies_observation_only():
+    a = agent(prev_action=True, obs_scale=10.0)
+    x = torch.ones(1, 1, 6)
+    assert torch.allclose(a.actor.scale(x), torch.tensor([[[10.0, 10.0, 10.0, 1.0, 1.0, 1.0]]]))
+
+
 def test_prev_action_option_feeds_last_action():
     a = agent(prev_action=True)
     assert a.actor.enc[0].in_features == 6
@@ -68,10 +74,11 @@ def test_mlp_and_rsac_share_the_update():
 
 def test_save_load_round_trip_identical_actions(tmp_path):
     from repro.control.policy import load_policy
-    a = agent()
+    a = agent(obs_scale=10.0)
     a.update(_batch())
     save_tensors({"actor": a.actor.state_dict()}, tmp_path / "policy_best.pt")
-    write_json({"algo": "rsac", "architecture": {"recurrent": True, "hidden": 16, "obs_dim": 3, "act_dim": 3, "prev_action": False}},
+    write_json({"algo": "rsac", "architecture": {"recurrent": True, "hidden": 16, "obs_dim": 3, "act_dim": 3, "prev_action": False,
+                                                 "obs_scale": 10.0}},
                tmp_path / "policy.json")
     pol = load_policy(tmp_path)
     a.reset_state()

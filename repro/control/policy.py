@@ -40,12 +40,15 @@ def load_policy(policy_dir: str | Path, which: str = "best") -> PolicyController
         arch = meta["architecture"]
         recurrent, hidden = bool(arch["recurrent"]), int(arch["hidden"])
         obs_dim, act_dim, prev = int(arch["obs_dim"]), int(arch["act_dim"]), bool(arch["prev_action"])
+        obs_scale = float(arch.get("obs_scale", 1.0))
     except (KeyError, TypeError, ValueError):
         raise CheckpointError(f"{policy_dir / 'policy.json'}: missing or bad 'architecture' section") from None
     sd = load_tensors(policy_dir / f"policy_{which}.pt", required=("actor",))
-    actor, _ = build_networks(recurrent, obs_dim + (act_dim if prev else 0), act_dim, hidden)
+    actor, _ = build_networks(recurrent, obs_dim + (act_dim if prev else 0), act_dim, hidden, obs_dim, obs_scale)
+    weights = dict(sd["actor"])
+    weights.setdefault("scale.scale", actor.scale.scale.clone())  # files from before InputScale: scale 1
     try:
-        actor.load_state_dict(sd["actor"])
+        actor.load_state_dict(weights)
     except RuntimeError as exc:
         raise CheckpointError(f"{policy_dir / f'policy_{which}.pt'}: weights do not match policy.json ({str(exc).splitlines()[0][:120]})") from None
     return PolicyController(actor, meta.get("algo", "policy"), act_dim, prev, meta)

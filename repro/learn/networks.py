@@ -24,6 +24,23 @@ def mlp(sizes: list[int]) -> nn.Sequential:
     return nn.Sequential(*layers)
 
 
+class InputScale(nn.Module):
+    """Fixed per-feature input scale (saved with the weights).
+
+    Eq. (9) observations are tiny while the formation is held (0.1 m -> 0.03); a fixed gain,
+    like SB3's observation normalisation, lets the first layers resolve them from the start.
+    """
+
+    def __init__(self, in_dim: int, obs_dim: int, obs_scale: float):
+        super().__init__()
+        scale = torch.ones(in_dim)
+        scale[:obs_dim] = obs_scale
+        self.register_buffer("scale", scale)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return x * self.scale
+
+
 def init_lstm(lstm: nn.LSTM) -> None:
     """Orthogonal recurrent weights, Xavier input weights, forget-gate bias 1."""
     for name, p in lstm.named_parameters():
@@ -61,13 +78,14 @@ class MLPActor(nn.Module):
 
     recurrent = False
 
-    def __init__(self, in_dim: int, act_dim: int, hidden: int, layers: int = 4):
+    def __init__(self, in_dim: int, act_dim: int, hidden: int, layers: int = 4, obs_dim: int = 3, obs_scale: float = 1.0):
         super().__init__()
+        self.scale = InputScale(in_dim, obs_dim, obs_scale)
         self.body = mlp([in_dim] + [hidden] * layers)
         self.head = SquashedGaussianHead(hidden, act_dim)
 
     def forward(self, x, hc: Hidden = None, deterministic=False, with_logp=True):
-        a, logp = self.head(self.body(x), deterministic, with_logp)
+        a, logp = self.head(self.body(self.scale(x)), deterministic, with_logp)
         return a, logp, None
 
 
@@ -76,8 +94,9 @@ class RecurrentActor(nn.Module):
 
     recurrent = True
 
-    def __init__(self, in_dim: int, act_dim: int, hidden: int):
+    def __init__(self, in_dim: int, act_dim: int, hidden: int, obs_dim: int = 3, obs_scale: float = 1.0):
         super().__init__()
+        self.scale = InputScale(in_dim, obs_dim, obs_scale)
         self.enc = mlp([in_dim, hidden])
         self.lstm = nn.LSTM(hidden, hidden, batch_first=True)
         init_lstm(self.lstm)
@@ -85,7 +104,7 @@ class RecurrentActor(nn.Module):
         self.head = SquashedGaussianHead(hidden, act_dim)
 
     def forward(self, x, hc: Hidden = None, deterministic=False, with_logp=True):
-        z, hc = self.lstm(self.enc(x), hc)
+        z, hc = self.lstm(self.enc(self.scale(x)), hc)
         a, logp = self.head(self.post(z), deterministic, with_logp)
         return a, logp, hc
 
@@ -95,13 +114,14 @@ class MLPCritic(nn.Module):
 
     recurrent = False
 
-    def __init__(self, in_dim: int, act_dim: int, hidden: int, layers: int = 3):
+    def __init__(self, in_dim: int, act_dim: int, hidden: int, layers: int = 3, obs_dim: int = 3, obs_scale: float = 1.0):
         super().__init__()
+        self.scale = InputScale(in_dim, obs_dim, obs_scale)
         self.q1 = nn.Sequential(mlp([in_dim + act_dim] + [hidden] * layers), nn.Linear(hidden, 1))
         self.q2 = nn.Sequential(mlp([in_dim + act_dim] + [hidden] * layers), nn.Linear(hidden, 1))
 
     def features(self, x, hc: Hidden = None) -> torch.Tensor:
-        return x
+        return self.scale(x)
 
     def q(self, feat: torch.Tensor, act: torch.Tensor):
         xa = torch.cat([feat, act], -1)
@@ -113,8 +133,9 @@ class RecurrentCritic(nn.Module):
 
     recurrent = True
 
-    def __init__(self, in_dim: int, act_dim: int, hidden: int):
+    def __init__(self, in_dim: int, act_dim: int, hidden: int, obs_dim: int = 3, obs_scale: float = 1.0):
         super().__init__()
+        self.scale = InputScale(in_dim, obs_dim, obs_scale)
         self.enc = mlp([in_dim, hidden])
         self.lstm = nn.LSTM(hidden, hidden, batch_first=True)
         init_lstm(self.lstm)
@@ -123,7 +144,7 @@ class RecurrentCritic(nn.Module):
         self.q2 = nn.Sequential(mlp([2 * hidden, hidden]), nn.Linear(hidden, 1))
 
     def features(self, x, hc: Hidden = None) -> torch.Tensor:
-        z, _ = self.lstm(self.enc(x), hc)
+        z, _ = self.lstm(self.enc(self.scale(x)), hc)
         return z
 
     def q(self, feat: torch.Tensor, act: torch.Tensor):
@@ -131,7 +152,8 @@ class RecurrentCritic(nn.Module):
         return self.q1(za).squeeze(-1), self.q2(za).squeeze(-1)
 
 
-def build_networks(recurrent: bool, in_dim: int, act_dim: int, hidden: int):
+def build_networks(recurrent: bool, in_dim: int, act_dim: int, hidden: int, obs_dim: int = 3, obs_scale: float = 1.0):
+    kw = {"obs_dim": obs_dim, "obs_scale": obs_scale}
     if recurrent:
-        return RecurrentActor(in_dim, act_dim, hidden), RecurrentCritic(in_dim, act_dim, hidden)
-    return MLPActor(in_dim, act_dim, hidden), MLPCritic(in_dim, act_dim, hidden)
+        return RecurrentActor(in_dim, act_dim, hidden, **kw), RecurrentCritic(in_dim, act_dim, hidden, **kw)
+    return MLPActor(in_dim, act_dim, hidden, **kw), MLPCritic(in_dim, act_dim, hidden, **kw)

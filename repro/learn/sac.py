@@ -25,12 +25,13 @@ from repro.learn.networks import build_networks
 class SACAgent:
     def __init__(self, obs_dim: int, act_dim: int, *, recurrent: bool, hidden: int, lr: float = 3e-4,
                  gamma: float = 0.99, tau: float = 0.005, reward_scale: float = 1.0, grad_clip: float = 1.0,
-                 prev_action: bool = False, seed: int = 0):
+                 prev_action: bool = False, obs_scale: float = 1.0, seed: int = 0):
         torch.manual_seed(seed)
         self.obs_dim, self.act_dim = obs_dim, act_dim
         self.recurrent, self.hidden, self.prev_action = recurrent, hidden, prev_action
         self.in_dim = obs_dim + (act_dim if prev_action else 0)
-        self.actor, self.critic = build_networks(recurrent, self.in_dim, act_dim, hidden)
+        self.obs_scale = obs_scale
+        self.actor, self.critic = build_networks(recurrent, self.in_dim, act_dim, hidden, obs_dim, obs_scale)
         self.critic_target = copy.deepcopy(self.critic).requires_grad_(False)
         self.log_alpha = torch.zeros(1, requires_grad=True)
         self.target_entropy = -float(act_dim)

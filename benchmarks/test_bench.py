@@ -1,0 +1,51 @@
+"""Speed targets, measured with pytest-benchmark (``./reproduce.sh bench``; JSON in results/benchmarks/).
+
+Targets (README): >= 2,000 env control steps/s on one core (2 robots, 5 substeps); controller
+steps well under the 100 ms control period; gradient-step costs set the training budget.
+"""
+import numpy as np
+import pytest
+
+from repro.config import EnvConfig
+from repro.control.factory import make_controller
+from repro.envs.leader_follower import LeaderFollowerEnv
+from repro.learn.buffer import EpisodeReplayBuffer
+from repro.learn.sac import SACAgent
+
+
+def test_env_step(benchmark):
+    env = LeaderFollowerEnv()
+    env.reset(seed=0)
+    a = np.zeros(3, np.float32)
+
+    def step():
+        _, _, term, trunc, _ = env.step(a)
+        if term or trunc:
+            env.reset()
+    benchmark.pedantic(step, rounds=3000, iterations=1, warmup_rounds=50)
+
+
+@pytest.mark.parametrize("name", ["rsac", "sac", "pid"])
+def test_controller_step(benchmark, name):
+    c = make_controller(name, EnvConfig())
+    c.reset()
+    obs = np.array([0.01, 0.05, -0.02], np.float32)
+    benchmark.pedantic(c.act, args=(obs,), rounds=2000, iterations=1, warmup_rounds=20)
+
+
+def _buffer():
+    rng = np.random.default_rng(0)
+    b = EpisodeReplayBuffer(100_000, 3, 3)
+    for _ in range(50):
+        b.add(rng.normal(size=(201, 3)), rng.uniform(-1, 1, (200, 3)), rng.normal(size=200), False)
+    return b, rng
+
+
+@pytest.mark.parametrize("algo", ["rsac", "sac"])
+def test_gradient_step(benchmark, algo):
+    from repro.config import load_train_config
+    cfg = load_train_config(f"configs/train/{algo}.yaml")
+    agent = SACAgent(3, 3, recurrent=algo == "rsac", hidden=cfg.hidden)
+    b, rng = _buffer()
+    seq, burn = (cfg.seq_len, cfg.burn_in) if algo == "rsac" else (1, 0)
+    benchmark.pedantic(lambda: agent.update(b.sample(cfg.batch_size, seq, burn, rng)), rounds=30, iterations=1, warmup_rounds=3)
