@@ -2,6 +2,7 @@
 # One command per job; sets itself up on a fresh machine.
 #   ./reproduce.sh test            run the test suite (what CI runs)
 #   ./reproduce.sh fig6|fig7|fig8|fig9|all [--retrain] [extra repro figure options]
+#   ./reproduce.sh ablations       evaluate the measured variants (results/ablations/)
 #   ./reproduce.sh bench           pytest-benchmark suite (JSON in results/benchmarks/)
 #   ./reproduce.sh setup           only create .venv and install
 set -euo pipefail
@@ -10,7 +11,7 @@ export CI="${CI:-1}"            # keeps Rerun analytics off
 export OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}"
 VENV=.venv
 PY="$VENV/bin/python"
-TARGETS="test fig6 fig7 fig8 fig9 all bench setup"
+TARGETS="test fig6 fig7 fig8 fig9 all ablations bench setup"
 
 setup() {
   if [ ! -x "$PY" ]; then
@@ -60,6 +61,19 @@ case "$target" in
   test)
     vulkan
     exec "$PY" -m pytest -q tests "${ARGS[@]+"${ARGS[@]}"}" ;;
+  ablations)
+    # the measured variants of RESULTS.md, on the Fig. 8 protocol at 1.0 m/s (10 episodes, seeds 0-9)
+    R="$VENV/bin/repro"
+    for spec in "rsac_prev_action:checkpoints/rsac_prev_action/seed0:configs/env.yaml:rsac" \
+                "sac_obs_scale10:checkpoints/ablations/sac_obs_scale10:configs/env.yaml:sac" \
+                "sac_theta30:checkpoints/ablations/sac_theta30:configs/ablations/env_theta30.yaml:sac" \
+                "sac_obs_scale10_theta30:checkpoints/ablations/sac_obs_scale10_theta30:configs/ablations/env_theta30.yaml:sac" \
+                "sac_tight:checkpoints/ablations/sac_tight:configs/ablations/env_tight.yaml:sac"; do
+      IFS=: read -r name ck envc ctrl <<< "$spec"
+      "$R" eval random-motion --controller "$ctrl" --checkpoint "$ck" --env-config "$envc" --max-speed 1.0 \
+          --episodes 10 --seed 0 --out "results/ablations/$name"
+    done
+    exit 0 ;;
   bench)
     mkdir -p results/benchmarks
     exec "$PY" -m pytest -q benchmarks --benchmark-only --benchmark-json=results/benchmarks/benchmarks.json "${ARGS[@]+"${ARGS[@]}"}" ;;

@@ -137,9 +137,9 @@ def figure7(trace: Trace, out: Path, stem: str = "fig7") -> Path:
         axs.grid(alpha=0.3)
         axs.set_title(f"({letter}) t = {trace.times[k]:.0f} s")
     form, settle = trace.meta.get("time_to_form_s"), trace.meta.get("time_to_settle_s")
+    when = lambda t: "never" if t is None else f"at {t:.1f} s"  # noqa: E731
     fig.suptitle(f"Fig. 7 - V shape, 5 robots, {LABELS.get(trace.controller, trace.controller)}: "
-                 f"formed (all < 0.1 m) at {form if form is not None else 'never'} s, "
-                 f"settled (< 0.05 m and < 2 deg) at {settle if settle is not None else 'never'} s")
+                 f"formed (all < 0.1 m) {when(form)}, settled (< 0.05 m and < 2 deg to the end) {when(settle)}")
     fig.tight_layout()
     return _save(fig, out / f"{stem}.png")
 
