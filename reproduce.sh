@@ -73,6 +73,9 @@ case "$target" in
       "$R" eval random-motion --controller "$ctrl" --checkpoint "$ck" --env-config "$envc" --max-speed 1.0 \
           --episodes 10 --seed 0 --out "results/ablations/$name"
     done
+    for v in 0.4 0.8 1.0 1.5; do  # reference: the PID re-tuned by hand (not a paper controller)
+      "$R" eval random-motion --controller pid_tuned --max-speed "$v" --episodes 10 --seed 0 --out "results/ablations/pid_tuned_v$v"
+    done
     exit 0 ;;
   bench)
     mkdir -p results/benchmarks

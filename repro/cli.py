@@ -268,6 +268,15 @@ def bench_cmd(out: Path = typer.Option(Path("results/bench.json"), help="Where t
     console.print(f"paper (ROS, i9-14900K, RTX 4090): 3.2 ms per frame, ~2.7 GB, 41.6 % CPU; written {out}")
 
 
+@app.command("report")
+@guarded
+def report_cmd(results: Path = typer.Option(Path("results"), help="Results folder."),
+               checkpoints: Path = typer.Option(Path("checkpoints"), help="Checkpoints folder.")):
+    """Collect every number of RESULTS.md into results/report.md."""
+    from repro.experiments.report import write_report
+    console.print(f"report: {write_report(results, checkpoints)}")
+
+
 def main() -> None:  # pragma: no cover
     app()
 

@@ -5,10 +5,13 @@ from pathlib import Path
 
 from repro.config import REPO_ROOT, EnvConfig
 from repro.control.base import SafeController
-from repro.control.pid import PIDController
+from repro.control.pid import PIDController, PIDGains
 from repro.envs import task as T
 
-CONTROLLERS = ("rsac", "sac", "pid")
+CONTROLLERS = ("rsac", "sac", "pid", "pid_tuned")
+# A reference, not a paper controller: the same PID with gains re-tuned by hand on this robot
+# (kp 2, ki 1 on every axis). It shows what a simple feedback law reaches on this task.
+TUNED_GAINS = {"x": PIDGains(2.0, 1.0, 0.01), "y": PIDGains(2.0, 1.0, 0.01), "z": PIDGains(2.0, 1.0, 0.01)}
 DEFAULT_CHECKPOINTS = REPO_ROOT / "checkpoints"
 
 
@@ -19,8 +22,10 @@ def make_controller(name: str, env_cfg: EnvConfig, checkpoint: Path | None = Non
     i.e. the termination bounds of Eq. 9); the PID reads the error unclipped.
     """
     stop = T.normalize_action([0.0, 0.0, 0.0], env_cfg.robot)
-    if name == "pid":
-        return SafeController(PIDController(env_cfg.robot, env_cfg.task, env_cfg.world.control_dt), stop)
+    if name in ("pid", "pid_tuned"):
+        pid = PIDController(env_cfg.robot, env_cfg.task, env_cfg.world.control_dt, TUNED_GAINS if name == "pid_tuned" else None)
+        pid.name = name
+        return SafeController(pid, stop)
     if name in ("rsac", "sac"):
         from repro.control.policy import load_policy
         policy = load_policy(checkpoint or DEFAULT_CHECKPOINTS / name / "seed0")

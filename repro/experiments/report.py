@@ -1,0 +1,124 @@
+"""Collect the numbers of RESULTS.md from ``results/`` and ``checkpoints/`` into one Markdown file.
+
+``repro report`` writes ``results/report.md``; RESULTS.md quotes it. Every number here comes from
+a file a project command wrote (summary.json, policy.json, log.jsonl, bench.json).
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from repro.config import REPO_ROOT
+
+LABEL = {"rsac": "RSAC", "sac": "SAC-MLP", "pid": "PID", "td3": "TD3", "ddpg": "DDPG", "sb3_sac": "SB3 SAC",
+         "rsac_prev_action": "RSAC + previous action"}
+
+
+def _load(p: Path) -> dict | None:
+    try:
+        return json.loads(p.read_text())
+    except (OSError, ValueError):
+        return None
+
+
+def random_motion_table(results: Path, speeds=None) -> str:
+    base = results / "random_motion"
+    ctrls = [c for c in ("rsac", "sac", "pid") if (base / c).is_dir()]
+    if not ctrls:
+        return "_no random-motion runs yet: `./reproduce.sh fig8`_\n"
+    all_speeds = sorted({float(d.name[1:]) for c in ctrls for d in (base / c).iterdir() if d.is_dir()})
+    rows = ["| max speed [m/s] | " + " | ".join(f"{LABEL[c]} dist [m]" for c in ctrls) + " | "
+            + " | ".join(f"{LABEL[c]} angle [deg]" for c in ctrls) + " | lost leader (of episodes) |",
+            "|" + "---|" * (2 * len(ctrls) + 2)]
+    for v in speeds or all_speeds:
+        s = {c: _load(base / c / f"v{v:.1f}" / "summary.json") for c in ctrls}
+        if any(x is None for x in s.values()):
+            continue
+        d = " | ".join(f"{s[c]['distance_error_mean_m']:.3f} ± {s[c]['distance_error_std_m']:.3f}" for c in ctrls)
+        a = " | ".join(f"{s[c]['angle_error_mean_deg']:.1f} ± {s[c]['angle_error_std_deg']:.1f}" for c in ctrls)
+        lost = ", ".join(f"{LABEL[c]} {s[c]['lost_leader_episodes']}/{s[c]['episodes']}" for c in ctrls)
+        rows.append(f"| {v:.1f} | {d} | {a} | {lost} |")
+    return "\n".join(rows) + "\n"
+
+
+def v_shape_table(results: Path) -> str:
+    rows = ["| controller | mean dist [m] | mean angle [deg] | final dist per follower [m] | formed (< 0.1 m) | settled (< 0.05 m, < 2°) |",
+            "|---|---|---|---|---|---|"]
+    for c in ("rsac", "sac", "pid"):
+        s = _load(results / "v_shape" / c / "summary.json")
+        if s is None:
+            continue
+        fin = ", ".join(f"{f} {v['distance_error_final_m']:.2f}" for f, v in s["per_follower"].items())
+        when = lambda t: "never" if t is None else f"{t:.1f} s"  # noqa: E731
+        rows.append(f"| {LABEL[c]} | {s['distance_error_mean_m']:.3f} | {s['angle_error_mean_deg']:.1f} | {fin} | "
+                    f"{when(s['time_to_form_s'])} | {when(s['time_to_settle_s'])} |")
+    return "\n".join(rows) + "\n"
+
+
+def training_table(checkpoints: Path) -> str:
+    rows = ["| algorithm | seed | env steps | wall time [min] | best eval dist [m] | best eval angle [deg] | final eval dist [m] | final eval angle [deg] |",
+            "|---|---|---|---|---|---|---|---|"]
+    for algo in ("rsac", "sac", "td3", "ddpg", "sb3_sac", "rsac_prev_action"):
+        for d in sorted((checkpoints / algo).glob("seed*")):
+            m = _load(d / "policy.json")
+            if not m:
+                continue
+            b, f = m.get("best", {}), m.get("final", {})
+            fmt = lambda x, k, p: f"{x[k]:.{p}f}" if k in x else "-"  # noqa: E731
+            rows.append(f"| {LABEL.get(algo, algo)} | {m.get('seed')} | {m.get('env_steps')} | {m.get('wall_time_s', 0) / 60:.1f} | "
+                        f"{fmt(b, 'eval_distance_error_m', 3)} | {fmt(b, 'eval_angle_error_deg', 1)} | "
+                        f"{fmt(f, 'eval_distance_error_m', 3)} | {fmt(f, 'eval_angle_error_deg', 1)} |")
+    return "\n".join(rows) + "\n"
+
+
+def ablation_table(results: Path) -> str:
+    rows = ["| variant (seed 0, 1.0 m/s, 10 episodes) | dist [m] | angle [deg] | lost leader |", "|---|---|---|---|"]
+    for name in ("rsac_prev_action", "sac_obs_scale10", "sac_theta30", "sac_obs_scale10_theta30", "sac_tight"):
+        s = _load(results / "ablations" / name / "summary.json")
+        if s:
+            rows.append(f"| {name} | {s['distance_error_mean_m']:.3f} ± {s['distance_error_std_m']:.3f} | "
+                        f"{s['angle_error_mean_deg']:.1f} ± {s['angle_error_std_deg']:.1f} | {s['lost_leader_episodes']}/{s['episodes']} |")
+    for v in (0.4, 0.8, 1.0, 1.5):
+        s = _load(results / "ablations" / f"pid_tuned_v{v}" / "summary.json")
+        if s:
+            rows.append(f"| reference: PID re-tuned (kp 2, ki 1), {v} m/s | {s['distance_error_mean_m']:.3f} ± {s['distance_error_std_m']:.3f} | "
+                        f"{s['angle_error_mean_deg']:.1f} ± {s['angle_error_std_deg']:.1f} | {s['lost_leader_episodes']}/{s['episodes']} |")
+    return "\n".join(rows) + "\n"
+
+
+def cost_table(results: Path) -> str:
+    b = _load(results / "bench.json")
+    if not b:
+        return "_no cost measurement yet: `repro bench`_\n"
+    rows = ["| controller | per-frame p50 [µs] | p99 [µs] | process peak RSS [MB] | process CPU [% of one core] |", "|---|---|---|---|---|"]
+    for c, r in b["controllers"].items():
+        rows.append(f"| {LABEL[c]} | {r['latency_p50_us']:.0f} | {r['latency_p99_us']:.0f} | {r['peak_rss_mb']:.0f} | {r['cpu_percent']:.0f} |")
+    rows.append("| paper (ROS, i9-14900K, RTX 4090) | 3200 | - | ~2700 | 41.6 |")
+    return "\n".join(rows) + "\n"
+
+
+def benchmark_table(results: Path) -> str:
+    b = _load(results / "benchmarks" / "benchmarks.json")
+    if not b:
+        return "_no benchmark run yet: `./reproduce.sh bench`_\n"
+    rows = ["| benchmark | mean | median | ops/s |", "|---|---|---|---|"]
+    for x in b["benchmarks"]:
+        st = x["stats"]
+        rows.append(f"| {x['name']} | {st['mean'] * 1e3:.3f} ms | {st['median'] * 1e3:.3f} ms | {st['ops']:.0f} |")
+    return "\n".join(rows) + "\n"
+
+
+def write_report(results: Path = REPO_ROOT / "results", checkpoints: Path = REPO_ROOT / "checkpoints") -> Path:
+    parts = ["# Report (generated by `repro report`)\n",
+             "## Fig. 8/9: random motion, 10 episodes per speed, seeds 0-9, mean ± std over all steps\n", random_motion_table(results),
+             "\n## Fig. 7: V shape\n", v_shape_table(results),
+             "\n## Training (evaluations on 5 fixed seeds at 1.0 m/s during training)\n", training_table(checkpoints),
+             "\n## Measured variants\n", ablation_table(results),
+             "\n## Per-frame cost (paper 4.2)\n", cost_table(results),
+             "\n## Benchmarks (pytest-benchmark, one thread)\n", benchmark_table(results)]
+    out = results / "report.md"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text("\n".join(parts))
+    return out
