@@ -84,7 +84,8 @@ def train_cmd(algo: str = typer.Argument(..., help="rsac | sac | td3 | ddpg | sb
               out: Optional[Path] = typer.Option(None, help="Output folder; default runs/ALGO/seedN."),
               resume: bool = typer.Option(False, help="Continue a killed run from out/resume.pt."),
               steps: Optional[int] = typer.Option(None, help="Override the env-step budget (smoke runs)."),
-              progress: bool = typer.Option(True, help="Show a progress bar.")):
+              progress: bool = typer.Option(True, help="Show a progress bar."),
+              record: Optional[Path] = typer.Option(None, help="Also write the training curves to this .rrd.")):
     """Train a controller with motion-augmented episodes; writes weights, log and provenance."""
     if algo not in ALGOS:
         fail(f"unknown algorithm {algo!r}; choose one of {', '.join(ALGOS)}")
@@ -102,6 +103,9 @@ def train_cmd(algo: str = typer.Argument(..., help="rsac | sac | td3 | ddpg | sb
     else:
         from repro.learn.sb3_baselines import train_sb3
         res = train_sb3(cfg, env_cfg, seed, out, progress=progress, command=command)
+    if record:
+        from repro.viz.recording import write_training_recording
+        write_training_recording(out / "log.jsonl", record)
     console.print(f"trained {algo} seed {seed}: {res.env_steps} env steps in {res.wall_time_s/60:.1f} min; "
                   f"final eval {res.final_eval}; outputs in {out}")
 
@@ -231,6 +235,18 @@ def record_inspect(path: Path = typer.Argument(..., help="A .rrd file.")):
         console.print(f"  {k}: {v}")
     for k, v in info["errors"].items():
         console.print(f"  {k}: mean {v['mean']:.4f}, max {v['max']:.4f} over {v['n']} samples")
+
+
+@record_app.command("training")
+@guarded
+def record_training(log: Path = typer.Argument(..., help="A training log.jsonl."),
+                    output: Path = typer.Option(Path("training.rrd"), "-o", "--output", help=".rrd to write.")):
+    """Training curves (return, losses, alpha, steps/s, evaluations) from a log.jsonl as a recording."""
+    from repro.viz.recording import write_training_recording
+    if not log.is_file():
+        fail(f"{log}: training log not found")
+    info = write_training_recording(log, output)
+    console.print(f"recording {info['path']} ({info['episodes']} episodes, {info['bytes']/1e3:.0f} kB)")
 
 
 @record_app.command("screenshot")

@@ -104,3 +104,20 @@ def test_headless_viewer_shows_the_robots(tmp_path, v_trace):
     # the chassis colour (orange, from the URDF) must be on screen in the 3D view
     orange = (img[..., 0] > 180) & (img[..., 1] > 80) & (img[..., 1] < 170) & (img[..., 2] < 90)
     assert orange.sum() > 50
+
+
+def test_training_curves_recording(tmp_path):
+    import json
+    from repro.viz.recording import write_training_recording
+    log = tmp_path / "log.jsonl"
+    log.write_text("".join(json.dumps({"episode": i, "env_steps": 10 * i, "return": float(i), "alpha": 0.5,
+                                       **({"eval_return": 2.0 * i} if i % 5 == 4 else {})}) + "\n" for i in range(20)))
+    path = write_training_recording(log, tmp_path / "train.rrd")["path"]
+    chunks = read_chunks(path)
+    steps, ret = [], []
+    for c in chunks:
+        if c.entity_path == "/training/return":
+            rb = c.to_record_batch()
+            ret += [v[0] for v in rb.column(rb.schema.names.index("Scalars:scalars")).to_pylist()]
+    assert ret == [float(i) for i in range(20)]
+    assert inspect_recording(path)["entities"]["/training/eval/return"] == 4

@@ -30,13 +30,37 @@ def _one(args) -> dict:
             "cpu_percent": cpu, "cpu_percent_note": "whole process (simulation + controller), one core = 100 %"}
 
 
+def _recording_cost(env_cfg_json: str) -> dict:
+    """A 60 s five-robot V shape: rollout time, recording time and file size."""
+    import tempfile
+    from pathlib import Path
+
+    import torch
+    torch.set_num_threads(1)
+    from repro.config import CONFIG_DIR, FormationConfig, LeaderSegment, load_formation_config
+    from repro.experiments.v_shape import run_v_shape
+    from repro.viz.recording import write_recording
+    env_cfg = EnvConfig.model_validate_json(env_cfg_json)
+    f = load_formation_config(CONFIG_DIR / "formations" / "v_shape.yaml")
+    f = FormationConfig(**{**f.model_dump(), "duration_s": 60.0,
+                           "leader_path": [*f.model_dump()["leader_path"], LeaderSegment(duration_s=45.0, vx=0.5).model_dump()]})
+    t0 = time.perf_counter()
+    trace, _ = run_v_shape("pid", env_cfg, f)
+    rollout_s = time.perf_counter() - t0
+    with tempfile.TemporaryDirectory() as d:
+        info = write_recording(trace, Path(d) / "v60.rrd", env_cfg)
+    return {"rollout_s": rollout_s, "recording_s": info["seconds"], "overhead_percent": 100 * info["seconds"] / rollout_s,
+            "file_mb": info["bytes"] / 1e6, "steps": len(trace.times) - 1, "robots": len(trace.names)}
+
+
 def measure_costs(env_cfg: EnvConfig, episodes: int = 3, max_speed: float = 1.0,
                   controllers=("rsac", "sac", "pid")) -> dict:
     jobs = [(c, env_cfg.model_dump_json(), episodes, max_speed) for c in controllers]
     with ProcessPoolExecutor(max_workers=1) as ex:  # one at a time: no competition for the cores
         results = list(ex.map(_one, jobs))
+        recording = ex.submit(_recording_cost, env_cfg.model_dump_json()).result()
     import platform
     return {"machine": f"{platform.processor() or platform.machine()}, {__import__('os').cpu_count()} cores",
-            "controllers": dict(zip(controllers, results)),
+            "controllers": dict(zip(controllers, results)), "recording_60s_v_shape": recording,
             "paper": {"per_frame_ms": 3.2, "memory_gb": 2.7, "cpu_percent": 41.6,
                       "setup": "ROS Noetic, i9-14900K, 32 GB, RTX 4090, 2 robots, 10 Hz"}}

@@ -38,5 +38,6 @@ def run_random_motion(controller: str, max_speed: float, episodes: int, seed: in
                for t in traces)
     summary = summarize(traces, "random-motion", controller, env_cfg.model_dump(), {
         "max_speed": max_speed, "lost_leader_episodes": lost, "cpu_percent": 100.0 * cpu,
+        "obs_clipped_steps": int(sum(t.meta["obs_clipped_steps"] for t in traces)),
         "leader_modes": [t.meta["leader_mode"] for t in traces]})
     return traces, summary

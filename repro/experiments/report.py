@@ -96,6 +96,10 @@ def cost_table(results: Path) -> str:
     for c, r in b["controllers"].items():
         rows.append(f"| {LABEL[c]} | {r['latency_p50_us']:.0f} | {r['latency_p99_us']:.0f} | {r['peak_rss_mb']:.0f} | {r['cpu_percent']:.0f} |")
     rows.append("| paper (ROS, i9-14900K, RTX 4090) | 3200 | - | ~2700 | 41.6 |")
+    r = b.get("recording_60s_v_shape")
+    if r:
+        rows.append(f"\nRecording cost, 60 s five-robot V shape ({r['steps']} steps): rollout {r['rollout_s']:.1f} s, "
+                    f"recording {r['recording_s']:.2f} s ({r['overhead_percent']:.1f} % of the rollout), file {r['file_mb']:.1f} MB.")
     return "\n".join(rows) + "\n"
 
 

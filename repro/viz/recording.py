@@ -163,3 +163,34 @@ def _write(rec: rr.RecordingStream, trace: Trace, env_cfg: EnvConfig, extra: dic
     rec.send_columns("leader/speed", indexes=idx, columns=rr.Scalars.columns(scalars=speed))
     modes = trace.leader_modes if len(trace.leader_modes) == n else [trace.meta.get("leader_mode", "")] * n
     rec.send_columns("leader/mode", indexes=idx, columns=rr.TextLog.columns(text=[f"{root}: {m}" for m in modes]))
+
+
+def write_training_recording(log_path: str | Path, path: str | Path) -> dict:
+    """Training curves from a ``log.jsonl`` (return, losses, alpha, steps/s, eval metrics) as an .rrd."""
+    rows = [json.loads(line) for line in Path(log_path).read_text().splitlines() if line.strip()]
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    rec = rr.RecordingStream("repro", recording_id=f"training-{Path(log_path).parent.name}")
+    bp = rrb.Blueprint(rrb.Vertical(rrb.TimeSeriesView(name="episode return", origin="/training/return"),
+                                    rrb.TimeSeriesView(name="losses", origin="/training/loss"),
+                                    rrb.TimeSeriesView(name="alpha, entropy", origin="/training/entropy"),
+                                    rrb.TimeSeriesView(name="evaluation", origin="/training/eval")))
+    rec.save(str(tmp), default_blueprint=bp)
+    try:
+        fields = {"return": "training/return", "critic_loss": "training/loss/critic", "actor_loss": "training/loss/actor",
+                  "alpha": "training/entropy/alpha", "entropy": "training/entropy/entropy", "steps_per_s": "training/steps_per_s",
+                  "eval_return": "training/eval/return", "eval_distance_error_m": "training/eval/distance_error_m",
+                  "eval_angle_error_deg": "training/eval/angle_error_deg"}
+        for key, ent in fields.items():
+            sel = [r for r in rows if key in r]
+            if not sel:
+                continue
+            rec.send_columns(ent, indexes=[rr.TimeColumn("episode", sequence=[r["episode"] for r in sel]),
+                                           rr.TimeColumn("env_steps", sequence=[r["env_steps"] for r in sel])],
+                             columns=rr.Scalars.columns(scalars=[float(r[key]) for r in sel]))
+        rec.flush()
+    finally:
+        rec.disconnect()
+    tmp.replace(path)
+    return {"path": str(path), "bytes": path.stat().st_size, "episodes": len(rows)}
