@@ -15,6 +15,15 @@ TUNED_GAINS = {"x": PIDGains(2.0, 1.0, 0.01), "y": PIDGains(2.0, 1.0, 0.01), "z"
 DEFAULT_CHECKPOINTS = REPO_ROOT / "checkpoints"
 
 
+def checkpoint_sha1(name: str, checkpoint: Path | None = None) -> str | None:
+    """SHA-1 of the weights a trained controller would load (None for PID): keys result caches."""
+    if name not in ("rsac", "sac"):
+        return None
+    import hashlib
+    path = Path(checkpoint or DEFAULT_CHECKPOINTS / name / "seed0") / "policy_best.pt"
+    return hashlib.sha1(path.read_bytes()).hexdigest() if path.is_file() else None
+
+
 def make_controller(name: str, env_cfg: EnvConfig, checkpoint: Path | None = None) -> SafeController:
     """``pid`` with the paper's gains, or a trained ``rsac`` / ``sac`` policy.
 

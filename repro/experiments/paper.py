@@ -48,10 +48,13 @@ def random_motion_job(args: tuple) -> dict:
     return {"controller": controller, "speed": speed, "dir": str(d)}
 
 
-def _cached(d: Path, episodes: int, seed: int) -> bool:
+def _cached(d: Path, controller: str, episodes: int, seed: int) -> bool:
+    """A run can be reused if it has the same episodes, seed and weights."""
+    from repro.control.factory import checkpoint_sha1
     try:
         s = json.loads((d / "summary.json").read_text())
-        return s["episodes"] == episodes and s["seeds"][0] == seed and (d / "errors.npz").is_file()
+        return (s["episodes"] == episodes and s["seeds"][0] == seed and (d / "errors.npz").is_file()
+                and s.get("checkpoint_sha1") == checkpoint_sha1(controller))
     except (OSError, ValueError, KeyError, IndexError):
         return False
 
@@ -62,7 +65,7 @@ def speed_sweep(out: Path, episodes: int = 10, seed: int = 0, speeds=FIG8_SPEEDS
     env_path = env_path or CONFIG_DIR / "env.yaml"
     load_env_config(env_path)  # fail early with a clear error
     jobs = [(c, v, episodes, seed, str(out), str(env_path), record) for c in controllers for v in speeds
-            if force or not _cached(_run_dir(out, c, v), episodes, seed)]
+            if force or not _cached(_run_dir(out, c, v), c, episodes, seed)]
     if jobs:
         workers = workers or min(len(jobs), os.cpu_count() or 1)
         _run_parallel(random_motion_job, jobs, workers, progress, "random-motion runs")

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from repro.config import EnvConfig
-from repro.control.factory import make_controller
+from repro.control.factory import checkpoint_sha1, make_controller
 from repro.envs.leader_follower import LeaderFollowerEnv
 from repro.experiments.rollout import run_episode
 from repro.experiments.summary import summarize
@@ -39,5 +39,6 @@ def run_random_motion(controller: str, max_speed: float, episodes: int, seed: in
     summary = summarize(traces, "random-motion", controller, env_cfg.model_dump(), {
         "max_speed": max_speed, "lost_leader_episodes": lost, "cpu_percent": 100.0 * cpu,
         "obs_clipped_steps": int(sum(t.meta["obs_clipped_steps"] for t in traces)),
+        "checkpoint_sha1": checkpoint_sha1(controller, checkpoint),
         "leader_modes": [t.meta["leader_mode"] for t in traces]})
     return traces, summary
