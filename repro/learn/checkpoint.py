@@ -77,8 +77,9 @@ def read_json(path: Path) -> dict:
 def git_commit() -> str:
     try:
         sha = subprocess.run(["git", "rev-parse", "HEAD"], cwd=REPO_ROOT, capture_output=True, text=True, timeout=5).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=REPO_ROOT,
-                               capture_output=True, text=True, timeout=5).stdout.strip()
+        # code and configs only: weights, logs and results being written do not make the code dirty
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", ".", ":!checkpoints", ":!results"],
+                               cwd=REPO_ROOT, capture_output=True, text=True, timeout=5).stdout.strip()
         return (sha or "unknown") + ("-dirty" if dirty else "")
     except Exception:
         return "unknown"
