@@ -129,7 +129,7 @@ def v_shape_job(args: tuple) -> dict:
     return {"controller": controller, "dir": str(d)}
 
 
-def figure7(out: Path, seed: int = 0, controllers=CONTROLLERS, env_path: Path | None = None,
+def figure7(out: Path, seed: int = 0, controllers=CONTROLLERS + ("pid_tuned",), env_path: Path | None = None,
             formation_path: Path | None = None, workers: int | None = None, record: bool = True, progress: bool = True) -> list[Path]:
     import pickle
 

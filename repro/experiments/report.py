@@ -12,7 +12,7 @@ import numpy as np
 
 from repro.config import REPO_ROOT
 
-LABEL = {"rsac": "RSAC", "sac": "SAC-MLP", "pid": "PID", "td3": "TD3", "ddpg": "DDPG", "sb3_sac": "SB3 SAC",
+LABEL = {"rsac": "RSAC", "sac": "SAC-MLP", "pid": "PID", "pid_tuned": "PID re-tuned (reference)", "td3": "TD3", "ddpg": "DDPG", "sb3_sac": "SB3 SAC",
          "rsac_prev_action": "RSAC + previous action"}
 
 
@@ -46,7 +46,7 @@ def random_motion_table(results: Path, speeds=None) -> str:
 def v_shape_table(results: Path) -> str:
     rows = ["| controller | mean dist [m] | mean angle [deg] | final dist per follower [m] | formed (< 0.1 m) | settled (< 0.05 m, < 2°) |",
             "|---|---|---|---|---|---|"]
-    for c in ("rsac", "sac", "pid"):
+    for c in ("rsac", "sac", "pid", "pid_tuned"):
         s = _load(results / "v_shape" / c / "summary.json")
         if s is None:
             continue
