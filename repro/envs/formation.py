@@ -64,14 +64,14 @@ class FormationRunner:
         self.max_steps = int(round(formation.duration_s * env_cfg.world.control_hz))
         self.rng = np.random.default_rng(0)
 
-    def _relative(self, poses: np.ndarray) -> dict[str, np.ndarray]:
+    def relative(self, poses: np.ndarray) -> dict[str, np.ndarray]:
         return {e.follower: relative_pose(poses[self.index[e.leader]], poses[self.index[e.follower]]) for e in self.edges}
 
     def reset(self, seed: int = 0) -> dict[str, np.ndarray]:
         self.rng = np.random.default_rng(seed)
         poses = np.array([[p.x, p.y, np.deg2rad(p.theta_deg)] for p in (self.formation.initial_poses[n] for n in self.names)])
         self.world.reset(poses)
-        rel = self._relative(poses)
+        rel = self.relative(poses)
         return {f: T.normalized_state(self.sensors[f].reset(rel[f], self.rng), self.desired[f], self.cfg.task) for f in self.followers}
 
     def step(self, actions: dict[str, np.ndarray]) -> tuple[dict[str, np.ndarray], dict]:
@@ -81,7 +81,7 @@ class FormationRunner:
         self.world.set_command(self.index[self.root], self.motion.twist(self.world.time))
         self.world.step()
         poses = self.world.poses()
-        rel = self._relative(poses)
+        rel = self.relative(poses)
         obs = {f: T.normalized_state(self.sensors[f].push(rel[f], self.rng), self.desired[f], self.cfg.task) for f in self.followers}
         info = {
             "poses": poses,

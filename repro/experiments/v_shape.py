@@ -13,6 +13,7 @@ import numpy as np
 
 from repro.config import EnvConfig, FormationConfig
 from repro.control.factory import make_controller
+from repro.envs import task as T
 from repro.envs.formation import FormationRunner
 from repro.experiments.summary import summarize
 from repro.experiments.trace import Trace
@@ -41,8 +42,7 @@ def run_v_shape(controller: str, env_cfg: EnvConfig, formation: FormationConfig,
         c.reset()
     fs, world = runner.followers, runner.world
     poses, wheels, times = [world.poses()], [world.wheel_angles()], [0.0]
-    rel0 = runner._relative(poses[0])
-    from repro.envs import task as T
+    rel0 = runner.relative(poses[0])
     rel = {f: [rel0[f]] for f in fs}
     dist = {f: [T.distance_error(rel0[f], runner.desired[f])] for f in fs}
     ang = {f: [T.angle_error(rel0[f], runner.desired[f])] for f in fs}

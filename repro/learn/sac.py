@@ -49,6 +49,10 @@ class SACAgent:
         self._hc = None
         self._last_action = np.zeros(self.act_dim, np.float32)
 
+    def override_last_action(self, action: np.ndarray) -> None:
+        """Record the action actually taken (e.g. a random warm-up action) as the previous action."""
+        self._last_action = np.asarray(action, np.float32)
+
     @torch.no_grad()
     def act(self, obs: np.ndarray, deterministic: bool = True) -> np.ndarray:
         """One step: observation in, action in [-1, 1]^3 out; (h, c) carried to the next call."""

@@ -135,7 +135,7 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
                 if env_steps < cfg.warmup_steps:
                     action = rng.uniform(-1, 1, 3).astype(np.float32)
                     agent.act(obs, deterministic=False)  # keep (h, c) and the previous action consistent
-                    agent._last_action = action
+                    agent.override_last_action(action)
                 else:
                     action = agent.act(obs, deterministic=False)
                 obs, reward, terminated, truncated, _ = env.step(action)
