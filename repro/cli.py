@@ -288,9 +288,12 @@ def bench_cmd(out: Path = typer.Option(Path("results/bench.json"), help="Where t
 @guarded
 def report_cmd(results: Path = typer.Option(Path("results"), help="Results folder."),
                checkpoints: Path = typer.Option(Path("checkpoints"), help="Checkpoints folder.")):
-    """Collect every number of RESULTS.md into results/report.md."""
-    from repro.experiments.report import write_report
+    """Collect every number into results/report.md and fill RESULTS.md from docs/RESULTS.template.md."""
+    from repro.config import REPO_ROOT
+    from repro.experiments.report import write_report, write_results_page
     console.print(f"report: {write_report(results, checkpoints)}")
+    page = write_results_page(REPO_ROOT / "docs" / "RESULTS.template.md", REPO_ROOT / "RESULTS.md", results, checkpoints)
+    console.print(f"results page: {page}")
 
 
 def main() -> None:  # pragma: no cover

@@ -126,3 +126,63 @@ def write_report(results: Path = REPO_ROOT / "results", checkpoints: Path = REPO
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text("\n".join(parts))
     return out
+
+
+# ------------------------------------------------------------------ RESULTS.md from its template
+def _fmt_speed_row(results: Path, v: float, key: str, unit_fmt: str) -> str:
+    parts = []
+    for c in ("rsac", "sac", "pid"):
+        s = _load(results / "random_motion" / c / f"v{v:.1f}" / "summary.json")
+        if s:
+            parts.append(f"{LABEL[c]} {s[key]:{unit_fmt}}")
+    return f"{v:.1f} m/s: " + ", ".join(parts)
+
+
+def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
+    vals: dict[str, str] = {}
+    s = _load(results / "ablations" / "pid_tuned_v1.0" / "summary.json")
+    vals["PID_TUNED_1_0"] = f"{s['distance_error_mean_m']:.3f}" if s else "(run ./reproduce.sh ablations)"
+    rows = []
+    csv = results / "fig6_table.csv"
+    if csv.is_file():
+        lines = csv.read_text().splitlines()[1:]
+        finals = {ln.split(",")[0]: float(ln.split(",")[3]) for ln in lines if ln}
+        best = max(finals, key=finals.get) if finals else None
+        rows = [f"{LABEL.get(a, a)} {v:.1f}" for a, v in finals.items()]
+        vals["FIG6_VERDICT"] = "final return (last 20 episodes, mean over seeds): " + ", ".join(rows) + f"; highest: {LABEL.get(best, best)}"
+    v7 = []
+    for c in ("rsac", "sac", "pid", "pid_tuned"):
+        s = _load(results / "v_shape" / c / "summary.json")
+        if s:
+            f = "never" if s["time_to_form_s"] is None else f"{s['time_to_form_s']:.1f} s"
+            v7.append(f"{LABEL[c]}: formed {f}, mean {s['distance_error_mean_m']:.2f} m / {s['angle_error_mean_deg']:.0f}°")
+    vals["FIG7_VERDICT"] = "; ".join(v7)
+    vals["FIG8_VERDICT"] = "; ".join(_fmt_speed_row(results, v, "distance_error_mean_m", ".2f") for v in (0.4, 0.8, 1.0, 1.5)) + " (mean distance error, m)"
+    vals["FIG9_VERDICT"] = "; ".join(_fmt_speed_row(results, v, "angle_error_mean_deg", ".1f") for v in (0.4, 0.8, 1.0, 1.5)) + " (mean angle error, deg)"
+    b = _load(results / "bench.json")
+    if b:
+        r = b["controllers"]
+        vals["COST_VERDICT"] = (f"controller p50 RSAC {r['rsac']['latency_p50_us']:.0f} µs, SAC-MLP {r['sac']['latency_p50_us']:.0f} µs, "
+                                f"PID {r['pid']['latency_p50_us']:.0f} µs; process peak RSS ≈ {r['rsac']['peak_rss_mb']:.0f} MB")
+    ours, sb3 = _load(checkpoints / "sac" / "seed0" / "policy.json"), _load(checkpoints / "sb3_sac" / "seed0" / "policy.json")
+    if ours and sb3:
+        vals["SB3_CHECK"] = (f"final evaluation of our SAC-MLP {ours['final']['eval_distance_error_m']:.3f} m / {ours['final']['eval_angle_error_deg']:.1f}°, "
+                             f"SB3 SAC {sb3['final']['eval_distance_error_m']:.3f} m / {sb3['final']['eval_angle_error_deg']:.1f}° "
+                             f"(return {ours['final']['eval_return']:.1f} vs {sb3['final']['eval_return']:.1f}).")
+    fig6 = results / "fig6_table.md"
+    vals["FIG6_TABLE"] = fig6.read_text() if fig6.is_file() else ""
+    vals["FIG8_TABLE"] = random_motion_table(results)
+    vals["FIG7_TABLE"] = v_shape_table(results)
+    vals["TRAIN_TABLE"] = training_table(checkpoints)
+    vals["ABLATION_TABLE"] = ablation_table(results)
+    vals["COST_TABLE"] = cost_table(results)
+    vals["BENCH_TABLE"] = benchmark_table(results)
+    return vals
+
+
+def write_results_page(template: Path, out: Path, results: Path, checkpoints: Path) -> Path:
+    text = template.read_text()
+    for k, v in verdict_values(results, checkpoints).items():
+        text = text.replace("{{" + k + "}}", v.strip())
+    out.write_text(text)
+    return out
