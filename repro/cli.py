@@ -290,10 +290,11 @@ def report_cmd(results: Path = typer.Option(Path("results"), help="Results folde
                checkpoints: Path = typer.Option(Path("checkpoints"), help="Checkpoints folder.")):
     """Collect every number into results/report.md and fill RESULTS.md from docs/RESULTS.template.md."""
     from repro.config import REPO_ROOT
-    from repro.experiments.report import write_report, write_results_page
+    from repro.experiments.report import update_readme, write_report, write_results_page
     console.print(f"report: {write_report(results, checkpoints)}")
     page = write_results_page(REPO_ROOT / "docs" / "RESULTS.template.md", REPO_ROOT / "RESULTS.md", results, checkpoints)
-    console.print(f"results page: {page}")
+    update_readme(REPO_ROOT / "README.md", results, checkpoints)
+    console.print(f"results page: {page}; README results block updated")
 
 
 def main() -> None:  # pragma: no cover

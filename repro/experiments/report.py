@@ -186,3 +186,21 @@ def write_results_page(template: Path, out: Path, results: Path, checkpoints: Pa
         text = text.replace("{{" + k + "}}", v.strip())
     out.write_text(text)
     return out
+
+
+def readme_block(results: Path, checkpoints: Path) -> str:
+    """The compact results table of the README (between its results markers)."""
+    out = ["Mean distance / angle error, leader in random motion, 10 episodes per speed (seeds 0-9):", "",
+           random_motion_table(results, speeds=[0.4, 0.8, 1.0, 1.5]).strip(), "",
+           "V shape (Fig. 7):", "", v_shape_table(results).strip(), "",
+           "Measured training and per-frame costs:", "", benchmark_table(results).strip(), "", cost_table(results).strip()]
+    return "\n".join(out)
+
+
+def update_readme(readme: Path, results: Path, checkpoints: Path) -> None:
+    text = readme.read_text()
+    start, end = "<!-- results:start -->", "<!-- results:end -->"
+    if start in text and end in text:
+        head, rest = text.split(start, 1)
+        _, tail = rest.split(end, 1)
+        readme.write_text(f"{head}{start}\n{readme_block(results, checkpoints)}\n{end}{tail}")
