@@ -20,7 +20,7 @@ from repro.config import CONFIG_DIR, REPO_ROOT, EnvConfig, load_env_config, load
 
 FIG8_SPEEDS = tuple(round(0.4 + 0.1 * i, 1) for i in range(12))
 CONTROLLERS = ("rsac", "sac", "pid")
-TRAIN_ALGOS = ("ddpg", "td3", "sac", "rsac", "sb3_sac")
+TRAIN_ALGOS = ("ddpg", "td3", "sac", "rsac", "sb3_sac", "rsac_prev_action")
 
 
 def _run_dir(out: Path, controller: str, speed: float) -> Path:
