@@ -8,7 +8,8 @@ from repro.control.base import SafeController
 from repro.control.pid import PIDController, PIDGains
 from repro.envs import task as T
 
-CONTROLLERS = ("rsac", "sac", "pid", "pid_tuned")
+TRAINED = ("rsac", "sac", "rsac_prev_action")  # rsac_prev_action: RSAC variant that also sees its previous action
+CONTROLLERS = TRAINED + ("pid", "pid_tuned")
 # A reference, not a paper controller: the same PID with gains re-tuned by hand on this robot
 # (kp 2, ki 1 on every axis). It shows what a simple feedback law reaches on this task.
 TUNED_GAINS = {"x": PIDGains(2.0, 1.0, 0.01), "y": PIDGains(2.0, 1.0, 0.01), "z": PIDGains(2.0, 1.0, 0.01)}
@@ -17,7 +18,7 @@ DEFAULT_CHECKPOINTS = REPO_ROOT / "checkpoints"
 
 def checkpoint_sha1(name: str, checkpoint: Path | None = None) -> str | None:
     """SHA-1 of the weights a trained controller would load (None for PID): keys result caches."""
-    if name not in ("rsac", "sac"):
+    if name not in TRAINED:
         return None
     import hashlib
     path = Path(checkpoint or DEFAULT_CHECKPOINTS / name / "seed0") / "policy_best.pt"
@@ -35,7 +36,7 @@ def make_controller(name: str, env_cfg: EnvConfig, checkpoint: Path | None = Non
         pid = PIDController(env_cfg.robot, env_cfg.task, env_cfg.world.control_dt, TUNED_GAINS if name == "pid_tuned" else None)
         pid.name = name
         return SafeController(pid, stop)
-    if name in ("rsac", "sac"):
+    if name in TRAINED:
         from repro.control.policy import load_policy
         policy = load_policy(checkpoint or DEFAULT_CHECKPOINTS / name / "seed0")
         policy.name = name

@@ -19,7 +19,7 @@ import numpy as np
 from repro.config import CONFIG_DIR, REPO_ROOT, EnvConfig, load_env_config, load_formation_config
 
 FIG8_SPEEDS = tuple(round(0.4 + 0.1 * i, 1) for i in range(12))
-CONTROLLERS = ("rsac", "sac", "pid")
+CONTROLLERS = ("rsac", "rsac_prev_action", "sac", "pid")
 TRAIN_ALGOS = ("ddpg", "td3", "sac", "rsac", "sb3_sac", "rsac_prev_action")
 
 

@@ -12,8 +12,7 @@ import numpy as np
 
 from repro.config import REPO_ROOT
 
-LABEL = {"rsac": "RSAC", "sac": "SAC-MLP", "pid": "PID", "pid_tuned": "PID re-tuned (reference)", "td3": "TD3", "ddpg": "DDPG", "sb3_sac": "SB3 SAC",
-         "rsac_prev_action": "RSAC + previous action"}
+LABEL = {"rsac": "RSAC", "sac": "SAC-MLP", "rsac_prev_action": "RSAC + prev. action", "pid": "PID", "pid_tuned": "PID re-tuned (reference)", "td3": "TD3", "ddpg": "DDPG", "sb3_sac": "SB3 SAC"}
 
 
 def _load(p: Path) -> dict | None:
@@ -25,7 +24,7 @@ def _load(p: Path) -> dict | None:
 
 def random_motion_table(results: Path, speeds=None) -> str:
     base = results / "random_motion"
-    ctrls = [c for c in ("rsac", "sac", "pid") if (base / c).is_dir()]
+    ctrls = [c for c in ("rsac", "rsac_prev_action", "sac", "pid") if (base / c).is_dir()]
     if not ctrls:
         return "_no random-motion runs yet: `./reproduce.sh fig8`_\n"
     all_speeds = sorted({float(d.name[1:]) for c in ctrls for d in (base / c).iterdir() if d.is_dir()})
@@ -46,7 +45,7 @@ def random_motion_table(results: Path, speeds=None) -> str:
 def v_shape_table(results: Path) -> str:
     rows = ["| controller | mean dist [m] | mean angle [deg] | final dist per follower [m] | formed (< 0.1 m) | settled (< 0.05 m, < 2°) |",
             "|---|---|---|---|---|---|"]
-    for c in ("rsac", "sac", "pid", "pid_tuned"):
+    for c in ("rsac", "rsac_prev_action", "sac", "pid", "pid_tuned"):
         s = _load(results / "v_shape" / c / "summary.json")
         if s is None:
             continue
@@ -75,7 +74,7 @@ def training_table(checkpoints: Path) -> str:
 
 def ablation_table(results: Path) -> str:
     rows = ["| variant (seed 0, 1.0 m/s, 10 episodes) | dist [m] | angle [deg] | lost leader |", "|---|---|---|---|"]
-    for name in ("rsac_prev_action", "sac_obs_scale10", "sac_theta30", "sac_obs_scale10_theta30", "sac_tight"):
+    for name in ("sac_obs_scale10", "sac_theta30", "sac_obs_scale10_theta30", "sac_tight"):
         s = _load(results / "ablations" / name / "summary.json")
         if s:
             rows.append(f"| {name} | {s['distance_error_mean_m']:.3f} ± {s['distance_error_std_m']:.3f} | "
@@ -131,7 +130,7 @@ def write_report(results: Path = REPO_ROOT / "results", checkpoints: Path = REPO
 # ------------------------------------------------------------------ RESULTS.md from its template
 def _fmt_speed_row(results: Path, v: float, key: str, unit_fmt: str) -> str:
     parts = []
-    for c in ("rsac", "sac", "pid"):
+    for c in ("rsac", "rsac_prev_action", "sac", "pid"):
         s = _load(results / "random_motion" / c / f"v{v:.1f}" / "summary.json")
         if s:
             parts.append(f"{LABEL[c]} {s[key]:{unit_fmt}}")
@@ -142,6 +141,9 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals: dict[str, str] = {}
     s = _load(results / "ablations" / "pid_tuned_v1.0" / "summary.json")
     vals["PID_TUNED_1_0"] = f"{s['distance_error_mean_m']:.3f}" if s else "(run ./reproduce.sh ablations)"
+    for key, c in (("RSAC_1_0", "rsac"), ("VARIANT_1_0", "rsac_prev_action")):
+        s = _load(results / "random_motion" / c / "v1.0" / "summary.json")
+        vals[key] = f"{s['distance_error_mean_m']:.3f}" if s else "(run ./reproduce.sh fig8)"
     rows = []
     csv = results / "fig6_table.csv"
     if csv.is_file():
@@ -151,7 +153,7 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
         rows = [f"{LABEL.get(a, a)} {v:.1f}" for a, v in finals.items()]
         vals["FIG6_VERDICT"] = "final return (last 20 episodes, mean over seeds): " + ", ".join(rows) + f"; highest: {LABEL.get(best, best)}"
     v7 = []
-    for c in ("rsac", "sac", "pid", "pid_tuned"):
+    for c in ("rsac", "rsac_prev_action", "sac", "pid", "pid_tuned"):
         s = _load(results / "v_shape" / c / "summary.json")
         if s:
             f = "never" if s["time_to_form_s"] is None else f"{s['time_to_form_s']:.1f} s"

@@ -20,7 +20,7 @@ from repro.learn.checkpoint import atomic_write_bytes  # noqa: E402
 COLORS = {"rsac": "#d62728", "sac": "#1f77b4", "pid": "#2ca02c", "pid_tuned": "#7f7f7f", "td3": "#9467bd", "ddpg": "#8c564b", "sb3_sac": "#17becf",
           "rsac_prev_action": "#ff7f0e"}
 LABELS = {"rsac": "RSAC", "sac": "SAC-MLP", "pid": "PID", "pid_tuned": "PID re-tuned (reference)", "td3": "TD3", "ddpg": "DDPG", "sb3_sac": "SB3 SAC",
-          "rsac_prev_action": "RSAC + prev. action (variant)"}
+          "rsac_prev_action": "RSAC + prev. action"}
 
 
 def _save(fig, path: Path) -> Path:
