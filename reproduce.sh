@@ -41,6 +41,7 @@ retrain() {
   for s in 0 1 2; do "$VENV/bin/repro" train rsac --seed "$s" --out "checkpoints/rsac/seed$s"; done
   for s in 0 1 2; do "$VENV/bin/repro" train sac --seed "$s" --out "checkpoints/sac/seed$s"; done
   for a in td3 ddpg sb3_sac; do "$VENV/bin/repro" train "$a" --seed 0 --out "checkpoints/$a/seed0"; done
+  "$VENV/bin/repro" train rsac --config configs/train/rsac_prev_action.yaml --seed 0 --out checkpoints/rsac_prev_action/seed0
 }
 
 target="${1:-}"
