@@ -80,19 +80,22 @@ def speed_sweep(out: Path, episodes: int = 10, seed: int = 0, speeds=FIG8_SPEEDS
     return runs
 
 
-def _run_parallel(fn, jobs, workers, progress, label):
+def _run_parallel(fn, jobs, workers, progress, label) -> list:
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
     cols = (TextColumn(f"[bold]{label}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn())
     with Progress(*cols, disable=not progress) as bar:
         task = bar.add_task(label, total=len(jobs))
+        out = []
         if workers <= 1:
             for j in jobs:
-                fn(j)
+                out.append(fn(j))
                 bar.advance(task)
         else:
             with ProcessPoolExecutor(max_workers=workers) as ex:
-                for _ in ex.map(fn, jobs):
+                for r in ex.map(fn, jobs):
+                    out.append(r)
                     bar.advance(task)
+    return out
 
 
 def sweep_panels(runs, quantity: str) -> dict[str, dict[float, dict]]:
@@ -124,27 +127,20 @@ def v_shape_job(args: tuple) -> dict:
     if record:
         from repro.viz.recording import write_recording
         write_recording(trace, d / "v_shape.rrd", env_cfg)
-    import pickle  # traces are our own plain dataclasses; the cache is written and read by this function only
-    (d / "trace.pkl").write_bytes(pickle.dumps(trace))
-    return {"controller": controller, "dir": str(d)}
+    return {"controller": controller, "dir": str(d), "trace": trace}
 
 
 def figure7(out: Path, seed: int = 0, controllers=CONTROLLERS + ("pid_tuned",), env_path: Path | None = None,
             formation_path: Path | None = None, workers: int | None = None, record: bool = True, progress: bool = True) -> list[Path]:
-    import pickle
-
     from repro.viz.figures import figure7 as draw
     env_path = env_path or CONFIG_DIR / "env.yaml"
     formation_path = formation_path or CONFIG_DIR / "formations" / "v_shape.yaml"
     load_env_config(env_path)
     load_formation_config(formation_path)
     jobs = [(c, seed, str(out), str(env_path), str(formation_path), record) for c in controllers]
-    _run_parallel(v_shape_job, jobs, workers or min(len(jobs), os.cpu_count() or 1), progress, "V-shape runs")
-    pngs = []
-    for c in controllers:
-        trace = pickle.loads((Path(out) / "v_shape" / c / "trace.pkl").read_bytes())
-        pngs.append(draw(trace, Path(out), stem="fig7" if c == controllers[0] else f"fig7_{c}"))
-    return pngs
+    runs = _run_parallel(v_shape_job, jobs, workers or min(len(jobs), os.cpu_count() or 1), progress, "V-shape runs")
+    return [draw(r["trace"], Path(out), stem="fig7" if r["controller"] == controllers[0] else f"fig7_{r['controller']}")
+            for r in runs]
 
 
 def figure6(out: Path, checkpoints: Path | None = None) -> Path:

@@ -21,9 +21,9 @@ class ViewerUnavailable(RuntimeError):
 
 
 def vulkan_available() -> bool:
-    return any(Path(p).exists() for p in ("/usr/share/vulkan/icd.d/lvp_icd.x86_64.json", "/usr/share/vulkan/icd.d/lvp_icd.aarch64.json",
-                                          "/usr/share/vulkan/icd.d/lvp_icd.json")) or bool(list(Path("/usr/share/vulkan/icd.d").glob("*.json"))
-                                                                                             if Path("/usr/share/vulkan/icd.d").exists() else [])
+    """True when a Vulkan driver manifest is installed (e.g. Mesa's software lavapipe)."""
+    icd = Path("/usr/share/vulkan/icd.d")
+    return icd.is_dir() and any(icd.glob("*.json"))
 
 
 def _rerun_exe() -> str:
