@@ -123,3 +123,11 @@ def _short_env(tmp_path: Path) -> Path:
     src = src.replace("world: world.yaml", f"world: {Path('configs/world.yaml').resolve()}")
     p.write_text(src)
     return p
+
+
+def test_figure7_every_controller(tmp_path):
+    from repro.experiments import paper
+    pngs = paper.figure7(tmp_path, workers=1, record=False, progress=False)
+    assert [p.name for p in pngs] == ["fig7.png", "fig7_rsac_prev_action.png", "fig7_sac.png", "fig7_pid.png", "fig7_pid_tuned.png"]
+    s = json.loads((tmp_path / "v_shape" / "pid_tuned" / "summary.json").read_text())
+    assert s["time_to_form_s"] is not None  # the re-tuned PID reference forms the V
