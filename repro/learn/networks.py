@@ -89,22 +89,32 @@ class MLPActor(nn.Module):
         return a, logp, None
 
 
-class RecurrentActor(nn.Module):
-    """Observation encoder -> LSTM -> fully connected -> squashed Gaussian."""
+class LSTMTrunk(nn.Module):
+    """Input scale -> encoder -> LSTM: the part RSAC's actor and critic each have their own copy of."""
 
-    recurrent = True
-
-    def __init__(self, in_dim: int, act_dim: int, hidden: int, obs_dim: int = 3, obs_scale: float = 1.0):
+    def __init__(self, in_dim: int, hidden: int, obs_dim: int, obs_scale: float):
         super().__init__()
         self.scale = InputScale(in_dim, obs_dim, obs_scale)
         self.enc = mlp([in_dim, hidden])
         self.lstm = nn.LSTM(hidden, hidden, batch_first=True)
         init_lstm(self.lstm)
+
+    def trunk(self, x: torch.Tensor, hc: Hidden = None):
+        return self.lstm(self.enc(self.scale(x)), hc)
+
+
+class RecurrentActor(LSTMTrunk):
+    """Observation encoder -> LSTM -> fully connected -> squashed Gaussian."""
+
+    recurrent = True
+
+    def __init__(self, in_dim: int, act_dim: int, hidden: int, obs_dim: int = 3, obs_scale: float = 1.0):
+        super().__init__(in_dim, hidden, obs_dim, obs_scale)
         self.post = mlp([hidden, hidden])
         self.head = SquashedGaussianHead(hidden, act_dim)
 
     def forward(self, x, hc: Hidden = None, deterministic=False, with_logp=True):
-        z, hc = self.lstm(self.enc(self.scale(x)), hc)
+        z, hc = self.trunk(x, hc)
         a, logp = self.head(self.post(z), deterministic, with_logp)
         return a, logp, hc
 
@@ -128,24 +138,19 @@ class MLPCritic(nn.Module):
         return self.q1(xa).squeeze(-1), self.q2(xa).squeeze(-1)
 
 
-class RecurrentCritic(nn.Module):
+class RecurrentCritic(LSTMTrunk):
     """Observation encoder -> LSTM; concatenated with the encoded action; two soft-Q heads."""
 
     recurrent = True
 
     def __init__(self, in_dim: int, act_dim: int, hidden: int, obs_dim: int = 3, obs_scale: float = 1.0):
-        super().__init__()
-        self.scale = InputScale(in_dim, obs_dim, obs_scale)
-        self.enc = mlp([in_dim, hidden])
-        self.lstm = nn.LSTM(hidden, hidden, batch_first=True)
-        init_lstm(self.lstm)
+        super().__init__(in_dim, hidden, obs_dim, obs_scale)
         self.act_enc = mlp([act_dim, hidden])
         self.q1 = nn.Sequential(mlp([2 * hidden, hidden]), nn.Linear(hidden, 1))
         self.q2 = nn.Sequential(mlp([2 * hidden, hidden]), nn.Linear(hidden, 1))
 
     def features(self, x, hc: Hidden = None) -> torch.Tensor:
-        z, _ = self.lstm(self.enc(self.scale(x)), hc)
-        return z
+        return self.trunk(x, hc)[0]
 
     def q(self, feat: torch.Tensor, act: torch.Tensor):
         za = torch.cat([feat, self.act_enc(act)], -1)
