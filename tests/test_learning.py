@@ -50,3 +50,42 @@ def test_rsac_resume_continues_from_checkpoint(tmp_path):
     rows2 = [json.loads(l) for l in (tmp_path / "log.jsonl").read_text().splitlines()]
     assert rows2[: len(rows)] == rows  # history kept
     assert res.env_steps >= 450 and rows2[-1]["episode"] == len(rows2) - 1
+
+
+@pytest.mark.slow
+def test_our_sac_solves_pendulum():
+    """Outside sanity check of the SAC update on a standard task (gymnasium Pendulum-v1)."""
+    import gymnasium as gym
+    import torch
+
+    from repro.learn.buffer import EpisodeReplayBuffer
+    from repro.learn.sac import SACAgent
+    torch.set_num_threads(1)
+    env = gym.make("Pendulum-v1")
+    agent = SACAgent(3, 1, recurrent=False, hidden=64, seed=0)
+    buf, rng, steps = EpisodeReplayBuffer(100_000, 3, 1), np.random.default_rng(0), 0
+    for ep in range(30):  # 6,000 steps
+        o, _ = env.reset(seed=ep)
+        agent.reset_state()
+        obs, acts, rews = [o], [], []
+        while True:
+            a = rng.uniform(-1, 1, 1).astype(np.float32) if steps < 1000 else agent.act(o.astype(np.float32), deterministic=False)
+            o, r, term, trunc, _ = env.step(2 * a)
+            obs.append(o), acts.append(a), rews.append(r)
+            steps += 1
+            if steps >= 1000:
+                agent.update(buf.sample(64, 1, 0, rng))
+            if term or trunc:
+                break
+        buf.add(np.array(obs), np.array(acts), np.array(rews), term)
+    returns = []
+    for ep in range(3):
+        o, _ = env.reset(seed=1000 + ep)
+        agent.reset_state()
+        total, done = 0.0, False
+        while not done:
+            o, r, term, trunc, _ = env.step(2 * agent.act(o.astype(np.float32), deterministic=True))
+            total += r
+            done = term or trunc
+        returns.append(total)
+    assert np.mean(returns) > -400, returns  # a random policy scores about -1,200
