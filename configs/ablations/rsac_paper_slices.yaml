@@ -1,5 +1,5 @@
 # Ablation: RSAC with the paper's sequence scheme (paper 3.3): no burn-in. Measured, not the default.
-# Episode replay (paper 3.3) with 16-step burn-in before 32-step loss windows (see README).
+# Episode replay (paper 3.3): 48-step windows from a zero state, loss on every valid step.
 algo: rsac
 total_steps: 50000       # env steps (our choice; the paper gives no budget)
 warmup_steps: 2000       # uniform random actions before learning starts
