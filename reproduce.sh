@@ -65,7 +65,8 @@ case "$target" in
   ablations)
     # the measured variants of RESULTS.md, on the Fig. 8 protocol at 1.0 m/s (10 episodes, seeds 0-9)
     R="$VENV/bin/repro"
-    for spec in "sac_obs_scale10:checkpoints/ablations/sac_obs_scale10:configs/env.yaml:sac" \
+    for spec in "rsac_paper_slices:checkpoints/ablations/rsac_paper_slices:configs/env.yaml:rsac" \
+                "sac_obs_scale10:checkpoints/ablations/sac_obs_scale10:configs/env.yaml:sac" \
                 "sac_theta30:checkpoints/ablations/sac_theta30:configs/ablations/env_theta30.yaml:sac" \
                 "sac_obs_scale10_theta30:checkpoints/ablations/sac_obs_scale10_theta30:configs/ablations/env_theta30.yaml:sac" \
                 "sac_tight:checkpoints/ablations/sac_tight:configs/ablations/env_tight.yaml:sac"; do

@@ -74,7 +74,7 @@ def training_table(checkpoints: Path) -> str:
 
 def ablation_table(results: Path) -> str:
     rows = ["| variant (seed 0, 1.0 m/s, 10 episodes) | dist [m] | angle [deg] | lost leader |", "|---|---|---|---|"]
-    for name in ("sac_obs_scale10", "sac_theta30", "sac_obs_scale10_theta30", "sac_tight"):
+    for name in ("rsac_paper_slices", "sac_obs_scale10", "sac_theta30", "sac_obs_scale10_theta30", "sac_tight"):
         s = _load(results / "ablations" / name / "summary.json")
         if s:
             rows.append(f"| {name} | {s['distance_error_mean_m']:.3f} ± {s['distance_error_std_m']:.3f} | "
@@ -141,6 +141,9 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals: dict[str, str] = {}
     s = _load(results / "ablations" / "pid_tuned_v1.0" / "summary.json")
     vals["PID_TUNED_1_0"] = f"{s['distance_error_mean_m']:.3f}" if s else "(run ./reproduce.sh ablations)"
+    s = _load(results / "ablations" / "rsac_paper_slices" / "summary.json")
+    vals["PAPER_SLICES"] = (f"{s['distance_error_mean_m']:.3f} m / {s['angle_error_mean_deg']:.1f}° at 1.0 m/s "
+                            f"(lost leader in {s['lost_leader_episodes']}/{s['episodes']})") if s else "(run ./reproduce.sh ablations)"
     for key, c in (("RSAC_1_0", "rsac"), ("VARIANT_1_0", "rsac_prev_action")):
         s = _load(results / "random_motion" / c / "v1.0" / "summary.json")
         vals[key] = f"{s['distance_error_mean_m']:.3f}" if s else "(run ./reproduce.sh fig8)"
