@@ -1,5 +1,4 @@
 """Recordings hold what they should, read back without the viewer, and never change a rollout."""
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -114,7 +113,7 @@ def test_training_curves_recording(tmp_path):
                                        **({"eval_return": 2.0 * i} if i % 5 == 4 else {})}) + "\n" for i in range(20)))
     path = write_training_recording(log, tmp_path / "train.rrd")["path"]
     chunks = read_chunks(path)
-    steps, ret = [], []
+    ret = []
     for c in chunks:
         if c.entity_path == "/training/return":
             rb = c.to_record_batch()

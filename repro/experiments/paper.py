@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from repro.config import CONFIG_DIR, REPO_ROOT, EnvConfig, load_env_config, load_formation_config
+from repro.config import CONFIG_DIR, REPO_ROOT, load_env_config, load_formation_config
 
 FIG8_SPEEDS = tuple(round(0.4 + 0.1 * i, 1) for i in range(12))
 CONTROLLERS = ("rsac", "rsac_prev_action", "sac", "pid")

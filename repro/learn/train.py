@@ -22,6 +22,7 @@ import numpy as np
 import torch
 
 from repro.config import EnvConfig, TrainConfig
+from repro.control.policy import PolicyController
 from repro.envs.leader_follower import LeaderFollowerEnv
 from repro.experiments.rollout import run_episode
 from repro.learn.buffer import EpisodeReplayBuffer
@@ -39,19 +40,6 @@ class TrainResult:
     wall_time_s: float
     best_eval_return: float
     final_eval: dict
-
-
-class AgentController:
-    """Deterministic evaluation view of a training agent (the controller protocol)."""
-
-    def __init__(self, agent: SACAgent, name: str):
-        self.agent, self.name = agent, name
-
-    def reset(self) -> None:
-        self.agent.reset_state()
-
-    def act(self, obs):
-        return self.agent.act(obs, deterministic=True)
 
 
 def eval_env_config(env_cfg: EnvConfig) -> EnvConfig:
@@ -158,7 +146,9 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
             evaluated = env_steps >= next_eval or env_steps >= cfg.total_steps
             if evaluated:
                 next_eval += cfg.eval_every_steps
-                ev = evaluate(AgentController(agent, cfg.algo), eval_env, eval_seeds)
+                # the deployed controller class, on the live actor: evaluation sees what a user will load
+                ev = evaluate(PolicyController(agent.actor, cfg.algo, agent.act_dim, agent.prev_action), eval_env, eval_seeds)
+                agent.actor.train()
                 row.update(ev)
                 final_eval = ev
                 save_tensors({"actor": agent.actor.state_dict()}, out_dir / "policy_final.pt")
