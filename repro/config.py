@@ -184,7 +184,8 @@ class TrainConfig(_Model):
     updates_per_step: float = Field(0.25, gt=0, le=16)
     reward_scale: float = Field(1.0, gt=0, le=1000)
     grad_clip: float = Field(1.0, gt=0)
-    prev_action: bool = False
+    prev_action: bool = False  # the actor (the deployed controller) also reads its previous action
+    critic_prev_action: bool = False  # the critic (training only) reads the previous action
     obs_scale: float = Field(1.0, gt=0, le=1000)
     eval_every_steps: int = Field(5000, ge=1)
     eval_episodes: int = Field(5, ge=1)

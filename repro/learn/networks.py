@@ -157,8 +157,11 @@ class RecurrentCritic(LSTMTrunk):
         return self.q1(za).squeeze(-1), self.q2(za).squeeze(-1)
 
 
-def build_networks(recurrent: bool, in_dim: int, act_dim: int, hidden: int, obs_dim: int = 3, obs_scale: float = 1.0):
+def build_networks(recurrent: bool, in_dim: int, act_dim: int, hidden: int, obs_dim: int = 3, obs_scale: float = 1.0,
+                   critic_in_dim: int | None = None):
+    """Actor and critic; ``critic_in_dim`` (default ``in_dim``) lets the critic read more than the actor."""
     kw = {"obs_dim": obs_dim, "obs_scale": obs_scale}
+    c_in = in_dim if critic_in_dim is None else critic_in_dim
     if recurrent:
-        return RecurrentActor(in_dim, act_dim, hidden, **kw), RecurrentCritic(in_dim, act_dim, hidden, **kw)
-    return MLPActor(in_dim, act_dim, hidden, **kw), MLPCritic(in_dim, act_dim, hidden, **kw)
+        return RecurrentActor(in_dim, act_dim, hidden, **kw), RecurrentCritic(c_in, act_dim, hidden, **kw)
+    return MLPActor(in_dim, act_dim, hidden, **kw), MLPCritic(c_in, act_dim, hidden, **kw)

@@ -25,13 +25,15 @@ from repro.learn.networks import build_networks
 class SACAgent:
     def __init__(self, obs_dim: int, act_dim: int, *, recurrent: bool, hidden: int, lr: float = 3e-4,
                  gamma: float = 0.99, tau: float = 0.005, reward_scale: float = 1.0, grad_clip: float = 1.0,
-                 prev_action: bool = False, obs_scale: float = 1.0, seed: int = 0):
+                 prev_action: bool = False, critic_prev_action: bool = False, obs_scale: float = 1.0, seed: int = 0):
         torch.manual_seed(seed)
         self.obs_dim, self.act_dim = obs_dim, act_dim
         self.recurrent, self.hidden, self.prev_action = recurrent, hidden, prev_action
+        self.critic_prev_action = critic_prev_action
         self.in_dim = obs_dim + (act_dim if prev_action else 0)
+        critic_in = obs_dim + (act_dim if critic_prev_action else 0)
         self.obs_scale = obs_scale
-        self.actor, self.critic = build_networks(recurrent, self.in_dim, act_dim, hidden, obs_dim, obs_scale)
+        self.actor, self.critic = build_networks(recurrent, self.in_dim, act_dim, hidden, obs_dim, obs_scale, critic_in)
         self.critic_target = copy.deepcopy(self.critic).requires_grad_(False)
         self.log_alpha = torch.zeros(1, requires_grad=True)
         self.target_entropy = -float(act_dim)
@@ -65,14 +67,16 @@ class SACAgent:
         return action
 
     # --------------------------------------------------------------- learning
-    def _inputs(self, batch: SequenceBatch) -> torch.Tensor:
+    @staticmethod
+    def _inputs(batch: SequenceBatch, with_prev_action: bool) -> torch.Tensor:
         obs = torch.from_numpy(batch.obs)
-        if self.prev_action:
+        if with_prev_action:
             obs = torch.cat([obs, torch.from_numpy(batch.prev_act)], -1)
         return obs
 
     def update(self, batch: SequenceBatch) -> dict[str, float]:
-        x = self._inputs(batch)  # (B, W+1, in)
+        x = self._inputs(batch, self.prev_action)  # actor input (B, W+1, in)
+        xc = self._inputs(batch, self.critic_prev_action)  # critic input
         act = torch.from_numpy(batch.act)
         rew = torch.from_numpy(batch.rew) * self.reward_scale
         done = torch.from_numpy(batch.done)
@@ -80,13 +84,15 @@ class SACAgent:
         n_valid = mask.sum().clamp(min=1.0)
         alpha = self.log_alpha.exp().detach()
 
+        # one actor pass over the whole window: steps 1..W give the target's next actions (detached),
+        # steps 0..W-1 the policy loss; the two are independent samples of the same distributions
+        a_all, logp_all, _ = self.actor(x)
         with torch.no_grad():
-            a_next, logp_next, _ = self.actor(x)
-            q1_t, q2_t = self.critic_target.q(self.critic_target.features(x)[:, 1:], a_next[:, 1:])
-            v_next = torch.min(q1_t, q2_t) - alpha * logp_next[:, 1:]
+            q1_t, q2_t = self.critic_target.q(self.critic_target.features(xc)[:, 1:], a_all[:, 1:].detach())
+            v_next = torch.min(q1_t, q2_t) - alpha * logp_all[:, 1:].detach()
             target = rew + self.gamma * (1.0 - done) * v_next
 
-        feat = self.critic.features(x)
+        feat = self.critic.features(xc)
         q1, q2 = self.critic.q(feat[:, :-1], act)
         critic_loss = ((((q1 - target) ** 2 + (q2 - target) ** 2) * mask).sum()) / n_valid
         self.critic_opt.zero_grad()
@@ -95,7 +101,7 @@ class SACAgent:
         nn.utils.clip_grad_norm_(self.critic.parameters(), self.grad_clip)
         self.critic_opt.step()
 
-        a_new, logp, _ = self.actor(x[:, :-1])
+        a_new, logp = a_all[:, :-1], logp_all[:, :-1]
         q1_pi, q2_pi = self.critic.q(feat[:, :-1].detach(), a_new)
         actor_loss = ((alpha * logp - torch.min(q1_pi, q2_pi)) * mask).sum() / n_valid
         self.actor_opt.zero_grad()

@@ -59,14 +59,15 @@ def evaluate(controller, env: LeaderFollowerEnv, seeds: list[int]) -> dict:
 def make_agent(cfg: TrainConfig, seed: int) -> SACAgent:
     return SACAgent(3, 3, recurrent=cfg.algo == "rsac", hidden=cfg.hidden, lr=cfg.lr, gamma=cfg.gamma, tau=cfg.tau,
                     reward_scale=cfg.reward_scale, grad_clip=cfg.grad_clip, prev_action=cfg.prev_action,
-                    obs_scale=cfg.obs_scale, seed=seed)
+                    critic_prev_action=cfg.critic_prev_action, obs_scale=cfg.obs_scale, seed=seed)
 
 
 def policy_metadata(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, agent: SACAgent, command: str) -> dict:
     return {
         "algo": cfg.algo,
         "architecture": {"recurrent": agent.recurrent, "hidden": agent.hidden, "obs_dim": agent.obs_dim,
-                         "act_dim": agent.act_dim, "prev_action": agent.prev_action, "obs_scale": agent.obs_scale},
+                         "act_dim": agent.act_dim, "prev_action": agent.prev_action,
+                         "critic_prev_action": agent.critic_prev_action, "obs_scale": agent.obs_scale},
         "seed": seed, "git_commit": git_commit(), "command": command,
         "train_config": cfg.model_dump(), "env_config": env_cfg.model_dump(),
     }
