@@ -46,6 +46,19 @@ def test_prev_action_option_feeds_last_action():
     assert np.any(a._last_action != 0)
 
 
+def test_critic_only_prev_action_leaves_the_controller_on_the_observation():
+    a = agent(critic_prev_action=True)
+    assert a.actor.enc[0].in_features == 3 and a.critic.enc[0].in_features == 6
+    batch, other = _batch(), _batch()
+    other.prev_act[:] = -other.prev_act  # only what the critic reads differs
+    torch.manual_seed(1)
+    out1 = agent(critic_prev_action=True).update(batch)
+    torch.manual_seed(1)
+    out2 = agent(critic_prev_action=True).update(other)
+    assert out1["q_mean"] != pytest.approx(out2["q_mean"], rel=1e-6)  # the critic reads the previous action
+    assert out1["actor_loss"] != pytest.approx(out2["actor_loss"], rel=1e-6)  # and the actor learns from that critic
+
+
 def _batch(seed=0, T=30):
     rng = np.random.default_rng(seed)
     b = EpisodeReplayBuffer(10_000, 3, 3)
