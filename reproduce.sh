@@ -63,21 +63,8 @@ case "$target" in
     vulkan
     exec "$PY" -m pytest -q tests "${ARGS[@]+"${ARGS[@]}"}" ;;
   ablations)
-    # the measured variants of RESULTS.md, on the Fig. 8 protocol at 1.0 m/s (10 episodes, seeds 0-9)
-    R="$VENV/bin/repro"
-    for spec in "rsac_paper_slices:checkpoints/ablations/rsac_paper_slices:configs/env.yaml:rsac" \
-                "sac_obs_scale10:checkpoints/ablations/sac_obs_scale10:configs/env.yaml:sac" \
-                "sac_theta30:checkpoints/ablations/sac_theta30:configs/ablations/env_theta30.yaml:sac" \
-                "sac_obs_scale10_theta30:checkpoints/ablations/sac_obs_scale10_theta30:configs/ablations/env_theta30.yaml:sac" \
-                "sac_tight:checkpoints/ablations/sac_tight:configs/ablations/env_tight.yaml:sac"; do
-      IFS=: read -r name ck envc ctrl <<< "$spec"
-      "$R" eval random-motion --controller "$ctrl" --checkpoint "$ck" --env-config "$envc" --max-speed 1.0 \
-          --episodes 10 --seed 0 --out "results/ablations/$name"
-    done
-    for v in 0.4 0.8 1.0 1.5; do  # reference: the PID re-tuned by hand (not a paper controller)
-      "$R" eval random-motion --controller pid_tuned --max-speed "$v" --episodes 10 --seed 0 --out "results/ablations/pid_tuned_v$v"
-    done
-    exit 0 ;;
+    # the measured variants of RESULTS.md (registry: repro/experiments/ablations.py), Fig. 8 protocol
+    exec "$VENV/bin/repro" eval ablations "${ARGS[@]+"${ARGS[@]}"}" ;;
   bench)
     mkdir -p results/benchmarks
     exec "$PY" -m pytest -q benchmarks --benchmark-only --benchmark-json=results/benchmarks/benchmarks.json "${ARGS[@]+"${ARGS[@]}"}" ;;

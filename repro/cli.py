@@ -173,6 +173,28 @@ def eval_random_motion(controller: str = typer.Option("rsac", help="rsac | sac |
     console.print(f"outputs in {out}")
 
 
+@eval_app.command("ablations")
+@guarded
+def eval_ablations(only: Optional[str] = typer.Option(None, help="Comma-separated variant names (default: all with weights)."),
+                   out: Path = typer.Option(Path("results/ablations"), help="Folder; one sub-folder per variant."),
+                   episodes: int = typer.Option(10, min=1, help="Episodes per variant, on seeds 0, 1, ...")):
+    """The measured variants of RESULTS.md on the Fig. 8 protocol (repro/experiments/ablations.py)."""
+    from repro.experiments.ablations import VARIANTS, available, run_variant
+    names = {v.name for v in VARIANTS}
+    wanted = [n.strip() for n in only.split(",")] if only else None
+    for n in wanted or []:
+        if n not in names:
+            fail(f"--only: unknown variant {n!r}; choose from {', '.join(sorted(names))}")
+    todo = [v for v in available() if wanted is None or v.name in wanted]
+    skipped = [v.name for v in VARIANTS if v not in available() and (wanted is None or v.name in wanted)]
+    if skipped:
+        console.print(f"[yellow]no weights for {', '.join(skipped)}: skipped[/yellow]")
+    for v in todo:
+        s = run_variant(v, out, episodes)
+        console.print(f"{v.name}: {s['distance_error_mean_m']:.3f} m, {s['angle_error_mean_deg']:.1f} deg, "
+                      f"lost leader {s['lost_leader_episodes']}/{s['episodes']}")
+
+
 def _check_controller(name: str) -> None:
     from repro.control.factory import CONTROLLERS
     if name not in CONTROLLERS:

@@ -131,3 +131,18 @@ def test_figure7_every_controller(tmp_path):
     assert [p.name for p in pngs] == ["fig7.png", "fig7_rsac_prev_action.png", "fig7_sac.png", "fig7_pid.png", "fig7_pid_tuned.png"]
     s = json.loads((tmp_path / "v_shape" / "pid_tuned" / "summary.json").read_text())
     assert s["time_to_form_s"] is not None  # the re-tuned PID reference forms the V
+
+
+def test_ablation_registry_points_at_real_configs_and_runs(tmp_path):
+    from repro.config import REPO_ROOT
+    from repro.experiments.ablations import VARIANTS, available
+    assert len({v.name for v in VARIANTS}) == len(VARIANTS)
+    for v in VARIANTS:
+        assert (REPO_ROOT / v.env_config).is_file(), v.env_config
+    assert {v.name for v in available()} >= {v.name for v in VARIANTS if v.checkpoint is None}
+    r = _repro("eval", "ablations", "--only", "pid_tuned_v1.0", "--episodes", "1", "--out", str(tmp_path))
+    assert r.returncode == 0, r.stdout + r.stderr
+    s = json.loads((tmp_path / "pid_tuned_v1.0" / "summary.json").read_text())
+    assert s["variant"] == "pid_tuned_v1.0" and s["max_speed"] == 1.0 and s["episodes"] == 1
+    r = _repro("eval", "ablations", "--only", "nope")
+    assert r.returncode == 2 and "unknown variant" in r.stdout and "Traceback" not in r.stderr

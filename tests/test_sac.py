@@ -40,7 +40,7 @@ def test_input_scale_multiplies_observation_only():
 
 def test_prev_action_option_feeds_last_action():
     a = agent(prev_action=True)
-    assert a.actor.enc[0].in_features == 6
+    assert a.actor.enc[0].in_features == 6 and a.critic.enc[0].in_features == 6  # the critic reads what the actor reads
     a.reset_state()
     a.act(np.zeros(3, np.float32))
     assert np.any(a._last_action != 0)

@@ -71,18 +71,19 @@ def training_table(checkpoints: Path) -> str:
     return "\n".join(rows) + "\n"
 
 
-def ablation_table(results: Path) -> str:
-    rows = ["| variant (seed 0, 1.0 m/s, 10 episodes) | dist [m] | angle [deg] | lost leader |", "|---|---|---|---|"]
-    for name in ("rsac_paper_slices", "sac_obs_scale10", "sac_theta30", "sac_obs_scale10_theta30", "sac_tight"):
-        s = _load(results / "ablations" / name / "summary.json")
-        if s:
-            rows.append(f"| {name} | {s['distance_error_mean_m']:.3f} ± {s['distance_error_std_m']:.3f} | "
-                        f"{s['angle_error_mean_deg']:.1f} ± {s['angle_error_std_deg']:.1f} | {s['lost_leader_episodes']}/{s['episodes']} |")
-    for v in (0.4, 0.8, 1.0, 1.5):
-        s = _load(results / "ablations" / f"pid_tuned_v{v}" / "summary.json")
-        if s:
-            rows.append(f"| reference: PID re-tuned (kp 2, ki 1), {v} m/s | {s['distance_error_mean_m']:.3f} ± {s['distance_error_std_m']:.3f} | "
-                        f"{s['angle_error_mean_deg']:.1f} ± {s['angle_error_std_deg']:.1f} | {s['lost_leader_episodes']}/{s['episodes']} |")
+def ablation_table(results: Path, checkpoints: Path | None = None) -> str:
+    from repro.experiments.ablations import VARIANTS
+    root = (checkpoints or REPO_ROOT / "checkpoints").parent
+    rows = ["| variant | what | seed | env steps | max speed [m/s] | dist [m] | angle [deg] | lost leader |",
+            "|---|---|---|---|---|---|---|---|"]
+    for v in VARIANTS:
+        s = _load(results / "ablations" / v.name / "summary.json")
+        if not s:
+            continue
+        m = _load(root / v.checkpoint / "policy.json") if v.checkpoint else None
+        seed, steps = (m.get("seed", "-"), m.get("env_steps", "-")) if m else ("-", "-")
+        rows.append(f"| {v.name} | {v.what} | {seed} | {steps} | {v.max_speed} | {s['distance_error_mean_m']:.3f} ± {s['distance_error_std_m']:.3f} | "
+                    f"{s['angle_error_mean_deg']:.1f} ± {s['angle_error_std_deg']:.1f} | {s['lost_leader_episodes']}/{s['episodes']} |")
     return "\n".join(rows) + "\n"
 
 
@@ -117,7 +118,7 @@ def write_report(results: Path = REPO_ROOT / "results", checkpoints: Path = REPO
              "## Fig. 8/9: random motion, 10 episodes per speed, seeds 0-9, mean ± std over all steps\n", random_motion_table(results),
              "\n## Fig. 7: V shape\n", v_shape_table(results),
              "\n## Training (evaluations on 5 fixed seeds at 1.0 m/s during training)\n", training_table(checkpoints),
-             "\n## Measured variants\n", ablation_table(results),
+             "\n## Measured variants\n", ablation_table(results, checkpoints),
              "\n## Per-frame cost (paper 4.2)\n", cost_table(results),
              "\n## Benchmarks (pytest-benchmark, one thread)\n", benchmark_table(results)]
     out = results / "report.md"
@@ -178,7 +179,7 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals["FIG8_TABLE"] = random_motion_table(results)
     vals["FIG7_TABLE"] = v_shape_table(results)
     vals["TRAIN_TABLE"] = training_table(checkpoints)
-    vals["ABLATION_TABLE"] = ablation_table(results)
+    vals["ABLATION_TABLE"] = ablation_table(results, checkpoints)
     vals["COST_TABLE"] = cost_table(results)
     vals["BENCH_TABLE"] = benchmark_table(results)
     return vals

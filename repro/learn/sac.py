@@ -29,9 +29,9 @@ class SACAgent:
         torch.manual_seed(seed)
         self.obs_dim, self.act_dim = obs_dim, act_dim
         self.recurrent, self.hidden, self.prev_action = recurrent, hidden, prev_action
-        self.critic_prev_action = critic_prev_action
+        self.critic_prev_action = critic_prev_action or prev_action  # what the actor reads, the critic reads too
         self.in_dim = obs_dim + (act_dim if prev_action else 0)
-        critic_in = obs_dim + (act_dim if critic_prev_action else 0)
+        critic_in = obs_dim + (act_dim if self.critic_prev_action else 0)
         self.obs_scale = obs_scale
         self.actor, self.critic = build_networks(recurrent, self.in_dim, act_dim, hidden, obs_dim, obs_scale, critic_in)
         self.critic_target = copy.deepcopy(self.critic).requires_grad_(False)

@@ -26,7 +26,7 @@ from repro.control.policy import PolicyController
 from repro.envs.leader_follower import LeaderFollowerEnv
 from repro.experiments.rollout import run_episode
 from repro.learn.buffer import EpisodeReplayBuffer
-from repro.learn.checkpoint import git_commit, load_tensors, save_tensors, write_json
+from repro.learn.checkpoint import CheckpointError, git_commit, load_tensors, save_tensors, write_json
 from repro.learn.sac import SACAgent
 
 EVAL_SEEDS_BASE = 900_000  # training-time evaluation seeds; experiments use their own seed lists
@@ -91,7 +91,11 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
 
     if resume and (out_dir / "resume.pt").is_file():
         st = load_tensors(out_dir / "resume.pt", required=("agent", "episode", "buffer"))
-        agent.load_state_dict(st["agent"])
+        try:
+            agent.load_state_dict(st["agent"])
+        except RuntimeError as e:
+            raise CheckpointError(f"{out_dir / 'resume.pt'}: does not match this config's networks "
+                                  f"({str(e).splitlines()[1].strip() if len(str(e).splitlines()) > 1 else e})") from None
         for o, a, r, term in zip(st["buffer"]["obs"], st["buffer"]["act"], st["buffer"]["rew"], st["buffer"]["terminal"].tolist()):
             buffer.add(o.numpy(), a.numpy(), r.numpy(), bool(term))
         start_ep, env_steps, wall_before = int(st["episode"]), int(st["env_steps"]), float(st["wall_time_s"])

@@ -1,0 +1,65 @@
+"""The measured variants of RESULTS.md: one registry, evaluated on the Fig. 8 protocol.
+
+Each variant is a trained checkpoint (``repro train`` with the config named in its
+``policy.json``) plus the environment config it was trained on (the observation normalisation
+of Eq. 9 depends on the bounds). All of them run the same evaluation as Fig. 8 at one speed:
+10 episodes, seeds 0-9, leader max speed 1.0 m/s unless stated. ``repro eval ablations`` runs
+them; ``repro report`` tabulates them.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from repro.config import REPO_ROOT, load_env_config
+
+
+@dataclass(frozen=True)
+class Variant:
+    name: str  # results/ablations/<name>/
+    controller: str  # controller kind for make_controller
+    checkpoint: str | None  # policy folder, relative to the repository root (None: not trained)
+    env_config: str  # relative to the repository root
+    what: str  # one line for the results table
+    max_speed: float = 1.0
+
+
+VARIANTS: tuple[Variant, ...] = (
+    Variant("rsac_paper_slices", "rsac", "checkpoints/ablations/rsac_paper_slices", "configs/env.yaml",
+            "RSAC, the paper's slice scheme (48-step windows from a zero state, no burn-in)"),
+    Variant("rsac_critic_prev", "rsac", "checkpoints/ablations/rsac_critic_prev/seed0", "configs/env.yaml",
+            "RSAC whose critic also reads the previous action (the actor reads the observation only), 50k steps"),
+    Variant("rsac_critic_prev_100k", "rsac", "checkpoints/ablations/rsac_critic_prev_100k/seed1", "configs/env.yaml",
+            "as rsac_critic_prev, 100k steps"),
+    Variant("rsac_prev_action_100k", "rsac_prev_action", "checkpoints/rsac_prev_action_100k/seed1", "configs/env.yaml",
+            "RSAC + previous action (actor and critic), seed 1 continued from 50k to 100k steps"),
+    Variant("rsac_prev_action_seed1", "rsac_prev_action", "checkpoints/rsac_prev_action/seed1", "configs/env.yaml",
+            "RSAC + previous action, seed 1 (the figures use seed 0)"),
+    Variant("sac_obs_scale10", "sac", "checkpoints/ablations/sac_obs_scale10", "configs/env.yaml",
+            "SAC-MLP with a fixed input gain of 10 on the Eq. (9) observation"),
+    Variant("sac_theta30", "sac", "checkpoints/ablations/sac_theta30", "configs/ablations/env_theta30.yaml",
+            "SAC-MLP, heading bound 30° instead of 90°"),
+    Variant("sac_obs_scale10_theta30", "sac", "checkpoints/ablations/sac_obs_scale10_theta30",
+            "configs/ablations/env_theta30.yaml", "SAC-MLP, input gain 10 and heading bound 30°"),
+    Variant("sac_tight", "sac", "checkpoints/ablations/sac_tight", "configs/ablations/env_tight.yaml",
+            "SAC-MLP, bounds 0.5 m / 30° and smaller start offsets (its own, easier start offsets)"),
+) + tuple(
+    Variant(f"pid_tuned_v{v}", "pid_tuned", None, "configs/env.yaml",
+            f"reference: PID re-tuned by hand (kp 2, ki 1), {v} m/s", max_speed=v) for v in (0.4, 0.8, 1.0, 1.5)
+)
+
+
+def available(variants=VARIANTS) -> list[Variant]:
+    """Variants whose weights are in this checkout (a variant without weights is skipped, not faked)."""
+    return [v for v in variants if v.checkpoint is None or (REPO_ROOT / v.checkpoint / "policy.json").is_file()]
+
+
+def run_variant(v: Variant, out_root: Path, episodes: int = 10, seed: int = 0) -> dict:
+    from repro.experiments.random_motion import run_random_motion
+    from repro.experiments.summary import write_outputs
+    env_cfg = load_env_config(REPO_ROOT / v.env_config)
+    ck = REPO_ROOT / v.checkpoint if v.checkpoint else None
+    traces, summary = run_random_motion(v.controller, v.max_speed, episodes, seed, env_cfg, ck)
+    summary["variant"] = v.name
+    write_outputs(Path(out_root) / v.name, summary, traces)
+    return summary
