@@ -185,10 +185,21 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     return vals
 
 
+def _variant_phrase(results: Path, name: str) -> str:
+    s = _load(results / "ablations" / name / "summary.json")
+    if not s:
+        return f"(no result for {name}: run ./reproduce.sh ablations)"
+    return (f"{s['distance_error_mean_m']:.3f} m / {s['angle_error_mean_deg']:.1f}° at {s['max_speed']} m/s "
+            f"(lost leader in {s['lost_leader_episodes']}/{s['episodes']})")
+
+
 def write_results_page(template: Path, out: Path, results: Path, checkpoints: Path) -> Path:
+    """Fill ``{{KEY}}`` from :func:`verdict_values` and ``{{VARIANT:name}}`` from results/ablations/name."""
+    import re
     text = template.read_text()
     for k, v in verdict_values(results, checkpoints).items():
         text = text.replace("{{" + k + "}}", v.strip())
+    text = re.sub(r"\{\{VARIANT:([A-Za-z0-9_.]+)\}\}", lambda m: _variant_phrase(results, m.group(1)), text)
     out.write_text(text)
     return out
 
