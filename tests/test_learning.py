@@ -89,3 +89,22 @@ def test_our_sac_solves_pendulum():
             done = term or trunc
         returns.append(total)
     assert np.mean(returns) > -400, returns  # a random policy scores about -1,200
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("algo", ["rsac", "sac", "rsac_prev_action"])
+def test_shipped_weights_reproduce_their_recorded_evaluation(algo):
+    """policy_best.pt re-run on the training-time evaluation gives the numbers its policy.json records."""
+    from repro.config import REPO_ROOT
+    from repro.control.policy import load_policy
+
+    folder = REPO_ROOT / "checkpoints" / algo / "seed0"
+    meta = json.loads((folder / "policy.json").read_text())
+    env_cfg = EnvConfig.model_validate(meta["env_config"])
+    tc = meta["train_config"]
+    env = LeaderFollowerEnv(eval_env_config(env_cfg), max_speed=tc["eval_max_speed"])
+    got = evaluate(load_policy(folder), env, meta["eval_seeds"])
+    want = meta["best"]
+    assert got["eval_distance_error_m"] == pytest.approx(want["eval_distance_error_m"], abs=0.01)
+    assert got["eval_angle_error_deg"] == pytest.approx(want["eval_angle_error_deg"], abs=0.5)
+    assert got["eval_return"] == pytest.approx(want["eval_return"], abs=1.0)
