@@ -184,6 +184,7 @@ class TrainConfig(_Model):
     updates_per_step: float = Field(0.25, gt=0, le=16)
     reward_scale: float = Field(1.0, gt=0, le=1000)
     grad_clip: float = Field(1.0, gt=0)
+    whole_episodes: bool = False  # windows start at step 0 (whole episodes if seq_len >= episode length)
     prev_action: bool = False  # the actor (the deployed controller) also reads its previous action
     critic_prev_action: bool = False  # the critic (training only) reads the previous action
     obs_scale: float = Field(1.0, gt=0, le=1000)

@@ -89,3 +89,15 @@ def test_bad_shapes_rejected():
     b = EpisodeReplayBuffer(100, 3, 3)
     with pytest.raises(ValueError):
         b.add(np.zeros((5, 3)), np.zeros((5, 3)), np.zeros(5), False)
+
+
+def test_from_start_windows_are_whole_episodes():
+    rng = np.random.default_rng(0)
+    b = EpisodeReplayBuffer(10_000, 3, 3)
+    for T in (5, 12, 20):
+        b.add(np.zeros((T + 1, 3)), np.zeros((T, 3)), np.arange(T, dtype=float), False)
+    batch = b.sample(16, 20, 0, rng, from_start=True)
+    assert np.all(batch.starts == 0)
+    lengths = np.array([len(b.episodes[i]) for i in batch.episode_ids])
+    assert np.array_equal(batch.mask.sum(1), lengths)  # every step of every episode carries loss, nothing past it
+    assert np.allclose(batch.rew[0, : lengths[0]], np.arange(lengths[0]))

@@ -9,7 +9,8 @@ Sampling picks ``batch`` episodes uniformly at random, a random start in each, a
 is zero on burn-in steps (unless the window starts at the episode start, where the zero state
 is the true one) and past the episode end. With ``burn_in = 0`` this is exactly the paper's
 scheme. Starts are drawn uniformly in [-burn_in, T - 1] and clamped at 0, so every step of an
-episode is about equally likely to carry loss.
+episode is about equally likely to carry loss. With ``from_start`` every window starts at step 0:
+with ``seq_len`` >= the episode length that is whole-episode training (pomdp-baselines).
 
 Memory: ``4 * (2 * obs_dim + act_dim + 1)`` bytes per transition (float32), i.e. 40 B for the
 3-D observation and action here, so 200k transitions take ~8 MB.
@@ -69,7 +70,10 @@ class EpisodeReplayBuffer:
     def nbytes(self) -> int:
         return sum(e.obs.nbytes + e.act.nbytes + e.rew.nbytes for e in self.episodes)
 
-    def sample(self, batch: int, seq_len: int, burn_in: int, rng: np.random.Generator) -> SequenceBatch:
+    def sample(self, batch: int, seq_len: int, burn_in: int, rng: np.random.Generator,
+               from_start: bool = False) -> SequenceBatch:
+        """``from_start``: every window starts at the episode's first step (whole-episode training
+        when ``seq_len`` >= the episode length), so the LSTM trains on the states it acts with."""
         W = burn_in + seq_len
         B = batch
         obs = np.zeros((B, W + 1, self.obs_dim), np.float32)
@@ -83,7 +87,7 @@ class EpisodeReplayBuffer:
         for b, i in enumerate(ids):
             ep = self.episodes[i]
             T = len(ep)
-            s = max(0, int(rng.integers(-burn_in, T)))
+            s = 0 if from_start else max(0, int(rng.integers(-burn_in, T)))
             n = min(W, T - s)
             starts[b] = s
             obs[b, : n + 1] = ep.obs[s : s + n + 1]

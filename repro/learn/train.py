@@ -85,6 +85,7 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
     buffer = EpisodeReplayBuffer(cfg.buffer_transitions, 3, 3)
     rng = np.random.default_rng(seed)
     seq_len, burn_in = (cfg.seq_len, cfg.burn_in) if agent.recurrent else (1, 0)
+    from_start = cfg.whole_episodes and agent.recurrent
     start_ep, env_steps, wall_before, best, update_debt = 0, 0, 0.0, -np.inf, 0.0
     meta = policy_metadata(cfg, env_cfg, seed, agent, command)
     log_path = out_dir / "log.jsonl"
@@ -139,7 +140,7 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
                 if env_steps >= cfg.warmup_steps and len(buffer) > 0:
                     update_debt += cfg.updates_per_step
                     while update_debt >= 1.0:
-                        last = agent.update(buffer.sample(cfg.batch_size, seq_len, burn_in, rng))
+                        last = agent.update(buffer.sample(cfg.batch_size, seq_len, burn_in, rng, from_start=from_start))
                         update_debt -= 1.0
                 if terminated or truncated:
                     break
