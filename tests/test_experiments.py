@@ -144,5 +144,6 @@ def test_ablation_registry_points_at_real_configs_and_runs(tmp_path):
     assert r.returncode == 0, r.stdout + r.stderr
     s = json.loads((tmp_path / "pid_tuned_v1.0" / "summary.json").read_text())
     assert s["variant"] == "pid_tuned_v1.0" and s["max_speed"] == 1.0 and s["episodes"] == 1
+    assert s["distance_error_last_2s_m"] < s["distance_error_first_2s_m"]  # the PID closes its start offset
     r = _repro("eval", "ablations", "--only", "nope")
     assert r.returncode == 2 and "unknown variant" in r.stdout and "Traceback" not in r.stderr

@@ -35,6 +35,10 @@ VARIANTS: tuple[Variant, ...] = (
             "RSAC + previous action (actor and critic), seed 1 continued from 50k to 100k steps"),
     Variant("rsac_prev_action_seed1", "rsac_prev_action", "checkpoints/rsac_prev_action/seed1", "configs/env.yaml",
             "RSAC + previous action, seed 1 (the figures use seed 0)"),
+    Variant("rsac_whole_episodes", "rsac", "checkpoints/ablations/rsac_whole_episodes/seed0", "configs/env.yaml",
+            "RSAC (paper inputs) trained on whole episodes from step 0, batch 8 episodes"),
+    Variant("rsac_critic_prev_whole_episodes", "rsac", "checkpoints/ablations/rsac_critic_prev_whole_episodes/seed0",
+            "configs/env.yaml", "as rsac_whole_episodes, the critic also reads the previous action"),
     Variant("sac_obs_scale10", "sac", "checkpoints/ablations/sac_obs_scale10", "configs/env.yaml",
             "SAC-MLP with a fixed input gain of 10 on the Eq. (9) observation"),
     Variant("sac_theta30", "sac", "checkpoints/ablations/sac_theta30", "configs/ablations/env_theta30.yaml",
@@ -43,6 +47,12 @@ VARIANTS: tuple[Variant, ...] = (
             "configs/ablations/env_theta30.yaml", "SAC-MLP, input gain 10 and heading bound 30°"),
     Variant("sac_tight", "sac", "checkpoints/ablations/sac_tight", "configs/ablations/env_tight.yaml",
             "SAC-MLP, bounds 0.5 m / 30° and smaller start offsets (its own, easier start offsets)"),
+) + tuple(
+    # a (nearly) static leader: what each shipped controller converges to, and whether it drifts
+    Variant(f"{c}_static_leader", c, ck, "configs/env.yaml", f"{label}, leader max speed 0.05 m/s", max_speed=0.05)
+    for c, ck, label in (("rsac", "checkpoints/rsac/seed0", "shipped RSAC"),
+                         ("rsac_prev_action", "checkpoints/rsac_prev_action/seed0", "shipped RSAC + previous action"),
+                         ("sac", "checkpoints/sac/seed0", "shipped SAC-MLP"), ("pid", None, "PID, paper gains"))
 ) + tuple(
     Variant(f"pid_tuned_v{v}", "pid_tuned", None, "configs/env.yaml",
             f"reference: PID re-tuned by hand (kp 2, ki 1), {v} m/s", max_speed=v) for v in (0.4, 0.8, 1.0, 1.5)

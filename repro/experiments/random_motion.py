@@ -40,5 +40,17 @@ def run_random_motion(controller: str, max_speed: float, episodes: int, seed: in
         "max_speed": max_speed, "lost_leader_episodes": lost, "cpu_percent": 100.0 * cpu,
         "obs_clipped_steps": int(sum(t.meta["obs_clipped_steps"] for t in traces)),
         "checkpoint_sha1": checkpoint_sha1(controller, checkpoint),
-        "leader_modes": [t.meta["leader_mode"] for t in traces]})
+        "leader_modes": [t.meta["leader_mode"] for t in traces],
+        **phase_errors(traces)})
     return traces, summary
+
+
+def phase_errors(traces: list[Trace], window_s: float = 2.0) -> dict:
+    """Mean errors over the first and the last ``window_s`` of the episodes: convergence vs. drift."""
+    out = {}
+    for name, pick in (("first", lambda t: t.times < t.times[0] + window_s), ("last", lambda t: t.times > t.times[-1] - window_s)):
+        d = np.concatenate([t.distance_error["follower"][pick(t)] for t in traces])
+        a = np.concatenate([t.angle_error["follower"][pick(t)] for t in traces])
+        out[f"distance_error_{name}_2s_m"] = float(d.mean())
+        out[f"angle_error_{name}_2s_deg"] = float(np.rad2deg(a.mean()))
+    return out

@@ -74,8 +74,8 @@ def training_table(checkpoints: Path) -> str:
 def ablation_table(results: Path, checkpoints: Path | None = None) -> str:
     from repro.experiments.ablations import VARIANTS
     root = (checkpoints or REPO_ROOT / "checkpoints").parent
-    rows = ["| variant | what | seed | env steps | max speed [m/s] | dist [m] | angle [deg] | lost leader |",
-            "|---|---|---|---|---|---|---|---|"]
+    rows = ["| variant | what | seed | env steps | max speed [m/s] | dist [m] | angle [deg] | lost leader | first 2 s → last 2 s |",
+            "|---|---|---|---|---|---|---|---|---|"]
     for v in VARIANTS:
         s = _load(results / "ablations" / v.name / "summary.json")
         if not s:
@@ -83,8 +83,16 @@ def ablation_table(results: Path, checkpoints: Path | None = None) -> str:
         m = _load(root / v.checkpoint / "policy.json") if v.checkpoint else None
         seed, steps = (m.get("seed", "-"), m.get("env_steps", "-")) if m else ("-", "-")
         rows.append(f"| {v.name} | {v.what} | {seed} | {steps} | {v.max_speed} | {s['distance_error_mean_m']:.3f} ± {s['distance_error_std_m']:.3f} | "
-                    f"{s['angle_error_mean_deg']:.1f} ± {s['angle_error_std_deg']:.1f} | {s['lost_leader_episodes']}/{s['episodes']} |")
+                    f"{s['angle_error_mean_deg']:.1f} ± {s['angle_error_std_deg']:.1f} | {s['lost_leader_episodes']}/{s['episodes']} | "
+                    f"{_phases(s)} |")
     return "\n".join(rows) + "\n"
+
+
+def _phases(s: dict) -> str:
+    if "distance_error_first_2s_m" not in s:
+        return "-"
+    return (f"{s['distance_error_first_2s_m']:.2f} m / {s['angle_error_first_2s_deg']:.0f}° → "
+            f"{s['distance_error_last_2s_m']:.2f} m / {s['angle_error_last_2s_deg']:.0f}°")
 
 
 def cost_table(results: Path) -> str:
