@@ -208,6 +208,8 @@ def write_results_page(template: Path, out: Path, results: Path, checkpoints: Pa
     for k, v in verdict_values(results, checkpoints).items():
         text = text.replace("{{" + k + "}}", v.strip())
     text = re.sub(r"\{\{VARIANT:([A-Za-z0-9_.]+)\}\}", lambda m: _variant_phrase(results, m.group(1)), text)
+    text = re.sub(r"\{\{PHASES:([A-Za-z0-9_]+)\}\}",  # first -> last 2 s of the Fig. 8 runs at 1.0 m/s
+                  lambda m: _phases(_load(results / "random_motion" / m.group(1) / "v1.0" / "summary.json") or {}), text)
     out.write_text(text)
     return out
 
