@@ -41,11 +41,15 @@ def _buffer():
     return b, rng
 
 
-@pytest.mark.parametrize("algo", ["rsac", "sac"])
-def test_gradient_step(benchmark, algo):
+@pytest.mark.parametrize("config", [pytest.param("configs/train/rsac.yaml", id="rsac"),
+                                    pytest.param("configs/train/sac.yaml", id="sac"),
+                                    pytest.param("configs/ablations/rsac_whole_episodes.yaml", id="rsac_whole_episodes")])
+def test_gradient_step(benchmark, config):
     from repro.config import load_train_config
-    cfg = load_train_config(f"configs/train/{algo}.yaml")
-    agent = SACAgent(3, 3, recurrent=algo == "rsac", hidden=cfg.hidden)
+    cfg = load_train_config(config)
+    rec = cfg.algo == "rsac"
+    agent = SACAgent(3, 3, recurrent=rec, hidden=cfg.hidden)
     b, rng = _buffer()
-    seq, burn = (cfg.seq_len, cfg.burn_in) if algo == "rsac" else (1, 0)
-    benchmark.pedantic(lambda: agent.update(b.sample(cfg.batch_size, seq, burn, rng)), rounds=30, iterations=1, warmup_rounds=3)
+    seq, burn = (cfg.seq_len, cfg.burn_in) if rec else (1, 0)
+    benchmark.pedantic(lambda: agent.update(b.sample(cfg.batch_size, seq, burn, rng, from_start=cfg.whole_episodes and rec)),
+                       rounds=30, iterations=1, warmup_rounds=3)

@@ -185,8 +185,9 @@ def eval_ablations(only: Optional[str] = typer.Option(None, help="Comma-separate
     for n in wanted or []:
         if n not in names:
             fail(f"--only: unknown variant {n!r}; choose from {', '.join(sorted(names))}")
-    todo = [v for v in available() if wanted is None or v.name in wanted]
-    skipped = [v.name for v in VARIANTS if v not in available() and (wanted is None or v.name in wanted)]
+    selected = [v for v in VARIANTS if wanted is None or v.name in wanted]
+    todo = available(selected)
+    skipped = [v.name for v in selected if v not in todo]
     if skipped:
         console.print(f"[yellow]no weights for {', '.join(skipped)}: skipped[/yellow]")
     for v in todo:

@@ -19,47 +19,46 @@ class Variant:
     name: str  # results/ablations/<name>/
     controller: str  # controller kind for make_controller
     checkpoint: str | None  # policy folder, relative to the repository root (None: not trained)
-    env_config: str  # relative to the repository root
     what: str  # one line for the results table
+    env_config: str = "configs/env.yaml"  # the config it was trained on, relative to the repository root
     max_speed: float = 1.0
 
 
+ABL, THETA30, TIGHT = "checkpoints/ablations", "configs/ablations/env_theta30.yaml", "configs/ablations/env_tight.yaml"
+
 VARIANTS: tuple[Variant, ...] = (
-    Variant("rsac_paper_slices", "rsac", "checkpoints/ablations/rsac_paper_slices", "configs/env.yaml",
+    Variant("rsac_paper_slices", "rsac", f"{ABL}/rsac_paper_slices",
             "RSAC, the paper's slice scheme (48-step windows from a zero state, no burn-in)"),
-    Variant("rsac_critic_prev", "rsac", "checkpoints/ablations/rsac_critic_prev/seed0", "configs/env.yaml",
+    Variant("rsac_critic_prev", "rsac", f"{ABL}/rsac_critic_prev/seed0",
             "RSAC whose critic also reads the previous action (the actor reads the observation only), 50k steps"),
-    Variant("rsac_critic_prev_100k", "rsac", "checkpoints/ablations/rsac_critic_prev_100k/seed1", "configs/env.yaml",
-            "as rsac_critic_prev, 100k steps"),
-    Variant("rsac_prev_action_100k", "rsac_prev_action", "checkpoints/rsac_prev_action_100k/seed1", "configs/env.yaml",
+    Variant("rsac_critic_prev_100k", "rsac", f"{ABL}/rsac_critic_prev_100k/seed1", "as rsac_critic_prev, 100k steps"),
+    Variant("rsac_prev_action_100k", "rsac_prev_action", "checkpoints/rsac_prev_action_100k/seed1",
             "RSAC + previous action (actor and critic), seed 1 continued from 50k to 100k steps"),
-    Variant("rsac_prev_action_seed1", "rsac_prev_action", "checkpoints/rsac_prev_action/seed1", "configs/env.yaml",
+    Variant("rsac_prev_action_seed1", "rsac_prev_action", "checkpoints/rsac_prev_action/seed1",
             "RSAC + previous action, seed 1 (the figures use seed 0)"),
-    Variant("rsac_whole_episodes", "rsac", "checkpoints/ablations/rsac_whole_episodes/seed0", "configs/env.yaml",
+    Variant("rsac_whole_episodes", "rsac", f"{ABL}/rsac_whole_episodes/seed0",
             "RSAC (paper inputs) trained on whole episodes from step 0, batch 8 episodes"),
-    Variant("rsac_critic_prev_whole_episodes", "rsac", "checkpoints/ablations/rsac_critic_prev_whole_episodes/seed0",
-            "configs/env.yaml", "as rsac_whole_episodes, the critic also reads the previous action"),
-    Variant("rsac_critic_prev_obs10", "rsac", "checkpoints/ablations/rsac_critic_prev_obs10/seed0", "configs/env.yaml",
+    Variant("rsac_critic_prev_whole_episodes", "rsac", f"{ABL}/rsac_critic_prev_whole_episodes/seed0",
+            "as rsac_whole_episodes, the critic also reads the previous action"),
+    Variant("rsac_critic_prev_obs10", "rsac", f"{ABL}/rsac_critic_prev_obs10/seed0",
             "as rsac_critic_prev, input gain 10 on the observation"),
-    Variant("rsac_prev_action_obs10", "rsac_prev_action", "checkpoints/ablations/rsac_prev_action_obs10/seed0",
-            "configs/env.yaml", "RSAC + previous action, input gain 10 on the observation"),
-    Variant("sac_obs_scale10", "sac", "checkpoints/ablations/sac_obs_scale10", "configs/env.yaml",
-            "SAC-MLP with a fixed input gain of 10 on the Eq. (9) observation"),
-    Variant("sac_theta30", "sac", "checkpoints/ablations/sac_theta30", "configs/ablations/env_theta30.yaml",
-            "SAC-MLP, heading bound 30° instead of 90°"),
-    Variant("sac_obs_scale10_theta30", "sac", "checkpoints/ablations/sac_obs_scale10_theta30",
-            "configs/ablations/env_theta30.yaml", "SAC-MLP, input gain 10 and heading bound 30°"),
-    Variant("sac_tight", "sac", "checkpoints/ablations/sac_tight", "configs/ablations/env_tight.yaml",
-            "SAC-MLP, bounds 0.5 m / 30° and smaller start offsets (its own, easier start offsets)"),
+    Variant("rsac_prev_action_obs10", "rsac_prev_action", f"{ABL}/rsac_prev_action_obs10/seed0",
+            "RSAC + previous action, input gain 10 on the observation"),
+    Variant("sac_obs_scale10", "sac", f"{ABL}/sac_obs_scale10", "SAC-MLP with a fixed input gain of 10 on the Eq. (9) observation"),
+    Variant("sac_theta30", "sac", f"{ABL}/sac_theta30", "SAC-MLP, heading bound 30° instead of 90°", THETA30),
+    Variant("sac_obs_scale10_theta30", "sac", f"{ABL}/sac_obs_scale10_theta30", "SAC-MLP, input gain 10 and heading bound 30°",
+            THETA30),
+    Variant("sac_tight", "sac", f"{ABL}/sac_tight",
+            "SAC-MLP, bounds 0.5 m / 30° and smaller start offsets (its own, easier start offsets)", TIGHT),
 ) + tuple(
     # a (nearly) static leader: what each shipped controller converges to, and whether it drifts
-    Variant(f"{c}_static_leader", c, ck, "configs/env.yaml", f"{label}, leader max speed 0.05 m/s", max_speed=0.05)
+    Variant(f"{c}_static_leader", c, ck, f"{label}, leader max speed 0.05 m/s", max_speed=0.05)
     for c, ck, label in (("rsac", "checkpoints/rsac/seed0", "shipped RSAC"),
                          ("rsac_prev_action", "checkpoints/rsac_prev_action/seed0", "shipped RSAC + previous action"),
                          ("sac", "checkpoints/sac/seed0", "shipped SAC-MLP"), ("pid", None, "PID, paper gains"))
 ) + tuple(
-    Variant(f"pid_tuned_v{v}", "pid_tuned", None, "configs/env.yaml",
-            f"reference: PID re-tuned by hand (kp 2, ki 1), {v} m/s", max_speed=v) for v in (0.4, 0.8, 1.0, 1.5)
+    Variant(f"pid_tuned_v{v}", "pid_tuned", None, f"reference: PID re-tuned by hand (kp 2, ki 1), {v} m/s", max_speed=v)
+    for v in (0.4, 0.8, 1.0, 1.5)
 )
 
 

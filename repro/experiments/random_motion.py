@@ -45,10 +45,13 @@ def run_random_motion(controller: str, max_speed: float, episodes: int, seed: in
     return traces, summary
 
 
-def phase_errors(traces: list[Trace], window_s: float = 2.0) -> dict:
-    """Mean errors over the first and the last ``window_s`` of the episodes: convergence vs. drift."""
+PHASE_S = 2.0  # the window of the *_first_2s / *_last_2s summary fields
+
+
+def phase_errors(traces: list[Trace]) -> dict:
+    """Mean errors over the first and the last 2 s of the episodes: convergence vs. drift."""
     out = {}
-    for name, pick in (("first", lambda t: t.times < t.times[0] + window_s), ("last", lambda t: t.times > t.times[-1] - window_s)):
+    for name, pick in (("first", lambda t: t.times < t.times[0] + PHASE_S), ("last", lambda t: t.times > t.times[-1] - PHASE_S)):
         d = np.concatenate([t.distance_error["follower"][pick(t)] for t in traces])
         a = np.concatenate([t.angle_error["follower"][pick(t)] for t in traces])
         out[f"distance_error_{name}_2s_m"] = float(d.mean())

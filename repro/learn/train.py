@@ -95,8 +95,8 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
         try:
             agent.load_state_dict(st["agent"])
         except RuntimeError as e:
-            raise CheckpointError(f"{out_dir / 'resume.pt'}: does not match this config's networks "
-                                  f"({str(e).splitlines()[1].strip() if len(str(e).splitlines()) > 1 else e})") from None
+            detail = (str(e).splitlines()[1:] or [str(e)])[0].strip()  # line 0 only names the module
+            raise CheckpointError(f"{out_dir / 'resume.pt'}: does not match this config's networks ({detail[:120]})") from None
         for o, a, r, term in zip(st["buffer"]["obs"], st["buffer"]["act"], st["buffer"]["rew"], st["buffer"]["terminal"].tolist()):
             buffer.add(o.numpy(), a.numpy(), r.numpy(), bool(term))
         start_ep, env_steps, wall_before = int(st["episode"]), int(st["env_steps"]), float(st["wall_time_s"])
