@@ -1,9 +1,15 @@
 """repro: reproduction of Li et al. (2024), recurrent SAC for leader-follower formation control.
 
 Layout (data flows one way):
-  config -> sim (kinematics, world, leader, sensing) -> envs (leader_follower, formation)
-  -> control (PID, trained policies) / learn (networks, buffer, sac, train)
-  -> experiments (rollouts, summaries) -> viz (recording, figures) -> cli
+  io, config -> sim (kinematics, world, leader, sensing) -> envs (core, leader_follower, formation)
+  -> rollout -> learn (networks, buffer, sac, train, policy) -> control (PID, factory)
+  -> experiments (random motion, V shape, figures' runs, report) -> viz (recording, figures) -> cli
+``registry`` names every controller; ``import repro`` registers ``repro/LeaderFollower-v0``.
 """
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
+
+import gymnasium as _gym
+
+if "repro/LeaderFollower-v0" not in _gym.registry:
+    _gym.register(id="repro/LeaderFollower-v0", entry_point="repro.envs.leader_follower:LeaderFollowerEnv")

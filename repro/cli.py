@@ -1,6 +1,12 @@
-"""The ``repro`` command line. Thin: parse, call a library function, print."""
+"""The ``repro`` command line. Thin: parse, check, call a library function, print.
+
+Heavy libraries (torch, SAPIEN, Rerun, matplotlib) load inside the commands, so ``--help`` and
+bad-input errors answer at once. Every error a user can cause is a ``ReproError`` (or a bad
+option value): one line on stderr, exit code 2, nothing half-written.
+"""
 from __future__ import annotations
 
+import math
 import shlex
 import sys
 import time
@@ -11,38 +17,61 @@ import typer
 from rich.console import Console
 from rich.table import Table
 
-from repro.config import CONFIG_DIR, ConfigError, load_env_config, load_train_config
+from repro import registry
+from repro.config import CONFIG_DIR, load_env_config, load_train_config
+from repro.io import ReproError
 
 app = typer.Typer(help="Reproduce Li et al. 2024 (recurrent SAC leader-follower formation) in SAPIEN + Rerun.",
-                  no_args_is_help=True, add_completion=False)
+                  no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
 world_app = typer.Typer(help="Inspect the SAPIEN world.", no_args_is_help=True)
-eval_app = typer.Typer(help="Evaluate controllers (Fig. 7, 8, 9).", no_args_is_help=True)
+eval_app = typer.Typer(help="Evaluate controllers (Fig. 7, 8, 9; your own leader paths).", no_args_is_help=True)
 record_app = typer.Typer(help="Inspect and screenshot Rerun recordings.", no_args_is_help=True)
 app.add_typer(world_app, name="world")
 app.add_typer(eval_app, name="eval")
 app.add_typer(record_app, name="record")
 console = Console()
-ALGOS = ("rsac", "sac", "td3", "ddpg", "sb3_sac")
+err_console = Console(stderr=True)
+EVALUABLE = " | ".join(registry.evaluable())
+TRAINABLE = " | ".join(registry.trainable())
+SPEED_RANGE = (0.05, 3.0)  # m/s: leader max speeds an evaluation accepts
 
 
 def fail(msg: str, code: int = 2) -> None:
-    console.print(f"[red]error:[/red] {msg}", highlight=False, soft_wrap=True)
+    err_console.print(f"[red]error:[/red] {msg}", highlight=False, soft_wrap=True)
     raise typer.Exit(code)
 
 
 def guarded(fn):
-    """Turn our own error types into one line and exit code 2."""
+    """Turn our own error types (and OS errors such as a full disk) into one line and exit code 2."""
     import functools
-
-    from repro.learn.checkpoint import CheckpointError
 
     @functools.wraps(fn)
     def wrapper(*args, **kwargs):
         try:
             return fn(*args, **kwargs)
-        except (ConfigError, CheckpointError) as exc:
+        except ReproError as exc:
             fail(str(exc))
+        except OSError as exc:
+            where = f"{exc.filename}: " if getattr(exc, "filename", None) else ""
+            fail(f"{where}{exc.strerror or exc}")
     return wrapper
+
+
+def check_controller(name: str) -> None:
+    if name not in registry.evaluable():
+        fail(f"--controller: unknown controller {name!r}; choose one of {', '.join(registry.evaluable())}")
+
+
+def check_speed(v: float, option: str = "--max-speed") -> float:
+    lo, hi = SPEED_RANGE
+    if not math.isfinite(v) or not lo <= v <= hi:
+        fail(f"{option}: leader max speed must be a number in [{lo}, {hi}] m/s (got {v})")
+    return v
+
+
+def _pin_threads() -> None:
+    import torch
+    torch.set_num_threads(1)
 
 
 @world_app.command("info")
@@ -77,37 +106,68 @@ def world_info(config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Enviro
 
 @app.command("train")
 @guarded
-def train_cmd(algo: str = typer.Argument(..., help="rsac | sac | td3 | ddpg | sb3_sac"),
-              config: Optional[Path] = typer.Option(None, help="Training config; default configs/train/ALGO.yaml."),
+def train_cmd(name: str = typer.Argument(..., help=f"What to train: {TRAINABLE}."),
+              config: Optional[Path] = typer.Option(None, help="Training config; default: the registry's config of NAME."),
               env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
-              seed: int = typer.Option(0, help="Seed."),
-              out: Optional[Path] = typer.Option(None, help="Output folder; default runs/ALGO/seedN."),
+              seed: int = typer.Option(0, min=0, help="Seed (>= 0)."),
+              out: Optional[Path] = typer.Option(None, help="Output folder; default runs/NAME/seedN."),
               resume: bool = typer.Option(False, help="Continue a killed run from out/resume.pt."),
-              steps: Optional[int] = typer.Option(None, help="Override the env-step budget (smoke runs)."),
+              force: bool = typer.Option(False, help="Overwrite a run already in --out."),
+              steps: Optional[int] = typer.Option(None, min=1, help="Override the env-step budget (>= 1; smoke runs)."),
               progress: bool = typer.Option(True, help="Show a progress bar."),
               record: Optional[Path] = typer.Option(None, help="Also write the training curves to this .rrd.")):
     """Train a controller with motion-augmented episodes; writes weights, log and provenance."""
-    if algo not in ALGOS:
-        fail(f"unknown algorithm {algo!r}; choose one of {', '.join(ALGOS)}")
-    cfg = load_train_config(config or CONFIG_DIR / "train" / f"{algo}.yaml")
-    if cfg.algo != algo:
-        fail(f"{config}: algo: is {cfg.algo!r} but the command asked for {algo!r}")
+    from repro.config import parse_model
+    if name not in registry.trainable():
+        fail(f"unknown algorithm {name!r}; choose one of {', '.join(registry.trainable())}")
+    spec = registry.get(name)
+    path = config or (CONFIG_DIR.parent / spec.train_config)
+    cfg = load_train_config(path)
+    if cfg.algo != spec.algo:
+        fail(f"{path}: algo: is {cfg.algo!r} but {name} trains with {spec.algo!r}")
     if steps is not None:
-        cfg = cfg.model_copy(update={"total_steps": steps, "eval_every_steps": min(cfg.eval_every_steps, steps)})
+        cfg = parse_model(type(cfg), {**cfg.model_dump(), "total_steps": steps,
+                                      "eval_every_steps": min(cfg.eval_every_steps, steps)}, f"{path} (with --steps)")
     env_cfg = load_env_config(env_config)
-    out = out or Path("runs") / algo / f"seed{seed}"
+    out = out or Path("runs") / name / f"seed{seed}"
     command = "repro " + " ".join(shlex.quote(a) for a in sys.argv[1:])
-    if algo in ("rsac", "sac"):
+    if spec.kind == "policy":
         from repro.learn.train import train
-        res = train(cfg, env_cfg, seed, out, resume=resume, progress=progress, command=command)
+        res = train(cfg, env_cfg, seed, out, resume=resume, progress=progress, command=command, force=force)
     else:
         from repro.learn.sb3_baselines import train_sb3
+        from repro.learn.train import check_out_dir
+        check_out_dir(out, resume=False, force=force)
         res = train_sb3(cfg, env_cfg, seed, out, progress=progress, command=command)
     if record:
         from repro.viz.recording import write_training_recording
         write_training_recording(out / "log.jsonl", record)
-    console.print(f"trained {algo} seed {seed}: {res.env_steps} env steps in {res.wall_time_s/60:.1f} min; "
+    console.print(f"trained {name} seed {seed}: {res.env_steps} env steps in {res.wall_time_s/60:.1f} min; "
                   f"final eval {res.final_eval}; outputs in {out}")
+
+
+@app.command("check")
+@guarded
+def check_cmd(task: str = typer.Argument(..., help="pendulum-p (only cos, sin observed) | pendulum-v (only the velocity)."),
+              algo: str = typer.Option("rsac", help="rsac | rsac_critic_prev_action | sac, or a registry RSAC variant."),
+              seed: int = typer.Option(0, min=0, help="Seed (>= 0)."),
+              steps: Optional[int] = typer.Option(None, min=1, help="Env steps (default: the config's, 50k)."),
+              config: Path = typer.Option(CONFIG_DIR / "checks" / "pendulum.yaml", help="The check's learner config."),
+              eval_every: int = typer.Option(5000, min=1, help="Evaluate every N env steps."),
+              eval_episodes: int = typer.Option(10, min=1, help="Deterministic evaluation episodes."),
+              out: Path = typer.Option(Path("out/check"), help="Folder for summary.json and learning_curve.png."),
+              progress: bool = typer.Option(True, help="Show a progress bar.")):
+    """Learner check: the formation learner's code on Pendulum-v1 behind an observation mask (a standard POMDP)."""
+    from repro.learn.pomdp_check import ALGOS, TASKS, run_check
+    if task not in TASKS:
+        fail(f"unknown task {task!r}; choose one of {', '.join(TASKS)}")
+    if algo not in ALGOS:
+        fail(f"--algo: unknown {algo!r}; choose one of {', '.join(ALGOS)}")
+    s = run_check(task, algo, load_train_config(config), seed, out, steps, eval_every, eval_episodes, progress)
+    from repro.viz.figures import learning_curve
+    learning_curve(s, Path(out) / "learning_curve.png")
+    console.print(f"{task} {algo} seed {seed}: final eval return {s['final_eval_return']:.0f} after {s['env_steps']} steps "
+                  f"(bar >= -300; random ~ -1,200); {out}/summary.json, learning_curve.png")
 
 
 def _print_summary(summary: dict, title: str) -> None:
@@ -121,36 +181,80 @@ def _print_summary(summary: dict, title: str) -> None:
     console.print(t)
 
 
+def _eval_progress(total: int, label: str):
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+    return Progress(TextColumn(f"[bold]{label}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                    TextColumn("ETA"), TimeRemainingColumn(), console=err_console, transient=True)
+
+
+def _write_eval(out: Path, summary: dict, traces, timing: dict) -> None:
+    from repro.experiments.summary import write_outputs
+    write_outputs(out, summary, traces, timing, timing_in_summary=True)
+
+
 @eval_app.command("v-shape")
 @guarded
-def eval_v_shape(controller: str = typer.Option("rsac", help="rsac | sac | pid"),
+def eval_v_shape(controller: str = typer.Option("rsac", help=EVALUABLE),
                  record: Optional[Path] = typer.Option(None, help="Write a Rerun recording (.rrd) here."),
-                 seed: int = typer.Option(0, help="Seed (sensor noise)."),
+                 seed: int = typer.Option(0, min=0, help="Seed (sensor noise, >= 0)."),
                  out: Path = typer.Option(Path("out/v_shape"), help="Folder for summary.json and steps.csv."),
                  formation: Path = typer.Option(CONFIG_DIR / "formations" / "v_shape.yaml", help="Formation config."),
+                 leader: Optional[Path] = typer.Option(None, help="Leader path CSV (t,x,y[,yaw]) instead of the formation's."),
                  env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
                  checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
                  spawn: bool = typer.Option(False, help="Also open the Rerun viewer (needs a display).")):
     """Fig. 7: five robots form a V; each follower sees only its own leader."""
     from repro.config import load_formation_config
-    from repro.experiments.summary import write_outputs
     from repro.experiments.v_shape import run_v_shape
-    _check_controller(controller)
+    from repro.io import folder_lock
+    check_controller(controller)
     env_cfg = load_env_config(env_config)
-    trace, summary = run_v_shape(controller, env_cfg, load_formation_config(formation), seed, checkpoint, source=str(formation))
-    write_outputs(out, summary, [trace])
-    _print_summary(summary, f"V shape - {controller}")
-    if record:
-        _record(trace, record, env_cfg, spawn)
+    form = load_formation_config(formation)
+    motion = None
+    if leader is not None:
+        from repro.sim.leader import load_waypoints_csv
+        motion = load_waypoints_csv(leader)
+    with folder_lock(out, "evaluation"):
+        trace, summary, timing = run_v_shape(controller, env_cfg, form, seed, checkpoint, source=str(formation), leader_motion=motion)
+        _write_eval(out, summary, [trace], timing)
+        if record:
+            _record(trace, record, env_cfg, spawn)
+    _print_summary({**summary, **timing}, f"V shape - {controller}")
+    console.print(f"outputs in {out}")
+
+
+def _random_motion(controller, max_speed, episodes, seed, record, record_dir, out, env_config, checkpoint, spawn,
+                   leader_motion=None, title="random motion"):
+    check_controller(controller)
+    check_speed(max_speed)
+    from repro.experiments.random_motion import run_random_motion
+    from repro.io import folder_lock
+    env_cfg = load_env_config(env_config)
+    if leader_motion is not None:  # the episode lasts as long as the path (plus 1 s to settle)
+        env_cfg = env_cfg.model_copy(update={"task": env_cfg.task.model_copy(
+            update={"episode_s": float(leader_motion.t[-1]) + 1.0})})
+    with folder_lock(out, "evaluation"):
+        with _eval_progress(episodes, f"{controller} episodes") as bar:
+            task = bar.add_task("episodes", total=episodes)
+            traces, summary, timing = run_random_motion(controller, max_speed, episodes, seed, env_cfg, checkpoint,
+                                                        progress=lambda: bar.advance(task), leader_motion=leader_motion)
+        _write_eval(out, summary, traces, timing)
+        extra = {"max_speed": max_speed}
+        if record:
+            _record(traces[0], record, env_cfg, spawn, extra)
+        if record_dir:
+            for tr in traces:
+                _record(tr, Path(record_dir) / f"{controller}_v{max_speed:.1f}_seed{tr.seed}.rrd", env_cfg, False, extra)
+    _print_summary({**summary, **timing}, f"{title} - {controller}")
     console.print(f"outputs in {out}")
 
 
 @eval_app.command("random-motion")
 @guarded
-def eval_random_motion(controller: str = typer.Option("rsac", help="rsac | sac | pid"),
-                       max_speed: float = typer.Option(1.0, min=0.05, max=3.0, help="Leader max speed [m/s] (Fig. 8: 0.4 ... 1.5)."),
+def eval_random_motion(controller: str = typer.Option("rsac", help=EVALUABLE),
+                       max_speed: float = typer.Option(1.0, help="Leader max speed [m/s], 0.05-3 (Fig. 8: 0.4 ... 1.5)."),
                        episodes: int = typer.Option(10, min=1, help="Episodes, on seeds seed, seed+1, ..."),
-                       seed: int = typer.Option(0, help="First seed."),
+                       seed: int = typer.Option(0, min=0, help="First seed (>= 0)."),
                        record: Optional[Path] = typer.Option(None, help="Recording of the first episode (.rrd)."),
                        record_dir: Optional[Path] = typer.Option(None, help="One recording per episode in this folder."),
                        out: Path = typer.Option(Path("out/random_motion"), help="Folder for summary.json and steps.csv."),
@@ -158,19 +262,26 @@ def eval_random_motion(controller: str = typer.Option("rsac", help="rsac | sac |
                        checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
                        spawn: bool = typer.Option(False, help="Also open the Rerun viewer (needs a display).")):
     """Fig. 8/9: two robots, the leader in random motion at a given max speed."""
-    from repro.experiments.random_motion import run_random_motion
-    from repro.experiments.summary import write_outputs
-    _check_controller(controller)
-    env_cfg = load_env_config(env_config)
-    traces, summary = run_random_motion(controller, max_speed, episodes, seed, env_cfg, checkpoint)
-    write_outputs(out, summary, traces)
-    _print_summary(summary, f"random motion - {controller} at {max_speed} m/s")
-    if record:
-        _record(traces[0], record, env_cfg, spawn, {"max_speed": max_speed})
-    if record_dir:
-        for tr in traces:
-            _record(tr, Path(record_dir) / f"{controller}_v{max_speed:.1f}_seed{tr.seed}.rrd", env_cfg, False, {"max_speed": max_speed})
-    console.print(f"outputs in {out}")
+    _random_motion(controller, max_speed, episodes, seed, record, record_dir, out, env_config, checkpoint, spawn)
+
+
+@eval_app.command("path")
+@guarded
+def eval_path(leader: Path = typer.Option(..., help="Leader path: CSV with header t,x,y[,yaw] (s, m, m, rad)."),
+              controller: str = typer.Option("rsac", help=EVALUABLE),
+              episodes: int = typer.Option(1, min=1, help="Episodes (the seeds change the follower's start and the noise)."),
+              seed: int = typer.Option(0, min=0, help="First seed (>= 0)."),
+              record: Optional[Path] = typer.Option(None, help="Recording of the first episode (.rrd)."),
+              out: Path = typer.Option(Path("out/path"), help="Folder for summary.json and steps.csv."),
+              env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
+              checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
+              spawn: bool = typer.Option(False, help="Also open the Rerun viewer (needs a display).")):
+    """Two robots, the leader following YOUR path (a path tracker drives it along the waypoints)."""
+    from repro.sim.leader import load_waypoints_csv
+    motion = load_waypoints_csv(leader)
+    speed = min(max(motion.speed_limit, SPEED_RANGE[0]), SPEED_RANGE[1])
+    _random_motion(controller, speed, episodes, seed, record, None, out, env_config, checkpoint, spawn,
+                   leader_motion=motion, title=f"path {leader.name}")
 
 
 @eval_app.command("ablations")
@@ -178,14 +289,14 @@ def eval_random_motion(controller: str = typer.Option("rsac", help="rsac | sac |
 def eval_ablations(only: Optional[str] = typer.Option(None, help="Comma-separated variant names (default: all with weights)."),
                    out: Path = typer.Option(Path("results/ablations"), help="Folder; one sub-folder per variant."),
                    episodes: int = typer.Option(10, min=1, help="Episodes per variant, on seeds 0, 1, ...")):
-    """The measured variants of RESULTS.md on the Fig. 8 protocol (repro/experiments/ablations.py)."""
-    from repro.experiments.ablations import VARIANTS, available, run_variant
-    names = {v.name for v in VARIANTS}
+    """The measured variants of RESULTS.md on the Fig. 8 protocol (configs/ablations/variants.yaml)."""
+    from repro.experiments.ablations import available, run_variant, variants
+    names = {v.name for v in variants()}
     wanted = [n.strip() for n in only.split(",")] if only else None
     for n in wanted or []:
         if n not in names:
             fail(f"--only: unknown variant {n!r}; choose from {', '.join(sorted(names))}")
-    selected = [v for v in VARIANTS if wanted is None or v.name in wanted]
+    selected = [v for v in variants() if wanted is None or v.name in wanted]
     todo = available(selected)
     skipped = [v.name for v in selected if v not in todo]
     if skipped:
@@ -194,12 +305,6 @@ def eval_ablations(only: Optional[str] = typer.Option(None, help="Comma-separate
         s = run_variant(v, out, episodes)
         console.print(f"{v.name}: {s['distance_error_mean_m']:.3f} m, {s['angle_error_mean_deg']:.1f} deg, "
                       f"lost leader {s['lost_leader_episodes']}/{s['episodes']}")
-
-
-def _check_controller(name: str) -> None:
-    from repro.control.factory import CONTROLLERS
-    if name not in CONTROLLERS:
-        fail(f"--controller: unknown controller {name!r}; choose one of {', '.join(CONTROLLERS)}")
 
 
 def _record(trace, path: Path, env_cfg, spawn: bool, extra: dict | None = None) -> None:
@@ -216,9 +321,9 @@ def _record(trace, path: Path, env_cfg, spawn: bool, extra: dict | None = None) 
 def figure_cmd(which: str = typer.Argument(..., help="fig6 | fig7 | fig8 | fig9"),
                out: Path = typer.Option(Path("results"), help="Output folder."),
                episodes: int = typer.Option(10, min=1, help="Episodes per speed and controller (fig8/fig9)."),
-               seed: int = typer.Option(0, help="First seed (same for every controller)."),
+               seed: int = typer.Option(0, min=0, help="First seed (same for every controller, >= 0)."),
                speeds: Optional[str] = typer.Option(None, help="Comma-separated speeds (default 0.4,0.5,...,1.5)."),
-               workers: Optional[int] = typer.Option(None, help="Parallel worker processes (default: CPU count)."),
+               workers: Optional[int] = typer.Option(None, min=1, help="Parallel worker processes (default: CPU count)."),
                record: bool = typer.Option(True, help="Save Rerun recordings next to the figures."),
                force: bool = typer.Option(False, help="Re-run cached random-motion runs."),
                env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config.")):
@@ -234,6 +339,8 @@ def figure_cmd(which: str = typer.Argument(..., help="fig6 | fig7 | fig8 | fig9"
             sp = tuple(float(x) for x in speeds.split(",")) if speeds else paper.FIG8_SPEEDS
         except ValueError:
             fail(f"--speeds: expected comma-separated numbers, got {speeds!r}")
+        for v in sp:
+            check_speed(v, "--speeds")
         fn = paper.figure8 if which == "fig8" else paper.figure9
         png = fn(out, episodes=episodes, seed=seed, speeds=sp, env_path=env_config, workers=workers, record=record, force=force)
     else:
@@ -266,8 +373,6 @@ def record_training(log: Path = typer.Argument(..., help="A training log.jsonl."
                     output: Path = typer.Option(Path("training.rrd"), "-o", "--output", help=".rrd to write.")):
     """Training curves (return, losses, alpha, steps/s, evaluations) from a log.jsonl as a recording."""
     from repro.viz.recording import write_training_recording
-    if not log.is_file():
-        fail(f"{log}: training log not found")
     info = write_training_recording(log, output)
     console.print(f"recording {info['path']} ({info['episodes']} episodes, {info['bytes']/1e3:.0f} kB)")
 
@@ -279,23 +384,29 @@ def record_screenshot(path: Path = typer.Argument(..., help="A .rrd file."),
                       output: Path = typer.Option(Path("shot.png"), "-o", "--output", help="PNG to write."),
                       size: str = typer.Option("1600x900", help="Window size WxH.")):
     """Render a recording with the real Rerun viewer, headless, to a PNG."""
-    from repro.viz.screenshot import ViewerUnavailable, screenshot
-    if not path.is_file():
-        fail(f"{path}: recording not found")
-    try:
-        console.print(f"screenshot: {screenshot(path, output, time_s, size)}")
-    except ViewerUnavailable as exc:
-        fail(str(exc))
+    from repro.viz.inspect import check_recording
+    from repro.viz.screenshot import screenshot
+    if time_s is not None and not math.isfinite(time_s):
+        fail(f"--time: must be a finite number of seconds (got {time_s})")
+    if not output.parent.is_dir():
+        fail(f"{output}: -o: folder {output.parent} does not exist")
+    if output.suffix.lower() != ".png":
+        fail(f"{output}: -o: the screenshot is a PNG; name it *.png")
+    if not (len(size.split("x")) == 2 and all(p.isdigit() and 0 < int(p) <= 8192 for p in size.split("x"))):
+        fail(f"--size: expected WxH in pixels, e.g. 1600x900 (got {size!r})")
+    check_recording(path)
+    console.print(f"screenshot: {screenshot(path, output, time_s, size)}")
 
 
 @app.command("bench")
 @guarded
 def bench_cmd(out: Path = typer.Option(Path("results/bench.json"), help="Where to write the per-frame cost table."),
               episodes: int = typer.Option(3, min=1, help="Episodes per controller."),
-              max_speed: float = typer.Option(1.0, help="Leader max speed [m/s].")):
+              max_speed: float = typer.Option(1.0, help="Leader max speed [m/s], 0.05-3.")):
     """Per-frame cost (paper 4.2): controller latency p50/p99, peak memory, CPU, per controller."""
     from repro.experiments.cost import measure_costs
-    from repro.learn.checkpoint import write_json
+    from repro.io import write_json
+    check_speed(max_speed)
     res = measure_costs(load_env_config(), episodes, max_speed)
     write_json(res, out)
     t = Table(title="per-frame cost (observation in -> action out)")
@@ -320,9 +431,36 @@ def report_cmd(results: Path = typer.Option(Path("results"), help="Results folde
     console.print(f"results page: {page}; README results block updated")
 
 
-def main() -> None:  # pragma: no cover
-    app()
+def main() -> None:
+    """The console script: typer's app, with usage errors as one line (exit 2) instead of a panel."""
+    try:
+        import click
+        from click.exceptions import NoArgsIsHelpError  # click >= 8.2
+    except ImportError:  # typer >= 0.2x vendors click
+        from typer import _click as click
+        from typer._click.exceptions import NoArgsIsHelpError
+    try:
+        rv = app(standalone_mode=False)
+    except (typer.Exit, getattr(click.exceptions, "Exit", typer.Exit)) as exc:
+        sys.exit(exc.exit_code)
+    except NoArgsIsHelpError as exc:
+        console.print(exc.ctx.get_help() if exc.ctx else "see repro --help")
+        sys.exit(0)
+    except (typer.Abort, getattr(click.exceptions, "Abort", typer.Abort)):
+        err_console.print("aborted")
+        sys.exit(130)
+    except click.exceptions.UsageError as exc:
+        ctx = f" (see 'repro {' '.join(exc.ctx.command_path.split()[1:])} --help')".replace("  ", " ") if exc.ctx else ""
+        err_console.print(f"[red]error:[/red] {exc.format_message()}{ctx}", highlight=False, soft_wrap=True)
+        sys.exit(2)
+    except click.exceptions.ClickException as exc:
+        err_console.print(f"[red]error:[/red] {exc.format_message()}", highlight=False, soft_wrap=True)
+        sys.exit(exc.exit_code)
+    except KeyboardInterrupt:
+        err_console.print("interrupted")
+        sys.exit(130)
+    sys.exit(rv if isinstance(rv, int) else 0)
 
 
 if __name__ == "__main__":  # pragma: no cover
-    app()
+    main()

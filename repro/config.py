@@ -13,12 +13,10 @@ from typing import Any, Literal, TypeVar
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
-REPO_ROOT = Path(__file__).resolve().parent.parent
+from repro.io import REPO_ROOT, ConfigError
+
 CONFIG_DIR = REPO_ROOT / "configs"
-
-
-class ConfigError(ValueError):
-    """A configuration file is missing, unreadable or holds an invalid value."""
+__all__ = ["ConfigError", "REPO_ROOT", "CONFIG_DIR"]
 
 
 class _Model(BaseModel):
@@ -188,10 +186,25 @@ class TrainConfig(_Model):
     prev_action: bool = False  # the actor (the deployed controller) also reads its previous action
     critic_prev_action: bool = False  # the critic (training only) reads the previous action
     obs_scale: float = Field(1.0, gt=0, le=1000)
+    target_entropy: float | None = Field(None, ge=-100, le=100)  # None: -act_dim (Haarnoja 2018b)
     eval_every_steps: int = Field(5000, ge=1)
     eval_episodes: int = Field(5, ge=1)
     eval_max_speed: float = Field(1.0, gt=0, le=10)
     torch_threads: int = Field(1, ge=1, le=64)
+
+
+class PIDAxisGains(_Model):
+    kp: float = Field(ge=0, le=1000)
+    ki: float = Field(ge=0, le=1000)
+    kd: float = Field(ge=0, le=1000)
+
+
+class PIDConfig(_Model):
+    """PID gains per axis (x, y: m/s per m; z: rad/s per rad)."""
+
+    x: PIDAxisGains
+    y: PIDAxisGains
+    z: PIDAxisGains
 
 
 M = TypeVar("M", bound=BaseModel)
@@ -210,9 +223,17 @@ def read_yaml(path: str | Path) -> dict[str, Any]:
     if not path.is_file():
         raise ConfigError(f"{path}: file not found")
     try:
-        data = yaml.safe_load(path.read_text()) or {}
+        text = path.read_bytes().decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ConfigError(f"{path}: not UTF-8 text (byte {exc.start}); save the file as UTF-8") from None
+    except OSError as exc:
+        raise ConfigError(f"{path}: cannot be read ({exc.strerror or exc})") from None
+    try:
+        data = yaml.safe_load(text)
     except yaml.YAMLError as exc:
         raise ConfigError(f"{path}: not valid YAML ({str(exc).splitlines()[0]})") from None
+    if data is None:
+        raise ConfigError(f"{path}: the file is empty; write the fields you want (see configs/ for examples)")
     if not isinstance(data, dict):
         raise ConfigError(f"{path}: expected a mapping at the top level")
     return data
@@ -242,6 +263,10 @@ def load_formation_config(path: str | Path) -> FormationConfig:
 
 def load_train_config(path: str | Path) -> TrainConfig:
     return parse_model(TrainConfig, read_yaml(path), path)
+
+
+def load_pid_config(path: str | Path) -> PIDConfig:
+    return parse_model(PIDConfig, read_yaml(path), path)
 
 
 def resolve_repo_path(p: str) -> Path:

@@ -14,22 +14,23 @@ from repro.experiments.v_shape import first_time, run_v_shape
 
 SHORT = EnvConfig(task=TaskConfig(episode_s=2.0))
 SUMMARY_KEYS = {"controller", "experiment", "episodes", "seeds", "distance_error_mean_m", "distance_error_std_m",
-                "angle_error_mean_deg", "angle_error_std_deg", "latency_p50_us", "latency_p99_us", "peak_rss_mb",
-                "config", "commit"}
+                "angle_error_mean_deg", "angle_error_std_deg", "config"}
+TIMING_KEYS = {"latency_p50_us", "latency_p99_us", "peak_rss_mb", "cpu_percent", "commit", "torch_threads"}
 
 
 @pytest.mark.parametrize("controller", ["rsac", "sac", "pid"])
 def test_random_motion_every_controller(controller):
-    traces, s = run_random_motion(controller, 0.8, 2, 0, SHORT)
+    traces, s, tm = run_random_motion(controller, 0.8, 2, 0, SHORT)
     assert SUMMARY_KEYS | {"max_speed"} <= set(s)
+    assert not (TIMING_KEYS & set(s)) and TIMING_KEYS <= set(tm)  # machine-specific numbers live apart
     assert s["seeds"] == [0, 1] and s["episodes"] == 2 and s["max_speed"] == 0.8
     assert all(len(t.times) == 21 for t in traces)  # whole episodes, no early termination
-    assert np.isfinite(s["distance_error_mean_m"]) and s["latency_p50_us"] > 0
+    assert np.isfinite(s["distance_error_mean_m"]) and tm["latency_p50_us"] > 0
 
 
 def test_every_controller_sees_the_same_episodes():
-    a, _ = run_random_motion("pid", 1.0, 2, 5, SHORT)
-    b, _ = run_random_motion("rsac", 1.0, 2, 5, SHORT)
+    a, _, _ = run_random_motion("pid", 1.0, 2, 5, SHORT)
+    b, _, _ = run_random_motion("rsac", 1.0, 2, 5, SHORT)
     for x, y in zip(a, b):
         assert x.meta["leader_mode"] == y.meta["leader_mode"]
         assert np.array_equal(x.poses[0], y.poses[0])  # same start poses
@@ -38,7 +39,7 @@ def test_every_controller_sees_the_same_episodes():
 
 def test_v_shape_every_follower_tracks_its_own_leader():
     f = load_formation_config("configs/formations/v_shape.yaml")
-    trace, s = run_v_shape("pid", SHORT, FormationConfig(**{**f.model_dump(), "duration_s": 2.0}))
+    trace, s, _ = run_v_shape("pid", SHORT, FormationConfig(**{**f.model_dump(), "duration_s": 2.0}))
     assert trace.leader_of == {"R2": "R1", "R3": "R1", "R4": "R2", "R5": "R3"}
     assert set(s["per_follower"]) == {"R2", "R3", "R4", "R5"} and SUMMARY_KEYS <= set(s)
     assert trace.poses.shape == (21, 5, 3)
@@ -135,7 +136,8 @@ def test_figure7_every_controller(tmp_path):
 
 def test_ablation_registry_points_at_real_configs_and_runs(tmp_path):
     from repro.config import REPO_ROOT
-    from repro.experiments.ablations import VARIANTS, available
+    from repro.experiments.ablations import available, variants
+    VARIANTS = variants()
     assert len({v.name for v in VARIANTS}) == len(VARIANTS)
     for v in VARIANTS:
         assert (REPO_ROOT / v.env_config).is_file(), v.env_config

@@ -96,7 +96,7 @@ def test_our_sac_solves_pendulum():
 def test_shipped_weights_reproduce_their_recorded_evaluation(algo):
     """policy_best.pt re-run on the training-time evaluation gives the numbers its policy.json records."""
     from repro.config import REPO_ROOT
-    from repro.control.policy import load_policy
+    from repro.learn.policy import load_policy
 
     folder = REPO_ROOT / "checkpoints" / algo / "seed0"
     meta = json.loads((folder / "policy.json").read_text())

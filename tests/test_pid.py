@@ -1,6 +1,7 @@
 import numpy as np
 
 from repro.config import EnvConfig
+from repro.control.factory import pid_gains
 from repro.control.pid import PIDController
 from repro.envs import task as T
 from repro.sim import kinematics as K
@@ -10,7 +11,7 @@ CFG = EnvConfig()
 
 def test_step_response_on_kinematic_model_settles():
     """Static leader, follower 1 m off its slot: closed-form kinematics under the paper's gains."""
-    pid = PIDController(CFG.robot, CFG.task, 0.1)
+    pid = PIDController(CFG.robot, CFG.task, 0.1, pid_gains("pid"))
     desired = np.array([2.0, 0.0, 0.0])
     leader = np.array([0.0, 0.0, 0.0])
     follower = np.array([-3.0, 0.5, 0.3])
@@ -23,7 +24,7 @@ def test_step_response_on_kinematic_model_settles():
 
 
 def test_output_limits_and_antiwindup():
-    pid = PIDController(CFG.robot, CFG.task, 0.1)
+    pid = PIDController(CFG.robot, CFG.task, 0.1, pid_gains("pid"))
     big = np.array([10.0, -10.0, 3.0])
     for _ in range(100):
         v = pid.velocity(big)
@@ -36,6 +37,6 @@ def test_output_limits_and_antiwindup():
 
 
 def test_paper_gains_small_error_is_linear():
-    pid = PIDController(CFG.robot, CFG.task, 0.1)
+    pid = PIDController(CFG.robot, CFG.task, 0.1, pid_gains("pid"))
     v = pid.velocity(np.array([0.1, 0.0, 0.0]))
     assert np.isclose(v[0], 0.7 * 0.1 + 0.07 * 0.1 * 0.1)

@@ -20,11 +20,11 @@ SHORT = EnvConfig(task=TaskConfig(episode_s=3.0))
 def v_trace():
     f = load_formation_config("configs/formations/v_shape.yaml")
     f = FormationConfig(**{**f.model_dump(), "duration_s": 3.0})
-    return run_v_shape("pid", SHORT, f)
+    return run_v_shape("pid", SHORT, f)[:2]
 
 
 def test_random_motion_recording_contents(tmp_path):
-    traces, summary = run_random_motion("pid", 1.0, 1, 0, SHORT)
+    traces, summary, _ = run_random_motion("pid", 1.0, 1, 0, SHORT)
     t = traces[0]
     path = write_recording(t, tmp_path / "rm.rrd", SHORT)["path"]
     info = inspect_recording(path)
@@ -67,7 +67,7 @@ def test_same_seed_recordings_compare_equal(tmp_path, v_trace):
     trace, _ = v_trace
     a = write_recording(trace, tmp_path / "a.rrd", SHORT)["path"]
     f = load_formation_config("configs/formations/v_shape.yaml")
-    again, _ = run_v_shape("pid", SHORT, FormationConfig(**{**f.model_dump(), "duration_s": 3.0}))
+    again, _, _ = run_v_shape("pid", SHORT, FormationConfig(**{**f.model_dump(), "duration_s": 3.0}))
     again.latency_ns = trace.latency_ns  # wall-clock latency is the one thing a seed cannot fix
     b = write_recording(again, tmp_path / "b.rrd", SHORT)["path"]
     r = subprocess.run([RERUN, "rrd", "compare", "--unordered", a, b], capture_output=True, text=True, timeout=120)
@@ -75,9 +75,9 @@ def test_same_seed_recordings_compare_equal(tmp_path, v_trace):
 
 
 def test_recording_does_not_change_the_rollout(tmp_path):
-    (t1,), _ = run_random_motion("pid", 1.2, 1, 3, SHORT)
+    (t1,), _, _ = run_random_motion("pid", 1.2, 1, 3, SHORT)
     write_recording(t1, tmp_path / "x.rrd", SHORT)
-    (t2,), _ = run_random_motion("pid", 1.2, 1, 3, SHORT)
+    (t2,), _, _ = run_random_motion("pid", 1.2, 1, 3, SHORT)
     assert np.array_equal(t1.poses, t2.poses) and np.array_equal(t1.distance_error["follower"], t2.distance_error["follower"])
 
 

@@ -86,7 +86,7 @@ def test_mlp_and_rsac_share_the_update():
 
 
 def test_save_load_round_trip_identical_actions(tmp_path):
-    from repro.control.policy import load_policy
+    from repro.learn.policy import load_policy
     a = agent(obs_scale=10.0)
     a.update(_batch())
     save_tensors({"actor": a.actor.state_dict()}, tmp_path / "policy_best.pt")

@@ -1,44 +1,56 @@
-"""Build any of the paper's controllers by name, wrapped in the same safety layer."""
+"""Build any registered controller by name (``repro.registry``), wrapped in the same safety layer."""
 from __future__ import annotations
 
+import hashlib
 from pathlib import Path
 
-from repro.config import REPO_ROOT, EnvConfig
+from repro import registry
+from repro.config import REPO_ROOT, EnvConfig, load_pid_config
 from repro.control.base import SafeController
 from repro.control.pid import PIDController, PIDGains
 from repro.envs import task as T
+from repro.io import ReproError
 
-TRAINED = ("rsac", "sac", "rsac_prev_action")  # rsac_prev_action: RSAC variant that also sees its previous action
-CONTROLLERS = TRAINED + ("pid", "pid_tuned")
-# A reference, not a paper controller: the same PID with gains re-tuned by hand on this robot
-# (kp 2, ki 1 on every axis). It shows what a simple feedback law reaches on this task.
-TUNED_GAINS = {"x": PIDGains(2.0, 1.0, 0.01), "y": PIDGains(2.0, 1.0, 0.01), "z": PIDGains(2.0, 1.0, 0.01)}
-DEFAULT_CHECKPOINTS = REPO_ROOT / "checkpoints"
+
+def pid_gains(name: str) -> dict[str, PIDGains]:
+    cfg = load_pid_config(REPO_ROOT / registry.get(name).pid_config)
+    return {ax: PIDGains(g.kp, g.ki, g.kd) for ax, g in (("x", cfg.x), ("y", cfg.y), ("z", cfg.z))}
 
 
 def checkpoint_sha1(name: str, checkpoint: Path | None = None) -> str | None:
     """SHA-1 of the weights a trained controller would load (None for PID): keys result caches."""
-    if name not in TRAINED:
+    spec = registry.get(name)
+    if spec.kind != "policy":
         return None
-    import hashlib
-    path = Path(checkpoint or DEFAULT_CHECKPOINTS / name / "seed0") / "policy_best.pt"
+    path = Path(checkpoint or spec.checkpoint()) / "policy_best.pt"
     return hashlib.sha1(path.read_bytes()).hexdigest() if path.is_file() else None
 
 
-def make_controller(name: str, env_cfg: EnvConfig, checkpoint: Path | None = None) -> SafeController:
-    """``pid`` with the paper's gains, or a trained ``rsac`` / ``sac`` policy.
+def trained_obs_bound(env_cfg: EnvConfig) -> float:
+    """|s| <= 0.5: Eq. (9) at the termination bounds (error = bound, range = 2 bound), where training stops."""
+    return float(max(T.bounds(env_cfg.task) / (2.0 * T.bounds(env_cfg.task))))
 
-    Trained policies see observations clipped to the bounds they were trained in (|s| <= 0.5,
-    i.e. the termination bounds of Eq. 9); the PID reads the error unclipped.
-    """
+
+def make_controller(name: str, env_cfg: EnvConfig, checkpoint: Path | None = None) -> SafeController:
+    """A PID (gains from its config) or a trained policy (weights from ``checkpoint`` or the shipped seed 0).
+
+    Trained policies see observations clipped to the bounds they were trained in
+    (:func:`trained_obs_bound`); the PID reads the error unclipped."""
+    spec = registry.get(name)
     stop = T.normalize_action([0.0, 0.0, 0.0], env_cfg.robot)
-    if name in ("pid", "pid_tuned"):
-        pid = PIDController(env_cfg.robot, env_cfg.task, env_cfg.world.control_dt, TUNED_GAINS if name == "pid_tuned" else None)
+    if spec.kind == "pid":
+        if checkpoint is not None:
+            raise ReproError(f"--checkpoint: {name} is a PID and loads no weights (got {checkpoint})")
+        pid = PIDController(env_cfg.robot, env_cfg.task, env_cfg.world.control_dt, pid_gains(name))
         pid.name = name
         return SafeController(pid, stop)
-    if name in TRAINED:
-        from repro.control.policy import load_policy
-        policy = load_policy(checkpoint or DEFAULT_CHECKPOINTS / name / "seed0")
+    if spec.kind == "policy":
+        import torch
+
+        from repro.learn.policy import load_policy
+        torch.set_num_threads(1)  # per-frame cost is measured (and best) on one pinned thread everywhere
+        policy = load_policy(checkpoint or spec.checkpoint())
         policy.name = name
-        return SafeController(policy, stop, obs_bound=0.5)
-    raise ValueError(f"unknown controller {name!r}; choose one of {', '.join(CONTROLLERS)}")
+        return SafeController(policy, stop, obs_bound=trained_obs_bound(env_cfg))
+    raise ReproError(f"--controller: {name} is trained by stable-baselines3 and shown in Fig. 6 only; "
+                     f"choose one of {', '.join(registry.evaluable())}")

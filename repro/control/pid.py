@@ -23,15 +23,13 @@ class PIDGains:
     kd: float
 
 
-PAPER_GAINS = {"x": PIDGains(0.7, 0.07, 0.01), "y": PIDGains(0.7, 0.07, 0.01), "z": PIDGains(0.6, 0.04, 0.01)}
-
-
 class PIDController:
     name = "pid"
 
-    def __init__(self, robot: RobotConfig, task: TaskConfig, dt: float, gains: dict[str, PIDGains] | None = None):
+    def __init__(self, robot: RobotConfig, task: TaskConfig, dt: float, gains: dict[str, PIDGains]):
+        """``gains``: per axis "x", "y", "z" (``configs/pid/*.yaml`` via ``repro.control.factory.pid_gains``)."""
         self.robot, self.task, self.dt = robot, task, dt
-        g = gains or PAPER_GAINS
+        g = gains
         self.kp = np.array([g["x"].kp, g["y"].kp, g["z"].kp])
         self.ki = np.array([g["x"].ki, g["y"].ki, g["z"].ki])
         self.kd = np.array([g["x"].kd, g["y"].kd, g["z"].kd])

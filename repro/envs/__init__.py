@@ -1,5 +1,4 @@
-"""Gymnasium environments. Importing this package registers ``repro/LeaderFollower-v0``."""
-import gymnasium as gym
+"""Gymnasium environments over one simulation core (``repro.envs.core``).
 
-if "repro/LeaderFollower-v0" not in gym.registry:
-    gym.register(id="repro/LeaderFollower-v0", entry_point="repro.envs.leader_follower:LeaderFollowerEnv")
+``repro/LeaderFollower-v0`` is registered by ``import repro`` (this package's parent)."""
+import repro  # noqa: F401  (registers the environment)

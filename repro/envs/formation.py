@@ -1,20 +1,25 @@
-"""N robots on a leader->follower tree (Fig. 7): each follower observes only its own leader.
+"""N robots on a leader->follower tree (Fig. 7), and K independent pairs for vectorised training.
 
-The runner owns one SAPIEN world with every robot; per edge it keeps the desired relative
-pose and a sensor, and computes the same Eq. (9) observation as ``LeaderFollowerEnv``.
-The graph is validated up front: unknown robots, a follower with two leaders, a cycle, or
-anything other than exactly one root are rejected with a clear ``ConfigError``.
+Both are faces over :class:`~repro.envs.core.FormationCore`, the same core as
+``LeaderFollowerEnv``: each follower observes only its own leader, through the same Eq. (9).
+
+- :class:`FormationEnv` -- a tree from a formation config. Observations and actions are
+  (F, 3) arrays, one row per follower in ``follower_names`` order. The graph is validated up
+  front: unknown robots, a follower with two leaders, a cycle, or anything other than exactly
+  one root are rejected with a clear ``ConfigError``.
+- :class:`VecLeaderFollowerEnv` -- K leader-follower pairs in one scene, each its own collision
+  group, each with its own random episode (the paper's augmentation), reset on its own when it ends.
 """
 from __future__ import annotations
 
+import gymnasium as gym
 import numpy as np
 
 from repro.config import ConfigError, EnvConfig, FormationConfig
 from repro.envs import task as T
-from repro.sim.kinematics import relative_pose
+from repro.envs.core import FormationCore
+from repro.envs.leader_follower import as_leader_path, draw_pair_episode, follower_start
 from repro.sim.leader import scripted_leader_motion
-from repro.sim.sensing import RelativePoseSensor
-from repro.sim.world import World
 
 
 def validate_tree(cfg: FormationConfig, source: str = "formation") -> str:
@@ -47,48 +52,99 @@ def validate_tree(cfg: FormationConfig, source: str = "formation") -> str:
     return roots[0]
 
 
-class FormationRunner:
-    """Steps a whole formation; controllers are supplied per follower by the caller."""
+class FormationEnv(gym.Env):
+    """A whole formation: (F, 3) observations in, (F, 3) actions out, one row per follower."""
 
-    def __init__(self, env_cfg: EnvConfig, formation: FormationConfig, source: str = "formation"):
+    metadata = {"render_modes": []}
+
+    def __init__(self, env_cfg: EnvConfig, formation: FormationConfig, source: str = "formation", leader_motion=None):
         self.cfg, self.formation = env_cfg, formation
         self.root = validate_tree(formation, source)
-        self.names = list(formation.robots)
-        self.index = {n: i for i, n in enumerate(self.names)}
-        self.edges = list(formation.edges)
-        self.followers = [e.follower for e in self.edges]
-        self.desired = {e.follower: T.desired_relative_pose(e.distance, e.bearing_deg, e.heading_deg) for e in self.edges}
-        self.world = World(env_cfg, self.names)
-        self.sensors = {e.follower: RelativePoseSensor(env_cfg.sensing, env_cfg.world.control_dt) for e in self.edges}
-        self.motion = scripted_leader_motion(formation.leader_path)
+        self.robot_names = list(formation.robots)
+        self.leader_of = {e.follower: e.leader for e in formation.edges}
+        self.core = FormationCore(env_cfg, self.robot_names, self.leader_of)
+        self.follower_names = self.core.follower_names
+        by_follower = {e.follower: e for e in formation.edges}
+        self.edge_desired = np.array([T.desired_relative_pose(by_follower[f].distance, by_follower[f].bearing_deg,
+                                                              by_follower[f].heading_deg) for f in self.follower_names])
+        self.fixed_motion = as_leader_path(leader_motion) if leader_motion is not None else scripted_leader_motion(formation.leader_path)
+        n = len(self.follower_names)
+        self.observation_space = gym.spaces.Box(-1.0, 1.0, (n, 3), np.float32)
+        self.action_space = gym.spaces.Box(-1.0, 1.0, (n, 3), np.float32)
         self.max_steps = int(round(formation.duration_s * env_cfg.world.control_hz))
-        self.rng = np.random.default_rng(0)
+        self.steps = 0
 
-    def relative(self, poses: np.ndarray) -> dict[str, np.ndarray]:
-        return {e.follower: relative_pose(poses[self.index[e.leader]], poses[self.index[e.follower]]) for e in self.edges}
+    @property
+    def world(self):
+        return self.core.world
 
-    def reset(self, seed: int = 0) -> dict[str, np.ndarray]:
-        self.rng = np.random.default_rng(seed)
-        poses = np.array([[p.x, p.y, np.deg2rad(p.theta_deg)] for p in (self.formation.initial_poses[n] for n in self.names)])
-        self.world.reset(poses)
-        rel = self.relative(poses)
-        return {f: T.normalized_state(self.sensors[f].reset(rel[f], self.rng), self.desired[f], self.cfg.task) for f in self.followers}
+    @property
+    def desired(self) -> dict[str, np.ndarray]:
+        return {f: self.core.desired[e].copy() for e, f in enumerate(self.follower_names)}
 
-    def step(self, actions: dict[str, np.ndarray]) -> tuple[dict[str, np.ndarray], dict]:
-        commands = {}
-        for f in self.followers:
-            commands[f] = self.world.set_command(self.index[f], T.denormalize_action(actions[f], self.cfg.robot))
-        self.world.set_command(self.index[self.root], self.motion.twist(self.world.time))
-        self.world.step()
-        poses = self.world.poses()
-        rel = self.relative(poses)
-        obs = {f: T.normalized_state(self.sensors[f].push(rel[f], self.rng), self.desired[f], self.cfg.task) for f in self.followers}
-        info = {
-            "poses": poses,
-            "relative_pose": rel,
-            "distance_error": {f: T.distance_error(rel[f], self.desired[f]) for f in self.followers},
-            "angle_error": {f: T.angle_error(rel[f], self.desired[f]) for f in self.followers},
-            "follower_command": commands,
-            "time": self.world.time,
-        }
-        return obs, info
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        opts = options or {}
+        motion = as_leader_path(opts["leader_motion"]) if "leader_motion" in opts else self.fixed_motion
+        poses = np.array([[p.x, p.y, np.deg2rad(p.theta_deg)] for p in (self.formation.initial_poses[n] for n in self.robot_names)])
+        obs = self.core.reset(poses, self.edge_desired, [motion], self.np_random)
+        self.steps = 0
+        return obs, self._info(self.core.info())
+
+    def step(self, actions):
+        obs, reward, oob, info = self.core.step(actions)
+        self.steps += 1
+        terminated = bool(self.cfg.task.terminate_on_bounds and oob.any())
+        return obs, float(reward.mean()), terminated, self.steps >= self.max_steps, self._info(info, reward)
+
+    @staticmethod
+    def _info(info: dict, reward: np.ndarray | None = None) -> dict:
+        info = dict(info)
+        info["time"] = float(info["time"][0])
+        info["leader_mode"] = info["leader_mode"][0]
+        if reward is not None:
+            info["follower_reward"] = reward
+        return info
+
+
+class VecLeaderFollowerEnv:
+    """K leader-follower pairs stepping together in one SAPIEN scene (vectorised collection).
+
+    Pair k's episodes are the same random episodes a ``LeaderFollowerEnv`` draws for the same
+    seed; pairs never collide with each other. ``step`` takes (K, 3) actions and returns
+    (K, 3) observations, (K,) rewards, terminated and truncated flags. A pair that ends is *not*
+    reset automatically: call ``reset_pairs`` with its seed (so the caller decides the seeds).
+    """
+
+    def __init__(self, env_cfg: EnvConfig, num_pairs: int, max_speed: float | None = None):
+        self.cfg, self.num_pairs, self.max_speed = env_cfg, int(num_pairs), max_speed
+        names = [n for k in range(self.num_pairs) for n in (f"leader{k}", f"follower{k}")]
+        self.core = FormationCore(env_cfg, names, {f"follower{k}": f"leader{k}" for k in range(self.num_pairs)},
+                                  separate_trees=True)
+        self.max_steps = int(round(env_cfg.task.episode_s * env_cfg.world.control_hz))
+        self.steps = np.zeros(self.num_pairs, dtype=np.int64)
+        self.rngs = [np.random.default_rng(0) for _ in range(self.num_pairs)]
+        self.single_observation_space = gym.spaces.Box(-1.0, 1.0, (3,), np.float32)
+        self.single_action_space = gym.spaces.Box(-1.0, 1.0, (3,), np.float32)
+
+    def reset_pairs(self, pairs: list[int], seeds: list[int]) -> np.ndarray:
+        """Start new episodes for ``pairs`` (drawn exactly as LeaderFollowerEnv.reset(seed=...) draws them)."""
+        poses, desired, motions = [], [], []
+        for k, s in zip(pairs, seeds):
+            rng = self.rngs[k] = np.random.default_rng(s)
+            ep = draw_pair_episode(rng, self.cfg, self.max_speed)
+            poses += [ep["leader"], follower_start(ep["leader"], ep["desired"], ep["offset"])]
+            desired.append(ep["desired"])
+            motions.append(ep["motion"])
+            self.steps[k] = 0
+        order = np.argsort(pairs)
+        poses = np.array(poses).reshape(-1, 2, 3)[order].reshape(-1, 3)
+        return self.core.reset(poses, np.array(desired)[order], [motions[i] for i in order],
+                               [self.rngs[pairs[i]] for i in order], trees=sorted(pairs))
+
+    def step(self, actions: np.ndarray):
+        obs, reward, oob, info = self.core.step(actions)
+        self.steps += 1
+        terminated = oob & self.cfg.task.terminate_on_bounds
+        truncated = self.steps >= self.max_steps
+        return obs, reward, terminated, truncated, info

@@ -1,9 +1,17 @@
 """``repro/LeaderFollower-v0``: one leader, one follower, one edge of a formation.
 
+A thin Gymnasium face over :class:`~repro.envs.core.FormationCore` with two robots.
+
 Observation: Eq. (9) of the *measured* relative pose (noise + delay, ``repro.sim.sensing``).
 Action: Eq. (10), normalised follower body twist in [-1, 1]^3.
 Reward: Eq. (11)-(12) of the *true* relative pose. Termination: the true relative pose leaves
 its bounds (``task.terminate_on_bounds``); truncation: ``task.episode_s`` elapsed.
+
+The leader's motion is the paper's random augmentation by default. Give it any
+:class:`~repro.sim.leader.LeaderPath` (twist segments, a waypoint path, a callable) with the
+``leader_motion`` constructor argument or per episode with ``reset(options={"leader_motion": ...})``.
+Other ``reset`` options: ``leader_start`` (x, y, theta) and ``follower_offset`` (dx, dy, dtheta)
+from the slot, which replace the random draws.
 """
 from __future__ import annotations
 
@@ -12,10 +20,44 @@ import numpy as np
 
 from repro.config import EnvConfig
 from repro.envs import task as T
-from repro.sim.kinematics import relative_pose, slot_pose, wrap_scalar
-from repro.sim.leader import LeaderMotion, draw_leader_motion
-from repro.sim.sensing import RelativePoseSensor
-from repro.sim.world import World
+from repro.envs.core import FormationCore
+from repro.sim.kinematics import slot_pose, wrap_scalar
+from repro.sim.leader import CallableMotion, LeaderPath, draw_leader_motion
+
+LEADER, FOLLOWER = "leader", "follower"
+
+
+def as_leader_path(motion) -> LeaderPath:
+    """A LeaderPath as is; a plain callable ``t -> twist`` wrapped."""
+    if hasattr(motion, "twist") and hasattr(motion, "mode_at"):
+        return motion
+    if callable(motion):
+        return CallableMotion(motion)
+    raise TypeError(f"leader_motion must be a LeaderPath or a callable t -> (vx, vy, wz), got {type(motion).__name__}")
+
+
+def draw_pair_episode(rng: np.random.Generator, cfg: EnvConfig, max_speed: float | None = None,
+                      leader_mode: str | None = None, bearing_deg: float | None = None) -> dict:
+    """One random episode of a pair (paper 3.1): leader motion, desired slot, leader start, follower offset.
+
+    The draws happen in this fixed order whatever the caller overrides later, so a seed always
+    means the same episode."""
+    tk = cfg.task
+    motion = draw_leader_motion(rng, cfg.leader, tk.episode_s, max_speed, leader_mode)
+    bearing = bearing_deg if bearing_deg is not None else rng.uniform(tk.desired_bearing_deg.low, tk.desired_bearing_deg.high)
+    desired = T.desired_relative_pose(tk.desired_distance, bearing, tk.desired_heading_deg)
+    leader = np.array([0.0, 0.0, rng.uniform(-np.pi, np.pi)])
+    offset = np.array([*rng.uniform(-tk.init_offset_xy, tk.init_offset_xy, 2),
+                       rng.uniform(-tk.init_offset_theta, tk.init_offset_theta)])
+    return {"motion": motion, "desired": desired, "leader": leader, "offset": offset}
+
+
+def follower_start(leader: np.ndarray, desired: np.ndarray, offset: np.ndarray) -> np.ndarray:
+    """The follower's start pose: its slot behind ``leader`` moved by ``offset`` (dx, dy, dtheta)."""
+    follower = slot_pose(leader, desired)
+    follower[:2] += offset[:2]
+    follower[2] = wrap_scalar(follower[2] + offset[2])
+    return follower
 
 
 class LeaderFollowerEnv(gym.Env):
@@ -23,59 +65,65 @@ class LeaderFollowerEnv(gym.Env):
 
     def __init__(self, config: EnvConfig | None = None, max_speed: float | None = None,
                  leader_mode: str | None = None, desired_bearing_deg: float | None = None,
-                 render_mode: str | None = None):
+                 leader_motion=None, render_mode: str | None = None):
         self.cfg = config or EnvConfig()
         self.max_speed = max_speed
         self.leader_mode = leader_mode
         self.fixed_bearing = desired_bearing_deg
-        self.world = World(self.cfg, ["leader", "follower"])
-        self.sensor = RelativePoseSensor(self.cfg.sensing, self.cfg.world.control_dt)
+        self.fixed_motion = as_leader_path(leader_motion) if leader_motion is not None else None
+        self.core = FormationCore(self.cfg, [LEADER, FOLLOWER], {FOLLOWER: LEADER})
         self.observation_space = gym.spaces.Box(-1.0, 1.0, (3,), np.float32)
         self.action_space = gym.spaces.Box(-1.0, 1.0, (3,), np.float32)
         self.max_steps = int(round(self.cfg.task.episode_s * self.cfg.world.control_hz))
-        self.motion: LeaderMotion | None = None
-        self.desired = np.zeros(3)
+        self.robot_names = [LEADER, FOLLOWER]
+        self.leader_of = {FOLLOWER: LEADER}
+        self.follower_names = [FOLLOWER]
         self.steps = 0
+
+    @property
+    def motion(self) -> LeaderPath | None:
+        return self.core.motions[0]
+
+    @property
+    def desired(self) -> np.ndarray:
+        return self.core.desired[0].copy()
+
+    @property
+    def world(self):
+        return self.core.world
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
-        rng, tk = self.np_random, self.cfg.task
-        self.motion = draw_leader_motion(rng, self.cfg.leader, tk.episode_s, self.max_speed, self.leader_mode)
-        bearing = self.fixed_bearing if self.fixed_bearing is not None else rng.uniform(
-            tk.desired_bearing_deg.low, tk.desired_bearing_deg.high)
-        self.desired = T.desired_relative_pose(tk.desired_distance, bearing, tk.desired_heading_deg)
-        leader = np.array([0.0, 0.0, rng.uniform(-np.pi, np.pi)])
-        follower = slot_pose(leader, self.desired)
-        follower[:2] += rng.uniform(-tk.init_offset_xy, tk.init_offset_xy, 2)
-        follower[2] = wrap_scalar(follower[2] + rng.uniform(-tk.init_offset_theta, tk.init_offset_theta))
-        self.world.reset(np.stack([leader, follower]))
+        opts = options or {}
+        ep = draw_pair_episode(self.np_random, self.cfg, self.max_speed, self.leader_mode, self.fixed_bearing)
+        motion = opts.get("leader_motion", self.fixed_motion)
+        motion = as_leader_path(motion) if motion is not None else ep["motion"]
+        desired, leader = ep["desired"], ep["leader"]
+        if "leader_start" in opts:
+            leader = np.asarray(opts["leader_start"], float).copy()
+        elif getattr(motion, "start_pose", None) is not None:
+            leader = np.asarray(motion.start_pose, float).copy()
+        offset = np.asarray(opts.get("follower_offset", ep["offset"]), float)
+        follower = follower_start(leader, desired, offset)
+        obs = self.core.reset(np.stack([leader, follower]), desired[None], [motion], self.np_random)
         self.steps = 0
-        rel = relative_pose(leader, follower)
-        measured = self.sensor.reset(rel, rng)
-        return T.normalized_state(measured, self.desired, tk), self._info(rel, measured, np.zeros(3))
+        return obs[0], self._info(self.core.info(rel=self.core.reset_relative))
 
     def step(self, action):
-        tk = self.cfg.task
-        twist = self.world.set_command(1, T.denormalize_action(action, self.cfg.robot))
-        self.world.set_command(0, self.motion.twist(self.world.time))
-        self.world.step()
+        obs, reward, oob, info = self.core.step(np.asarray(action, float)[None])
         self.steps += 1
-        poses = self.world.poses()
-        rel = relative_pose(poses[0], poses[1])
-        measured = self.sensor.push(rel, self.np_random)
-        reward = T.formation_reward(rel, self.desired, tk)
-        terminated = tk.terminate_on_bounds and T.out_of_bounds(rel, self.desired, tk)
+        terminated = bool(self.cfg.task.terminate_on_bounds and oob[0])
         truncated = self.steps >= self.max_steps
-        return T.normalized_state(measured, self.desired, tk), reward, terminated, truncated, self._info(rel, measured, twist)
+        return obs[0], float(reward[0]), terminated, truncated, self._info(info)
 
-    def _info(self, rel, measured, twist) -> dict:
-        return {
-            "relative_pose": rel,
-            "measured_relative_pose": measured,
-            "desired_relative_pose": self.desired.copy(),
-            "distance_error": T.distance_error(rel, self.desired),
-            "angle_error": T.angle_error(rel, self.desired),
-            "leader_mode": self.motion.mode_at(self.world.time) if self.motion else "",
-            "follower_command": np.asarray(twist, float),
-            "time": self.world.time,
-        }
+    @staticmethod
+    def _info(core_info: dict) -> dict:
+        """The core's info for the one follower: per-follower arrays become the follower's values."""
+        info = dict(core_info)
+        for k in ("relative_pose", "measured_relative_pose", "desired_relative_pose", "follower_command"):
+            info[k] = core_info[k][0]
+        for k in ("distance_error", "angle_error"):
+            info[k] = float(core_info[k][0])
+        info["time"] = float(core_info["time"][0])
+        info["leader_mode"] = core_info["leader_mode"][0]
+        return info

@@ -19,14 +19,13 @@ def _one(args) -> dict:
     import torch
     torch.set_num_threads(1)
     from repro.experiments.random_motion import run_random_motion
-    from repro.experiments.summary import peak_rss_mb
+    from repro.experiments.summary import WARMUP_STEPS, latency_stats, peak_rss_mb
     env_cfg = EnvConfig.model_validate_json(env_cfg_json)
     c0, t0 = time.process_time(), time.perf_counter()
-    traces, summary = run_random_motion(name, max_speed, episodes, 1000, env_cfg)
+    traces, _, _ = run_random_motion(name, max_speed, episodes, 1000, env_cfg)
     cpu = 100.0 * (time.process_time() - c0) / (time.perf_counter() - t0)
-    lat = np.concatenate([t.latency_ns["follower"] for t in traces]) / 1e3
-    return {"latency_p50_us": float(np.percentile(lat, 50)), "latency_p99_us": float(np.percentile(lat, 99)),
-            "latency_mean_us": float(lat.mean()), "frames": int(len(lat)), "peak_rss_mb": peak_rss_mb(),
+    lat = np.concatenate([t.latency_ns["follower"][WARMUP_STEPS:] for t in traces]) / 1e3  # as the summaries measure it
+    return {**latency_stats(traces), "latency_mean_us": float(lat.mean()), "frames": int(len(lat)), "peak_rss_mb": peak_rss_mb(),
             "cpu_percent": cpu, "cpu_percent_note": "whole process (simulation + controller), one core = 100 %"}
 
 
@@ -45,7 +44,7 @@ def _recording_cost(env_cfg_json: str) -> dict:
     f = FormationConfig(**{**f.model_dump(), "duration_s": 60.0,
                            "leader_path": [*f.model_dump()["leader_path"], LeaderSegment(duration_s=45.0, vx=0.5).model_dump()]})
     t0 = time.perf_counter()
-    trace, _ = run_v_shape("pid", env_cfg, f)
+    trace, _, _ = run_v_shape("pid", env_cfg, f)
     rollout_s = time.perf_counter() - t0
     with tempfile.TemporaryDirectory() as d:
         info = write_recording(trace, Path(d) / "v60.rrd", env_cfg)

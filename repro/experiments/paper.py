@@ -16,11 +16,11 @@ from pathlib import Path
 
 import numpy as np
 
+from repro import registry
 from repro.config import CONFIG_DIR, REPO_ROOT, load_env_config, load_formation_config
 
 FIG8_SPEEDS = tuple(round(0.4 + 0.1 * i, 1) for i in range(12))
-CONTROLLERS = ("rsac", "rsac_prev_action", "sac", "pid")
-TRAIN_ALGOS = ("ddpg", "td3", "sac", "rsac", "sb3_sac", "rsac_prev_action")
+CONTROLLERS = registry.sweep_controllers()
 
 
 def _run_dir(out: Path, controller: str, speed: float) -> Path:
@@ -35,13 +35,13 @@ def random_motion_job(args: tuple) -> dict:
     from repro.experiments.random_motion import run_random_motion
     from repro.experiments.summary import write_outputs
     env_cfg = load_env_config(env_path)
-    traces, summary = run_random_motion(controller, speed, episodes, seed, env_cfg)
+    traces, summary, tm = run_random_motion(controller, speed, episodes, seed, env_cfg)
     d = _run_dir(Path(out), controller, speed)
-    write_outputs(d, summary, traces)
     t = traces[0]
-    np.savez_compressed(d / "errors.npz", times=t.times,
-                        distance=np.stack([tr.distance_error["follower"] for tr in traces]),
-                        angle=np.rad2deg(np.stack([tr.angle_error["follower"] for tr in traces])))
+    errors = lambda p: np.savez_compressed(p, times=t.times,  # noqa: E731
+                                           distance=np.stack([tr.distance_error["follower"] for tr in traces]),
+                                           angle=np.rad2deg(np.stack([tr.angle_error["follower"] for tr in traces])))
+    write_outputs(d, summary, traces, tm, extra_files={"errors.npz": errors})
     if record:
         from repro.viz.recording import write_recording
         write_recording(t, d / "episode0.rrd", env_cfg, {"max_speed": speed})
@@ -121,16 +121,16 @@ def v_shape_job(args: tuple) -> dict:
     from repro.experiments.summary import write_outputs
     from repro.experiments.v_shape import run_v_shape
     env_cfg = load_env_config(env_path)
-    trace, summary = run_v_shape(controller, env_cfg, load_formation_config(formation_path), seed, source=str(formation_path))
+    trace, summary, tm = run_v_shape(controller, env_cfg, load_formation_config(formation_path), seed, source=str(formation_path))
     d = Path(out) / "v_shape" / controller
-    write_outputs(d, summary, [trace])
+    write_outputs(d, summary, [trace], tm)
     if record:
         from repro.viz.recording import write_recording
         write_recording(trace, d / "v_shape.rrd", env_cfg)
     return {"controller": controller, "dir": str(d), "trace": trace}
 
 
-def figure7(out: Path, seed: int = 0, controllers=CONTROLLERS + ("pid_tuned",), env_path: Path | None = None,
+def figure7(out: Path, seed: int = 0, controllers=registry.v_shape_controllers(), env_path: Path | None = None,
             formation_path: Path | None = None, workers: int | None = None, record: bool = True, progress: bool = True) -> list[Path]:
     from repro.viz.figures import figure7 as draw
     env_path = env_path or CONFIG_DIR / "env.yaml"
@@ -146,5 +146,5 @@ def figure7(out: Path, seed: int = 0, controllers=CONTROLLERS + ("pid_tuned",), 
 def figure6(out: Path, checkpoints: Path | None = None) -> Path:
     from repro.viz.figures import figure6 as draw
     ck = checkpoints or REPO_ROOT / "checkpoints"
-    logs = {a: sorted((ck / a).glob("seed*/log.jsonl")) for a in TRAIN_ALGOS}
+    logs = {a: sorted((ck / a).glob("seed*/log.jsonl")) for a in registry.training_curve_algos()}
     return draw({a: p for a, p in logs.items() if p}, Path(out))[0]

@@ -15,34 +15,41 @@ import numpy as np
 from repro.config import EnvConfig
 from repro.control.factory import checkpoint_sha1, make_controller
 from repro.envs.leader_follower import LeaderFollowerEnv
-from repro.experiments.rollout import run_episode
-from repro.experiments.summary import summarize
-from repro.experiments.trace import Trace
+from repro.rollout import rollout
+from repro.experiments.summary import summarize, timing
+from repro.rollout import Trace
 from repro.learn.train import eval_env_config
 
 
-def random_motion_env(env_cfg: EnvConfig, max_speed: float) -> LeaderFollowerEnv:
-    return LeaderFollowerEnv(eval_env_config(env_cfg), max_speed=max_speed, desired_bearing_deg=0.0)
+def random_motion_env(env_cfg: EnvConfig, max_speed: float, leader_motion=None) -> LeaderFollowerEnv:
+    return LeaderFollowerEnv(eval_env_config(env_cfg), max_speed=max_speed, desired_bearing_deg=0.0, leader_motion=leader_motion)
 
 
 def run_random_motion(controller: str, max_speed: float, episodes: int, seed: int, env_cfg: EnvConfig,
-                      checkpoint: Path | None = None) -> tuple[list[Trace], dict]:
-    env = random_motion_env(env_cfg, max_speed)
+                      checkpoint: Path | None = None, progress=None, leader_motion=None) -> tuple[list[Trace], dict, dict]:
+    """``episodes`` episodes on seeds ``seed, seed+1, ...``: traces, the deterministic summary, the timing.
+
+    ``progress``: optional callable, called after each episode."""
+    env = random_motion_env(env_cfg, max_speed, leader_motion)
     ctrl = make_controller(controller, env_cfg, checkpoint)
     seeds = [seed + i for i in range(episodes)]
     cpu0, t0 = time.process_time(), time.perf_counter()
-    traces = [run_episode(env, ctrl, s) for s in seeds]
+    traces = []
+    for s in seeds:
+        traces.append(rollout(env, ctrl, s))
+        if progress:
+            progress()
     cpu = (time.process_time() - cpu0) / max(time.perf_counter() - t0, 1e-9)
     tk = env_cfg.task
     lost = sum(int(np.any(np.abs(t.relative["follower"][:, :2] - t.desired["follower"][:2]) > [tk.bound_x, tk.bound_y]))
                for t in traces)
     summary = summarize(traces, "random-motion", controller, env_cfg.model_dump(), {
-        "max_speed": max_speed, "lost_leader_episodes": lost, "cpu_percent": 100.0 * cpu,
+        "max_speed": max_speed, "lost_leader_episodes": lost,
         "obs_clipped_steps": int(sum(t.meta["obs_clipped_steps"] for t in traces)),
         "checkpoint_sha1": checkpoint_sha1(controller, checkpoint),
         "leader_modes": [t.meta["leader_mode"] for t in traces],
         **phase_errors(traces)})
-    return traces, summary
+    return traces, summary, timing(traces, 100.0 * cpu)
 
 
 PHASE_S = 2.0  # the window of the *_first_2s / *_last_2s summary fields

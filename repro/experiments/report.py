@@ -9,9 +9,10 @@ import json
 from pathlib import Path
 
 
+from repro import registry
 from repro.config import REPO_ROOT
 
-LABEL = {"rsac": "RSAC", "sac": "SAC-MLP", "rsac_prev_action": "RSAC + prev. action", "pid": "PID", "pid_tuned": "PID re-tuned (reference)", "td3": "TD3", "ddpg": "DDPG", "sb3_sac": "SB3 SAC"}
+LABEL = {name: spec.label for name, spec in registry.REGISTRY.items()}
 
 
 def _load(p: Path) -> dict | None:
@@ -23,7 +24,7 @@ def _load(p: Path) -> dict | None:
 
 def random_motion_table(results: Path, speeds=None) -> str:
     base = results / "random_motion"
-    ctrls = [c for c in ("rsac", "rsac_prev_action", "sac", "pid") if (base / c).is_dir()]
+    ctrls = [c for c in registry.sweep_controllers() if (base / c).is_dir()]
     if not ctrls:
         return "_no random-motion runs yet: `./reproduce.sh fig8`_\n"
     all_speeds = sorted({float(d.name[1:]) for c in ctrls for d in (base / c).iterdir() if d.is_dir()})
@@ -44,7 +45,7 @@ def random_motion_table(results: Path, speeds=None) -> str:
 def v_shape_table(results: Path) -> str:
     rows = ["| controller | mean dist [m] | mean angle [deg] | final dist per follower [m] | formed (< 0.1 m) | settled (< 0.05 m, < 2°) |",
             "|---|---|---|---|---|---|"]
-    for c in ("rsac", "rsac_prev_action", "sac", "pid", "pid_tuned"):
+    for c in registry.v_shape_controllers():
         s = _load(results / "v_shape" / c / "summary.json")
         if s is None:
             continue
@@ -58,7 +59,7 @@ def v_shape_table(results: Path) -> str:
 def training_table(checkpoints: Path) -> str:
     rows = ["| algorithm | seed | env steps | wall time [min] | best eval dist [m] | best eval angle [deg] | final eval dist [m] | final eval angle [deg] |",
             "|---|---|---|---|---|---|---|---|"]
-    for algo in ("rsac", "sac", "td3", "ddpg", "sb3_sac", "rsac_prev_action"):
+    for algo in registry.trainable():
         for d in sorted((checkpoints / algo).glob("seed*")):
             m = _load(d / "policy.json")
             if not m:
@@ -72,11 +73,11 @@ def training_table(checkpoints: Path) -> str:
 
 
 def ablation_table(results: Path, checkpoints: Path | None = None) -> str:
-    from repro.experiments.ablations import VARIANTS
+    from repro.experiments.ablations import variants
     root = (checkpoints or REPO_ROOT / "checkpoints").parent
     rows = ["| variant | what | seed | env steps | max speed [m/s] | dist [m] | angle [deg] | lost leader | first 2 s → last 2 s |",
             "|---|---|---|---|---|---|---|---|---|"]
-    for v in VARIANTS:
+    for v in variants():
         s = _load(results / "ablations" / v.name / "summary.json")
         if not s:
             continue
@@ -171,7 +172,7 @@ def write_report(results: Path = REPO_ROOT / "results", checkpoints: Path = REPO
 # ------------------------------------------------------------------ RESULTS.md from its template
 def _fmt_speed_row(results: Path, v: float, key: str, unit_fmt: str) -> str:
     parts = []
-    for c in ("rsac", "rsac_prev_action", "sac", "pid"):
+    for c in registry.sweep_controllers():
         s = _load(results / "random_motion" / c / f"v{v:.1f}" / "summary.json")
         if s:
             parts.append(f"{LABEL[c]} {s[key]:{unit_fmt}}")
@@ -180,24 +181,30 @@ def _fmt_speed_row(results: Path, v: float, key: str, unit_fmt: str) -> str:
 
 def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals: dict[str, str] = {}
-    s = _load(results / "ablations" / "pid_tuned_v1.0" / "summary.json")
+    from repro.experiments.ablations import variant_with
+    s = _load(results / "ablations" / variant_with(controller="pid_tuned", max_speed=1.0) / "summary.json")
     vals["PID_TUNED_1_0"] = f"{s['distance_error_mean_m']:.3f}" if s else "(run ./reproduce.sh ablations)"
     s = _load(results / "ablations" / "rsac_paper_slices" / "summary.json")
     vals["PAPER_SLICES"] = (f"{s['distance_error_mean_m']:.3f} m / {s['angle_error_mean_deg']:.1f}° at 1.0 m/s "
                             f"(lost leader in {s['lost_leader_episodes']}/{s['episodes']})") if s else "(run ./reproduce.sh ablations)"
-    for key, c in (("RSAC_1_0", "rsac"), ("VARIANT_1_0", "rsac_prev_action")):
+    sweep = registry.sweep_controllers()
+    paper_rsac = next(c for c in sweep if registry.get(c).paper and c.startswith("rsac"))
+    variant = next(c for c in sweep if not registry.get(c).paper)
+    for key, c in (("RSAC_1_0", paper_rsac), ("VARIANT_1_0", variant)):
         s = _load(results / "random_motion" / c / "v1.0" / "summary.json")
         vals[key] = f"{s['distance_error_mean_m']:.3f}" if s else "(run ./reproduce.sh fig8)"
     rows = []
     csv = results / "fig6_table.csv"
     if csv.is_file():
-        lines = csv.read_text().splitlines()[1:]
-        finals = {ln.split(",")[0]: float(ln.split(",")[3]) for ln in lines if ln}
+        import csv as csvlib
+        table = list(csvlib.DictReader(csv.read_text().splitlines()))
+        final_col = next((k for k in (table[0] if table else {}) if k.startswith("final")), None)
+        finals = {r["algorithm"]: float(r[final_col]) for r in table if final_col and r.get(final_col)}
         best = max(finals, key=finals.get) if finals else None
         rows = [f"{LABEL.get(a, a)} {v:.1f}" for a, v in finals.items()]
         vals["FIG6_VERDICT"] = "final return (last 20 episodes, mean over seeds): " + ", ".join(rows) + f"; highest: {LABEL.get(best, best)}"
     v7 = []
-    for c in ("rsac", "rsac_prev_action", "sac", "pid", "pid_tuned"):
+    for c in registry.v_shape_controllers():
         s = _load(results / "v_shape" / c / "summary.json")
         if s:
             f = "never" if s["time_to_form_s"] is None else f"{s['time_to_form_s']:.1f} s"
@@ -228,7 +235,8 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     m = _bench_means_ms(results)
     ratio = m.get("test_gradient_step[rsac_whole_episodes]", 0) / m.get("test_gradient_step[rsac]", float("inf"))
     vals["WHOLE_EPISODE_COST_RATIO"] = f"{ratio:.1f}" if ratio else "(run ./reproduce.sh bench)"
-    vals["EVAL_RANGE_100K"] = eval_range(checkpoints, ["rsac_prev_action_100k/seed1", "ablations/rsac_critic_prev_100k/seed1"])
+    from repro.experiments.ablations import long_runs
+    vals["EVAL_RANGE_100K"] = eval_range(checkpoints.parent, long_runs(checkpoints.parent, min_steps=100_000))
     return vals
 
 

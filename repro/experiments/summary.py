@@ -1,6 +1,14 @@
-"""Summaries of traces: the ``summary.json`` every evaluation writes, and the per-step CSV.
+"""Summaries of traces: ``summary.json``, ``timing.json`` and the per-step CSV of every evaluation.
 
 Keep the key names: scripts and the figure code read them.
+
+Two kinds of numbers, kept apart:
+- ``summary.json`` (:func:`summarize`): errors, counts, seeds, config -- what the same code,
+  seeds and weights reproduce bit for bit. Committed under ``results/``.
+- ``timing.json`` (:func:`timing`): per-frame latency (one pinned torch thread, warm-up
+  excluded), peak RSS, CPU share, the commit -- machine- and load-specific, git-ignored.
+  ``repro eval`` also copies them into its own ``summary.json`` (a user's output folder) so
+  one file answers; ``repro figure`` never does, so re-running it leaves ``git status`` clean.
 """
 from __future__ import annotations
 
@@ -11,33 +19,48 @@ from pathlib import Path
 
 import numpy as np
 
-from repro.experiments.trace import Trace
-from repro.learn.checkpoint import atomic_write_bytes, git_commit, write_json
+from repro.rollout import Trace
+from repro.io import git_commit, write_json
 
 
 def peak_rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
+WARMUP_STEPS = 5  # per episode: the first controller calls (allocation, caches) are not per-frame cost
+
+
 def error_stats(traces: list[Trace]) -> dict:
     d = np.concatenate([t.distance_error[f] for t in traces for f in t.followers])
     a = np.rad2deg(np.concatenate([t.angle_error[f] for t in traces for f in t.followers]))
-    lat = np.concatenate([t.latency_ns[f] for t in traces for f in t.followers]) / 1e3
     return {
         "distance_error_mean_m": float(d.mean()), "distance_error_std_m": float(d.std()),
         "angle_error_mean_deg": float(a.mean()), "angle_error_std_deg": float(a.std()),
         "distance_error_max_m": float(d.max()),
-        "latency_p50_us": float(np.percentile(lat, 50)), "latency_p99_us": float(np.percentile(lat, 99)),
     }
 
 
+def latency_stats(traces: list[Trace]) -> dict:
+    """Per-frame controller latency, p50 / p99 in microseconds, warm-up steps excluded."""
+    lat = np.concatenate([t.latency_ns[f][WARMUP_STEPS:] if len(t.latency_ns[f]) > 2 * WARMUP_STEPS else t.latency_ns[f]
+                          for t in traces for f in t.followers]) / 1e3
+    return {"latency_p50_us": float(np.percentile(lat, 50)), "latency_p99_us": float(np.percentile(lat, 99))}
+
+
 def summarize(traces: list[Trace], experiment: str, controller: str, config: dict, extra: dict | None = None) -> dict:
+    """The deterministic summary: nothing here depends on the machine or its load."""
     out = {"controller": controller, "experiment": experiment, "episodes": len(traces),
-           "seeds": [t.seed for t in traces], **error_stats(traces), "peak_rss_mb": peak_rss_mb()}
+           "seeds": [t.seed for t in traces], **error_stats(traces)}
     out.update(extra or {})
     out["config"] = config
-    out["commit"] = git_commit()
     return out
+
+
+def timing(traces: list[Trace], cpu_percent: float | None = None) -> dict:
+    """The machine-specific numbers of a run (see the module docstring)."""
+    import torch
+    return {**latency_stats(traces), "peak_rss_mb": peak_rss_mb(), "cpu_percent": cpu_percent,
+            "torch_threads": torch.get_num_threads(), "commit": git_commit()}
 
 
 def steps_csv(traces: list[Trace]) -> str:
@@ -60,9 +83,16 @@ def steps_csv(traces: list[Trace]) -> str:
     return buf.getvalue()
 
 
-def write_outputs(out_dir: Path, summary: dict, traces: list[Trace]) -> None:
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    write_json(summary, out_dir / "summary.json")
+def write_outputs(out_dir: Path, summary: dict, traces: list[Trace], timing_info: dict | None = None,
+                  timing_in_summary: bool = False, extra_files: dict | None = None) -> None:
+    """Write summary.json, steps.csv (and timing.json, and ``extra_files``: name -> writer(path))
+    as one set: into a temporary folder first, then moved into ``out_dir``; a failure leaves none."""
+    from repro.io import staged_dir
     text = steps_csv(traces)
-    atomic_write_bytes(out_dir / "steps.csv", lambda tmp: Path(tmp).write_text(text))
+    with staged_dir(Path(out_dir)) as tmp:
+        write_json({**summary, **timing_info} if (timing_in_summary and timing_info) else summary, tmp / "summary.json")
+        (tmp / "steps.csv").write_text(text)
+        if timing_info is not None:
+            write_json(timing_info, tmp / "timing.json")
+        for name, writer in (extra_files or {}).items():
+            writer(tmp / name)

@@ -25,7 +25,8 @@ from repro.learn.networks import build_networks
 class SACAgent:
     def __init__(self, obs_dim: int, act_dim: int, *, recurrent: bool, hidden: int, lr: float = 3e-4,
                  gamma: float = 0.99, tau: float = 0.005, reward_scale: float = 1.0, grad_clip: float = 1.0,
-                 prev_action: bool = False, critic_prev_action: bool = False, obs_scale: float = 1.0, seed: int = 0):
+                 prev_action: bool = False, critic_prev_action: bool = False, obs_scale: float = 1.0,
+                 target_entropy: float | None = None, seed: int = 0):
         torch.manual_seed(seed)
         self.obs_dim, self.act_dim = obs_dim, act_dim
         self.recurrent, self.hidden, self.prev_action = recurrent, hidden, prev_action
@@ -36,7 +37,7 @@ class SACAgent:
         self.actor, self.critic = build_networks(recurrent, self.in_dim, act_dim, hidden, obs_dim, obs_scale, critic_in)
         self.critic_target = copy.deepcopy(self.critic).requires_grad_(False)
         self.log_alpha = torch.zeros(1, requires_grad=True)
-        self.target_entropy = -float(act_dim)
+        self.target_entropy = -float(act_dim) if target_entropy is None else float(target_entropy)
         self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=lr)
         self.critic_opt = torch.optim.Adam(self.critic.parameters(), lr=lr)
         self.alpha_opt = torch.optim.Adam([self.log_alpha], lr=lr)

@@ -18,7 +18,8 @@ import gymnasium as gym
 
 from repro.config import EnvConfig, TrainConfig
 from repro.envs.leader_follower import LeaderFollowerEnv
-from repro.learn.checkpoint import git_commit, save_tensors, write_json
+from repro.io import git_commit, write_json
+from repro.learn.checkpoint import save_tensors
 from repro.learn.train import EVAL_SEEDS_BASE, TrainResult, eval_env_config, evaluate
 
 

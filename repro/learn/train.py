@@ -1,35 +1,47 @@
 """Training loop for RSAC and SAC-MLP (``repro train rsac|sac``), CleanRL style.
 
+The loop, at a glance (``train``)::
+
+    state = TrainState.fresh(...) or TrainState.load(out/resume.pt)
+    while state.env_steps < total_steps:
+        episode = collect_episode(env, state, cfg)        # acts, steps, and updates as it goes
+        state.buffer.add(episode)
+        if evaluation is due: evaluate, save policy_*.pt, state.save(resume.pt), policy.json
+        log one line
+
 Every episode is motion-augmented (random leader mode and speeds, random desired bearing,
 random start offset). Acting carries (h, c) across the episode and zeroes it at each reset.
 Gradient updates interleave with environment steps at ``updates_per_step`` after
-``warmup_steps`` of uniform random actions, until ``total_steps`` environment steps. Writes, under ``out_dir``:
+``warmup_steps`` of uniform random actions (:class:`UpdateSchedule`). Writes, under ``out_dir``:
 
 - ``log.jsonl``      one line per episode (return, losses, alpha, grad norms, steps/s, wall time)
                      plus ``eval_*`` fields every ``eval_every_steps`` env steps;
 - ``policy_best.pt`` / ``policy_final.pt`` actor weights (best on the fixed eval seeds, last);
 - ``policy.json``    architecture, configs, seed, commit, wall time, final metrics, command;
 - ``resume.pt``      full state (networks, optimisers, buffer, RNGs) for ``--resume``, saved at each evaluation.
+
+An output folder that already holds a run is refused unless ``resume`` finds its
+``resume.pt`` or ``force`` is given (:func:`check_out_dir`); a log is never deleted.
 """
 from __future__ import annotations
 
 import json
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 import torch
 
 from repro.config import EnvConfig, TrainConfig
-from repro.control.policy import PolicyController
-from repro.envs.leader_follower import LeaderFollowerEnv
-from repro.experiments.rollout import run_episode
+from repro.io import CheckpointError, OutputError, clean_stale_temp, folder_lock, git_commit, write_json
 from repro.learn.buffer import EpisodeReplayBuffer
-from repro.learn.checkpoint import CheckpointError, git_commit, load_tensors, save_tensors, write_json
+from repro.learn.checkpoint import load_tensors, save_tensors
 from repro.learn.sac import SACAgent
 
 EVAL_SEEDS_BASE = 900_000  # training-time evaluation seeds; experiments use their own seed lists
+RUN_FILES = ("log.jsonl", "policy.json", "policy_best.pt", "policy_final.pt", "resume.pt")
 
 
 @dataclass
@@ -42,13 +54,147 @@ class TrainResult:
     final_eval: dict
 
 
+# ----------------------------------------------------------------------------- agent
+def make_agent(cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int) -> SACAgent:
+    """The SAC agent of ``cfg`` for the given space sizes (RSAC when ``cfg.algo == 'rsac'``)."""
+    return SACAgent(obs_dim, act_dim, recurrent=cfg.algo == "rsac", hidden=cfg.hidden, lr=cfg.lr, gamma=cfg.gamma,
+                    tau=cfg.tau, reward_scale=cfg.reward_scale, grad_clip=cfg.grad_clip, prev_action=cfg.prev_action,
+                    critic_prev_action=cfg.critic_prev_action, obs_scale=cfg.obs_scale, target_entropy=cfg.target_entropy,
+                    seed=seed)
+
+
+# ----------------------------------------------------------------------------- state
+@dataclass
+class TrainState:
+    """Everything a run needs to continue bit-identically: agent, buffer, RNG and counters."""
+
+    agent: SACAgent
+    buffer: EpisodeReplayBuffer
+    rng: np.random.Generator
+    episode: int = 0
+    env_steps: int = 0
+    wall_time_s: float = 0.0
+    best: float = -np.inf
+    update_debt: float = 0.0
+    best_meta: dict | None = None
+    last_update: dict = field(default_factory=dict)
+
+    @classmethod
+    def fresh(cls, cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int) -> "TrainState":
+        return cls(make_agent(cfg, seed, obs_dim, act_dim), EpisodeReplayBuffer(cfg.buffer_transitions, obs_dim, act_dim),
+                   np.random.default_rng(seed))
+
+    def save(self, path: Path) -> None:
+        eps = list(self.buffer.episodes)
+        save_tensors({
+            "best_meta": json.dumps(self.best_meta), "agent": self.agent.state_dict(), "episode": self.episode,
+            "env_steps": self.env_steps, "wall_time_s": self.wall_time_s, "best": self.best,
+            "update_debt": self.update_debt, "np_rng": json.dumps(self.rng.bit_generator.state),
+            "torch_rng": torch.get_rng_state(),
+            "buffer": {"obs": [torch.from_numpy(e.obs) for e in eps], "act": [torch.from_numpy(e.act) for e in eps],
+                       "rew": [torch.from_numpy(e.rew) for e in eps], "terminal": torch.tensor([e.terminal for e in eps])},
+        }, path)
+
+    def load(self, path: Path) -> None:
+        st = load_tensors(path, required=("agent", "episode", "buffer"))
+        try:
+            self.agent.load_state_dict(st["agent"])
+        except (RuntimeError, KeyError, ValueError) as e:
+            detail = (str(e).splitlines()[1:] or [str(e)])[0].strip()  # line 0 only names the module
+            raise CheckpointError(f"{path}: does not match this config's networks ({detail[:120]})") from None
+        b = st["buffer"]
+        for o, a, r, term in zip(b["obs"], b["act"], b["rew"], b["terminal"].tolist()):
+            self.buffer.add(o.numpy(), a.numpy(), r.numpy(), bool(term))
+        self.episode, self.env_steps, self.wall_time_s = int(st["episode"]), int(st["env_steps"]), float(st["wall_time_s"])
+        self.best, self.update_debt = float(st["best"]), float(st["update_debt"])
+        self.best_meta = json.loads(st["best_meta"])
+        self.rng.bit_generator.state = json.loads(st["np_rng"])
+        torch.set_rng_state(st["torch_rng"])
+
+
+# ----------------------------------------------------------------------------- collection + updates
+@dataclass(frozen=True)
+class UpdateSchedule:
+    """When and how the agent learns: warm-up, update ratio and the sequence sampling."""
+
+    warmup_steps: int
+    updates_per_step: float
+    batch_size: int
+    seq_len: int
+    burn_in: int
+    from_start: bool
+
+    @classmethod
+    def of(cls, cfg: TrainConfig, recurrent: bool) -> "UpdateSchedule":
+        seq_len, burn_in = (cfg.seq_len, cfg.burn_in) if recurrent else (1, 0)
+        return cls(cfg.warmup_steps, cfg.updates_per_step, cfg.batch_size, seq_len, burn_in, cfg.whole_episodes and recurrent)
+
+
+def choose_action(state: TrainState, obs: np.ndarray, warmup_steps: int) -> np.ndarray:
+    """Uniform random during warm-up (the agent still tracks (h, c) and the previous action), else a policy sample."""
+    if state.env_steps < warmup_steps:
+        action = state.rng.uniform(-1, 1, state.agent.act_dim).astype(np.float32)
+        state.agent.act(obs, deterministic=False)  # keep (h, c) and the previous action consistent
+        state.agent.override_last_action(action)
+        return action
+    return state.agent.act(obs, deterministic=False)
+
+
+def run_updates(state: TrainState, sched: UpdateSchedule) -> None:
+    """Pay the update debt accrued by one env step: ``updates_per_step`` gradient steps on average."""
+    if state.env_steps < sched.warmup_steps or len(state.buffer) == 0:
+        return
+    state.update_debt += sched.updates_per_step
+    while state.update_debt >= 1.0:
+        batch = state.buffer.sample(sched.batch_size, sched.seq_len, sched.burn_in, state.rng, from_start=sched.from_start)
+        state.last_update = state.agent.update(batch)
+        state.update_debt -= 1.0
+
+
+@dataclass
+class CollectedEpisode:
+    obs: np.ndarray
+    act: np.ndarray
+    rew: np.ndarray
+    terminated: bool
+    seconds: float
+
+
+def collect_episode(env, state: TrainState, sched: UpdateSchedule, reset_seed: int,
+                    transform: Callable[[np.ndarray], np.ndarray] | None = None) -> CollectedEpisode:
+    """One training episode on a Gymnasium env, updating the agent as it goes.
+
+    ``transform`` maps the policy's action in [-1, 1] to the env's action (identity here;
+    the Pendulum check scales it to the torque range).
+    """
+    t0 = time.perf_counter()
+    obs, _ = env.reset(seed=reset_seed)
+    state.agent.reset_state()
+    ep_obs, ep_act, ep_rew = [obs], [], []
+    while True:
+        action = choose_action(state, obs, sched.warmup_steps)
+        obs, reward, terminated, truncated, _ = env.step(transform(action) if transform else action)
+        ep_obs.append(obs)
+        ep_act.append(action)
+        ep_rew.append(reward)
+        state.env_steps += 1
+        run_updates(state, sched)
+        if terminated or truncated:
+            break
+    return CollectedEpisode(np.array(ep_obs), np.array(ep_act), np.array(ep_rew, dtype=np.float64), bool(terminated),
+                            time.perf_counter() - t0)
+
+
+# ----------------------------------------------------------------------------- evaluation
 def eval_env_config(env_cfg: EnvConfig) -> EnvConfig:
     """Evaluation runs whole episodes: no termination when the follower leaves the bounds."""
     return env_cfg.model_copy(update={"task": env_cfg.task.model_copy(update={"terminate_on_bounds": False})})
 
 
-def evaluate(controller, env: LeaderFollowerEnv, seeds: list[int]) -> dict:
-    traces = [run_episode(env, controller, s) for s in seeds]
+def evaluate(controller, env, seeds: list[int]) -> dict:
+    """Deterministic episodes of ``controller`` on ``env``: mean return and errors."""
+    from repro.rollout import rollout
+    traces = [rollout(env, controller, s) for s in seeds]
     return {
         "eval_return": float(np.mean([t.meta["episode_return"] for t in traces])),
         "eval_distance_error_m": float(np.mean([t.distance_error["follower"].mean() for t in traces])),
@@ -56,10 +202,38 @@ def evaluate(controller, env: LeaderFollowerEnv, seeds: list[int]) -> dict:
     }
 
 
-def make_agent(cfg: TrainConfig, seed: int) -> SACAgent:
-    return SACAgent(3, 3, recurrent=cfg.algo == "rsac", hidden=cfg.hidden, lr=cfg.lr, gamma=cfg.gamma, tau=cfg.tau,
-                    reward_scale=cfg.reward_scale, grad_clip=cfg.grad_clip, prev_action=cfg.prev_action,
-                    critic_prev_action=cfg.critic_prev_action, obs_scale=cfg.obs_scale, seed=seed)
+# ----------------------------------------------------------------------------- output folder
+def check_out_dir(out_dir: Path, resume: bool, force: bool) -> bool:
+    """Refuse to overwrite a run. Returns True when the run should resume from ``resume.pt``."""
+    out_dir = Path(out_dir)
+    held = [f for f in RUN_FILES if (out_dir / f).exists()]
+    if resume:
+        if (out_dir / "resume.pt").is_file():
+            return True
+        if held and not force:
+            raise OutputError(f"{out_dir}: --resume: no resume.pt here (the run's state is saved only at evaluations); "
+                              f"the folder holds {', '.join(held)}: choose another --out, or --force to overwrite it")
+        return False
+    if held and not force:
+        raise OutputError(f"{out_dir}: already holds a training run ({', '.join(held)}); "
+                          "use --resume to continue it, --force to overwrite it, or choose another --out")
+    return False
+
+
+def _keep_log_before(log_path: Path, episode: int) -> None:
+    """Keep the log lines of episodes before ``episode``; a partly written last line is dropped."""
+    if not log_path.exists():
+        return
+    keep = []
+    for line in log_path.read_text(errors="replace").splitlines():
+        try:
+            row = json.loads(line)
+        except json.JSONDecodeError:
+            continue  # a line cut by a kill: the episode is re-run
+        if isinstance(row, dict) and row.get("episode", episode) < episode:
+            keep.append(line + "\n")
+    from repro.io import atomic_write_text
+    atomic_write_text(log_path, "".join(keep))
 
 
 def policy_metadata(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, agent: SACAgent, command: str) -> dict:
@@ -73,123 +247,83 @@ def policy_metadata(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, agent: SACA
     }
 
 
+# ----------------------------------------------------------------------------- the loop
 def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume: bool = False,
-          progress: bool = True, command: str = "") -> TrainResult:
+          progress: bool = True, command: str = "", force: bool = False) -> TrainResult:
+    from repro.envs.leader_follower import LeaderFollowerEnv
+    from repro.learn.policy import PolicyController
     torch.set_num_threads(cfg.torch_threads)
     out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    env = LeaderFollowerEnv(env_cfg)
-    eval_env = LeaderFollowerEnv(eval_env_config(env_cfg), max_speed=cfg.eval_max_speed)
-    eval_seeds = [EVAL_SEEDS_BASE + i for i in range(cfg.eval_episodes)]
-    agent = make_agent(cfg, seed)
-    buffer = EpisodeReplayBuffer(cfg.buffer_transitions, 3, 3)
-    rng = np.random.default_rng(seed)
-    seq_len, burn_in = (cfg.seq_len, cfg.burn_in) if agent.recurrent else (1, 0)
-    from_start = cfg.whole_episodes and agent.recurrent
-    start_ep, env_steps, wall_before, best, update_debt = 0, 0, 0.0, -np.inf, 0.0
-    meta = policy_metadata(cfg, env_cfg, seed, agent, command)
-    log_path = out_dir / "log.jsonl"
+    resuming = check_out_dir(out_dir, resume, force)
+    with folder_lock(out_dir, "training run"):
+        clean_stale_temp(out_dir)
+        env = LeaderFollowerEnv(env_cfg)
+        eval_env = LeaderFollowerEnv(eval_env_config(env_cfg), max_speed=cfg.eval_max_speed)
+        obs_dim, act_dim = env.observation_space.shape[0], env.action_space.shape[0]
+        eval_seeds = [EVAL_SEEDS_BASE + i for i in range(cfg.eval_episodes)]
+        state = TrainState.fresh(cfg, seed, obs_dim, act_dim)
+        sched = UpdateSchedule.of(cfg, state.agent.recurrent)
+        meta = policy_metadata(cfg, env_cfg, seed, state.agent, command)
+        log_path = out_dir / "log.jsonl"
+        if resuming:
+            state.load(out_dir / "resume.pt")
+            if state.best_meta is not None:
+                meta["best"] = state.best_meta
+            _keep_log_before(log_path, state.episode)
+        else:
+            for f in RUN_FILES:  # only reached with force (or an empty folder)
+                (out_dir / f).unlink(missing_ok=True)
 
-    if resume and (out_dir / "resume.pt").is_file():
-        st = load_tensors(out_dir / "resume.pt", required=("agent", "episode", "buffer"))
-        try:
-            agent.load_state_dict(st["agent"])
-        except RuntimeError as e:
-            detail = (str(e).splitlines()[1:] or [str(e)])[0].strip()  # line 0 only names the module
-            raise CheckpointError(f"{out_dir / 'resume.pt'}: does not match this config's networks ({detail[:120]})") from None
-        for o, a, r, term in zip(st["buffer"]["obs"], st["buffer"]["act"], st["buffer"]["rew"], st["buffer"]["terminal"].tolist()):
-            buffer.add(o.numpy(), a.numpy(), r.numpy(), bool(term))
-        start_ep, env_steps, wall_before = int(st["episode"]), int(st["env_steps"]), float(st["wall_time_s"])
-        best, update_debt = float(st["best"]), float(st["update_debt"])
-        if json.loads(st["best_meta"]) is not None:
-            meta["best"] = json.loads(st["best_meta"])
-        rng.bit_generator.state = json.loads(st["np_rng"])
-        torch.set_rng_state(st["torch_rng"])
-        lines = log_path.read_text().splitlines() if log_path.exists() else []
-        log_path.write_text("".join(l + "\n" for l in lines if json.loads(l)["episode"] < start_ep))
-    elif log_path.exists():
-        log_path.unlink()
-
-    t_start = time.perf_counter()
-    last: dict = {}
-    final_eval: dict = {}
-    bar = _progress(progress)
-    task = bar.add_task(f"{cfg.algo} seed {seed}", total=cfg.total_steps, completed=env_steps, ret=float("nan"), sps=0.0) if bar else None
-    if bar:
-        bar.start()
-    try:
-        ep = start_ep
-        next_eval = (env_steps // cfg.eval_every_steps + 1) * cfg.eval_every_steps
-        while env_steps < cfg.total_steps:
-            t_ep = time.perf_counter()
-            obs, _ = env.reset(seed=seed * 1_000_003 + ep)
-            agent.reset_state()
-            ep_obs, ep_act, ep_rew = [obs], [], []
-            while True:
-                if env_steps < cfg.warmup_steps:
-                    action = rng.uniform(-1, 1, 3).astype(np.float32)
-                    agent.act(obs, deterministic=False)  # keep (h, c) and the previous action consistent
-                    agent.override_last_action(action)
-                else:
-                    action = agent.act(obs, deterministic=False)
-                obs, reward, terminated, truncated, _ = env.step(action)
-                ep_obs.append(obs)
-                ep_act.append(action)
-                ep_rew.append(reward)
-                env_steps += 1
-                if env_steps >= cfg.warmup_steps and len(buffer) > 0:
-                    update_debt += cfg.updates_per_step
-                    while update_debt >= 1.0:
-                        last = agent.update(buffer.sample(cfg.batch_size, seq_len, burn_in, rng, from_start=from_start))
-                        update_debt -= 1.0
-                if terminated or truncated:
-                    break
-            buffer.add(np.array(ep_obs), np.array(ep_act), np.array(ep_rew), terminated)
-            wall = wall_before + time.perf_counter() - t_start
-            row = {"episode": ep, "env_steps": env_steps, "return": float(np.sum(ep_rew)), "length": len(ep_rew),
-                   "terminated": bool(terminated), "updates": agent.updates, "steps_per_s": len(ep_rew) / (time.perf_counter() - t_ep),
-                   "wall_time_s": wall, **last}
-            evaluated = env_steps >= next_eval or env_steps >= cfg.total_steps
-            if evaluated:
-                next_eval += cfg.eval_every_steps
-                # the deployed controller class, on the live actor: evaluation sees what a user will load
-                ev = evaluate(PolicyController(agent.actor, cfg.algo, agent.act_dim, agent.prev_action), eval_env, eval_seeds)
-                agent.actor.train()
-                row.update(ev)
-                final_eval = ev
-                save_tensors({"actor": agent.actor.state_dict()}, out_dir / "policy_final.pt")
-                if ev["eval_return"] > best:
-                    best = ev["eval_return"]
-                    save_tensors({"actor": agent.actor.state_dict()}, out_dir / "policy_best.pt")
-                    meta["best"] = {"episode": ep, **ev}
-            with log_path.open("a") as f:
-                f.write(json.dumps(row) + "\n")
-            if evaluated:
-                _save_resume(out_dir, agent, buffer, ep + 1, env_steps, wall, best, update_debt, rng, meta.get("best"))
-                meta.update({"wall_time_s": wall, "episodes": ep + 1, "env_steps": env_steps, "updates": agent.updates,
-                             "final": final_eval, "complete": env_steps >= cfg.total_steps})
-                write_json(meta, out_dir / "policy.json")  # partial runs are loadable too
-            if bar:
-                bar.update(task, completed=env_steps, ret=row["return"], sps=row["steps_per_s"])
-            ep += 1
-    finally:
+        t_start, wall_before = time.perf_counter(), state.wall_time_s
+        final_eval: dict = {}
+        bar = _progress(progress)
+        task = bar.add_task(f"{cfg.algo} seed {seed}", total=cfg.total_steps, completed=state.env_steps,
+                            ret=float("nan"), sps=0.0) if bar else None
         if bar:
-            bar.stop()
-    wall = wall_before + time.perf_counter() - t_start
-    meta.update({"wall_time_s": wall, "episodes": ep, "env_steps": env_steps, "updates": agent.updates,
-                 "final": final_eval, "eval_seeds": eval_seeds, "eval_max_speed": cfg.eval_max_speed, "complete": True})
-    write_json(meta, out_dir / "policy.json")
-    return TrainResult(out_dir, ep, env_steps, wall, best, final_eval)
-
-
-def _save_resume(out_dir, agent, buffer, episode, env_steps, wall, best, update_debt, rng, best_meta) -> None:
-    eps = list(buffer.episodes)
-    save_tensors({"best_meta": json.dumps(best_meta),
-        "agent": agent.state_dict(), "episode": episode, "env_steps": env_steps, "wall_time_s": wall, "best": best,
-        "update_debt": update_debt, "np_rng": json.dumps(rng.bit_generator.state), "torch_rng": torch.get_rng_state(),
-        "buffer": {"obs": [torch.from_numpy(e.obs) for e in eps], "act": [torch.from_numpy(e.act) for e in eps],
-                   "rew": [torch.from_numpy(e.rew) for e in eps], "terminal": torch.tensor([e.terminal for e in eps])},
-    }, out_dir / "resume.pt")
+            bar.start()
+        try:
+            next_eval = (state.env_steps // cfg.eval_every_steps + 1) * cfg.eval_every_steps
+            while state.env_steps < cfg.total_steps:
+                ep = collect_episode(env, state, sched, reset_seed=seed * 1_000_003 + state.episode)
+                state.buffer.add(ep.obs, ep.act, ep.rew, ep.terminated)
+                state.wall_time_s = wall_before + time.perf_counter() - t_start
+                row = {"episode": state.episode, "env_steps": state.env_steps, "return": float(np.sum(ep.rew)),
+                       "length": len(ep.rew), "terminated": ep.terminated, "updates": state.agent.updates,
+                       "steps_per_s": len(ep.rew) / ep.seconds, "wall_time_s": state.wall_time_s, **state.last_update}
+                evaluated = state.env_steps >= next_eval or state.env_steps >= cfg.total_steps
+                if evaluated:
+                    next_eval += cfg.eval_every_steps
+                    # the deployed controller class, on the live actor: evaluation sees what a user will load
+                    agent = state.agent
+                    final_eval = evaluate(PolicyController(agent.actor, cfg.algo, agent.act_dim, agent.prev_action),
+                                          eval_env, eval_seeds)
+                    agent.actor.train()
+                    row.update(final_eval)
+                    save_tensors({"actor": agent.actor.state_dict()}, out_dir / "policy_final.pt")
+                    if final_eval["eval_return"] > state.best:
+                        state.best = final_eval["eval_return"]
+                        save_tensors({"actor": agent.actor.state_dict()}, out_dir / "policy_best.pt")
+                        state.best_meta = meta["best"] = {"episode": state.episode, **final_eval}
+                with log_path.open("a") as f:
+                    f.write(json.dumps(row) + "\n")
+                state.episode += 1
+                if evaluated:
+                    state.save(out_dir / "resume.pt")
+                    meta.update({"wall_time_s": state.wall_time_s, "episodes": state.episode, "env_steps": state.env_steps,
+                                 "updates": state.agent.updates, "final": final_eval,
+                                 "complete": state.env_steps >= cfg.total_steps})
+                    write_json(meta, out_dir / "policy.json")  # partial runs are loadable too
+                if bar:
+                    bar.update(task, completed=state.env_steps, ret=row["return"], sps=row["steps_per_s"])
+        finally:
+            if bar:
+                bar.stop()
+        state.wall_time_s = wall_before + time.perf_counter() - t_start
+        meta.update({"wall_time_s": state.wall_time_s, "episodes": state.episode, "env_steps": state.env_steps,
+                     "updates": state.agent.updates, "final": final_eval, "eval_seeds": eval_seeds,
+                     "eval_max_speed": cfg.eval_max_speed, "complete": True})
+        write_json(meta, out_dir / "policy.json")
+    return TrainResult(out_dir, state.episode, state.env_steps, state.wall_time_s, state.best, final_eval)
 
 
 def _progress(enabled: bool):

@@ -22,8 +22,13 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
+import warnings
+
 import numpy as np
-import sapien
+
+with warnings.catch_warnings():  # SAPIEN falls back to its own libvulkan without a system one: not our user's problem
+    warnings.filterwarnings("ignore", message="Failed to find system libvulkan")
+    import sapien
 
 from repro.config import EnvConfig, Obstacle, RobotConfig, WorldConfig, resolve_repo_path
 from repro.sim.kinematics import mecanum_forward, saturate_twist, wrap_scalar
@@ -95,6 +100,14 @@ def wall_boxes(cfg: WorldConfig) -> list[tuple[str, tuple[float, float, float], 
     ]
 
 
+def _set_robot_group(articulation, group: int) -> None:
+    """Collision bits: robots touch the static scene and robots of their own group only."""
+    bit = 1 << (1 + group % 31)
+    for link in articulation.get_links():
+        for shape in link.get_collision_shapes():
+            shape.set_collision_groups([bit, 1 | bit, 0, 0])
+
+
 @dataclass
 class RobotHandle:
     name: str
@@ -110,7 +123,9 @@ class RobotHandle:
 class World:
     """One SAPIEN scene stepping ``len(names)`` mecanum robots at the control rate."""
 
-    def __init__(self, cfg: EnvConfig, names: list[str]):
+    def __init__(self, cfg: EnvConfig, names: list[str], groups: list[int] | None = None):
+        """``groups``: a group id per robot; robots of different groups never touch (K independent
+        pairs can share one scene). Default: one group, every robot collides with every other."""
         self.cfg = cfg
         self.robot_cfg: RobotConfig = cfg.robot
         self.world_cfg: WorldConfig = cfg.world
@@ -127,9 +142,12 @@ class World:
         loader = self.scene.create_urdf_loader()
         loader.fix_root_link = True
         self.robots: list[RobotHandle] = []
-        for name in self.names:
+        groups = list(groups) if groups is not None else [0] * len(self.names)
+        for name, group in zip(self.names, groups):
             art = loader.load(str(urdf))
             art.set_name(name)
+            if len(set(groups)) > 1:
+                _set_robot_group(art, group)
             joints = {j.get_name(): j for j in art.get_active_joints()}
             order = [j.get_name() for j in art.get_active_joints()]
             if order[:3] != list(PLANAR_JOINTS):
@@ -165,9 +183,14 @@ class World:
             joints[n].set_friction(0.0)
 
     # ------------------------------------------------------------------ state
-    def reset(self, poses: np.ndarray) -> None:
-        """Place every robot at ``poses`` (N, 3), at rest, with zero commands."""
-        for r, p in zip(self.robots, np.asarray(poses, float)):
+    def reset(self, poses: np.ndarray, indices: list[int] | None = None) -> None:
+        """Place robots ``indices`` (default: all) at ``poses``, at rest, with zero commands.
+
+        Resetting every robot also sets the world clock to 0; a partial reset (one pair of a
+        vectorised env) leaves the clock and the other robots alone."""
+        idx = range(len(self.robots)) if indices is None else list(indices)
+        for i, p in zip(idx, np.asarray(poses, float)):
+            r = self.robots[i]
             q = np.zeros(r.articulation.dof, dtype=np.float32)
             q[:3] = [p[0], p[1], wrap_scalar(p[2])]
             r.articulation.set_qpos(q)
@@ -176,7 +199,8 @@ class World:
             r.wheel_cmd[:] = 0.0
             for j in r.planar + r.wheels:
                 j.set_drive_velocity_target(0.0)
-        self.time = 0.0
+        if indices is None:
+            self.time = 0.0
 
     def set_command(self, index: int, twist) -> np.ndarray:
         """Command body twist (vx, vy, wz) to robot ``index``; returns the twist after wheel saturation."""

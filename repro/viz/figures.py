@@ -14,13 +14,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Polygon  # noqa: E402
 
-from repro.experiments.trace import Trace  # noqa: E402
-from repro.learn.checkpoint import atomic_write_bytes  # noqa: E402
+from repro.rollout import Trace  # noqa: E402
+from repro import registry  # noqa: E402
+from repro.io import atomic_write_bytes  # noqa: E402
 
-COLORS = {"rsac": "#d62728", "sac": "#1f77b4", "pid": "#2ca02c", "pid_tuned": "#7f7f7f", "td3": "#9467bd", "ddpg": "#8c564b", "sb3_sac": "#17becf",
-          "rsac_prev_action": "#ff7f0e"}
-LABELS = {"rsac": "RSAC", "sac": "SAC-MLP", "pid": "PID", "pid_tuned": "PID re-tuned (reference)", "td3": "TD3", "ddpg": "DDPG", "sb3_sac": "SB3 SAC",
-          "rsac_prev_action": "RSAC + prev. action"}
+COLORS = {name: spec.color for name, spec in registry.REGISTRY.items()}
+LABELS = {name: spec.label for name, spec in registry.REGISTRY.items()}
 
 
 def _save(fig, path: Path) -> Path:
@@ -191,3 +190,21 @@ def figure_speed_sweep(runs: dict[str, dict[float, dict]], out: Path, quantity: 
     _write_text(out / f"fig{fig_no}_table.md", md)
     _write_text(out / f"fig{fig_no}_table.csv", "\n".join(csv) + "\n")
     return png, md
+
+
+# ----------------------------------------------------------------------------- learner checks
+def learning_curve(summaries: list[dict] | dict, path: Path, bar: float = -300.0) -> Path:
+    """Deterministic eval return vs env steps for one or more ``repro check`` summaries."""
+    summaries = [summaries] if isinstance(summaries, dict) else summaries
+    fig, ax = plt.subplots(figsize=(6, 3.6))
+    for s in summaries:
+        ev = s["eval_returns"]
+        ax.plot([e["env_steps"] for e in ev], [e["return"] for e in ev], marker="o", ms=3,
+                label=f"{s['algo']} seed {s['seed']}")
+    ax.axhline(bar, color="k", ls="--", lw=0.8, label=f"bar {bar:.0f}")
+    ax.set_xlabel("env steps")
+    ax.set_ylabel("eval return (deterministic)")
+    ax.set_title(f"{summaries[0]['task']}: learner check")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    return _save(fig, Path(path))

@@ -5,6 +5,8 @@ import json
 from collections import defaultdict
 from pathlib import Path
 
+from repro.io import RecordingError
+
 import numpy as np
 
 
@@ -29,17 +31,30 @@ def scalar_series(chunks, entity: str) -> tuple[np.ndarray, np.ndarray]:
     return np.asarray(steps)[order], np.asarray(vals, float)[order]
 
 
-def inspect_recording(path: str | Path) -> dict:
+def check_recording(path: str | Path) -> None:
+    """A one-line RecordingError unless ``path`` is a complete, readable .rrd (``rerun rrd verify``-like)."""
     import rerun.chunk as rc
-    from repro.learn.checkpoint import CheckpointError
     path = Path(path)
     if not path.is_file():
-        raise CheckpointError(f"{path}: recording not found")
+        raise RecordingError(f"{path}: recording not found")
+    try:
+        chunks = rc.RrdReader(str(path)).stream().to_chunks()
+    except Exception as exc:
+        raise RecordingError(f"{path}: not a readable Rerun recording ({type(exc).__name__})") from None
+    if not chunks:
+        raise RecordingError(f"{path}: holds no data (not a Rerun recording, or truncated)")
+
+
+def inspect_recording(path: str | Path) -> dict:
+    import rerun.chunk as rc
+    path = Path(path)
+    if not path.is_file():
+        raise RecordingError(f"{path}: recording not found")
     try:
         reader = rc.RrdReader(str(path))
         chunks = reader.stream().to_chunks()
     except Exception as exc:
-        raise CheckpointError(f"{path}: not a readable Rerun recording ({type(exc).__name__})") from None
+        raise RecordingError(f"{path}: not a readable Rerun recording ({type(exc).__name__})") from None
     rows: dict[str, int] = defaultdict(int)
     timelines: set[str] = set()
     steps: set[int] = set()

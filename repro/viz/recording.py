@@ -18,19 +18,21 @@ bulk with ``send_columns``; a default blueprint (3D view + error and latency plo
 from __future__ import annotations
 
 import json
+import os
 import time
+from contextlib import contextmanager
 from pathlib import Path
+from typing import Iterator
 
 import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
-from repro.config import REPO_ROOT, EnvConfig
-from repro.experiments.trace import Trace
-from repro.learn.checkpoint import git_commit
+from repro.config import EnvConfig, resolve_repo_path
+from repro.rollout import Trace
+from repro.io import TMP_PREFIX, OutputError, RecordingError, git_commit
 from repro.sim.world import factory_obstacles, wall_boxes
 
-URDF = REPO_ROOT / "urdf" / "mecanum.urdf"
 PALETTE = [(230, 110, 30), (40, 120, 220), (40, 170, 90), (200, 60, 160), (150, 110, 40), (90, 90, 200)]
 
 
@@ -94,18 +96,35 @@ def write_recording(trace: Trace, path: str | Path, env_cfg: EnvConfig, extra_me
     """Write ``trace`` to an .rrd file at ``path``; returns {"path", "bytes", "seconds"}."""
     t0 = time.perf_counter()
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
     rid = f"{trace.experiment}-{trace.controller}-seed{trace.seed}"
-    rec = rr.RecordingStream("repro", recording_id=rid)
-    rec.save(str(tmp), default_blueprint=blueprint(trace))
-    try:
+    with _atomic_rrd(path, rid, blueprint(trace)) as rec:
         _write(rec, trace, env_cfg, extra_meta or {})
+    return {"path": str(path), "bytes": path.stat().st_size, "seconds": time.perf_counter() - t0}
+
+
+@contextmanager
+def _atomic_rrd(path: Path, recording_id: str, bp) -> Iterator[rr.RecordingStream]:
+    """A recording stream saving to a temporary file that is renamed to ``path`` only when complete."""
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutputError(f"{path}: cannot write here ({exc.strerror or exc})") from None
+    tmp = path.with_name(f"{TMP_PREFIX}{path.name}")
+    rec = rr.RecordingStream("repro", recording_id=recording_id)
+    ok = False
+    try:
+        rec.save(str(tmp), default_blueprint=bp)
+        yield rec
         rec.flush()
+        ok = True
     finally:
         rec.disconnect()
-    tmp.replace(path)
-    return {"path": str(path), "bytes": path.stat().st_size, "seconds": time.perf_counter() - t0}
+        if ok and tmp.is_file() and tmp.stat().st_size > 0:
+            os.replace(tmp, path)
+        else:
+            tmp.unlink(missing_ok=True)
+            if ok:
+                raise OutputError(f"{path}: the recording could not be written (disk full?)")
 
 
 def _write(rec: rr.RecordingStream, trace: Trace, env_cfg: EnvConfig, extra: dict) -> None:
@@ -121,7 +140,7 @@ def _write(rec: rr.RecordingStream, trace: Trace, env_cfg: EnvConfig, extra: dic
     _scene(rec, env_cfg)
 
     for i, name in enumerate(trace.names):
-        tree = rr.urdf.UrdfTree.from_file_path(URDF, entity_path_prefix=name, frame_prefix=f"{name}/",
+        tree = rr.urdf.UrdfTree.from_file_path(resolve_repo_path(env_cfg.robot.urdf), entity_path_prefix=name, frame_prefix=f"{name}/",
                                                static_transform_entity_path=f"/tf_static/{name}")
         tree.log_urdf_to_recording(rec)
         p = trace.poses[:, i]
@@ -165,19 +184,42 @@ def _write(rec: rr.RecordingStream, trace: Trace, env_cfg: EnvConfig, extra: dic
     rec.send_columns("leader/mode", indexes=idx, columns=rr.TextLog.columns(text=[f"{root}: {m}" for m in modes]))
 
 
+def read_training_log(log_path: str | Path) -> list[dict]:
+    """The rows of a training ``log.jsonl``; anything else is a one-line RecordingError."""
+    log_path = Path(log_path)
+    if not log_path.is_file():
+        raise RecordingError(f"{log_path}: training log not found")
+    rows = []
+    try:
+        lines = log_path.read_bytes().decode("utf-8").splitlines()
+    except UnicodeDecodeError:
+        raise RecordingError(f"{log_path}: not a training log (not UTF-8 text)") from None
+    for k, line in enumerate(lines, 1):
+        if not line.strip():
+            continue
+        try:
+            row = json.loads(line)
+        except json.JSONDecodeError:
+            if k == len(lines):
+                break  # a last line cut by a kill
+            raise RecordingError(f"{log_path}: line {k}: not JSON: not a training log.jsonl") from None
+        if not isinstance(row, dict) or "episode" not in row or "env_steps" not in row:
+            raise RecordingError(f"{log_path}: line {k}: not a training log row (needs 'episode' and 'env_steps')")
+        rows.append(row)
+    if not rows:
+        raise RecordingError(f"{log_path}: no training log rows")
+    return rows
+
+
 def write_training_recording(log_path: str | Path, path: str | Path) -> dict:
     """Training curves from a ``log.jsonl`` (return, losses, alpha, steps/s, eval metrics) as an .rrd."""
-    rows = [json.loads(line) for line in Path(log_path).read_text().splitlines() if line.strip()]
+    rows = read_training_log(log_path)
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    rec = rr.RecordingStream("repro", recording_id=f"training-{Path(log_path).parent.name}")
     bp = rrb.Blueprint(rrb.Vertical(rrb.TimeSeriesView(name="episode return", origin="/training/return"),
                                     rrb.TimeSeriesView(name="losses", origin="/training/loss"),
                                     rrb.TimeSeriesView(name="alpha, entropy", origin="/training/entropy"),
                                     rrb.TimeSeriesView(name="evaluation", origin="/training/eval")))
-    rec.save(str(tmp), default_blueprint=bp)
-    try:
+    with _atomic_rrd(path, f"training-{Path(log_path).parent.name}", bp) as rec:
         fields = {"return": "training/return", "critic_loss": "training/loss/critic", "actor_loss": "training/loss/actor",
                   "alpha": "training/entropy/alpha", "entropy": "training/entropy/entropy", "steps_per_s": "training/steps_per_s",
                   "eval_return": "training/eval/return", "eval_distance_error_m": "training/eval/distance_error_m",
@@ -189,8 +231,4 @@ def write_training_recording(log_path: str | Path, path: str | Path) -> dict:
             rec.send_columns(ent, indexes=[rr.TimeColumn("episode", sequence=[r["episode"] for r in sel]),
                                            rr.TimeColumn("env_steps", sequence=[r["env_steps"] for r in sel])],
                              columns=rr.Scalars.columns(scalars=[float(r[key]) for r in sel]))
-        rec.flush()
-    finally:
-        rec.disconnect()
-    tmp.replace(path)
     return {"path": str(path), "bytes": path.stat().st_size, "episodes": len(rows)}

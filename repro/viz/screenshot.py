@@ -16,7 +16,10 @@ import time
 from pathlib import Path
 
 
-class ViewerUnavailable(RuntimeError):
+from repro.io import ReproError
+
+
+class ViewerUnavailable(ReproError):
     """The headless viewer cannot start here (no Vulkan driver or no rerun binary)."""
 
 

@@ -6,7 +6,8 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from repro.learn.checkpoint import CheckpointError, load_tensors, read_json
+from repro.io import CheckpointError, read_json
+from repro.learn.checkpoint import load_tensors
 from repro.learn.networks import build_networks
 
 

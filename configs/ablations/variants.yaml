@@ -1,0 +1,98 @@
+# The measured variants of RESULTS.md (repro eval ablations; ./reproduce.sh ablations).
+# Each: a controller kind of repro/registry.py, its weights (null: not trained), one line for the
+# results table, the env config it was trained on (default configs/env.yaml) and the leader max speed (default 1.0).
+variants:
+- name: rsac_paper_slices
+  controller: rsac
+  checkpoint: checkpoints/ablations/rsac_paper_slices
+  what: RSAC, the paper's slice scheme (48-step windows from a zero state, no burn-in)
+- name: rsac_critic_prev
+  controller: rsac
+  checkpoint: checkpoints/ablations/rsac_critic_prev/seed0
+  what: RSAC whose critic also reads the previous action (the actor reads the observation only), 50k steps
+- name: rsac_critic_prev_100k
+  controller: rsac
+  checkpoint: checkpoints/ablations/rsac_critic_prev_100k/seed1
+  what: as rsac_critic_prev, 100k steps
+- name: rsac_prev_action_100k
+  controller: rsac_prev_action
+  checkpoint: checkpoints/rsac_prev_action_100k/seed1
+  what: RSAC + previous action (actor and critic), seed 1 continued from 50k to 100k steps
+- name: rsac_prev_action_seed1
+  controller: rsac_prev_action
+  checkpoint: checkpoints/rsac_prev_action/seed1
+  what: RSAC + previous action, seed 1 (the figures use seed 0)
+- name: rsac_whole_episodes
+  controller: rsac
+  checkpoint: checkpoints/ablations/rsac_whole_episodes/seed0
+  what: RSAC (paper inputs) trained on whole episodes from step 0, batch 8 episodes
+- name: rsac_critic_prev_whole_episodes
+  controller: rsac
+  checkpoint: checkpoints/ablations/rsac_critic_prev_whole_episodes/seed0
+  what: as rsac_whole_episodes, the critic also reads the previous action
+- name: rsac_critic_prev_obs10
+  controller: rsac
+  checkpoint: checkpoints/ablations/rsac_critic_prev_obs10/seed0
+  what: as rsac_critic_prev, input gain 10 on the observation
+- name: rsac_prev_action_obs10
+  controller: rsac_prev_action
+  checkpoint: checkpoints/ablations/rsac_prev_action_obs10/seed0
+  what: RSAC + previous action, input gain 10 on the observation
+- name: sac_obs_scale10
+  controller: sac
+  checkpoint: checkpoints/ablations/sac_obs_scale10
+  what: SAC-MLP with a fixed input gain of 10 on the Eq. (9) observation
+- name: sac_theta30
+  controller: sac
+  checkpoint: checkpoints/ablations/sac_theta30
+  what: SAC-MLP, heading bound 30° instead of 90°
+  env_config: configs/ablations/env_theta30.yaml
+- name: sac_obs_scale10_theta30
+  controller: sac
+  checkpoint: checkpoints/ablations/sac_obs_scale10_theta30
+  what: SAC-MLP, input gain 10 and heading bound 30°
+  env_config: configs/ablations/env_theta30.yaml
+- name: sac_tight
+  controller: sac
+  checkpoint: checkpoints/ablations/sac_tight
+  what: SAC-MLP, bounds 0.5 m / 30° and smaller start offsets (its own, easier start offsets)
+  env_config: configs/ablations/env_tight.yaml
+- name: rsac_static_leader
+  controller: rsac
+  checkpoint: checkpoints/rsac/seed0
+  what: shipped RSAC, leader max speed 0.05 m/s
+  max_speed: 0.05
+- name: rsac_prev_action_static_leader
+  controller: rsac_prev_action
+  checkpoint: checkpoints/rsac_prev_action/seed0
+  what: shipped RSAC + previous action, leader max speed 0.05 m/s
+  max_speed: 0.05
+- name: sac_static_leader
+  controller: sac
+  checkpoint: checkpoints/sac/seed0
+  what: shipped SAC-MLP, leader max speed 0.05 m/s
+  max_speed: 0.05
+- name: pid_static_leader
+  controller: pid
+  checkpoint: null
+  what: PID, paper gains, leader max speed 0.05 m/s
+  max_speed: 0.05
+- name: pid_tuned_v0.4
+  controller: pid_tuned
+  checkpoint: null
+  what: 'reference: PID re-tuned by hand (kp 2, ki 1), 0.4 m/s'
+  max_speed: 0.4
+- name: pid_tuned_v0.8
+  controller: pid_tuned
+  checkpoint: null
+  what: 'reference: PID re-tuned by hand (kp 2, ki 1), 0.8 m/s'
+  max_speed: 0.8
+- name: pid_tuned_v1.0
+  controller: pid_tuned
+  checkpoint: null
+  what: 'reference: PID re-tuned by hand (kp 2, ki 1), 1.0 m/s'
+- name: pid_tuned_v1.5
+  controller: pid_tuned
+  checkpoint: null
+  what: 'reference: PID re-tuned by hand (kp 2, ki 1), 1.5 m/s'
+  max_speed: 1.5

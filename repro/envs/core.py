@@ -1,0 +1,165 @@
+"""The one simulation core: N robots in one SAPIEN world on a leader->follower forest.
+
+Every environment is a face over :class:`FormationCore`:
+
+- ``LeaderFollowerEnv`` -- one tree of two robots (the training and Fig. 8/9 task);
+- ``FormationEnv`` -- one tree of N robots from a formation config (Fig. 7, the V shape);
+- ``VecLeaderFollowerEnv`` -- K independent leader-follower pairs in one scene (vectorised
+  training collection); each pair is its own collision group, so pairs never touch.
+
+Per follower (edge) the core keeps the desired relative pose and a sensor (noise + delay), and
+computes the paper's Eq. (9) observation, Eq. (11) reward and the bounds test from the edge's
+leader only. Per root it keeps a :class:`~repro.sim.leader.LeaderPath` and the time since that
+tree's reset. ``step`` returns arrays indexed by follower plus an ``info`` dict holding
+everything a trace needs (poses, twists, wheel angles, relative poses, errors, commands,
+leader modes), so one rollout function (``repro.rollout``) serves every experiment.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from repro.config import EnvConfig
+from repro.envs import task as T
+from repro.sim.kinematics import relative_pose
+from repro.sim.leader import LeaderPath
+from repro.sim.sensing import RelativePoseSensor
+from repro.sim.world import World
+
+
+@dataclass(frozen=True)
+class Tree:
+    """One leader->follower tree: its root and its robots (indices into the core's robots)."""
+
+    root: int
+    robots: tuple[int, ...]
+
+
+class FormationCore:
+    def __init__(self, cfg: EnvConfig, names: list[str], leader_of: dict[str, str], separate_trees: bool = False):
+        """``leader_of`` maps follower -> leader name; the graph must be a forest (the caller validates).
+
+        ``separate_trees``: robots of different trees never collide (K pairs in one scene)."""
+        self.cfg = cfg
+        self.names = list(names)
+        self.index = {n: i for i, n in enumerate(self.names)}
+        self.follower_names = [n for n in self.names if n in leader_of]
+        self.followers = np.array([self.index[f] for f in self.follower_names], dtype=np.int64)
+        self.leaders = np.array([self.index[leader_of[f]] for f in self.follower_names], dtype=np.int64)
+        self.leader_of = dict(leader_of)
+        self.trees = self._trees()
+        self.tree_of = np.empty(len(self.names), dtype=np.int64)
+        for k, tr in enumerate(self.trees):
+            self.tree_of[list(tr.robots)] = k
+        groups = [int(self.tree_of[i]) for i in range(len(self.names))] if separate_trees else None
+        self.world = World(cfg, self.names, groups)
+        self.sensors = [RelativePoseSensor(cfg.sensing, cfg.world.control_dt) for _ in self.follower_names]
+        self.desired = np.zeros((len(self.follower_names), 3))
+        self.motions: list[LeaderPath | None] = [None] * len(self.trees)
+        self.steps = np.zeros(len(self.trees), dtype=np.int64)  # control steps since each tree's reset
+        self.commands = np.zeros((len(self.follower_names), 3))
+        self.rngs = [np.random.default_rng(0) for _ in self.trees]  # sensor noise, one stream per tree
+        self._obs = np.zeros((len(self.follower_names), 3), np.float32)
+        self._measured = np.zeros((len(self.follower_names), 3))
+
+    def _trees(self) -> list[Tree]:
+        def root_of(n: str) -> str:
+            while n in self.leader_of:
+                n = self.leader_of[n]
+            return n
+        roots = [n for n in self.names if n not in self.leader_of]
+        return [Tree(self.index[r], tuple(self.index[n] for n in self.names if root_of(n) == r)) for r in roots]
+
+    # ----------------------------------------------------------------- queries
+    @property
+    def dt(self) -> float:
+        return self.cfg.world.control_dt
+
+    def tree_time(self, k: int) -> float:
+        return float(self.steps[k]) * self.dt
+
+    def relative(self, poses: np.ndarray) -> np.ndarray:
+        """(F, 3) true relative pose of each follower's leader in the follower frame (Eq. 2, 5)."""
+        return np.array([relative_pose(poses[li], poses[fi]) for li, fi in zip(self.leaders, self.followers)]).reshape(-1, 3)
+
+    def _edges_of(self, trees) -> list[int]:
+        ts = set(trees)
+        return [e for e, fi in enumerate(self.followers) if self.tree_of[fi] in ts]
+
+    # ----------------------------------------------------------------- reset / step
+    def reset(self, poses: np.ndarray, desired: np.ndarray, motions: list[LeaderPath],
+              rng: np.random.Generator | list[np.random.Generator], trees: list[int] | None = None) -> np.ndarray:
+        """Reset whole trees (default: all, in order): robot poses (N_t, 3) of those trees' robots in
+        core order, desired relative poses (F_t, 3) of their followers, one leader path and one
+        random stream (sensor noise) per tree. Returns the (F, 3) observations of every follower
+        (the reset trees' are fresh)."""
+        trees = list(range(len(self.trees))) if trees is None else list(trees)
+        if sorted(trees) != trees:
+            raise ValueError("trees must be given in increasing order")
+        rngs = rng if isinstance(rng, (list, tuple)) else [rng] * len(trees)
+        for k, r in zip(trees, rngs):
+            self.rngs[k] = r
+        robots = sorted(i for k in trees for i in self.trees[k].robots)
+        self.world.reset(np.asarray(poses, float).reshape(-1, 3), None if len(trees) == len(self.trees) else robots)
+        for k, m in zip(trees, motions):
+            self.motions[k] = m
+            self.steps[k] = 0
+        edges = self._edges_of(trees)
+        self.desired[edges] = np.asarray(desired, float).reshape(-1, 3)
+        self.commands[edges] = 0.0
+        # the sensors start from the commanded poses in float64 (the world stores float32)
+        full = self.world.poses()
+        full[robots] = np.asarray(poses, float).reshape(-1, 3)
+        rel = self.reset_relative = self.relative(full)
+        for e in edges:
+            self._measured[e] = self.sensors[e].reset(rel[e], self._rng_of(e))
+            self._obs[e] = T.normalized_state(self._measured[e], self.desired[e], self.cfg.task)
+        return self._obs.copy()
+
+    def _rng_of(self, edge: int) -> np.random.Generator:
+        return self.rngs[self.tree_of[self.followers[edge]]]
+
+    def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict]:
+        """Apply (F, 3) normalised actions (Eq. 10) and advance one control period.
+
+        Returns (obs (F, 3), reward (F,), out_of_bounds (F,), info)."""
+        actions = np.asarray(actions, float).reshape(-1, 3)
+        for e, fi in enumerate(self.followers):
+            self.commands[e] = self.world.set_command(int(fi), T.denormalize_action(actions[e], self.cfg.robot))
+        poses = self.world.poses()
+        for k, tr in enumerate(self.trees):
+            self.world.set_command(tr.root, self.motions[k].twist(self.tree_time(k), poses[tr.root]))
+        self.world.step()
+        self.steps += 1
+        poses = self.world.poses()
+        rel = self.relative(poses)
+        tk = self.cfg.task
+        obs = np.empty((len(self.follower_names), 3), np.float32)
+        reward = np.empty(len(self.follower_names))
+        oob = np.empty(len(self.follower_names), dtype=bool)
+        for e in range(len(self.follower_names)):
+            self._measured[e] = self.sensors[e].push(rel[e], self._rng_of(e))
+            obs[e] = T.normalized_state(self._measured[e], self.desired[e], tk)
+            reward[e] = T.formation_reward(rel[e], self.desired[e], tk)
+            oob[e] = T.out_of_bounds(rel[e], self.desired[e], tk)
+        self._obs = obs
+        return obs.copy(), reward, oob, self.info(poses, rel)
+
+    def info(self, poses: np.ndarray | None = None, rel: np.ndarray | None = None) -> dict:
+        """Everything a trace needs about the current state."""
+        poses = self.world.poses() if poses is None else poses
+        rel = self.relative(poses) if rel is None else rel
+        return {
+            "time": np.array([self.tree_time(k) for k in range(len(self.trees))]),
+            "poses": poses,
+            "twists": self.world.body_twists(),
+            "wheel_angles": self.world.wheel_angles(),
+            "relative_pose": rel,
+            "measured_relative_pose": self._measured.copy(),
+            "desired_relative_pose": self.desired.copy(),
+            "distance_error": np.array([T.distance_error(r, d) for r, d in zip(rel, self.desired)]),
+            "angle_error": np.array([T.angle_error(r, d) for r, d in zip(rel, self.desired)]),
+            "follower_command": self.commands.copy(),
+            "leader_mode": [m.mode_at(self.tree_time(k)) if m is not None else "" for k, m in enumerate(self.motions)],
+        }

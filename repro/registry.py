@@ -1,0 +1,102 @@
+"""The one registry of controllers and training algorithms.
+
+Every name the CLI accepts, every line of a figure, every row of a report comes from here.
+Adding a controller is one entry: its name, label, colour, what kind it is (``policy``: a
+trained SAC-MLP / RSAC actor; ``pid``: a PID with gains from a config; ``sb3``: trained by
+stable-baselines3, shown in Fig. 6 only), its checkpoint folder, its training config, and
+whether it is one of the paper's controllers and which figures show it.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from repro.io import REPO_ROOT
+
+CHECKPOINTS = REPO_ROOT / "checkpoints"
+
+
+@dataclass(frozen=True)
+class ControllerSpec:
+    name: str
+    label: str
+    color: str
+    kind: str  # "policy" | "pid" | "sb3"
+    paper: bool  # one of the paper's compared controllers
+    train_config: str | None = None  # configs/train/*.yaml, relative to the repository root
+    pid_config: str | None = None  # configs/pid/*.yaml
+    in_sweep: bool = False  # Fig. 8 / 9 speed sweep
+    in_v_shape: bool = False  # Fig. 7
+    in_training_curves: bool = False  # Fig. 6
+    note: str = ""
+
+    @property
+    def evaluable(self) -> bool:
+        """Can ``repro eval --controller NAME`` run it (SB3 baselines are shown in Fig. 6 only)."""
+        return self.kind in ("policy", "pid")
+
+    @property
+    def algo(self) -> str | None:
+        """The ``repro train`` algorithm of its config (None for a PID)."""
+        if not self.train_config:
+            return None
+        from repro.config import load_train_config
+        return load_train_config(REPO_ROOT / self.train_config).algo
+
+    def checkpoint(self, seed: int = 0) -> Path | None:
+        return CHECKPOINTS / self.name / f"seed{seed}" if self.kind != "pid" else None
+
+
+_ENTRIES = (
+    ControllerSpec("rsac", "RSAC", "#d62728", "policy", True, "configs/train/rsac.yaml", in_sweep=True, in_v_shape=True,
+                   in_training_curves=True, note="recurrent SAC, the paper's inputs"),
+    ControllerSpec("rsac_prev_action", "RSAC + prev. action", "#ff7f0e", "policy", False, "configs/train/rsac_prev_action.yaml",
+                   in_sweep=True, in_v_shape=True, in_training_curves=True,
+                   note="named deviation: actor and critic also read the previous action"),
+    ControllerSpec("sac", "SAC-MLP", "#1f77b4", "policy", True, "configs/train/sac.yaml", in_sweep=True, in_v_shape=True,
+                   in_training_curves=True, note="the paper's common network controller"),
+    ControllerSpec("pid", "PID", "#2ca02c", "pid", True, pid_config="configs/pid/paper.yaml", in_sweep=True, in_v_shape=True,
+                   note="the paper's gains"),
+    ControllerSpec("pid_tuned", "PID re-tuned (reference)", "#7f7f7f", "pid", False, pid_config="configs/pid/tuned.yaml",
+                   in_v_shape=True, note="reference: gains re-tuned by hand (kp 2, ki 1)"),
+    ControllerSpec("td3", "TD3", "#9467bd", "sb3", True, "configs/train/td3.yaml", in_training_curves=True),
+    ControllerSpec("ddpg", "DDPG", "#8c564b", "sb3", True, "configs/train/ddpg.yaml", in_training_curves=True),
+    ControllerSpec("sb3_sac", "SB3 SAC", "#17becf", "sb3", False, "configs/train/sb3_sac.yaml", in_training_curves=True,
+                   note="stable-baselines3's SAC, a check of our SAC update"),
+)
+REGISTRY: dict[str, ControllerSpec] = {e.name: e for e in _ENTRIES}
+
+
+def get(name: str) -> ControllerSpec:
+    from repro.io import ReproError
+    if name not in REGISTRY:
+        raise ReproError(f"unknown controller {name!r}; choose one of {', '.join(REGISTRY)}")
+    return REGISTRY[name]
+
+
+def evaluable() -> list[str]:
+    return [e.name for e in _ENTRIES if e.evaluable]
+
+
+def trainable() -> list[str]:
+    return [e.name for e in _ENTRIES if e.train_config]
+
+
+def sweep_controllers() -> tuple[str, ...]:
+    return tuple(e.name for e in _ENTRIES if e.in_sweep)
+
+
+def v_shape_controllers() -> tuple[str, ...]:
+    return tuple(e.name for e in _ENTRIES if e.in_v_shape)
+
+
+def training_curve_algos() -> tuple[str, ...]:
+    return tuple(e.name for e in _ENTRIES if e.in_training_curves)
+
+
+def label(name: str) -> str:
+    return REGISTRY[name].label if name in REGISTRY else name
+
+
+def color(name: str) -> str | None:
+    return REGISTRY[name].color if name in REGISTRY else None

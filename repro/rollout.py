@@ -1,0 +1,118 @@
+"""One rollout function for every experiment, and the :class:`Trace` it returns.
+
+``rollout(env, controllers, seed)`` runs one episode of any environment built on the
+simulation core (``LeaderFollowerEnv``: one follower; ``FormationEnv``: F followers) and
+records everything from what ``reset`` and ``step`` return -- nothing reaches into the world.
+Recording, figures and summaries are functions of the trace; the rollout itself never records
+anything, so recording cannot change what is measured. Latency is each controller's own time
+(observation in -> action out), measured with ``perf_counter_ns`` around ``act``.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from repro.sim.kinematics import slot_pose
+
+
+@dataclass
+class Trace:
+    """A formation trace: everything a recording, a figure or a summary needs, as plain arrays.
+
+    Robot 0 is the root leader. Per-follower quantities are dicts keyed by follower name."""
+
+    experiment: str
+    controller: str
+    seed: int
+    names: list[str]
+    leader_of: dict[str, str]  # follower -> its leader
+    desired: dict[str, np.ndarray]  # follower -> desired relative pose (3,)
+    times: np.ndarray  # (T+1,)
+    poses: np.ndarray  # (T+1, N, 3)
+    wheel_angles: np.ndarray  # (T+1, N, 4)
+    relative: dict[str, np.ndarray]  # (T+1, 3)
+    distance_error: dict[str, np.ndarray]  # (T+1,)
+    angle_error: dict[str, np.ndarray]  # (T+1,) rad
+    commands: dict[str, np.ndarray]  # (T, 3) follower twist sent to the drives
+    achieved: dict[str, np.ndarray]  # (T+1, 3) follower body twist measured
+    latency_ns: dict[str, np.ndarray]  # (T,) controller time per step
+    leader_modes: list[str] = field(default_factory=list)  # (T+1,)
+    meta: dict = field(default_factory=dict)
+
+    @property
+    def followers(self) -> list[str]:
+        return list(self.leader_of)
+
+    def slots(self, follower: str) -> np.ndarray:
+        """(T+1, 3) world pose where ``follower`` should be, given its leader's pose at each step."""
+        li = self.names.index(self.leader_of[follower])
+        return np.array([slot_pose(p, self.desired[follower]) for p in self.poses[:, li]])
+
+
+class _Recorder:
+    """Collects the per-step info dicts of one episode into arrays."""
+
+    def __init__(self, names: list[str], followers: list[str]):
+        self.names, self.followers = names, followers
+        self.fidx = [names.index(f) for f in followers]
+        self.rows: dict[str, list] = {k: [] for k in ("time", "poses", "wheels", "rel", "dist", "ang", "ach", "mode", "cmd")}
+
+    def add(self, info: dict, with_command: bool) -> None:
+        r = self.rows
+        r["time"].append(float(info["time"]))
+        r["poses"].append(np.asarray(info["poses"], float))
+        r["wheels"].append(np.asarray(info["wheel_angles"], float))
+        r["rel"].append(np.asarray(info["relative_pose"], float).reshape(-1, 3))
+        r["dist"].append(np.atleast_1d(info["distance_error"]).astype(float))
+        r["ang"].append(np.atleast_1d(info["angle_error"]).astype(float))
+        r["ach"].append(np.asarray(info["twists"], float)[self.fidx])
+        r["mode"].append(info["leader_mode"])
+        if with_command:
+            r["cmd"].append(np.asarray(info["follower_command"], float).reshape(-1, 3))
+
+    def per_follower(self, key: str) -> dict[str, np.ndarray]:
+        a = np.array(self.rows[key])
+        return {f: a[:, e] for e, f in enumerate(self.followers)}
+
+
+def rollout(env, controllers, seed: int, experiment: str = "random-motion", options: dict | None = None,
+            name: str | None = None) -> Trace:
+    """One episode: ``controllers`` is one controller (used for every follower, each with its own
+    copy of the state: pass a list for several followers) or a list, one per follower."""
+    followers = list(env.follower_names)
+    ctrls = controllers if isinstance(controllers, (list, tuple)) else [controllers]
+    if len(ctrls) != len(followers):
+        raise ValueError(f"need one controller per follower ({len(followers)}), got {len(ctrls)}")
+    obs, info = env.reset(seed=seed, options=options)
+    single = np.ndim(obs) == 1
+    obs = np.atleast_2d(obs)
+    for c in ctrls:
+        c.reset()
+    rec = _Recorder(list(env.robot_names), followers)
+    rec.add(info, with_command=False)
+    rewards, lat, clipped = [], [], 0
+    while True:
+        actions, row = [], []
+        for c, o in zip(ctrls, obs):
+            t0 = time.perf_counter_ns()
+            actions.append(c.act(o))
+            row.append(time.perf_counter_ns() - t0)
+            clipped += int(getattr(c, "flags", {}).get("obs_clipped", False))
+        lat.append(row)
+        obs, r, terminated, truncated, info = env.step(actions[0] if single else np.stack(actions))
+        obs = np.atleast_2d(obs)
+        rewards.append(r)
+        rec.add(info, with_command=True)
+        if terminated or truncated:
+            break
+    lat_arr = np.array(lat, dtype=np.int64)
+    motion = getattr(env, "motion", None) or getattr(env, "fixed_motion", None)
+    desired = env.desired if isinstance(env.desired, dict) else {followers[0]: np.asarray(env.desired)}
+    return Trace(experiment, name or ctrls[0].name, seed, list(env.robot_names), dict(env.leader_of), desired,
+                 np.array(rec.rows["time"]), np.array(rec.rows["poses"]), np.array(rec.rows["wheels"]),
+                 rec.per_follower("rel"), rec.per_follower("dist"), rec.per_follower("ang"), rec.per_follower("cmd"),
+                 rec.per_follower("ach"), {f: lat_arr[:, e] for e, f in enumerate(followers)}, list(rec.rows["mode"]),
+                 {"episode_return": float(np.sum(rewards)), "terminated": bool(terminated), "obs_clipped_steps": clipped,
+                  "leader_mode": getattr(motion, "mode", ""), "leader_speed_limit": getattr(motion, "speed_limit", float("nan"))})
