@@ -41,7 +41,7 @@ def test_cli_bad_config_exits_2_with_one_line(tmp_path):
     p.write_text("world:\n  substeps: 0\n")
     r = subprocess.run([sys.executable, "-m", "repro.cli", "world", "info", "--config", str(p)], capture_output=True, text=True)
     assert r.returncode == 2
-    assert "world.substeps" in r.stdout and "Traceback" not in r.stdout + r.stderr
+    assert "world.substeps" in r.stderr and "Traceback" not in r.stdout + r.stderr
 
 
 def _formation(edges, robots=("R1", "R2", "R3")):

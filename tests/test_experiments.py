@@ -77,13 +77,13 @@ def test_cli_eval_and_record(tmp_path):
 
 def test_cli_errors_are_one_line_exit_2(tmp_path):
     r = _repro("eval", "random-motion", "--controller", "lqr")
-    assert r.returncode == 2 and "unknown controller" in r.stdout and "Traceback" not in r.stderr
+    assert r.returncode == 2 and "unknown controller" in r.stderr and "Traceback" not in r.stderr
     bad = tmp_path / "policy"
     bad.mkdir()
     (bad / "policy.json").write_text('{"algo": "rsac", "architecture": {"recurrent": true, "hidden": 64, "obs_dim": 3, "act_dim": 3, "prev_action": false}}')
     (bad / "policy_best.pt").write_bytes(b"PK\x03\x04 truncated")
     r = _repro("eval", "random-motion", "--controller", "rsac", "--episodes", "1", "--checkpoint", str(bad))
-    assert r.returncode == 2 and "not a readable repro checkpoint" in r.stdout and "Traceback" not in r.stderr
+    assert r.returncode == 2 and "not a readable repro checkpoint" in r.stderr and "Traceback" not in r.stderr
     r = _repro("figure", "fig10")
     assert r.returncode == 2
 
@@ -148,4 +148,4 @@ def test_ablation_registry_points_at_real_configs_and_runs(tmp_path):
     assert s["variant"] == "pid_tuned_v1.0" and s["max_speed"] == 1.0 and s["episodes"] == 1
     assert s["distance_error_last_2s_m"] < s["distance_error_first_2s_m"]  # the PID closes its start offset
     r = _repro("eval", "ablations", "--only", "nope")
-    assert r.returncode == 2 and "unknown variant" in r.stdout and "Traceback" not in r.stderr
+    assert r.returncode == 2 and "unknown variant" in r.stderr and "Traceback" not in r.stderr

@@ -82,10 +82,10 @@ def test_recording_does_not_change_the_rollout(tmp_path):
 
 
 def test_inspect_rejects_garbage(tmp_path):
-    from repro.learn.checkpoint import CheckpointError
+    from repro.io import RecordingError
     p = tmp_path / "bad.rrd"
     p.write_bytes(b"not a recording")
-    with pytest.raises(CheckpointError):
+    with pytest.raises(RecordingError):
         inspect_recording(p)
 
 

@@ -3,7 +3,8 @@ import pytest
 import torch
 
 from repro.learn.buffer import EpisodeReplayBuffer
-from repro.learn.checkpoint import CheckpointError, load_tensors, save_tensors, write_json
+from repro.io import CheckpointError, write_json
+from repro.learn.checkpoint import load_tensors, save_tensors
 from repro.learn.sac import SACAgent
 
 

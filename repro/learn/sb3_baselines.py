@@ -54,14 +54,30 @@ class SB3Controller:
         return self.model.predict(obs, deterministic=True)[0]
 
 
+SB3_UNSUPPORTED = ("seq_len", "burn_in", "prev_action", "critic_prev_action", "whole_episodes", "obs_scale",
+                   "grad_clip", "target_entropy")
+
+
+def check_sb3_options(cfg: TrainConfig, source: str = "train config") -> None:
+    """Refuse options stable-baselines3 cannot honour instead of ignoring them silently."""
+    from repro.io import ConfigError
+    for name in SB3_UNSUPPORTED:
+        if name in cfg.model_fields_set and getattr(cfg, name) != TrainConfig.model_fields[name].default:
+            raise ConfigError(f"{source}: {name}: {cfg.algo} is trained by stable-baselines3, which has no such option; remove it")
+    if cfg.updates_per_step != int(cfg.updates_per_step):
+        raise ConfigError(f"{source}: updates_per_step: {cfg.algo} (stable-baselines3) needs a whole number "
+                          f"of gradient steps per env step (got {cfg.updates_per_step})")
+
+
 def build_model(cfg: TrainConfig, env, seed: int):
     from stable_baselines3 import DDPG, SAC, TD3
+    check_sb3_options(cfg)
     from stable_baselines3.common.noise import NormalActionNoise
 
     common = dict(learning_rate=cfg.lr, batch_size=cfg.batch_size, gamma=cfg.gamma, tau=cfg.tau,
                   buffer_size=cfg.buffer_transitions, learning_starts=cfg.warmup_steps, seed=seed, verbose=0,
                   policy_kwargs={"net_arch": [cfg.hidden] * 3}, device="cpu",
-                  train_freq=1, gradient_steps=max(1, int(round(cfg.updates_per_step))))
+                  train_freq=1, gradient_steps=int(cfg.updates_per_step))
     if cfg.algo == "sb3_sac":
         return SAC("MlpPolicy", env, **common)
     noise = NormalActionNoise(np.zeros(3), 0.1 * np.ones(3))

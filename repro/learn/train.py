@@ -204,13 +204,18 @@ def evaluate(controller, env, seeds: list[int]) -> dict:
 
 # ----------------------------------------------------------------------------- output folder
 def check_out_dir(out_dir: Path, resume: bool, force: bool) -> bool:
-    """Refuse to overwrite a run. Returns True when the run should resume from ``resume.pt``."""
+    """Refuse to overwrite a run. Returns True when the run should resume from ``resume.pt``.
+
+    With ``resume`` and no ``resume.pt`` the run starts from step 0 only if the folder holds no
+    weights: a log alone belongs to a run killed before its first checkpoint, whose episodes the
+    restart reproduces exactly (same seed), so its lines are replaced, not lost."""
     out_dir = Path(out_dir)
     held = [f for f in RUN_FILES if (out_dir / f).exists()]
+    weights = [f for f in held if f != "log.jsonl"]
     if resume:
         if (out_dir / "resume.pt").is_file():
             return True
-        if held and not force:
+        if weights and not force:
             raise OutputError(f"{out_dir}: --resume: no resume.pt here (the run's state is saved only at evaluations); "
                               f"the folder holds {', '.join(held)}: choose another --out, or --force to overwrite it")
         return False
@@ -270,8 +275,8 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
             if state.best_meta is not None:
                 meta["best"] = state.best_meta
             _keep_log_before(log_path, state.episode)
-        else:
-            for f in RUN_FILES:  # only reached with force (or an empty folder)
+        else:  # a fresh start: an empty folder, --force, or a run killed before its first checkpoint
+            for f in RUN_FILES:
                 (out_dir / f).unlink(missing_ok=True)
 
         t_start, wall_before = time.perf_counter(), state.wall_time_s
