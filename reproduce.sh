@@ -3,6 +3,8 @@
 #   ./reproduce.sh test            run the test suite (what CI runs)
 #   ./reproduce.sh fig6|fig7|fig8|fig9|all [--retrain] [extra repro figure options]
 #   ./reproduce.sh ablations       evaluate the measured variants (results/ablations/)
+#   ./reproduce.sh ladder          the difficulty ladder: train + evaluate on 5 rungs (results/ladder_table.md)
+#   ./reproduce.sh checks          learner checks: RSAC forms and SAC-MLP on Pendulum-P (results/checks/)
 #   ./reproduce.sh bench           pytest-benchmark suite (JSON in results/benchmarks/)
 #   ./reproduce.sh setup           only create .venv and install
 set -euo pipefail
@@ -11,7 +13,7 @@ export CI="${CI:-1}"            # keeps Rerun analytics off
 export OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}"
 VENV=.venv
 PY="$VENV/bin/python"
-TARGETS="test fig6 fig7 fig8 fig9 all ablations bench setup"
+TARGETS="test fig6 fig7 fig8 fig9 all ablations ladder checks bench setup"
 
 setup() {
   if [ ! -x "$PY" ]; then
@@ -38,10 +40,10 @@ vulkan() {
 }
 
 retrain() {
-  for s in 0 1 2; do "$VENV/bin/repro" train rsac --seed "$s" --out "checkpoints/rsac/seed$s"; done
-  for s in 0 1 2; do "$VENV/bin/repro" train sac --seed "$s" --out "checkpoints/sac/seed$s"; done
-  for a in td3 ddpg sb3_sac; do "$VENV/bin/repro" train "$a" --seed 0 --out "checkpoints/$a/seed0"; done
-  "$VENV/bin/repro" train rsac --config configs/train/rsac_prev_action.yaml --seed 0 --out checkpoints/rsac_prev_action/seed0
+  for s in 0 1 2; do "$VENV/bin/repro" train rsac --seed "$s" --force --out "checkpoints/rsac/seed$s"; done
+  for s in 0 1 2; do "$VENV/bin/repro" train sac --seed "$s" --force --out "checkpoints/sac/seed$s"; done
+  for a in td3 ddpg sb3_sac; do "$VENV/bin/repro" train "$a" --seed 0 --force --out "checkpoints/$a/seed0"; done
+  "$VENV/bin/repro" train rsac_prev_action --seed 0 --force --out checkpoints/rsac_prev_action/seed0
 }
 
 target="${1:-}"
@@ -65,6 +67,15 @@ case "$target" in
   ablations)
     # the measured variants of RESULTS.md (registry: repro/experiments/ablations.py), Fig. 8 protocol
     exec "$VENV/bin/repro" eval ablations "${ARGS[@]+"${ARGS[@]}"}" ;;
+  ladder)
+    exec "$VENV/bin/repro" ladder "${ARGS[@]+"${ARGS[@]}"}" ;;
+  checks)
+    # 3 seeds x (RSAC, RSAC + previous action, RSAC critic-only previous action, SAC-MLP) on Pendulum-P, 50k steps each
+    for a in rsac rsac_prev_action rsac_critic_prev_action sac; do for s in 0 1 2; do
+      d="results/checks/pendulum-p/$a/seed$s"
+      [ -f "$d/summary.json" ] || "$VENV/bin/repro" check pendulum-p --algo "$a" --seed "$s" --out "$d"
+    done; done
+    exec "$VENV/bin/repro" report ;;
   bench)
     mkdir -p results/benchmarks
     exec "$PY" -m pytest -q benchmarks --benchmark-only --benchmark-json=results/benchmarks/benchmarks.json "${ARGS[@]+"${ARGS[@]}"}" ;;

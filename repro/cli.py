@@ -192,6 +192,35 @@ def _write_eval(out: Path, summary: dict, traces, timing: dict) -> None:
     write_outputs(out, summary, traces, timing, timing_in_summary=True)
 
 
+@app.command("ladder")
+@guarded
+def ladder_cmd(rungs: str = typer.Option("a,b,c,d,e", help="Comma-separated rungs (a: easiest ... e: the paper's)."),
+               seed: int = typer.Option(0, min=0, help="Training seed (>= 0)."),
+               steps: Optional[int] = typer.Option(None, min=1, help="Env-step budget per run (default: the registry configs')."),
+               train: bool = typer.Option(True, help="Train missing runs (--no-train: evaluate what exists)."),
+               results: Path = typer.Option(Path("results"), help="Results folder (ladder/<rung>/<controller>/)."),
+               progress: bool = typer.Option(True, help="Show progress bars.")):
+    """The difficulty ladder: train RSAC and SAC-MLP on rungs that each add one difficulty, evaluate with the tuned PID."""
+    from repro.experiments.ladder import RUNGS, evaluate_rung, ladder_table, train_rung
+    from repro.io import atomic_write_text
+    names = [r.strip() for r in rungs.split(",") if r.strip()]
+    known = {r.name: r for r in RUNGS}
+    for n in names:
+        if n not in known:
+            fail(f"--rungs: unknown rung {n!r}; choose from {', '.join(known)}")
+    _pin_threads()
+    for n in names:
+        if train:
+            for algo in ("rsac", "sac"):
+                train_rung(known[n], algo, seed, steps, progress=progress)
+        for c, s in evaluate_rung(known[n], seed, results).items():
+            console.print(f"rung ({n}) {c}: {s['distance_error_mean_m']:.3f} m, {s['angle_error_mean_deg']:.1f} deg, "
+                          f"lost {s['lost_leader_episodes']}/{s['episodes']}")
+    table = ladder_table(results)
+    atomic_write_text(Path(results) / "ladder_table.md", table)
+    console.print(table)
+
+
 @eval_app.command("v-shape")
 @guarded
 def eval_v_shape(controller: str = typer.Option("rsac", help=EVALUABLE),

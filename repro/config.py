@@ -191,6 +191,7 @@ class TrainConfig(_Model):
     eval_episodes: int = Field(5, ge=1)
     eval_max_speed: float = Field(1.0, gt=0, le=10)
     torch_threads: int = Field(1, ge=1, le=64)
+    num_envs: int = Field(1, ge=1, le=256)  # leader-follower pairs collected together (one SAPIEN scene)
 
 
 class PIDAxisGains(_Model):

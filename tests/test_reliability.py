@@ -249,11 +249,17 @@ def test_kill_at_random_moments_then_resume_equals_an_uninterrupted_run(tmp_path
     r = subprocess.run(_train_cmd(ref, cfg), capture_output=True, text=True, timeout=600, env=env)
     assert r.returncode == 0, r.stderr[-800:]
     rnd = random.Random(0)
+    n_ref = len((ref / "log.jsonl").read_text().splitlines())
+    interrupted = 0
     for _ in range(FAULT_KILLS):  # collection, update and save all happen many times a second: a random kill hits any
         p = subprocess.Popen(_train_cmd(killed, cfg), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
         time.sleep(rnd.uniform(4.0, 9.0))
+        still_running = p.poll() is None
         p.send_signal(signal.SIGKILL)
         p.wait()
+        log = killed / "log.jsonl"
+        interrupted += int(still_running and log.is_file() and len(log.read_text().splitlines()) < n_ref)
+    assert interrupted >= 1, "no kill landed inside a run: lengthen the run or shorten the delays"
     r = subprocess.run(_train_cmd(killed, cfg), capture_output=True, text=True, timeout=600, env=env)
     assert r.returncode == 0, r.stderr[-800:]
 

@@ -96,3 +96,26 @@ variants:
   checkpoint: null
   what: 'reference: PID re-tuned by hand (kp 2, ki 1), 1.5 m/s'
   max_speed: 1.5
+# the carried-LSTM-state hypothesis: the shipped actors re-run from the zero state over the last 48 steps
+# at every step (exactly the windows they were trained on), against the same actors carrying (h, c)
+- name: rsac_window48
+  controller: rsac
+  checkpoint: checkpoints/rsac/seed0
+  what: shipped RSAC, actor re-run from zero over the last 48 steps at every step (no carried state)
+  actor_window: 48
+- name: rsac_window48_v0.4
+  controller: rsac
+  checkpoint: checkpoints/rsac/seed0
+  what: as rsac_window48, leader max speed 0.4 m/s
+  actor_window: 48
+  max_speed: 0.4
+- name: rsac_v0.4
+  controller: rsac
+  checkpoint: checkpoints/rsac/seed0
+  what: shipped RSAC (carried state), leader max speed 0.4 m/s
+  max_speed: 0.4
+- name: rsac_prev_action_window48
+  controller: rsac_prev_action
+  checkpoint: checkpoints/rsac_prev_action/seed0
+  what: shipped RSAC + previous action, actor re-run from zero over the last 48 steps
+  actor_window: 48

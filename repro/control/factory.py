@@ -31,7 +31,8 @@ def trained_obs_bound(env_cfg: EnvConfig) -> float:
     return float(max(T.bounds(env_cfg.task) / (2.0 * T.bounds(env_cfg.task))))
 
 
-def make_controller(name: str, env_cfg: EnvConfig, checkpoint: Path | None = None) -> SafeController:
+def make_controller(name: str, env_cfg: EnvConfig, checkpoint: Path | None = None,
+                    actor_window: int | None = None) -> SafeController:
     """A PID (gains from its config) or a trained policy (weights from ``checkpoint`` or the shipped seed 0).
 
     Trained policies see observations clipped to the bounds they were trained in
@@ -49,7 +50,7 @@ def make_controller(name: str, env_cfg: EnvConfig, checkpoint: Path | None = Non
 
         from repro.learn.policy import load_policy
         torch.set_num_threads(1)  # per-frame cost is measured (and best) on one pinned thread everywhere
-        policy = load_policy(checkpoint or spec.checkpoint())
+        policy = load_policy(checkpoint or spec.checkpoint(), window=actor_window)
         policy.name = name
         return SafeController(policy, stop, obs_bound=trained_obs_bound(env_cfg))
     raise ReproError(f"--controller: {name} is trained by stable-baselines3 and shown in Fig. 6 only; "

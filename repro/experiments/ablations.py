@@ -26,6 +26,7 @@ class Variant(_Model):
     what: str  # one line for the results table
     env_config: str = "configs/env.yaml"  # the config it was trained on, relative to the repository root
     max_speed: float = Field(1.0, ge=0.05, le=3.0)
+    actor_window: int | None = Field(None, ge=1, le=2000)  # re-run the actor from zero over the last N steps
 
 
 class VariantList(_Model):
@@ -62,7 +63,8 @@ def run_variant(v: Variant, out_root: Path, episodes: int = 10, seed: int = 0) -
     from repro.experiments.summary import write_outputs
     env_cfg = load_env_config(REPO_ROOT / v.env_config)
     ck = REPO_ROOT / v.checkpoint if v.checkpoint else None
-    traces, summary, tm = run_random_motion(v.controller, v.max_speed, episodes, seed, env_cfg, ck)
+    traces, summary, tm = run_random_motion(v.controller, v.max_speed, episodes, seed, env_cfg, ck,
+                                            actor_window=v.actor_window)
     summary["variant"] = v.name
     write_outputs(Path(out_root) / v.name, summary, traces, tm)
     return summary

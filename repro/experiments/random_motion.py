@@ -26,12 +26,13 @@ def random_motion_env(env_cfg: EnvConfig, max_speed: float, leader_motion=None) 
 
 
 def run_random_motion(controller: str, max_speed: float, episodes: int, seed: int, env_cfg: EnvConfig,
-                      checkpoint: Path | None = None, progress=None, leader_motion=None) -> tuple[list[Trace], dict, dict]:
+                      checkpoint: Path | None = None, progress=None, leader_motion=None,
+                      actor_window: int | None = None) -> tuple[list[Trace], dict, dict]:
     """``episodes`` episodes on seeds ``seed, seed+1, ...``: traces, the deterministic summary, the timing.
 
     ``progress``: optional callable, called after each episode."""
     env = random_motion_env(env_cfg, max_speed, leader_motion)
-    ctrl = make_controller(controller, env_cfg, checkpoint)
+    ctrl = make_controller(controller, env_cfg, checkpoint, actor_window)
     seeds = [seed + i for i in range(episodes)]
     cpu0, t0 = time.process_time(), time.perf_counter()
     traces = []

@@ -12,28 +12,40 @@ from repro.learn.networks import build_networks
 
 
 class PolicyController:
-    """Deterministic (mean) action of a trained actor; carries (h, c) for RSAC."""
+    """Deterministic (mean) action of a trained actor; carries (h, c) for RSAC.
 
-    def __init__(self, actor: torch.nn.Module, name: str, act_dim: int, prev_action: bool, meta: dict | None = None):
+    ``window``: instead of carrying (h, c) over the episode, re-run the actor from the zero
+    state over the last ``window`` inputs at every step -- exactly the windows it was trained
+    on (a diagnostic: does the carried state drift where training never took it?)."""
+
+    def __init__(self, actor: torch.nn.Module, name: str, act_dim: int, prev_action: bool, meta: dict | None = None,
+                 window: int | None = None):
         self.actor, self.name, self.act_dim, self.prev_action = actor.eval(), name, act_dim, prev_action
         self.meta = meta or {}
+        self.window = window
         self.reset()
 
     def reset(self) -> None:
         self._hc = None
         self._last = np.zeros(self.act_dim, np.float32)
+        self._history: list[np.ndarray] = []
 
     @torch.no_grad()
     def act(self, obs: np.ndarray) -> np.ndarray:
         x = np.asarray(obs, np.float32)
         if self.prev_action:
             x = np.concatenate([x, self._last])
-        a, _, self._hc = self.actor(torch.from_numpy(x).view(1, 1, -1), self._hc, True, with_logp=False)
-        self._last = a.view(-1).numpy().astype(np.float32)
+        if self.window:
+            self._history = (self._history + [x])[-self.window:]
+            seq = torch.from_numpy(np.stack(self._history)).view(1, len(self._history), -1)
+            a = self.actor(seq, None, True, with_logp=False)[0][:, -1]
+        else:
+            a, _, self._hc = self.actor(torch.from_numpy(x).view(1, 1, -1), self._hc, True, with_logp=False)
+        self._last = a.reshape(-1).numpy().astype(np.float32)
         return self._last.copy()
 
 
-def load_policy(policy_dir: str | Path, which: str = "best") -> PolicyController:
+def load_policy(policy_dir: str | Path, which: str = "best", window: int | None = None) -> PolicyController:
     """Load ``policy_dir/policy_{which}.pt`` described by ``policy_dir/policy.json``."""
     policy_dir = Path(policy_dir)
     meta = read_json(policy_dir / "policy.json")
@@ -52,4 +64,4 @@ def load_policy(policy_dir: str | Path, which: str = "best") -> PolicyController
         actor.load_state_dict(weights)
     except RuntimeError as exc:
         raise CheckpointError(f"{policy_dir / f'policy_{which}.pt'}: weights do not match policy.json ({str(exc).splitlines()[0][:120]})") from None
-    return PolicyController(actor, meta.get("algo", "policy"), act_dim, prev, meta)
+    return PolicyController(actor, meta.get("algo", "policy"), act_dim, prev, meta, window=window if recurrent else None)

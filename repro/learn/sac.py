@@ -43,29 +43,31 @@ class SACAgent:
         self.alpha_opt = torch.optim.Adam([self.log_alpha], lr=lr)
         self.gamma, self.tau, self.reward_scale, self.grad_clip = gamma, tau, reward_scale, grad_clip
         self.updates = 0
-        self._hc = None
-        self._last_action = np.zeros(act_dim, np.float32)
+        self.reset_state()
 
     # ----------------------------------------------------------------- acting
-    def reset_state(self) -> None:
-        """Zero (h, c) and the previous action: call at every episode start."""
+    def reset_state(self, n: int = 1) -> None:
+        """Zero (h, c) and the previous action of ``n`` parallel episodes: call at every episode start."""
         self._hc = None
-        self._last_action = np.zeros(self.act_dim, np.float32)
+        self._last_action = np.zeros((n, self.act_dim), np.float32)
 
     def override_last_action(self, action: np.ndarray) -> None:
         """Record the action actually taken (e.g. a random warm-up action) as the previous action."""
-        self._last_action = np.asarray(action, np.float32)
+        self._last_action = np.asarray(action, np.float32).reshape(-1, self.act_dim).copy()
 
     @torch.no_grad()
     def act(self, obs: np.ndarray, deterministic: bool = True) -> np.ndarray:
-        """One step: observation in, action in [-1, 1]^3 out; (h, c) carried to the next call."""
+        """Observation (obs_dim,) -> action (act_dim,) in [-1, 1], or a batch (K, obs_dim) -> (K, act_dim)
+        for K parallel episodes; (h, c) of each is carried to the next call."""
         x = np.asarray(obs, np.float32)
+        single = x.ndim == 1
+        x = x.reshape(-1, self.obs_dim)
         if self.prev_action:
-            x = np.concatenate([x, self._last_action])
-        a, _, self._hc = self.actor(torch.from_numpy(x).view(1, 1, -1), self._hc, deterministic, with_logp=False)
-        action = a.view(-1).numpy()
+            x = np.concatenate([x, np.broadcast_to(self._last_action, (len(x), self.act_dim))], -1)
+        a, _, self._hc = self.actor(torch.from_numpy(x).view(len(x), 1, -1), self._hc, deterministic, with_logp=False)
+        action = a.view(len(x), -1).numpy()
         self._last_action = action.astype(np.float32)
-        return action
+        return action[0] if single else action
 
     # --------------------------------------------------------------- learning
     @staticmethod

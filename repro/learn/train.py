@@ -185,6 +185,42 @@ def collect_episode(env, state: TrainState, sched: UpdateSchedule, reset_seed: i
                             time.perf_counter() - t0)
 
 
+def collect_round(vec, state: TrainState, sched: UpdateSchedule, reset_seeds: list[int]) -> list[CollectedEpisode]:
+    """K episodes at once on a :class:`~repro.envs.formation.VecLeaderFollowerEnv`, updating as it goes.
+
+    All K pairs start together; one batched actor call per step serves every pair (K hidden
+    states). A pair whose episode has ended idles (its actions are ignored, its steps not counted)
+    until the round ends, so a round -- and a checkpoint between rounds -- is exactly reproducible.
+    Updates are paid per collected transition, as in :func:`collect_episode`."""
+    t0 = time.perf_counter()
+    k = len(reset_seeds)
+    obs = vec.reset_pairs(list(range(k)), reset_seeds)
+    state.agent.reset_state(k)
+    active = np.ones(k, dtype=bool)
+    ep_obs, ep_act, ep_rew = [[o] for o in obs], [[] for _ in range(k)], [[] for _ in range(k)]
+    terminal = np.zeros(k, dtype=bool)
+    while active.any():
+        if state.env_steps < sched.warmup_steps:
+            action = state.rng.uniform(-1, 1, (k, state.agent.act_dim)).astype(np.float32)
+            state.agent.act(obs, deterministic=False)
+            state.agent.override_last_action(action)
+        else:
+            action = state.agent.act(obs, deterministic=False)
+        obs, reward, term, trunc, _ = vec.step(action)
+        for j in np.flatnonzero(active):
+            ep_obs[j].append(obs[j])
+            ep_act[j].append(action[j])
+            ep_rew[j].append(reward[j])
+            state.env_steps += 1
+            run_updates(state, sched)
+            if term[j] or trunc[j]:
+                active[j] = False
+                terminal[j] = bool(term[j])
+    dt = time.perf_counter() - t0
+    return [CollectedEpisode(np.array(ep_obs[j]), np.array(ep_act[j]), np.array(ep_rew[j], dtype=np.float64), bool(terminal[j]),
+                             dt / k) for j in range(k)]
+
+
 # ----------------------------------------------------------------------------- evaluation
 def eval_env_config(env_cfg: EnvConfig) -> EnvConfig:
     """Evaluation runs whole episodes: no termination when the follower leaves the bounds."""
@@ -263,6 +299,10 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
     with folder_lock(out_dir, "training run"):
         clean_stale_temp(out_dir)
         env = LeaderFollowerEnv(env_cfg)
+        vec = None
+        if cfg.num_envs > 1:
+            from repro.envs.formation import VecLeaderFollowerEnv
+            vec = VecLeaderFollowerEnv(env_cfg, cfg.num_envs)
         eval_env = LeaderFollowerEnv(eval_env_config(env_cfg), max_speed=cfg.eval_max_speed)
         obs_dim, act_dim = env.observation_space.shape[0], env.action_space.shape[0]
         eval_seeds = [EVAL_SEEDS_BASE + i for i in range(cfg.eval_episodes)]
@@ -289,37 +329,43 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
         try:
             next_eval = (state.env_steps // cfg.eval_every_steps + 1) * cfg.eval_every_steps
             while state.env_steps < cfg.total_steps:
-                ep = collect_episode(env, state, sched, reset_seed=seed * 1_000_003 + state.episode)
-                state.buffer.add(ep.obs, ep.act, ep.rew, ep.terminated)
-                state.wall_time_s = wall_before + time.perf_counter() - t_start
-                row = {"episode": state.episode, "env_steps": state.env_steps, "return": float(np.sum(ep.rew)),
-                       "length": len(ep.rew), "terminated": ep.terminated, "updates": state.agent.updates,
-                       "steps_per_s": len(ep.rew) / ep.seconds, "wall_time_s": state.wall_time_s, **state.last_update}
-                evaluated = state.env_steps >= next_eval or state.env_steps >= cfg.total_steps
-                if evaluated:
-                    next_eval += cfg.eval_every_steps
-                    # the deployed controller class, on the live actor: evaluation sees what a user will load
-                    agent = state.agent
-                    final_eval = evaluate(PolicyController(agent.actor, cfg.algo, agent.act_dim, agent.prev_action),
-                                          eval_env, eval_seeds)
-                    agent.actor.train()
-                    row.update(final_eval)
-                    save_tensors({"actor": agent.actor.state_dict()}, out_dir / "policy_final.pt")
-                    if final_eval["eval_return"] > state.best:
-                        state.best = final_eval["eval_return"]
-                        save_tensors({"actor": agent.actor.state_dict()}, out_dir / "policy_best.pt")
-                        state.best_meta = meta["best"] = {"episode": state.episode, **final_eval}
-                with log_path.open("a") as f:
-                    f.write(json.dumps(row) + "\n")
-                state.episode += 1
-                if evaluated:
-                    state.save(out_dir / "resume.pt")
-                    meta.update({"wall_time_s": state.wall_time_s, "episodes": state.episode, "env_steps": state.env_steps,
-                                 "updates": state.agent.updates, "final": final_eval,
-                                 "complete": state.env_steps >= cfg.total_steps})
-                    write_json(meta, out_dir / "policy.json")  # partial runs are loadable too
-                if bar:
-                    bar.update(task, completed=state.env_steps, ret=row["return"], sps=row["steps_per_s"])
+                seeds = [seed * 1_000_003 + state.episode + j for j in range(cfg.num_envs)]
+                if vec is None:
+                    batch = [collect_episode(env, state, sched, reset_seed=seeds[0])]
+                else:
+                    batch = collect_round(vec, state, sched, seeds)
+                for n, ep in enumerate(batch):
+                    state.buffer.add(ep.obs, ep.act, ep.rew, ep.terminated)
+                    state.wall_time_s = wall_before + time.perf_counter() - t_start
+                    row = {"episode": state.episode, "env_steps": state.env_steps, "return": float(np.sum(ep.rew)),
+                           "length": len(ep.rew), "terminated": ep.terminated, "updates": state.agent.updates,
+                           "steps_per_s": len(ep.rew) / ep.seconds, "wall_time_s": state.wall_time_s, **state.last_update}
+                    last = n == len(batch) - 1  # evaluate and checkpoint only between rounds
+                    evaluated = last and (state.env_steps >= next_eval or state.env_steps >= cfg.total_steps)
+                    if evaluated:
+                        next_eval = (state.env_steps // cfg.eval_every_steps + 1) * cfg.eval_every_steps
+                        # the deployed controller class, on the live actor: evaluation sees what a user will load
+                        agent = state.agent
+                        final_eval = evaluate(PolicyController(agent.actor, cfg.algo, agent.act_dim, agent.prev_action),
+                                              eval_env, eval_seeds)
+                        agent.actor.train()
+                        row.update(final_eval)
+                        save_tensors({"actor": agent.actor.state_dict()}, out_dir / "policy_final.pt")
+                        if final_eval["eval_return"] > state.best:
+                            state.best = final_eval["eval_return"]
+                            save_tensors({"actor": agent.actor.state_dict()}, out_dir / "policy_best.pt")
+                            state.best_meta = meta["best"] = {"episode": state.episode, **final_eval}
+                    with log_path.open("a") as f:
+                        f.write(json.dumps(row) + "\n")
+                    state.episode += 1
+                    if evaluated:
+                        state.save(out_dir / "resume.pt")
+                        meta.update({"wall_time_s": state.wall_time_s, "episodes": state.episode, "env_steps": state.env_steps,
+                                     "updates": state.agent.updates, "final": final_eval,
+                                     "complete": state.env_steps >= cfg.total_steps})
+                        write_json(meta, out_dir / "policy.json")  # partial runs are loadable too
+                    if bar:
+                        bar.update(task, completed=state.env_steps, ret=row["return"], sps=row["steps_per_s"])
         finally:
             if bar:
                 bar.stop()
