@@ -53,3 +53,36 @@ def test_gradient_step(benchmark, config):
     seq, burn = (cfg.seq_len, cfg.burn_in) if rec else (1, 0)
     benchmark.pedantic(lambda: agent.update(b.sample(cfg.batch_size, seq, burn, rng, from_start=cfg.whole_episodes and rec)),
                        rounds=30, iterations=1, warmup_rounds=3)
+
+
+@pytest.mark.parametrize("num_pairs", [1, 8])
+def test_collector_transitions(benchmark, num_pairs):
+    """Training collection: transitions/s with one batched RSAC actor call for all K pairs (no updates).
+
+    ops/s x K = transitions per second."""
+    from repro.envs.formation import VecLeaderFollowerEnv
+    vec = VecLeaderFollowerEnv(EnvConfig(), num_pairs)
+    agent = SACAgent(3, 3, recurrent=True, hidden=64)
+    obs = vec.reset_pairs(list(range(num_pairs)), list(range(num_pairs)))
+    agent.reset_state(num_pairs)
+    state = {"obs": obs, "seed": num_pairs}
+
+    def step():
+        a = agent.act(state["obs"], deterministic=False)
+        o, _, term, trunc, _ = vec.step(a)
+        done = np.flatnonzero(term | trunc)
+        if len(done):
+            o = vec.reset_pairs(done.tolist(), [state["seed"] + i for i in range(len(done))])
+            state["seed"] += len(done)
+        state["obs"] = o
+    benchmark.extra_info["transitions_per_call"] = num_pairs
+    benchmark.pedantic(step, rounds=600, iterations=1, warmup_rounds=20)
+
+
+@pytest.mark.parametrize("batch", [32, 64])
+def test_gradient_samples(benchmark, batch):
+    """RSAC gradient step at the default windows (16 + 32 steps): ops/s x batch x 32 = loss samples per second."""
+    agent = SACAgent(3, 3, recurrent=True, hidden=64)
+    b, rng = _buffer()
+    benchmark.extra_info["loss_samples_per_call"] = batch * 32
+    benchmark.pedantic(lambda: agent.update(b.sample(batch, 32, 16, rng)), rounds=20, iterations=1, warmup_rounds=2)

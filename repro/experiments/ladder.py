@@ -6,7 +6,8 @@ Each rung adds one difficulty to the one before (configs in ``configs/ladder/``)
   (b) + the robot's acceleration limits
   (c) + the 0.1 s communication delay
   (d) + pose noise
-  (e) + all five leader modes and random speeds: the paper's setting (``configs/env.yaml``)
+  (e) + all five leader modes and random speeds: the paper's setting (``configs/env.yaml``);
+      its runs are the shipped ``checkpoints/{rsac,sac}/seed0`` (same config, seed and env), copied
 
 On every rung RSAC and SAC-MLP are trained from scratch with their registry configs (same
 budget, same seed) and evaluated with the hand-tuned PID on the Fig. 8 protocol at 1.0 m/s
@@ -51,8 +52,10 @@ def train_rung(rung: Rung, algo: str, seed: int, steps: int | None, root: Path =
     from repro.learn.train import train
     out = checkpoint_dir(root, rung.name, algo, seed)
     meta = out / "policy.json"
-    if meta.is_file() and json.loads(meta.read_text()).get("complete"):
-        return out
+    if meta.is_file():
+        m = json.loads(meta.read_text())
+        if m.get("complete") or m.get("env_steps", 0) >= m.get("train_config", {}).get("total_steps", float("inf")):
+            return out
     spec = registry.get(algo)
     cfg = load_train_config(REPO_ROOT / spec.train_config)
     if steps is not None:
