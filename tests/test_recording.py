@@ -120,3 +120,25 @@ def test_training_curves_recording(tmp_path):
             ret += [v[0] for v in rb.column(rb.schema.names.index("Scalars:scalars")).to_pylist()]
     assert ret == [float(i) for i in range(20)]
     assert inspect_recording(path)["entities"]["/training/eval/return"] == 4
+
+
+def test_trajectory_at_time_t_has_no_point_from_after_t(tmp_path, v_trace):
+    """Time-true paths: the strip logged at step k ends at the robot's pose at step k."""
+    trace = v_trace[0]
+    path = write_recording(trace, tmp_path / "v.rrd", SHORT)["path"]
+    for i, name in enumerate(trace.names):
+        rows = {}
+        for c in read_chunks(path):
+            if c.entity_path == f"/world/trajectories/{name}" and not c.is_static:
+                rb = c.to_record_batch()
+                steps, strips = rb.column(rb.schema.names.index("step")).to_pylist(), rb.column(rb.schema.names.index("LineStrips3D:strips"))
+                rows.update({k: np.array(strips[j].as_py()[0]) for j, k in enumerate(steps)})
+        assert sorted(rows) == list(range(len(trace.times)))
+        for k, strip in rows.items():
+            assert np.allclose(strip[-1, :2], trace.poses[k, i, :2], atol=1e-5)  # ends where the robot is at t_k
+            assert np.allclose(strip[0, :2], trace.poses[0, i, :2], atol=1e-5)  # starts at the start
+            future = trace.poses[k + 1:, i, :2]
+            if len(future):  # no point of the strip is a pose from after step k (unless the robot revisits it)
+                past = trace.poses[: k + 1, i, :2]
+                for q in strip[:, :2]:
+                    assert np.min(np.linalg.norm(past - q, axis=1)) < 1e-5

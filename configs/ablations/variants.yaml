@@ -119,3 +119,12 @@ variants:
   checkpoint: checkpoints/rsac_prev_action/seed0
   what: shipped RSAC + previous action, actor re-run from zero over the last 48 steps
   actor_window: 48
+# the fast collector (8 pairs in one scene, 0.1 gradient steps per env step), 200k env steps = 20k updates
+- name: rsac_fast
+  controller: rsac
+  checkpoint: checkpoints/ablations/rsac_fast/seed0
+  what: RSAC, 8 pairs collected together, 0.1 updates per env step, 200k env steps (20k updates)
+- name: rsac_fast_g09
+  controller: rsac
+  checkpoint: checkpoints/ablations/rsac_fast_g09/seed0
+  what: as rsac_fast with gamma 0.9 (the value with which RSAC solves Pendulum-P)

@@ -5,7 +5,8 @@ What a recording holds (entity paths):
 - ``<robot>/...``            the robot URDF's visuals (chassis, wheels, rollers), via ``rr.urdf``
 - ``tf/<robot>``             base pose every step (``world`` -> ``<robot>/base_link``)
 - ``tf/<robot>/<joint>``     wheel joint transforms every step (wheels turn at the simulated speed)
-- ``world/trajectories/<robot>``  whole path (static line strip)
+- ``world/trajectories/<robot>``  the path so far: a strip that grows with ``sim_time`` (time-true)
+- ``world/full_paths/<robot>``    the whole path, faint and static; hidden in the default blueprint
 - ``world/slots/<follower>``      ghost box where the follower should be, every step
 - ``metrics/distance_error/<f>``, ``metrics/angle_error_deg/<f>``, ``metrics/latency_us/<f>``
 - ``velocity/<f>/commanded``, ``velocity/<f>/achieved``   (vx, vy, wz)
@@ -33,6 +34,8 @@ from repro.rollout import Trace
 from repro.io import TMP_PREFIX, OutputError, RecordingError, git_commit
 from repro.sim.world import factory_obstacles, wall_boxes
 
+LABEL_OFFSET = (0.35, 0.35, 0.7)  # m: robot labels float above and beside the body
+TRAIL_POINTS = 100  # at most about this many points per time-true trajectory strip
 PALETTE = [(230, 110, 30), (40, 120, 220), (40, 170, 90), (200, 60, 160), (150, 110, 40), (90, 90, 200)]
 
 
@@ -59,6 +62,7 @@ def blueprint(trace: Trace) -> rrb.Blueprint:
         rrb.Horizontal(
             rrb.Spatial3DView(name="factory floor", origin="/", spatial_information=rrb.SpatialInformation(target_frame="world"),
                               contents=["/world/**", "/tf/**", "/tf_static/**"] + [f"/{n}/**" for n in trace.names],
+                              overrides={"/world/full_paths": rrb.EntityBehavior(visible=False)},
                               eye_controls=camera(trace)),
             rrb.Vertical(
                 rrb.TimeSeriesView(name="distance error [m]", origin="/metrics/distance_error"),
@@ -151,14 +155,34 @@ def _write(rec: rr.RecordingStream, trace: Trace, env_cfg: EnvConfig, extra: dic
             rec.send_columns(f"tf/{name}/{joint.name}", indexes=idx,
                              columns=joint.compute_transform_columns(trace.wheel_angles[:, i, j].tolist(), clamp=False))
         color = PALETTE[i % len(PALETTE)]
-        rec.log(f"world/trajectories/{name}", rr.LineStrips3D([np.stack([p[:, 0], p[:, 1], np.full(n, 0.02)], 1)],
-                colors=[color], radii=0.02, labels=[name]), rr.CoordinateFrame("world"), static=True)
+        xyz = np.stack([p[:, 0], p[:, 1], np.full(n, 0.02)], 1).astype(np.float32)
+        # time-true: at step k the strip holds the path up to k only (decimated to <= ~100 points)
+        strips = [np.vstack([xyz[: k + 1: max(1, (k + 1) // TRAIL_POINTS)], xyz[k: k + 1]]) for k in range(n)]
+        rec.log(f"world/trajectories/{name}", rr.LineStrips3D.from_fields(colors=[color], radii=0.02),
+                rr.CoordinateFrame("world"), static=True)
+        rec.send_columns(f"world/trajectories/{name}", indexes=idx,
+                         columns=rr.LineStrips3D.columns(strips=strips).partition([1] * n))
+        # the robot's name, above and beside its body, in its trace colour (labels never sit on a chassis)
+        rec.log(f"world/labels/{name}", rr.Points3D.from_fields(labels=[name], colors=[color], radii=0.03,
+                                                                  show_labels=True), rr.CoordinateFrame("world"), static=True)
+        rec.send_columns(f"world/labels/{name}", indexes=idx, columns=rr.Points3D.columns(
+            positions=np.stack([p[:, 0] + LABEL_OFFSET[0], p[:, 1] + LABEL_OFFSET[1], np.full(n, LABEL_OFFSET[2])], 1)
+        ).partition([1] * n))
+        # the whole path, faint, for orientation: hidden in the default blueprint, toggle it on in the viewer
+        rec.log(f"world/full_paths/{name}", rr.LineStrips3D([xyz], colors=[(*color, 60)], radii=0.01),
+                rr.CoordinateFrame("world"), static=True)
 
     for k, f in enumerate(trace.followers):
         color = PALETTE[(trace.names.index(f)) % len(PALETTE)]
         slots = trace.slots(f)
-        rec.log(f"world/slots/{f}", rr.Boxes3D.from_fields(half_sizes=[[0.25, 0.2, 0.1]], colors=[(*color, 90)], fill_mode="solid",
-                                                           labels=[f"{f} slot"]), rr.CoordinateFrame("world"), static=True)
+        rec.log(f"world/slots/{f}", rr.Boxes3D.from_fields(half_sizes=[[0.25, 0.2, 0.1]], colors=[(*color, 90)], fill_mode="solid"),
+                rr.CoordinateFrame("world"), static=True)
+        # the slot's label: white text on the robot's colour, offset the other way from the robot's label
+        rec.log(f"world/slot_labels/{f}", rr.Points3D.from_fields(labels=[f"{f} slot"], colors=[(255, 255, 255)], radii=0.02,
+                                                                   show_labels=True), rr.CoordinateFrame("world"), static=True)
+        rec.send_columns(f"world/slot_labels/{f}", indexes=idx, columns=rr.Points3D.columns(
+            positions=np.stack([slots[:, 0] - LABEL_OFFSET[0], slots[:, 1] - LABEL_OFFSET[1], np.full(n, 0.25)], 1)
+        ).partition([1] * n))
         rec.send_columns(f"world/slots/{f}", indexes=idx, columns=rr.Boxes3D.columns(
             centers=np.stack([slots[:, 0], slots[:, 1], np.full(n, 0.1)], 1),
             quaternions=_yaw_quat(slots[:, 2])).partition([1] * n))
