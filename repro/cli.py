@@ -252,16 +252,45 @@ def eval_v_shape(controller: str = typer.Option("rsac", help=EVALUABLE),
     console.print(f"outputs in {out}")
 
 
+def _compare(controllers: str, max_speed, episodes, seed, record, out, env_config, leader_motion=None):
+    """Each controller on the same seeds; outputs per controller under out/<controller>/; one comparison recording."""
+    from repro.experiments.random_motion import run_random_motion
+    from repro.io import folder_lock
+    names = [c.strip() for c in controllers.split(",") if c.strip()]
+    for c in names:
+        check_controller(c)
+    if len(set(names)) < 2:
+        fail(f"--controllers: name at least two different controllers (got {controllers!r})")
+    check_speed(max_speed)
+    env_cfg = _path_env(load_env_config(env_config), leader_motion)
+    firsts = {}
+    with folder_lock(out, "evaluation"):
+        for c in names:
+            traces, summary, timing = run_random_motion(c, max_speed, episodes, seed, env_cfg, None, leader_motion=leader_motion)
+            _write_eval(Path(out) / c, summary, traces, timing)
+            firsts[c] = traces[0]
+            console.print(f"{c}: {summary['distance_error_mean_m']:.3f} m, {summary['angle_error_mean_deg']:.1f} deg, "
+                          f"lost leader {summary['lost_leader_episodes']}/{summary['episodes']}")
+    if record:
+        from repro.viz.recording import write_comparison_recording
+        info = write_comparison_recording(firsts, record, env_cfg, {"max_speed": max_speed})
+        console.print(f"comparison recording {info['path']} ({info['bytes']/1e6:.2f} MB); open it with: rerun {info['path']}")
+
+
+def _path_env(env_cfg, leader_motion):
+    """With a waypoint path the episode lasts as long as the path (plus 1 s to settle)."""
+    if leader_motion is None:
+        return env_cfg
+    return env_cfg.model_copy(update={"task": env_cfg.task.model_copy(update={"episode_s": float(leader_motion.t[-1]) + 1.0})})
+
+
 def _random_motion(controller, max_speed, episodes, seed, record, record_dir, out, env_config, checkpoint, spawn,
                    leader_motion=None, title="random motion"):
     check_controller(controller)
     check_speed(max_speed)
     from repro.experiments.random_motion import run_random_motion
     from repro.io import folder_lock
-    env_cfg = load_env_config(env_config)
-    if leader_motion is not None:  # the episode lasts as long as the path (plus 1 s to settle)
-        env_cfg = env_cfg.model_copy(update={"task": env_cfg.task.model_copy(
-            update={"episode_s": float(leader_motion.t[-1]) + 1.0})})
+    env_cfg = _path_env(load_env_config(env_config), leader_motion)
     with folder_lock(out, "evaluation"):
         with _eval_progress(episodes, f"{controller} episodes") as bar:
             task = bar.add_task("episodes", total=episodes)
@@ -289,8 +318,12 @@ def eval_random_motion(controller: str = typer.Option("rsac", help=EVALUABLE),
                        out: Path = typer.Option(Path("out/random_motion"), help="Folder for summary.json and steps.csv."),
                        env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
                        checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
+                       controllers: Optional[str] = typer.Option(None, help="Compare: comma-separated controllers on the same "
+                                                                 "seeds; --record writes one side-by-side recording."),
                        spawn: bool = typer.Option(False, help="Also open the Rerun viewer (needs a display).")):
     """Fig. 8/9: two robots, the leader in random motion at a given max speed."""
+    if controllers:
+        return _compare(controllers, max_speed, episodes, seed, record, out, env_config)
     _random_motion(controller, max_speed, episodes, seed, record, record_dir, out, env_config, checkpoint, spawn)
 
 
@@ -304,11 +337,15 @@ def eval_path(leader: Path = typer.Option(..., help="Leader path: CSV with heade
               out: Path = typer.Option(Path("out/path"), help="Folder for summary.json and steps.csv."),
               env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
               checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
+              controllers: Optional[str] = typer.Option(None, help="Compare: comma-separated controllers; --record writes "
+                                                        "one side-by-side recording."),
               spawn: bool = typer.Option(False, help="Also open the Rerun viewer (needs a display).")):
     """Two robots, the leader following YOUR path (a path tracker drives it along the waypoints)."""
     from repro.sim.leader import load_waypoints_csv
     motion = load_waypoints_csv(leader)
     speed = min(max(motion.speed_limit, SPEED_RANGE[0]), SPEED_RANGE[1])
+    if controllers:
+        return _compare(controllers, speed, episodes, seed, record, out, env_config, leader_motion=motion)
     _random_motion(controller, speed, episodes, seed, record, None, out, env_config, checkpoint, spawn,
                    leader_motion=motion, title=f"path {leader.name}")
 

@@ -142,3 +142,17 @@ def test_trajectory_at_time_t_has_no_point_from_after_t(tmp_path, v_trace):
                 past = trace.poses[: k + 1, i, :2]
                 for q in strip[:, :2]:
                     assert np.min(np.linalg.norm(past - q, axis=1)) < 1e-5
+
+
+def test_comparison_recording_holds_each_controller_with_equal_steps(tmp_path):
+    from repro.viz.recording import write_comparison_recording
+    traces = {c: run_random_motion(c, 1.0, 1, 4, SHORT)[0][0] for c in ("rsac", "pid")}
+    path = write_comparison_recording(traces, tmp_path / "cmp.rrd", SHORT)["path"]
+    chunks = read_chunks(path)
+    ents = {c.entity_path for c in chunks}
+    for c in traces:
+        assert f"/{c}/metrics/distance_error/follower" in ents and f"/tf/{c}/follower" in ents
+        steps, vals = scalar_series(chunks, f"/{c}/metrics/distance_error/follower")
+        assert len(steps) == len(traces[c].times)
+        assert np.allclose(vals, traces[c].distance_error["follower"])
+    assert "/world/floor" in ents  # one shared scene

@@ -98,6 +98,22 @@ def _run_parallel(fn, jobs, workers, progress, label) -> list:
     return out
 
 
+def comparison_recordings(out: Path, speeds, seed: int, env_path: Path, controllers=CONTROLLERS) -> list[Path]:
+    """One side-by-side recording per speed: every controller on the sweep's first episode (Fig. 8 panel a, interactive)."""
+    import torch
+    torch.set_num_threads(1)
+    from repro.experiments.random_motion import run_random_motion
+    from repro.viz.recording import write_comparison_recording
+    env_cfg = load_env_config(env_path)
+    paths = []
+    for v in speeds:
+        traces = {c: run_random_motion(c, v, 1, seed, env_cfg)[0][0] for c in controllers}
+        p = Path(out) / "random_motion" / f"compare_v{v:.1f}.rrd"
+        write_comparison_recording(traces, p, env_cfg, {"max_speed": v})
+        paths.append(p)
+    return paths
+
+
 def sweep_panels(runs, quantity: str) -> dict[str, dict[float, dict]]:
     key = "distance" if quantity == "distance" else "angle"
     return {c: {v: {"times": r["times"], "curve": r[key][0], "mean": float(r[key].mean()), "std": float(r[key].std())}
@@ -106,7 +122,11 @@ def sweep_panels(runs, quantity: str) -> dict[str, dict[float, dict]]:
 
 def figure8(out: Path, **kw) -> Path:
     from repro.viz.figures import figure_speed_sweep
-    return figure_speed_sweep(sweep_panels(speed_sweep(out, **kw), "distance"), out, "distance")[0]
+    png = figure_speed_sweep(sweep_panels(speed_sweep(out, **kw), "distance"), out, "distance")[0]
+    if kw.get("record", True):
+        comparison_recordings(out, kw.get("speeds", FIG8_SPEEDS), kw.get("seed", 0), kw.get("env_path") or CONFIG_DIR / "env.yaml",
+                              kw.get("controllers", CONTROLLERS))
+    return png
 
 
 def figure9(out: Path, **kw) -> Path:

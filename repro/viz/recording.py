@@ -106,6 +106,47 @@ def write_recording(trace: Trace, path: str | Path, env_cfg: EnvConfig, extra_me
     return {"path": str(path), "bytes": path.stat().st_size, "seconds": time.perf_counter() - t0}
 
 
+def comparison_blueprint(traces: dict[str, Trace]) -> rrb.Blueprint:
+    """One 3D view per controller (same start poses would overlap in one view), error plots overlaid."""
+    first = next(iter(traces.values()))
+    views = [rrb.Spatial3DView(name=f"{c}", origin="/", spatial_information=rrb.SpatialInformation(target_frame="world"),
+                               contents=["/world/**", f"/{c}/**", f"/tf/{c}/**", f"/tf_static/{c}/**"],
+                               overrides={f"/{c}/world/full_paths": rrb.EntityBehavior(visible=False)},
+                               eye_controls=camera(first)) for c in traces]
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Grid(*views),
+            rrb.Vertical(
+                rrb.TimeSeriesView(name="distance error [m]", origin="/", contents=[f"/{c}/metrics/distance_error/**" for c in traces]),
+                rrb.TimeSeriesView(name="angle error [deg]", origin="/", contents=[f"/{c}/metrics/angle_error_deg/**" for c in traces]),
+            ),
+            column_shares=[3, 2],
+        ),
+        rrb.TimePanel(state="collapsed"),
+        collapse_panels=True,
+    )
+
+
+def write_comparison_recording(traces: dict[str, Trace], path: str | Path, env_cfg: EnvConfig,
+                               extra_meta: dict | None = None) -> dict:
+    """Several controllers' runs of the same episode in one recording, each under ``<controller>/``."""
+    from repro import registry
+    t0 = time.perf_counter()
+    path = Path(path)
+    first = next(iter(traces.values()))
+    rid = f"{first.experiment}-compare-{'-'.join(traces)}-seed{first.seed}"
+    with _atomic_rrd(path, rid, comparison_blueprint(traces)) as rec:
+        rec.send_recording_name(f"{first.experiment} / {' vs '.join(traces)} / seed {first.seed}")
+        rec.send_property("repro", rr.AnyValues(controllers=json.dumps(list(traces)), seed=str(first.seed),
+                                                experiment=first.experiment, commit=git_commit()))
+        _scene(rec, env_cfg)
+        for c, tr in traces.items():
+            col = registry.color(c)
+            rgb = tuple(int(col[k:k + 2], 16) for k in (1, 3, 5)) if col else None
+            _write(rec, tr, env_cfg, extra_meta or {}, pfx=f"{c}/", line_color=rgb)
+    return {"path": str(path), "bytes": path.stat().st_size, "seconds": time.perf_counter() - t0}
+
+
 @contextmanager
 def _atomic_rrd(path: Path, recording_id: str, bp) -> Iterator[rr.RecordingStream]:
     """A recording stream saving to a temporary file that is renamed to ``path`` only when complete."""
@@ -131,81 +172,85 @@ def _atomic_rrd(path: Path, recording_id: str, bp) -> Iterator[rr.RecordingStrea
                 raise OutputError(f"{path}: the recording could not be written (disk full?)")
 
 
-def _write(rec: rr.RecordingStream, trace: Trace, env_cfg: EnvConfig, extra: dict) -> None:
+def _write(rec: rr.RecordingStream, trace: Trace, env_cfg: EnvConfig, extra: dict, pfx: str = "",
+           line_color: tuple | None = None) -> None:
+    """Log one trace. ``pfx`` ("ctrl/") puts every entity but the shared scene under a prefix (comparison
+    recordings); ``line_color`` colours its metric lines (one colour per controller)."""
     n = len(trace.times)
     idx = [rr.TimeColumn("sim_time", duration=trace.times), rr.TimeColumn("step", sequence=np.arange(n))]
     idx_act = [rr.TimeColumn("sim_time", duration=trace.times[:-1]), rr.TimeColumn("step", sequence=np.arange(n - 1))]
     meta = {"experiment": trace.experiment, "controller": trace.controller, "seed": trace.seed, "commit": git_commit(),
             "robots": trace.names, "leader_of": trace.leader_of, **{k: v for k, v in trace.meta.items()}, **extra}
-    rec.send_recording_name(f"{trace.experiment} / {trace.controller} / seed {trace.seed}")
-    rec.send_property("repro", rr.AnyValues(**{k: json.dumps(v, default=str) for k, v in meta.items()}))
-    rec.log("meta", rr.TextDocument("```json\n" + json.dumps({**meta, "config": env_cfg.model_dump()}, indent=2, default=str)
+    if not pfx:
+        rec.send_recording_name(f"{trace.experiment} / {trace.controller} / seed {trace.seed}")
+        rec.send_property("repro", rr.AnyValues(**{k: json.dumps(v, default=str) for k, v in meta.items()}))
+        _scene(rec, env_cfg)
+    rec.log(f"{pfx}meta", rr.TextDocument("```json\n" + json.dumps({**meta, "config": env_cfg.model_dump()}, indent=2, default=str)
                                     + "\n```", media_type="text/markdown"), static=True)
-    _scene(rec, env_cfg)
 
     for i, name in enumerate(trace.names):
-        tree = rr.urdf.UrdfTree.from_file_path(resolve_repo_path(env_cfg.robot.urdf), entity_path_prefix=name, frame_prefix=f"{name}/",
-                                               static_transform_entity_path=f"/tf_static/{name}")
+        tree = rr.urdf.UrdfTree.from_file_path(resolve_repo_path(env_cfg.robot.urdf), entity_path_prefix=f"{pfx}{name}", frame_prefix=f"{pfx}{name}/",
+                                               static_transform_entity_path=f"/tf_static/{pfx}{name}")
         tree.log_urdf_to_recording(rec)
         p = trace.poses[:, i]
-        rec.send_columns(f"tf/{name}", indexes=idx, columns=rr.Transform3D.columns(
+        rec.send_columns(f"tf/{pfx}{name}", indexes=idx, columns=rr.Transform3D.columns(
             translation=np.stack([p[:, 0], p[:, 1], np.zeros(n)], 1), quaternion=_yaw_quat(p[:, 2]),
-            parent_frame=["world"] * n, child_frame=[f"{name}/base_link"] * n))
+            parent_frame=["world"] * n, child_frame=[f"{pfx}{name}/base_link"] * n))
         for j, joint in enumerate(tree.joints()):
-            rec.send_columns(f"tf/{name}/{joint.name}", indexes=idx,
+            rec.send_columns(f"tf/{pfx}{name}/{joint.name}", indexes=idx,
                              columns=joint.compute_transform_columns(trace.wheel_angles[:, i, j].tolist(), clamp=False))
         color = PALETTE[i % len(PALETTE)]
         xyz = np.stack([p[:, 0], p[:, 1], np.full(n, 0.02)], 1).astype(np.float32)
         # time-true: at step k the strip holds the path up to k only (decimated to <= ~100 points)
         strips = [np.vstack([xyz[: k + 1: max(1, (k + 1) // TRAIL_POINTS)], xyz[k: k + 1]]) for k in range(n)]
-        rec.log(f"world/trajectories/{name}", rr.LineStrips3D.from_fields(colors=[color], radii=0.02),
+        rec.log(f"{pfx}world/trajectories/{name}", rr.LineStrips3D.from_fields(colors=[color], radii=0.02),
                 rr.CoordinateFrame("world"), static=True)
-        rec.send_columns(f"world/trajectories/{name}", indexes=idx,
+        rec.send_columns(f"{pfx}world/trajectories/{name}", indexes=idx,
                          columns=rr.LineStrips3D.columns(strips=strips).partition([1] * n))
         # the robot's name, above and beside its body, in its trace colour (labels never sit on a chassis)
-        rec.log(f"world/labels/{name}", rr.Points3D.from_fields(labels=[name], colors=[color], radii=0.03,
+        rec.log(f"{pfx}world/labels/{name}", rr.Points3D.from_fields(labels=[name], colors=[color], radii=0.03,
                                                                   show_labels=True), rr.CoordinateFrame("world"), static=True)
-        rec.send_columns(f"world/labels/{name}", indexes=idx, columns=rr.Points3D.columns(
+        rec.send_columns(f"{pfx}world/labels/{name}", indexes=idx, columns=rr.Points3D.columns(
             positions=np.stack([p[:, 0] + LABEL_OFFSET[0], p[:, 1] + LABEL_OFFSET[1], np.full(n, LABEL_OFFSET[2])], 1)
         ).partition([1] * n))
         # the whole path, faint, for orientation: hidden in the default blueprint, toggle it on in the viewer
-        rec.log(f"world/full_paths/{name}", rr.LineStrips3D([xyz], colors=[(*color, 60)], radii=0.01),
+        rec.log(f"{pfx}world/full_paths/{name}", rr.LineStrips3D([xyz], colors=[(*color, 60)], radii=0.01),
                 rr.CoordinateFrame("world"), static=True)
 
     for k, f in enumerate(trace.followers):
         color = PALETTE[(trace.names.index(f)) % len(PALETTE)]
         slots = trace.slots(f)
-        rec.log(f"world/slots/{f}", rr.Boxes3D.from_fields(half_sizes=[[0.25, 0.2, 0.1]], colors=[(*color, 90)], fill_mode="solid"),
+        rec.log(f"{pfx}world/slots/{f}", rr.Boxes3D.from_fields(half_sizes=[[0.25, 0.2, 0.1]], colors=[(*color, 90)], fill_mode="solid"),
                 rr.CoordinateFrame("world"), static=True)
         # the slot's label: white text on the robot's colour, offset the other way from the robot's label
-        rec.log(f"world/slot_labels/{f}", rr.Points3D.from_fields(labels=[f"{f} slot"], colors=[(255, 255, 255)], radii=0.02,
+        rec.log(f"{pfx}world/slot_labels/{f}", rr.Points3D.from_fields(labels=[f"{f} slot"], colors=[(255, 255, 255)], radii=0.02,
                                                                    show_labels=True), rr.CoordinateFrame("world"), static=True)
-        rec.send_columns(f"world/slot_labels/{f}", indexes=idx, columns=rr.Points3D.columns(
+        rec.send_columns(f"{pfx}world/slot_labels/{f}", indexes=idx, columns=rr.Points3D.columns(
             positions=np.stack([slots[:, 0] - LABEL_OFFSET[0], slots[:, 1] - LABEL_OFFSET[1], np.full(n, 0.25)], 1)
         ).partition([1] * n))
-        rec.send_columns(f"world/slots/{f}", indexes=idx, columns=rr.Boxes3D.columns(
+        rec.send_columns(f"{pfx}world/slots/{f}", indexes=idx, columns=rr.Boxes3D.columns(
             centers=np.stack([slots[:, 0], slots[:, 1], np.full(n, 0.1)], 1),
             quaternions=_yaw_quat(slots[:, 2])).partition([1] * n))
-        for ent, values in ((f"metrics/distance_error/{f}", trace.distance_error[f]),
-                            (f"metrics/angle_error_deg/{f}", np.rad2deg(trace.angle_error[f]))):
-            rec.log(ent, rr.SeriesLines(colors=[color], names=[f]), static=True)
+        for ent, values in ((f"{pfx}metrics/distance_error/{f}", trace.distance_error[f]),
+                            (f"{pfx}metrics/angle_error_deg/{f}", np.rad2deg(trace.angle_error[f]))):
+            rec.log(ent, rr.SeriesLines(colors=[line_color or color], names=[f"{pfx}{f}"]), static=True)
             rec.send_columns(ent, indexes=idx, columns=rr.Scalars.columns(scalars=values))
-        rec.log(f"metrics/latency_us/{f}", rr.SeriesLines(colors=[color], names=[f]), static=True)
-        rec.send_columns(f"metrics/latency_us/{f}", indexes=idx_act, columns=rr.Scalars.columns(scalars=trace.latency_ns[f] / 1e3))
+        rec.log(f"{pfx}metrics/latency_us/{f}", rr.SeriesLines(colors=[line_color or color], names=[f"{pfx}{f}"]), static=True)
+        rec.send_columns(f"{pfx}metrics/latency_us/{f}", indexes=idx_act, columns=rr.Scalars.columns(scalars=trace.latency_ns[f] / 1e3))
         names3 = ["vx [m/s]", "vy [m/s]", "wz [rad/s]"]
-        rec.log(f"velocity/{f}/commanded", rr.SeriesLines(names=[f"cmd {s}" for s in names3]), static=True)
-        rec.send_columns(f"velocity/{f}/commanded", indexes=idx_act, columns=rr.Scalars.columns(scalars=trace.commands[f]))
-        rec.log(f"velocity/{f}/achieved", rr.SeriesLines(names=[f"achieved {s}" for s in names3]), static=True)
-        rec.send_columns(f"velocity/{f}/achieved", indexes=idx, columns=rr.Scalars.columns(scalars=trace.achieved[f]))
-        rec.log(f"relative_pose/{f}", rr.SeriesLines(names=["x_lf [m]", "y_lf [m]", "theta_lf [rad]"]), static=True)
-        rec.send_columns(f"relative_pose/{f}", indexes=idx, columns=rr.Scalars.columns(scalars=trace.relative[f]))
+        rec.log(f"{pfx}velocity/{f}/commanded", rr.SeriesLines(names=[f"cmd {s}" for s in names3]), static=True)
+        rec.send_columns(f"{pfx}velocity/{f}/commanded", indexes=idx_act, columns=rr.Scalars.columns(scalars=trace.commands[f]))
+        rec.log(f"{pfx}velocity/{f}/achieved", rr.SeriesLines(names=[f"achieved {s}" for s in names3]), static=True)
+        rec.send_columns(f"{pfx}velocity/{f}/achieved", indexes=idx, columns=rr.Scalars.columns(scalars=trace.achieved[f]))
+        rec.log(f"{pfx}relative_pose/{f}", rr.SeriesLines(names=["x_lf [m]", "y_lf [m]", "theta_lf [rad]"]), static=True)
+        rec.send_columns(f"{pfx}relative_pose/{f}", indexes=idx, columns=rr.Scalars.columns(scalars=trace.relative[f]))
 
     root = trace.names[0]
     lp = trace.poses[:, 0]
     speed = np.hypot(np.gradient(lp[:, 0], trace.times), np.gradient(lp[:, 1], trace.times)) if n > 1 else np.zeros(n)
-    rec.send_columns("leader/speed", indexes=idx, columns=rr.Scalars.columns(scalars=speed))
+    rec.send_columns(f"{pfx}leader/speed", indexes=idx, columns=rr.Scalars.columns(scalars=speed))
     modes = trace.leader_modes if len(trace.leader_modes) == n else [trace.meta.get("leader_mode", "")] * n
-    rec.send_columns("leader/mode", indexes=idx, columns=rr.TextLog.columns(text=[f"{root}: {m}" for m in modes]))
+    rec.send_columns(f"{pfx}leader/mode", indexes=idx, columns=rr.TextLog.columns(text=[f"{root}: {m}" for m in modes]))
 
 
 def read_training_log(log_path: str | Path) -> list[dict]:
