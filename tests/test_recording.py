@@ -1,4 +1,5 @@
 """Recordings hold what they should, read back without the viewer, and never change a rollout."""
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -156,3 +157,21 @@ def test_comparison_recording_holds_each_controller_with_equal_steps(tmp_path):
         assert len(steps) == len(traces[c].times)
         assert np.allclose(vals, traces[c].distance_error["follower"])
     assert "/world/floor" in ents  # one shared scene
+
+
+def test_training_recording_holds_the_evaluation_episodes_on_train_step(tmp_path):
+    from repro.config import LeaderConfig, load_train_config
+    from repro.learn.train import train
+    from repro.viz.recording import write_training_recording
+    easy = EnvConfig(leader=LeaderConfig(modes=["straight"], speed_min=0.1, speed_max=0.3), task=TaskConfig(episode_s=5.0))
+    cfg = load_train_config("configs/train/sac.yaml").model_copy(update={
+        "total_steps": 300, "warmup_steps": 100, "eval_every_steps": 100, "eval_episodes": 2, "batch_size": 16})
+    train(cfg, easy, 0, tmp_path / "run", progress=False)
+    info = write_training_recording(tmp_path / "run" / "log.jsonl", tmp_path / "train.rrd")
+    evals = [json.loads(x)["env_steps"] for x in (tmp_path / "run" / "log.jsonl").read_text().splitlines() if "eval_return" in x]
+    assert len(evals) == 3 and info["rollouts"] == 2 * len(evals)
+    chunks = read_chunks(tmp_path / "train.rrd")
+    for k in (0, 1):
+        rows = [c.to_record_batch() for c in chunks if c.entity_path == f"/rollouts/episode{k}/follower" and not c.is_static]
+        steps = sorted(s for rb in rows for s in rb.column(rb.schema.names.index("train_step")).to_pylist())
+        assert steps == evals  # one evaluation episode per evaluation, placed at its training step

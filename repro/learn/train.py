@@ -41,7 +41,7 @@ from repro.learn.checkpoint import load_tensors, save_tensors
 from repro.learn.sac import SACAgent
 
 EVAL_SEEDS_BASE = 900_000  # training-time evaluation seeds; experiments use their own seed lists
-RUN_FILES = ("log.jsonl", "policy.json", "policy_best.pt", "policy_final.pt", "resume.pt")
+RUN_FILES = ("log.jsonl", "policy.json", "policy_best.pt", "policy_final.pt", "resume.pt", "eval_rollouts.npz")
 
 
 @dataclass
@@ -227,15 +227,51 @@ def eval_env_config(env_cfg: EnvConfig) -> EnvConfig:
     return env_cfg.model_copy(update={"task": env_cfg.task.model_copy(update={"terminate_on_bounds": False})})
 
 
-def evaluate(controller, env, seeds: list[int]) -> dict:
-    """Deterministic episodes of ``controller`` on ``env``: mean return and errors."""
+def evaluate(controller, env, seeds: list[int], keep: list | None = None) -> dict:
+    """Deterministic episodes of ``controller`` on ``env``: mean return and errors (``keep`` receives the traces)."""
     from repro.rollout import rollout
     traces = [rollout(env, controller, s) for s in seeds]
+    if keep is not None:
+        keep.extend(traces)
     return {
         "eval_return": float(np.mean([t.meta["episode_return"] for t in traces])),
         "eval_distance_error_m": float(np.mean([t.distance_error["follower"].mean() for t in traces])),
         "eval_angle_error_deg": float(np.rad2deg(np.mean([t.angle_error["follower"].mean() for t in traces]))),
     }
+
+
+EVAL_ROLLOUTS = "eval_rollouts.npz"  # the evaluation episodes' poses and errors, for `repro train --record`
+ROLLOUTS_KEPT = 2  # evaluation episodes kept per evaluation
+
+
+def save_eval_rollouts(path: Path, env_steps: int, traces: list) -> None:
+    """Append this evaluation's first episodes (poses, times, distance errors) to ``path`` (atomic rewrite)."""
+    from repro.io import atomic_write_bytes
+    old = load_eval_rollouts(path, below=env_steps)
+    new = old + [{"env_steps": env_steps, "episode": k, "times": t.times, "poses": t.poses,
+                  "distance_error": t.distance_error["follower"], "desired": t.desired["follower"]}
+                 for k, t in enumerate(traces[:ROLLOUTS_KEPT])]
+    arrays = {}
+    for i, r in enumerate(new):
+        for key in ("times", "poses", "distance_error", "desired"):
+            arrays[f"{i}_{key}"] = np.asarray(r[key])
+        arrays[f"{i}_meta"] = np.array([r["env_steps"], r["episode"]])
+    atomic_write_bytes(path, lambda tmp: np.savez_compressed(open(tmp, "wb"), **arrays))
+
+
+def load_eval_rollouts(path: Path, below: int | None = None) -> list[dict]:
+    """The saved evaluation episodes (only those from before env step ``below``, e.g. after a resume)."""
+    path = Path(path)
+    if not path.is_file():
+        return []
+    z = np.load(path)
+    out = []
+    for i in range(len([k for k in z.files if k.endswith("_meta")])):
+        steps, ep = (int(v) for v in z[f"{i}_meta"])
+        if below is None or steps < below:
+            out.append({"env_steps": steps, "episode": ep, "times": z[f"{i}_times"], "poses": z[f"{i}_poses"],
+                        "distance_error": z[f"{i}_distance_error"], "desired": z[f"{i}_desired"]})
+    return out
 
 
 # ----------------------------------------------------------------------------- output folder
@@ -247,7 +283,7 @@ def check_out_dir(out_dir: Path, resume: bool, force: bool) -> bool:
     restart reproduces exactly (same seed), so its lines are replaced, not lost."""
     out_dir = Path(out_dir)
     held = [f for f in RUN_FILES if (out_dir / f).exists()]
-    weights = [f for f in held if f != "log.jsonl"]
+    weights = [f for f in held if f.startswith("policy")]
     if resume:
         if (out_dir / "resume.pt").is_file():
             return True
@@ -346,9 +382,11 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
                         next_eval = (state.env_steps // cfg.eval_every_steps + 1) * cfg.eval_every_steps
                         # the deployed controller class, on the live actor: evaluation sees what a user will load
                         agent = state.agent
+                        kept: list = []
                         final_eval = evaluate(PolicyController(agent.actor, cfg.algo, agent.act_dim, agent.prev_action),
-                                              eval_env, eval_seeds)
+                                              eval_env, eval_seeds, keep=kept)
                         agent.actor.train()
+                        save_eval_rollouts(out_dir / EVAL_ROLLOUTS, state.env_steps, kept)
                         row.update(final_eval)
                         save_tensors({"actor": agent.actor.state_dict()}, out_dir / "policy_final.pt")
                         if final_eval["eval_return"] > state.best:

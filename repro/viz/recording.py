@@ -280,15 +280,44 @@ def read_training_log(log_path: str | Path) -> list[dict]:
     return rows
 
 
-def write_training_recording(log_path: str | Path, path: str | Path) -> dict:
-    """Training curves from a ``log.jsonl`` (return, losses, alpha, steps/s, eval metrics) as an .rrd."""
+def _log_eval_rollouts(rec: rr.RecordingStream, rollouts: list[dict]) -> None:
+    """Evaluation episodes on the ``train_step`` timeline: scrubbing it shows the policy improving.
+
+    At train_step S the entities hold the paths of the evaluation run at S (leader, follower, and
+    the follower's slot), and ``training/rollout_error/<k>`` its distance error along the episode."""
+    from repro.sim.kinematics import slot_pose
+    for r in rollouts:
+        k = r["episode"]
+        rec.set_time("train_step", sequence=int(r["env_steps"]))
+        p = np.asarray(r["poses"])
+        origin = p[0, 0, :2]  # each episode drawn around its own start, so all fit one view
+        for i, (name, color) in enumerate((("leader", PALETTE[0]), ("follower", PALETTE[1]))):
+            xyz = np.c_[p[:, i, :2] - origin, np.full(len(p), 0.02 + 0.01 * i)]
+            rec.log(f"rollouts/episode{k}/{name}", rr.LineStrips3D([xyz], colors=[color], radii=0.03, labels=[name]))
+        slots = np.array([slot_pose(q, r["desired"]) for q in p[:, 0]])
+        rec.log(f"rollouts/episode{k}/slot", rr.LineStrips3D([np.c_[slots[:, :2] - origin, np.full(len(p), 0.01)]],
+                                                            colors=[(200, 200, 200)], radii=0.015, labels=["slot"]))
+        rec.log(f"training/rollout_error/episode{k}", rr.Scalars(float(np.mean(r["distance_error"]))))
+    rec.reset_time()
+
+
+def write_training_recording(log_path: str | Path, path: str | Path, rollouts: list[dict] | None = None) -> dict:
+    """Training curves from a ``log.jsonl`` (return, losses, alpha, steps/s, eval metrics) as an .rrd,
+    plus the evaluation episodes (``eval_rollouts.npz`` beside the log) on the ``train_step`` timeline."""
     rows = read_training_log(log_path)
     path = Path(path)
-    bp = rrb.Blueprint(rrb.Vertical(rrb.TimeSeriesView(name="episode return", origin="/training/return"),
-                                    rrb.TimeSeriesView(name="losses", origin="/training/loss"),
-                                    rrb.TimeSeriesView(name="alpha, entropy", origin="/training/entropy"),
-                                    rrb.TimeSeriesView(name="evaluation", origin="/training/eval")))
+    if rollouts is None:
+        from repro.learn.train import EVAL_ROLLOUTS, load_eval_rollouts
+        rollouts = load_eval_rollouts(Path(log_path).parent / EVAL_ROLLOUTS)
+    bp = rrb.Blueprint(rrb.Horizontal(
+        rrb.Vertical(rrb.TimeSeriesView(name="episode return", origin="/training/return"),
+                     rrb.TimeSeriesView(name="losses", origin="/training/loss"),
+                     rrb.TimeSeriesView(name="alpha, entropy", origin="/training/entropy"),
+                     rrb.TimeSeriesView(name="evaluation", origin="/training/eval")),
+        rrb.Spatial3DView(name="evaluation episodes (scrub train_step)", origin="/rollouts"),
+        column_shares=[2, 3]))
     with _atomic_rrd(path, f"training-{Path(log_path).parent.name}", bp) as rec:
+        _log_eval_rollouts(rec, rollouts)
         fields = {"return": "training/return", "critic_loss": "training/loss/critic", "actor_loss": "training/loss/actor",
                   "alpha": "training/entropy/alpha", "entropy": "training/entropy/entropy", "steps_per_s": "training/steps_per_s",
                   "eval_return": "training/eval/return", "eval_distance_error_m": "training/eval/distance_error_m",
@@ -298,6 +327,7 @@ def write_training_recording(log_path: str | Path, path: str | Path) -> dict:
             if not sel:
                 continue
             rec.send_columns(ent, indexes=[rr.TimeColumn("episode", sequence=[r["episode"] for r in sel]),
-                                           rr.TimeColumn("env_steps", sequence=[r["env_steps"] for r in sel])],
+                                           rr.TimeColumn("env_steps", sequence=[r["env_steps"] for r in sel]),
+                                           rr.TimeColumn("train_step", sequence=[r["env_steps"] for r in sel])],
                              columns=rr.Scalars.columns(scalars=[float(r[key]) for r in sel]))
-    return {"path": str(path), "bytes": path.stat().st_size, "episodes": len(rows)}
+    return {"path": str(path), "bytes": path.stat().st_size, "episodes": len(rows), "rollouts": len(rollouts)}
