@@ -416,16 +416,27 @@ def figure_cmd(which: str = typer.Argument(..., help="fig6 | fig7 | fig8 | fig9"
 
 @record_app.command("inspect")
 @guarded
-def record_inspect(path: Path = typer.Argument(..., help="A .rrd file.")):
+def record_inspect(path: Path = typer.Argument(..., help="A .rrd file."),
+                   verbose: bool = typer.Option(False, "--verbose", "-v", help="List every robot-model entity too.")):
     """Print what a recording holds: entities, rows, timelines, duration, summary numbers."""
-    from repro.viz.inspect import inspect_recording
+    import json as _json
+
+    from repro.viz.inspect import inspect_recording, summarize_entities
     info = inspect_recording(path)
+    try:
+        robots = _json.loads(info["properties"].get("robots", "[]"))
+    except (TypeError, ValueError):
+        robots = []
+    entities, models = (info["entities"], {}) if verbose else summarize_entities(info["entities"], robots)
     t = Table(title=str(path))
     t.add_column("entity")
     t.add_column("rows", justify="right")
-    for ent, rows in sorted(info["entities"].items()):
+    for ent, rows in sorted(entities.items()):
         t.add_row(ent, str(rows))
     console.print(t)
+    if models:
+        console.print("robot models (URDF geometry, static and wheel transforms; --verbose lists them): "
+                      + ", ".join(f"{r} {n} entities / {k} rows" for r, (n, k) in models.items()))
     console.print(f"timelines: {', '.join(info['timelines'])}; steps: {info['steps']}; sim_time: {info['duration_s']:.2f} s")
     for k, v in info["properties"].items():
         console.print(f"  {k}: {v}")

@@ -78,9 +78,35 @@ def inspect_recording(path: str | Path) -> dict:
                 props[n.split(":")[-1]] = v[0] if isinstance(v, list) and v else v
     errors = {}
     for ent in sorted(rows):
-        if ent.startswith(("/metrics/distance_error/", "/metrics/angle_error_deg/")):
+        if "/metrics/distance_error/" in ent or "/metrics/angle_error_deg/" in ent:
             _, v = scalar_series(chunks, ent)
             errors[ent] = {"mean": float(np.nanmean(v)), "max": float(np.nanmax(v)), "n": int(len(v))}
     return {"entities": dict(rows), "timelines": sorted(timelines), "steps": len(steps), "duration_s": duration,
             "properties": props, "errors": errors, "blueprints": len(reader.blueprints()),
             "recordings": [json.dumps(s.recording_id) for s in reader.recordings()]}
+
+
+ROBOT_MODEL_PARTS = ("/tf_static/",)
+
+
+def summarize_entities(entities: dict[str, int], robots: list[str]) -> tuple[dict[str, int], dict[str, tuple[int, int]]]:
+    """Split entity rows into (other entities, robot models): each robot's URDF geometry, its static
+    transforms and its joint transforms fold into one (entities, rows) pair per robot."""
+    models: dict[str, list[int]] = {}
+    rest: dict[str, int] = {}
+    for ent, n in entities.items():
+        parts = ent.strip("/").split("/")
+        robot = None
+        if parts and parts[0] in robots:
+            robot = parts[0]
+        elif parts[0] == "tf_static" and len(parts) > 1 and parts[1] in robots:
+            robot = parts[1]
+        elif parts[0] == "tf" and len(parts) > 2 and parts[1] in robots:  # wheel joints
+            robot = parts[1]
+        if robot is None:
+            rest[ent] = n
+        else:
+            m = models.setdefault(robot, [0, 0])
+            m[0] += 1
+            m[1] += n
+    return rest, {r: (m[0], m[1]) for r, m in models.items()}
