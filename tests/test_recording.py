@@ -152,7 +152,7 @@ def test_comparison_recording_holds_each_controller_with_equal_steps(tmp_path):
     chunks = read_chunks(path)
     ents = {c.entity_path for c in chunks}
     for c in traces:
-        assert f"/{c}/metrics/distance_error/follower" in ents and f"/tf/{c}/follower" in ents
+        assert f"/{c}/metrics/distance_error/follower" in ents and f"/{c}/tf/follower" in ents
         steps, vals = scalar_series(chunks, f"/{c}/metrics/distance_error/follower")
         assert len(steps) == len(traces[c].times)
         assert np.allclose(vals, traces[c].distance_error["follower"])

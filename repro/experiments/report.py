@@ -155,6 +155,23 @@ def eval_range(checkpoints: Path, runs: list[str], from_steps: int = 30_000) -> 
     return f"{min(vals):.2f} and {max(vals):.2f} m" if vals else "(no training logs)"
 
 
+def throughput_lines(results: Path) -> str:
+    """'1M env steps of RSAC training take N min here', from the collector and gradient-step benchmarks."""
+    m = _bench_means_ms(results)
+    coll8, coll1 = m.get("test_collector_transitions[8]"), m.get("test_collector_transitions[1]")
+    grad = m.get("test_gradient_samples[32]")
+    if not (coll8 and coll1 and grad):
+        return "_no throughput benchmark yet: `./reproduce.sh bench`_"
+    per_tr8, per_tr1 = coll8 / 8, coll1  # ms per collected transition
+    fast = 1e6 * (per_tr8 + 0.1 * grad) / 60e3
+    default = 1e6 * (per_tr1 + 1.0 * grad) / 60e3
+    return (f"Collection: {1e3 / per_tr1:.0f} transitions/s with one pair, {1e3 / per_tr8:.0f} transitions/s with 8 pairs "
+            f"in one scene (one batched actor call); one RSAC gradient step (32 windows of 16 + 32 steps): {grad:.1f} ms "
+            f"({32 * 32 / grad * 1e3:.0f} loss samples/s). So 1M env steps of RSAC training take about **{fast:.0f} min** here "
+            f"with `configs/ablations/rsac_fast.yaml` (8 pairs, 0.1 updates per env step) and about {default:.0f} min "
+            f"({default / 60:.1f} h) with the shipped default (one pair, one update per env step) -- one core, from the benchmarks.")
+
+
 def checks_table(results: Path) -> str:
     """Learner checks (repro check): final deterministic return per task, algorithm and seed."""
     base = results / "checks"
@@ -184,6 +201,7 @@ def write_report(results: Path = REPO_ROOT / "results", checkpoints: Path = REPO
              "\n## Training (evaluations on 5 fixed seeds at 1.0 m/s during training)\n", training_table(checkpoints),
              "\n## Measured variants\n", ablation_table(results, checkpoints),
              "\n## Learner checks\n", checks_table(results),
+             "\n## Training throughput\n", throughput_lines(results) + "\n",
              "\n## Per-frame cost (paper 4.2)\n", cost_table(results),
              "\n## Benchmarks (pytest-benchmark, one thread)\n", benchmark_table(results)]
     out = results / "report.md"
@@ -260,6 +278,7 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals["WHOLE_EPISODE_COST_RATIO"] = f"{ratio:.1f}" if ratio else "(run ./reproduce.sh bench)"
     from repro.experiments.ablations import long_runs
     vals["CHECKS_TABLE"] = checks_table(results)
+    vals["THROUGHPUT"] = throughput_lines(results)
     from repro.experiments.ladder import ladder_table
     vals["LADDER_TABLE"] = ladder_table(results)
     vals["EVAL_RANGE_100K"] = eval_range(checkpoints.parent, long_runs(checkpoints.parent, min_steps=100_000))
@@ -293,6 +312,7 @@ def readme_block(results: Path, checkpoints: Path) -> str:
            random_motion_table(results, speeds=[0.4, 0.8, 1.0, 1.5]).strip(), "",
            "V shape (Fig. 7):", "", v_shape_table(results).strip(), "",
            "Measured training and per-frame costs:", "", benchmark_table(results).strip(), "", training_cost_lines(results).strip(), "",
+           throughput_lines(results).strip(), "",
            cost_table(results).strip()]
     return "\n".join(out)
 

@@ -86,7 +86,6 @@ def inspect_recording(path: str | Path) -> dict:
             "recordings": [json.dumps(s.recording_id) for s in reader.recordings()]}
 
 
-ROBOT_MODEL_PARTS = ("/tf_static/",)
 
 
 def summarize_entities(entities: dict[str, int], robots: list[str]) -> tuple[dict[str, int], dict[str, tuple[int, int]]]:

@@ -6,7 +6,7 @@ What a recording holds (entity paths):
 - ``tf/<robot>``             base pose every step (``world`` -> ``<robot>/base_link``)
 - ``tf/<robot>/<joint>``     wheel joint transforms every step (wheels turn at the simulated speed)
 - ``world/trajectories/<robot>``  the path so far: a strip that grows with ``sim_time`` (time-true)
-- ``world/full_paths/<robot>``    the whole path, faint and static; hidden in the default blueprint
+- ``world/route_ghosts/<robot>``  the whole path, faint and static; hidden in the default blueprint
 - ``world/slots/<follower>``      ghost box where the follower should be, every step
 - ``metrics/distance_error/<f>``, ``metrics/angle_error_deg/<f>``, ``metrics/latency_us/<f>``
 - ``velocity/<f>/commanded``, ``velocity/<f>/achieved``   (vx, vy, wz)
@@ -62,7 +62,7 @@ def blueprint(trace: Trace) -> rrb.Blueprint:
         rrb.Horizontal(
             rrb.Spatial3DView(name="factory floor", origin="/", spatial_information=rrb.SpatialInformation(target_frame="world"),
                               contents=["/world/**", "/tf/**", "/tf_static/**"] + [f"/{n}/**" for n in trace.names],
-                              overrides={"/world/full_paths": rrb.EntityBehavior(visible=False)},
+                              overrides={"/world/route_ghosts": rrb.EntityBehavior(visible=False)},
                               eye_controls=camera(trace)),
             rrb.Vertical(
                 rrb.TimeSeriesView(name="distance error [m]", origin="/metrics/distance_error"),
@@ -110,8 +110,8 @@ def comparison_blueprint(traces: dict[str, Trace]) -> rrb.Blueprint:
     """One 3D view per controller (same start poses would overlap in one view), error plots overlaid."""
     first = next(iter(traces.values()))
     views = [rrb.Spatial3DView(name=f"{c}", origin="/", spatial_information=rrb.SpatialInformation(target_frame="world"),
-                               contents=["/world/**", f"/{c}/**", f"/tf/{c}/**", f"/tf_static/{c}/**"],
-                               overrides={f"/{c}/world/full_paths": rrb.EntityBehavior(visible=False)},
+                               contents=["/world/**", f"/{c}/**"],
+                               overrides={f"/{c}/world/route_ghosts": rrb.EntityBehavior(visible=False)},
                                eye_controls=camera(first)) for c in traces]
     return rrb.Blueprint(
         rrb.Horizontal(
@@ -190,14 +190,14 @@ def _write(rec: rr.RecordingStream, trace: Trace, env_cfg: EnvConfig, extra: dic
 
     for i, name in enumerate(trace.names):
         tree = rr.urdf.UrdfTree.from_file_path(resolve_repo_path(env_cfg.robot.urdf), entity_path_prefix=f"{pfx}{name}", frame_prefix=f"{pfx}{name}/",
-                                               static_transform_entity_path=f"/tf_static/{pfx}{name}")
+                                               static_transform_entity_path=f"/{pfx}tf_static/{name}")
         tree.log_urdf_to_recording(rec)
         p = trace.poses[:, i]
-        rec.send_columns(f"tf/{pfx}{name}", indexes=idx, columns=rr.Transform3D.columns(
+        rec.send_columns(f"{pfx}tf/{name}", indexes=idx, columns=rr.Transform3D.columns(
             translation=np.stack([p[:, 0], p[:, 1], np.zeros(n)], 1), quaternion=_yaw_quat(p[:, 2]),
             parent_frame=["world"] * n, child_frame=[f"{pfx}{name}/base_link"] * n))
         for j, joint in enumerate(tree.joints()):
-            rec.send_columns(f"tf/{pfx}{name}/{joint.name}", indexes=idx,
+            rec.send_columns(f"{pfx}tf/{name}/{joint.name}", indexes=idx,
                              columns=joint.compute_transform_columns(trace.wheel_angles[:, i, j].tolist(), clamp=False))
         color = PALETTE[i % len(PALETTE)]
         xyz = np.stack([p[:, 0], p[:, 1], np.full(n, 0.02)], 1).astype(np.float32)
@@ -214,7 +214,7 @@ def _write(rec: rr.RecordingStream, trace: Trace, env_cfg: EnvConfig, extra: dic
             positions=np.stack([p[:, 0] + LABEL_OFFSET[0], p[:, 1] + LABEL_OFFSET[1], np.full(n, LABEL_OFFSET[2])], 1)
         ).partition([1] * n))
         # the whole path, faint, for orientation: hidden in the default blueprint, toggle it on in the viewer
-        rec.log(f"{pfx}world/full_paths/{name}", rr.LineStrips3D([xyz], colors=[(*color, 60)], radii=0.01),
+        rec.log(f"{pfx}world/route_ghosts/{name}", rr.LineStrips3D([xyz], colors=[(*color, 60)], radii=0.01),
                 rr.CoordinateFrame("world"), static=True)
 
     for k, f in enumerate(trace.followers):
