@@ -3,7 +3,8 @@
 Layout (data flows one way):
   io, config -> sim (kinematics, world, leader, sensing) -> envs (core, leader_follower, formation)
   -> rollout -> learn (networks, buffer, sac, train, policy) -> control (PID, factory)
-  -> experiments (random motion, V shape, figures' runs, report) -> viz (recording, figures) -> cli
+  -> experiments (random motion, V shape, ablations, ladder, report) -> viz (recording, figures)
+  -> paper (the figures end to end) -> cli
 ``registry`` names every controller; ``import repro`` registers ``repro/LeaderFollower-v0``.
 """
 

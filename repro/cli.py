@@ -394,7 +394,7 @@ def figure_cmd(which: str = typer.Argument(..., help="fig6 | fig7 | fig8 | fig9"
                force: bool = typer.Option(False, help="Re-run cached random-motion runs."),
                env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config.")):
     """Regenerate one of the paper's figures (PNG + table) from the shipped controllers."""
-    from repro.experiments import paper
+    from repro import paper
     t0 = time.perf_counter()
     if which == "fig6":
         png = paper.figure6(out)

@@ -96,7 +96,7 @@ def test_cli_help_lists_command_groups():
 
 
 def test_figures_from_tiny_runs(tmp_path):
-    from repro.experiments import paper
+    from repro import paper
     png = paper.figure8(tmp_path, episodes=1, speeds=(0.5, 1.5), workers=1, record=True, progress=False,
                         env_path=_short_env(tmp_path))
     assert png.is_file() and (tmp_path / "fig8_table.md").is_file()
@@ -112,7 +112,7 @@ def test_figures_from_tiny_runs(tmp_path):
 
 
 def test_figure6_from_shipped_logs(tmp_path):
-    from repro.experiments import paper
+    from repro import paper
     png = paper.figure6(tmp_path)
     assert png.is_file() and "RSAC" in (tmp_path / "fig6_table.md").read_text()
 
@@ -127,7 +127,7 @@ def _short_env(tmp_path: Path) -> Path:
 
 
 def test_figure7_every_controller(tmp_path):
-    from repro.experiments import paper
+    from repro import paper
     pngs = paper.figure7(tmp_path, workers=1, record=False, progress=False)
     assert [p.name for p in pngs] == ["fig7.png", "fig7_rsac_prev_action.png", "fig7_sac.png", "fig7_pid.png", "fig7_pid_tuned.png"]
     s = json.loads((tmp_path / "v_shape" / "pid_tuned" / "summary.json").read_text())
@@ -149,3 +149,35 @@ def test_ablation_registry_points_at_real_configs_and_runs(tmp_path):
     assert s["distance_error_last_2s_m"] < s["distance_error_first_2s_m"]  # the PID closes its start offset
     r = _repro("eval", "ablations", "--only", "nope")
     assert r.returncode == 2 and "unknown variant" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_ladder_rungs_add_one_difficulty_each_and_tabulate(tmp_path):
+    from repro.config import REPO_ROOT, load_env_config
+    from repro.experiments.ladder import RUNGS, evaluate_rung, ladder_table
+    cfgs = [load_env_config(REPO_ROOT / r.env_config) for r in RUNGS]
+    a, b, c, d, e = cfgs
+    assert a.robot.max_linear_accel > 10 * b.robot.max_linear_accel and a.leader.modes == ["straight"]
+    assert b.sensing.delay_s == 0 and c.sensing.delay_s == 0.1 and c.sensing.position_noise_std == 0
+    assert d.sensing.position_noise_std > 0 and d.leader.modes == ["straight"] and len(e.leader.modes) == 5
+    out = evaluate_rung(RUNGS[0], 0, tmp_path, root=tmp_path)  # no trained runs under tmp_path: the PID reference only
+    assert set(out) == {"pid_tuned"} and out["pid_tuned"]["episodes"] == 10
+    table = ladder_table(tmp_path)
+    assert "| (a) |" in table and f"{out['pid_tuned']['distance_error_mean_m']:.3f}" in table
+
+
+def test_rerunning_a_figure_rewrites_identical_result_files(tmp_path):
+    """Committed result files hold only reproducible numbers: a second run (caches removed) is byte-identical."""
+    import hashlib
+    import shutil
+
+    def run_and_hash(d):
+        r = _repro("figure", "fig8", "--speeds", "1.0", "--episodes", "2", "--out", str(d), "--no-record", "--workers", "1")
+        assert r.returncode == 0, r.stderr[-500:]
+        keep = [p for p in sorted(d.rglob("*")) if p.is_file() and p.suffix in (".json", ".csv", ".md", ".png")
+                and p.name != "timing.json" and p.name != "steps.csv"]
+        return {str(p.relative_to(d)): hashlib.sha1(p.read_bytes()).hexdigest() for p in keep}
+    first = run_and_hash(tmp_path / "a")
+    second = run_and_hash(tmp_path / "b")
+    assert first == second and any(k.endswith("summary.json") for k in first)
+    assert all("latency" not in (tmp_path / "a" / k).read_text() for k in first if k.endswith("summary.json"))
+    shutil.rmtree(tmp_path / "b")

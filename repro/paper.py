@@ -1,4 +1,7 @@
-"""The paper's experiments end to end: runs, recordings, figures and tables (``repro figure``).
+"""The paper's figures end to end: runs, recordings, figures and tables (``repro figure``).
+
+An orchestrator at the top of the package (above ``experiments`` and ``viz``): it runs the
+experiments and hands their traces to the recording and figure code.
 
 Layout under ``out`` (default ``results/``):
   random_motion/<controller>/v<speed>/summary.json, errors.npz, steps.csv, episode0.rrd
