@@ -128,3 +128,12 @@ variants:
   controller: rsac
   checkpoint: checkpoints/ablations/rsac_fast_g09/seed0
   what: as rsac_fast with gamma 0.9 (the value with which RSAC solves Pendulum-P)
+# one-change tests of the shipped default config (50k env steps, one update per step)
+- name: rsac_g09
+  controller: rsac
+  checkpoint: checkpoints/ablations/rsac_g09/seed0
+  what: RSAC (paper inputs), the default config with gamma 0.9 instead of 0.99
+- name: rsac_ent9
+  controller: rsac
+  checkpoint: checkpoints/ablations/rsac_ent9/seed0
+  what: RSAC (paper inputs), the default config with entropy target -9 instead of -3
