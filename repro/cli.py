@@ -218,7 +218,7 @@ def ladder_cmd(rungs: str = typer.Option("a,b,c,d,e", help="Comma-separated rung
                           f"lost {s['lost_leader_episodes']}/{s['episodes']}")
     table = ladder_table(results)
     atomic_write_text(Path(results) / "ladder_table.md", table)
-    console.print(table)
+    console.print(table, markup=False, highlight=False)
 
 
 @eval_app.command("v-shape")
