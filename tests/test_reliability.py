@@ -240,20 +240,22 @@ def test_kill_at_random_moments_then_resume_equals_an_uninterrupted_run(tmp_path
     import torch
     cfg = tmp_path / "tiny.yaml"
     base = load_train_config(ROOT / "configs" / "train" / "rsac.yaml").model_dump()
-    base.update(total_steps=600, warmup_steps=100, eval_every_steps=100, eval_episodes=1, batch_size=4, hidden=16,
+    base.update(total_steps=1200, warmup_steps=100, eval_every_steps=100, eval_episodes=1, batch_size=4, hidden=16,
                 seq_len=8, burn_in=4)
     import yaml
     cfg.write_text(yaml.safe_dump(base))
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
     ref, killed = tmp_path / "ref", tmp_path / "killed"
+    t0 = time.perf_counter()
     r = subprocess.run(_train_cmd(ref, cfg), capture_output=True, text=True, timeout=600, env=env)
+    t_ref = time.perf_counter() - t0  # the whole run, start-up included: kill times scale with this machine's speed
     assert r.returncode == 0, r.stderr[-800:]
     rnd = random.Random(0)
     n_ref = len((ref / "log.jsonl").read_text().splitlines())
     interrupted = 0
     for _ in range(FAULT_KILLS):  # collection, update and save all happen many times a second: a random kill hits any
         p = subprocess.Popen(_train_cmd(killed, cfg), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
-        time.sleep(rnd.uniform(4.0, 9.0))
+        time.sleep(rnd.uniform(0.5, 0.9) * t_ref)
         still_running = p.poll() is None
         p.send_signal(signal.SIGKILL)
         p.wait()
