@@ -170,6 +170,25 @@ def check_cmd(task: str = typer.Argument(..., help="pendulum-p (only cos, sin ob
                   f"(bar >= -300; random ~ -1,200); {out}/summary.json, learning_curve.png")
 
 
+@app.command("tune")
+@guarded
+def tune_cmd(what: str = typer.Argument(..., help="observer: tune pid_observer (configs/pid/observer.yaml)."),
+             env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
+             out: Path = typer.Option(CONFIG_DIR / "pid" / "observer.yaml", help="Config to (re)write.")):
+    """The documented one-time tuning of a classical reference controller (tuning seeds only)."""
+    if what != "observer":
+        fail(f"unknown tuning target {what!r}; choose observer")
+    from rich.progress import Progress
+
+    from repro.experiments import tune_observer as TO
+    env_cfg = load_env_config(env_config)
+    with Progress(console=console) as bar:
+        task = bar.add_task("tuning pid_observer", total=len(TO.KP) * len(TO.ACCEL_PSD))
+        best = TO.run(env_cfg, out, progress=lambda: bar.advance(task))
+    console.print(f"pid_observer: best kp {best['kp']}, accel_psd {best['accel_psd']} "
+                  f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}")
+
+
 def _print_summary(summary: dict, title: str) -> None:
     t = Table(title=title)
     t.add_column("metric")

@@ -187,6 +187,10 @@ class TrainConfig(_Model):
     critic_prev_action: bool = False  # the critic (training only) reads the previous action
     obs_scale: float = Field(1.0, gt=0, le=1000)
     target_entropy: float | None = Field(None, ge=-100, le=100)  # None: -act_dim (Haarnoja 2018b)
+    # asymmetric actor-critic: the critic (training only) also reads privileged simulator state (the
+    # true pose error, the leader's and the follower's twists); the deployed actor keeps Eq. (9)
+    privileged_critic: bool = False
+    critic_memory: bool = True  # False: a feed-forward critic for the recurrent actor (with privileged_critic)
     eval_every_steps: int = Field(5000, ge=1)
     eval_episodes: int = Field(5, ge=1)
     eval_max_speed: float = Field(1.0, gt=0, le=10)
@@ -206,6 +210,21 @@ class PIDConfig(_Model):
     x: PIDAxisGains
     y: PIDAxisGains
     z: PIDAxisGains
+
+
+class ObserverSettings(_Model):
+    """The Kalman filter of ``pid_observer`` (``repro.control.observer``)."""
+
+    accel_psd: float = Field(gt=0, le=1000)  # (m/s^2)^2/Hz, white-noise acceleration of the slot
+    yaw_accel_psd: float = Field(gt=0, le=1000)  # (rad/s^2)^2/Hz
+    feedforward: float = Field(1.0, ge=0, le=2)  # gain on the estimated slot velocity (1 = full)
+
+
+class ObserverPIDConfig(PIDConfig):
+    """``pid_observer``: PID gains plus the observer, and how they were tuned."""
+
+    observer: ObserverSettings
+    tuning: dict | None = None  # provenance written by ``repro tune observer``
 
 
 M = TypeVar("M", bound=BaseModel)
@@ -268,6 +287,10 @@ def load_train_config(path: str | Path) -> TrainConfig:
 
 def load_pid_config(path: str | Path) -> PIDConfig:
     return parse_model(PIDConfig, read_yaml(path), path)
+
+
+def load_observer_config(path: str | Path) -> ObserverPIDConfig:
+    return parse_model(ObserverPIDConfig, read_yaml(path), path)
 
 
 def resolve_repo_path(p: str) -> Path:

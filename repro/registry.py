@@ -2,7 +2,8 @@
 
 Every name the CLI accepts, every line of a figure, every row of a report comes from here.
 Adding a controller is one entry: its name, label, colour, what kind it is (``policy``: a
-trained SAC-MLP / RSAC actor; ``pid``: a PID with gains from a config; ``sb3``: trained by
+trained SAC-MLP / RSAC actor; ``pid``: a PID with gains from a config; ``observer``: a PID with a
+Kalman leader-velocity observer (``repro.control.observer``); ``sb3``: trained by
 stable-baselines3, shown in Fig. 6 only), its checkpoint folder, its training config, and
 whether it is one of the paper's controllers and which figures show it.
 """
@@ -21,7 +22,7 @@ class ControllerSpec:
     name: str
     label: str
     color: str
-    kind: str  # "policy" | "pid" | "sb3"
+    kind: str  # "policy" | "pid" | "observer" | "sb3"
     paper: bool  # one of the paper's compared controllers
     train_config: str | None = None  # configs/train/*.yaml, relative to the repository root
     pid_config: str | None = None  # configs/pid/*.yaml
@@ -33,7 +34,7 @@ class ControllerSpec:
     @property
     def evaluable(self) -> bool:
         """Can ``repro eval --controller NAME`` run it (SB3 baselines are shown in Fig. 6 only)."""
-        return self.kind in ("policy", "pid")
+        return self.kind in ("policy", "pid", "observer")
 
     @property
     def algo(self) -> str | None:
@@ -44,7 +45,7 @@ class ControllerSpec:
         return load_train_config(REPO_ROOT / self.train_config).algo
 
     def checkpoint(self, seed: int = 0) -> Path | None:
-        return CHECKPOINTS / self.name / f"seed{seed}" if self.kind != "pid" else None
+        return CHECKPOINTS / self.name / f"seed{seed}" if self.kind in ("policy", "sb3") else None
 
 
 _ENTRIES = (
@@ -59,6 +60,9 @@ _ENTRIES = (
                    note="the paper's gains"),
     ControllerSpec("pid_tuned", "PID re-tuned (reference)", "#7f7f7f", "pid", False, pid_config="configs/pid/tuned.yaml",
                    in_v_shape=True, note="reference: gains re-tuned by hand (kp 2, ki 1)"),
+    ControllerSpec("pid_observer", "PID + leader observer (reference)", "#e377c2", "observer", False,
+                   pid_config="configs/pid/observer.yaml", in_sweep=True, in_v_shape=True,
+                   note="reference: Kalman-estimated leader (slot) velocity as feedforward, delay-compensated"),
     ControllerSpec("td3", "TD3", "#9467bd", "sb3", True, "configs/train/td3.yaml", in_training_curves=True),
     ControllerSpec("ddpg", "DDPG", "#8c564b", "sb3", True, "configs/train/ddpg.yaml", in_training_curves=True),
     ControllerSpec("sb3_sac", "SB3 SAC", "#17becf", "sb3", False, "configs/train/sb3_sac.yaml", in_training_curves=True,

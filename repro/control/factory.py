@@ -5,8 +5,9 @@ import hashlib
 from pathlib import Path
 
 from repro import registry
-from repro.config import REPO_ROOT, EnvConfig, load_pid_config
+from repro.config import REPO_ROOT, EnvConfig, ObserverPIDConfig, load_observer_config, load_pid_config
 from repro.control.base import SafeController
+from repro.control.observer import ObserverParams, ObserverPIDController
 from repro.control.pid import PIDController, PIDGains
 from repro.envs import task as T
 from repro.io import ReproError
@@ -14,7 +15,17 @@ from repro.io import ReproError
 
 def pid_gains(name: str) -> dict[str, PIDGains]:
     cfg = load_pid_config(REPO_ROOT / registry.get(name).pid_config)
+    return gains_of(cfg)
+
+
+def gains_of(cfg) -> dict[str, PIDGains]:
     return {ax: PIDGains(g.kp, g.ki, g.kd) for ax, g in (("x", cfg.x), ("y", cfg.y), ("z", cfg.z))}
+
+
+def make_observer(env_cfg: EnvConfig, cfg: ObserverPIDConfig):
+    """The (unwrapped) ``pid_observer`` controller of an observer config."""
+    o = cfg.observer
+    return ObserverPIDController(env_cfg, gains_of(cfg), ObserverParams(o.accel_psd, o.yaw_accel_psd, o.feedforward))
 
 
 def checkpoint_sha1(name: str, checkpoint: Path | None = None) -> str | None:
@@ -45,6 +56,11 @@ def make_controller(name: str, env_cfg: EnvConfig, checkpoint: Path | None = Non
         pid = PIDController(env_cfg.robot, env_cfg.task, env_cfg.world.control_dt, pid_gains(name))
         pid.name = name
         return SafeController(pid, stop)
+    if spec.kind == "observer":
+        if checkpoint is not None:
+            raise ReproError(f"--checkpoint: {name} is a PID with an observer and loads no weights (got {checkpoint})")
+        ctrl = make_observer(env_cfg, load_observer_config(REPO_ROOT / spec.pid_config))
+        return SafeController(ctrl, stop)
     if spec.kind == "policy":
         import torch
 

@@ -146,6 +146,30 @@ class FormationCore:
         self._obs = obs
         return obs.copy(), reward, oob, self.info(poses, rel)
 
+    PRIVILEGED_DIM = 9
+
+    def privileged_state(self) -> np.ndarray:
+        """(F, 9) simulator state a training-only critic may read (never the deployed controller).
+
+        Per follower: the *true* (noise-free, undelayed) Eq. (9) observation, the leader's achieved
+        twist rotated into the follower frame, and the follower's own achieved body twist; twists
+        are divided by the follower's command half-range (Eq. 10 scale), so all lie near [-1, 1].
+        With these the state of the pair is Markov, whatever the sensing delay and noise."""
+        poses, twists = self.world.poses(), self.world.body_twists()
+        rel = self.relative(poses)
+        lo, hi = T.action_limits(self.cfg.robot)
+        half = (hi - lo) / 2.0
+        out = np.empty((len(self.follower_names), self.PRIVILEGED_DIM), np.float32)
+        for e, (li, fi) in enumerate(zip(self.leaders, self.followers)):
+            th = rel[e][2]  # leader heading in the follower frame
+            c, s = np.cos(th), np.sin(th)
+            vl = twists[li]
+            leader_in_f = np.array([c * vl[0] - s * vl[1], s * vl[0] + c * vl[1], vl[2]])
+            out[e, :3] = T.normalized_state(rel[e], self.desired[e], self.cfg.task)
+            out[e, 3:6] = leader_in_f / half
+            out[e, 6:] = twists[fi] / half
+        return out
+
     def info(self, poses: np.ndarray | None = None, rel: np.ndarray | None = None) -> dict:
         """Everything a trace needs about the current state."""
         poses = self.world.poses() if poses is None else poses

@@ -142,6 +142,10 @@ class VecLeaderFollowerEnv:
         return self.core.reset(poses, np.array(desired)[order], [motions[i] for i in order],
                                [self.rngs[pairs[i]] for i in order], trees=sorted(pairs))
 
+    def privileged_state(self) -> np.ndarray:
+        """(K, 9) training-only simulator state of every pair (see ``FormationCore.privileged_state``)."""
+        return self.core.privileged_state()
+
     def step(self, actions: np.ndarray):
         obs, reward, oob, info = self.core.step(actions)
         self.steps += 1

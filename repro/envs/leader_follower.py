@@ -109,6 +109,10 @@ class LeaderFollowerEnv(gym.Env):
         self.steps = 0
         return obs[0], self._info(self.core.info(rel=self.core.reset_relative))
 
+    def privileged_state(self) -> np.ndarray:
+        """(9,) training-only simulator state of the pair (see ``FormationCore.privileged_state``)."""
+        return self.core.privileged_state()[0]
+
     def step(self, action):
         obs, reward, oob, info = self.core.step(np.asarray(action, float)[None])
         self.steps += 1

@@ -158,10 +158,13 @@ class RecurrentCritic(LSTMTrunk):
 
 
 def build_networks(recurrent: bool, in_dim: int, act_dim: int, hidden: int, obs_dim: int = 3, obs_scale: float = 1.0,
-                   critic_in_dim: int | None = None):
-    """Actor and critic; ``critic_in_dim`` (default ``in_dim``) lets the critic read more than the actor."""
+                   critic_in_dim: int | None = None, critic_recurrent: bool | None = None):
+    """Actor and critic; ``critic_in_dim`` (default ``in_dim``) lets the critic read more than the actor,
+    ``critic_recurrent`` (default ``recurrent``) gives a recurrent actor a feed-forward critic (one that
+    reads a Markov, privileged state needs no memory)."""
     kw = {"obs_dim": obs_dim, "obs_scale": obs_scale}
     c_in = in_dim if critic_in_dim is None else critic_in_dim
-    if recurrent:
-        return RecurrentActor(in_dim, act_dim, hidden, **kw), RecurrentCritic(c_in, act_dim, hidden, **kw)
-    return MLPActor(in_dim, act_dim, hidden, **kw), MLPCritic(c_in, act_dim, hidden, **kw)
+    c_rec = recurrent if critic_recurrent is None else critic_recurrent
+    actor = RecurrentActor(in_dim, act_dim, hidden, **kw) if recurrent else MLPActor(in_dim, act_dim, hidden, **kw)
+    critic = RecurrentCritic(c_in, act_dim, hidden, **kw) if c_rec else MLPCritic(c_in, act_dim, hidden, **kw)
+    return actor, critic

@@ -26,15 +26,22 @@ class SACAgent:
     def __init__(self, obs_dim: int, act_dim: int, *, recurrent: bool, hidden: int, lr: float = 3e-4,
                  gamma: float = 0.99, tau: float = 0.005, reward_scale: float = 1.0, grad_clip: float = 1.0,
                  prev_action: bool = False, critic_prev_action: bool = False, obs_scale: float = 1.0,
-                 target_entropy: float | None = None, seed: int = 0):
+                 target_entropy: float | None = None, privileged_dim: int = 0, critic_memory: bool = True,
+                 seed: int = 0):
+        """``privileged_dim``: the replayed observations carry that many extra columns of simulator
+        state after the ``obs_dim`` the actor reads; only the critic (training) reads them: an
+        asymmetric actor-critic. ``critic_memory=False`` gives a recurrent actor a feed-forward critic."""
         torch.manual_seed(seed)
         self.obs_dim, self.act_dim = obs_dim, act_dim
+        self.privileged_dim, self.critic_memory = int(privileged_dim), bool(critic_memory)
+        self.stored_obs_dim = obs_dim + self.privileged_dim  # columns of the replayed observations
         self.recurrent, self.hidden, self.prev_action = recurrent, hidden, prev_action
         self.critic_prev_action = critic_prev_action or prev_action  # what the actor reads, the critic reads too
         self.in_dim = obs_dim + (act_dim if prev_action else 0)
-        critic_in = obs_dim + (act_dim if self.critic_prev_action else 0)
+        critic_in = self.stored_obs_dim + (act_dim if self.critic_prev_action else 0)
         self.obs_scale = obs_scale
-        self.actor, self.critic = build_networks(recurrent, self.in_dim, act_dim, hidden, obs_dim, obs_scale, critic_in)
+        self.actor, self.critic = build_networks(recurrent, self.in_dim, act_dim, hidden, obs_dim, obs_scale, critic_in,
+                                                 critic_recurrent=recurrent and self.critic_memory)
         self.critic_target = copy.deepcopy(self.critic).requires_grad_(False)
         self.log_alpha = torch.zeros(1, requires_grad=True)
         self.target_entropy = -float(act_dim) if target_entropy is None else float(target_entropy)
@@ -70,16 +77,17 @@ class SACAgent:
         return action[0] if single else action
 
     # --------------------------------------------------------------- learning
-    @staticmethod
-    def _inputs(batch: SequenceBatch, with_prev_action: bool) -> torch.Tensor:
+    def _inputs(self, batch: SequenceBatch, with_prev_action: bool, privileged: bool = False) -> torch.Tensor:
         obs = torch.from_numpy(batch.obs)
+        if not privileged:
+            obs = obs[..., : self.obs_dim]
         if with_prev_action:
             obs = torch.cat([obs, torch.from_numpy(batch.prev_act)], -1)
         return obs
 
     def update(self, batch: SequenceBatch) -> dict[str, float]:
         x = self._inputs(batch, self.prev_action)  # actor input (B, W+1, in)
-        xc = self._inputs(batch, self.critic_prev_action)  # critic input
+        xc = self._inputs(batch, self.critic_prev_action, privileged=True)  # critic input
         act = torch.from_numpy(batch.act)
         rew = torch.from_numpy(batch.rew) * self.reward_scale
         done = torch.from_numpy(batch.done)

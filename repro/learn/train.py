@@ -35,7 +35,7 @@ import numpy as np
 import torch
 
 from repro.config import EnvConfig, TrainConfig
-from repro.io import CheckpointError, OutputError, clean_stale_temp, folder_lock, git_commit, write_json
+from repro.io import CheckpointError, ConfigError, OutputError, clean_stale_temp, folder_lock, git_commit, write_json
 from repro.learn.buffer import EpisodeReplayBuffer
 from repro.learn.checkpoint import load_tensors, save_tensors
 from repro.learn.sac import SACAgent
@@ -55,11 +55,15 @@ class TrainResult:
 
 
 # ----------------------------------------------------------------------------- agent
-def make_agent(cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int) -> SACAgent:
-    """The SAC agent of ``cfg`` for the given space sizes (RSAC when ``cfg.algo == 'rsac'``)."""
+def make_agent(cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int, privileged_dim: int = 0) -> SACAgent:
+    """The SAC agent of ``cfg`` for the given space sizes (RSAC when ``cfg.algo == 'rsac'``);
+    ``privileged_dim``: size of the env's training-only state, read by the critic if ``cfg.privileged_critic``."""
+    if cfg.privileged_critic and not privileged_dim:
+        raise ConfigError("privileged_critic: this environment has no privileged state (formation training only)")
     return SACAgent(obs_dim, act_dim, recurrent=cfg.algo == "rsac", hidden=cfg.hidden, lr=cfg.lr, gamma=cfg.gamma,
                     tau=cfg.tau, reward_scale=cfg.reward_scale, grad_clip=cfg.grad_clip, prev_action=cfg.prev_action,
                     critic_prev_action=cfg.critic_prev_action, obs_scale=cfg.obs_scale, target_entropy=cfg.target_entropy,
+                    privileged_dim=privileged_dim if cfg.privileged_critic else 0, critic_memory=cfg.critic_memory,
                     seed=seed)
 
 
@@ -80,9 +84,9 @@ class TrainState:
     last_update: dict = field(default_factory=dict)
 
     @classmethod
-    def fresh(cls, cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int) -> "TrainState":
-        return cls(make_agent(cfg, seed, obs_dim, act_dim), EpisodeReplayBuffer(cfg.buffer_transitions, obs_dim, act_dim),
-                   np.random.default_rng(seed))
+    def fresh(cls, cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int, privileged_dim: int = 0) -> "TrainState":
+        agent = make_agent(cfg, seed, obs_dim, act_dim, privileged_dim)
+        return cls(agent, EpisodeReplayBuffer(cfg.buffer_transitions, agent.stored_obs_dim, act_dim), np.random.default_rng(seed))
 
     def save(self, path: Path) -> None:
         eps = list(self.buffer.episodes)
@@ -160,6 +164,16 @@ class CollectedEpisode:
     seconds: float
 
 
+def _stored_obs(env, agent: SACAgent) -> Callable[[np.ndarray], np.ndarray]:
+    """What the buffer keeps of an observation: itself, plus the env's privileged state when the
+    agent's critic reads it (an asymmetric actor-critic)."""
+    if not agent.privileged_dim:
+        return lambda obs: obs
+    if not hasattr(env, "privileged_state"):
+        raise ConfigError(f"privileged_critic: {type(env).__name__} has no privileged state (formation envs only)")
+    return lambda obs: np.concatenate([np.asarray(obs, np.float32), env.privileged_state()], -1)
+
+
 def collect_episode(env, state: TrainState, sched: UpdateSchedule, reset_seed: int,
                     transform: Callable[[np.ndarray], np.ndarray] | None = None) -> CollectedEpisode:
     """One training episode on a Gymnasium env, updating the agent as it goes.
@@ -170,11 +184,12 @@ def collect_episode(env, state: TrainState, sched: UpdateSchedule, reset_seed: i
     t0 = time.perf_counter()
     obs, _ = env.reset(seed=reset_seed)
     state.agent.reset_state()
-    ep_obs, ep_act, ep_rew = [obs], [], []
+    stored = _stored_obs(env, state.agent)
+    ep_obs, ep_act, ep_rew = [stored(obs)], [], []
     while True:
         action = choose_action(state, obs, sched.warmup_steps)
         obs, reward, terminated, truncated, _ = env.step(transform(action) if transform else action)
-        ep_obs.append(obs)
+        ep_obs.append(stored(obs))
         ep_act.append(action)
         ep_rew.append(reward)
         state.env_steps += 1
@@ -196,8 +211,9 @@ def collect_round(vec, state: TrainState, sched: UpdateSchedule, reset_seeds: li
     k = len(reset_seeds)
     obs = vec.reset_pairs(list(range(k)), reset_seeds)
     state.agent.reset_state(k)
+    stored = _stored_obs(vec, state.agent)
     active = np.ones(k, dtype=bool)
-    ep_obs, ep_act, ep_rew = [[o] for o in obs], [[] for _ in range(k)], [[] for _ in range(k)]
+    ep_obs, ep_act, ep_rew = [[o] for o in stored(obs)], [[] for _ in range(k)], [[] for _ in range(k)]
     terminal = np.zeros(k, dtype=bool)
     while active.any():
         if state.env_steps < sched.warmup_steps:
@@ -207,8 +223,9 @@ def collect_round(vec, state: TrainState, sched: UpdateSchedule, reset_seeds: li
         else:
             action = state.agent.act(obs, deterministic=False)
         obs, reward, term, trunc, _ = vec.step(action)
+        kept = stored(obs)
         for j in np.flatnonzero(active):
-            ep_obs[j].append(obs[j])
+            ep_obs[j].append(kept[j])
             ep_act[j].append(action[j])
             ep_rew[j].append(reward[j])
             state.env_steps += 1
@@ -327,6 +344,7 @@ def policy_metadata(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, agent: SACA
 # ----------------------------------------------------------------------------- the loop
 def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume: bool = False,
           progress: bool = True, command: str = "", force: bool = False) -> TrainResult:
+    from repro.envs.core import FormationCore
     from repro.envs.leader_follower import LeaderFollowerEnv
     from repro.learn.policy import PolicyController
     torch.set_num_threads(cfg.torch_threads)
@@ -342,7 +360,7 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
         eval_env = LeaderFollowerEnv(eval_env_config(env_cfg), max_speed=cfg.eval_max_speed)
         obs_dim, act_dim = env.observation_space.shape[0], env.action_space.shape[0]
         eval_seeds = [EVAL_SEEDS_BASE + i for i in range(cfg.eval_episodes)]
-        state = TrainState.fresh(cfg, seed, obs_dim, act_dim)
+        state = TrainState.fresh(cfg, seed, obs_dim, act_dim, privileged_dim=FormationCore.PRIVILEGED_DIM)
         sched = UpdateSchedule.of(cfg, state.agent.recurrent)
         meta = policy_metadata(cfg, env_cfg, seed, state.agent, command)
         log_path = out_dir / "log.jsonl"

@@ -1,0 +1,86 @@
+"""``repro tune observer``: the one documented tuning of ``pid_observer`` (``configs/pid/observer.yaml``).
+
+Procedure (fixed before any evaluation): a grid over the PID's proportional gain and the filter's
+acceleration density (the yaw density follows it), integral gain 0.5; each point runs the Fig. 8
+protocol at two leader speeds, 0.8 and 1.5 m/s, on **tuning seeds 1000-1004**, which no evaluation
+uses (Fig. 8/9, the sweeps and the checks use seeds from 0). The score is the mean distance error
+plus 0.01 m per degree of mean heading error, averaged over the two speeds; the lowest score wins.
+The result and the whole grid are written into the config's ``tuning`` field (provenance).
+"""
+from __future__ import annotations
+
+import itertools
+import time
+
+import numpy as np
+
+from repro.config import EnvConfig, ObserverPIDConfig, read_yaml
+from repro.io import atomic_write_text, git_commit
+
+TUNING_SEEDS = (1000, 1001, 1002, 1003, 1004)
+SPEEDS = (0.8, 1.5)
+KP = (1.0, 2.0, 3.0, 4.0)
+ACCEL_PSD = (0.03, 0.1, 0.3, 1.0, 3.0)
+KI = 0.5
+DEG_WEIGHT = 0.01  # m per degree
+
+
+def score(env_cfg: EnvConfig, cfg: ObserverPIDConfig, seeds=TUNING_SEEDS, speeds=SPEEDS) -> tuple[float, float, float]:
+    """(score, mean distance error m, mean heading error deg) of one observer config."""
+    from repro.control.base import SafeController
+    from repro.control.factory import make_observer
+    from repro.envs import task as T
+    from repro.experiments.random_motion import random_motion_env
+    from repro.rollout import rollout
+    d, a = [], []
+    for v in speeds:
+        env = random_motion_env(env_cfg, v)
+        ctrl = SafeController(make_observer(env_cfg, cfg), T.normalize_action([0.0, 0.0, 0.0], env_cfg.robot))
+        for s in seeds:
+            tr = rollout(env, ctrl, s)
+            d.append(tr.distance_error["follower"].mean())
+            a.append(np.rad2deg(tr.angle_error["follower"].mean()))
+    dist, ang = float(np.mean(d)), float(np.mean(a))
+    return dist + DEG_WEIGHT * ang, dist, ang
+
+
+def candidate(kp: float, psd: float) -> ObserverPIDConfig:
+    axis = {"kp": kp, "ki": KI, "kd": 0.0}
+    return ObserverPIDConfig.model_validate({"x": axis, "y": axis, "z": axis,
+                                             "observer": {"accel_psd": psd, "yaw_accel_psd": psd, "feedforward": 1.0}})
+
+
+def tune(env_cfg: EnvConfig, progress=None) -> tuple[ObserverPIDConfig, list[dict]]:
+    grid = []
+    for kp, psd in itertools.product(KP, ACCEL_PSD):
+        sc, dist, ang = score(env_cfg, candidate(kp, psd))
+        grid.append({"kp": kp, "accel_psd": psd, "score": round(sc, 5), "distance_m": round(dist, 5), "angle_deg": round(ang, 4)})
+        if progress:
+            progress()
+    best = min(grid, key=lambda g: g["score"])
+    return candidate(best["kp"], best["accel_psd"]), grid
+
+
+def write_config(path, cfg: ObserverPIDConfig, grid: list[dict], wall_s: float) -> None:
+    import yaml
+    best = min(grid, key=lambda g: g["score"])
+    doc = cfg.model_dump()
+    doc["tuning"] = {
+        "procedure": "repro tune observer (repro/experiments/tune_observer.py): grid kp x accel_psd, ki 0.5, "
+                     f"speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)} (no evaluation uses them), "
+                     f"score = mean distance error + {DEG_WEIGHT} m/deg x mean heading error",
+        "best": dict(best), "grid": grid, "git_commit": git_commit(), "wall_time_s": round(wall_s, 1),
+        "command": "repro tune observer",
+    }
+    head = ("# A reference, not a paper controller: pid_observer (repro/control/observer.py), a PID on the\n"
+            "# delay-compensated error plus the Kalman-estimated slot velocity as feedforward.\n"
+            "# Written by `repro tune observer`; the procedure and the whole grid are under `tuning`.\n")
+    atomic_write_text(path, head + yaml.safe_dump(doc, sort_keys=False, width=120))
+
+
+def run(env_cfg: EnvConfig, path, progress=None) -> dict:
+    t0 = time.perf_counter()
+    cfg, grid = tune(env_cfg, progress)
+    write_config(path, cfg, grid, time.perf_counter() - t0)
+    read_yaml(path)  # what was written parses
+    return min(grid, key=lambda g: g["score"])
