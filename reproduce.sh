@@ -20,7 +20,7 @@ setup() {
     echo "[setup] creating $VENV"
     python3 -m venv "$VENV"
   fi
-  if ! "$PY" -c "import repro, sapien, torch, rerun, gymnasium, stable_baselines3, pytest, pytest_benchmark, yourdfpy, hypothesis" 2>/dev/null; then
+  if ! "$PY" -c "import repro, sapien, torch, rerun, gymnasium, stable_baselines3, onnx, onnxruntime, ray, pytest, pytest_benchmark, yourdfpy, hypothesis" 2>/dev/null; then
     echo "[setup] installing (CPU torch first, then the package)"
     "$PY" -m pip install -q --upgrade pip
     # the pinned CPU wheel: an unpinned torch would pull a multi-GB CUDA build

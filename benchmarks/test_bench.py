@@ -25,8 +25,20 @@ def test_env_step(benchmark):
     benchmark.pedantic(step, rounds=3000, iterations=1, warmup_rounds=50)
 
 
-@pytest.mark.parametrize("name", ["rsac", "sac", "pid"])
-def test_controller_step(benchmark, name):
+@pytest.fixture(scope="module")
+def onnx_rsac(tmp_path_factory):
+    from repro import registry
+    from repro.learn.export import export_policy
+    path = tmp_path_factory.mktemp("onnx") / "rsac.onnx"
+    export_policy(registry.get("rsac").checkpoint(), path)
+    return f"onnx:{path}"
+
+
+@pytest.mark.parametrize("name", ["rsac", "onnx_rsac", "sac", "pid", "pid_observer"])
+def test_controller_step(benchmark, name, request):
+    """Per-frame controller cost on one thread; onnx_rsac is the shipped RSAC exported to ONNX (bar: <= 0.25x rsac)."""
+    if name == "onnx_rsac":
+        name = request.getfixturevalue("onnx_rsac")
     c = make_controller(name, EnvConfig())
     c.reset()
     obs = np.array([0.01, 0.05, -0.02], np.float32)

@@ -31,7 +31,7 @@ app.add_typer(eval_app, name="eval")
 app.add_typer(record_app, name="record")
 console = Console()
 err_console = Console(stderr=True)
-EVALUABLE = " | ".join(registry.evaluable())
+EVALUABLE = " | ".join(registry.evaluable()) + " | onnx:FILE (an exported actor, repro export)"
 TRAINABLE = " | ".join(registry.trainable())
 SPEED_RANGE = (0.05, 3.0)  # m/s: leader max speeds an evaluation accepts
 
@@ -58,8 +58,13 @@ def guarded(fn):
 
 
 def check_controller(name: str) -> None:
+    if name.startswith("onnx:"):
+        if not Path(name[5:]).is_file():
+            fail(f"--controller: {name[5:]}: ONNX file not found (make one with `repro export`)")
+        return
     if name not in registry.evaluable():
-        fail(f"--controller: unknown controller {name!r}; choose one of {', '.join(registry.evaluable())}")
+        fail(f"--controller: unknown controller {name!r}; choose one of {', '.join(registry.evaluable())}, "
+             f"or onnx:FILE")
 
 
 def check_speed(v: float, option: str = "--max-speed") -> float:
@@ -168,6 +173,26 @@ def check_cmd(task: str = typer.Argument(..., help="pendulum-p (only cos, sin ob
     learning_curve(s, Path(out) / "learning_curve.png")
     console.print(f"{task} {algo} seed {seed}: final eval return {s['final_eval_return']:.0f} after {s['env_steps']} steps "
                   f"(bar >= -300; random ~ -1,200); {out}/summary.json, learning_curve.png")
+
+
+@app.command("export")
+@guarded
+def export_cmd(name: str = typer.Argument(..., help="rsac | rsac_prev_action | sac: the trained controller to export."),
+               checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/NAME/seed0)."),
+               which: str = typer.Option("best", help="best | final weights."),
+               out: Path = typer.Option(..., "-o", "--out", help="The .onnx file to write.")):
+    """Export a trained actor to ONNX (LSTM state as explicit inputs/outputs); run it with --controller onnx:FILE."""
+    check_controller(name)
+    spec = registry.get(name)
+    if spec.kind != "policy":
+        fail(f"export: {name} is not a trained policy; choose one of "
+             f"{', '.join(n for n in registry.evaluable() if registry.get(n).kind == 'policy')}")
+    if which not in ("best", "final"):
+        fail(f"--which: choose best or final (got {which!r})")
+    from repro.learn.export import export_policy
+    meta = export_policy(checkpoint or spec.checkpoint(), out, which)
+    console.print(f"wrote {out}: {meta['algo']} ({'LSTM' if meta['recurrent'] else 'MLP'} {meta['hidden']}), "
+                  f"max |torch - onnxruntime| {meta['max_abs_diff']:.1e} over 200 steps")
 
 
 @app.command("tune")
@@ -320,8 +345,9 @@ def _random_motion(controller, max_speed, episodes, seed, record, record_dir, ou
         if record:
             _record(traces[0], record, env_cfg, spawn, extra)
         if record_dir:
+            stem = Path(controller[5:]).stem if controller.startswith("onnx:") else controller
             for tr in traces:
-                _record(tr, Path(record_dir) / f"{controller}_v{max_speed:.1f}_seed{tr.seed}.rrd", env_cfg, False, extra)
+                _record(tr, Path(record_dir) / f"{stem}_v{max_speed:.1f}_seed{tr.seed}.rrd", env_cfg, False, extra)
     _print_summary({**summary, **timing}, f"{title} - {controller}")
     console.print(f"outputs in {out}")
 
@@ -511,6 +537,10 @@ def bench_cmd(out: Path = typer.Option(Path("results/bench.json"), help="Where t
     for name, r in res["controllers"].items():
         t.add_row(name, f"{r['latency_p50_us']:.0f}", f"{r['latency_p99_us']:.0f}", f"{r['peak_rss_mb']:.0f}", f"{r['cpu_percent']:.0f}")
     console.print(t)
+    ctl = res["controllers"]
+    if "onnx_rsac" in ctl and "rsac" in ctl:
+        console.print(f"ONNX RSAC / torch RSAC p50: {ctl['onnx_rsac']['latency_p50_us'] / ctl['rsac']['latency_p50_us']:.2f} "
+                      "(bar <= 0.25)")
     console.print(f"paper (ROS, i9-14900K, RTX 4090): 3.2 ms per frame, ~2.7 GB, 41.6 % CPU; written {out}")
 
 

@@ -266,6 +266,11 @@ def parse_model(model: type[M], data: dict[str, Any], source: str | Path) -> M:
         raise ConfigError(_format_error(Path(source), err)) from None
 
 
+def eval_env_config(env_cfg: EnvConfig) -> EnvConfig:
+    """Evaluation runs whole episodes: no termination when the follower leaves the bounds."""
+    return env_cfg.model_copy(update={"task": env_cfg.task.model_copy(update={"terminate_on_bounds": False})})
+
+
 def load_env_config(path: str | Path | None = None) -> EnvConfig:
     """Load ``configs/env.yaml``; its ``robot`` and ``world`` keys may name other YAML files."""
     path = Path(path) if path else CONFIG_DIR / "env.yaml"

@@ -7,6 +7,7 @@ from pathlib import Path
 from repro import registry
 from repro.config import REPO_ROOT, EnvConfig, ObserverPIDConfig, load_observer_config, load_pid_config
 from repro.control.base import SafeController
+from repro.control.onnx_policy import OnnxPolicyController, is_onnx, onnx_path
 from repro.control.observer import ObserverParams, ObserverPIDController
 from repro.control.pid import PIDController, PIDGains
 from repro.envs import task as T
@@ -30,6 +31,8 @@ def make_observer(env_cfg: EnvConfig, cfg: ObserverPIDConfig):
 
 def checkpoint_sha1(name: str, checkpoint: Path | None = None) -> str | None:
     """SHA-1 of the weights a trained controller would load (None for PID): keys result caches."""
+    if is_onnx(name):
+        return hashlib.sha1(onnx_path(name).read_bytes()).hexdigest()
     spec = registry.get(name)
     if spec.kind != "policy":
         return None
@@ -48,8 +51,12 @@ def make_controller(name: str, env_cfg: EnvConfig, checkpoint: Path | None = Non
 
     Trained policies see observations clipped to the bounds they were trained in
     (:func:`trained_obs_bound`); the PID reads the error unclipped."""
-    spec = registry.get(name)
     stop = T.normalize_action([0.0, 0.0, 0.0], env_cfg.robot)
+    if is_onnx(name):  # an exported actor on onnxruntime: no torch on this path
+        if checkpoint is not None:
+            raise ReproError(f"--checkpoint: {name} is an ONNX file and loads no other weights (got {checkpoint})")
+        return SafeController(OnnxPolicyController(onnx_path(name)), stop, obs_bound=trained_obs_bound(env_cfg))
+    spec = registry.get(name)
     if spec.kind == "pid":
         if checkpoint is not None:
             raise ReproError(f"--checkpoint: {name} is a PID and loads no weights (got {checkpoint})")

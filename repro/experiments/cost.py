@@ -14,10 +14,19 @@ import numpy as np
 from repro.config import EnvConfig
 
 
+def _export(args) -> str:
+    name, path = args
+    from repro import registry
+    from repro.learn.export import export_policy
+    export_policy(registry.get(name).checkpoint(), path)
+    return path
+
+
 def _one(args) -> dict:
     name, env_cfg_json, episodes, max_speed = args
-    import torch
-    torch.set_num_threads(1)
+    if not name.startswith("onnx:"):  # the ONNX controller's process never loads torch
+        import torch
+        torch.set_num_threads(1)
     from repro.experiments.random_motion import run_random_motion
     from repro.experiments.summary import WARMUP_STEPS, latency_stats, peak_rss_mb
     env_cfg = EnvConfig.model_validate_json(env_cfg_json)
@@ -52,11 +61,21 @@ def _recording_cost(env_cfg_json: str) -> dict:
             "file_mb": info["bytes"] / 1e6, "steps": len(trace.times) - 1, "robots": len(trace.names)}
 
 
+ONNX_PREFIX = "onnx_"  # "onnx_rsac": the shipped rsac exported by ``repro export`` to a temporary file
+
+
 def measure_costs(env_cfg: EnvConfig, episodes: int = 3, max_speed: float = 1.0,
-                  controllers=("rsac", "sac", "pid")) -> dict:
-    jobs = [(c, env_cfg.model_dump_json(), episodes, max_speed) for c in controllers]
-    with ProcessPoolExecutor(max_workers=1) as ex:  # one at a time: no competition for the cores
-        results = list(ex.map(_one, jobs))
+                  controllers=("rsac", "onnx_rsac", "sac", "pid", "pid_observer")) -> dict:
+    """Each controller in a fresh process (``max_tasks_per_child=1``): its peak memory is its own."""
+    import tempfile
+    from pathlib import Path
+    with tempfile.TemporaryDirectory() as tmp, ProcessPoolExecutor(max_workers=1, max_tasks_per_child=1) as ex:
+        def resolve(c: str) -> str:
+            if not c.startswith(ONNX_PREFIX):
+                return c
+            return "onnx:" + ex.submit(_export, (c[len(ONNX_PREFIX):], str(Path(tmp) / f"{c}.onnx"))).result()
+        jobs = [(resolve(c), env_cfg.model_dump_json(), episodes, max_speed) for c in controllers]
+        results = list(ex.map(_one, jobs))  # one at a time: no competition for the cores
         recording = ex.submit(_recording_cost, env_cfg.model_dump_json()).result()
     import platform
     return {"machine": f"{platform.processor() or platform.machine()}, {__import__('os').cpu_count()} cores",

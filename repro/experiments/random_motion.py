@@ -12,13 +12,12 @@ from pathlib import Path
 
 import numpy as np
 
-from repro.config import EnvConfig
+from repro.config import EnvConfig, eval_env_config
 from repro.control.factory import checkpoint_sha1, make_controller
 from repro.envs.leader_follower import LeaderFollowerEnv
 from repro.rollout import rollout
 from repro.experiments.summary import summarize, timing
 from repro.rollout import Trace
-from repro.learn.train import eval_env_config
 
 
 def random_motion_env(env_cfg: EnvConfig, max_speed: float, leader_motion=None) -> LeaderFollowerEnv:

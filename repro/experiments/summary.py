@@ -57,10 +57,13 @@ def summarize(traces: list[Trace], experiment: str, controller: str, config: dic
 
 
 def timing(traces: list[Trace], cpu_percent: float | None = None) -> dict:
-    """The machine-specific numbers of a run (see the module docstring)."""
-    import torch
+    """The machine-specific numbers of a run (see the module docstring). Torch's thread count is
+    reported only where torch is loaded: an ONNX-only evaluation never imports it."""
+    import sys
+    torch = sys.modules.get("torch")
     return {**latency_stats(traces), "peak_rss_mb": peak_rss_mb(), "cpu_percent": cpu_percent,
-            "torch_threads": torch.get_num_threads(), "commit": git_commit()}
+            "torch_threads": torch.get_num_threads() if torch else None, "torch_loaded": torch is not None,
+            "commit": git_commit()}
 
 
 def steps_csv(traces: list[Trace]) -> str:

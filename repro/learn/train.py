@@ -34,7 +34,7 @@ from typing import Callable
 import numpy as np
 import torch
 
-from repro.config import EnvConfig, TrainConfig
+from repro.config import EnvConfig, TrainConfig, eval_env_config  # noqa: F401 (re-exported)
 from repro.io import CheckpointError, ConfigError, OutputError, clean_stale_temp, folder_lock, git_commit, write_json
 from repro.learn.buffer import EpisodeReplayBuffer
 from repro.learn.checkpoint import load_tensors, save_tensors
@@ -239,11 +239,6 @@ def collect_round(vec, state: TrainState, sched: UpdateSchedule, reset_seeds: li
 
 
 # ----------------------------------------------------------------------------- evaluation
-def eval_env_config(env_cfg: EnvConfig) -> EnvConfig:
-    """Evaluation runs whole episodes: no termination when the follower leaves the bounds."""
-    return env_cfg.model_copy(update={"task": env_cfg.task.model_copy(update={"terminate_on_bounds": False})})
-
-
 def evaluate(controller, env, seeds: list[int], keep: list | None = None) -> dict:
     """Deterministic episodes of ``controller`` on ``env``: mean return and errors (``keep`` receives the traces)."""
     from repro.rollout import rollout

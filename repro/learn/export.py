@@ -1,0 +1,94 @@
+"""``repro export``: a trained actor as an ONNX file for deployment (onnxruntime, no torch).
+
+The graph is the deterministic actor -- tanh of the Gaussian mean, as every evaluation uses -- for
+one step: ``obs (1, in_dim) [, h (1, 1, H), c (1, 1, H)] -> action (1, act_dim) [, h_out, c_out]``,
+where ``in_dim`` includes the previous action for ``rsac_prev_action`` (the controller feeds it back).
+The LSTM state is an explicit input and output, so the caller owns it. The model's metadata (key
+``repro``) holds the architecture, the source checkpoint's SHA-1 and the git commit. After writing,
+the exporter replays a 200-step random observation sequence through torch and onnxruntime and
+refuses the file if any action differs by more than ``TOLERANCE``.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import warnings
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from repro.io import CheckpointError, OutputError, atomic_write_bytes, git_commit
+from repro.learn.policy import load_policy
+
+TOLERANCE = 1e-5
+OPSET = 17
+
+
+class _OneStep(torch.nn.Module):
+    def __init__(self, actor: torch.nn.Module, recurrent: bool):
+        super().__init__()
+        self.actor, self.recurrent = actor, recurrent
+
+    def forward(self, obs, h=None, c=None):
+        if self.recurrent:
+            a, _, (h2, c2) = self.actor(obs.view(1, 1, -1), (h, c), True, with_logp=False)
+            return a.view(1, -1), h2, c2
+        a, _, _ = self.actor(obs, None, True, with_logp=False)
+        return a.view(1, -1)
+
+
+def export_policy(checkpoint: Path, out: Path, which: str = "best") -> dict:
+    """Write ``out`` (.onnx) from ``checkpoint/policy_{which}.pt``; returns the metadata and the check."""
+    torch.set_num_threads(1)
+    checkpoint, out = Path(checkpoint), Path(out)
+    if not out.parent.is_dir():
+        raise OutputError(f"-o: folder {out.parent} does not exist")
+    policy = load_policy(checkpoint, which)
+    arch = policy.meta["architecture"]
+    recurrent = bool(arch["recurrent"])
+    in_dim = int(arch["obs_dim"]) + (int(arch["act_dim"]) if policy.prev_action else 0)
+    hidden = int(arch["hidden"])
+    weights = checkpoint / f"policy_{which}.pt"
+    meta = {
+        "algo": policy.meta.get("algo"), "obs_dim": int(arch["obs_dim"]), "act_dim": int(arch["act_dim"]),
+        "prev_action": bool(policy.prev_action), "recurrent": recurrent, "hidden": hidden,
+        "source": str(weights), "source_sha1": hashlib.sha1(weights.read_bytes()).hexdigest(),
+        "git_commit": git_commit(), "opset": OPSET, "deterministic": True,
+    }
+    model = _OneStep(policy.actor.eval(), recurrent).eval()
+    args = (torch.zeros(1, in_dim),) + ((torch.zeros(1, 1, hidden), torch.zeros(1, 1, hidden)) if recurrent else ())
+    names_in = ["obs", "h", "c"] if recurrent else ["obs"]
+    names_out = ["action", "h_out", "c_out"] if recurrent else ["action"]
+
+    def write(tmp: str) -> None:
+        import onnx
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            torch.onnx.export(model, args, tmp, input_names=names_in, output_names=names_out, opset_version=OPSET,
+                              dynamo=False, do_constant_folding=True)
+        m = onnx.load(tmp)
+        m.metadata_props.add(key="repro", value=json.dumps(meta))
+        onnx.checker.check_model(m)
+        onnx.save(m, tmp)
+        meta["max_abs_diff"] = _compare(policy, tmp)
+        if meta["max_abs_diff"] > TOLERANCE:
+            raise CheckpointError(f"{out}: exported actor differs from torch by {meta['max_abs_diff']:.2e} "
+                                  f"(> {TOLERANCE:g}); not written")
+
+    atomic_write_bytes(out, write)
+    return meta
+
+
+def _compare(policy, path: str, steps: int = 200) -> float:
+    """Largest |action difference| between torch and onnxruntime over one random observation sequence."""
+    from repro.control.onnx_policy import OnnxPolicyController
+    onnx_ctrl = OnnxPolicyController(Path(path))
+    rng = np.random.default_rng(0)
+    policy.reset()
+    onnx_ctrl.reset()
+    worst = 0.0
+    for _ in range(steps):
+        obs = rng.uniform(-0.5, 0.5, policy.meta["architecture"]["obs_dim"]).astype(np.float32)
+        worst = max(worst, float(np.max(np.abs(policy.act(obs) - onnx_ctrl.act(obs)))))
+    return worst
