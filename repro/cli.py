@@ -296,6 +296,77 @@ def eval_v_shape(controller: str = typer.Option("rsac", help=EVALUABLE),
     console.print(f"outputs in {out}")
 
 
+@eval_app.command("formation")
+@guarded
+def eval_formation(formation: Path = typer.Option(..., help="Formation config: any tree of up to 50 robots (YAML)."),
+                   controller: str = typer.Option("pid_tuned", help=EVALUABLE),
+                   controllers: Optional[str] = typer.Option(None, help="Comma-separated controllers (overrides --controller); "
+                                                             "outputs per controller under OUT/<controller>/."),
+                   seed: int = typer.Option(0, min=0, help="Seed (sensor noise, >= 0)."),
+                   record: Optional[Path] = typer.Option(None, help="Recording of the (first) controller's run (.rrd)."),
+                   out: Path = typer.Option(Path("out/formation"), help="Folder for summary.json, steps.csv, formation.png."),
+                   env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
+                   checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (one controller only).")):
+    """Any formation: per-follower errors, error vs depth and the last-over-first ratio (string stability)."""
+    from repro.config import load_formation_config
+    from repro.experiments.formation import run_formation
+    from repro.io import folder_lock
+    from repro.viz.figures import formation_figure
+    names = [c.strip() for c in controllers.split(",") if c.strip()] if controllers else [controller]
+    for c in names:
+        check_controller(c)
+    if checkpoint is not None and len(names) > 1:
+        fail("--checkpoint: give one controller with --controller")
+    env_cfg = load_env_config(env_config)
+    form = load_formation_config(formation)
+    traces, summaries = {}, {}
+    with folder_lock(out, "evaluation"):
+        with _eval_progress(len(names), "formation runs") as bar:
+            task = bar.add_task("controllers", total=len(names))
+            for c in names:
+                trace, summary, timing = run_formation(c, env_cfg, form, seed, checkpoint, source=str(formation))
+                _write_eval(out if len(names) == 1 else out / c, summary, [trace], timing)
+                traces[c], summaries[c] = trace, summary
+                bar.advance(task)
+        formation_figure(traces, summaries, out / "formation.png", f"{form.name}: {len(form.robots)} robots")
+        if record:
+            _record(traces[names[0]], record, env_cfg, False)
+    for c in names:
+        ss = summaries[c]["string_stability"]
+        console.print(f"{form.name} {c}: mean {summaries[c]['distance_error_mean_m']:.3f} m; depth 1 -> {ss['max_depth']}: "
+                      f"last/first mean {ss['last_over_first_mean_ratio']:.2f}, peak {ss['last_over_first_peak_ratio']:.2f}")
+    console.print(f"outputs in {out}")
+
+
+@eval_app.command("formation-cost")
+@guarded
+def eval_formation_cost(controller: str = typer.Option("pid_tuned", help=EVALUABLE),
+                        sizes: str = typer.Option("2,5,10,20,35,50", help="Robot counts (2-50)."),
+                        out: Path = typer.Option(Path("results/formations/cost"), help="Folder for cost.json/.md/.png.")):
+    """Cost per control step against the number of robots (1 core, 1 thread): a table and a plot."""
+    from repro.experiments.formation import MAX_ROBOTS, cost_vs_robots
+    from repro.io import atomic_write_text, write_json
+    from repro.viz.figures import cost_figure
+    check_controller(controller)
+    try:
+        ns = [int(x) for x in sizes.split(",")]
+    except ValueError:
+        fail(f"--sizes: comma-separated integers, e.g. 2,5,10 (got {sizes!r})")
+    if not ns or any(not 2 <= n <= MAX_ROBOTS for n in ns):
+        fail(f"--sizes: each robot count must be in [2, {MAX_ROBOTS}] (got {sizes})")
+    _pin_threads()
+    rows = cost_vs_robots(controller, load_env_config(), tuple(ns))
+    write_json({"controller": controller, "rows": rows, "note": "one process, one thread; wall time per 100 ms control step"},
+               out / "cost.json")
+    md = ("| robots | wall per control step [ms] | controller per follower p50 [µs] | real-time factor |\n|---|---|---|---|\n"
+          + "".join(f"| {r['robots']} | {r['wall_per_control_step_ms']:.2f} | {r['controller_per_follower_us']:.0f} | "
+                    f"{r['realtime_factor']:.1f}x |\n" for r in rows))
+    atomic_write_text(out / "cost.md", md)
+    cost_figure(rows, out / "cost.png", controller)
+    console.print(md)
+    console.print(f"outputs in {out}")
+
+
 def _compare(controllers: str, max_speed, episodes, seed, record, out, env_config, leader_motion=None):
     """Each controller on the same seeds; outputs per controller under out/<controller>/; one comparison recording."""
     from repro.experiments.random_motion import run_random_motion

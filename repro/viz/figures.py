@@ -208,3 +208,53 @@ def learning_curve(summaries: list[dict] | dict, path: Path, bar: float = -300.0
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
     return _save(fig, Path(path))
+
+
+def formation_figure(traces: dict[str, Trace], summaries: dict[str, dict], out: Path, title: str) -> Path:
+    """Formations at scale: (a) paths of the first controller's robots, (b) distance error over time per
+    follower coloured by depth, (c) mean and peak distance error vs depth (string stability), per controller."""
+    first = next(iter(traces))
+    tr = traces[first]
+    fig = plt.figure(figsize=(14, 9))
+    gs = fig.add_gridspec(2, 2, height_ratios=[1, 1.1])
+    axes = [fig.add_subplot(gs[0, :]), fig.add_subplot(gs[1, 0]), fig.add_subplot(gs[1, 1])]
+    ax = axes[0]
+    for i, n in enumerate(tr.names):
+        ax.plot(tr.poses[:, i, 0], tr.poses[:, i, 1], lw=0.8, color="k" if i == 0 else plt.cm.viridis(i / len(tr.names)))
+    _draw_robots(ax, tr, len(tr.times) - 1)
+    ax.set_aspect("equal")
+    ax.set(title=f"(a) paths, {registry.label(first)}", xlabel="x [m]", ylabel="y [m]")
+    ax = axes[1]
+    dep = summaries[first]["string_stability"]["depth_of"]
+    dmax = max(dep.values())
+    for f in tr.followers:
+        ax.plot(tr.times, tr.distance_error[f], lw=0.8, color=plt.cm.viridis(dep[f] / max(dmax, 1)))
+    sm = plt.cm.ScalarMappable(cmap="viridis", norm=plt.Normalize(1, max(dmax, 1)))
+    fig.colorbar(sm, ax=ax, label="depth in the tree")
+    ax.set(title=f"(b) distance error per follower, {registry.label(first)}", xlabel="t [s]", ylabel="distance error [m]")
+    ax = axes[2]
+    for name, s in summaries.items():
+        rows = s["string_stability"]["error_vs_depth"]
+        d = [r["depth"] for r in rows]
+        col = registry.color(name)
+        ax.plot(d, [r["distance_error_mean_m"] for r in rows], "-o", ms=3, color=col, label=f"{registry.label(name)} mean")
+        ax.plot(d, [r["distance_error_peak_m"] for r in rows], "--", color=col, lw=0.8, label=f"{registry.label(name)} peak")
+    ax.set_yscale("log")
+    ax.set(title="(c) error vs depth (string stability)", xlabel="depth (1 = follows the root)", ylabel="distance error [m]")
+    ax.legend(fontsize=7)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return _save(fig, out)
+
+
+def cost_figure(rows: list[dict], out: Path, controller: str) -> Path:
+    fig, ax = plt.subplots(figsize=(6, 4))
+    n = [r["robots"] for r in rows]
+    ax.plot(n, [r["wall_per_control_step_ms"] for r in rows], "-o", label="whole control step (physics + all controllers)")
+    ax.plot(n, [r["controller_per_follower_us"] * r["followers"] / 1e3 for r in rows], "-s",
+            label=f"controllers only ({registry.label(controller)})")
+    ax.axhline(100.0, color="r", ls=":", lw=1, label="control period (100 ms)")
+    ax.set(xlabel="robots in the scene", ylabel="time per control step [ms]", title="cost vs number of robots (one core)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return _save(fig, out)

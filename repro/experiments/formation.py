@@ -1,0 +1,170 @@
+"""Formations at scale (``repro eval formation``, ``./reproduce.sh formations``).
+
+Any leader->follower tree from YAML (``configs/formations/``): the V of Fig. 7, a 20-robot column,
+a diamond, a grid; up to 50 robots in one SAPIEN scene. Every follower runs its own copy of the
+controller and sees only its own leader (Eq. 9), exactly as in the V shape.
+
+String stability: in a chain, each follower tracks a leader that is itself tracking with some
+error, so errors may grow along the chain. We report the error of every follower against its
+depth in the tree (root = 0) and the last-over-first ratio: the deepest followers' error over the
+depth-1 followers' (mean and peak distance error). A ratio above 1 means the disturbance grows
+down the chain (string instability in the peak sense).
+
+Builders (:func:`column`, :func:`grid`, :func:`diamond`) make the shipped YAML files and the
+robot-count sweep of :func:`cost_vs_robots`: wall time per control step (physics + every
+controller) and controller time per follower, against the number of robots.
+"""
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+
+from repro.config import EnvConfig, FormationConfig
+from repro.rollout import Trace
+
+MAX_ROBOTS = 50
+
+
+# ----------------------------------------------------------------------------- builders
+def _formation(name: str, edges: list[tuple[str, str, float, float]], slots: dict[str, tuple[float, float]],
+               leader_path: list[dict], duration_s: float, jitter: float = 0.3) -> FormationConfig:
+    """Initial poses = the slots (leader facing +x) perturbed by a deterministic +-``jitter`` pattern."""
+    names = list(slots)
+    poses = {}
+    for i, n in enumerate(names):
+        x, y = slots[n]
+        if i == 0:
+            poses[n] = {"x": x, "y": y, "theta_deg": 0.0}
+        else:
+            sgn = 1.0 if i % 2 else -1.0
+            poses[n] = {"x": x - 0.5 * jitter, "y": y + sgn * jitter, "theta_deg": sgn * 10.0}
+    return FormationConfig.model_validate({
+        "name": name, "robots": names,
+        "edges": [{"leader": lf, "follower": f, "distance": d, "bearing_deg": b, "heading_deg": 0.0} for lf, f, d, b in edges],
+        "initial_poses": poses, "leader_path": leader_path, "duration_s": duration_s})
+
+
+def default_path(duration_s: float = 30.0) -> list[dict]:
+    """Straight at 0.5 m/s, a lane change to the left (0.3 m/s sideways for 5 s, heading kept), straight.
+
+    The disturbance every follower must pass down the chain is the lane change; the leader does not
+    turn, because a rigid formation turning at w sweeps a robot d metres back at w * d (a 20-robot
+    column turning at 0.1 rad/s would ask 3.8 m/s of its tail, beyond the 2 m/s command limit)."""
+    a = duration_s / 3.0
+    lane = min(5.0, a)
+    return [{"duration_s": a, "vx": 0.5}, {"duration_s": lane, "vx": 0.5, "vy": 0.3},
+            {"duration_s": duration_s - a - lane, "vx": 0.5}]
+
+
+def column(n: int, spacing: float = 2.0, x0: float = 16.0, y0: float = -10.0, duration_s: float = 30.0) -> FormationConfig:
+    """R1 leads, R_{i+1} follows R_i ``spacing`` m behind (bearing 0: the leader straight ahead)."""
+    names = [f"R{i + 1}" for i in range(n)]
+    slots = {nm: (x0 - spacing * i, y0) for i, nm in enumerate(names)}
+    edges = [(names[i], names[i + 1], spacing, 0.0) for i in range(n - 1)]
+    return _formation(f"column-{n}", edges, slots, default_path(duration_s), duration_s)
+
+
+def grid(rows: int, cols: int, spacing: float = 2.0, x0: float = 10.0, y0: float = -10.0,
+         duration_s: float = 30.0) -> FormationConfig:
+    """Front row abreast (each robot beside its neighbour nearer the centre, bearing +-90 deg); every
+    further row follows the robot in front of it (bearing 0). ``cols`` odd puts the leader in the middle."""
+    names, slots, edges = [], {}, []
+    mid = cols // 2
+    order = [mid] + [c for k in range(1, cols) for c in (mid - k, mid + k) if 0 <= c < cols]
+    name = lambda r, c: f"R{r}_{c}"
+    for r in range(rows):
+        for c in order:
+            n = name(r, c)
+            names.append(n)
+            slots[n] = (x0 - spacing * r, y0 + spacing * (c - mid))
+            if r == 0 and c != mid:
+                inner = c + 1 if c < mid else c - 1
+                # the inner neighbour is at +y (left) of a robot right of centre: bearing +90 deg
+                edges.append((name(0, inner), n, spacing, 90.0 if c < mid else -90.0))
+            elif r > 0:
+                edges.append((name(r - 1, c), n, spacing, 0.0))
+    return _formation(f"grid-{rows}x{cols}", edges, slots, default_path(duration_s), duration_s)
+
+
+def diamond(spacing: float = 2.0, x0: float = 10.0, y0: float = -10.0, duration_s: float = 30.0) -> FormationConfig:
+    """Four robots: R1 leads R2 (rear left) and R3 (rear right); R2 leads R4 (behind R1's axis)."""
+    d, b = spacing, 45.0
+    s = d / np.sqrt(2.0)
+    slots = {"R1": (x0, y0), "R2": (x0 - s, y0 + s), "R3": (x0 - s, y0 - s), "R4": (x0 - 2 * s, y0)}
+    edges = [("R1", "R2", d, -b), ("R1", "R3", d, b), ("R2", "R4", d, b)]
+    return _formation("diamond-4", edges, slots, default_path(duration_s), duration_s)
+
+
+def to_yaml(f: FormationConfig, header: str) -> str:
+    import yaml
+    return header + yaml.safe_dump(f.model_dump(), sort_keys=False, width=120, default_flow_style=None)
+
+
+# ----------------------------------------------------------------------------- analysis
+def depths(formation: FormationConfig) -> dict[str, int]:
+    leader_of = {e.follower: e.leader for e in formation.edges}
+    out = {}
+    for n in formation.robots:
+        d, m = 0, n
+        while m in leader_of:
+            m, d = leader_of[m], d + 1
+        out[n] = d
+    return out
+
+
+def string_stability(trace: Trace, formation: FormationConfig) -> dict:
+    """Error vs depth in the tree and the deepest-over-first ratios (mean and peak distance error)."""
+    dep = depths(formation)
+    fs = trace.followers
+    mean = {f: float(trace.distance_error[f].mean()) for f in fs}
+    peak = {f: float(trace.distance_error[f].max()) for f in fs}
+    levels = sorted({dep[f] for f in fs})
+    by_depth = [{"depth": lv, "followers": sum(dep[f] == lv for f in fs),
+                 "distance_error_mean_m": float(np.mean([mean[f] for f in fs if dep[f] == lv])),
+                 "distance_error_peak_m": float(np.mean([peak[f] for f in fs if dep[f] == lv]))} for lv in levels]
+    first, last = by_depth[0], by_depth[-1]
+    return {"depth_of": {f: dep[f] for f in fs}, "error_vs_depth": by_depth, "max_depth": levels[-1],
+            "last_over_first_mean_ratio": last["distance_error_mean_m"] / max(first["distance_error_mean_m"], 1e-12),
+            "last_over_first_peak_ratio": last["distance_error_peak_m"] / max(first["distance_error_peak_m"], 1e-12)}
+
+
+def run_formation(controller: str, env_cfg: EnvConfig, formation: FormationConfig, seed: int = 0,
+                  checkpoint: Path | None = None, source: str = "formation", leader_motion=None):
+    """One episode of ``formation``: trace, summary (per follower, string stability), timing."""
+    from repro.config import ConfigError
+    from repro.experiments.v_shape import run_v_shape
+    if len(formation.robots) > MAX_ROBOTS:
+        raise ConfigError(f"{source}: robots: at most {MAX_ROBOTS} robots in one scene (got {len(formation.robots)})")
+    t0 = time.perf_counter()
+    trace, summary, tm = run_v_shape(controller, env_cfg, formation, seed, checkpoint, source, leader_motion)
+    wall = time.perf_counter() - t0
+    trace.experiment = summary["experiment"] = "formation"
+    summary["string_stability"] = string_stability(trace, formation)
+    summary["robots"] = len(formation.robots)
+    tm = {**tm, "wall_per_control_step_ms": 1e3 * wall / max(len(trace.times) - 1, 1)}
+    return trace, summary, tm
+
+
+def cost_vs_robots(controller: str, env_cfg: EnvConfig, sizes=(2, 5, 10, 20, 35, 50), duration_s: float = 5.0) -> list[dict]:
+    """Per control step: wall time (physics + all controllers) and controller time per follower, for
+    grids of 5 columns (a pair for 2 robots) with ``sizes`` robots. One process, one thread."""
+    from repro.experiments.summary import WARMUP_STEPS
+    rows = []
+    for n in sizes:
+        if n <= 5:
+            f = column(n, duration_s=duration_s)
+        else:
+            cols = 5
+            f = grid(int(np.ceil(n / cols)), cols, duration_s=duration_s)
+            keep = f.robots[:n]
+            f = FormationConfig.model_validate({**f.model_dump(), "robots": keep,
+                                                "edges": [e.model_dump() for e in f.edges if e.follower in keep],
+                                                "initial_poses": {k: v.model_dump() for k, v in f.initial_poses.items() if k in keep}})
+        trace, _, tm = run_formation(controller, env_cfg, f, source=f"{n} robots")
+        lat = np.concatenate([trace.latency_ns[x][WARMUP_STEPS:] for x in trace.followers]) / 1e3
+        rows.append({"robots": n, "followers": n - 1, "wall_per_control_step_ms": tm["wall_per_control_step_ms"],
+                     "controller_per_follower_us": float(np.median(lat)),
+                     "realtime_factor": 100.0 / tm["wall_per_control_step_ms"]})
+    return rows

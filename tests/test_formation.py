@@ -1,0 +1,54 @@
+"""Formations at scale: builders, string-stability metrics, the CLI on a shipped formation."""
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from repro.config import REPO_ROOT, ConfigError, EnvConfig, load_formation_config
+from repro.envs.formation import validate_tree
+from repro.experiments.formation import column, depths, diamond, grid, run_formation
+
+
+def test_builders_make_valid_trees_with_the_expected_depths():
+    c = column(6)
+    assert validate_tree(c) == "R1" and [depths(c)[f"R{i + 1}"] for i in range(6)] == list(range(6))
+    g = grid(3, 5)
+    assert validate_tree(g) == "R0_2" and len(g.robots) == 15 and max(depths(g).values()) == 4
+    d = diamond()
+    assert validate_tree(d) == "R1" and depths(d)["R4"] == 2
+    for name in ("column_20", "grid_3x5", "diamond_4", "v_shape"):
+        validate_tree(load_formation_config(REPO_ROOT / "configs" / "formations" / f"{name}.yaml"))
+    assert len(load_formation_config(REPO_ROOT / "configs/formations/column_20.yaml").robots) == 20
+
+
+def test_string_stability_summary_is_consistent_with_the_per_follower_errors():
+    f = column(4, duration_s=3.0)
+    trace, summary, timing = run_formation("pid_tuned", EnvConfig(), f)
+    per, ss = summary["per_follower"], summary["string_stability"]
+    assert set(per) == {"R2", "R3", "R4"} and ss["depth_of"] == {"R2": 1, "R3": 2, "R4": 3}
+    rows = ss["error_vs_depth"]
+    assert [r["depth"] for r in rows] == [1, 2, 3]
+    assert rows[0]["distance_error_mean_m"] == pytest.approx(per["R2"]["distance_error_mean_m"])
+    assert ss["last_over_first_mean_ratio"] == pytest.approx(per["R4"]["distance_error_mean_m"] / per["R2"]["distance_error_mean_m"])
+    assert rows[2]["distance_error_peak_m"] == pytest.approx(float(trace.distance_error["R4"].max()))
+    assert timing["wall_per_control_step_ms"] > 0 and summary["robots"] == 4
+
+
+def test_more_than_fifty_robots_are_refused():
+    f = column(51, duration_s=1.0)
+    with pytest.raises(ConfigError, match="at most 50 robots"):
+        run_formation("pid", EnvConfig(), f)
+
+
+def test_cli_evaluates_a_shipped_formation_for_two_controllers(tmp_path):
+    out = tmp_path / "diamond"
+    r = subprocess.run([sys.executable, "-m", "repro.cli", "eval", "formation", "--formation",
+                        str(REPO_ROOT / "configs/formations/diamond_4.yaml"), "--controllers", "pid,pid_observer",
+                        "--out", str(out)], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr[-1500:]
+    for c in ("pid", "pid_observer"):
+        s = json.loads((out / c / "summary.json").read_text())
+        assert set(s["per_follower"]) == {"R2", "R3", "R4"} and np.isfinite(s["string_stability"]["last_over_first_peak_ratio"])
+    assert (out / "formation.png").stat().st_size > 10_000
