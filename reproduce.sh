@@ -5,6 +5,8 @@
 #   ./reproduce.sh ablations       evaluate the measured variants (results/ablations/)
 #   ./reproduce.sh ladder          the difficulty ladder: train + evaluate on 5 rungs (results/ladder_table.md)
 #   ./reproduce.sh checks          learner checks: RSAC forms and SAC-MLP on Pendulum-P (results/checks/)
+#   ./reproduce.sh robustness      delay / loss / noise / speed sweeps on Ray (results/robustness/)
+#   ./reproduce.sh formations      20-robot column, grid, diamond + cost vs robot count (results/formations/)
 #   ./reproduce.sh bench           pytest-benchmark suite (JSON in results/benchmarks/)
 #   ./reproduce.sh setup           only create .venv and install
 set -euo pipefail
@@ -13,7 +15,7 @@ export CI="${CI:-1}"            # keeps Rerun analytics off
 export OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}"
 VENV=.venv
 PY="$VENV/bin/python"
-TARGETS="test fig6 fig7 fig8 fig9 all ablations ladder checks bench setup"
+TARGETS="test fig6 fig7 fig8 fig9 all ablations ladder checks robustness formations bench setup"
 
 setup() {
   if [ ! -x "$PY" ]; then
@@ -75,6 +77,18 @@ case "$target" in
       d="results/checks/pendulum-p/$a/seed$s"
       [ -f "$d/summary.json" ] || "$VENV/bin/repro" check pendulum-p --algo "$a" --seed "$s" --out "$d"
     done; done
+    exec "$VENV/bin/repro" report ;;
+  robustness)
+    # every shipped controller + the hand-tuned PID + the observer, 10 episodes per point, local Ray
+    "$VENV/bin/repro" sweep robustness --out results/robustness "${ARGS[@]+"${ARGS[@]}"}"
+    exec "$VENV/bin/repro" report ;;
+  formations)
+    for f in column_20 grid_3x5 diamond_4; do
+      "$VENV/bin/repro" eval formation --formation "configs/formations/$f.yaml" \
+        --controllers pid,pid_tuned,pid_observer,rsac,rsac_prev_action,sac --out "results/formations/$f" \
+        --record "results/formations/$f/$f.rrd"
+    done
+    "$VENV/bin/repro" eval formation-cost --controller pid_tuned --out results/formations/cost
     exec "$VENV/bin/repro" report ;;
   bench)
     mkdir -p results/benchmarks

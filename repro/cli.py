@@ -18,7 +18,7 @@ from rich.console import Console
 from rich.table import Table
 
 from repro import registry
-from repro.config import CONFIG_DIR, load_env_config, load_train_config
+from repro.config import CONFIG_DIR, REPO_ROOT, load_env_config, load_train_config
 from repro.io import ReproError
 
 app = typer.Typer(help="Reproduce Li et al. 2024 (recurrent SAC leader-follower formation) in SAPIEN + Rerun.",
@@ -29,6 +29,9 @@ record_app = typer.Typer(help="Inspect and screenshot Rerun recordings.", no_arg
 app.add_typer(world_app, name="world")
 app.add_typer(eval_app, name="eval")
 app.add_typer(record_app, name="record")
+sweep_app = typer.Typer(help="Sweeps as independent jobs on Ray (local by default, --address for a cluster); "
+                             "finished jobs are skipped, interrupted sweeps resume.", no_args_is_help=True)
+app.add_typer(sweep_app, name="sweep")
 console = Console()
 err_console = Console(stderr=True)
 EVALUABLE = " | ".join(registry.evaluable()) + " | onnx:FILE (an exported actor, repro export)"
@@ -175,9 +178,130 @@ def check_cmd(task: str = typer.Argument(..., help="pendulum-p (only cos, sin ob
                   f"(bar >= -300; random ~ -1,200); {out}/summary.json, learning_curve.png")
 
 
+def _runner_opts(serial: bool, workers: int, address: Optional[str]) -> dict:
+    if workers < 1:
+        fail(f"--workers: at least 1 (got {workers})")
+    return {"runner": "serial" if serial else "ray", "workers": workers, "address": address}
+
+
+def _run_sweep(jobs, out: Path, opts: dict, title: str):
+    from repro.experiments.sweep import _unique, run_jobs
+    from repro.io import folder_lock
+    n = len(_unique(jobs))
+    with folder_lock(out, "sweep"):
+        with _eval_progress(n, title) as bar:
+            task = bar.add_task("jobs", total=n)
+            return run_jobs(jobs, out, progress=lambda: bar.advance(task), **opts)
+
+
+def _csv(text: str, option: str) -> list[str]:
+    items = [x.strip() for x in text.split(",") if x.strip()]
+    if not items:
+        fail(f"{option}: give a comma-separated list")
+    return items
+
+
+SERIAL = typer.Option(False, help="Run the jobs in this process instead of on Ray.")
+WORKERS = typer.Option(2, help="Local Ray: CPUs (parallel jobs) to use.")
+ADDRESS = typer.Option(None, help="An existing Ray cluster (HOST:PORT from `ray start --head`); default: local Ray.")
+
+
+@sweep_app.command("eval")
+@guarded
+def sweep_eval(controllers: str = typer.Option("pid", help="Comma-separated controllers."),
+               speeds: str = typer.Option("1.0", help="Comma-separated leader max speeds [m/s]."),
+               episodes: int = typer.Option(10, min=1, help="Episodes per job (seeds seed, seed+1, ...)."),
+               seed: int = typer.Option(0, min=0, help="First seed."),
+               env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
+               out: Path = typer.Option(Path("out/sweep_eval"), help="Sweep folder (jobs/<key>/summary.json)."),
+               serial: bool = SERIAL, workers: int = WORKERS, address: Optional[str] = ADDRESS):
+    """Evaluate controllers x speeds (the Fig. 8 protocol), one job each."""
+    from repro.experiments.sweep import eval_job, job_dir
+    names = _csv(controllers, "--controllers")
+    for c in names:
+        check_controller(c)
+    try:
+        vs = [check_speed(float(v), "--speeds") for v in _csv(speeds, "--speeds")]
+    except ValueError:
+        fail(f"--speeds: comma-separated numbers (got {speeds!r})")
+    env_cfg = load_env_config(env_config)
+    jobs = [eval_job(c, env_cfg, v, episodes, seed) for c in names for v in vs]
+    res = _run_sweep(jobs, out, _runner_opts(serial, workers, address), "eval jobs")
+    for j, s in zip(jobs, res):
+        console.print(f"{j['controller']} @ {j['max_speed']} m/s: {s['distance_error_mean_m']:.4f} m, "
+                      f"{s['angle_error_mean_deg']:.2f} deg ({job_dir(out, j)})")
+
+
+@sweep_app.command("train")
+@guarded
+def sweep_train(names: str = typer.Option("rsac", help=f"Comma-separated: {TRAINABLE}."),
+                seeds: str = typer.Option("0,1,2", help="Comma-separated seeds."),
+                config: Optional[Path] = typer.Option(None, help="Training config for every name (default: each registry config)."),
+                steps: Optional[int] = typer.Option(None, min=1, help="Override the env-step budget."),
+                env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
+                out: Path = typer.Option(Path("out/sweep_train"), help="Sweep folder: runs in OUT/runs/<name>/seed<k>."),
+                serial: bool = SERIAL, workers: int = WORKERS, address: Optional[str] = ADDRESS):
+    """Train names x seeds, one job each (RSAC and SAC-MLP; a killed sweep resumes every run)."""
+    from repro.config import parse_model
+    from repro.experiments.sweep import train_job
+    env_cfg = load_env_config(env_config)
+    jobs = []
+    try:
+        seed_list = [int(x) for x in _csv(seeds, "--seeds")]
+    except ValueError:
+        fail(f"--seeds: comma-separated integers (got {seeds!r})")
+    if any(x < 0 for x in seed_list):
+        fail(f"--seeds: seeds must be >= 0 (got {seeds})")
+    for n in _csv(names, "--names"):
+        if n not in registry.trainable() or registry.get(n).kind != "policy":
+            fail(f"--names: {n!r} is not one of {', '.join(x for x in registry.trainable() if registry.get(x).kind == 'policy')}")
+        path = config or (REPO_ROOT / registry.get(n).train_config)
+        cfg = load_train_config(path)
+        if steps:
+            cfg = parse_model(type(cfg), {**cfg.model_dump(), "total_steps": steps,
+                                          "eval_every_steps": min(cfg.eval_every_steps, steps)}, path)
+        jobs += [train_job(n, cfg, env_cfg, s, str(Path(out) / "runs" / n / f"seed{s}")) for s in seed_list]
+    res = _run_sweep(jobs, out, _runner_opts(serial, workers, address), "training jobs")
+    for s in res:
+        console.print(f"{s['name']} seed {s['seed']}: {s['env_steps']} steps, final eval {s['final_eval']} ({s['out_dir']})")
+
+
+@sweep_app.command("robustness")
+@guarded
+def sweep_robustness(controllers: Optional[str] = typer.Option(None, help="Comma-separated (default: every shipped "
+                                                              "controller + pid_tuned + pid_observer)."),
+                     episodes: int = typer.Option(10, min=1, help="Episodes per point (seeds seed, seed+1, ...)."),
+                     seed: int = typer.Option(0, min=0, help="First seed."),
+                     quick: bool = typer.Option(False, help="Only the end points of each axis (a smoke run)."),
+                     record: bool = typer.Option(True, help="One comparison recording per extreme point."),
+                     env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config (the paper's setting)."),
+                     out: Path = typer.Option(Path("results/robustness"), help="Output folder."),
+                     serial: bool = SERIAL, workers: int = WORKERS, address: Optional[str] = ADDRESS):
+    """Delay, packet loss, pose noise, leader speed (one at a time) and delay x loss: figures, tables, recordings."""
+    from repro.experiments import robustness as R
+    from repro.io import atomic_write_text, write_json
+    names = _csv(controllers, "--controllers") if controllers else R.controllers()
+    for c in names:
+        check_controller(c)
+    env_cfg = load_env_config(env_config)
+    jobs = R.build_jobs(env_cfg, names, episodes, seed, quick)
+    res = _run_sweep(jobs, out, _runner_opts(serial, workers, address), "robustness jobs")
+    rows = R.collect(jobs, res)
+    write_json({"controllers": names, "episodes": episodes, "seed": seed, "quick": quick, "rows": rows,
+                "degradation": R.degradation(rows, names)}, out / "robustness.json")
+    md = R.tables_md(rows, names)
+    atomic_write_text(out / "robustness.md", md)
+    R.figures(rows, names, out)
+    if record:
+        R.record_extremes(env_cfg, names, out, seed)
+    console.print(md.split("**degradation**")[-1])
+    console.print(f"outputs in {out}: robustness_axes.png, robustness_delay_loss.png, robustness.md, robustness.json")
+
+
 @app.command("export")
 @guarded
-def export_cmd(name: str = typer.Argument(..., help="rsac | rsac_prev_action | sac: the trained controller to export."),
+def export_cmd(name: str = typer.Argument(..., help="A trained controller of the registry: "
+                                             + " | ".join(n for n in registry.evaluable() if registry.get(n).kind == "policy")),
                checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/NAME/seed0)."),
                which: str = typer.Option("best", help="best | final weights."),
                out: Path = typer.Option(..., "-o", "--out", help="The .onnx file to write.")):

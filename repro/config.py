@@ -86,6 +86,9 @@ class SensingConfig(_Model):
     position_noise_std: float = Field(0.005, ge=0, le=1)
     angle_noise_std: float = Field(0.005, ge=0, le=1)
     delay_s: float = Field(0.1, ge=0, le=5)
+    # probability that a measurement is lost; the follower then holds the last one it received
+    # (robustness sweeps; 0 = the paper's link, and no random draw is made)
+    packet_loss: float = Field(0.0, ge=0, lt=1)
 
 
 class LeaderConfig(_Model):

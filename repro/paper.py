@@ -14,13 +14,13 @@ from __future__ import annotations
 
 import json
 import os
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
 
 from repro import registry
 from repro.config import CONFIG_DIR, REPO_ROOT, load_env_config, load_formation_config
+from repro.experiments.sweep import map_tasks
 
 FIG8_SPEEDS = tuple(round(0.4 + 0.1 * i, 1) for i in range(12))
 CONTROLLERS = registry.sweep_controllers()
@@ -88,17 +88,7 @@ def _run_parallel(fn, jobs, workers, progress, label) -> list:
     cols = (TextColumn(f"[bold]{label}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn())
     with Progress(*cols, disable=not progress) as bar:
         task = bar.add_task(label, total=len(jobs))
-        out = []
-        if workers <= 1:
-            for j in jobs:
-                out.append(fn(j))
-                bar.advance(task)
-        else:
-            with ProcessPoolExecutor(max_workers=workers) as ex:
-                for r in ex.map(fn, jobs):
-                    out.append(r)
-                    bar.advance(task)
-    return out
+        return map_tasks(fn, jobs, workers, progress=lambda: bar.advance(task))  # Ray tasks, as `repro sweep`
 
 
 def comparison_recordings(out: Path, speeds, seed: int, env_path: Path, controllers=CONTROLLERS) -> list[Path]:

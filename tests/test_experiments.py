@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from repro import registry
 from repro.config import EnvConfig, FormationConfig, TaskConfig, load_formation_config
 from repro.control.factory import make_controller
 from repro.experiments.random_motion import run_random_motion
@@ -129,7 +130,7 @@ def _short_env(tmp_path: Path) -> Path:
 def test_figure7_every_controller(tmp_path):
     from repro import paper
     pngs = paper.figure7(tmp_path, workers=1, record=False, progress=False)
-    assert [p.name for p in pngs] == ["fig7.png", "fig7_rsac_prev_action.png", "fig7_sac.png", "fig7_pid.png", "fig7_pid_tuned.png"]
+    assert [p.name for p in pngs] == ["fig7.png"] + [f"fig7_{c}.png" for c in registry.v_shape_controllers()[1:]]
     s = json.loads((tmp_path / "v_shape" / "pid_tuned" / "summary.json").read_text())
     assert s["time_to_form_s"] is not None  # the re-tuned PID reference forms the V
 

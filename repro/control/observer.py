@@ -72,14 +72,18 @@ class SlotKalmanFilter:
         self.P = np.diag([1.0, 1.0, 1.0, 4.0, 4.0, 4.0])  # velocities unknown at the start: up to ~2 m/s
         self.initialised = False
 
-    def step(self, z: np.ndarray) -> None:
-        """Predict one period, then update with the measured slot pose ``z`` (x, y, psi)."""
+    def step(self, z: np.ndarray | None) -> None:
+        """Predict one period, then update with the measured slot pose ``z`` (x, y, psi); ``None``:
+        no measurement arrived (predict only)."""
         if not self.initialised:
-            self.x[:3] = z
-            self.initialised = True
+            if z is not None:
+                self.x[:3] = z
+                self.initialised = True
             return
         self.x = self.F @ self.x
         self.P = self.F @ self.P @ self.F.T + self.Q
+        if z is None:
+            return
         innov = z - self.H @ self.x
         innov[2] = wrap_scalar(innov[2])
         s = self.H @ self.P @ self.H.T + self.R
@@ -140,14 +144,18 @@ class ObserverPIDController:
         self.kf.reset()
         self.odo.reset()
         self.history: deque[np.ndarray] = deque([self.odo.pose.copy()], maxlen=self.delay_steps + 1)
+        self._last_obs: np.ndarray | None = None
 
-    def command(self, error: np.ndarray) -> np.ndarray:
-        """Error (ex, ey, etheta) measured ``delay`` ago -> follower body twist (m/s, m/s, rad/s)."""
+    def command(self, error: np.ndarray, fresh: bool = True) -> np.ndarray:
+        """Error (ex, ey, etheta) measured ``delay`` ago -> follower body twist (m/s, m/s, rad/s).
+
+        ``fresh=False``: the link lost this period's packet and repeated the last one; the filter
+        then only predicts (the feedback still acts on the predicted error)."""
         then = self.history[0]  # odometry pose when the measurement was taken
         c, s = math.cos(then[2]), math.sin(then[2])
         z = np.array([then[0] + c * error[0] - s * error[1], then[1] + s * error[0] + c * error[1],
                       then[2] + error[2]])
-        self.kf.step(z)
+        self.kf.step(z if fresh else None)
         slot = self.kf.predicted(self.delay_steps)
         now = self.odo.pose
         c, s = math.cos(now[2]), math.sin(now[2])
@@ -163,5 +171,10 @@ class ObserverPIDController:
         return u
 
     def act(self, obs: np.ndarray) -> np.ndarray:
+        # a lost packet repeats the last measurement bit for bit: with sensor noise two real
+        # measurements never coincide, so an exact repeat is a lost packet (without noise it can only
+        # be a still error, where skipping the update loses nothing)
+        fresh = self._last_obs is None or not np.array_equal(obs, self._last_obs)
+        self._last_obs = np.array(obs, copy=True)
         error = T.error_from_state(obs, self.cfg.task)
-        return T.normalize_action(self.command(error), self.cfg.robot).astype(np.float32)
+        return T.normalize_action(self.command(error, fresh), self.cfg.robot).astype(np.float32)

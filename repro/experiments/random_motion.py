@@ -48,6 +48,7 @@ def run_random_motion(controller: str, max_speed: float, episodes: int, seed: in
         "obs_clipped_steps": int(sum(t.meta["obs_clipped_steps"] for t in traces)),
         "checkpoint_sha1": checkpoint_sha1(controller, checkpoint),
         "leader_modes": [t.meta["leader_mode"] for t in traces],
+        "per_episode_distance_error_mean_m": [float(t.distance_error["follower"].mean()) for t in traces],
         **phase_errors(traces)})
     return traces, summary, timing(traces, 100.0 * cpu)
 

@@ -2,7 +2,7 @@
 
 The graph is the deterministic actor -- tanh of the Gaussian mean, as every evaluation uses -- for
 one step: ``obs (1, in_dim) [, h (1, 1, H), c (1, 1, H)] -> action (1, act_dim) [, h_out, c_out]``,
-where ``in_dim`` includes the previous action for ``rsac_prev_action`` (the controller feeds it back).
+where ``in_dim`` includes the previous action for actors that read it (the controller feeds it back).
 The LSTM state is an explicit input and output, so the caller owns it. The model's metadata (key
 ``repro``) holds the architecture, the source checkpoint's SHA-1 and the git commit. After writing,
 the exporter replays a 200-step random observation sequence through torch and onnxruntime and

@@ -25,11 +25,19 @@ class RelativePoseSensor:
         self._queue.clear()
         for _ in range(self.delay_steps + 1):
             self._queue.append(np.array(true_rel, float))
-        return self.measure(rng)
+        self._held = self.measure(rng)  # the first measurement always arrives
+        return self._held.copy()
 
     def push(self, true_rel: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+        """Advance one period. With ``packet_loss`` p the new measurement is lost with probability p
+        and the last received one is returned again (hold-last-value); the noise of a lost
+        measurement is still drawn, so the noise stream does not depend on which packets are lost."""
         self._queue.append(np.array(true_rel, float))
-        return self.measure(rng)
+        m = self.measure(rng)
+        if self.cfg.packet_loss > 0 and rng.random() < self.cfg.packet_loss:
+            return self._held.copy()
+        self._held = m
+        return m
 
     def measure(self, rng: np.random.Generator) -> np.ndarray:
         rel = self._queue[0].copy()

@@ -1,0 +1,177 @@
+"""Sweeps as independent jobs, run serially or on Ray (``repro sweep train|eval|robustness``).
+
+A job is a plain dict of everything that determines its result (what to run, the full env or
+train config, seeds, the weights' SHA-1). Its key is the SHA-1 of that dict's canonical JSON,
+and its result lives in ``OUT/jobs/<key>/`` (``job.json`` + ``summary.json``, written atomically
+when the job ends). So a rerun skips every finished job, an interrupted sweep resumes where it
+stopped, and two sweeps that share a job share its result.
+
+Runners: ``serial`` (in this process) or Ray -- by default a local Ray started on this machine
+with ``workers`` CPUs, or an existing cluster with ``address`` (``ray start --head`` on one
+machine, ``repro sweep ... --address HOST:6379`` on the others; every node needs this package
+and the same checkout). Each Ray task runs exactly the serial code (:func:`run_job`) with one
+torch thread, so results are identical to the serial path.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from pathlib import Path
+from typing import Callable
+
+from repro.io import read_json, write_json
+
+JOB_KINDS = ("eval", "train")
+
+
+def job_key(job: dict) -> str:
+    return hashlib.sha1(json.dumps(job, sort_keys=True, default=str).encode()).hexdigest()[:16]
+
+
+def job_dir(out: Path, job: dict) -> Path:
+    return Path(out) / "jobs" / job_key(job)
+
+
+def is_done(out: Path, job: dict) -> bool:
+    return (job_dir(out, job) / "summary.json").is_file()
+
+
+# ----------------------------------------------------------------------------- the jobs
+def eval_job(controller: str, env_cfg, max_speed: float, episodes: int, seed: int, tag: dict | None = None,
+             checkpoint: str | None = None) -> dict:
+    """A random-motion evaluation (Fig. 8 protocol) under ``env_cfg``; ``tag`` labels it (not its result)."""
+    from repro.control.factory import checkpoint_sha1
+    return {"kind": "eval", "controller": controller, "checkpoint": checkpoint,
+            "weights_sha1": checkpoint_sha1(controller, Path(checkpoint) if checkpoint else None),
+            "env": env_cfg.model_dump(), "max_speed": float(max_speed), "episodes": int(episodes), "seed": int(seed),
+            "tag": tag or {}}
+
+
+def train_job(name: str, train_cfg, env_cfg, seed: int, out_dir: str) -> dict:
+    return {"kind": "train", "name": name, "train": train_cfg.model_dump(), "env": env_cfg.model_dump(), "seed": int(seed),
+            "out_dir": str(out_dir)}
+
+
+def run_job(job: dict) -> dict:
+    """Run one job in this process; returns its summary (deterministic: no timings)."""
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+    from repro.config import EnvConfig
+    env_cfg = EnvConfig.model_validate(job["env"])
+    if job["kind"] == "eval":
+        if not job["controller"].startswith("onnx:"):
+            import torch
+            torch.set_num_threads(1)
+        from repro.experiments.random_motion import run_random_motion
+        ck = Path(job["checkpoint"]) if job["checkpoint"] else None
+        _, summary, _ = run_random_motion(job["controller"], job["max_speed"], job["episodes"], job["seed"], env_cfg, ck)
+        return summary
+    if job["kind"] == "train":
+        from repro.config import TrainConfig
+        from repro.learn.train import train
+        cfg = TrainConfig.model_validate(job["train"])
+        res = train(cfg, env_cfg, job["seed"], Path(job["out_dir"]), resume=(Path(job["out_dir"]) / "resume.pt").is_file(),
+                    progress=False, command=f"repro sweep train ({job['name']}, seed {job['seed']})")
+        return {"name": job["name"], "seed": job["seed"], "out_dir": job["out_dir"], "final_eval": res.final_eval,
+                "env_steps": res.env_steps}
+    raise ValueError(f"unknown job kind {job['kind']!r}")
+
+
+def _store(out: Path, job: dict, summary: dict) -> None:
+    d = job_dir(out, job)
+    write_json(job, d / "job.json")
+    write_json(summary, d / "summary.json")  # last: its presence marks the job done
+
+
+# ----------------------------------------------------------------------------- runners
+def run_jobs(jobs: list[dict], out: Path, runner: str = "ray", workers: int = 2, address: str | None = None,
+             progress: Callable[[], None] | None = None) -> list[dict]:
+    """Run every unfinished job; return all summaries in ``jobs`` order (finished ones read back)."""
+    out = Path(out)
+    todo = [j for j in _unique(jobs) if not is_done(out, j)]
+    if progress:
+        for _ in range(len(_unique(jobs)) - len(todo)):
+            progress()
+    if todo and runner == "serial":
+        for j in todo:
+            _store(out, j, run_job(j))
+            if progress:
+                progress()
+    elif todo:
+        _run_on_ray(todo, out, workers, address, progress)
+    return [read_json(job_dir(out, j) / "summary.json") for j in jobs]
+
+
+def _unique(jobs: list[dict]) -> list[dict]:
+    seen, out = set(), []
+    for j in jobs:
+        k = job_key(j)
+        if k not in seen:
+            seen.add(k)
+            out.append(j)
+    return out
+
+
+def map_tasks(fn: Callable, items: list, workers: int, address: str | None = None,
+              progress: Callable[[], None] | None = None) -> list:
+    """``[fn(x) for x in items]`` as Ray tasks (serial in this process when ``workers <= 1`` and no
+    ``address``); results in ``items`` order. ``repro figure`` runs its cells through this."""
+    if workers <= 1 and not address:
+        out = []
+        for x in items:
+            out.append(fn(x))
+            if progress:
+                progress()
+        return out
+    import ray
+    with _ray_session(workers, address):
+        remote = ray.remote(num_cpus=1, max_retries=1)(fn)
+        refs = [remote.remote(x) for x in items]
+        pending = list(refs)
+        while pending:
+            done, pending = ray.wait(pending, num_returns=1)
+            if progress:
+                progress()
+        return ray.get(refs)
+
+
+class _ray_session:
+    """Start local Ray (or join ``address``) unless Ray is already up; shut down what we started."""
+
+    def __init__(self, workers: int, address: str | None):
+        self.workers, self.address, self.started = workers, address, False
+
+    def __enter__(self):
+        import logging
+
+        import ray
+        if ray.is_initialized():
+            return self
+        env_vars = {"OMP_NUM_THREADS": "1", "CI": os.environ.get("CI", "1")}
+        if self.address:  # remote nodes get the variables through the runtime environment
+            ray.init(address=self.address, runtime_env={"env_vars": env_vars}, logging_level=logging.WARNING,
+                     log_to_driver=False)
+        else:  # local workers inherit this process's environment (a runtime_env would add an agent: ~1 min here)
+            os.environ.update(env_vars)
+            ray.init(num_cpus=self.workers, include_dashboard=False, logging_level=logging.WARNING, log_to_driver=False)
+        self.started = True
+        return self
+
+    def __exit__(self, *exc):
+        if self.started:
+            import ray
+            ray.shutdown()
+
+
+def _run_on_ray(todo: list[dict], out: Path, workers: int, address: str | None, progress) -> None:
+    import ray
+    with _ray_session(workers, address):
+        remote = ray.remote(num_cpus=1, max_retries=1)(run_job)
+        pending = {remote.remote(j): j for j in todo}
+        while pending:
+            done, _ = ray.wait(list(pending), num_returns=1)
+            for ref in done:
+                job = pending.pop(ref)
+                _store(out, job, ray.get(ref))  # written as each finishes: an interruption keeps them
+                if progress:
+                    progress()
