@@ -754,12 +754,12 @@ def report_cmd(results: Path = typer.Option(Path("results"), help="Results folde
 
 def main() -> None:
     """The console script: typer's app, with usage errors as one line (exit 2) instead of a panel."""
-    try:
-        import click
-        from click.exceptions import NoArgsIsHelpError  # click >= 8.2
-    except ImportError:  # typer >= 0.2x vendors click
+    try:  # typer >= 0.2x vendors its own click; a separately installed click (ray needs one) is not typer's
         from typer import _click as click
         from typer._click.exceptions import NoArgsIsHelpError
+    except ImportError:
+        import click
+        from click.exceptions import NoArgsIsHelpError  # click >= 8.2
     try:
         rv = app(standalone_mode=False)
     except (typer.Exit, getattr(click.exceptions, "Exit", typer.Exit)) as exc:

@@ -27,6 +27,8 @@ def test_a_rerun_skips_finished_jobs_and_an_interrupted_sweep_resumes(tmp_path, 
     (S.job_dir(tmp_path, jobs[1]) / "summary.json").unlink()  # as if killed before that job finished
     again = S.run_jobs(jobs, tmp_path, runner="serial")
     assert calls[3:] == ["pid_tuned"] and again == first
+    tagged = dict(jobs[0], tag={"axis": "elsewhere"})  # a tag says where a sweep shows a job: not an input
+    assert S.job_key(tagged) == S.job_key(jobs[0])
     assert json.loads((S.job_dir(tmp_path, jobs[0]) / "job.json").read_text()) == json.loads(json.dumps(jobs[0]))
 
 

@@ -137,3 +137,24 @@ variants:
   controller: rsac
   checkpoint: checkpoints/ablations/rsac_ent9/seed0
   what: RSAC (paper inputs), the default config with entropy target -9 instead of -3
+# what the critic reads: privileged simulator state in training only (the deployed actor keeps Eq. 9)
+- name: rsac_priv_critic
+  controller: rsac
+  checkpoint: checkpoints/ablations/rsac_priv_critic/seed0
+  what: RSAC whose recurrent critic also reads privileged state (true pose error, leader and follower twists), 50k steps
+- name: rsac_asym_seed1
+  controller: rsac_asym
+  checkpoint: checkpoints/rsac_asym/seed1
+  what: RSAC with a feed-forward critic on observation + privileged state (rsac_asym), seed 1 (the figures use seed 0)
+- name: rsac_asym_seed2
+  controller: rsac_asym
+  checkpoint: checkpoints/rsac_asym/seed2
+  what: as rsac_asym_seed1, seed 2
+- name: rsac_asym_ent9
+  controller: rsac_asym
+  checkpoint: checkpoints/ablations/rsac_asym_ent9/seed0
+  what: rsac_asym with entropy target -9 instead of -3 (less exploration noise), 50k steps
+- name: rsac_asym_fast
+  controller: rsac_asym
+  checkpoint: checkpoints/ablations/rsac_asym_fast/seed0
+  what: rsac_asym_ent9 with 8 pairs collected together and 0.2 updates per env step, up to 1M env steps

@@ -102,7 +102,8 @@ def cost_table(results: Path) -> str:
         return "_no cost measurement yet: `repro bench`_\n"
     rows = ["| controller | per-frame p50 [µs] | p99 [µs] | process peak RSS [MB] | process CPU [% of one core] |", "|---|---|---|---|---|"]
     for c, r in b["controllers"].items():
-        rows.append(f"| {LABEL[c]} | {r['latency_p50_us']:.0f} | {r['latency_p99_us']:.0f} | {r['peak_rss_mb']:.0f} | {r['cpu_percent']:.0f} |")
+        name = "RSAC exported to ONNX (onnxruntime)" if c == "onnx_rsac" else LABEL.get(c, c)
+        rows.append(f"| {name} | {r['latency_p50_us']:.0f} | {r['latency_p99_us']:.0f} | {r['peak_rss_mb']:.0f} | {r['cpu_percent']:.0f} |")
     rows.append("| paper (ROS, i9-14900K, RTX 4090) | 3200 | - | ~2700 | 41.6 |")
     r = b.get("recording_60s_v_shape")
     if r:
@@ -120,6 +121,57 @@ def benchmark_table(results: Path) -> str:
         st = x["stats"]
         rows.append(f"| {x['name']} | {st['mean'] * 1e3:.3f} ms | {st['median'] * 1e3:.3f} ms | {st['ops']:.0f} |")
     return "\n".join(rows) + "\n"
+
+
+def robustness_section(results: Path) -> str:
+    md = results / "robustness" / "robustness.md"
+    return md.read_text() if md.is_file() else "_no robustness sweep yet: `./reproduce.sh robustness`_\n"
+
+
+def formations_table(results: Path) -> str:
+    base = results / "formations"
+    rows = ["| formation | robots | controller | mean dist [m] | first follower mean [m] | deepest mean [m] | "
+            "last/first mean | last/first peak |", "|---|---|---|---|---|---|---|---|"]
+    for d in sorted(p for p in base.glob("*") if p.is_dir() and p.name != "cost"):
+        for c in [c for c in registry.REGISTRY if (d / c / "summary.json").is_file()]:
+            s = _load(d / c / "summary.json")
+            ss = s["string_stability"]
+            ev = ss["error_vs_depth"]
+            rows.append(f"| {d.name} | {s['robots']} | {LABEL[c]} | {s['distance_error_mean_m']:.3f} | "
+                        f"{ev[0]['distance_error_mean_m']:.3f} | {ev[-1]['distance_error_mean_m']:.3f} | "
+                        f"{ss['last_over_first_mean_ratio']:.2f} | {ss['last_over_first_peak_ratio']:.2f} |")
+    if len(rows) == 2:
+        return "_no formation runs yet: `./reproduce.sh formations`_\n"
+    return "\n".join(rows) + "\n"
+
+
+def formation_cost_table(results: Path) -> str:
+    md = results / "formations" / "cost" / "cost.md"
+    return md.read_text() if md.is_file() else "_no cost sweep yet: `repro eval formation-cost`_\n"
+
+
+def observer_vs_tuned(results: Path) -> str:
+    """pid_observer (Fig. 8 runs) against the hand-tuned PID (the ablation runs at 0.4/0.8/1.0/1.5 m/s)."""
+    from repro.experiments.ablations import variant_with
+    parts = []
+    for v in (0.4, 0.8, 1.0, 1.5):
+        o = _load(results / "random_motion" / "pid_observer" / f"v{v:.1f}" / "summary.json")
+        t = _load(results / "ablations" / variant_with(controller="pid_tuned", max_speed=v) / "summary.json")
+        if o and t:
+            parts.append(f"{v} m/s: {o['distance_error_mean_m']:.3f} m / {o['angle_error_mean_deg']:.1f}° against "
+                         f"{t['distance_error_mean_m']:.3f} m / {t['angle_error_mean_deg']:.1f}°")
+    return "; ".join(parts) if parts else "(run ./reproduce.sh fig8 and ./reproduce.sh ablations)"
+
+
+def onnx_line(results: Path) -> str:
+    b = _load(results / "bench.json")
+    c = (b or {}).get("controllers", {})
+    if "onnx_rsac" not in c or "rsac" not in c:
+        return "_no ONNX measurement yet: `repro bench`_"
+    o, t = c["onnx_rsac"], c["rsac"]
+    return (f"per-frame p50 {o['latency_p50_us']:.0f} µs (ONNX Runtime) against {t['latency_p50_us']:.0f} µs (torch), "
+            f"{o['latency_p50_us'] / t['latency_p50_us']:.2f}x; process peak RSS {o['peak_rss_mb']:.0f} MB against "
+            f"{t['peak_rss_mb']:.0f} MB (one thread, `repro bench`; torch is never imported on the ONNX path)")
 
 
 def _bench_means_ms(results: Path) -> dict[str, float]:
@@ -281,6 +333,11 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals["THROUGHPUT"] = throughput_lines(results)
     from repro.experiments.ladder import ladder_table
     vals["LADDER_TABLE"] = ladder_table(results)
+    vals["ROBUSTNESS"] = robustness_section(results)
+    vals["FORMATIONS_TABLE"] = formations_table(results)
+    vals["FORMATION_COST_TABLE"] = formation_cost_table(results)
+    vals["ONNX_LINE"] = onnx_line(results)
+    vals["OBSERVER_VS_TUNED"] = observer_vs_tuned(results)
     vals["EVAL_RANGE_100K"] = eval_range(checkpoints.parent, long_runs(checkpoints.parent, min_steps=100_000))
     return vals
 

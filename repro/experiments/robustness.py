@@ -98,7 +98,8 @@ def collect(jobs: list[dict], summaries: list[dict]) -> list[dict]:
     rows = []
     for j, s in zip(jobs, summaries):
         per_ep = np.array(s.get("per_episode_distance_error_mean_m") or [s["distance_error_mean_m"]])
-        rows.append({"controller": j["controller"], "axis": j["tag"]["axis"], "value": j["tag"]["value"],
+        from repro.experiments.sweep import job_key
+        rows.append({"controller": j["controller"], "axis": j["tag"]["axis"], "value": j["tag"]["value"], "job": job_key(j),
                      "distance_m": s["distance_error_mean_m"], "angle_deg": s["angle_error_mean_deg"],
                      "distance_episode_std_m": float(per_ep.std()), "lost": s["lost_leader_episodes"],
                      "episodes": j["episodes"]})
@@ -116,9 +117,15 @@ def degradation(rows: list[dict], ctrls: list[str]) -> dict[str, dict]:
         out[c] = {"paper_point_m": base["distance_m"], "worst_m": worst["distance_m"],
                   "worst_at": f"{worst['axis']}={worst['value']}", "ratio": worst["distance_m"] / max(base["distance_m"], 1e-9),
                   "joint_worst_m": max(r["distance_m"] for r in joint) if joint else float("nan"),
-                  "lost_total": sum(r["lost"] for r in rows if r["controller"] == c),
-                  "episodes_total": sum(r["episodes"] for r in rows if r["controller"] == c)}
+                  **_lost(rows, c)}
     return out
+
+
+def _lost(rows: list[dict], c: str) -> dict:
+    """Lost-leader episodes over the distinct conditions (the paper's point appears on several axes)."""
+    uniq = {r["job"]: r for r in rows if r["controller"] == c}
+    return {"lost_total": sum(r["lost"] for r in uniq.values()), "episodes_total": sum(r["episodes"] for r in uniq.values()),
+            "conditions": len(uniq)}
 
 
 def tables_md(rows: list[dict], ctrls: list[str]) -> str:
@@ -151,7 +158,7 @@ def tables_md(rows: list[dict], ctrls: list[str]) -> str:
             lines.append("")
     deg = degradation(rows, ctrls)
     lines.append("**degradation** (one-axis points; joint grid separately)\n")
-    lines.append("| controller | at the paper's point [m] | worst one-axis point [m] | where | worst / paper | worst joint point [m] | lost leader (all points) |")
+    lines.append("| controller | at the paper's point [m] | worst one-axis point [m] | where | worst / paper | worst joint point [m] | lost leader (episodes, all distinct conditions) |")
     lines.append("|---|---|---|---|---|---|---|")
     for c in sorted(ctrls, key=lambda c: deg[c]["worst_m"]):
         d = deg[c]
@@ -188,7 +195,8 @@ def figures(rows: list[dict], ctrls: list[str], out: Path) -> list[Path]:
         ls = sorted({r["value"][1] for r in joint})
         n = len(ctrls)
         cols = min(n, 3)
-        fig, axes = plt.subplots(int(np.ceil(n / cols)), cols, figsize=(5 * cols, 3.8 * int(np.ceil(n / cols))), squeeze=False)
+        fig, axes = plt.subplots(int(np.ceil(n / cols)), cols, figsize=(5 * cols, 4.2 * int(np.ceil(n / cols))), squeeze=False,
+                                 constrained_layout=True)
         vmax = max(r["distance_m"] for r in joint)
         vmin = max(min(r["distance_m"] for r in joint), 1e-3)
         from matplotlib.colors import LogNorm

@@ -26,7 +26,10 @@ JOB_KINDS = ("eval", "train")
 
 
 def job_key(job: dict) -> str:
-    return hashlib.sha1(json.dumps(job, sort_keys=True, default=str).encode()).hexdigest()[:16]
+    """SHA-1 of what determines the result; ``tag`` (where a sweep shows the job) is not part of it,
+    so the same condition reached from two axes is one job."""
+    inputs = {k: v for k, v in job.items() if k != "tag"}
+    return hashlib.sha1(json.dumps(inputs, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
 
 def job_dir(out: Path, job: dict) -> Path:
