@@ -157,4 +157,8 @@ variants:
 - name: rsac_asym_fast
   controller: rsac_asym
   checkpoint: checkpoints/ablations/rsac_asym_fast/seed0
-  what: rsac_asym_ent9 with 8 pairs collected together and 0.2 updates per env step, up to 1M env steps
+  what: rsac_asym_ent9 with 8 pairs collected together and 0.2 updates per env step (stopped at ~80k env steps; best checkpoint)
+- name: rsac_asym_1m
+  controller: rsac_asym
+  checkpoint: checkpoints/ablations/rsac_asym_1m/seed0
+  what: rsac_asym with 8 pairs collected together and 0.2 updates per env step, up to 1M env steps (best checkpoint)

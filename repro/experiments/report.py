@@ -163,6 +163,25 @@ def observer_vs_tuned(results: Path) -> str:
     return "; ".join(parts) if parts else "(run ./reproduce.sh fig8 and ./reproduce.sh ablations)"
 
 
+def asym_values(results: Path) -> dict[str, str]:
+    """rsac_asym at 1.0 m/s: seed 0 (Fig. 8 run) and seeds 1, 2 (ablation runs), and its 0.4 m/s point."""
+    import statistics
+    out = {}
+    s0 = _load(results / "random_motion" / "rsac_asym" / "v1.0" / "summary.json")
+    seeds = [s0] + [_load(results / "ablations" / f"rsac_asym_seed{k}" / "summary.json") for k in (1, 2)]
+    out["ASYM_1_0"] = f"{s0['distance_error_mean_m']:.3f}" if s0 else "(run ./reproduce.sh fig8)"
+    if all(seeds):
+        d = [x["distance_error_mean_m"] for x in seeds]
+        out["ASYM_SEEDS"] = (", ".join(f"{x:.3f}" for x in d) + f" m (seeds 0, 1, 2; median {statistics.median(d):.3f} m; "
+                             f"lost leader in {', '.join(str(x['lost_leader_episodes']) for x in seeds)} of 10 episodes)")
+    else:
+        out["ASYM_SEEDS"] = "(run ./reproduce.sh ablations)"
+    a, p = (_load(results / "random_motion" / c / "v0.4" / "summary.json") for c in ("rsac_asym", "pid"))
+    out["ASYM_0_4"] = (f"{a['distance_error_mean_m']:.3f} m against the PID's {p['distance_error_mean_m']:.3f} m"
+                       if a and p else "(run ./reproduce.sh fig8)")
+    return out
+
+
 def onnx_line(results: Path) -> str:
     b = _load(results / "bench.json")
     c = (b or {}).get("controllers", {})
@@ -338,6 +357,7 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals["FORMATION_COST_TABLE"] = formation_cost_table(results)
     vals["ONNX_LINE"] = onnx_line(results)
     vals["OBSERVER_VS_TUNED"] = observer_vs_tuned(results)
+    vals.update(asym_values(results))
     vals["EVAL_RANGE_100K"] = eval_range(checkpoints.parent, long_runs(checkpoints.parent, min_steps=100_000))
     return vals
 

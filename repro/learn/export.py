@@ -81,14 +81,29 @@ def export_policy(checkpoint: Path, out: Path, which: str = "best") -> dict:
 
 
 def _compare(policy, path: str, steps: int = 200) -> float:
-    """Largest |action difference| between torch and onnxruntime over one random observation sequence."""
-    from repro.control.onnx_policy import OnnxPolicyController
-    onnx_ctrl = OnnxPolicyController(Path(path))
+    """Largest |action difference| between torch and onnxruntime over one random observation sequence,
+    both fed the same inputs (the ONNX graph gets torch's previous action where the actor reads it).
+    (The deployed controller, ``repro.control.onnx_policy``, is tested against torch the same way.)"""
+    import onnxruntime as ort
+    so = ort.SessionOptions()
+    so.intra_op_num_threads = 1
+    sess = ort.InferenceSession(path, so, providers=["CPUExecutionProvider"])
+    arch = policy.meta["architecture"]
+    obs_dim, act_dim, hidden = int(arch["obs_dim"]), int(arch["act_dim"]), int(arch["hidden"])
+    recurrent = bool(arch["recurrent"])
+    h = c = np.zeros((1, 1, hidden), np.float32)
+    last = np.zeros((1, act_dim), np.float32)
     rng = np.random.default_rng(0)
     policy.reset()
-    onnx_ctrl.reset()
     worst = 0.0
     for _ in range(steps):
-        obs = rng.uniform(-0.5, 0.5, policy.meta["architecture"]["obs_dim"]).astype(np.float32)
-        worst = max(worst, float(np.max(np.abs(policy.act(obs) - onnx_ctrl.act(obs)))))
+        obs = rng.uniform(-0.5, 0.5, obs_dim).astype(np.float32)
+        x = np.concatenate([obs[None], last], -1) if policy.prev_action else obs[None]
+        if recurrent:
+            a, h, c = sess.run(None, {"obs": x, "h": h, "c": c})
+        else:
+            (a,) = sess.run(None, {"obs": x})
+        ref = policy.act(obs)
+        last = ref.reshape(1, act_dim).astype(np.float32)
+        worst = max(worst, float(np.max(np.abs(a[0] - ref))))
     return worst
