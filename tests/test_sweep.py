@@ -72,3 +72,17 @@ def test_robustness_quick_sweep_writes_tables_figures_and_recordings(tmp_path):
         assert (tmp_path / f).stat().st_size > 1000
     recs = sorted(p.name for p in (tmp_path / "recordings").glob("*.rrd"))
     assert len(recs) == 5 and "delay_x_loss_0.5x0.5.rrd" in recs
+
+
+def test_sweep_train_runs_each_name_and_seed_once(tmp_path):
+    from typer.testing import CliRunner
+    from repro.cli import app
+    args = ["sweep", "train", "--names", "sac", "--seeds", "0,1", "--steps", "300", "--serial", "--out", str(tmp_path)]
+    r = CliRunner().invoke(app, args)
+    assert r.exit_code == 0, r.output
+    for s in (0, 1):
+        meta = json.loads((tmp_path / "runs" / "sac" / f"seed{s}" / "policy.json").read_text())
+        assert meta["seed"] == s and meta["env_steps"] >= 300
+    before = sorted(p.stat().st_mtime_ns for p in (tmp_path / "runs").rglob("policy.json"))
+    assert CliRunner().invoke(app, args).exit_code == 0  # both jobs are done: nothing retrains
+    assert sorted(p.stat().st_mtime_ns for p in (tmp_path / "runs").rglob("policy.json")) == before
