@@ -287,6 +287,8 @@ def sweep_robustness(controllers: Optional[str] = typer.Option(None, help="Comma
     jobs = R.build_jobs(env_cfg, names, episodes, seed, quick)
     res = _run_sweep(jobs, out, _runner_opts(serial, workers, address), "robustness jobs")
     rows = R.collect(jobs, res)
+    from repro.experiments.sweep import prune
+    prune(out, jobs)  # results of older weights or settings no longer shown
     write_json({"controllers": names, "episodes": episodes, "seed": seed, "quick": quick, "rows": rows,
                 "degradation": R.degradation(rows, names)}, out / "robustness.json")
     md = R.tables_md(rows, names)

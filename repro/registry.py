@@ -55,8 +55,9 @@ _ENTRIES = (
                    in_sweep=True, in_v_shape=True, in_training_curves=True,
                    note="named deviation: actor and critic also read the previous action"),
     ControllerSpec("rsac_asym", "RSAC, asymmetric critic", "#8b0000", "policy", False, "configs/train/rsac_asym.yaml",
-                   in_sweep=True, in_v_shape=True, in_training_curves=True,
-                   note="named deviation: the paper's actor; a feed-forward critic on privileged state (training only)"),
+                   in_sweep=True, in_v_shape=True, in_training_curves=False,  # 300k env steps: not Fig. 6's 50k budget
+                   note="named deviation: the paper's actor; a feed-forward critic on privileged state (training only), "
+                        "8 pairs, 300k env steps"),
     ControllerSpec("sac", "SAC-MLP", "#1f77b4", "policy", True, "configs/train/sac.yaml", in_sweep=True, in_v_shape=True,
                    in_training_curves=True, note="the paper's common network controller"),
     ControllerSpec("pid", "PID", "#2ca02c", "pid", True, pid_config="configs/pid/paper.yaml", in_sweep=True, in_v_shape=True,

@@ -142,18 +142,22 @@ variants:
   controller: rsac
   checkpoint: checkpoints/ablations/rsac_priv_critic/seed0
   what: RSAC whose recurrent critic also reads privileged state (true pose error, leader and follower twists), 50k steps
-- name: rsac_asym_seed1
+- name: rsac_asym_50k
   controller: rsac_asym
-  checkpoint: checkpoints/rsac_asym/seed1
-  what: RSAC with a feed-forward critic on observation + privileged state (rsac_asym), seed 1 (the figures use seed 0)
-- name: rsac_asym_seed2
+  checkpoint: checkpoints/ablations/rsac_priv_mlp_critic/seed0
+  what: RSAC with a feed-forward critic on observation + privileged state, one pair, 1 update per step, 50k steps, seed 0
+- name: rsac_asym_50k_seed1
   controller: rsac_asym
-  checkpoint: checkpoints/rsac_asym/seed2
-  what: as rsac_asym_seed1, seed 2
+  checkpoint: checkpoints/ablations/rsac_priv_mlp_critic/seed1
+  what: as rsac_asym_50k, seed 1
+- name: rsac_asym_50k_seed2
+  controller: rsac_asym
+  checkpoint: checkpoints/ablations/rsac_priv_mlp_critic/seed2
+  what: as rsac_asym_50k, seed 2
 - name: rsac_asym_ent9
   controller: rsac_asym
   checkpoint: checkpoints/ablations/rsac_asym_ent9/seed0
-  what: rsac_asym with entropy target -9 instead of -3 (less exploration noise), 50k steps
+  what: rsac_asym_50k with entropy target -9 instead of -3 (less exploration noise)
 - name: rsac_asym_fast
   controller: rsac_asym
   checkpoint: checkpoints/ablations/rsac_asym_fast/seed0
@@ -161,4 +165,12 @@ variants:
 - name: rsac_asym_1m
   controller: rsac_asym
   checkpoint: checkpoints/ablations/rsac_asym_1m/seed0
-  what: rsac_asym with 8 pairs collected together and 0.2 updates per env step, up to 1M env steps (best checkpoint)
+  what: rsac_asym_50k with 8 pairs and 0.2 updates per env step, a 1M-step budget stopped at ~240k (best checkpoint, 220k)
+- name: rsac_asym_seed1
+  controller: rsac_asym
+  checkpoint: checkpoints/rsac_asym/seed1
+  what: the shipped rsac_asym (8 pairs, 0.2 updates per step, 300k env steps), seed 1 (the figures use seed 0)
+- name: rsac_asym_seed2
+  controller: rsac_asym
+  checkpoint: checkpoints/rsac_asym/seed2
+  what: as rsac_asym_seed1, seed 2

@@ -2,9 +2,10 @@
 # paper's recurrent actor on the Eq. (9) observation alone; the critic, used in training only, is a
 # feed-forward network on the observation plus privileged simulator state (the true pose error and the
 # leader's and follower's twists: FormationCore.privileged_state), which is Markov and needs no memory.
-# Same settings as configs/ablations/rsac_priv_mlp_critic.yaml, whose runs are the shipped weights.
+# Collection: 8 pairs in one SAPIEN scene, 0.2 gradient steps per env step, 300k env steps (60k updates).
+# Same settings as configs/ablations/rsac_asym_300k.yaml, whose runs are the shipped weights.
 algo: rsac
-total_steps: 50000       # env steps (our choice; the paper gives no budget)
+total_steps: 300000      # env steps
 warmup_steps: 2000       # uniform random actions before learning starts
 buffer_transitions: 200000
 batch_size: 32           # sequences per batch (32 x 32 loss steps; paper: 64)
@@ -12,10 +13,10 @@ hidden: 64               # encoder, LSTM and head width (paper gives none)
 lr: 0.0003               # paper 4.3.1 (actor, critic, temperature)
 gamma: 0.99              # paper 4.3.1
 tau: 0.005               # paper 4.3.1
-updates_per_step: 1.0    # one gradient step (32 sequences x 32 loss steps) per env step
+updates_per_step: 0.2    # 200k gradient steps in all
 reward_scale: 10.0       # reward (11) x 10 in the critic target: original SAC tunes this (Haarnoja 2018a); see README
 grad_clip: 1.0
-eval_every_steps: 5000   # evaluation on 5 fixed seeds at 1.0 m/s, checkpoint, resume point
+eval_every_steps: 20000  # evaluation on 5 fixed seeds at 1.0 m/s, checkpoint, resume point
 eval_episodes: 5
 eval_max_speed: 1.0
 torch_threads: 1
@@ -24,3 +25,4 @@ burn_in: 16              # R2D2 burn-in, as the default
 prev_action: false       # paper feeds only the observation
 privileged_critic: true  # the critic reads the 9 privileged values besides the observation
 critic_memory: false     # a 3-layer MLP critic (no LSTM): the privileged state is Markov
+num_envs: 8              # pairs collected together in one SAPIEN scene (one batched actor call)

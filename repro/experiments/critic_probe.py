@@ -1,10 +1,11 @@
 """Diagnostic: where does a trained asymmetric-critic RSAC's actor sit relative to its critic's optimum?
 
-``python -m repro.experiments.critic_probe [CHECKPOINT_DIR]`` (default ``checkpoints/rsac_asym/seed0``,
-which must hold ``resume.pt``: the critic is saved only there). Drives the leader straight at
+``python -m repro.experiments.critic_probe [CHECKPOINT_DIR]`` (default ``checkpoints/rsac_asym/seed0``),
+which must hold ``resume.pt``: the critic is saved only there, and ``resume.pt`` is not in git (it
+holds the replay buffer); retrain with the command in the folder's ``policy.json`` to get it. Drives the leader straight at
 1.0 m/s (seed 1), runs the deterministic actor, and at steps 150 and 199 scans the critic's Q over
 +-0.3 (normalised, within [-1, 1]) of each action component around the actor's mean. Prints and writes
-``results/diagnostics/critic_probe.json``: the actor's action and pre-squash std, the critic's
+``results/diagnostics/critic_probe_<run>_<seed>.json``: the actor's action and pre-squash std, the critic's
 argmax per component, and Q's range over the scan (RESULTS.md, "What the critic reads").
 """
 from __future__ import annotations
@@ -68,7 +69,7 @@ def main(argv: list[str]) -> None:
     from repro.io import write_json
     ck = Path(argv[0]) if argv else REPO_ROOT / "checkpoints" / "rsac_asym" / "seed0"
     res = probe(ck)
-    write_json(res, REPO_ROOT / "results" / "diagnostics" / "critic_probe.json")
+    write_json(res, REPO_ROOT / "results" / "diagnostics" / f"critic_probe_{ck.parent.name}_{ck.name}.json")
     for k, r in res["steps"].items():
         print(f"step {k}: std {r['pre_squash_std']}, error {np.round(r['error_xy_m_theta_deg'], 3).tolist()}")
         for n, v in r["action"].items():

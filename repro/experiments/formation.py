@@ -151,6 +151,7 @@ def cost_vs_robots(controller: str, env_cfg: EnvConfig, sizes=(2, 5, 10, 20, 35,
     """Per control step: wall time (physics + all controllers) and controller time per follower, for
     grids of 5 columns (a pair for 2 robots) with ``sizes`` robots. One process, one thread."""
     from repro.experiments.summary import WARMUP_STEPS
+    run_formation(controller, env_cfg, column(2, duration_s=1.0), source="warm-up")  # first-scene costs excluded
     rows = []
     for n in sizes:
         if n <= 5:

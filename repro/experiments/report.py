@@ -164,7 +164,8 @@ def observer_vs_tuned(results: Path) -> str:
 
 
 def asym_values(results: Path) -> dict[str, str]:
-    """rsac_asym at 1.0 m/s: seed 0 (Fig. 8 run) and seeds 1, 2 (ablation runs), and its 0.4 m/s point."""
+    """rsac_asym at 1.0 m/s: seed 0 (Fig. 8 run) and seeds 1, 2 (ablation runs), and its 0.4 m/s point;
+    the 50k-step one-pair version (three seeds, ablation runs)."""
     import statistics
     out = {}
     s0 = _load(results / "random_motion" / "rsac_asym" / "v1.0" / "summary.json")
@@ -176,6 +177,26 @@ def asym_values(results: Path) -> dict[str, str]:
                              f"lost leader in {', '.join(str(x['lost_leader_episodes']) for x in seeds)} of 10 episodes)")
     else:
         out["ASYM_SEEDS"] = "(run ./reproduce.sh ablations)"
+    s50 = [_load(results / "ablations" / n / "summary.json") for n in ("rsac_asym_50k", "rsac_asym_50k_seed1", "rsac_asym_50k_seed2")]
+    if all(s50):
+        d = [x["distance_error_mean_m"] for x in s50]
+        out["ASYM50_SEEDS"] = ", ".join(f"{x:.3f}" for x in d) + f" m (median {statistics.median(d):.3f} m)"
+    else:
+        out["ASYM50_SEEDS"] = "(run ./reproduce.sh ablations)"
+    if all(seeds):
+        med = statistics.median(x["distance_error_mean_m"] for x in seeds)
+        lost = sum(x["lost_leader_episodes"] for x in seeds)
+        base = results / "random_motion"
+        speeds = sorted(float(d.name[1:]) for d in (base / "rsac_asym").glob("v*"))
+        below = [v for v in speeds if all(
+            _load(base / "rsac_asym" / f"v{v:.1f}" / "summary.json")["distance_error_mean_m"]
+            < _load(base / c / f"v{v:.1f}" / "summary.json")["distance_error_mean_m"] for c in ("pid", "sac"))]
+        ok = med <= 0.15 and lost == 0 and len(below) == len(speeds)
+        out["ASYM_BAR"] = (f"median {med:.3f} m {'<=' if med <= 0.15 else '>'} 0.15 m, {lost} lost-leader episodes, seed 0 below "
+                           f"the paper-gain PID and SAC-MLP at {len(below)} of {len(speeds)} speeds "
+                           f"(0.4-1.5 m/s): the quality bar is {'**met**' if ok else '**not met**'}")
+    else:
+        out["ASYM_BAR"] = "(run ./reproduce.sh fig8 and ./reproduce.sh ablations)"
     a, p = (_load(results / "random_motion" / c / "v0.4" / "summary.json") for c in ("rsac_asym", "pid"))
     out["ASYM_0_4"] = (f"{a['distance_error_mean_m']:.3f} m against the PID's {p['distance_error_mean_m']:.3f} m"
                        if a and p else "(run ./reproduce.sh fig8)")

@@ -80,6 +80,17 @@ def run_job(job: dict) -> dict:
     raise ValueError(f"unknown job kind {job['kind']!r}")
 
 
+def prune(out: Path, keep: list[dict]) -> int:
+    """Delete job folders under ``out/jobs`` that no job of ``keep`` maps to; returns how many."""
+    import shutil
+    wanted = {job_key(j) for j in keep}
+    root = Path(out) / "jobs"
+    stale = [d for d in root.iterdir() if d.is_dir() and d.name not in wanted] if root.is_dir() else []
+    for d in stale:
+        shutil.rmtree(d)
+    return len(stale)
+
+
 def _store(out: Path, job: dict, summary: dict) -> None:
     d = job_dir(out, job)
     write_json(job, d / "job.json")

@@ -45,6 +45,11 @@ class MaskedObservation(gym.ObservationWrapper):
     def observation(self, obs):
         return np.asarray(obs, np.float32)[self.keep]
 
+    def privileged_state(self) -> np.ndarray:
+        """The full (cos th, sin th, th_dot) of the current state: what an asymmetric critic reads."""
+        th, thdot = self.env.unwrapped.state
+        return np.array([np.cos(th), np.sin(th), thdot], np.float32)
+
 
 def make_task(task: str) -> gym.Env:
     return MaskedObservation(gym.make("Pendulum-v1"), TASKS[task])
@@ -55,7 +60,8 @@ def algo_config(base: TrainConfig, algo: str) -> TrainConfig:
     if algo in CHECK_ONLY:
         return base.model_copy(update=CHECK_ONLY[algo])
     tc = load_train_config(REPO_ROOT / registry.get(algo).train_config)
-    upd = {"algo": tc.algo, "prev_action": tc.prev_action, "critic_prev_action": tc.critic_prev_action}
+    upd = {"algo": tc.algo, "prev_action": tc.prev_action, "critic_prev_action": tc.critic_prev_action,
+           "privileged_critic": tc.privileged_critic, "critic_memory": tc.critic_memory}
     if tc.algo == "sac":
         upd["batch_size"] = max(base.batch_size, 64)  # single transitions: the paper's batch 64
     return base.model_copy(update=upd)
@@ -84,7 +90,8 @@ def run_check(task: str, algo: str, cfg: TrainConfig, seed: int, out: Path, step
     total = int(steps or cfg.total_steps)
     env, eval_env = make_task(task), make_task(task)
     max_torque = float(env.action_space.high[0])
-    state = TrainState.fresh(cfg, seed, env.observation_space.shape[0], env.action_space.shape[0])
+    state = TrainState.fresh(cfg, seed, env.observation_space.shape[0], env.action_space.shape[0],
+                             privileged_dim=3 if cfg.privileged_critic else 0)  # the full Pendulum state
     sched = UpdateSchedule.of(cfg, state.agent.recurrent)
     evals: list[dict] = []
     t0 = time.perf_counter()
