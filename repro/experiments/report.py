@@ -209,9 +209,19 @@ def onnx_line(results: Path) -> str:
     if "onnx_rsac" not in c or "rsac" not in c:
         return "_no ONNX measurement yet: `repro bench`_"
     o, t = c["onnx_rsac"], c["rsac"]
-    return (f"per-frame p50 {o['latency_p50_us']:.0f} µs (ONNX Runtime) against {t['latency_p50_us']:.0f} µs (torch), "
+    line = (f"in the rollout loop (`repro bench`: each call right after a physics step) per-frame p50 "
+            f"{o['latency_p50_us']:.0f} µs on ONNX Runtime against {t['latency_p50_us']:.0f} µs on torch, "
             f"{o['latency_p50_us'] / t['latency_p50_us']:.2f}x; process peak RSS {o['peak_rss_mb']:.0f} MB against "
-            f"{t['peak_rss_mb']:.0f} MB (one thread, `repro bench`; torch is never imported on the ONNX path)")
+            f"{t['peak_rss_mb']:.0f} MB (one thread; torch is never imported on the ONNX path)")
+    m = {}
+    bj = _load(results / "benchmarks" / "benchmarks.json")
+    for x in (bj or {}).get("benchmarks", []):
+        m[x["name"]] = x["stats"]["median"] * 1e6
+    on, to = m.get("test_controller_step[onnx_rsac]"), m.get("test_controller_step[rsac]")
+    if on and to:
+        line += (f"; called back to back (pytest-benchmark `test_controller_step`) {on:.0f} µs against {to:.0f} µs, "
+                 f"{on / to:.2f}x")
+    return line
 
 
 def _bench_means_ms(results: Path) -> dict[str, float]:
