@@ -280,7 +280,8 @@ def checks_table(results: Path) -> str:
     rows = ["| task | learner (what the actor / critic read) | gamma | seeds | final eval return per seed | passes (>= -300 within 50k) |",
             "|---|---|---|---|---|---|"]
     reads = {"rsac": "obs / obs (the paper's)", "rsac_prev_action": "obs + prev. action / obs + prev. action",
-             "rsac_critic_prev_action": "obs / obs + prev. action", "sac": "obs / obs, no memory (MLP)"}
+             "rsac_critic_prev_action": "obs / obs + prev. action", "sac": "obs / obs, no memory (MLP)",
+             "rsac_asym": "obs / obs + full state, feed-forward critic (the shipped rsac_asym's form)"}
     for task_dir in sorted(p for p in base.glob("*") if p.is_dir()):
         for algo_dir in sorted(p for p in task_dir.glob("*") if p.is_dir()):
             groups: dict[float, list[dict]] = {}
