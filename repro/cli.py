@@ -185,9 +185,9 @@ def _runner_opts(serial: bool, workers: int, address: Optional[str]) -> dict:
 
 
 def _run_sweep(jobs, out: Path, opts: dict, title: str):
-    from repro.experiments.sweep import _unique, run_jobs
+    from repro.experiments.sweep import run_jobs, unique_jobs
     from repro.io import folder_lock
-    n = len(_unique(jobs))
+    n = len(unique_jobs(jobs))
     with folder_lock(out, "sweep"):
         with _eval_progress(n, title) as bar:
             task = bar.add_task("jobs", total=n)

@@ -8,8 +8,8 @@ stopped, and two sweeps that share a job share its result.
 
 Runners: ``serial`` (in this process) or Ray -- by default a local Ray started on this machine
 with ``workers`` CPUs, or an existing cluster with ``address`` (``ray start --head`` on one
-machine, ``repro sweep ... --address HOST:6379`` on the others; every node needs this package
-and the same checkout). Each Ray task runs exactly the serial code (:func:`run_job`) with one
+machine, ``ray start --address HEAD:6379`` on the others, then ``repro sweep ... --address
+HEAD:6379`` on any of them; every node needs this package and the same checkout). Each Ray task runs exactly the serial code (:func:`run_job`) with one
 torch thread, so results are identical to the serial path.
 """
 from __future__ import annotations
@@ -21,9 +21,6 @@ from pathlib import Path
 from typing import Callable
 
 from repro.io import read_json, write_json
-
-JOB_KINDS = ("eval", "train")
-
 
 def job_key(job: dict) -> str:
     """SHA-1 of what determines the result; ``tag`` (where a sweep shows the job) is not part of it,
@@ -102,9 +99,9 @@ def run_jobs(jobs: list[dict], out: Path, runner: str = "ray", workers: int = 2,
              progress: Callable[[], None] | None = None) -> list[dict]:
     """Run every unfinished job; return all summaries in ``jobs`` order (finished ones read back)."""
     out = Path(out)
-    todo = [j for j in _unique(jobs) if not is_done(out, j)]
+    todo = [j for j in unique_jobs(jobs) if not is_done(out, j)]
     if progress:
-        for _ in range(len(_unique(jobs)) - len(todo)):
+        for _ in range(len(unique_jobs(jobs)) - len(todo)):
             progress()
     if todo and runner == "serial":
         for j in todo:
@@ -116,7 +113,8 @@ def run_jobs(jobs: list[dict], out: Path, runner: str = "ray", workers: int = 2,
     return [read_json(job_dir(out, j) / "summary.json") for j in jobs]
 
 
-def _unique(jobs: list[dict]) -> list[dict]:
+def unique_jobs(jobs: list[dict]) -> list[dict]:
+    """``jobs`` without repeats (same key), in order."""
     seen, out = set(), []
     for j in jobs:
         k = job_key(j)
