@@ -61,9 +61,10 @@ def guarded(fn):
 
 
 def check_controller(name: str) -> None:
-    if name.startswith("onnx:"):
-        if not Path(name[5:]).is_file():
-            fail(f"--controller: {name[5:]}: ONNX file not found (make one with `repro export`)")
+    from repro.control.onnx_policy import is_onnx, onnx_path  # numpy only: the CLI stays light
+    if is_onnx(name):
+        if not onnx_path(name).is_file():
+            fail(f"--controller: {onnx_path(name)}: ONNX file not found (make one with `repro export`)")
         return
     if name not in registry.evaluable():
         fail(f"--controller: unknown controller {name!r}; choose one of {', '.join(registry.evaluable())}, "
@@ -542,7 +543,8 @@ def _random_motion(controller, max_speed, episodes, seed, record, record_dir, ou
         if record:
             _record(traces[0], record, env_cfg, spawn, extra)
         if record_dir:
-            stem = Path(controller[5:]).stem if controller.startswith("onnx:") else controller
+            from repro.control.onnx_policy import is_onnx, onnx_path
+            stem = onnx_path(controller).stem if is_onnx(controller) else controller
             for tr in traces:
                 _record(tr, Path(record_dir) / f"{stem}_v{max_speed:.1f}_seed{tr.seed}.rrd", env_cfg, False, extra)
     _print_summary({**summary, **timing}, f"{title} - {controller}")

@@ -24,7 +24,8 @@ def _export(args) -> str:
 
 def _one(args) -> dict:
     name, env_cfg_json, episodes, max_speed = args
-    if not name.startswith("onnx:"):  # the ONNX controller's process never loads torch
+    from repro.control.onnx_policy import is_onnx
+    if not is_onnx(name):  # the ONNX controller's process never loads torch
         import torch
         torch.set_num_threads(1)
     from repro.experiments.random_motion import run_random_motion
@@ -73,7 +74,8 @@ def measure_costs(env_cfg: EnvConfig, episodes: int = 3, max_speed: float = 1.0,
         def resolve(c: str) -> str:
             if not c.startswith(ONNX_PREFIX):
                 return c
-            return "onnx:" + ex.submit(_export, (c[len(ONNX_PREFIX):], str(Path(tmp) / f"{c}.onnx"))).result()
+            from repro.control.onnx_policy import PREFIX
+            return PREFIX + ex.submit(_export, (c[len(ONNX_PREFIX):], str(Path(tmp) / f"{c}.onnx"))).result()
         jobs = [(resolve(c), env_cfg.model_dump_json(), episodes, max_speed) for c in controllers]
         results = list(ex.map(_one, jobs))  # one at a time: no competition for the cores
         recording = ex.submit(_recording_cost, env_cfg.model_dump_json()).result()

@@ -95,10 +95,10 @@ def build_jobs(env_cfg: EnvConfig, ctrls: list[str], episodes: int, seed: int, q
 
 # ----------------------------------------------------------------------------- outputs
 def collect(jobs: list[dict], summaries: list[dict]) -> list[dict]:
+    from repro.experiments.sweep import job_key
     rows = []
     for j, s in zip(jobs, summaries):
         per_ep = np.array(s.get("per_episode_distance_error_mean_m") or [s["distance_error_mean_m"]])
-        from repro.experiments.sweep import job_key
         rows.append({"controller": j["controller"], "axis": j["tag"]["axis"], "value": j["tag"]["value"], "job": job_key(j),
                      "distance_m": s["distance_error_mean_m"], "angle_deg": s["angle_error_mean_deg"],
                      "distance_episode_std_m": float(per_ep.std()), "lost": s["lost_leader_episodes"],

@@ -59,7 +59,8 @@ def run_job(job: dict) -> dict:
     from repro.config import EnvConfig
     env_cfg = EnvConfig.model_validate(job["env"])
     if job["kind"] == "eval":
-        if not job["controller"].startswith("onnx:"):
+        from repro.control.onnx_policy import is_onnx
+        if not is_onnx(job["controller"]):
             import torch
             torch.set_num_threads(1)
         from repro.experiments.random_motion import run_random_motion
