@@ -246,22 +246,31 @@ def test_kill_at_random_moments_then_resume_equals_an_uninterrupted_run(tmp_path
     cfg.write_text(yaml.safe_dump(base))
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
     ref, killed = tmp_path / "ref", tmp_path / "killed"
-    t0 = time.perf_counter()
     r = subprocess.run(_train_cmd(ref, cfg), capture_output=True, text=True, timeout=600, env=env)
-    t_ref = time.perf_counter() - t0  # the whole run, start-up included: kill times scale with this machine's speed
     assert r.returncode == 0, r.stderr[-800:]
     rnd = random.Random(0)
     n_ref = len((ref / "log.jsonl").read_text().splitlines())
+    assert n_ref >= 3, f"the reference run logged {n_ref} episodes: lengthen it so kills can land between episodes"
+    log = killed / "log.jsonl"
+
+    def logged() -> int:
+        return len(log.read_text().splitlines()) if log.is_file() else 0
     interrupted = 0
-    for _ in range(FAULT_KILLS):  # collection, update and save all happen many times a second: a random kill hits any
+    for _ in range(FAULT_KILLS):
+        # Kill by progress, not by wall clock: a fixed fraction of the reference run's time misses when the first
+        # (cold-cache) run is slower than the later ones. Wait for a random episode count short of the end, then a
+        # random fraction of a second more, so the kill lands anywhere in collection, update or checkpoint save.
+        target = rnd.randint(1, n_ref - 2)
         p = subprocess.Popen(_train_cmd(killed, cfg), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
-        time.sleep(rnd.uniform(0.5, 0.9) * t_ref)
+        deadline = time.monotonic() + 600
+        while p.poll() is None and logged() < target and time.monotonic() < deadline:
+            time.sleep(0.02)
+        time.sleep(rnd.uniform(0.0, 0.5))
         still_running = p.poll() is None
         p.send_signal(signal.SIGKILL)
         p.wait()
-        log = killed / "log.jsonl"
-        interrupted += int(still_running and log.is_file() and len(log.read_text().splitlines()) < n_ref)
-    assert interrupted >= 1, "no kill landed inside a run: lengthen the run or shorten the delays"
+        interrupted += int(still_running and logged() < n_ref)
+    assert interrupted >= 1, "no kill landed inside a run"
     r = subprocess.run(_train_cmd(killed, cfg), capture_output=True, text=True, timeout=600, env=env)
     assert r.returncode == 0, r.stderr[-800:]
 
