@@ -123,6 +123,8 @@ def train_cmd(name: str = typer.Argument(..., help=f"What to train: {TRAINABLE}.
               resume: bool = typer.Option(False, help="Continue a killed run from out/resume.pt."),
               force: bool = typer.Option(False, help="Overwrite a run already in --out."),
               steps: Optional[int] = typer.Option(None, min=1, help="Override the env-step budget (>= 1; smoke runs)."),
+              threads: Optional[int] = typer.Option(None, min=1, max=64,
+                                                    help="Override the config's torch_threads (1 when two trainings share 2 cores)."),
               progress: bool = typer.Option(True, help="Show a progress bar."),
               record: Optional[Path] = typer.Option(None, help="Also write the training curves to this .rrd.")):
     """Train a controller with motion-augmented episodes; writes weights, log and provenance."""
@@ -137,6 +139,8 @@ def train_cmd(name: str = typer.Argument(..., help=f"What to train: {TRAINABLE}.
     if steps is not None:
         cfg = parse_model(type(cfg), {**cfg.model_dump(), "total_steps": steps,
                                       "eval_every_steps": min(cfg.eval_every_steps, steps)}, f"{path} (with --steps)")
+    if threads is not None:
+        cfg = cfg.model_copy(update={"torch_threads": threads})
     env_cfg = load_env_config(env_config)
     out = out or Path("runs") / name / f"seed{seed}"
     command = "repro " + " ".join(shlex.quote(a) for a in sys.argv[1:])

@@ -50,14 +50,15 @@ class ControllerSpec:
 
 _ENTRIES = (
     ControllerSpec("rsac", "RSAC", "#d62728", "policy", True, "configs/train/rsac.yaml", in_sweep=True, in_v_shape=True,
-                   in_training_curves=True, note="recurrent SAC, the paper's inputs"),
+                   in_training_curves=True,
+                   note="recurrent SAC: the paper's actor on the paper's input; critic feed-forward on privileged state "
+                        "(training only), 8 pairs, 300k env steps"),
     ControllerSpec("rsac_prev_action", "RSAC + prev. action", "#ff7f0e", "policy", False, "configs/train/rsac_prev_action.yaml",
                    in_sweep=True, in_v_shape=True, in_training_curves=True,
                    note="named deviation: actor and critic also read the previous action"),
-    ControllerSpec("rsac_asym", "RSAC, asymmetric critic", "#8b0000", "policy", False, "configs/train/rsac_asym.yaml",
-                   in_sweep=True, in_v_shape=True, in_training_curves=False,  # 300k env steps: not Fig. 6's 50k budget
-                   note="named deviation: the paper's actor; a feed-forward critic on privileged state (training only), "
-                        "8 pairs, 300k env steps"),
+    ControllerSpec("rsac_two_lstm", "RSAC, two LSTMs (paper form)", "#8b0000", "policy", False,
+                   "configs/train/rsac_two_lstm.yaml", in_sweep=True, in_v_shape=False, in_training_curves=False,
+                   note="the paper's two-LSTM actor-critic, symmetric inputs, 1 pair, 50k env steps"),
     ControllerSpec("sac", "SAC-MLP", "#1f77b4", "policy", True, "configs/train/sac.yaml", in_sweep=True, in_v_shape=True,
                    in_training_curves=True, note="the paper's common network controller"),
     ControllerSpec("pid", "PID", "#2ca02c", "pid", True, pid_config="configs/pid/paper.yaml", in_sweep=True, in_v_shape=True,

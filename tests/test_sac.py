@@ -80,6 +80,24 @@ def test_losses_ignore_masked_steps():
     assert out1["actor_loss"] == pytest.approx(out2["actor_loss"], rel=1e-5)
 
 
+def test_feed_forward_critic_on_loss_steps_only_equals_the_whole_window():
+    """The feed-forward critic skips the masked (burn-in, padding) rows: the same update as evaluating every row."""
+    batch = _batch(T=40)
+    batch.mask[:, :4] = 0.0  # a burn-in
+    batch.mask[1, 7:] = 0.0  # and padding
+    fast, full = (agent(critic_memory=False) for _ in range(2))
+    full.critic.recurrent = True  # this instance takes the every-step path
+    torch.manual_seed(5)
+    out_fast = fast.update(batch)
+    torch.manual_seed(5)
+    out_full = full.update(batch)
+    for k in ("critic_loss", "actor_loss", "q_mean", "entropy", "alpha"):
+        assert out_fast[k] == pytest.approx(out_full[k], rel=1e-5, abs=1e-7), k
+    for net in ("actor", "critic"):
+        for (n, a), b in zip(getattr(fast, net).named_parameters(), getattr(full, net).parameters()):
+            assert torch.allclose(a, b, atol=1e-6), (net, n)
+
+
 def test_mlp_and_rsac_share_the_update():
     for rec in (False, True):
         out = agent(recurrent=rec).update(_batch())

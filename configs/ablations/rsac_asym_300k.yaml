@@ -9,7 +9,7 @@ hidden: 64               # encoder, LSTM and head width (paper gives none)
 lr: 0.0003               # paper 4.3.1 (actor, critic, temperature)
 gamma: 0.99              # paper 4.3.1
 tau: 0.005               # paper 4.3.1
-updates_per_step: 0.2    # 200k gradient steps in all
+updates_per_step: 0.2    # 60k gradient steps in all
 reward_scale: 10.0       # reward (11) x 10 in the critic target: original SAC tunes this (Haarnoja 2018a); see README
 grad_clip: 1.0
 eval_every_steps: 20000  # evaluation on 5 fixed seeds at 1.0 m/s, checkpoint, resume point

@@ -20,7 +20,7 @@ variants:
   what: RSAC + previous action (actor and critic), seed 1 continued from 50k to 100k steps
 - name: rsac_prev_action_seed1
   controller: rsac_prev_action
-  checkpoint: checkpoints/rsac_prev_action/seed1
+  checkpoint: checkpoints/ablations/rsac_prev_action_50k/seed1
   what: RSAC + previous action, seed 1 (the figures use seed 0)
 - name: rsac_whole_episodes
   controller: rsac
@@ -64,7 +64,7 @@ variants:
   max_speed: 0.05
 - name: rsac_prev_action_static_leader
   controller: rsac_prev_action
-  checkpoint: checkpoints/rsac_prev_action/seed0
+  checkpoint: checkpoints/ablations/rsac_prev_action_50k/seed0
   what: shipped RSAC + previous action, leader max speed 0.05 m/s
   max_speed: 0.05
 - name: sac_static_leader
@@ -116,7 +116,7 @@ variants:
   max_speed: 0.4
 - name: rsac_prev_action_window48
   controller: rsac_prev_action
-  checkpoint: checkpoints/rsac_prev_action/seed0
+  checkpoint: checkpoints/ablations/rsac_prev_action_50k/seed0
   what: shipped RSAC + previous action, actor re-run from zero over the last 48 steps
   actor_window: 48
 # the fast collector (8 pairs in one scene, 0.1 gradient steps per env step), 200k env steps = 20k updates

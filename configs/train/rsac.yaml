@@ -1,7 +1,14 @@
-# RSAC: recurrent SAC with two independent LSTMs (actor, critic), paper 3.2 and Algorithm 1.
-# Episode replay (paper 3.3) with 16-step burn-in before 32-step loss windows (see README).
+# RSAC, the shipped form: the paper's recurrent actor (encoder -> LSTM -> head) on the Eq. (9) observation
+# alone, the deployed controller. Where the paper is silent we chose (issue #11 search, RESULTS.md):
+# - the critic, used in training only, is a feed-forward network on the observation plus privileged
+#   simulator state (the true pose error and the leader's and follower's twists:
+#   FormationCore.privileged_state), which is Markov and needs no memory (an asymmetric actor-critic;
+#   the paper's two-LSTM form is `rsac_two_lstm`, configs/train/rsac_two_lstm.yaml);
+# - 8 pairs collected together in one SAPIEN scene, 0.2 gradient steps per env step, 300k env steps
+#   (60k updates). The shipped weights were trained with configs/ablations/rsac_asym_300k.yaml
+#   (the same settings, one gradient thread) before this became the default.
 algo: rsac
-total_steps: 50000       # env steps (our choice; the paper gives no budget)
+total_steps: 300000      # env steps
 warmup_steps: 2000       # uniform random actions before learning starts
 buffer_transitions: 200000
 batch_size: 32           # sequences per batch (32 x 32 loss steps; paper: 64)
@@ -9,13 +16,16 @@ hidden: 64               # encoder, LSTM and head width (paper gives none)
 lr: 0.0003               # paper 4.3.1 (actor, critic, temperature)
 gamma: 0.99              # paper 4.3.1
 tau: 0.005               # paper 4.3.1
-updates_per_step: 1.0    # one gradient step (32 sequences x 32 loss steps) per env step
+updates_per_step: 0.2    # 60k gradient steps in all
 reward_scale: 10.0       # reward (11) x 10 in the critic target: original SAC tunes this (Haarnoja 2018a); see README
 grad_clip: 1.0
-eval_every_steps: 5000   # evaluation on 5 fixed seeds at 1.0 m/s, checkpoint, resume point
+eval_every_steps: 20000  # evaluation on 5 fixed seeds at 1.0 m/s, checkpoint, resume point
 eval_episodes: 5
 eval_max_speed: 1.0
-torch_threads: 1
+torch_threads: 2         # gradient-step threads (both cores; `repro train --threads 1` when two trainings share them)
 seq_len: 32              # loss steps per sampled sequence
-burn_in: 16              # steps run from the zero state before the loss starts (R2D2); 0 = paper scheme
+burn_in: 16              # R2D2 burn-in, as the default
 prev_action: false       # paper feeds only the observation
+privileged_critic: true  # the critic reads the 9 privileged values besides the observation
+critic_memory: false     # a 3-layer MLP critic (no LSTM): the privileged state is Markov
+num_envs: 8              # pairs collected together in one SAPIEN scene (one batched actor call)

@@ -45,9 +45,9 @@ class SACAgent:
         self.critic_target = copy.deepcopy(self.critic).requires_grad_(False)
         self.log_alpha = torch.zeros(1, requires_grad=True)
         self.target_entropy = -float(act_dim) if target_entropy is None else float(target_entropy)
-        self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=lr)
-        self.critic_opt = torch.optim.Adam(self.critic.parameters(), lr=lr)
-        self.alpha_opt = torch.optim.Adam([self.log_alpha], lr=lr)
+        self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=lr, fused=True)
+        self.critic_opt = torch.optim.Adam(self.critic.parameters(), lr=lr, fused=True)
+        self.alpha_opt = torch.optim.Adam([self.log_alpha], lr=lr, fused=True)
         self.gamma, self.tau, self.reward_scale, self.grad_clip = gamma, tau, reward_scale, grad_clip
         self.updates = 0
         self.reset_state()
@@ -98,23 +98,34 @@ class SACAgent:
         # one actor pass over the whole window: steps 1..W give the target's next actions (detached),
         # steps 0..W-1 the policy loss; the two are independent samples of the same distributions
         a_all, logp_all, _ = self.actor(x)
+        a_next, logp_next = a_all[:, 1:].detach(), logp_all[:, 1:].detach()
+        a_new, logp = a_all[:, :-1], logp_all[:, :-1]
+        if self.critic.recurrent:  # the critic's LSTM needs every step of the window, burn-in included
+            feat_now = self.critic.features(xc)[:, :-1]
+            with torch.no_grad():
+                feat_next = self.critic_target.features(xc)[:, 1:]
+            w = mask
+        else:  # a feed-forward critic is evaluated on the loss-carrying steps only: masked rows add exactly zero
+            keep = mask > 0
+            feat_now, feat_next = self.critic.features(xc[:, :-1][keep]), self.critic_target.features(xc[:, 1:][keep])
+            act, rew, done, a_next, logp_next = act[keep], rew[keep], done[keep], a_next[keep], logp_next[keep]
+            a_new_c, w = a_new[keep], mask[keep]
         with torch.no_grad():
-            q1_t, q2_t = self.critic_target.q(self.critic_target.features(xc)[:, 1:], a_all[:, 1:].detach())
-            v_next = torch.min(q1_t, q2_t) - alpha * logp_all[:, 1:].detach()
+            q1_t, q2_t = self.critic_target.q(feat_next, a_next)
+            v_next = torch.min(q1_t, q2_t) - alpha * logp_next
             target = rew + self.gamma * (1.0 - done) * v_next
 
-        feat = self.critic.features(xc)
-        q1, q2 = self.critic.q(feat[:, :-1], act)
-        critic_loss = ((((q1 - target) ** 2 + (q2 - target) ** 2) * mask).sum()) / n_valid
+        q1, q2 = self.critic.q(feat_now, act)
+        critic_loss = ((((q1 - target) ** 2 + (q2 - target) ** 2) * w).sum()) / n_valid
         self.critic_opt.zero_grad()
         critic_loss.backward()
         critic_lstm_norm = self._lstm_grad_norm(self.critic)
         nn.utils.clip_grad_norm_(self.critic.parameters(), self.grad_clip)
         self.critic_opt.step()
 
-        a_new, logp = a_all[:, :-1], logp_all[:, :-1]
-        q1_pi, q2_pi = self.critic.q(feat[:, :-1].detach(), a_new)
-        actor_loss = ((alpha * logp - torch.min(q1_pi, q2_pi)) * mask).sum() / n_valid
+        q1_pi, q2_pi = self.critic.q(feat_now.detach(), a_new if self.critic.recurrent else a_new_c)
+        logp_pi = logp if self.critic.recurrent else logp[keep]
+        actor_loss = ((alpha * logp_pi - torch.min(q1_pi, q2_pi)) * w).sum() / n_valid
         self.actor_opt.zero_grad()
         actor_loss.backward()
         actor_lstm_norm = self._lstm_grad_norm(self.actor)
@@ -132,7 +143,7 @@ class SACAgent:
         self.updates += 1
         return {
             "critic_loss": float(critic_loss.detach()), "actor_loss": float(actor_loss.detach()), "alpha": float(alpha),
-            "q_mean": float((q1.detach() * mask).sum() / n_valid), "entropy": float(-(logp.detach() * mask).sum() / n_valid),
+            "q_mean": float((q1.detach() * w).sum() / n_valid), "entropy": float(-(logp.detach() * mask).sum() / n_valid),
             "actor_lstm_grad_norm": actor_lstm_norm, "critic_lstm_grad_norm": critic_lstm_norm,
         }
 
