@@ -42,10 +42,12 @@ vulkan() {
 }
 
 retrain() {
-  for s in 0 1 2; do "$VENV/bin/repro" train rsac --seed "$s" --force --out "checkpoints/rsac/seed$s"; done
-  for s in 0 1 2; do "$VENV/bin/repro" train sac --seed "$s" --force --out "checkpoints/sac/seed$s"; done
+  # the shipped weights, as committed (about 4 h on 2 cores: RSAC ~20 min a seed alone)
+  for a in rsac rsac_prev_action sac; do for s in 0 1 2; do
+    "$VENV/bin/repro" train "$a" --seed "$s" --force --out "checkpoints/$a/seed$s"
+  done; done
   for a in td3 ddpg sb3_sac; do "$VENV/bin/repro" train "$a" --seed 0 --force --out "checkpoints/$a/seed0"; done
-  "$VENV/bin/repro" train rsac_prev_action --seed 0 --force --out checkpoints/rsac_prev_action/seed0
+  "$VENV/bin/repro" train rsac_two_lstm --seed 0 --force --out checkpoints/rsac_two_lstm/seed0
 }
 
 target="${1:-}"

@@ -55,7 +55,16 @@ class SB3Controller:
 
 
 SB3_UNSUPPORTED = ("seq_len", "burn_in", "prev_action", "critic_prev_action", "whole_episodes", "obs_scale",
-                   "grad_clip", "target_entropy")
+                   "grad_clip", "target_entropy", "privileged_critic", "critic_memory", "num_envs")
+
+
+def sb3_schedule(updates_per_step: float) -> tuple[int, int] | None:
+    """(train_freq, gradient_steps) for SB3: n whole gradient steps after every env step, or one after
+    every k-th (updates_per_step = 1/k); None when neither fits."""
+    if updates_per_step >= 1 and updates_per_step == int(updates_per_step):
+        return 1, int(updates_per_step)
+    k = round(1.0 / updates_per_step)
+    return (k, 1) if k >= 1 and abs(1.0 / k - updates_per_step) < 1e-9 else None
 
 
 def check_sb3_options(cfg: TrainConfig, source: str = "train config") -> None:
@@ -64,9 +73,9 @@ def check_sb3_options(cfg: TrainConfig, source: str = "train config") -> None:
     for name in SB3_UNSUPPORTED:
         if name in cfg.model_fields_set and getattr(cfg, name) != TrainConfig.model_fields[name].default:
             raise ConfigError(f"{source}: {name}: {cfg.algo} is trained by stable-baselines3, which has no such option; remove it")
-    if cfg.updates_per_step != int(cfg.updates_per_step):
-        raise ConfigError(f"{source}: updates_per_step: {cfg.algo} (stable-baselines3) needs a whole number "
-                          f"of gradient steps per env step (got {cfg.updates_per_step})")
+    if sb3_schedule(cfg.updates_per_step) is None:
+        raise ConfigError(f"{source}: updates_per_step: {cfg.algo} (stable-baselines3) needs a whole number n or 1/k "
+                          f"(one gradient step every k env steps), got {cfg.updates_per_step}")
 
 
 def build_model(cfg: TrainConfig, env, seed: int):
@@ -77,7 +86,7 @@ def build_model(cfg: TrainConfig, env, seed: int):
     common = dict(learning_rate=cfg.lr, batch_size=cfg.batch_size, gamma=cfg.gamma, tau=cfg.tau,
                   buffer_size=cfg.buffer_transitions, learning_starts=cfg.warmup_steps, seed=seed, verbose=0,
                   policy_kwargs={"net_arch": [cfg.hidden] * 3}, device="cpu",
-                  train_freq=1, gradient_steps=int(cfg.updates_per_step))
+                  **dict(zip(("train_freq", "gradient_steps"), sb3_schedule(cfg.updates_per_step))))
     if cfg.algo == "sb3_sac":
         return SAC("MlpPolicy", env, **common)
     noise = NormalActionNoise(np.zeros(3), 0.1 * np.ones(3))
