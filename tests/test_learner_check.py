@@ -1,8 +1,9 @@
 """The learner check's short form (CI): the formation learner's own code on Pendulum-P.
 
-The full check (``repro check pendulum-p``, 50k steps, RESULTS.md) takes ~20 min a run; this
-10k-step form takes ~4 min and still separates learning from a random policy (about -1,200):
-a recurrent learner that sees its previous action reaches about -650 by 10k steps.
+The full check (``repro check pendulum-p``, 50k steps, RESULTS.md) takes ~15 min a run; this
+10k-step form of the shipped RSAC's input form (recurrent actor on the observation, feed-forward
+critic on the observation plus the full pendulum state) takes ~3 min and still separates learning
+from a random policy (about -1,200): seed 0 is at about -130 by 10k steps.
 """
 import numpy as np
 import pytest
@@ -22,13 +23,13 @@ def test_masks_hide_what_they_should():
 @pytest.mark.slow
 def test_pendulum_p_short_check_learns(tmp_path):
     cfg = load_train_config("configs/checks/pendulum.yaml")
-    s = run_check("pendulum-p", "rsac_prev_action", cfg, 0, tmp_path, steps=10_000, eval_every=10_000, progress=False)
+    s = run_check("pendulum-p", "rsac", cfg, 0, tmp_path, steps=10_000, eval_every=10_000, progress=False)
     assert s["env_steps"] == 10_000 and (tmp_path / "summary.json").is_file()
     # an untrained actor on the same evaluation episodes
     from repro.learn.pomdp_check import algo_config
     from repro.learn.train import TrainState
     env = make_task("pendulum-p")
-    fresh = TrainState.fresh(algo_config(cfg, "rsac_prev_action"), 0, 2, 1).agent
+    fresh = TrainState.fresh(algo_config(cfg, "rsac"), 0, 2, 1).agent
     untrained = evaluate_agent(fresh, env, 10, 2.0)
     assert untrained < -1000
     assert s["final_eval_return"] > -900, s["eval_returns"]

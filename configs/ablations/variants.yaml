@@ -18,10 +18,10 @@ variants:
   controller: rsac_prev_action
   checkpoint: checkpoints/rsac_prev_action_100k/seed1
   what: RSAC + previous action (actor and critic), seed 1 continued from 50k to 100k steps
-- name: rsac_prev_action_seed1
+- name: rsac_prev_action_50k_seed1
   controller: rsac_prev_action
   checkpoint: checkpoints/ablations/rsac_prev_action_50k/seed1
-  what: RSAC + previous action, seed 1 (the figures use seed 0)
+  what: RSAC + previous action, the 50k one-pair form (before issue #11), seed 1
 - name: rsac_whole_episodes
   controller: rsac
   checkpoint: checkpoints/ablations/rsac_whole_episodes/seed0
@@ -59,18 +59,18 @@ variants:
   env_config: configs/ablations/env_tight.yaml
 - name: rsac_static_leader
   controller: rsac
-  checkpoint: checkpoints/rsac/seed0
-  what: shipped RSAC, leader max speed 0.05 m/s
+  checkpoint: checkpoints/rsac_two_lstm/seed0
+  what: RSAC, two LSTMs (paper form, 50k steps), leader max speed 0.05 m/s
   max_speed: 0.05
 - name: rsac_prev_action_static_leader
   controller: rsac_prev_action
   checkpoint: checkpoints/ablations/rsac_prev_action_50k/seed0
-  what: shipped RSAC + previous action, leader max speed 0.05 m/s
+  what: RSAC + previous action (50k form), leader max speed 0.05 m/s
   max_speed: 0.05
 - name: sac_static_leader
   controller: sac
-  checkpoint: checkpoints/sac/seed0
-  what: shipped SAC-MLP, leader max speed 0.05 m/s
+  checkpoint: checkpoints/ablations/sac_50k/seed0
+  what: SAC-MLP (50k form), leader max speed 0.05 m/s
   max_speed: 0.05
 - name: pid_static_leader
   controller: pid
@@ -100,24 +100,24 @@ variants:
 # at every step (exactly the windows they were trained on), against the same actors carrying (h, c)
 - name: rsac_window48
   controller: rsac
-  checkpoint: checkpoints/rsac/seed0
-  what: shipped RSAC, actor re-run from zero over the last 48 steps at every step (no carried state)
+  checkpoint: checkpoints/rsac_two_lstm/seed0
+  what: RSAC, two LSTMs (paper form), actor re-run from zero over the last 48 steps at every step (no carried state)
   actor_window: 48
 - name: rsac_window48_v0.4
   controller: rsac
-  checkpoint: checkpoints/rsac/seed0
+  checkpoint: checkpoints/rsac_two_lstm/seed0
   what: as rsac_window48, leader max speed 0.4 m/s
   actor_window: 48
   max_speed: 0.4
 - name: rsac_v0.4
   controller: rsac
-  checkpoint: checkpoints/rsac/seed0
-  what: shipped RSAC (carried state), leader max speed 0.4 m/s
+  checkpoint: checkpoints/rsac_two_lstm/seed0
+  what: RSAC, two LSTMs (paper form, carried state), leader max speed 0.4 m/s
   max_speed: 0.4
 - name: rsac_prev_action_window48
   controller: rsac_prev_action
   checkpoint: checkpoints/ablations/rsac_prev_action_50k/seed0
-  what: shipped RSAC + previous action, actor re-run from zero over the last 48 steps
+  what: RSAC + previous action (50k form), actor re-run from zero over the last 48 steps
   actor_window: 48
 # the fast collector (8 pairs in one scene, 0.1 gradient steps per env step), 200k env steps = 20k updates
 - name: rsac_fast
@@ -143,34 +143,54 @@ variants:
   checkpoint: checkpoints/ablations/rsac_priv_critic/seed0
   what: RSAC whose recurrent critic also reads privileged state (true pose error, leader and follower twists), 50k steps
 - name: rsac_asym_50k
-  controller: rsac_asym
+  controller: rsac
   checkpoint: checkpoints/ablations/rsac_priv_mlp_critic/seed0
   what: RSAC with a feed-forward critic on observation + privileged state, one pair, 1 update per step, 50k steps, seed 0
 - name: rsac_asym_50k_seed1
-  controller: rsac_asym
+  controller: rsac
   checkpoint: checkpoints/ablations/rsac_priv_mlp_critic/seed1
   what: as rsac_asym_50k, seed 1
 - name: rsac_asym_50k_seed2
-  controller: rsac_asym
+  controller: rsac
   checkpoint: checkpoints/ablations/rsac_priv_mlp_critic/seed2
   what: as rsac_asym_50k, seed 2
 - name: rsac_asym_ent9
-  controller: rsac_asym
+  controller: rsac
   checkpoint: checkpoints/ablations/rsac_asym_ent9/seed0
-  what: rsac_asym_50k with entropy target -9 instead of -3 (less exploration noise)
+  what: rsac_asym_50k (now `rsac`'s critic) with entropy target -9 instead of -3 (less exploration noise)
 - name: rsac_asym_fast
-  controller: rsac_asym
+  controller: rsac
   checkpoint: checkpoints/ablations/rsac_asym_fast/seed0
   what: rsac_asym_ent9 with 8 pairs collected together and 0.2 updates per env step (stopped at ~80k env steps; best checkpoint)
 - name: rsac_asym_1m
-  controller: rsac_asym
+  controller: rsac
   checkpoint: checkpoints/ablations/rsac_asym_1m/seed0
-  what: rsac_asym_50k with 8 pairs and 0.2 updates per env step, a 1M-step budget stopped at ~240k (best checkpoint, 220k)
-- name: rsac_asym_seed1
-  controller: rsac_asym
-  checkpoint: checkpoints/rsac_asym/seed1
-  what: the shipped rsac_asym (8 pairs, 0.2 updates per step, 300k env steps), seed 1 (the figures use seed 0)
-- name: rsac_asym_seed2
-  controller: rsac_asym
-  checkpoint: checkpoints/rsac_asym/seed2
-  what: as rsac_asym_seed1, seed 2
+  what: rsac_asym_50k (now `rsac`'s critic) with 8 pairs and 0.2 updates per env step, a 1M-step budget stopped at ~240k (best checkpoint, 220k)
+- name: rsac_seed1
+  controller: rsac
+  checkpoint: checkpoints/rsac/seed1
+  what: the shipped RSAC (feed-forward privileged critic, 8 pairs, 0.2 updates per step, 300k env steps), seed 1 (the figures use seed 0)
+- name: rsac_seed2
+  controller: rsac
+  checkpoint: checkpoints/rsac/seed2
+  what: as rsac_seed1, seed 2
+- name: rsac_prev_action_seed1
+  controller: rsac_prev_action
+  checkpoint: checkpoints/rsac_prev_action/seed1
+  what: the shipped RSAC + previous action (the shipped RSAC's budget and critic), seed 1 (the figures use seed 0)
+- name: rsac_prev_action_seed2
+  controller: rsac_prev_action
+  checkpoint: checkpoints/rsac_prev_action/seed2
+  what: as rsac_prev_action_seed1, seed 2
+- name: rsac_two_lstm_seed1
+  controller: rsac
+  checkpoint: checkpoints/rsac_two_lstm/seed1
+  what: RSAC, two LSTMs (the paper's form, one pair, 1 update per step, 50k env steps), seed 1
+- name: rsac_two_lstm_seed2
+  controller: rsac
+  checkpoint: checkpoints/rsac_two_lstm/seed2
+  what: as rsac_two_lstm_seed1, seed 2
+- name: sac_50k
+  controller: sac
+  checkpoint: checkpoints/ablations/sac_50k/seed0
+  what: SAC-MLP, the paper's batch 64, one pair, 1 update per step, 50k env steps (before issue #11)

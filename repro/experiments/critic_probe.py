@@ -1,6 +1,6 @@
 """Diagnostic: where does a trained asymmetric-critic RSAC's actor sit relative to its critic's optimum?
 
-``python -m repro.experiments.critic_probe [CHECKPOINT_DIR]`` (default ``checkpoints/rsac_asym/seed0``),
+``python -m repro.experiments.critic_probe [CHECKPOINT_DIR]`` (default ``checkpoints/rsac/seed0``),
 which must hold ``resume.pt``: the critic is saved only there, and ``resume.pt`` is not in git (it
 holds the replay buffer); retrain with the command in the folder's ``policy.json`` to get it. Drives the leader straight at
 1.0 m/s (seed 1), runs the deterministic actor, and at steps 150 and 199 scans the critic's Q over
@@ -67,7 +67,7 @@ def probe(checkpoint: Path, speed: float = 1.0, steps=(150, 199)) -> dict:
 def main(argv: list[str]) -> None:
     from repro.config import REPO_ROOT
     from repro.io import write_json
-    ck = Path(argv[0]) if argv else REPO_ROOT / "checkpoints" / "rsac_asym" / "seed0"
+    ck = Path(argv[0]) if argv else REPO_ROOT / "checkpoints" / "rsac" / "seed0"
     res = probe(ck)
     write_json(res, REPO_ROOT / "results" / "diagnostics" / f"critic_probe_{ck.parent.name}_{ck.name}.json")
     for k, r in res["steps"].items():

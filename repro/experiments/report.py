@@ -163,44 +163,45 @@ def observer_vs_tuned(results: Path) -> str:
     return "; ".join(parts) if parts else "(run ./reproduce.sh fig8 and ./reproduce.sh ablations)"
 
 
-def asym_values(results: Path) -> dict[str, str]:
-    """rsac_asym at 1.0 m/s: seed 0 (Fig. 8 run) and seeds 1, 2 (ablation runs), and its 0.4 m/s point;
-    the 50k-step one-pair version (three seeds, ablation runs)."""
+def seed_values(results: Path, controller: str, prefix: str) -> dict[str, str]:
+    """The quality bar of issue #11 for one trained controller: seed 0 (its Fig. 8 run) and seeds 1, 2
+    (the ablation runs ``<controller>_seed1``, ``_seed2``) at 1.0 m/s, and seed 0 against the paper-gain PID
+    and SAC-MLP at every Fig. 8 speed. Keys ``<prefix>_SEEDS``, ``<prefix>_BAR``, ``<prefix>_0_4``."""
     import statistics
     out = {}
-    s0 = _load(results / "random_motion" / "rsac_asym" / "v1.0" / "summary.json")
-    seeds = [s0] + [_load(results / "ablations" / f"rsac_asym_seed{k}" / "summary.json") for k in (1, 2)]
-    out["ASYM_1_0"] = f"{s0['distance_error_mean_m']:.3f}" if s0 else "(run ./reproduce.sh fig8)"
+    base = results / "random_motion"
+    seeds = [_load(base / controller / "v1.0" / "summary.json")] + [
+        _load(results / "ablations" / f"{controller}_seed{k}" / "summary.json") for k in (1, 2)]
     if all(seeds):
         d = [x["distance_error_mean_m"] for x in seeds]
-        out["ASYM_SEEDS"] = (", ".join(f"{x:.3f}" for x in d) + f" m (seeds 0, 1, 2; median {statistics.median(d):.3f} m; "
-                             f"lost leader in {', '.join(str(x['lost_leader_episodes']) for x in seeds)} of 10 episodes)")
-    else:
-        out["ASYM_SEEDS"] = "(run ./reproduce.sh ablations)"
-    s50 = [_load(results / "ablations" / n / "summary.json") for n in ("rsac_asym_50k", "rsac_asym_50k_seed1", "rsac_asym_50k_seed2")]
-    if all(s50):
-        d = [x["distance_error_mean_m"] for x in s50]
-        out["ASYM50_SEEDS"] = ", ".join(f"{x:.3f}" for x in d) + f" m (median {statistics.median(d):.3f} m)"
-    else:
-        out["ASYM50_SEEDS"] = "(run ./reproduce.sh ablations)"
-    if all(seeds):
-        med = statistics.median(x["distance_error_mean_m"] for x in seeds)
-        lost = sum(x["lost_leader_episodes"] for x in seeds)
-        base = results / "random_motion"
-        speeds = sorted(float(d.name[1:]) for d in (base / "rsac_asym").glob("v*"))
+        lost = [x["lost_leader_episodes"] for x in seeds]
+        med = statistics.median(d)
+        out[f"{prefix}_SEEDS"] = (", ".join(f"{x:.3f}" for x in d) + f" m (seeds 0, 1, 2; median {med:.3f} m; "
+                                  f"lost leader in {', '.join(map(str, lost))} of 10 episodes)")
+        speeds = sorted(float(p.name[1:]) for p in (base / controller).glob("v*"))
         below = [v for v in speeds if all(
-            _load(base / "rsac_asym" / f"v{v:.1f}" / "summary.json")["distance_error_mean_m"]
+            _load(base / controller / f"v{v:.1f}" / "summary.json")["distance_error_mean_m"]
             < _load(base / c / f"v{v:.1f}" / "summary.json")["distance_error_mean_m"] for c in ("pid", "sac"))]
-        ok = med <= 0.15 and lost == 0 and len(below) == len(speeds)
-        out["ASYM_BAR"] = (f"median {med:.3f} m {'<=' if med <= 0.15 else '>'} 0.15 m, {lost} lost-leader episodes, seed 0 below "
-                           f"the paper-gain PID and SAC-MLP at {len(below)} of {len(speeds)} speeds "
-                           f"(0.4-1.5 m/s): the quality bar is {'**met**' if ok else '**not met**'}")
+        ok = med <= 0.15 and sum(lost) == 0 and len(below) == len(speeds)
+        out[f"{prefix}_BAR"] = (f"median {med:.3f} m {'<=' if med <= 0.15 else '>'} 0.15 m, {sum(lost)} lost-leader episodes, "
+                                f"seed 0 below the paper-gain PID and SAC-MLP at {len(below)} of {len(speeds)} speeds "
+                                f"(0.4-1.5 m/s): the quality bar is {'**met**' if ok else '**not met**'}")
     else:
-        out["ASYM_BAR"] = "(run ./reproduce.sh fig8 and ./reproduce.sh ablations)"
-    a, p = (_load(results / "random_motion" / c / "v0.4" / "summary.json") for c in ("rsac_asym", "pid"))
-    out["ASYM_0_4"] = (f"{a['distance_error_mean_m']:.3f} m against the PID's {p['distance_error_mean_m']:.3f} m"
-                       if a and p else "(run ./reproduce.sh fig8)")
+        out[f"{prefix}_SEEDS"] = out[f"{prefix}_BAR"] = "(run ./reproduce.sh fig8 and ./reproduce.sh ablations)"
+    a, p = (_load(base / c / "v0.4" / "summary.json") for c in (controller, "pid"))
+    out[f"{prefix}_0_4"] = (f"{a['distance_error_mean_m']:.3f} m against the PID's {p['distance_error_mean_m']:.3f} m"
+                            if a and p else "(run ./reproduce.sh fig8)")
     return out
+
+
+def asym50_values(results: Path) -> dict[str, str]:
+    """The feed-forward privileged critic at the old default budget (one pair, 1 update per step, 50k), 3 seeds."""
+    import statistics
+    s50 = [_load(results / "ablations" / n / "summary.json") for n in ("rsac_asym_50k", "rsac_asym_50k_seed1", "rsac_asym_50k_seed2")]
+    if not all(s50):
+        return {"ASYM50_SEEDS": "(run ./reproduce.sh ablations)"}
+    d = [x["distance_error_mean_m"] for x in s50]
+    return {"ASYM50_SEEDS": ", ".join(f"{x:.3f}" for x in d) + f" m (median {statistics.median(d):.3f} m)"}
 
 
 def onnx_line(results: Path) -> str:
@@ -279,20 +280,24 @@ def checks_table(results: Path) -> str:
     base = results / "checks"
     rows = ["| task | learner (what the actor / critic read) | gamma | seeds | final eval return per seed | passes (>= -300 within 50k) |",
             "|---|---|---|---|---|---|"]
-    reads = {"rsac": "obs / obs (the paper's)", "rsac_prev_action": "obs + prev. action / obs + prev. action",
-             "rsac_critic_prev_action": "obs / obs + prev. action", "sac": "obs / obs, no memory (MLP)",
-             "rsac_asym": "obs / obs + full state, feed-forward critic (the shipped rsac_asym's form)"}
+    def reads(c: dict) -> str:  # what the actor / the critic read, from the run's own config
+        pa = " + prev. action" if c.get("prev_action") else ""
+        cpa = " + prev. action" if c.get("prev_action") or c.get("critic_prev_action") else ""
+        full = " + full state" if c.get("privileged_critic") else ""
+        actor = "LSTM" if c["algo"] == "rsac" else "MLP"
+        critic = "LSTM" if c["algo"] == "rsac" and c.get("critic_memory", True) else "MLP"
+        return f"{actor} on obs{pa} / {critic} on obs{cpa}{full}"
     for task_dir in sorted(p for p in base.glob("*") if p.is_dir()):
         for algo_dir in sorted(p for p in task_dir.glob("*") if p.is_dir()):
-            groups: dict[float, list[dict]] = {}
+            groups: dict[tuple, list[dict]] = {}
             for d in sorted(algo_dir.glob("seed*")):
                 sm = _load(d / "summary.json")
                 if sm:
-                    groups.setdefault(sm["config"]["gamma"], []).append(sm)
-            for gamma, sms in sorted(groups.items()):
+                    groups.setdefault((reads(sm["config"]), sm["config"]["gamma"]), []).append(sm)
+            for (what, gamma), sms in sorted(groups.items()):
                 finals = [x["final_eval_return"] for x in sms]
                 ok = sum(f >= -300 and x["env_steps"] <= 50_000 for f, x in zip(finals, sms))
-                rows.append(f"| {task_dir.name} | {algo_dir.name.split('__')[0]}: {reads.get(algo_dir.name.split('__')[0], '')} | {gamma} | "
+                rows.append(f"| {task_dir.name} | {algo_dir.name.split('__')[0]}: {what} | {gamma} | "
                             f"{', '.join(str(x['seed']) for x in sms)} | {', '.join(f'{f:.0f}' for f in finals)} | {ok}/{len(sms)} |")
     return "\n".join(rows) + "\n" if len(rows) > 2 else "_no learner checks yet: `./reproduce.sh checks`_\n"
 
@@ -389,7 +394,9 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals["FORMATION_COST_TABLE"] = formation_cost_table(results)
     vals["ONNX_LINE"] = onnx_line(results)
     vals["OBSERVER_VS_TUNED"] = observer_vs_tuned(results)
-    vals.update(asym_values(results))
+    vals.update(asym50_values(results))
+    for c, prefix in (("rsac", "RSAC"), ("rsac_prev_action", "RPA"), ("rsac_two_lstm", "TWO_LSTM")):
+        vals.update(seed_values(results, c, prefix))
     vals["EVAL_RANGE_100K"] = eval_range(checkpoints.parent, long_runs(checkpoints.parent, min_steps=100_000))
     return vals
 
