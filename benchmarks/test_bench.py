@@ -45,26 +45,44 @@ def test_controller_step(benchmark, name, request):
     benchmark.pedantic(c.act, args=(obs,), rounds=2000, iterations=1, warmup_rounds=20)
 
 
-def _buffer():
+def _buffer(obs_dim: int = 3):
     rng = np.random.default_rng(0)
-    b = EpisodeReplayBuffer(100_000, 3, 3)
+    b = EpisodeReplayBuffer(100_000, obs_dim, 3)
     for _ in range(50):
-        b.add(rng.normal(size=(201, 3)), rng.uniform(-1, 1, (200, 3)), rng.normal(size=200), False)
+        b.add(rng.normal(size=(201, obs_dim)), rng.uniform(-1, 1, (200, 3)), rng.normal(size=200), False)
     return b, rng
 
 
+def _agent(config: str):
+    """The agent a training with ``config`` builds (the formation's 3 + 9 privileged observation columns)."""
+    from repro.config import load_train_config
+    from repro.envs.core import FormationCore
+    from repro.learn.train import make_agent
+    cfg = load_train_config(config)
+    return cfg, make_agent(cfg, 0, 3, 3, FormationCore.PRIVILEGED_DIM)
+
+
 @pytest.mark.parametrize("config", [pytest.param("configs/train/rsac.yaml", id="rsac"),
+                                    pytest.param("configs/train/rsac_two_lstm.yaml", id="rsac_two_lstm"),
                                     pytest.param("configs/train/sac.yaml", id="sac"),
                                     pytest.param("configs/ablations/rsac_whole_episodes.yaml", id="rsac_whole_episodes")])
 def test_gradient_step(benchmark, config):
-    from repro.config import load_train_config
-    cfg = load_train_config(config)
+    """One gradient step of each shipped config at its own batch (one thread)."""
+    cfg, agent = _agent(config)
     rec = cfg.algo == "rsac"
-    agent = SACAgent(3, 3, recurrent=rec, hidden=cfg.hidden)
-    b, rng = _buffer()
+    b, rng = _buffer(agent.stored_obs_dim)
     seq, burn = (cfg.seq_len, cfg.burn_in) if rec else (1, 0)
     benchmark.pedantic(lambda: agent.update(b.sample(cfg.batch_size, seq, burn, rng, from_start=cfg.whole_episodes and rec)),
                        rounds=30, iterations=1, warmup_rounds=3)
+
+
+@pytest.mark.parametrize("batch", [32, 64])
+def test_gradient_samples(benchmark, batch):
+    """The shipped RSAC's gradient step at the default windows (16 + 32 steps): ops/s x batch x 32 = loss samples per second."""
+    _, agent = _agent("configs/train/rsac.yaml")
+    b, rng = _buffer(agent.stored_obs_dim)
+    benchmark.extra_info["loss_samples_per_call"] = batch * 32
+    benchmark.pedantic(lambda: agent.update(b.sample(batch, 32, 16, rng)), rounds=20, iterations=1, warmup_rounds=2)
 
 
 @pytest.mark.parametrize("num_pairs", [1, 8])
@@ -90,11 +108,3 @@ def test_collector_transitions(benchmark, num_pairs):
     benchmark.extra_info["transitions_per_call"] = num_pairs
     benchmark.pedantic(step, rounds=600, iterations=1, warmup_rounds=20)
 
-
-@pytest.mark.parametrize("batch", [32, 64])
-def test_gradient_samples(benchmark, batch):
-    """RSAC gradient step at the default windows (16 + 32 steps): ops/s x batch x 32 = loss samples per second."""
-    agent = SACAgent(3, 3, recurrent=True, hidden=64)
-    b, rng = _buffer()
-    benchmark.extra_info["loss_samples_per_call"] = batch * 32
-    benchmark.pedantic(lambda: agent.update(b.sample(batch, 32, 16, rng)), rounds=20, iterations=1, warmup_rounds=2)

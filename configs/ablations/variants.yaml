@@ -194,3 +194,7 @@ variants:
   controller: sac
   checkpoint: checkpoints/ablations/sac_50k/seed0
   what: SAC-MLP, the paper's batch 64, one pair, 1 update per step, 50k env steps (before issue #11)
+- name: rsac_prev_action_50k
+  controller: rsac_prev_action
+  checkpoint: checkpoints/ablations/rsac_prev_action_50k/seed0
+  what: RSAC + previous action, the 50k one-pair form with recurrent critic (before issue #11), seed 0

@@ -84,3 +84,26 @@ def measure_costs(env_cfg: EnvConfig, episodes: int = 3, max_speed: float = 1.0,
             "controllers": dict(zip(controllers, results)), "recording_60s_v_shape": recording,
             "paper": {"per_frame_ms": 3.2, "memory_gb": 2.7, "cpu_percent": 41.6,
                       "setup": "ROS Noetic, i9-14900K, 32 GB, RTX 4090, 2 robots, 10 Hz"}}
+
+
+def time_training(name: str = "rsac", steps: int = 20_000) -> dict:
+    """End-to-end training throughput: ``repro train NAME --steps STEPS`` with the shipped config, in a fresh
+    process (start-up, warm-up, learning and its one evaluation included), extrapolated to 1M env steps.
+    The load average before the run is recorded beside it: time only on an otherwise idle machine."""
+    import os
+    import subprocess
+    import sys
+    import tempfile
+
+    from repro.io import git_commit
+    load_before = os.getloadavg()[0]
+    with tempfile.TemporaryDirectory(prefix="repro_train_timing_") as tmp:
+        t0 = time.perf_counter()
+        r = subprocess.run([sys.executable, "-m", "repro.cli", "train", name, "--steps", str(steps), "--seed", "0",
+                            "--out", f"{tmp}/run", "--no-progress"], capture_output=True, text=True)
+        wall = time.perf_counter() - t0
+    if r.returncode != 0:
+        from repro.io import ReproError
+        raise ReproError(f"repro train {name} --steps {steps} failed: {(r.stderr or r.stdout).strip().splitlines()[-1:]}")
+    return {"name": name, "steps": steps, "wall_s": wall, "min_per_1m_steps": wall * 1e6 / steps / 60,
+            "load_average_before": load_before, "cpus": os.cpu_count(), "git_commit": git_commit()}

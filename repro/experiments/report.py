@@ -238,13 +238,15 @@ def run_cost_minutes(results: Path, algo: str, controller: str, steps: int = 50_
 
 
 def training_cost_lines(results: Path) -> str:
+    """The earlier one-pair, one-update-per-env-step form (rsac_two_lstm's budget), from the benchmarks."""
     rows = []
-    for algo, ctrl, label in (("sac", "sac", "SAC-MLP"), ("rsac", "rsac", "RSAC"), ("rsac_whole_episodes", "rsac", "RSAC, whole episodes")):
+    for algo, ctrl, label in (("rsac_two_lstm", "rsac", "RSAC, two LSTMs (the paper's form)"),
+                              ("rsac_whole_episodes", "rsac", "the same on whole episodes")):
         t = run_cost_minutes(results, algo, ctrl)
         if t is not None:
             rows.append(f"{label} ≈ {t:.0f} min")
-    return ("Estimated 50k-step training run alone on one core (50k × (env step + controller step + gradient step), "
-            "from the benchmarks above): " + ", ".join(rows) + ".\n") if rows else ""
+    return ("Estimated 50k-step run with one pair and one gradient step per env step, alone on one core "
+            "(50k × (env step + controller step + gradient step), from the benchmarks above): " + ", ".join(rows) + ".\n") if rows else ""
 
 
 def eval_range(checkpoints: Path, runs: list[str], from_steps: int = 30_000) -> str:
@@ -258,21 +260,30 @@ def eval_range(checkpoints: Path, runs: list[str], from_steps: int = 30_000) -> 
     return f"{min(vals):.2f} and {max(vals):.2f} m" if vals else "(no training logs)"
 
 
+def throughput_sentence(results: Path) -> str:
+    """'1M env steps of RSAC training take N min here', from the end-to-end timing (repro bench --train-steps)."""
+    t = _load(results / "throughput.json")
+    if not t:
+        return "_no end-to-end training timing yet: `repro bench --train-steps 20000`_"
+    return (f"1M env steps of RSAC training (`repro train rsac`, the shipped config) take about **{t['min_per_1m_steps']:.0f} min** "
+            f"here: `repro train rsac --steps {t['steps']}` ran {t['wall_s']:.0f} s end to end (start-up, warm-up, learning and its "
+            f"evaluation; load average {t['load_average_before']:.2f} before it, {t['cpus']} CPUs; `repro bench --train-steps {t['steps']}`).")
+
+
 def throughput_lines(results: Path) -> str:
-    """'1M env steps of RSAC training take N min here', from the collector and gradient-step benchmarks."""
+    """The end-to-end figure, then its parts from the collector and gradient-step benchmarks."""
     m = _bench_means_ms(results)
     coll8, coll1 = m.get("test_collector_transitions[8]"), m.get("test_collector_transitions[1]")
     grad = m.get("test_gradient_samples[32]")
+    parts = throughput_sentence(results)
     if not (coll8 and coll1 and grad):
-        return "_no throughput benchmark yet: `./reproduce.sh bench`_"
+        return parts + " _no throughput benchmark yet: `./reproduce.sh bench`_"
     per_tr8, per_tr1 = coll8 / 8, coll1  # ms per collected transition
-    fast = 1e6 * (per_tr8 + 0.1 * grad) / 60e3
-    default = 1e6 * (per_tr1 + 1.0 * grad) / 60e3
-    return (f"Collection: {1e3 / per_tr1:.0f} transitions/s with one pair, {1e3 / per_tr8:.0f} transitions/s with 8 pairs "
-            f"in one scene (one batched actor call); one RSAC gradient step (32 windows of 16 + 32 steps): {grad:.1f} ms "
-            f"({32 * 32 / grad * 1e3:.0f} loss samples/s). So 1M env steps of RSAC training take about **{fast:.0f} min** here "
-            f"with `configs/ablations/rsac_fast.yaml` (8 pairs, 0.1 updates per env step) and about {default:.0f} min "
-            f"({default / 60:.1f} h) with the shipped default (one pair, one update per env step) -- one core, from the benchmarks.")
+    est = 1e6 * (per_tr8 + 0.2 * grad) / 60e3
+    return (parts + f" Its parts (pytest-benchmark, one thread): collection {1e3 / per_tr1:.0f} transitions/s with one pair, "
+            f"{1e3 / per_tr8:.0f} transitions/s with 8 pairs in one scene (one batched actor call); one gradient step of the "
+            f"shipped RSAC (32 windows of 16 + 32 steps, feed-forward critic): {grad:.1f} ms ({32 * 32 / grad * 1e3:.0f} loss "
+            f"samples/s); at 0.2 gradient steps per env step that is about {est:.0f} min per 1M env steps on one thread.")
 
 
 def checks_table(results: Path) -> str:
@@ -379,10 +390,10 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals["ABLATION_TABLE"] = ablation_table(results, checkpoints)
     vals["COST_TABLE"] = cost_table(results)
     vals["BENCH_TABLE"] = benchmark_table(results)
-    rsac_min = run_cost_minutes(results, "rsac", "rsac")
+    rsac_min = run_cost_minutes(results, "rsac_two_lstm", "rsac")
     vals["RSAC_50K_MIN"] = f"{rsac_min:.0f}" if rsac_min else "(run ./reproduce.sh bench)"
     m = _bench_means_ms(results)
-    ratio = m.get("test_gradient_step[rsac_whole_episodes]", 0) / m.get("test_gradient_step[rsac]", float("inf"))
+    ratio = m.get("test_gradient_step[rsac_whole_episodes]", 0) / m.get("test_gradient_step[rsac_two_lstm]", float("inf"))
     vals["WHOLE_EPISODE_COST_RATIO"] = f"{ratio:.1f}" if ratio else "(run ./reproduce.sh bench)"
     from repro.experiments.ablations import long_runs
     vals["CHECKS_TABLE"] = checks_table(results)
