@@ -7,10 +7,11 @@ Each rung adds one difficulty to the one before (configs in ``configs/ladder/``)
   (c) + the 0.1 s communication delay
   (d) + pose noise
   (e) + all five leader modes and random speeds: the paper's setting (``configs/env.yaml``);
-      its runs are the shipped ``checkpoints/{rsac,sac}/seed0`` (same config, seed and env), copied
+      its runs are the former shipped ``checkpoints/{rsac,sac}/seed0`` (same config, seed and env), copied
 
-On every rung RSAC and SAC-MLP are trained from scratch with their registry configs (same
-budget, same seed) and evaluated with the hand-tuned PID on the Fig. 8 protocol at 1.0 m/s
+On every rung RSAC and SAC-MLP are trained from scratch with the budget the project had when the
+ladder was run (``LADDER_CONFIGS``: the paper's two-LSTM RSAC, SAC-MLP at batch 64, one pair, one
+gradient step per env step, 50k env steps; the same seed) and evaluated with the hand-tuned PID on the Fig. 8 protocol at 1.0 m/s
 (10 episodes, seeds 0-9), on the rung's own environment. The table says whether the task,
 the learner or the budget is the limit.
 """
@@ -38,7 +39,8 @@ RUNGS = (
     Rung("d", "configs/ladder/d_noise.yaml", "+ pose noise"),
     Rung("e", "configs/env.yaml", "+ five leader modes, random speeds (the paper's setting)"),
 )
-LEARNERS = ("rsac", "sac")
+LEARNERS = ("rsac_two_lstm", "sac")
+LADDER_CONFIGS = {"rsac_two_lstm": "configs/train/rsac_two_lstm.yaml", "sac": "configs/ablations/sac_50k.yaml"}
 REFERENCE = "pid_tuned"
 EVAL_SPEED, EVAL_EPISODES = 1.0, 10
 
@@ -56,11 +58,11 @@ def train_rung(rung: Rung, algo: str, seed: int, steps: int | None, root: Path =
         m = json.loads(meta.read_text())
         if m.get("complete") or m.get("env_steps", 0) >= m.get("train_config", {}).get("total_steps", float("inf")):
             return out
-    spec = registry.get(algo)
-    cfg = load_train_config(REPO_ROOT / spec.train_config)
+    config = LADDER_CONFIGS[algo]
+    cfg = load_train_config(REPO_ROOT / config)
     if steps is not None:
         cfg = parse_model(type(cfg), {**cfg.model_dump(), "total_steps": steps,
-                                      "eval_every_steps": min(cfg.eval_every_steps, steps)}, spec.train_config)
+                                      "eval_every_steps": min(cfg.eval_every_steps, steps)}, config)
     cmd = f"repro ladder --rungs {rung.name} --seed {seed}" + (f" --steps {steps}" if steps else "")
     train(cfg, load_env_config(REPO_ROOT / rung.env_config), seed, out, resume=True, progress=progress, command=cmd)
     return out
