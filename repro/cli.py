@@ -729,17 +729,18 @@ def bench_cmd(out: Path = typer.Option(Path("results/bench.json"), help="Where t
               episodes: int = typer.Option(3, min=1, help="Episodes per controller."),
               max_speed: float = typer.Option(1.0, help="Leader max speed [m/s], 0.05-3."),
               train_steps: int = typer.Option(0, min=0, help="Instead: time `repro train rsac --steps N` end to end "
-                                                             "(e.g. 20000) and write results/throughput.json.")):
+                                                             "(e.g. 20000) and write --train-out."),
+              train_out: Path = typer.Option(Path("results/throughput.json"), help="Where --train-steps writes its timing.")):
     """Per-frame cost (paper 4.2): controller latency p50/p99, peak memory, CPU, per controller."""
     from repro.experiments.cost import measure_costs, time_training
     from repro.io import write_json
     check_speed(max_speed)
     if train_steps:
         res = time_training("rsac", train_steps)
-        write_json(res, Path("results/throughput.json"))
+        write_json(res, train_out)
         console.print(f"repro train rsac --steps {train_steps}: {res['wall_s']:.0f} s -> 1M env steps in "
                       f"~{res['min_per_1m_steps']:.0f} min (load average before: {res['load_average_before']:.2f}); "
-                      "written results/throughput.json")
+                      f"written {train_out}")
         return
     res = measure_costs(load_env_config(), episodes, max_speed)
     write_json(res, out)

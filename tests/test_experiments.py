@@ -182,3 +182,14 @@ def test_rerunning_a_figure_rewrites_identical_result_files(tmp_path):
     assert first == second and any(k.endswith("summary.json") for k in first)
     assert all("latency" not in (tmp_path / "a" / k).read_text() for k in first if k.endswith("summary.json"))
     shutil.rmtree(tmp_path / "b")
+
+
+@pytest.mark.slow
+def test_training_throughput_timing_runs_the_shipped_config(tmp_path):
+    """`repro bench --train-steps N` times a real `repro train rsac` end to end and extrapolates to 1M steps."""
+    out = tmp_path / "throughput.json"
+    r = _repro("bench", "--train-steps", "300", "--train-out", str(out))
+    assert r.returncode == 0, r.stderr[-500:]
+    t = json.loads(out.read_text())
+    assert t["name"] == "rsac" and t["steps"] == 300 and t["wall_s"] > 0
+    assert t["min_per_1m_steps"] == pytest.approx(t["wall_s"] * 1e6 / 300 / 60)

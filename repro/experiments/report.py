@@ -350,7 +350,8 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     sweep = registry.sweep_controllers()
     paper_rsac = next(c for c in sweep if registry.get(c).paper and c.startswith("rsac"))
     variant = next(c for c in sweep if not registry.get(c).paper)
-    for key, c in (("RSAC_1_0", paper_rsac), ("VARIANT_1_0", variant)):
+    for key, c in (("RSAC_1_0", paper_rsac), ("VARIANT_1_0", variant), ("RPA_1_0", "rsac_prev_action"),
+                   ("TWO_LSTM_1_0", "rsac_two_lstm"), ("SAC_1_0", "sac"), ("PID_1_0", "pid"), ("OBSERVER_1_0", "pid_observer")):
         s = _load(results / "random_motion" / c / "v1.0" / "summary.json")
         vals[key] = f"{s['distance_error_mean_m']:.3f}" if s else "(run ./reproduce.sh fig8)"
     rows = []
