@@ -56,7 +56,7 @@ _ENTRIES = (
     ControllerSpec("rsac_prev_action", "RSAC + prev. action", "#ff7f0e", "policy", False, "configs/train/rsac_prev_action.yaml",
                    in_sweep=True, in_v_shape=True, in_training_curves=True,
                    note="named deviation: actor and critic also read the previous action"),
-    ControllerSpec("rsac_two_lstm", "RSAC, two LSTMs (paper form)", "#8b0000", "policy", False,
+    ControllerSpec("rsac_two_lstm", "RSAC, two LSTMs (paper form)", "#bcbd22", "policy", False,
                    "configs/train/rsac_two_lstm.yaml", in_sweep=True, in_v_shape=False, in_training_curves=False,
                    note="the paper's two-LSTM actor-critic, symmetric inputs, 1 pair, 50k env steps"),
     ControllerSpec("sac", "SAC-MLP", "#1f77b4", "policy", True, "configs/train/sac.yaml", in_sweep=True, in_v_shape=True,

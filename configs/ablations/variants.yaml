@@ -198,3 +198,11 @@ variants:
   controller: rsac_prev_action
   checkpoint: checkpoints/ablations/rsac_prev_action_50k/seed0
   what: RSAC + previous action, the 50k one-pair form with recurrent critic (before issue #11), seed 0
+- name: sac_seed1
+  controller: sac
+  checkpoint: checkpoints/sac/seed1
+  what: the shipped SAC-MLP (the shipped RSAC's budget and privileged critic, batch 1,024), seed 1 (the figures use seed 0)
+- name: sac_seed2
+  controller: sac
+  checkpoint: checkpoints/sac/seed2
+  what: as sac_seed1, seed 2

@@ -378,7 +378,9 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
         r = b["controllers"]
         vals["COST_VERDICT"] = (f"controller p50 RSAC {r['rsac']['latency_p50_us']:.0f} µs, SAC-MLP {r['sac']['latency_p50_us']:.0f} µs, "
                                 f"PID {r['pid']['latency_p50_us']:.0f} µs; process peak RSS ≈ {r['rsac']['peak_rss_mb']:.0f} MB")
-    ours, sb3 = _load(checkpoints / "sac" / "seed0" / "policy.json"), _load(checkpoints / "sb3_sac" / "seed0" / "policy.json")
+    # SB3's SAC kept the 50k, batch-64, one-pair budget: it checks our SAC update in that same form
+    ours, sb3 = (_load(checkpoints / "ablations" / "sac_50k" / "seed0" / "policy.json"),
+                 _load(checkpoints / "sb3_sac" / "seed0" / "policy.json"))
     if ours and sb3:
         vals["SB3_CHECK"] = (f"final evaluation of our SAC-MLP {ours['final']['eval_distance_error_m']:.3f} m / {ours['final']['eval_angle_error_deg']:.1f}°, "
                              f"SB3 SAC {sb3['final']['eval_distance_error_m']:.3f} m / {sb3['final']['eval_angle_error_deg']:.1f}° "
@@ -407,7 +409,7 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals["ONNX_LINE"] = onnx_line(results)
     vals["OBSERVER_VS_TUNED"] = observer_vs_tuned(results)
     vals.update(asym50_values(results))
-    for c, prefix in (("rsac", "RSAC"), ("rsac_prev_action", "RPA"), ("rsac_two_lstm", "TWO_LSTM")):
+    for c, prefix in (("rsac", "RSAC"), ("rsac_prev_action", "RPA"), ("rsac_two_lstm", "TWO_LSTM"), ("sac", "SAC")):
         vals.update(seed_values(results, c, prefix))
     vals["EVAL_RANGE_100K"] = eval_range(checkpoints.parent, long_runs(checkpoints.parent, min_steps=100_000))
     return vals
