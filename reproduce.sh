@@ -74,11 +74,13 @@ case "$target" in
   ladder)
     exec "$VENV/bin/repro" ladder "${ARGS[@]+"${ARGS[@]}"}" ;;
   checks)
-    # 3 seeds x (RSAC, RSAC + previous action, RSAC critic-only previous action, SAC-MLP) on Pendulum-P, 50k steps each
-    for a in rsac rsac_prev_action rsac_critic_prev_action sac; do for s in 0 1 2; do
-      d="results/checks/pendulum-p/$a/seed$s"
-      [ -f "$d/summary.json" ] || "$VENV/bin/repro" check pendulum-p --algo "$a" --seed "$s" --out "$d"
-    done; done
+    # the learner checks of RESULTS.md, 50k env steps each (~15 min a run; finished runs are skipped):
+    # the shipped RSAC's form and SAC-MLP on Pendulum-P and Pendulum-V, the paper's two-LSTM form on Pendulum-P
+    for t in pendulum-p pendulum-v; do for a in rsac sac rsac_two_lstm; do for s in 0 1 2; do
+      [ "$a" = rsac_two_lstm ] && [ "$t" = pendulum-v ] && continue
+      d="results/checks/$t/$a/seed$s"
+      [ -f "$d/summary.json" ] || "$VENV/bin/repro" check "$t" --algo "$a" --seed "$s" --out "$d"
+    done; done; done
     exec "$VENV/bin/repro" report ;;
   robustness)
     # every shipped controller + the hand-tuned PID + the observer, 10 episodes per point, local Ray

@@ -104,12 +104,12 @@ class SACAgent:
             feat_now = self.critic.features(xc)[:, :-1]
             with torch.no_grad():
                 feat_next = self.critic_target.features(xc)[:, 1:]
-            w = mask
+            a_pi, logp_pi, w = a_new, logp, mask
         else:  # a feed-forward critic is evaluated on the loss-carrying steps only: masked rows add exactly zero
             keep = mask > 0
             feat_now, feat_next = self.critic.features(xc[:, :-1][keep]), self.critic_target.features(xc[:, 1:][keep])
             act, rew, done, a_next, logp_next = act[keep], rew[keep], done[keep], a_next[keep], logp_next[keep]
-            a_new_c, w = a_new[keep], mask[keep]
+            a_pi, logp_pi, w = a_new[keep], logp[keep], mask[keep]
         with torch.no_grad():
             q1_t, q2_t = self.critic_target.q(feat_next, a_next)
             v_next = torch.min(q1_t, q2_t) - alpha * logp_next
@@ -123,8 +123,7 @@ class SACAgent:
         nn.utils.clip_grad_norm_(self.critic.parameters(), self.grad_clip)
         self.critic_opt.step()
 
-        q1_pi, q2_pi = self.critic.q(feat_now.detach(), a_new if self.critic.recurrent else a_new_c)
-        logp_pi = logp if self.critic.recurrent else logp[keep]
+        q1_pi, q2_pi = self.critic.q(feat_now.detach(), a_pi)
         actor_loss = ((alpha * logp_pi - torch.min(q1_pi, q2_pi)) * w).sum() / n_valid
         self.actor_opt.zero_grad()
         actor_loss.backward()
