@@ -398,6 +398,8 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     m = _bench_means_ms(results)
     ratio = m.get("test_gradient_step[rsac_whole_episodes]", 0) / m.get("test_gradient_step[rsac_two_lstm]", float("inf"))
     vals["WHOLE_EPISODE_COST_RATIO"] = f"{ratio:.1f}" if ratio else "(run ./reproduce.sh bench)"
+    for key, name in (("GRAD_RSAC_MS", "test_gradient_step[rsac]"), ("GRAD_TWO_LSTM_MS", "test_gradient_step[rsac_two_lstm]")):
+        vals[key] = f"{m[name]:.1f}" if name in m else "(run ./reproduce.sh bench)"
     from repro.experiments.ablations import long_runs
     vals["CHECKS_TABLE"] = checks_table(results)
     vals["THROUGHPUT"] = throughput_lines(results)
