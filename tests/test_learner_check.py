@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from repro.config import load_train_config
-from repro.learn.pomdp_check import MaskedObservation, evaluate_agent, make_task, run_check
+from repro.learn.pomdp_check import FULL_STATE_DIM, MaskedObservation, evaluate_agent, make_task, run_check
 
 
 def test_masks_hide_what_they_should():
@@ -29,7 +29,7 @@ def test_pendulum_p_short_check_learns(tmp_path):
     from repro.learn.pomdp_check import algo_config
     from repro.learn.train import TrainState
     env = make_task("pendulum-p")
-    fresh = TrainState.fresh(algo_config(cfg, "rsac"), 0, 2, 1).agent
+    fresh = TrainState.fresh(algo_config(cfg, "rsac"), 0, 2, 1, privileged_dim=FULL_STATE_DIM).agent
     untrained = evaluate_agent(fresh, env, 10, 2.0)
     assert untrained < -1000
     assert s["final_eval_return"] > -900, s["eval_returns"]

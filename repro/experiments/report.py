@@ -283,7 +283,8 @@ def throughput_lines(results: Path) -> str:
     return (parts + f" Its parts (pytest-benchmark, one thread): collection {1e3 / per_tr1:.0f} transitions/s with one pair, "
             f"{1e3 / per_tr8:.0f} transitions/s with 8 pairs in one scene (one batched actor call); one gradient step of the "
             f"shipped RSAC (32 windows of 16 + 32 steps, feed-forward critic): {grad:.1f} ms ({32 * 32 / grad * 1e3:.0f} loss "
-            f"samples/s); at 0.2 gradient steps per env step that is about {est:.0f} min per 1M env steps on one thread.")
+            f"samples/s); at 0.2 gradient steps per env step these parts alone add up to about {est:.0f} min per 1M env steps "
+            f"on one thread (no replay sampling, evaluations or start-up; the end-to-end run uses 2 gradient threads).")
 
 
 def checks_table(results: Path) -> str:

@@ -31,6 +31,7 @@ TASKS = {"pendulum-p": (0, 1), "pendulum-v": (2,)}  # kept observation indices o
 CHECK_ONLY = {"rsac_critic_prev_action": {"algo": "rsac", "critic_prev_action": True}}
 ALGOS = tuple(n for n in registry.trainable() if registry.get(n).kind == "policy") + tuple(CHECK_ONLY)
 EVAL_SEED_BASE = 10_000
+FULL_STATE_DIM = 3  # (cos th, sin th, th_dot): what an asymmetric critic reads (MaskedObservation.privileged_state)
 
 
 class MaskedObservation(gym.ObservationWrapper):
@@ -91,7 +92,7 @@ def run_check(task: str, algo: str, cfg: TrainConfig, seed: int, out: Path, step
     env, eval_env = make_task(task), make_task(task)
     max_torque = float(env.action_space.high[0])
     state = TrainState.fresh(cfg, seed, env.observation_space.shape[0], env.action_space.shape[0],
-                             privileged_dim=3 if cfg.privileged_critic else 0)  # the full Pendulum state
+                             privileged_dim=FULL_STATE_DIM if cfg.privileged_critic else 0)
     sched = UpdateSchedule.of(cfg, state.agent.recurrent)
     evals: list[dict] = []
     t0 = time.perf_counter()
