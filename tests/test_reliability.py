@@ -47,6 +47,23 @@ def test_train_into_an_existing_run_refuses_and_keeps_it(tmp_path, flag):
     assert tree_hash(run) == before
 
 
+def test_resuming_a_finished_run_refuses_and_keeps_it(tmp_path):
+    """A complete run with its resume state: --resume within the same budget has nothing to do and must not
+    rewrite anything (it once re-wrote policy.json with empty final metrics)."""
+    import yaml
+    cfg = tmp_path / "tiny.yaml"
+    base = load_train_config(ROOT / "configs" / "train" / "sac.yaml").model_dump()
+    base.update(total_steps=300, warmup_steps=100, eval_every_steps=150, eval_episodes=1, batch_size=16, num_envs=1)
+    cfg.write_text(yaml.safe_dump(base))
+    run = tmp_path / "run"
+    assert run_cli("train", "sac", "--config", cfg, "--out", run, "--no-progress").returncode == 0
+    assert (run / "resume.pt").is_file()
+    before = tree_hash(run)
+    r = run_cli("train", "sac", "--config", cfg, "--out", run, "--no-progress", "--resume")
+    one_line_error(r)
+    assert "the run is complete" in r.stderr and tree_hash(run) == before
+
+
 # ----------------------------------------------------------------------------- 3. one-line errors
 def test_bad_inputs_are_one_line_exit_2(tmp_path):
     ck = tmp_path / "empty_ck"
@@ -272,7 +289,7 @@ def test_kill_at_random_moments_then_resume_equals_an_uninterrupted_run(tmp_path
         interrupted += int(still_running and logged() < n_ref)
     assert interrupted >= 1, "no kill landed inside a run"
     r = subprocess.run(_train_cmd(killed, cfg), capture_output=True, text=True, timeout=600, env=env)
-    assert r.returncode == 0, r.stderr[-800:]
+    assert r.returncode == 0 or "the run is complete" in r.stderr, r.stderr[-800:]  # a last kill may land after the end
 
     def rows(d):  # wall-clock fields differ by nature
         drop = {"wall_time_s", "steps_per_s"}

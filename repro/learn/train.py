@@ -309,6 +309,19 @@ def check_out_dir(out_dir: Path, resume: bool, force: bool) -> bool:
     return False
 
 
+def _read_json(path: Path) -> dict:
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError):
+        return {}
+
+
+def _last_eval(log_path: Path) -> dict:
+    """The evaluation metrics of the last evaluated episode in the log (empty if none)."""
+    rows = [json.loads(x) for x in log_path.read_text().splitlines() if '"eval_return"' in x] if log_path.is_file() else []
+    return {k: v for k, v in rows[-1].items() if k.startswith("eval_")} if rows else {}
+
+
 def _keep_log_before(log_path: Path, episode: int) -> None:
     """Keep the log lines of episodes before ``episode``; a partly written last line is dropped."""
     if not log_path.exists():
@@ -361,6 +374,11 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
         log_path = out_dir / "log.jsonl"
         if resuming:
             state.load(out_dir / "resume.pt")
+            if state.env_steps >= cfg.total_steps:
+                done = _read_json(out_dir / "policy.json")
+                if done.get("complete") and done.get("env_steps") == state.env_steps:  # leave a finished run as it is
+                    raise OutputError(f"{out_dir}: --resume: the run is complete ({state.env_steps} env steps >= total_steps "
+                                      f"{cfg.total_steps}); nothing to resume: pass a larger --steps, or --force")
             if state.best_meta is not None:
                 meta["best"] = state.best_meta
             _keep_log_before(log_path, state.episode)
@@ -369,7 +387,8 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
                 (out_dir / f).unlink(missing_ok=True)
 
         t_start, wall_before = time.perf_counter(), state.wall_time_s
-        final_eval: dict = {}
+        # killed after the last checkpoint but before the final metadata: the loop has nothing left to run
+        final_eval: dict = _last_eval(log_path) if resuming and state.env_steps >= cfg.total_steps else {}
         bar = _progress(progress)
         task = bar.add_task(f"{cfg.algo} seed {seed}", total=cfg.total_steps, completed=state.env_steps,
                             ret=float("nan"), sps=0.0) if bar else None
