@@ -42,7 +42,8 @@ def test_sac_smoke_training_beats_random(tmp_path):
 
 def test_rsac_resume_continues_from_checkpoint(tmp_path):
     cfg = load_train_config("configs/train/rsac.yaml").model_copy(update={
-        "total_steps": 300, "warmup_steps": 100, "eval_every_steps": 150, "eval_episodes": 1, "batch_size": 4})
+        "total_steps": 300, "warmup_steps": 100, "eval_every_steps": 150, "eval_episodes": 1, "batch_size": 4,
+        "num_envs": 1})  # one pair: 8 pairs' first round of 100-step episodes would already pass the longer budget
     train(cfg, EASY, 1, tmp_path, progress=False)
     rows = [json.loads(l) for l in (tmp_path / "log.jsonl").read_text().splitlines()]
     longer = cfg.model_copy(update={"total_steps": 450})
