@@ -62,3 +62,16 @@ def test_formation_graph_validation():
     with pytest.raises(ConfigError, match="cycle"):
         validate_tree(_formation([{"leader": "R2", "follower": "R3", "distance": 2, "bearing_deg": 0},
                                   {"leader": "R3", "follower": "R2", "distance": 2, "bearing_deg": 0}]))
+
+
+def test_sb3_baselines_take_whole_or_fractional_update_rates_and_refuse_what_they_cannot_honour():
+    from repro.config import ConfigError
+    from repro.learn.sb3_baselines import check_sb3_options, sb3_schedule
+    assert sb3_schedule(0.2) == (5, 1) and sb3_schedule(1.0) == (1, 1) and sb3_schedule(2.0) == (1, 2)
+    assert sb3_schedule(0.3) is None and sb3_schedule(1.5) is None
+    td3 = load_train_config("configs/train/td3.yaml")
+    check_sb3_options(td3)  # the shipped config: one gradient step every 5 env steps
+    for bad in ({"updates_per_step": 0.3}, {"privileged_critic": True}, {"num_envs": 8}):
+        cfg = type(td3).model_validate({**td3.model_dump(exclude_unset=True), **bad})
+        with pytest.raises(ConfigError, match=next(iter(bad))):
+            check_sb3_options(cfg)
