@@ -166,7 +166,7 @@ def observer_vs_tuned(results: Path) -> str:
 def seed_values(results: Path, controller: str, prefix: str) -> dict[str, str]:
     """The quality bar of issue #11 for one trained controller: seed 0 (its Fig. 8 run) and seeds 1, 2
     (the ablation runs ``<controller>_seed1``, ``_seed2``) at 1.0 m/s, and seed 0 against the paper-gain PID
-    and SAC-MLP at every Fig. 8 speed. Keys ``<prefix>_SEEDS``, ``<prefix>_BAR``, ``<prefix>_0_4``."""
+    and SAC-MLP at every Fig. 8 speed. Keys ``<prefix>_SEEDS``, ``_BAR``, ``_MEDIAN``, ``_BEST``, ``_WORST``."""
     import statistics
     out = {}
     base = results / "random_motion"
@@ -178,6 +178,9 @@ def seed_values(results: Path, controller: str, prefix: str) -> dict[str, str]:
         med = statistics.median(d)
         out[f"{prefix}_SEEDS"] = (", ".join(f"{x:.3f}" for x in d) + f" m (seeds 0, 1, 2; median {med:.3f} m; "
                                   f"lost leader in {', '.join(map(str, lost))} of 10 episodes)")
+        out[f"{prefix}_MEDIAN"] = f"{med:.3f} m"
+        best, worst = min(range(3), key=d.__getitem__), max(range(3), key=d.__getitem__)
+        out[f"{prefix}_BEST"], out[f"{prefix}_WORST"] = f"seed {best}, {d[best]:.3f} m", f"seed {worst}, {d[worst]:.3f} m"
         speeds = sorted(float(p.name[1:]) for p in (base / controller).glob("v*"))
         below = [v for v in speeds if all(
             _load(base / controller / f"v{v:.1f}" / "summary.json")["distance_error_mean_m"]
@@ -187,10 +190,8 @@ def seed_values(results: Path, controller: str, prefix: str) -> dict[str, str]:
                                 f"seed 0 below the paper-gain PID and SAC-MLP at {len(below)} of {len(speeds)} speeds "
                                 f"(0.4-1.5 m/s): the quality bar is {'**met**' if ok else '**not met**'}")
     else:
-        out[f"{prefix}_SEEDS"] = out[f"{prefix}_BAR"] = "(run ./reproduce.sh fig8 and ./reproduce.sh ablations)"
-    a, p = (_load(base / c / "v0.4" / "summary.json") for c in (controller, "pid"))
-    out[f"{prefix}_0_4"] = (f"{a['distance_error_mean_m']:.3f} m against the PID's {p['distance_error_mean_m']:.3f} m"
-                            if a and p else "(run ./reproduce.sh fig8)")
+        for k in ("SEEDS", "BAR", "MEDIAN", "BEST", "WORST"):
+            out[f"{prefix}_{k}"] = "(run ./reproduce.sh fig8 and ./reproduce.sh ablations)"
     return out
 
 
@@ -348,11 +349,8 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     s = _load(results / "ablations" / "rsac_paper_slices" / "summary.json")
     vals["PAPER_SLICES"] = (f"{s['distance_error_mean_m']:.3f} m / {s['angle_error_mean_deg']:.1f}° at 1.0 m/s "
                             f"(lost leader in {s['lost_leader_episodes']}/{s['episodes']})") if s else "(run ./reproduce.sh ablations)"
-    sweep = registry.sweep_controllers()
-    paper_rsac = next(c for c in sweep if registry.get(c).paper and c.startswith("rsac"))
-    variant = next(c for c in sweep if not registry.get(c).paper)
-    for key, c in (("RSAC_1_0", paper_rsac), ("VARIANT_1_0", variant), ("RPA_1_0", "rsac_prev_action"),
-                   ("TWO_LSTM_1_0", "rsac_two_lstm"), ("SAC_1_0", "sac"), ("PID_1_0", "pid"), ("OBSERVER_1_0", "pid_observer")):
+    for key, c in (("RSAC_1_0", "rsac"), ("TWO_LSTM_1_0", "rsac_two_lstm"), ("SAC_1_0", "sac"), ("PID_1_0", "pid"),
+                   ("OBSERVER_1_0", "pid_observer")):
         s = _load(results / "random_motion" / c / "v1.0" / "summary.json")
         vals[key] = f"{s['distance_error_mean_m']:.3f}" if s else "(run ./reproduce.sh fig8)"
     rows = []

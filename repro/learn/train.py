@@ -35,7 +35,8 @@ import numpy as np
 import torch
 
 from repro.config import EnvConfig, TrainConfig, eval_env_config  # noqa: F401 (re-exported)
-from repro.io import CheckpointError, ConfigError, OutputError, clean_stale_temp, folder_lock, git_commit, write_json
+from repro.io import (CheckpointError, ConfigError, OutputError, clean_stale_temp, folder_lock, git_commit, read_json,
+                      write_json)
 from repro.learn.buffer import EpisodeReplayBuffer
 from repro.learn.checkpoint import load_tensors, save_tensors
 from repro.learn.sac import SACAgent
@@ -309,13 +310,6 @@ def check_out_dir(out_dir: Path, resume: bool, force: bool) -> bool:
     return False
 
 
-def _read_json(path: Path) -> dict:
-    try:
-        return json.loads(path.read_text())
-    except (OSError, ValueError):
-        return {}
-
-
 def _last_eval(log_path: Path) -> dict:
     """The evaluation metrics of the last evaluated episode in the log (empty if none)."""
     rows = [json.loads(x) for x in log_path.read_text().splitlines() if '"eval_return"' in x] if log_path.is_file() else []
@@ -375,7 +369,7 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
         if resuming:
             state.load(out_dir / "resume.pt")
             if state.env_steps >= cfg.total_steps:
-                done = _read_json(out_dir / "policy.json")
+                done = read_json(out_dir / "policy.json", OutputError) if (out_dir / "policy.json").is_file() else {}
                 if done.get("complete") and done.get("env_steps") == state.env_steps:  # leave a finished run as it is
                     raise OutputError(f"{out_dir}: --resume: the run is complete ({state.env_steps} env steps >= total_steps "
                                       f"{cfg.total_steps}); nothing to resume: pass a larger --steps, or --force")
