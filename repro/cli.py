@@ -117,7 +117,8 @@ def world_info(config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Enviro
 @guarded
 def train_cmd(name: str = typer.Argument(..., help=f"What to train: {TRAINABLE}."),
               config: Optional[Path] = typer.Option(None, help="Training config; default: the registry's config of NAME."),
-              env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
+              env_config: Optional[Path] = typer.Option(None, help="Environment config; default: the training config's "
+                                                        "env: (configs/env.yaml if none)."),
               seed: int = typer.Option(0, min=0, help="Seed (>= 0)."),
               out: Optional[Path] = typer.Option(None, help="Output folder; default runs/NAME/seedN."),
               resume: bool = typer.Option(False, help="Continue a killed run from out/resume.pt."),
@@ -141,7 +142,7 @@ def train_cmd(name: str = typer.Argument(..., help=f"What to train: {TRAINABLE}.
                                       "eval_every_steps": min(cfg.eval_every_steps, steps)}, f"{path} (with --steps)")
     if threads is not None:
         cfg = cfg.model_copy(update={"torch_threads": threads})
-    env_cfg = load_env_config(env_config)
+    env_cfg = load_env_config(env_config or (CONFIG_DIR.parent / cfg.env if cfg.env else CONFIG_DIR / "env.yaml"))
     out = out or Path("runs") / name / f"seed{seed}"
     command = "repro " + " ".join(shlex.quote(a) for a in sys.argv[1:])
     if spec.kind == "policy":

@@ -11,7 +11,7 @@ from pathlib import Path
 from typing import Any, Literal, TypeVar
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_serializer, model_validator
 
 from repro.io import REPO_ROOT, ConfigError
 
@@ -48,6 +48,21 @@ class RobotConfig(_Model):
     vx: Interval = Interval(low=-2.0, high=2.0)
     vy: Interval = Interval(low=-2.0, high=2.0)
     wz: Interval = Interval(low=-1.5, high=1.5)
+    # the plant a run meets (robustness conditions, randomised training): the follower's mass as a
+    # factor of the URDF's, and its motors' acceleration limit as a factor of max_linear_accel /
+    # max_angular_accel at the URDF mass. The motors stay the same: a heavier robot accelerates less
+    # (limit x accel_limit_scale / mass_scale) and answers slower (time constant x mass_scale).
+    mass_scale: float = Field(1.0, ge=0.2, le=5.0)
+    accel_limit_scale: float = Field(1.0, ge=0.2, le=5.0)
+
+    @model_serializer(mode="wrap")
+    def _omit_nominal_plant(self, handler):
+        # the nominal plant is not written out, so configs (and the results keyed by them) read as before
+        d = handler(self)
+        for k in ("mass_scale", "accel_limit_scale"):
+            if d.get(k) == 1.0:
+                d.pop(k)
+        return d
 
 
 class Obstacle(_Model):
@@ -128,12 +143,47 @@ class TaskConfig(_Model):
     init_offset_theta: float = Field(0.3, ge=0, le=math.pi)
 
 
+class RandomizeConfig(_Model):
+    """Training across conditions (``randomize:`` in an env config): per episode and per pair, each
+    named quantity is drawn uniformly from its interval (a missing key keeps the config's value).
+    The draws are made from the episode's seed, logged and exposed in ``info["condition"]``; the
+    deployed actor never reads them (a privileged critic does)."""
+
+    delay_s: Interval | None = None  # communication delay [s]; drawn as a whole number of control periods
+    packet_loss: Interval | None = None  # probability a measurement is lost (< 1)
+    noise_m: Interval | None = None  # pose noise sigma [m]; the angle's sigma [rad] takes the same number
+    leader_max_speed: Interval | None = None  # [m/s]: the episode's leader speeds are drawn in [f V, V] (eval_speed_min_fraction)
+    bearing_deg: Interval | None = None  # desired slot bearing [deg]
+    distance_m: Interval | None = None  # desired slot distance [m]
+    mass_scale: Interval | None = None  # follower mass factor (RobotConfig.mass_scale)
+    accel_limit_scale: Interval | None = None  # follower drive acceleration limit factor
+
+    @model_validator(mode="after")
+    def _ranges(self) -> "RandomizeConfig":
+        lim = {"delay_s": (0.0, 5.0), "packet_loss": (0.0, 0.99), "noise_m": (0.0, 1.0), "leader_max_speed": (0.05, 10.0),
+               "bearing_deg": (-180.0, 180.0), "distance_m": (0.3, 50.0), "mass_scale": (0.2, 5.0),
+               "accel_limit_scale": (0.2, 5.0)}
+        for k, (lo, hi) in lim.items():
+            iv = getattr(self, k)
+            if iv is not None and not (lo <= iv.low and iv.high <= hi):
+                raise ValueError(f"{k}: the interval must lie in [{lo:g}, {hi:g}] (got {iv.low:g} .. {iv.high:g})")
+        return self
+
+
 class EnvConfig(_Model):
     robot: RobotConfig = RobotConfig()
     world: WorldConfig = WorldConfig()
     sensing: SensingConfig = SensingConfig()
     leader: LeaderConfig = LeaderConfig()
     task: TaskConfig = TaskConfig()
+    randomize: RandomizeConfig | None = None
+
+    @model_serializer(mode="wrap")
+    def _omit_no_randomize(self, handler):
+        d = handler(self)
+        if d.get("randomize") is None:
+            d.pop("randomize", None)  # a fixed-condition config reads as before
+        return d
 
 
 class Pose2D(_Model):
@@ -199,6 +249,22 @@ class TrainConfig(_Model):
     eval_max_speed: float = Field(1.0, gt=0, le=10)
     torch_threads: int = Field(1, ge=1, le=64)
     num_envs: int = Field(1, ge=1, le=256)  # leader-follower pairs collected together (one SAPIEN scene)
+    # CAPS smoothness regularisation of the actor (a training-time loss; the reward is unchanged): weights of
+    # the temporal term |a(t+1) - a(t)|_1 and the spatial term |a(s) - a(s + N(0, caps_sigma))|_1 of mean actions
+    caps_temporal: float = Field(0.0, ge=0, le=1000)
+    caps_spatial: float = Field(0.0, ge=0, le=1000)
+    caps_sigma: float = Field(0.01, gt=0, le=1)
+    # the environment config this training runs in (relative to the repository root); `repro train
+    # --env-config` overrides it; None: configs/env.yaml
+    env: str | None = None
+
+    @model_serializer(mode="wrap")
+    def _omit_unset_new_fields(self, handler):
+        d = handler(self)  # configs that do not use them read (and key their results) as before
+        for k, off in (("caps_temporal", 0.0), ("caps_spatial", 0.0), ("caps_sigma", 0.01), ("env", None)):
+            if d.get(k, off) == off:
+                d.pop(k, None)
+        return d
 
 
 class PIDAxisGains(_Model):

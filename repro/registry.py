@@ -29,6 +29,7 @@ class ControllerSpec:
     in_sweep: bool = False  # Fig. 8 / 9 speed sweep
     in_v_shape: bool = False  # Fig. 7
     in_training_curves: bool = False  # Fig. 6
+    oracle: bool = False  # built from the run's true condition instead of the nominal config (a labelled reference)
     note: str = ""
 
     @property
@@ -61,6 +62,15 @@ _ENTRIES = (
                    note="the paper's two-LSTM actor-critic, symmetric inputs, 1 pair, 50k env steps"),
     ControllerSpec("sac", "SAC-MLP", "#1f77b4", "policy", True, "configs/train/sac.yaml", in_sweep=True, in_v_shape=True,
                    in_training_curves=True, note="the paper's common network controller"),
+    ControllerSpec("rsac_adaptive", "RSAC adaptive", "#7b0000", "policy", False, "configs/train/rsac_adaptive.yaml",
+                   in_sweep=True, in_v_shape=False, in_training_curves=False,
+                   note="the shipped RSAC trained across delays, losses, noise, speeds, slots and plants, with CAPS smoothing"),
+    ControllerSpec("rsac_prev_action_adaptive", "RSAC + prev. action, adaptive", "#b35900", "policy", False,
+                   "configs/train/rsac_prev_action_adaptive.yaml", in_sweep=True, in_v_shape=False, in_training_curves=False,
+                   note="RSAC + previous action trained across conditions, with CAPS smoothing"),
+    ControllerSpec("sac_adaptive", "SAC-MLP adaptive", "#0b3d6b", "policy", False, "configs/train/sac_adaptive.yaml",
+                   in_sweep=True, in_v_shape=False, in_training_curves=False,
+                   note="memory-less control: SAC-MLP trained across conditions, with CAPS smoothing"),
     ControllerSpec("pid", "PID", "#2ca02c", "pid", True, pid_config="configs/pid/paper.yaml", in_sweep=True, in_v_shape=True,
                    note="the paper's gains"),
     ControllerSpec("pid_tuned", "PID re-tuned (reference)", "#7f7f7f", "pid", False, pid_config="configs/pid/tuned.yaml",
@@ -68,6 +78,9 @@ _ENTRIES = (
     ControllerSpec("pid_observer", "PID + leader observer (reference)", "#e377c2", "observer", False,
                    pid_config="configs/pid/observer.yaml", in_sweep=True, in_v_shape=True,
                    note="reference: Kalman-estimated leader (slot) velocity as feedforward, delay-compensated"),
+    ControllerSpec("pid_observer_oracle", "PID + observer, oracle (reference)", "#f7b6d2", "observer", False,
+                   pid_config="configs/pid/observer.yaml", oracle=True,
+                   note="labelled reference: the observer built from the run's TRUE delay and noise (no deployed robot knows them)"),
     ControllerSpec("td3", "TD3", "#9467bd", "sb3", True, "configs/train/td3.yaml", in_training_curves=True),
     ControllerSpec("ddpg", "DDPG", "#8c564b", "sb3", True, "configs/train/ddpg.yaml", in_training_curves=True),
     ControllerSpec("sb3_sac", "SB3 SAC", "#17becf", "sb3", False, "configs/train/sb3_sac.yaml", in_training_curves=True,

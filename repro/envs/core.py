@@ -22,6 +22,7 @@ import numpy as np
 
 from repro.config import EnvConfig
 from repro.envs import task as T
+from repro.sim import condition as C
 from repro.sim.kinematics import relative_pose
 from repro.sim.leader import LeaderPath
 from repro.sim.sensing import RelativePoseSensor
@@ -60,6 +61,8 @@ class FormationCore:
         self.steps = np.zeros(len(self.trees), dtype=np.int64)  # control steps since each tree's reset
         self.commands = np.zeros((len(self.follower_names), 3))
         self.rngs = [np.random.default_rng(0) for _ in self.trees]  # sensor noise, one stream per tree
+        # the condition each tree runs in: the config's until a reset names another (randomised training)
+        self.conditions = [C.fixed_condition(cfg, None, 0.0, cfg.task.desired_distance) for _ in self.trees]
         self._obs = np.zeros((len(self.follower_names), 3), np.float32)
         self._measured = np.zeros((len(self.follower_names), 3))
 
@@ -89,11 +92,13 @@ class FormationCore:
 
     # ----------------------------------------------------------------- reset / step
     def reset(self, poses: np.ndarray, desired: np.ndarray, motions: list[LeaderPath],
-              rng: np.random.Generator | list[np.random.Generator], trees: list[int] | None = None) -> np.ndarray:
+              rng: np.random.Generator | list[np.random.Generator], trees: list[int] | None = None,
+              conditions: list[dict] | None = None) -> np.ndarray:
         """Reset whole trees (default: all, in order): robot poses (N_t, 3) of those trees' robots in
         core order, desired relative poses (F_t, 3) of their followers, one leader path and one
-        random stream (sensor noise) per tree. Returns the (F, 3) observations of every follower
-        (the reset trees' are fresh)."""
+        random stream (sensor noise) per tree, and optionally one condition per tree
+        (``repro.sim.condition``: its followers' sensors and plant are set to it). Returns the (F, 3)
+        observations of every follower (the reset trees' are fresh)."""
         trees = list(range(len(self.trees))) if trees is None else list(trees)
         if sorted(trees) != trees:
             raise ValueError("trees must be given in increasing order")
@@ -105,6 +110,9 @@ class FormationCore:
         for k, m in zip(trees, motions):
             self.motions[k] = m
             self.steps[k] = 0
+        if conditions is not None:
+            for k, cond in zip(trees, conditions):
+                self._apply_condition(k, cond)
         edges = self._edges_of(trees)
         self.desired[edges] = np.asarray(desired, float).reshape(-1, 3)
         self.commands[edges] = 0.0
@@ -116,6 +124,14 @@ class FormationCore:
             self._measured[e] = self.sensors[e].reset(rel[e], self._rng_of(e))
             self._obs[e] = T.normalized_state(self._measured[e], self.desired[e], self.cfg.task)
         return self._obs.copy()
+
+    def _apply_condition(self, k: int, cond: dict) -> None:
+        sensing = C.sensing_config(self.cfg, cond)
+        for e in self._edges_of([k]):
+            if self.sensors[e].cfg != sensing:
+                self.sensors[e] = RelativePoseSensor(sensing, self.dt)
+            self.world.set_plant(int(self.followers[e]), cond["mass_scale"], cond["accel_limit_scale"])
+        self.conditions[k] = dict(cond)
 
     def _rng_of(self, edge: int) -> np.random.Generator:
         return self.rngs[self.tree_of[self.followers[edge]]]
@@ -146,10 +162,15 @@ class FormationCore:
         self._obs = obs
         return obs.copy(), reward, oob, self.info(poses, rel)
 
-    PRIVILEGED_DIM = 9
+    PRIVILEGED_DIM = 9  # without randomisation
+
+    @property
+    def privileged_dim(self) -> int:
+        """Columns of :meth:`privileged_state`: 9, plus the condition's features under ``randomize:``."""
+        return self.PRIVILEGED_DIM + (C.FEATURE_DIM if self.cfg.randomize is not None else 0)
 
     def privileged_state(self) -> np.ndarray:
-        """(F, 9) simulator state a training-only critic may read (never the deployed controller).
+        """(F, privileged_dim) simulator state a training-only critic may read (never the deployed controller).
 
         Per follower: the *true* (noise-free, undelayed) Eq. (9) observation, the leader's achieved
         twist rotated into the follower frame, and the follower's own achieved body twist; twists
@@ -159,7 +180,7 @@ class FormationCore:
         rel = self.relative(poses)
         lo, hi = T.action_limits(self.cfg.robot)
         half = (hi - lo) / 2.0
-        out = np.empty((len(self.follower_names), self.PRIVILEGED_DIM), np.float32)
+        out = np.empty((len(self.follower_names), self.privileged_dim), np.float32)
         for e, (li, fi) in enumerate(zip(self.leaders, self.followers)):
             th = rel[e][2]  # leader heading in the follower frame
             c, s = np.cos(th), np.sin(th)
@@ -167,7 +188,9 @@ class FormationCore:
             leader_in_f = np.array([c * vl[0] - s * vl[1], s * vl[0] + c * vl[1], vl[2]])
             out[e, :3] = T.normalized_state(rel[e], self.desired[e], self.cfg.task)
             out[e, 3:6] = leader_in_f / half
-            out[e, 6:] = twists[fi] / half
+            out[e, 6:9] = twists[fi] / half
+            if self.cfg.randomize is not None:
+                out[e, 9:] = C.features(self.conditions[self.tree_of[fi]])
         return out
 
     def info(self, poses: np.ndarray | None = None, rel: np.ndarray | None = None) -> dict:
@@ -186,4 +209,5 @@ class FormationCore:
             "angle_error": np.array([T.angle_error(r, d) for r, d in zip(rel, self.desired)]),
             "follower_command": self.commands.copy(),
             "leader_mode": [m.mode_at(self.tree_time(k)) if m is not None else "" for k, m in enumerate(self.motions)],
+            "condition": [dict(c) for c in self.conditions],
         }

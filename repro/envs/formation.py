@@ -129,21 +129,27 @@ class VecLeaderFollowerEnv:
 
     def reset_pairs(self, pairs: list[int], seeds: list[int]) -> np.ndarray:
         """Start new episodes for ``pairs`` (drawn exactly as LeaderFollowerEnv.reset(seed=...) draws them)."""
-        poses, desired, motions = [], [], []
+        poses, desired, motions, conditions = [], [], [], []
         for k, s in zip(pairs, seeds):
             rng = self.rngs[k] = np.random.default_rng(s)
             ep = draw_pair_episode(rng, self.cfg, self.max_speed)
             poses += [ep["leader"], follower_start(ep["leader"], ep["desired"], ep["offset"])]
             desired.append(ep["desired"])
             motions.append(ep["motion"])
+            conditions.append(ep["condition"])
             self.steps[k] = 0
         order = np.argsort(pairs)
         poses = np.array(poses).reshape(-1, 2, 3)[order].reshape(-1, 3)
         return self.core.reset(poses, np.array(desired)[order], [motions[i] for i in order],
-                               [self.rngs[pairs[i]] for i in order], trees=sorted(pairs))
+                               [self.rngs[pairs[i]] for i in order], trees=sorted(pairs),
+                               conditions=[conditions[i] for i in order])
+
+    @property
+    def privileged_dim(self) -> int:
+        return self.core.privileged_dim
 
     def privileged_state(self) -> np.ndarray:
-        """(K, 9) training-only simulator state of every pair (see ``FormationCore.privileged_state``)."""
+        """(K, privileged_dim) training-only simulator state of every pair (see ``FormationCore.privileged_state``)."""
         return self.core.privileged_state()
 
     def step(self, actions: np.ndarray):

@@ -21,6 +21,7 @@ import numpy as np
 from repro.config import EnvConfig
 from repro.envs import task as T
 from repro.envs.core import FormationCore
+from repro.sim.condition import draw_condition, fixed_condition
 from repro.sim.kinematics import slot_pose, wrap_scalar
 from repro.sim.leader import CallableMotion, LeaderPath, draw_leader_motion
 
@@ -38,18 +39,29 @@ def as_leader_path(motion) -> LeaderPath:
 
 def draw_pair_episode(rng: np.random.Generator, cfg: EnvConfig, max_speed: float | None = None,
                       leader_mode: str | None = None, bearing_deg: float | None = None) -> dict:
-    """One random episode of a pair (paper 3.1): leader motion, desired slot, leader start, follower offset.
+    """One random episode of a pair (paper 3.1): leader motion, desired slot, leader start, follower
+    offset, and the episode's condition (``repro.sim.condition``).
 
     The draws happen in this fixed order whatever the caller overrides later, so a seed always
-    means the same episode."""
+    means the same episode. With ``randomize:`` in the config the condition is drawn first (an
+    explicit ``max_speed`` or ``bearing_deg`` still wins); without it the draws are the paper's."""
     tk = cfg.task
-    motion = draw_leader_motion(rng, cfg.leader, tk.episode_s, max_speed, leader_mode)
-    bearing = bearing_deg if bearing_deg is not None else rng.uniform(tk.desired_bearing_deg.low, tk.desired_bearing_deg.high)
-    desired = T.desired_relative_pose(tk.desired_distance, bearing, tk.desired_heading_deg)
+    drawn = draw_condition(rng, cfg)
+    speed = max_speed if max_speed is not None else drawn.get("leader_max_speed")
+    motion = draw_leader_motion(rng, cfg.leader, tk.episode_s, speed, leader_mode)
+    if bearing_deg is not None:
+        bearing = bearing_deg
+    elif "bearing_deg" in drawn:
+        bearing = drawn["bearing_deg"]
+    else:
+        bearing = rng.uniform(tk.desired_bearing_deg.low, tk.desired_bearing_deg.high)
+    distance = drawn.get("distance_m", tk.desired_distance)
+    desired = T.desired_relative_pose(distance, bearing, tk.desired_heading_deg)
     leader = np.array([0.0, 0.0, rng.uniform(-np.pi, np.pi)])
     offset = np.array([*rng.uniform(-tk.init_offset_xy, tk.init_offset_xy, 2),
                        rng.uniform(-tk.init_offset_theta, tk.init_offset_theta)])
-    return {"motion": motion, "desired": desired, "leader": leader, "offset": offset}
+    condition = {**fixed_condition(cfg, speed, float(bearing), float(distance)), **drawn}
+    return {"motion": motion, "desired": desired, "leader": leader, "offset": offset, "condition": condition}
 
 
 def follower_start(leader: np.ndarray, desired: np.ndarray, offset: np.ndarray) -> np.ndarray:
@@ -105,12 +117,17 @@ class LeaderFollowerEnv(gym.Env):
             leader = np.asarray(motion.start_pose, float).copy()
         offset = np.asarray(opts.get("follower_offset", ep["offset"]), float)
         follower = follower_start(leader, desired, offset)
-        obs = self.core.reset(np.stack([leader, follower]), desired[None], [motion], self.np_random)
+        obs = self.core.reset(np.stack([leader, follower]), desired[None], [motion], self.np_random,
+                              conditions=[ep["condition"]])
         self.steps = 0
         return obs[0], self._info(self.core.info(rel=self.core.reset_relative))
 
+    @property
+    def privileged_dim(self) -> int:
+        return self.core.privileged_dim
+
     def privileged_state(self) -> np.ndarray:
-        """(9,) training-only simulator state of the pair (see ``FormationCore.privileged_state``)."""
+        """(privileged_dim,) training-only simulator state of the pair (see ``FormationCore.privileged_state``)."""
         return self.core.privileged_state()[0]
 
     def step(self, action):
@@ -130,4 +147,5 @@ class LeaderFollowerEnv(gym.Env):
             info[k] = float(core_info[k][0])
         info["time"] = float(core_info["time"][0])
         info["leader_mode"] = core_info["leader_mode"][0]
+        info["condition"] = core_info["condition"][0]
         return info

@@ -27,10 +27,15 @@ class SACAgent:
                  gamma: float = 0.99, tau: float = 0.005, reward_scale: float = 1.0, grad_clip: float = 1.0,
                  prev_action: bool = False, critic_prev_action: bool = False, obs_scale: float = 1.0,
                  target_entropy: float | None = None, privileged_dim: int = 0, critic_memory: bool = True,
-                 seed: int = 0):
+                 caps_temporal: float = 0.0, caps_spatial: float = 0.0, caps_sigma: float = 0.01, seed: int = 0):
         """``privileged_dim``: the replayed observations carry that many extra columns of simulator
         state after the ``obs_dim`` the actor reads; only the critic (training) reads them: an
-        asymmetric actor-critic. ``critic_memory=False`` gives a recurrent actor a feed-forward critic."""
+        asymmetric actor-critic. ``critic_memory=False`` gives a recurrent actor a feed-forward critic.
+
+        ``caps_temporal`` / ``caps_spatial``: weights of CAPS' smoothness terms on the actor
+        (Mysore et al., ICRA 2021), a training-time loss that leaves the reward alone: the mean
+        |a_mean(t+1) - a_mean(t)|_1 of consecutive deterministic actions, and the mean
+        |a_mean(s) - a_mean(s + N(0, caps_sigma))|_1 under observation noise; 0 = off."""
         torch.manual_seed(seed)
         self.obs_dim, self.act_dim = obs_dim, act_dim
         self.privileged_dim, self.critic_memory = int(privileged_dim), bool(critic_memory)
@@ -49,6 +54,7 @@ class SACAgent:
         self.critic_opt = torch.optim.Adam(self.critic.parameters(), lr=lr, fused=True)
         self.alpha_opt = torch.optim.Adam([self.log_alpha], lr=lr, fused=True)
         self.gamma, self.tau, self.reward_scale, self.grad_clip = gamma, tau, reward_scale, grad_clip
+        self.caps_temporal, self.caps_spatial, self.caps_sigma = float(caps_temporal), float(caps_spatial), float(caps_sigma)
         self.updates = 0
         self.reset_state()
 
@@ -125,6 +131,9 @@ class SACAgent:
 
         q1_pi, q2_pi = self.critic.q(feat_now.detach(), a_pi)
         actor_loss = ((alpha * logp_pi - torch.min(q1_pi, q2_pi)) * w).sum() / n_valid
+        smooth = self._caps(x, mask, n_valid) if (self.caps_temporal or self.caps_spatial) else {}
+        if smooth:
+            actor_loss = actor_loss + self.caps_temporal * smooth["caps_temporal"] + self.caps_spatial * smooth["caps_spatial"]
         self.actor_opt.zero_grad()
         actor_loss.backward()
         actor_lstm_norm = self._lstm_grad_norm(self.actor)
@@ -144,7 +153,20 @@ class SACAgent:
             "critic_loss": float(critic_loss.detach()), "actor_loss": float(actor_loss.detach()), "alpha": float(alpha),
             "q_mean": float((q1.detach() * w).sum() / n_valid), "entropy": float(-(logp.detach() * mask).sum() / n_valid),
             "actor_lstm_grad_norm": actor_lstm_norm, "critic_lstm_grad_norm": critic_lstm_norm,
+            **{k: float(v.detach()) for k, v in smooth.items()},
         }
+
+    def _caps(self, x: torch.Tensor, mask: torch.Tensor, n_valid: torch.Tensor) -> dict[str, torch.Tensor]:
+        """CAPS' temporal and spatial terms on the actor pass just made (its mean actions) over loss steps."""
+        mean_a = self.actor.head.mean_action  # (B, W+1, act) of the pass over the whole window
+        temporal = ((mean_a[:, 1:] - mean_a[:, :-1]).abs().sum(-1) * mask).sum() / n_valid
+        spatial = torch.zeros(())
+        if self.caps_spatial:
+            noisy = x.clone()
+            noisy[..., : self.obs_dim] += self.caps_sigma * torch.randn_like(noisy[..., : self.obs_dim])
+            self.actor(noisy, with_logp=False)
+            spatial = ((self.actor.head.mean_action[:, :-1] - mean_a[:, :-1]).abs().sum(-1) * mask).sum() / n_valid
+        return {"caps_temporal": temporal, "caps_spatial": spatial}
 
     @staticmethod
     def _lstm_grad_norm(net: nn.Module) -> float:

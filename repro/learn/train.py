@@ -65,7 +65,7 @@ def make_agent(cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int, privileg
                     tau=cfg.tau, reward_scale=cfg.reward_scale, grad_clip=cfg.grad_clip, prev_action=cfg.prev_action,
                     critic_prev_action=cfg.critic_prev_action, obs_scale=cfg.obs_scale, target_entropy=cfg.target_entropy,
                     privileged_dim=privileged_dim if cfg.privileged_critic else 0, critic_memory=cfg.critic_memory,
-                    seed=seed)
+                    caps_temporal=cfg.caps_temporal, caps_spatial=cfg.caps_spatial, caps_sigma=cfg.caps_sigma, seed=seed)
 
 
 # ----------------------------------------------------------------------------- state
@@ -163,6 +163,7 @@ class CollectedEpisode:
     rew: np.ndarray
     terminated: bool
     seconds: float
+    condition: dict | None = None  # the episode's drawn condition (randomised training), logged with it
 
 
 def _stored_obs(env, agent: SACAgent) -> Callable[[np.ndarray], np.ndarray]:
@@ -183,7 +184,7 @@ def collect_episode(env, state: TrainState, sched: UpdateSchedule, reset_seed: i
     the Pendulum check scales it to the torque range).
     """
     t0 = time.perf_counter()
-    obs, _ = env.reset(seed=reset_seed)
+    obs, info = env.reset(seed=reset_seed)
     state.agent.reset_state()
     stored = _stored_obs(env, state.agent)
     ep_obs, ep_act, ep_rew = [stored(obs)], [], []
@@ -198,7 +199,13 @@ def collect_episode(env, state: TrainState, sched: UpdateSchedule, reset_seed: i
         if terminated or truncated:
             break
     return CollectedEpisode(np.array(ep_obs), np.array(ep_act), np.array(ep_rew, dtype=np.float64), bool(terminated),
-                            time.perf_counter() - t0)
+                            time.perf_counter() - t0, _randomized(env, info.get("condition")))
+
+
+def _randomized(env, condition: dict | None) -> dict | None:
+    """The episode's condition, when the env draws one (``randomize:``); None otherwise (nothing to log)."""
+    cfg = getattr(env, "cfg", None)
+    return dict(condition) if condition is not None and getattr(cfg, "randomize", None) is not None else None
 
 
 def collect_round(vec, state: TrainState, sched: UpdateSchedule, reset_seeds: list[int]) -> list[CollectedEpisode]:
@@ -235,8 +242,9 @@ def collect_round(vec, state: TrainState, sched: UpdateSchedule, reset_seeds: li
                 active[j] = False
                 terminal[j] = bool(term[j])
     dt = time.perf_counter() - t0
+    conds = vec.core.conditions
     return [CollectedEpisode(np.array(ep_obs[j]), np.array(ep_act[j]), np.array(ep_rew[j], dtype=np.float64), bool(terminal[j]),
-                             dt / k) for j in range(k)]
+                             dt / k, _randomized(vec, conds[j])) for j in range(k)]
 
 
 # ----------------------------------------------------------------------------- evaluation
@@ -346,7 +354,6 @@ def policy_metadata(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, agent: SACA
 # ----------------------------------------------------------------------------- the loop
 def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume: bool = False,
           progress: bool = True, command: str = "", force: bool = False) -> TrainResult:
-    from repro.envs.core import FormationCore
     from repro.envs.leader_follower import LeaderFollowerEnv
     from repro.learn.policy import PolicyController
     torch.set_num_threads(cfg.torch_threads)
@@ -362,7 +369,7 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
         eval_env = LeaderFollowerEnv(eval_env_config(env_cfg), max_speed=cfg.eval_max_speed)
         obs_dim, act_dim = env.observation_space.shape[0], env.action_space.shape[0]
         eval_seeds = [EVAL_SEEDS_BASE + i for i in range(cfg.eval_episodes)]
-        state = TrainState.fresh(cfg, seed, obs_dim, act_dim, privileged_dim=FormationCore.PRIVILEGED_DIM)
+        state = TrainState.fresh(cfg, seed, obs_dim, act_dim, privileged_dim=env.privileged_dim)
         sched = UpdateSchedule.of(cfg, state.agent.recurrent)
         meta = policy_metadata(cfg, env_cfg, seed, state.agent, command)
         log_path = out_dir / "log.jsonl"
@@ -402,6 +409,8 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
                     row = {"episode": state.episode, "env_steps": state.env_steps, "return": float(np.sum(ep.rew)),
                            "length": len(ep.rew), "terminated": ep.terminated, "updates": state.agent.updates,
                            "steps_per_s": len(ep.rew) / ep.seconds, "wall_time_s": state.wall_time_s, **state.last_update}
+                    if ep.condition is not None:
+                        row["condition"] = ep.condition
                     last = n == len(batch) - 1  # evaluate and checkpoint only between rounds
                     evaluated = last and (state.env_steps >= next_eval or state.env_steps >= cfg.total_steps)
                     if evaluated:

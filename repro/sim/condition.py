@@ -1,0 +1,65 @@
+"""The condition an episode runs in, and its per-episode draw (``randomize:`` in an env config).
+
+A condition is what the world is like in one episode, as opposed to what a controller was built
+to assume: the follower's sensing (delay, packet loss, pose noise), its plant (mass and drive
+acceleration limit, :meth:`repro.sim.world.World.set_plant`), the leader's top speed and the
+follower's slot. It is a plain dict with the keys of :data:`CONDITION_KEYS`, exposed in every
+step's ``info["condition"]`` and written to each evaluation's ``summary.json``.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from repro.config import EnvConfig, SensingConfig
+
+CONDITION_KEYS = ("delay_s", "packet_loss", "position_noise_std", "angle_noise_std", "mass_scale", "accel_limit_scale",
+                  "leader_max_speed", "bearing_deg", "distance_m")
+# what a privileged critic reads of a condition, each divided by the edge of the training range
+# (delay 0.5 s, loss 0.5, noise 0.05 m, mass and drive limit +-30 %, speed 1.5 m/s), so all lie near [0, 1]
+FEATURE_SCALE = {"delay_s": 0.5, "packet_loss": 0.5, "position_noise_std": 0.05, "mass_scale": 0.3,
+                 "accel_limit_scale": 0.3, "leader_max_speed": 1.5}
+FEATURE_DIM = len(FEATURE_SCALE)
+
+
+def sensing_of(cfg: EnvConfig) -> dict:
+    """The sensing and plant values of a config (what a controller built from it assumes)."""
+    s, r = cfg.sensing, cfg.robot
+    return {"delay_s": s.delay_s, "packet_loss": s.packet_loss, "position_noise_std": s.position_noise_std,
+            "angle_noise_std": s.angle_noise_std, "mass_scale": r.mass_scale, "accel_limit_scale": r.accel_limit_scale}
+
+
+def fixed_condition(cfg: EnvConfig, max_speed: float | None, bearing_deg: float, distance_m: float) -> dict:
+    """The condition of an episode of a config without ``randomize:``."""
+    return {**sensing_of(cfg), "leader_max_speed": float(max_speed if max_speed is not None else cfg.leader.speed_max),
+            "bearing_deg": float(bearing_deg), "distance_m": float(distance_m)}
+
+
+def draw_condition(rng: np.random.Generator, cfg: EnvConfig) -> dict:
+    """One episode's randomised values (only the keys ``cfg.randomize`` names), in a fixed order."""
+    rz, out = cfg.randomize, {}
+    if rz is None:
+        return out
+    dt = cfg.world.control_dt
+    if rz.delay_s is not None:  # the sensor delays by whole control periods: draw the period count
+        k = int(rng.integers(int(round(rz.delay_s.low / dt)), int(round(rz.delay_s.high / dt)) + 1))
+        out["delay_s"] = round(k * dt, 9)
+    if rz.packet_loss is not None:
+        out["packet_loss"] = float(rng.uniform(rz.packet_loss.low, rz.packet_loss.high))
+    if rz.noise_m is not None:
+        out["position_noise_std"] = out["angle_noise_std"] = float(rng.uniform(rz.noise_m.low, rz.noise_m.high))
+    for key in ("leader_max_speed", "bearing_deg", "distance_m", "mass_scale", "accel_limit_scale"):
+        iv = getattr(rz, key)
+        if iv is not None:
+            out[key] = float(rng.uniform(iv.low, iv.high))
+    return out
+
+
+def sensing_config(cfg: EnvConfig, cond: dict) -> SensingConfig:
+    """The sensor settings of a condition."""
+    return cfg.sensing.model_copy(update={k: float(cond[k]) for k in ("delay_s", "packet_loss", "position_noise_std",
+                                                                       "angle_noise_std")})
+
+
+def features(cond: dict) -> np.ndarray:
+    """(FEATURE_DIM,) what a privileged critic reads of a condition (scaled, see FEATURE_SCALE)."""
+    return np.array([(cond[k] - (1.0 if k.endswith("_scale") else 0.0)) / s for k, s in FEATURE_SCALE.items()], np.float32)
