@@ -279,6 +279,8 @@ def sweep_robustness(controllers: Optional[str] = typer.Option(None, help="Comma
                      episodes: int = typer.Option(10, min=1, help="Episodes per point (seeds seed, seed+1, ...)."),
                      seed: int = typer.Option(0, min=0, help="First seed."),
                      quick: bool = typer.Option(False, help="Only the end points of each axis (a smoke run)."),
+                     weight_seeds: str = typer.Option("0", help="Comma-separated weight seeds of each trained controller "
+                                                      "(checkpoints/NAME/seedN); the tables show the median over them."),
                      record: bool = typer.Option(True, help="One comparison recording per extreme point."),
                      env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config (the paper's setting)."),
                      out: Path = typer.Option(Path("results/robustness"), help="Output folder."),
@@ -290,16 +292,23 @@ def sweep_robustness(controllers: Optional[str] = typer.Option(None, help="Comma
     for c in names:
         check_controller(c)
     env_cfg = load_env_config(env_config)
-    jobs = R.build_jobs(env_cfg, names, episodes, seed, quick)
+    items = _csv(weight_seeds, "--weight-seeds")
+    if not all(x.isdigit() for x in items):
+        fail(f"--weight-seeds: seeds are whole numbers >= 0, comma-separated (got {weight_seeds!r})")
+    seeds = sorted({int(x) for x in items})
+    jobs = R.build_jobs(env_cfg, names, episodes, seed, quick, seeds)
     res = _run_sweep(jobs, out, _runner_opts(serial, workers, address), "robustness jobs")
     rows = R.collect(jobs, res)
+    med = R.median_rows(rows)
     from repro.experiments.sweep import prune
     prune(out, jobs)  # results of older weights or settings no longer shown
-    write_json({"controllers": names, "episodes": episodes, "seed": seed, "quick": quick, "rows": rows,
-                "degradation": R.degradation(rows, names)}, out / "robustness.json")
-    md = R.tables_md(rows, names)
+    write_json({"controllers": names, "episodes": episodes, "seed": seed, "quick": quick, "weight_seeds": seeds,
+                "controller_assumes": "the nominal config (" + str(env_config) + "); only pid_observer_oracle is built from "
+                                      "each point's true condition",
+                "rows": rows, "median_rows": med, "degradation": R.degradation(med, names)}, out / "robustness.json")
+    md = R.tables_md(med, names)
     atomic_write_text(out / "robustness.md", md)
-    R.figures(rows, names, out)
+    R.figures(med, names, out)
     if record:
         R.record_extremes(env_cfg, names, out, seed)
     console.print(md.split("**degradation**")[-1])
@@ -499,7 +508,26 @@ def eval_formation_cost(controller: str = typer.Option("pid_tuned", help=EVALUAB
     console.print(f"outputs in {out}")
 
 
-def _compare(controllers: str, max_speed, episodes, seed, record, out, env_config, leader_motion=None):
+DELAY = typer.Option(None, help="Run under this communication delay [s], 0-5 (the controller keeps the config's figures).")
+LOSS = typer.Option(None, help="Run under this packet loss, 0-0.99 (the controller keeps the config's figures).")
+NOISE = typer.Option(None, help="Run under this pose noise sigma [m] (angle alike [rad]), 0-1 (the controller keeps the "
+                     "config's figures).")
+MASS = typer.Option(None, help="Run with the follower's mass x this factor, 0.2-5 (the controller keeps the config's figures).")
+DRIVE = typer.Option(None, help="Run with the follower's drive acceleration limit x this factor, 0.2-5.")
+
+
+def _condition_cfgs(env_config: Path, leader_motion, delay, loss, noise, mass, drive):
+    """(the env's condition, what the controller assumes): the config file, with the flags applied to the env only."""
+    from repro.sim.condition import with_condition
+    for opt, v, lo, hi in (("--delay", delay, 0, 5), ("--loss", loss, 0, 0.99), ("--noise", noise, 0, 1),
+                           ("--mass-scale", mass, 0.2, 5), ("--accel-limit-scale", drive, 0.2, 5)):
+        if v is not None and not (lo <= v <= hi):  # NaN fails too
+            fail(f"{opt}: must lie in [{lo:g}, {hi:g}] (got {v})")
+    nominal = _path_env(load_env_config(env_config), leader_motion)
+    return with_condition(nominal, delay, loss, noise, mass, drive), nominal
+
+
+def _compare(controllers: str, max_speed, episodes, seed, record, out, env_config, leader_motion=None, cond=(None,) * 5):
     """Each controller on the same seeds; outputs per controller under out/<controller>/; one comparison recording."""
     from repro.experiments.random_motion import run_random_motion
     from repro.io import folder_lock
@@ -509,11 +537,12 @@ def _compare(controllers: str, max_speed, episodes, seed, record, out, env_confi
     if len(set(names)) < 2:
         fail(f"--controllers: name at least two different controllers (got {controllers!r})")
     check_speed(max_speed)
-    env_cfg = _path_env(load_env_config(env_config), leader_motion)
+    env_cfg, nominal = _condition_cfgs(env_config, leader_motion, *cond)
     firsts = {}
     with folder_lock(out, "evaluation"):
         for c in names:
-            traces, summary, timing = run_random_motion(c, max_speed, episodes, seed, env_cfg, None, leader_motion=leader_motion)
+            traces, summary, timing = run_random_motion(c, max_speed, episodes, seed, env_cfg, None, leader_motion=leader_motion,
+                                                        controller_cfg=nominal)
             _write_eval(Path(out) / c, summary, traces, timing)
             firsts[c] = traces[0]
             console.print(f"{c}: {summary['distance_error_mean_m']:.3f} m, {summary['angle_error_mean_deg']:.1f} deg, "
@@ -532,17 +561,18 @@ def _path_env(env_cfg, leader_motion):
 
 
 def _random_motion(controller, max_speed, episodes, seed, record, record_dir, out, env_config, checkpoint, spawn,
-                   leader_motion=None, title="random motion"):
+                   leader_motion=None, title="random motion", cond=(None,) * 5):
     check_controller(controller)
     check_speed(max_speed)
     from repro.experiments.random_motion import run_random_motion
     from repro.io import folder_lock
-    env_cfg = _path_env(load_env_config(env_config), leader_motion)
+    env_cfg, nominal = _condition_cfgs(env_config, leader_motion, *cond)
     with folder_lock(out, "evaluation"):
         with _eval_progress(episodes, f"{controller} episodes") as bar:
             task = bar.add_task("episodes", total=episodes)
             traces, summary, timing = run_random_motion(controller, max_speed, episodes, seed, env_cfg, checkpoint,
-                                                        progress=lambda: bar.advance(task), leader_motion=leader_motion)
+                                                        progress=lambda: bar.advance(task), leader_motion=leader_motion,
+                                                        controller_cfg=nominal)
         _write_eval(out, summary, traces, timing)
         extra = {"max_speed": max_speed}
         if record:
@@ -569,11 +599,14 @@ def eval_random_motion(controller: str = typer.Option("rsac", help=EVALUABLE),
                        checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
                        controllers: Optional[str] = typer.Option(None, help="Compare: comma-separated controllers on the same "
                                                                  "seeds; --record writes one side-by-side recording."),
-                       spawn: bool = typer.Option(False, help="Also open the Rerun viewer (needs a display).")):
-    """Fig. 8/9: two robots, the leader in random motion at a given max speed."""
+                       spawn: bool = typer.Option(False, help="Also open the Rerun viewer (needs a display)."),
+                       delay: Optional[float] = DELAY, loss: Optional[float] = LOSS, noise: Optional[float] = NOISE,
+                       mass_scale: Optional[float] = MASS, accel_limit_scale: Optional[float] = DRIVE):
+    """Fig. 8/9: two robots, the leader in random motion at a given max speed (optionally under a condition)."""
+    cond = (delay, loss, noise, mass_scale, accel_limit_scale)
     if controllers:
-        return _compare(controllers, max_speed, episodes, seed, record, out, env_config)
-    _random_motion(controller, max_speed, episodes, seed, record, record_dir, out, env_config, checkpoint, spawn)
+        return _compare(controllers, max_speed, episodes, seed, record, out, env_config, cond=cond)
+    _random_motion(controller, max_speed, episodes, seed, record, record_dir, out, env_config, checkpoint, spawn, cond=cond)
 
 
 @eval_app.command("path")
@@ -588,15 +621,18 @@ def eval_path(leader: Path = typer.Option(..., help="Leader path: CSV with heade
               checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
               controllers: Optional[str] = typer.Option(None, help="Compare: comma-separated controllers; --record writes "
                                                         "one side-by-side recording."),
-              spawn: bool = typer.Option(False, help="Also open the Rerun viewer (needs a display).")):
+              spawn: bool = typer.Option(False, help="Also open the Rerun viewer (needs a display)."),
+              delay: Optional[float] = DELAY, loss: Optional[float] = LOSS, noise: Optional[float] = NOISE,
+              mass_scale: Optional[float] = MASS, accel_limit_scale: Optional[float] = DRIVE):
     """Two robots, the leader following YOUR path (a path tracker drives it along the waypoints)."""
     from repro.sim.leader import load_waypoints_csv
     motion = load_waypoints_csv(leader)
     speed = min(max(motion.speed_limit, SPEED_RANGE[0]), SPEED_RANGE[1])
+    cond = (delay, loss, noise, mass_scale, accel_limit_scale)
     if controllers:
-        return _compare(controllers, speed, episodes, seed, record, out, env_config, leader_motion=motion)
+        return _compare(controllers, speed, episodes, seed, record, out, env_config, leader_motion=motion, cond=cond)
     _random_motion(controller, speed, episodes, seed, record, None, out, env_config, checkpoint, spawn,
-                   leader_motion=motion, title=f"path {leader.name}")
+                   leader_motion=motion, title=f"path {leader.name}", cond=cond)
 
 
 @eval_app.command("ablations")

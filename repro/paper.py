@@ -109,7 +109,8 @@ def comparison_recordings(out: Path, speeds, seed: int, env_path: Path, controll
 
 def sweep_panels(runs, quantity: str) -> dict[str, dict[float, dict]]:
     key = "distance" if quantity == "distance" else "angle"
-    return {c: {v: {"times": r["times"], "curve": r[key][0], "mean": float(r[key].mean()), "std": float(r[key].std())}
+    return {c: {v: {"times": r["times"], "curve": r[key][0], "mean": float(r[key].mean()), "std": float(r[key].std()),
+                    "command_rate": r["summary"].get("command_rate_mean")}
                 for v, r in by.items()} for c, by in runs.items()}
 
 

@@ -292,7 +292,7 @@ def test_kill_at_random_moments_then_resume_equals_an_uninterrupted_run(tmp_path
     assert r.returncode == 0 or "the run is complete" in r.stderr, r.stderr[-800:]  # a last kill may land after the end
 
     def rows(d):  # wall-clock fields differ by nature
-        drop = {"wall_time_s", "steps_per_s"}
+        drop = {"wall_time_s", "steps_per_s", "torch_threads"}
         return [{k: v for k, v in json.loads(x).items() if k not in drop} for x in (d / "log.jsonl").read_text().splitlines()]
     assert rows(killed) == rows(ref)
     for f in ("policy_final.pt", "policy_best.pt"):

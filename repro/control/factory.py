@@ -46,11 +46,16 @@ def trained_obs_bound(env_cfg: EnvConfig) -> float:
 
 
 def make_controller(name: str, env_cfg: EnvConfig, checkpoint: Path | None = None,
-                    actor_window: int | None = None) -> SafeController:
+                    actor_window: int | None = None, true_cfg: EnvConfig | None = None) -> SafeController:
     """A PID (gains from its config) or a trained policy (weights from ``checkpoint`` or the shipped seed 0).
 
+    ``env_cfg`` is what the controller is built to assume: the nominal figures a deployed robot
+    has. ``true_cfg`` is the condition the run really meets; only a registry entry marked
+    ``oracle`` (a labelled reference, e.g. ``pid_observer_oracle``) is built from it.
     Trained policies see observations clipped to the bounds they were trained in
     (:func:`trained_obs_bound`); the PID reads the error unclipped."""
+    if not is_onnx(name) and registry.get(name).oracle and true_cfg is not None:
+        env_cfg = true_cfg
     stop = T.normalize_action([0.0, 0.0, 0.0], env_cfg.robot)
     if is_onnx(name):  # an exported actor on onnxruntime: no torch on this path
         if checkpoint is not None:

@@ -16,7 +16,10 @@ from repro.config import EnvConfig, eval_env_config
 from repro.control.factory import checkpoint_sha1, make_controller
 from repro.envs.leader_follower import LeaderFollowerEnv
 from repro.rollout import rollout
-from repro.experiments.summary import summarize, timing
+from repro import registry
+from repro.control.onnx_policy import is_onnx
+from repro.experiments.summary import command_stats, summarize, timing
+from repro.sim.condition import fixed_condition, sensing_of
 from repro.rollout import Trace
 
 
@@ -26,12 +29,16 @@ def random_motion_env(env_cfg: EnvConfig, max_speed: float, leader_motion=None) 
 
 def run_random_motion(controller: str, max_speed: float, episodes: int, seed: int, env_cfg: EnvConfig,
                       checkpoint: Path | None = None, progress=None, leader_motion=None,
-                      actor_window: int | None = None) -> tuple[list[Trace], dict, dict]:
+                      actor_window: int | None = None, controller_cfg: EnvConfig | None = None) -> tuple[list[Trace], dict, dict]:
     """``episodes`` episodes on seeds ``seed, seed+1, ...``: traces, the deterministic summary, the timing.
 
-    ``progress``: optional callable, called after each episode."""
+    ``env_cfg`` is the condition the env runs; ``controller_cfg`` (default: the same) is what the
+    controller is built from -- the nominal figures, in a sweep -- so no controller is told the
+    true condition (an ``oracle`` registry entry excepted). The summary records both
+    (``condition``, ``controller_assumes``). ``progress``: optional callable, called after each episode."""
     env = random_motion_env(env_cfg, max_speed, leader_motion)
-    ctrl = make_controller(controller, env_cfg, checkpoint, actor_window)
+    ctrl = make_controller(controller, controller_cfg or env_cfg, checkpoint, actor_window, true_cfg=env_cfg)
+    built = env_cfg if (controller_cfg is None or (not is_onnx(controller) and registry.get(controller).oracle)) else controller_cfg
     seeds = [seed + i for i in range(episodes)]
     cpu0, t0 = time.process_time(), time.perf_counter()
     traces = []
@@ -49,7 +56,9 @@ def run_random_motion(controller: str, max_speed: float, episodes: int, seed: in
         "checkpoint_sha1": checkpoint_sha1(controller, checkpoint),
         "leader_modes": [t.meta["leader_mode"] for t in traces],
         "per_episode_distance_error_mean_m": [float(t.distance_error["follower"].mean()) for t in traces],
-        **phase_errors(traces)})
+        **phase_errors(traces), **command_stats(traces, env_cfg.world.control_hz),
+        "condition": fixed_condition(env_cfg, max_speed, 0.0, env_cfg.task.desired_distance),
+        "controller_assumes": sensing_of(built)})
     return traces, summary, timing(traces, 100.0 * cpu)
 
 

@@ -18,43 +18,50 @@ recording per extreme point (``recordings/``).
 """
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
 
 from repro import registry
 from repro.config import EnvConfig
+from repro.sim.condition import with_condition
 
 BASE_SPEED = 1.0
-DELAYS = (0.0, 0.1, 0.2, 0.3, 0.5)
-LOSSES = (0.0, 0.1, 0.3, 0.5)
+DELAYS = (0.0, 0.1, 0.2, 0.3, 0.5, 0.7)  # 0.7: beyond the adaptive training range (0-0.5 s)
+LOSSES = (0.0, 0.1, 0.3, 0.5, 0.7)  # 0.7: beyond the adaptive training range (0-0.5)
 NOISES = (0.0, 0.01, 0.03, 0.05)
 SPEEDS = (0.4, 0.6, 0.8, 1.0, 1.2, 1.5)
-AXES = {"delay_s": DELAYS, "packet_loss": LOSSES, "noise_m": NOISES, "max_speed": SPEEDS}
+MASSES = (0.7, 1.0, 1.3)  # follower mass factor
+DRIVE_LIMITS = (0.7, 1.0, 1.3)  # follower drive acceleration-limit factor
+GRID_DELAYS, GRID_LOSSES = DELAYS[:5], LOSSES[:4]  # the joint grid stays inside the training range
+AXES = {"delay_s": DELAYS, "packet_loss": LOSSES, "noise_m": NOISES, "max_speed": SPEEDS, "mass_scale": MASSES,
+        "accel_limit_scale": DRIVE_LIMITS}
 AXIS_LABEL = {"delay_s": "communication delay [s]", "packet_loss": "packet loss [fraction]",
-              "noise_m": "pose noise sigma [m] (angle alike, rad)", "max_speed": "leader max speed [m/s]"}
+              "noise_m": "pose noise sigma [m] (angle alike, rad)", "max_speed": "leader max speed [m/s]",
+              "mass_scale": "follower mass [x nominal]", "accel_limit_scale": "drive acceleration limit [x nominal]"}
+# the adaptive forms' training ranges (configs/env_randomized.yaml): points outside show where adaptation ends
+TRAINING_RANGE = {"delay_s": (0.0, 0.5), "packet_loss": (0.0, 0.5), "noise_m": (0.0, 0.05), "max_speed": (0.2, 1.5),
+                  "mass_scale": (0.7, 1.3), "accel_limit_scale": (0.7, 1.3)}
+CLASSICAL = ("pid", "pid_tuned", "pid_observer")  # the fair classical references (nominal config)
 
 
 def controllers() -> list[str]:
-    """Every shipped controller in the sweep set plus the references (hand-tuned PID, observer)."""
+    """Every shipped controller in the sweep set plus the references (hand-tuned PID, observer, oracle observer)."""
     names = list(registry.sweep_controllers())
-    for extra in ("pid_tuned", "pid_observer"):
+    for extra in ("pid_tuned", "pid_observer", "pid_observer_oracle"):
         if extra not in names:
             names.append(extra)
     return names
 
 
+def in_training_range(axis: str, value) -> bool:
+    lo, hi = TRAINING_RANGE.get(axis, (-np.inf, np.inf))
+    return lo - 1e-9 <= float(value) <= hi + 1e-9 if axis in TRAINING_RANGE else False
+
+
 def condition(env_cfg: EnvConfig, delay_s=None, packet_loss=None, noise_m=None) -> EnvConfig:
-    s = env_cfg.sensing
-    upd = {}
-    if delay_s is not None:
-        upd["delay_s"] = float(delay_s)
-    if packet_loss is not None:
-        upd["packet_loss"] = float(packet_loss)
-    if noise_m is not None:
-        upd["position_noise_std"] = float(noise_m)
-        upd["angle_noise_std"] = float(noise_m)
-    return env_cfg.model_copy(update={"sensing": s.model_copy(update=upd)})
+    return with_condition(env_cfg, delay_s=delay_s, packet_loss=packet_loss, noise_m=noise_m)
 
 
 def points(quick: bool = False) -> list[dict]:
@@ -63,7 +70,7 @@ def points(quick: bool = False) -> list[dict]:
     if quick:
         axes["max_speed"] = (SPEEDS[0], BASE_SPEED, SPEEDS[-1])  # the paper's point is the degradation baseline
     pts = [{"axis": a, "value": float(x)} for a, vs in axes.items() for x in vs]
-    grid_d, grid_l = (DELAYS[:1] + DELAYS[-1:], LOSSES[:1] + LOSSES[-1:]) if quick else (DELAYS, LOSSES)
+    grid_d, grid_l = (GRID_DELAYS[:1] + GRID_DELAYS[-1:], GRID_LOSSES[:1] + GRID_LOSSES[-1:]) if quick else (GRID_DELAYS, GRID_LOSSES)
     pts += [{"axis": "delay_x_loss", "value": [float(d), float(p)]} for d in grid_d for p in grid_l]
     return pts
 
@@ -78,18 +85,50 @@ def point_setting(env_cfg: EnvConfig, pt: dict) -> tuple[EnvConfig, float]:
         return condition(env_cfg, noise_m=v), BASE_SPEED
     if a == "max_speed":
         return env_cfg, float(v)
+    if a == "mass_scale":
+        return with_condition(env_cfg, mass_scale=v), BASE_SPEED
+    if a == "accel_limit_scale":
+        return with_condition(env_cfg, accel_limit_scale=v), BASE_SPEED
     if a == "delay_x_loss":
         return condition(env_cfg, delay_s=v[0], packet_loss=v[1]), BASE_SPEED
     raise ValueError(a)
 
 
-def build_jobs(env_cfg: EnvConfig, ctrls: list[str], episodes: int, seed: int, quick: bool = False) -> list[dict]:
+def weight_checkpoints(ctrls: list[str], weight_seeds: list[int]) -> dict[str, list[tuple[int | None, str | None]]]:
+    """Per controller, the (weights seed, checkpoint folder) pairs to evaluate: every listed seed of a
+    trained controller (a missing one is an error naming it), one (None, None) for a classical one."""
+    from repro.control.onnx_policy import is_onnx
+    from repro.io import ReproError
+    out = {}
+    for c in ctrls:
+        spec = None if is_onnx(c) else registry.get(c)
+        if spec is None or spec.kind != "policy":
+            out[c] = [(None, None)]
+            continue
+        pairs = []
+        for s in weight_seeds:
+            ck = spec.checkpoint(s)
+            if not (ck / "policy_best.pt").is_file():
+                raise ReproError(f"--weight-seeds: {c} has no seed {s} weights ({ck.relative_to(registry.CHECKPOINTS.parent)}"
+                                 f"/policy_best.pt); train it with `repro train {c} --seed {s} --out {ck}` or drop the seed")
+            pairs.append((s, str(ck.relative_to(registry.CHECKPOINTS.parent))))
+        out[c] = pairs
+    return out
+
+
+def build_jobs(env_cfg: EnvConfig, ctrls: list[str], episodes: int, seed: int, quick: bool = False,
+               weight_seeds: list[int] = (0,)) -> list[dict]:
+    """One job per point, controller and weights seed. Every controller is built from ``env_cfg``
+    (the nominal figures); only the env runs the point's condition."""
     from repro.experiments.sweep import eval_job
+    cks = weight_checkpoints(ctrls, list(weight_seeds))
     jobs = []
     for pt in points(quick):
         cfg, speed = point_setting(env_cfg, pt)
         for c in ctrls:
-            jobs.append(eval_job(c, cfg, speed, episodes, seed, tag={"axis": pt["axis"], "value": pt["value"]}))
+            for ws, ck in cks[c]:
+                jobs.append(eval_job(c, cfg, speed, episodes, seed, checkpoint=ck, controller_env=env_cfg,
+                                     tag={"axis": pt["axis"], "value": pt["value"], "weights_seed": ws}))
     return jobs
 
 
@@ -99,11 +138,35 @@ def collect(jobs: list[dict], summaries: list[dict]) -> list[dict]:
     rows = []
     for j, s in zip(jobs, summaries):
         per_ep = np.array(s.get("per_episode_distance_error_mean_m") or [s["distance_error_mean_m"]])
-        rows.append({"controller": j["controller"], "axis": j["tag"]["axis"], "value": j["tag"]["value"], "job": job_key(j),
+        rows.append({"controller": j["controller"], "weights_seed": j["tag"].get("weights_seed"), "axis": j["tag"]["axis"],
+                     "value": j["tag"]["value"], "job": job_key(j),
                      "distance_m": s["distance_error_mean_m"], "angle_deg": s["angle_error_mean_deg"],
                      "distance_episode_std_m": float(per_ep.std()), "lost": s["lost_leader_episodes"],
-                     "episodes": j["episodes"]})
+                     "episodes": j["episodes"], "command_rate_mean": s.get("command_rate_mean"),
+                     "command_smoothness_caps": s.get("command_smoothness_caps")})
     return rows
+
+
+MEDIAN_KEYS = ("distance_m", "angle_deg", "distance_episode_std_m", "lost", "command_rate_mean", "command_smoothness_caps")
+
+
+def median_rows(rows: list[dict]) -> list[dict]:
+    """One row per controller and point: the median over weight seeds of each number (a classical
+    controller has one row), with the seeds' range of the distance error beside it."""
+    groups: dict[tuple, list[dict]] = {}
+    for r in rows:
+        groups.setdefault((r["controller"], r["axis"], json.dumps(r["value"])), []).append(r)
+    out = []
+    for (c, a, _), rs in groups.items():
+        m = {"controller": c, "axis": a, "value": rs[0]["value"], "job": rs[0]["job"], "episodes": rs[0]["episodes"],
+             "weights_seeds": sorted(r["weights_seed"] for r in rs if r["weights_seed"] is not None)}
+        for k in MEDIAN_KEYS:
+            vals = [r[k] for r in rs if r.get(k) is not None]
+            m[k] = float(np.median(vals)) if vals else None
+        m["distance_seed_min_m"] = min(r["distance_m"] for r in rs)
+        m["distance_seed_max_m"] = max(r["distance_m"] for r in rs)
+        out.append(m)
+    return out
 
 
 def degradation(rows: list[dict], ctrls: list[str]) -> dict[str, dict]:
@@ -173,8 +236,8 @@ def figures(rows: list[dict], ctrls: list[str], out: Path) -> list[Path]:
     import matplotlib.pyplot as plt
 
     from repro.viz.figures import _save
-    fig, axes = plt.subplots(1, 4, figsize=(18, 4.2))
-    for ax, (a, _) in zip(axes, AXES.items()):
+    fig, axes = plt.subplots(2, 3, figsize=(17, 8.6))
+    for ax, (a, _) in zip(axes.flat, AXES.items()):
         for c in ctrls:
             rs = sorted((r for r in rows if r["axis"] == a and r["controller"] == c), key=lambda r: r["value"])
             x = np.array([r["value"] for r in rs])
@@ -184,9 +247,14 @@ def figures(rows: list[dict], ctrls: list[str], out: Path) -> list[Path]:
             ax.fill_between(x, np.maximum(y - s, 1e-3), y + s, color=registry.color(c), alpha=0.12)
         ax.set_yscale("log")
         ax.set(xlabel=AXIS_LABEL[a], ylabel="mean distance error [m]")
+        hi = TRAINING_RANGE[a][1]
+        if max(AXES[a]) > hi:  # beyond the adaptive forms' training range
+            ax.axvspan(hi, max(AXES[a]), color="0.85", alpha=0.5, lw=0)
         ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=7)
-    fig.suptitle("Robustness: one axis at a time around the paper's setting (1.0 m/s, 0.1 s, 5 mm); band = spread over episodes")
+    axes.flat[0].legend(fontsize=7)
+    fig.suptitle("Robustness: one axis at a time around the paper's setting (1.0 m/s, 0.1 s, 5 mm), every controller built "
+                 "from the nominal config;\nmedian over weight seeds; band = spread over episodes; grey = beyond the adaptive "
+                 "forms' training range")
     fig.tight_layout()
     paths = [_save(fig, out / "robustness_axes.png")]
     joint = [r for r in rows if r["axis"] == "delay_x_loss"]

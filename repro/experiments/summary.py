@@ -40,6 +40,33 @@ def error_stats(traces: list[Trace]) -> dict:
     }
 
 
+def command_stats(traces: list[Trace], control_hz: float) -> dict:
+    """How smooth the commands are (issue 17), over every follower and episode.
+
+    - ``command_rate_mean``: mean over steps of |dvx| + |dvy| + |dwz| between consecutive 0.1 s
+      commands (m/s, m/s, rad/s; the per-axis means beside it);
+    - ``command_smoothness_caps``: CAPS' FFT smoothness (Mysore et al., ICRA 2021),
+      Sm = 2 / (n f_s) sum_i M_i f_i over the amplitude spectrum M of each command axis of each
+      episode (mean removed), averaged over axes and episodes: the frequency-weighted mean amplitude;
+      high-frequency chatter raises it, a steady or slowly varying command keeps it low."""
+    rates, sm = [], []
+    for t in traces:
+        for f in t.followers:
+            cmd = np.asarray(t.commands[f], float)
+            if len(cmd) < 2:
+                continue
+            rates.append(np.abs(np.diff(cmd, axis=0)))
+            spec = np.abs(np.fft.rfft(cmd - cmd.mean(0), axis=0)) / len(cmd)
+            freqs = np.fft.rfftfreq(len(cmd), 1.0 / control_hz)
+            sm.append(2.0 / (len(freqs) * control_hz) * (spec * freqs[:, None]).sum(0))
+    if not rates:
+        return {}
+    r = np.concatenate(rates)
+    return {"command_rate_mean": float(r.sum(1).mean()), "command_rate_vx": float(r[:, 0].mean()),
+            "command_rate_vy": float(r[:, 1].mean()), "command_rate_wz": float(r[:, 2].mean()),
+            "command_smoothness_caps": float(np.mean(sm))}
+
+
 def latency_stats(traces: list[Trace]) -> dict:
     """Per-frame controller latency, p50 / p99 in microseconds, warm-up steps excluded."""
     lat = np.concatenate([t.latency_ns[f][WARMUP_STEPS:] if len(t.latency_ns[f]) > 2 * WARMUP_STEPS else t.latency_ns[f]

@@ -39,13 +39,19 @@ def is_done(out: Path, job: dict) -> bool:
 
 # ----------------------------------------------------------------------------- the jobs
 def eval_job(controller: str, env_cfg, max_speed: float, episodes: int, seed: int, tag: dict | None = None,
-             checkpoint: str | None = None) -> dict:
-    """A random-motion evaluation (Fig. 8 protocol) under ``env_cfg``; ``tag`` labels it (not its result)."""
+             checkpoint: str | None = None, controller_env=None) -> dict:
+    """A random-motion evaluation (Fig. 8 protocol) under ``env_cfg``; ``tag`` labels it (not its result).
+
+    ``controller_env``: the config the controller is built from (the nominal figures; default ``env_cfg``)."""
+    from repro.config import resolve_repo_path
     from repro.control.factory import checkpoint_sha1
-    return {"kind": "eval", "controller": controller, "checkpoint": checkpoint,
-            "weights_sha1": checkpoint_sha1(controller, Path(checkpoint) if checkpoint else None),
-            "env": env_cfg.model_dump(), "max_speed": float(max_speed), "episodes": int(episodes), "seed": int(seed),
-            "tag": tag or {}}
+    job = {"kind": "eval", "controller": controller, "checkpoint": checkpoint,
+           "weights_sha1": checkpoint_sha1(controller, resolve_repo_path(checkpoint) if checkpoint else None),
+           "env": env_cfg.model_dump(), "max_speed": float(max_speed), "episodes": int(episodes), "seed": int(seed),
+           "tag": tag or {}}
+    if controller_env is not None and controller_env != env_cfg:
+        job["controller_env"] = controller_env.model_dump()
+    return job
 
 
 def train_job(name: str, train_cfg, env_cfg, seed: int, out_dir: str) -> dict:
@@ -64,8 +70,11 @@ def run_job(job: dict) -> dict:
             import torch
             torch.set_num_threads(1)
         from repro.experiments.random_motion import run_random_motion
-        ck = Path(job["checkpoint"]) if job["checkpoint"] else None
-        _, summary, _ = run_random_motion(job["controller"], job["max_speed"], job["episodes"], job["seed"], env_cfg, ck)
+        from repro.config import resolve_repo_path
+        ck = resolve_repo_path(job["checkpoint"]) if job["checkpoint"] else None
+        ctrl_cfg = EnvConfig.model_validate(job["controller_env"]) if job.get("controller_env") else None
+        _, summary, _ = run_random_motion(job["controller"], job["max_speed"], job["episodes"], job["seed"], env_cfg, ck,
+                                          controller_cfg=ctrl_cfg)
         return summary
     if job["kind"] == "train":
         from repro.config import TrainConfig

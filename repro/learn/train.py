@@ -351,12 +351,36 @@ def policy_metadata(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, agent: SACA
     }
 
 
+# ----------------------------------------------------------------------------- threads
+def free_cores(sample_s: float = 0.3) -> float:
+    """Cores of this process's CPU set not busy right now: the sum over them of (1 - busy fraction),
+    measured over ``sample_s`` seconds."""
+    import os
+
+    import psutil
+    mine = sorted(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else list(range(os.cpu_count() or 1))
+    busy = psutil.cpu_percent(interval=sample_s, percpu=True)
+    return float(sum(1.0 - busy[i] / 100.0 for i in mine if i < len(busy)))
+
+
+def choose_threads(requested: int, free: float) -> int:
+    """Gradient threads for a training that asks for ``requested`` when ``free`` cores are idle.
+
+    More threads than idle cores make every thread wait for a busy one at each op (a two-thread
+    gradient step beside another busy process ran about 20x slower than alone), so a run takes
+    the idle cores it finds, at least one, at most what it asks for."""
+    return max(1, min(int(requested), int(np.floor(free + 0.25))))
+
+
 # ----------------------------------------------------------------------------- the loop
 def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume: bool = False,
           progress: bool = True, command: str = "", force: bool = False) -> TrainResult:
     from repro.envs.leader_follower import LeaderFollowerEnv
     from repro.learn.policy import PolicyController
-    torch.set_num_threads(cfg.torch_threads)
+    threads = cfg.torch_threads if cfg.torch_threads == 1 else choose_threads(cfg.torch_threads, free_cores())
+    torch.set_num_threads(threads)
+    if threads != cfg.torch_threads:
+        print(f"[train] {threads} gradient thread(s), not the config's {cfg.torch_threads}: the other cores are busy", flush=True)
     out_dir = Path(out_dir)
     resuming = check_out_dir(out_dir, resume, force)
     with folder_lock(out_dir, "training run"):
@@ -408,7 +432,8 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
                     state.wall_time_s = wall_before + time.perf_counter() - t_start
                     row = {"episode": state.episode, "env_steps": state.env_steps, "return": float(np.sum(ep.rew)),
                            "length": len(ep.rew), "terminated": ep.terminated, "updates": state.agent.updates,
-                           "steps_per_s": len(ep.rew) / ep.seconds, "wall_time_s": state.wall_time_s, **state.last_update}
+                           "steps_per_s": len(ep.rew) / ep.seconds, "wall_time_s": state.wall_time_s, "torch_threads": threads,
+                           **state.last_update}
                     if ep.condition is not None:
                         row["condition"] = ep.condition
                     last = n == len(batch) - 1  # evaluate and checkpoint only between rounds

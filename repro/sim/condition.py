@@ -63,3 +63,20 @@ def sensing_config(cfg: EnvConfig, cond: dict) -> SensingConfig:
 def features(cond: dict) -> np.ndarray:
     """(FEATURE_DIM,) what a privileged critic reads of a condition (scaled, see FEATURE_SCALE)."""
     return np.array([(cond[k] - (1.0 if k.endswith("_scale") else 0.0)) / s for k, s in FEATURE_SCALE.items()], np.float32)
+
+
+def with_condition(cfg: EnvConfig, delay_s: float | None = None, packet_loss: float | None = None,
+                   noise_m: float | None = None, mass_scale: float | None = None,
+                   accel_limit_scale: float | None = None) -> EnvConfig:
+    """``cfg`` run under another condition (None keeps a value): what the env meets, not what a
+    controller built from ``cfg`` assumes. ``noise_m`` sets the position sigma [m] and the angle
+    sigma [rad] to the same number (the default's 5 mrad per 5 mm)."""
+    upd: dict = {}
+    if delay_s is not None:
+        upd["delay_s"] = float(delay_s)
+    if packet_loss is not None:
+        upd["packet_loss"] = float(packet_loss)
+    if noise_m is not None:
+        upd["position_noise_std"] = upd["angle_noise_std"] = float(noise_m)
+    plant = {k: float(v) for k, v in (("mass_scale", mass_scale), ("accel_limit_scale", accel_limit_scale)) if v is not None}
+    return cfg.model_copy(update={"sensing": cfg.sensing.model_copy(update=upd), "robot": cfg.robot.model_copy(update=plant)})

@@ -118,8 +118,7 @@ class RobotHandle:
     yaw_inertia: float
     twist_cmd: np.ndarray
     wheel_cmd: np.ndarray
-    base_mass: float = 0.0  # the URDF base link's mass and inertia (the plant at mass_scale 1)
-    base_inertia: np.ndarray | None = None
+    body_links: tuple = ()  # (link, URDF mass, URDF inertia) of the chassis and wheels: the plant at mass_scale 1
     plant: tuple[float, float] = (1.0, 1.0)  # (mass_scale, accel_limit_scale) in force
 
 
@@ -163,10 +162,10 @@ class World:
             yaw_inertia += sum(links[f"wheel_{w}"].get_mass() * (self.robot_cfg.half_length**2 + self.robot_cfg.half_width**2)
                                for w in ("fl", "fr", "rl", "rr"))
             self._configure_drives(joints, mass, yaw_inertia)
-            base = links["base_link"]
+            body = tuple((l, float(l.get_mass()), np.array(l.get_inertia(), dtype=np.float64))
+                         for n, l in links.items() if not n.startswith("planar"))
             self.robots.append(RobotHandle(name, art, [joints[n] for n in PLANAR_JOINTS], [joints[n] for n in WHEEL_JOINTS],
-                                           mass, yaw_inertia, np.zeros(3), np.zeros(4), float(base.get_mass()),
-                                           np.array(base.get_inertia(), dtype=np.float64)))
+                                           mass, yaw_inertia, np.zeros(3), np.zeros(4), body))
         self.time = 0.0
         if (self.robot_cfg.mass_scale, self.robot_cfg.accel_limit_scale) != (1.0, 1.0):
             for i in range(len(self.robots)):
@@ -193,16 +192,16 @@ class World:
     def set_plant(self, index: int, mass_scale: float, accel_limit_scale: float) -> None:
         """Change robot ``index``'s payload and motors (a per-episode change: call between episodes).
 
-        The base link's mass and inertia become ``mass_scale`` x the URDF's; the drives keep the
+        The chassis' and wheels' masses and inertias become ``mass_scale`` x the URDF's; the drives keep the
         nominal robot's gain (so the time constant grows with the mass) and get a force limit of
         ``accel_limit_scale`` x the nominal mass x acceleration limit (so the acceleration limit is
         ``accel_limit_scale / mass_scale`` x the configured one)."""
         r = self.robots[index]
         if r.plant == (float(mass_scale), float(accel_limit_scale)):
             return
-        links = {l.get_name(): l for l in r.articulation.get_links()}
-        links["base_link"].set_mass(r.base_mass * float(mass_scale))
-        links["base_link"].set_inertia((r.base_inertia * float(mass_scale)).astype(np.float32))
+        for link, m, inertia in r.body_links:
+            link.set_mass(m * float(mass_scale))
+            link.set_inertia((inertia * float(mass_scale)).astype(np.float32))
         rc = self.robot_cfg
         tau, a = rc.drive_time_constant, float(accel_limit_scale)
         for j in r.planar[:2]:

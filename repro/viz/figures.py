@@ -186,6 +186,14 @@ def figure_speed_sweep(runs: dict[str, dict[float, dict]], out: Path, quantity: 
     for v in speeds:
         lines.append(f"| {v:.1f} | " + " | ".join(f"{runs[c][v]['mean']:.3f} +- {runs[c][v]['std']:.3f}" for c in ctrl) + " |")
         csv.append(f"{v}," + ",".join(f"{runs[c][v]['mean']:.5f},{runs[c][v]['std']:.5f}" for c in ctrl))
+    if quantity == "distance" and all(runs[c][v].get("command_rate") is not None for c in ctrl for v in speeds):
+        lines += ["", "command rate: mean |dvx| + |dvy| + |dwz| between consecutive 0.1 s commands [m/s, m/s, rad/s per step]", "",
+                  "| max speed [m/s] | " + " | ".join(LABELS.get(c, c) for c in ctrl) + " |", "|" + "---|" * (len(ctrl) + 1)]
+        for v in speeds:
+            lines.append(f"| {v:.1f} | " + " | ".join(f"{runs[c][v]['command_rate']:.3f}" for c in ctrl) + " |")
+        csv[0] += "," + ",".join(f"{c}_command_rate" for c in ctrl)
+        for i, v in enumerate(speeds):
+            csv[i + 1] += "," + ",".join(f"{runs[c][v]['command_rate']:.5f}" for c in ctrl)
     md = "\n".join(lines) + "\n"
     _write_text(out / f"fig{fig_no}_table.md", md)
     _write_text(out / f"fig{fig_no}_table.csv", "\n".join(csv) + "\n")

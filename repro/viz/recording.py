@@ -119,6 +119,8 @@ def comparison_blueprint(traces: dict[str, Trace]) -> rrb.Blueprint:
             rrb.Vertical(
                 rrb.TimeSeriesView(name="distance error [m]", origin="/", contents=[f"/{c}/metrics/distance_error/**" for c in traces]),
                 rrb.TimeSeriesView(name="angle error [deg]", origin="/", contents=[f"/{c}/metrics/angle_error_deg/**" for c in traces]),
+                rrb.TimeSeriesView(name="command rate |dvx|+|dvy|+|dwz| per step", origin="/",
+                                   contents=[f"/{c}/metrics/command_rate/**" for c in traces]),
             ),
             column_shares=[3, 2],
         ),
@@ -235,6 +237,14 @@ def _write(rec: rr.RecordingStream, trace: Trace, env_cfg: EnvConfig, extra: dic
                             (f"{pfx}metrics/angle_error_deg/{f}", np.rad2deg(trace.angle_error[f]))):
             rec.log(ent, rr.SeriesLines(colors=[line_color or color], names=[f"{pfx}{f}"]), static=True)
             rec.send_columns(ent, indexes=idx, columns=rr.Scalars.columns(scalars=values))
+        # how much the command changes from one control step to the next (issue 17's command rate)
+        cmd = np.asarray(trace.commands[f], float)
+        if len(cmd) > 1:
+            rate = np.abs(np.diff(cmd, axis=0)).sum(1)
+            rec.log(f"{pfx}metrics/command_rate/{f}", rr.SeriesLines(colors=[line_color or color], names=[f"{pfx}{f}"]), static=True)
+            rec.send_columns(f"{pfx}metrics/command_rate/{f}", indexes=[
+                rr.TimeColumn("sim_time", duration=trace.times[1:n - 1]), rr.TimeColumn("step", sequence=np.arange(1, n - 1))],
+                columns=rr.Scalars.columns(scalars=rate))
         rec.log(f"{pfx}metrics/latency_us/{f}", rr.SeriesLines(colors=[line_color or color], names=[f"{pfx}{f}"]), static=True)
         rec.send_columns(f"{pfx}metrics/latency_us/{f}", indexes=idx_act, columns=rr.Scalars.columns(scalars=trace.latency_ns[f] / 1e3))
         names3 = ["vx [m/s]", "vy [m/s]", "wz [rad/s]"]
