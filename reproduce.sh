@@ -22,7 +22,8 @@ setup() {
     echo "[setup] creating $VENV"
     python3 -m venv "$VENV"
   fi
-  if ! "$PY" -c "import repro, sapien, torch, rerun, gymnasium, stable_baselines3, onnx, onnxruntime, ray, pytest, pytest_benchmark, yourdfpy, hypothesis" 2>/dev/null; then
+  want=$(sed -n 's/^version = "\(.*\)"/\1/p' pyproject.toml | head -n1)
+  if ! "$PY" -c "import repro, sapien, torch, rerun, gymnasium, stable_baselines3, onnx, onnxruntime, ray, jinja2, pytest, pytest_benchmark, yourdfpy, hypothesis; assert repro.__version__ == '$want'" 2>/dev/null; then
     echo "[setup] installing (CPU torch first, then the package)"
     "$PY" -m pip install -q --upgrade pip
     # the pinned CPU wheel: an unpinned torch would pull a multi-GB CUDA build

@@ -8,7 +8,12 @@ Layout (data flows one way):
 ``registry`` names every controller; ``import repro`` registers ``repro/LeaderFollower-v0``.
 """
 
-__version__ = "0.2.0"
+from importlib import metadata as _metadata
+
+try:  # one version, pyproject.toml's, as installed (./reproduce.sh reinstalls when the two differ)
+    __version__ = _metadata.version("repro")
+except _metadata.PackageNotFoundError:  # a source tree on sys.path without an install
+    __version__ = "0+unknown"
 
 import gymnasium as _gym
 

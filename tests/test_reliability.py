@@ -188,7 +188,7 @@ def test_pid_with_a_checkpoint_is_refused():
 # ----------------------------------------------------------------------------- 6. UX
 def test_eval_help_lists_every_evaluable_controller():
     from repro import registry
-    r = run_cli("eval", "random-motion", "--help")
+    r = run_cli("eval", "random-motion", "--help", env={**os.environ, "COLUMNS": "250"})  # no name wrapped
     for name in registry.evaluable():
         assert name in r.stdout
 

@@ -66,12 +66,18 @@ def test_robustness_quick_sweep_writes_tables_figures_and_recordings(tmp_path):
     assert r.exit_code == 0, r.output
     data = json.loads((tmp_path / "robustness.json").read_text())
     axes = {row["axis"] for row in data["rows"]}
-    assert axes == {"delay_s", "packet_loss", "noise_m", "max_speed", "delay_x_loss"}
+    assert axes == {"delay_s", "packet_loss", "noise_m", "max_speed", "mass_scale", "accel_limit_scale", "delay_x_loss"}
     assert set(data["degradation"]) == {"pid", "pid_observer"}
+    assert {r["controller"] for r in data["median_rows"]} == {"pid", "pid_observer"}
+    assert all(r["weights_seed"] is None for r in data["rows"])  # classical: no weights
+    job = json.loads(next((tmp_path / "jobs").glob("*/job.json")).read_text())
+    summ = json.loads((next((tmp_path / "jobs").glob("*/job.json")).parent / "summary.json").read_text())
+    assert summ["controller_assumes"]["delay_s"] == 0.1  # every controller is built from the nominal config
+    assert job["env"]["sensing"]["delay_s"] == summ["condition"]["delay_s"]
     for f in ("robustness_axes.png", "robustness_delay_loss.png", "robustness.md"):
         assert (tmp_path / f).stat().st_size > 1000
     recs = sorted(p.name for p in (tmp_path / "recordings").glob("*.rrd"))
-    assert len(recs) == 5 and "delay_x_loss_0.5x0.5.rrd" in recs
+    assert len(recs) == 5 and "delay_x_loss_0.5x0.5.rrd" in recs and "delay_s_0.7.rrd" in recs
 
 
 def test_sweep_train_runs_each_name_and_seed_once(tmp_path):

@@ -72,6 +72,7 @@ def make_controller(name: str, env_cfg: EnvConfig, checkpoint: Path | None = Non
         if checkpoint is not None:
             raise ReproError(f"--checkpoint: {name} is a PID with an observer and loads no weights (got {checkpoint})")
         ctrl = make_observer(env_cfg, load_observer_config(REPO_ROOT / spec.pid_config))
+        ctrl.name = name
         return SafeController(ctrl, stop)
     if spec.kind == "policy":
         import torch

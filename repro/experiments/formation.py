@@ -169,3 +169,10 @@ def cost_vs_robots(controller: str, env_cfg: EnvConfig, sizes=(2, 5, 10, 20, 35,
                      "controller_per_follower_us": float(np.median(lat)),
                      "realtime_factor": 100.0 / tm["wall_per_control_step_ms"]})
     return rows
+
+
+def cost_table_md(rows: list[dict]) -> str:
+    """The cost-per-step table of :func:`cost_vs_robots` as markdown."""
+    return ("| robots | wall per control step [ms] | controller per follower p50 [µs] | real-time factor |\n|---|---|---|---|\n"
+            + "".join(f"| {r['robots']} | {r['wall_per_control_step_ms']:.2f} | {r['controller_per_follower_us']:.0f} | "
+                      f"{r['realtime_factor']:.1f}x |\n" for r in rows))

@@ -74,3 +74,27 @@ def phase_errors(traces: list[Trace]) -> dict:
         out[f"distance_error_{name}_2s_m"] = float(d.mean())
         out[f"angle_error_{name}_2s_deg"] = float(np.rad2deg(a.mean()))
     return out
+
+
+def path_env(env_cfg: EnvConfig, leader_motion) -> EnvConfig:
+    """With a waypoint path the episode lasts as long as the path (plus 1 s to settle)."""
+    if leader_motion is None:
+        return env_cfg
+    return env_cfg.model_copy(update={"task": env_cfg.task.model_copy(update={"episode_s": float(leader_motion.t[-1]) + 1.0})})
+
+
+CONDITION_LIMITS = {"--delay": (0.0, 5.0), "--loss": (0.0, 0.99), "--noise": (0.0, 1.0), "--mass-scale": (0.2, 5.0),
+                    "--accel-limit-scale": (0.2, 5.0)}
+
+
+def condition_configs(env_cfg: EnvConfig, leader_motion=None, delay=None, loss=None, noise=None, mass=None,
+                      drive=None) -> tuple[EnvConfig, EnvConfig]:
+    """(the condition the env runs, what the controller assumes): ``env_cfg`` (the nominal figures)
+    with the given values applied to the env only. An out-of-range value is a one-line ReproError."""
+    from repro.io import ReproError
+    from repro.sim.condition import with_condition
+    for (opt, (lo, hi)), v in zip(CONDITION_LIMITS.items(), (delay, loss, noise, mass, drive)):
+        if v is not None and not (lo <= v <= hi):  # NaN fails too
+            raise ReproError(f"{opt}: must lie in [{lo:g}, {hi:g}] (got {v})")
+    nominal = path_env(env_cfg, leader_motion)
+    return with_condition(nominal, delay, loss, noise, mass, drive), nominal

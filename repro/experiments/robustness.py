@@ -290,7 +290,7 @@ def figures(rows: list[dict], ctrls: list[str], out: Path) -> list[Path]:
 def extreme_points(quick: bool = False) -> list[dict]:
     pts = [{"axis": "delay_s", "value": DELAYS[-1]}, {"axis": "packet_loss", "value": LOSSES[-1]},
            {"axis": "noise_m", "value": NOISES[-1]}, {"axis": "max_speed", "value": SPEEDS[-1]},
-           {"axis": "delay_x_loss", "value": [DELAYS[-1], LOSSES[-1]]}]
+           {"axis": "delay_x_loss", "value": [GRID_DELAYS[-1], GRID_LOSSES[-1]]}]
     return pts
 
 
@@ -301,7 +301,7 @@ def record_extremes(env_cfg: EnvConfig, ctrls: list[str], out: Path, seed: int) 
     paths = []
     for pt in extreme_points():
         cfg, speed = point_setting(env_cfg, pt)
-        traces = {c: run_random_motion(c, speed, 1, seed, cfg)[0][0] for c in ctrls}
+        traces = {c: run_random_motion(c, speed, 1, seed, cfg, controller_cfg=env_cfg)[0][0] for c in ctrls}
         v = pt["value"]
         name = f"{pt['axis']}_{'x'.join(f'{x:g}' for x in v) if isinstance(v, list) else f'{v:g}'}.rrd"
         write_comparison_recording(traces, out / "recordings" / name, cfg)

@@ -138,7 +138,7 @@ def map_tasks(fn: Callable, items: list, workers: int, address: str | None = Non
               progress: Callable[[], None] | None = None) -> list:
     """``[fn(x) for x in items]`` as Ray tasks (serial in this process when ``workers <= 1`` and no
     ``address``); results in ``items`` order. ``repro figure`` runs its cells through this."""
-    if workers <= 1 and not address:
+    if workers <= 1 and not ray_address(address):
         out = []
         for x in items:
             out.append(fn(x))
@@ -157,11 +157,40 @@ def map_tasks(fn: Callable, items: list, workers: int, address: str | None = Non
         return ray.get(refs)
 
 
+def ray_address(address: str | None) -> str | None:
+    """The cluster a run was pointed at: ``--address``, else ``RAY_ADDRESS``; None means a private local Ray."""
+    return address or os.environ.get("RAY_ADDRESS") or None
+
+
+def check_reachable(address: str, timeout_s: float = 5.0) -> None:
+    """Fail in one line, fast, when nothing listens at a ``HOST:PORT`` cluster address (Ray itself
+    would retry for minutes, printing its internal warnings)."""
+    import socket
+
+    from repro.io import ReproError
+    if address == "auto" or "://" in address:
+        return  # Ray resolves these itself
+    host, _, port = address.rpartition(":")
+    if not host or not port.isdigit():
+        raise ReproError(f"--address: expected HOST:PORT of a Ray head (`ray start --head` prints it), got {address!r}")
+    try:
+        with socket.create_connection((host, int(port)), timeout=timeout_s):
+            pass
+    except OSError as exc:
+        raise ReproError(f"--address {address}: no Ray cluster answers there ({exc.strerror or exc}); "
+                         "start one with `ray start --head`, or drop --address to run on a local Ray") from None
+
+
 class _ray_session:
-    """Start local Ray (or join ``address``) unless Ray is already up; shut down what we started."""
+    """Start a private local Ray (or join the cluster asked for) unless Ray is already up; shut down what we started.
+
+    Without ``address`` (and without ``RAY_ADDRESS``) the run starts its own local Ray whatever
+    clusters or stale address files the machine has (``address="local"``): a cluster the user
+    started for something else is never joined by accident. Ray's own log lines stay out of the
+    terminal (they go to its session folder)."""
 
     def __init__(self, workers: int, address: str | None):
-        self.workers, self.address, self.started = workers, address, False
+        self.workers, self.address, self.started = workers, ray_address(address), False
 
     def __enter__(self):
         import logging
@@ -170,12 +199,13 @@ class _ray_session:
         if ray.is_initialized():
             return self
         env_vars = {"OMP_NUM_THREADS": "1", "CI": os.environ.get("CI", "1")}
+        quiet = {"logging_level": logging.ERROR, "log_to_driver": False}
         if self.address:  # remote nodes get the variables through the runtime environment
-            ray.init(address=self.address, runtime_env={"env_vars": env_vars}, logging_level=logging.WARNING,
-                     log_to_driver=False)
+            check_reachable(self.address)
+            ray.init(address=self.address, runtime_env={"env_vars": env_vars}, **quiet)
         else:  # local workers inherit this process's environment (a runtime_env would add an agent: ~1 min here)
             os.environ.update(env_vars)
-            ray.init(num_cpus=self.workers, include_dashboard=False, logging_level=logging.WARNING, log_to_driver=False)
+            ray.init(address="local", num_cpus=self.workers, include_dashboard=False, **quiet)
         self.started = True
         return self
 

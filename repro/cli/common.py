@@ -1,0 +1,135 @@
+"""What every command file shares: the consoles, the one-line error path, input guards, options and
+small printing helpers. Nothing heavy is imported here (``repro --help`` stays fast)."""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Optional
+
+import typer
+from rich.console import Console
+from rich.table import Table
+
+from repro import registry
+from repro.io import ReproError
+
+console = Console()
+err_console = Console(stderr=True)
+EVALUABLE = " | ".join(registry.evaluable()) + " | onnx:FILE (an exported actor, repro export)"
+TRAINABLE = " | ".join(registry.trainable())
+SPEED_RANGE = (0.05, 3.0)  # m/s: leader max speeds an evaluation accepts
+
+
+def fail(msg: str, code: int = 2) -> None:
+    err_console.print(f"[red]error:[/red] {msg}", highlight=False, soft_wrap=True)
+    raise typer.Exit(code)
+
+
+def guarded(fn):
+    """Turn our own error types (and OS errors such as a full disk) into one line and exit code 2."""
+    import functools
+
+    @functools.wraps(fn)
+    def wrapper(*args, **kwargs):
+        try:
+            return fn(*args, **kwargs)
+        except ReproError as exc:
+            fail(str(exc))
+        except OSError as exc:
+            where = f"{exc.filename}: " if getattr(exc, "filename", None) else ""
+            fail(f"{where}{exc.strerror or exc}")
+    return wrapper
+
+
+def check_controller(name: str) -> None:
+    from repro.control.onnx_policy import is_onnx, onnx_path  # numpy only: the CLI stays light
+    if is_onnx(name):
+        if not onnx_path(name).is_file():
+            fail(f"--controller: {onnx_path(name)}: ONNX file not found (make one with `repro export`)")
+        return
+    if name not in registry.evaluable():
+        fail(f"--controller: unknown controller {name!r}; choose one of {', '.join(registry.evaluable())}, "
+             f"or onnx:FILE")
+
+
+def check_speed(v: float, option: str = "--max-speed") -> float:
+    lo, hi = SPEED_RANGE
+    if not math.isfinite(v) or not lo <= v <= hi:
+        fail(f"{option}: leader max speed must be a number in [{lo}, {hi}] m/s (got {v})")
+    return v
+
+
+def pin_threads() -> None:
+    import torch
+    torch.set_num_threads(1)
+
+
+def csv_list(text: str, option: str) -> list[str]:
+    items = [x.strip() for x in text.split(",") if x.strip()]
+    if not items:
+        fail(f"{option}: give a comma-separated list")
+    return items
+
+
+SERIAL = typer.Option(False, help="Run the jobs in this process instead of on Ray.")
+WORKERS = typer.Option(2, help="Local Ray: CPUs (parallel jobs) to use.")
+ADDRESS = typer.Option(None, help="An existing Ray cluster (HOST:PORT from `ray start --head`); default: local Ray.")
+
+
+def runner_opts(serial: bool, workers: int, address: Optional[str]) -> dict:
+    if workers < 1:
+        fail(f"--workers: at least 1 (got {workers})")
+    from repro.experiments.sweep import check_reachable, ray_address
+    if not serial and ray_address(address):
+        check_reachable(ray_address(address))  # one line within seconds, before any progress bar
+    return {"runner": "serial" if serial else "ray", "workers": workers, "address": address}
+
+
+def run_sweep(jobs, out: Path, opts: dict, title: str):
+    from repro.experiments.sweep import run_jobs, unique_jobs
+    from repro.io import folder_lock
+    n = len(unique_jobs(jobs))
+    with folder_lock(out, "sweep"):
+        with eval_progress(n, title) as bar:
+            task = bar.add_task("jobs", total=n)
+            return run_jobs(jobs, out, progress=lambda: bar.advance(task), **opts)
+
+
+# the condition options of `repro eval random-motion|path`: the env runs them, the controller is not told
+DELAY = typer.Option(None, help="Run under this communication delay in s, 0-5 (the controller keeps the config's figures).")
+LOSS = typer.Option(None, help="Run under this packet loss, 0-0.99 (the controller keeps the config's figures).")
+NOISE = typer.Option(None, help="Run under this pose noise sigma in m (the angle alike, in rad), 0-1 (the controller keeps the "
+                     "config's figures).")
+MASS = typer.Option(None, help="Run with the follower's mass x this factor, 0.2-5 (the controller keeps the config's figures).")
+DRIVE = typer.Option(None, help="Run with the follower's drive acceleration limit x this factor, 0.2-5.")
+
+
+def print_summary(summary: dict, title: str) -> None:
+    t = Table(title=title)
+    t.add_column("metric")
+    t.add_column("value", justify="right")
+    for k, v in summary.items():
+        if k in ("config", "per_follower", "seeds", "leader_modes"):
+            continue
+        t.add_row(k, f"{v:.4g}" if isinstance(v, float) else str(v))
+    console.print(t)
+
+
+def eval_progress(total: int, label: str):
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+    return Progress(TextColumn(f"[bold]{label}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                    TextColumn("ETA"), TimeRemainingColumn(), console=err_console, transient=True)
+
+
+def write_eval(out: Path, summary: dict, traces, timing: dict) -> None:
+    from repro.experiments.summary import write_outputs
+    write_outputs(out, summary, traces, timing, timing_in_summary=True)
+
+
+def record_trace(trace, path: Path, env_cfg, spawn: bool, extra: dict | None = None) -> None:
+    from repro.viz.recording import write_recording
+    info = write_recording(trace, path, env_cfg, extra)
+    console.print(f"recording {info['path']} ({info['bytes']/1e6:.2f} MB, {info['seconds']:.2f} s); open it with: rerun {info['path']}")
+    if spawn:
+        import subprocess
+        subprocess.Popen(["rerun", str(path)])
