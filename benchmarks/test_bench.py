@@ -57,7 +57,7 @@ def _agent(config: str):
     """The agent a training with ``config`` builds (the formation's 3 + 9 privileged observation columns)."""
     from repro.config import load_train_config
     from repro.envs.core import FormationCore
-    from repro.learn.train import make_agent
+    from repro.learn.state import make_agent
     cfg = load_train_config(config)
     return cfg, make_agent(cfg, 0, 3, 3, FormationCore.PRIVILEGED_DIM)
 

@@ -11,8 +11,11 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
+
+from repro.io import atomic_write_bytes
 
 from repro.sim.kinematics import slot_pose
 
@@ -116,3 +119,38 @@ def rollout(env, controllers, seed: int, experiment: str = "random-motion", opti
                  rec.per_follower("ach"), {f: lat_arr[:, e] for e, f in enumerate(followers)}, list(rec.rows["mode"]),
                  {"episode_return": float(np.sum(rewards)), "terminated": bool(terminated), "obs_clipped_steps": clipped,
                   "leader_mode": getattr(motion, "mode", ""), "leader_speed_limit": getattr(motion, "speed_limit", float("nan"))})
+
+
+# ----------------------------------------------------------------------------- evaluation-episode file
+# Training writes its evaluation episodes beside its log (``repro train``); the training recording reads them.
+EVAL_ROLLOUTS = "eval_rollouts.npz"  # the evaluation episodes' poses and errors, for `repro train --record`
+ROLLOUTS_KEPT = 2  # evaluation episodes kept per evaluation
+
+
+def save_eval_rollouts(path: Path, env_steps: int, traces: list) -> None:
+    """Append this evaluation's first episodes (poses, times, distance errors) to ``path`` (atomic rewrite)."""
+    old = load_eval_rollouts(path, below=env_steps)
+    new = old + [{"env_steps": env_steps, "episode": k, "times": t.times, "poses": t.poses,
+                  "distance_error": t.distance_error["follower"], "desired": t.desired["follower"]}
+                 for k, t in enumerate(traces[:ROLLOUTS_KEPT])]
+    arrays = {}
+    for i, r in enumerate(new):
+        for key in ("times", "poses", "distance_error", "desired"):
+            arrays[f"{i}_{key}"] = np.asarray(r[key])
+        arrays[f"{i}_meta"] = np.array([r["env_steps"], r["episode"]])
+    atomic_write_bytes(path, lambda tmp: np.savez_compressed(open(tmp, "wb"), **arrays))
+
+
+def load_eval_rollouts(path: Path, below: int | None = None) -> list[dict]:
+    """The saved evaluation episodes (only those from before env step ``below``, e.g. after a resume)."""
+    path = Path(path)
+    if not path.is_file():
+        return []
+    z = np.load(path)
+    out = []
+    for i in range(len([k for k in z.files if k.endswith("_meta")])):
+        steps, ep = (int(v) for v in z[f"{i}_meta"])
+        if below is None or steps < below:
+            out.append({"env_steps": steps, "episode": ep, "times": z[f"{i}_times"], "poses": z[f"{i}_poses"],
+                        "distance_error": z[f"{i}_distance_error"], "desired": z[f"{i}_desired"]})
+    return out

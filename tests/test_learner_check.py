@@ -27,7 +27,7 @@ def test_pendulum_p_short_check_learns(tmp_path):
     assert s["env_steps"] == 10_000 and (tmp_path / "summary.json").is_file()
     # an untrained actor on the same evaluation episodes
     from repro.learn.pomdp_check import algo_config
-    from repro.learn.train import TrainState
+    from repro.learn.state import TrainState
     env = make_task("pendulum-p")
     fresh = TrainState.fresh(algo_config(cfg, "rsac"), 0, 2, 1, privileged_dim=FULL_STATE_DIM).agent
     untrained = evaluate_agent(fresh, env, 10, 2.0)

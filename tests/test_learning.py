@@ -6,7 +6,9 @@ import pytest
 
 from repro.config import EnvConfig, LeaderConfig, TaskConfig, load_train_config
 from repro.envs.leader_follower import LeaderFollowerEnv
-from repro.learn.train import eval_env_config, evaluate, train
+from repro.config import eval_env_config
+from repro.learn.collect import evaluate
+from repro.learn.train import train
 
 EASY = EnvConfig(leader=LeaderConfig(modes=["straight"], speed_min=0.1, speed_max=0.3),
                  task=TaskConfig(episode_s=10.0))
@@ -28,7 +30,9 @@ class RandomController:
 @pytest.mark.slow
 def test_sac_smoke_training_beats_random(tmp_path):
     cfg = load_train_config("configs/train/sac.yaml").model_copy(update={
-        "total_steps": 3000, "warmup_steps": 500, "eval_every_steps": 3000, "eval_episodes": 3, "eval_max_speed": 0.3})
+        "total_steps": 3000, "warmup_steps": 500, "eval_every_steps": 3000, "eval_episodes": 3, "eval_max_speed": 0.3,
+        "updates_per_step": 1.0, "batch_size": 256,  # a smoke budget learns per update: 2,500 updates
+        "torch_threads": 1})  # one thread: the result must not depend on how busy the machine is
     res = train(cfg, EASY, 0, tmp_path, progress=False)
     env = LeaderFollowerEnv(eval_env_config(EASY), max_speed=0.3)
     rand = evaluate(RandomController(), env, [900_000 + i for i in range(3)])  # same eval seeds as training's
@@ -43,7 +47,7 @@ def test_sac_smoke_training_beats_random(tmp_path):
 def test_rsac_resume_continues_from_checkpoint(tmp_path):
     cfg = load_train_config("configs/train/rsac.yaml").model_copy(update={
         "total_steps": 300, "warmup_steps": 100, "eval_every_steps": 150, "eval_episodes": 1, "batch_size": 4,
-        "num_envs": 1})  # one pair: 8 pairs' first round of 100-step episodes would already pass the longer budget
+        "num_envs": 1, "torch_threads": 1})  # one pair: 8 pairs' first round of 100-step episodes would already pass the longer budget
     train(cfg, EASY, 1, tmp_path, progress=False)
     rows = [json.loads(l) for l in (tmp_path / "log.jsonl").read_text().splitlines()]
     longer = cfg.model_copy(update={"total_steps": 450})

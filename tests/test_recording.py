@@ -166,7 +166,7 @@ def test_training_recording_holds_the_evaluation_episodes_on_train_step(tmp_path
     easy = EnvConfig(leader=LeaderConfig(modes=["straight"], speed_min=0.1, speed_max=0.3), task=TaskConfig(episode_s=5.0))
     cfg = load_train_config("configs/train/sac.yaml").model_copy(update={
         "total_steps": 300, "warmup_steps": 100, "eval_every_steps": 100, "eval_episodes": 2, "batch_size": 16,
-        "num_envs": 1})  # one pair: evaluations fall between rounds, and 8 pairs' first round would pass 300 steps
+        "num_envs": 1, "torch_threads": 1})  # one pair: evaluations fall between rounds, and 8 pairs' first round would pass 300 steps
     train(cfg, easy, 0, tmp_path / "run", progress=False)
     info = write_training_recording(tmp_path / "run" / "log.jsonl", tmp_path / "train.rrd")
     evals = [json.loads(x)["env_steps"] for x in (tmp_path / "run" / "log.jsonl").read_text().splitlines() if "eval_return" in x]

@@ -104,10 +104,10 @@ def test_bad_inputs_are_one_line_exit_2(tmp_path):
 
 
 def test_resume_survives_a_partly_written_last_log_line(tmp_path):
-    from repro.learn.train import _keep_log_before
+    from repro.learn.run_folder import keep_log_before
     log = tmp_path / "log.jsonl"
     log.write_text(json.dumps({"episode": 0, "env_steps": 10}) + "\n" + json.dumps({"episode": 1, "env_steps": 20}) + '\n{"episo')
-    _keep_log_before(log, 2)
+    keep_log_before(log, 2)
     assert [json.loads(x)["episode"] for x in log.read_text().splitlines()] == [0, 1]
 
 
@@ -257,7 +257,7 @@ def test_kill_at_random_moments_then_resume_equals_an_uninterrupted_run(tmp_path
     import torch
     cfg = tmp_path / "tiny.yaml"
     base = load_train_config(ROOT / "configs" / "train" / "rsac.yaml").model_dump()
-    base.update(total_steps=1200, warmup_steps=100, eval_every_steps=100, eval_episodes=1, batch_size=4, hidden=16,
+    base.update(total_steps=1200, warmup_steps=100, eval_every_steps=100, eval_episodes=1, batch_size=4, hidden=16, torch_threads=1,
                 seq_len=8, burn_in=4)
     import yaml
     cfg.write_text(yaml.safe_dump(base))

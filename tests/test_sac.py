@@ -4,7 +4,7 @@ import torch
 
 from repro.learn.buffer import EpisodeReplayBuffer
 from repro.io import CheckpointError, write_json
-from repro.learn.checkpoint import load_tensors, save_tensors
+from repro.learn.run_folder import load_tensors, save_tensors
 from repro.learn.sac import SACAgent
 
 

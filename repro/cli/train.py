@@ -48,7 +48,7 @@ def train_cmd(name: str = typer.Argument(..., help=f"What to train: {TRAINABLE}.
         res = train(cfg, env_cfg, seed, out, resume=resume, progress=progress, command=command, force=force)
     else:
         from repro.learn.sb3_baselines import train_sb3
-        from repro.learn.train import check_out_dir
+        from repro.learn.run_folder import check_out_dir
         check_out_dir(out, resume=False, force=force)
         res = train_sb3(cfg, env_cfg, seed, out, progress=progress, command=command)
     if record:

@@ -22,8 +22,8 @@ def probe(checkpoint: Path, speed: float = 1.0, steps=(150, 199)) -> dict:
     from repro.config import REPO_ROOT, load_env_config
     from repro.envs.leader_follower import LeaderFollowerEnv
     from repro.io import read_json
-    from repro.learn.checkpoint import load_tensors
-    from repro.learn.train import make_agent
+    from repro.learn.run_folder import load_tensors
+    from repro.learn.state import make_agent
     from repro.config import TrainConfig
     from repro.envs.core import FormationCore
     from repro.sim.leader import CallableMotion

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import torch
 from torch import nn
 
@@ -156,6 +157,17 @@ class RecurrentCritic(LSTMTrunk):
     def q(self, feat: torch.Tensor, act: torch.Tensor):
         za = torch.cat([feat, self.act_enc(act)], -1)
         return self.q1(za).squeeze(-1), self.q2(za).squeeze(-1)
+
+
+@torch.no_grad()
+def actor_step(actor: nn.Module, obs: np.ndarray, last_action: np.ndarray | None, hc: Hidden, deterministic: bool):
+    """One control step of an actor for K parallel episodes: observations (K, obs_dim), plus the
+    previous actions (K, act_dim) for an actor that reads them -> actions (K, act_dim) and the new
+    (h, c). Training (``SACAgent.act``) and deployment (``PolicyController.act``) share it."""
+    x = obs if last_action is None else np.concatenate([obs, last_action], -1)
+    a, _, hc = actor(torch.from_numpy(np.ascontiguousarray(x, np.float32)).view(len(x), 1, -1), hc, deterministic,
+                     with_logp=False)
+    return a.view(len(x), -1).numpy(), hc
 
 
 def build_networks(recurrent: bool, in_dim: int, act_dim: int, hidden: int, obs_dim: int = 3, obs_scale: float = 1.0,

@@ -7,8 +7,8 @@ import numpy as np
 import torch
 
 from repro.io import CheckpointError, read_json
-from repro.learn.checkpoint import load_tensors
-from repro.learn.networks import build_networks
+from repro.learn.run_folder import load_tensors
+from repro.learn.networks import actor_step, build_networks
 
 
 class PolicyController:
@@ -32,16 +32,18 @@ class PolicyController:
 
     @torch.no_grad()
     def act(self, obs: np.ndarray) -> np.ndarray:
-        x = np.asarray(obs, np.float32)
-        if self.prev_action:
-            x = np.concatenate([x, self._last])
-        if self.window:
+        if self.window:  # the diagnostic: re-run the actor over the last `window` inputs
+            x = np.asarray(obs, np.float32)
+            if self.prev_action:
+                x = np.concatenate([x, self._last])
             self._history = (self._history + [x])[-self.window:]
             seq = torch.from_numpy(np.stack(self._history)).view(1, len(self._history), -1)
             a = self.actor(seq, None, True, with_logp=False)[0][:, -1]
+            self._last = a.reshape(-1).numpy().astype(np.float32)
         else:
-            a, _, self._hc = self.actor(torch.from_numpy(x).view(1, 1, -1), self._hc, True, with_logp=False)
-        self._last = a.reshape(-1).numpy().astype(np.float32)
+            a, self._hc = actor_step(self.actor, np.asarray(obs, np.float32)[None],
+                                     self._last[None] if self.prev_action else None, self._hc, True)
+            self._last = a.reshape(-1).astype(np.float32)
         return self._last.copy()
 
 

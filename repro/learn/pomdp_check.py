@@ -24,7 +24,8 @@ import torch
 from repro import registry
 from repro.config import REPO_ROOT, TrainConfig, load_train_config
 from repro.io import write_json
-from repro.learn.train import TrainState, UpdateSchedule, collect_episode
+from repro.learn.collect import UpdateSchedule, collect_episode
+from repro.learn.state import TrainState
 
 TASKS = {"pendulum-p": (0, 1), "pendulum-v": (2,)}  # kept observation indices of Pendulum-v1's (cos, sin, th_dot)
 # the registry's trained controllers (their inputs: what the actor and the critic read), plus one check-only form

@@ -19,7 +19,7 @@ import torch
 from torch import nn
 
 from repro.learn.buffer import SequenceBatch
-from repro.learn.networks import build_networks
+from repro.learn.networks import actor_step, build_networks
 
 
 class SACAgent:
@@ -75,10 +75,8 @@ class SACAgent:
         x = np.asarray(obs, np.float32)
         single = x.ndim == 1
         x = x.reshape(-1, self.obs_dim)
-        if self.prev_action:
-            x = np.concatenate([x, np.broadcast_to(self._last_action, (len(x), self.act_dim))], -1)
-        a, _, self._hc = self.actor(torch.from_numpy(x).view(len(x), 1, -1), self._hc, deterministic, with_logp=False)
-        action = a.view(len(x), -1).numpy()
+        last = np.broadcast_to(self._last_action, (len(x), self.act_dim)) if self.prev_action else None
+        action, self._hc = actor_step(self.actor, x, last, self._hc, deterministic)
         self._last_action = action.astype(np.float32)
         return action[0] if single else action
 

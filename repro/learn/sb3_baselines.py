@@ -19,8 +19,10 @@ import gymnasium as gym
 from repro.config import EnvConfig, TrainConfig
 from repro.envs.leader_follower import LeaderFollowerEnv
 from repro.io import git_commit, write_json
-from repro.learn.checkpoint import save_tensors
-from repro.learn.train import EVAL_SEEDS_BASE, TrainResult, eval_env_config, evaluate
+from repro.learn.run_folder import save_tensors
+from repro.config import eval_env_config
+from repro.learn.collect import evaluate
+from repro.learn.train import EVAL_SEEDS_BASE, TrainResult
 
 
 class ScaledReward(gym.Wrapper):

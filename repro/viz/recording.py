@@ -317,7 +317,7 @@ def write_training_recording(log_path: str | Path, path: str | Path, rollouts: l
     rows = read_training_log(log_path)
     path = Path(path)
     if rollouts is None:
-        from repro.learn.train import EVAL_ROLLOUTS, load_eval_rollouts
+        from repro.rollout import EVAL_ROLLOUTS, load_eval_rollouts
         rollouts = load_eval_rollouts(Path(log_path).parent / EVAL_ROLLOUTS)
     bp = rrb.Blueprint(rrb.Horizontal(
         rrb.Vertical(rrb.TimeSeriesView(name="episode return", origin="/training/return"),

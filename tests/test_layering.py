@@ -1,0 +1,82 @@
+"""Architecture guards: imports run one way through the layers; controller names live in the registry."""
+import ast
+import re
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+PKG = ROOT / "repro"
+# the layers, lowest first (README "Layout", repro/__init__.py): a module may import its own layer and the ones below
+LAYERS = ["io", "config", "registry", "sim", "envs", "rollout", "learn", "control", "viz", "experiments",
+          "report", "paper", "cli"]
+
+
+def layer_of(module: str) -> int | None:
+    parts = module.split(".")
+    if parts[0] != "repro" or len(parts) < 2:
+        return None
+    return LAYERS.index(parts[1]) if parts[1] in LAYERS else None
+
+
+def imports_of(path: Path) -> list[tuple[int, str]]:
+    """(line, module) of every repro import in a file, at any depth (function-level imports count too)."""
+    out = []
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            out.append((node.lineno, node.module))
+            if node.module == "repro":  # `from repro import registry`
+                out += [(node.lineno, f"repro.{a.name}") for a in node.names]
+        elif isinstance(node, ast.Import):
+            out += [(node.lineno, a.name) for a in node.names]
+    return [(n, m) for n, m in out if m.startswith("repro.")]
+
+
+def module_name(path: Path) -> str:
+    rel = path.relative_to(ROOT).with_suffix("")
+    return ".".join(rel.parts[:-1] if rel.name == "__init__" else rel.parts)
+
+
+def test_every_package_module_belongs_to_a_layer():
+    unplaced = [module_name(p) for p in PKG.rglob("*.py") if layer_of(module_name(p)) is None and p != PKG / "__init__.py"]
+    assert not unplaced, f"modules outside the layer list {LAYERS}: {unplaced}"
+
+
+def test_imports_run_down_the_layers_only():
+    bad = []
+    for p in sorted(PKG.rglob("*.py")):
+        me = layer_of(module_name(p))
+        if me is None:
+            continue
+        for line, mod in imports_of(p):
+            them = layer_of(mod)
+            if them is not None and them > me:
+                bad.append(f"{p.relative_to(ROOT)}:{line} ({LAYERS[me]}) imports {mod} ({LAYERS[them]})")
+    assert not bad, "imports against the layer order " + " -> ".join(LAYERS) + ":\n" + "\n".join(bad)
+
+
+def test_the_layer_order_is_stated_where_people_read_it():
+    order = " → ".join(LAYERS[:-3]) + " → report/paper → cli"
+    assert order in (ROOT / "README.md").read_text(), order
+    assert order in (PKG / "__init__.py").read_text(), order
+
+
+def test_controller_names_are_spelled_only_in_the_registry():
+    """A controller's name as a string literal appears only in repro/registry.py (and configs, tests, docs):
+    everything else asks the registry (its entries' flags, kinds and lists)."""
+    from repro import registry
+    names = set(registry.REGISTRY)
+    bad = []
+    for p in sorted(PKG.rglob("*.py")):
+        if p == PKG / "registry.py":
+            continue
+        for node in ast.walk(ast.parse(p.read_text())):
+            if isinstance(node, ast.Constant) and isinstance(node.value, str) and node.value in names:
+                bad.append(f"{p.relative_to(ROOT)}:{node.lineno} {node.value!r}")
+    assert not bad, "controller names spelled outside the registry:\n" + "\n".join(bad)
+
+
+def test_the_guards_see_real_violations(tmp_path):
+    """The guards above would fail on a violation (they are not vacuous)."""
+    f = tmp_path / "x.py"
+    f.write_text("def f():\n    from repro.viz import recording\n")
+    assert imports_of(f) == [(2, "repro.viz")] and layer_of("repro.viz") > layer_of("repro.learn")
+    assert re.search(r"\brsac\b", "'rsac'")
