@@ -1,10 +1,7 @@
 """repro: reproduction of Li et al. (2024), recurrent SAC for leader-follower formation control.
 
-Layout (data flows one way):
-  io, config -> sim (kinematics, world, leader, sensing) -> envs (core, leader_follower, formation)
-  -> rollout -> learn (networks, buffer, sac, train, policy) -> control (PID, factory)
-  -> experiments (random motion, V shape, ablations, ladder, report) -> viz (recording, figures)
-  -> paper (the figures end to end) -> cli
+Layout: imports run one way, each layer using only those before it (tests/test_layering.py):
+  io → config → registry → sim → envs → rollout → learn → control → viz → experiments → report/paper → cli
 ``registry`` names every controller; ``import repro`` registers ``repro/LeaderFollower-v0``.
 """
 

@@ -88,6 +88,20 @@ _ENTRIES = (
 )
 REGISTRY: dict[str, ControllerSpec] = {e.name: e for e in _ENTRIES}
 
+# The rosters and defaults the commands and experiments use, named here so that no other package
+# file spells a controller's name (tests/test_layering.py guards it).
+DEFAULT_CONTROLLER = "rsac"  # `repro eval`, `repro bench --train-steps`, `repro check` when none is named
+PAPER_FORM = "rsac_two_lstm"  # the paper's RSAC exactly as written (fidelity runs, the ladder, cost estimates)
+PAPER_PID, TUNED_PID, OBSERVER_PID = "pid", "pid_tuned", "pid_observer"
+DEFAULT_FORMATION_CONTROLLER = "pid_tuned"  # `repro eval formation|formation-cost`
+DEFAULT_SWEEP_CONTROLLER = "pid"  # `repro sweep eval`
+COST_CONTROLLER = "pid"  # the per-step cost of the world itself (V shape, `repro bench`)
+BENCH_CONTROLLERS = ("rsac", "onnx_rsac", "sac", "pid", "pid_observer")  # onnx_rsac: rsac exported to ONNX
+CLASSICAL_REFERENCES = (PAPER_PID, TUNED_PID, OBSERVER_PID)  # the fair classical controllers (nominal config)
+SB3_CHECK = ("checkpoints/ablations/sac_50k/seed0", "sb3_sac")  # our SAC-MLP and SB3's SAC at the same 50k budget
+LADDER_LEARNERS = {"rsac_two_lstm": "configs/train/rsac_two_lstm.yaml", "sac": "configs/ablations/sac_50k.yaml"}
+LADDER_REFERENCE = "pid_tuned"
+
 
 def get(name: str) -> ControllerSpec:
     from repro.io import ReproError
@@ -102,6 +116,15 @@ def evaluable() -> list[str]:
 
 def trainable() -> list[str]:
     return [e.name for e in _ENTRIES if e.train_config]
+
+
+def paper_baselines() -> tuple[str, ...]:
+    """The paper's compared controllers the shipped RSAC must beat in Fig. 8 (the paper-gain PID, SAC-MLP)."""
+    return tuple(e.name for e in _ENTRIES if e.paper and e.in_sweep and e.name != DEFAULT_CONTROLLER)
+
+
+def classical_references() -> tuple[str, ...]:
+    return CLASSICAL_REFERENCES
 
 
 def sweep_controllers() -> tuple[str, ...]:

@@ -107,7 +107,7 @@ def test_figures_from_tiny_runs(tmp_path):
     assert png9.is_file()
     table = (tmp_path / "fig9_table.md").read_text()
     assert "| 1.5 |" in table and "RSAC" in table
-    from repro.experiments.report import write_report
+    from repro.report import write_report
     report = write_report(tmp_path, Path("checkpoints")).read_text()
     assert "| 0.5 |" in report and "| 1.5 |" in report and "RSAC" in report
 

@@ -59,17 +59,38 @@ def test_the_layer_order_is_stated_where_people_read_it():
     assert order in (PKG / "__init__.py").read_text(), order
 
 
+def _kind_or_algo_literals(tree: ast.AST) -> set[int]:
+    """ids of string literals compared with ``.kind`` / ``.algo`` (a controller kind such as "pid", an
+    algorithm such as "rsac": the same words, other vocabularies)."""
+    def names_field(x) -> bool:  # x.kind, x.algo, c["kind"], c["algo"]
+        return ((isinstance(x, ast.Attribute) and x.attr in ("kind", "algo"))
+                or (isinstance(x, ast.Subscript) and isinstance(x.slice, ast.Constant) and x.slice.value in ("kind", "algo")))
+    out = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Compare):
+            sides = [node.left, *node.comparators]
+            if any(names_field(x) for x in sides):
+                out |= {id(c) for x in sides for c in ast.walk(x) if isinstance(c, ast.Constant)}
+        if isinstance(node, ast.Dict):  # {"algo": "rsac"}: an algorithm
+            out |= {id(v) for k, v in zip(node.keys, node.values)
+                    if isinstance(k, ast.Constant) and k.value in ("kind", "algo") and isinstance(v, ast.Constant)}
+    return out
+
+
 def test_controller_names_are_spelled_only_in_the_registry():
     """A controller's name as a string literal appears only in repro/registry.py (and configs, tests, docs):
-    everything else asks the registry (its entries' flags, kinds and lists)."""
+    everything else asks the registry (its entries' flags, kinds, defaults and rosters). config.py is
+    exempt: its ``algo`` field lists the training algorithms, whose names some controllers share."""
     from repro import registry
-    names = set(registry.REGISTRY)
+    names = set(registry.REGISTRY) | {"onnx_" + n for n in registry.REGISTRY}
     bad = []
     for p in sorted(PKG.rglob("*.py")):
-        if p == PKG / "registry.py":
+        if p in (PKG / "registry.py", PKG / "config.py"):
             continue
-        for node in ast.walk(ast.parse(p.read_text())):
-            if isinstance(node, ast.Constant) and isinstance(node.value, str) and node.value in names:
+        tree = ast.parse(p.read_text())
+        skip = _kind_or_algo_literals(tree)
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Constant) and isinstance(node.value, str) and node.value in names and id(node) not in skip:
                 bad.append(f"{p.relative_to(ROOT)}:{node.lineno} {node.value!r}")
     assert not bad, "controller names spelled outside the registry:\n" + "\n".join(bad)
 

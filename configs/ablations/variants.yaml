@@ -4,7 +4,7 @@
 variants:
 - name: rsac_paper_slices
   controller: rsac
-  checkpoint: checkpoints/ablations/rsac_paper_slices
+  checkpoint: checkpoints/ablations/rsac_paper_slices/seed0
   what: RSAC, the paper's slice scheme (48-step windows from a zero state, no burn-in)
 - name: rsac_critic_prev
   controller: rsac
@@ -40,21 +40,21 @@ variants:
   what: RSAC + previous action, input gain 10 on the observation
 - name: sac_obs_scale10
   controller: sac
-  checkpoint: checkpoints/ablations/sac_obs_scale10
+  checkpoint: checkpoints/ablations/sac_obs_scale10/seed0
   what: SAC-MLP with a fixed input gain of 10 on the Eq. (9) observation
 - name: sac_theta30
   controller: sac
-  checkpoint: checkpoints/ablations/sac_theta30
+  checkpoint: checkpoints/ablations/sac_theta30/seed0
   what: SAC-MLP, heading bound 30° instead of 90°
   env_config: configs/ablations/env_theta30.yaml
 - name: sac_obs_scale10_theta30
   controller: sac
-  checkpoint: checkpoints/ablations/sac_obs_scale10_theta30
+  checkpoint: checkpoints/ablations/sac_obs_scale10_theta30/seed0
   what: SAC-MLP, input gain 10 and heading bound 30°
   env_config: configs/ablations/env_theta30.yaml
 - name: sac_tight
   controller: sac
-  checkpoint: checkpoints/ablations/sac_tight
+  checkpoint: checkpoints/ablations/sac_tight/seed0
   what: SAC-MLP, bounds 0.5 m / 30° and smaller start offsets (its own, easier start offsets)
   env_config: configs/ablations/env_tight.yaml
 - name: rsac_static_leader

@@ -6,6 +6,7 @@ from typing import Optional
 
 import typer
 
+from repro import registry
 from repro.cli.common import (DELAY, DRIVE, EVALUABLE, LOSS, MASS, NOISE, SPEED_RANGE, check_controller, check_speed, console,
                               eval_progress, fail, guarded, pin_threads, print_summary, record_trace, write_eval)
 from repro.config import CONFIG_DIR, load_env_config
@@ -15,7 +16,7 @@ app = typer.Typer(help="Evaluate controllers (Fig. 7, 8, 9; your own leader path
 
 @app.command("v-shape")
 @guarded
-def eval_v_shape(controller: str = typer.Option("rsac", help=EVALUABLE),
+def eval_v_shape(controller: str = typer.Option(registry.DEFAULT_CONTROLLER, help=EVALUABLE),
                  record: Optional[Path] = typer.Option(None, help="Write a Rerun recording (.rrd) here."),
                  seed: int = typer.Option(0, min=0, help="Seed (sensor noise, >= 0)."),
                  out: Path = typer.Option(Path("out/v_shape"), help="Folder for summary.json and steps.csv."),
@@ -47,7 +48,7 @@ def eval_v_shape(controller: str = typer.Option("rsac", help=EVALUABLE),
 @app.command("formation")
 @guarded
 def eval_formation(formation: Path = typer.Option(..., help="Formation config: any tree of up to 50 robots (YAML)."),
-                   controller: str = typer.Option("pid_tuned", help=EVALUABLE),
+                   controller: str = typer.Option(registry.DEFAULT_FORMATION_CONTROLLER, help=EVALUABLE),
                    controllers: Optional[str] = typer.Option(None, help="Comma-separated controllers (overrides --controller); "
                                                              "outputs per controller under OUT/<controller>/."),
                    seed: int = typer.Option(0, min=0, help="Seed (sensor noise, >= 0)."),
@@ -88,7 +89,7 @@ def eval_formation(formation: Path = typer.Option(..., help="Formation config: a
 
 @app.command("formation-cost")
 @guarded
-def eval_formation_cost(controller: str = typer.Option("pid_tuned", help=EVALUABLE),
+def eval_formation_cost(controller: str = typer.Option(registry.DEFAULT_FORMATION_CONTROLLER, help=EVALUABLE),
                         sizes: str = typer.Option("2,5,10,20,35,50", help="Robot counts (2-50)."),
                         out: Path = typer.Option(Path("results/formations/cost"), help="Folder for cost.json/.md/.png.")):
     """Cost per control step against the number of robots (1 core, 1 thread): a table and a plot."""
@@ -167,7 +168,7 @@ def _random_motion(controller, max_speed, episodes, seed, record, record_dir, ou
 
 @app.command("random-motion")
 @guarded
-def eval_random_motion(controller: str = typer.Option("rsac", help=EVALUABLE),
+def eval_random_motion(controller: str = typer.Option(registry.DEFAULT_CONTROLLER, help=EVALUABLE),
                        max_speed: float = typer.Option(1.0, help="Leader max speed in m/s, 0.05-3 (Fig. 8: 0.4 ... 1.5)."),
                        episodes: int = typer.Option(10, min=1, help="Episodes, on seeds seed, seed+1, ..."),
                        seed: int = typer.Option(0, min=0, help="First seed (>= 0)."),
@@ -191,7 +192,7 @@ def eval_random_motion(controller: str = typer.Option("rsac", help=EVALUABLE),
 @app.command("path")
 @guarded
 def eval_path(leader: Path = typer.Option(..., help="Leader path: CSV with header t,x,y[,yaw] (s, m, m, rad)."),
-              controller: str = typer.Option("rsac", help=EVALUABLE),
+              controller: str = typer.Option(registry.DEFAULT_CONTROLLER, help=EVALUABLE),
               episodes: int = typer.Option(1, min=1, help="Episodes (the seeds change the follower's start and the noise)."),
               seed: int = typer.Option(0, min=0, help="First seed (>= 0)."),
               record: Optional[Path] = typer.Option(None, help="Recording of the first episode (.rrd)."),

@@ -8,6 +8,7 @@ from typing import Optional
 import typer
 from rich.table import Table
 
+from repro import registry
 from repro.cli.common import check_speed, console, fail, guarded
 from repro.config import CONFIG_DIR, load_env_config
 
@@ -83,11 +84,11 @@ def bench_cmd(out: Path = typer.Option(Path("results/bench.json"), help="Where t
                                                              "(e.g. 20000) and write --train-out."),
               train_out: Path = typer.Option(Path("results/throughput.json"), help="Where --train-steps writes its timing.")):
     """Per-frame cost (paper 4.2): controller latency p50/p99, peak memory, CPU, per controller."""
-    from repro.experiments.cost import measure_costs, time_training
+    from repro.experiments.cost import ONNX_PREFIX, measure_costs, time_training
     from repro.io import write_json
     check_speed(max_speed)
     if train_steps:
-        res = time_training("rsac", train_steps)
+        res = time_training(registry.DEFAULT_CONTROLLER, train_steps)
         write_json(res, train_out)
         console.print(f"repro train rsac --steps {train_steps}: {res['wall_s']:.0f} s -> 1M env steps in "
                       f"~{res['min_per_1m_steps']:.0f} min (load average before: {res['load_average_before']:.2f}); "
@@ -101,9 +102,9 @@ def bench_cmd(out: Path = typer.Option(Path("results/bench.json"), help="Where t
     for name, r in res["controllers"].items():
         t.add_row(name, f"{r['latency_p50_us']:.0f}", f"{r['latency_p99_us']:.0f}", f"{r['peak_rss_mb']:.0f}", f"{r['cpu_percent']:.0f}")
     console.print(t)
-    ctl = res["controllers"]
-    if "onnx_rsac" in ctl and "rsac" in ctl:
-        console.print(f"ONNX RSAC / torch RSAC p50: {ctl['onnx_rsac']['latency_p50_us'] / ctl['rsac']['latency_p50_us']:.2f} "
+    ctl, onnx, torch_ = res["controllers"], ONNX_PREFIX + registry.DEFAULT_CONTROLLER, registry.DEFAULT_CONTROLLER
+    if onnx in ctl and torch_ in ctl:
+        console.print(f"ONNX / torch {torch_} p50: {ctl[onnx]['latency_p50_us'] / ctl[torch_]['latency_p50_us']:.2f} "
                       "(bar <= 0.25)")
     console.print(f"paper (ROS, i9-14900K, RTX 4090): 3.2 ms per frame, ~2.7 GB, 41.6 % CPU; written {out}")
 
@@ -111,10 +112,11 @@ def bench_cmd(out: Path = typer.Option(Path("results/bench.json"), help="Where t
 @guarded
 def report_cmd(results: Path = typer.Option(Path("results"), help="Results folder."),
                checkpoints: Path = typer.Option(Path("checkpoints"), help="Checkpoints folder.")):
-    """Collect every number into results/report.md and fill RESULTS.md from docs/RESULTS.template.md."""
+    """Collect every number into results/report.md and render RESULTS.md from docs/RESULTS.md.j2 (Jinja2)."""
     from repro.config import REPO_ROOT
-    from repro.experiments.report import update_readme, write_report, write_results_page
+    from repro.report import update_readme, write_report, write_results_page
+    from repro.report.render import RESULTS_TEMPLATE
     console.print(f"report: {write_report(results, checkpoints)}")
-    page = write_results_page(REPO_ROOT / "docs" / "RESULTS.template.md", REPO_ROOT / "RESULTS.md", results, checkpoints)
+    page = write_results_page(RESULTS_TEMPLATE, REPO_ROOT / "RESULTS.md", results, checkpoints)
     update_readme(REPO_ROOT / "README.md", results, checkpoints)
     console.print(f"results page: {page}; README results block updated")

@@ -17,7 +17,7 @@ app = typer.Typer(help="Sweeps as independent jobs on Ray (local by default, --a
 
 @app.command("eval")
 @guarded
-def sweep_eval(controllers: str = typer.Option("pid", help="Comma-separated controllers."),
+def sweep_eval(controllers: str = typer.Option(registry.DEFAULT_SWEEP_CONTROLLER, help="Comma-separated controllers."),
                speeds: str = typer.Option("1.0", help="Comma-separated leader max speeds in m/s."),
                episodes: int = typer.Option(10, min=1, help="Episodes per job (seeds seed, seed+1, ...)."),
                seed: int = typer.Option(0, min=0, help="First seed."),
@@ -43,7 +43,7 @@ def sweep_eval(controllers: str = typer.Option("pid", help="Comma-separated cont
 
 @app.command("train")
 @guarded
-def sweep_train(names: str = typer.Option("rsac", help=f"Comma-separated: {TRAINABLE}."),
+def sweep_train(names: str = typer.Option(registry.DEFAULT_CONTROLLER, help=f"Comma-separated: {TRAINABLE}."),
                 seeds: str = typer.Option("0,1,2", help="Comma-separated seeds."),
                 config: Optional[Path] = typer.Option(None, help="Training config for every name (default: each registry config)."),
                 steps: Optional[int] = typer.Option(None, min=1, help="Override the env-step budget."),

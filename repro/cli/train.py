@@ -60,7 +60,7 @@ def train_cmd(name: str = typer.Argument(..., help=f"What to train: {TRAINABLE}.
 
 @guarded
 def check_cmd(task: str = typer.Argument(..., help="pendulum-p (only cos, sin observed) | pendulum-v (only the velocity)."),
-              algo: str = typer.Option("rsac", help="rsac | rsac_critic_prev_action | sac, or a registry RSAC variant."),
+              algo: str = typer.Option(registry.DEFAULT_CONTROLLER, help="rsac | rsac_critic_prev_action | sac, or a registry RSAC variant."),
               seed: int = typer.Option(0, min=0, help="Seed (>= 0)."),
               steps: Optional[int] = typer.Option(None, min=1, help="Env steps (default: the config's, 50k)."),
               config: Path = typer.Option(CONFIG_DIR / "checks" / "pendulum.yaml", help="The check's learner config."),
@@ -104,7 +104,7 @@ def export_cmd(name: str = typer.Argument(..., help="A trained controller of the
 @guarded
 def tune_cmd(what: str = typer.Argument(..., help="observer: tune pid_observer (configs/pid/observer.yaml)."),
              env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
-             out: Path = typer.Option(CONFIG_DIR / "pid" / "observer.yaml", help="Config to (re)write.")):
+             out: Path = typer.Option(CONFIG_DIR.parent / registry.get(registry.CLASSICAL_REFERENCES[-1]).pid_config, help="Config to (re)write.")):
     """The documented one-time tuning of a classical reference controller (tuning seeds only)."""
     if what != "observer":
         fail(f"unknown tuning target {what!r}; choose observer")
@@ -127,7 +127,7 @@ def ladder_cmd(rungs: str = typer.Option("a,b,c,d,e", help="Comma-separated rung
                results: Path = typer.Option(Path("results"), help="Results folder (ladder/<rung>/<controller>/)."),
                progress: bool = typer.Option(True, help="Show progress bars.")):
     """The difficulty ladder: train RSAC and SAC-MLP on rungs that each add one difficulty, evaluate with the tuned PID."""
-    from repro.experiments.ladder import RUNGS, evaluate_rung, ladder_table, train_rung
+    from repro.experiments.ladder import LEARNERS, RUNGS, evaluate_rung, ladder_table, train_rung
     from repro.io import atomic_write_text
     names = [r.strip() for r in rungs.split(",") if r.strip()]
     known = {r.name: r for r in RUNGS}
@@ -137,8 +137,8 @@ def ladder_cmd(rungs: str = typer.Option("a,b,c,d,e", help="Comma-separated rung
     pin_threads()
     for n in names:
         if train:
-            for algo in ("rsac", "sac"):
-                train_rung(known[n], algo, seed, steps, progress=progress)
+            for learner in LEARNERS:
+                train_rung(known[n], learner, seed, steps, progress=progress)
         for c, s in evaluate_rung(known[n], seed, results).items():
             console.print(f"rung ({n}) {c}: {s['distance_error_mean_m']:.3f} m, {s['angle_error_mean_deg']:.1f} deg, "
                           f"lost {s['lost_leader_episodes']}/{s['episodes']}")

@@ -127,7 +127,7 @@ class DriveOdometry:
 class ObserverPIDController:
     """PID on the delay-compensated error + Kalman-estimated slot velocity as feedforward."""
 
-    name = "pid_observer"
+    name = "observer PID"  # the factory names it after its registry entry
 
     def __init__(self, env_cfg: EnvConfig, gains: dict[str, PIDGains], params: ObserverParams):
         self.cfg, self.params = env_cfg, params

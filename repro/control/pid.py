@@ -24,7 +24,7 @@ class PIDGains:
 
 
 class PIDController:
-    name = "pid"
+    name = "PID"  # the factory names it after its registry entry
 
     def __init__(self, robot: RobotConfig, task: TaskConfig, dt: float, gains: dict[str, PIDGains]):
         """``gains``: per axis "x", "y", "z" (``configs/pid/*.yaml`` via ``repro.control.factory.pid_gains``)."""

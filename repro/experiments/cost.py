@@ -11,6 +11,7 @@ from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
+from repro import registry
 from repro.config import EnvConfig
 
 
@@ -54,7 +55,7 @@ def _recording_cost(env_cfg_json: str) -> dict:
     f = FormationConfig(**{**f.model_dump(), "duration_s": 60.0,
                            "leader_path": [*f.model_dump()["leader_path"], LeaderSegment(duration_s=45.0, vx=0.5).model_dump()]})
     t0 = time.perf_counter()
-    trace, _, _ = run_v_shape("pid", env_cfg, f)
+    trace, _, _ = run_v_shape(registry.COST_CONTROLLER, env_cfg, f)
     rollout_s = time.perf_counter() - t0
     with tempfile.TemporaryDirectory() as d:
         info = write_recording(trace, Path(d) / "v60.rrd", env_cfg)
@@ -66,7 +67,7 @@ ONNX_PREFIX = "onnx_"  # "onnx_rsac": the shipped rsac exported by ``repro expor
 
 
 def measure_costs(env_cfg: EnvConfig, episodes: int = 3, max_speed: float = 1.0,
-                  controllers=("rsac", "onnx_rsac", "sac", "pid", "pid_observer")) -> dict:
+                  controllers=registry.BENCH_CONTROLLERS) -> dict:
     """Each controller in a fresh process (``max_tasks_per_child=1``): its peak memory is its own."""
     import tempfile
     from pathlib import Path
@@ -86,7 +87,7 @@ def measure_costs(env_cfg: EnvConfig, episodes: int = 3, max_speed: float = 1.0,
                       "setup": "ROS Noetic, i9-14900K, 32 GB, RTX 4090, 2 robots, 10 Hz"}}
 
 
-def time_training(name: str = "rsac", steps: int = 20_000) -> dict:
+def time_training(name: str = registry.DEFAULT_CONTROLLER, steps: int = 20_000) -> dict:
     """End-to-end training throughput: ``repro train NAME --steps STEPS`` with the shipped config, in a fresh
     process (start-up, warm-up, learning and its one evaluation included), extrapolated to 1M env steps.
     The load average before the run is recorded beside it: time only on an otherwise idle machine."""

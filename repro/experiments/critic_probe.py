@@ -15,6 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
+from repro import registry
+
 
 def probe(checkpoint: Path, speed: float = 1.0, steps=(150, 199)) -> dict:
     import torch
@@ -67,7 +69,7 @@ def probe(checkpoint: Path, speed: float = 1.0, steps=(150, 199)) -> dict:
 def main(argv: list[str]) -> None:
     from repro.config import REPO_ROOT
     from repro.io import write_json
-    ck = Path(argv[0]) if argv else REPO_ROOT / "checkpoints" / "rsac" / "seed0"
+    ck = Path(argv[0]) if argv else registry.get(registry.DEFAULT_CONTROLLER).checkpoint()
     res = probe(ck)
     write_json(res, REPO_ROOT / "results" / "diagnostics" / f"critic_probe_{ck.parent.name}_{ck.name}.json")
     for k, r in res["steps"].items():

@@ -39,9 +39,9 @@ RUNGS = (
     Rung("d", "configs/ladder/d_noise.yaml", "+ pose noise"),
     Rung("e", "configs/env.yaml", "+ five leader modes, random speeds (the paper's setting)"),
 )
-LEARNERS = ("rsac_two_lstm", "sac")
-LADDER_CONFIGS = {"rsac_two_lstm": "configs/train/rsac_two_lstm.yaml", "sac": "configs/ablations/sac_50k.yaml"}
-REFERENCE = "pid_tuned"
+LADDER_CONFIGS = registry.LADDER_LEARNERS  # pinned to the configs the ladder was run with
+LEARNERS = tuple(LADDER_CONFIGS)
+REFERENCE = registry.LADDER_REFERENCE
 EVAL_SPEED, EVAL_EPISODES = 1.0, 10
 
 

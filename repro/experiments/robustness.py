@@ -43,13 +43,13 @@ AXIS_LABEL = {"delay_s": "communication delay [s]", "packet_loss": "packet loss 
 # the adaptive forms' training ranges (configs/env_randomized.yaml): points outside show where adaptation ends
 TRAINING_RANGE = {"delay_s": (0.0, 0.5), "packet_loss": (0.0, 0.5), "noise_m": (0.0, 0.05), "max_speed": (0.2, 1.5),
                   "mass_scale": (0.7, 1.3), "accel_limit_scale": (0.7, 1.3)}
-CLASSICAL = ("pid", "pid_tuned", "pid_observer")  # the fair classical references (nominal config)
+CLASSICAL = registry.CLASSICAL_REFERENCES  # the fair classical references (nominal config)
 
 
 def controllers() -> list[str]:
     """Every shipped controller in the sweep set plus the references (hand-tuned PID, observer, oracle observer)."""
     names = list(registry.sweep_controllers())
-    for extra in ("pid_tuned", "pid_observer", "pid_observer_oracle"):
+    for extra in (*registry.classical_references(), *(e.name for e in registry.REGISTRY.values() if e.oracle)):
         if extra not in names:
             names.append(extra)
     return names
@@ -231,60 +231,9 @@ def tables_md(rows: list[dict], ctrls: list[str]) -> str:
 
 
 def figures(rows: list[dict], ctrls: list[str], out: Path) -> list[Path]:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from repro.viz.figures import _save
-    fig, axes = plt.subplots(2, 3, figsize=(17, 8.6))
-    for ax, (a, _) in zip(axes.flat, AXES.items()):
-        for c in ctrls:
-            rs = sorted((r for r in rows if r["axis"] == a and r["controller"] == c), key=lambda r: r["value"])
-            x = np.array([r["value"] for r in rs])
-            y = np.array([r["distance_m"] for r in rs])
-            s = np.array([r["distance_episode_std_m"] for r in rs])
-            ax.plot(x, y, "-o", ms=3, color=registry.color(c), label=registry.label(c))
-            ax.fill_between(x, np.maximum(y - s, 1e-3), y + s, color=registry.color(c), alpha=0.12)
-        ax.set_yscale("log")
-        ax.set(xlabel=AXIS_LABEL[a], ylabel="mean distance error [m]")
-        hi = TRAINING_RANGE[a][1]
-        if max(AXES[a]) > hi:  # beyond the adaptive forms' training range
-            ax.axvspan(hi, max(AXES[a]), color="0.85", alpha=0.5, lw=0)
-        ax.grid(alpha=0.3)
-    axes.flat[0].legend(fontsize=7)
-    fig.suptitle("Robustness: one axis at a time around the paper's setting (1.0 m/s, 0.1 s, 5 mm), every controller built "
-                 "from the nominal config;\nmedian over weight seeds; band = spread over episodes; grey = beyond the adaptive "
-                 "forms' training range")
-    fig.tight_layout()
-    paths = [_save(fig, out / "robustness_axes.png")]
-    joint = [r for r in rows if r["axis"] == "delay_x_loss"]
-    if joint:
-        ds = sorted({r["value"][0] for r in joint})
-        ls = sorted({r["value"][1] for r in joint})
-        n = len(ctrls)
-        cols = min(n, 3)
-        fig, axes = plt.subplots(int(np.ceil(n / cols)), cols, figsize=(5 * cols, 4.2 * int(np.ceil(n / cols))), squeeze=False,
-                                 constrained_layout=True)
-        vmax = max(r["distance_m"] for r in joint)
-        vmin = max(min(r["distance_m"] for r in joint), 1e-3)
-        from matplotlib.colors import LogNorm
-        for k, c in enumerate(ctrls):
-            ax = axes.flat[k]
-            m = np.array([[next(r for r in joint if r["controller"] == c and r["value"] == [d, p])["distance_m"] for p in ls] for d in ds])
-            im = ax.imshow(m, origin="lower", cmap="magma_r", norm=LogNorm(vmin, vmax), aspect="auto")
-            for i in range(len(ds)):
-                for jj in range(len(ls)):
-                    ax.text(jj, i, f"{m[i, jj]:.2f}", ha="center", va="center", fontsize=7,
-                            color="white" if m[i, jj] > np.sqrt(vmin * vmax) else "black")
-            ax.set_xticks(range(len(ls)), [f"{p:g}" for p in ls])
-            ax.set_yticks(range(len(ds)), [f"{d:g}" for d in ds])
-            ax.set(title=registry.label(c), xlabel="packet loss", ylabel="delay [s]")
-        for k in range(n, axes.size):
-            axes.flat[k].axis("off")
-        fig.colorbar(im, ax=axes.ravel().tolist(), label="mean distance error [m]")
-        fig.suptitle("Robustness: delay x packet loss (leader max speed 1.0 m/s)")
-        paths.append(_save(fig, out / "robustness_delay_loss.png"))
-    return paths
+    """The sweep's figures (``repro.viz.figures.robustness_figures``) for this sweep's axes."""
+    from repro.viz.figures import robustness_figures
+    return robustness_figures(rows, ctrls, out, AXES, AXIS_LABEL, TRAINING_RANGE)
 
 
 def extreme_points(quick: bool = False) -> list[dict]:

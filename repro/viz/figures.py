@@ -266,3 +266,58 @@ def cost_figure(rows: list[dict], out: Path, controller: str) -> Path:
     ax.legend(fontsize=8)
     fig.tight_layout()
     return _save(fig, out)
+
+
+def robustness_figures(rows: list[dict], ctrls: list[str], out: Path, axes_values: dict, axis_label: dict,
+                       training_range: dict) -> list[Path]:
+    """Robustness sweep figures: error vs each one-axis condition (median over weight seeds, band = spread
+    over episodes, grey = beyond the adaptive forms' training range), and the delay x loss heatmaps."""
+    fig, axes = plt.subplots(2, 3, figsize=(17, 8.6))
+    for ax, (a, _) in zip(axes.flat, axes_values.items()):
+        for c in ctrls:
+            rs = sorted((r for r in rows if r["axis"] == a and r["controller"] == c), key=lambda r: r["value"])
+            x = np.array([r["value"] for r in rs])
+            y = np.array([r["distance_m"] for r in rs])
+            s = np.array([r["distance_episode_std_m"] for r in rs])
+            ax.plot(x, y, "-o", ms=3, color=registry.color(c), label=registry.label(c))
+            ax.fill_between(x, np.maximum(y - s, 1e-3), y + s, color=registry.color(c), alpha=0.12)
+        ax.set_yscale("log")
+        ax.set(xlabel=axis_label[a], ylabel="mean distance error [m]")
+        hi = training_range[a][1]
+        if max(axes_values[a]) > hi:  # beyond the adaptive forms' training range
+            ax.axvspan(hi, max(axes_values[a]), color="0.85", alpha=0.5, lw=0)
+        ax.grid(alpha=0.3)
+    axes.flat[0].legend(fontsize=7)
+    fig.suptitle("Robustness: one axis at a time around the paper's setting (1.0 m/s, 0.1 s, 5 mm), every controller built "
+                 "from the nominal config;\nmedian over weight seeds; band = spread over episodes; grey = beyond the adaptive "
+                 "forms' training range")
+    fig.tight_layout()
+    paths = [_save(fig, out / "robustness_axes.png")]
+    joint = [r for r in rows if r["axis"] == "delay_x_loss"]
+    if joint:
+        ds = sorted({r["value"][0] for r in joint})
+        ls = sorted({r["value"][1] for r in joint})
+        n = len(ctrls)
+        cols = min(n, 3)
+        fig, axes = plt.subplots(int(np.ceil(n / cols)), cols, figsize=(5 * cols, 4.2 * int(np.ceil(n / cols))), squeeze=False,
+                                 constrained_layout=True)
+        vmax = max(r["distance_m"] for r in joint)
+        vmin = max(min(r["distance_m"] for r in joint), 1e-3)
+        from matplotlib.colors import LogNorm
+        for k, c in enumerate(ctrls):
+            ax = axes.flat[k]
+            m = np.array([[next(r for r in joint if r["controller"] == c and r["value"] == [d, p])["distance_m"] for p in ls] for d in ds])
+            im = ax.imshow(m, origin="lower", cmap="magma_r", norm=LogNorm(vmin, vmax), aspect="auto")
+            for i in range(len(ds)):
+                for jj in range(len(ls)):
+                    ax.text(jj, i, f"{m[i, jj]:.2f}", ha="center", va="center", fontsize=7,
+                            color="white" if m[i, jj] > np.sqrt(vmin * vmax) else "black")
+            ax.set_xticks(range(len(ls)), [f"{p:g}" for p in ls])
+            ax.set_yticks(range(len(ds)), [f"{d:g}" for d in ds])
+            ax.set(title=registry.label(c), xlabel="packet loss", ylabel="delay [s]")
+        for k in range(n, axes.size):
+            axes.flat[k].axis("off")
+        fig.colorbar(im, ax=axes.ravel().tolist(), label="mean distance error [m]")
+        fig.suptitle("Robustness: delay x packet loss (leader max speed 1.0 m/s)")
+        paths.append(_save(fig, out / "robustness_delay_loss.png"))
+    return paths

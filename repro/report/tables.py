@@ -1,7 +1,9 @@
-"""Collect the numbers of RESULTS.md from ``results/`` and ``checkpoints/`` into one Markdown file.
+"""The report's numbers and tables, each read from a file a project command wrote (summary.json,
+policy.json, log.jsonl, bench.json, benchmarks.json, robustness.json): nothing here is typed by hand.
 
-``repro report`` writes ``results/report.md``; RESULTS.md quotes it. Every number here comes from
-a file a project command wrote (summary.json, policy.json, log.jsonl, bench.json).
+Controllers, labels and which seeds to compare come from :mod:`repro.registry`; the paper's own
+figures from :data:`repro.config.PAPER`. :mod:`repro.report.render` puts them into the Jinja2
+templates (``docs/RESULTS.md.j2``, ``repro/report/templates/*.j2``).
 """
 from __future__ import annotations
 
@@ -13,6 +15,7 @@ from repro import registry
 from repro.config import REPO_ROOT
 
 LABEL = {name: spec.label for name, spec in registry.REGISTRY.items()}
+ONNX = registry.DEFAULT_CONTROLLER  # the controller `repro bench` also runs exported to ONNX
 
 
 def _load(p: Path) -> dict | None:
@@ -102,7 +105,7 @@ def cost_table(results: Path) -> str:
         return "_no cost measurement yet: `repro bench`_\n"
     rows = ["| controller | per-frame p50 [µs] | p99 [µs] | process peak RSS [MB] | process CPU [% of one core] |", "|---|---|---|---|---|"]
     for c, r in b["controllers"].items():
-        name = "RSAC exported to ONNX (onnxruntime)" if c == "onnx_rsac" else LABEL.get(c, c)
+        name = f"{LABEL[ONNX]} exported to ONNX (onnxruntime)" if c == "onnx_" + ONNX else LABEL.get(c, c)
         rows.append(f"| {name} | {r['latency_p50_us']:.0f} | {r['latency_p99_us']:.0f} | {r['peak_rss_mb']:.0f} | {r['cpu_percent']:.0f} |")
     rows.append("| paper (ROS, i9-14900K, RTX 4090) | 3200 | - | ~2700 | 41.6 |")
     r = b.get("recording_60s_v_shape")
@@ -155,18 +158,18 @@ def observer_vs_tuned(results: Path) -> str:
     from repro.experiments.ablations import variant_with
     parts = []
     for v in (0.4, 0.8, 1.0, 1.5):
-        o = _load(results / "random_motion" / "pid_observer" / f"v{v:.1f}" / "summary.json")
-        t = _load(results / "ablations" / variant_with(controller="pid_tuned", max_speed=v) / "summary.json")
+        o = _load(results / "random_motion" / registry.OBSERVER_PID / f"v{v:.1f}" / "summary.json")
+        t = _load(results / "ablations" / variant_with(controller=registry.TUNED_PID, max_speed=v) / "summary.json")
         if o and t:
             parts.append(f"{v} m/s: {o['distance_error_mean_m']:.3f} m / {o['angle_error_mean_deg']:.1f}° against "
                          f"{t['distance_error_mean_m']:.3f} m / {t['angle_error_mean_deg']:.1f}°")
     return "; ".join(parts) if parts else "(run ./reproduce.sh fig8 and ./reproduce.sh ablations)"
 
 
-def seed_values(results: Path, controller: str, prefix: str) -> dict[str, str]:
+def seed_values(results: Path, controller: str) -> dict[str, str]:
     """The quality bar of issue #11 for one trained controller: seed 0 (its Fig. 8 run) and seeds 1, 2
     (the ablation runs ``<controller>_seed1``, ``_seed2``) at 1.0 m/s, and seed 0 against the paper-gain PID
-    and SAC-MLP at every Fig. 8 speed. Keys ``<prefix>_SEEDS``, ``_BAR``, ``_MEDIAN``, ``_BEST``, ``_WORST``."""
+    and SAC-MLP at every Fig. 8 speed. Keys ``SEEDS``, ``BAR``, ``MEDIAN``, ``BEST``, ``WORST``."""
     import statistics
     out = {}
     base = results / "random_motion"
@@ -176,41 +179,41 @@ def seed_values(results: Path, controller: str, prefix: str) -> dict[str, str]:
         d = [x["distance_error_mean_m"] for x in seeds]
         lost = [x["lost_leader_episodes"] for x in seeds]
         med = statistics.median(d)
-        out[f"{prefix}_SEEDS"] = (", ".join(f"{x:.3f}" for x in d) + f" m (seeds 0, 1, 2; median {med:.3f} m; "
+        out["SEEDS"] = (", ".join(f"{x:.3f}" for x in d) + f" m (seeds 0, 1, 2; median {med:.3f} m; "
                                   f"lost leader in {', '.join(map(str, lost))} of 10 episodes)")
-        out[f"{prefix}_MEDIAN"] = f"{med:.3f} m"
+        out["MEDIAN"] = f"{med:.3f} m"
         best, worst = min(range(3), key=d.__getitem__), max(range(3), key=d.__getitem__)
-        out[f"{prefix}_BEST"], out[f"{prefix}_WORST"] = f"seed {best}, {d[best]:.3f} m", f"seed {worst}, {d[worst]:.3f} m"
+        out["BEST"], out["WORST"] = f"seed {best}, {d[best]:.3f} m", f"seed {worst}, {d[worst]:.3f} m"
         speeds = sorted(float(p.name[1:]) for p in (base / controller).glob("v*"))
         below = [v for v in speeds if all(
             _load(base / controller / f"v{v:.1f}" / "summary.json")["distance_error_mean_m"]
-            < _load(base / c / f"v{v:.1f}" / "summary.json")["distance_error_mean_m"] for c in ("pid", "sac"))]
+            < _load(base / c / f"v{v:.1f}" / "summary.json")["distance_error_mean_m"] for c in registry.paper_baselines())]
         ok = med <= 0.15 and sum(lost) == 0 and len(below) == len(speeds)
-        out[f"{prefix}_BAR"] = (f"median {med:.3f} m {'<=' if med <= 0.15 else '>'} 0.15 m, {sum(lost)} lost-leader episodes, "
+        out["BAR"] = (f"median {med:.3f} m {'<=' if med <= 0.15 else '>'} 0.15 m, {sum(lost)} lost-leader episodes, "
                                 f"seed 0 below the paper-gain PID and SAC-MLP at {len(below)} of {len(speeds)} speeds "
                                 f"(0.4-1.5 m/s): the quality bar is {'**met**' if ok else '**not met**'}")
     else:
         for k in ("SEEDS", "BAR", "MEDIAN", "BEST", "WORST"):
-            out[f"{prefix}_{k}"] = "(run ./reproduce.sh fig8 and ./reproduce.sh ablations)"
+            out[f"{k}"] = "(run ./reproduce.sh fig8 and ./reproduce.sh ablations)"
     return out
 
 
-def asym50_values(results: Path) -> dict[str, str]:
+def ff_critic_50k_values(results: Path) -> dict[str, str]:
     """The feed-forward privileged critic at the old default budget (one pair, 1 update per step, 50k), 3 seeds."""
     import statistics
     s50 = [_load(results / "ablations" / n / "summary.json") for n in ("rsac_asym_50k", "rsac_asym_50k_seed1", "rsac_asym_50k_seed2")]
     if not all(s50):
-        return {"ASYM50_SEEDS": "(run ./reproduce.sh ablations)"}
+        return {"FF_CRITIC_50K_SEEDS": "(run ./reproduce.sh ablations)"}
     d = [x["distance_error_mean_m"] for x in s50]
-    return {"ASYM50_SEEDS": ", ".join(f"{x:.3f}" for x in d) + f" m (median {statistics.median(d):.3f} m)"}
+    return {"FF_CRITIC_50K_SEEDS": ", ".join(f"{x:.3f}" for x in d) + f" m (median {statistics.median(d):.3f} m)"}
 
 
 def onnx_line(results: Path) -> str:
     b = _load(results / "bench.json")
     c = (b or {}).get("controllers", {})
-    if "onnx_rsac" not in c or "rsac" not in c:
+    if "onnx_" + ONNX not in c or ONNX not in c:
         return "_no ONNX measurement yet: `repro bench`_"
-    o, t = c["onnx_rsac"], c["rsac"]
+    o, t = c["onnx_" + ONNX], c[ONNX]
     line = (f"in the rollout loop (`repro bench`: each call right after a physics step) per-frame p50 "
             f"{o['latency_p50_us']:.0f} µs on ONNX Runtime against {t['latency_p50_us']:.0f} µs on torch, "
             f"{o['latency_p50_us'] / t['latency_p50_us']:.2f}x; process peak RSS {o['peak_rss_mb']:.0f} MB against "
@@ -219,7 +222,7 @@ def onnx_line(results: Path) -> str:
     bj = _load(results / "benchmarks" / "benchmarks.json")
     for x in (bj or {}).get("benchmarks", []):
         m[x["name"]] = x["stats"]["median"] * 1e6
-    on, to = m.get("test_controller_step[onnx_rsac]"), m.get("test_controller_step[rsac]")
+    on, to = m.get(f"test_controller_step[onnx_{ONNX}]"), m.get(f"test_controller_step[{ONNX}]")
     if on and to:
         line += (f"; called back to back (pytest-benchmark `test_controller_step`) {on:.0f} µs against {to:.0f} µs, "
                  f"{on / to:.2f}x")
@@ -241,8 +244,8 @@ def run_cost_minutes(results: Path, algo: str, controller: str, steps: int = 50_
 def training_cost_lines(results: Path) -> str:
     """The earlier one-pair, one-update-per-env-step form (rsac_two_lstm's budget), from the benchmarks."""
     rows = []
-    for algo, ctrl, label in (("rsac_two_lstm", "rsac", "RSAC, two LSTMs (the paper's form)"),
-                              ("rsac_whole_episodes", "rsac", "the same on whole episodes")):
+    for algo, ctrl, label in ((registry.PAPER_FORM, ONNX, f"{LABEL[registry.PAPER_FORM]}"),
+                              (f"{ONNX}_whole_episodes", ONNX, "the same on whole episodes")):
         t = run_cost_minutes(results, algo, ctrl)
         if t is not None:
             rows.append(f"{label} ≈ {t:.0f} min")
@@ -315,20 +318,12 @@ def checks_table(results: Path) -> str:
     return "\n".join(rows) + "\n" if len(rows) > 2 else "_no learner checks yet: `./reproduce.sh checks`_\n"
 
 
-def write_report(results: Path = REPO_ROOT / "results", checkpoints: Path = REPO_ROOT / "checkpoints") -> Path:
-    parts = ["# Report (generated by `repro report`)\n",
-             "## Fig. 8/9: random motion, 10 episodes per speed, seeds 0-9, mean ± std over all steps\n", random_motion_table(results),
-             "\n## Fig. 7: V shape\n", v_shape_table(results),
-             "\n## Training (evaluations on 5 fixed seeds at 1.0 m/s during training)\n", training_table(checkpoints),
-             "\n## Measured variants\n", ablation_table(results, checkpoints),
-             "\n## Learner checks\n", checks_table(results),
-             "\n## Training throughput\n", throughput_lines(results) + "\n",
-             "\n## Per-frame cost (paper 4.2)\n", cost_table(results),
-             "\n## Benchmarks (pytest-benchmark, one thread)\n", benchmark_table(results)]
-    out = results / "report.md"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text("\n".join(parts))
-    return out
+def report_sections(results: Path, checkpoints: Path) -> dict[str, str]:
+    """The tables of ``results/report.md`` (``repro/report/templates/report.md.j2``)."""
+    return {"random_motion": random_motion_table(results), "v_shape": v_shape_table(results),
+            "training": training_table(checkpoints), "ablations": ablation_table(results, checkpoints),
+            "checks": checks_table(results), "throughput": throughput_lines(results), "cost": cost_table(results),
+            "benchmarks": benchmark_table(results)}
 
 
 # ------------------------------------------------------------------ RESULTS.md from its template
@@ -342,17 +337,24 @@ def _fmt_speed_row(results: Path, v: float, key: str, unit_fmt: str) -> str:
 
 
 def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
-    vals: dict[str, str] = {}
+    # what a missing file leaves in its place: the command that makes it
+    vals: dict = {"FIG6_VERDICT": "(run repro figure fig6)", "COST_VERDICT": "(run repro bench)",
+                  "SB3_CHECK": "(train checkpoints/ablations/sac_50k and sb3_sac: ./reproduce.sh --retrain)"}
     from repro.experiments.ablations import variant_with
-    s = _load(results / "ablations" / variant_with(controller="pid_tuned", max_speed=1.0) / "summary.json")
-    vals["PID_TUNED_1_0"] = f"{s['distance_error_mean_m']:.3f}" if s else "(run ./reproduce.sh ablations)"
+    vals["ablation_1_0"] = {}  # each controller's ablation run at 1.0 m/s (the hand-tuned PID's is the reference)
+    for c in registry.REGISTRY:
+        try:
+            s = _load(results / "ablations" / variant_with(controller=c, max_speed=1.0) / "summary.json")
+        except (KeyError, ValueError, StopIteration):
+            s = None
+        vals["ablation_1_0"][c] = f"{s['distance_error_mean_m']:.3f}" if s else "(run ./reproduce.sh ablations)"
     s = _load(results / "ablations" / "rsac_paper_slices" / "summary.json")
     vals["PAPER_SLICES"] = (f"{s['distance_error_mean_m']:.3f} m / {s['angle_error_mean_deg']:.1f}° at 1.0 m/s "
                             f"(lost leader in {s['lost_leader_episodes']}/{s['episodes']})") if s else "(run ./reproduce.sh ablations)"
-    for key, c in (("RSAC_1_0", "rsac"), ("TWO_LSTM_1_0", "rsac_two_lstm"), ("SAC_1_0", "sac"), ("PID_1_0", "pid"),
-                   ("OBSERVER_1_0", "pid_observer")):
+    vals["d10"] = {}  # each Fig. 8 controller's mean distance error at 1.0 m/s
+    for c in registry.sweep_controllers():
         s = _load(results / "random_motion" / c / "v1.0" / "summary.json")
-        vals[key] = f"{s['distance_error_mean_m']:.3f}" if s else "(run ./reproduce.sh fig8)"
+        vals["d10"][c] = f"{s['distance_error_mean_m']:.3f}" if s else "(run ./reproduce.sh fig8)"
     rows = []
     csv = results / "fig6_table.csv"
     if csv.is_file():
@@ -375,11 +377,12 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     b = _load(results / "bench.json")
     if b:
         r = b["controllers"]
-        vals["COST_VERDICT"] = (f"controller p50 RSAC {r['rsac']['latency_p50_us']:.0f} µs, SAC-MLP {r['sac']['latency_p50_us']:.0f} µs, "
-                                f"PID {r['pid']['latency_p50_us']:.0f} µs; process peak RSS ≈ {r['rsac']['peak_rss_mb']:.0f} MB")
+        shown = [c for c in registry.BENCH_CONTROLLERS if c in r and c in LABEL and c != registry.OBSERVER_PID]
+        vals["COST_VERDICT"] = ("controller p50 " + ", ".join(f"{LABEL[c]} {r[c]['latency_p50_us']:.0f} µs" for c in shown)
+                                + f"; process peak RSS ≈ {r[ONNX]['peak_rss_mb']:.0f} MB")
     # SB3's SAC kept the 50k, batch-64, one-pair budget: it checks our SAC update in that same form
-    ours, sb3 = (_load(checkpoints / "ablations" / "sac_50k" / "seed0" / "policy.json"),
-                 _load(checkpoints / "sb3_sac" / "seed0" / "policy.json"))
+    ours_dir, sb3_name = registry.SB3_CHECK
+    ours, sb3 = (_load(checkpoints.parent / ours_dir / "policy.json"), _load(checkpoints / sb3_name / "seed0" / "policy.json"))
     if ours and sb3:
         vals["SB3_CHECK"] = (f"final evaluation of our SAC-MLP {ours['final']['eval_distance_error_m']:.3f} m / {ours['final']['eval_angle_error_deg']:.1f}°, "
                              f"SB3 SAC {sb3['final']['eval_distance_error_m']:.3f} m / {sb3['final']['eval_angle_error_deg']:.1f}° "
@@ -392,13 +395,14 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals["ABLATION_TABLE"] = ablation_table(results, checkpoints)
     vals["COST_TABLE"] = cost_table(results)
     vals["BENCH_TABLE"] = benchmark_table(results)
-    rsac_min = run_cost_minutes(results, "rsac_two_lstm", "rsac")
+    rsac_min = run_cost_minutes(results, registry.PAPER_FORM, ONNX)
     vals["RSAC_50K_MIN"] = f"{rsac_min:.0f}" if rsac_min else "(run ./reproduce.sh bench)"
     m = _bench_means_ms(results)
-    ratio = m.get("test_gradient_step[rsac_whole_episodes]", 0) / m.get("test_gradient_step[rsac_two_lstm]", float("inf"))
+    ratio = (m.get(f"test_gradient_step[{ONNX}_whole_episodes]", 0)
+             / m.get(f"test_gradient_step[{registry.PAPER_FORM}]", float("inf")))
     vals["WHOLE_EPISODE_COST_RATIO"] = f"{ratio:.1f}" if ratio else "(run ./reproduce.sh bench)"
-    for key, name in (("GRAD_RSAC_MS", "test_gradient_step[rsac]"), ("GRAD_TWO_LSTM_MS", "test_gradient_step[rsac_two_lstm]")):
-        vals[key] = f"{m[name]:.1f}" if name in m else "(run ./reproduce.sh bench)"
+    vals["grad_ms"] = {c: f"{m[f'test_gradient_step[{c}]']:.1f}" if f"test_gradient_step[{c}]" in m else "(run ./reproduce.sh bench)"
+                       for c in registry.REGISTRY}
     from repro.experiments.ablations import long_runs
     vals["CHECKS_TABLE"] = checks_table(results)
     vals["THROUGHPUT"] = throughput_lines(results)
@@ -409,9 +413,8 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals["FORMATION_COST_TABLE"] = formation_cost_table(results)
     vals["ONNX_LINE"] = onnx_line(results)
     vals["OBSERVER_VS_TUNED"] = observer_vs_tuned(results)
-    vals.update(asym50_values(results))
-    for c, prefix in (("rsac", "RSAC"), ("rsac_prev_action", "RPA"), ("rsac_two_lstm", "TWO_LSTM"), ("sac", "SAC")):
-        vals.update(seed_values(results, c, prefix))
+    vals.update(ff_critic_50k_values(results))
+    vals["seeds"] = {c: seed_values(results, c) for c in registry.sweep_controllers() if registry.get(c).kind == "policy"}
     vals["EVAL_RANGE_100K"] = eval_range(checkpoints.parent, long_runs(checkpoints.parent, min_steps=100_000))
     return vals
 
@@ -424,34 +427,9 @@ def _variant_phrase(results: Path, name: str) -> str:
             f"(lost leader in {s['lost_leader_episodes']}/{s['episodes']})")
 
 
-def write_results_page(template: Path, out: Path, results: Path, checkpoints: Path) -> Path:
-    """Fill ``{{KEY}}`` from :func:`verdict_values` and ``{{VARIANT:name}}`` from results/ablations/name."""
-    import re
-    text = template.read_text()
-    for k, v in verdict_values(results, checkpoints).items():
-        text = text.replace("{{" + k + "}}", v.strip())
-    text = re.sub(r"\{\{VARIANT:([A-Za-z0-9_.]+)\}\}", lambda m: _variant_phrase(results, m.group(1)), text)
-    text = re.sub(r"\{\{PHASES:([A-Za-z0-9_]+)\}\}",  # first -> last 2 s of the Fig. 8 runs at 1.0 m/s
-                  lambda m: _phases(_load(results / "random_motion" / m.group(1) / "v1.0" / "summary.json") or {}), text)
-    out.write_text(text)
-    return out
-
-
-def readme_block(results: Path, checkpoints: Path) -> str:
-    """The compact results table of the README (between its results markers)."""
-    out = ["Mean distance / angle error, leader in random motion, 10 episodes per speed (seeds 0-9):", "",
-           random_motion_table(results, speeds=[0.4, 0.8, 1.0, 1.5]).strip(), "",
-           "V shape (Fig. 7):", "", v_shape_table(results).strip(), "",
-           "Measured training and per-frame costs:", "", benchmark_table(results).strip(), "", training_cost_lines(results).strip(), "",
-           throughput_lines(results).strip(), "",
-           cost_table(results).strip()]
-    return "\n".join(out)
-
-
-def update_readme(readme: Path, results: Path, checkpoints: Path) -> None:
-    text = readme.read_text()
-    start, end = "<!-- results:start -->", "<!-- results:end -->"
-    if start in text and end in text:
-        head, rest = text.split(start, 1)
-        _, tail = rest.split(end, 1)
-        readme.write_text(f"{head}{start}\n{readme_block(results, checkpoints)}\n{end}{tail}")
+def readme_sections(results: Path, checkpoints: Path) -> dict[str, str]:
+    """The compact results of the README (``repro/report/templates/readme_block.md.j2``)."""
+    return {"random_motion": random_motion_table(results, speeds=[0.4, 0.8, 1.0, 1.5]).strip(),
+            "v_shape": v_shape_table(results).strip(), "benchmarks": benchmark_table(results).strip(),
+            "training_cost": training_cost_lines(results).strip(), "throughput": throughput_lines(results).strip(),
+            "cost": cost_table(results).strip()}
