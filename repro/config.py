@@ -296,6 +296,19 @@ class ObserverPIDConfig(PIDConfig):
     tuning: dict | None = None  # provenance written by ``repro tune observer``
 
 
+# The paper's own figures (SPEC): every command, benchmark and page that quotes them reads them here.
+PAPER = {
+    "speeds": tuple(round(0.4 + 0.1 * i, 1) for i in range(12)),  # Fig. 8/9: leader max speeds 0.4 ... 1.5 m/s
+    "cost": {"per_frame_ms": 3.2, "memory_gb": 2.7, "cpu_percent": 41.6,  # paper 4.2
+             "setup": "ROS Noetic, i9-14900K, 32 GB, RTX 4090, 2 robots, 10 Hz"},
+}
+
+
+def episode_seed(run_seed: int, episode: int) -> int:
+    """The reset seed of training episode ``episode`` of a run seeded ``run_seed`` (every trainer uses it)."""
+    return run_seed * 1_000_003 + episode
+
+
 M = TypeVar("M", bound=BaseModel)
 
 

@@ -19,10 +19,11 @@ from pathlib import Path
 import numpy as np
 
 from repro import registry
-from repro.config import CONFIG_DIR, REPO_ROOT, load_env_config, load_formation_config
+from repro.config import CONFIG_DIR, PAPER, REPO_ROOT, load_env_config, load_formation_config
+from repro.io import read_json
 from repro.experiments.sweep import map_tasks
 
-FIG8_SPEEDS = tuple(round(0.4 + 0.1 * i, 1) for i in range(12))
+FIG8_SPEEDS = PAPER["speeds"]
 CONTROLLERS = registry.sweep_controllers()
 
 
@@ -78,7 +79,7 @@ def speed_sweep(out: Path, episodes: int = 10, seed: int = 0, speeds=FIG8_SPEEDS
         for v in speeds:
             d = _run_dir(out, c, v)
             e = np.load(d / "errors.npz")
-            s = json.loads((d / "summary.json").read_text())
+            s = read_json(d / "summary.json")
             runs[c][v] = {"times": e["times"], "distance": e["distance"], "angle": e["angle"], "summary": s}
     return runs
 

@@ -10,7 +10,7 @@ from rich.table import Table
 
 from repro import registry
 from repro.cli.common import check_speed, console, fail, guarded
-from repro.config import CONFIG_DIR, load_env_config
+from repro.config import CONFIG_DIR, PAPER, load_env_config
 
 world_app = typer.Typer(help="Inspect the SAPIEN world.", no_args_is_help=True)
 
@@ -106,7 +106,9 @@ def bench_cmd(out: Path = typer.Option(Path("results/bench.json"), help="Where t
     if onnx in ctl and torch_ in ctl:
         console.print(f"ONNX / torch {torch_} p50: {ctl[onnx]['latency_p50_us'] / ctl[torch_]['latency_p50_us']:.2f} "
                       "(bar <= 0.25)")
-    console.print(f"paper (ROS, i9-14900K, RTX 4090): 3.2 ms per frame, ~2.7 GB, 41.6 % CPU; written {out}")
+    p = PAPER["cost"]
+    console.print(f"paper ({p['setup']}): {p['per_frame_ms']} ms per frame, ~{p['memory_gb']} GB, {p['cpu_percent']} % CPU; "
+                  f"written {out}")
 
 
 @guarded

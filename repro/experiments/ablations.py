@@ -8,13 +8,13 @@ them; ``repro report`` tabulates them.
 """
 from __future__ import annotations
 
-import json
 from functools import lru_cache
 from pathlib import Path
 
 from pydantic import Field
 
 from repro.config import REPO_ROOT, _Model, load_env_config, parse_model, read_yaml
+from repro.io import read_json
 
 VARIANTS_FILE = REPO_ROOT / "configs" / "ablations" / "variants.yaml"
 
@@ -48,7 +48,7 @@ def long_runs(root: Path, min_steps: int) -> list[str]:
     out = []
     for v in variants():
         meta = root / v.checkpoint / "policy.json" if v.checkpoint else None
-        if meta and meta.is_file() and json.loads(meta.read_text()).get("env_steps", 0) >= min_steps:
+        if meta and meta.is_file() and read_json(meta).get("env_steps", 0) >= min_steps:
             out.append(v.checkpoint)
     return out
 

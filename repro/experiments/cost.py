@@ -12,7 +12,7 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 
 from repro import registry
-from repro.config import EnvConfig
+from repro.config import PAPER, EnvConfig
 
 
 def _export(args) -> str:
@@ -83,8 +83,7 @@ def measure_costs(env_cfg: EnvConfig, episodes: int = 3, max_speed: float = 1.0,
     import platform
     return {"machine": f"{platform.processor() or platform.machine()}, {__import__('os').cpu_count()} cores",
             "controllers": dict(zip(controllers, results)), "recording_60s_v_shape": recording,
-            "paper": {"per_frame_ms": 3.2, "memory_gb": 2.7, "cpu_percent": 41.6,
-                      "setup": "ROS Noetic, i9-14900K, 32 GB, RTX 4090, 2 robots, 10 Hz"}}
+            "paper": dict(PAPER["cost"])}
 
 
 def time_training(name: str = registry.DEFAULT_CONTROLLER, steps: int = 20_000) -> dict:

@@ -17,12 +17,12 @@ the learner or the budget is the limit.
 """
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 
 from repro import registry
 from repro.config import REPO_ROOT, load_env_config, load_train_config, parse_model
+from repro.io import read_json
 
 
 @dataclass(frozen=True)
@@ -55,7 +55,7 @@ def train_rung(rung: Rung, algo: str, seed: int, steps: int | None, root: Path =
     out = checkpoint_dir(root, rung.name, algo, seed)
     meta = out / "policy.json"
     if meta.is_file():
-        m = json.loads(meta.read_text())
+        m = read_json(meta)
         if m.get("complete") or m.get("env_steps", 0) >= m.get("train_config", {}).get("total_steps", float("inf")):
             return out
     config = LADDER_CONFIGS[algo]
@@ -80,7 +80,7 @@ def evaluate_rung(rung: Rung, seed: int, results: Path, root: Path = REPO_ROOT) 
         traces, summary, tm = run_random_motion(c, EVAL_SPEED, EVAL_EPISODES, 0, env_cfg, ck)
         summary["rung"] = rung.name
         if ck is not None:
-            m = json.loads((ck / "policy.json").read_text())
+            m = read_json(ck / "policy.json")
             summary["train"] = {"env_steps": m.get("env_steps"), "updates": m.get("updates"), "seed": m.get("seed"),
                                 "wall_time_s": m.get("wall_time_s")}
         write_outputs(Path(results) / "ladder" / rung.name / c, summary, traces, tm)
@@ -101,7 +101,7 @@ def ladder_table(results: Path) -> str:
             if not p.is_file():
                 cells.append("-")
                 continue
-            s = json.loads(p.read_text())
+            s = read_json(p)
             cells.append(f"{s['distance_error_mean_m']:.3f} / {s['angle_error_mean_deg']:.1f} / "
                          f"{s['lost_leader_episodes']}/{s['episodes']}")
             if "train" in s and budget == "-":

@@ -22,7 +22,7 @@ import numpy as np
 import torch
 
 from repro import registry
-from repro.config import REPO_ROOT, TrainConfig, load_train_config
+from repro.config import REPO_ROOT, TrainConfig, episode_seed, load_train_config
 from repro.io import write_json
 from repro.learn.collect import UpdateSchedule, collect_episode
 from repro.learn.state import TrainState
@@ -104,7 +104,7 @@ def run_check(task: str, algo: str, cfg: TrainConfig, seed: int, out: Path, step
                   disable=not progress) as bar:
         bt = bar.add_task("check", total=total, ret=float("nan"))
         while state.env_steps < total:
-            ep = collect_episode(env, state, sched, reset_seed=seed * 1_000_003 + state.episode,
+            ep = collect_episode(env, state, sched, reset_seed=episode_seed(seed, state.episode),
                                  transform=lambda a: max_torque * a)
             state.buffer.add(ep.obs, ep.act, ep.rew, ep.terminated)
             state.episode += 1

@@ -16,7 +16,7 @@ import numpy as np
 import torch
 import gymnasium as gym
 
-from repro.config import EnvConfig, TrainConfig
+from repro.config import EnvConfig, TrainConfig, episode_seed
 from repro.envs.leader_follower import LeaderFollowerEnv
 from repro.io import git_commit, write_json
 from repro.learn.run_folder import save_tensors
@@ -102,7 +102,7 @@ def train_sb3(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, pr
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     env = ScaledReward(LeaderFollowerEnv(env_cfg), cfg.reward_scale)  # as our own SAC scales it
-    env.reset(seed=seed * 1_000_003)
+    env.reset(seed=episode_seed(seed, 0))
     eval_env = LeaderFollowerEnv(eval_env_config(env_cfg), max_speed=cfg.eval_max_speed)
     eval_seeds = [EVAL_SEEDS_BASE + i for i in range(cfg.eval_episodes)]
     model = build_model(cfg, env, seed)

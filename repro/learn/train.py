@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from repro.config import EnvConfig, TrainConfig, eval_env_config
+from repro.config import EnvConfig, TrainConfig, episode_seed, eval_env_config
 from repro.io import OutputError, clean_stale_temp, folder_lock, read_json, write_json
 from repro.learn.collect import UpdateSchedule, collect_episode, collect_round, evaluate
 from repro.learn.run_folder import (RUN_FILES, check_out_dir, keep_log_before, last_eval, policy_metadata, save_tensors)
@@ -111,7 +111,7 @@ def open_run(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, res
 
 def collect(run: Run) -> list:
     """One round: K episodes on the K-pair scene, or one episode; seeds follow the episode count."""
-    seeds = [run.seed * 1_000_003 + run.state.episode + j for j in range(run.cfg.num_envs)]
+    seeds = [episode_seed(run.seed, run.state.episode + j) for j in range(run.cfg.num_envs)]
     if run.vec is None:
         return [collect_episode(run.env, run.state, run.sched, reset_seed=seeds[0])]
     return collect_round(run.vec, run.state, run.sched, seeds)

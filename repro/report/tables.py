@@ -12,7 +12,7 @@ from pathlib import Path
 
 
 from repro import registry
-from repro.config import REPO_ROOT
+from repro.config import PAPER, REPO_ROOT
 
 LABEL = {name: spec.label for name, spec in registry.REGISTRY.items()}
 ONNX = registry.DEFAULT_CONTROLLER  # the controller `repro bench` also runs exported to ONNX
@@ -107,7 +107,9 @@ def cost_table(results: Path) -> str:
     for c, r in b["controllers"].items():
         name = f"{LABEL[ONNX]} exported to ONNX (onnxruntime)" if c == "onnx_" + ONNX else LABEL.get(c, c)
         rows.append(f"| {name} | {r['latency_p50_us']:.0f} | {r['latency_p99_us']:.0f} | {r['peak_rss_mb']:.0f} | {r['cpu_percent']:.0f} |")
-    rows.append("| paper (ROS, i9-14900K, RTX 4090) | 3200 | - | ~2700 | 41.6 |")
+    p = PAPER["cost"]
+    rows.append(f"| paper (ROS, i9-14900K, RTX 4090) | {p['per_frame_ms'] * 1000:.0f} | - | ~{p['memory_gb'] * 1000:.0f} | "
+                f"{p['cpu_percent']} |")
     r = b.get("recording_60s_v_shape")
     if r:
         rows.append(f"\nRecording cost, 60 s five-robot V shape ({r['steps']} steps): rollout {r['rollout_s']:.1f} s, "

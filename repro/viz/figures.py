@@ -60,10 +60,12 @@ def figure6(logs: dict[str, list[Path]], out: Path) -> tuple[Path, str]:
         top = min(r[-1]["env_steps"] for r in runs)
         grid = np.linspace(0, top, 200)
         curves = np.stack([curve_on_grid(r, grid) for r in runs])
-        mean = np.nanmean(curves, 0)
+        seen = np.isfinite(curves).any(0)  # grid points no seed's moving average reaches yet stay empty (NaN)
+        mean, lo, hi = (np.full(len(grid), np.nan) for _ in range(3))
+        mean[seen], lo[seen], hi[seen] = (f(curves[:, seen], 0) for f in (np.nanmean, np.nanmin, np.nanmax))
         ax.plot(grid, mean, color=COLORS.get(algo), label=f"{LABELS.get(algo, algo)} ({len(runs)} seed{'s' if len(runs) > 1 else ''})")
         if len(runs) > 1:
-            ax.fill_between(grid, np.nanmin(curves, 0), np.nanmax(curves, 0), color=COLORS.get(algo), alpha=0.2)
+            ax.fill_between(grid, lo, hi, color=COLORS.get(algo), alpha=0.2)
         finals = [np.mean([x["return"] for x in r[-20:]]) for r in runs]
         rows_md.append(f"| {LABELS.get(algo, algo)} | {len(runs)} | {top} | {np.mean(finals):.1f} | {min(finals):.1f} to {max(finals):.1f} |")
         csv.append(f"{algo},{len(runs)},{top},{np.mean(finals):.3f},{min(finals):.3f},{max(finals):.3f}")
