@@ -30,6 +30,7 @@ class ControllerSpec:
     in_v_shape: bool = False  # Fig. 7
     in_training_curves: bool = False  # Fig. 6
     oracle: bool = False  # built from the run's true condition instead of the nominal config (a labelled reference)
+    adaptive: bool = False  # trained across conditions (configs/env_randomized.yaml)
     note: str = ""
 
     @property
@@ -63,13 +64,14 @@ _ENTRIES = (
     ControllerSpec("sac", "SAC-MLP", "#1f77b4", "policy", True, "configs/train/sac.yaml", in_sweep=True, in_v_shape=True,
                    in_training_curves=True, note="the paper's common network controller"),
     ControllerSpec("rsac_adaptive", "RSAC adaptive", "#7b0000", "policy", False, "configs/train/rsac_adaptive.yaml",
-                   in_sweep=True, in_v_shape=False, in_training_curves=False,
+                   in_sweep=True, in_v_shape=False, in_training_curves=False, adaptive=True,
                    note="the shipped RSAC trained across delays, losses, noise, speeds, slots and plants, with CAPS smoothing"),
     ControllerSpec("rsac_prev_action_adaptive", "RSAC + prev. action, adaptive", "#b35900", "policy", False,
                    "configs/train/rsac_prev_action_adaptive.yaml", in_sweep=True, in_v_shape=False, in_training_curves=False,
+                   adaptive=True,
                    note="RSAC + previous action trained across conditions, with CAPS smoothing"),
     ControllerSpec("sac_adaptive", "SAC-MLP adaptive", "#0b3d6b", "policy", False, "configs/train/sac_adaptive.yaml",
-                   in_sweep=True, in_v_shape=False, in_training_curves=False,
+                   in_sweep=True, in_v_shape=False, in_training_curves=False, adaptive=True,
                    note="memory-less control: SAC-MLP trained across conditions, with CAPS smoothing"),
     ControllerSpec("pid", "PID", "#2ca02c", "pid", True, pid_config="configs/pid/paper.yaml", in_sweep=True, in_v_shape=True,
                    note="the paper's gains"),
@@ -121,6 +123,10 @@ def trainable() -> list[str]:
 def paper_baselines() -> tuple[str, ...]:
     """The paper's compared controllers the shipped RSAC must beat in Fig. 8 (the paper-gain PID, SAC-MLP)."""
     return tuple(e.name for e in _ENTRIES if e.paper and e.in_sweep and e.name != DEFAULT_CONTROLLER)
+
+
+def adaptive_controllers() -> tuple[str, ...]:
+    return tuple(e.name for e in _ENTRIES if e.adaptive)
 
 
 def classical_references() -> tuple[str, ...]:

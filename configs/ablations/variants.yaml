@@ -2,6 +2,10 @@
 # Each: a controller kind of repro/registry.py, its weights (null: not trained), one line for the
 # results table, the env config it was trained on (default configs/env.yaml) and the leader max speed (default 1.0).
 variants:
+- name: rsac_two_lstm_300k
+  controller: rsac_two_lstm
+  checkpoint: checkpoints/ablations/rsac_two_lstm_300k/seed0
+  what: "fidelity: the paper's two-LSTM RSAC exactly as written, at the shipped budget (8 pairs, 0.2 updates/step, 300k env steps)"
 - name: rsac_paper_slices
   controller: rsac
   checkpoint: checkpoints/ablations/rsac_paper_slices/seed0

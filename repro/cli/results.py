@@ -82,11 +82,23 @@ def bench_cmd(out: Path = typer.Option(Path("results/bench.json"), help="Where t
               max_speed: float = typer.Option(1.0, help="Leader max speed in m/s, 0.05-3."),
               train_steps: int = typer.Option(0, min=0, help="Instead: time `repro train rsac --steps N` end to end "
                                                              "(e.g. 20000) and write --train-out."),
-              train_out: Path = typer.Option(Path("results/throughput.json"), help="Where --train-steps writes its timing.")):
+              train_out: Path = typer.Option(Path("results/throughput.json"), help="Where --train-steps writes its timing."),
+              profile: bool = typer.Option(False, help="Instead: profile the shipped RSAC's gradient step (torch.profiler, "
+                                                       "one thread) and write --profile-out."),
+              profile_out: Path = typer.Option(Path("results/profile.json"), help="Where --profile writes its table.")):
     """Per-frame cost (paper 4.2): controller latency p50/p99, peak memory, CPU, per controller."""
     from repro.experiments.cost import ONNX_PREFIX, measure_costs, time_training
     from repro.io import write_json
     check_speed(max_speed)
+    if profile:
+        from repro.experiments.cost import profile_gradient_step
+        res = profile_gradient_step(str(CONFIG_DIR.parent / registry.get(registry.DEFAULT_CONTROLLER).train_config))
+        write_json(res, profile_out)
+        for k, v in res["groups_ms"].items():
+            console.print(f"{k:55s} {v:6.2f} ms")
+        console.print(f"gradient step {res['wall_ms_per_update_profiled']:.1f} ms (profiled; load average before "
+                      f"{res['load_average_before']:.2f}); written {profile_out}")
+        return
     if train_steps:
         res = time_training(registry.DEFAULT_CONTROLLER, train_steps)
         write_json(res, train_out)

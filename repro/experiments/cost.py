@@ -6,6 +6,7 @@ memory is its own.
 """
 from __future__ import annotations
 
+import os
 import time
 from concurrent.futures import ProcessPoolExecutor
 
@@ -107,3 +108,54 @@ def time_training(name: str = registry.DEFAULT_CONTROLLER, steps: int = 20_000) 
         raise ReproError(f"repro train {name} --steps {steps} failed: {(r.stderr or r.stdout).strip().splitlines()[-1:]}")
     return {"name": name, "steps": steps, "wall_s": wall, "min_per_1m_steps": wall * 1e6 / steps / 60,
             "load_average_before": load_before, "cpus": os.cpu_count(), "git_commit": git_commit()}
+
+
+# where a gradient step's time goes: torch.profiler's self-CPU time grouped by what the op does
+PROFILE_GROUPS = (("LSTM backward", ("rnn_layer_backward", "lstm_backward", "_thnn_fused_lstm_cell_backward")),
+                  ("LSTM forward", ("rnn_layer", "lstm", "_thnn_fused_lstm_cell")),
+                  ("matrix products (MLP layers, fwd + bwd)", ("aten::mm", "aten::addmm", "aten::bmm", "aten::linear")),
+                  ("activations (ReLU, tanh, exp, softplus, fwd + bwd)", ("clamp_min", "threshold_backward", "relu", "tanh",
+                                                                          "softplus", "exp", "log")),
+                  ("optimisers (Adam step, zero_grad, grad clipping)", ("Optimizer", "_fused_adam", "clip_grad", "norm",
+                                                                         "zero_")),
+                  ("copies, indexing, masks", ("copy_", "index", "nonzero", "cat", "masked", "where", "clone", "contiguous")),
+                  ("elementwise arithmetic and reductions", ("mul", "add", "sub", "div", "sum", "mean", "pow", "min", "neg")))
+
+
+def profile_gradient_step(config: str, updates: int = 30, seed: int = 0) -> dict:
+    """One thread, ``updates`` gradient steps of ``config``'s agent on a synthetic buffer (the benchmark's):
+    wall time per step and its split by op group (torch.profiler self-CPU time)."""
+    import torch
+    from torch.profiler import ProfilerActivity, profile
+
+    from repro.config import load_train_config
+    from repro.envs.core import FormationCore
+    from repro.learn.buffer import EpisodeReplayBuffer
+    from repro.learn.state import make_agent
+    torch.set_num_threads(1)
+    cfg = load_train_config(config)
+    agent = make_agent(cfg, seed, 3, 3, FormationCore.PRIVILEGED_DIM)
+    rng = np.random.default_rng(seed)
+    buf = EpisodeReplayBuffer(100_000, agent.stored_obs_dim, 3)
+    for _ in range(50):
+        buf.add(rng.normal(size=(201, agent.stored_obs_dim)), rng.uniform(-1, 1, (200, 3)), rng.normal(size=200), False)
+    seq, burn = (cfg.seq_len, cfg.burn_in) if cfg.algo == "rsac" else (1, 0)
+    batches = [buf.sample(cfg.batch_size, seq, burn, rng) for _ in range(updates + 5)]
+    for b in batches[:5]:
+        agent.update(b)
+    t0 = time.perf_counter()
+    with profile(activities=[ProfilerActivity.CPU]) as prof:
+        for b in batches[5:]:
+            agent.update(b)
+    wall_ms = (time.perf_counter() - t0) / updates * 1e3
+    groups = {name: 0.0 for name, _ in PROFILE_GROUPS}
+    groups["other"] = 0.0
+    total = 0.0
+    for ev in prof.key_averages():
+        us = ev.self_cpu_time_total / updates
+        total += us
+        name = next((g for g, keys in PROFILE_GROUPS if any(k in ev.key for k in keys)), "other")
+        groups[name] += us
+    return {"config": config, "updates": updates, "torch_threads": 1, "wall_ms_per_update_profiled": wall_ms,
+            "self_cpu_ms_per_update": total / 1e3, "groups_ms": {k: v / 1e3 for k, v in groups.items()},
+            "load_average_before": os.getloadavg()[0], "note": "profiler overhead included in the wall time"}

@@ -16,6 +16,7 @@ from repro.report import tables
 TEMPLATES = Path(__file__).parent / "templates"
 RESULTS_TEMPLATE = REPO_ROOT / "docs" / "RESULTS.md.j2"
 README_START, README_END = "<!-- results:start -->", "<!-- results:end -->"
+INTRO_START, INTRO_END = "<!-- intro:start -->", "<!-- intro:end -->"
 
 
 def environment(folder: Path) -> jinja2.Environment:
@@ -46,11 +47,18 @@ def write_results_page(template: Path, out: Path, results: Path, checkpoints: Pa
     return out
 
 
+def _between(text: str, start: str, end: str, block: str) -> str:
+    if start not in text or end not in text:
+        return text
+    head, rest = text.split(start, 1)
+    _, tail = rest.split(end, 1)
+    return f"{head}{start}\n{block}\n{end}{tail}"
+
+
 def update_readme(readme: Path, results: Path, checkpoints: Path) -> None:
-    """Replace what lies between the README's results markers."""
+    """Replace what lies between the README's intro markers and its results markers (numbers from files)."""
     text = readme.read_text()
-    if README_START in text and README_END in text:
-        head, rest = text.split(README_START, 1)
-        _, tail = rest.split(README_END, 1)
-        block = render(TEMPLATES / "readme_block.md.j2", tables.readme_sections(results, checkpoints))
-        atomic_write_text(readme, f"{head}{README_START}\n{block}\n{README_END}{tail}")
+    text = _between(text, INTRO_START, INTRO_END, render(TEMPLATES / "readme_intro.md.j2", results_context(results, checkpoints)))
+    text = _between(text, README_START, README_END,
+                    render(TEMPLATES / "readme_block.md.j2", tables.readme_sections(results, checkpoints)))
+    atomic_write_text(readme, text)

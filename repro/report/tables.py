@@ -417,6 +417,21 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals["OBSERVER_VS_TUNED"] = observer_vs_tuned(results)
     vals.update(ff_critic_50k_values(results))
     vals["seeds"] = {c: seed_values(results, c) for c in registry.sweep_controllers() if registry.get(c).kind == "policy"}
+    vals["classical_names"] = ", ".join(f"`{c}`" for c in registry.classical_references())
+    vals["speed_range"], vals["v_form"] = {}, {}
+    for c in registry.sweep_controllers():  # the min-max of a Fig. 8 controller's mean distance over its speeds
+        d = [x["distance_error_mean_m"] for x in (_load(p) for p in (results / "random_motion" / c).glob("v*/summary.json")) if x]
+        vals["speed_range"][c] = f"{min(d):.2f}-{max(d):.2f}" if d else "(run ./reproduce.sh fig8)"
+    for c in registry.v_shape_controllers():
+        v = _load(results / "v_shape" / c / "summary.json")
+        t = v.get("time_to_form_s") if v else None
+        vals["v_form"][c] = "never" if v and t is None else (f"{t:.1f} s" if v else "(run ./reproduce.sh fig7)")
+    vals["FAIR_TABLE"] = fair_comparison_table(results)
+    vals["ADAPTIVE_BAR"] = adaptive_bar(results)
+    vals["MEMORY_VERDICT"] = memory_verdict(results)
+    vals["SMOOTHNESS_TABLE"] = smoothness_table(results)
+    vals["PROFILE_TABLE"] = profile_table(results)
+    vals["ADAPTIVE_CURVE"] = adaptive_curve(checkpoints)
     vals["EVAL_RANGE_100K"] = eval_range(checkpoints.parent, long_runs(checkpoints.parent, min_steps=100_000))
     return vals
 
@@ -435,3 +450,149 @@ def readme_sections(results: Path, checkpoints: Path) -> dict[str, str]:
             "v_shape": v_shape_table(results).strip(), "benchmarks": benchmark_table(results).strip(),
             "training_cost": training_cost_lines(results).strip(), "throughput": throughput_lines(results).strip(),
             "cost": cost_table(results).strip()}
+
+
+# ------------------------------------------------------------------ issue 17: fair references, adaptation, smoothness
+ADAPTIVE = registry.adaptive_controllers()
+HARSH = (("delay_s", 0.3), ("delay_s", 0.5), ("packet_loss", 0.3), ("packet_loss", 0.5), ("noise_m", 0.03), ("noise_m", 0.05))
+BEYOND = (("delay_s", 0.7), ("packet_loss", 0.7))
+PLANT = (("mass_scale", 0.7), ("mass_scale", 1.3), ("accel_limit_scale", 0.7), ("accel_limit_scale", 1.3))
+PAPER_POINT = ("delay_s", 0.1)  # 1.0 m/s, 0.1 s, 5 mm: the paper's condition
+
+
+def _robustness(results: Path) -> dict | None:
+    return _load(results / "robustness" / "robustness.json")
+
+
+def _median(rob: dict) -> dict:
+    return {(r["controller"], r["axis"], json.dumps(r["value"])): r for r in rob.get("median_rows", [])}
+
+
+def _row(med: dict, c: str, axis: str, value) -> dict | None:
+    return med.get((c, axis, json.dumps(float(value))))
+
+
+def _best_classical(med: dict, axis: str, value) -> tuple[str, dict] | None:
+    rows = [(c, _row(med, c, axis, value)) for c in registry.classical_references()]
+    rows = [(c, r) for c, r in rows if r]
+    return min(rows, key=lambda cr: cr[1]["distance_m"]) if rows else None
+
+
+def _cell(r: dict | None) -> str:
+    if not r:
+        return "-"
+    spread = (f" [{r['distance_seed_min_m']:.3f}-{r['distance_seed_max_m']:.3f}]"
+              if len(r.get("weights_seeds") or []) > 1 else "")
+    return f"{r['distance_m']:.3f}{spread} / {r['lost']:g}"
+
+
+def fair_comparison_table(results: Path) -> str:
+    """Every controller built from the nominal config, at the harsh, beyond-range and plant points."""
+    rob = _robustness(results)
+    if not rob or not rob.get("median_rows"):
+        return "_no robustness sweep with medians yet: `./reproduce.sh robustness`_\n"
+    med = _median(rob)
+    shown = [c for c in rob["controllers"] if c not in registry.classical_references()]
+    rows = ["| condition | best classical (nominal config) | " + " | ".join(LABEL.get(c, c) for c in shown) + " |",
+            "|---|---|" + "---|" * len(shown)]
+    for axis, value in (PAPER_POINT, *HARSH, *BEYOND, *PLANT):
+        best = _best_classical(med, axis, value)
+        b = f"{LABEL[best[0]]}: {_cell(best[1])}" if best else "-"
+        rows.append(f"| {axis} = {value:g} | {b} | " + " | ".join(_cell(_row(med, c, axis, value)) for c in shown) + " |")
+    return "\n".join(rows) + "\n"
+
+
+def adaptive_bar(results: Path) -> str:
+    """Issue 17's bar for each adaptive RSAC, from the committed sweep (median over weight seeds)."""
+    from repro.experiments.robustness import AXES, in_training_range
+    rob = _robustness(results)
+    if not rob or not rob.get("median_rows"):
+        return "_no robustness sweep with medians yet_"
+    med = _median(rob)
+    obs_rate = (_row(med, registry.OBSERVER_PID, *PAPER_POINT) or {}).get("command_rate_mean")
+    lines = []
+    for c in ADAPTIVE:
+        if not _row(med, c, *PAPER_POINT):
+            continue
+        seeds = len(_row(med, c, *PAPER_POINT)["weights_seeds"])
+        lost = [f"{a}={v:g}" for a in AXES for v in AXES[a]
+                if in_training_range(a, v) and (_row(med, c, a, v) or {}).get("lost", 0) > 0]
+        losing = []
+        for a, v in [(a, v) for a in ("delay_s", "packet_loss", "noise_m") for v in AXES[a]
+                     if (a == "noise_m" and v >= 0.03) or (a != "noise_m" and v >= 0.3)]:
+            r, best = _row(med, c, a, v), _best_classical(med, a, v)
+            if r and best and not r["distance_m"] < best[1]["distance_m"]:
+                losing.append(f"{a}={v:g} ({r['distance_m']:.3f} vs {LABEL[best[0]]} {best[1]['distance_m']:.3f})")
+        p = _row(med, c, *PAPER_POINT)
+        rate = p.get("command_rate_mean")
+        ok = seeds >= 3 and not lost and not losing and p["distance_m"] <= 0.10 and rate is not None and obs_rate is not None \
+            and rate <= obs_rate
+        lines.append(f"- **{LABEL[c]}** ({seeds} weight seeds): paper point {p['distance_m']:.3f} m "
+                     f"({'<=' if p['distance_m'] <= 0.10 else '>'} 0.10), command rate {rate:.2f} "
+                     f"(observer {obs_rate:.2f}); lost leaders inside the training ranges at "
+                     f"{', '.join(lost) if lost else 'no point'}; not below the best classical controller at "
+                     f"{'; '.join(losing) if losing else 'no harsh point'}: the bar is {'**met**' if ok else '**not met**'}.")
+    return "\n".join(lines) if lines else "_no adaptive controller in the sweep yet_"
+
+
+def memory_verdict(results: Path) -> str:
+    """Does memory adapt? The adaptive RSACs against the memory-less adaptive SAC-MLP, point by point."""
+    rob = _robustness(results)
+    mlp = next((c for c in ADAPTIVE if registry.get(c).algo == "sac"), None)
+    if not rob or not rob.get("median_rows") or mlp is None:
+        return "_no adaptive sweep yet_"
+    med = _median(rob)
+    pts = [PAPER_POINT, *HARSH, *BEYOND, *PLANT]
+    out = []
+    for c in ADAPTIVE:
+        if c == mlp:
+            continue
+        pairs = [(_row(med, c, a, v), _row(med, mlp, a, v)) for a, v in pts]
+        pairs = [(x, y) for x, y in pairs if x and y]
+        if pairs:
+            wins = sum(x["distance_m"] < y["distance_m"] for x, y in pairs)
+            out.append(f"{LABEL[c]} is below {LABEL[mlp]} at {wins} of {len(pairs)} points")
+    return "; ".join(out) + "." if out else "_no adaptive sweep yet_"
+
+
+def smoothness_table(results: Path, speed: float = 1.0) -> str:
+    """Command rate and CAPS smoothness of every Fig. 8 controller at one speed (its summary.json)."""
+    rows = ["| controller | command rate (mean \\|dvx\\|+\\|dvy\\|+\\|dwz\\| per step) | \\|dvx\\| | \\|dvy\\| | \\|dwz\\| | "
+            "CAPS smoothness Sm (lower is smoother) | mean distance [m] |", "|---|---|---|---|---|---|---|"]
+    for c in registry.sweep_controllers():
+        s = _load(results / "random_motion" / c / f"v{speed:.1f}" / "summary.json")
+        if s and "command_rate_mean" in s:
+            rows.append(f"| {LABEL[c]} | {s['command_rate_mean']:.3f} | {s['command_rate_vx']:.3f} | {s['command_rate_vy']:.3f} | "
+                        f"{s['command_rate_wz']:.3f} | {s['command_smoothness_caps']:.4f} | {s['distance_error_mean_m']:.3f} |")
+    return "\n".join(rows) + "\n" if len(rows) > 2 else "_no Fig. 8 runs with command rates yet: `./reproduce.sh fig8`_\n"
+
+
+def profile_table(results: Path) -> str:
+    p = _load(results / "profile.json")
+    if not p:
+        return "_no profile yet: `repro bench --profile`_\n"
+    tot = sum(p["groups_ms"].values())
+    rows = ["| where (torch.profiler self-CPU time, one thread) | ms per gradient step | share |", "|---|---|---|"]
+    rows += [f"| {k} | {v:.2f} | {100 * v / tot:.0f} % |" for k, v in sorted(p["groups_ms"].items(), key=lambda kv: -kv[1])]
+    rows.append(f"| **total self-CPU** | {tot:.2f} | |")
+    return ("\n".join(rows) + f"\n\nProfiled wall time {p['wall_ms_per_update_profiled']:.1f} ms per step, load average "
+            f"{p['load_average_before']:.2f} before it (`repro bench --profile`, {p['updates']} steps of "
+            f"`{Path(p['config']).name}`).\n")
+
+
+def adaptive_curve(checkpoints: Path) -> str:
+    """First and last training evaluation (return, distance) of each adaptive controller's seeds, and where the best fell."""
+    parts = []
+    for c in ADAPTIVE:
+        for d in sorted((checkpoints / c).glob("seed*")):
+            rows = [json.loads(x) for x in (d / "log.jsonl").read_text().splitlines() if '"eval_return"' in x] \
+                if (d / "log.jsonl").is_file() else []
+            if len(rows) >= 2:
+                best = max(rows, key=lambda r: r["eval_return"])
+                parts.append(f"{c} {d.name}: return {rows[0]['eval_return']:.0f} at {rows[0]['env_steps'] // 1000}k -> "
+                             f"{rows[-1]['eval_return']:.0f} at {rows[-1]['env_steps'] // 1000}k, best at "
+                             f"{best['env_steps'] // 1000}k")
+    if not parts:
+        return "no adaptive training logs"
+    late = sum(1 for x in parts if int(x.rsplit("best at ", 1)[1].rstrip("k")) >= 240)
+    return f"{late} of {len(parts)} runs had their best evaluation in the last 60k of 300k env steps ({'; '.join(parts)})"
