@@ -85,7 +85,7 @@ case "$target" in
     exec "$VENV/bin/repro" report ;;
   robustness)
     # every shipped controller + the hand-tuned PID + the observer, 10 episodes per point, local Ray
-    "$VENV/bin/repro" sweep robustness --out results/robustness "${ARGS[@]+"${ARGS[@]}"}"
+    "$VENV/bin/repro" sweep robustness --weight-seeds shipped --out results/robustness "${ARGS[@]+"${ARGS[@]}"}"
     exec "$VENV/bin/repro" report ;;
   formations)
     for f in column_20 grid_3x5 diamond_4; do

@@ -52,3 +52,15 @@ def test_cli_evaluates_a_shipped_formation_for_two_controllers(tmp_path):
         s = json.loads((out / c / "summary.json").read_text())
         assert set(s["per_follower"]) == {"R2", "R3", "R4"} and np.isfinite(s["string_stability"]["last_over_first_peak_ratio"])
     assert (out / "formation.png").stat().st_size > 10_000
+
+
+def test_a_formation_whose_robots_start_overlapping_is_refused_naming_both():
+    from repro.config import ConfigError, EnvConfig, FormationConfig
+    from repro.envs.formation import FormationEnv
+    f = FormationConfig.model_validate({
+        "name": "overlap", "robots": ["A", "B", "C"], "duration_s": 2.0, "leader_path": [{"duration_s": 2.0, "vx": 0.5}],
+        "edges": [{"leader": "A", "follower": "B", "distance": 1.5, "bearing_deg": 20},
+                  {"leader": "A", "follower": "C", "distance": 1.5, "bearing_deg": -20}],
+        "initial_poses": {"A": {"x": 0.0, "y": 0.0}, "B": {"x": -1.5, "y": 0.1}, "C": {"x": -1.5, "y": 0.0}}})
+    with pytest.raises(ConfigError, match="'B' and 'C' start 0.10 m apart"):
+        FormationEnv(EnvConfig(), f, source="overlap.yaml")

@@ -83,7 +83,8 @@ def sweep_robustness(controllers: Optional[str] = typer.Option(None, help="Comma
                      seed: int = typer.Option(0, min=0, help="First seed."),
                      quick: bool = typer.Option(False, help="Only the end points of each axis (a smoke run)."),
                      weight_seeds: str = typer.Option("0", help="Comma-separated weight seeds of each trained controller "
-                                                      "(checkpoints/NAME/seedN); the tables show the median over them."),
+                                                      "(checkpoints/NAME/seedN), or 'shipped' for the seeds each one "
+                                                      "ships; the tables show the median over them."),
                      record: bool = typer.Option(True, help="One comparison recording per extreme point."),
                      env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config (the paper's setting)."),
                      out: Path = typer.Option(Path("results/robustness"), help="Output folder."),
@@ -96,16 +97,17 @@ def sweep_robustness(controllers: Optional[str] = typer.Option(None, help="Comma
         check_controller(c)
     env_cfg = load_env_config(env_config)
     items = csv_list(weight_seeds, "--weight-seeds")
-    if not all(x.isdigit() for x in items):
-        fail(f"--weight-seeds: seeds are whole numbers >= 0, comma-separated (got {weight_seeds!r})")
-    seeds = sorted({int(x) for x in items})
+    if items != ["shipped"] and not all(x.isdigit() for x in items):
+        fail(f"--weight-seeds: seeds are whole numbers >= 0, comma-separated, or 'shipped' (got {weight_seeds!r})")
+    seeds = None if items == ["shipped"] else sorted({int(x) for x in items})
     jobs = R.build_jobs(env_cfg, names, episodes, seed, quick, seeds)
     res = run_sweep(jobs, out, runner_opts(serial, workers, address), "robustness jobs")
     rows = R.collect(jobs, res)
     med = R.median_rows(rows)
     from repro.experiments.sweep import prune
     prune(out, jobs)  # results of older weights or settings no longer shown
-    write_json({"controllers": names, "episodes": episodes, "seed": seed, "quick": quick, "weight_seeds": seeds,
+    write_json({"controllers": names, "episodes": episodes, "seed": seed, "quick": quick,
+                "weight_seeds": seeds if seeds is not None else "shipped",
                 "controller_assumes": "the nominal config (" + str(env_config) + "); only pid_observer_oracle is built from "
                                       "each point's true condition",
                 "rows": rows, "median_rows": med, "degradation": R.degradation(med, names)}, out / "robustness.json")

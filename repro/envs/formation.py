@@ -52,6 +52,20 @@ def validate_tree(cfg: FormationConfig, source: str = "formation") -> str:
     return roots[0]
 
 
+def check_no_overlap(cfg: FormationConfig, footprint_m: float, source: str = "formation") -> None:
+    """Refuse robots whose start centres lie closer than ``footprint_m`` (a robot's length): they would
+    start inside each other, and PhysX would push them apart before the first step."""
+    names = list(cfg.robots)
+    xy = np.array([[cfg.initial_poses[n].x, cfg.initial_poses[n].y] for n in names])
+    for i in range(len(names)):
+        d = np.hypot(*(xy[i + 1:] - xy[i]).T) if i + 1 < len(names) else np.array([])
+        close = np.flatnonzero(d < footprint_m)
+        if close.size:
+            j = i + 1 + int(close[0])
+            raise ConfigError(f"{source}: initial_poses: robots {names[i]!r} and {names[j]!r} start {d[close[0]]:.2f} m apart, "
+                              f"closer than a robot's footprint ({footprint_m:.2f} m); move one of them")
+
+
 class FormationEnv(gym.Env):
     """A whole formation: (F, 3) observations in, (F, 3) actions out, one row per follower."""
 
@@ -60,6 +74,7 @@ class FormationEnv(gym.Env):
     def __init__(self, env_cfg: EnvConfig, formation: FormationConfig, source: str = "formation", leader_motion=None):
         self.cfg, self.formation = env_cfg, formation
         self.root = validate_tree(formation, source)
+        check_no_overlap(formation, 2.0 * max(env_cfg.robot.half_length, env_cfg.robot.half_width), source)
         self.robot_names = list(formation.robots)
         self.leader_of = {e.follower: e.leader for e in formation.edges}
         self.core = FormationCore(env_cfg, self.robot_names, self.leader_of)

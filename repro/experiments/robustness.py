@@ -94,9 +94,16 @@ def point_setting(env_cfg: EnvConfig, pt: dict) -> tuple[EnvConfig, float]:
     raise ValueError(a)
 
 
-def weight_checkpoints(ctrls: list[str], weight_seeds: list[int]) -> dict[str, list[tuple[int | None, str | None]]]:
+def available_seeds(name: str) -> list[int]:
+    """The weight seeds a trained controller ships (``checkpoints/NAME/seedN/policy_best.pt``)."""
+    root = registry.CHECKPOINTS / name
+    return sorted(int(d.name[4:]) for d in root.glob("seed*") if d.name[4:].isdigit() and (d / "policy_best.pt").is_file())
+
+
+def weight_checkpoints(ctrls: list[str], weight_seeds: list[int] | None) -> dict[str, list[tuple[int | None, str | None]]]:
     """Per controller, the (weights seed, checkpoint folder) pairs to evaluate: every listed seed of a
-    trained controller (a missing one is an error naming it), one (None, None) for a classical one."""
+    trained controller (a missing one is an error naming it; ``None``: the seeds each one ships), one
+    (None, None) for a classical one."""
     from repro.control.onnx_policy import is_onnx
     from repro.io import ReproError
     out = {}
@@ -106,7 +113,7 @@ def weight_checkpoints(ctrls: list[str], weight_seeds: list[int]) -> dict[str, l
             out[c] = [(None, None)]
             continue
         pairs = []
-        for s in weight_seeds:
+        for s in (available_seeds(c) if weight_seeds is None else weight_seeds):
             ck = spec.checkpoint(s)
             if not (ck / "policy_best.pt").is_file():
                 raise ReproError(f"--weight-seeds: {c} has no seed {s} weights ({ck.relative_to(registry.CHECKPOINTS.parent)}"
@@ -117,11 +124,11 @@ def weight_checkpoints(ctrls: list[str], weight_seeds: list[int]) -> dict[str, l
 
 
 def build_jobs(env_cfg: EnvConfig, ctrls: list[str], episodes: int, seed: int, quick: bool = False,
-               weight_seeds: list[int] = (0,)) -> list[dict]:
+               weight_seeds: list[int] | None = (0,)) -> list[dict]:
     """One job per point, controller and weights seed. Every controller is built from ``env_cfg``
     (the nominal figures); only the env runs the point's condition."""
     from repro.experiments.sweep import eval_job
-    cks = weight_checkpoints(ctrls, list(weight_seeds))
+    cks = weight_checkpoints(ctrls, None if weight_seeds is None else list(weight_seeds))
     jobs = []
     for pt in points(quick):
         cfg, speed = point_setting(env_cfg, pt)
