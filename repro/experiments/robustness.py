@@ -210,7 +210,7 @@ def tables_md(rows: list[dict], ctrls: list[str]) -> str:
             cells = []
             for c in ctrls:
                 r = next(r for r in rows if r["axis"] == a and r["value"] == v and r["controller"] == c)
-                cells.append(f"{r['distance_m']:.3f} / {r['lost']}")
+                cells.append(f"{r['distance_m']:.3f} / {r['lost']:g}")
             lines.append(f"| {v:g} | " + " | ".join(cells) + " |")
         lines.append("")
     joint = [r for r in rows if r["axis"] == "delay_x_loss"]
@@ -233,7 +233,7 @@ def tables_md(rows: list[dict], ctrls: list[str]) -> str:
     for c in sorted(ctrls, key=lambda c: deg[c]["worst_m"]):
         d = deg[c]
         lines.append(f"| {lab(c)} | {d['paper_point_m']:.3f} | {d['worst_m']:.3f} | {d['worst_at']} | {d['ratio']:.1f}x | "
-                     f"{d['joint_worst_m']:.3f} | {d['lost_total']}/{d['episodes_total']} |")
+                     f"{d['joint_worst_m']:.3f} | {d['lost_total']:g}/{d['episodes_total']} |")
     return "\n".join(lines) + "\n"
 
 

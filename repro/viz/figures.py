@@ -177,7 +177,8 @@ def figure_speed_sweep(runs: dict[str, dict[float, dict]], out: Path, quantity: 
     ax.set_ylabel(f"mean +- std {name} error [{unit}]")
     ax.set_title(f"(m) mean and std of the {name} error over all steps of all episodes")
     ax.grid(alpha=0.3, axis="y")
-    ax.legend()
+    ax.legend(ncol=min(len(runs), 5), fontsize=7, loc="upper left")  # above the low bars, clear of the tall ones
+    ax.set_ylim(top=ax.get_ylim()[1] * 1.25)
     fig.suptitle(f"Fig. {fig_no} - relative {name}, leader in random motion (panels a-l: first episode; m: all episodes)")
     fig.tight_layout()
     png = _save(fig, out / f"fig{fig_no}.png")
