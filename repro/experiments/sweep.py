@@ -33,8 +33,20 @@ def job_dir(out: Path, job: dict) -> Path:
     return Path(out) / "jobs" / job_key(job)
 
 
+# what an evaluation job's summary holds today: a finished job whose summary predates a key is run again
+EVAL_SUMMARY_KEYS = ("distance_error_mean_m", "lost_leader_episodes", "command_rate_mean", "condition", "controller_assumes")
+
+
 def is_done(out: Path, job: dict) -> bool:
-    return (job_dir(out, job) / "summary.json").is_file()
+    f = job_dir(out, job) / "summary.json"
+    if not f.is_file():
+        return False
+    if job.get("kind") != "eval":
+        return True
+    try:
+        return all(k in read_json(f) for k in EVAL_SUMMARY_KEYS)
+    except Exception:  # an unreadable summary is not a result
+        return False
 
 
 # ----------------------------------------------------------------------------- the jobs

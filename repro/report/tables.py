@@ -518,8 +518,8 @@ def adaptive_bar(results: Path) -> str:
         lost = [f"{a}={v:g}" for a in AXES for v in AXES[a]
                 if in_training_range(a, v) and (_row(med, c, a, v) or {}).get("lost", 0) > 0]
         losing = []
-        for a, v in [(a, v) for a in ("delay_s", "packet_loss", "noise_m") for v in AXES[a]
-                     if (a == "noise_m" and v >= 0.03) or (a != "noise_m" and v >= 0.3)]:
+        for a, v in [(a, v) for a in ("delay_s", "packet_loss", "noise_m") for v in AXES[a]  # harsh, inside the ranges
+                     if in_training_range(a, v) and ((a == "noise_m" and v >= 0.03) or (a != "noise_m" and v >= 0.3))]:
             r, best = _row(med, c, a, v), _best_classical(med, a, v)
             if r and best and not r["distance_m"] < best[1]["distance_m"]:
                 losing.append(f"{a}={v:g} ({r['distance_m']:.3f} vs {LABEL[best[0]]} {best[1]['distance_m']:.3f})")
@@ -530,7 +530,8 @@ def adaptive_bar(results: Path) -> str:
         lines.append(f"- **{LABEL[c]}** ({seeds} weight seeds): paper point {p['distance_m']:.3f} m "
                      f"({'<=' if p['distance_m'] <= 0.10 else '>'} 0.10), command rate {rate:.2f} "
                      f"(observer {obs_rate:.2f}); lost leaders inside the training ranges at "
-                     f"{', '.join(lost) if lost else 'no point'}; not below the best classical controller at "
+                     f"{', '.join(lost) if lost else 'no point'}; not below the best classical controller at the harsh points inside "
+                     f"them (delay >= 0.3 s, loss >= 0.3, noise >= 0.03 m) at "
                      f"{'; '.join(losing) if losing else 'no harsh point'}: the bar is {'**met**' if ok else '**not met**'}.")
     return "\n".join(lines) if lines else "_no adaptive controller in the sweep yet_"
 
