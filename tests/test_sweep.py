@@ -92,3 +92,14 @@ def test_sweep_train_runs_each_name_and_seed_once(tmp_path):
     before = sorted(p.stat().st_mtime_ns for p in (tmp_path / "runs").rglob("policy.json"))
     assert CliRunner().invoke(app, args).exit_code == 0  # both jobs are done: nothing retrains
     assert sorted(p.stat().st_mtime_ns for p in (tmp_path / "runs").rglob("policy.json")) == before
+
+
+def test_a_job_whose_summary_predates_the_current_keys_runs_again(tmp_path):
+    from repro.experiments.sweep import EVAL_SUMMARY_KEYS, is_done, job_dir
+    from repro.io import write_json
+    job = {"kind": "eval", "controller": "pid", "tag": {}}
+    d = job_dir(tmp_path, job)
+    write_json({"distance_error_mean_m": 0.1}, d / "summary.json")  # an old summary: no command rate, no condition
+    assert not is_done(tmp_path, job)
+    write_json({k: 0 for k in EVAL_SUMMARY_KEYS}, d / "summary.json")
+    assert is_done(tmp_path, job)

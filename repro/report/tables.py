@@ -432,6 +432,7 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals["SMOOTHNESS_TABLE"] = smoothness_table(results)
     vals["PROFILE_TABLE"] = profile_table(results)
     vals["ADAPTIVE_CURVE"] = adaptive_curve(checkpoints)
+    vals["ADAPTIVE_SUMMARY"] = adaptive_summary(results)
     vals["EVAL_RANGE_100K"] = eval_range(checkpoints.parent, long_runs(checkpoints.parent, min_steps=100_000))
     return vals
 
@@ -523,6 +524,11 @@ def adaptive_bar(results: Path) -> str:
             r, best = _row(med, c, a, v), _best_classical(med, a, v)
             if r and best and not r["distance_m"] < best[1]["distance_m"]:
                 losing.append(f"{a}={v:g} ({r['distance_m']:.3f} vs {LABEL[best[0]]} {best[1]['distance_m']:.3f})")
+        wins = []
+        for a, v in (*HARSH, *BEYOND, *PLANT):
+            r, best = _row(med, c, a, v), _best_classical(med, a, v)
+            if r and best and r["distance_m"] < best[1]["distance_m"]:
+                wins.append(f"{a}={v:g} ({r['distance_m']:.3f} vs {best[1]['distance_m']:.3f})")
         p = _row(med, c, *PAPER_POINT)
         rate = p.get("command_rate_mean")
         ok = seeds >= 3 and not lost and not losing and p["distance_m"] <= 0.10 and rate is not None and obs_rate is not None \
@@ -532,7 +538,8 @@ def adaptive_bar(results: Path) -> str:
                      f"(observer {obs_rate:.2f}); lost leaders inside the training ranges at "
                      f"{', '.join(lost) if lost else 'no point'}; not below the best classical controller at the harsh points inside "
                      f"them (delay >= 0.3 s, loss >= 0.3, noise >= 0.03 m) at "
-                     f"{'; '.join(losing) if losing else 'no harsh point'}: the bar is {'**met**' if ok else '**not met**'}.")
+                     f"{'; '.join(losing) if losing else 'no harsh point'}: the bar is {'**met**' if ok else '**not met**'}. "
+                     f"Below the best classical controller at {'; '.join(wins) if wins else 'no harsh, beyond-range or plant point'}.")
     return "\n".join(lines) if lines else "_no adaptive controller in the sweep yet_"
 
 
@@ -597,3 +604,34 @@ def adaptive_curve(checkpoints: Path) -> str:
         return "no adaptive training logs"
     late = sum(1 for x in parts if int(x.rsplit("best at ", 1)[1].rstrip("k")) >= 240)
     return f"{late} of {len(parts)} runs had their best evaluation in the last 60k of 300k env steps ({'; '.join(parts)})"
+
+
+def adaptive_summary(results: Path) -> str:
+    """One sentence: the adaptive form with the lowest median error over the harsh in-range points, its
+    range there, where it beats the best classical controller and where not, and the bar."""
+    from repro.experiments.robustness import in_training_range
+    rob = _robustness(results)
+    if not rob or not rob.get("median_rows"):
+        return "(run ./reproduce.sh robustness)"
+    med = _median(rob)
+    harsh = [(a, v) for a, v in HARSH if in_training_range(a, v)]
+    scored = []
+    for c in ADAPTIVE:
+        rows = [_row(med, c, a, v) for a, v in harsh]
+        if all(rows):
+            scored.append((sum(r["distance_m"] for r in rows) / len(rows), c, rows))
+    if not scored:
+        return "(run ./reproduce.sh robustness)"
+    _, c, rows = min(scored)
+    wins, losses = [], []
+    for (a, v) in (*HARSH, *BEYOND):
+        r, best = _row(med, c, a, v), _best_classical(med, a, v)
+        if r and best:
+            (wins if r["distance_m"] < best[1]["distance_m"] else losses).append(f"{a.replace('_s', '').replace('_m', '')} {v:g}")
+    p = _row(med, c, *PAPER_POINT)
+    d = [r["distance_m"] for r in rows]
+    return (f"the best adaptive form, {LABEL[c]} (median of {len(p['weights_seeds'])} seeds), holds {min(d):.2f}-{max(d):.2f} m "
+            f"at every harsh point inside its training ranges and {p['distance_m']:.3f} m at the paper's point; it is below "
+            f"the best classical controller (built from the nominal figures) at {', '.join(wins) or 'no point'} and above "
+            f"it at {', '.join(losses) or 'no point'}; issue 17's bar is "
+            f"{'met' if '**met**' in adaptive_bar(results) else 'not met'}")
