@@ -9,11 +9,11 @@ from repro.config import CONFIG_DIR, EnvConfig, load_env_config
 from repro.envs.formation import VecLeaderFollowerEnv
 from repro.envs.leader_follower import LeaderFollowerEnv
 from repro.experiments.summary import command_stats
-from repro.learn.buffer import EpisodeReplayBuffer
 from repro.learn.sac import SACAgent
 from repro.learn.train import choose_threads
 from repro.sim import condition as C
 from repro.sim.world import World
+from test_sac import _batch  # the same synthetic replay batches as the SAC update tests
 
 RANDOMIZED = CONFIG_DIR / "env_randomized.yaml"
 
@@ -98,14 +98,6 @@ def test_command_stats_closed_form():
     n_f = 40 // 2 + 1  # rfft bins; the Nyquist bin holds amplitude 1 at 5 Hz; the other axes are flat
     assert s["command_smoothness_caps"] == pytest.approx((2.0 / (n_f * 10.0) * 1.0 * 5.0) / 3)
     assert Trace  # the real trace type has the same fields
-
-
-def _batch(seed=0, T=30):
-    rng = np.random.default_rng(seed)
-    b = EpisodeReplayBuffer(10_000, 3, 3)
-    for _ in range(4):
-        b.add(rng.normal(size=(T + 1, 3)), rng.uniform(-1, 1, (T, 3)), rng.normal(size=T), False)
-    return b.sample(8, 10, 0, rng)
 
 
 def test_caps_temporal_term_is_the_mean_change_of_deterministic_actions():
