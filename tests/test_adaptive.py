@@ -105,7 +105,7 @@ def test_caps_temporal_term_is_the_mean_change_of_deterministic_actions():
     a = SACAgent(3, 3, recurrent=True, hidden=16, seed=0, caps_temporal=1.0)
     with torch.no_grad():
         _, _, _ = a.actor(torch.from_numpy(batch.obs))
-        mean = a.actor.head.mean_action
+        mean = torch.tanh(a.actor.head.last_mean)
         want = ((mean[:, 1:] - mean[:, :-1]).abs().sum(-1) * torch.from_numpy(batch.mask)).sum() / batch.mask.sum()
     out = a.update(batch)
     assert out["caps_temporal"] == pytest.approx(float(want), rel=1e-5)
@@ -119,7 +119,7 @@ def test_caps_makes_the_actor_smoother_on_the_same_data():
             a.update(_batch(k % 4))
         with torch.no_grad():
             a.actor(torch.from_numpy(_batch(9).obs))
-            m = a.actor.head.mean_action
+            m = torch.tanh(a.actor.head.last_mean)
         return float((m[:, 1:] - m[:, :-1]).abs().mean())
     assert change_after(20.0) < 0.7 * change_after(0.0)
 

@@ -1,6 +1,5 @@
 """Architecture guards: imports run one way through the layers; controller names live in the registry."""
 import ast
-import re
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -100,4 +99,7 @@ def test_the_guards_see_real_violations(tmp_path):
     f = tmp_path / "x.py"
     f.write_text("def f():\n    from repro.viz import recording\n")
     assert imports_of(f) == [(2, "repro.viz")] and layer_of("repro.viz") > layer_of("repro.learn")
-    assert re.search(r"\brsac\b", "'rsac'")
+    tree = ast.parse("spec.kind == 'pid'\nname = 'pid'\n")
+    skipped = _kind_or_algo_literals(tree)
+    flagged = [n.lineno for n in ast.walk(tree) if isinstance(n, ast.Constant) and n.value == "pid" and id(n) not in skipped]
+    assert flagged == [2]  # a kind comparison is exempt, a bare name is caught

@@ -67,7 +67,7 @@ class SquashedGaussianHead(nn.Module):
         std = log_std.exp()
         u = mean if deterministic else mean + std * torch.randn_like(mean)
         a = torch.tanh(u)
-        self.mean_action = torch.tanh(mean)  # the deterministic action (what a deployed controller sends): CAPS reads it
+        self.last_mean = mean  # pre-squash mean of the last pass: CAPS squashes it (a reference, no work on the control step)
         if not with_logp:
             return a, None
         logp = (-0.5 * ((u - mean) / std) ** 2 - log_std - 0.5 * math.log(2 * math.pi)).sum(-1)

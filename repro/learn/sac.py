@@ -156,14 +156,14 @@ class SACAgent:
 
     def _caps(self, x: torch.Tensor, mask: torch.Tensor, n_valid: torch.Tensor) -> dict[str, torch.Tensor]:
         """CAPS' temporal and spatial terms on the actor pass just made (its mean actions) over loss steps."""
-        mean_a = self.actor.head.mean_action  # (B, W+1, act) of the pass over the whole window
+        mean_a = torch.tanh(self.actor.head.last_mean)  # deterministic actions (B, W+1, act) of the pass over the window
         temporal = ((mean_a[:, 1:] - mean_a[:, :-1]).abs().sum(-1) * mask).sum() / n_valid
         spatial = torch.zeros(())
         if self.caps_spatial:
             noisy = x.clone()
             noisy[..., : self.obs_dim] += self.caps_sigma * torch.randn_like(noisy[..., : self.obs_dim])
             self.actor(noisy, with_logp=False)
-            spatial = ((self.actor.head.mean_action[:, :-1] - mean_a[:, :-1]).abs().sum(-1) * mask).sum() / n_valid
+            spatial = ((torch.tanh(self.actor.head.last_mean[:, :-1]) - mean_a[:, :-1]).abs().sum(-1) * mask).sum() / n_valid
         return {"caps_temporal": temporal, "caps_spatial": spatial}
 
     @staticmethod

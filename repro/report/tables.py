@@ -479,6 +479,17 @@ def _best_classical(med: dict, axis: str, value) -> tuple[str, dict] | None:
     return min(rows, key=lambda cr: cr[1]["distance_m"]) if rows else None
 
 
+def _versus_best(med: dict, c: str, points) -> tuple[list, list]:
+    """(below, not below): the points where ``c``'s median is below the best classical controller's, and the
+    rest; each entry (axis, value, c's row, (best name, best row))."""
+    below, above = [], []
+    for a, v in points:
+        r, best = _row(med, c, a, v), _best_classical(med, a, v)
+        if r and best:
+            (below if r["distance_m"] < best[1]["distance_m"] else above).append((a, v, r, best))
+    return below, above
+
+
 def _cell(r: dict | None) -> str:
     if not r:
         return "-"
@@ -518,17 +529,11 @@ def adaptive_bar(results: Path) -> str:
         seeds = len(_row(med, c, *PAPER_POINT)["weights_seeds"])
         lost = [f"{a}={v:g}" for a in AXES for v in AXES[a]
                 if in_training_range(a, v) and (_row(med, c, a, v) or {}).get("lost", 0) > 0]
-        losing = []
-        for a, v in [(a, v) for a in ("delay_s", "packet_loss", "noise_m") for v in AXES[a]  # harsh, inside the ranges
-                     if in_training_range(a, v) and ((a == "noise_m" and v >= 0.03) or (a != "noise_m" and v >= 0.3))]:
-            r, best = _row(med, c, a, v), _best_classical(med, a, v)
-            if r and best and not r["distance_m"] < best[1]["distance_m"]:
-                losing.append(f"{a}={v:g} ({r['distance_m']:.3f} vs {LABEL[best[0]]} {best[1]['distance_m']:.3f})")
-        wins = []
-        for a, v in (*HARSH, *BEYOND, *PLANT):
-            r, best = _row(med, c, a, v), _best_classical(med, a, v)
-            if r and best and r["distance_m"] < best[1]["distance_m"]:
-                wins.append(f"{a}={v:g} ({r['distance_m']:.3f} vs {best[1]['distance_m']:.3f})")
+        harsh = [(a, v) for a, v in HARSH if in_training_range(a, v)]  # delay >= 0.3, loss >= 0.3, noise >= 0.03 inside
+        losing = [f"{a}={v:g} ({r['distance_m']:.3f} vs {LABEL[b[0]]} {b[1]['distance_m']:.3f})"
+                  for a, v, r, b in _versus_best(med, c, harsh)[1]]
+        wins = [f"{a}={v:g} ({r['distance_m']:.3f} vs {b[1]['distance_m']:.3f})"
+                for a, v, r, b in _versus_best(med, c, (*HARSH, *BEYOND, *PLANT))[0]]
         p = _row(med, c, *PAPER_POINT)
         rate = p.get("command_rate_mean")
         ok = seeds >= 3 and not lost and not losing and p["distance_m"] <= 0.10 and rate is not None and obs_rate is not None \
@@ -623,11 +628,8 @@ def adaptive_summary(results: Path) -> str:
     if not scored:
         return "(run ./reproduce.sh robustness)"
     _, c, rows = min(scored)
-    wins, losses = [], []
-    for (a, v) in (*HARSH, *BEYOND):
-        r, best = _row(med, c, a, v), _best_classical(med, a, v)
-        if r and best:
-            (wins if r["distance_m"] < best[1]["distance_m"] else losses).append(f"{a.replace('_s', '').replace('_m', '')} {v:g}")
+    short = lambda a, v: f"{a.replace('_s', '').replace('_m', '')} {v:g}"  # noqa: E731
+    wins, losses = ([short(a, v) for a, v, _, _ in side] for side in _versus_best(med, c, (*HARSH, *BEYOND)))
     p = _row(med, c, *PAPER_POINT)
     d = [r["distance_m"] for r in rows]
     return (f"the best adaptive form, {LABEL[c]} (median of {len(p['weights_seeds'])} seeds), holds {min(d):.2f}-{max(d):.2f} m "
