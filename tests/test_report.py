@@ -64,3 +64,23 @@ def test_seed_values_compare_against_the_registrys_baselines(tiny):
     results, _ = tiny
     assert tables.seed_values(results, registry.DEFAULT_CONTROLLER)["SEEDS"].startswith("(run")  # seeds 1, 2 missing
     assert set(registry.paper_baselines()) <= set(registry.sweep_controllers())
+
+
+def test_the_prose_quotes_the_probe_and_check_files(tmp_path):
+    """The diagnostic paragraphs' figures come from the files: a probe JSON and a learner-check curve."""
+    from repro.report import prose
+    results = tmp_path / "results"
+    step = {"action": {n: {"actor": 0.5, "critic_argmax": 0.5 + gap, "q_at_actor": 100.0, "q_min": 99.0, "q_max": 100.5}
+                       for n, gap in (("vx", 0.2), ("vy", 0.0), ("wz", -0.1))},
+            "pre_squash_std": [0.3, 0.2, 0.1], "error_xy_m_theta_deg": [0.01, -0.05, 2.0]}
+    (results / "diagnostics").mkdir(parents=True)
+    (results / "diagnostics" / "critic_probe_rsac_priv_mlp_critic_seed0.json").write_text(json.dumps({"steps": {"150": step}}))
+    curve = [{"env_steps": s, "return": r} for s, r in ((5000, -900.0), (10000, -250.0), (15000, -320.0), (20000, -200.0))]
+    (results / "checks" / "pendulum-p" / "sac" / "seed0").mkdir(parents=True)
+    (results / "checks" / "pendulum-p" / "sac" / "seed0" / "summary.json").write_text(
+        json.dumps({"final_eval_return": -1234.4, "eval_returns": curve}))
+    v = prose.values(results, tmp_path / "checkpoints")
+    assert (v["probe"]["vx_gap"], v["probe"]["vx_gap_mps"], v["probe"]["wz_gap"]) == ("0.20", "0.40", "0.10")
+    assert v["probe"]["std"] == "0.10-0.30" and v["probe"]["flat"] == "1.5"
+    assert v["probe"]["err_along"].startswith("(run")  # the shipped probe is missing: its command, not a number
+    assert v["checks"]["p"] == "-1,234" and v["curves"]["pendulum-p/sac/seed0"] == "20k"  # 15k dipped below -300

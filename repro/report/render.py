@@ -11,7 +11,7 @@ from pathlib import Path
 import jinja2
 
 from repro.io import REPO_ROOT, atomic_write_text
-from repro.report import tables
+from repro.report import prose, tables
 
 TEMPLATES = Path(__file__).parent / "templates"
 RESULTS_TEMPLATE = REPO_ROOT / "docs" / "RESULTS.md.j2"
@@ -31,6 +31,7 @@ def render(template: Path, context: dict) -> str:
 def results_context(results: Path, checkpoints: Path) -> dict:
     """Everything ``docs/RESULTS.md.j2`` may name: the values and the per-variant helpers."""
     ctx = {k: v.strip() if isinstance(v, str) else v for k, v in tables.verdict_values(results, checkpoints).items()}
+    ctx["prose"] = prose.values(results, checkpoints)
     ctx["variant"] = lambda name: tables._variant_phrase(results, name)
     ctx["phases"] = lambda name: tables._phases(tables._load(results / "random_motion" / name / "v1.0" / "summary.json") or {})
     return ctx

@@ -396,6 +396,7 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals["TRAIN_TABLE"] = training_table(checkpoints)
     vals["ABLATION_TABLE"] = ablation_table(results, checkpoints)
     vals["COST_TABLE"] = cost_table(results)
+    vals["PAPER_FRAME_MS"] = f"{PAPER['cost']['per_frame_ms']:g}"
     vals["BENCH_TABLE"] = benchmark_table(results)
     rsac_min = run_cost_minutes(results, registry.PAPER_FORM, ONNX)
     vals["RSAC_50K_MIN"] = f"{rsac_min:.0f}" if rsac_min else "(run ./reproduce.sh bench)"
