@@ -6,7 +6,7 @@
 #   ./reproduce.sh ladder          the difficulty ladder: train + evaluate on 5 rungs (results/ladder_table.md)
 #   ./reproduce.sh checks          learner checks: RSAC forms and SAC-MLP on Pendulum-P (results/checks/)
 #   ./reproduce.sh robustness      delay / loss / noise / speed sweeps on Ray (results/robustness/)
-#   ./reproduce.sh formations      20-robot column, grid, diamond + cost vs robot count (results/formations/)
+#   ./reproduce.sh formations      10/20/50-robot columns (both topologies), grid, diamond + cost vs robot count
 #   ./reproduce.sh bench           pytest-benchmark suite (JSON in results/benchmarks/)
 #   ./reproduce.sh setup           only create .venv and install
 set -euo pipefail
@@ -23,7 +23,7 @@ setup() {
     python3 -m venv "$VENV"
   fi
   want=$(sed -n 's/^version = "\(.*\)"/\1/p' pyproject.toml | head -n1)
-  if ! "$PY" -c "import repro, sapien, torch, rerun, gymnasium, stable_baselines3, onnx, onnxruntime, ray, jinja2, pytest, pytest_benchmark, yourdfpy, hypothesis; assert repro.__version__ == '$want'" 2>/dev/null; then
+  if ! "$PY" -c "import repro, sapien, torch, rerun, gymnasium, pettingzoo, stable_baselines3, onnx, onnxruntime, ray, jinja2, pytest, pytest_benchmark, yourdfpy, hypothesis; assert repro.__version__ == '$want'" 2>/dev/null; then
     echo "[setup] installing (CPU torch first, then the package)"
     "$PY" -m pip install -q --upgrade pip
     # the pinned CPU wheel: an unpinned torch would pull a multi-GB CUDA build
@@ -88,12 +88,18 @@ case "$target" in
     "$VENV/bin/repro" sweep robustness --weight-seeds shipped --out results/robustness "${ARGS[@]+"${ARGS[@]}"}"
     exec "$VENV/bin/repro" report ;;
   formations)
-    for f in column_20 grid_3x5 diamond_4; do
+    # the string columns (issue 18): every evaluable controller but the oracle, 3 seeded episodes, both topologies
+    strings=$("$PY" -c "from repro import registry; print(','.join(registry.string_controllers()))")
+    for f in column_10 column_10_lp column_20 column_20_lp column_50 column_50_lp; do
+      "$VENV/bin/repro" eval formation --formation "configs/formations/$f.yaml" --controllers "$strings" --episodes 3 \
+        --out "results/formations/$f" --record "results/formations/$f/$f.rrd"
+    done
+    for f in grid_3x5 diamond_4; do
       "$VENV/bin/repro" eval formation --formation "configs/formations/$f.yaml" \
         --controllers pid,pid_tuned,pid_observer,rsac,rsac_prev_action,sac --out "results/formations/$f" \
         --record "results/formations/$f/$f.rrd"
     done
-    "$VENV/bin/repro" eval formation-cost --controller pid_tuned --out results/formations/cost
+    "$VENV/bin/repro" eval formation-cost --controller pid_tuned --sizes 2,5,10,20,35,50,75,100 --out results/formations/cost
     exec "$VENV/bin/repro" report ;;
   bench)
     mkdir -p results/benchmarks

@@ -108,3 +108,46 @@ def test_collector_transitions(benchmark, num_pairs):
     benchmark.extra_info["transitions_per_call"] = num_pairs
     benchmark.pedantic(step, rounds=600, iterations=1, warmup_rounds=20)
 
+
+
+@pytest.mark.parametrize("mode", ["vector_entry_point", "separate"])
+def test_vector_env_transitions(benchmark, mode):
+    """Issue 18: 8 pairs through ``gym.make_vec(..., vectorization_mode="vector_entry_point")`` (one SAPIEN
+    scene) against 8 separate ``gym.make`` envs stepped in turn; random actions, autoreset in both.
+    ops/s x 8 = transitions per second."""
+    import gymnasium as gym
+
+    import repro  # noqa: F401
+    rng = np.random.default_rng(0)
+    if mode == "separate":
+        envs = [gym.make("repro/LeaderFollower-v0") for _ in range(8)]
+        for i, e in enumerate(envs):
+            e.reset(seed=i)
+
+        def step():
+            for e in envs:
+                _, _, te, tr, _ = e.step(rng.uniform(-1, 1, 3).astype(np.float32))
+                if te or tr:
+                    e.reset()
+    else:
+        venv = gym.make_vec("repro/LeaderFollower-v0", num_envs=8, vectorization_mode="vector_entry_point")
+        venv.reset(seed=0)
+
+        def step():
+            venv.step(rng.uniform(-1, 1, (8, 3)).astype(np.float32))
+    benchmark.extra_info["transitions_per_call"] = 8
+    benchmark.pedantic(step, rounds=400, iterations=1, warmup_rounds=20)
+
+
+@pytest.mark.parametrize("num_pairs", [1, 8])
+def test_world_step(benchmark, num_pairs):
+    """The physics alone (``World.step``: drive targets + 5 PhysX substeps) for K moving pairs in one scene:
+    the floor under any vectorisation of the K-pair scene (ops/s x K = pair-steps per second)."""
+    from repro.envs.formation import VecLeaderFollowerEnv
+    vec = VecLeaderFollowerEnv(EnvConfig(), num_pairs)
+    vec.reset_pairs(list(range(num_pairs)), list(range(num_pairs)))
+    world, rng = vec.core.world, np.random.default_rng(0)
+    for i in range(2 * num_pairs):  # every robot moving, as in training (0.5 m/s, a slow turn)
+        world.set_command(i, np.array([0.5, rng.uniform(-0.2, 0.2), 0.1]))
+    benchmark.extra_info["transitions_per_call"] = num_pairs
+    benchmark.pedantic(world.step, rounds=400, iterations=1, warmup_rounds=20)

@@ -192,12 +192,19 @@ class Pose2D(_Model):
     theta_deg: float = 0.0
 
 
+# What a follower is told (issue 18): "predecessor" -- the paper's Eq. (9), the relative pose of its own
+# leader only; "leader_predecessor" -- also the root leader's broadcast pose and twist relative to the
+# follower, through the same delay, loss and noise model (repro.envs.core).
+Topology = Literal["predecessor", "leader_predecessor"]
+
+
 class FormationEdge(_Model):
     leader: str
     follower: str
     distance: float = Field(gt=0, le=50)
     bearing_deg: float = Field(ge=-180, le=180)
     heading_deg: float = Field(0.0, ge=-180, le=180)
+    topology: Topology | None = None  # this edge's information topology; None: the formation's
 
 
 class LeaderSegment(_Model):
@@ -216,6 +223,11 @@ class FormationConfig(_Model):
     initial_poses: dict[str, Pose2D]
     leader_path: list[LeaderSegment]
     duration_s: float = Field(gt=0, le=3600)
+    topology: Topology = "predecessor"  # every edge's, unless the edge names its own
+
+    def edge_topology(self, follower: str) -> str:
+        e = next(e for e in self.edges if e.follower == follower)
+        return e.topology or self.topology
 
 
 class TrainConfig(_Model):
@@ -294,6 +306,23 @@ class ObserverPIDConfig(PIDConfig):
 
     observer: ObserverSettings
     tuning: dict | None = None  # provenance written by ``repro tune observer``
+
+
+class AxisValues(_Model):
+    x: float = Field(ge=0, le=1000)
+    y: float = Field(ge=0, le=1000)
+    z: float = Field(ge=0, le=1000)
+
+
+class LeaderPredecessorConfig(_Model):
+    """``pid_leader_predecessor`` (``repro.control.string_pid``): feedback on the own leader's error and on the
+    slot error against the broadcast root, the root's twist fed forward; how it was tuned."""
+
+    predecessor_kp: AxisValues  # on the Eq. (9) error of the robot's own leader (1/s)
+    leader_kp: AxisValues  # on the error against the slot in the root's frame (1/s)
+    leader_ki: AxisValues  # integral of that error (1/s^2): removes a steady offset from the root
+    feedforward: float = Field(1.0, ge=0, le=2)  # times the root's twist
+    tuning: dict | None = None  # provenance written by ``repro tune string``
 
 
 # The paper's own figures (SPEC): every command, benchmark and page that quotes them reads them here.
@@ -378,6 +407,10 @@ def load_pid_config(path: str | Path) -> PIDConfig:
 
 def load_observer_config(path: str | Path) -> ObserverPIDConfig:
     return parse_model(ObserverPIDConfig, read_yaml(path), path)
+
+
+def load_leader_predecessor_config(path: str | Path) -> LeaderPredecessorConfig:
+    return parse_model(LeaderPredecessorConfig, read_yaml(path), path)
 
 
 def resolve_repo_path(p: str) -> Path:

@@ -22,7 +22,7 @@ class ControllerSpec:
     name: str
     label: str
     color: str
-    kind: str  # "policy" | "pid" | "observer" | "sb3"
+    kind: str  # "policy" | "pid" | "observer" | "string_pid" | "sb3"
     paper: bool  # one of the paper's compared controllers
     train_config: str | None = None  # configs/train/*.yaml, relative to the repository root
     pid_config: str | None = None  # configs/pid/*.yaml
@@ -31,12 +31,13 @@ class ControllerSpec:
     in_training_curves: bool = False  # Fig. 6
     oracle: bool = False  # built from the run's true condition instead of the nominal config (a labelled reference)
     adaptive: bool = False  # trained across conditions (configs/env_randomized.yaml)
+    topology: str = "predecessor"  # what it reads in a formation: Eq. (9) only, or also the root's broadcast
     note: str = ""
 
     @property
     def evaluable(self) -> bool:
         """Can ``repro eval --controller NAME`` run it (SB3 baselines are shown in Fig. 6 only)."""
-        return self.kind in ("policy", "pid", "observer")
+        return self.kind in ("policy", "pid", "observer", "string_pid")
 
     @property
     def algo(self) -> str | None:
@@ -83,6 +84,12 @@ _ENTRIES = (
     ControllerSpec("pid_observer_oracle", "PID + observer, oracle (reference)", "#f7b6d2", "observer", False,
                    pid_config="configs/pid/observer.yaml", oracle=True,
                    note="labelled reference: the observer built from the run's TRUE delay and noise (no deployed robot knows them)"),
+    ControllerSpec("pid_observer_string", "PID + observer, string-damped (reference)", "#8c6d31", "observer", False,
+                   pid_config="configs/pid/observer_string.yaml",
+                   note="reference for long chains: the observer PID re-tuned on a column (no integral, partial feedforward)"),
+    ControllerSpec("pid_leader_predecessor", "PID leader-predecessor (reference)", "#393b79", "string_pid", False,
+                   pid_config="configs/pid/leader_predecessor.yaml", topology="leader_predecessor",
+                   note="reference for long chains: own-leader and root-slot feedback, the root's broadcast twist fed forward"),
     ControllerSpec("td3", "TD3", "#9467bd", "sb3", True, "configs/train/td3.yaml", in_training_curves=True),
     ControllerSpec("ddpg", "DDPG", "#8c564b", "sb3", True, "configs/train/ddpg.yaml", in_training_curves=True),
     ControllerSpec("sb3_sac", "SB3 SAC", "#17becf", "sb3", False, "configs/train/sb3_sac.yaml", in_training_curves=True,
@@ -98,6 +105,8 @@ PAPER_PID, TUNED_PID, OBSERVER_PID = "pid", "pid_tuned", "pid_observer"
 DEFAULT_FORMATION_CONTROLLER = "pid_tuned"  # `repro eval formation|formation-cost`
 DEFAULT_SWEEP_CONTROLLER = "pid"  # `repro sweep eval`
 COST_CONTROLLER = "pid"  # the per-step cost of the world itself (V shape, `repro bench`)
+MEMORYLESS = "sac"  # SAC-MLP: the memory-less control of the ladder and the learner checks
+STRING_REFERENCES = ("pid_leader_predecessor", "pid_observer_string")  # `repro tune string`
 BENCH_CONTROLLERS = ("rsac", "onnx_rsac", "sac", "pid", "pid_observer")  # onnx_rsac: rsac exported to ONNX
 CLASSICAL_REFERENCES = (PAPER_PID, TUNED_PID, OBSERVER_PID)  # the fair classical controllers (nominal config)
 SB3_CHECK = ("checkpoints/ablations/sac_50k/seed0", "sb3_sac")  # our SAC-MLP and SB3's SAC at the same 50k budget
@@ -114,6 +123,11 @@ def get(name: str) -> ControllerSpec:
 
 def evaluable() -> list[str]:
     return [e.name for e in _ENTRIES if e.evaluable]
+
+
+def string_controllers() -> list[str]:
+    """Every controller the string columns run (``./reproduce.sh formations``): the evaluable ones but the oracle."""
+    return [e.name for e in _ENTRIES if e.evaluable and not e.oracle]
 
 
 def trainable() -> list[str]:

@@ -25,20 +25,24 @@ def test_builders_make_valid_trees_with_the_expected_depths():
 
 def test_string_stability_summary_is_consistent_with_the_per_follower_errors():
     f = column(4, duration_s=3.0)
-    trace, summary, timing = run_formation("pid_tuned", EnvConfig(), f)
+    (trace,), summary, timing = run_formation("pid_tuned", EnvConfig(), f)
     per, ss = summary["per_follower"], summary["string_stability"]
     assert set(per) == {"R2", "R3", "R4"} and ss["depth_of"] == {"R2": 1, "R3": 2, "R4": 3}
     rows = ss["error_vs_depth"]
     assert [r["depth"] for r in rows] == [1, 2, 3]
     assert rows[0]["distance_error_mean_m"] == pytest.approx(per["R2"]["distance_error_mean_m"])
-    assert ss["last_over_first_mean_ratio"] == pytest.approx(per["R4"]["distance_error_mean_m"] / per["R2"]["distance_error_mean_m"])
+    assert ss["last_over_first_mean"] == pytest.approx(per["R4"]["distance_error_mean_m"] / per["R2"]["distance_error_mean_m"])
+    e1, e3 = trace.distance_error["R2"], trace.distance_error["R4"]
+    assert rows[2]["l2_gain"] == pytest.approx(np.sqrt(np.mean(e3 ** 2)) / np.sqrt(np.mean(e1 ** 2)))
+    assert rows[2]["linf_gain"] == pytest.approx(e3.max() / e1.max()) and rows[0]["l2_gain"] == pytest.approx(1.0)
+    assert summary["lost_followers"] == [[f for f in ("R2", "R3", "R4") if trace.distance_error[f].max() > 1.5]]
     assert rows[2]["distance_error_peak_m"] == pytest.approx(float(trace.distance_error["R4"].max()))
     assert timing["wall_per_control_step_ms"] > 0 and summary["robots"] == 4
 
 
-def test_more_than_fifty_robots_are_refused():
-    f = column(51, duration_s=1.0)
-    with pytest.raises(ConfigError, match="at most 50 robots"):
+def test_more_than_a_hundred_robots_are_refused():
+    f = column(101, spacing=0.6, duration_s=1.0)
+    with pytest.raises(ConfigError, match="at most 100 robots"):
         run_formation("pid", EnvConfig(), f)
 
 
@@ -50,7 +54,7 @@ def test_cli_evaluates_a_shipped_formation_for_two_controllers(tmp_path):
     assert r.returncode == 0, r.stderr[-1500:]
     for c in ("pid", "pid_observer"):
         s = json.loads((out / c / "summary.json").read_text())
-        assert set(s["per_follower"]) == {"R2", "R3", "R4"} and np.isfinite(s["string_stability"]["last_over_first_peak_ratio"])
+        assert set(s["per_follower"]) == {"R2", "R3", "R4"} and np.isfinite(s["string_stability"]["last_over_first_peak"])
     assert (out / "formation.png").stat().st_size > 10_000
 
 

@@ -134,9 +134,10 @@ def test_registry_is_complete():
 def test_every_evaluable_controller_builds():
     from repro.control.factory import make_controller
     for name in registry.evaluable():
-        c = make_controller(name, SHORT)
+        topology = registry.get(name).topology  # a string reference reads the leader_predecessor observation
+        c = make_controller(name, SHORT, topology=topology)
         assert c.name == name
-        assert np.all(np.abs(c.act(np.zeros(3, np.float32))) <= 1)
+        assert np.all(np.abs(c.act(np.zeros(9 if topology == "leader_predecessor" else 3, np.float32))) <= 1)
 
 
 def test_controller_names_live_in_the_registry_only():

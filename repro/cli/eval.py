@@ -47,12 +47,13 @@ def eval_v_shape(controller: str = typer.Option(registry.DEFAULT_CONTROLLER, hel
 
 @app.command("formation")
 @guarded
-def eval_formation(formation: Path = typer.Option(..., help="Formation config: any tree of up to 50 robots (YAML)."),
+def eval_formation(formation: Path = typer.Option(..., help="Formation config: any tree of up to 100 robots (YAML)."),
                    controller: str = typer.Option(registry.DEFAULT_FORMATION_CONTROLLER, help=EVALUABLE),
                    controllers: Optional[str] = typer.Option(None, help="Comma-separated controllers (overrides --controller); "
                                                              "outputs per controller under OUT/<controller>/."),
-                   seed: int = typer.Option(0, min=0, help="Seed (sensor noise, >= 0)."),
-                   record: Optional[Path] = typer.Option(None, help="Recording of the (first) controller's run (.rrd)."),
+                   seed: int = typer.Option(0, min=0, help="Seed of the first episode (sensor noise, >= 0)."),
+                   episodes: int = typer.Option(1, min=1, max=100, help="Episodes, seeds SEED, SEED+1, ... (1-100)."),
+                   record: Optional[Path] = typer.Option(None, help="Recording of the (first) controller's first episode (.rrd)."),
                    out: Path = typer.Option(Path("out/formation"), help="Folder for summary.json, steps.csv, formation.png."),
                    env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
                    checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (one controller only).")):
@@ -68,29 +69,40 @@ def eval_formation(formation: Path = typer.Option(..., help="Formation config: a
         fail("--checkpoint: give one controller with --controller")
     env_cfg = load_env_config(env_config)
     form = load_formation_config(formation)
+    nested = len(names) > 1  # outputs per controller under OUT/<controller>/, as asked, even if some are skipped
+    if len(names) > 1:  # a list skips the controllers that need a broadcast this formation does not give
+        heard = {form.edge_topology(e.follower) for e in form.edges}
+        from repro.control.onnx_policy import is_onnx
+        skipped = [c for c in names if not is_onnx(c) and registry.get(c).topology == "leader_predecessor"
+                   and "leader_predecessor" not in heard]
+        names = [c for c in names if c not in skipped]
+        if skipped:
+            console.print(f"skipped (need topology leader_predecessor; {formation} gives {', '.join(sorted(heard))}): {', '.join(skipped)}")
     traces, summaries = {}, {}
     with folder_lock(out, "evaluation"):
         with eval_progress(len(names), "formation runs") as bar:
             task = bar.add_task("controllers", total=len(names))
             for c in names:
-                trace, summary, timing = run_formation(c, env_cfg, form, seed, checkpoint, source=str(formation))
-                write_eval(out if len(names) == 1 else out / c, summary, [trace], timing)
-                traces[c], summaries[c] = trace, summary
+                runs, summary, timing = run_formation(c, env_cfg, form, seed, checkpoint, source=str(formation), episodes=episodes)
+                write_eval(out / c if nested else out, summary, runs, timing)
+                traces[c], summaries[c] = runs[0], summary
                 bar.advance(task)
         formation_figure(traces, summaries, out / "formation.png", f"{form.name}: {len(form.robots)} robots")
         if record:
             record_trace(traces[names[0]], record, env_cfg, False)
     for c in names:
         ss = summaries[c]["string_stability"]
+        lost = sum(len(x) for x in summaries[c]["lost_followers"])
         console.print(f"{form.name} {c}: mean {summaries[c]['distance_error_mean_m']:.3f} m; depth 1 -> {ss['max_depth']}: "
-                      f"last/first mean {ss['last_over_first_mean_ratio']:.2f}, peak {ss['last_over_first_peak_ratio']:.2f}")
+                      f"last/first mean {ss['last_over_first_mean']:.2f}, peak {ss['last_over_first_peak']:.2f}; "
+                      f"lost followers {lost} over {episodes} episode(s)")
     console.print(f"outputs in {out}")
 
 
 @app.command("formation-cost")
 @guarded
 def eval_formation_cost(controller: str = typer.Option(registry.DEFAULT_FORMATION_CONTROLLER, help=EVALUABLE),
-                        sizes: str = typer.Option("2,5,10,20,35,50", help="Robot counts (2-50)."),
+                        sizes: str = typer.Option("2,5,10,20,35,50,75,100", help="Robot counts (2-100)."),
                         out: Path = typer.Option(Path("results/formations/cost"), help="Folder for cost.json/.md/.png.")):
     """Cost per control step against the number of robots (1 core, 1 thread): a table and a plot."""
     from repro.experiments.formation import MAX_ROBOTS, cost_table_md, cost_vs_robots

@@ -46,7 +46,7 @@ def world_info(config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Enviro
 
 
 @guarded
-def figure_cmd(which: str = typer.Argument(..., help="fig6 | fig7 | fig8 | fig9"),
+def figure_cmd(which: str = typer.Argument(..., help="fig6 | fig7 | fig8 | fig9 | strings (the long columns, issue 18)"),
                out: Path = typer.Option(Path("results"), help="Output folder."),
                episodes: int = typer.Option(10, min=1, help="Episodes per speed and controller (fig8/fig9)."),
                seed: int = typer.Option(0, min=0, help="First seed (same for every controller, >= 0)."),
@@ -71,8 +71,13 @@ def figure_cmd(which: str = typer.Argument(..., help="fig6 | fig7 | fig8 | fig9"
             check_speed(v, "--speeds")
         fn = paper.figure8 if which == "fig8" else paper.figure9
         png = fn(out, episodes=episodes, seed=seed, speeds=sp, env_path=env_config, workers=workers, record=record, force=force)
+    elif which == "strings":
+        from repro.experiments import strings
+        png = strings.figure(out, load_env_config(env_config))
+        if png is None:
+            fail(f"no column results under {out}/formations: run ./reproduce.sh formations")
     else:
-        fail(f"unknown figure {which!r}; choose one of fig6, fig7, fig8, fig9")
+        fail(f"unknown figure {which!r}; choose one of fig6, fig7, fig8, fig9, strings")
     console.print(f"{which}: {png} (and its table) in {time.perf_counter() - t0:.0f} s; recordings under {out}")
 
 

@@ -1,6 +1,7 @@
 """``repro train | check | export | tune | ladder``: make controllers."""
 from __future__ import annotations
 
+import math
 import shlex
 import sys
 from pathlib import Path
@@ -102,21 +103,32 @@ def export_cmd(name: str = typer.Argument(..., help="A trained controller of the
 
 
 @guarded
-def tune_cmd(what: str = typer.Argument(..., help="observer: tune pid_observer (configs/pid/observer.yaml)."),
+def tune_cmd(what: str = typer.Argument(..., help="observer: pid_observer; string: pid_leader_predecessor and pid_observer_string."),
              env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
-             out: Path = typer.Option(CONFIG_DIR.parent / registry.get(registry.CLASSICAL_REFERENCES[-1]).pid_config, help="Config to (re)write.")):
+             out: Optional[Path] = typer.Option(None, help="Config to (re)write (observer only; default: the registry's).")):
     """The documented one-time tuning of a classical reference controller (tuning seeds only)."""
-    if what != "observer":
-        fail(f"unknown tuning target {what!r}; choose observer")
+    if what not in ("observer", "string"):
+        fail(f"unknown tuning target {what!r}; choose observer or string")
     from rich.progress import Progress
 
+    from repro.config import load_observer_config
+    from repro.experiments import strings as S
     from repro.experiments import tune_observer as TO
     env_cfg = load_env_config(env_config)
+    path_of = lambda name: CONFIG_DIR.parent / registry.get(name).pid_config
     with Progress(console=console) as bar:
-        task = bar.add_task("tuning pid_observer", total=len(TO.KP) * len(TO.ACCEL_PSD))
-        best = TO.run(env_cfg, out, progress=lambda: bar.advance(task))
-    console.print(f"pid_observer: best kp {best['kp']}, accel_psd {best['accel_psd']} "
-                  f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}")
+        if what == "observer":
+            out = out or path_of(registry.OBSERVER_PID)
+            task = bar.add_task("tuning pid_observer", total=len(TO.KP) * len(TO.ACCEL_PSD))
+            best = TO.run(env_cfg, out, progress=lambda: bar.advance(task))
+            console.print(f"pid_observer: best kp {best['kp']}, accel_psd {best['accel_psd']} "
+                          f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}")
+            return
+        base = load_observer_config(path_of(registry.OBSERVER_PID))
+        for name, grid in ((registry.STRING_REFERENCES[0], S.LP_GRID), (registry.STRING_REFERENCES[1], S.OBS_GRID)):
+            task = bar.add_task(f"tuning {name}", total=math.prod(len(v) for v in grid.values()))
+            best = S.run(env_cfg, name, path_of(name), base, progress=lambda: bar.advance(task))
+            console.print(f"{name}: best {best} on the tuning seeds; wrote {path_of(name)}")
 
 
 @guarded

@@ -58,3 +58,21 @@ class SafeController:
         if not np.all(np.isfinite(action)):
             return self.stop_action.copy()
         return np.clip(action, -1.0, 1.0)
+
+
+class OwnLeaderOnly:
+    """Feeds a controller that reads the paper's Eq. (9) only the first 3 columns of a richer
+    observation (the ``leader_predecessor`` topology's), so it sees exactly what it was built for."""
+
+    def __init__(self, inner):
+        self.inner, self.name = inner, inner.name
+
+    @property
+    def flags(self) -> dict:
+        return getattr(self.inner, "flags", {})
+
+    def reset(self) -> None:
+        self.inner.reset()
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        return self.inner.act(np.asarray(obs)[:3])

@@ -6,7 +6,7 @@ from pathlib import Path
 
 from repro import registry
 from repro.config import REPO_ROOT, EnvConfig, ObserverPIDConfig, load_observer_config, load_pid_config
-from repro.control.base import SafeController
+from repro.control.base import OwnLeaderOnly, SafeController
 from repro.control.onnx_policy import OnnxPolicyController, is_onnx, onnx_path
 from repro.control.observer import ObserverParams, ObserverPIDController
 from repro.control.pid import PIDController, PIDGains
@@ -46,7 +46,22 @@ def trained_obs_bound(env_cfg: EnvConfig) -> float:
 
 
 def make_controller(name: str, env_cfg: EnvConfig, checkpoint: Path | None = None,
-                    actor_window: int | None = None, true_cfg: EnvConfig | None = None) -> SafeController:
+                    actor_window: int | None = None, true_cfg: EnvConfig | None = None,
+                    topology: str = "predecessor"):
+    """The controller ``name`` for a follower whose formation edge has ``topology``: a controller that
+    reads Eq. (9) only gets the first 3 columns of a ``leader_predecessor`` observation (the paper's
+    controllers keep Eq. 9); one that needs the root's broadcast is refused elsewhere, in one line."""
+    ctrl = _make(name, env_cfg, checkpoint, actor_window, true_cfg)
+    needs = "predecessor" if is_onnx(name) else registry.get(name).topology
+    if needs == "leader_predecessor" and topology != "leader_predecessor":
+        raise ReproError(f"--controller: {name} reads the root leader's broadcast (topology leader_predecessor); "
+                         f"run it with `repro eval formation` on a formation whose topology is leader_predecessor "
+                         f"(e.g. configs/formations/column_50_lp.yaml)")
+    return OwnLeaderOnly(ctrl) if topology == "leader_predecessor" and needs == "predecessor" else ctrl
+
+
+def _make(name: str, env_cfg: EnvConfig, checkpoint: Path | None = None,
+          actor_window: int | None = None, true_cfg: EnvConfig | None = None) -> SafeController:
     """A PID (gains from its config) or a trained policy (weights from ``checkpoint`` or the shipped seed 0).
 
     ``env_cfg`` is what the controller is built to assume: the nominal figures a deployed robot
@@ -62,16 +77,18 @@ def make_controller(name: str, env_cfg: EnvConfig, checkpoint: Path | None = Non
             raise ReproError(f"--checkpoint: {name} is an ONNX file and loads no other weights (got {checkpoint})")
         return SafeController(OnnxPolicyController(onnx_path(name)), stop, obs_bound=trained_obs_bound(env_cfg))
     spec = registry.get(name)
-    if spec.kind == "pid":
+    if spec.kind in ("pid", "observer", "string_pid"):
         if checkpoint is not None:
-            raise ReproError(f"--checkpoint: {name} is a PID and loads no weights (got {checkpoint})")
-        pid = PIDController(env_cfg.robot, env_cfg.task, env_cfg.world.control_dt, pid_gains(name))
-        pid.name = name
-        return SafeController(pid, stop)
-    if spec.kind == "observer":
-        if checkpoint is not None:
-            raise ReproError(f"--checkpoint: {name} is a PID with an observer and loads no weights (got {checkpoint})")
-        ctrl = make_observer(env_cfg, load_observer_config(REPO_ROOT / spec.pid_config))
+            raise ReproError(f"--checkpoint: {name} is a classical controller (a PID, kind {spec.kind}) and loads no weights (got {checkpoint})")
+        path = REPO_ROOT / spec.pid_config
+        if spec.kind == "pid":
+            ctrl = PIDController(env_cfg.robot, env_cfg.task, env_cfg.world.control_dt, pid_gains(name))
+        elif spec.kind == "observer":
+            ctrl = make_observer(env_cfg, load_observer_config(path))
+        else:
+            from repro.config import load_leader_predecessor_config
+            from repro.control.string_pid import LeaderPredecessorPID
+            ctrl = LeaderPredecessorPID(env_cfg, load_leader_predecessor_config(path))
         ctrl.name = name
         return SafeController(ctrl, stop)
     if spec.kind == "policy":

@@ -38,10 +38,17 @@ class Tree:
 
 
 class FormationCore:
-    def __init__(self, cfg: EnvConfig, names: list[str], leader_of: dict[str, str], separate_trees: bool = False):
+    def __init__(self, cfg: EnvConfig, names: list[str], leader_of: dict[str, str], separate_trees: bool = False,
+                 broadcast: list[bool] | None = None):
         """``leader_of`` maps follower -> leader name; the graph must be a forest (the caller validates).
 
-        ``separate_trees``: robots of different trees never collide (K pairs in one scene)."""
+        ``separate_trees``: robots of different trees never collide (K pairs in one scene).
+        ``broadcast``: per follower (in ``follower_names`` order), whether it also hears its root
+        leader (the ``leader_predecessor`` topology): its observation then has 9 columns -- Eq. (9)
+        of its own leader, the same error against its slot in the root's frame (:func:`task.root_error`),
+        and the root's twist in the follower frame over the command half-range -- the root's pose and
+        twist passing through a sensor with the same delay, loss and noise as the leader's. Followers
+        without it get zeros there. Without any broadcast the observation is the paper's 3 columns."""
         self.cfg = cfg
         self.names = list(names)
         self.index = {n: i for i, n in enumerate(self.names)}
@@ -63,7 +70,13 @@ class FormationCore:
         self.rngs = [np.random.default_rng(0) for _ in self.trees]  # sensor noise, one stream per tree
         # the condition each tree runs in: the config's until a reset names another (randomised training)
         self.conditions = [C.fixed_condition(cfg, None, 0.0, cfg.task.desired_distance) for _ in self.trees]
-        self._obs = np.zeros((len(self.follower_names), 3), np.float32)
+        self.broadcast = np.array(broadcast if broadcast is not None else [False] * len(self.follower_names), bool)
+        self.obs_dim = 9 if self.broadcast.any() else 3
+        self.root_of_edge = np.array([self.trees[self.tree_of[fi]].root for fi in self.followers], dtype=np.int64)
+        self.root_sensors = [RelativePoseSensor(cfg.sensing, cfg.world.control_dt) for _ in self.follower_names]
+        self.twist_sensors = [RelativePoseSensor(cfg.sensing, cfg.world.control_dt) for _ in self.follower_names]
+        self.root_desired = np.zeros((len(self.follower_names), 3))
+        self._obs = np.zeros((len(self.follower_names), self.obs_dim), np.float32)
         self._measured = np.zeros((len(self.follower_names), 3))
 
     def _trees(self) -> list[Tree]:
@@ -120,16 +133,40 @@ class FormationCore:
         full = self.world.poses()
         full[robots] = np.asarray(poses, float).reshape(-1, 3)
         rel = self.reset_relative = self.relative(full)
+        if self.broadcast.any():
+            want = T.root_desired_poses({f: self.leader_of[f] for f in self.follower_names},
+                                        {f: self.desired[e] for e, f in enumerate(self.follower_names)})
+            self.root_desired[edges] = [want[self.follower_names[e]] for e in edges]
+            root_rel, root_twist = self._root_truth(full, np.zeros((len(self.names), 3)))
         for e in edges:
             self._measured[e] = self.sensors[e].reset(rel[e], self._rng_of(e))
-            self._obs[e] = T.normalized_state(self._measured[e], self.desired[e], self.cfg.task)
+            self._obs[e, :3] = T.normalized_state(self._measured[e], self.desired[e], self.cfg.task)
+            if self.broadcast[e]:
+                m = self.root_sensors[e].reset(root_rel[e], self._rng_of(e))
+                self._obs[e, 3:] = self._broadcast_obs(e, m, self.twist_sensors[e].reset(root_twist[e], self._rng_of(e)))
         return self._obs.copy()
+
+    def _root_truth(self, poses: np.ndarray, twists: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(F, 3) true pose of each follower's root in the follower frame, and the root's body twist."""
+        return (np.array([relative_pose(poses[r], poses[fi]) for r, fi in zip(self.root_of_edge, self.followers)]).reshape(-1, 3),
+                np.asarray(twists, float)[self.root_of_edge].reshape(-1, 3))
+
+    def _broadcast_obs(self, e: int, root_rel: np.ndarray, root_twist: np.ndarray) -> np.ndarray:
+        """Columns 3-8 of a broadcast follower's observation, from the measured root pose and twist."""
+        err = T.normalized_error(T.root_error(root_rel, self.root_desired[e]), self.cfg.task)
+        c, s = np.cos(root_rel[2]), np.sin(root_rel[2])  # the root's heading in the follower frame
+        v = root_twist
+        lo, hi = T.action_limits(self.cfg.robot)
+        twist_f = np.array([c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]]) / ((hi - lo) / 2.0)
+        return np.concatenate([err, np.clip(twist_f, -1.0, 1.0)]).astype(np.float32)
 
     def _apply_condition(self, k: int, cond: dict) -> None:
         sensing = C.sensing_config(self.cfg, cond)
         for e in self._edges_of([k]):
             if self.sensors[e].cfg != sensing:
                 self.sensors[e] = RelativePoseSensor(sensing, self.dt)
+                self.root_sensors[e] = RelativePoseSensor(sensing, self.dt)
+                self.twist_sensors[e] = RelativePoseSensor(sensing, self.dt)
             self.world.set_plant(int(self.followers[e]), cond["mass_scale"], cond["accel_limit_scale"])
         self.conditions[k] = dict(cond)
 
@@ -151,12 +188,18 @@ class FormationCore:
         poses = self.world.poses()
         rel = self.relative(poses)
         tk = self.cfg.task
-        obs = np.empty((len(self.follower_names), 3), np.float32)
+        obs = np.zeros((len(self.follower_names), self.obs_dim), np.float32)
         reward = np.empty(len(self.follower_names))
         oob = np.empty(len(self.follower_names), dtype=bool)
+        if self.broadcast.any():
+            root_rel, root_twist = self._root_truth(poses, self.world.body_twists())
         for e in range(len(self.follower_names)):
             self._measured[e] = self.sensors[e].push(rel[e], self._rng_of(e))
-            obs[e] = T.normalized_state(self._measured[e], self.desired[e], tk)
+            obs[e, :3] = T.normalized_state(self._measured[e], self.desired[e], tk)
+            if self.broadcast[e]:
+                rng = self._rng_of(e)
+                obs[e, 3:] = self._broadcast_obs(e, self.root_sensors[e].push(root_rel[e], rng),
+                                                 self.twist_sensors[e].push(root_twist[e], rng))
             reward[e] = T.formation_reward(rel[e], self.desired[e], tk)
             oob[e] = T.out_of_bounds(rel[e], self.desired[e], tk)
         self._obs = obs

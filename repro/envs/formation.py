@@ -3,8 +3,9 @@
 Both are faces over :class:`~repro.envs.core.FormationCore`, the same core as
 ``LeaderFollowerEnv``: each follower observes only its own leader, through the same Eq. (9).
 
-- :class:`FormationEnv` -- a tree from a formation config. Observations and actions are
-  (F, 3) arrays, one row per follower in ``follower_names`` order. The graph is validated up
+- :class:`FormationEnv` -- a tree from a formation config. Observations are (F, 3) arrays (F, 9
+  under the ``leader_predecessor`` topology: see ``FormationCore``), actions (F, 3), one row per
+  follower in ``follower_names`` order. The graph is validated up
   front: unknown robots, a follower with two leaders, a cycle, or anything other than exactly
   one root are rejected with a clear ``ConfigError``.
 - :class:`VecLeaderFollowerEnv` -- K leader-follower pairs in one scene, each its own collision
@@ -77,14 +78,17 @@ class FormationEnv(gym.Env):
         check_no_overlap(formation, 2.0 * max(env_cfg.robot.half_length, env_cfg.robot.half_width), source)
         self.robot_names = list(formation.robots)
         self.leader_of = {e.follower: e.leader for e in formation.edges}
-        self.core = FormationCore(env_cfg, self.robot_names, self.leader_of)
+        followers = [n for n in self.robot_names if n in self.leader_of]
+        self.topology = {f: formation.edge_topology(f) for f in followers}
+        self.core = FormationCore(env_cfg, self.robot_names, self.leader_of,
+                                  broadcast=[self.topology[f] == "leader_predecessor" for f in followers])
         self.follower_names = self.core.follower_names
         by_follower = {e.follower: e for e in formation.edges}
         self.edge_desired = np.array([T.desired_relative_pose(by_follower[f].distance, by_follower[f].bearing_deg,
                                                               by_follower[f].heading_deg) for f in self.follower_names])
         self.fixed_motion = as_leader_path(leader_motion) if leader_motion is not None else scripted_leader_motion(formation.leader_path)
         n = len(self.follower_names)
-        self.observation_space = gym.spaces.Box(-1.0, 1.0, (n, 3), np.float32)
+        self.observation_space = gym.spaces.Box(-1.0, 1.0, (n, self.core.obs_dim), np.float32)
         self.action_space = gym.spaces.Box(-1.0, 1.0, (n, 3), np.float32)
         self.max_steps = int(round(formation.duration_s * env_cfg.world.control_hz))
         self.steps = 0

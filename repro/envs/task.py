@@ -34,6 +34,39 @@ def normalized_state(rel, desired, task: TaskConfig) -> np.ndarray:
     return np.clip(np.array([e[2], e[0], e[1]], dtype=np.float32), -1.0, 1.0)
 
 
+def root_desired_poses(leader_of: dict[str, str], desired: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """Where each follower should see the root leader (its pose in the follower frame) when every
+    edge of its chain holds its desired relative pose: the edges' slots composed from the root."""
+    from repro.sim.kinematics import relative_pose, slot_pose
+    slot: dict[str, np.ndarray] = {}
+
+    def slot_of(n: str) -> np.ndarray:  # the robot's slot in the root frame (root at the origin)
+        if n not in leader_of:
+            return np.zeros(3)
+        if n not in slot:
+            slot[n] = slot_pose(slot_of(leader_of[n]), desired[n])
+        return slot[n]
+    return {f: relative_pose(np.zeros(3), slot_of(f)) for f in leader_of}
+
+
+def root_error(measured_root, root_desired) -> np.ndarray:
+    """(ex, ey, etheta) of the follower against its slot in the *root's* frame, expressed in the
+    follower frame: the exact counterpart of :func:`pose_error` for a broadcast root pose (no
+    small-angle step, so a far root's heading error is not mistaken for a position error)."""
+    from repro.sim.kinematics import slot_pose
+    here = slot_pose(np.zeros(3), measured_root)  # the follower in the root frame, from the measurement
+    want = slot_pose(np.zeros(3), root_desired)
+    c, s = np.cos(here[2]), np.sin(here[2])
+    d = want[:2] - here[:2]
+    return np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1], wrap_scalar(measured_root[2] - root_desired[2])])
+
+
+def normalized_error(error, task: TaskConfig) -> np.ndarray:
+    """An (ex, ey, etheta) error in Eq. (9)'s scaling and order: [theta, x, y] / (2 bounds), clipped to [-1, 1]."""
+    e = np.asarray(error, float) / (2.0 * bounds(task))
+    return np.clip(np.array([e[2], e[0], e[1]], dtype=np.float32), -1.0, 1.0)
+
+
 def error_from_state(state, task: TaskConfig) -> np.ndarray:
     """Inverse of :func:`normalized_state` (before clipping): (ex, ey, etheta) in m, m, rad."""
     s = np.asarray(state, float)

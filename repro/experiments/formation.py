@@ -1,7 +1,7 @@
 """Formations at scale (``repro eval formation``, ``./reproduce.sh formations``).
 
 Any leader->follower tree from YAML (``configs/formations/``): the V of Fig. 7, a 20-robot column,
-a diamond, a grid; up to 50 robots in one SAPIEN scene. Every follower runs its own copy of the
+a diamond, a grid; up to 100 robots in one SAPIEN scene. Every follower runs its own copy of the
 controller and sees only its own leader (Eq. 9), exactly as in the V shape.
 
 String stability: in a chain, each follower tracks a leader that is itself tracking with some
@@ -24,7 +24,7 @@ import numpy as np
 from repro.config import EnvConfig, FormationConfig
 from repro.rollout import Trace
 
-MAX_ROBOTS = 50
+MAX_ROBOTS = 100  # one SAPIEN scene; the shipped columns go to 50, the cost table to 100
 
 
 # ----------------------------------------------------------------------------- builders
@@ -99,7 +99,7 @@ def diamond(spacing: float = 2.0, x0: float = 10.0, y0: float = -10.0, duration_
 
 def to_yaml(f: FormationConfig, header: str) -> str:
     import yaml
-    return header + yaml.safe_dump(f.model_dump(), sort_keys=False, width=120, default_flow_style=None)
+    return header + yaml.safe_dump(f.model_dump(exclude_none=True), sort_keys=False, width=120, default_flow_style=None)
 
 
 # ----------------------------------------------------------------------------- analysis
@@ -114,37 +114,83 @@ def depths(formation: FormationConfig) -> dict[str, int]:
     return out
 
 
-def string_stability(trace: Trace, formation: FormationConfig) -> dict:
-    """Error vs depth in the tree and the deepest-over-first ratios (mean and peak distance error)."""
+LOST_M = 1.5  # a follower farther than this from its slot (relative to its own leader) is lost (issue 18)
+
+
+def string_stability(trace: Trace, formation: FormationConfig, lost_m: float = LOST_M) -> dict:
+    """One episode: error vs depth in the tree, the l2 / l-infinity gains from depth 1 to each depth,
+    the deepest-over-first ratios (mean and peak distance error), and the followers lost.
+
+    Gains: ||e_k|| / ||e_1|| over the episode, e_k the distance errors of the followers at depth k
+    stacked (the l2 norm of the whole signal, the l-infinity norm its largest value). In a string-stable
+    chain both stay at or below 1 (Swaroop & Hedrick 1996 use the l-infinity form)."""
     dep = depths(formation)
     fs = trace.followers
     mean = {f: float(trace.distance_error[f].mean()) for f in fs}
     peak = {f: float(trace.distance_error[f].max()) for f in fs}
     levels = sorted({dep[f] for f in fs})
+    sig = {lv: np.stack([trace.distance_error[f] for f in fs if dep[f] == lv]) for lv in levels}
+    l2 = {lv: float(np.sqrt(np.mean(sig[lv] ** 2))) for lv in levels}  # per follower, so levels of any width compare
     by_depth = [{"depth": lv, "followers": sum(dep[f] == lv for f in fs),
                  "distance_error_mean_m": float(np.mean([mean[f] for f in fs if dep[f] == lv])),
-                 "distance_error_peak_m": float(np.mean([peak[f] for f in fs if dep[f] == lv]))} for lv in levels]
+                 "distance_error_peak_m": float(np.mean([peak[f] for f in fs if dep[f] == lv])),
+                 "l2_gain": l2[lv] / max(l2[levels[0]], 1e-12),
+                 "linf_gain": float(sig[lv].max()) / max(float(sig[levels[0]].max()), 1e-12)} for lv in levels]
     first, last = by_depth[0], by_depth[-1]
     return {"depth_of": {f: dep[f] for f in fs}, "error_vs_depth": by_depth, "max_depth": levels[-1],
-            "last_over_first_mean_ratio": last["distance_error_mean_m"] / max(first["distance_error_mean_m"], 1e-12),
-            "last_over_first_peak_ratio": last["distance_error_peak_m"] / max(first["distance_error_peak_m"], 1e-12)}
+            "last_over_first_mean": last["distance_error_mean_m"] / max(first["distance_error_mean_m"], 1e-12),
+            "last_over_first_peak": last["distance_error_peak_m"] / max(first["distance_error_peak_m"], 1e-12),
+            "l2_gain_max": max(r["l2_gain"] for r in by_depth), "linf_gain_max": max(r["linf_gain"] for r in by_depth),
+            "lost_followers": [f for f in fs if peak[f] > lost_m]}
+
+
+def pool_episodes(per_episode: list[dict]) -> dict:
+    """Episodes' string-stability results -> their means (ratios, gains, error vs depth) and the per-episode lists."""
+    keys = ("last_over_first_mean", "last_over_first_peak", "l2_gain_max", "linf_gain_max")
+    out = {k: float(np.mean([e[k] for e in per_episode])) for k in keys}
+    rows = []
+    for k, r in enumerate(per_episode[0]["error_vs_depth"]):
+        rows.append({**r, **{c: float(np.mean([e["error_vs_depth"][k][c] for e in per_episode]))
+                             for c in ("distance_error_mean_m", "distance_error_peak_m", "l2_gain", "linf_gain")}})
+    out.update({"depth_of": per_episode[0]["depth_of"], "max_depth": per_episode[0]["max_depth"], "error_vs_depth": rows,
+                "per_episode": [{k: e[k] for k in (*keys, "lost_followers")} for e in per_episode]})
+    return out
 
 
 def run_formation(controller: str, env_cfg: EnvConfig, formation: FormationConfig, seed: int = 0,
-                  checkpoint: Path | None = None, source: str = "formation", leader_motion=None):
-    """One episode of ``formation``: trace, summary (per follower, string stability), timing."""
+                  checkpoint: Path | None = None, source: str = "formation", leader_motion=None, episodes: int = 1):
+    """``episodes`` episodes of ``formation`` (seeds ``seed``, ``seed + 1``, ...: the sensor noise; the start
+    poses are the config's): traces, summary (means over episodes, per follower, string stability, lost
+    followers per episode), timing."""
     from repro.config import ConfigError
+    from repro.experiments.summary import summarize
     from repro.experiments.v_shape import run_v_shape
     if len(formation.robots) > MAX_ROBOTS:
         raise ConfigError(f"{source}: robots: at most {MAX_ROBOTS} robots in one scene (got {len(formation.robots)})")
-    t0 = time.perf_counter()
-    trace, summary, tm = run_v_shape(controller, env_cfg, formation, seed, checkpoint, source, leader_motion)
+    traces, summaries, t0 = [], [], time.perf_counter()
+    for k in range(episodes):
+        trace, summary, tm = run_v_shape(controller, env_cfg, formation, seed + k, checkpoint, source, leader_motion)
+        trace.experiment = "formation"
+        traces.append(trace)
+        summaries.append(summary)
     wall = time.perf_counter() - t0
-    trace.experiment = summary["experiment"] = "formation"
-    summary["string_stability"] = string_stability(trace, formation)
+    per = [string_stability(t, formation) for t in traces]
+    first = summaries[0]
+    summary = summarize(traces, "formation", controller, first["config"],
+                        {"time_to_form_s": first["time_to_form_s"], "time_to_settle_s": first["time_to_settle_s"],
+                         "duration_s": formation.duration_s, "topology": formation.topology,
+                         "per_follower": {f: {key: float(np.mean([s["per_follower"][f][key] for s in summaries]))
+                                              for key in first["per_follower"][f]} for f in first["per_follower"]}})
+    summary["lost_followers"] = [e["lost_followers"] for e in per]
+    summary["string_stability"] = pool_episodes(per)
     summary["robots"] = len(formation.robots)
-    tm = {**tm, "wall_per_control_step_ms": 1e3 * wall / max(len(trace.times) - 1, 1)}
-    return trace, summary, tm
+    if episodes == 1:
+        tm = dict(tm)
+    else:
+        from repro.experiments.summary import timing
+        tm = timing(traces)
+    tm["wall_per_control_step_ms"] = 1e3 * wall / max(sum(len(t.times) - 1 for t in traces), 1)
+    return traces, summary, tm
 
 
 def cost_vs_robots(controller: str, env_cfg: EnvConfig, sizes=(2, 5, 10, 20, 35, 50), duration_s: float = 5.0) -> list[dict]:
@@ -163,7 +209,7 @@ def cost_vs_robots(controller: str, env_cfg: EnvConfig, sizes=(2, 5, 10, 20, 35,
             f = FormationConfig.model_validate({**f.model_dump(), "robots": keep,
                                                 "edges": [e.model_dump() for e in f.edges if e.follower in keep],
                                                 "initial_poses": {k: v.model_dump() for k, v in f.initial_poses.items() if k in keep}})
-        trace, _, tm = run_formation(controller, env_cfg, f, source=f"{n} robots")
+        (trace,), _, tm = run_formation(controller, env_cfg, f, source=f"{n} robots")
         lat = np.concatenate([trace.latency_ns[x][WARMUP_STEPS:] for x in trace.followers]) / 1e3
         rows.append({"robots": n, "followers": n - 1, "wall_per_control_step_ms": tm["wall_per_control_step_ms"],
                      "controller_per_follower_us": float(np.median(lat)),

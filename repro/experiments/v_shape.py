@@ -34,7 +34,7 @@ def run_v_shape(controller: str, env_cfg: EnvConfig, formation: FormationConfig,
                 checkpoint: Path | None = None, source: str = "formation", leader_motion=None) -> tuple[Trace, dict, dict]:
     cfg = env_cfg.model_copy(update={"task": env_cfg.task.model_copy(update={"terminate_on_bounds": False})})
     env = FormationEnv(cfg, formation, source, leader_motion=leader_motion)
-    ctrls = [make_controller(controller, cfg, checkpoint) for _ in env.follower_names]
+    ctrls = [make_controller(controller, cfg, checkpoint, topology=env.topology[f]) for f in env.follower_names]
     trace = rollout(env, ctrls, seed, experiment="v-shape", name=controller)
     trace.meta["formation"] = formation.name
     fs = trace.followers

@@ -72,7 +72,7 @@ def ladder(results: Path, checkpoints: Path, speed_mps: float = 1.0) -> dict:
         for c in (*LEARNERS, REFERENCE):
             s = _load(Path(results) / "ladder" / rung / c / "summary.json")
             out[rung][c] = f"{s['distance_error_mean_m']:.2f}" if s else AGAIN["ladder"]
-    s = _load(Path(results) / "ladder" / "a" / "sac" / "summary.json")
+    s = _load(Path(results) / "ladder" / "a" / registry.MEMORYLESS / "summary.json")
     out["sac_gain"] = f"{speed_mps / s['distance_error_mean_m']:.1f}" if s else AGAIN["ladder"]
     a = _last_log_row(Path(checkpoints) / "ladder" / "a" / registry.PAPER_FORM / "seed0" / "log.jsonl")
     out["alpha_a"] = f"{a['alpha']:.1f}" if a else AGAIN["ladder"]
@@ -86,7 +86,7 @@ def learner_checks(results: Path) -> dict[str, str]:
     """SAC-MLP's final returns on Pendulum-P and -V (the memoryless control of the learner checks)."""
     out = {}
     for task in ("pendulum-p", "pendulum-v"):
-        s = _load(Path(results) / "checks" / task / "sac" / "seed0" / "summary.json")
+        s = _load(Path(results) / "checks" / task / registry.MEMORYLESS / "seed0" / "summary.json")
         out[task.split("-")[1]] = f"{s['final_eval_return']:,.0f}" if s else AGAIN["checks"]
     return out
 

@@ -133,18 +133,22 @@ def robustness_section(results: Path) -> str:
     return md.read_text() if md.is_file() else "_no robustness sweep yet: `./reproduce.sh robustness`_\n"
 
 
-def formations_table(results: Path) -> str:
+def formations_table(results: Path, only: tuple[str, ...] | None = None) -> str:
+    """One row per formation and controller: errors, string-stability ratios and gains, lost followers."""
     base = results / "formations"
-    rows = ["| formation | robots | controller | mean dist [m] | first follower mean [m] | deepest mean [m] | "
-            "last/first mean | last/first peak |", "|---|---|---|---|---|---|---|---|"]
-    for d in sorted(p for p in base.glob("*") if p.is_dir() and p.name != "cost"):
+    rows = ["| formation | robots | topology | controller | episodes | mean dist [m] | first follower mean [m] | deepest mean [m] | "
+            "last/first mean | last/first peak | max l2 gain | max l∞ gain | lost followers |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for d in sorted(p for p in base.glob("*") if p.is_dir() and p.name != "cost" and (only is None or p.name in only)):
         for c in [c for c in registry.REGISTRY if (d / c / "summary.json").is_file()]:
             s = _load(d / c / "summary.json")
             ss = s["string_stability"]
             ev = ss["error_vs_depth"]
-            rows.append(f"| {d.name} | {s['robots']} | {LABEL[c]} | {s['distance_error_mean_m']:.3f} | "
-                        f"{ev[0]['distance_error_mean_m']:.3f} | {ev[-1]['distance_error_mean_m']:.3f} | "
-                        f"{ss['last_over_first_mean_ratio']:.2f} | {ss['last_over_first_peak_ratio']:.2f} |")
+            lost = s.get("lost_followers", [])
+            rows.append(f"| {d.name} | {s['robots']} | {s.get('topology', 'predecessor')} | {LABEL[c]} | {s['episodes']} | "
+                        f"{s['distance_error_mean_m']:.3f} | {ev[0]['distance_error_mean_m']:.3f} | {ev[-1]['distance_error_mean_m']:.3f} | "
+                        f"{ss['last_over_first_mean']:.2f} | {ss['last_over_first_peak']:.2f} | {ss['l2_gain_max']:.2f} | "
+                        f"{ss['linf_gain_max']:.2f} | {' / '.join(str(len(x)) for x in lost)} |")
     if len(rows) == 2:
         return "_no formation runs yet: `./reproduce.sh formations`_\n"
     return "\n".join(rows) + "\n"
@@ -412,7 +416,9 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     from repro.experiments.ladder import ladder_table
     vals["LADDER_TABLE"] = ladder_table(results)
     vals["ROBUSTNESS"] = robustness_section(results)
-    vals["FORMATIONS_TABLE"] = formations_table(results)
+    from repro.report import strings as string_section
+    vals.update(string_section.values(results))
+    vals["FORMATIONS_TABLE"] = formations_table(results, only=("grid_3x5", "diamond_4"))
     vals["FORMATION_COST_TABLE"] = formation_cost_table(results)
     vals["ONNX_LINE"] = onnx_line(results)
     vals["OBSERVER_VS_TUNED"] = observer_vs_tuned(results)

@@ -250,9 +250,15 @@ def formation_figure(traces: dict[str, Trace], summaries: dict[str, dict], out: 
         col = registry.color(name)
         ax.plot(d, [r["distance_error_mean_m"] for r in rows], "-o", ms=3, color=col, label=f"{registry.label(name)} mean")
         ax.plot(d, [r["distance_error_peak_m"] for r in rows], "--", color=col, lw=0.8, label=f"{registry.label(name)} peak")
+    return _finish_log(fig, ax, out, title, fontsize=7, title_ax="(c) error vs depth (string stability)",
+                       xlabel="depth (1 = follows the root)", ylabel="distance error [m]")
+
+
+def _finish_log(fig, ax, out: Path, title: str, fontsize: int, **labels) -> Path:
+    """A log-y last panel with its legend, the figure's title, saved."""
     ax.set_yscale("log")
-    ax.set(title="(c) error vs depth (string stability)", xlabel="depth (1 = follows the root)", ylabel="distance error [m]")
-    ax.legend(fontsize=7)
+    ax.set(title=labels.pop("title_ax"), **labels)
+    ax.legend(fontsize=fontsize)
     fig.suptitle(title)
     fig.tight_layout()
     return _save(fig, out)
@@ -324,3 +330,34 @@ def robustness_figures(rows: list[dict], ctrls: list[str], out: Path, axes_value
         fig.suptitle("Robustness: delay x packet loss (leader max speed 1.0 m/s)")
         paths.append(_save(fig, out / "robustness_delay_loss.png"))
     return paths
+
+
+# ----------------------------------------------------------------------------- string stability (issue 18)
+def string_figure(panels: dict[str, dict[str, dict]], theory: dict[str, float], out: Path, title: str) -> Path:
+    """Long columns: mean distance error vs depth per controller, one panel per formation (``panels``:
+    formation -> controller -> summary), and the l2 gain vs depth against the linear theory's bound
+    peak^(depth-1) (``theory``: controller -> predicted per-hop peak gain; dashed)."""
+    names = list(panels)
+    fig, axes = plt.subplots(1, len(names) + 1, figsize=(6 * (len(names) + 1), 4.6))
+    for ax, f in zip(axes, names):
+        for c, s in panels[f].items():
+            rows = s["string_stability"]["error_vs_depth"]
+            ax.plot([r["depth"] for r in rows], [r["distance_error_mean_m"] for r in rows], "-", lw=1.2,
+                    color=registry.color(c), label=registry.label(c))
+        ax.axhline(0.3, color="k", lw=0.6, ls=":", label="bar: column mean 0.3 m")
+        ax.set_yscale("log")
+        ax.set(title=f"{f}: mean distance error vs depth", xlabel="depth (1 = follows the root)", ylabel="distance error [m]")
+        ax.legend(fontsize=6, ncol=2)
+    ax = axes[-1]
+    for f, ls in zip(names, ("-", "-.")):
+        for c, s in panels[f].items():
+            if c not in theory:
+                continue
+            rows = s["string_stability"]["error_vs_depth"]
+            d = np.array([r["depth"] for r in rows])
+            ax.plot(d, [r["l2_gain"] for r in rows], ls, color=registry.color(c), lw=1.2, label=f"{registry.label(c)}, {f}")
+    for c, peak in theory.items():
+        d = np.arange(1, 50)
+        ax.plot(d, np.minimum(peak ** (d - 1), 1e3), "--", color=registry.color(c), lw=0.8, label=f"theory bound {peak:.3f}^(depth-1)")
+    return _finish_log(fig, ax, out, title, fontsize=6, title_ax="l2 gain from depth 1, measured (solid) vs linear theory (dashed)",
+                       xlabel="depth", ylabel="||e_k||2 / ||e_1||2")

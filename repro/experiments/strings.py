@@ -1,0 +1,272 @@
+"""Long columns: the shipped string formations, the linear theory of string stability, and the one
+documented tuning of the two string references (``repro tune string``; issue 18).
+
+**Columns** (:func:`string_column`): ``n`` robots 1.5 m apart, each following the robot ahead, laid
+along the hall's diagonal (the longest straight line the 80 m floor has: a 50-robot column is 73.5 m
+long and drives 22 m). The leader's path (:func:`string_path`) speeds up, changes lane and slows down;
+every follower starts 0.5 m from its slot (0.3 m behind, 0.4 m to alternating sides) and 20 deg
+rotated, alternating. ``*_lp`` files are the same column under the ``leader_predecessor`` topology.
+
+**Theory** (:func:`predicted_hop_gain`). One axis, linearised: a velocity command through the drive's
+first-order lag ``tau`` and an integrator, the loop delayed by the sensing delay plus half a control
+period (zero-order hold). Predecessor following with a PID ``C(s)`` gives the error of follower i
+against its own leader e_i = T(s) e_{i-1}, T = C P e^{-sT} / (1 + C P e^{-sT}); the leader-predecessor
+law of ``repro.control.string_pid`` gives E_i = kp P e^{-sT} / (1 + (kp + kl + ki/s) P e^{-sT}) E_{i-1}.
+The peak of |T(jw)| over w is the per-hop amplification of the worst disturbance: above 1 the chain is
+string-unstable and an n-robot column can amplify by up to peak^(n-2) from depth 1 to its tail
+(Seiler, Pant & Hedrick 2004; Swaroop & Hedrick 1996). The observer PID has no closed form here (its
+Kalman filter); it is measured only.
+
+**Tuning** (:func:`tune`): a small grid per reference on the 20-robot column of its own topology,
+on tuning seeds 1000-1001 that no evaluation uses. The column's start and path are fixed and a seed
+changes only the sensor noise, so the tuning seeds do not make the 20-robot evaluation held out: the
+10- and 50-robot columns are the held-out test. The score is the column's mean distance
+error, with every lost follower costing 1 m and every unit of last/first mean ratio above 1 costing
+0.1 m (the bar asks for both). The grid and its result go into the config's ``tuning`` field.
+"""
+from __future__ import annotations
+
+import itertools
+import time
+
+import numpy as np
+
+from repro.config import EnvConfig, FormationConfig, LeaderPredecessorConfig, ObserverPIDConfig
+from repro import registry
+from repro.io import atomic_write_text, git_commit
+
+SPACING_M = 1.5
+START_OFFSET = (-0.3, 0.4, 20.0)  # along (m), across (m, alternating side), heading (deg, alternating)
+HEADING_DEG = 45.0  # along the hall's diagonal
+TAIL_S = -50.0  # where the last robot of the longest column starts, along the diagonal from the centre (m)
+LONGEST = 50
+SIZES = (10, 20, 50)
+
+
+def string_path() -> list[dict]:
+    """40 s: 0.4 m/s, speed-up to 0.7, a lane change to the left (0.3 m/s sideways for 5 s, heading
+    kept), 0.7, slow-down to 0.4. No turn: a rigid column turning at w asks w x its length of its tail."""
+    return [{"duration_s": 5.0, "vx": 0.4}, {"duration_s": 5.0, "vx": 0.7}, {"duration_s": 5.0, "vx": 0.7, "vy": 0.3},
+            {"duration_s": 10.0, "vx": 0.7}, {"duration_s": 5.0, "vx": 0.4}, {"duration_s": 10.0, "vx": 0.4}]
+
+
+def string_column(n: int, topology: str = "predecessor", spacing: float = SPACING_M) -> FormationConfig:
+    """R1 leads; R_{i+1} follows R_i ``spacing`` m behind; the leader starts where the longest column's would."""
+    names = [f"R{i + 1}" for i in range(n)]
+    th = np.deg2rad(HEADING_DEG)
+    u, v = np.array([np.cos(th), np.sin(th)]), np.array([-np.sin(th), np.cos(th)])
+    lead_s = TAIL_S + spacing * (LONGEST - 1)
+    along, across, rot = START_OFFSET
+    poses = {}
+    for i, nm in enumerate(names):
+        s, side = lead_s - spacing * i, (1.0 if i % 2 else -1.0)
+        p = s * u + (0.0 if i == 0 else along) * u + (0.0 if i == 0 else side * across) * v
+        poses[nm] = {"x": round(float(p[0]), 4), "y": round(float(p[1]), 4),
+                     "theta_deg": HEADING_DEG + (0.0 if i == 0 else side * rot)}
+    return FormationConfig.model_validate({
+        "name": f"column-{n}" + ("-lp" if topology == "leader_predecessor" else ""), "robots": names,
+        "edges": [{"leader": names[i], "follower": names[i + 1], "distance": spacing, "bearing_deg": 0.0, "heading_deg": 0.0}
+                  for i in range(n - 1)],
+        "initial_poses": poses, "leader_path": string_path(), "duration_s": 40.0, "topology": topology})
+
+
+def shipped_files() -> dict[str, FormationConfig]:
+    """``configs/formations/column_{10,20,50}[_lp].yaml``."""
+    out = {}
+    for n in SIZES:
+        out[f"column_{n}"] = string_column(n)
+        out[f"column_{n}_lp"] = string_column(n, "leader_predecessor")
+    return out
+
+
+def write_shipped(folder) -> list:
+    """(Re)write the shipped column files: ``python -c "from repro.experiments.strings import write_shipped; write_shipped('configs/formations')"``."""
+    from pathlib import Path
+
+    from repro.experiments.formation import to_yaml
+    written = []
+    for name, f in shipped_files().items():
+        lp = f.topology == "leader_predecessor"
+        head = (f"# Generated by repro.experiments.strings.string_column({len(f.robots)}{', leader_predecessor' if lp else ''}) (issue 18):"
+                f" {len(f.robots)} robots {SPACING_M} m apart\n# along the hall's diagonal, each following the robot ahead; the leader"
+                " speeds up, changes lane, slows down; followers start 0.5 m / 20 deg off their slots.\n")
+        if lp:
+            head += "# Topology leader_predecessor: every follower also hears the root's broadcast pose and twist.\n"
+        path = Path(folder) / f"{name}.yaml"
+        atomic_write_text(path, to_yaml(f, head))
+        written.append(path)
+    return written
+
+
+# ----------------------------------------------------------------------------- theory
+def loop_delay_s(env_cfg: EnvConfig) -> float:
+    return env_cfg.sensing.delay_s + 0.5 * env_cfg.world.control_dt
+
+
+def predicted_hop_gain(env_cfg: EnvConfig, kp: float, ki: float = 0.0, kd: float = 0.0, kl: float = 0.0,
+                       leader_ki: float = 0.0, w=np.logspace(-2, 1.5, 2000)) -> tuple[float, float]:
+    """(peak |G(jw)|, the w where it peaks) of one hop on the linearised axis (module docstring).
+    ``kl == leader_ki == 0``: predecessor following with the PID (kp, ki, kd); otherwise the
+    leader-predecessor law with predecessor gain ``kp``."""
+    s = 1j * w
+    plant = 1.0 / (s * (env_cfg.robot.drive_time_constant * s + 1.0)) * np.exp(-s * loop_delay_s(env_cfg))
+    if kl == 0.0 and leader_ki == 0.0:
+        c = kp + ki / s + kd * s
+        g = c * plant / (1.0 + c * plant)
+    else:
+        g = kp * plant / (1.0 + (kp + kl + leader_ki / s) * plant)
+    k = int(np.argmax(np.abs(g)))
+    return float(np.abs(g[k])), float(w[k])
+
+
+# ----------------------------------------------------------------------------- tuning
+TUNING_SEEDS = (1000, 1001)
+LOST_COST_M, RATIO_COST_M = 1.0, 0.1
+LP_GRID = {"predecessor_kp": (0.5, 1.0, 2.0), "leader_kp": (0.0, 0.1, 0.3, 1.0), "leader_ki": (0.0, 0.05)}
+OBS_GRID = {"kp": (0.5, 1.0, 2.0), "feedforward": (0.5, 0.8, 1.0)}
+
+
+def score(summary: dict) -> float:
+    lost = sum(len(x) for x in summary["lost_followers"])
+    ratio = summary["string_stability"]["last_over_first_mean"]
+    return summary["distance_error_mean_m"] + LOST_COST_M * lost + RATIO_COST_M * max(0.0, ratio - 1.0)
+
+
+def lp_candidate(kp: float, kl: float, ki: float) -> LeaderPredecessorConfig:
+    ax = lambda v: {"x": v, "y": v, "z": v}
+    return LeaderPredecessorConfig.model_validate({"predecessor_kp": ax(kp), "leader_kp": ax(kl), "leader_ki": ax(ki),
+                                                   "feedforward": 1.0})
+
+
+def observer_candidate(base: ObserverPIDConfig, kp: float, ff: float) -> ObserverPIDConfig:
+    axis = {"kp": kp, "ki": 0.0, "kd": 0.0}
+    obs = {**base.observer.model_dump(), "feedforward": ff}
+    return ObserverPIDConfig.model_validate({"x": axis, "y": axis, "z": axis, "observer": obs})
+
+
+def _evaluate(controller: str, build, env_cfg: EnvConfig, formation: FormationConfig) -> dict:
+    """Run ``formation`` with every follower driven by ``build()`` (a fresh controller) on the tuning seeds."""
+    from repro.control.base import OwnLeaderOnly, SafeController
+    from repro.envs import task as T
+    from repro.envs.formation import FormationEnv
+    from repro.experiments.formation import pool_episodes, string_stability
+    from repro.rollout import rollout
+    cfg = env_cfg.model_copy(update={"task": env_cfg.task.model_copy(update={"terminate_on_bounds": False})})
+    env = FormationEnv(cfg, formation, "tuning")
+    stop = T.normalize_action([0.0, 0.0, 0.0], cfg.robot)
+    per, dist = [], []
+    for seed in TUNING_SEEDS:
+        ctrls = [SafeController(build(), stop) for _ in env.follower_names]
+        if formation.topology == "leader_predecessor" and registry.get(controller).topology != "leader_predecessor":
+            ctrls = [OwnLeaderOnly(c) for c in ctrls]
+        tr = rollout(env, ctrls, seed, experiment="formation", name=controller)
+        per.append(string_stability(tr, formation))
+        dist.append(np.mean([tr.distance_error[f].mean() for f in tr.followers]))
+    return {"distance_error_mean_m": float(np.mean(dist)), "lost_followers": [p["lost_followers"] for p in per],
+            "string_stability": pool_episodes(per)}
+
+
+def tune(env_cfg: EnvConfig, which: str, observer_base: ObserverPIDConfig | None = None, progress=None):
+    """Grid search for ``which`` (one of ``registry.STRING_REFERENCES``): (best config, grid rows)."""
+    from repro.control.factory import make_observer
+    from repro.control.string_pid import LeaderPredecessorPID
+    grid = []
+    if which == registry.STRING_REFERENCES[0]:
+        formation = string_column(20, "leader_predecessor")
+        points = [dict(zip(LP_GRID, p)) for p in itertools.product(*LP_GRID.values())]
+        make = lambda p: lp_candidate(p["predecessor_kp"], p["leader_kp"], p["leader_ki"])
+        build = lambda c: (lambda: LeaderPredecessorPID(env_cfg, c))
+    else:
+        formation = string_column(20)
+        points = [dict(zip(OBS_GRID, p)) for p in itertools.product(*OBS_GRID.values())]
+        make = lambda p: observer_candidate(observer_base, p["kp"], p["feedforward"])
+        build = lambda c: (lambda: make_observer(env_cfg, c))
+    for p in points:
+        s = _evaluate(which, build(make(p)), env_cfg, formation)
+        grid.append({**p, "score": round(score(s), 5), "distance_m": round(s["distance_error_mean_m"], 5),
+                     "last_over_first_mean": round(s["string_stability"]["last_over_first_mean"], 4),
+                     "lost": sum(len(x) for x in s["lost_followers"])})
+        if progress:
+            progress()
+    best = min(grid, key=lambda g: g["score"])
+    return make(best), grid, formation.name
+
+
+def write_config(path, which: str, cfg, grid: list[dict], formation: str, wall_s: float) -> None:
+    import yaml
+    best = min(grid, key=lambda g: g["score"])
+    doc = cfg.model_dump()
+    doc["tuning"] = {
+        "procedure": f"repro tune string (repro/experiments/strings.py): grid {LP_GRID if which == registry.STRING_REFERENCES[0] else OBS_GRID} "
+                     f"on {formation}, tuning seeds {list(TUNING_SEEDS)} (no evaluation uses them), score = column mean distance "
+                     f"error + {LOST_COST_M} m per lost follower + {RATIO_COST_M} m per unit of last/first mean ratio above 1",
+        "best": dict(best), "grid": grid, "git_commit": git_commit(), "wall_time_s": round(wall_s, 1),
+        "command": "repro tune string",
+    }
+    lp_name, obs_name = registry.STRING_REFERENCES
+    head = {lp_name:
+            "# A reference, not a paper controller: pid_leader_predecessor (repro/control/string_pid.py), for the\n"
+            "# leader_predecessor topology: own-leader and root-slot feedback, the root's broadcast twist fed forward.\n",
+            obs_name:
+            "# A reference, not a paper controller: pid_observer_string, the observer PID (repro/control/observer.py)\n"
+            "# re-tuned for long columns under the paper's predecessor topology: no integral, partial feedforward.\n"}[which]
+    atomic_write_text(path, head + "# Written by `repro tune string`; the procedure and the whole grid are under `tuning`.\n"
+                      + yaml.safe_dump(doc, sort_keys=False, width=120))
+
+
+def run(env_cfg: EnvConfig, which: str, path, observer_base: ObserverPIDConfig | None = None, progress=None) -> dict:
+    t0 = time.perf_counter()
+    cfg, grid, formation = tune(env_cfg, which, observer_base, progress)
+    write_config(path, which, cfg, grid, formation, time.perf_counter() - t0)
+    return min(grid, key=lambda g: g["score"])
+
+
+# ----------------------------------------------------------------------------- results
+def theory(env_cfg: EnvConfig) -> dict[str, dict]:
+    """Per controller with a linear form: the predicted per-hop peak gain (lateral axis) and where it peaks."""
+    from repro.config import REPO_ROOT, load_leader_predecessor_config, load_pid_config
+    out = {}
+    for name in (registry.PAPER_PID, registry.TUNED_PID):
+        g = load_pid_config(REPO_ROOT / registry.get(name).pid_config).y
+        peak, w = predicted_hop_gain(env_cfg, g.kp, g.ki, g.kd)
+        out[name] = {"peak": peak, "w_rad_s": w, "form": f"PID kp {g.kp:g}, ki {g.ki:g}, kd {g.kd:g} on the predecessor"}
+    lp = load_leader_predecessor_config(REPO_ROOT / registry.get(registry.STRING_REFERENCES[0]).pid_config)
+    peak, w = predicted_hop_gain(env_cfg, lp.predecessor_kp.y, kl=lp.leader_kp.y, leader_ki=lp.leader_ki.y)
+    out[registry.STRING_REFERENCES[0]] = {"peak": peak, "w_rad_s": w, "form": f"kp {lp.predecessor_kp.y:g} on the predecessor, "
+                                          f"kl {lp.leader_kp.y:g}, ki {lp.leader_ki.y:g} on the root slot, root twist fed forward"}
+    return out
+
+
+def column_summaries(results, formation: str) -> dict[str, dict]:
+    """controller -> summary of ``results/formations/<formation>/<controller>/summary.json`` (registry order)."""
+    import json
+    from pathlib import Path
+
+    base = Path(results) / "formations" / formation
+    out = {}
+    for c in registry.REGISTRY:
+        p = base / c / "summary.json"
+        if p.is_file():
+            out[c] = json.loads(p.read_text())
+    return out
+
+
+def meets_bar(summary: dict) -> bool:
+    """Issue 18's bar for one controller on one column: no follower lost in any episode, last/first mean <= 2,
+    column mean <= 0.3 m."""
+    lost = sum(len(x) for x in summary.get("lost_followers", [[]]))
+    return lost == 0 and summary["string_stability"]["last_over_first_mean"] <= 2.0 and summary["distance_error_mean_m"] <= 0.3
+
+
+def figure(results, env_cfg: EnvConfig, n: int = LONGEST):
+    """``results/formations/strings.png``: the n-robot columns under both topologies, and the theory."""
+    from pathlib import Path
+
+    from repro.viz.figures import string_figure
+    panels = {f: column_summaries(results, f) for f in (f"column_{n}", f"column_{n}_lp")}
+    panels = {f: s for f, s in panels.items() if s}
+    if not panels:
+        return None
+    th = {c: r["peak"] for c, r in theory(env_cfg).items()}
+    return string_figure(panels, th, Path(results) / "formations" / "strings.png",
+                         f"String stability: {n}-robot columns, {SPACING_M} m apart (3 episodes each; means)")

@@ -1,0 +1,96 @@
+"""RESULTS.md's string-stability section (issue 18), from ``results/formations/column_*/<controller>/summary.json``.
+
+The bar table (the 50-robot columns under both topologies), the sizes table (last/first ratio against
+the column length), and the linear theory's per-hop prediction beside the measured gains.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+from repro import registry
+from repro.config import EnvConfig
+from repro.experiments import strings as S
+
+AGAIN = "_no column runs yet: `./reproduce.sh formations`_"
+
+
+def _lost(s: dict) -> str:
+    return " / ".join(str(len(x)) for x in s.get("lost_followers", []))
+
+
+def bar_table(results: Path, n: int = S.LONGEST) -> str:
+    rows = ["| topology | controller | column mean [m] | first follower [m] | deepest [m] | last/first mean | last/first peak | "
+            "max l2 gain | lost followers per episode | bar |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for f in (f"column_{n}", f"column_{n}_lp"):
+        for c, s in S.column_summaries(results, f).items():
+            ss, ev = s["string_stability"], s["string_stability"]["error_vs_depth"]
+            rows.append(f"| {s.get('topology', 'predecessor')} | {registry.label(c)} | {s['distance_error_mean_m']:.3f} | "
+                        f"{ev[0]['distance_error_mean_m']:.3f} | {ev[-1]['distance_error_mean_m']:.3f} | "
+                        f"{ss['last_over_first_mean']:.2f} | {ss['last_over_first_peak']:.2f} | {ss['l2_gain_max']:.2f} | "
+                        f"{_lost(s)} | {'**met**' if S.meets_bar(s) else 'no'} |")
+    return "\n".join(rows) + "\n" if len(rows) > 2 else AGAIN + "\n"
+
+
+def sizes_table(results: Path) -> str:
+    """Last/first mean ratio and column mean per controller against the column length, both topologies."""
+    cols = [f"column_{n}{t}" for t in ("", "_lp") for n in S.SIZES]
+    data = {f: S.column_summaries(results, f) for f in cols}
+    ctrls = [c for c in registry.REGISTRY if any(c in d for d in data.values())]
+    if not ctrls:
+        return AGAIN + "\n"
+    head = "| controller | " + " | ".join(f"{f.replace('column_', '').replace('_lp', ' lp')}" for f in cols) + " |"
+    rows = [head, "|---|" + "---|" * len(cols)]
+    for c in ctrls:
+        cells = []
+        for f in cols:
+            s = data[f].get(c)
+            cells.append("-" if s is None else f"{s['distance_error_mean_m']:.2f} m, {s['string_stability']['last_over_first_mean']:.1f}x"
+                         + (f", {sum(len(x) for x in s['lost_followers'])} lost" if any(s["lost_followers"]) else ""))
+        rows.append(f"| {registry.label(c)} | " + " | ".join(cells) + " |")
+    return "\n".join(rows) + "\n"
+
+
+def theory_table(results: Path, env_cfg: EnvConfig | None = None, n: int = S.LONGEST) -> str:
+    cfg = env_cfg or EnvConfig()
+    th = S.theory(cfg)
+    rows = [f"| controller | law (lateral axis) | predicted per-hop peak gain | at ω [rad/s] | predicted bound at depth {n - 1} | "
+            f"measured max l2 gain, {n} robots (predecessor / leader-predecessor) |", "|---|---|---|---|---|---|"]
+    meas = {f: S.column_summaries(results, f) for f in (f"column_{n}", f"column_{n}_lp")}
+    for c, r in th.items():
+        m = [meas[f][c]["string_stability"]["l2_gain_max"] if c in meas[f] else None for f in meas]
+        bound = r["peak"] ** (n - 2)
+        rows.append(f"| {registry.label(c)} | {r['form']} | {r['peak']:.3f} | {r['w_rad_s']:.2f} | "
+                    f"{bound:.3g}x | {' / '.join('-' if x is None else f'{x:.2f}' for x in m)} |")
+    return "\n".join(rows) + "\n"
+
+
+def vector_line(results: Path) -> str:
+    """The vector env's benchmark against 8 separate envs, and the physics floor under it."""
+    import json
+    try:
+        b = json.loads((Path(results) / "benchmarks" / "benchmarks.json").read_text())
+    except (OSError, ValueError):
+        return "_no benchmark yet: `./reproduce.sh bench`_"
+    med = {x["name"]: x["stats"]["median"] for x in b.get("benchmarks", [])}
+    keys = ("test_vector_env_transitions[vector_entry_point]", "test_vector_env_transitions[separate]",
+            "test_world_step[1]", "test_world_step[8]")
+    if not all(k in med for k in keys):
+        return "_no vector-env benchmark yet: `./reproduce.sh bench`_"
+    vec, sep, w1, w8 = (med[k] * 1e3 for k in keys)
+    return (f"8 pairs through the vector env: {8 / vec * 1e3:,.0f} transitions/s; 8 separate envs stepped in turn: "
+            f"{8 / sep * 1e3:,.0f} transitions/s: **{sep / vec:.2f}x** (bar ≥ 3x, **not met**). The physics alone "
+            f"(`World.step`, drive targets + 5 PhysX substeps, moving robots) costs {w8 / 8:.3f} ms per pair per control step "
+            f"in the 8-pair scene against {w1:.3f} ms in a one-pair scene, so even with no Python at all the vector env could "
+            f"reach at most {sep / 8 / (w8 / 8):.2f}x: PhysX's CPU cost grows with the bodies, and one scene shares little of it "
+            "(`test_world_step`, `test_vector_env_transitions`, quiet machine, one thread)")
+
+
+def values(results: Path) -> dict[str, str]:
+    """What the template's string section names."""
+    met = [(f, c) for f in (f"column_{S.LONGEST}", f"column_{S.LONGEST}_lp")
+           for c, s in S.column_summaries(results, f).items() if S.meets_bar(s)]
+    learned = [x for x in met if registry.get(x[1]).kind == "policy"]
+    say = lambda xs: ", ".join(f"{registry.label(c)} ({'leader_predecessor' if f.endswith('_lp') else 'predecessor'})" for f, c in xs)
+    return {"STRING_BAR_TABLE": bar_table(results), "STRING_SIZES_TABLE": sizes_table(results),
+            "STRING_THEORY_TABLE": theory_table(results), "VECTOR_LINE": vector_line(results),
+            "STRING_MET": say(met) if met else "none", "STRING_LEARNED_MET": say(learned) if learned else "none"}
