@@ -16,7 +16,6 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_serial
 from repro.io import REPO_ROOT, ConfigError
 
 CONFIG_DIR = REPO_ROOT / "configs"
-__all__ = ["ConfigError", "REPO_ROOT", "CONFIG_DIR"]
 
 
 class _Model(BaseModel):

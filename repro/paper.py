@@ -19,8 +19,8 @@ from pathlib import Path
 import numpy as np
 
 from repro import registry
-from repro.config import CONFIG_DIR, PAPER, REPO_ROOT, load_env_config, load_formation_config
-from repro.io import read_json
+from repro.config import CONFIG_DIR, PAPER, load_env_config, load_formation_config
+from repro.io import REPO_ROOT, read_json
 from repro.experiments.sweep import map_tasks
 
 FIG8_SPEEDS = PAPER["speeds"]

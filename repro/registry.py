@@ -105,6 +105,7 @@ PAPER_PID, TUNED_PID, OBSERVER_PID = "pid", "pid_tuned", "pid_observer"
 DEFAULT_FORMATION_CONTROLLER = "pid_tuned"  # `repro eval formation|formation-cost`
 DEFAULT_SWEEP_CONTROLLER = "pid"  # `repro sweep eval`
 COST_CONTROLLER = "pid"  # the per-step cost of the world itself (V shape, `repro bench`)
+DIAGNOSED_ADAPTIVE = "rsac_prev_action_adaptive"  # the adaptive form the one-change diagnosis varies (RESULTS)
 MEMORYLESS = "sac"  # SAC-MLP: the memory-less control of the ladder and the learner checks
 STRING_REFERENCES = ("pid_leader_predecessor", "pid_observer_string")  # `repro tune string`
 BENCH_CONTROLLERS = ("rsac", "onnx_rsac", "sac", "pid", "pid_observer")  # onnx_rsac: rsac exported to ONNX

@@ -3,7 +3,8 @@ import sys
 
 import pytest
 
-from repro.config import ConfigError, FormationConfig, load_env_config, load_formation_config, load_train_config
+from repro.config import FormationConfig, load_env_config, load_formation_config, load_train_config
+from repro.io import ConfigError
 from repro.envs.formation import validate_tree
 
 
@@ -65,7 +66,7 @@ def test_formation_graph_validation():
 
 
 def test_sb3_baselines_take_whole_or_fractional_update_rates_and_refuse_what_they_cannot_honour():
-    from repro.config import ConfigError
+    from repro.io import ConfigError
     from repro.learn.sb3_baselines import check_sb3_options, sb3_schedule
     assert sb3_schedule(0.2) == (5, 1) and sb3_schedule(1.0) == (1, 1) and sb3_schedule(2.0) == (1, 2)
     assert sb3_schedule(0.3) is None and sb3_schedule(1.5) is None

@@ -136,7 +136,7 @@ def test_figure7_every_controller(tmp_path):
 
 
 def test_ablation_registry_points_at_real_configs_and_runs(tmp_path):
-    from repro.config import REPO_ROOT
+    from repro.io import REPO_ROOT
     from repro.experiments.ablations import available, variants
     VARIANTS = variants()
     assert len({v.name for v in VARIANTS}) == len(VARIANTS)
@@ -153,7 +153,8 @@ def test_ablation_registry_points_at_real_configs_and_runs(tmp_path):
 
 
 def test_ladder_rungs_add_one_difficulty_each_and_tabulate(tmp_path):
-    from repro.config import REPO_ROOT, load_env_config
+    from repro.config import load_env_config
+    from repro.io import REPO_ROOT
     from repro.experiments.ladder import RUNGS, evaluate_rung, ladder_table
     cfgs = [load_env_config(REPO_ROOT / r.env_config) for r in RUNGS]
     a, b, c, d, e = cfgs

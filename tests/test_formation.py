@@ -6,7 +6,8 @@ import sys
 import numpy as np
 import pytest
 
-from repro.config import REPO_ROOT, ConfigError, EnvConfig, load_formation_config
+from repro.config import EnvConfig, load_formation_config
+from repro.io import REPO_ROOT, ConfigError
 from repro.envs.formation import validate_tree
 from repro.experiments.formation import column, depths, diamond, grid, run_formation
 
@@ -59,7 +60,8 @@ def test_cli_evaluates_a_shipped_formation_for_two_controllers(tmp_path):
 
 
 def test_a_formation_whose_robots_start_overlapping_is_refused_naming_both():
-    from repro.config import ConfigError, EnvConfig, FormationConfig
+    from repro.config import EnvConfig, FormationConfig
+    from repro.io import ConfigError
     from repro.envs.formation import FormationEnv
     f = FormationConfig.model_validate({
         "name": "overlap", "robots": ["A", "B", "C"], "duration_s": 2.0, "leader_path": [{"duration_s": 2.0, "vx": 0.5}],

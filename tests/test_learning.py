@@ -100,7 +100,7 @@ def test_our_sac_solves_pendulum():
 @pytest.mark.parametrize("algo", ["rsac", "sac", "rsac_prev_action"])
 def test_shipped_weights_reproduce_their_recorded_evaluation(algo):
     """policy_best.pt re-run on the training-time evaluation gives the numbers its policy.json records."""
-    from repro.config import REPO_ROOT
+    from repro.io import REPO_ROOT
     from repro.learn.policy import load_policy
 
     folder = REPO_ROOT / "checkpoints" / algo / "seed0"

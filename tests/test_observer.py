@@ -1,7 +1,8 @@
 """pid_observer: the Kalman filter, the drive odometry, and what the controller buys over the PID."""
 import numpy as np
 
-from repro.config import REPO_ROOT, load_env_config, load_observer_config
+from repro.config import load_env_config, load_observer_config
+from repro.io import REPO_ROOT
 from repro.control.factory import make_controller, make_observer
 from repro.control.observer import DriveOdometry, ObserverParams, SlotKalmanFilter
 from repro.envs.leader_follower import LeaderFollowerEnv

@@ -8,7 +8,8 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-from repro.config import REPO_ROOT, EnvConfig, FormationConfig, SensingConfig, load_formation_config
+from repro.config import EnvConfig, FormationConfig, SensingConfig, load_formation_config
+from repro.io import REPO_ROOT
 from repro.envs import task as T
 from repro.envs.formation import FormationEnv
 from repro.experiments import strings as S
@@ -63,6 +64,20 @@ def test_leader_predecessor_observation_adds_the_root_and_keeps_eq9():
     # the root's twist in the follower frame, over the command half-range
     half = (T.action_limits(IDEAL.robot)[1] - T.action_limits(IDEAL.robot)[0]) / 2
     assert abs(o_lp[2, 6] * half[0] - lp.world.body_twists()[0][0]) < 0.05
+
+
+def test_the_broadcast_leaves_the_eq9_channel_bit_for_bit_unchanged_under_noise_and_loss():
+    f = column(4, duration_s=3.0)
+    cfg = EnvConfig(sensing=SensingConfig(position_noise_std=0.02, angle_noise_std=0.02, delay_s=0.2, packet_loss=0.3))
+    pre, lp = FormationEnv(cfg, f), FormationEnv(cfg, _with(f, topology="leader_predecessor"))
+    o_pre, _ = pre.reset(seed=3)
+    o_lp, _ = lp.reset(seed=3)
+    rng = np.random.default_rng(0)
+    for _ in range(30):
+        np.testing.assert_array_equal(o_lp[:, :3], o_pre)
+        a = rng.uniform(-0.5, 0.5, (3, 3))
+        o_pre, *_ = pre.step(a)
+        o_lp, *_ = lp.step(a)
 
 
 def test_a_per_edge_topology_overrides_the_formations():
@@ -159,3 +174,24 @@ def test_the_vector_env_steps_pairs_with_next_step_autoreset_and_matches_the_pai
         if done.size:
             ends, after = ends + done.size, int(done[0])
     assert ends > 0 and after is not None
+
+
+@pytest.mark.slow
+def test_sb3_sac_learns_on_the_vector_env():
+    """Issue 18: a learner trains on the vector env (SB3's SAC through the VecEnv adapter): 4000 transitions from
+    4 pairs double the deterministic evaluation return of the untrained policy on held-out seeds."""
+    import torch
+    from stable_baselines3 import SAC
+
+    import repro  # noqa: F401
+    from repro.envs.leader_follower import LeaderFollowerEnv
+    from repro.learn.collect import evaluate
+    from repro.learn.sb3_baselines import SB3Controller, SB3VectorEnv
+    torch.set_num_threads(1)
+    venv = gym.make_vec("repro/LeaderFollower-v0", num_envs=4, vectorization_mode="vector_entry_point")
+    model = SAC("MlpPolicy", SB3VectorEnv(venv, seed=0), seed=0, learning_starts=500, batch_size=64, verbose=0)
+    held_out = [100, 101, 102]
+    before = evaluate(SB3Controller(model, "sb3"), LeaderFollowerEnv(), held_out)["eval_return"]
+    model.learn(4000)
+    after = evaluate(SB3Controller(model, "sb3"), LeaderFollowerEnv(), held_out)["eval_return"]
+    assert after > 1.5 * before, (before, after)

@@ -133,3 +133,14 @@ def record_trace(trace, path: Path, env_cfg, spawn: bool, extra: dict | None = N
     if spawn:
         import subprocess
         subprocess.Popen(["rerun", str(path)])
+
+
+def formation_controllers(names: list[str], form, source) -> list[str]:
+    """A ``--controllers`` list without those that need the root's broadcast when ``form`` gives none (said once)."""
+    from repro.control.onnx_policy import is_onnx
+    heard = {form.edge_topology(e.follower) for e in form.edges}
+    skipped = [c for c in names if not is_onnx(c) and registry.get(c).topology == "leader_predecessor"
+               and "leader_predecessor" not in heard]
+    if skipped:
+        console.print(f"skipped (need topology leader_predecessor; {source} gives {', '.join(sorted(heard))}): {', '.join(skipped)}")
+    return [c for c in names if c not in skipped]

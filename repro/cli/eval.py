@@ -7,7 +7,7 @@ from typing import Optional
 import typer
 
 from repro import registry
-from repro.cli.common import (DELAY, DRIVE, EVALUABLE, LOSS, MASS, NOISE, SPEED_RANGE, check_controller, check_speed, console,
+from repro.cli.common import (DELAY, DRIVE, EVALUABLE, formation_controllers, LOSS, MASS, NOISE, SPEED_RANGE, check_controller, check_speed, console,
                               eval_progress, fail, guarded, pin_threads, print_summary, record_trace, write_eval)
 from repro.config import CONFIG_DIR, load_env_config
 
@@ -70,14 +70,7 @@ def eval_formation(formation: Path = typer.Option(..., help="Formation config: a
     env_cfg = load_env_config(env_config)
     form = load_formation_config(formation)
     nested = len(names) > 1  # outputs per controller under OUT/<controller>/, as asked, even if some are skipped
-    if len(names) > 1:  # a list skips the controllers that need a broadcast this formation does not give
-        heard = {form.edge_topology(e.follower) for e in form.edges}
-        from repro.control.onnx_policy import is_onnx
-        skipped = [c for c in names if not is_onnx(c) and registry.get(c).topology == "leader_predecessor"
-                   and "leader_predecessor" not in heard]
-        names = [c for c in names if c not in skipped]
-        if skipped:
-            console.print(f"skipped (need topology leader_predecessor; {formation} gives {', '.join(sorted(heard))}): {', '.join(skipped)}")
+    names = formation_controllers(names, form, formation) if nested else names
     traces, summaries = {}, {}
     with folder_lock(out, "evaluation"):
         with eval_progress(len(names), "formation runs") as bar:

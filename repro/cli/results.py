@@ -132,7 +132,7 @@ def bench_cmd(out: Path = typer.Option(Path("results/bench.json"), help="Where t
 def report_cmd(results: Path = typer.Option(Path("results"), help="Results folder."),
                checkpoints: Path = typer.Option(Path("checkpoints"), help="Checkpoints folder.")):
     """Collect every number into results/report.md and render RESULTS.md from docs/RESULTS.md.j2 (Jinja2)."""
-    from repro.config import REPO_ROOT
+    from repro.io import REPO_ROOT
     from repro.report import update_readme, write_report, write_results_page
     from repro.report.render import RESULTS_TEMPLATE
     console.print(f"report: {write_report(results, checkpoints)}")

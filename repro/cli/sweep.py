@@ -9,7 +9,8 @@ import typer
 from repro import registry
 from repro.cli.common import (ADDRESS, SERIAL, TRAINABLE, WORKERS, check_controller, check_speed, console, csv_list, fail,
                               guarded, run_sweep, runner_opts)
-from repro.config import CONFIG_DIR, REPO_ROOT, load_env_config, load_train_config
+from repro.config import CONFIG_DIR, load_env_config, load_train_config
+from repro.io import REPO_ROOT
 
 app = typer.Typer(help="Sweeps as independent jobs on Ray (local by default, --address for a cluster); "
                              "finished jobs are skipped, interrupted sweeps resume.", no_args_is_help=True)

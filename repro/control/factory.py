@@ -5,13 +5,13 @@ import hashlib
 from pathlib import Path
 
 from repro import registry
-from repro.config import REPO_ROOT, EnvConfig, ObserverPIDConfig, load_observer_config, load_pid_config
+from repro.config import EnvConfig, ObserverPIDConfig, load_observer_config, load_pid_config
+from repro.io import REPO_ROOT, ReproError
 from repro.control.base import OwnLeaderOnly, SafeController
 from repro.control.onnx_policy import OnnxPolicyController, is_onnx, onnx_path
 from repro.control.observer import ObserverParams, ObserverPIDController
 from repro.control.pid import PIDController, PIDGains
 from repro.envs import task as T
-from repro.io import ReproError
 
 
 def pid_gains(name: str) -> dict[str, PIDGains]:

@@ -76,6 +76,9 @@ class FormationCore:
         self.root_sensors = [RelativePoseSensor(cfg.sensing, cfg.world.control_dt) for _ in self.follower_names]
         self.twist_sensors = [RelativePoseSensor(cfg.sensing, cfg.world.control_dt) for _ in self.follower_names]
         self.root_desired = np.zeros((len(self.follower_names), 3))
+        # the broadcast's noise and losses draw from a child of each tree's stream (Generator.spawn does not
+        # advance the parent), so a follower's Eq. (9) channel is the same with or without the broadcast
+        self.broadcast_rngs = [np.random.default_rng(0) for _ in self.trees]
         self._obs = np.zeros((len(self.follower_names), self.obs_dim), np.float32)
         self._measured = np.zeros((len(self.follower_names), 3))
 
@@ -118,6 +121,8 @@ class FormationCore:
         rngs = rng if isinstance(rng, (list, tuple)) else [rng] * len(trees)
         for k, r in zip(trees, rngs):
             self.rngs[k] = r
+            if self.broadcast.any():
+                self.broadcast_rngs[k] = r.spawn(1)[0]
         robots = sorted(i for k in trees for i in self.trees[k].robots)
         self.world.reset(np.asarray(poses, float).reshape(-1, 3), None if len(trees) == len(self.trees) else robots)
         for k, m in zip(trees, motions):
@@ -142,8 +147,9 @@ class FormationCore:
             self._measured[e] = self.sensors[e].reset(rel[e], self._rng_of(e))
             self._obs[e, :3] = T.normalized_state(self._measured[e], self.desired[e], self.cfg.task)
             if self.broadcast[e]:
-                m = self.root_sensors[e].reset(root_rel[e], self._rng_of(e))
-                self._obs[e, 3:] = self._broadcast_obs(e, m, self.twist_sensors[e].reset(root_twist[e], self._rng_of(e)))
+                rng = self.broadcast_rngs[self.tree_of[self.followers[e]]]
+                m = self.root_sensors[e].reset(root_rel[e], rng)
+                self._obs[e, 3:] = self._broadcast_obs(e, m, self.twist_sensors[e].reset(root_twist[e], rng))
         return self._obs.copy()
 
     def _root_truth(self, poses: np.ndarray, twists: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -197,7 +203,7 @@ class FormationCore:
             self._measured[e] = self.sensors[e].push(rel[e], self._rng_of(e))
             obs[e, :3] = T.normalized_state(self._measured[e], self.desired[e], tk)
             if self.broadcast[e]:
-                rng = self._rng_of(e)
+                rng = self.broadcast_rngs[self.tree_of[self.followers[e]]]
                 obs[e, 3:] = self._broadcast_obs(e, self.root_sensors[e].push(root_rel[e], rng),
                                                  self.twist_sensors[e].push(root_twist[e], rng))
             reward[e] = T.formation_reward(rel[e], self.desired[e], tk)

@@ -16,7 +16,8 @@ from __future__ import annotations
 import gymnasium as gym
 import numpy as np
 
-from repro.config import ConfigError, EnvConfig, FormationConfig
+from repro.config import EnvConfig, FormationConfig
+from repro.io import ConfigError
 from repro.envs import task as T
 from repro.envs.core import FormationCore
 from repro.envs.leader_follower import as_leader_path, draw_pair_episode, follower_start

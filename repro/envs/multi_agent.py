@@ -111,6 +111,7 @@ class LeaderFollowerVectorEnv(gym.vector.VectorEnv):
         env_cfg = env_config if isinstance(env_config, EnvConfig) else load_env_config(env_config or CONFIG_DIR / "env.yaml")
         self.pairs = VecLeaderFollowerEnv(env_cfg, int(num_envs), max_speed)
         self.num_envs = int(num_envs)
+        self.render_mode = None
         self.single_observation_space = self.pairs.single_observation_space
         self.single_action_space = self.pairs.single_action_space
         self.observation_space = gym.vector.utils.batch_space(self.single_observation_space, self.num_envs)
@@ -150,6 +151,17 @@ class LeaderFollowerVectorEnv(gym.vector.VectorEnv):
         self._autoreset = terminated | truncated
         self._obs = obs
         return obs.copy(), reward.astype(np.float64), terminated.copy(), truncated.copy(), {}
+
+    def reset_ended(self) -> np.ndarray:
+        """Start the next episode now for every pair whose episode ended on the last step (same seeds as the
+        autoreset would use) and return all observations: same-step autoreset, for learners that expect it (SB3)."""
+        again = np.flatnonzero(self._autoreset)
+        if again.size:
+            self._episodes[again] += 1
+            fresh = self.pairs.reset_pairs(list(again), [self._seed(int(k)) for k in again])
+            self._obs[again] = fresh[again]
+            self._autoreset[again] = False
+        return self._obs.copy()
 
     def close_extras(self, **kwargs) -> None:
         pass

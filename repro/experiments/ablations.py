@@ -13,8 +13,8 @@ from pathlib import Path
 
 from pydantic import Field
 
-from repro.config import REPO_ROOT, _Model, load_env_config, parse_model, read_yaml
-from repro.io import read_json
+from repro.config import _Model, load_env_config, parse_model, read_yaml
+from repro.io import REPO_ROOT, read_json
 
 VARIANTS_FILE = REPO_ROOT / "configs" / "ablations" / "variants.yaml"
 

@@ -21,7 +21,8 @@ from repro import registry
 def probe(checkpoint: Path, speed: float = 1.0, steps=(150, 199)) -> dict:
     import torch
     torch.set_num_threads(1)
-    from repro.config import REPO_ROOT, load_env_config
+    from repro.config import load_env_config
+    from repro.io import REPO_ROOT
     from repro.envs.leader_follower import LeaderFollowerEnv
     from repro.io import read_json
     from repro.learn.run_folder import load_tensors
@@ -67,7 +68,7 @@ def probe(checkpoint: Path, speed: float = 1.0, steps=(150, 199)) -> dict:
 
 
 def main(argv: list[str]) -> None:
-    from repro.config import REPO_ROOT
+    from repro.io import REPO_ROOT
     from repro.io import write_json
     ck = Path(argv[0]) if argv else registry.get(registry.DEFAULT_CONTROLLER).checkpoint()
     res = probe(ck)

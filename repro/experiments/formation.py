@@ -162,7 +162,7 @@ def run_formation(controller: str, env_cfg: EnvConfig, formation: FormationConfi
     """``episodes`` episodes of ``formation`` (seeds ``seed``, ``seed + 1``, ...: the sensor noise; the start
     poses are the config's): traces, summary (means over episodes, per follower, string stability, lost
     followers per episode), timing."""
-    from repro.config import ConfigError
+    from repro.io import ConfigError
     from repro.experiments.summary import summarize
     from repro.experiments.v_shape import run_v_shape
     if len(formation.robots) > MAX_ROBOTS:

@@ -21,8 +21,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from repro import registry
-from repro.config import REPO_ROOT, load_env_config, load_train_config, parse_model
-from repro.io import read_json
+from repro.config import load_env_config, load_train_config, parse_model
+from repro.io import REPO_ROOT, read_json
 
 
 @dataclass(frozen=True)

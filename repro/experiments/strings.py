@@ -224,7 +224,8 @@ def run(env_cfg: EnvConfig, which: str, path, observer_base: ObserverPIDConfig |
 # ----------------------------------------------------------------------------- results
 def theory(env_cfg: EnvConfig) -> dict[str, dict]:
     """Per controller with a linear form: the predicted per-hop peak gain (lateral axis) and where it peaks."""
-    from repro.config import REPO_ROOT, load_leader_predecessor_config, load_pid_config
+    from repro.config import load_leader_predecessor_config, load_pid_config
+    from repro.io import REPO_ROOT
     out = {}
     for name in (registry.PAPER_PID, registry.TUNED_PID):
         g = load_pid_config(REPO_ROOT / registry.get(name).pid_config).y

@@ -22,8 +22,8 @@ import numpy as np
 import torch
 
 from repro import registry
-from repro.config import REPO_ROOT, TrainConfig, episode_seed, load_train_config
-from repro.io import write_json
+from repro.config import TrainConfig, episode_seed, load_train_config
+from repro.io import REPO_ROOT, write_json
 from repro.learn.collect import UpdateSchedule, collect_episode
 from repro.learn.state import TrainState
 

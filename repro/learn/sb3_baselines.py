@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import torch
 import gymnasium as gym
+from stable_baselines3.common.vec_env import VecEnv
 
 from repro.config import EnvConfig, TrainConfig, episode_seed
 from repro.envs.leader_follower import LeaderFollowerEnv
@@ -43,6 +44,49 @@ class ScaledReward(gym.Wrapper):
         if term or trunc:
             info = {**info, "repro_episode": {"r": self._ret, "l": self._len}}
         return obs, self.scale * r, term, trunc, info
+
+
+class SB3VectorEnv(VecEnv):
+    """The K-pair scene (``gym.make_vec("repro/LeaderFollower-v0", vectorization_mode="vector_entry_point")``)
+    as a stable-baselines3 ``VecEnv``. SB3 resets an ended episode in the same step and hands its last
+    observation in ``info["terminal_observation"]``; the Gymnasium env resets on the next step, so the
+    adapter calls its ``reset_ended`` right away (the same seeds either way)."""
+
+    def __init__(self, venv, seed: int = 0):
+        super().__init__(venv.num_envs, venv.single_observation_space, venv.single_action_space)
+        self.venv, self._reset_seed, self._actions = venv, seed, None
+
+    def reset(self):
+        obs, _ = self.venv.reset(seed=self._reset_seed)
+        return obs
+
+    def step_async(self, actions):
+        self._actions = np.asarray(actions, np.float32)
+
+    def step_wait(self):
+        obs, rew, term, trunc, _ = self.venv.step(self._actions)
+        done = term | trunc
+        infos = [{} for _ in range(self.num_envs)]
+        for k in np.flatnonzero(done):
+            infos[k] = {"terminal_observation": obs[k].copy(), "TimeLimit.truncated": bool(trunc[k] and not term[k])}
+        if done.any():
+            obs = self.venv.reset_ended()
+        return obs, rew.astype(np.float32), done, infos
+
+    def close(self):
+        self.venv.close()
+
+    def get_attr(self, attr_name, indices=None):
+        return [getattr(self.venv, attr_name)] * len(self._get_indices(indices))
+
+    def set_attr(self, attr_name, value, indices=None):
+        setattr(self.venv, attr_name, value)
+
+    def env_method(self, method_name, *args, indices=None, **kwargs):
+        return [getattr(self.venv, method_name)(*args, **kwargs)] * len(self._get_indices(indices))
+
+    def env_is_wrapped(self, wrapper_class, indices=None):
+        return [False] * len(self._get_indices(indices))
 
 
 class SB3Controller:

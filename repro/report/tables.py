@@ -12,7 +12,8 @@ from pathlib import Path
 
 
 from repro import registry
-from repro.config import PAPER, REPO_ROOT
+from repro.config import PAPER
+from repro.io import REPO_ROOT
 
 LABEL = {name: spec.label for name, spec in registry.REGISTRY.items()}
 ONNX = registry.DEFAULT_CONTROLLER  # the controller `repro bench` also runs exported to ONNX
@@ -440,6 +441,9 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals["PROFILE_TABLE"] = profile_table(results)
     vals["ADAPTIVE_CURVE"] = adaptive_curve(checkpoints)
     vals["ADAPTIVE_SUMMARY"] = adaptive_summary(results)
+    from repro.report import diagnosis
+    vals["ADAPTIVE_DIAGNOSIS"] = diagnosis.table(results)
+    vals["ADAPTIVE_DIAGNOSIS_VERDICT"] = diagnosis.budget_verdict(results)
     vals["EVAL_RANGE_100K"] = eval_range(checkpoints.parent, long_runs(checkpoints.parent, min_steps=100_000))
     return vals
 
@@ -457,7 +461,12 @@ def readme_sections(results: Path, checkpoints: Path) -> dict[str, str]:
     return {"random_motion": random_motion_table(results, speeds=[0.4, 0.8, 1.0, 1.5]).strip(),
             "v_shape": v_shape_table(results).strip(), "benchmarks": benchmark_table(results).strip(),
             "training_cost": training_cost_lines(results).strip(), "throughput": throughput_lines(results).strip(),
-            "cost": cost_table(results).strip()}
+            "cost": cost_table(results).strip(), "strings": _string_bar(results).strip()}
+
+
+def _string_bar(results: Path) -> str:
+    from repro.report import strings as string_section
+    return string_section.bar_table(results)
 
 
 # ------------------------------------------------------------------ issue 17: fair references, adaptation, smoothness
