@@ -89,6 +89,7 @@ case "$target" in
     exec "$VENV/bin/repro" report ;;
   formations)
     # the string columns (issue 18): every evaluable controller but the oracle, 3 seeded episodes, both topologies
+    # the string references first: the figure's paths panel and the recording show the first controller
     strings=$("$PY" -c "from repro import registry; print(','.join(registry.string_controllers()))")
     for f in column_10 column_10_lp column_20 column_20_lp column_50 column_50_lp; do
       "$VENV/bin/repro" eval formation --formation "configs/formations/$f.yaml" --controllers "$strings" --episodes 3 \

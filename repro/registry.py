@@ -127,8 +127,10 @@ def evaluable() -> list[str]:
 
 
 def string_controllers() -> list[str]:
-    """Every controller the string columns run (``./reproduce.sh formations``): the evaluable ones but the oracle."""
-    return [e.name for e in _ENTRIES if e.evaluable and not e.oracle]
+    """Every controller the string columns run (``./reproduce.sh formations``): the evaluable ones but the oracle,
+    the string references first (the formation figure's paths panel and the recording show the first one)."""
+    names = [e.name for e in _ENTRIES if e.evaluable and not e.oracle]
+    return [n for n in STRING_REFERENCES if n in names] + [n for n in names if n not in STRING_REFERENCES]
 
 
 def trainable() -> list[str]:

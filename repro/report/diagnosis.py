@@ -18,10 +18,10 @@ POINTS = {"paper": ("delay_s", 0.1, 0.1, 0.0, 0.005), "delay0.3": ("delay_s", 0.
           "delay0.5": ("delay_s", 0.5, 0.5, 0.0, 0.005), "loss0.3": ("packet_loss", 0.3, 0.1, 0.3, 0.005),
           "loss0.5": ("packet_loss", 0.5, 0.1, 0.5, 0.005), "noise0.03": ("noise_m", 0.03, 0.1, 0.0, 0.03),
           "noise0.05": ("noise_m", 0.05, 0.1, 0.0, 0.05)}
-RUNS = {"adaptive_600k": "budget 600k env steps (seed 0 continued)",
-        "adaptive_1m": "budget 1M env steps (seed 0 continued)",
-        "adaptive_nocaps": "no CAPS terms (300k)"}
-
+# run folder under results/diagnostics -> (what changed, the shipped seed it starts from / is compared with)
+RUNS = {"adaptive_600k": ("budget 600k env steps", 0), "adaptive_600k_seed1": ("budget 600k env steps", 1),
+        "adaptive_600k_seed2": ("budget 600k env steps", 2),
+        "adaptive_1m": ("budget 1M env steps", 0), "adaptive_nocaps": ("no CAPS terms (300k)", 0)}
 
 
 def _load(p: Path) -> dict | None:
@@ -40,25 +40,29 @@ def _cell(s: dict | None) -> str:
     return f"{d:.3f}" + (f" ({lost} lost)" if lost else "") + (f", rate {rate:.2f}" if rate is not None else "")
 
 
+def _shipped(rob: dict, seed: int) -> dict:
+    return {(r["axis"], json.dumps(r["value"])): r for r in rob.get("rows", [])
+            if r["controller"] == BASE and r["weights_seed"] == seed}
+
+
 def table(results: Path) -> str:
-    """Point by point: the shipped seed 0, each diagnosis run, and the best classical (median rows)."""
+    """Point by point: each diagnosis run against the shipped weights of its seed (300k), and the best classical."""
     results = Path(results)
     rob = _load(results / "robustness" / "robustness.json") or {}
-    seed0 = {(r["axis"], json.dumps(r["value"])): r for r in rob.get("rows", []) if r["controller"] == BASE and r["weights_seed"] == 0}
     med = {(r["controller"], r["axis"], json.dumps(r["value"])): r for r in rob.get("median_rows", [])}
     runs = [r for r in RUNS if (results / "diagnostics" / r).is_dir()]
     if not runs:
         return "_no diagnosis runs evaluated yet_\n"
-    head = ("| point | shipped seed 0 (300k) | " + " | ".join(RUNS[r] for r in runs)
-            + " | best classical (nominal-built) |")
-    rows = [head, "|---|---|" + "---|" * len(runs) + "---|"]
+    head = "| point | " + " | ".join(f"{RUNS[r][0]}, seed {RUNS[r][1]}: shipped (300k) → run" for r in runs) + " | best classical (nominal-built) |"
+    rows = [head, "|---|" + "---|" * len(runs) + "---|"]
     for name, (axis, value, *_rest) in POINTS.items():
         key = (axis, json.dumps(value))
         classical = [(c, med.get((c, *key))) for c in registry.classical_references()]
         classical = [(c, r) for c, r in classical if r]
         best = min(classical, key=lambda x: x[1]["distance_m"]) if classical else None
-        cells = [_cell(_load(results / "diagnostics" / r / name / "summary.json")) for r in runs]
-        rows.append(f"| {name} | {_cell(seed0.get(key))} | " + " | ".join(cells) + " | "
+        cells = [f"{_cell(_shipped(rob, RUNS[r][1]).get(key))} → {_cell(_load(results / 'diagnostics' / r / name / 'summary.json'))}"
+                 for r in runs]
+        rows.append(f"| {name} | " + " | ".join(cells) + " | "
                     + (f"{best[1]['distance_m']:.3f} ({registry.label(best[0])})" if best else "-") + " |")
     return "\n".join(rows) + "\n"
 
@@ -67,10 +71,10 @@ def budget_verdict(results: Path) -> str:
     """One sentence per diagnosis run: how it moved the shipped seed 0, and the bar's harsh points it wins."""
     results = Path(results)
     rob = _load(results / "robustness" / "robustness.json") or {}
-    seed0 = {(r["axis"], json.dumps(r["value"])): r for r in rob.get("rows", []) if r["controller"] == BASE and r["weights_seed"] == 0}
     med = {(r["controller"], r["axis"], json.dumps(r["value"])): r for r in rob.get("median_rows", [])}
     out = []
-    for run, what in RUNS.items():
+    for run, (what, seed) in RUNS.items():
+        seed0 = _shipped(rob, seed)
         pts = {n: _load(results / "diagnostics" / run / n / "summary.json") for n in POINTS}
         if not all(pts.values()):
             continue
@@ -84,7 +88,7 @@ def budget_verdict(results: Path) -> str:
                 best = min((med[(c, *key)]["distance_m"] for c in registry.classical_references() if (c, *key) in med), default=None)
                 wins += bool(best is not None and pts[n]["distance_error_mean_m"] < best)
         p = pts["paper"]
-        out.append(f"{what}: paper point {p['distance_error_mean_m']:.3f} m (shipped seed 0: "
+        out.append(f"{what}, seed {seed}: paper point {p['distance_error_mean_m']:.3f} m (shipped seed {seed}: "
                    f"{seed0[('delay_s', '0.1')]['distance_m']:.3f} m), command rate {p['command_rate_mean']:.2f}; lower than the shipped "
-                   f"seed 0 at {better} of {len(POINTS)} points; below the best classical controller at {wins} of {harsh} harsh points")
+                   f"seed {seed} at {better} of {len(POINTS)} points; below the best classical controller at {wins} of {harsh} harsh points")
     return "; ".join(out) + "." if out else "(no diagnosis run evaluated yet)"

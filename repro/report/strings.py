@@ -14,6 +14,14 @@ from repro.experiments import strings as S
 AGAIN = "_no column runs yet: `./reproduce.sh formations`_"
 
 
+def _runs(results: Path, n: int) -> list[tuple[str, str, dict]]:
+    """(formation, controller, summary) of the n-robot columns: every controller on ``column_n``; on ``column_n_lp``
+    only those that read the broadcast (the others' rows there equal their predecessor rows bit for bit)."""
+    out = [(f"column_{n}", c, s) for c, s in S.column_summaries(results, f"column_{n}").items()]
+    return out + [(f"column_{n}_lp", c, s) for c, s in S.column_summaries(results, f"column_{n}_lp").items()
+                  if registry.get(c).topology == "leader_predecessor"]
+
+
 def _lost(s: dict) -> str:
     return " / ".join(str(len(x)) for x in s.get("lost_followers", []))
 
@@ -21,32 +29,29 @@ def _lost(s: dict) -> str:
 def bar_table(results: Path, n: int = S.LONGEST) -> str:
     rows = ["| topology | controller | column mean [m] | first follower [m] | deepest [m] | last/first mean | last/first peak | "
             "max l2 gain | lost followers per episode | bar |", "|---|---|---|---|---|---|---|---|---|---|"]
-    for f in (f"column_{n}", f"column_{n}_lp"):
-        for c, s in S.column_summaries(results, f).items():
-            ss, ev = s["string_stability"], s["string_stability"]["error_vs_depth"]
-            rows.append(f"| {s.get('topology', 'predecessor')} | {registry.label(c)} | {s['distance_error_mean_m']:.3f} | "
-                        f"{ev[0]['distance_error_mean_m']:.3f} | {ev[-1]['distance_error_mean_m']:.3f} | "
-                        f"{ss['last_over_first_mean']:.2f} | {ss['last_over_first_peak']:.2f} | {ss['l2_gain_max']:.2f} | "
-                        f"{_lost(s)} | {'**met**' if S.meets_bar(s) else 'no'} |")
+    for _f, c, s in _runs(results, n):
+        ss, ev = s["string_stability"], s["string_stability"]["error_vs_depth"]
+        rows.append(f"| {s.get('topology', 'predecessor')} | {registry.label(c)} | {s['distance_error_mean_m']:.3f} | "
+                    f"{ev[0]['distance_error_mean_m']:.3f} | {ev[-1]['distance_error_mean_m']:.3f} | "
+                    f"{ss['last_over_first_mean']:.2f} | {ss['last_over_first_peak']:.2f} | {ss['l2_gain_max']:.2f} | "
+                    f"{_lost(s)} | {'**met**' if S.meets_bar(s) else 'no'} |")
     return "\n".join(rows) + "\n" if len(rows) > 2 else AGAIN + "\n"
 
 
 def sizes_table(results: Path) -> str:
-    """Last/first mean ratio and column mean per controller against the column length, both topologies."""
-    cols = [f"column_{n}{t}" for t in ("", "_lp") for n in S.SIZES]
-    data = {f: S.column_summaries(results, f) for f in cols}
-    ctrls = [c for c in registry.REGISTRY if any(c in d for d in data.values())]
+    """Column mean and last/first mean ratio per controller against the column length, under its own topology."""
+    runs = {n: {c: s for _f, c, s in _runs(results, n)} for n in S.SIZES}
+    ctrls = [c for c in registry.REGISTRY if any(c in r for r in runs.values())]
     if not ctrls:
         return AGAIN + "\n"
-    head = "| controller | " + " | ".join(f"{f.replace('column_', '').replace('_lp', ' lp')}" for f in cols) + " |"
-    rows = [head, "|---|" + "---|" * len(cols)]
+    rows = ["| controller | topology | " + " | ".join(f"{n} robots" for n in S.SIZES) + " |", "|---|---|" + "---|" * len(S.SIZES)]
     for c in ctrls:
         cells = []
-        for f in cols:
-            s = data[f].get(c)
+        for n in S.SIZES:
+            s = runs[n].get(c)
             cells.append("-" if s is None else f"{s['distance_error_mean_m']:.2f} m, {s['string_stability']['last_over_first_mean']:.1f}x"
                          + (f", {sum(len(x) for x in s['lost_followers'])} lost" if any(s["lost_followers"]) else ""))
-        rows.append(f"| {registry.label(c)} | " + " | ".join(cells) + " |")
+        rows.append(f"| {registry.label(c)} | {registry.get(c).topology} | " + " | ".join(cells) + " |")
     return "\n".join(rows) + "\n"
 
 
@@ -58,9 +63,9 @@ def theory_table(results: Path, env_cfg: EnvConfig | None = None, n: int = S.LON
     meas = {f: S.column_summaries(results, f) for f in (f"column_{n}", f"column_{n}_lp")}
     for c, r in th.items():
         m = [meas[f][c]["string_stability"]["l2_gain_max"] if c in meas[f] else None for f in meas]
-        bound = r["peak"] ** (n - 2)
+        bound = f"{r['peak'] ** (n - 2):.3g}x" if r["peak"] > 1 else "none (< 1: a disturbance shrinks at every hop)"
         rows.append(f"| {registry.label(c)} | {r['form']} | {r['peak']:.3f} | {r['w_rad_s']:.2f} | "
-                    f"{bound:.3g}x | {' / '.join('-' if x is None else f'{x:.2f}' for x in m)} |")
+                    f"{bound} | {' / '.join('-' if x is None else f'{x:.2f}' for x in m)} |")
     return "\n".join(rows) + "\n"
 
 
@@ -85,12 +90,25 @@ def vector_line(results: Path) -> str:
             "(`test_world_step`, `test_vector_env_transitions`, quiet machine, one thread)")
 
 
+def lever_arm_line(results: Path) -> str:
+    """The leader-predecessor reference on the 50-robot column with and without angle noise (the one change)."""
+    import json
+    try:
+        off = json.loads((Path(results) / "diagnostics" / "strings_no_angle_noise" / "summary.json").read_text())
+    except (OSError, ValueError):
+        return "(not measured: see the command above)"
+    on = S.column_summaries(results, f"column_{S.LONGEST}_lp").get(registry.STRING_REFERENCES[0])
+    fmt = lambda s: (f"column mean {s['distance_error_mean_m']:.3f} m, deepest {s['string_stability']['error_vs_depth'][-1]['distance_error_mean_m']:.3f} m, "
+                     f"last/first {s['string_stability']['last_over_first_mean']:.2f}")
+    return f"without angle noise {fmt(off)}" + (f"; with it (the table) {fmt(on)}" if on else "")
+
+
 def values(results: Path) -> dict[str, str]:
     """What the template's string section names."""
-    met = [(f, c) for f in (f"column_{S.LONGEST}", f"column_{S.LONGEST}_lp")
-           for c, s in S.column_summaries(results, f).items() if S.meets_bar(s)]
+    met = [(f, c) for f, c, s in _runs(results, S.LONGEST) if S.meets_bar(s)]
     learned = [x for x in met if registry.get(x[1]).kind == "policy"]
     say = lambda xs: ", ".join(f"{registry.label(c)} ({'leader_predecessor' if f.endswith('_lp') else 'predecessor'})" for f, c in xs)
     return {"STRING_BAR_TABLE": bar_table(results), "STRING_SIZES_TABLE": sizes_table(results),
             "STRING_THEORY_TABLE": theory_table(results), "VECTOR_LINE": vector_line(results),
+            "STRING_LEVER_ARM": lever_arm_line(results),
             "STRING_MET": say(met) if met else "none", "STRING_LEARNED_MET": say(learned) if learned else "none"}

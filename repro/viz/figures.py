@@ -358,6 +358,7 @@ def string_figure(panels: dict[str, dict[str, dict]], theory: dict[str, float], 
             ax.plot(d, [r["l2_gain"] for r in rows], ls, color=registry.color(c), lw=1.2, label=f"{registry.label(c)}, {f}")
     for c, peak in theory.items():
         d = np.arange(1, 50)
-        ax.plot(d, np.minimum(peak ** (d - 1), 1e3), "--", color=registry.color(c), lw=0.8, label=f"theory bound {peak:.3f}^(depth-1)")
+        ax.plot(d, np.clip(peak ** (d - 1), 1e-2, 1e3), "--", color=registry.color(c), lw=0.8, label=f"theory bound {peak:.3f}^(depth-1)")
+    ax.set_ylim(1e-2, 1e3)
     return _finish_log(fig, ax, out, title, fontsize=6, title_ax="l2 gain from depth 1, measured (solid) vs linear theory (dashed)",
                        xlabel="depth", ylabel="||e_k||2 / ||e_1||2")
