@@ -1,6 +1,6 @@
 """RESULTS.md's one-change diagnosis of the adaptive RSAC (issue 17): the budget, the CAPS terms.
 
-Each diagnosis run is seed 0 of ``rsac_prev_action_adaptive`` with one thing changed, evaluated at the
+Each diagnosis run is a shipped seed of ``registry.DIAGNOSED_ADAPTIVE`` with one thing changed, evaluated at the
 bar's points with ``repro eval random-motion --checkpoint DIR --max-speed 1.0 --episodes 10 --delay S
 --loss P --noise M --out results/diagnostics/<run>/<point>`` (the sweep's protocol and seeds). The
 shipped seed 0's numbers at the same points come from the committed sweep (``robustness.json``).
