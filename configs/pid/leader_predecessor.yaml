@@ -22,179 +22,179 @@ tuning:
     predecessor_kp: 0.5
     leader_kp: 0.3
     leader_ki: 0.0
-    score: 0.0255
-    distance_m: 0.0255
-    last_over_first_mean: 0.8469
+    score: 0.02525
+    distance_m: 0.02525
+    last_over_first_mean: 0.8709
     lost: 0
   grid:
   - predecessor_kp: 0.5
     leader_kp: 0.0
     leader_ki: 0.0
-    score: 0.07275
-    distance_m: 0.061
-    last_over_first_mean: 1.1175
+    score: 0.07474
+    distance_m: 0.06147
+    last_over_first_mean: 1.1328
     lost: 0
   - predecessor_kp: 0.5
     leader_kp: 0.0
     leader_ki: 0.05
-    score: 0.06352
-    distance_m: 0.06352
-    last_over_first_mean: 0.7208
+    score: 0.06241
+    distance_m: 0.06241
+    last_over_first_mean: 0.7088
     lost: 0
   - predecessor_kp: 0.5
     leader_kp: 0.1
     leader_ki: 0.0
-    score: 0.03104
-    distance_m: 0.03104
-    last_over_first_mean: 0.6072
+    score: 0.03086
+    distance_m: 0.03086
+    last_over_first_mean: 0.6219
     lost: 0
   - predecessor_kp: 0.5
     leader_kp: 0.1
     leader_ki: 0.05
-    score: 0.04225
-    distance_m: 0.04225
-    last_over_first_mean: 0.7076
+    score: 0.04106
+    distance_m: 0.04106
+    last_over_first_mean: 0.6771
     lost: 0
   - predecessor_kp: 0.5
     leader_kp: 0.3
     leader_ki: 0.0
-    score: 0.0255
-    distance_m: 0.0255
-    last_over_first_mean: 0.8469
+    score: 0.02525
+    distance_m: 0.02525
+    last_over_first_mean: 0.8709
     lost: 0
   - predecessor_kp: 0.5
     leader_kp: 0.3
     leader_ki: 0.05
-    score: 0.035
-    distance_m: 0.035
-    last_over_first_mean: 0.8069
+    score: 0.03378
+    distance_m: 0.03378
+    last_over_first_mean: 0.788
     lost: 0
   - predecessor_kp: 0.5
     leader_kp: 1.0
     leader_ki: 0.0
-    score: 0.13247
-    distance_m: 0.02931
-    last_over_first_mean: 2.0316
+    score: 0.14143
+    distance_m: 0.02864
+    last_over_first_mean: 2.128
     lost: 0
   - predecessor_kp: 0.5
     leader_kp: 1.0
     leader_ki: 0.05
-    score: 0.09034
-    distance_m: 0.03286
-    last_over_first_mean: 1.5748
+    score: 0.09814
+    distance_m: 0.03169
+    last_over_first_mean: 1.6644
     lost: 0
   - predecessor_kp: 1.0
     leader_kp: 0.0
     leader_ki: 0.0
-    score: 0.12366
-    distance_m: 0.04387
-    last_over_first_mean: 1.7979
+    score: 0.11226
+    distance_m: 0.04299
+    last_over_first_mean: 1.6927
     lost: 0
   - predecessor_kp: 1.0
     leader_kp: 0.0
     leader_ki: 0.05
-    score: 0.11805
-    distance_m: 0.05065
-    last_over_first_mean: 1.674
+    score: 0.11434
+    distance_m: 0.05026
+    last_over_first_mean: 1.6408
     lost: 0
   - predecessor_kp: 1.0
     leader_kp: 0.1
     leader_ki: 0.0
-    score: 0.02723
-    distance_m: 0.02723
-    last_over_first_mean: 0.8653
+    score: 0.0269
+    distance_m: 0.0269
+    last_over_first_mean: 0.8664
     lost: 0
   - predecessor_kp: 1.0
     leader_kp: 0.1
     leader_ki: 0.05
-    score: 0.03189
-    distance_m: 0.03189
-    last_over_first_mean: 0.8176
+    score: 0.03164
+    distance_m: 0.03164
+    last_over_first_mean: 0.8382
     lost: 0
   - predecessor_kp: 1.0
     leader_kp: 0.3
     leader_ki: 0.0
-    score: 0.02607
-    distance_m: 0.02243
-    last_over_first_mean: 1.0364
+    score: 0.02799
+    distance_m: 0.02241
+    last_over_first_mean: 1.0557
     lost: 0
   - predecessor_kp: 1.0
     leader_kp: 0.3
     leader_ki: 0.05
-    score: 0.026
-    distance_m: 0.026
-    last_over_first_mean: 0.9045
+    score: 0.02554
+    distance_m: 0.02554
+    last_over_first_mean: 0.9381
     lost: 0
   - predecessor_kp: 1.0
     leader_kp: 1.0
     leader_ki: 0.0
-    score: 0.15793
-    distance_m: 0.02939
-    last_over_first_mean: 2.2854
+    score: 0.17078
+    distance_m: 0.02912
+    last_over_first_mean: 2.4166
     lost: 0
   - predecessor_kp: 1.0
     leader_kp: 1.0
     leader_ki: 0.05
-    score: 0.11799
-    distance_m: 0.03085
-    last_over_first_mean: 1.8714
+    score: 0.13269
+    distance_m: 0.03032
+    last_over_first_mean: 2.0237
     lost: 0
   - predecessor_kp: 2.0
     leader_kp: 0.0
     leader_ki: 0.0
-    score: 0.25682
-    distance_m: 0.04973
-    last_over_first_mean: 3.0709
+    score: 0.25302
+    distance_m: 0.04914
+    last_over_first_mean: 3.0388
     lost: 0
   - predecessor_kp: 2.0
     leader_kp: 0.0
     leader_ki: 0.05
-    score: 0.26844
-    distance_m: 0.0568
-    last_over_first_mean: 3.1164
+    score: 0.27227
+    distance_m: 0.05602
+    last_over_first_mean: 3.1625
     lost: 0
   - predecessor_kp: 2.0
     leader_kp: 0.1
     leader_ki: 0.0
-    score: 0.16303
-    distance_m: 0.04079
-    last_over_first_mean: 2.2225
+    score: 0.15559
+    distance_m: 0.04041
+    last_over_first_mean: 2.1518
     lost: 0
   - predecessor_kp: 2.0
     leader_kp: 0.1
     leader_ki: 0.05
-    score: 0.16414
-    distance_m: 0.04504
-    last_over_first_mean: 2.191
+    score: 0.16148
+    distance_m: 0.04448
+    last_over_first_mean: 2.17
     lost: 0
   - predecessor_kp: 2.0
     leader_kp: 0.3
     leader_ki: 0.0
-    score: 0.12345
-    distance_m: 0.03484
-    last_over_first_mean: 1.8861
+    score: 0.10951
+    distance_m: 0.0343
+    last_over_first_mean: 1.7521
     lost: 0
   - predecessor_kp: 2.0
     leader_kp: 0.3
     leader_ki: 0.05
-    score: 0.11505
-    distance_m: 0.0368
-    last_over_first_mean: 1.7825
+    score: 0.10538
+    distance_m: 0.03626
+    last_over_first_mean: 1.6912
     lost: 0
   - predecessor_kp: 2.0
     leader_kp: 1.0
     leader_ki: 0.0
-    score: 0.21313
-    distance_m: 0.03971
-    last_over_first_mean: 2.7342
+    score: 0.21204
+    distance_m: 0.03917
+    last_over_first_mean: 2.7287
     lost: 0
   - predecessor_kp: 2.0
     leader_kp: 1.0
     leader_ki: 0.05
-    score: 0.20144
-    distance_m: 0.04029
-    last_over_first_mean: 2.6115
+    score: 0.20509
+    distance_m: 0.03973
+    last_over_first_mean: 2.6536
     lost: 0
-  git_commit: 52d30a455675f9ca8a3309c72fe6879010ba2dbd-dirty
-  wall_time_s: 95.5
+  git_commit: 5b528df14351d1b3962f758b93b7f65f44ee45c1-dirty
+  wall_time_s: 94.5
   command: repro tune string

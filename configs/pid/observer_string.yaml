@@ -83,6 +83,6 @@ tuning:
     distance_m: 0.78136
     last_over_first_mean: 50.1289
     lost: 25
-  git_commit: 52d30a455675f9ca8a3309c72fe6879010ba2dbd-dirty
-  wall_time_s: 51.5
+  git_commit: 5b528df14351d1b3962f758b93b7f65f44ee45c1-dirty
+  wall_time_s: 48.8
   command: repro tune string

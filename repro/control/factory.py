@@ -51,12 +51,12 @@ def make_controller(name: str, env_cfg: EnvConfig, checkpoint: Path | None = Non
     """The controller ``name`` for a follower whose formation edge has ``topology``: a controller that
     reads Eq. (9) only gets the first 3 columns of a ``leader_predecessor`` observation (the paper's
     controllers keep Eq. 9); one that needs the root's broadcast is refused elsewhere, in one line."""
-    ctrl = _make(name, env_cfg, checkpoint, actor_window, true_cfg)
     needs = "predecessor" if is_onnx(name) else registry.get(name).topology
-    if needs == "leader_predecessor" and topology != "leader_predecessor":
+    if needs == "leader_predecessor" and topology != "leader_predecessor":  # refused before anything loads
         raise ReproError(f"--controller: {name} reads the root leader's broadcast (topology leader_predecessor); "
                          f"run it with `repro eval formation` on a formation whose topology is leader_predecessor "
                          f"(e.g. configs/formations/column_50_lp.yaml)")
+    ctrl = _make(name, env_cfg, checkpoint, actor_window, true_cfg)
     return OwnLeaderOnly(ctrl) if topology == "leader_predecessor" and needs == "predecessor" else ctrl
 
 

@@ -23,7 +23,7 @@ import numpy as np
 from repro.config import EnvConfig
 from repro.envs import task as T
 from repro.sim import condition as C
-from repro.sim.kinematics import relative_pose
+from repro.sim.kinematics import body_to_world_velocity, relative_pose
 from repro.sim.leader import LeaderPath
 from repro.sim.sensing import RelativePoseSensor
 from repro.sim.world import World
@@ -71,7 +71,10 @@ class FormationCore:
         # the condition each tree runs in: the config's until a reset names another (randomised training)
         self.conditions = [C.fixed_condition(cfg, None, 0.0, cfg.task.desired_distance) for _ in self.trees]
         self.broadcast = np.array(broadcast if broadcast is not None else [False] * len(self.follower_names), bool)
-        self.obs_dim = 9 if self.broadcast.any() else 3
+        self.broadcasting = bool(self.broadcast.any())
+        self.obs_dim = 9 if self.broadcasting else 3
+        lo, hi = T.action_limits(cfg.robot)
+        self._half_range = (hi - lo) / 2.0  # twists in observations are over the command half-range (Eq. 10's scale)
         self.root_of_edge = np.array([self.trees[self.tree_of[fi]].root for fi in self.followers], dtype=np.int64)
         self.root_sensors = [RelativePoseSensor(cfg.sensing, cfg.world.control_dt) for _ in self.follower_names]
         self.twist_sensors = [RelativePoseSensor(cfg.sensing, cfg.world.control_dt) for _ in self.follower_names]
@@ -121,7 +124,7 @@ class FormationCore:
         rngs = rng if isinstance(rng, (list, tuple)) else [rng] * len(trees)
         for k, r in zip(trees, rngs):
             self.rngs[k] = r
-            if self.broadcast.any():
+            if self.broadcasting:
                 self.broadcast_rngs[k] = r.spawn(1)[0]
         robots = sorted(i for k in trees for i in self.trees[k].robots)
         self.world.reset(np.asarray(poses, float).reshape(-1, 3), None if len(trees) == len(self.trees) else robots)
@@ -138,7 +141,7 @@ class FormationCore:
         full = self.world.poses()
         full[robots] = np.asarray(poses, float).reshape(-1, 3)
         rel = self.reset_relative = self.relative(full)
-        if self.broadcast.any():
+        if self.broadcasting:
             want = T.root_desired_poses({f: self.leader_of[f] for f in self.follower_names},
                                         {f: self.desired[e] for e, f in enumerate(self.follower_names)})
             self.root_desired[edges] = [want[self.follower_names[e]] for e in edges]
@@ -160,10 +163,7 @@ class FormationCore:
     def _broadcast_obs(self, e: int, root_rel: np.ndarray, root_twist: np.ndarray) -> np.ndarray:
         """Columns 3-8 of a broadcast follower's observation, from the measured root pose and twist."""
         err = T.normalized_error(T.root_error(root_rel, self.root_desired[e]), self.cfg.task)
-        c, s = np.cos(root_rel[2]), np.sin(root_rel[2])  # the root's heading in the follower frame
-        v = root_twist
-        lo, hi = T.action_limits(self.cfg.robot)
-        twist_f = np.array([c * v[0] - s * v[1], s * v[0] + c * v[1], v[2]]) / ((hi - lo) / 2.0)
+        twist_f = body_to_world_velocity(root_rel, root_twist) / self._half_range  # rotated by the root's heading here
         return np.concatenate([err, np.clip(twist_f, -1.0, 1.0)]).astype(np.float32)
 
     def _apply_condition(self, k: int, cond: dict) -> None:
@@ -197,7 +197,7 @@ class FormationCore:
         obs = np.zeros((len(self.follower_names), self.obs_dim), np.float32)
         reward = np.empty(len(self.follower_names))
         oob = np.empty(len(self.follower_names), dtype=bool)
-        if self.broadcast.any():
+        if self.broadcasting:
             root_rel, root_twist = self._root_truth(poses, self.world.body_twists())
         for e in range(len(self.follower_names)):
             self._measured[e] = self.sensors[e].push(rel[e], self._rng_of(e))
@@ -227,14 +227,10 @@ class FormationCore:
         With these the state of the pair is Markov, whatever the sensing delay and noise."""
         poses, twists = self.world.poses(), self.world.body_twists()
         rel = self.relative(poses)
-        lo, hi = T.action_limits(self.cfg.robot)
-        half = (hi - lo) / 2.0
+        half = self._half_range
         out = np.empty((len(self.follower_names), self.privileged_dim), np.float32)
         for e, (li, fi) in enumerate(zip(self.leaders, self.followers)):
-            th = rel[e][2]  # leader heading in the follower frame
-            c, s = np.cos(th), np.sin(th)
-            vl = twists[li]
-            leader_in_f = np.array([c * vl[0] - s * vl[1], s * vl[0] + c * vl[1], vl[2]])
+            leader_in_f = body_to_world_velocity(rel[e], twists[li])  # rotated by the leader's heading in the follower frame
             out[e, :3] = T.normalized_state(rel[e], self.desired[e], self.cfg.task)
             out[e, 3:6] = leader_in_f / half
             out[e, 6:9] = twists[fi] / half

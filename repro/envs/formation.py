@@ -115,15 +115,15 @@ class FormationEnv(gym.Env):
         obs, reward, oob, info = self.core.step(actions)
         self.steps += 1
         terminated = bool(self.cfg.task.terminate_on_bounds and oob.any())
-        return obs, float(reward.mean()), terminated, self.steps >= self.max_steps, self._info(info, reward)
+        return obs, float(reward.mean()), terminated, self.steps >= self.max_steps, self._info(info, reward, oob)
 
     @staticmethod
-    def _info(info: dict, reward: np.ndarray | None = None) -> dict:
+    def _info(info: dict, reward: np.ndarray | None = None, oob: np.ndarray | None = None) -> dict:
         info = dict(info)
         info["time"] = float(info["time"][0])
         info["leader_mode"] = info["leader_mode"][0]
         if reward is not None:
-            info["follower_reward"] = reward
+            info["follower_reward"], info["follower_out_of_bounds"] = reward, oob
         return info
 
 

@@ -71,12 +71,9 @@ class FormationParallelEnv(ParallelEnv):
             if a in self.agents:
                 act[self._row[a]] = np.asarray(u, np.float32).reshape(3)
         obs, _, _, truncated, info = self.formation_env.step(act)
-        core = self.formation_env.core
-        rel, want = info["relative_pose"], info["desired_relative_pose"]
         live = list(self.agents)
         rewards = {a: float(info["follower_reward"][self._row[a]]) for a in live}
-        terms = {a: bool(self.terminate_on_bounds and T.out_of_bounds(rel[self._row[a]], want[self._row[a]], core.cfg.task))
-                 for a in live}
+        terms = {a: bool(self.terminate_on_bounds and info["follower_out_of_bounds"][self._row[a]]) for a in live}
         truncs = {a: bool(truncated) for a in live}
         out_obs = {a: obs[self._row[a]] for a in live}
         infos = {a: self._agent_info(info, a) for a in live}
@@ -120,6 +117,12 @@ class LeaderFollowerVectorEnv(gym.vector.VectorEnv):
         self._episodes = np.zeros(self.num_envs, dtype=np.int64)
         self._autoreset = np.zeros(self.num_envs, dtype=bool)
         self._obs = np.zeros((self.num_envs, 3), np.float32)
+        self._stop = T.normalize_action([0.0, 0.0, 0.0], self.pairs.cfg.robot)
+
+    def _restart(self, ks: np.ndarray) -> np.ndarray:
+        """Start each listed pair's next episode (seed scheme above); (num_envs, 3) observations, fresh at ``ks``."""
+        self._episodes[ks] += 1
+        return self.pairs.reset_pairs([int(k) for k in ks], [self._seed(int(k)) for k in ks]).astype(np.float32)
 
     def _seed(self, k: int) -> int:
         return int(self._base + k + self.num_envs * self._episodes[k])
@@ -138,15 +141,11 @@ class LeaderFollowerVectorEnv(gym.vector.VectorEnv):
     def step(self, actions):
         actions = np.asarray(actions, np.float32).reshape(self.num_envs, 3).copy()
         again = np.flatnonzero(self._autoreset)
-        stop = T.normalize_action([0.0, 0.0, 0.0], self.pairs.cfg.robot)
-        actions[again] = stop  # a pair that ended last step stands still until its reset below
+        actions[again] = self._stop  # a pair that ended last step stands still until its reset below
         obs, reward, terminated, truncated, _ = self.pairs.step(actions)
         obs = obs.astype(np.float32)
         if again.size:
-            for k in again:
-                self._episodes[k] += 1
-            fresh = self.pairs.reset_pairs(list(again), [self._seed(int(k)) for k in again])
-            obs[again] = fresh[again]
+            obs[again] = self._restart(again)[again]
             reward[again], terminated[again], truncated[again] = 0.0, False, False
         self._autoreset = terminated | truncated
         self._obs = obs
@@ -157,9 +156,7 @@ class LeaderFollowerVectorEnv(gym.vector.VectorEnv):
         autoreset would use) and return all observations: same-step autoreset, for learners that expect it (SB3)."""
         again = np.flatnonzero(self._autoreset)
         if again.size:
-            self._episodes[again] += 1
-            fresh = self.pairs.reset_pairs(list(again), [self._seed(int(k)) for k in again])
-            self._obs[again] = fresh[again]
+            self._obs[again] = self._restart(again)[again]
             self._autoreset[again] = False
         return self._obs.copy()
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from repro.config import RobotConfig, TaskConfig
-from repro.sim.kinematics import wrap_scalar
+from repro.sim.kinematics import relative_pose, slot_pose, wrap_scalar
 
 
 def desired_relative_pose(distance: float, bearing_deg: float, heading_deg: float = 0.0) -> np.ndarray:
@@ -30,14 +30,12 @@ def bounds(task: TaskConfig) -> np.ndarray:
 
 def normalized_state(rel, desired, task: TaskConfig) -> np.ndarray:
     """Eq. (9): [(theta - theta_e)/(theta_max - theta_min), (x - x_e)/(x_max - x_min), (y - y_e)/(y_max - y_min)]."""
-    e = pose_error(rel, desired) / (2.0 * bounds(task))
-    return np.clip(np.array([e[2], e[0], e[1]], dtype=np.float32), -1.0, 1.0)
+    return normalized_error(pose_error(rel, desired), task)
 
 
 def root_desired_poses(leader_of: dict[str, str], desired: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     """Where each follower should see the root leader (its pose in the follower frame) when every
     edge of its chain holds its desired relative pose: the edges' slots composed from the root."""
-    from repro.sim.kinematics import relative_pose, slot_pose
     slot: dict[str, np.ndarray] = {}
 
     def slot_of(n: str) -> np.ndarray:  # the robot's slot in the root frame (root at the origin)
@@ -53,7 +51,6 @@ def root_error(measured_root, root_desired) -> np.ndarray:
     """(ex, ey, etheta) of the follower against its slot in the *root's* frame, expressed in the
     follower frame: the exact counterpart of :func:`pose_error` for a broadcast root pose (no
     small-angle step, so a far root's heading error is not mistaken for a position error)."""
-    from repro.sim.kinematics import slot_pose
     here = slot_pose(np.zeros(3), measured_root)  # the follower in the root frame, from the measurement
     want = slot_pose(np.zeros(3), root_desired)
     c, s = np.cos(here[2]), np.sin(here[2])

@@ -158,18 +158,19 @@ def pool_episodes(per_episode: list[dict]) -> dict:
 
 
 def run_formation(controller: str, env_cfg: EnvConfig, formation: FormationConfig, seed: int = 0,
-                  checkpoint: Path | None = None, source: str = "formation", leader_motion=None, episodes: int = 1):
+                  checkpoint: Path | None = None, source: str = "formation", leader_motion=None, episodes: int = 1,
+                  make=None):
     """``episodes`` episodes of ``formation`` (seeds ``seed``, ``seed + 1``, ...: the sensor noise; the start
     poses are the config's): traces, summary (means over episodes, per follower, string stability, lost
-    followers per episode), timing."""
+    followers per episode), timing. ``make``: see :func:`repro.experiments.v_shape.run_v_shape`."""
     from repro.io import ConfigError
-    from repro.experiments.summary import summarize
+    from repro.experiments.summary import summarize, timing
     from repro.experiments.v_shape import run_v_shape
     if len(formation.robots) > MAX_ROBOTS:
         raise ConfigError(f"{source}: robots: at most {MAX_ROBOTS} robots in one scene (got {len(formation.robots)})")
     traces, summaries, t0 = [], [], time.perf_counter()
     for k in range(episodes):
-        trace, summary, tm = run_v_shape(controller, env_cfg, formation, seed + k, checkpoint, source, leader_motion)
+        trace, summary, _ = run_v_shape(controller, env_cfg, formation, seed + k, checkpoint, source, leader_motion, make)
         trace.experiment = "formation"
         traces.append(trace)
         summaries.append(summary)
@@ -184,11 +185,7 @@ def run_formation(controller: str, env_cfg: EnvConfig, formation: FormationConfi
     summary["lost_followers"] = [e["lost_followers"] for e in per]
     summary["string_stability"] = pool_episodes(per)
     summary["robots"] = len(formation.robots)
-    if episodes == 1:
-        tm = dict(tm)
-    else:
-        from repro.experiments.summary import timing
-        tm = timing(traces)
+    tm = timing(traces)
     tm["wall_per_control_step_ms"] = 1e3 * wall / max(sum(len(t.times) - 1 for t in traces), 1)
     return traces, summary, tm
 

@@ -120,7 +120,7 @@ def predicted_hop_gain(env_cfg: EnvConfig, kp: float, ki: float = 0.0, kd: float
 
 
 # ----------------------------------------------------------------------------- tuning
-TUNING_SEEDS = (1000, 1001)
+TUNING_SEEDS = tuple(range(1000, 1002))  # consecutive: run_formation's episodes are seeds first, first + 1, ...
 LOST_COST_M, RATIO_COST_M = 1.0, 0.1
 LP_GRID = {"predecessor_kp": (0.5, 1.0, 2.0), "leader_kp": (0.0, 0.1, 0.3, 1.0), "leader_ki": (0.0, 0.05)}
 OBS_GRID = {"kp": (0.5, 1.0, 2.0), "feedforward": (0.5, 0.8, 1.0)}
@@ -144,45 +144,28 @@ def observer_candidate(base: ObserverPIDConfig, kp: float, ff: float) -> Observe
     return ObserverPIDConfig.model_validate({"x": axis, "y": axis, "z": axis, "observer": obs})
 
 
-def _evaluate(controller: str, build, env_cfg: EnvConfig, formation: FormationConfig) -> dict:
-    """Run ``formation`` with every follower driven by ``build()`` (a fresh controller) on the tuning seeds."""
-    from repro.control.base import OwnLeaderOnly, SafeController
-    from repro.envs import task as T
-    from repro.envs.formation import FormationEnv
-    from repro.experiments.formation import pool_episodes, string_stability
-    from repro.rollout import rollout
-    cfg = env_cfg.model_copy(update={"task": env_cfg.task.model_copy(update={"terminate_on_bounds": False})})
-    env = FormationEnv(cfg, formation, "tuning")
-    stop = T.normalize_action([0.0, 0.0, 0.0], cfg.robot)
-    per, dist = [], []
-    for seed in TUNING_SEEDS:
-        ctrls = [SafeController(build(), stop) for _ in env.follower_names]
-        if formation.topology == "leader_predecessor" and registry.get(controller).topology != "leader_predecessor":
-            ctrls = [OwnLeaderOnly(c) for c in ctrls]
-        tr = rollout(env, ctrls, seed, experiment="formation", name=controller)
-        per.append(string_stability(tr, formation))
-        dist.append(np.mean([tr.distance_error[f].mean() for f in tr.followers]))
-    return {"distance_error_mean_m": float(np.mean(dist)), "lost_followers": [p["lost_followers"] for p in per],
-            "string_stability": pool_episodes(per)}
-
-
 def tune(env_cfg: EnvConfig, which: str, observer_base: ObserverPIDConfig | None = None, progress=None):
     """Grid search for ``which`` (one of ``registry.STRING_REFERENCES``): (best config, grid rows)."""
+    from repro.control.base import SafeController
     from repro.control.factory import make_observer
     from repro.control.string_pid import LeaderPredecessorPID
-    grid = []
+    from repro.envs import task as T
+    from repro.experiments.formation import run_formation
+    grid, stop = [], T.normalize_action([0.0, 0.0, 0.0], env_cfg.robot)
     if which == registry.STRING_REFERENCES[0]:
         formation = string_column(20, "leader_predecessor")
         points = [dict(zip(LP_GRID, p)) for p in itertools.product(*LP_GRID.values())]
         make = lambda p: lp_candidate(p["predecessor_kp"], p["leader_kp"], p["leader_ki"])
-        build = lambda c: (lambda: LeaderPredecessorPID(env_cfg, c))
+        build = lambda c: LeaderPredecessorPID(env_cfg, c)
     else:
         formation = string_column(20)
         points = [dict(zip(OBS_GRID, p)) for p in itertools.product(*OBS_GRID.values())]
         make = lambda p: observer_candidate(observer_base, p["kp"], p["feedforward"])
-        build = lambda c: (lambda: make_observer(env_cfg, c))
+        build = lambda c: make_observer(env_cfg, c)
     for p in points:
-        s = _evaluate(which, build(make(p)), env_cfg, formation)
+        cand = make(p)
+        s = run_formation(which, env_cfg, formation, TUNING_SEEDS[0], source="tuning", episodes=len(TUNING_SEEDS),
+                          make=lambda _topology: SafeController(build(cand), stop))[1]
         grid.append({**p, "score": round(score(s), 5), "distance_m": round(s["distance_error_mean_m"], 5),
                      "last_over_first_mean": round(s["string_stability"]["last_over_first_mean"], 4),
                      "lost": sum(len(x) for x in s["lost_followers"])})

@@ -31,10 +31,14 @@ def first_time(times: np.ndarray, ok: np.ndarray, hold: bool) -> float | None:
 
 
 def run_v_shape(controller: str, env_cfg: EnvConfig, formation: FormationConfig, seed: int = 0,
-                checkpoint: Path | None = None, source: str = "formation", leader_motion=None) -> tuple[Trace, dict, dict]:
+                checkpoint: Path | None = None, source: str = "formation", leader_motion=None,
+                make=None) -> tuple[Trace, dict, dict]:
+    """One episode of ``formation``, every follower driven by its own ``controller`` (the registry's; or,
+    with ``make``, by ``make(topology)`` for each follower: a candidate under tuning)."""
     cfg = env_cfg.model_copy(update={"task": env_cfg.task.model_copy(update={"terminate_on_bounds": False})})
     env = FormationEnv(cfg, formation, source, leader_motion=leader_motion)
-    ctrls = [make_controller(controller, cfg, checkpoint, topology=env.topology[f]) for f in env.follower_names]
+    ctrls = [make(env.topology[f]) if make else make_controller(controller, cfg, checkpoint, topology=env.topology[f])
+             for f in env.follower_names]
     trace = rollout(env, ctrls, seed, experiment="v-shape", name=controller)
     trace.meta["formation"] = formation.name
     fs = trace.followers

@@ -11,6 +11,7 @@ import json
 from pathlib import Path
 
 from repro import registry
+from repro.report.tables import load_json
 
 BASE = registry.DIAGNOSED_ADAPTIVE
 # point name -> (sweep axis, sweep value, delay s, loss, noise m): the bar's points and the paper's
@@ -22,13 +23,6 @@ POINTS = {"paper": ("delay_s", 0.1, 0.1, 0.0, 0.005), "delay0.3": ("delay_s", 0.
 RUNS = {"adaptive_600k": ("budget 600k env steps", 0), "adaptive_600k_seed1": ("budget 600k env steps", 1),
         "adaptive_600k_seed2": ("budget 600k env steps", 2),
         "adaptive_1m": ("budget 1M env steps", 0), "adaptive_nocaps": ("no CAPS terms (300k)", 0)}
-
-
-def _load(p: Path) -> dict | None:
-    try:
-        return json.loads(Path(p).read_text())
-    except (OSError, ValueError):
-        return None
 
 
 def _cell(s: dict | None) -> str:
@@ -48,7 +42,7 @@ def _shipped(rob: dict, seed: int) -> dict:
 def table(results: Path) -> str:
     """Point by point: each diagnosis run against the shipped weights of its seed (300k), and the best classical."""
     results = Path(results)
-    rob = _load(results / "robustness" / "robustness.json") or {}
+    rob = load_json(results / "robustness" / "robustness.json") or {}
     med = {(r["controller"], r["axis"], json.dumps(r["value"])): r for r in rob.get("median_rows", [])}
     runs = [r for r in RUNS if (results / "diagnostics" / r).is_dir()]
     if not runs:
@@ -60,7 +54,7 @@ def table(results: Path) -> str:
         classical = [(c, med.get((c, *key))) for c in registry.classical_references()]
         classical = [(c, r) for c, r in classical if r]
         best = min(classical, key=lambda x: x[1]["distance_m"]) if classical else None
-        cells = [f"{_cell(_shipped(rob, RUNS[r][1]).get(key))} → {_cell(_load(results / 'diagnostics' / r / name / 'summary.json'))}"
+        cells = [f"{_cell(_shipped(rob, RUNS[r][1]).get(key))} → {_cell(load_json(results / 'diagnostics' / r / name / 'summary.json'))}"
                  for r in runs]
         rows.append(f"| {name} | " + " | ".join(cells) + " | "
                     + (f"{best[1]['distance_m']:.3f} ({registry.label(best[0])})" if best else "-") + " |")
@@ -70,12 +64,12 @@ def table(results: Path) -> str:
 def budget_verdict(results: Path) -> str:
     """One sentence per diagnosis run: how it moved the shipped seed 0, and the bar's harsh points it wins."""
     results = Path(results)
-    rob = _load(results / "robustness" / "robustness.json") or {}
+    rob = load_json(results / "robustness" / "robustness.json") or {}
     med = {(r["controller"], r["axis"], json.dumps(r["value"])): r for r in rob.get("median_rows", [])}
     out = []
     for run, (what, seed) in RUNS.items():
         seed0 = _shipped(rob, seed)
-        pts = {n: _load(results / "diagnostics" / run / n / "summary.json") for n in POINTS}
+        pts = {n: load_json(results / "diagnostics" / run / n / "summary.json") for n in POINTS}
         if not all(pts.values()):
             continue
         better, wins, harsh = 0, 0, 0

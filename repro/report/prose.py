@@ -10,17 +10,11 @@ import json
 from pathlib import Path
 
 from repro import registry
+from repro.report.tables import load_json
 
 AGAIN = {"probe": "(run python -m repro.experiments.critic_probe)", "ladder": "(run ./reproduce.sh ladder)",
          "checks": "(run ./reproduce.sh checks)", "ablations": "(run ./reproduce.sh ablations)",
          "bench": "(run ./reproduce.sh bench)"}
-
-
-def _load(p: Path) -> dict | None:
-    try:
-        return json.loads(Path(p).read_text())
-    except (OSError, ValueError):
-        return None
 
 
 def _span(xs, fmt: str = ".2f") -> str:
@@ -36,7 +30,7 @@ def _q_flatness_pct(steps: dict) -> float:
 def critic_probe(results: Path, vx_high_mps: float = 2.0) -> dict[str, str]:
     """The two probes of RESULTS "What made the difference" (`repro.experiments.critic_probe`)."""
     base = Path(results) / "diagnostics"
-    early, shipped = _load(base / "critic_probe_rsac_priv_mlp_critic_seed0.json"), _load(base / "critic_probe_rsac_asym_seed0.json")
+    early, shipped = load_json(base / "critic_probe_rsac_priv_mlp_critic_seed0.json"), load_json(base / "critic_probe_rsac_asym_seed0.json")
     out = {k: AGAIN["probe"] for k in ("vx_gap", "vx_gap_mps", "wz_gap", "std", "flat", "err_along", "err_across",
                                        "err_deg", "std_shipped", "flat_shipped")}
     if early:
@@ -54,12 +48,17 @@ def critic_probe(results: Path, vx_high_mps: float = 2.0) -> dict[str, str]:
     return out
 
 
-def _last_log_row(path: Path) -> dict | None:
+def _log_rows(path: Path) -> list[dict]:
+    """A training log's rows (``log.jsonl``); none when it is missing or unreadable."""
     try:
-        lines = Path(path).read_text().splitlines()
-    except OSError:
-        return None
-    return json.loads(lines[-1]) if lines else None
+        return [json.loads(x) for x in Path(path).read_text().splitlines()]
+    except (OSError, ValueError):
+        return []
+
+
+def _last_log_row(path: Path) -> dict | None:
+    rows = _log_rows(path)
+    return rows[-1] if rows else None
 
 
 def ladder(results: Path, checkpoints: Path, speed_mps: float = 1.0) -> dict:
@@ -70,9 +69,9 @@ def ladder(results: Path, checkpoints: Path, speed_mps: float = 1.0) -> dict:
     for rung in ("a", "c", "e"):
         out[rung] = {}
         for c in (*LEARNERS, REFERENCE):
-            s = _load(Path(results) / "ladder" / rung / c / "summary.json")
+            s = load_json(Path(results) / "ladder" / rung / c / "summary.json")
             out[rung][c] = f"{s['distance_error_mean_m']:.2f}" if s else AGAIN["ladder"]
-    s = _load(Path(results) / "ladder" / "a" / registry.MEMORYLESS / "summary.json")
+    s = load_json(Path(results) / "ladder" / "a" / registry.MEMORYLESS / "summary.json")
     out["sac_gain"] = f"{speed_mps / s['distance_error_mean_m']:.1f}" if s else AGAIN["ladder"]
     a = _last_log_row(Path(checkpoints) / "ladder" / "a" / registry.PAPER_FORM / "seed0" / "log.jsonl")
     out["alpha_a"] = f"{a['alpha']:.1f}" if a else AGAIN["ladder"]
@@ -86,7 +85,7 @@ def learner_checks(results: Path) -> dict[str, str]:
     """SAC-MLP's final returns on Pendulum-P and -V (the memoryless control of the learner checks)."""
     out = {}
     for task in ("pendulum-p", "pendulum-v"):
-        s = _load(Path(results) / "checks" / task / registry.MEMORYLESS / "seed0" / "summary.json")
+        s = load_json(Path(results) / "checks" / task / registry.MEMORYLESS / "seed0" / "summary.json")
         out[task.split("-")[1]] = f"{s['final_eval_return']:,.0f}" if s else AGAIN["checks"]
     return out
 
@@ -114,7 +113,7 @@ def check_curves(results: Path) -> dict[str, str]:
     and ``<...>@40k`` -> its return at the 40k-step evaluation."""
     out = _OrRerun(AGAIN["checks"])
     for f in sorted((Path(results) / "checks").glob("*/*/seed*/summary.json")):
-        s = _load(f)
+        s = load_json(f)
         if s and s.get("eval_returns"):
             key = "/".join(f.parts[-4:-1])
             out[key] = _passes_from(s)
@@ -128,13 +127,9 @@ def best_checkpoint_steps(checkpoints: Path, runs=("rsac_asym_fast", "rsac_asym_
     out = {}
     for run in runs:
         d = Path(checkpoints) / "ablations" / run / "seed0"
-        meta = _load(d / "policy.json") or {}
+        meta = load_json(d / "policy.json") or {}
         ep = (meta.get("best") or {}).get("episode")
-        try:
-            rows = [json.loads(x) for x in (d / "log.jsonl").read_text().splitlines()]
-        except (OSError, ValueError):
-            rows = []
-        at = [r["env_steps"] for r in rows if r.get("episode") == ep]
+        at = [r["env_steps"] for r in _log_rows(d / "log.jsonl") if r.get("episode") == ep]
         out[run] = f"{round(at[0], -4) // 1000:.0f}k" if at else AGAIN["ablations"]
         out[run + "_stopped"] = f"{round(meta['env_steps'], -4) // 1000:.0f}k" if meta.get("env_steps") else AGAIN["ablations"]
     return out
@@ -142,10 +137,10 @@ def best_checkpoint_steps(checkpoints: Path, runs=("rsac_asym_fast", "rsac_asym_
 
 def training_wall(results: Path, checkpoints: Path) -> dict[str, str]:
     """The shipped run's budget at the benchmarked throughput, and its own recorded wall time."""
-    tp = _load(Path(results) / "throughput.json")
-    meta = _load(Path(checkpoints) / registry.DEFAULT_CONTROLLER / "seed0" / "policy.json")
+    tp = load_json(Path(results) / "throughput.json")
+    meta = load_json(Path(checkpoints) / registry.DEFAULT_CONTROLLER / "seed0" / "policy.json")
     steps = (meta or {}).get("env_steps")
-    grad = next((x["stats"]["median"] for x in (_load(Path(results) / "benchmarks" / "benchmarks.json") or {}).get("benchmarks", [])
+    grad = next((x["stats"]["median"] for x in (load_json(Path(results) / "benchmarks" / "benchmarks.json") or {}).get("benchmarks", [])
                  if x["name"] == f"test_gradient_step[{registry.DEFAULT_CONTROLLER}]"), None)
     upd = (meta or {}).get("train_config", {}).get("updates_per_step")
     share = grad * upd * tp["steps"] / tp["wall_s"] if grad and upd and tp else None
@@ -157,11 +152,7 @@ def training_wall(results: Path, checkpoints: Path) -> dict[str, str]:
 
 def stopped_run(checkpoints: Path, run: str = "rsac_critic_prev_noterm") -> dict[str, str]:
     """The last training evaluation of a run stopped before its end (its env steps and distance error)."""
-    try:
-        rows = [json.loads(x) for x in (Path(checkpoints) / "ablations" / run / "seed0" / "log.jsonl").read_text().splitlines()]
-    except (OSError, ValueError):
-        rows = []
-    ev = [r for r in rows if "eval_distance_error_m" in r]
+    ev = [r for r in _log_rows(Path(checkpoints) / "ablations" / run / "seed0" / "log.jsonl") if "eval_distance_error_m" in r]
     return ({"steps": f"{ev[-1]['env_steps'] // 1000}k", "distance": f"{ev[-1]['eval_distance_error_m']:.0f}", "evals": str(len(ev))}
             if ev else {k: AGAIN["ablations"] for k in ("steps", "distance", "evals")})
 

@@ -33,7 +33,7 @@ def results_context(results: Path, checkpoints: Path) -> dict:
     ctx = {k: v.strip() if isinstance(v, str) else v for k, v in tables.verdict_values(results, checkpoints).items()}
     ctx["prose"] = prose.values(results, checkpoints)
     ctx["variant"] = lambda name: tables._variant_phrase(results, name)
-    ctx["phases"] = lambda name: tables._phases(tables._load(results / "random_motion" / name / "v1.0" / "summary.json") or {})
+    ctx["phases"] = lambda name: tables._phases(tables.load_json(results / "random_motion" / name / "v1.0" / "summary.json") or {})
     return ctx
 
 

@@ -10,6 +10,7 @@ from pathlib import Path
 from repro import registry
 from repro.config import EnvConfig
 from repro.experiments import strings as S
+from repro.report.tables import load_json
 
 AGAIN = "_no column runs yet: `./reproduce.sh formations`_"
 
@@ -71,10 +72,8 @@ def theory_table(results: Path, env_cfg: EnvConfig | None = None, n: int = S.LON
 
 def vector_line(results: Path) -> str:
     """The vector env's benchmark against 8 separate envs, and the physics floor under it."""
-    import json
-    try:
-        b = json.loads((Path(results) / "benchmarks" / "benchmarks.json").read_text())
-    except (OSError, ValueError):
+    b = load_json(Path(results) / "benchmarks" / "benchmarks.json")
+    if b is None:
         return "_no benchmark yet: `./reproduce.sh bench`_"
     med = {x["name"]: x["stats"]["median"] for x in b.get("benchmarks", [])}
     keys = ("test_vector_env_transitions[vector_entry_point]", "test_vector_env_transitions[separate]",
@@ -92,15 +91,22 @@ def vector_line(results: Path) -> str:
 
 def lever_arm_line(results: Path) -> str:
     """The leader-predecessor reference on the 50-robot column with and without angle noise (the one change)."""
-    import json
-    try:
-        off = json.loads((Path(results) / "diagnostics" / "strings_no_angle_noise" / "summary.json").read_text())
-    except (OSError, ValueError):
+    off = load_json(Path(results) / "diagnostics" / "strings_no_angle_noise" / "summary.json")
+    if off is None:
         return "(not measured: see the command above)"
     on = S.column_summaries(results, f"column_{S.LONGEST}_lp").get(registry.STRING_REFERENCES[0])
     fmt = lambda s: (f"column mean {s['distance_error_mean_m']:.3f} m, deepest {s['string_stability']['error_vs_depth'][-1]['distance_error_mean_m']:.3f} m, "
                      f"last/first {s['string_stability']['last_over_first_mean']:.2f}")
     return f"without angle noise {fmt(off)}" + (f"; with it (the table) {fmt(on)}" if on else "")
+
+
+def observer_string_law() -> str:
+    """The tuned law of ``pid_observer_string``, from its config (``repro tune string`` wrote it)."""
+    from repro.config import load_observer_config
+    from repro.io import REPO_ROOT
+    c = load_observer_config(REPO_ROOT / registry.get(registry.STRING_REFERENCES[1]).pid_config)
+    return (f"integral gain {c.y.ki:g}, {c.observer.feedforward:g} of the estimated leader velocity fed forward, "
+            f"proportional gain {c.y.kp:g} s⁻¹")
 
 
 def values(results: Path) -> dict[str, str]:
@@ -110,5 +116,5 @@ def values(results: Path) -> dict[str, str]:
     say = lambda xs: ", ".join(f"{registry.label(c)} ({'leader_predecessor' if f.endswith('_lp') else 'predecessor'})" for f, c in xs)
     return {"STRING_BAR_TABLE": bar_table(results), "STRING_SIZES_TABLE": sizes_table(results),
             "STRING_THEORY_TABLE": theory_table(results), "VECTOR_LINE": vector_line(results),
-            "STRING_LEVER_ARM": lever_arm_line(results),
+            "STRING_LEVER_ARM": lever_arm_line(results), "STRING_OBSERVER_LAW": observer_string_law(),
             "STRING_MET": say(met) if met else "none", "STRING_LEARNED_MET": say(learned) if learned else "none"}

@@ -19,9 +19,10 @@ LABEL = {name: spec.label for name, spec in registry.REGISTRY.items()}
 ONNX = registry.DEFAULT_CONTROLLER  # the controller `repro bench` also runs exported to ONNX
 
 
-def _load(p: Path) -> dict | None:
+def load_json(p: Path) -> dict | None:
+    """A result file's JSON, or None when it is missing or unreadable (the page then names the command)."""
     try:
-        return json.loads(p.read_text())
+        return json.loads(Path(p).read_text())
     except (OSError, ValueError):
         return None
 
@@ -36,7 +37,7 @@ def random_motion_table(results: Path, speeds=None) -> str:
             + " | ".join(f"{LABEL[c]} angle [deg]" for c in ctrls) + " | lost leader (of episodes) |",
             "|" + "---|" * (2 * len(ctrls) + 2)]
     for v in speeds or all_speeds:
-        s = {c: _load(base / c / f"v{v:.1f}" / "summary.json") for c in ctrls}
+        s = {c: load_json(base / c / f"v{v:.1f}" / "summary.json") for c in ctrls}
         if any(x is None for x in s.values()):
             continue
         d = " | ".join(f"{s[c]['distance_error_mean_m']:.3f} ± {s[c]['distance_error_std_m']:.3f}" for c in ctrls)
@@ -50,7 +51,7 @@ def v_shape_table(results: Path) -> str:
     rows = ["| controller | mean dist [m] | mean angle [deg] | final dist per follower [m] | formed (< 0.1 m) | settled (< 0.05 m, < 2°) |",
             "|---|---|---|---|---|---|"]
     for c in registry.v_shape_controllers():
-        s = _load(results / "v_shape" / c / "summary.json")
+        s = load_json(results / "v_shape" / c / "summary.json")
         if s is None:
             continue
         fin = ", ".join(f"{f} {v['distance_error_final_m']:.2f}" for f, v in s["per_follower"].items())
@@ -65,7 +66,7 @@ def training_table(checkpoints: Path) -> str:
             "|---|---|---|---|---|---|---|---|"]
     for algo in registry.trainable():
         for d in sorted((checkpoints / algo).glob("seed*")):
-            m = _load(d / "policy.json")
+            m = load_json(d / "policy.json")
             if not m:
                 continue
             b, f = m.get("best", {}), m.get("final", {})
@@ -82,10 +83,10 @@ def ablation_table(results: Path, checkpoints: Path | None = None) -> str:
     rows = ["| variant | what | seed | env steps | max speed [m/s] | dist [m] | angle [deg] | lost leader | first 2 s → last 2 s |",
             "|---|---|---|---|---|---|---|---|---|"]
     for v in variants():
-        s = _load(results / "ablations" / v.name / "summary.json")
+        s = load_json(results / "ablations" / v.name / "summary.json")
         if not s:
             continue
-        m = _load(root / v.checkpoint / "policy.json") if v.checkpoint else None
+        m = load_json(root / v.checkpoint / "policy.json") if v.checkpoint else None
         seed, steps = (m.get("seed", "-"), m.get("env_steps", "-")) if m else ("-", "-")
         rows.append(f"| {v.name} | {v.what} | {seed} | {steps} | {v.max_speed} | {s['distance_error_mean_m']:.3f} ± {s['distance_error_std_m']:.3f} | "
                     f"{s['angle_error_mean_deg']:.1f} ± {s['angle_error_std_deg']:.1f} | {s['lost_leader_episodes']}/{s['episodes']} | "
@@ -101,7 +102,7 @@ def _phases(s: dict) -> str:
 
 
 def cost_table(results: Path) -> str:
-    b = _load(results / "bench.json")
+    b = load_json(results / "bench.json")
     if not b:
         return "_no cost measurement yet: `repro bench`_\n"
     rows = ["| controller | per-frame p50 [µs] | p99 [µs] | process peak RSS [MB] | process CPU [% of one core] |", "|---|---|---|---|---|"]
@@ -119,7 +120,7 @@ def cost_table(results: Path) -> str:
 
 
 def benchmark_table(results: Path) -> str:
-    b = _load(results / "benchmarks" / "benchmarks.json")
+    b = load_json(results / "benchmarks" / "benchmarks.json")
     if not b:
         return "_no benchmark run yet: `./reproduce.sh bench`_\n"
     rows = ["| benchmark | mean | median | ops/s |", "|---|---|---|---|"]
@@ -142,7 +143,7 @@ def formations_table(results: Path, only: tuple[str, ...] | None = None) -> str:
             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for d in sorted(p for p in base.glob("*") if p.is_dir() and p.name != "cost" and (only is None or p.name in only)):
         for c in [c for c in registry.REGISTRY if (d / c / "summary.json").is_file()]:
-            s = _load(d / c / "summary.json")
+            s = load_json(d / c / "summary.json")
             ss = s["string_stability"]
             ev = ss["error_vs_depth"]
             lost = s.get("lost_followers", [])
@@ -165,8 +166,8 @@ def observer_vs_tuned(results: Path) -> str:
     from repro.experiments.ablations import variant_with
     parts = []
     for v in (0.4, 0.8, 1.0, 1.5):
-        o = _load(results / "random_motion" / registry.OBSERVER_PID / f"v{v:.1f}" / "summary.json")
-        t = _load(results / "ablations" / variant_with(controller=registry.TUNED_PID, max_speed=v) / "summary.json")
+        o = load_json(results / "random_motion" / registry.OBSERVER_PID / f"v{v:.1f}" / "summary.json")
+        t = load_json(results / "ablations" / variant_with(controller=registry.TUNED_PID, max_speed=v) / "summary.json")
         if o and t:
             parts.append(f"{v} m/s: {o['distance_error_mean_m']:.3f} m / {o['angle_error_mean_deg']:.1f}° against "
                          f"{t['distance_error_mean_m']:.3f} m / {t['angle_error_mean_deg']:.1f}°")
@@ -180,8 +181,8 @@ def seed_values(results: Path, controller: str) -> dict[str, str]:
     import statistics
     out = {}
     base = results / "random_motion"
-    seeds = [_load(base / controller / "v1.0" / "summary.json")] + [
-        _load(results / "ablations" / f"{controller}_seed{k}" / "summary.json") for k in (1, 2)]
+    seeds = [load_json(base / controller / "v1.0" / "summary.json")] + [
+        load_json(results / "ablations" / f"{controller}_seed{k}" / "summary.json") for k in (1, 2)]
     if all(seeds):
         d = [x["distance_error_mean_m"] for x in seeds]
         lost = [x["lost_leader_episodes"] for x in seeds]
@@ -193,8 +194,8 @@ def seed_values(results: Path, controller: str) -> dict[str, str]:
         out["BEST"], out["WORST"] = f"seed {best}, {d[best]:.3f} m", f"seed {worst}, {d[worst]:.3f} m"
         speeds = sorted(float(p.name[1:]) for p in (base / controller).glob("v*"))
         below = [v for v in speeds if all(
-            _load(base / controller / f"v{v:.1f}" / "summary.json")["distance_error_mean_m"]
-            < _load(base / c / f"v{v:.1f}" / "summary.json")["distance_error_mean_m"] for c in registry.paper_baselines())]
+            load_json(base / controller / f"v{v:.1f}" / "summary.json")["distance_error_mean_m"]
+            < load_json(base / c / f"v{v:.1f}" / "summary.json")["distance_error_mean_m"] for c in registry.paper_baselines())]
         ok = med <= 0.15 and sum(lost) == 0 and len(below) == len(speeds)
         out["BAR"] = (f"median {med:.3f} m {'<=' if med <= 0.15 else '>'} 0.15 m, {sum(lost)} lost-leader episodes, "
                                 f"seed 0 below the paper-gain PID and SAC-MLP at {len(below)} of {len(speeds)} speeds "
@@ -208,7 +209,7 @@ def seed_values(results: Path, controller: str) -> dict[str, str]:
 def ff_critic_50k_values(results: Path) -> dict[str, str]:
     """The feed-forward privileged critic at the old default budget (one pair, 1 update per step, 50k), 3 seeds."""
     import statistics
-    s50 = [_load(results / "ablations" / n / "summary.json") for n in ("rsac_asym_50k", "rsac_asym_50k_seed1", "rsac_asym_50k_seed2")]
+    s50 = [load_json(results / "ablations" / n / "summary.json") for n in ("rsac_asym_50k", "rsac_asym_50k_seed1", "rsac_asym_50k_seed2")]
     if not all(s50):
         return {"FF_CRITIC_50K_SEEDS": "(run ./reproduce.sh ablations)"}
     d = [x["distance_error_mean_m"] for x in s50]
@@ -216,7 +217,7 @@ def ff_critic_50k_values(results: Path) -> dict[str, str]:
 
 
 def onnx_line(results: Path) -> str:
-    b = _load(results / "bench.json")
+    b = load_json(results / "bench.json")
     c = (b or {}).get("controllers", {})
     if "onnx_" + ONNX not in c or ONNX not in c:
         return "_no ONNX measurement yet: `repro bench`_"
@@ -226,7 +227,7 @@ def onnx_line(results: Path) -> str:
             f"{o['latency_p50_us'] / t['latency_p50_us']:.2f}x; process peak RSS {o['peak_rss_mb']:.0f} MB against "
             f"{t['peak_rss_mb']:.0f} MB (one thread; torch is never imported on the ONNX path)")
     m = {}
-    bj = _load(results / "benchmarks" / "benchmarks.json")
+    bj = load_json(results / "benchmarks" / "benchmarks.json")
     for x in (bj or {}).get("benchmarks", []):
         m[x["name"]] = x["stats"]["median"] * 1e6
     on, to = m.get(f"test_controller_step[onnx_{ONNX}]"), m.get(f"test_controller_step[{ONNX}]")
@@ -237,7 +238,7 @@ def onnx_line(results: Path) -> str:
 
 
 def _bench_means_ms(results: Path) -> dict[str, float]:
-    b = _load(results / "benchmarks" / "benchmarks.json") or {"benchmarks": []}
+    b = load_json(results / "benchmarks" / "benchmarks.json") or {"benchmarks": []}
     return {x["name"]: x["stats"]["mean"] * 1e3 for x in b["benchmarks"]}
 
 
@@ -273,7 +274,7 @@ def eval_range(checkpoints: Path, runs: list[str], from_steps: int = 30_000) -> 
 
 def throughput_sentence(results: Path) -> str:
     """'1M env steps of RSAC training take N min here', from the end-to-end timing (repro bench --train-steps)."""
-    t = _load(results / "throughput.json")
+    t = load_json(results / "throughput.json")
     if not t:
         return "_no end-to-end training timing yet: `repro bench --train-steps 20000`_"
     return (f"1M env steps of RSAC training (`repro train rsac`, the shipped config) take about **{t['min_per_1m_steps']:.0f} min** "
@@ -314,7 +315,7 @@ def checks_table(results: Path) -> str:
         for algo_dir in sorted(p for p in task_dir.glob("*") if p.is_dir()):
             groups: dict[tuple, list[dict]] = {}
             for d in sorted(algo_dir.glob("seed*")):
-                sm = _load(d / "summary.json")
+                sm = load_json(d / "summary.json")
                 if sm:
                     groups.setdefault((reads(sm["config"]), sm["config"]["gamma"]), []).append(sm)
             for (what, gamma), sms in sorted(groups.items()):
@@ -337,7 +338,7 @@ def report_sections(results: Path, checkpoints: Path) -> dict[str, str]:
 def _fmt_speed_row(results: Path, v: float, key: str, unit_fmt: str) -> str:
     parts = []
     for c in registry.sweep_controllers():
-        s = _load(results / "random_motion" / c / f"v{v:.1f}" / "summary.json")
+        s = load_json(results / "random_motion" / c / f"v{v:.1f}" / "summary.json")
         if s:
             parts.append(f"{LABEL[c]} {s[key]:{unit_fmt}}")
     return f"{v:.1f} m/s: " + ", ".join(parts)
@@ -351,16 +352,16 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals["ablation_1_0"] = {}  # each controller's ablation run at 1.0 m/s (the hand-tuned PID's is the reference)
     for c in registry.REGISTRY:
         try:
-            s = _load(results / "ablations" / variant_with(controller=c, max_speed=1.0) / "summary.json")
+            s = load_json(results / "ablations" / variant_with(controller=c, max_speed=1.0) / "summary.json")
         except (KeyError, ValueError, StopIteration):
             s = None
         vals["ablation_1_0"][c] = f"{s['distance_error_mean_m']:.3f}" if s else "(run ./reproduce.sh ablations)"
-    s = _load(results / "ablations" / "rsac_paper_slices" / "summary.json")
+    s = load_json(results / "ablations" / "rsac_paper_slices" / "summary.json")
     vals["PAPER_SLICES"] = (f"{s['distance_error_mean_m']:.3f} m / {s['angle_error_mean_deg']:.1f}° at 1.0 m/s "
                             f"(lost leader in {s['lost_leader_episodes']}/{s['episodes']})") if s else "(run ./reproduce.sh ablations)"
     vals["d10"] = {}  # each Fig. 8 controller's mean distance error at 1.0 m/s
     for c in registry.sweep_controllers():
-        s = _load(results / "random_motion" / c / "v1.0" / "summary.json")
+        s = load_json(results / "random_motion" / c / "v1.0" / "summary.json")
         vals["d10"][c] = f"{s['distance_error_mean_m']:.3f}" if s else "(run ./reproduce.sh fig8)"
     rows = []
     csv = results / "fig6_table.csv"
@@ -374,14 +375,14 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
         vals["FIG6_VERDICT"] = "final return (last 20 episodes, mean over seeds): " + ", ".join(rows) + f"; highest: {LABEL.get(best, best)}"
     v7 = []
     for c in registry.v_shape_controllers():
-        s = _load(results / "v_shape" / c / "summary.json")
+        s = load_json(results / "v_shape" / c / "summary.json")
         if s:
             f = "never" if s["time_to_form_s"] is None else f"{s['time_to_form_s']:.1f} s"
             v7.append(f"{LABEL[c]}: formed {f}, mean {s['distance_error_mean_m']:.2f} m / {s['angle_error_mean_deg']:.0f}°")
     vals["FIG7_VERDICT"] = "; ".join(v7)
     vals["FIG8_VERDICT"] = "; ".join(_fmt_speed_row(results, v, "distance_error_mean_m", ".2f") for v in (0.4, 0.8, 1.0, 1.5)) + " (mean distance error, m)"
     vals["FIG9_VERDICT"] = "; ".join(_fmt_speed_row(results, v, "angle_error_mean_deg", ".1f") for v in (0.4, 0.8, 1.0, 1.5)) + " (mean angle error, deg)"
-    b = _load(results / "bench.json")
+    b = load_json(results / "bench.json")
     if b:
         r = b["controllers"]
         shown = [c for c in registry.BENCH_CONTROLLERS if c in r and c in LABEL and c != registry.OBSERVER_PID]
@@ -389,7 +390,7 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
                                 + f"; process peak RSS ≈ {r[ONNX]['peak_rss_mb']:.0f} MB")
     # SB3's SAC kept the 50k, batch-64, one-pair budget: it checks our SAC update in that same form
     ours_dir, sb3_name = registry.SB3_CHECK
-    ours, sb3 = (_load(checkpoints.parent / ours_dir / "policy.json"), _load(checkpoints / sb3_name / "seed0" / "policy.json"))
+    ours, sb3 = (load_json(checkpoints.parent / ours_dir / "policy.json"), load_json(checkpoints / sb3_name / "seed0" / "policy.json"))
     if ours and sb3:
         vals["SB3_CHECK"] = (f"final evaluation of our SAC-MLP {ours['final']['eval_distance_error_m']:.3f} m / {ours['final']['eval_angle_error_deg']:.1f}°, "
                              f"SB3 SAC {sb3['final']['eval_distance_error_m']:.3f} m / {sb3['final']['eval_angle_error_deg']:.1f}° "
@@ -428,10 +429,10 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals["classical_names"] = ", ".join(f"`{c}`" for c in registry.classical_references())
     vals["speed_range"], vals["v_form"] = {}, {}
     for c in registry.sweep_controllers():  # the min-max of a Fig. 8 controller's mean distance over its speeds
-        d = [x["distance_error_mean_m"] for x in (_load(p) for p in (results / "random_motion" / c).glob("v*/summary.json")) if x]
+        d = [x["distance_error_mean_m"] for x in (load_json(p) for p in (results / "random_motion" / c).glob("v*/summary.json")) if x]
         vals["speed_range"][c] = f"{min(d):.2f}-{max(d):.2f}" if d else "(run ./reproduce.sh fig8)"
     for c in registry.v_shape_controllers():
-        v = _load(results / "v_shape" / c / "summary.json")
+        v = load_json(results / "v_shape" / c / "summary.json")
         t = v.get("time_to_form_s") if v else None
         vals["v_form"][c] = "never" if v and t is None else (f"{t:.1f} s" if v else "(run ./reproduce.sh fig7)")
     vals["FAIR_TABLE"] = fair_comparison_table(results)
@@ -449,7 +450,7 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
 
 
 def _variant_phrase(results: Path, name: str) -> str:
-    s = _load(results / "ablations" / name / "summary.json")
+    s = load_json(results / "ablations" / name / "summary.json")
     if not s:
         return f"(no result for {name}: run ./reproduce.sh ablations)"
     return (f"{s['distance_error_mean_m']:.3f} m / {s['angle_error_mean_deg']:.1f}° at {s['max_speed']} m/s "
@@ -478,7 +479,7 @@ PAPER_POINT = ("delay_s", 0.1)  # 1.0 m/s, 0.1 s, 5 mm: the paper's condition
 
 
 def _robustness(results: Path) -> dict | None:
-    return _load(results / "robustness" / "robustness.json")
+    return load_json(results / "robustness" / "robustness.json")
 
 
 def _median(rob: dict) -> dict:
@@ -589,7 +590,7 @@ def smoothness_table(results: Path, speed: float = 1.0) -> str:
     rows = ["| controller | command rate (mean \\|dvx\\|+\\|dvy\\|+\\|dwz\\| per step) | \\|dvx\\| | \\|dvy\\| | \\|dwz\\| | "
             "CAPS smoothness Sm (lower is smoother) | mean distance [m] |", "|---|---|---|---|---|---|---|"]
     for c in registry.sweep_controllers():
-        s = _load(results / "random_motion" / c / f"v{speed:.1f}" / "summary.json")
+        s = load_json(results / "random_motion" / c / f"v{speed:.1f}" / "summary.json")
         if s and "command_rate_mean" in s:
             rows.append(f"| {LABEL[c]} | {s['command_rate_mean']:.3f} | {s['command_rate_vx']:.3f} | {s['command_rate_vy']:.3f} | "
                         f"{s['command_rate_wz']:.3f} | {s['command_smoothness_caps']:.4f} | {s['distance_error_mean_m']:.3f} |")
@@ -597,7 +598,7 @@ def smoothness_table(results: Path, speed: float = 1.0) -> str:
 
 
 def profile_table(results: Path) -> str:
-    p = _load(results / "profile.json")
+    p = load_json(results / "profile.json")
     if not p:
         return "_no profile yet: `repro bench --profile`_\n"
     tot = sum(p["groups_ms"].values())
