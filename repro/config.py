@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Any, Literal, TypeVar
+from typing import Annotated, Any, Literal, TypeVar
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_serializer, model_validator
@@ -229,6 +229,15 @@ class FormationConfig(_Model):
         return e.topology or self.topology
 
 
+class ChainsConfig(_Model):
+    """A training scene of leader->follower chains (issue 18): chain k has ``depths[k]`` followers, each following
+    the one ahead, the first following a root leader on the paper's random motion. Every follower is one
+    stream of experience, so the policy also meets leaders that are themselves imperfect followers."""
+
+    depths: list[Annotated[int, Field(ge=1, le=20)]] = Field(min_length=1, max_length=32)
+    topology: Topology = "predecessor"  # what every follower reads: Eq. (9), or also the root's broadcast
+
+
 class TrainConfig(_Model):
     """Learning hyperparameters (paper 4.3.1 where given, SPEC section 8 otherwise)."""
 
@@ -268,11 +277,13 @@ class TrainConfig(_Model):
     # the environment config this training runs in (relative to the repository root); `repro train
     # --env-config` overrides it; None: configs/env.yaml
     env: str | None = None
+    # collect in chains of followers instead of ``num_envs`` leader-follower pairs (None: pairs)
+    chains: ChainsConfig | None = None
 
     @model_serializer(mode="wrap")
     def _omit_unset_new_fields(self, handler):
         d = handler(self)  # configs that do not use them read (and key their results) as before
-        for k, off in (("caps_temporal", 0.0), ("caps_spatial", 0.0), ("caps_sigma", 0.01), ("env", None)):
+        for k, off in (("caps_temporal", 0.0), ("caps_spatial", 0.0), ("caps_sigma", 0.01), ("env", None), ("chains", None)):
             if d.get(k, off) == off:
                 d.pop(k, None)
         return d

@@ -27,7 +27,8 @@ class SafeController:
     - A NaN or infinite observation commands zero velocity (the action that maps to a twist
       of 0 under Eq. 10), and is logged once.
     - An observation outside ``obs_bound`` (the trained bounds) is clipped to them; ``flags``
-      reports it for the step.
+      reports it for the step. The bound is Eq. (9)'s (the first 3 columns); a broadcast's columns
+      (``leader_predecessor``) pass as they are, within the env's [-1, 1].
     - A non-finite action from the inner controller also becomes the stop action.
     """
 
@@ -51,9 +52,9 @@ class SafeController:
                 log.warning("%s: non-finite observation %s; commanding zero velocity", self.name, obs)
                 self._warned = True
             return self.stop_action.copy()
-        if self.obs_bound is not None and np.any(np.abs(obs) > self.obs_bound):
+        if self.obs_bound is not None and np.any(np.abs(obs[:3]) > self.obs_bound):
             self.flags["obs_clipped"] = True
-            obs = np.clip(obs, -self.obs_bound, self.obs_bound)
+            obs = np.concatenate([np.clip(obs[:3], -self.obs_bound, self.obs_bound), obs[3:]])
         action = np.asarray(self.inner.act(obs), np.float32)
         if not np.all(np.isfinite(action)):
             return self.stop_action.copy()

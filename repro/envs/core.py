@@ -39,10 +39,11 @@ class Tree:
 
 class FormationCore:
     def __init__(self, cfg: EnvConfig, names: list[str], leader_of: dict[str, str], separate_trees: bool = False,
-                 broadcast: list[bool] | None = None):
+                 broadcast: list[bool] | None = None, separate_robots: bool = False):
         """``leader_of`` maps follower -> leader name; the graph must be a forest (the caller validates).
 
-        ``separate_trees``: robots of different trees never collide (K pairs in one scene).
+        ``separate_trees``: robots of different trees never collide (K pairs in one scene);
+        ``separate_robots``: no two robots collide (the chain training scene).
         ``broadcast``: per follower (in ``follower_names`` order), whether it also hears its root
         leader (the ``leader_predecessor`` topology): its observation then has 9 columns -- Eq. (9)
         of its own leader, the same error against its slot in the root's frame (:func:`task.root_error`),
@@ -60,7 +61,8 @@ class FormationCore:
         self.tree_of = np.empty(len(self.names), dtype=np.int64)
         for k, tr in enumerate(self.trees):
             self.tree_of[list(tr.robots)] = k
-        groups = [int(self.tree_of[i]) for i in range(len(self.names))] if separate_trees else None
+        groups = ([int(self.tree_of[i]) for i in range(len(self.names))] if separate_trees else
+                  list(range(len(self.names))) if separate_robots else None)
         self.world = World(cfg, self.names, groups)
         self.sensors = [RelativePoseSensor(cfg.sensing, cfg.world.control_dt) for _ in self.follower_names]
         self.desired = np.zeros((len(self.follower_names), 3))

@@ -127,7 +127,28 @@ class FormationEnv(gym.Env):
         return info
 
 
-class VecLeaderFollowerEnv:
+class VecStreams:
+    """What the collection scenes share (K pairs here, chains in ``repro.envs.chains``): one row per
+    follower stream, ``step`` with per-stream ends, and the privileged state the critic may read.
+    Subclasses set ``cfg``, ``core``, ``steps`` (per stream) and ``max_steps``."""
+
+    @property
+    def privileged_dim(self) -> int:
+        return self.core.privileged_dim
+
+    def privileged_state(self) -> np.ndarray:
+        """(K, privileged_dim) training-only simulator state of every stream (see ``FormationCore.privileged_state``)."""
+        return self.core.privileged_state()
+
+    def step(self, actions: np.ndarray):
+        obs, reward, oob, info = self.core.step(actions)
+        self.steps += 1
+        terminated = oob & self.cfg.task.terminate_on_bounds
+        truncated = self.steps >= self.max_steps
+        return obs, reward, terminated, truncated, info
+
+
+class VecLeaderFollowerEnv(VecStreams):
     """K leader-follower pairs stepping together in one SAPIEN scene (vectorised collection).
 
     Pair k's episodes are the same random episodes a ``LeaderFollowerEnv`` draws for the same
@@ -163,18 +184,3 @@ class VecLeaderFollowerEnv:
         return self.core.reset(poses, np.array(desired)[order], [motions[i] for i in order],
                                [self.rngs[pairs[i]] for i in order], trees=sorted(pairs),
                                conditions=[conditions[i] for i in order])
-
-    @property
-    def privileged_dim(self) -> int:
-        return self.core.privileged_dim
-
-    def privileged_state(self) -> np.ndarray:
-        """(K, privileged_dim) training-only simulator state of every pair (see ``FormationCore.privileged_state``)."""
-        return self.core.privileged_state()
-
-    def step(self, actions: np.ndarray):
-        obs, reward, oob, info = self.core.step(actions)
-        self.steps += 1
-        terminated = oob & self.cfg.task.terminate_on_bounds
-        truncated = self.steps >= self.max_steps
-        return obs, reward, terminated, truncated, info

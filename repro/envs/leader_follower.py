@@ -2,7 +2,8 @@
 
 A thin Gymnasium face over :class:`~repro.envs.core.FormationCore` with two robots.
 
-Observation: Eq. (9) of the *measured* relative pose (noise + delay, ``repro.sim.sensing``).
+Observation: Eq. (9) of the *measured* relative pose (noise + delay, ``repro.sim.sensing``); with
+``topology="leader_predecessor"`` also the leader's broadcast (9 columns, see ``FormationCore``).
 Action: Eq. (10), normalised follower body twist in [-1, 1]^3.
 Reward: Eq. (11)-(12) of the *true* relative pose. Termination: the true relative pose leaves
 its bounds (``task.terminate_on_bounds``); truncation: ``task.episode_s`` elapsed.
@@ -77,14 +78,16 @@ class LeaderFollowerEnv(gym.Env):
 
     def __init__(self, config: EnvConfig | None = None, max_speed: float | None = None,
                  leader_mode: str | None = None, desired_bearing_deg: float | None = None,
-                 leader_motion=None, render_mode: str | None = None):
+                 leader_motion=None, render_mode: str | None = None, topology: str = "predecessor"):
         self.cfg = config or EnvConfig()
         self.max_speed = max_speed
         self.leader_mode = leader_mode
         self.fixed_bearing = desired_bearing_deg
         self.fixed_motion = as_leader_path(leader_motion) if leader_motion is not None else None
-        self.core = FormationCore(self.cfg, [LEADER, FOLLOWER], {FOLLOWER: LEADER})
-        self.observation_space = gym.spaces.Box(-1.0, 1.0, (3,), np.float32)
+        # under leader_predecessor the follower also hears its root -- here its own leader (the chain-trained
+        # policies' evaluation pair); the observation then has 9 columns (see FormationCore)
+        self.core = FormationCore(self.cfg, [LEADER, FOLLOWER], {FOLLOWER: LEADER}, broadcast=[topology == "leader_predecessor"])
+        self.observation_space = gym.spaces.Box(-1.0, 1.0, (self.core.obs_dim,), np.float32)
         self.action_space = gym.spaces.Box(-1.0, 1.0, (3,), np.float32)
         self.max_steps = int(round(self.cfg.task.episode_s * self.cfg.world.control_hz))
         self.robot_names = [LEADER, FOLLOWER]

@@ -112,9 +112,10 @@ def _randomized(env, condition: dict | None) -> dict | None:
 
 
 def collect_round(vec, state: TrainState, sched: UpdateSchedule, reset_seeds: list[int]) -> list[CollectedEpisode]:
-    """K episodes at once on a :class:`~repro.envs.formation.VecLeaderFollowerEnv`, updating as it goes.
+    """K episodes at once on a :class:`~repro.envs.formation.VecLeaderFollowerEnv` (K pairs) or a
+    :class:`~repro.envs.chains.VecChainEnv` (K followers in chains), updating as it goes.
 
-    All K pairs start together; one batched actor call per step serves every pair (K hidden
+    All K streams start together; one batched actor call per step serves every pair (K hidden
     states). A pair whose episode has ended idles (its actions are ignored, its steps not counted)
     until the round ends, so a round -- and a checkpoint between rounds -- is exactly reproducible.
     Updates are paid per collected transition, as in :func:`collect_episode`."""
@@ -140,7 +141,8 @@ def collect_round(vec, state: TrainState, sched: UpdateSchedule, reset_seeds: li
                 active[j] = False
                 terminal[j] = bool(term[j])
     dt = time.perf_counter() - t0
-    conds = vec.core.conditions
+    core = vec.core  # stream j is the core's follower j; its condition is its tree's
+    conds = [core.conditions[core.tree_of[fi]] for fi in core.followers]
     return [CollectedEpisode(np.array(ep_obs[j]), np.array(ep_act[j]), np.array(ep_rew[j], dtype=np.float64), bool(terminal[j]),
                              dt / k, _randomized(vec, conds[j])) for j in range(k)]
 

@@ -93,14 +93,21 @@ class Run:
 def open_run(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resuming: bool, command: str,
              threads: int) -> Run:
     """Build the envs and the learner state (fresh, or from ``resume.pt``); prepare the log."""
+    from repro.envs.chains import VecChainEnv
     from repro.envs.formation import VecLeaderFollowerEnv
     from repro.envs.leader_follower import LeaderFollowerEnv
-    env = LeaderFollowerEnv(env_cfg)
-    vec = VecLeaderFollowerEnv(env_cfg, cfg.num_envs) if cfg.num_envs > 1 else None
+    topology = cfg.chains.topology if cfg.chains else "predecessor"
+    env = LeaderFollowerEnv(env_cfg, topology=topology)
+    if cfg.chains:
+        vec = VecChainEnv(env_cfg, cfg.chains.depths, topology)
+    else:
+        vec = VecLeaderFollowerEnv(env_cfg, cfg.num_envs) if cfg.num_envs > 1 else None
     obs_dim, act_dim = env.observation_space.shape[0], env.action_space.shape[0]
     state = TrainState.fresh(cfg, seed, obs_dim, act_dim, privileged_dim=env.privileged_dim)
     meta = policy_metadata(cfg, env_cfg, seed, state.agent, command)
-    log = RunLog(cfg, out_dir, state, meta, LeaderFollowerEnv(eval_env_config(env_cfg), max_speed=cfg.eval_max_speed), threads)
+    # evaluated (and the best checkpoint chosen) on one pair at eval_max_speed, whatever the collection scene
+    eval_env = LeaderFollowerEnv(eval_env_config(env_cfg), max_speed=cfg.eval_max_speed, topology=topology)
+    log = RunLog(cfg, out_dir, state, meta, eval_env, threads)
     if resuming:
         log.resume()
     else:  # a fresh start: an empty folder, --force, or a run killed before its first checkpoint
@@ -110,8 +117,10 @@ def open_run(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, res
 
 
 def collect(run: Run) -> list:
-    """One round: K episodes on the K-pair scene, or one episode; seeds follow the episode count."""
-    seeds = [episode_seed(run.seed, run.state.episode + j) for j in range(run.cfg.num_envs)]
+    """One round: an episode per stream of the collection scene (K pairs or the chains' followers), or one
+    episode; seeds follow the episode count."""
+    streams = run.vec.num_pairs if run.vec is not None else 1
+    seeds = [episode_seed(run.seed, run.state.episode + j) for j in range(streams)]
     if run.vec is None:
         return [collect_episode(run.env, run.state, run.sched, reset_seed=seeds[0])]
     return collect_round(run.vec, run.state, run.sched, seeds)
