@@ -1,5 +1,6 @@
 """Learning works: a short SAC-MLP run on an easy setting beats a random policy; resume continues."""
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -113,3 +114,25 @@ def test_shipped_weights_reproduce_their_recorded_evaluation(algo):
     assert got["eval_distance_error_m"] == pytest.approx(want["eval_distance_error_m"], abs=0.01)
     assert got["eval_angle_error_deg"] == pytest.approx(want["eval_angle_error_deg"], abs=0.5)
     assert got["eval_return"] == pytest.approx(want["eval_return"], abs=1.0)
+
+
+def test_a_checkpoint_may_name_the_last_weights_of_a_run(tmp_path):
+    """``--checkpoint RUN/policy_final.pt`` loads the run's last weights (RUN means its best)."""
+    import hashlib
+    import shutil
+
+    import torch
+
+    from repro.control.factory import checkpoint_sha1
+    from repro.learn.policy import load_policy
+    from repro.learn.run_folder import load_tensors, save_tensors
+    src = Path("checkpoints/rsac/seed0")
+    for f in ("policy.json", "policy_best.pt"):
+        shutil.copy(src / f, tmp_path / f)
+    sd = load_tensors(src / "policy_best.pt", required=("actor",))
+    save_tensors({"actor": {k: v + 0.01 for k, v in sd["actor"].items()}}, tmp_path / "policy_final.pt")
+    best, final = load_policy(tmp_path), load_policy(tmp_path / "policy_final.pt")
+    w = "head.mean.weight"
+    assert torch.equal(best.actor.state_dict()[w], sd["actor"][w])
+    assert torch.allclose(final.actor.state_dict()[w], sd["actor"][w] + 0.01)
+    assert checkpoint_sha1("rsac", tmp_path / "policy_final.pt") == hashlib.sha1((tmp_path / "policy_final.pt").read_bytes()).hexdigest()

@@ -36,7 +36,8 @@ def checkpoint_sha1(name: str, checkpoint: Path | None = None) -> str | None:
     spec = registry.get(name)
     if spec.kind != "policy":
         return None
-    path = Path(checkpoint or spec.checkpoint()) / "policy_best.pt"
+    from repro.learn.policy import weights_path
+    path = weights_path(checkpoint or spec.checkpoint())
     return hashlib.sha1(path.read_bytes()).hexdigest() if path.is_file() else None
 
 

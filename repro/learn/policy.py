@@ -47,9 +47,18 @@ class PolicyController:
         return self._last.copy()
 
 
+def weights_path(checkpoint: str | Path, which: str = "best") -> Path:
+    """The weights file a checkpoint names: a run folder means its ``policy_{which}.pt``; a weights file
+    of a run folder (``.../policy_final.pt``, the last checkpoint instead of the best) means itself."""
+    p = Path(checkpoint)
+    return p if p.suffix == ".pt" else p / f"policy_{which}.pt"
+
+
 def load_policy(policy_dir: str | Path, which: str = "best", window: int | None = None) -> PolicyController:
-    """Load ``policy_dir/policy_{which}.pt`` described by ``policy_dir/policy.json``."""
-    policy_dir = Path(policy_dir)
+    """Load ``policy_dir/policy_{which}.pt`` described by ``policy_dir/policy.json`` (``policy_dir`` may also
+    name one weights file of a run folder, e.g. ``run/policy_final.pt``)."""
+    weights = weights_path(policy_dir, which)
+    policy_dir = weights.parent
     meta = read_json(policy_dir / "policy.json")
     try:
         arch = meta["architecture"]
@@ -58,12 +67,12 @@ def load_policy(policy_dir: str | Path, which: str = "best", window: int | None 
         obs_scale = float(arch.get("obs_scale", 1.0))
     except (KeyError, TypeError, ValueError):
         raise CheckpointError(f"{policy_dir / 'policy.json'}: missing or bad 'architecture' section") from None
-    sd = load_tensors(policy_dir / f"policy_{which}.pt", required=("actor",))
+    sd = load_tensors(weights, required=("actor",))
     actor, _ = build_networks(recurrent, obs_dim + (act_dim if prev else 0), act_dim, hidden, obs_dim, obs_scale)
     weights = dict(sd["actor"])
     weights.setdefault("scale.scale", actor.scale.scale.clone())  # files from before InputScale: scale 1
     try:
         actor.load_state_dict(weights)
     except RuntimeError as exc:
-        raise CheckpointError(f"{policy_dir / f'policy_{which}.pt'}: weights do not match policy.json ({str(exc).splitlines()[0][:120]})") from None
+        raise CheckpointError(f"{weights}: weights do not match policy.json ({str(exc).splitlines()[0][:120]})") from None
     return PolicyController(actor, meta.get("algo", "policy"), act_dim, prev, meta, window=window if recurrent else None)

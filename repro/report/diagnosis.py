@@ -1,7 +1,7 @@
 """RESULTS.md's one-change diagnosis of the adaptive RSAC (issue 17): the budget, the CAPS terms.
 
 Each diagnosis run is a shipped seed of ``registry.DIAGNOSED_ADAPTIVE`` with one thing changed, evaluated at the
-bar's points with ``repro eval random-motion --checkpoint DIR --max-speed 1.0 --episodes 10 --delay S
+bar's points with ``repro eval random-motion --checkpoint DIR[/policy_final.pt] --max-speed 1.0 --episodes 10 --delay S
 --loss P --noise M --out results/diagnostics/<run>/<point>`` (the sweep's protocol and seeds). The
 shipped seed 0's numbers at the same points come from the committed sweep (``robustness.json``).
 """
@@ -22,7 +22,9 @@ POINTS = {"paper": ("delay_s", 0.1, 0.1, 0.0, 0.005), "delay0.3": ("delay_s", 0.
 # run folder under results/diagnostics -> (what changed, the shipped seed it starts from / is compared with)
 RUNS = {"adaptive_600k": ("budget 600k env steps", 0), "adaptive_600k_seed1": ("budget 600k env steps", 1),
         "adaptive_600k_seed2": ("budget 600k env steps", 2),
-        "adaptive_1m": ("budget 1M env steps", 0), "adaptive_nocaps": ("no CAPS terms (300k)", 0)}
+        "adaptive_1m": ("budget 1M env steps", 0),
+        "adaptive_1m_final": ("budget 1M env steps, its last checkpoint (not the selected best)", 0),
+        "adaptive_nocaps": ("no CAPS terms (300k)", 0)}
 
 
 def _cell(s: dict | None) -> str:
