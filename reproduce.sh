@@ -95,6 +95,17 @@ case "$target" in
       "$VENV/bin/repro" eval formation --formation "configs/formations/$f.yaml" --controllers "$strings" --episodes 3 \
         --out "results/formations/$f" --record "results/formations/$f/$f.rrd"
     done
+    # the string-trained controllers and their pair-trained base: every weight seed on every column (results/formations/seeds)
+    for ct in $("$PY" -c "from repro import registry; print(' '.join(f'{c}:{t}' for c, t in registry.string_seed_runs()))"); do
+      c=${ct%%:*}; t=${ct#*:}
+      for n in 10 20 50; do
+        f="column_$n"; [ "$t" = leader_predecessor ] && f="column_${n}_lp"
+        for d in checkpoints/$c/seed*; do
+          "$VENV/bin/repro" eval formation --formation "configs/formations/$f.yaml" --controller "$c" --checkpoint "$d" \
+            --episodes 3 --out "results/formations/seeds/$f/$c/$(basename "$d")"
+        done
+      done
+    done
     for f in grid_3x5 diamond_4; do
       "$VENV/bin/repro" eval formation --formation "configs/formations/$f.yaml" \
         --controllers pid,pid_tuned,pid_observer,rsac,rsac_prev_action,sac --out "results/formations/$f" \

@@ -113,6 +113,9 @@ COST_CONTROLLER = "pid"  # the per-step cost of the world itself (V shape, `repr
 DIAGNOSED_ADAPTIVE = "rsac_prev_action_adaptive"  # the adaptive form the one-change diagnosis varies (RESULTS)
 MEMORYLESS = "sac"  # SAC-MLP: the memory-less control of the ladder and the learner checks
 STRING_REFERENCES = ("pid_leader_predecessor", "pid_observer_string")  # `repro tune string`
+# trained in chains (issue 18), each with the pair-trained recipe it changes in one thing (the collection scene):
+# their 3 weight seeds run the columns (`./reproduce.sh formations`, results/formations/seeds/)
+STRING_TRAINED = {"rsac_chain": "rsac_prev_action_adaptive", "rsac_chain_lp": "rsac_prev_action_adaptive"}
 BENCH_CONTROLLERS = ("rsac", "onnx_rsac", "sac", "pid", "pid_observer")  # onnx_rsac: rsac exported to ONNX
 CLASSICAL_REFERENCES = (PAPER_PID, TUNED_PID, OBSERVER_PID)  # the fair classical controllers (nominal config)
 SB3_CHECK = ("checkpoints/ablations/sac_50k/seed0", "sb3_sac")  # our SAC-MLP and SB3's SAC at the same 50k budget
@@ -136,6 +139,12 @@ def string_controllers() -> list[str]:
     the string references first (the formation figure's paths panel and the recording show the first one)."""
     names = [e.name for e in _ENTRIES if e.evaluable and not e.oracle]
     return [n for n in STRING_REFERENCES if n in names] + [n for n in names if n not in STRING_REFERENCES]
+
+
+def string_seed_runs() -> list[tuple[str, str]]:
+    """(controller, topology) of the columns' weight-seed runs: the string-trained ones and their pair-trained bases."""
+    out = [(c, get(c).topology) for c in STRING_TRAINED]
+    return out + sorted({(b, get(b).topology) for b in STRING_TRAINED.values()} - set(out))
 
 
 def trainable() -> list[str]:

@@ -84,3 +84,25 @@ def test_the_prose_quotes_the_probe_and_check_files(tmp_path):
     assert v["probe"]["std"] == "0.10-0.30" and v["probe"]["flat"] == "1.5"
     assert v["probe"]["err_along"].startswith("(run")  # the shipped probe is missing: its command, not a number
     assert v["checks"]["p"] == "-1,234" and v["curves"]["pendulum-p/sac/seed0"] == "20k"  # 15k dipped below -300
+
+
+def test_the_string_seed_table_and_verdict_read_every_weight_seed(tmp_path):
+    from repro.report import strings as RS
+
+    def col(mean: float, ratio: float, lost: int) -> dict:
+        return {"distance_error_mean_m": mean, "lost_followers": [[f"R{k}" for k in range(lost)], [], []],
+                "string_stability": {"last_over_first_mean": ratio}}
+    trained, base = next(iter(registry.STRING_TRAINED.items()))
+    runs = {trained: [(0.20, 1.5, 0), (0.25, 1.8, 0), (0.40, 3.0, 2)], base: [(0.5, 4.0, 3), (0.6, 5.0, 4), (0.7, 6.0, 5)]}
+    for c, vals in runs.items():
+        topo = registry.get(c).topology
+        for k, v in enumerate(vals):
+            p = tmp_path / "formations" / RS.SEEDS_DIR / ("column_50" + ("_lp" if topo == "leader_predecessor" else "")) / c / f"seed{k}" / "summary.json"
+            p.parent.mkdir(parents=True)
+            p.write_text(json.dumps(col(*v)))
+    table = RS.seeds_table(tmp_path)
+    assert "0.200 / 0.250 / 0.400 (0.250)" in table and "1.50 / 1.80 / 3.00 (1.80)" in table and "| 2 of 3 |" in table
+    assert "| 0 of 3 |" in table  # the base meets the bar with no seed
+    verdict = RS.trained_verdict(tmp_path)
+    assert "median column mean 0.250 m, last/first 1.80, 0 followers lost" in verdict and "2 of 3 seeds" in verdict
+    assert "0.600 m, 5.00 and 4 lost (0 of 3 seeds)" in verdict

@@ -109,6 +109,58 @@ def observer_string_law() -> str:
             f"proportional gain {c.y.kp:g} s⁻¹")
 
 
+SEEDS_DIR = "seeds"  # results/formations/seeds/<column>/<controller>/seed<k>/summary.json
+
+
+def _seed_summaries(results: Path, column: str, controller: str) -> dict[int, dict]:
+    root = Path(results) / "formations" / SEEDS_DIR / column / controller
+    found = {int(d.name[4:]): load_json(d / "summary.json") for d in sorted(root.glob("seed*")) if d.name[4:].isdigit()}
+    return {k: v for k, v in found.items() if v}
+
+
+def seeds_table(results: Path) -> str:
+    """The string-trained controllers and their pair-trained base, every weight seed, every column length,
+    each under its own topology: column mean, last/first mean, followers lost (summed over the episodes)."""
+    import numpy as np
+    rows = ["| controller | topology | robots | column mean [m] per seed (median) | last/first mean per seed (median) | "
+            "lost per seed | seeds meeting the bar |", "|---|---|---|---|---|---|---|"]
+    for c, topo in registry.string_seed_runs():
+        for n in S.SIZES:
+            col = f"column_{n}" + ("_lp" if topo == "leader_predecessor" else "")
+            ss = _seed_summaries(results, col, c)
+            if not ss:
+                continue
+            mean = [s["distance_error_mean_m"] for s in ss.values()]
+            ratio = [s["string_stability"]["last_over_first_mean"] for s in ss.values()]
+            lost = [sum(len(x) for x in s["lost_followers"]) for s in ss.values()]
+            rows.append(f"| {registry.label(c)} | {topo} | {n} | {' / '.join(f'{x:.3f}' for x in mean)} ({np.median(mean):.3f}) | "
+                        f"{' / '.join(f'{x:.2f}' for x in ratio)} ({np.median(ratio):.2f}) | {' / '.join(map(str, lost))} | "
+                        f"{sum(S.meets_bar(s) for s in ss.values())} of {len(ss)} |")
+    return "\n".join(rows) + "\n" if len(rows) > 2 else "_no weight-seed column runs yet: `./reproduce.sh formations`_\n"
+
+
+def trained_verdict(results: Path, n: int = S.LONGEST) -> str:
+    """One sentence per string-trained controller: its seeds' median on the n-robot column against its pair-trained
+    base's (the one change: the collection scene), and how many seeds meet the bar."""
+    import numpy as np
+    out = []
+    for c, base in registry.STRING_TRAINED.items():
+        topo = registry.get(c).topology
+        mine = _seed_summaries(results, f"column_{n}" + ("_lp" if topo == "leader_predecessor" else ""), c)
+        ref = _seed_summaries(results, f"column_{n}", base)
+        if not mine or not ref:
+            continue
+        med = lambda ss, k: float(np.median([k(s) for s in ss.values()]))  # noqa: E731
+        mean = lambda s: s["distance_error_mean_m"]  # noqa: E731
+        ratio = lambda s: s["string_stability"]["last_over_first_mean"]  # noqa: E731
+        lost = lambda s: sum(len(x) for x in s["lost_followers"])  # noqa: E731
+        out.append(f"{registry.label(c)} ({topo}): median column mean {med(mine, mean):.3f} m, last/first {med(mine, ratio):.2f}, "
+                   f"{med(mine, lost):.0f} followers lost over 3 episodes, {sum(S.meets_bar(s) for s in mine.values())} of {len(mine)} seeds "
+                   f"meeting the bar, against the pair-trained {registry.label(base)}'s {med(ref, mean):.3f} m, {med(ref, ratio):.2f} and "
+                   f"{med(ref, lost):.0f} lost ({sum(S.meets_bar(s) for s in ref.values())} of {len(ref)} seeds)")
+    return "; ".join(out) + "." if out else "(no weight-seed column runs yet: `./reproduce.sh formations`)"
+
+
 def values(results: Path) -> dict[str, str]:
     """What the template's string section names."""
     met = [(f, c) for f, c, s in _runs(results, S.LONGEST) if S.meets_bar(s)]
@@ -117,4 +169,5 @@ def values(results: Path) -> dict[str, str]:
     return {"STRING_BAR_TABLE": bar_table(results), "STRING_SIZES_TABLE": sizes_table(results),
             "STRING_THEORY_TABLE": theory_table(results), "VECTOR_LINE": vector_line(results),
             "STRING_LEVER_ARM": lever_arm_line(results), "STRING_OBSERVER_LAW": observer_string_law(),
+            "STRING_SEEDS_TABLE": seeds_table(results), "STRING_TRAINED_VERDICT": trained_verdict(results),
             "STRING_MET": say(met) if met else "none", "STRING_LEARNED_MET": say(learned) if learned else "none"}
