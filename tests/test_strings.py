@@ -195,3 +195,17 @@ def test_sb3_sac_learns_on_the_vector_env():
     model.learn(4000)
     after = evaluate(SB3Controller(model, "sb3"), LeaderFollowerEnv(), held_out)["eval_return"]
     assert after > 1.5 * before, (before, after)
+
+
+def test_a_formation_folder_draws_every_controller_evaluated_into_it(tmp_path):
+    from repro import registry
+    from repro.experiments.formation import folder_summaries
+    roster = registry.string_controllers()
+    old, kept, new = roster[-1], roster[-2], roster[0]
+    for c, v in ((old, 1.0), (kept, 2.0)):
+        (tmp_path / c).mkdir()
+        (tmp_path / c / "summary.json").write_text(json.dumps({"v": v}))
+    (tmp_path / "not_a_controller").mkdir()
+    got = folder_summaries(tmp_path, {new: {"v": 3.0}, old: {"v": 4.0}})
+    assert list(got) == [new, kept, old]  # the string roster's order, whatever ran first
+    assert got[old] == {"v": 4.0} and got[kept] == {"v": 2.0}  # a fresh summary replaces the folder's

@@ -59,7 +59,7 @@ def eval_formation(formation: Path = typer.Option(..., help="Formation config: a
                    checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (one controller only).")):
     """Any formation: per-follower errors, error vs depth and the last-over-first ratio (string stability)."""
     from repro.config import load_formation_config
-    from repro.experiments.formation import run_formation
+    from repro.experiments.formation import folder_summaries, run_formation
     from repro.io import folder_lock
     from repro.viz.figures import formation_figure
     names = [c.strip() for c in controllers.split(",") if c.strip()] if controllers else [controller]
@@ -80,7 +80,8 @@ def eval_formation(formation: Path = typer.Option(..., help="Formation config: a
                 write_eval(out / c if nested else out, summary, runs, timing)
                 traces[c], summaries[c] = runs[0], summary
                 bar.advance(task)
-        formation_figure(traces, summaries, out / "formation.png", f"{form.name}: {len(form.robots)} robots")
+        drawn = folder_summaries(out, summaries) if nested else summaries  # (c) also the folder's earlier controllers
+        formation_figure(traces, drawn, out / "formation.png", f"{form.name}: {len(form.robots)} robots")
         if record:
             record_trace(traces[names[0]], record, env_cfg, False)
     for c in names:

@@ -190,6 +190,19 @@ def run_formation(controller: str, env_cfg: EnvConfig, formation: FormationConfi
     return traces, summary, tm
 
 
+def folder_summaries(folder: Path, fresh: dict[str, dict]) -> dict[str, dict]:
+    """Every controller's summary in a formation folder (``folder/<controller>/summary.json``), the ``fresh``
+    ones replacing what was there, string roster first: a run that adds controllers to a folder draws them all."""
+    import json
+
+    from repro import registry
+    found = {c.name: json.loads((c / "summary.json").read_text()) for c in sorted(Path(folder).glob("*"))
+             if c.name in registry.REGISTRY and (c / "summary.json").is_file()}
+    found.update(fresh)
+    order = [c for c in registry.string_controllers() if c in found]
+    return {c: found[c] for c in order + [c for c in registry.REGISTRY if c in found and c not in order]}
+
+
 def cost_vs_robots(controller: str, env_cfg: EnvConfig, sizes=(2, 5, 10, 20, 35, 50), duration_s: float = 5.0) -> list[dict]:
     """Per control step: wall time (physics + all controllers) and controller time per follower, for
     grids of 5 columns (a pair for 2 robots) with ``sizes`` robots. One process, one thread."""
