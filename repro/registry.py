@@ -32,6 +32,7 @@ class ControllerSpec:
     oracle: bool = False  # built from the run's true condition instead of the nominal config (a labelled reference)
     adaptive: bool = False  # trained across conditions (configs/env_randomized.yaml)
     topology: str = "predecessor"  # what it reads in a formation: Eq. (9) only, or also the root's broadcast
+    weights: str = "best"  # which weights of a run folder it loads: "best" (policy_best.pt) or "final" (policy_final.pt)
     note: str = ""
 
     @property
@@ -74,10 +75,13 @@ _ENTRIES = (
     ControllerSpec("sac_adaptive", "SAC-MLP adaptive", "#0b3d6b", "policy", False, "configs/train/sac_adaptive.yaml",
                    in_sweep=True, in_v_shape=False, in_training_curves=False, adaptive=True,
                    note="memory-less control: SAC-MLP trained across conditions, with CAPS smoothing"),
+    # the chain-trained entries load their last weights: the best of 5 randomised pair evaluations is too noisy a
+    # choice (issue 17's diagnosis: the 1M run's kept best was worse than its last weights at every point)
     ControllerSpec("rsac_chain", "RSAC chain-trained", "#5e3c99", "policy", False, "configs/train/rsac_chain.yaml",
+                   weights="final",
                    note="RSAC + previous action, adaptive recipe, trained in chains of 1-5 followers (paper's predecessor topology)"),
     ControllerSpec("rsac_chain_lp", "RSAC chain-trained, leader-predecessor", "#e66101", "policy", False,
-                   "configs/train/rsac_chain_lp.yaml", topology="leader_predecessor",
+                   "configs/train/rsac_chain_lp.yaml", topology="leader_predecessor", weights="final",
                    note="as rsac_chain, every follower also reading the root's broadcast pose and twist (9 inputs)"),
     ControllerSpec("pid", "PID", "#2ca02c", "pid", True, pid_config="configs/pid/paper.yaml", in_sweep=True, in_v_shape=True,
                    note="the paper's gains"),

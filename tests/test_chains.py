@@ -100,3 +100,20 @@ def test_a_chain_training_runs_and_ships_a_9_input_policy(tmp_path, rcfg):
     assert meta["architecture"]["obs_dim"] == 9 and meta["train_config"]["chains"]["depths"] == [1, 2]
     rows = [json.loads(l) for l in (tmp_path / "log.jsonl").read_text().splitlines()]
     assert len(rows) % 3 == 0 and all("condition" in r for r in rows)  # one episode per follower stream per round
+
+
+def test_the_chain_trained_entries_load_their_last_weights():
+    import torch
+
+    from repro import registry
+    from repro.config import EnvConfig
+    from repro.control.factory import checkpoint_sha1, make_controller
+    from repro.learn.run_folder import load_tensors
+    for name in registry.STRING_TRAINED:
+        spec = registry.get(name)
+        assert spec.weights == "final"
+        ctrl = make_controller(name, EnvConfig(), topology=spec.topology)
+        final = load_tensors(spec.checkpoint() / "policy_final.pt", required=("actor",))["actor"]
+        got = ctrl.inner.actor.state_dict()
+        assert all(torch.equal(got[k], final[k]) for k in final)
+        assert checkpoint_sha1(name) == checkpoint_sha1(name, spec.checkpoint() / "policy_final.pt")

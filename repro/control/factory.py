@@ -37,7 +37,7 @@ def checkpoint_sha1(name: str, checkpoint: Path | None = None) -> str | None:
     if spec.kind != "policy":
         return None
     from repro.learn.policy import weights_path
-    path = weights_path(checkpoint or spec.checkpoint())
+    path = weights_path(checkpoint or spec.checkpoint(), spec.weights)
     return hashlib.sha1(path.read_bytes()).hexdigest() if path.is_file() else None
 
 
@@ -97,7 +97,7 @@ def _make(name: str, env_cfg: EnvConfig, checkpoint: Path | None = None,
 
         from repro.learn.policy import load_policy
         torch.set_num_threads(1)  # per-frame cost is measured (and best) on one pinned thread everywhere
-        policy = load_policy(checkpoint or spec.checkpoint(), window=actor_window)
+        policy = load_policy(checkpoint or spec.checkpoint(), which=spec.weights, window=actor_window)
         policy.name = name
         return SafeController(policy, stop, obs_bound=trained_obs_bound(env_cfg))
     raise ReproError(f"--controller: {name} is trained by stable-baselines3 and shown in Fig. 6 only; "

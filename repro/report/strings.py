@@ -161,6 +161,25 @@ def trained_verdict(results: Path, n: int = S.LONGEST) -> str:
     return "; ".join(out) + "." if out else "(no weight-seed column runs yet: `./reproduce.sh formations`)"
 
 
+BEST_DIR = "strings_best_seed0"  # results/diagnostics/<this>/<column>/<controller>/summary.json: seed 0's best-evaluated weights
+
+
+def best_checkpoint_line(results: Path) -> str:
+    """Seed 0 of each string-trained controller with the best-evaluated weights of its run instead of its last
+    (the one change), against the shipped last weights on the same column."""
+    out = []
+    fmt = lambda s: (f"{s['distance_error_mean_m']:.3f} m, last/first {s['string_stability']['last_over_first_mean']:.2f}, "  # noqa: E731
+                     f"{sum(len(x) for x in s['lost_followers'])} lost")
+    for c in registry.STRING_TRAINED:
+        for n in S.SIZES:
+            col = f"column_{n}" + ("_lp" if registry.get(c).topology == "leader_predecessor" else "")
+            best = load_json(Path(results) / "diagnostics" / BEST_DIR / col / c / "summary.json")
+            last = S.column_summaries(results, col).get(c)
+            if best and last:
+                out.append(f"{registry.label(c)}, {n} robots: best-evaluated weights {fmt(best)}; last weights {fmt(last)}")
+    return "; ".join(out) if out else "(not measured)"
+
+
 def values(results: Path) -> dict[str, str]:
     """What the template's string section names."""
     met = [(f, c) for f, c, s in _runs(results, S.LONGEST) if S.meets_bar(s)]
@@ -170,4 +189,5 @@ def values(results: Path) -> dict[str, str]:
             "STRING_THEORY_TABLE": theory_table(results), "VECTOR_LINE": vector_line(results),
             "STRING_LEVER_ARM": lever_arm_line(results), "STRING_OBSERVER_LAW": observer_string_law(),
             "STRING_SEEDS_TABLE": seeds_table(results), "STRING_TRAINED_VERDICT": trained_verdict(results),
+            "STRING_BEST_LINE": best_checkpoint_line(results),
             "STRING_MET": say(met) if met else "none", "STRING_LEARNED_MET": say(learned) if learned else "none"}
