@@ -89,3 +89,25 @@ def test_deterministic_in_process_and_across_processes():
     code = f"import json; from tests.test_world import _trajectory; print(json.dumps(_trajectory({tw!r})))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert json.loads(out.stdout) == a
+
+
+def test_the_solver_iteration_count_is_part_of_the_physics():
+    """Why the vector env keeps SAPIEN's articulation solver iterations (RESULTS, the multi-agent API): fewer
+    would be cheaper but move the robots under the same commands, so every committed result would change."""
+    cmds = np.random.default_rng(0).uniform([-1.0, -0.5, -1.0], [1.5, 0.5, 1.0], (60, 2, 3))
+
+    def run(iterations: int | None) -> np.ndarray:
+        w = World(EnvConfig(), ["a", "b"])
+        if iterations is not None:
+            for r in w.robots:
+                r.articulation.set_solver_position_iterations(iterations)
+        w.reset(np.array([[0.0, 0.0, 0.0], [-2.0, 0.0, 0.0]]))
+        for c in cmds:
+            for i in range(2):
+                w.set_command(i, c[i])
+            w.step()
+        return w.poses()
+    assert World(EnvConfig(), ["a"]).robots[0].articulation.get_solver_position_iterations() == 10  # SAPIEN's default
+    default = run(None)
+    np.testing.assert_array_equal(run(10), default)
+    assert np.abs(run(1)[:, :2] - default[:, :2]).max() > 0.005  # metres, after 6 s

@@ -58,6 +58,7 @@ class VecChainEnv(VecStreams):
         self.core = FormationCore(env_cfg, names, leader_of, separate_robots=True,
                                   broadcast=[topology == "leader_predecessor"] * self.num_pairs)
         self.first_stream = np.concatenate([[0], np.cumsum(self.depths)[:-1]]).astype(int)
+        self.chain_of = np.repeat(np.arange(len(self.depths)), self.depths)  # stream -> its chain
         self.max_steps = int(round(env_cfg.task.episode_s * env_cfg.world.control_hz))
         self.steps = np.zeros(self.num_pairs, dtype=np.int64)
         self.single_observation_space = gym.spaces.Box(-1.0, 1.0, (self.core.obs_dim,), np.float32)
@@ -70,9 +71,8 @@ class VecChainEnv(VecStreams):
         """Start new episodes for the chains ``streams`` cover (whole chains only); chain k draws its
         episode from the seed given for its first stream. Returns the (F, obs) observations."""
         seed_of = dict(zip(streams, seeds))
-        chains = [k for k in range(len(self.depths)) if self.first_stream[k] in seed_of]
-        partial = [s for s in seed_of if not any(s in self.streams_of(k) for k in chains)]
-        if partial or any(s not in seed_of for k in chains for s in self.streams_of(k)):
+        chains = sorted({int(self.chain_of[s]) for s in seed_of})
+        if sorted(seed_of) != [s for k in chains for s in self.streams_of(k)]:
             raise ConfigError(f"VecChainEnv.reset_pairs: chains reset whole; streams {sorted(seed_of)} split a chain "
                               f"(chains start at streams {self.first_stream.tolist()})")
         poses, desired, motions, rngs, conditions = [], [], [], [], []

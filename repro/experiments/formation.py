@@ -190,15 +190,20 @@ def run_formation(controller: str, env_cfg: EnvConfig, formation: FormationConfi
     return traces, summary, tm
 
 
-def folder_summaries(folder: Path, fresh: dict[str, dict]) -> dict[str, dict]:
-    """Every controller's summary in a formation folder (``folder/<controller>/summary.json``), the ``fresh``
-    ones replacing what was there, string roster first: a run that adds controllers to a folder draws them all."""
+def controller_summaries(folder: Path) -> dict[str, dict]:
+    """controller -> ``folder/<controller>/summary.json`` for every registry controller found there (registry order)."""
     import json
 
     from repro import registry
-    found = {c.name: json.loads((c / "summary.json").read_text()) for c in sorted(Path(folder).glob("*"))
-             if c.name in registry.REGISTRY and (c / "summary.json").is_file()}
-    found.update(fresh)
+    return {c: json.loads((Path(folder) / c / "summary.json").read_text()) for c in registry.REGISTRY
+            if (Path(folder) / c / "summary.json").is_file()}
+
+
+def folder_summaries(folder: Path, fresh: dict[str, dict]) -> dict[str, dict]:
+    """Every controller's summary in a formation folder (``folder/<controller>/summary.json``), the ``fresh``
+    ones replacing what was there, string roster first: a run that adds controllers to a folder draws them all."""
+    from repro import registry
+    found = {**controller_summaries(folder), **fresh}
     order = [c for c in registry.string_controllers() if c in found]
     return {c: found[c] for c in order + [c for c in registry.REGISTRY if c in found and c not in order]}
 

@@ -33,6 +33,7 @@ import numpy as np
 
 from repro.config import EnvConfig, FormationConfig, LeaderPredecessorConfig, ObserverPIDConfig
 from repro import registry
+from repro.experiments.formation import controller_summaries, run_formation
 from repro.io import atomic_write_text, git_commit
 
 SPACING_M = 1.5
@@ -74,8 +75,8 @@ def shipped_files() -> dict[str, FormationConfig]:
     """``configs/formations/column_{10,20,50}[_lp].yaml``."""
     out = {}
     for n in SIZES:
-        out[f"column_{n}"] = string_column(n)
-        out[f"column_{n}_lp"] = string_column(n, "leader_predecessor")
+        for topology in ("predecessor", "leader_predecessor"):
+            out[column_name(n, topology)] = string_column(n, topology)
     return out
 
 
@@ -127,9 +128,8 @@ OBS_GRID = {"kp": (0.5, 1.0, 2.0), "feedforward": (0.5, 0.8, 1.0)}
 
 
 def score(summary: dict) -> float:
-    lost = sum(len(x) for x in summary["lost_followers"])
     ratio = summary["string_stability"]["last_over_first_mean"]
-    return summary["distance_error_mean_m"] + LOST_COST_M * lost + RATIO_COST_M * max(0.0, ratio - 1.0)
+    return summary["distance_error_mean_m"] + LOST_COST_M * lost_total(summary) + RATIO_COST_M * max(0.0, ratio - 1.0)
 
 
 def lp_candidate(kp: float, kl: float, ki: float) -> LeaderPredecessorConfig:
@@ -150,7 +150,6 @@ def tune(env_cfg: EnvConfig, which: str, observer_base: ObserverPIDConfig | None
     from repro.control.factory import make_observer
     from repro.control.string_pid import LeaderPredecessorPID
     from repro.envs import task as T
-    from repro.experiments.formation import run_formation
     grid, stop = [], T.normalize_action([0.0, 0.0, 0.0], env_cfg.robot)
     if which == registry.STRING_REFERENCES[0]:
         formation = string_column(20, "leader_predecessor")
@@ -168,7 +167,7 @@ def tune(env_cfg: EnvConfig, which: str, observer_base: ObserverPIDConfig | None
                           make=lambda _topology: SafeController(build(cand), stop))[1]
         grid.append({**p, "score": round(score(s), 5), "distance_m": round(s["distance_error_mean_m"], 5),
                      "last_over_first_mean": round(s["string_stability"]["last_over_first_mean"], 4),
-                     "lost": sum(len(x) for x in s["lost_followers"])})
+                     "lost": lost_total(s)})
         if progress:
             progress()
     best = min(grid, key=lambda g: g["score"])
@@ -221,25 +220,26 @@ def theory(env_cfg: EnvConfig) -> dict[str, dict]:
     return out
 
 
+def column_name(n: int, topology: str = "predecessor") -> str:
+    """The stem of a shipped column file: ``column_{n}``, ``column_{n}_lp`` under ``leader_predecessor``."""
+    return f"column_{n}" + ("_lp" if topology == "leader_predecessor" else "")
+
+
 def column_summaries(results, formation: str) -> dict[str, dict]:
     """controller -> summary of ``results/formations/<formation>/<controller>/summary.json`` (registry order)."""
-    import json
     from pathlib import Path
+    return controller_summaries(Path(results) / "formations" / formation)
 
-    base = Path(results) / "formations" / formation
-    out = {}
-    for c in registry.REGISTRY:
-        p = base / c / "summary.json"
-        if p.is_file():
-            out[c] = json.loads(p.read_text())
-    return out
+
+def lost_total(summary: dict) -> int:
+    """Followers lost, summed over a summary's episodes."""
+    return sum(len(x) for x in summary.get("lost_followers", []))
 
 
 def meets_bar(summary: dict) -> bool:
     """Issue 18's bar for one controller on one column: no follower lost in any episode, last/first mean <= 2,
     column mean <= 0.3 m."""
-    lost = sum(len(x) for x in summary.get("lost_followers", [[]]))
-    return lost == 0 and summary["string_stability"]["last_over_first_mean"] <= 2.0 and summary["distance_error_mean_m"] <= 0.3
+    return lost_total(summary) == 0 and summary["string_stability"]["last_over_first_mean"] <= 2.0 and summary["distance_error_mean_m"] <= 0.3
 
 
 def figure(results, env_cfg: EnvConfig, n: int = LONGEST):

@@ -7,6 +7,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
 from repro import registry
 from repro.config import EnvConfig
 from repro.experiments import strings as S
@@ -51,7 +53,7 @@ def sizes_table(results: Path) -> str:
         for n in S.SIZES:
             s = runs[n].get(c)
             cells.append("-" if s is None else f"{s['distance_error_mean_m']:.2f} m, {s['string_stability']['last_over_first_mean']:.1f}x"
-                         + (f", {sum(len(x) for x in s['lost_followers'])} lost" if any(s["lost_followers"]) else ""))
+                         + (f", {S.lost_total(s)} lost" if any(s["lost_followers"]) else ""))
         rows.append(f"| {registry.label(c)} | {registry.get(c).topology} | " + " | ".join(cells) + " |")
     return "\n".join(rows) + "\n"
 
@@ -118,46 +120,50 @@ def _seed_summaries(results: Path, column: str, controller: str) -> dict[int, di
     return {k: v for k, v in found.items() if v}
 
 
+def _mean(s: dict) -> float:
+    return s["distance_error_mean_m"]
+
+
+def _ratio(s: dict) -> float:
+    return s["string_stability"]["last_over_first_mean"]
+
+
+def _own_column(n: int, controller: str) -> str:
+    return S.column_name(n, registry.get(controller).topology)
+
+
 def seeds_table(results: Path) -> str:
     """The string-trained controllers and their pair-trained base, every weight seed, every column length,
     each under its own topology: column mean, last/first mean, followers lost (summed over the episodes)."""
-    import numpy as np
     rows = ["| controller | topology | robots | column mean [m] per seed (median) | last/first mean per seed (median) | "
             "lost per seed | seeds meeting the bar |", "|---|---|---|---|---|---|---|"]
     for c, topo in registry.string_seed_runs():
         for n in S.SIZES:
-            col = f"column_{n}" + ("_lp" if topo == "leader_predecessor" else "")
-            ss = _seed_summaries(results, col, c)
+            ss = list(_seed_summaries(results, S.column_name(n, topo), c).values())
             if not ss:
                 continue
-            mean = [s["distance_error_mean_m"] for s in ss.values()]
-            ratio = [s["string_stability"]["last_over_first_mean"] for s in ss.values()]
-            lost = [sum(len(x) for x in s["lost_followers"]) for s in ss.values()]
+            mean, ratio = [_mean(s) for s in ss], [_ratio(s) for s in ss]
             rows.append(f"| {registry.label(c)} | {topo} | {n} | {' / '.join(f'{x:.3f}' for x in mean)} ({np.median(mean):.3f}) | "
-                        f"{' / '.join(f'{x:.2f}' for x in ratio)} ({np.median(ratio):.2f}) | {' / '.join(map(str, lost))} | "
-                        f"{sum(S.meets_bar(s) for s in ss.values())} of {len(ss)} |")
+                        f"{' / '.join(f'{x:.2f}' for x in ratio)} ({np.median(ratio):.2f}) | "
+                        f"{' / '.join(str(S.lost_total(s)) for s in ss)} | {sum(map(S.meets_bar, ss))} of {len(ss)} |")
     return "\n".join(rows) + "\n" if len(rows) > 2 else "_no weight-seed column runs yet: `./reproduce.sh formations`_\n"
 
 
 def trained_verdict(results: Path, n: int = S.LONGEST) -> str:
     """One sentence per string-trained controller: its seeds' median on the n-robot column against its pair-trained
     base's (the one change: the collection scene), and how many seeds meet the bar."""
-    import numpy as np
     out = []
     for c, base in registry.STRING_TRAINED.items():
-        topo = registry.get(c).topology
-        mine = _seed_summaries(results, f"column_{n}" + ("_lp" if topo == "leader_predecessor" else ""), c)
-        ref = _seed_summaries(results, f"column_{n}", base)
+        mine = list(_seed_summaries(results, _own_column(n, c), c).values())
+        ref = list(_seed_summaries(results, _own_column(n, base), base).values())
         if not mine or not ref:
             continue
-        med = lambda ss, k: float(np.median([k(s) for s in ss.values()]))  # noqa: E731
-        mean = lambda s: s["distance_error_mean_m"]  # noqa: E731
-        ratio = lambda s: s["string_stability"]["last_over_first_mean"]  # noqa: E731
-        lost = lambda s: sum(len(x) for x in s["lost_followers"])  # noqa: E731
-        out.append(f"{registry.label(c)} ({topo}): median column mean {med(mine, mean):.3f} m, last/first {med(mine, ratio):.2f}, "
-                   f"{med(mine, lost):.0f} followers lost over 3 episodes, {sum(S.meets_bar(s) for s in mine.values())} of {len(mine)} seeds "
-                   f"meeting the bar, against the pair-trained {registry.label(base)}'s {med(ref, mean):.3f} m, {med(ref, ratio):.2f} and "
-                   f"{med(ref, lost):.0f} lost ({sum(S.meets_bar(s) for s in ref.values())} of {len(ref)} seeds)")
+        med = lambda ss, key: float(np.median([key(s) for s in ss]))  # noqa: E731
+        out.append(f"{registry.label(c)} ({registry.get(c).topology}): median column mean {med(mine, _mean):.3f} m, "
+                   f"last/first {med(mine, _ratio):.2f}, {med(mine, S.lost_total):.0f} followers lost over 3 episodes, "
+                   f"{sum(map(S.meets_bar, mine))} of {len(mine)} seeds meeting the bar, against the pair-trained "
+                   f"{registry.label(base)}'s {med(ref, _mean):.3f} m, {med(ref, _ratio):.2f} and {med(ref, S.lost_total):.0f} lost "
+                   f"({sum(map(S.meets_bar, ref))} of {len(ref)} seeds)")
     return "; ".join(out) + "." if out else "(no weight-seed column runs yet: `./reproduce.sh formations`)"
 
 
@@ -168,11 +174,10 @@ def best_checkpoint_line(results: Path) -> str:
     """Seed 0 of each string-trained controller with the best-evaluated weights of its run instead of its last
     (the one change), against the shipped last weights on the same column."""
     out = []
-    fmt = lambda s: (f"{s['distance_error_mean_m']:.3f} m, last/first {s['string_stability']['last_over_first_mean']:.2f}, "  # noqa: E731
-                     f"{sum(len(x) for x in s['lost_followers'])} lost")
+    fmt = lambda s: f"{_mean(s):.3f} m, last/first {_ratio(s):.2f}, {S.lost_total(s)} lost"  # noqa: E731
     for c in registry.STRING_TRAINED:
         for n in S.SIZES:
-            col = f"column_{n}" + ("_lp" if registry.get(c).topology == "leader_predecessor" else "")
+            col = _own_column(n, c)
             best = load_json(Path(results) / "diagnostics" / BEST_DIR / col / c / "summary.json")
             last = S.column_summaries(results, col).get(c)
             if best and last:
