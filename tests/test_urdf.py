@@ -28,3 +28,20 @@ def test_urdf_valid_for_yourdfpy():
 def test_planar_copy_has_virtual_joints_and_no_visuals():
     text = planar_urdf(resolve_repo_path(EnvConfig().robot.urdf)).read_text()
     assert "<visual" not in text and 'name="planar_x"' in text and 'name="planar_yaw"' in text
+
+
+def test_planar_copy_is_written_under_a_temp_name_of_its_own(tmp_path, monkeypatch):
+    """Two trainings started together both write the cached copy: neither may trip on the other's
+    half-written file (the old fixed `<name>.tmp` made the second one fail). Simulated exactly: the
+    fixed name is taken by another writer's entry, and the copy is still written whole."""
+    import tempfile
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
+    urdf = resolve_repo_path(EnvConfig().robot.urdf)
+    for keep in (False, True):
+        out = planar_urdf(urdf, keep_visuals=keep)
+        out.with_suffix(".tmp").mkdir(exist_ok=True)  # what another process holds at the old fixed name
+        out.unlink()
+        again = planar_urdf(urdf, keep_visuals=keep)
+        assert again == out and 'name="planar_yaw"' in again.read_text()
+        assert ("<visual" in again.read_text()) == keep
+    assert not [p for p in tmp_path.iterdir() if p.is_file() and p.suffix != ".urdf"]

@@ -31,6 +31,7 @@ with warnings.catch_warnings():  # SAPIEN falls back to its own libvulkan withou
     import sapien
 
 from repro.config import EnvConfig, Obstacle, RobotConfig, WorldConfig, resolve_repo_path
+from repro.io import atomic_write_text
 from repro.sim.kinematics import mecanum_forward, saturate_twist, wrap_scalar
 
 PLANAR_JOINTS = ("planar_x", "planar_y", "planar_yaw")
@@ -68,9 +69,7 @@ def planar_urdf(robot_urdf: Path, keep_visuals: bool = False) -> Path:
     ]
     for i, frag in enumerate(extra):
         root.insert(i, ET.fromstring(frag))
-    tmp = out.with_suffix(".tmp")
-    tmp.write_text(ET.tostring(root, encoding="unicode"))
-    tmp.replace(out)
+    atomic_write_text(out, ET.tostring(root, encoding="unicode"))  # a temp name of its own: trainings run side by side
     return out
 
 
