@@ -164,3 +164,25 @@ def test_condition_flags_out_of_range_are_one_line():
     r = subprocess.run([sys.executable, "-c", "from repro.cli import main; main()", "eval", "random-motion",
                         "--controller", "pid", "--loss", "1.5"], capture_output=True, text=True, timeout=120)
     assert r.returncode == 2 and r.stderr.strip().count("\n") == 0 and "--loss" in r.stderr
+
+
+def test_two_core_scaling_measures_the_real_update_and_sums_a_consistent_floor(tmp_path):
+    """`repro bench --profile`'s throughput floor (issue 17): measured on the shipped config's own update and
+    8-pair scene; the floor is the CPU-seconds of the run's gradient steps and transitions over two cores, and
+    RESULTS' profile table renders it."""
+    from repro.experiments.cost import two_core_scaling
+    from repro.io import write_json
+    from repro.report.tables import profile_table
+    torch_threads = torch.get_num_threads()
+    try:
+        sc = two_core_scaling(str(CONFIG_DIR / "train" / "rsac.yaml"), updates=2, train_steps=4000)
+    finally:
+        torch.set_num_threads(torch_threads)
+    assert sc["updates"] == pytest.approx((4000 - 2000) * 0.2)
+    assert all(sc["update_ms"][k] > 0 for k in ("1", "2")) and sc["collect_ms_per_transition"] > 0
+    cpu_s = (sc["updates"] * sc["update_ms"]["1"] + 4000 * sc["collect_ms_per_transition"]) / 1e3
+    assert sc["cpu_s"] == pytest.approx(cpu_s) and sc["floor_two_cores_s"] == pytest.approx(cpu_s / 2)
+    write_json({"config": "rsac.yaml", "updates": 2, "wall_ms_per_update_profiled": 1.0, "load_average_before": 0.0,
+                "groups_ms": {"LSTM backward": 1.0}, "scaling": sc}, tmp_path / "profile.json")
+    text = profile_table(tmp_path)
+    assert "data-parallel" in text and f"{sc['floor_two_cores_s']:.0f} s on two cores" in text

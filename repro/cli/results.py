@@ -96,13 +96,17 @@ def bench_cmd(out: Path = typer.Option(Path("results/bench.json"), help="Where t
     from repro.io import write_json
     check_speed(max_speed)
     if profile:
-        from repro.experiments.cost import profile_gradient_step
-        res = profile_gradient_step(str(CONFIG_DIR.parent / registry.get(registry.DEFAULT_CONTROLLER).train_config))
+        from repro.experiments.cost import profile_gradient_step, two_core_scaling
+        config = str(CONFIG_DIR.parent / registry.get(registry.DEFAULT_CONTROLLER).train_config)
+        res = profile_gradient_step(config)
+        res["scaling"] = sc = two_core_scaling(config)
         write_json(res, profile_out)
         for k, v in res["groups_ms"].items():
             console.print(f"{k:55s} {v:6.2f} ms")
         console.print(f"gradient step {res['wall_ms_per_update_profiled']:.1f} ms (profiled; load average before "
-                      f"{res['load_average_before']:.2f}); written {profile_out}")
+                      f"{res['load_average_before']:.2f}; {res['cpu']}); 1 / 2 threads {sc['update_ms']['1']:.1f} / "
+                      f"{sc['update_ms']['2']:.1f} ms; floor for {sc['train_steps']} env steps on two cores "
+                      f"{sc['floor_two_cores_s']:.0f} s; written {profile_out}")
         return
     if train_steps:
         res = time_training(registry.DEFAULT_CONTROLLER, train_steps)

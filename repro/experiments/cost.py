@@ -107,7 +107,7 @@ def time_training(name: str = registry.DEFAULT_CONTROLLER, steps: int = 20_000) 
         from repro.io import ReproError
         raise ReproError(f"repro train {name} --steps {steps} failed: {(r.stderr or r.stdout).strip().splitlines()[-1:]}")
     return {"name": name, "steps": steps, "wall_s": wall, "min_per_1m_steps": wall * 1e6 / steps / 60,
-            "load_average_before": load_before, "cpus": os.cpu_count(), "git_commit": git_commit()}
+            "load_average_before": load_before, "cpus": os.cpu_count(), "cpu": cpu_model(), "git_commit": git_commit()}
 
 
 # where a gradient step's time goes: torch.profiler's self-CPU time grouped by what the op does
@@ -122,17 +122,25 @@ PROFILE_GROUPS = (("LSTM backward", ("rnn_layer_backward", "lstm_backward", "_th
                   ("elementwise arithmetic and reductions", ("mul", "add", "sub", "div", "sum", "mean", "pow", "min", "neg")))
 
 
-def profile_gradient_step(config: str, updates: int = 30, seed: int = 0) -> dict:
-    """One thread, ``updates`` gradient steps of ``config``'s agent on a synthetic buffer (the benchmark's):
-    wall time per step and its split by op group (torch.profiler self-CPU time)."""
-    import torch
-    from torch.profiler import ProfilerActivity, profile
+def cpu_model() -> str:
+    """The processor's name (timings move with it: the same code ran 12 ms and 18 ms per gradient step on two
+    2-core machines of this project's kind), written beside every timing."""
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    import platform
+    return platform.processor() or "unknown"
 
+
+def _agent_and_batches(config: str, n: int, seed: int = 0):
+    """``config``'s agent and ``n`` batches from a synthetic buffer (the gradient-step benchmark's)."""
     from repro.config import load_train_config
     from repro.envs.core import FormationCore
     from repro.learn.buffer import EpisodeReplayBuffer
     from repro.learn.state import make_agent
-    torch.set_num_threads(1)
     cfg = load_train_config(config)
     agent = make_agent(cfg, seed, 3, 3, FormationCore.PRIVILEGED_DIM)
     rng = np.random.default_rng(seed)
@@ -140,7 +148,17 @@ def profile_gradient_step(config: str, updates: int = 30, seed: int = 0) -> dict
     for _ in range(50):
         buf.add(rng.normal(size=(201, agent.stored_obs_dim)), rng.uniform(-1, 1, (200, 3)), rng.normal(size=200), False)
     seq, burn = (cfg.seq_len, cfg.burn_in) if cfg.algo == "rsac" else (1, 0)
-    batches = [buf.sample(cfg.batch_size, seq, burn, rng) for _ in range(updates + 5)]
+    return cfg, agent, [buf.sample(cfg.batch_size, seq, burn, rng) for _ in range(n)]
+
+
+def profile_gradient_step(config: str, updates: int = 30, seed: int = 0) -> dict:
+    """One thread, ``updates`` gradient steps of ``config``'s agent on a synthetic buffer (the benchmark's):
+    wall time per step and its split by op group (torch.profiler self-CPU time)."""
+    import torch
+    from torch.profiler import ProfilerActivity, profile
+
+    torch.set_num_threads(1)
+    _cfg, agent, batches = _agent_and_batches(config, updates + 5, seed)
     for b in batches[:5]:
         agent.update(b)
     t0 = time.perf_counter()
@@ -158,4 +176,71 @@ def profile_gradient_step(config: str, updates: int = 30, seed: int = 0) -> dict
         groups[name] += us
     return {"config": config, "updates": updates, "torch_threads": 1, "wall_ms_per_update_profiled": wall_ms,
             "self_cpu_ms_per_update": total / 1e3, "groups_ms": {k: v / 1e3 for k, v in groups.items()},
-            "load_average_before": os.getloadavg()[0], "note": "profiler overhead included in the wall time"}
+            "load_average_before": os.getloadavg()[0], "cpu": cpu_model(), "note": "profiler overhead included in the wall time"}
+
+
+def two_core_scaling(config: str, updates: int = 60, train_steps: int = 20_000, seed: int = 0) -> dict:
+    """What the second core can buy the shipped training (issue 17), each measured on this machine:
+
+    - the gradient step on 1 and on 2 intra-op threads (``config``'s real update);
+    - a data-parallel ceiling: the update's actor and critic passes (forward and backward) on the whole batch
+      on one thread, against its two halves at once on two threads (what splitting the update by sequences
+      could reach at best: no reduction, no optimiser step);
+    - collection: ms per transition of the 8-pair scene with the batched actor (physics, acting, privileged state);
+    - the floor they imply for ``train_steps`` env steps: CPU-seconds of updates and collection, over two cores.
+    """
+    from concurrent.futures import ThreadPoolExecutor
+
+    import torch
+
+    from repro.config import load_env_config, resolve_repo_path
+    from repro.envs.formation import VecLeaderFollowerEnv
+    cfg, agent, batches = _agent_and_batches(config, 2 * updates + 10, seed)
+    per_thread = {}
+    for threads in (1, 2):
+        torch.set_num_threads(threads)
+        for b in batches[:5]:
+            agent.update(b)
+        t0 = time.perf_counter()
+        for b in batches[10 + (threads - 1) * updates: 10 + threads * updates]:
+            agent.update(b)
+        per_thread[threads] = (time.perf_counter() - t0) / updates * 1e3
+    torch.set_num_threads(1)
+    actor, critic = agent.actor, agent.critic
+    def passes(b0: int, b1: int) -> None:  # the update's networks, forward and backward, on sequences b0..b1
+        b = batches[0]
+        x = torch.from_numpy(b.obs[b0:b1, :, : agent.obs_dim]).contiguous()
+        xc = torch.from_numpy(b.obs[b0:b1, :-1]).reshape(-1, agent.stored_obs_dim)
+        a, logp, _ = actor(x)
+        q1, q2 = critic.q(critic.features(xc), a[:, :-1].reshape(-1, agent.act_dim))
+        (logp.sum() - q1.sum() - q2.sum()).backward()
+        q1, q2 = critic.q(critic.features(xc), torch.from_numpy(b.act[b0:b1]).reshape(-1, agent.act_dim))
+        (q1.sum() + q2.sum()).backward()
+    half, n = cfg.batch_size // 2, max(2, updates // 2)
+    with ThreadPoolExecutor(2) as pool:
+        for _ in range(3):
+            passes(0, cfg.batch_size)
+            list(pool.map(lambda r: passes(*r), ((0, half), (half, cfg.batch_size))))
+        t0 = time.perf_counter()
+        for _ in range(n):
+            passes(0, cfg.batch_size)
+        whole = (time.perf_counter() - t0) / n * 1e3
+        t0 = time.perf_counter()
+        for _ in range(n):
+            list(pool.map(lambda r: passes(*r), ((0, half), (half, cfg.batch_size))))
+        halves = (time.perf_counter() - t0) / n * 1e3
+    env_cfg = load_env_config(resolve_repo_path(cfg.env) if cfg.env else None)
+    vec = VecLeaderFollowerEnv(env_cfg, num_pairs=cfg.num_envs)
+    obs = vec.reset_pairs(list(range(cfg.num_envs)), list(range(cfg.num_envs)))
+    agent.reset_state(cfg.num_envs)
+    t0, steps = time.perf_counter(), 100
+    for _ in range(steps):
+        obs, *_rest = vec.step(agent.act(obs, deterministic=False))
+        vec.privileged_state()
+    collect_ms = (time.perf_counter() - t0) / (steps * cfg.num_envs) * 1e3
+    n_updates = (train_steps - cfg.warmup_steps) * cfg.updates_per_step
+    cpu_s = (n_updates * per_thread[1] + train_steps * collect_ms) / 1e3
+    return {"config": config, "cpu": cpu_model(), "load_average_before": os.getloadavg()[0],
+            "update_ms": {str(k): v for k, v in per_thread.items()}, "passes_whole_batch_one_thread_ms": whole,
+            "passes_two_halves_two_threads_ms": halves, "collect_ms_per_transition": collect_ms,
+            "train_steps": train_steps, "updates": n_updates, "cpu_s": cpu_s, "floor_two_cores_s": cpu_s / 2}

@@ -279,7 +279,16 @@ def throughput_sentence(results: Path) -> str:
         return "_no end-to-end training timing yet: `repro bench --train-steps 20000`_"
     return (f"1M env steps of RSAC training (`repro train rsac`, the shipped config) take about **{t['min_per_1m_steps']:.0f} min** "
             f"here: `repro train rsac --steps {t['steps']}` ran {t['wall_s']:.0f} s end to end (start-up, warm-up, learning and its "
-            f"evaluation; load average {t['load_average_before']:.2f} before it, {t['cpus']} CPUs; `repro bench --train-steps {t['steps']}`).")
+            f"evaluation; load average {t['load_average_before']:.2f} before it, {t['cpus']} CPUs{_on(t.get('cpu'))}; `repro bench --train-steps {t['steps']}`).")
+
+
+def _on(cpu: str | None) -> str:
+    return f" ({cpu})" if cpu else ""
+
+
+def _bench_cpu(results: Path) -> str | None:
+    b = load_json(results / "benchmarks" / "benchmarks.json") or {}
+    return (b.get("machine_info", {}).get("cpu") or {}).get("brand_raw")
 
 
 def throughput_lines(results: Path) -> str:
@@ -292,7 +301,8 @@ def throughput_lines(results: Path) -> str:
         return parts + " _no throughput benchmark yet: `./reproduce.sh bench`_"
     per_tr8, per_tr1 = coll8 / 8, coll1  # ms per collected transition
     est = 1e6 * (per_tr8 + 0.2 * grad) / 60e3
-    return (parts + f" Its parts (pytest-benchmark, one thread): collection {1e3 / per_tr1:.0f} transitions/s with one pair, "
+    cpu = _bench_cpu(results)
+    return (parts + f" Its parts (pytest-benchmark, one thread{', ' + cpu if cpu else ''}): collection {1e3 / per_tr1:.0f} transitions/s with one pair, "
             f"{1e3 / per_tr8:.0f} transitions/s with 8 pairs in one scene (one batched actor call); one gradient step of the "
             f"shipped RSAC (32 windows of 16 + 32 steps, feed-forward critic): {grad:.1f} ms ({32 * 32 / grad * 1e3:.0f} loss "
             f"samples/s); at 0.2 gradient steps per env step these parts alone add up to about {est:.0f} min per 1M env steps "
@@ -605,9 +615,23 @@ def profile_table(results: Path) -> str:
     rows = ["| where (torch.profiler self-CPU time, one thread) | ms per gradient step | share |", "|---|---|---|"]
     rows += [f"| {k} | {v:.2f} | {100 * v / tot:.0f} % |" for k, v in sorted(p["groups_ms"].items(), key=lambda kv: -kv[1])]
     rows.append(f"| **total self-CPU** | {tot:.2f} | |")
-    return ("\n".join(rows) + f"\n\nProfiled wall time {p['wall_ms_per_update_profiled']:.1f} ms per step, load average "
+    text = ("\n".join(rows) + f"\n\nProfiled wall time {p['wall_ms_per_update_profiled']:.1f} ms per step, load average "
             f"{p['load_average_before']:.2f} before it (`repro bench --profile`, {p['updates']} steps of "
-            f"`{Path(p['config']).name}`).\n")
+            f"`{Path(p['config']).name}`{', ' + p['cpu'] if p.get('cpu') else ''}).\n")
+    sc = p.get("scaling")
+    if not sc:
+        return text
+    u, whole, halves = sc["update_ms"], sc["passes_whole_batch_one_thread_ms"], sc["passes_two_halves_two_threads_ms"]
+    rows = ["| what the second core can buy (same machine, quiet) | ms | speed-up |", "|---|---|---|",
+            f"| gradient step, 1 intra-op thread | {u['1']:.2f} | 1.00x |",
+            f"| gradient step, 2 intra-op threads | {u['2']:.2f} | {u['1'] / u['2']:.2f}x |",
+            f"| the update's actor + critic passes (fwd + bwd), whole batch on 1 thread | {whole:.2f} | 1.00x |",
+            f"| the same passes, the batch's two halves at once on 2 threads (a data-parallel update's ceiling) | {halves:.2f} | {whole / halves:.2f}x |",
+            f"| collection, per transition (8-pair scene, batched actor) | {sc['collect_ms_per_transition']:.3f} | |"]
+    return (text + "\n" + "\n".join(rows) + f"\n\nFor `repro train rsac --steps {sc['train_steps']}` ({sc['updates']:.0f} gradient "
+            f"steps): {sc['cpu_s']:.0f} CPU-seconds of gradient steps (1 thread) and collection, so at least "
+            f"**{sc['floor_two_cores_s']:.0f} s on two cores even if both were kept perfectly busy** (`repro bench --profile`, "
+            f"`two_core_scaling`; load average {sc['load_average_before']:.2f} before it).\n")
 
 
 def adaptive_curve(checkpoints: Path) -> str:
