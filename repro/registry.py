@@ -115,6 +115,7 @@ DEFAULT_FORMATION_CONTROLLER = "pid_tuned"  # `repro eval formation|formation-co
 DEFAULT_SWEEP_CONTROLLER = "pid"  # `repro sweep eval`
 COST_CONTROLLER = "pid"  # the per-step cost of the world itself (V shape, `repro bench`)
 DIAGNOSED_ADAPTIVE = "rsac_prev_action_adaptive"  # the adaptive form the one-change diagnosis varies (RESULTS)
+NOMINAL_OF_DIAGNOSED = "rsac_prev_action"  # the same form trained in the nominal condition only (a reference column)
 MEMORYLESS = "sac"  # SAC-MLP: the memory-less control of the ladder and the learner checks
 STRING_REFERENCES = ("pid_leader_predecessor", "pid_observer_string")  # `repro tune string`
 # trained in chains (issue 18), each with the pair-trained recipe it changes in one thing (the collection scene):

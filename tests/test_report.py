@@ -106,3 +106,28 @@ def test_the_string_seed_table_and_verdict_read_every_weight_seed(tmp_path):
     verdict = RS.trained_verdict(tmp_path)
     assert "median column mean 0.250 m, last/first 1.80, 0 followers lost" in verdict and "2 of 3 seeds" in verdict
     assert "0.600 m, 5.00 and 4 lost (0 of 3 seeds)" in verdict
+
+
+def test_the_randomisation_split_table_compares_each_run_with_its_shipped_seed_and_the_references(tmp_path):
+    """RESULTS' one-change table (issue 17): a run's cell is 'shipped seed -> run' at each bar point, the nominal-trained
+    form is a reference column, and the verdict counts the points where the run beats the shipped seed and the best
+    classical controller."""
+    from repro import registry
+    from repro.io import write_json
+    from repro.report import diagnosis
+    rows, med = [], []
+    for name, (axis, value, *_r) in diagnosis.POINTS.items():
+        rows += [{"controller": registry.DIAGNOSED_ADAPTIVE, "weights_seed": 0, "axis": axis, "value": value, "distance_m": 0.2, "lost": 0},
+                 {"controller": registry.NOMINAL_OF_DIAGNOSED, "weights_seed": 0, "axis": axis, "value": value, "distance_m": 0.3, "lost": 1}]
+        med.append({"controller": registry.TUNED_PID, "axis": axis, "value": value, "distance_m": 0.12, "lost": 0})
+        run = 0.1 if name != "delay0.5" else 0.25  # better than shipped and classical except at one point
+        write_json({"distance_error_mean_m": run, "lost_leader_episodes": 0, "command_rate_mean": 0.2},
+                   tmp_path / "diagnostics" / "adaptive_sensing" / name / "summary.json")
+    write_json({"rows": rows, "median_rows": med}, tmp_path / "robustness" / "robustness.json")
+    text = diagnosis.table(tmp_path, diagnosis.SPLIT_RUNS, nominal=registry.NOMINAL_OF_DIAGNOSED)
+    head, _sep, *body = text.strip().splitlines()
+    assert "nominal-trained, seed 0" in head and len(body) == len(diagnosis.POINTS)
+    assert body[0].startswith("| paper | 0.200 → 0.100, rate 0.20 |")
+    assert "0.300 (1 lost)" in body[0] and "0.120" in body[0]
+    verdict = diagnosis.budget_verdict(tmp_path, diagnosis.SPLIT_RUNS)
+    assert "lower than the shipped seed 0 at 6 of 7 points" in verdict and "at 5 of 6 harsh points" in verdict

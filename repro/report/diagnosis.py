@@ -20,11 +20,14 @@ POINTS = {"paper": ("delay_s", 0.1, 0.1, 0.0, 0.005), "delay0.3": ("delay_s", 0.
           "loss0.5": ("packet_loss", 0.5, 0.1, 0.5, 0.005), "noise0.03": ("noise_m", 0.03, 0.1, 0.0, 0.03),
           "noise0.05": ("noise_m", 0.05, 0.1, 0.0, 0.05)}
 # run folder under results/diagnostics -> (what changed, the shipped seed it starts from / is compared with)
-RUNS = {"adaptive_600k": ("budget 600k env steps", 0), "adaptive_600k_seed1": ("budget 600k env steps", 1),
-        "adaptive_600k_seed2": ("budget 600k env steps", 2),
-        "adaptive_1m": ("budget 1M env steps", 0),
-        "adaptive_1m_final": ("budget 1M env steps, its last checkpoint (not the selected best)", 0),
-        "adaptive_nocaps": ("no CAPS terms (300k)", 0)}
+BUDGET_RUNS = {"adaptive_600k": ("budget 600k env steps", 0), "adaptive_600k_seed1": ("budget 600k env steps", 1),
+               "adaptive_600k_seed2": ("budget 600k env steps", 2),
+               "adaptive_1m": ("budget 1M env steps", 0),
+               "adaptive_1m_final": ("budget 1M env steps, its last checkpoint (not the selected best)", 0),
+               "adaptive_nocaps": ("no CAPS terms (300k)", 0)}
+# the randomisation's two halves, each trained from scratch (300k, last weights): which half costs the precision?
+SPLIT_RUNS = {"adaptive_sensing": ("only the sensing randomised (delay, loss, noise)", 0),
+              "adaptive_geometry": ("only the leader speed, slot and plant randomised", 0)}
 
 
 def _cell(s: dict | None) -> str:
@@ -41,35 +44,39 @@ def _shipped(rob: dict, seed: int) -> dict:
             if r["controller"] == BASE and r["weights_seed"] == seed}
 
 
-def table(results: Path) -> str:
-    """Point by point: each diagnosis run against the shipped weights of its seed (300k), and the best classical."""
+def table(results: Path, runs: dict = BUDGET_RUNS, nominal: str | None = None) -> str:
+    """Point by point: each diagnosis run of ``runs`` against the shipped weights of its seed (300k), the best
+    classical, and (``nominal``) the sweep's seed 0 of that nominal-trained controller as a reference column."""
     results = Path(results)
     rob = load_json(results / "robustness" / "robustness.json") or {}
     med = {(r["controller"], r["axis"], json.dumps(r["value"])): r for r in rob.get("median_rows", [])}
-    runs = [r for r in RUNS if (results / "diagnostics" / r).is_dir()]
-    if not runs:
+    done = [r for r in runs if (results / "diagnostics" / r).is_dir()]
+    if not done:
         return "_no diagnosis runs evaluated yet_\n"
-    head = "| point | " + " | ".join(f"{RUNS[r][0]}, seed {RUNS[r][1]}: shipped (300k) → run" for r in runs) + " | best classical (nominal-built) |"
-    rows = [head, "|---|" + "---|" * len(runs) + "---|"]
+    ref = {(r["axis"], json.dumps(r["value"])): r for r in rob.get("rows", []) if nominal and r["controller"] == nominal
+           and r["weights_seed"] == 0}
+    head = ("| point | " + " | ".join(f"{runs[r][0]}, seed {runs[r][1]}: shipped (300k) → run" for r in done)
+            + (f" | {registry.label(nominal)} (nominal-trained, seed 0) |" if ref else " |") + " best classical (nominal-built) |")
+    rows = [head, "|---|" + "---|" * (len(done) + bool(ref)) + "---|"]
     for name, (axis, value, *_rest) in POINTS.items():
         key = (axis, json.dumps(value))
         classical = [(c, med.get((c, *key))) for c in registry.classical_references()]
         classical = [(c, r) for c, r in classical if r]
         best = min(classical, key=lambda x: x[1]["distance_m"]) if classical else None
-        cells = [f"{_cell(_shipped(rob, RUNS[r][1]).get(key))} → {_cell(load_json(results / 'diagnostics' / r / name / 'summary.json'))}"
-                 for r in runs]
+        cells = [f"{_cell(_shipped(rob, runs[r][1]).get(key))} → {_cell(load_json(results / 'diagnostics' / r / name / 'summary.json'))}"
+                 for r in done] + ([_cell(ref.get(key))] if ref else [])
         rows.append(f"| {name} | " + " | ".join(cells) + " | "
                     + (f"{best[1]['distance_m']:.3f} ({registry.label(best[0])})" if best else "-") + " |")
     return "\n".join(rows) + "\n"
 
 
-def budget_verdict(results: Path) -> str:
-    """One sentence per diagnosis run: how it moved the shipped seed 0, and the bar's harsh points it wins."""
+def budget_verdict(results: Path, runs: dict = BUDGET_RUNS) -> str:
+    """One sentence per diagnosis run of ``runs``: how it moved its shipped seed, and the bar's harsh points it wins."""
     results = Path(results)
     rob = load_json(results / "robustness" / "robustness.json") or {}
     med = {(r["controller"], r["axis"], json.dumps(r["value"])): r for r in rob.get("median_rows", [])}
     out = []
-    for run, (what, seed) in RUNS.items():
+    for run, (what, seed) in runs.items():
         seed0 = _shipped(rob, seed)
         pts = {n: load_json(results / "diagnostics" / run / n / "summary.json") for n in POINTS}
         if not all(pts.values()):

@@ -455,6 +455,8 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     from repro.report import diagnosis
     vals["ADAPTIVE_DIAGNOSIS"] = diagnosis.table(results)
     vals["ADAPTIVE_DIAGNOSIS_VERDICT"] = diagnosis.budget_verdict(results)
+    vals["ADAPTIVE_SPLIT"] = diagnosis.table(results, diagnosis.SPLIT_RUNS, nominal=registry.NOMINAL_OF_DIAGNOSED)
+    vals["ADAPTIVE_SPLIT_VERDICT"] = diagnosis.budget_verdict(results, diagnosis.SPLIT_RUNS)
     vals["EVAL_RANGE_100K"] = eval_range(checkpoints.parent, long_runs(checkpoints.parent, min_steps=100_000))
     return vals
 
