@@ -175,7 +175,7 @@ def test_two_core_scaling_measures_the_real_update_and_sums_a_consistent_floor(t
     from repro.report.tables import profile_table
     torch_threads = torch.get_num_threads()
     try:
-        sc = two_core_scaling(str(CONFIG_DIR / "train" / "rsac.yaml"), updates=2, train_steps=4000)
+        sc = two_core_scaling(str(CONFIG_DIR / "train" / "rsac.yaml"), updates=2, train_steps=4000, repeats=1)
     finally:
         torch.set_num_threads(torch_threads)
     assert sc["updates"] == pytest.approx((4000 - 2000) * 0.2)

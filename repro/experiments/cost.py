@@ -179,10 +179,11 @@ def profile_gradient_step(config: str, updates: int = 30, seed: int = 0) -> dict
             "load_average_before": os.getloadavg()[0], "cpu": cpu_model(), "note": "profiler overhead included in the wall time"}
 
 
-def two_core_scaling(config: str, updates: int = 60, train_steps: int = 20_000, seed: int = 0) -> dict:
+def two_core_scaling(config: str, updates: int = 50, train_steps: int = 20_000, seed: int = 0, repeats: int = 3) -> dict:
     """What the second core can buy the shipped training (issue 17), each measured on this machine:
 
-    - the gradient step on 1 and on 2 intra-op threads (``config``'s real update);
+    - the gradient step on 1 and on 2 intra-op threads (``config``'s real update; ``repeats`` interleaved blocks
+      of ``updates`` steps each, the fastest block kept);
     - a data-parallel ceiling: the update's actor and critic passes (forward and backward) on the whole batch
       on one thread, against its two halves at once on two threads (what splitting the update by sequences
       could reach at best: no reduction, no optimiser step);
@@ -195,16 +196,18 @@ def two_core_scaling(config: str, updates: int = 60, train_steps: int = 20_000, 
 
     from repro.config import load_env_config, resolve_repo_path
     from repro.envs.formation import VecLeaderFollowerEnv
-    cfg, agent, batches = _agent_and_batches(config, 2 * updates + 10, seed)
-    per_thread = {}
-    for threads in (1, 2):
-        torch.set_num_threads(threads)
-        for b in batches[:5]:
-            agent.update(b)
-        t0 = time.perf_counter()
-        for b in batches[10 + (threads - 1) * updates: 10 + threads * updates]:
-            agent.update(b)
-        per_thread[threads] = (time.perf_counter() - t0) / updates * 1e3
+    cfg, agent, batches = _agent_and_batches(config, updates + 5, seed)
+    blocks: dict[int, list[float]] = {1: [], 2: []}
+    for b in batches[:5]:
+        agent.update(b)
+    for _ in range(repeats):  # interleaved, so that a slow spell of a shared host hits both thread counts
+        for threads in (1, 2):
+            torch.set_num_threads(threads)
+            t0 = time.perf_counter()
+            for b in batches[5:]:
+                agent.update(b)
+            blocks[threads].append((time.perf_counter() - t0) / updates * 1e3)
+    per_thread = {k: min(v) for k, v in blocks.items()}  # the fastest block: the floor below stays a lower bound
     torch.set_num_threads(1)
     actor, critic = agent.actor, agent.critic
     def passes(b0: int, b1: int) -> None:  # the update's networks, forward and backward, on sequences b0..b1
@@ -221,14 +224,16 @@ def two_core_scaling(config: str, updates: int = 60, train_steps: int = 20_000, 
         for _ in range(3):
             passes(0, cfg.batch_size)
             list(pool.map(lambda r: passes(*r), ((0, half), (half, cfg.batch_size))))
-        t0 = time.perf_counter()
-        for _ in range(n):
-            passes(0, cfg.batch_size)
-        whole = (time.perf_counter() - t0) / n * 1e3
-        t0 = time.perf_counter()
-        for _ in range(n):
-            list(pool.map(lambda r: passes(*r), ((0, half), (half, cfg.batch_size))))
-        halves = (time.perf_counter() - t0) / n * 1e3
+        whole = halves = float("inf")
+        for _ in range(repeats):  # interleaved, the fastest of each kept
+            t0 = time.perf_counter()
+            for _ in range(n):
+                passes(0, cfg.batch_size)
+            whole = min(whole, (time.perf_counter() - t0) / n * 1e3)
+            t0 = time.perf_counter()
+            for _ in range(n):
+                list(pool.map(lambda r: passes(*r), ((0, half), (half, cfg.batch_size))))
+            halves = min(halves, (time.perf_counter() - t0) / n * 1e3)
     env_cfg = load_env_config(resolve_repo_path(cfg.env) if cfg.env else None)
     vec = VecLeaderFollowerEnv(env_cfg, num_pairs=cfg.num_envs)
     obs = vec.reset_pairs(list(range(cfg.num_envs)), list(range(cfg.num_envs)))
@@ -241,6 +246,7 @@ def two_core_scaling(config: str, updates: int = 60, train_steps: int = 20_000, 
     n_updates = (train_steps - cfg.warmup_steps) * cfg.updates_per_step
     cpu_s = (n_updates * per_thread[1] + train_steps * collect_ms) / 1e3
     return {"config": config, "cpu": cpu_model(), "load_average_before": os.getloadavg()[0],
-            "update_ms": {str(k): v for k, v in per_thread.items()}, "passes_whole_batch_one_thread_ms": whole,
+            "update_ms": {str(k): v for k, v in per_thread.items()}, "update_ms_blocks": {str(k): v for k, v in blocks.items()},
+            "passes_whole_batch_one_thread_ms": whole,
             "passes_two_halves_two_threads_ms": halves, "collect_ms_per_transition": collect_ms,
             "train_steps": train_steps, "updates": n_updates, "cpu_s": cpu_s, "floor_two_cores_s": cpu_s / 2}
