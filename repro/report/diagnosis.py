@@ -24,11 +24,13 @@ BUDGET_RUNS = {"adaptive_600k": ("budget 600k env steps", 0), "adaptive_600k_see
                "adaptive_600k_seed2": ("budget 600k env steps", 2),
                "adaptive_1m": ("budget 1M env steps", 0),
                "adaptive_1m_final": ("budget 1M env steps, its last checkpoint (not the selected best)", 0),
-               "adaptive_nocaps": ("no CAPS terms (300k)", 0)}
+               "adaptive_nocaps": ("no CAPS terms (300k)", 0),
+               "adaptive_caps01": ("a tenth of the CAPS weights (300k)", 0)}
 # the randomisation's two halves, each trained from scratch (300k, last weights): which half costs the precision?
 SPLIT_RUNS = {"adaptive_sensing": ("only the sensing randomised (delay, loss, noise)", 0),
               "adaptive_geometry": ("only the leader speed, slot and plant randomised", 0),
               "adaptive_noslot": ("all but the slot randomised", 0),
+              "adaptive_noslot_seed1": ("all but the slot randomised", 1),
               "adaptive_nominal_env": ("nothing randomised (the nominal env, CAPS kept)", 0)}
 
 
