@@ -1,6 +1,7 @@
 """Ray only where asked: local runs ignore clusters they were not pointed at; a dead address fails in one line."""
 import json
 import os
+import secrets
 import signal
 import socket
 import subprocess
@@ -30,19 +31,25 @@ def _free_port() -> int:
 
 @pytest.fixture
 def ray_head(tmp_path):
-    """A real `ray start --head` on its own port, stopped by PID; the address file is put back as it was."""
+    """A real `ray start --head` on its own port, stopped by PID; the address file is put back as it was.
+
+    Ray >= 2.61 starts every cluster with token authentication (``RAY_AUTH_MODE=token`` by default), and a
+    head needs its token before it starts: the head and every client of this test share one through
+    ``RAY_AUTH_TOKEN`` (what a user exports, or ``ray get-auth-token --generate`` writes to ~/.ray);
+    older Rays ignore it."""
     had = ADDRESS_FILE.read_bytes() if ADDRESS_FILE.exists() else None
     port = _free_port()
+    token = {"RAY_AUTH_TOKEN": secrets.token_hex(16)}
     log = (tmp_path / "ray.log").open("w")
     ray_bin = Path(sys.executable).with_name("ray")
     p = subprocess.Popen([str(ray_bin), "start", "--head", f"--port={port}", "--num-cpus=1", "--include-dashboard=false",
-                          "--block"], stdout=log, stderr=subprocess.STDOUT, env={**os.environ, "RAY_USAGE_STATS_ENABLED": "0"},
+                          "--block"], stdout=log, stderr=subprocess.STDOUT, env={**os.environ, "RAY_USAGE_STATS_ENABLED": "0", **token},
                          start_new_session=True)
     deadline = time.monotonic() + 90
     while time.monotonic() < deadline and "Ray runtime started" not in (tmp_path / "ray.log").read_text():
         assert p.poll() is None, (tmp_path / "ray.log").read_text()[-500:]
         time.sleep(0.5)
-    head = {"address": f"127.0.0.1:{port}", "proc": p}
+    head = {"address": f"127.0.0.1:{port}", "proc": p, "env": token}
     try:
         yield head
     finally:
@@ -72,15 +79,15 @@ def test_address_with_no_cluster_fails_in_one_line(tmp_path):
 def test_local_runs_ignore_a_live_head_and_its_stale_address_file(ray_head, tmp_path):
     # workers 2: the local path starts Ray (one worker would run in this process)
     local = [*SWEEP[:-1], "2"]
-    r = run_cli(*local, "--out", tmp_path / "live")
+    r = run_cli(*local, "--out", tmp_path / "live", env=ray_head["env"])
     assert r.returncode == 0, r.stderr[-800:]
     assert "ray" not in r.stderr.lower()  # Ray's own log lines stay out of the terminal
-    r = run_cli(*SWEEP, "--address", ray_head["address"], "--out", tmp_path / "cluster")
+    r = run_cli(*SWEEP, "--address", ray_head["address"], "--out", tmp_path / "cluster", env=ray_head["env"])
     assert r.returncode == 0, r.stderr[-800:]  # asked for: it runs on that cluster
     a = json.loads(next((tmp_path / "live" / "jobs").glob("*/summary.json")).read_text())
     b = json.loads(next((tmp_path / "cluster" / "jobs").glob("*/summary.json")).read_text())
     assert a["distance_error_mean_m"] == b["distance_error_mean_m"]  # the same job, wherever it ran
     os.killpg(ray_head["proc"].pid, signal.SIGTERM)
     ray_head["proc"].wait(60)
-    r = run_cli(*local, "--out", tmp_path / "stale")
+    r = run_cli(*local, "--out", tmp_path / "stale", env=ray_head["env"])
     assert r.returncode == 0, r.stderr[-800:]  # a stopped cluster's address file is not joined either
