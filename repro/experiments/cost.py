@@ -179,6 +179,18 @@ def profile_gradient_step(config: str, updates: int = 30, seed: int = 0) -> dict
             "load_average_before": os.getloadavg()[0], "cpu": cpu_model(), "note": "profiler overhead included in the wall time"}
 
 
+def _interleaved_blocks(blocks: dict, per_block: int, repeats: int) -> dict[object, list[float]]:
+    """Time each ``blocks[k]()`` (``per_block`` units of work) ``repeats`` times, interleaved so that a slow spell
+    of a shared host hits every variant: ms per unit, per block."""
+    out: dict[object, list[float]] = {k: [] for k in blocks}
+    for _ in range(repeats):
+        for k, fn in blocks.items():
+            t0 = time.perf_counter()
+            fn()
+            out[k].append((time.perf_counter() - t0) / per_block * 1e3)
+    return out
+
+
 def two_core_scaling(config: str, updates: int = 50, train_steps: int = 20_000, seed: int = 0, repeats: int = 3) -> dict:
     """What the second core can buy the shipped training (issue 17), each measured on this machine:
 
@@ -197,16 +209,13 @@ def two_core_scaling(config: str, updates: int = 50, train_steps: int = 20_000, 
     from repro.config import load_env_config, resolve_repo_path
     from repro.envs.formation import VecLeaderFollowerEnv
     cfg, agent, batches = _agent_and_batches(config, updates + 5, seed)
-    blocks: dict[int, list[float]] = {1: [], 2: []}
     for b in batches[:5]:
         agent.update(b)
-    for _ in range(repeats):  # interleaved, so that a slow spell of a shared host hits both thread counts
-        for threads in (1, 2):
-            torch.set_num_threads(threads)
-            t0 = time.perf_counter()
-            for b in batches[5:]:
-                agent.update(b)
-            blocks[threads].append((time.perf_counter() - t0) / updates * 1e3)
+    def updates_on(threads: int) -> None:
+        torch.set_num_threads(threads)
+        for b in batches[5:]:
+            agent.update(b)
+    blocks = _interleaved_blocks({1: lambda: updates_on(1), 2: lambda: updates_on(2)}, updates, repeats)
     per_thread = {k: min(v) for k, v in blocks.items()}  # the fastest block: the floor below stays a lower bound
     torch.set_num_threads(1)
     actor, critic = agent.actor, agent.critic
@@ -224,16 +233,12 @@ def two_core_scaling(config: str, updates: int = 50, train_steps: int = 20_000, 
         for _ in range(3):
             passes(0, cfg.batch_size)
             list(pool.map(lambda r: passes(*r), ((0, half), (half, cfg.batch_size))))
-        whole = halves = float("inf")
-        for _ in range(repeats):  # interleaved, the fastest of each kept
-            t0 = time.perf_counter()
-            for _ in range(n):
-                passes(0, cfg.batch_size)
-            whole = min(whole, (time.perf_counter() - t0) / n * 1e3)
-            t0 = time.perf_counter()
-            for _ in range(n):
-                list(pool.map(lambda r: passes(*r), ((0, half), (half, cfg.batch_size))))
-            halves = min(halves, (time.perf_counter() - t0) / n * 1e3)
+        def repeat(fn):
+            return lambda: [fn() for _ in range(n)]
+        pb = _interleaved_blocks({"whole": repeat(lambda: passes(0, cfg.batch_size)),
+                                  "halves": repeat(lambda: list(pool.map(lambda r: passes(*r), ((0, half), (half, cfg.batch_size)))))},
+                                 n, repeats)
+        whole, halves = min(pb["whole"]), min(pb["halves"])
     env_cfg = load_env_config(resolve_repo_path(cfg.env) if cfg.env else None)
     vec = VecLeaderFollowerEnv(env_cfg, num_pairs=cfg.num_envs)
     obs = vec.reset_pairs(list(range(cfg.num_envs)), list(range(cfg.num_envs)))

@@ -633,11 +633,11 @@ def profile_table(results: Path) -> str:
             f"| the update's actor + critic passes (fwd + bwd), whole batch on 1 thread | {whole:.2f} | 1.00x |",
             f"| the same passes, the batch's two halves at once on 2 threads (a data-parallel update's ceiling) | {halves:.2f} | {whole / halves:.2f}x |",
             f"| collection, per transition (8-pair scene, batched actor) | {sc['collect_ms_per_transition']:.3f} | |"]
-    spread = sc.get("update_ms_blocks", {})
-    spread = (f" Each figure is the fastest of {len(spread['1'])} interleaved blocks; the one-thread blocks ran "
-              f"{min(spread['1']):.1f}-{max(spread['1']):.1f} ms, the two-thread ones {min(spread['2']):.1f}-{max(spread['2']):.1f} ms "
-              "(a shared host: the same code, quiet, varies this much from minute to minute).") if spread else ""
-    return (text + "\n" + "\n".join(rows) + f"\n\n{spread.strip()} For `repro train rsac --steps {sc['train_steps']}` ({sc['updates']:.0f} gradient "
+    blocks = sc.get("update_ms_blocks", {})
+    spread = (f"Each figure is the fastest of {len(blocks['1'])} interleaved blocks; the one-thread blocks ran "
+              f"{min(blocks['1']):.1f}-{max(blocks['1']):.1f} ms, the two-thread ones {min(blocks['2']):.1f}-{max(blocks['2']):.1f} ms "
+              "(a shared host: the same code, quiet, varies this much from minute to minute).") if blocks else ""
+    return (text + "\n" + "\n".join(rows) + f"\n\n{spread} For `repro train rsac --steps {sc['train_steps']}` ({sc['updates']:.0f} gradient "
             f"steps): {sc['cpu_s']:.0f} CPU-seconds of gradient steps (1 thread) and collection, so at least "
             f"**{sc['floor_two_cores_s']:.0f} s on two cores even if both were kept perfectly busy** (`repro bench --profile`, "
             f"`two_core_scaling`; load average {sc['load_average_before']:.2f} before it). "
