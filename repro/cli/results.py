@@ -96,17 +96,19 @@ def bench_cmd(out: Path = typer.Option(Path("results/bench.json"), help="Where t
     from repro.io import write_json
     check_speed(max_speed)
     if profile:
-        from repro.experiments.cost import profile_gradient_step, two_core_scaling
+        from repro.experiments.cost import compiled_update, profile_gradient_step, two_core_scaling
         config = str(CONFIG_DIR.parent / registry.get(registry.DEFAULT_CONTROLLER).train_config)
         res = profile_gradient_step(config)
         res["scaling"] = sc = two_core_scaling(config)
+        res["compiled"] = cu = compiled_update(config)
         write_json(res, profile_out)
         for k, v in res["groups_ms"].items():
             console.print(f"{k:55s} {v:6.2f} ms")
         console.print(f"gradient step {res['wall_ms_per_update_profiled']:.1f} ms (profiled; load average before "
                       f"{res['load_average_before']:.2f}; {res['cpu']}); 1 / 2 threads {sc['update_ms']['1']:.1f} / "
                       f"{sc['update_ms']['2']:.1f} ms; floor for {sc['train_steps']} env steps on two cores "
-                      f"{sc['floor_two_cores_s']:.0f} s; written {profile_out}")
+                      f"{sc['floor_two_cores_s']:.0f} s; torch.compile {cu['eager_ms']:.1f} -> {cu['compiled_ms']:.1f} ms "
+                      f"(compiling {cu['compile_s']:.0f} s); written {profile_out}")
         return
     if train_steps:
         res = time_training(registry.DEFAULT_CONTROLLER, train_steps)

@@ -255,3 +255,36 @@ def two_core_scaling(config: str, updates: int = 50, train_steps: int = 20_000, 
             "passes_whole_batch_one_thread_ms": whole,
             "passes_two_halves_two_threads_ms": halves, "collect_ms_per_transition": collect_ms,
             "train_steps": train_steps, "updates": n_updates, "cpu_s": cpu_s, "floor_two_cores_s": cpu_s / 2}
+
+
+def compiled_update(config: str, updates: int = 40, seed: int = 0, repeats: int = 3) -> dict:
+    """Does ``torch.compile`` (inductor, C++ kernels on CPU) pay for ``config``'s gradient step (issue 17's idea)?
+
+    Two agents of the same config and seed, one eager, one with its actor's forward and its critics' Q heads
+    compiled (dynamic shapes: a feed-forward critic sees a different row count per batch); the LSTM itself
+    stays the aten kernel (Dynamo does not trace ``nn.LSTM``). One thread; the first compiled update (the
+    compilation) is timed apart; then ``repeats`` interleaved blocks of ``updates`` steps on the same batches,
+    the fastest kept. Same update in distribution, not bit for bit: inductor draws the actor's noise from a
+    stream of its own, so the losses of the first step are reported side by side."""
+    import torch
+    torch.set_num_threads(1)
+    cfg, eager, batches = _agent_and_batches(config, updates + 5, seed)
+    _cfg, compiled, _b = _agent_and_batches(config, 1, seed)
+    compiled.actor.compile(dynamic=True)
+    for c in (compiled.critic, compiled.critic_target):
+        c.q = torch.compile(c.q, dynamic=True)
+    t0 = time.perf_counter()
+    first = compiled.update(batches[0])
+    compile_s = time.perf_counter() - t0
+    ref = eager.update(batches[0])
+    for b in batches[1:5]:  # both warm, and past any recompilation for the batch's row count
+        eager.update(b)
+        compiled.update(b)
+    def block(agent):
+        return lambda: [agent.update(b) for b in batches[5:]]
+    blocks = _interleaved_blocks({"eager": block(eager), "compiled": block(compiled)}, updates, repeats)
+    return {"config": config, "cpu": cpu_model(), "load_average_before": os.getloadavg()[0], "updates": updates,
+            "compile_s": compile_s, "eager_ms": min(blocks["eager"]), "compiled_ms": min(blocks["compiled"]),
+            "blocks_ms": blocks, "torch": torch.__version__,
+            "first_step_losses": {"eager": {k: ref[k] for k in ("critic_loss", "actor_loss")},
+                                  "compiled": {k: first[k] for k in ("critic_loss", "actor_loss")}}}

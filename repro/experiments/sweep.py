@@ -63,6 +63,10 @@ def eval_job(controller: str, env_cfg, max_speed: float, episodes: int, seed: in
            "tag": tag or {}}
     if controller_env is not None and controller_env != env_cfg:
         job["controller_env"] = controller_env.model_dump()
+    from repro.control.onnx_policy import is_onnx
+    if job["weights_sha1"] and not is_onnx(controller):  # a torch policy: what it computes in is part of its result
+        from repro.learn.policy import INFERENCE_DTYPE
+        job["inference"] = str(INFERENCE_DTYPE).removeprefix("torch.")
     return job
 
 

@@ -44,7 +44,7 @@ def export_policy(checkpoint: Path, out: Path, which: str = "best") -> dict:
     checkpoint, out = Path(checkpoint), Path(out)
     if not out.parent.is_dir():
         raise OutputError(f"-o: folder {out.parent} does not exist")
-    policy = load_policy(checkpoint, which)
+    policy = load_policy(checkpoint, which, dtype=torch.float32)  # ONNX runs the float32 graph
     arch = policy.meta["architecture"]
     recurrent = bool(arch["recurrent"])
     in_dim = int(arch["obs_dim"]) + (int(arch["act_dim"]) if policy.prev_action else 0)

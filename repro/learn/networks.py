@@ -160,14 +160,16 @@ class RecurrentCritic(LSTMTrunk):
 
 
 @torch.no_grad()
-def actor_step(actor: nn.Module, obs: np.ndarray, last_action: np.ndarray | None, hc: Hidden, deterministic: bool):
+def actor_step(actor: nn.Module, obs: np.ndarray, last_action: np.ndarray | None, hc: Hidden, deterministic: bool,
+               dtype: torch.dtype = torch.float32):
     """One control step of an actor for K parallel episodes: observations (K, obs_dim), plus the
-    previous actions (K, act_dim) for an actor that reads them -> actions (K, act_dim) and the new
-    (h, c). Training (``SACAgent.act``) and deployment (``PolicyController.act``) share it."""
+    previous actions (K, act_dim) for an actor that reads them -> actions (K, act_dim, float32) and the
+    new (h, c). Training (``SACAgent.act``) and deployment (``PolicyController.act``) share it; ``dtype``
+    is the actor's (deployment computes in float64: ``repro.learn.policy.INFERENCE_DTYPE``)."""
     x = obs if last_action is None else np.concatenate([obs, last_action], -1)
-    a, _, hc = actor(torch.from_numpy(np.ascontiguousarray(x, np.float32)).view(len(x), 1, -1), hc, deterministic,
+    a, _, hc = actor(torch.from_numpy(np.ascontiguousarray(x, np.float32)).to(dtype).view(len(x), 1, -1), hc, deterministic,
                      with_logp=False)
-    return a.view(len(x), -1).numpy(), hc
+    return a.view(len(x), -1).numpy().astype(np.float32, copy=False), hc
 
 
 def build_networks(recurrent: bool, in_dim: int, act_dim: int, hidden: int, obs_dim: int = 3, obs_scale: float = 1.0,

@@ -10,6 +10,15 @@ from repro.io import CheckpointError, read_json
 from repro.learn.run_folder import load_tensors
 from repro.learn.networks import actor_step, build_networks
 
+# A deployed actor computes in float64 and acts in float32. In float32 the kernels round differently per
+# instruction set and vendor (oneDNN's LSTM, MKL's matrix products pick AVX2 or AVX-512 code at run time),
+# and a closed loop amplifies one different rounding into a different trajectory: the learned controllers'
+# committed numbers moved in the third decimal between an Intel and an AMD machine. In float64 the kernels
+# still differ, by ~1e-16, far below the float32 step each action is rounded to, so a rollout is the same on
+# every x86 CPU (tests/test_policy.py runs one under two oneDNN and two MKL code paths). Training, and its
+# evaluations of the live actor, stay float32 (so a retraining repeats its run bit for bit on the same CPU).
+INFERENCE_DTYPE = torch.float64
+
 
 class PolicyController:
     """Deterministic (mean) action of a trained actor; carries (h, c) for RSAC.
@@ -19,8 +28,11 @@ class PolicyController:
     on (a diagnostic: does the carried state drift where training never took it?)."""
 
     def __init__(self, actor: torch.nn.Module, name: str, act_dim: int, prev_action: bool, meta: dict | None = None,
-                 window: int | None = None):
-        self.actor, self.name, self.act_dim, self.prev_action = actor.eval(), name, act_dim, prev_action
+                 window: int | None = None, dtype: torch.dtype = torch.float32):
+        """``dtype``: what the actor computes in (it is converted in place); :func:`load_policy` passes
+        :data:`INFERENCE_DTYPE`, training's evaluation of its live actor the default."""
+        self.actor, self.name, self.act_dim, self.prev_action = actor.to(dtype).eval(), name, act_dim, prev_action
+        self.dtype = dtype
         self.meta = meta or {}
         self.window = window
         self.reset()
@@ -37,12 +49,12 @@ class PolicyController:
             if self.prev_action:
                 x = np.concatenate([x, self._last])
             self._history = (self._history + [x])[-self.window:]
-            seq = torch.from_numpy(np.stack(self._history)).view(1, len(self._history), -1)
+            seq = torch.from_numpy(np.stack(self._history)).to(self.dtype).view(1, len(self._history), -1)
             a = self.actor(seq, None, True, with_logp=False)[0][:, -1]
             self._last = a.reshape(-1).numpy().astype(np.float32)
         else:
             a, self._hc = actor_step(self.actor, np.asarray(obs, np.float32)[None],
-                                     self._last[None] if self.prev_action else None, self._hc, True)
+                                     self._last[None] if self.prev_action else None, self._hc, True, self.dtype)
             self._last = a.reshape(-1).astype(np.float32)
         return self._last.copy()
 
@@ -54,9 +66,10 @@ def weights_path(checkpoint: str | Path, which: str = "best") -> Path:
     return p if p.suffix == ".pt" else p / f"policy_{which}.pt"
 
 
-def load_policy(policy_dir: str | Path, which: str = "best", window: int | None = None) -> PolicyController:
+def load_policy(policy_dir: str | Path, which: str = "best", window: int | None = None,
+                dtype: torch.dtype = INFERENCE_DTYPE) -> PolicyController:
     """Load ``policy_dir/policy_{which}.pt`` described by ``policy_dir/policy.json`` (``policy_dir`` may also
-    name one weights file of a run folder, e.g. ``run/policy_final.pt``)."""
+    name one weights file of a run folder, e.g. ``run/policy_final.pt``); it computes in ``dtype``."""
     weights = weights_path(policy_dir, which)
     policy_dir = weights.parent
     meta = read_json(policy_dir / "policy.json")
@@ -75,4 +88,5 @@ def load_policy(policy_dir: str | Path, which: str = "best", window: int | None 
         actor.load_state_dict(weights)
     except RuntimeError as exc:
         raise CheckpointError(f"{weights}: weights do not match policy.json ({str(exc).splitlines()[0][:120]})") from None
-    return PolicyController(actor, meta.get("algo", "policy"), act_dim, prev, meta, window=window if recurrent else None)
+    return PolicyController(actor, meta.get("algo", "policy"), act_dim, prev, meta, window=window if recurrent else None,
+                            dtype=dtype)

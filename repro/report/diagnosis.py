@@ -32,6 +32,11 @@ SPLIT_RUNS = {"adaptive_sensing": ("only the sensing randomised (delay, loss, no
               "adaptive_noslot": ("all but the slot randomised", 0),
               "adaptive_noslot_seed1": ("all but the slot randomised", 1),
               "adaptive_nominal_env": ("nothing randomised (the nominal env, CAPS kept)", 0)}
+# capacity, and the slot and CAPS floors together (each 300k from scratch, last weights); the all-but-slot run is
+# repeated as the column the second is one change from
+NEXT_RUNS = {"adaptive_hidden128": ("twice the width (hidden 128)", 0),
+             "adaptive_noslot": ("all but the slot randomised", 0),
+             "adaptive_noslot_caps01": ("all but the slot randomised, a tenth of the CAPS weights", 0)}
 
 
 def _cell(s: dict | None) -> str:

@@ -457,6 +457,9 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals["ADAPTIVE_DIAGNOSIS_VERDICT"] = diagnosis.budget_verdict(results)
     vals["ADAPTIVE_SPLIT"] = diagnosis.table(results, diagnosis.SPLIT_RUNS, nominal=registry.NOMINAL_OF_DIAGNOSED)
     vals["ADAPTIVE_SPLIT_VERDICT"] = diagnosis.budget_verdict(results, diagnosis.SPLIT_RUNS)
+    vals["ADAPTIVE_NEXT"] = diagnosis.table(results, diagnosis.NEXT_RUNS)
+    vals["ADAPTIVE_NEXT_VERDICT"] = diagnosis.budget_verdict(results, {k: v for k, v in diagnosis.NEXT_RUNS.items()
+                                                                          if k != "adaptive_noslot"})
     vals["EVAL_RANGE_100K"] = eval_range(checkpoints.parent, long_runs(checkpoints.parent, min_steps=100_000))
     return vals
 
@@ -644,7 +647,24 @@ def profile_table(results: Path) -> str:
             + (f"That is above the target's {BAR_S_PER_20K} s for 20k env steps, so no schedule of the same update meets it here."
                if sc["floor_two_cores_s"] * 20_000 / sc["train_steps"] > BAR_S_PER_20K else
                f"That is below the target's {BAR_S_PER_20K} s for 20k env steps: only a schedule that kept both cores "
-               "busy almost all the time would meet it.") + "\n")
+               "busy almost all the time would meet it.") + "\n" + _compiled_sentence(p.get("compiled"), sc))
+
+
+def _compiled_sentence(cu: dict | None, sc: dict) -> str:
+    """``torch.compile`` against eager (``repro.experiments.cost.compiled_update``), and the floor it would give."""
+    if not cu:
+        return ""
+    gain = 1.0 - cu["compiled_ms"] / cu["eager_ms"]
+    text = (f"\n**torch.compile** (inductor; the actor's forward and the critics' Q heads, the LSTM kernel unchanged): "
+            f"{cu['compiled_ms']:.2f} ms per gradient step against {cu['eager_ms']:.2f} ms eager, one thread (fastest of "
+            f"{len(cu['blocks_ms']['eager'])} interleaved blocks of {cu['updates']} steps, after {cu['compile_s']:.0f} s of "
+            f"compiling; load average {cu['load_average_before']:.2f} before it; torch {cu['torch']}). ")
+    if gain < 0.05:
+        return text + ("It does not pay here: the step's ops are small and the LSTM, which Dynamo does not trace, "
+                       "keeps its eager kernels, so fusing the rest saves less than the compiled graphs' own overhead.\n")
+    floor = (sc["updates"] * cu["compiled_ms"] + sc["train_steps"] * sc["collect_ms_per_transition"]) / 2e3
+    return text + (f"It saves {100 * gain:.0f} %; with it the two-core floor for {sc['train_steps']} env steps would be "
+                   f"{floor:.0f} s (target {BAR_S_PER_20K} s).\n")
 
 
 def adaptive_curve(checkpoints: Path) -> str:
