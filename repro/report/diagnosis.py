@@ -104,3 +104,23 @@ def budget_verdict(results: Path, runs: dict = BUDGET_RUNS) -> str:
                    f"{seed0[('delay_s', '0.1')]['distance_m']:.3f} m), command rate {p['command_rate_mean']:.2f}; lower than the shipped "
                    f"seed {seed} at {better} of {len(POINTS)} points; below the best classical controller at {wins} of {harsh} harsh points")
     return "; ".join(out) + "." if out else "(no diagnosis run evaluated yet)"
+
+
+def versus(results: Path, run: str, base: str) -> str:
+    """``run`` against the diagnosis run ``base`` it is one change from, at the bar's points: where it is higher,
+    and both at the paper's point (error and command rate)."""
+    results = Path(results)
+    a = {n: load_json(results / "diagnostics" / run / n / "summary.json") for n in POINTS}
+    b = {n: load_json(results / "diagnostics" / base / n / "summary.json") for n in POINTS}
+    if not all(a.values()) or not all(b.values()):
+        return "(not evaluated yet)"
+    higher = sum(a[n]["distance_error_mean_m"] > b[n]["distance_error_mean_m"] for n in POINTS)
+    p, q = a["paper"], b["paper"]
+    return (f"higher at {higher} of {len(POINTS)} points; at the paper's point {p['distance_error_mean_m']:.3f} m against "
+            f"{q['distance_error_mean_m']:.3f} m, command rate {p['command_rate_mean']:.2f} against {q['command_rate_mean']:.2f}")
+
+
+def wall_minutes(checkpoints: Path, run: str, seed: int = 0) -> str:
+    """A diagnosis run's training wall time from its ``policy.json`` (``checkpoints/ablations/<BASE>_<run>/seedN``)."""
+    meta = load_json(Path(checkpoints) / "ablations" / f"{BASE}_{run}" / f"seed{seed}" / "policy.json")
+    return f"{meta['wall_time_s'] / 60:.0f} min" if meta and meta.get("wall_time_s") else "(not trained yet)"

@@ -458,6 +458,8 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals["ADAPTIVE_SPLIT"] = diagnosis.table(results, diagnosis.SPLIT_RUNS, nominal=registry.NOMINAL_OF_DIAGNOSED)
     vals["ADAPTIVE_SPLIT_VERDICT"] = diagnosis.budget_verdict(results, diagnosis.SPLIT_RUNS)
     vals["ADAPTIVE_NEXT"] = diagnosis.table(results, diagnosis.NEXT_RUNS)
+    vals["NEXT_CAPS_VS_NOSLOT"] = diagnosis.versus(results, "adaptive_noslot_caps01", "adaptive_noslot")
+    vals["NEXT_WALL"] = {r: diagnosis.wall_minutes(checkpoints, r) for r in ("hidden128", "noslot_caps01")}
     vals["ADAPTIVE_NEXT_VERDICT"] = diagnosis.budget_verdict(results, {k: v for k, v in diagnosis.NEXT_RUNS.items()
                                                                           if k != "adaptive_noslot"})
     vals["EVAL_RANGE_100K"] = eval_range(checkpoints.parent, long_runs(checkpoints.parent, min_steps=100_000))
