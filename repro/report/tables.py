@@ -659,11 +659,13 @@ def _compiled_sentence(cu: dict | None, sc: dict) -> str:
     gain = 1.0 - cu["compiled_ms"] / cu["eager_ms"]
     text = (f"\n**torch.compile** (inductor; the actor's forward and the critics' Q heads, the LSTM kernel unchanged): "
             f"{cu['compiled_ms']:.2f} ms per gradient step against {cu['eager_ms']:.2f} ms eager, one thread (fastest of "
-            f"{len(cu['blocks_ms']['eager'])} interleaved blocks of {cu['updates']} steps, after {cu['compile_s']:.0f} s of "
-            f"compiling; load average {cu['load_average_before']:.2f} before it; torch {cu['torch']}). ")
+            f"{len(cu['blocks_ms']['eager'])} interleaved blocks of {cu['updates']} steps; the first compiled step took "
+            f"{cu['compile_s']:.0f} s, compiling or reading inductor's on-disk cache; load average "
+            f"{cu['load_average_before']:.2f} before it; torch {cu['torch']}). ")
     if gain < 0.05:
-        return text + ("It does not pay here: the step's ops are small and the LSTM, which Dynamo does not trace, "
-                       "keeps its eager kernels, so fusing the rest saves less than the compiled graphs' own overhead.\n")
+        return text + ("It does not pay here, so the shipped training runs eager. (Dynamo does not trace `nn.LSTM`, so "
+                       "the LSTM's forward and backward, the largest rows of the profile above, keep their eager kernels "
+                       "whatever inductor fuses around them.)\n")
     floor = (sc["updates"] * cu["compiled_ms"] + sc["train_steps"] * sc["collect_ms_per_transition"]) / 2e3
     return text + (f"It saves {100 * gain:.0f} %; with it the two-core floor for {sc['train_steps']} env steps would be "
                    f"{floor:.0f} s (target {BAR_S_PER_20K} s).\n")
