@@ -133,6 +133,6 @@ def test_a_checkpoint_may_name_the_last_weights_of_a_run(tmp_path):
     save_tensors({"actor": {k: v + 0.01 for k, v in sd["actor"].items()}}, tmp_path / "policy_final.pt")
     best, final = load_policy(tmp_path), load_policy(tmp_path / "policy_final.pt")
     w = "head.mean.weight"
-    assert torch.equal(best.actor.state_dict()[w], sd["actor"][w])
-    assert torch.allclose(final.actor.state_dict()[w], sd["actor"][w] + 0.01)
+    assert torch.equal(best.actor.state_dict()[w].float(), sd["actor"][w])  # deployed actors run in float64
+    assert torch.allclose(final.actor.state_dict()[w].float(), sd["actor"][w] + 0.01)
     assert checkpoint_sha1("rsac", tmp_path / "policy_final.pt") == hashlib.sha1((tmp_path / "policy_final.pt").read_bytes()).hexdigest()

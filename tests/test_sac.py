@@ -112,10 +112,12 @@ def test_save_load_round_trip_identical_actions(tmp_path):
     write_json({"algo": "rsac", "architecture": {"recurrent": True, "hidden": 16, "obs_dim": 3, "act_dim": 3, "prev_action": False,
                                                  "obs_scale": 10.0}},
                tmp_path / "policy.json")
-    pol = load_policy(tmp_path)
+    pol, deployed = load_policy(tmp_path, dtype=torch.float32), load_policy(tmp_path)  # as trained; as deployed (float64)
     a.reset_state()
     obs = np.random.default_rng(0).uniform(-0.5, 0.5, (20, 3)).astype(np.float32)
-    assert np.array_equal(np.stack([a.act(o) for o in obs]), np.stack([pol.act(o) for o in obs]))
+    trained = np.stack([a.act(o) for o in obs])
+    assert np.array_equal(trained, np.stack([pol.act(o) for o in obs]))
+    assert np.allclose(trained, np.stack([deployed.act(o) for o in obs]), atol=1e-5)
 
 
 def test_truncated_or_foreign_checkpoint_is_one_clear_error(tmp_path):

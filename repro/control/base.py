@@ -46,19 +46,19 @@ class SafeController:
     def act(self, obs: np.ndarray) -> np.ndarray:
         obs = np.asarray(obs, np.float32)
         self.flags = {"nonfinite_obs": False, "obs_clipped": False}
-        if not np.all(np.isfinite(obs)):
+        if not np.isfinite(obs).all():
             self.flags["nonfinite_obs"] = True
             if not self._warned:
                 log.warning("%s: non-finite observation %s; commanding zero velocity", self.name, obs)
                 self._warned = True
             return self.stop_action.copy()
-        if self.obs_bound is not None and np.any(np.abs(obs[:3]) > self.obs_bound):
+        if self.obs_bound is not None and np.abs(obs[:3]).max() > self.obs_bound:
             self.flags["obs_clipped"] = True
             obs = np.concatenate([np.clip(obs[:3], -self.obs_bound, self.obs_bound), obs[3:]])
         action = np.asarray(self.inner.act(obs), np.float32)
-        if not np.all(np.isfinite(action)):
+        if not np.isfinite(action).all():
             return self.stop_action.copy()
-        return np.clip(action, -1.0, 1.0)
+        return action.clip(-1.0, 1.0)
 
 
 class OwnLeaderOnly:
