@@ -318,6 +318,30 @@ class ObserverPIDConfig(PIDConfig):
     tuning: dict | None = None  # provenance written by ``repro tune observer``
 
 
+class HypothesisBank(_Model):
+    """The ranges ``pid_observer_adaptive`` may meet (``repro.control.adaptive_observer``): one Kalman filter per
+    (delay, sensor sigma) pair; the delays are every whole control period in ``delay_s``."""
+
+    delay_s: Interval  # [s], the training range of configs/env_randomized.yaml
+    noise_m: Interval  # [m] sensor sigma; low > 0 (the nominal sigma), the levels are spaced geometrically
+    noise_levels: int = Field(3, ge=1, le=10)
+    forgetting: float = Field(0.98, gt=0, le=1)  # per-period decay of the accumulated log-likelihoods
+
+    def sigmas(self) -> list[float]:
+        lo, hi = max(self.noise_m.low, 1e-4), self.noise_m.high
+        n = self.noise_levels
+        return [float(lo * (hi / lo) ** (i / (n - 1))) for i in range(n)] if n > 1 else [lo]
+
+    def delays_steps(self, control_dt: float) -> list[int]:
+        return list(range(int(round(self.delay_s.low / control_dt)), int(round(self.delay_s.high / control_dt)) + 1))
+
+
+class AdaptiveObserverPIDConfig(ObserverPIDConfig):
+    """``pid_observer_adaptive``: the observer-PID's gains and filter plus the hypothesis bank it adapts over."""
+
+    bank: HypothesisBank
+
+
 class AxisValues(_Model):
     x: float = Field(ge=0, le=1000)
     y: float = Field(ge=0, le=1000)
@@ -417,6 +441,10 @@ def load_pid_config(path: str | Path) -> PIDConfig:
 
 def load_observer_config(path: str | Path) -> ObserverPIDConfig:
     return parse_model(ObserverPIDConfig, read_yaml(path), path)
+
+
+def load_adaptive_observer_config(path: str | Path) -> "AdaptiveObserverPIDConfig":
+    return parse_model(AdaptiveObserverPIDConfig, read_yaml(path), path)
 
 
 def load_leader_predecessor_config(path: str | Path) -> LeaderPredecessorConfig:

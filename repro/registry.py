@@ -38,7 +38,7 @@ class ControllerSpec:
     @property
     def evaluable(self) -> bool:
         """Can ``repro eval --controller NAME`` run it (SB3 baselines are shown in Fig. 6 only)."""
-        return self.kind in ("policy", "pid", "observer", "string_pid")
+        return self.kind in ("policy", "residual", "pid", "observer", "adaptive_observer", "string_pid")
 
     @property
     def algo(self) -> str | None:
@@ -90,6 +90,10 @@ _ENTRIES = (
     ControllerSpec("pid_observer", "PID + leader observer (reference)", "#e377c2", "observer", False,
                    pid_config="configs/pid/observer.yaml", in_sweep=True, in_v_shape=True,
                    note="reference: Kalman-estimated leader (slot) velocity as feedforward, delay-compensated"),
+    ControllerSpec("pid_observer_adaptive", "PID + adaptive observer (reference)", "#6a3d9a", "adaptive_observer", False,
+                   pid_config="configs/pid/observer_adaptive.yaml",
+                   note="reference: the observer PID over a bank of delay and noise hypotheses (MMAE), built from the "
+                        "nominal config and the training ranges, never told the condition"),
     ControllerSpec("pid_observer_oracle", "PID + observer, oracle (reference)", "#f7b6d2", "observer", False,
                    pid_config="configs/pid/observer.yaml", oracle=True,
                    note="labelled reference: the observer built from the run's TRUE delay and noise (no deployed robot knows them)"),

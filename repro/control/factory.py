@@ -29,6 +29,14 @@ def make_observer(env_cfg: EnvConfig, cfg: ObserverPIDConfig):
     return ObserverPIDController(env_cfg, gains_of(cfg), ObserverParams(o.accel_psd, o.yaw_accel_psd, o.feedforward))
 
 
+def make_adaptive_observer(env_cfg: EnvConfig, cfg):
+    """The (unwrapped) ``pid_observer_adaptive`` controller of an adaptive observer config."""
+    from repro.control.adaptive_observer import AdaptiveObserverPIDController
+    o, b = cfg.observer, cfg.bank
+    return AdaptiveObserverPIDController(env_cfg, gains_of(cfg), ObserverParams(o.accel_psd, o.yaw_accel_psd, o.feedforward),
+                                         b.delays_steps(env_cfg.world.control_dt), b.sigmas(), b.forgetting)
+
+
 def checkpoint_sha1(name: str, checkpoint: Path | None = None) -> str | None:
     """SHA-1 of the weights a trained controller would load (None for PID): keys result caches."""
     if is_onnx(name):
@@ -78,7 +86,7 @@ def _make(name: str, env_cfg: EnvConfig, checkpoint: Path | None = None,
             raise ReproError(f"--checkpoint: {name} is an ONNX file and loads no other weights (got {checkpoint})")
         return SafeController(OnnxPolicyController(onnx_path(name)), stop, obs_bound=trained_obs_bound(env_cfg))
     spec = registry.get(name)
-    if spec.kind in ("pid", "observer", "string_pid"):
+    if spec.kind in ("pid", "observer", "adaptive_observer", "string_pid"):
         if checkpoint is not None:
             raise ReproError(f"--checkpoint: {name} is a classical controller (a PID, kind {spec.kind}) and loads no weights (got {checkpoint})")
         path = REPO_ROOT / spec.pid_config
@@ -86,6 +94,9 @@ def _make(name: str, env_cfg: EnvConfig, checkpoint: Path | None = None,
             ctrl = PIDController(env_cfg.robot, env_cfg.task, env_cfg.world.control_dt, pid_gains(name))
         elif spec.kind == "observer":
             ctrl = make_observer(env_cfg, load_observer_config(path))
+        elif spec.kind == "adaptive_observer":
+            from repro.config import load_adaptive_observer_config
+            ctrl = make_adaptive_observer(env_cfg, load_adaptive_observer_config(path))
         else:
             from repro.config import load_leader_predecessor_config
             from repro.control.string_pid import LeaderPredecessorPID

@@ -1,0 +1,161 @@
+"""``pid_observer_adaptive``: the observer-PID that identifies its delay (and its sensor noise) online.
+
+``pid_observer`` (``repro.control.observer``) is built for one delay and breaks two control periods
+away from it (issue 26's table: built for 0.1 s, it loses every leader at 0.3 s). This controller is
+built from the nominal config plus the *ranges* it may meet (``bank:`` in
+``configs/pid/observer_adaptive.yaml``, the training ranges of ``configs/env_randomized.yaml``) and is
+never told the run's condition.
+
+Design: **multiple-model adaptive estimation** (MMAE; Magill 1965, Bar-Shalom et al. 2001 ch. 11). One
+Kalman filter per hypothesis ``(delay d, sensor sigma s)`` -- the delay is a whole number of 0.1 s
+periods here, so ``d`` in 0..5 covers 0-0.5 s exactly -- each fed the slot measurement as that
+hypothesis would place it, ``z_d = O_{k-d} (+) e_k`` (the odometry pose when the measurement was taken
+under ``d``). A wrong ``d`` attributes the follower's own accelerations to the slot, which a
+constant-velocity model cannot explain, so its innovations grow; each hypothesis' log-weight
+accumulates its innovation log-likelihood (with forgetting ``forgetting`` per period, so a weight
+never locks in). The command is the observer-PID's with the most probable hypothesis' filter and
+delay: feedforward of its slot velocity + PID on its delay-compensated error.
+
+Why MMAE and not a cross-correlation of commands with their echo: the correlation needs the
+follower to excite its own motion (it is quiet exactly when it holds the slot), and it gives a
+delay only, not the filter that goes with it; the bank scores every hypothesis at every step with
+the very filter it then uses, handles a lost packet (every filter only predicts) and a noisier
+sensor (the sigma hypotheses) in the same way, and is a few batched 6x6 operations per period.
+"""
+from __future__ import annotations
+
+import math
+from collections import deque
+
+import numpy as np
+
+from repro.config import EnvConfig
+from repro.control.observer import DriveOdometry, ObserverParams
+from repro.control.pid import PIDController, PIDGains
+from repro.envs import task as T
+from repro.sim.kinematics import wrap_scalar
+
+
+class KalmanBank:
+    """M constant-velocity Kalman filters on (x, y, psi, vx, vy, w), stepped together (numpy, batched)."""
+
+    def __init__(self, dt: float, params: ObserverParams, sigmas: np.ndarray):
+        m = len(sigmas)
+        f = np.eye(6)
+        f[0, 3] = f[1, 4] = f[2, 5] = dt
+        self.F, self.dt = f, dt
+        q = lambda s: s * np.array([[dt**3 / 3, dt**2 / 2], [dt**2 / 2, dt]])
+        self.Q = np.zeros((6, 6))
+        for i, s in ((0, params.accel_psd), (1, params.accel_psd), (2, params.yaw_accel_psd)):
+            self.Q[np.ix_([i, i + 3], [i, i + 3])] = q(s)
+        var = np.maximum(np.asarray(sigmas, float), 1e-4) ** 2
+        self.R = np.zeros((m, 3, 3))
+        self.R[:, 0, 0] = self.R[:, 1, 1] = self.R[:, 2, 2] = var
+        self.m = m
+        self.reset()
+
+    def reset(self) -> None:
+        self.x = np.zeros((self.m, 6))
+        self.P = np.tile(np.diag([1.0, 1.0, 1.0, 4.0, 4.0, 4.0]), (self.m, 1, 1))
+        self.initialised = False
+
+    def step(self, z: np.ndarray | None) -> np.ndarray:
+        """Predict one period, then update each filter with its measurement ``z[i]`` (M, 3); ``None``: a
+        lost packet (predict only). Returns each filter's innovation log-likelihood (zeros if none)."""
+        if not self.initialised:
+            if z is not None:
+                self.x[:, :3] = z
+                self.initialised = True
+            return np.zeros(self.m)
+        self.x = self.x @ self.F.T
+        self.P = self.F @ self.P @ self.F.T + self.Q
+        if z is None:
+            return np.zeros(self.m)
+        innov = z - self.x[:, :3]
+        innov[:, 2] = (innov[:, 2] + math.pi) % (2 * math.pi) - math.pi
+        s = self.P[:, :3, :3] + self.R
+        s_inv = np.linalg.inv(s)
+        k = self.P[:, :, :3] @ s_inv  # (M, 6, 3)
+        self.x = self.x + np.einsum("mij,mj->mi", k, innov)
+        self.P = self.P - k @ self.P[:, :3, :]
+        maha = np.einsum("mi,mij,mj->m", innov, s_inv, innov)
+        return -0.5 * (maha + np.log(np.linalg.det(s)) + 3 * math.log(2 * math.pi))
+
+
+class AdaptiveObserverPIDController:
+    """Observer-PID on the most probable of a bank of (delay, noise) hypotheses (MMAE)."""
+
+    name = "adaptive observer PID"
+
+    def __init__(self, env_cfg: EnvConfig, gains: dict[str, PIDGains], params: ObserverParams,
+                 delays_steps: list[int], sigmas: list[float], forgetting: float = 0.98):
+        self.cfg, self.params = env_cfg, params
+        dt = env_cfg.world.control_dt
+        pairs = [(d, s) for d in delays_steps for s in sigmas]
+        self.hyp_delay = np.array([p[0] for p in pairs], dtype=int)
+        self.hyp_sigma = np.array([p[1] for p in pairs], dtype=float)
+        self.forgetting = float(forgetting)
+        self.pid = PIDController(env_cfg.robot, env_cfg.task, dt, gains)
+        self.bank = KalmanBank(dt, params, self.hyp_sigma)
+        self.odo = DriveOdometry(env_cfg)
+        self.lo, self.hi = T.action_limits(env_cfg.robot)
+        self.dt = dt
+        self.reset()
+
+    @property
+    def delay_estimate_s(self) -> float:
+        """The delay of the most probable hypothesis (what the controller acts on), seconds."""
+        return float(self.hyp_delay[self.best] * self.dt)
+
+    @property
+    def noise_estimate_m(self) -> float:
+        return float(self.hyp_sigma[self.best])
+
+    def reset(self) -> None:
+        self.pid.reset()
+        self.bank.reset()
+        self.odo.reset()
+        self.history: deque[np.ndarray] = deque([self.odo.pose.copy()] * (int(self.hyp_delay.max()) + 1),
+                                                maxlen=int(self.hyp_delay.max()) + 1)
+        self.logw = np.zeros(len(self.hyp_delay))
+        self.best = int(np.argmin(np.abs(self.hyp_delay * self.dt - self.cfg.sensing.delay_s)
+                                  + np.abs(self.hyp_sigma - self.cfg.sensing.position_noise_std)))  # the nominal hypothesis
+        self._last_obs: np.ndarray | None = None
+
+    def command(self, error: np.ndarray, fresh: bool = True) -> np.ndarray:
+        poses = np.array(self.history)  # oldest first; poses[-1 - d] is the pose d periods ago
+        then = poses[len(poses) - 1 - self.hyp_delay]  # (M, 3) odometry pose when each hypothesis' measurement was taken
+        c, s = np.cos(then[:, 2]), np.sin(then[:, 2])
+        z = np.stack([then[:, 0] + c * error[0] - s * error[1], then[:, 1] + s * error[0] + c * error[1],
+                      then[:, 2] + error[2]], -1)
+        loglik = self.bank.step(z if fresh else None)
+        if fresh:
+            self.logw = self.forgetting * self.logw + loglik
+            self.logw -= self.logw.max()
+            self.best = int(np.argmax(self.logw))
+        i, d = self.best, int(self.hyp_delay[self.best])
+        x = self.bank.x[i].copy()
+        x[:3] += d * self.dt * x[3:]
+        now = self.odo.pose
+        c, s = math.cos(now[2]), math.sin(now[2])
+        dxy = x[:2] - now[:2]
+        e_now = np.array([c * dxy[0] + s * dxy[1], -s * dxy[0] + c * dxy[1], wrap_scalar(x[2] - now[2])])
+        v = x[3:]
+        ff = self.params.feedforward * np.array([c * v[0] + s * v[1], -s * v[0] + c * v[1], v[2]])
+        self.slot_velocity = ff.copy()  # the feedforward the residual controller may read
+        self.pid.lo, self.pid.hi = self.lo - ff, self.hi - ff
+        u = np.clip(ff + self.pid.velocity(e_now), self.lo, self.hi)
+        self.odo.advance(u)
+        self.history.append(self.odo.pose.copy())
+        return u
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        # a lost packet repeats the last measurement bit for bit (as in ObserverPIDController.act)
+        fresh = self._last_obs is None or not np.array_equal(obs, self._last_obs)
+        self._last_obs = np.array(obs, copy=True)
+        error = T.error_from_state(obs, self.cfg.task)
+        return T.normalize_action(self.command(error, fresh), self.cfg.robot).astype(np.float32)
+
+    def telemetry(self) -> dict[str, float]:
+        """What a recording draws beside the truth: the acted-on delay and noise hypotheses."""
+        return {"delay_estimate_s": self.delay_estimate_s, "noise_estimate_m": self.noise_estimate_m}
