@@ -238,6 +238,13 @@ class ChainsConfig(_Model):
     topology: Topology = "predecessor"  # what every follower reads: Eq. (9), or also the root's broadcast
 
 
+class ResidualSettings(_Model):
+    """A residual policy (``rsac_residual``): total = clip(base + bound * actor, -1, 1) in Eq. (10) units."""
+
+    base: str  # a classical registry entry, built from the nominal config (e.g. pid_observer_adaptive)
+    bound: float = Field(0.25, gt=0, le=2)  # the largest residual, as a fraction of the normalised command range
+
+
 class TrainConfig(_Model):
     """Learning hyperparameters (paper 4.3.1 where given, SPEC section 8 otherwise)."""
 
@@ -279,11 +286,13 @@ class TrainConfig(_Model):
     env: str | None = None
     # collect in chains of followers instead of ``num_envs`` leader-follower pairs (None: pairs)
     chains: ChainsConfig | None = None
+    # learn a residual on a classical base instead of the whole command (None: the whole command)
+    residual: ResidualSettings | None = None
 
     @model_serializer(mode="wrap")
     def _omit_unset_new_fields(self, handler):
         d = handler(self)  # configs that do not use them read (and key their results) as before
-        for k, off in (("caps_temporal", 0.0), ("caps_spatial", 0.0), ("caps_sigma", 0.01), ("env", None), ("chains", None)):
+        for k, off in (("caps_temporal", 0.0), ("caps_spatial", 0.0), ("caps_sigma", 0.01), ("env", None), ("chains", None), ("residual", None)):
             if d.get(k, off) == off:
                 d.pop(k, None)
         return d

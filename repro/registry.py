@@ -22,7 +22,7 @@ class ControllerSpec:
     name: str
     label: str
     color: str
-    kind: str  # "policy" | "pid" | "observer" | "string_pid" | "sb3"
+    kind: str  # "policy" | "residual" | "pid" | "observer" | "adaptive_observer" | "string_pid" | "sb3"
     paper: bool  # one of the paper's compared controllers
     train_config: str | None = None  # configs/train/*.yaml, relative to the repository root
     pid_config: str | None = None  # configs/pid/*.yaml
@@ -41,6 +41,11 @@ class ControllerSpec:
         return self.kind in ("policy", "residual", "pid", "observer", "adaptive_observer", "string_pid")
 
     @property
+    def learned(self) -> bool:
+        """A trained actor with weight seeds (a whole policy or a residual on a classical base)."""
+        return self.kind in ("policy", "residual")
+
+    @property
     def algo(self) -> str | None:
         """The ``repro train`` algorithm of its config (None for a PID)."""
         if not self.train_config:
@@ -49,7 +54,7 @@ class ControllerSpec:
         return load_train_config(REPO_ROOT / self.train_config).algo
 
     def checkpoint(self, seed: int = 0) -> Path | None:
-        return CHECKPOINTS / self.name / f"seed{seed}" if self.kind in ("policy", "sb3") else None
+        return CHECKPOINTS / self.name / f"seed{seed}" if self.kind in ("policy", "residual", "sb3") else None
 
 
 _ENTRIES = (
@@ -72,6 +77,10 @@ _ENTRIES = (
                    "configs/train/rsac_prev_action_adaptive.yaml", in_sweep=True, in_v_shape=False, in_training_curves=False,
                    adaptive=True,
                    note="RSAC + previous action trained across conditions, with CAPS smoothing"),
+    ControllerSpec("rsac_residual", "RSAC residual on the adaptive observer", "#17a589", "residual", False,
+                   "configs/train/rsac_residual.yaml", adaptive=True, weights="final",
+                   note="the recurrent actor as a bounded residual (0.25 of the command range) on pid_observer_adaptive, "
+                        "trained across conditions with CAPS on the total command"),
     ControllerSpec("sac_adaptive", "SAC-MLP adaptive", "#0b3d6b", "policy", False, "configs/train/sac_adaptive.yaml",
                    in_sweep=True, in_v_shape=False, in_training_curves=False, adaptive=True,
                    note="memory-less control: SAC-MLP trained across conditions, with CAPS smoothing"),

@@ -43,6 +43,9 @@ class Trace:
     latency_ns: dict[str, np.ndarray]  # (T,) controller time per step
     leader_modes: list[str] = field(default_factory=list)  # (T+1,)
     meta: dict = field(default_factory=dict)
+    # follower -> {name: (T,)} what a controller reports of itself per step (``telemetry()``): e.g. the adaptive
+    # observer's delay estimate, a residual's base command and residual; empty for controllers that report nothing
+    telemetry: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
 
     @property
     def followers(self) -> list[str]:
@@ -96,13 +99,17 @@ def rollout(env, controllers, seed: int, experiment: str = "random-motion", opti
     rec = _Recorder(list(env.robot_names), followers)
     rec.add(info, with_command=False)
     rewards, lat, clipped = [], [], 0
+    reporters = [_telemetry_of(c) for c in ctrls]
+    tel: list[list[dict]] = [[] for _ in ctrls]
     while True:
         actions, row = [], []
-        for c, o in zip(ctrls, obs):
+        for j, (c, o) in enumerate(zip(ctrls, obs)):
             t0 = time.perf_counter_ns()
             actions.append(c.act(o))
             row.append(time.perf_counter_ns() - t0)
             clipped += int(getattr(c, "flags", {}).get("obs_clipped", False))
+            if reporters[j] is not None:
+                tel[j].append(reporters[j]())
         lat.append(row)
         obs, r, terminated, truncated, info = env.step(actions[0] if single else np.stack(actions))
         obs = np.atleast_2d(obs)
@@ -118,7 +125,18 @@ def rollout(env, controllers, seed: int, experiment: str = "random-motion", opti
                  rec.per_follower("rel"), rec.per_follower("dist"), rec.per_follower("ang"), rec.per_follower("cmd"),
                  rec.per_follower("ach"), {f: lat_arr[:, e] for e, f in enumerate(followers)}, list(rec.rows["mode"]),
                  {"episode_return": float(np.sum(rewards)), "terminated": bool(terminated), "obs_clipped_steps": clipped,
-                  "leader_mode": getattr(motion, "mode", ""), "leader_speed_limit": getattr(motion, "speed_limit", float("nan"))})
+                  "leader_mode": getattr(motion, "mode", ""), "leader_speed_limit": getattr(motion, "speed_limit", float("nan"))},
+                 {f: {k: np.array([r[k] for r in tel[e]]) for k in tel[e][0]} for e, f in enumerate(followers) if tel[e]})
+
+
+def _telemetry_of(controller):
+    """The ``telemetry()`` method of a controller or of the one it wraps (``SafeController.inner``), or None."""
+    c = controller
+    while c is not None:
+        if hasattr(c, "telemetry"):
+            return c.telemetry
+        c = getattr(c, "inner", None)
+    return None
 
 
 # ----------------------------------------------------------------------------- evaluation-episode file

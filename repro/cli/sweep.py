@@ -63,8 +63,8 @@ def sweep_train(names: str = typer.Option(registry.DEFAULT_CONTROLLER, help=f"Co
     if any(x < 0 for x in seed_list):
         fail(f"--seeds: seeds must be >= 0 (got {seeds})")
     for n in csv_list(names, "--names"):
-        if n not in registry.trainable() or registry.get(n).kind != "policy":
-            fail(f"--names: {n!r} is not one of {', '.join(x for x in registry.trainable() if registry.get(x).kind == 'policy')}")
+        if n not in registry.trainable() or not registry.get(n).learned:
+            fail(f"--names: {n!r} is not one of {', '.join(x for x in registry.trainable() if registry.get(x).learned)}")
         path = config or (REPO_ROOT / registry.get(n).train_config)
         cfg = load_train_config(path)
         if steps:

@@ -44,7 +44,7 @@ def train_cmd(name: str = typer.Argument(..., help=f"What to train: {TRAINABLE}.
     env_cfg = load_env_config(env_config or (CONFIG_DIR.parent / cfg.env if cfg.env else CONFIG_DIR / "env.yaml"))
     out = out or Path("runs") / name / f"seed{seed}"
     command = "repro " + " ".join(shlex.quote(a) for a in sys.argv[1:])
-    if spec.kind == "policy":
+    if spec.learned:
         from repro.learn.train import train
         res = train(cfg, env_cfg, seed, out, resume=resume, progress=progress, command=command, force=force)
     else:
@@ -84,16 +84,17 @@ def check_cmd(task: str = typer.Argument(..., help="pendulum-p (only cos, sin ob
 
 @guarded
 def export_cmd(name: str = typer.Argument(..., help="A trained controller of the registry: "
-                                             + " | ".join(n for n in registry.evaluable() if registry.get(n).kind == "policy")),
+                                             + " | ".join(n for n in registry.evaluable() if registry.get(n).learned)),
                checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/NAME/seed0)."),
-               which: str = typer.Option("best", help="best | final weights."),
+               which: Optional[str] = typer.Option(None, help="best | final weights (default: the ones the registry entry loads)."),
                out: Path = typer.Option(..., "-o", "--out", help="The .onnx file to write.")):
     """Export a trained actor to ONNX (LSTM state as explicit inputs/outputs); run it with --controller onnx:FILE."""
     check_controller(name)
     spec = registry.get(name)
-    if spec.kind != "policy":
+    if not spec.learned:
         fail(f"export: {name} is not a trained policy; choose one of "
-             f"{', '.join(n for n in registry.evaluable() if registry.get(n).kind == 'policy')}")
+             f"{', '.join(n for n in registry.evaluable() if registry.get(n).learned)}")
+    which = which or spec.weights
     if which not in ("best", "final"):
         fail(f"--which: choose best or final (got {which!r})")
     from repro.learn.export import export_policy

@@ -37,10 +37,11 @@ from repro.sim.kinematics import wrap_scalar
 
 
 class KalmanBank:
-    """M constant-velocity Kalman filters on (x, y, psi, vx, vy, w), stepped together (numpy, batched)."""
+    """Constant-velocity Kalman filters on (x, y, psi, vx, vy, w), one per (delay, sigma) hypothesis, stepped
+    together (numpy, batched). A filter's covariance does not depend on its measurements, only on its sigma and
+    on which packets arrived -- the same for every delay -- so the bank keeps one covariance per sigma."""
 
-    def __init__(self, dt: float, params: ObserverParams, sigmas: np.ndarray):
-        m = len(sigmas)
+    def __init__(self, dt: float, params: ObserverParams, n_delays: int, sigmas: np.ndarray):
         f = np.eye(6)
         f[0, 3] = f[1, 4] = f[2, 5] = dt
         self.F, self.dt = f, dt
@@ -49,37 +50,36 @@ class KalmanBank:
         for i, s in ((0, params.accel_psd), (1, params.accel_psd), (2, params.yaw_accel_psd)):
             self.Q[np.ix_([i, i + 3], [i, i + 3])] = q(s)
         var = np.maximum(np.asarray(sigmas, float), 1e-4) ** 2
-        self.R = np.zeros((m, 3, 3))
-        self.R[:, 0, 0] = self.R[:, 1, 1] = self.R[:, 2, 2] = var
-        self.m = m
+        self.R = var[:, None, None] * np.eye(3)  # (S, 3, 3)
+        self.n_delays, self.n_sigmas = int(n_delays), len(sigmas)
         self.reset()
 
     def reset(self) -> None:
-        self.x = np.zeros((self.m, 6))
-        self.P = np.tile(np.diag([1.0, 1.0, 1.0, 4.0, 4.0, 4.0]), (self.m, 1, 1))
+        self.x = np.zeros((self.n_delays, self.n_sigmas, 6))
+        self.P = np.tile(np.diag([1.0, 1.0, 1.0, 4.0, 4.0, 4.0]), (self.n_sigmas, 1, 1))
         self.initialised = False
 
     def step(self, z: np.ndarray | None) -> np.ndarray:
-        """Predict one period, then update each filter with its measurement ``z[i]`` (M, 3); ``None``: a
-        lost packet (predict only). Returns each filter's innovation log-likelihood (zeros if none)."""
+        """Predict one period, then update each filter with its delay's measurement ``z[d]`` (D, 3); ``None``: a
+        lost packet (predict only). Returns the innovation log-likelihoods (D, S) (zeros if none)."""
         if not self.initialised:
             if z is not None:
-                self.x[:, :3] = z
+                self.x[:, :, :3] = z[:, None, :]
                 self.initialised = True
-            return np.zeros(self.m)
+            return np.zeros((self.n_delays, self.n_sigmas))
         self.x = self.x @ self.F.T
         self.P = self.F @ self.P @ self.F.T + self.Q
         if z is None:
-            return np.zeros(self.m)
-        innov = z - self.x[:, :3]
-        innov[:, 2] = (innov[:, 2] + math.pi) % (2 * math.pi) - math.pi
-        s = self.P[:, :3, :3] + self.R
+            return np.zeros((self.n_delays, self.n_sigmas))
+        innov = z[:, None, :] - self.x[:, :, :3]  # (D, S, 3)
+        innov[..., 2] = (innov[..., 2] + math.pi) % (2 * math.pi) - math.pi
+        s = self.P[:, :3, :3] + self.R  # (S, 3, 3)
         s_inv = np.linalg.inv(s)
-        k = self.P[:, :, :3] @ s_inv  # (M, 6, 3)
-        self.x = self.x + np.einsum("mij,mj->mi", k, innov)
+        k = self.P[:, :, :3] @ s_inv  # (S, 6, 3)
+        self.x = self.x + np.einsum("sij,dsj->dsi", k, innov)
         self.P = self.P - k @ self.P[:, :3, :]
-        maha = np.einsum("mi,mij,mj->m", innov, s_inv, innov)
-        return -0.5 * (maha + np.log(np.linalg.det(s)) + 3 * math.log(2 * math.pi))
+        maha = np.einsum("dsi,sij,dsj->ds", innov, s_inv, innov)
+        return -0.5 * (maha + np.log(np.linalg.det(s))[None, :] + 3 * math.log(2 * math.pi))
 
 
 class AdaptiveObserverPIDController:
@@ -91,12 +91,13 @@ class AdaptiveObserverPIDController:
                  delays_steps: list[int], sigmas: list[float], forgetting: float = 0.98):
         self.cfg, self.params = env_cfg, params
         dt = env_cfg.world.control_dt
-        pairs = [(d, s) for d in delays_steps for s in sigmas]
-        self.hyp_delay = np.array([p[0] for p in pairs], dtype=int)
-        self.hyp_sigma = np.array([p[1] for p in pairs], dtype=float)
+        self.delays = np.array(delays_steps, dtype=int)  # hypothesis (i, j): delay delays[i], sensor sigma sigmas[j]
+        self.sigmas = np.array(sigmas, dtype=float)
+        self.hyp_delay = np.repeat(self.delays, len(self.sigmas))  # flattened (i, j), j fastest
+        self.hyp_sigma = np.tile(self.sigmas, len(self.delays))
         self.forgetting = float(forgetting)
         self.pid = PIDController(env_cfg.robot, env_cfg.task, dt, gains)
-        self.bank = KalmanBank(dt, params, self.hyp_sigma)
+        self.bank = KalmanBank(dt, params, len(self.delays), self.sigmas)
         self.odo = DriveOdometry(env_cfg)
         self.lo, self.hi = T.action_limits(env_cfg.robot)
         self.dt = dt
@@ -124,17 +125,18 @@ class AdaptiveObserverPIDController:
 
     def command(self, error: np.ndarray, fresh: bool = True) -> np.ndarray:
         poses = np.array(self.history)  # oldest first; poses[-1 - d] is the pose d periods ago
-        then = poses[len(poses) - 1 - self.hyp_delay]  # (M, 3) odometry pose when each hypothesis' measurement was taken
+        then = poses[len(poses) - 1 - self.delays]  # (D, 3) odometry pose when the measurement was taken, per delay
         c, s = np.cos(then[:, 2]), np.sin(then[:, 2])
         z = np.stack([then[:, 0] + c * error[0] - s * error[1], then[:, 1] + s * error[0] + c * error[1],
                       then[:, 2] + error[2]], -1)
-        loglik = self.bank.step(z if fresh else None)
-        if fresh:
+        scored = fresh and self.bank.initialised  # the first measurement only initialises the filters
+        loglik = self.bank.step(z if fresh else None).reshape(-1)
+        if scored:
             self.logw = self.forgetting * self.logw + loglik
             self.logw -= self.logw.max()
             self.best = int(np.argmax(self.logw))
         i, d = self.best, int(self.hyp_delay[self.best])
-        x = self.bank.x[i].copy()
+        x = self.bank.x.reshape(-1, 6)[i].copy()
         x[:3] += d * self.dt * x[3:]
         now = self.odo.pose
         c, s = math.cos(now[2]), math.sin(now[2])

@@ -42,7 +42,7 @@ def checkpoint_sha1(name: str, checkpoint: Path | None = None) -> str | None:
     if is_onnx(name):
         return hashlib.sha1(onnx_path(name).read_bytes()).hexdigest()
     spec = registry.get(name)
-    if spec.kind != "policy":
+    if not spec.learned:
         return None
     from repro.learn.policy import weights_path
     path = weights_path(checkpoint or spec.checkpoint(), spec.weights)
@@ -84,7 +84,13 @@ def _make(name: str, env_cfg: EnvConfig, checkpoint: Path | None = None,
     if is_onnx(name):  # an exported actor on onnxruntime: no torch on this path
         if checkpoint is not None:
             raise ReproError(f"--checkpoint: {name} is an ONNX file and loads no other weights (got {checkpoint})")
-        return SafeController(OnnxPolicyController(onnx_path(name)), stop, obs_bound=trained_obs_bound(env_cfg))
+        actor = OnnxPolicyController(onnx_path(name))
+        residual = actor.meta.get("residual")
+        if residual:  # an exported residual runs composed with the base it records (numpy + onnxruntime, no torch)
+            from repro.control.residual import ResidualController
+            ctrl = ResidualController(make_composer(residual["base"], residual["bound"], env_cfg, true_cfg), actor, name)
+            return SafeController(ctrl, stop)
+        return SafeController(actor, stop, obs_bound=trained_obs_bound(env_cfg))
     spec = registry.get(name)
     if spec.kind in ("pid", "observer", "adaptive_observer", "string_pid"):
         if checkpoint is not None:
@@ -103,13 +109,30 @@ def _make(name: str, env_cfg: EnvConfig, checkpoint: Path | None = None,
             ctrl = LeaderPredecessorPID(env_cfg, load_leader_predecessor_config(path))
         ctrl.name = name
         return SafeController(ctrl, stop)
-    if spec.kind == "policy":
+    if spec.kind in ("policy", "residual"):
         import torch
 
         from repro.learn.policy import load_policy
         torch.set_num_threads(1)  # per-frame cost is measured (and best) on one pinned thread everywhere
         policy = load_policy(checkpoint or spec.checkpoint(), which=spec.weights, window=actor_window)
         policy.name = name
+        if spec.kind == "residual":  # base + bounded residual; the composer clips the actor's Eq. (9) columns itself
+            from repro.control.residual import ResidualController
+            res = policy.meta["train_config"]["residual"]
+            ctrl = ResidualController(make_composer(res["base"], res["bound"], env_cfg, true_cfg), policy, name)
+            return SafeController(ctrl, stop)
         return SafeController(policy, stop, obs_bound=trained_obs_bound(env_cfg))
     raise ReproError(f"--controller: {name} is trained by stable-baselines3 and shown in Fig. 6 only; "
                      f"choose one of {', '.join(registry.evaluable())}")
+
+
+def make_composer(base: str, bound: float, env_cfg: EnvConfig, true_cfg: EnvConfig | None = None):
+    """A :class:`~repro.control.residual.ResidualComposer` over the classical entry ``base``, built from ``env_cfg``
+    (the nominal figures; an oracle base from ``true_cfg``)."""
+    from repro.control.residual import ResidualComposer
+    spec = registry.get(base)
+    if spec.kind not in ("pid", "observer", "adaptive_observer"):
+        raise ReproError(f"residual.base: {base} is not a classical controller (kind {spec.kind}); "
+                         f"choose one of {', '.join(n for n, e in registry.REGISTRY.items() if e.kind in ('pid', 'observer', 'adaptive_observer'))}")
+    inner = _make(base, env_cfg, true_cfg=true_cfg).inner
+    return ResidualComposer(inner, bound, T.action_limits(env_cfg.robot)[1], obs_bound=trained_obs_bound(env_cfg))

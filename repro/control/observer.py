@@ -115,13 +115,22 @@ class DriveOdometry:
         self.twist = np.zeros(3)
 
     def advance(self, command: np.ndarray) -> None:
+        # plain Python floats: the same IEEE operations in the same order as the numpy form it replaced
+        # (bit-identical poses), at a tenth of the cost -- it runs 10 substeps per control period
         h = self.dt / self.SUBSTEPS
+        gain = (1.0 - math.exp(-h / self.tau)) if self.tau > 0 else None
+        cmd = [float(v) for v in command]
+        tw = [float(v) for v in self.twist]
+        x, y, th = (float(v) for v in self.pose)
+        lim = [float(a) * h for a in self.acc]
         for _ in range(self.SUBSTEPS):
-            dv = (command - self.twist) * (1.0 - math.exp(-h / self.tau)) if self.tau > 0 else command - self.twist
-            self.twist = self.twist + np.clip(dv, -self.acc * h, self.acc * h)
-            c, s = math.cos(self.pose[2]), math.sin(self.pose[2])
-            self.pose = self.pose + h * np.array([c * self.twist[0] - s * self.twist[1],
-                                                  s * self.twist[0] + c * self.twist[1], self.twist[2]])
+            for i in range(3):
+                dv = (cmd[i] - tw[i]) * gain if gain is not None else cmd[i] - tw[i]
+                tw[i] = tw[i] + min(max(dv, -lim[i]), lim[i])
+            c, s = math.cos(th), math.sin(th)
+            x, y, th = x + h * (c * tw[0] - s * tw[1]), y + h * (s * tw[0] + c * tw[1]), th + h * tw[2]
+        self.twist = np.array(tw)
+        self.pose = np.array([x, y, th])
 
 
 class ObserverPIDController:

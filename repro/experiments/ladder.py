@@ -74,7 +74,7 @@ def evaluate_rung(rung: Rung, seed: int, results: Path, root: Path = REPO_ROOT) 
     env_cfg = load_env_config(REPO_ROOT / rung.env_config)
     out = {}
     for c in (*LEARNERS, REFERENCE):
-        ck = checkpoint_dir(root, rung.name, c, seed) if registry.get(c).kind == "policy" else None
+        ck = checkpoint_dir(root, rung.name, c, seed) if registry.get(c).learned else None
         if ck is not None and not (ck / "policy.json").is_file():
             continue
         traces, summary, tm = run_random_motion(c, EVAL_SPEED, EVAL_EPISODES, 0, env_cfg, ck)

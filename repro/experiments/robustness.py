@@ -109,7 +109,7 @@ def weight_checkpoints(ctrls: list[str], weight_seeds: list[int] | None) -> dict
     out = {}
     for c in ctrls:
         spec = None if is_onnx(c) else registry.get(c)
-        if spec is None or spec.kind != "policy":
+        if spec is None or not spec.learned:
             out[c] = [(None, None)]
             continue
         pairs = []

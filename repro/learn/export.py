@@ -53,9 +53,12 @@ def export_policy(checkpoint: Path, out: Path, which: str = "best") -> dict:
     meta = {
         "algo": policy.meta.get("algo"), "obs_dim": int(arch["obs_dim"]), "act_dim": int(arch["act_dim"]),
         "prev_action": bool(policy.prev_action), "recurrent": recurrent, "hidden": hidden,
-        "source": str(weights), "source_sha1": hashlib.sha1(weights.read_bytes()).hexdigest(),
+        "source": _relative(weights), "source_sha1": hashlib.sha1(weights.read_bytes()).hexdigest(),
         "git_commit": git_commit(), "opset": OPSET, "deterministic": True,
     }
+    residual = (policy.meta.get("train_config") or {}).get("residual")
+    if residual:  # the file runs composed with its base (repro.control.residual): it records which, and how far
+        meta["residual"] = {"base": residual["base"], "bound": float(residual["bound"])}
     model = _OneStep(policy.actor.eval(), recurrent).eval()
     args = (torch.zeros(1, in_dim),) + ((torch.zeros(1, 1, hidden), torch.zeros(1, 1, hidden)) if recurrent else ())
     names_in = ["obs", "h", "c"] if recurrent else ["obs"]
@@ -78,6 +81,16 @@ def export_policy(checkpoint: Path, out: Path, which: str = "best") -> dict:
 
     atomic_write_bytes(out, write)
     return meta
+
+
+def _relative(path: Path) -> str:
+    """``path`` relative to the repository when it lies inside it (the file names its source portably)."""
+    from repro.io import REPO_ROOT
+    p = Path(path).resolve()
+    try:
+        return str(p.relative_to(REPO_ROOT))
+    except ValueError:
+        return str(p)
 
 
 def _compare(policy, path: str, steps: int = 200) -> float:

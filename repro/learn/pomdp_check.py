@@ -30,7 +30,7 @@ from repro.learn.state import TrainState
 TASKS = {"pendulum-p": (0, 1), "pendulum-v": (2,)}  # kept observation indices of Pendulum-v1's (cos, sin, th_dot)
 # the registry's trained controllers (their inputs: what the actor and the critic read), plus one check-only form
 CHECK_ONLY = {"rsac_critic_prev_action": {"algo": "rsac", "critic_prev_action": True}}
-ALGOS = tuple(n for n in registry.trainable() if registry.get(n).kind == "policy") + tuple(CHECK_ONLY)
+ALGOS = tuple(n for n in registry.trainable() if registry.get(n).learned) + tuple(CHECK_ONLY)
 EVAL_SEED_BASE = 10_000
 FULL_STATE_DIM = 3  # (cos th, sin th, th_dot): what an asymmetric critic reads (MaskedObservation.privileged_state)
 

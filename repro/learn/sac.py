@@ -27,7 +27,8 @@ class SACAgent:
                  gamma: float = 0.99, tau: float = 0.005, reward_scale: float = 1.0, grad_clip: float = 1.0,
                  prev_action: bool = False, critic_prev_action: bool = False, obs_scale: float = 1.0,
                  target_entropy: float | None = None, privileged_dim: int = 0, critic_memory: bool = True,
-                 caps_temporal: float = 0.0, caps_spatial: float = 0.0, caps_sigma: float = 0.01, seed: int = 0):
+                 caps_temporal: float = 0.0, caps_spatial: float = 0.0, caps_sigma: float = 0.01, residual_bound: float = 0.0,
+                 base_cols: tuple[int, int] | None = None, seed: int = 0):
         """``privileged_dim``: the replayed observations carry that many extra columns of simulator
         state after the ``obs_dim`` the actor reads; only the critic (training) reads them: an
         asymmetric actor-critic. ``critic_memory=False`` gives a recurrent actor a feed-forward critic.
@@ -35,7 +36,12 @@ class SACAgent:
         ``caps_temporal`` / ``caps_spatial``: weights of CAPS' smoothness terms on the actor
         (Mysore et al., ICRA 2021), a training-time loss that leaves the reward alone: the mean
         |a_mean(t+1) - a_mean(t)|_1 of consecutive deterministic actions, and the mean
-        |a_mean(s) - a_mean(s + N(0, caps_sigma))|_1 under observation noise; 0 = off."""
+        |a_mean(s) - a_mean(s + N(0, caps_sigma))|_1 under observation noise; 0 = off.
+
+        ``residual_bound`` > 0: the actor is a residual on a classical base (``repro.control.residual``):
+        its mean-action layer starts at zero (the controller starts as its base), and CAPS acts on the
+        total command ``base + residual_bound * a`` with the base's command read from the observation
+        columns ``base_cols`` (start, stop)."""
         torch.manual_seed(seed)
         self.obs_dim, self.act_dim = obs_dim, act_dim
         self.privileged_dim, self.critic_memory = int(privileged_dim), bool(critic_memory)
@@ -47,6 +53,11 @@ class SACAgent:
         self.obs_scale = obs_scale
         self.actor, self.critic = build_networks(recurrent, self.in_dim, act_dim, hidden, obs_dim, obs_scale, critic_in,
                                                  critic_recurrent=recurrent and self.critic_memory)
+        self.residual_bound, self.base_cols = float(residual_bound), base_cols
+        if self.residual_bound:
+            with torch.no_grad():  # the residual starts at zero: at the first step the controller is its base
+                self.actor.head.mean.weight.zero_()
+                self.actor.head.mean.bias.zero_()
         self.critic_target = copy.deepcopy(self.critic).requires_grad_(False)
         self.log_alpha = torch.zeros(1, requires_grad=True)
         self.target_entropy = -float(act_dim) if target_entropy is None else float(target_entropy)
@@ -156,15 +167,24 @@ class SACAgent:
 
     def _caps(self, x: torch.Tensor, mask: torch.Tensor, n_valid: torch.Tensor) -> dict[str, torch.Tensor]:
         """CAPS' temporal and spatial terms on the actor pass just made (its mean actions) over loss steps."""
-        mean_a = torch.tanh(self.actor.head.last_mean)  # deterministic actions (B, W+1, act) of the pass over the window
+        mean_a = self._commanded(x, torch.tanh(self.actor.head.last_mean))  # deterministic commands (B, W+1, act)
         temporal = ((mean_a[:, 1:] - mean_a[:, :-1]).abs().sum(-1) * mask).sum() / n_valid
         spatial = torch.zeros(())
         if self.caps_spatial:
             noisy = x.clone()
             noisy[..., : self.obs_dim] += self.caps_sigma * torch.randn_like(noisy[..., : self.obs_dim])
             self.actor(noisy, with_logp=False)
-            spatial = ((torch.tanh(self.actor.head.last_mean[:, :-1]) - mean_a[:, :-1]).abs().sum(-1) * mask).sum() / n_valid
+            noisy_a = self._commanded(x, torch.tanh(self.actor.head.last_mean))
+            spatial = ((noisy_a[:, :-1] - mean_a[:, :-1]).abs().sum(-1) * mask).sum() / n_valid
         return {"caps_temporal": temporal, "caps_spatial": spatial}
+
+    def _commanded(self, x: torch.Tensor, a: torch.Tensor) -> torch.Tensor:
+        """What is commanded for actor output ``a``: itself, or base + bound * a for a residual actor (the
+        base read from the unperturbed input columns; smoothness is of the command the robot gets)."""
+        if not self.residual_bound:
+            return a
+        lo, hi = self.base_cols
+        return x[..., lo:hi] + self.residual_bound * a
 
     @staticmethod
     def _lstm_grad_norm(net: nn.Module) -> float:

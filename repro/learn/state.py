@@ -14,6 +14,8 @@ from repro.learn.buffer import EpisodeReplayBuffer
 from repro.learn.run_folder import load_tensors, save_tensors
 from repro.learn.sac import SACAgent
 
+RESIDUAL_BASE_COLS = (6, 9)  # the base's command in the residual actor's input (repro.control.residual.ResidualComposer.features)
+
 
 def make_agent(cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int, privileged_dim: int = 0) -> SACAgent:
     """The SAC agent of ``cfg`` for the given space sizes (RSAC when ``cfg.algo == 'rsac'``);
@@ -24,7 +26,9 @@ def make_agent(cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int, privileg
                     tau=cfg.tau, reward_scale=cfg.reward_scale, grad_clip=cfg.grad_clip, prev_action=cfg.prev_action,
                     critic_prev_action=cfg.critic_prev_action, obs_scale=cfg.obs_scale, target_entropy=cfg.target_entropy,
                     privileged_dim=privileged_dim if cfg.privileged_critic else 0, critic_memory=cfg.critic_memory,
-                    caps_temporal=cfg.caps_temporal, caps_spatial=cfg.caps_spatial, caps_sigma=cfg.caps_sigma, seed=seed)
+                    caps_temporal=cfg.caps_temporal, caps_spatial=cfg.caps_spatial, caps_sigma=cfg.caps_sigma,
+                    residual_bound=cfg.residual.bound if cfg.residual else 0.0,
+                    base_cols=RESIDUAL_BASE_COLS if cfg.residual else None, seed=seed)
 
 
 @dataclass

@@ -36,7 +36,7 @@ import numpy as np
 import torch
 
 from repro.config import EnvConfig, TrainConfig, episode_seed, eval_env_config
-from repro.io import OutputError, clean_stale_temp, folder_lock, read_json, write_json
+from repro.io import ConfigError, OutputError, clean_stale_temp, folder_lock, read_json, write_json
 from repro.learn.collect import UpdateSchedule, collect_episode, collect_round, evaluate
 from repro.learn.run_folder import (RUN_FILES, check_out_dir, keep_log_before, last_eval, policy_metadata, save_tensors)
 from repro.learn.state import TrainState
@@ -103,11 +103,17 @@ def open_run(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, res
     else:
         vec = VecLeaderFollowerEnv(env_cfg, cfg.num_envs) if cfg.num_envs > 1 else None
     obs_dim, act_dim = env.observation_space.shape[0], env.action_space.shape[0]
+    if cfg.residual:  # the actor learns a residual on a classical base: it acts on (and reads) the composed scene
+        from repro.learn.residual_env import ResidualVecEnv
+        if vec is None or cfg.chains:
+            raise ConfigError("residual: a residual policy trains on num_envs > 1 leader-follower pairs (no chains)")
+        vec = ResidualVecEnv(vec, cfg.residual, env_cfg)
+        obs_dim = vec.obs_dim
     state = TrainState.fresh(cfg, seed, obs_dim, act_dim, privileged_dim=env.privileged_dim)
     meta = policy_metadata(cfg, env_cfg, seed, state.agent, command)
     # evaluated (and the best checkpoint chosen) on one pair at eval_max_speed, whatever the collection scene
     eval_env = LeaderFollowerEnv(eval_env_config(env_cfg), max_speed=cfg.eval_max_speed, topology=topology)
-    log = RunLog(cfg, out_dir, state, meta, eval_env, threads)
+    log = RunLog(cfg, out_dir, state, meta, eval_env, threads, env_cfg)
     if resuming:
         log.resume()
     else:  # a fresh start: an empty folder, --force, or a run killed before its first checkpoint
@@ -136,6 +142,7 @@ class RunLog:
     meta: dict
     eval_env: object
     threads: int
+    env_cfg: EnvConfig | None = None  # the training env config (a residual's base is built from its nominal figures)
     final_eval: dict = field(default_factory=dict)
     t_start: float = field(default_factory=time.perf_counter)
     wall_before: float = 0.0
@@ -197,8 +204,13 @@ class RunLog:
         st, agent = self.state, self.state.agent
         self.evaluated_at = st.env_steps
         kept: list = []
-        self.final_eval = evaluate(PolicyController(agent.actor, self.cfg.algo, agent.act_dim, agent.prev_action),
-                                   self.eval_env, self.eval_seeds, keep=kept)
+        controller = PolicyController(agent.actor, self.cfg.algo, agent.act_dim, agent.prev_action)
+        if self.cfg.residual:  # the deployed composition: base + bounded residual of the live actor
+            from repro.control.factory import make_composer
+            from repro.control.residual import ResidualController
+            controller = ResidualController(make_composer(self.cfg.residual.base, self.cfg.residual.bound, self.env_cfg),
+                                            controller)
+        self.final_eval = evaluate(controller, self.eval_env, self.eval_seeds, keep=kept)
         agent.actor.train()
         save_eval_rollouts(self.out_dir / EVAL_ROLLOUTS, st.env_steps, kept)
         save_tensors({"actor": agent.actor.state_dict()}, self.out_dir / "policy_final.pt")

@@ -188,7 +188,7 @@ def best_checkpoint_line(results: Path) -> str:
 def values(results: Path) -> dict[str, str]:
     """What the template's string section names."""
     met = [(f, c) for f, c, s in _runs(results, S.LONGEST) if S.meets_bar(s)]
-    learned = [x for x in met if registry.get(x[1]).kind == "policy"]
+    learned = [x for x in met if registry.get(x[1]).learned]
     say = lambda xs: ", ".join(f"{registry.label(c)} ({'leader_predecessor' if f.endswith('_lp') else 'predecessor'})" for f, c in xs)
     return {"STRING_BAR_TABLE": bar_table(results), "STRING_SIZES_TABLE": sizes_table(results),
             "STRING_THEORY_TABLE": theory_table(results), "VECTOR_LINE": vector_line(results),

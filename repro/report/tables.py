@@ -435,7 +435,7 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals["ONNX_LINE"] = onnx_line(results)
     vals["OBSERVER_VS_TUNED"] = observer_vs_tuned(results)
     vals.update(ff_critic_50k_values(results))
-    vals["seeds"] = {c: seed_values(results, c) for c in registry.sweep_controllers() if registry.get(c).kind == "policy"}
+    vals["seeds"] = {c: seed_values(results, c) for c in registry.sweep_controllers() if registry.get(c).learned}
     vals["classical_names"] = ", ".join(f"`{c}`" for c in registry.classical_references())
     vals["speed_range"], vals["v_form"] = {}, {}
     for c in registry.sweep_controllers():  # the min-max of a Fig. 8 controller's mean distance over its speeds

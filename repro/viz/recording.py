@@ -68,6 +68,8 @@ def blueprint(trace: Trace) -> rrb.Blueprint:
                 rrb.TimeSeriesView(name="distance error [m]", origin="/metrics/distance_error"),
                 rrb.TimeSeriesView(name="angle error [deg]", origin="/metrics/angle_error_deg"),
                 rrb.TimeSeriesView(name="controller latency [us]", origin="/metrics/latency_us"),
+                *[rrb.TimeSeriesView(name=f"{f}: {g}", origin=f"/controller/{f}/{g}") for f, tel in trace.telemetry.items()
+                  for g, keys in TELEMETRY_GROUPS.items() if any(k in tel for k in keys)],
             ),
             column_shares=[3, 2],
         ),
@@ -255,12 +257,42 @@ def _write(rec: rr.RecordingStream, trace: Trace, env_cfg: EnvConfig, extra: dic
         rec.log(f"{pfx}relative_pose/{f}", rr.SeriesLines(names=["x_lf [m]", "y_lf [m]", "theta_lf [rad]"]), static=True)
         rec.send_columns(f"{pfx}relative_pose/{f}", indexes=idx, columns=rr.Scalars.columns(scalars=trace.relative[f]))
 
+        _log_telemetry(rec, trace, f, env_cfg, pfx, idx_act)
+
     root = trace.names[0]
     lp = trace.poses[:, 0]
     speed = np.hypot(np.gradient(lp[:, 0], trace.times), np.gradient(lp[:, 1], trace.times)) if n > 1 else np.zeros(n)
     rec.send_columns(f"{pfx}leader/speed", indexes=idx, columns=rr.Scalars.columns(scalars=speed))
     modes = trace.leader_modes if len(trace.leader_modes) == n else [trace.meta.get("leader_mode", "")] * n
     rec.send_columns(f"{pfx}leader/mode", indexes=idx, columns=rr.TextLog.columns(text=[f"{root}: {m}" for m in modes]))
+
+
+TELEMETRY_GROUPS = {  # controller telemetry (Trace.telemetry) -> the plot it goes in, under <pfx>controller/<follower>/
+    "delay_s": ("delay_estimate_s",),
+    "noise_m": ("noise_estimate_m",),
+    "command_vx": ("base_vx", "residual_vx", "total_vx"),
+    "command_vy": ("base_vy", "residual_vy", "total_vy"),
+    "command_wz": ("base_wz", "residual_wz", "total_wz"),
+}
+
+
+def _log_telemetry(rec: rr.RecordingStream, trace: Trace, f: str, env_cfg: EnvConfig, pfx: str, idx_act) -> None:
+    """A controller's own per-step reports: the adaptive observer's delay (and noise) estimate against the
+    run's truth, a residual's base command, residual and total (Eq. 10 units)."""
+    tel = trace.telemetry.get(f, {})
+    truth = {"delay_s": env_cfg.sensing.delay_s, "noise_m": env_cfg.sensing.position_noise_std}
+    for group, keys in TELEMETRY_GROUPS.items():
+        present = [k for k in keys if k in tel]
+        if not present:
+            continue
+        for k in present:
+            ent = f"{pfx}controller/{f}/{group}/{k}"
+            rec.log(ent, rr.SeriesLines(names=[k]), static=True)
+            rec.send_columns(ent, indexes=idx_act, columns=rr.Scalars.columns(scalars=tel[k]))
+        if group in truth:
+            ent = f"{pfx}controller/{f}/{group}/true"
+            rec.log(ent, rr.SeriesLines(names=[f"true {group}"], colors=[(200, 200, 200)]), static=True)
+            rec.send_columns(ent, indexes=idx_act, columns=rr.Scalars.columns(scalars=np.full(len(tel[present[0]]), truth[group])))
 
 
 def read_training_log(log_path: str | Path) -> list[dict]:

@@ -1,0 +1,93 @@
+"""``rsac_residual``: a classical base controller plus a bounded learned residual (residual policy learning).
+
+Silver et al. 2018 (arXiv 1812.06298) and Johannink et al. 2019 (arXiv 1812.03201): the command is
+
+    total = clip(base + bound * residual, -1, 1)          (Eq. 10 units, [-1, 1]^3)
+
+where ``base`` is a classical controller built from the nominal config (here ``pid_observer_adaptive``)
+and ``residual`` in [-1, 1]^3 is the recurrent actor's output. The actor's last layer starts at zero, so
+at the first step of training the controller *is* its base, and it learns only what the base gets wrong.
+
+The actor reads (:func:`ResidualComposer.features`, 13 columns):
+
+- Eq. (9), the observation every controller here gets (3);
+- its previous *total* command (3) -- what was really sent;
+- the base's command for this step (3);
+- the base observer's slot-velocity estimate in the follower frame (its feedforward, Eq. 10 units, 3) and
+  its delay estimate (``delay_s / 0.5``, 1): what the observer-PID knows and the plain actor does not.
+
+One composer is used both in training (``repro.learn.residual_env`` wraps the env with K of them) and in
+deployment (:class:`ResidualController`, torch or onnxruntime actor), so the two cannot drift apart.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+FEATURES = 13
+DELAY_SCALE_S = 0.5  # the delay estimate is fed as delay / 0.5 s (the top of the training range)
+
+
+class ResidualComposer:
+    """One follower's base controller and the bookkeeping of the composed command."""
+
+    def __init__(self, base, bound: float, action_high: np.ndarray, obs_bound: float | None = None):
+        """``base``: an unwrapped classical controller (``act(obs) -> [-1, 1]^3``); ``action_high``: the
+        command limits (vx, vy, wz) that normalise its feedforward; ``obs_bound``: the actor reads Eq. (9)
+        clipped to the bounds it was trained in (the base reads it unclipped, as every PID does)."""
+        self.base, self.bound = base, float(bound)
+        self.action_high = np.asarray(action_high, float)
+        self.obs_bound = obs_bound
+        self.reset()
+
+    def reset(self) -> None:
+        self.base.reset()
+        self.prev_total = np.zeros(3, np.float32)
+        self.base_action = np.zeros(3, np.float32)
+
+    def features(self, obs: np.ndarray) -> np.ndarray:
+        """Run the base on ``obs`` and return the actor's input for this step (FEATURES,)."""
+        obs = np.asarray(obs, np.float32)
+        self.base_action = np.asarray(self.base.act(obs), np.float32).clip(-1.0, 1.0)
+        ff = getattr(self.base, "slot_velocity", np.zeros(3)) / self.action_high
+        delay = getattr(self.base, "delay_estimate_s", 0.0) / DELAY_SCALE_S
+        e = obs[:3] if self.obs_bound is None else np.clip(obs[:3], -self.obs_bound, self.obs_bound)
+        return np.concatenate([e, self.prev_total, self.base_action, ff, [delay]]).astype(np.float32)
+
+    def compose(self, residual: np.ndarray) -> np.ndarray:
+        """The total command of this step from the actor's residual in [-1, 1]^3."""
+        total = np.clip(self.base_action + self.bound * np.asarray(residual, np.float32), -1.0, 1.0).astype(np.float32)
+        self.prev_total = total
+        return total
+
+
+class ResidualController:
+    """The deployed residual controller: base + bounded actor output. ``actor`` is any controller over the
+    13 features (a torch :class:`~repro.learn.policy.PolicyController` or an ONNX one)."""
+
+    def __init__(self, composer: ResidualComposer, actor, name: str = "residual"):
+        self.composer, self.actor, self.name = composer, actor, name
+        self.last_residual = np.zeros(3, np.float32)
+
+    @property
+    def base(self):
+        return self.composer.base
+
+    def reset(self) -> None:
+        self.composer.reset()
+        self.actor.reset()
+        self.last_residual = np.zeros(3, np.float32)
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        x = self.composer.features(obs)
+        self.last_residual = np.asarray(self.actor.act(x), np.float32)
+        return self.composer.compose(self.last_residual)
+
+    def telemetry(self) -> dict[str, float]:
+        """What a recording draws: the base command, the residual (scaled, Eq. 10 units) and the total."""
+        out = {f"base_{k}": float(v) for k, v in zip(("vx", "vy", "wz"), self.composer.base_action)}
+        out.update({f"residual_{k}": float(v) for k, v in zip(("vx", "vy", "wz"), self.composer.bound * self.last_residual)})
+        out.update({f"total_{k}": float(v) for k, v in zip(("vx", "vy", "wz"), self.composer.prev_total)})
+        base_t = getattr(self.composer.base, "telemetry", None)
+        if base_t is not None:
+            out.update(base_t())
+        return out

@@ -1,0 +1,118 @@
+"""The adaptive observer-PID (MMAE over delay and noise hypotheses) and the residual RSAC on top of it."""
+import numpy as np
+import pytest
+
+from repro.config import load_env_config, load_train_config, parse_model
+from repro.control.factory import make_composer, make_controller
+from repro.control.residual import FEATURES, ResidualComposer, ResidualController
+from repro.experiments.random_motion import random_motion_env
+from repro.rollout import rollout
+
+
+@pytest.fixture(scope="module")
+def nominal():
+    return load_env_config("configs/env.yaml")
+
+
+def _with_delay(cfg, delay_s):
+    return cfg.model_copy(update={"sensing": cfg.sensing.model_copy(update={"delay_s": delay_s})})
+
+
+@pytest.mark.parametrize("true_delay", [0.0, 0.3, 0.5])
+def test_adaptive_observer_identifies_the_delay(nominal, true_delay):
+    """Built from the nominal 0.1 s and never told the truth, it settles on the run's delay (whole periods)."""
+    ctrl = make_controller("pid_observer_adaptive", nominal)
+    tr = rollout(random_motion_env(_with_delay(nominal, true_delay), 1.0), ctrl, seed=2)
+    est = tr.telemetry["follower"]["delay_estimate_s"]
+    assert est[0] == pytest.approx(0.1)  # it starts from the nominal hypothesis
+    assert np.mean(np.isclose(est[len(est) // 2:], true_delay)) > 0.9  # the second half of the episode
+    assert tr.distance_error["follower"].max() < 1.0  # and holds the leader
+
+
+def test_adaptive_observer_bank_matches_the_training_ranges():
+    """The ranges it is built for are the randomised training ranges (configs/env_randomized.yaml)."""
+    from repro.config import load_adaptive_observer_config
+    bank = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml").bank
+    rnd = load_env_config("configs/env_randomized.yaml").randomize
+    assert (bank.delay_s.low, bank.delay_s.high) == (rnd.delay_s.low, rnd.delay_s.high)
+    assert bank.noise_m.high == rnd.noise_m.high
+    assert bank.delays_steps(0.1) == [0, 1, 2, 3, 4, 5]
+    s = bank.sigmas()
+    assert s[0] == pytest.approx(0.005) and s[-1] == pytest.approx(0.05) and len(s) == 3
+
+
+class _Const:
+    """An actor that always answers the same residual (and records what it was fed)."""
+
+    def __init__(self, r):
+        self.r, self.seen, self.name = np.asarray(r, np.float32), [], "const"
+
+    def reset(self):
+        self.seen.clear()
+
+    def act(self, x):
+        self.seen.append(np.array(x))
+        return self.r
+
+
+def test_residual_composition_is_bounded_and_feeds_back_the_total(nominal):
+    """total = clip(base + bound * residual); the actor reads Eq. 9, its previous total, the base's command."""
+    comp = make_composer("pid_observer_adaptive", 0.25, nominal)
+    actor = _Const([1.0, -1.0, 0.5])
+    ctrl = ResidualController(comp, actor)
+    ctrl.reset()
+    rng = np.random.default_rng(0)
+    prev = np.zeros(3)
+    for _ in range(20):
+        obs = rng.uniform(-0.2, 0.2, 3).astype(np.float32)
+        total = ctrl.act(obs)
+        x = actor.seen[-1]
+        assert x.shape == (FEATURES,)
+        np.testing.assert_allclose(x[:3], obs, atol=1e-7)
+        np.testing.assert_allclose(x[3:6], prev, atol=1e-7)  # the previous total command
+        base = x[6:9]
+        np.testing.assert_allclose(total, np.clip(base + 0.25 * np.array([1.0, -1.0, 0.5]), -1, 1), atol=1e-6)
+        prev = total
+
+
+def test_untrained_residual_is_exactly_its_base(nominal):
+    """The mean layer starts at zero: at the first step of training the controller is the base, bit for bit."""
+    from repro.learn.policy import PolicyController
+    from repro.learn.state import make_agent
+    cfg = load_train_config("configs/train/rsac_residual.yaml")
+    agent = make_agent(cfg, 0, FEATURES, 3, privileged_dim=15)
+    res = ResidualController(make_composer(cfg.residual.base, cfg.residual.bound, nominal),
+                             PolicyController(agent.actor, "r", 3, False))
+    env = random_motion_env(_with_delay(nominal, 0.3), 1.0)
+    a = rollout(env, res, 3)
+    b = rollout(env, make_controller(cfg.residual.base, nominal), 3)
+    np.testing.assert_array_equal(a.commands["follower"], b.commands["follower"])
+    assert set(a.telemetry["follower"]) >= {"base_vx", "residual_vx", "total_vx", "delay_estimate_s"}
+
+
+def test_residual_base_must_be_classical(nominal):
+    from repro.io import ReproError
+    with pytest.raises(ReproError, match="not a classical controller"):
+        make_composer("rsac", 0.25, nominal)
+
+
+def test_residual_trains_end_to_end(tmp_path, nominal):
+    """A smoke-size residual run: the wrapped K-pair scene, the SAC update with CAPS on the total command,
+    and the deployed composition loading the weights it wrote."""
+    from repro.learn.train import train
+    cfg = load_train_config("configs/train/rsac_residual.yaml")
+    cfg = parse_model(type(cfg), {**cfg.model_dump(), "total_steps": 700, "warmup_steps": 300, "batch_size": 8,
+                                  "updates_per_step": 0.02, "eval_every_steps": 700, "eval_episodes": 1, "num_envs": 2,
+                                  "torch_threads": 1}, "smoke")
+    env_cfg = load_env_config("configs/env_randomized.yaml")
+    res = train(cfg, env_cfg, 0, tmp_path / "run", progress=False)
+    assert res.env_steps >= 700
+    import json
+    meta = json.loads((tmp_path / "run" / "policy.json").read_text())
+    assert meta["architecture"]["obs_dim"] == FEATURES
+    assert meta["train_config"]["residual"] == {"base": "pid_observer_adaptive", "bound": 0.25}
+    ctrl = make_controller("rsac_residual", nominal, checkpoint=tmp_path / "run")
+    tr = rollout(random_motion_env(nominal, 1.0), ctrl, 0)
+    assert np.isfinite(tr.commands["follower"]).all()
+    tel = tr.telemetry["follower"]
+    np.testing.assert_allclose(np.abs(tel["residual_vx"]).max() <= 0.25 + 1e-6, True)
