@@ -4,7 +4,7 @@ import pytest
 
 from repro.config import load_env_config, load_train_config, parse_model
 from repro.control.factory import make_composer, make_controller
-from repro.control.residual import FEATURES, ResidualComposer, ResidualController
+from repro.learn.residual import FEATURES, ResidualController
 from repro.experiments.random_motion import random_motion_env
 from repro.rollout import rollout
 
@@ -105,7 +105,8 @@ def test_residual_trains_end_to_end(tmp_path, nominal):
                                   "updates_per_step": 0.02, "eval_every_steps": 700, "eval_episodes": 1, "num_envs": 2,
                                   "torch_threads": 1}, "smoke")
     env_cfg = load_env_config("configs/env_randomized.yaml")
-    res = train(cfg, env_cfg, 0, tmp_path / "run", progress=False)
+    from repro.control.factory import composer_factory
+    res = train(cfg, env_cfg, 0, tmp_path / "run", progress=False, composer=composer_factory(cfg, env_cfg))
     assert res.env_steps >= 700
     import json
     meta = json.loads((tmp_path / "run" / "policy.json").read_text())

@@ -45,8 +45,10 @@ def train_cmd(name: str = typer.Argument(..., help=f"What to train: {TRAINABLE}.
     out = out or Path("runs") / name / f"seed{seed}"
     command = "repro " + " ".join(shlex.quote(a) for a in sys.argv[1:])
     if spec.learned:
+        from repro.control.factory import composer_factory
         from repro.learn.train import train
-        res = train(cfg, env_cfg, seed, out, resume=resume, progress=progress, command=command, force=force)
+        res = train(cfg, env_cfg, seed, out, resume=resume, progress=progress, command=command, force=force,
+                    composer=composer_factory(cfg, env_cfg))
     else:
         from repro.learn.sb3_baselines import train_sb3
         from repro.learn.run_folder import check_out_dir

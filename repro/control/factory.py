@@ -87,7 +87,7 @@ def _make(name: str, env_cfg: EnvConfig, checkpoint: Path | None = None,
         actor = OnnxPolicyController(onnx_path(name))
         residual = actor.meta.get("residual")
         if residual:  # an exported residual runs composed with the base it records (numpy + onnxruntime, no torch)
-            from repro.control.residual import ResidualController
+            from repro.learn.residual import ResidualController
             ctrl = ResidualController(make_composer(residual["base"], residual["bound"], env_cfg, true_cfg), actor, name)
             return SafeController(ctrl, stop)
         return SafeController(actor, stop, obs_bound=trained_obs_bound(env_cfg))
@@ -117,7 +117,7 @@ def _make(name: str, env_cfg: EnvConfig, checkpoint: Path | None = None,
         policy = load_policy(checkpoint or spec.checkpoint(), which=spec.weights, window=actor_window)
         policy.name = name
         if spec.kind == "residual":  # base + bounded residual; the composer clips the actor's Eq. (9) columns itself
-            from repro.control.residual import ResidualController
+            from repro.learn.residual import ResidualController
             res = policy.meta["train_config"]["residual"]
             ctrl = ResidualController(make_composer(res["base"], res["bound"], env_cfg, true_cfg), policy, name)
             return SafeController(ctrl, stop)
@@ -127,12 +127,20 @@ def _make(name: str, env_cfg: EnvConfig, checkpoint: Path | None = None,
 
 
 def make_composer(base: str, bound: float, env_cfg: EnvConfig, true_cfg: EnvConfig | None = None):
-    """A :class:`~repro.control.residual.ResidualComposer` over the classical entry ``base``, built from ``env_cfg``
+    """A :class:`~repro.learn.residual.ResidualComposer` over the classical entry ``base``, built from ``env_cfg``
     (the nominal figures; an oracle base from ``true_cfg``)."""
-    from repro.control.residual import ResidualComposer
+    from repro.learn.residual import ResidualComposer
     spec = registry.get(base)
     if spec.kind not in ("pid", "observer", "adaptive_observer"):
         raise ReproError(f"residual.base: {base} is not a classical controller (kind {spec.kind}); "
                          f"choose one of {', '.join(n for n, e in registry.REGISTRY.items() if e.kind in ('pid', 'observer', 'adaptive_observer'))}")
     inner = _make(base, env_cfg, true_cfg=true_cfg).inner
     return ResidualComposer(inner, bound, T.action_limits(env_cfg.robot)[1], obs_bound=trained_obs_bound(env_cfg))
+
+
+def composer_factory(cfg, env_cfg: EnvConfig):
+    """For a training config with ``residual:``, a callable making a composer over its base (built from ``env_cfg``'s
+    nominal figures), as :func:`repro.learn.train.train` takes it; None for any other config."""
+    if getattr(cfg, "residual", None) is None:
+        return None
+    return lambda: make_composer(cfg.residual.base, cfg.residual.bound, env_cfg)

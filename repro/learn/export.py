@@ -57,7 +57,7 @@ def export_policy(checkpoint: Path, out: Path, which: str = "best") -> dict:
         "git_commit": git_commit(), "opset": OPSET, "deterministic": True,
     }
     residual = (policy.meta.get("train_config") or {}).get("residual")
-    if residual:  # the file runs composed with its base (repro.control.residual): it records which, and how far
+    if residual:  # the file runs composed with its base (repro.learn.residual): it records which, and how far
         meta["residual"] = {"base": residual["base"], "bound": float(residual["bound"])}
     model = _OneStep(policy.actor.eval(), recurrent).eval()
     args = (torch.zeros(1, in_dim),) + ((torch.zeros(1, 1, hidden), torch.zeros(1, 1, hidden)) if recurrent else ())

@@ -38,7 +38,7 @@ class SACAgent:
         |a_mean(t+1) - a_mean(t)|_1 of consecutive deterministic actions, and the mean
         |a_mean(s) - a_mean(s + N(0, caps_sigma))|_1 under observation noise; 0 = off.
 
-        ``residual_bound`` > 0: the actor is a residual on a classical base (``repro.control.residual``):
+        ``residual_bound`` > 0: the actor is a residual on a classical base (``repro.learn.residual``):
         its mean-action layer starts at zero (the controller starts as its base), and CAPS acts on the
         total command ``base + residual_bound * a`` with the base's command read from the observation
         columns ``base_cols`` (start, stop)."""

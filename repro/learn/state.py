@@ -14,7 +14,7 @@ from repro.learn.buffer import EpisodeReplayBuffer
 from repro.learn.run_folder import load_tensors, save_tensors
 from repro.learn.sac import SACAgent
 
-RESIDUAL_BASE_COLS = (6, 9)  # the base's command in the residual actor's input (repro.control.residual.ResidualComposer.features)
+RESIDUAL_BASE_COLS = (6, 9)  # the base's command in the residual actor's input (repro.learn.residual.ResidualComposer.features)
 
 
 def make_agent(cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int, privileged_dim: int = 0) -> SACAgent:

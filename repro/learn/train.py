@@ -91,8 +91,10 @@ class Run:
 
 
 def open_run(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resuming: bool, command: str,
-             threads: int) -> Run:
-    """Build the envs and the learner state (fresh, or from ``resume.pt``); prepare the log."""
+             threads: int, composer=None) -> Run:
+    """Build the envs and the learner state (fresh, or from ``resume.pt``); prepare the log. ``composer``: for a
+    ``residual:`` config, a callable returning a new :class:`~repro.learn.residual.ResidualComposer` (one per pair,
+    and one for the evaluations)."""
     from repro.envs.chains import VecChainEnv
     from repro.envs.formation import VecLeaderFollowerEnv
     from repro.envs.leader_follower import LeaderFollowerEnv
@@ -104,16 +106,19 @@ def open_run(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, res
         vec = VecLeaderFollowerEnv(env_cfg, cfg.num_envs) if cfg.num_envs > 1 else None
     obs_dim, act_dim = env.observation_space.shape[0], env.action_space.shape[0]
     if cfg.residual:  # the actor learns a residual on a classical base: it acts on (and reads) the composed scene
-        from repro.learn.residual_env import ResidualVecEnv
+        from repro.learn.residual import ResidualVecEnv
         if vec is None or cfg.chains:
             raise ConfigError("residual: a residual policy trains on num_envs > 1 leader-follower pairs (no chains)")
-        vec = ResidualVecEnv(vec, cfg.residual, env_cfg)
+        if composer is None:
+            raise ConfigError(f"residual: training a residual on {cfg.residual.base} needs its base: "
+                              "pass composer= (repro train builds it with repro.control.factory.make_composer)")
+        vec = ResidualVecEnv(vec, [composer() for _ in range(vec.num_pairs)])
         obs_dim = vec.obs_dim
     state = TrainState.fresh(cfg, seed, obs_dim, act_dim, privileged_dim=env.privileged_dim)
     meta = policy_metadata(cfg, env_cfg, seed, state.agent, command)
     # evaluated (and the best checkpoint chosen) on one pair at eval_max_speed, whatever the collection scene
     eval_env = LeaderFollowerEnv(eval_env_config(env_cfg), max_speed=cfg.eval_max_speed, topology=topology)
-    log = RunLog(cfg, out_dir, state, meta, eval_env, threads, env_cfg)
+    log = RunLog(cfg, out_dir, state, meta, eval_env, threads, composer)
     if resuming:
         log.resume()
     else:  # a fresh start: an empty folder, --force, or a run killed before its first checkpoint
@@ -142,7 +147,7 @@ class RunLog:
     meta: dict
     eval_env: object
     threads: int
-    env_cfg: EnvConfig | None = None  # the training env config (a residual's base is built from its nominal figures)
+    composer: object = None  # a residual's composer factory (its base built from the nominal figures)
     final_eval: dict = field(default_factory=dict)
     t_start: float = field(default_factory=time.perf_counter)
     wall_before: float = 0.0
@@ -206,10 +211,8 @@ class RunLog:
         kept: list = []
         controller = PolicyController(agent.actor, self.cfg.algo, agent.act_dim, agent.prev_action)
         if self.cfg.residual:  # the deployed composition: base + bounded residual of the live actor
-            from repro.control.factory import make_composer
-            from repro.control.residual import ResidualController
-            controller = ResidualController(make_composer(self.cfg.residual.base, self.cfg.residual.bound, self.env_cfg),
-                                            controller)
+            from repro.learn.residual import ResidualController
+            controller = ResidualController(self.composer(), controller)
         self.final_eval = evaluate(controller, self.eval_env, self.eval_seeds, keep=kept)
         agent.actor.train()
         save_eval_rollouts(self.out_dir / EVAL_ROLLOUTS, st.env_steps, kept)
@@ -237,7 +240,9 @@ class RunLog:
 
 # ----------------------------------------------------------------------------- the loop
 def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume: bool = False,
-          progress: bool = True, command: str = "", force: bool = False) -> TrainResult:
+          progress: bool = True, command: str = "", force: bool = False, composer=None) -> TrainResult:
+    """Train ``cfg`` in ``env_cfg``; ``composer`` (residual configs only): a callable making a
+    :class:`~repro.learn.residual.ResidualComposer` over the config's base (``repro.control.factory.composer_factory``)."""
     threads = cfg.torch_threads if cfg.torch_threads == 1 else choose_threads(cfg.torch_threads, free_cores())
     torch.set_num_threads(threads)
     if threads != cfg.torch_threads:
@@ -246,7 +251,7 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
     resuming = check_out_dir(out_dir, resume, force)
     with folder_lock(out_dir, "training run"):
         clean_stale_temp(out_dir)
-        run = open_run(cfg, env_cfg, seed, out_dir, resuming, command, threads)
+        run = open_run(cfg, env_cfg, seed, out_dir, resuming, command, threads, composer)
         bar = _progress(progress, cfg, seed, run.state.env_steps)
         try:
             while run.state.env_steps < cfg.total_steps:

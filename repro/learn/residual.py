@@ -16,8 +16,10 @@ The actor reads (:func:`ResidualComposer.features`, 13 columns):
 - the base observer's slot-velocity estimate in the follower frame (its feedforward, Eq. 10 units, 3) and
   its delay estimate (``delay_s / 0.5``, 1): what the observer-PID knows and the plain actor does not.
 
-One composer is used both in training (``repro.learn.residual_env`` wraps the env with K of them) and in
-deployment (:class:`ResidualController`, torch or onnxruntime actor), so the two cannot drift apart.
+One composer is used both in training (:class:`ResidualVecEnv` wraps the K-pair scene with K of them) and
+in deployment (:class:`ResidualController`, torch or onnxruntime actor), so the two cannot drift apart. This
+module knows no controller by name: whoever builds it (``repro.control.factory.make_composer``) hands it the
+base controller.
 """
 from __future__ import annotations
 
@@ -91,3 +93,44 @@ class ResidualController:
         if base_t is not None:
             out.update(base_t())
         return out
+
+
+class ResidualVecEnv:
+    """The collection scene of a residual policy: each pair's action is the actor's residual, the env gets the
+    total. Wraps a :class:`~repro.envs.formation.VecLeaderFollowerEnv` with one composer per pair (its own base
+    controller, built from the nominal config); observations are the 13 features, actions the residuals in
+    [-1, 1]^3, so the replay buffer and the SAC update are the ordinary ones."""
+
+    def __init__(self, vec, composers: list[ResidualComposer]):
+        if len(composers) != vec.num_pairs:
+            raise ValueError(f"need one composer per pair ({vec.num_pairs}), got {len(composers)}")
+        self.vec, self.cfg, self.num_pairs, self.composers = vec, vec.cfg, vec.num_pairs, composers
+        self.obs_dim = FEATURES
+        self._last = np.zeros((self.num_pairs, FEATURES), np.float32)
+
+    @property
+    def core(self):
+        return self.vec.core
+
+    @property
+    def privileged_dim(self) -> int:
+        return self.vec.privileged_dim
+
+    def privileged_state(self) -> np.ndarray:
+        return self.vec.privileged_state()
+
+    def _features(self, obs: np.ndarray, pairs) -> np.ndarray:
+        for k in pairs:
+            self._last[k] = self.composers[k].features(obs[k])
+        return self._last.copy()
+
+    def reset_pairs(self, pairs: list[int], seeds: list[int]) -> np.ndarray:
+        obs = self.vec.reset_pairs(pairs, seeds)
+        for k in pairs:
+            self.composers[k].reset()
+        return self._features(obs, pairs)
+
+    def step(self, residuals: np.ndarray):
+        total = np.stack([c.compose(r) for c, r in zip(self.composers, np.asarray(residuals, np.float32))])
+        obs, reward, term, trunc, info = self.vec.step(total)
+        return self._features(obs, range(self.num_pairs)), reward, term, trunc, info
