@@ -22,6 +22,9 @@ from repro.learn.buffer import SequenceBatch
 from repro.learn.networks import actor_step, build_networks
 
 
+RESIDUAL_LOG_STD0 = -2.0  # a residual actor's initial log-std (its exploration around the base)
+
+
 class SACAgent:
     def __init__(self, obs_dim: int, act_dim: int, *, recurrent: bool, hidden: int, lr: float = 3e-4,
                  gamma: float = 0.99, tau: float = 0.005, reward_scale: float = 1.0, grad_clip: float = 1.0,
@@ -39,7 +42,8 @@ class SACAgent:
         |a_mean(s) - a_mean(s + N(0, caps_sigma))|_1 under observation noise; 0 = off.
 
         ``residual_bound`` > 0: the actor is a residual on a classical base (``repro.learn.residual``):
-        its mean-action layer starts at zero (the controller starts as its base), and CAPS acts on the
+        its mean-action layer starts at zero (the controller starts as its base), its log-std at
+        ``RESIDUAL_LOG_STD0`` (it explores near the base), and CAPS acts on the
         total command ``base + residual_bound * a`` with the base's command read from the observation
         columns ``base_cols`` (start, stop)."""
         torch.manual_seed(seed)
@@ -58,6 +62,10 @@ class SACAgent:
             with torch.no_grad():  # the residual starts at zero: at the first step the controller is its base
                 self.actor.head.mean.weight.zero_()
                 self.actor.head.mean.bias.zero_()
+                # and explores close to it: std exp(-2) = 0.14 before the squash (about the std SAC's default entropy
+                # target -act_dim settles at), not ~1, which would drive a whole quarter of the command range at random
+                self.actor.head.log_std.weight.zero_()
+                self.actor.head.log_std.bias.fill_(RESIDUAL_LOG_STD0)
         self.critic_target = copy.deepcopy(self.critic).requires_grad_(False)
         self.log_alpha = torch.zeros(1, requires_grad=True)
         self.target_entropy = -float(act_dim) if target_entropy is None else float(target_entropy)
