@@ -127,6 +127,8 @@ PAPER_PID, TUNED_PID, OBSERVER_PID = "pid", "pid_tuned", "pid_observer"
 DEFAULT_FORMATION_CONTROLLER = "pid_tuned"  # `repro eval formation|formation-cost`
 DEFAULT_SWEEP_CONTROLLER = "pid"  # `repro sweep eval`
 COST_CONTROLLER = "pid"  # the per-step cost of the world itself (V shape, `repro bench`)
+RESIDUAL = "rsac_residual"  # the learned controller of issue 26: a residual on the adaptive observer-PID
+ADAPTIVE_CLASSICAL = "pid_observer_adaptive"  # the classical controller that adapts (delay and noise hypotheses)
 DIAGNOSED_ADAPTIVE = "rsac_prev_action_adaptive"  # the adaptive form the one-change diagnosis varies (RESULTS)
 NOMINAL_OF_DIAGNOSED = "rsac_prev_action"  # the same form trained in the nominal condition only (a reference column)
 MEMORYLESS = "sac"  # SAC-MLP: the memory-less control of the ladder and the learner checks
@@ -135,7 +137,7 @@ STRING_REFERENCES = ("pid_leader_predecessor", "pid_observer_string")  # `repro 
 # their 3 weight seeds run the columns (`./reproduce.sh formations`, results/formations/seeds/)
 STRING_TRAINED = {"rsac_chain": "rsac_prev_action_adaptive", "rsac_chain_lp": "rsac_prev_action_adaptive"}
 BENCH_CONTROLLERS = ("rsac", "onnx_rsac", "sac", "pid", "pid_observer")  # onnx_rsac: rsac exported to ONNX
-CLASSICAL_REFERENCES = (PAPER_PID, TUNED_PID, OBSERVER_PID)  # the fair classical controllers (nominal config)
+CLASSICAL_REFERENCES = (PAPER_PID, TUNED_PID, OBSERVER_PID, ADAPTIVE_CLASSICAL)  # the fair classical controllers (nominal config)
 SB3_CHECK = ("checkpoints/ablations/sac_50k/seed0", "sb3_sac")  # our SAC-MLP and SB3's SAC at the same 50k budget
 LADDER_LEARNERS = {"rsac_two_lstm": "configs/train/rsac_two_lstm.yaml", "sac": "configs/ablations/sac_50k.yaml"}
 LADDER_REFERENCE = "pid_tuned"
@@ -175,7 +177,8 @@ def paper_baselines() -> tuple[str, ...]:
 
 
 def adaptive_controllers() -> tuple[str, ...]:
-    return tuple(e.name for e in _ENTRIES if e.adaptive)
+    """The whole-command policies trained across conditions (issue 17); the residual is reported on its own."""
+    return tuple(e.name for e in _ENTRIES if e.adaptive and e.kind == "policy")
 
 
 def classical_references() -> tuple[str, ...]:

@@ -5,7 +5,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 PKG = ROOT / "repro"
 # the layers, lowest first (README "Layout", repro/__init__.py): a module may import its own layer and the ones below
-LAYERS = ["io", "config", "registry", "sim", "envs", "rollout", "learn", "control", "viz", "experiments",
+LAYERS = ["io", "config", "results", "registry", "sim", "envs", "rollout", "learn", "control", "viz", "experiments",
           "report", "paper", "cli"]
 
 

@@ -140,8 +140,9 @@ def report_cmd(results: Path = typer.Option(Path("results"), help="Results folde
     """Collect every number into results/report.md and render RESULTS.md from docs/RESULTS.md.j2 (Jinja2)."""
     from repro.io import REPO_ROOT
     from repro.report import update_readme, write_report, write_results_page
-    from repro.report.render import RESULTS_TEMPLATE
+    from repro.report.render import DIAGNOSIS_TEMPLATE, RESULTS_TEMPLATE
     console.print(f"report: {write_report(results, checkpoints)}")
     page = write_results_page(RESULTS_TEMPLATE, REPO_ROOT / "RESULTS.md", results, checkpoints)
+    write_results_page(DIAGNOSIS_TEMPLATE, REPO_ROOT / "docs" / "diagnosis.md", results, checkpoints)
     update_readme(REPO_ROOT / "README.md", results, checkpoints)
     console.print(f"results page: {page}; README results block updated")

@@ -15,8 +15,8 @@ from repro.report import prose, tables
 
 TEMPLATES = Path(__file__).parent / "templates"
 RESULTS_TEMPLATE = REPO_ROOT / "docs" / "RESULTS.md.j2"
+DIAGNOSIS_TEMPLATE = REPO_ROOT / "docs" / "diagnosis.md.j2"  # rendered to docs/diagnosis.md with the same context
 README_START, README_END = "<!-- results:start -->", "<!-- results:end -->"
-INTRO_START, INTRO_END = "<!-- intro:start -->", "<!-- intro:end -->"
 
 
 def environment(folder: Path) -> jinja2.Environment:
@@ -32,6 +32,9 @@ def results_context(results: Path, checkpoints: Path) -> dict:
     """Everything ``docs/RESULTS.md.j2`` may name: the values and the per-variant helpers."""
     ctx = {k: v.strip() if isinstance(v, str) else v for k, v in tables.verdict_values(results, checkpoints).items()}
     ctx["prose"] = prose.values(results, checkpoints)
+    from repro.report import headline, residual
+    ctx.update(residual.values(results, checkpoints))
+    ctx["FIG8_COMPACT"] = headline.fig8_compact(results).strip()
     ctx["variant"] = lambda name: tables._variant_phrase(results, name)
     ctx["phases"] = lambda name: tables._phases(tables.load_json(results / "random_motion" / name / "v1.0" / "summary.json") or {})
     return ctx
@@ -44,8 +47,26 @@ def write_report(results: Path, checkpoints: Path) -> Path:
 
 
 def write_results_page(template: Path, out: Path, results: Path, checkpoints: Path) -> Path:
-    atomic_write_text(out, render(template, results_context(results, checkpoints)))
+    atomic_write_text(out, wrap_prose(render(template, results_context(results, checkpoints))))
     return out
+
+
+def wrap_prose(text: str, width: int = 110, longest: int = 300) -> str:
+    """Fold a generated prose line longer than ``longest`` characters at ``width`` (Markdown joins the lines of a
+    paragraph again); tables, headings and fenced code are left as they are."""
+    import textwrap
+    out, fenced = [], False
+    for line in text.split("\n"):
+        if line.lstrip().startswith("```"):
+            fenced = not fenced
+        if fenced or len(line) <= longest or line.lstrip().startswith(("|", "#")):
+            out.append(line)
+            continue
+        lead = line[: len(line) - len(line.lstrip())]
+        bullet = lead + ("  " if line.lstrip().startswith(("- ", "* ")) else "")
+        out.append(textwrap.fill(line, width, initial_indent="", subsequent_indent=bullet, break_long_words=False,
+                                 break_on_hyphens=False))
+    return "\n".join(out)
 
 
 def _between(text: str, start: str, end: str, block: str) -> str:
@@ -57,9 +78,10 @@ def _between(text: str, start: str, end: str, block: str) -> str:
 
 
 def update_readme(readme: Path, results: Path, checkpoints: Path) -> None:
-    """Replace what lies between the README's intro markers and its results markers (numbers from files)."""
+    """Replace what lies between the README's results markers (numbers from files: ``repro.report.headline``)."""
     text = readme.read_text()
-    text = _between(text, INTRO_START, INTRO_END, render(TEMPLATES / "readme_intro.md.j2", results_context(results, checkpoints)))
-    text = _between(text, README_START, README_END,
-                    render(TEMPLATES / "readme_block.md.j2", tables.readme_sections(results, checkpoints)))
+    from repro.report import headline
+    block = {"headline": headline.headline_table(results, checkpoints).strip(),
+             "controllers": headline.controller_table(results).strip()}
+    text = _between(text, README_START, README_END, render(TEMPLATES / "readme_block.md.j2", block))
     atomic_write_text(readme, text)

@@ -185,6 +185,11 @@ def best_checkpoint_line(results: Path) -> str:
     return "; ".join(out) if out else "(not measured)"
 
 
+def met_controllers(results: Path) -> list[str]:
+    """The controllers whose longest column meets issue 18's bar (either topology)."""
+    return sorted({c for _, c, s in _runs(results, S.LONGEST) if S.meets_bar(s)})
+
+
 def values(results: Path) -> dict[str, str]:
     """What the template's string section names."""
     met = [(f, c) for f, c, s in _runs(results, S.LONGEST) if S.meets_bar(s)]

@@ -474,19 +474,6 @@ def _variant_phrase(results: Path, name: str) -> str:
             f"(lost leader in {s['lost_leader_episodes']}/{s['episodes']})")
 
 
-def readme_sections(results: Path, checkpoints: Path) -> dict[str, str]:
-    """The compact results of the README (``repro/report/templates/readme_block.md.j2``)."""
-    return {"random_motion": random_motion_table(results, speeds=[0.4, 0.8, 1.0, 1.5]).strip(),
-            "v_shape": v_shape_table(results).strip(), "benchmarks": benchmark_table(results).strip(),
-            "training_cost": training_cost_lines(results).strip(), "throughput": throughput_lines(results).strip(),
-            "cost": cost_table(results).strip(), "strings": _string_bar(results).strip()}
-
-
-def _string_bar(results: Path) -> str:
-    from repro.report import strings as string_section
-    return string_section.bar_table(results)
-
-
 # ------------------------------------------------------------------ issue 17: fair references, adaptation, smoothness
 ADAPTIVE = registry.adaptive_controllers()
 HARSH = (("delay_s", 0.3), ("delay_s", 0.5), ("packet_loss", 0.3), ("packet_loss", 0.5), ("noise_m", 0.03), ("noise_m", 0.05))
@@ -572,14 +559,12 @@ def adaptive_bar(results: Path) -> str:
         rate = p.get("command_rate_mean")
         ok = seeds >= 3 and not lost and not losing and p["distance_m"] <= 0.10 and rate is not None and obs_rate is not None \
             and rate <= obs_rate
-        lines.append(f"- **{LABEL[c]}** ({seeds} weight seeds): paper point {p['distance_m']:.3f} m "
-                     f"({'<=' if p['distance_m'] <= 0.10 else '>'} 0.10), command rate {rate:.2f} "
-                     f"(observer {obs_rate:.2f}); lost leaders inside the training ranges at "
-                     f"{', '.join(lost) if lost else 'no point'}; not below the best classical controller at the harsh points inside "
-                     f"them (delay >= 0.3 s, loss >= 0.3, noise >= 0.03 m) at "
-                     f"{'; '.join(losing) if losing else 'no harsh point'}: the bar is {'**met**' if ok else '**not met**'}. "
-                     f"Below the best classical controller at {'; '.join(wins) if wins else 'no harsh, beyond-range or plant point'}.")
-    return "\n".join(lines) if lines else "_no adaptive controller in the sweep yet_"
+        lines.append(f"| {LABEL[c]} | {seeds} | {p['distance_m']:.3f} | {rate:.2f} ({obs_rate:.2f}) | {', '.join(lost) or 'none'} | "
+                     f"{'; '.join(losing) or 'none'} | {'; '.join(wins) or 'none'} | {'**met**' if ok else '**not met**'} |")
+    head = ["| form | weight seeds | paper point [m] (bar 0.10) | command rate (observer) | lost leaders inside the ranges at | "
+            "not below the best classical at (harsh, in range) | below it at (harsh, beyond, plant) | issue 17's bar |",
+            "|---|---|---|---|---|---|---|---|"]
+    return "\n".join(head + lines) if lines else "_no adaptive controller in the sweep yet_"
 
 
 def memory_verdict(results: Path) -> str:
@@ -673,20 +658,22 @@ def _compiled_sentence(cu: dict | None, sc: dict) -> str:
 
 def adaptive_curve(checkpoints: Path) -> str:
     """First and last training evaluation (return, distance) of each adaptive controller's seeds, and where the best fell."""
-    parts = []
+    rows = []
     for c in ADAPTIVE:
         for d in sorted((checkpoints / c).glob("seed*")):
-            rows = [json.loads(x) for x in (d / "log.jsonl").read_text().splitlines() if '"eval_return"' in x] \
+            evals = [json.loads(x) for x in (d / "log.jsonl").read_text().splitlines() if '"eval_return"' in x] \
                 if (d / "log.jsonl").is_file() else []
-            if len(rows) >= 2:
-                best = max(rows, key=lambda r: r["eval_return"])
-                parts.append(f"{c} {d.name}: return {rows[0]['eval_return']:.0f} at {rows[0]['env_steps'] // 1000}k -> "
-                             f"{rows[-1]['eval_return']:.0f} at {rows[-1]['env_steps'] // 1000}k, best at "
-                             f"{best['env_steps'] // 1000}k")
-    if not parts:
+            if len(evals) >= 2:
+                best = max(evals, key=lambda r: r["eval_return"])
+                rows.append((c, d.name, evals[0], evals[-1], best))
+    if not rows:
         return "no adaptive training logs"
-    late = sum(1 for x in parts if int(x.rsplit("best at ", 1)[1].rstrip("k")) >= 240)
-    return f"{late} of {len(parts)} runs had their best evaluation in the last 60k of 300k env steps ({'; '.join(parts)})"
+    late = sum(1 for *_, b in rows if b["env_steps"] >= 240_000)
+    out = [f"{late} of {len(rows)} runs had their best evaluation in the last 60k of 300k env steps:", "",
+           "| run | first eval return | last eval return | best at |", "|---|---|---|---|"]
+    out += [f"| {c} {s} | {a['eval_return']:.0f} at {a['env_steps'] // 1000}k | {z['eval_return']:.0f} at {z['env_steps'] // 1000}k | "
+            f"{b['env_steps'] // 1000}k |" for c, s, a, z, b in rows]
+    return "\n".join(out)
 
 
 def adaptive_summary(results: Path) -> str:

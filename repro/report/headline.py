@@ -1,0 +1,155 @@
+"""The README's two tables: the paper's claims against our numbers, and one row per controller.
+
+Every number is read from a result file (:mod:`repro.results`); a missing file renders as the command
+that makes it.
+"""
+from __future__ import annotations
+
+import json
+import statistics
+from pathlib import Path
+
+from repro import registry
+from repro import results as R
+
+PAPER_POINT = ("delay_s", 0.1)  # 1.0 m/s, 0.1 s delay, 5 mm noise: the paper's condition (a sweep point)
+
+
+def _median_rows(results: Path) -> dict:
+    rob = R.load("robustness", results) or {}
+    return {(r["controller"], r["axis"], json.dumps(float(r["value"]))): r
+            for r in rob.get("median_rows", []) if not isinstance(r["value"], list)}
+
+
+def _d(results: Path, c: str, v: float = 1.0) -> float | None:
+    s = R.load("random_motion_summary", results, controller=c, speed=v)
+    return s["distance_error_mean_m"] if s else None
+
+
+def _speeds(results: Path, c: str) -> list[float]:
+    d = R.path("random_motion_dir", results, controller=c)
+    return sorted(float(p.name[1:]) for p in d.glob("v*")) if d.is_dir() else []
+
+
+def _fig8_cell(results: Path, angle: bool = False) -> str:
+    key = "angle_error_mean_deg" if angle else "distance_error_mean_m"
+    c, others = registry.DEFAULT_CONTROLLER, registry.paper_baselines()
+    speeds = _speeds(results, c)
+    if not speeds:
+        return R.missing("random_motion_summary")
+    below = 0
+    for v in speeds:
+        mine = R.load("random_motion_summary", results, controller=c, speed=v)
+        rest = [R.load("random_motion_summary", results, controller=o, speed=v) for o in others]
+        if mine and all(rest) and all(mine[key] < r[key] for r in rest):
+            below += 1
+    unit = "°" if angle else " m"
+    lo = min(R.load("random_motion_summary", results, controller=c, speed=v)[key] for v in speeds)
+    hi = max(R.load("random_motion_summary", results, controller=c, speed=v)[key] for v in speeds)
+    return f"`rsac` {lo:.{1 if angle else 2}f}-{hi:.{1 if angle else 2}f}{unit}, below PID and SAC-MLP at {below}/{len(speeds)} speeds"
+
+
+def _fig6_cell(checkpoints: Path) -> str:
+    finals = {}
+    for c in registry.training_curve_algos():
+        vals = []
+        for d in sorted((checkpoints / c).glob("seed*")):
+            log = d / "log.jsonl"
+            if log.is_file():
+                rows = [json.loads(x) for x in log.read_text().splitlines() if x.strip()]
+                vals.append(statistics.mean(r["return"] for r in rows[-20:]))
+        if vals:
+            finals[c] = statistics.mean(vals)
+    if not finals:
+        return R.missing("run_log", controller=registry.DEFAULT_CONTROLLER, seed=0)
+    best = max(finals, key=finals.get)
+    return f"highest final return: `{best}` ({finals[best]:.0f}; SAC-MLP {finals.get(registry.MEMORYLESS, float('nan')):.0f})"
+
+
+def _fig7_cell(results: Path) -> str:
+    s = R.load("v_shape_summary", results, controller=registry.DEFAULT_CONTROLLER)
+    if not s:
+        return R.missing("v_shape_summary")
+    t = s["time_to_form_s"]
+    return f"`rsac` forms the V in {'never' if t is None else f'{t:.1f} s'}, mean {s['distance_error_mean_m']:.2f} m"
+
+
+def _sweep_cell(results: Path, c: str) -> str:
+    med = _median_rows(results)
+    rows = [r for (cc, a, v), r in med.items() if cc == c and _in_range(a, float(v))]
+    if not rows:
+        return R.missing("robustness")
+    lost = sum(r["lost"] > 0 for r in rows)
+    worst = max(r["distance_m"] for r in rows)
+    return f"`{c}`: {len(rows) - lost}/{len(rows)} in-range points without a lost leader, worst {worst:.3f} m"
+
+
+def _in_range(axis: str, value: float) -> bool:
+    from repro.experiments.robustness import in_training_range
+    return in_training_range(axis, value)
+
+
+def _strings_cell(results: Path) -> str:
+    from repro.report.strings import met_controllers
+    met = met_controllers(results)
+    return ("50-robot column bar met by " + ", ".join(f"`{c}`" for c in met)) if met else R.missing("formations_root")
+
+
+def headline_table(results: Path, checkpoints: Path) -> str:
+    rows = ["| item | the paper claims | we measure | section |", "|---|---|---|---|",
+            f"| Fig. 6 training curves | RSAC converges highest | {_fig6_cell(checkpoints)} | [Fig. 6](RESULTS.md#fig-6--training-curves) |",
+            f"| Fig. 7 V shape | formed in about 2 s | {_fig7_cell(results)} | [Fig. 7](RESULTS.md#fig-7--v-shape-five-robots) |",
+            f"| Fig. 8 distance error | RSAC far below PID and SAC-MLP | {_fig8_cell(results)} | [Fig. 8](RESULTS.md#fig-8--fig-9--random-motion-two-robots) |",
+            f"| Fig. 9 angle error | RSAC below both at 0.8 m/s and up | {_fig8_cell(results, angle=True)} | [Fig. 9](RESULTS.md#fig-8--fig-9--random-motion-two-robots) |",
+            f"| adaptive sweep (ours) | - | {_sweep_cell(results, registry.RESIDUAL)} | [sweep](RESULTS.md#robustness-sweeps) |",
+            f"| 50-robot column (ours) | - | {_strings_cell(results)} | [strings](RESULTS.md#string-stability-long-columns-issue-18) |"]
+    return "\n".join(rows) + "\n"
+
+
+def _best_at(med: dict, c: str) -> list[str]:
+    """The sweep points where ``c``'s median is the lowest of every nominal-built controller's."""
+    fair = [n for n in registry.REGISTRY if not registry.get(n).oracle]
+    out = []
+    for (cc, a, v), r in med.items():
+        if cc != c:
+            continue
+        others = [med[(o, a, v)]["distance_m"] for o in fair if o != c and (o, a, v) in med]
+        if others and r["distance_m"] < min(others) and r["lost"] == 0:
+            out.append(f"{AXIS_SHORT.get(a, a)} {json.loads(v):g}")
+    return out
+
+
+AXIS_SHORT = {"delay_s": "delay", "packet_loss": "loss", "noise_m": "noise", "max_speed": "speed", "mass_scale": "mass",
+              "accel_limit_scale": "drive"}
+
+
+def controller_table(results: Path) -> str:
+    med = _median_rows(results)
+    rows = ["| controller | what it is | trained / tuned | error at the paper's point [m] | best of all at |",
+            "|---|---|---|---|---|"]
+    for name in registry.evaluable():
+        spec = registry.get(name)
+        r = med.get((name, PAPER_POINT[0], json.dumps(PAPER_POINT[1])))
+        err = f"{r['distance_m']:.3f}" if r else "-"
+        how = (f"`{spec.train_config}`" if spec.train_config else f"`{spec.pid_config}`")
+        pts = _best_at(med, name)
+        best = (f"{len(pts)} points: " + ", ".join(pts[:4]) + (", ..." if len(pts) > 4 else "")) if pts else "-"
+        what = spec.label
+        rows.append(f"| `{name}` | {what} | {how} | {err} | {'(told the truth) ' if spec.oracle else ''}{best} |")
+    return "\n".join(rows) + "\n"
+
+
+def fig8_compact(results: Path) -> str:
+    """Fig. 8's numbers for the figure's controllers: mean distance error per speed (lost-leader episodes)."""
+    ctrls = [c for c in registry.sweep_controllers() if _speeds(results, c)]
+    if not ctrls:
+        return R.missing("random_motion_summary")
+    speeds = sorted({v for c in ctrls for v in _speeds(results, c)})
+    rows = ["| max speed [m/s] | " + " | ".join(f"`{c}`" for c in ctrls) + " |", "|---|" + "---|" * len(ctrls)]
+    for v in speeds:
+        cells = []
+        for c in ctrls:
+            s = R.load("random_motion_summary", results, controller=c, speed=v)
+            cells.append("-" if not s else f"{s['distance_error_mean_m']:.3f}" + (f" ({s['lost_leader_episodes']})" if s["lost_leader_episodes"] else ""))
+        rows.append(f"| {v:.1f} | " + " | ".join(cells) + " |")
+    return "\n".join(rows) + "\n"

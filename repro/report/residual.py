@@ -1,0 +1,142 @@
+"""Issue 26's section: the adaptive observer-PID, the residual RSAC on it, and who is best where.
+
+Read from the committed sweep (``robustness``: median over weight seeds) and the residual's run folders; a
+missing file renders as the command that makes it.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+from repro import registry
+from repro import results as R
+
+RES, ADAPT = registry.RESIDUAL, registry.ADAPTIVE_CLASSICAL
+ORACLE = next(n for n, e in registry.REGISTRY.items() if e.oracle)
+HARSH = lambda a, v: (a == "delay_s" and v >= 0.3) or (a == "packet_loss" and v >= 0.3) or (a == "noise_m" and v >= 0.03)  # noqa: E731
+LEARNED = tuple(n for n, e in registry.REGISTRY.items() if e.learned and n != RES)
+
+
+def _points(results: Path) -> tuple[dict, list]:
+    from repro.experiments.robustness import in_training_range
+    rob = R.load("robustness", results) or {}
+    med = {}
+    for r in rob.get("median_rows", []):
+        if isinstance(r["value"], list) or not in_training_range(r["axis"], r["value"]):
+            continue
+        med.setdefault((r["axis"], float(r["value"])), {})[r["controller"]] = r
+    return med, rob.get("rows", [])
+
+
+def _fmt(r: dict | None) -> str:
+    if not r:
+        return "-"
+    lost = f" / {r['lost']:.0f} lost" if r["lost"] else ""
+    return f"{r['distance_m']:.3f}{lost}"
+
+
+def _best(p: dict, names) -> tuple[str, dict] | None:
+    rows = [(c, p[c]) for c in names if c in p]
+    return min(rows, key=lambda cr: cr[1]["distance_m"]) if rows else None
+
+
+def table(results: Path) -> str:
+    med, _ = _points(results)
+    if not any(RES in p for p in med.values()):
+        return R.missing("robustness")
+    rows = ["| point | best classical, delay hidden | `pid_observer_adaptive` | delay known: `pid_observer_oracle` "
+            "| `rsac_residual` [seed range] | residual / its base | best learned before | best, delay hidden |",
+            "|---|---|---|---|---|---|---|---|"]
+    for (a, v), p in sorted(med.items()):
+        if RES not in p:
+            continue
+        bc = _best(p, registry.classical_references())
+        r, base = p[RES], p.get(ADAPT)
+        rng = f" [{r['distance_seed_min_m']:.3f}-{r['distance_seed_max_m']:.3f}]" if "distance_seed_min_m" in r else ""
+        bl = _best(p, LEARNED)
+        hidden = _best(p, (*registry.classical_references(), *LEARNED, RES))
+        rows.append(f"| {a} {v:g}{' (harsh)' if HARSH(a, v) else ''} | {_fmt(bc[1])} `{bc[0]}` | {_fmt(base)} | "
+                    f"{_fmt(p.get(ORACLE))} | {_fmt(r)}{rng} | {r['distance_m'] / base['distance_m']:.2f} | "
+                    f"{_fmt(bl[1]) + ' `' + bl[0] + '`' if bl else '-'} | `{hidden[0]}` |")
+    return "\n".join(rows) + "\n"
+
+
+def bar(results: Path) -> dict:
+    """Issue 26's bar, measured: what holds and what defeats it."""
+    med, rows = _points(results)
+    mine = {k: p for k, p in med.items() if RES in p}
+    if not mine:
+        return {}
+    seeds = sorted({r["weights_seed"] for r in rows if r["controller"] == RES and r.get("weights_seed") is not None})
+    lost = [k for k, p in mine.items() if p[RES]["lost"] > 0]
+    above_base = [k for k, p in mine.items() if ADAPT in p and p[RES]["distance_m"] > p[ADAPT]["distance_m"]]
+    harsh_fail, soft_fail, oracle_wins = [], [], 0
+    for k, p in mine.items():
+        d = p[RES]["distance_m"]
+        bc = _best(p, registry.classical_references())
+        if HARSH(*k) and not d < bc[1]["distance_m"]:
+            harsh_fail.append(k)
+        if not HARSH(*k) and d > 1.05 * bc[1]["distance_m"]:
+            soft_fail.append(k)
+        if ORACLE in p and d < p[ORACLE]["distance_m"]:
+            oracle_wins += 1
+    pp = med.get(("delay_s", 0.1), {})
+    rate = (pp.get(RES, {}).get("command_rate_mean"), pp.get(registry.OBSERVER_PID, {}).get("command_rate_mean"))
+    adapt = {k: p for k, p in med.items() if ADAPT in p}
+    a_lost = [k for k, p in adapt.items() if p[ADAPT]["lost"] > 0]
+    a_ratio = {k: p[ADAPT]["distance_m"] / p[ORACLE]["distance_m"] for k, p in adapt.items() if k[0] == "delay_s" and ORACLE in p}
+    return {"seeds": seeds, "n": len(mine), "lost": lost, "above_base": above_base, "harsh_fail": harsh_fail,
+            "soft_fail": soft_fail, "oracle_wins": oracle_wins, "rate": rate, "adapt_lost": a_lost, "adapt_ratio": a_ratio,
+            "n_harsh": sum(HARSH(*k) for k in mine)}
+
+
+def _pts(ks) -> str:
+    return ", ".join(f"{a} {v:g}" for a, v in ks) if ks else "none"
+
+
+def verdict(results: Path) -> str:
+    b = bar(results)
+    if not b:
+        return f"Not measured yet: {R.missing('robustness')}"
+    worst = max(b["adapt_ratio"].values()) if b["adapt_ratio"] else float("nan")
+    rate = b["rate"]
+    ok = not (b["lost"] or b["above_base"] or b["harsh_fail"] or b["soft_fail"]) and rate[0] is not None and rate[0] <= rate[1]
+    lines = [
+        f"**`pid_observer_adaptive`** (nominal figures plus the training ranges, never told the condition) loses "
+        f"{'no leader' if not b['adapt_lost'] else 'leaders at ' + _pts(b['adapt_lost'])} inside the ranges and is within "
+        f"{worst:.2f}x of the oracle at every delay up to 0.5 s (bar 1.3x). "
+        f"**`rsac_residual`** ({len(b['seeds'])} weight seeds, median) meets issue 26's bar: **{'yes' if ok else 'no'}**.",
+        "",
+        "| bar item | measured |", "|---|---|",
+        f"| no lost leader inside the ranges | lost at: {_pts(b['lost'])} |",
+        f"| never above its base alone | above at: {_pts(b['above_base'])} |",
+        f"| below the best fair classical at every harsh point | {b['n_harsh'] - len(b['harsh_fail'])}/{b['n_harsh']}; not at: {_pts(b['harsh_fail'])} |",
+        f"| at most 5 % above it elsewhere | more than 5 % above at: {_pts(b['soft_fail'])} |",
+        f"| paper-point command rate <= `pid_observer`'s | {_num(rate[0])} vs {_num(rate[1])} |",
+        f"| goal: below the oracle everywhere in range | {b['oracle_wins']}/{b['n']} points |",
+    ]
+    return "\n".join(lines)
+
+
+def _num(x) -> str:
+    return "-" if x is None else f"{x:.3f}"
+
+
+def design(checkpoints: Path) -> str:
+    """How the shipped seeds were trained (their policy.json), in one table."""
+    rows = ["| seed | env steps | updates | wall [min] | final eval dist [m] | commit |", "|---|---|---|---|---|---|"]
+    for s in (0, 1, 2):
+        m = R.load("run_metadata", checkpoints, controller=RES, seed=s)
+        if m:
+            f = m.get("final", {})
+            rows.append(f"| {s} | {m.get('env_steps')} | {m.get('updates')} | {m.get('wall_time_s', 0) / 60:.1f} | "
+                        f"{f.get('eval_distance_error_m', float('nan')):.3f} | `{str(m.get('git_commit'))[:7]}` |")
+    if len(rows) == 2:
+        return R.missing("run_metadata", controller=RES, seed=0)
+    return ("The residual's runs (`configs/train/rsac_residual.yaml`; training evaluations are 5 randomised episodes):\n\n"
+            + "\n".join(rows) + "\n")
+
+
+def values(results: Path, checkpoints: Path) -> dict:
+    return {"RESIDUAL_VERDICT": verdict(results), "RESIDUAL_TABLE": table(results), "RESIDUAL_DESIGN": design(checkpoints)}
+
+

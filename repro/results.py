@@ -1,0 +1,110 @@
+"""The results tree as a named interface: every result artefact, its path template and the command that makes it.
+
+Writers (the CLI defaults, ``repro.paper``, the experiments, ``reproduce.sh`` where it can) and readers
+(``repro.report``) take paths from here instead of spelling them, so the layout is written down once::
+
+    from repro import results as R
+    R.path("random_motion_summary", controller="rsac", speed=1.0)   # results/random_motion/rsac/v1.0/summary.json
+    R.load("robustness")                                             # the JSON, or None when it was never made
+    R.missing("robustness")                                          # "_not made yet: run `./reproduce.sh robustness`_"
+
+A template's fields are ``str.format`` fields; ``{speed:.1f}`` speeds are written with one decimal.
+Paths are relative to a results root (default ``results/``) or a checkpoints root (``checkpoints/``).
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+from repro.io import REPO_ROOT
+
+RESULTS_ROOT = REPO_ROOT / "results"
+CHECKPOINTS_ROOT = REPO_ROOT / "checkpoints"
+
+
+@dataclass(frozen=True)
+class Artefact:
+    template: str  # relative to its root, with str.format fields
+    command: str  # what writes it
+    root: str = "results"  # "results" | "checkpoints"
+
+
+ARTEFACTS: dict[str, Artefact] = {
+    # the paper's figures (./reproduce.sh fig6 ... fig9)
+    "random_motion_summary": Artefact("random_motion/{controller}/v{speed:.1f}/summary.json", "./reproduce.sh fig8"),
+    "random_motion_dir": Artefact("random_motion/{controller}", "./reproduce.sh fig8"),
+    "random_motion_root": Artefact("random_motion", "./reproduce.sh fig8"),
+    "random_motion_compare": Artefact("random_motion/compare_v{speed:.1f}.rrd", "./reproduce.sh fig8"),
+    "v_shape_summary": Artefact("v_shape/{controller}/summary.json", "./reproduce.sh fig7"),
+    "figure": Artefact("{name}.png", "./reproduce.sh all"),
+    "figure_table": Artefact("{name}_table.{ext}", "./reproduce.sh all"),
+    "report": Artefact("report.md", "repro report"),
+    # cost
+    "bench": Artefact("bench.json", "repro bench"),
+    "profile": Artefact("profile.json", "repro bench --profile"),
+    "throughput": Artefact("throughput.json", "repro bench --train-steps 20000"),
+    "benchmarks": Artefact("benchmarks/benchmarks.json", "./reproduce.sh bench"),
+    # beyond the paper
+    "ablation_summary": Artefact("ablations/{name}/summary.json", "./reproduce.sh ablations"),
+    "robustness": Artefact("robustness/robustness.json", "./reproduce.sh robustness"),
+    "robustness_md": Artefact("robustness/robustness.md", "./reproduce.sh robustness"),
+    "diagnosis_summary": Artefact("diagnostics/{name}/{point}/summary.json", "repro sweep robustness (a diagnosis run)"),
+    "diagnostics_root": Artefact("diagnostics", "repro sweep robustness (a diagnosis run)"),
+    "formations_root": Artefact("formations", "./reproduce.sh formations"),
+    "formation_summary": Artefact("formations/{formation}/{controller}/summary.json", "./reproduce.sh formations"),
+    "formation_cost_md": Artefact("formations/cost/cost.md", "repro eval formation-cost"),
+    "ladder_summary": Artefact("ladder/{rung}/{controller}/summary.json", "./reproduce.sh ladder"),
+    "ladder_root": Artefact("ladder", "./reproduce.sh ladder"),
+    "checks_root": Artefact("checks", "./reproduce.sh checks"),
+    "critic_probe": Artefact("checks/critic_probe_{name}_seed{seed}.json", "repro check critic-probe"),
+    # trained weights
+    "run_metadata": Artefact("{controller}/seed{seed}/policy.json", "repro train {controller} --seed {seed}", root="checkpoints"),
+    "run_log": Artefact("{controller}/seed{seed}/log.jsonl", "repro train {controller} --seed {seed}", root="checkpoints"),
+    "run_dir": Artefact("{controller}/seed{seed}", "repro train {controller} --seed {seed}", root="checkpoints"),
+}
+
+
+def _root(a: Artefact, root: Path | None) -> Path:
+    if root is not None:
+        return Path(root)
+    return CHECKPOINTS_ROOT if a.root == "checkpoints" else RESULTS_ROOT
+
+
+def artefact(name: str) -> Artefact:
+    if name not in ARTEFACTS:
+        raise KeyError(f"unknown result artefact {name!r}; known: {', '.join(ARTEFACTS)}")
+    return ARTEFACTS[name]
+
+
+def path(name: str, root: Path | None = None, **fields) -> Path:
+    """Where artefact ``name`` lies (under ``root``: default ``results/`` or ``checkpoints/``)."""
+    a = artefact(name)
+    return _root(a, root) / a.template.format(**fields)
+
+
+def command(name: str, **fields) -> str:
+    """The command that writes artefact ``name``."""
+    a = artefact(name)
+    try:
+        return a.command.format(**fields)
+    except KeyError:
+        return a.command
+
+
+def load(name: str, root: Path | None = None, **fields) -> dict | None:
+    """The artefact's JSON, or None when it is missing or unreadable (a page then names :func:`command`)."""
+    try:
+        return json.loads(path(name, root, **fields).read_text())
+    except (OSError, ValueError):
+        return None
+
+
+def text(name: str, root: Path | None = None, **fields) -> str | None:
+    p = path(name, root, **fields)
+    return p.read_text() if p.is_file() else None
+
+
+def missing(name: str, **fields) -> str:
+    """What a page shows in place of an artefact that was never made."""
+    return f"_not made yet: run `{command(name, **fields)}`_"
