@@ -2,6 +2,7 @@
 # One command per job; sets itself up on a fresh machine.
 #   ./reproduce.sh test            run the test suite (what CI runs)
 #   ./reproduce.sh fig6|fig7|fig8|fig9|all [--retrain] [extra repro figure options]
+#   ./reproduce.sh fig8-forms      the companion of Fig. 8/9: the other learned forms and the adaptive observer
 #   ./reproduce.sh ablations       evaluate the measured variants (results/ablations/)
 #   ./reproduce.sh ladder          the difficulty ladder: train + evaluate on 5 rungs (results/ladder_table.md)
 #   ./reproduce.sh checks          learner checks: RSAC forms and SAC-MLP on Pendulum-P (results/checks/)
@@ -15,7 +16,7 @@ export CI="${CI:-1}"            # keeps Rerun analytics off
 export OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}"
 VENV=.venv
 PY="$VENV/bin/python"
-TARGETS="test fig6 fig7 fig8 fig9 all ablations ladder checks robustness formations bench setup"
+TARGETS="test fig6 fig7 fig8 fig9 fig8-forms all ablations ladder checks robustness formations bench setup"
 
 setup() {
   if [ ! -x "$PY" ]; then
@@ -23,7 +24,7 @@ setup() {
     python3 -m venv "$VENV"
   fi
   want=$(sed -n 's/^version = "\(.*\)"/\1/p' pyproject.toml | head -n1)
-  if ! "$PY" -c "import repro, sapien, torch, rerun, gymnasium, pettingzoo, stable_baselines3, onnx, onnxruntime, ray, jinja2, pytest, pytest_benchmark, yourdfpy, hypothesis; assert repro.__version__ == '$want'" 2>/dev/null; then
+  if ! "$PY" -c "import repro, sapien, torch, rerun, gymnasium, pettingzoo, stable_baselines3, onnx, onnxruntime, ray, jinja2, pytest, pytest_benchmark, xdist, yourdfpy, hypothesis; assert repro.__version__ == '$want'" 2>/dev/null; then
     echo "[setup] installing (CPU torch first, then the package)"
     "$PY" -m pip install -q --upgrade pip
     # the pinned CPU wheel: an unpinned torch would pull a multi-GB CUDA build
@@ -68,7 +69,8 @@ case "$target" in
   setup) exit 0 ;;
   test)
     vulkan
-    exec "$PY" -m pytest -q tests "${ARGS[@]+"${ARGS[@]}"}" ;;
+    # both cores (pytest-xdist); the Ray tests share one worker (xdist_group "ray"). `-n 0` runs serially.
+    exec "$PY" -m pytest -q -n 2 --dist loadgroup tests "${ARGS[@]+"${ARGS[@]}"}" ;;
   ablations)
     # the measured variants of RESULTS.md (registry: repro/experiments/ablations.py), Fig. 8 protocol
     exec "$VENV/bin/repro" eval ablations "${ARGS[@]+"${ARGS[@]}"}" ;;
@@ -120,7 +122,7 @@ esac
 [ "$RETRAIN" = 1 ] && retrain
 vulkan
 figs="$target"
-[ "$target" = all ] && figs="fig6 fig7 fig8 fig9"
+[ "$target" = all ] && figs="fig6 fig7 fig8 fig9 fig8-forms"
 for f in $figs; do
   "$VENV/bin/repro" figure "$f" --out results "${ARGS[@]+"${ARGS[@]}"}"
 done

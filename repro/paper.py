@@ -24,7 +24,8 @@ from repro.io import REPO_ROOT, read_json
 from repro.experiments.sweep import map_tasks
 
 FIG8_SPEEDS = PAPER["speeds"]
-CONTROLLERS = registry.sweep_controllers()
+CONTROLLERS = registry.fig8_controllers()  # Fig. 8 / 9
+FORM_CONTROLLERS = registry.fig8_form_controllers()  # the companion figure (fig8_forms.png)
 
 
 def _run_dir(out: Path, controller: str, speed: float) -> Path:
@@ -49,7 +50,7 @@ def random_motion_job(args: tuple) -> dict:
     if record:
         from repro.viz.recording import write_recording
         write_recording(t, d / "episode0.rrd", env_cfg, {"max_speed": speed})
-    return {"controller": controller, "speed": speed, "dir": str(d)}
+    return {"controller": controller, "speed": speed, "dir": str(d), "trace": t}  # episode 0: the comparison recordings
 
 
 def _cached(d: Path, controller: str, episodes: int, seed: int) -> bool:
@@ -70,9 +71,11 @@ def speed_sweep(out: Path, episodes: int = 10, seed: int = 0, speeds=FIG8_SPEEDS
     load_env_config(env_path)  # fail early with a clear error
     jobs = [(c, v, episodes, seed, str(out), str(env_path), record) for c in controllers for v in speeds
             if force or not _cached(_run_dir(out, c, v), c, episodes, seed)]
+    first: dict[tuple[str, float], object] = {}  # (controller, speed) -> the trace of episode 0, for the comparison recordings
     if jobs:
         workers = workers or min(len(jobs), os.cpu_count() or 1)
-        _run_parallel(random_motion_job, jobs, workers, progress, "random-motion runs")
+        for r in _run_parallel(random_motion_job, jobs, workers, progress, "random-motion runs"):
+            first[(r["controller"], r["speed"])] = r["trace"]
     runs: dict[str, dict[float, dict]] = {}
     for c in controllers:
         runs[c] = {}
@@ -80,7 +83,8 @@ def speed_sweep(out: Path, episodes: int = 10, seed: int = 0, speeds=FIG8_SPEEDS
             d = _run_dir(out, c, v)
             e = np.load(d / "errors.npz")
             s = read_json(d / "summary.json")
-            runs[c][v] = {"times": e["times"], "distance": e["distance"], "angle": e["angle"], "summary": s}
+            runs[c][v] = {"times": e["times"], "distance": e["distance"], "angle": e["angle"], "summary": s,
+                          "trace": first.get((c, v))}
     return runs
 
 
@@ -92,8 +96,10 @@ def _run_parallel(fn, jobs, workers, progress, label) -> list:
         return map_tasks(fn, jobs, workers, progress=lambda: bar.advance(task))  # Ray tasks, as `repro sweep`
 
 
-def comparison_recordings(out: Path, speeds, seed: int, env_path: Path, controllers=CONTROLLERS) -> list[Path]:
-    """One side-by-side recording per speed: every controller on the sweep's first episode (Fig. 8 panel a, interactive)."""
+def comparison_recordings(out: Path, speeds, seed: int, env_path: Path, controllers=CONTROLLERS, runs: dict | None = None) -> list[Path]:
+    """One side-by-side recording per speed: every controller on the sweep's first episode (Fig. 8 panel a, interactive).
+    ``runs`` (from :func:`speed_sweep`) hands over the episode-0 traces its jobs just made; a cached run's is re-run
+    (the same seed gives the same trace)."""
     import torch
     torch.set_num_threads(1)
     from repro.experiments.random_motion import run_random_motion
@@ -101,7 +107,8 @@ def comparison_recordings(out: Path, speeds, seed: int, env_path: Path, controll
     env_cfg = load_env_config(env_path)
     paths = []
     for v in speeds:
-        traces = {c: run_random_motion(c, v, 1, seed, env_cfg)[0][0] for c in controllers}
+        traces = {c: ((runs or {}).get(c, {}).get(v, {}).get("trace") or run_random_motion(c, v, 1, seed, env_cfg)[0][0])
+                  for c in controllers}
         p = Path(out) / "random_motion" / f"compare_v{v:.1f}.rrd"
         write_comparison_recording(traces, p, env_cfg, {"max_speed": v})
         paths.append(p)
@@ -109,6 +116,7 @@ def comparison_recordings(out: Path, speeds, seed: int, env_path: Path, controll
 
 
 def sweep_panels(runs, quantity: str) -> dict[str, dict[float, dict]]:
+    """The figure's view of :func:`speed_sweep`'s runs (episode 0's curve, mean and std over all steps)."""
     key = "distance" if quantity == "distance" else "angle"
     return {c: {v: {"times": r["times"], "curve": r[key][0], "mean": float(r[key].mean()), "std": float(r[key].std()),
                     "command_rate": r["summary"].get("command_rate_mean")}
@@ -117,10 +125,24 @@ def sweep_panels(runs, quantity: str) -> dict[str, dict[float, dict]]:
 
 def figure8(out: Path, **kw) -> Path:
     from repro.viz.figures import figure_speed_sweep
-    png = figure_speed_sweep(sweep_panels(speed_sweep(out, **kw), "distance"), out, "distance")[0]
+    runs = speed_sweep(out, **kw)
+    png = figure_speed_sweep(sweep_panels(runs, "distance"), out, "distance")[0]
     if kw.get("record", True):
         comparison_recordings(out, kw.get("speeds", FIG8_SPEEDS), kw.get("seed", 0), kw.get("env_path") or CONFIG_DIR / "env.yaml",
-                              kw.get("controllers", CONTROLLERS))
+                              kw.get("controllers", CONTROLLERS), runs)
+    return png
+
+
+def figure8_forms(out: Path, **kw) -> Path:
+    """The companion of Fig. 8 / 9: the other learned forms and the adaptive observer, same protocol (no comparison
+    recordings; each run still writes its own)."""
+    from repro.viz.figures import figure_speed_sweep
+    kw.setdefault("controllers", FORM_CONTROLLERS)
+    runs = speed_sweep(out, **kw)
+    png = figure_speed_sweep(sweep_panels(runs, "distance"), out, "distance", stem="fig8_forms",
+                             title="Companion of Fig. 8 - the other learned forms, same protocol (distance error)")[0]
+    figure_speed_sweep(sweep_panels(runs, "angle"), out, "angle", stem="fig9_forms",
+                       title="Companion of Fig. 9 - the other learned forms, same protocol (angle error)")
     return png
 
 

@@ -26,7 +26,9 @@ class ControllerSpec:
     paper: bool  # one of the paper's compared controllers
     train_config: str | None = None  # configs/train/*.yaml, relative to the repository root
     pid_config: str | None = None  # configs/pid/*.yaml
-    in_sweep: bool = False  # Fig. 8 / 9 speed sweep
+    in_sweep: bool = False  # the speed sweep (Fig. 8 / 9 protocol) and the robustness sweep
+    in_fig8: bool = False  # drawn in Fig. 8 / 9 themselves (the paper's controllers and the references a reader needs);
+    # the other in_sweep entries are drawn in the companion figure (`./reproduce.sh fig8-forms`)
     in_v_shape: bool = False  # Fig. 7
     in_training_curves: bool = False  # Fig. 6
     oracle: bool = False  # built from the run's true condition instead of the nominal config (a labelled reference)
@@ -58,7 +60,7 @@ class ControllerSpec:
 
 
 _ENTRIES = (
-    ControllerSpec("rsac", "RSAC", "#d62728", "policy", True, "configs/train/rsac.yaml", in_sweep=True, in_v_shape=True,
+    ControllerSpec("rsac", "RSAC", "#d62728", "policy", True, "configs/train/rsac.yaml", in_sweep=True, in_fig8=True, in_v_shape=True,
                    in_training_curves=True,
                    note="recurrent SAC: the paper's actor on the paper's input; critic feed-forward on privileged state "
                         "(training only), 8 pairs, 300k env steps"),
@@ -68,7 +70,7 @@ _ENTRIES = (
     ControllerSpec("rsac_two_lstm", "RSAC, two LSTMs (paper form)", "#bcbd22", "policy", False,
                    "configs/train/rsac_two_lstm.yaml", in_sweep=True, in_v_shape=False, in_training_curves=False,
                    note="the paper's two-LSTM actor-critic, symmetric inputs, 1 pair, 50k env steps"),
-    ControllerSpec("sac", "SAC-MLP", "#1f77b4", "policy", True, "configs/train/sac.yaml", in_sweep=True, in_v_shape=True,
+    ControllerSpec("sac", "SAC-MLP", "#1f77b4", "policy", True, "configs/train/sac.yaml", in_sweep=True, in_fig8=True, in_v_shape=True,
                    in_training_curves=True, note="the paper's common network controller"),
     ControllerSpec("rsac_adaptive", "RSAC adaptive", "#7b0000", "policy", False, "configs/train/rsac_adaptive.yaml",
                    in_sweep=True, in_v_shape=False, in_training_curves=False, adaptive=True,
@@ -92,15 +94,15 @@ _ENTRIES = (
     ControllerSpec("rsac_chain_lp", "RSAC chain-trained, leader-predecessor", "#e66101", "policy", False,
                    "configs/train/rsac_chain_lp.yaml", topology="leader_predecessor", weights="final",
                    note="as rsac_chain, every follower also reading the root's broadcast pose and twist (9 inputs)"),
-    ControllerSpec("pid", "PID", "#2ca02c", "pid", True, pid_config="configs/pid/paper.yaml", in_sweep=True, in_v_shape=True,
+    ControllerSpec("pid", "PID", "#2ca02c", "pid", True, pid_config="configs/pid/paper.yaml", in_sweep=True, in_fig8=True, in_v_shape=True,
                    note="the paper's gains"),
     ControllerSpec("pid_tuned", "PID re-tuned (reference)", "#7f7f7f", "pid", False, pid_config="configs/pid/tuned.yaml",
                    in_v_shape=True, note="reference: gains re-tuned by hand (kp 2, ki 1)"),
     ControllerSpec("pid_observer", "PID + leader observer (reference)", "#e377c2", "observer", False,
-                   pid_config="configs/pid/observer.yaml", in_sweep=True, in_v_shape=True,
+                   pid_config="configs/pid/observer.yaml", in_sweep=True, in_fig8=True, in_v_shape=True,
                    note="reference: Kalman-estimated leader (slot) velocity as feedforward, delay-compensated"),
     ControllerSpec("pid_observer_adaptive", "PID + adaptive observer (reference)", "#6a3d9a", "adaptive_observer", False,
-                   pid_config="configs/pid/observer_adaptive.yaml",
+                   pid_config="configs/pid/observer_adaptive.yaml", in_sweep=True,
                    note="reference: the observer PID over a bank of delay and noise hypotheses (MMAE), built from the "
                         "nominal config and the training ranges, never told the condition"),
     ControllerSpec("pid_observer_oracle", "PID + observer, oracle (reference)", "#f7b6d2", "observer", False,
@@ -187,6 +189,16 @@ def classical_references() -> tuple[str, ...]:
 
 def sweep_controllers() -> tuple[str, ...]:
     return tuple(e.name for e in _ENTRIES if e.in_sweep)
+
+
+def fig8_controllers() -> tuple[str, ...]:
+    """Drawn in Fig. 8 / 9 (`./reproduce.sh fig8`): the paper's controllers and the references a reader needs."""
+    return tuple(e.name for e in _ENTRIES if e.in_fig8)
+
+
+def fig8_form_controllers() -> tuple[str, ...]:
+    """The other speed-sweep entries, drawn in the companion figure (`./reproduce.sh fig8-forms`)."""
+    return tuple(e.name for e in _ENTRIES if e.in_sweep and not e.in_fig8)
 
 
 def v_shape_controllers() -> tuple[str, ...]:

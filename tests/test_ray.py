@@ -11,6 +11,8 @@ from pathlib import Path
 
 import pytest
 
+pytestmark = pytest.mark.xdist_group("ray")  # one worker runs every test that starts Ray or a head
+
 ROOT = Path(__file__).resolve().parents[1]
 REPRO = [sys.executable, "-c", "from repro.cli import main; main()"]
 ADDRESS_FILE = Path("/tmp/ray/ray_current_cluster")  # where `ray start --head` leaves the cluster's address

@@ -33,6 +33,7 @@ def test_a_rerun_skips_finished_jobs_and_an_interrupted_sweep_resumes(tmp_path, 
 
 
 @pytest.mark.slow
+@pytest.mark.xdist_group("ray")
 def test_local_ray_with_two_workers_gives_the_serial_results(tmp_path):
     jobs = [S.eval_job(c, R.condition(EnvConfig(), packet_loss=0.3), 1.0, 2, 0) for c in ("pid", "pid_tuned", "pid_observer")]
     serial = S.run_jobs(jobs, tmp_path / "serial", runner="serial")

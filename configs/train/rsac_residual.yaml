@@ -20,7 +20,9 @@ lr: 0.0006             # 2 x rsac's, for 4 x its batch
 gamma: 0.99
 tau: 0.005
 updates_per_step: 0.02   # 6k gradient steps in all (rsac: 60k of a quarter the size)
-reward_scale: 10.0
+reward_scale: 1.0        # not rsac's 10: Adam moves the critic's output ~lr x width per update, so a fixed point
+                         # ~900 (10 x 0.9 / (1 - 0.99)) takes ~20k updates, more than this update budget (the first
+                         # attempt at 10 had its Q still rising at 140k env steps and its residual degrading): ~90 here
 grad_clip: 1.0
 eval_every_steps: 20000
 eval_episodes: 5

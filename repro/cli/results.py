@@ -46,7 +46,7 @@ def world_info(config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Enviro
 
 
 @guarded
-def figure_cmd(which: str = typer.Argument(..., help="fig6 | fig7 | fig8 | fig9 | strings (the long columns, issue 18)"),
+def figure_cmd(which: str = typer.Argument(..., help="fig6 | fig7 | fig8 | fig9 | fig8-forms (the other learned forms) | strings (the long columns, issue 18)"),
                out: Path = typer.Option(Path("results"), help="Output folder."),
                episodes: int = typer.Option(10, min=1, help="Episodes per speed and controller (fig8/fig9)."),
                seed: int = typer.Option(0, min=0, help="First seed (same for every controller, >= 0)."),
@@ -62,14 +62,14 @@ def figure_cmd(which: str = typer.Argument(..., help="fig6 | fig7 | fig8 | fig9 
         png = paper.figure6(out)
     elif which == "fig7":
         png = paper.figure7(out, seed=seed, env_path=env_config, workers=workers, record=record)[0]
-    elif which in ("fig8", "fig9"):
+    elif which in ("fig8", "fig9", "fig8-forms"):
         try:
             sp = tuple(float(x) for x in speeds.split(",")) if speeds else paper.FIG8_SPEEDS
         except ValueError:
             fail(f"--speeds: expected comma-separated numbers, got {speeds!r}")
         for v in sp:
             check_speed(v, "--speeds")
-        fn = paper.figure8 if which == "fig8" else paper.figure9
+        fn = {"fig8": paper.figure8, "fig9": paper.figure9, "fig8-forms": paper.figure8_forms}[which]
         png = fn(out, episodes=episodes, seed=seed, speeds=sp, env_path=env_config, workers=workers, record=record, force=force)
     elif which == "strings":
         from repro.experiments import strings
@@ -77,7 +77,7 @@ def figure_cmd(which: str = typer.Argument(..., help="fig6 | fig7 | fig8 | fig9 
         if png is None:
             fail(f"no column results under {out}/formations: run ./reproduce.sh formations")
     else:
-        fail(f"unknown figure {which!r}; choose one of fig6, fig7, fig8, fig9, strings")
+        fail(f"unknown figure {which!r}; choose one of fig6, fig7, fig8, fig9, fig8-forms, strings")
     console.print(f"{which}: {png} (and its table) in {time.perf_counter() - t0:.0f} s; recordings under {out}")
 
 

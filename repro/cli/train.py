@@ -106,12 +106,13 @@ def export_cmd(name: str = typer.Argument(..., help="A trained controller of the
 
 
 @guarded
-def tune_cmd(what: str = typer.Argument(..., help="observer: pid_observer; string: pid_leader_predecessor and pid_observer_string."),
+def tune_cmd(what: str = typer.Argument(..., help="observer: pid_observer; observer-adaptive: pid_observer_adaptive's "
+                                                   "forgetting; string: pid_leader_predecessor and pid_observer_string."),
              env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
              out: Optional[Path] = typer.Option(None, help="Config to (re)write (observer only; default: the registry's).")):
     """The documented one-time tuning of a classical reference controller (tuning seeds only)."""
-    if what not in ("observer", "string"):
-        fail(f"unknown tuning target {what!r}; choose observer or string")
+    if what not in ("observer", "observer-adaptive", "string"):
+        fail(f"unknown tuning target {what!r}; choose observer, observer-adaptive or string")
     from rich.progress import Progress
 
     from repro.config import load_observer_config
@@ -126,6 +127,13 @@ def tune_cmd(what: str = typer.Argument(..., help="observer: pid_observer; strin
             best = TO.run(env_cfg, out, progress=lambda: bar.advance(task))
             console.print(f"pid_observer: best kp {best['kp']}, accel_psd {best['accel_psd']} "
                           f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}")
+            return
+        if what == "observer-adaptive":
+            out = out or path_of(registry.ADAPTIVE_CLASSICAL)
+            task = bar.add_task("tuning pid_observer_adaptive", total=len(TO.FORGETTING))
+            best = TO.run_adaptive(env_cfg, out, progress=lambda: bar.advance(task))
+            console.print(f"pid_observer_adaptive: best forgetting {best['forgetting']} ({best['distance_m']:.3f} m, "
+                          f"{best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}")
             return
         base = load_observer_config(path_of(registry.OBSERVER_PID))
         for name, grid in ((registry.STRING_REFERENCES[0], S.LP_GRID), (registry.STRING_REFERENCES[1], S.OBS_GRID)):

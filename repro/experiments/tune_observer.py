@@ -84,3 +84,70 @@ def run(env_cfg: EnvConfig, path, progress=None) -> dict:
     write_config(path, cfg, grid, time.perf_counter() - t0)
     read_yaml(path)  # what was written parses
     return min(grid, key=lambda g: g["score"])
+
+
+# ----------------------------------------------------------------------------- pid_observer_adaptive
+# The adaptive observer keeps pid_observer's gains and densities (tuned above) and adds one choice of its own,
+# how fast the bank forgets (the per-period decay of the accumulated log-likelihoods); it is tuned once over
+# the delays it is built for, on the same tuning seeds, with the same score. Fixed before any evaluation.
+FORGETTING = (0.9, 0.95, 0.98, 0.99, 1.0)
+TUNE_DELAYS = (0.0, 0.1, 0.2, 0.3, 0.4, 0.5)
+
+
+def score_adaptive(env_cfg: EnvConfig, cfg, seeds=TUNING_SEEDS, speeds=SPEEDS, delays=TUNE_DELAYS) -> tuple[float, float, float]:
+    """(score, mean distance error m, mean heading error deg) of one adaptive config over the delays it is built for:
+    the env runs each delay, the controller is built from ``env_cfg`` (the nominal figures)."""
+    from repro.control.base import SafeController
+    from repro.control.factory import make_adaptive_observer
+    from repro.envs import task as T
+    from repro.experiments.random_motion import random_motion_env
+    from repro.rollout import rollout
+    from repro.sim.condition import with_condition
+    d, a = [], []
+    for delay in delays:
+        for v in speeds:
+            env = random_motion_env(with_condition(env_cfg, delay_s=delay), v)
+            ctrl = SafeController(make_adaptive_observer(env_cfg, cfg), T.normalize_action([0.0, 0.0, 0.0], env_cfg.robot))
+            for s in seeds:
+                tr = rollout(env, ctrl, s)
+                d.append(tr.distance_error["follower"].mean())
+                a.append(np.rad2deg(tr.angle_error["follower"].mean()))
+    dist, ang = float(np.mean(d)), float(np.mean(a))
+    return dist + DEG_WEIGHT * ang, dist, ang
+
+
+def run_adaptive(env_cfg: EnvConfig, path, progress=None) -> dict:
+    """Tune the adaptive observer's forgetting factor; rewrite ``path`` with the winner and the grid (provenance)."""
+    import yaml
+
+    from repro.config import AdaptiveObserverPIDConfig, load_adaptive_observer_config
+    t0 = time.perf_counter()
+    base = load_adaptive_observer_config(path)
+    grid = []
+    for lam in FORGETTING:
+        doc = base.model_dump()
+        doc["bank"]["forgetting"] = lam
+        doc.pop("tuning", None)
+        sc, dist, ang = score_adaptive(env_cfg, AdaptiveObserverPIDConfig.model_validate(doc))
+        grid.append({"forgetting": lam, "score": round(sc, 5), "distance_m": round(dist, 5), "angle_deg": round(ang, 4)})
+        if progress:
+            progress()
+    best = min(grid, key=lambda g: g["score"])
+    doc = base.model_dump()
+    doc["bank"]["forgetting"] = best["forgetting"]
+    doc["tuning"] = {
+        "procedure": "repro tune observer-adaptive (repro/experiments/tune_observer.py): grid over the bank's forgetting, "
+                     f"gains and densities from pid_observer; delays {list(TUNE_DELAYS)} s x speeds {list(SPEEDS)} m/s, "
+                     f"tuning seeds {list(TUNING_SEEDS)} (no evaluation uses them), score = mean distance error + "
+                     f"{DEG_WEIGHT} m/deg x mean heading error",
+        "best": dict(best), "grid": grid, "git_commit": git_commit(), "wall_time_s": round(time.perf_counter() - t0, 1),
+        "command": "repro tune observer-adaptive",
+    }
+    head = ("# A reference, not a paper controller: pid_observer_adaptive (repro/control/adaptive_observer.py), the\n"
+            "# observer-PID over a bank of (delay, sensor sigma) hypotheses weighted by innovation likelihood (MMAE).\n"
+            "# Built from the nominal config plus the ranges under `bank` (the training ranges of\n"
+            "# configs/env_randomized.yaml); never told the run's condition. Gains and filter densities are\n"
+            "# pid_observer's; the forgetting is tuned by `repro tune observer-adaptive` (grid under `tuning`).\n")
+    atomic_write_text(path, head + yaml.safe_dump(doc, sort_keys=False, width=120))
+    load_adaptive_observer_config(path)  # what was written parses
+    return best

@@ -148,9 +148,12 @@ def figure7(trace: Trace, out: Path, stem: str = "fig7") -> Path:
 
 
 # ----------------------------------------------------------------------------- Fig. 8 / 9
-def figure_speed_sweep(runs: dict[str, dict[float, dict]], out: Path, quantity: str) -> tuple[Path, str]:
-    """``runs[controller][speed] = {"times", "curve" (episode 0), "mean", "std"}``; quantity 'distance' | 'angle'."""
+def figure_speed_sweep(runs: dict[str, dict[float, dict]], out: Path, quantity: str, stem: str | None = None,
+                       title: str | None = None) -> tuple[Path, str]:
+    """``runs[controller][speed] = {"times", "curve" (episode 0), "mean", "std"}``; quantity 'distance' | 'angle'.
+    ``stem``: the file name (default fig8 / fig9); ``title``: the figure's title (default the paper's)."""
     fig_no, unit, name = ("8", "m", "distance") if quantity == "distance" else ("9", "deg", "angle")
+    stem = stem or f"fig{fig_no}"
     speeds = sorted({s for r in runs.values() for s in r})
     fig = plt.figure(figsize=(16, 12))
     gs = fig.add_gridspec(4, 4)
@@ -179,9 +182,9 @@ def figure_speed_sweep(runs: dict[str, dict[float, dict]], out: Path, quantity: 
     ax.grid(alpha=0.3, axis="y")
     ax.legend(ncol=min(len(runs), 5), fontsize=7, loc="upper left")  # above the low bars, clear of the tall ones
     ax.set_ylim(top=ax.get_ylim()[1] * 1.25)
-    fig.suptitle(f"Fig. {fig_no} - relative {name}, leader in random motion (panels a-l: first episode; m: all episodes)")
+    fig.suptitle(title or f"Fig. {fig_no} - relative {name}, leader in random motion (panels a-l: first episode; m: all episodes)")
     fig.tight_layout()
-    png = _save(fig, out / f"fig{fig_no}.png")
+    png = _save(fig, out / f"{stem}.png")
     ctrl = list(runs)
     header = "| max speed [m/s] | " + " | ".join(f"{LABELS.get(c, c)} mean +- std [{unit}]" for c in ctrl) + " |"
     lines = [header, "|" + "---|" * (len(ctrl) + 1)]
@@ -198,8 +201,9 @@ def figure_speed_sweep(runs: dict[str, dict[float, dict]], out: Path, quantity: 
         for i, v in enumerate(speeds):
             csv[i + 1] += "," + ",".join(f"{runs[c][v]['command_rate']:.5f}" for c in ctrl)
     md = "\n".join(lines) + "\n"
-    _write_text(out / f"fig{fig_no}_table.md", md)
-    _write_text(out / f"fig{fig_no}_table.csv", "\n".join(csv) + "\n")
+    tstem = f"fig{fig_no}" if stem == f"fig{fig_no}" else f"{stem}_{name}"
+    _write_text(out / f"{tstem}_table.md", md)
+    _write_text(out / f"{tstem}_table.csv", "\n".join(csv) + "\n")
     return png, md
 
 

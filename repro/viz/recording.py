@@ -34,9 +34,16 @@ from repro.rollout import Trace
 from repro.io import TMP_PREFIX, OutputError, RecordingError, git_commit
 from repro.sim.world import factory_obstacles, wall_boxes
 
-LABEL_OFFSET = (0.35, 0.35, 0.7)  # m: robot labels float above and beside the body
+LABEL_OFFSET = (0.35, 0.35, 1.0)  # m: robot labels float above and beside the body
+SLOT_LABEL_Z = 0.0  # m: a slot's label lies on the floor, the other way from its robot's: the two never stack
 TRAIL_POINTS = 100  # at most about this many points per time-true trajectory strip
 PALETTE = [(230, 110, 30), (40, 120, 220), (40, 170, 90), (200, 60, 160), (150, 110, 40), (90, 90, 200)]
+
+
+def urdf_root(pfx: str, name: str) -> str:
+    """The entity a robot's URDF geometry is logged under. Rerun's URDF loader takes its prefix as one path part
+    (``"pid/follower"`` would become the single part ``pid\\/follower``), so a prefixed robot is ``pid--follower``."""
+    return f"{pfx.rstrip('/')}--{name}" if pfx else name
 
 
 def _yaw_quat(theta: np.ndarray) -> np.ndarray:
@@ -108,20 +115,49 @@ def write_recording(trace: Trace, path: str | Path, env_cfg: EnvConfig, extra_me
     return {"path": str(path), "bytes": path.stat().st_size, "seconds": time.perf_counter() - t0}
 
 
+def follow_camera(trace: Trace, entity: str) -> rrb.EyeControls3D:
+    """An orbit eye a few metres behind and above the pair at its start, tracking ``entity`` (the pair's centre):
+    the robots fill their panel wherever the leader drives."""
+    centre = trace.poses[0, :2, :2].mean(0)
+    heading = float(trace.poses[0, 0, 2])
+    back = -np.array([np.cos(heading), np.sin(heading)]) * 3.0 + np.array([np.sin(heading), -np.cos(heading)]) * 1.5
+    return rrb.EyeControls3D(kind="Orbital", position=[centre[0] + back[0], centre[1] + back[1], 2.5],
+                             look_target=[centre[0], centre[1], 0.0], eye_up=[0, 0, 1], tracking_entity=entity)
+
+
+NAMED_COLOURS = {"red": (214, 39, 40), "orange": (255, 127, 14), "olive": (188, 189, 34), "blue": (31, 119, 180),
+                 "dark red": (123, 0, 0), "brown": (179, 89, 0), "teal": (23, 165, 137), "navy": (11, 61, 107),
+                 "purple": (94, 60, 153), "green": (44, 160, 44), "grey": (127, 127, 127), "pink": (227, 119, 194),
+                 "violet": (106, 61, 154), "light pink": (247, 182, 210), "ochre": (140, 109, 49), "indigo": (57, 59, 121)}
+
+
+def colour_name(hex_colour: str | None) -> str:
+    """The nearest of a few named colours to a registry colour (the comparison panels name each line's colour)."""
+    if not hex_colour:
+        return "default"
+    rgb = np.array([int(hex_colour[k:k + 2], 16) for k in (1, 3, 5)])
+    return min(NAMED_COLOURS, key=lambda n: float(np.sum((np.array(NAMED_COLOURS[n]) - rgb) ** 2)))
+
+
 def comparison_blueprint(traces: dict[str, Trace]) -> rrb.Blueprint:
-    """One 3D view per controller (same start poses would overlap in one view), error plots overlaid."""
-    first = next(iter(traces.values()))
-    views = [rrb.Spatial3DView(name=f"{c}", origin="/", spatial_information=rrb.SpatialInformation(target_frame="world"),
-                               contents=["/world/**", f"/{c}/**"],
-                               overrides={f"/{c}/world/route_ghosts": rrb.EntityBehavior(visible=False)},
-                               eye_controls=camera(first)) for c in traces]
+    """One 3D view per controller (same start poses would overlap in one view), each following its own pair and
+    named with its line colour; error plots overlaid, with no legend over the curves."""
+    from repro import registry
+    views = [rrb.Spatial3DView(name=f"{c} ({colour_name(registry.color(c))} lines)", origin="/", spatial_information=rrb.SpatialInformation(target_frame="world"),
+                               contents=["/world/**", f"/{c}/**", *[f"/{urdf_root(c + '/', n)}/**" for n in tr.names]],
+                               overrides={f"/{c}/world/route_ghosts": rrb.EntityBehavior(visible=False),
+},
+                               eye_controls=follow_camera(tr, f"/{c}/world/pair_centre")) for c, tr in traces.items()]
+    legend = rrb.PlotLegend(visible=False)  # the panels' names say each controller's colour: no legend over the curves
     return rrb.Blueprint(
         rrb.Horizontal(
             rrb.Grid(*views),
             rrb.Vertical(
-                rrb.TimeSeriesView(name="distance error [m]", origin="/", contents=[f"/{c}/metrics/distance_error/**" for c in traces]),
-                rrb.TimeSeriesView(name="angle error [deg]", origin="/", contents=[f"/{c}/metrics/angle_error_deg/**" for c in traces]),
-                rrb.TimeSeriesView(name="command rate |dvx|+|dvy|+|dwz| per step", origin="/",
+                rrb.TimeSeriesView(name="distance error [m]", origin="/", plot_legend=legend,
+                                   contents=[f"/{c}/metrics/distance_error/**" for c in traces]),
+                rrb.TimeSeriesView(name="angle error [deg]", origin="/", plot_legend=legend,
+                                   contents=[f"/{c}/metrics/angle_error_deg/**" for c in traces]),
+                rrb.TimeSeriesView(name="command rate |dvx|+|dvy|+|dwz| per step", origin="/", plot_legend=legend,
                                    contents=[f"/{c}/metrics/command_rate/**" for c in traces]),
             ),
             column_shares=[3, 2],
@@ -193,7 +229,8 @@ def _write(rec: rr.RecordingStream, trace: Trace, env_cfg: EnvConfig, extra: dic
                                     + "\n```", media_type="text/markdown"), static=True)
 
     for i, name in enumerate(trace.names):
-        tree = rr.urdf.UrdfTree.from_file_path(resolve_repo_path(env_cfg.robot.urdf), entity_path_prefix=f"{pfx}{name}", frame_prefix=f"{pfx}{name}/",
+        tree = rr.urdf.UrdfTree.from_file_path(resolve_repo_path(env_cfg.robot.urdf), entity_path_prefix=urdf_root(pfx, name),
+                                               frame_prefix=f"{pfx}{name}/",
                                                static_transform_entity_path=f"/{pfx}tf_static/{name}")
         tree.log_urdf_to_recording(rec)
         p = trace.poses[:, i]
@@ -221,6 +258,14 @@ def _write(rec: rr.RecordingStream, trace: Trace, env_cfg: EnvConfig, extra: dic
         rec.log(f"{pfx}world/route_ghosts/{name}", rr.LineStrips3D([xyz], colors=[(*color, 60)], radii=0.01),
                 rr.CoordinateFrame("world"), static=True)
 
+    # the pair's (the formation's) centre over time: what a comparison panel's eye tracks (hidden there)
+    ctr = trace.poses[:, :, :2].mean(1)
+    rec.send_columns(f"{pfx}tf/pair_centre", indexes=idx, columns=rr.Transform3D.columns(
+        translation=np.stack([ctr[:, 0], ctr[:, 1], np.zeros(n)], 1), parent_frame=["world"] * n,
+        child_frame=[f"{pfx}pair_centre"] * n))
+    rec.log(f"{pfx}world/pair_centre", rr.Points3D([[0.0, 0.0, 0.0]], radii=0.001), rr.CoordinateFrame(f"{pfx}pair_centre"),
+            static=True)
+
     for k, f in enumerate(trace.followers):
         color = PALETTE[(trace.names.index(f)) % len(PALETTE)]
         slots = trace.slots(f)
@@ -230,7 +275,7 @@ def _write(rec: rr.RecordingStream, trace: Trace, env_cfg: EnvConfig, extra: dic
         rec.log(f"{pfx}world/slot_labels/{f}", rr.Points3D.from_fields(labels=[f"{f} slot"], colors=[(255, 255, 255)], radii=0.02,
                                                                    show_labels=True), rr.CoordinateFrame("world"), static=True)
         rec.send_columns(f"{pfx}world/slot_labels/{f}", indexes=idx, columns=rr.Points3D.columns(
-            positions=np.stack([slots[:, 0] - LABEL_OFFSET[0], slots[:, 1] - LABEL_OFFSET[1], np.full(n, 0.25)], 1)
+            positions=np.stack([slots[:, 0] - LABEL_OFFSET[0], slots[:, 1] - LABEL_OFFSET[1], np.full(n, SLOT_LABEL_Z)], 1)
         ).partition([1] * n))
         rec.send_columns(f"{pfx}world/slots/{f}", indexes=idx, columns=rr.Boxes3D.columns(
             centers=np.stack([slots[:, 0], slots[:, 1], np.full(n, 0.1)], 1),
