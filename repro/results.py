@@ -5,8 +5,8 @@ Writers (the CLI defaults, ``repro.paper``, the experiments, ``reproduce.sh`` wh
 
     from repro import results as R
     R.path("random_motion_summary", controller="rsac", speed=1.0)   # results/random_motion/rsac/v1.0/summary.json
-    R.load("robustness")                                             # the JSON, or None when it was never made
-    R.missing("robustness")                                          # "_not made yet: run `./reproduce.sh robustness`_"
+    R.load("robustness_sweep")                                       # the JSON, or None when it was never made
+    R.missing("robustness_sweep")                                    # "_not made yet: run `./reproduce.sh robustness`_"
 
 A template's fields are ``str.format`` fields; ``{speed:.1f}`` speeds are written with one decimal.
 Paths are relative to a results root (default ``results/``) or a checkpoints root (``checkpoints/``).
@@ -47,7 +47,7 @@ ARTEFACTS: dict[str, Artefact] = {
     "benchmarks": Artefact("benchmarks/benchmarks.json", "./reproduce.sh bench"),
     # beyond the paper
     "ablation_summary": Artefact("ablations/{name}/summary.json", "./reproduce.sh ablations"),
-    "robustness": Artefact("robustness/robustness.json", "./reproduce.sh robustness"),
+    "robustness_sweep": Artefact("robustness/robustness.json", "./reproduce.sh robustness"),
     "robustness_md": Artefact("robustness/robustness.md", "./reproduce.sh robustness"),
     "diagnosis_summary": Artefact("diagnostics/{name}/{point}/summary.json", "repro sweep robustness (a diagnosis run)"),
     "diagnostics_root": Artefact("diagnostics", "repro sweep robustness (a diagnosis run)"),
@@ -57,7 +57,7 @@ ARTEFACTS: dict[str, Artefact] = {
     "ladder_summary": Artefact("ladder/{rung}/{controller}/summary.json", "./reproduce.sh ladder"),
     "ladder_root": Artefact("ladder", "./reproduce.sh ladder"),
     "checks_root": Artefact("checks", "./reproduce.sh checks"),
-    "critic_probe": Artefact("checks/critic_probe_{name}_seed{seed}.json", "repro check critic-probe"),
+    "critic_probe": Artefact("diagnostics/critic_probe_{name}_seed{seed}.json", "python -m repro.experiments.critic_probe"),
     # trained weights
     "run_metadata": Artefact("{controller}/seed{seed}/policy.json", "repro train {controller} --seed {seed}", root="checkpoints"),
     "run_log": Artefact("{controller}/seed{seed}/log.jsonl", "repro train {controller} --seed {seed}", root="checkpoints"),
@@ -71,19 +71,19 @@ def _root(a: Artefact, root: Path | None) -> Path:
     return CHECKPOINTS_ROOT if a.root == "checkpoints" else RESULTS_ROOT
 
 
-def artefact(name: str) -> Artefact:
+def artefact(name: str, /) -> Artefact:
     if name not in ARTEFACTS:
         raise KeyError(f"unknown result artefact {name!r}; known: {', '.join(ARTEFACTS)}")
     return ARTEFACTS[name]
 
 
-def path(name: str, root: Path | None = None, **fields) -> Path:
+def path(name: str, root: Path | None = None, /, **fields) -> Path:
     """Where artefact ``name`` lies (under ``root``: default ``results/`` or ``checkpoints/``)."""
     a = artefact(name)
     return _root(a, root) / a.template.format(**fields)
 
 
-def command(name: str, **fields) -> str:
+def command(name: str, /, **fields) -> str:
     """The command that writes artefact ``name``."""
     a = artefact(name)
     try:
@@ -92,7 +92,7 @@ def command(name: str, **fields) -> str:
         return a.command
 
 
-def load(name: str, root: Path | None = None, **fields) -> dict | None:
+def load(name: str, root: Path | None = None, /, **fields) -> dict | None:
     """The artefact's JSON, or None when it is missing or unreadable (a page then names :func:`command`)."""
     try:
         return json.loads(path(name, root, **fields).read_text())
@@ -100,11 +100,28 @@ def load(name: str, root: Path | None = None, **fields) -> dict | None:
         return None
 
 
-def text(name: str, root: Path | None = None, **fields) -> str | None:
+def text(name: str, root: Path | None = None, /, **fields) -> str | None:
     p = path(name, root, **fields)
     return p.read_text() if p.is_file() else None
 
 
-def missing(name: str, **fields) -> str:
+def missing(name: str, /, **fields) -> str:
     """What a page shows in place of an artefact that was never made."""
     return f"_not made yet: run `{command(name, **fields)}`_"
+
+
+# The layout's names, for readers that walk a folder (a table over every ablation, every ladder rung) rather
+# than name one artefact. Pages take these instead of spelling them.
+RANDOM_MOTION, V_SHAPE, ABLATIONS, ROBUSTNESS = "random_motion", "v_shape", "ablations", "robustness"
+DIAGNOSTICS, FORMATIONS, LADDER, CHECKS, BENCHMARKS = "diagnostics", "formations", "ladder", "checks", "benchmarks"
+SUMMARY, POLICY, LOG = "summary.json", "policy.json", "log.jsonl"  # a run folder's summary, a training run's metadata and log
+BENCH_JSON, PROFILE_JSON, THROUGHPUT_JSON = "bench.json", "profile.json", "throughput.json"
+BENCHMARKS_JSON, ROBUSTNESS_JSON, ROBUSTNESS_MD = "benchmarks.json", "robustness.json", "robustness.md"
+REPORT_MD, COST_MD, COST = "report.md", "cost.md", "cost"
+FIG6_TABLE_CSV, FIG6_TABLE_MD = "fig6_table.csv", "fig6_table.md"
+BENCH_ROWS = "benchmarks"  # pytest-benchmark's key for its list of rows
+
+
+def speed_dir(speed: float) -> str:
+    """A random-motion run's folder name for a leader top speed (``v1.0``)."""
+    return f"v{speed:.1f}"

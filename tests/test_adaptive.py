@@ -172,7 +172,7 @@ def test_two_core_scaling_measures_the_real_update_and_sums_a_consistent_floor(t
     RESULTS' profile table renders it."""
     from repro.experiments.cost import two_core_scaling
     from repro.io import write_json
-    from repro.report.tables import profile_table
+    from repro.report.cost import profile_table
     torch_threads = torch.get_num_threads()
     try:
         sc = two_core_scaling(str(CONFIG_DIR / "train" / "rsac.yaml"), updates=2, train_steps=4000, repeats=1)

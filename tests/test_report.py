@@ -6,7 +6,7 @@ import jinja2
 import pytest
 
 from repro import registry
-from repro.report import render, tables
+from repro.report import paper_figures, render, tables
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -62,7 +62,7 @@ def test_an_unknown_name_in_a_template_fails_loudly(tmp_path):
 
 def test_seed_values_compare_against_the_registrys_baselines(tiny):
     results, _ = tiny
-    assert tables.seed_values(results, registry.DEFAULT_CONTROLLER)["SEEDS"].startswith("(run")  # seeds 1, 2 missing
+    assert paper_figures.seed_values(results, registry.DEFAULT_CONTROLLER)["SEEDS"].startswith("(run")  # seeds 1, 2 missing
     assert set(registry.paper_baselines()) <= set(registry.sweep_controllers())
 
 

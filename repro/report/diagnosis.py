@@ -7,36 +7,26 @@ shipped seed 0's numbers at the same points come from the committed sweep (``rob
 """
 from __future__ import annotations
 
+from repro import results as R
 import json
 from pathlib import Path
 
 from repro import registry
-from repro.report.tables import load_json
+from repro.config import CONFIG_DIR, read_yaml
+from repro.report.common import load_json
 
 BASE = registry.DIAGNOSED_ADAPTIVE
+RUNS_FILE = CONFIG_DIR / "ablations" / "diagnosis.yaml"  # the run lists, as data (what changed, the seed compared with)
+
+
+def _runs(section: str) -> dict[str, tuple[str, int]]:
+    return {k: (v["what"], int(v["seed"])) for k, v in (read_yaml(RUNS_FILE).get(section) or {}).items()}
+
+
+_P = read_yaml(RUNS_FILE)["points"]
 # point name -> (sweep axis, sweep value, delay s, loss, noise m): the bar's points and the paper's
-POINTS = {"paper": ("delay_s", 0.1, 0.1, 0.0, 0.005), "delay0.3": ("delay_s", 0.3, 0.3, 0.0, 0.005),
-          "delay0.5": ("delay_s", 0.5, 0.5, 0.0, 0.005), "loss0.3": ("packet_loss", 0.3, 0.1, 0.3, 0.005),
-          "loss0.5": ("packet_loss", 0.5, 0.1, 0.5, 0.005), "noise0.03": ("noise_m", 0.03, 0.1, 0.0, 0.03),
-          "noise0.05": ("noise_m", 0.05, 0.1, 0.0, 0.05)}
-# run folder under results/diagnostics -> (what changed, the shipped seed it starts from / is compared with)
-BUDGET_RUNS = {"adaptive_600k": ("budget 600k env steps", 0), "adaptive_600k_seed1": ("budget 600k env steps", 1),
-               "adaptive_600k_seed2": ("budget 600k env steps", 2),
-               "adaptive_1m": ("budget 1M env steps", 0),
-               "adaptive_1m_final": ("budget 1M env steps, its last checkpoint (not the selected best)", 0),
-               "adaptive_nocaps": ("no CAPS terms (300k)", 0),
-               "adaptive_caps01": ("a tenth of the CAPS weights (300k)", 0)}
-# the randomisation's two halves, each trained from scratch (300k, last weights): which half costs the precision?
-SPLIT_RUNS = {"adaptive_sensing": ("only the sensing randomised (delay, loss, noise)", 0),
-              "adaptive_geometry": ("only the leader speed, slot and plant randomised", 0),
-              "adaptive_noslot": ("all but the slot randomised", 0),
-              "adaptive_noslot_seed1": ("all but the slot randomised", 1),
-              "adaptive_nominal_env": ("nothing randomised (the nominal env, CAPS kept)", 0)}
-# capacity, and the slot and CAPS floors together (each 300k from scratch, last weights); the all-but-slot run is
-# repeated as the column the second is one change from
-NEXT_RUNS = {"adaptive_hidden128": ("twice the width (hidden 128)", 0),
-             "adaptive_noslot": ("all but the slot randomised", 0),
-             "adaptive_noslot_caps01": ("all but the slot randomised, a tenth of the CAPS weights", 0)}
+POINTS = {k: (v["axis"], float(v["value"]), float(v["delay_s"]), float(v["loss"]), float(v["noise_m"])) for k, v in _P.items()}
+BUDGET_RUNS, SPLIT_RUNS, NEXT_RUNS = _runs("budget"), _runs("split"), _runs("next")
 
 
 def _cell(s: dict | None) -> str:
@@ -57,9 +47,9 @@ def table(results: Path, runs: dict = BUDGET_RUNS, nominal: str | None = None) -
     """Point by point: each diagnosis run of ``runs`` against the shipped weights of its seed (300k), the best
     classical, and (``nominal``) the sweep's seed 0 of that nominal-trained controller as a reference column."""
     results = Path(results)
-    rob = load_json(results / "robustness" / "robustness.json") or {}
+    rob = load_json(results / R.ROBUSTNESS / R.ROBUSTNESS_JSON) or {}
     med = {(r["controller"], r["axis"], json.dumps(r["value"])): r for r in rob.get("median_rows", [])}
-    done = [r for r in runs if (results / "diagnostics" / r).is_dir()]
+    done = [r for r in runs if (results / R.DIAGNOSTICS / r).is_dir()]
     if not done:
         return "_no diagnosis runs evaluated yet_\n"
     ref = {(r["axis"], json.dumps(r["value"])): r for r in rob.get("rows", []) if nominal and r["controller"] == nominal
@@ -72,7 +62,7 @@ def table(results: Path, runs: dict = BUDGET_RUNS, nominal: str | None = None) -
         classical = [(c, med.get((c, *key))) for c in registry.classical_references()]
         classical = [(c, r) for c, r in classical if r]
         best = min(classical, key=lambda x: x[1]["distance_m"]) if classical else None
-        cells = [f"{_cell(_shipped(rob, runs[r][1]).get(key))} → {_cell(load_json(results / 'diagnostics' / r / name / 'summary.json'))}"
+        cells = [f"{_cell(_shipped(rob, runs[r][1]).get(key))} → {_cell(load_json(results / R.DIAGNOSTICS / r / name / R.SUMMARY))}"
                  for r in done] + ([_cell(ref.get(key))] if ref else [])
         rows.append(f"| {name} | " + " | ".join(cells) + " | "
                     + (f"{best[1]['distance_m']:.3f} ({registry.label(best[0])})" if best else "-") + " |")
@@ -82,12 +72,12 @@ def table(results: Path, runs: dict = BUDGET_RUNS, nominal: str | None = None) -
 def budget_verdict(results: Path, runs: dict = BUDGET_RUNS) -> str:
     """One sentence per diagnosis run of ``runs``: how it moved its shipped seed, and the bar's harsh points it wins."""
     results = Path(results)
-    rob = load_json(results / "robustness" / "robustness.json") or {}
+    rob = load_json(results / R.ROBUSTNESS / R.ROBUSTNESS_JSON) or {}
     med = {(r["controller"], r["axis"], json.dumps(r["value"])): r for r in rob.get("median_rows", [])}
     out = []
     for run, (what, seed) in runs.items():
         seed0 = _shipped(rob, seed)
-        pts = {n: load_json(results / "diagnostics" / run / n / "summary.json") for n in POINTS}
+        pts = {n: load_json(results / R.DIAGNOSTICS / run / n / R.SUMMARY) for n in POINTS}
         if not all(pts.values()):
             continue
         better, wins, harsh = 0, 0, 0
@@ -110,8 +100,8 @@ def versus(results: Path, run: str, base: str) -> str:
     """``run`` against the diagnosis run ``base`` it is one change from, at the bar's points: where it is higher,
     and both at the paper's point (error and command rate)."""
     results = Path(results)
-    a = {n: load_json(results / "diagnostics" / run / n / "summary.json") for n in POINTS}
-    b = {n: load_json(results / "diagnostics" / base / n / "summary.json") for n in POINTS}
+    a = {n: load_json(results / R.DIAGNOSTICS / run / n / R.SUMMARY) for n in POINTS}
+    b = {n: load_json(results / R.DIAGNOSTICS / base / n / R.SUMMARY) for n in POINTS}
     if not all(a.values()) or not all(b.values()):
         return "(not evaluated yet)"
     higher = sum(a[n]["distance_error_mean_m"] > b[n]["distance_error_mean_m"] for n in POINTS)
@@ -122,5 +112,5 @@ def versus(results: Path, run: str, base: str) -> str:
 
 def wall_minutes(checkpoints: Path, run: str, seed: int = 0) -> str:
     """A diagnosis run's training wall time from its ``policy.json`` (``checkpoints/ablations/<BASE>_<run>/seedN``)."""
-    meta = load_json(Path(checkpoints) / "ablations" / f"{BASE}_{run}" / f"seed{seed}" / "policy.json")
+    meta = load_json(Path(checkpoints) / R.ABLATIONS / f"{BASE}_{run}" / f"seed{seed}" / R.POLICY)
     return f"{meta['wall_time_s'] / 60:.0f} min" if meta and meta.get("wall_time_s") else "(not trained yet)"

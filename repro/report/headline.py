@@ -16,7 +16,7 @@ PAPER_POINT = ("delay_s", 0.1)  # 1.0 m/s, 0.1 s delay, 5 mm noise: the paper's 
 
 
 def _median_rows(results: Path) -> dict:
-    rob = R.load("robustness", results) or {}
+    rob = R.load("robustness_sweep", results) or {}
     return {(r["controller"], r["axis"], json.dumps(float(r["value"]))): r
             for r in rob.get("median_rows", []) if not isinstance(r["value"], list)}
 
@@ -54,7 +54,7 @@ def _fig6_cell(checkpoints: Path) -> str:
     for c in registry.training_curve_algos():
         vals = []
         for d in sorted((checkpoints / c).glob("seed*")):
-            log = d / "log.jsonl"
+            log = d / R.LOG
             if log.is_file():
                 rows = [json.loads(x) for x in log.read_text().splitlines() if x.strip()]
                 vals.append(statistics.mean(r["return"] for r in rows[-20:]))
@@ -78,7 +78,7 @@ def _sweep_cell(results: Path, c: str) -> str:
     med = _median_rows(results)
     rows = [r for (cc, a, v), r in med.items() if cc == c and _in_range(a, float(v))]
     if not rows:
-        return R.missing("robustness")
+        return R.missing("robustness_sweep")
     lost = sum(r["lost"] > 0 for r in rows)
     worst = max(r["distance_m"] for r in rows)
     return f"`{c}`: {len(rows) - lost}/{len(rows)} in-range points without a lost leader, worst {worst:.3f} m"

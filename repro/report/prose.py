@@ -6,14 +6,16 @@ so that no paragraph carries a hand-typed result. A missing file leaves the comm
 """
 from __future__ import annotations
 
+from repro import results as R
 import json
 from pathlib import Path
 
 from repro import registry
-from repro.report.tables import load_json
+from repro.report.common import load_json
 
-AGAIN = {"probe": "(run python -m repro.experiments.critic_probe)", "ladder": "(run ./reproduce.sh ladder)",
-         "checks": "(run ./reproduce.sh checks)", "ablations": "(run ./reproduce.sh ablations)",
+PROBED = ("rsac_priv_mlp_critic", "rsac_asym")  # the critic probes: the 50k-step run, the shipped seed 0 (named rsac_asym then)
+AGAIN = {"probe": "(run python -m repro.experiments.critic_probe)", "rungs": "(run ./reproduce.sh ladder)",
+         "pomdp": "(run ./reproduce.sh checks)", "variants": "(run ./reproduce.sh ablations)",
          "bench": "(run ./reproduce.sh bench)"}
 
 
@@ -29,8 +31,7 @@ def _q_flatness_pct(steps: dict) -> float:
 
 def critic_probe(results: Path, vx_high_mps: float = 2.0) -> dict[str, str]:
     """The two probes of RESULTS "What made the difference" (`repro.experiments.critic_probe`)."""
-    base = Path(results) / "diagnostics"
-    early, shipped = load_json(base / "critic_probe_rsac_priv_mlp_critic_seed0.json"), load_json(base / "critic_probe_rsac_asym_seed0.json")
+    early, shipped = (R.load("critic_probe", Path(results), name=n, seed=0) for n in PROBED)
     out = {k: AGAIN["probe"] for k in ("vx_gap", "vx_gap_mps", "wz_gap", "std", "flat", "err_along", "err_across",
                                        "err_deg", "std_shipped", "flat_shipped")}
     if early:
@@ -69,15 +70,15 @@ def ladder(results: Path, checkpoints: Path, speed_mps: float = 1.0) -> dict:
     for rung in ("a", "c", "e"):
         out[rung] = {}
         for c in (*LEARNERS, REFERENCE):
-            s = load_json(Path(results) / "ladder" / rung / c / "summary.json")
-            out[rung][c] = f"{s['distance_error_mean_m']:.2f}" if s else AGAIN["ladder"]
-    s = load_json(Path(results) / "ladder" / "a" / registry.MEMORYLESS / "summary.json")
-    out["sac_gain"] = f"{speed_mps / s['distance_error_mean_m']:.1f}" if s else AGAIN["ladder"]
-    a = _last_log_row(Path(checkpoints) / "ladder" / "a" / registry.PAPER_FORM / "seed0" / "log.jsonl")
-    out["alpha_a"] = f"{a['alpha']:.1f}" if a else AGAIN["ladder"]
-    out["entropy_a"] = f"{a['entropy']:.1f}" if a else AGAIN["ladder"]
-    e9 = _last_log_row(Path(checkpoints) / "ablations" / "rsac_ent9" / "seed0" / "log.jsonl")
-    out["alpha_ent9"] = f"{e9['alpha']:.2f}" if e9 else AGAIN["ablations"]
+            s = load_json(Path(results) / R.LADDER / rung / c / R.SUMMARY)
+            out[rung][c] = f"{s['distance_error_mean_m']:.2f}" if s else AGAIN["rungs"]
+    s = load_json(Path(results) / R.LADDER / "a" / registry.MEMORYLESS / R.SUMMARY)
+    out["sac_gain"] = f"{speed_mps / s['distance_error_mean_m']:.1f}" if s else AGAIN["rungs"]
+    a = _last_log_row(Path(checkpoints) / R.LADDER / "a" / registry.PAPER_FORM / "seed0" / R.LOG)
+    out["alpha_a"] = f"{a['alpha']:.1f}" if a else AGAIN["rungs"]
+    out["entropy_a"] = f"{a['entropy']:.1f}" if a else AGAIN["rungs"]
+    e9 = _last_log_row(Path(checkpoints) / R.ABLATIONS / "rsac_ent9" / "seed0" / R.LOG)
+    out["alpha_ent9"] = f"{e9['alpha']:.2f}" if e9 else AGAIN["variants"]
     return out
 
 
@@ -85,8 +86,8 @@ def learner_checks(results: Path) -> dict[str, str]:
     """SAC-MLP's final returns on Pendulum-P and -V (the memoryless control of the learner checks)."""
     out = {}
     for task in ("pendulum-p", "pendulum-v"):
-        s = load_json(Path(results) / "checks" / task / registry.MEMORYLESS / "seed0" / "summary.json")
-        out[task.split("-")[1]] = f"{s['final_eval_return']:,.0f}" if s else AGAIN["checks"]
+        s = load_json(Path(results) / R.CHECKS / task / registry.MEMORYLESS / "seed0" / R.SUMMARY)
+        out[task.split("-")[1]] = f"{s['final_eval_return']:,.0f}" if s else AGAIN["pomdp"]
     return out
 
 
@@ -111,8 +112,8 @@ def _passes_from(summary: dict, bar: float = -300.0) -> str:
 def check_curves(results: Path) -> dict[str, str]:
     """``<task>/<learner>/<seed>`` -> the env steps from which that learner check holds the bar,
     and ``<...>@40k`` -> its return at the 40k-step evaluation."""
-    out = _OrRerun(AGAIN["checks"])
-    for f in sorted((Path(results) / "checks").glob("*/*/seed*/summary.json")):
+    out = _OrRerun(AGAIN["pomdp"])
+    for f in sorted((Path(results) / R.CHECKS).glob(f"*/*/seed*/{R.SUMMARY}")):
         s = load_json(f)
         if s and s.get("eval_returns"):
             key = "/".join(f.parts[-4:-1])
@@ -126,21 +127,21 @@ def best_checkpoint_steps(checkpoints: Path, runs=("rsac_asym_fast", "rsac_asym_
     """Env steps of each run's best checkpoint (its log row of the best evaluation's episode), and where it stopped."""
     out = {}
     for run in runs:
-        d = Path(checkpoints) / "ablations" / run / "seed0"
-        meta = load_json(d / "policy.json") or {}
+        d = Path(checkpoints) / R.ABLATIONS / run / "seed0"
+        meta = load_json(d / R.POLICY) or {}
         ep = (meta.get("best") or {}).get("episode")
-        at = [r["env_steps"] for r in _log_rows(d / "log.jsonl") if r.get("episode") == ep]
-        out[run] = f"{round(at[0], -4) // 1000:.0f}k" if at else AGAIN["ablations"]
-        out[run + "_stopped"] = f"{round(meta['env_steps'], -4) // 1000:.0f}k" if meta.get("env_steps") else AGAIN["ablations"]
+        at = [r["env_steps"] for r in _log_rows(d / R.LOG) if r.get("episode") == ep]
+        out[run] = f"{round(at[0], -4) // 1000:.0f}k" if at else AGAIN["variants"]
+        out[run + "_stopped"] = f"{round(meta['env_steps'], -4) // 1000:.0f}k" if meta.get("env_steps") else AGAIN["variants"]
     return out
 
 
 def training_wall(results: Path, checkpoints: Path) -> dict[str, str]:
     """The shipped run's budget at the benchmarked throughput, and its own recorded wall time."""
-    tp = load_json(Path(results) / "throughput.json")
-    meta = load_json(Path(checkpoints) / registry.DEFAULT_CONTROLLER / "seed0" / "policy.json")
+    tp = load_json(Path(results) / R.THROUGHPUT_JSON)
+    meta = load_json(Path(checkpoints) / registry.DEFAULT_CONTROLLER / "seed0" / R.POLICY)
     steps = (meta or {}).get("env_steps")
-    grad = next((x["stats"]["median"] for x in (load_json(Path(results) / "benchmarks" / "benchmarks.json") or {}).get("benchmarks", [])
+    grad = next((x["stats"]["median"] for x in (load_json(Path(results) / R.BENCHMARKS / R.BENCHMARKS_JSON) or {}).get(R.BENCH_ROWS, [])
                  if x["name"] == f"test_gradient_step[{registry.DEFAULT_CONTROLLER}]"), None)
     upd = (meta or {}).get("train_config", {}).get("updates_per_step")
     share = grad * upd * tp["steps"] / tp["wall_s"] if grad and upd and tp else None
@@ -152,13 +153,13 @@ def training_wall(results: Path, checkpoints: Path) -> dict[str, str]:
 
 def stopped_run(checkpoints: Path, run: str = "rsac_critic_prev_noterm") -> dict[str, str]:
     """The last training evaluation of a run stopped before its end (its env steps and distance error)."""
-    ev = [r for r in _log_rows(Path(checkpoints) / "ablations" / run / "seed0" / "log.jsonl") if "eval_distance_error_m" in r]
+    ev = [r for r in _log_rows(Path(checkpoints) / R.ABLATIONS / run / "seed0" / R.LOG) if "eval_distance_error_m" in r]
     return ({"steps": f"{ev[-1]['env_steps'] // 1000}k", "distance": f"{ev[-1]['eval_distance_error_m']:.0f}", "evals": str(len(ev))}
-            if ev else {k: AGAIN["ablations"] for k in ("steps", "distance", "evals")})
+            if ev else {k: AGAIN["variants"] for k in ("steps", "distance", "evals")})
 
 
 def values(results: Path, checkpoints: Path) -> dict:
     """Everything the prose names, as one ``prose`` mapping in the template's context."""
-    return {"probe": critic_probe(results), "ladder": ladder(results, checkpoints),
-            "checks": learner_checks(results), "wall": training_wall(results, checkpoints),
+    return {"probe": critic_probe(results), "rungs": ladder(results, checkpoints),
+            "pomdp": learner_checks(results), "wall": training_wall(results, checkpoints),
             "noterm": stopped_run(checkpoints), "curves": check_curves(results), "best": best_checkpoint_steps(checkpoints)}

@@ -8,10 +8,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from repro import results as R
 import jinja2
 
 from repro.io import REPO_ROOT, atomic_write_text
-from repro.report import prose, tables
+from repro.report import common, paper_figures, prose, tables
 
 TEMPLATES = Path(__file__).parent / "templates"
 RESULTS_TEMPLATE = REPO_ROOT / "docs" / "RESULTS.md.j2"
@@ -35,13 +36,13 @@ def results_context(results: Path, checkpoints: Path) -> dict:
     from repro.report import headline, residual
     ctx.update(residual.values(results, checkpoints))
     ctx["FIG8_COMPACT"] = headline.fig8_compact(results).strip()
-    ctx["variant"] = lambda name: tables._variant_phrase(results, name)
-    ctx["phases"] = lambda name: tables._phases(tables.load_json(results / "random_motion" / name / "v1.0" / "summary.json") or {})
+    ctx["variant"] = lambda name: paper_figures._variant_phrase(results, name)
+    ctx["phases"] = lambda name: common._phases(common.load_json(R.path("random_motion_summary", results, controller=name, speed=1.0)) or {})
     return ctx
 
 
 def write_report(results: Path, checkpoints: Path) -> Path:
-    out = Path(results) / "report.md"
+    out = Path(results) / R.REPORT_MD
     atomic_write_text(out, render(TEMPLATES / "report.md.j2", tables.report_sections(results, checkpoints)))
     return out
 

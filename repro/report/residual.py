@@ -18,7 +18,7 @@ LEARNED = tuple(n for n, e in registry.REGISTRY.items() if e.learned and n != RE
 
 def _points(results: Path) -> tuple[dict, list]:
     from repro.experiments.robustness import in_training_range
-    rob = R.load("robustness", results) or {}
+    rob = R.load("robustness_sweep", results) or {}
     med = {}
     for r in rob.get("median_rows", []):
         if isinstance(r["value"], list) or not in_training_range(r["axis"], r["value"]):
@@ -42,7 +42,7 @@ def _best(p: dict, names) -> tuple[str, dict] | None:
 def table(results: Path) -> str:
     med, _ = _points(results)
     if not any(RES in p for p in med.values()):
-        return R.missing("robustness")
+        return R.missing("robustness_sweep")
     rows = ["| point | best classical, delay hidden | `pid_observer_adaptive` | delay known: `pid_observer_oracle` "
             "| `rsac_residual` [seed range] | residual / its base | best learned before | best, delay hidden |",
             "|---|---|---|---|---|---|---|---|"]
@@ -96,7 +96,7 @@ def _pts(ks) -> str:
 def verdict(results: Path) -> str:
     b = bar(results)
     if not b:
-        return f"Not measured yet: {R.missing('robustness')}"
+        return f"Not measured yet: {R.missing('robustness_sweep')}"
     worst = max(b["adapt_ratio"].values()) if b["adapt_ratio"] else float("nan")
     rate = b["rate"]
     ok = not (b["lost"] or b["above_base"] or b["harsh_fail"] or b["soft_fail"]) and rate[0] is not None and rate[0] <= rate[1]

@@ -7,12 +7,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from repro import results as R
 import numpy as np
 
 from repro import registry
 from repro.config import EnvConfig
 from repro.experiments import strings as S
-from repro.report.tables import load_json
+from repro.report.common import load_json
 
 AGAIN = "_no column runs yet: `./reproduce.sh formations`_"
 
@@ -74,10 +75,10 @@ def theory_table(results: Path, env_cfg: EnvConfig | None = None, n: int = S.LON
 
 def vector_line(results: Path) -> str:
     """The vector env's benchmark against 8 separate envs, and the physics floor under it."""
-    b = load_json(Path(results) / "benchmarks" / "benchmarks.json")
+    b = load_json(Path(results) / R.BENCHMARKS / R.BENCHMARKS_JSON)
     if b is None:
         return "_no benchmark yet: `./reproduce.sh bench`_"
-    med = {x["name"]: x["stats"]["median"] for x in b.get("benchmarks", [])}
+    med = {x["name"]: x["stats"]["median"] for x in b.get(R.BENCH_ROWS, [])}
     keys = ("test_vector_env_transitions[vector_entry_point]", "test_vector_env_transitions[separate]",
             "test_world_step[1]", "test_world_step[8]")
     if not all(k in med for k in keys):
@@ -93,7 +94,7 @@ def vector_line(results: Path) -> str:
 
 def lever_arm_line(results: Path) -> str:
     """The leader-predecessor reference on the 50-robot column with and without angle noise (the one change)."""
-    off = load_json(Path(results) / "diagnostics" / "strings_no_angle_noise" / "summary.json")
+    off = load_json(Path(results) / R.DIAGNOSTICS / "strings_no_angle_noise" / R.SUMMARY)
     if off is None:
         return "(not measured: see the command above)"
     on = S.column_summaries(results, f"column_{S.LONGEST}_lp").get(registry.STRING_REFERENCES[0])
@@ -115,8 +116,8 @@ SEEDS_DIR = "seeds"  # results/formations/seeds/<column>/<controller>/seed<k>/su
 
 
 def _seed_summaries(results: Path, column: str, controller: str) -> dict[int, dict]:
-    root = Path(results) / "formations" / SEEDS_DIR / column / controller
-    found = {int(d.name[4:]): load_json(d / "summary.json") for d in sorted(root.glob("seed*")) if d.name[4:].isdigit()}
+    root = Path(results) / R.FORMATIONS / SEEDS_DIR / column / controller
+    found = {int(d.name[4:]): load_json(d / R.SUMMARY) for d in sorted(root.glob("seed*")) if d.name[4:].isdigit()}
     return {k: v for k, v in found.items() if v}
 
 
@@ -178,7 +179,7 @@ def best_checkpoint_line(results: Path) -> str:
     for c in registry.STRING_TRAINED:
         for n in S.SIZES:
             col = _own_column(n, c)
-            best = load_json(Path(results) / "diagnostics" / BEST_DIR / col / c / "summary.json")
+            best = load_json(Path(results) / R.DIAGNOSTICS / BEST_DIR / col / c / R.SUMMARY)
             last = S.column_summaries(results, col).get(c)
             if best and last:
                 out.append(f"{registry.label(c)}, {n} robots: best-evaluated weights {fmt(best)}; last weights {fmt(last)}")
