@@ -22,7 +22,8 @@ class ControllerSpec:
     name: str
     label: str
     color: str
-    kind: str  # "policy" | "residual" | "pid" | "observer" | "adaptive_observer" | "string_pid" | "sb3"
+    kind: str  # "policy" | "residual" | "pid" | "observer" | "adaptive_observer" | "string_pid" | "sb3" | "onnx" (an export);
+    # the factory builds each evaluable kind with the builder it names (repro.control.factory.builder_of)
     paper: bool  # one of the paper's compared controllers
     train_config: str | None = None  # configs/train/*.yaml, relative to the repository root
     pid_config: str | None = None  # configs/pid/*.yaml
@@ -40,7 +41,7 @@ class ControllerSpec:
     @property
     def evaluable(self) -> bool:
         """Can ``repro eval --controller NAME`` run it (SB3 baselines are shown in Fig. 6 only)."""
-        return self.kind in ("policy", "residual", "pid", "observer", "adaptive_observer", "string_pid")
+        return self.kind in ("policy", "residual", "pid", "observer", "adaptive_observer", "string_pid", "onnx")
 
     @property
     def learned(self) -> bool:
@@ -143,6 +144,16 @@ CLASSICAL_REFERENCES = (PAPER_PID, TUNED_PID, OBSERVER_PID, ADAPTIVE_CLASSICAL) 
 SB3_CHECK = ("checkpoints/ablations/sac_50k/seed0", "sb3_sac")  # our SAC-MLP and SB3's SAC at the same 50k budget
 LADDER_LEARNERS = {"rsac_two_lstm": "configs/train/rsac_two_lstm.yaml", "sac": "configs/ablations/sac_50k.yaml"}
 LADDER_REFERENCE = "pid_tuned"
+
+
+def resolve(controller: "str | ControllerSpec") -> ControllerSpec:
+    """The spec of a registry name, of ``onnx:FILE`` (an exported actor: kind ``onnx``), or ``controller`` itself when
+    it already is one -- resolve once at the entry and hand the spec on."""
+    if isinstance(controller, ControllerSpec):
+        return controller
+    if controller.startswith("onnx:"):
+        return ControllerSpec(controller, controller, "#000000", "onnx", False, note="an exported actor (repro export)")
+    return get(controller)
 
 
 def get(name: str) -> ControllerSpec:

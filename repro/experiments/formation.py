@@ -25,6 +25,20 @@ from repro.config import EnvConfig, FormationConfig
 from repro.rollout import Trace
 
 MAX_ROBOTS = 100  # one SAPIEN scene; the shipped columns go to 50, the cost table to 100
+# Fig. 7's metrics, for any formation: formed when every follower is within 0.1 m; settled from the time every
+# one stays within 0.05 m and 2 degrees to the end
+FORM_DISTANCE_M = 0.1
+SETTLE_DISTANCE_M, SETTLE_ANGLE_DEG = 0.05, 2.0
+
+
+def first_time(times: np.ndarray, ok: np.ndarray, hold: bool) -> float | None:
+    """First time ``ok`` is true (``hold``: and stays true to the end); None if never."""
+    if hold:
+        bad = np.nonzero(~ok)[0]
+        k = 0 if len(bad) == 0 else bad[-1] + 1
+        return float(times[k]) if k < len(times) else None
+    idx = np.nonzero(ok)[0]
+    return float(times[idx[0]]) if len(idx) else None
 
 
 # ----------------------------------------------------------------------------- builders
@@ -157,6 +171,31 @@ def pool_episodes(per_episode: list[dict]) -> dict:
     return out
 
 
+def formation_episode(controller: str, env_cfg: EnvConfig, formation: FormationConfig, seed: int = 0,
+                      checkpoint: Path | None = None, source: str = "formation", leader_motion=None, make=None):
+    """One episode of ``formation`` (evaluations never terminate): its trace, the config it ran (env and formation),
+    its per-follower errors and when it formed and settled (:func:`repro.experiments.v_shape.first_time`)."""
+    from repro.control.factory import make_controller
+    from repro.envs.formation import FormationEnv
+    from repro.rollout import rollout
+    cfg = env_cfg.model_copy(update={"task": env_cfg.task.model_copy(update={"terminate_on_bounds": False})})
+    env = FormationEnv(cfg, formation, source, leader_motion=leader_motion)
+    ctrls = [make(env.topology[f]) if make else make_controller(controller, cfg, checkpoint, topology=env.topology[f])
+             for f in env.follower_names]
+    trace = rollout(env, ctrls, seed, experiment="formation", name=controller)
+    trace.meta["formation"] = formation.name
+    fs, t = trace.followers, trace.times
+    all_d = np.stack([trace.distance_error[f] for f in fs])
+    all_a = np.rad2deg(np.stack([trace.angle_error[f] for f in fs]))
+    formed = first_time(t, np.all(all_d < FORM_DISTANCE_M, 0), hold=False)
+    settled = first_time(t, np.all(all_d < SETTLE_DISTANCE_M, 0) & np.all(all_a < SETTLE_ANGLE_DEG, 0), hold=True)
+    per = {f: {"distance_error_final_m": float(trace.distance_error[f][-1]),
+               "angle_error_final_deg": float(np.rad2deg(trace.angle_error[f][-1])),
+               "distance_error_mean_m": float(trace.distance_error[f].mean())} for f in fs}
+    trace.meta.update({"time_to_form_s": formed, "time_to_settle_s": settled})
+    return trace, {"env": cfg.model_dump(), "formation": formation.model_dump()}, per, formed, settled
+
+
 def run_formation(controller: str, env_cfg: EnvConfig, formation: FormationConfig, seed: int = 0,
                   checkpoint: Path | None = None, source: str = "formation", leader_motion=None, episodes: int = 1,
                   make=None):
@@ -165,23 +204,23 @@ def run_formation(controller: str, env_cfg: EnvConfig, formation: FormationConfi
     followers per episode), timing. ``make``: see :func:`repro.experiments.v_shape.run_v_shape`."""
     from repro.io import ConfigError
     from repro.experiments.summary import summarize, timing
-    from repro.experiments.v_shape import run_v_shape
     if len(formation.robots) > MAX_ROBOTS:
         raise ConfigError(f"{source}: robots: at most {MAX_ROBOTS} robots in one scene (got {len(formation.robots)})")
-    traces, summaries, t0 = [], [], time.perf_counter()
+    traces, pers, t0 = [], [], time.perf_counter()
     for k in range(episodes):
-        trace, summary, _ = run_v_shape(controller, env_cfg, formation, seed + k, checkpoint, source, leader_motion, make)
-        trace.experiment = "formation"
+        trace, config, per, formed, settled = formation_episode(controller, env_cfg, formation, seed + k, checkpoint, source,
+                                                                leader_motion, make)
         traces.append(trace)
-        summaries.append(summary)
+        pers.append(per)
+        if k == 0:
+            first = {"config": config, "time_to_form_s": formed, "time_to_settle_s": settled}
     wall = time.perf_counter() - t0
     per = [string_stability(t, formation) for t in traces]
-    first = summaries[0]
     summary = summarize(traces, "formation", controller, first["config"],
                         {"time_to_form_s": first["time_to_form_s"], "time_to_settle_s": first["time_to_settle_s"],
                          "duration_s": formation.duration_s, "topology": formation.topology,
-                         "per_follower": {f: {key: float(np.mean([s["per_follower"][f][key] for s in summaries]))
-                                              for key in first["per_follower"][f]} for f in first["per_follower"]}})
+                         "per_follower": {f: {key: float(np.mean([p[f][key] for p in pers])) for key in pers[0][f]}
+                                          for f in pers[0]}})
     summary["lost_followers"] = [e["lost_followers"] for e in per]
     summary["string_stability"] = pool_episodes(per)
     summary["robots"] = len(formation.robots)

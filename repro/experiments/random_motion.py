@@ -17,7 +17,6 @@ from repro.control.factory import checkpoint_sha1, make_controller
 from repro.envs.leader_follower import LeaderFollowerEnv
 from repro.rollout import rollout
 from repro import registry
-from repro.control.onnx_policy import is_onnx
 from repro.experiments.summary import command_stats, summarize, timing
 from repro.sim.condition import fixed_condition, sensing_of
 from repro.rollout import Trace
@@ -37,8 +36,9 @@ def run_random_motion(controller: str, max_speed: float, episodes: int, seed: in
     true condition (an ``oracle`` registry entry excepted). The summary records both
     (``condition``, ``controller_assumes``). ``progress``: optional callable, called after each episode."""
     env = random_motion_env(env_cfg, max_speed, leader_motion)
-    ctrl = make_controller(controller, controller_cfg or env_cfg, checkpoint, actor_window, true_cfg=env_cfg)
-    built = env_cfg if (controller_cfg is None or (not is_onnx(controller) and registry.get(controller).oracle)) else controller_cfg
+    spec = registry.resolve(controller)  # the one registry visit of this run
+    ctrl = make_controller(spec, controller_cfg or env_cfg, checkpoint, actor_window, true_cfg=env_cfg)
+    built = env_cfg if (controller_cfg is None or spec.oracle) else controller_cfg
     seeds = [seed + i for i in range(episodes)]
     cpu0, t0 = time.process_time(), time.perf_counter()
     traces = []
@@ -53,7 +53,7 @@ def run_random_motion(controller: str, max_speed: float, episodes: int, seed: in
     summary = summarize(traces, "random-motion", controller, env_cfg.model_dump(), {
         "max_speed": max_speed, "lost_leader_episodes": lost,
         "obs_clipped_steps": int(sum(t.meta["obs_clipped_steps"] for t in traces)),
-        "checkpoint_sha1": checkpoint_sha1(controller, checkpoint),
+        "checkpoint_sha1": checkpoint_sha1(spec, checkpoint),
         "leader_modes": [t.meta["leader_mode"] for t in traces],
         "per_episode_distance_error_mean_m": [float(t.distance_error["follower"].mean()) for t in traces],
         **phase_errors(traces), **command_stats(traces, env_cfg.world.control_hz),
