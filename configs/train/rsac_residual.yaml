@@ -18,11 +18,14 @@ batch_size: 128          # sequences per batch (4x rsac's 32)
 hidden: 64
 lr: 0.0006             # 2 x rsac's, for 4 x its batch
 gamma: 0.99
-tau: 0.005
+tau: 0.05                # 10 x rsac's. The critic's targets follow it at rate tau per update, so Q approaches its
+                         # fixed point with a time constant of 1 / (tau (1 - gamma)) = 20k updates at 0.005, more
+                         # than this budget's 6k: an unconverged, short-horizon critic. Measured: at 0.005 the Q
+                         # mean rose linearly, 0.045 per update at reward scale 10 and 0.0045 at 1 (a rate set by tau,
+                         # not by the learning rate), and the first attempt's residual degraded after 100k env steps
+                         # at the long delays (docs/diagnosis.md). At 0.05 the time constant is 2k updates.
 updates_per_step: 0.02   # 6k gradient steps in all (rsac: 60k of a quarter the size)
-reward_scale: 1.0        # not rsac's 10: Adam moves the critic's output ~lr x width per update, so a fixed point
-                         # ~900 (10 x 0.9 / (1 - 0.99)) takes ~20k updates, more than this update budget (the first
-                         # attempt at 10 had its Q still rising at 140k env steps and its residual degrading): ~90 here
+reward_scale: 1.0        # rsac's is 10; the scale does not matter for what limited the first attempts (tau, below)
 grad_clip: 1.0
 eval_every_steps: 20000
 eval_episodes: 5
