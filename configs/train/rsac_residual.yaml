@@ -25,7 +25,7 @@ tau: 0.05                # 10 x rsac's. The critic's targets follow it at rate t
                          # not by the learning rate), and the first attempt's residual degraded after 100k env steps
                          # at the long delays (docs/diagnosis.md). At 0.05 the time constant is 2k updates.
 updates_per_step: 0.02   # 6k gradient steps in all (rsac: 60k of a quarter the size)
-reward_scale: 1.0        # rsac's is 10; the scale does not matter for what limited the first attempts (tau, below)
+reward_scale: 1.0        # rsac's is 10; the scale does not matter for what limited the first attempts (tau, above)
 grad_clip: 1.0
 eval_every_steps: 20000
 eval_episodes: 5

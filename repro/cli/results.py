@@ -88,6 +88,8 @@ def bench_cmd(out: Path = typer.Option(Path("results/bench.json"), help="Where t
               train_steps: int = typer.Option(0, min=0, help="Instead: time `repro train rsac --steps N` end to end "
                                                              "(e.g. 20000) and write --train-out."),
               train_out: Path = typer.Option(Path("results/throughput.json"), help="Where --train-steps writes its timing."),
+              controller: str = typer.Option(registry.DEFAULT_CONTROLLER, help="With --train-steps: the trainable entry to time "
+                                             "(" + " | ".join(registry.trainable()) + ")."),
               profile: bool = typer.Option(False, help="Instead: profile the shipped RSAC's gradient step (torch.profiler, "
                                                        "one thread) and write --profile-out."),
               profile_out: Path = typer.Option(Path("results/profile.json"), help="Where --profile writes its table.")):
@@ -111,9 +113,11 @@ def bench_cmd(out: Path = typer.Option(Path("results/bench.json"), help="Where t
                       f"(compiling {cu['compile_s']:.0f} s); written {profile_out}")
         return
     if train_steps:
-        res = time_training(registry.DEFAULT_CONTROLLER, train_steps)
+        if controller not in registry.trainable():
+            fail(f"--controller: {controller!r} is not trainable; choose one of {', '.join(registry.trainable())}")
+        res = time_training(controller, train_steps)
         write_json(res, train_out)
-        console.print(f"repro train rsac --steps {train_steps}: {res['wall_s']:.0f} s -> 1M env steps in "
+        console.print(f"repro train {controller} --steps {train_steps}: {res['wall_s']:.0f} s -> 1M env steps in "
                       f"~{res['min_per_1m_steps']:.0f} min (load average before: {res['load_average_before']:.2f}); "
                       f"written {train_out}")
         return
