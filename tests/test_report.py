@@ -37,8 +37,12 @@ def test_results_page_takes_its_numbers_from_the_files(tiny, tmp_path):
     k = registry.sweep_controllers().index(registry.DEFAULT_CONTROLLER)
     assert f"{0.1 + 0.01 * k:.3f}" in text  # the shipped RSAC's number at 1.0 m/s, as the file says
     assert "| 1.0 | " in text  # the Fig. 8 table row of the one speed present
-    assert "(run ./reproduce.sh ablations)" in text  # what is missing says how to make it, instead of a number
+    assert "run `./reproduce.sh robustness`" in text  # what is missing says how to make it, instead of a number
     assert not list(tmp_path.glob(".tmp-repro-*"))  # written atomically: no temporary file left
+    long = [line for line in text.splitlines() if not line.lstrip().startswith("|") and len(line) > 300]
+    assert not long, long[:1]  # generated prose is folded: no line outside a table over 300 characters
+    diag = render.write_results_page(render.DIAGNOSIS_TEMPLATE, tmp_path / "diagnosis.md", results, checkpoints).read_text()
+    assert "(run ./reproduce.sh ablations)" in diag
 
 
 def test_report_and_readme_block_render(tiny, tmp_path):
@@ -48,10 +52,11 @@ def test_report_and_readme_block_render(tiny, tmp_path):
     label = registry.label(registry.DEFAULT_CONTROLLER)
     assert f"{label} dist [m]" in md and "0.1" in md
     readme = tmp_path / "README.md"
-    readme.write_text(f"intro\n{render.README_START}\nold\n{render.README_END}\ntail\n")
+    readme.write_text(f"intro\n{render.README_START}\nOLD-BLOCK\n{render.README_END}\ntail\n")
     render.update_readme(readme, results, checkpoints)
     t = readme.read_text()
-    assert t.startswith("intro\n") and t.endswith("tail\n") and "old" not in t and "V shape (Fig. 7):" in t
+    assert t.startswith("intro\n") and t.endswith("tail\n") and "OLD-BLOCK" not in t and "| Fig. 7 V shape |" in t
+    assert f"| `{registry.DEFAULT_CONTROLLER}` |" in t  # the controller table: one row per evaluable entry
 
 
 def test_an_unknown_name_in_a_template_fails_loudly(tmp_path):
@@ -83,7 +88,7 @@ def test_the_prose_quotes_the_probe_and_check_files(tmp_path):
     assert (v["probe"]["vx_gap"], v["probe"]["vx_gap_mps"], v["probe"]["wz_gap"]) == ("0.20", "0.40", "0.10")
     assert v["probe"]["std"] == "0.10-0.30" and v["probe"]["flat"] == "1.5"
     assert v["probe"]["err_along"].startswith("(run")  # the shipped probe is missing: its command, not a number
-    assert v["checks"]["p"] == "-1,234" and v["curves"]["pendulum-p/sac/seed0"] == "20k"  # 15k dipped below -300
+    assert v["pomdp"]["p"] == "-1,234" and v["curves"]["pendulum-p/sac/seed0"] == "20k"  # 15k dipped below -300
 
 
 def test_the_string_seed_table_and_verdict_read_every_weight_seed(tmp_path):
@@ -131,3 +136,16 @@ def test_the_randomisation_split_table_compares_each_run_with_its_shipped_seed_a
     assert "0.300 (1 lost)" in body[0] and "0.120" in body[0]
     verdict = diagnosis.budget_verdict(tmp_path, diagnosis.SPLIT_RUNS)
     assert "lower than the shipped seed 0 at 6 of 7 points" in verdict and "at 5 of 6 harsh points" in verdict
+
+
+def test_results_name_each_artefact_and_a_missing_one_renders_as_its_command(tmp_path):
+    """repro/results.py is the layout's one spelling: a path from a name and fields, the command that makes it; the
+    README's tables over an empty results tree name the commands instead of failing."""
+    from repro import results as R
+    from repro.report import headline
+    assert R.path("random_motion_summary", tmp_path, controller="rsac", speed=1.0) == tmp_path / "random_motion/rsac/v1.0/summary.json"
+    assert R.load("robustness_sweep", tmp_path) is None
+    assert R.missing("robustness_sweep") == "_not made yet: run `./reproduce.sh robustness`_"
+    table = headline.headline_table(tmp_path, tmp_path)
+    assert "run `./reproduce.sh fig8`" in table and "run `./reproduce.sh robustness`" in table
+    assert headline.controller_table(tmp_path).count("| - |") >= 1  # no sweep: no paper-point error, no crash

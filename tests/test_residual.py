@@ -96,24 +96,57 @@ def test_residual_base_must_be_classical(nominal):
         make_composer("rsac", 0.25, nominal)
 
 
-def test_residual_trains_end_to_end(tmp_path, nominal):
-    """A smoke-size residual run: the wrapped K-pair scene, the SAC update with CAPS on the total command,
-    and the deployed composition loading the weights it wrote."""
+@pytest.fixture(scope="module")
+def tiny_residual(tmp_path_factory):
+    """A smoke-size residual run, trained once for this file: the wrapped K-pair scene and the SAC update with
+    CAPS on the total command, end to end."""
+    from repro.control.factory import composer_factory
     from repro.learn.train import train
     cfg = load_train_config("configs/train/rsac_residual.yaml")
     cfg = parse_model(type(cfg), {**cfg.model_dump(), "total_steps": 700, "warmup_steps": 300, "batch_size": 8,
                                   "updates_per_step": 0.02, "eval_every_steps": 700, "eval_episodes": 1, "num_envs": 2,
                                   "torch_threads": 1}, "smoke")
     env_cfg = load_env_config("configs/env_randomized.yaml")
-    from repro.control.factory import composer_factory
-    res = train(cfg, env_cfg, 0, tmp_path / "run", progress=False, composer=composer_factory(cfg, env_cfg))
-    assert res.env_steps >= 700
+    out = tmp_path_factory.mktemp("residual") / "run"
+    res = train(cfg, env_cfg, 0, out, progress=False, composer=composer_factory(cfg, env_cfg))
+    return out, res
+
+
+def test_residual_trains_end_to_end(tiny_residual, nominal):
+    """The run writes a loadable residual: 13 inputs, its base and bound recorded, the deployed composition bounded."""
     import json
-    meta = json.loads((tmp_path / "run" / "policy.json").read_text())
+    out, res = tiny_residual
+    assert res.env_steps >= 700
+    meta = json.loads((out / "policy.json").read_text())
     assert meta["architecture"]["obs_dim"] == FEATURES
     assert meta["train_config"]["residual"] == {"base": "pid_observer_adaptive", "bound": 0.25}
-    ctrl = make_controller("rsac_residual", nominal, checkpoint=tmp_path / "run")
+    ctrl = make_controller("rsac_residual", nominal, checkpoint=out)
     tr = rollout(random_motion_env(nominal, 1.0), ctrl, 0)
     assert np.isfinite(tr.commands["follower"]).all()
     tel = tr.telemetry["follower"]
-    np.testing.assert_allclose(np.abs(tel["residual_vx"]).max() <= 0.25 + 1e-6, True)
+    assert np.abs(tel["residual_vx"]).max() <= 0.25 + 1e-6
+
+
+def test_exported_residual_runs_composed_with_its_base(tiny_residual, nominal, tmp_path):
+    """`repro export` of a residual records its base and bound and its source relative to the repository when it
+    lies inside; `onnx:FILE` then runs base + actor and follows the torch controller over a whole episode."""
+    import sys
+
+    from repro.learn.export import export_policy
+    out, _ = tiny_residual
+    path = tmp_path / "r.onnx"
+    meta = export_policy(out, path, "final")
+    assert meta["residual"] == {"base": "pid_observer_adaptive", "bound": 0.25}
+    assert meta["source"].endswith("policy_final.pt")
+    env = random_motion_env(nominal, 1.0)
+    a = rollout(env, make_controller("rsac_residual", nominal, checkpoint=out / "policy_final.pt"), 1)
+    b = rollout(env, make_controller(f"onnx:{path}", nominal), 1)
+    assert abs(a.distance_error["follower"].mean() - b.distance_error["follower"].mean()) < 1e-3
+    assert "delay_estimate_s" in b.telemetry["follower"]  # the base runs beside the ONNX actor
+    assert "onnxruntime" in sys.modules
+
+
+def test_export_names_a_repository_checkpoint_relative_to_the_repository():
+    from repro.learn.export import _relative
+    from repro.io import REPO_ROOT
+    assert _relative(REPO_ROOT / "checkpoints" / "rsac" / "seed0" / "policy_best.pt") == "checkpoints/rsac/seed0/policy_best.pt"
