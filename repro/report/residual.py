@@ -137,6 +137,33 @@ def design(checkpoints: Path) -> str:
 
 
 def values(results: Path, checkpoints: Path) -> dict:
-    return {"RESIDUAL_VERDICT": verdict(results), "RESIDUAL_TABLE": table(results), "RESIDUAL_DESIGN": design(checkpoints)}
+    return {"RESIDUAL_VERDICT": verdict(results), "RESIDUAL_TABLE": table(results), "RESIDUAL_DESIGN": design(checkpoints),
+            "RESIDUAL_ATTEMPTS": attempts_table(checkpoints)}
 
 
+
+
+# the residual's earlier attempts (checkpoints/ablations/<run>/seed<s>), each one change from the one before, and
+# the shipped config last: why the critic's target rate (tau) was the limit at this update budget
+ATTEMPTS = (("ablations/rsac_residual_tau005_scale10", "tau 0.005, reward scale 10 (base forgetting 0.98)"),
+            ("ablations/rsac_residual_tau005", "tau 0.005, reward scale 1"),
+            (RES, "tau 0.05, reward scale 1 (shipped)"))
+
+
+def attempts_table(checkpoints: Path) -> str:
+    """Training evaluation (5 randomised episodes) and the critic's mean Q at each evaluation, per attempt and seed."""
+    import json
+    rows = ["| attempt | seed | env steps: eval distance [m] / mean Q (last update) |", "|---|---|---|"]
+    for run, what in ATTEMPTS:
+        for s in (0, 1, 2):
+            log = R.path("run_log", checkpoints, controller=run, seed=s)
+            if not log.is_file():
+                continue
+            last_q, cells = None, []
+            for line in log.read_text().splitlines():
+                r = json.loads(line)
+                last_q = r.get("q_mean", last_q)
+                if "eval_distance_error_m" in r:
+                    cells.append(f"{r['env_steps'] // 1000}k: {r['eval_distance_error_m']:.3f} / {last_q or 0:.1f}")
+            rows.append(f"| {what} | {s} | {'; '.join(cells)} |")
+    return "\n".join(rows) + "\n" if len(rows) > 2 else R.missing("run_log", controller=RES, seed=0)

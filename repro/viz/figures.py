@@ -333,7 +333,43 @@ def robustness_figures(rows: list[dict], ctrls: list[str], out: Path, axes_value
         fig.colorbar(im, ax=axes.ravel().tolist(), label="mean distance error [m]")
         fig.suptitle("Robustness: delay x packet loss (leader max speed 1.0 m/s)")
         paths.append(_save(fig, out / "robustness_delay_loss.png"))
+    if registry.RESIDUAL in ctrls:
+        paths.append(residual_figure(rows, out, axes_values, axis_label, training_range))
     return paths
+
+
+def residual_figure(rows: list[dict], out: Path, axes_values: dict, axis_label: dict, training_range: dict) -> Path:
+    """Issue 26 in one picture: the residual (median over weight seeds, band = their range) against its base alone,
+    the best other nominal-built classical controller at each point, and the oracle that is told the true condition,
+    along every axis inside the training ranges."""
+    res, base = registry.RESIDUAL, registry.ADAPTIVE_CLASSICAL
+    oracle = next(n for n, e in registry.REGISTRY.items() if e.oracle)
+    others = [c for c in registry.classical_references() if c != base]
+    fig, axes = plt.subplots(2, 3, figsize=(17, 8.6))
+    for ax, a in zip(axes.flat, axes_values):
+        lo, hi = training_range[a]
+        pts = [r for r in rows if r["axis"] == a and lo - 1e-9 <= r["value"] <= hi + 1e-9]
+        get = lambda c: sorted((r for r in pts if r["controller"] == c), key=lambda r: r["value"])  # noqa: E731
+        xs = sorted({r["value"] for r in pts})
+        best = [min((r["distance_m"] for r in pts if r["value"] == x and r["controller"] in others), default=np.nan) for x in xs]
+        ax.plot(xs, best, ":", color="0.3", label="best other classical (pid, pid_tuned, pid_observer)")
+        for c, style in ((oracle, "--"), (base, "-"), (res, "-")):
+            rs = get(c)
+            if rs:
+                ax.plot([r["value"] for r in rs], [r["distance_m"] for r in rs], style, marker="o", ms=3,
+                        color=registry.color(c), label=registry.label(c))
+        rs = get(res)
+        if rs and "distance_seed_min_m" in rs[0]:
+            ax.fill_between([r["value"] for r in rs], [r["distance_seed_min_m"] for r in rs],
+                            [r["distance_seed_max_m"] for r in rs], color=registry.color(res), alpha=0.2)
+        ax.set(xlabel=axis_label[a], ylabel="mean distance error [m]")
+        ax.set_ylim(bottom=0)
+        ax.grid(alpha=0.3)
+    axes.flat[0].legend(fontsize=7)
+    fig.suptitle("The residual RSAC against its base, the best other classical controller and the oracle, inside the "
+                 "training ranges\n(median over weight seeds; band = their range; 1.0 m/s, 10 episodes a point)")
+    fig.tight_layout()
+    return _save(fig, out / "residual.png")
 
 
 # ----------------------------------------------------------------------------- string stability (issue 18)

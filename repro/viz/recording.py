@@ -159,6 +159,11 @@ def comparison_blueprint(traces: dict[str, Trace]) -> rrb.Blueprint:
                                    contents=[f"/{c}/metrics/angle_error_deg/**" for c in traces]),
                 rrb.TimeSeriesView(name="command rate |dvx|+|dvy|+|dwz| per step", origin="/", plot_legend=legend,
                                    contents=[f"/{c}/metrics/command_rate/**" for c in traces]),
+                # what an adaptive observer or a residual reports of itself: its delay estimate against the truth,
+                # the base command, the residual and the total (forward axis)
+                *[rrb.TimeSeriesView(name=f"{c}: {g.replace('_', ' ')}", origin=f"/{c}/controller/{f}/{g}")
+                  for c, tr in traces.items() for f, tel in tr.telemetry.items() for g in ("delay_s", "command_vx")
+                  if any(k in tel for k in TELEMETRY_GROUPS[g])],
             ),
             column_shares=[3, 2],
         ),
