@@ -9,9 +9,10 @@
 # pass per update, a third of the update, and the base already filters the sensor noise). The paper's
 # reward is unchanged. The faster update (issue 26 item 4): 4x the batch (128 sequences) at a tenth of the
 # updates per env step (0.02), burn-in 8 instead of 16, the learning rate x2 (Adam's square-root rule for
-# 4x the batch); 300k env steps, rsac's budget (the curve in RESULTS says whether more pays).
+# 4x the batch). Budget: 120k env steps, not rsac's 300k: the curve says more does not pay (docs/diagnosis.md).
 algo: rsac
-total_steps: 300000      # env steps (rsac's budget)
+total_steps: 120000      # env steps: every seed's training evaluations peaked at 60k and fell after it, as the
+                         # temperature fell (docs/diagnosis.md); the registry loads the best-evaluated weights
 warmup_steps: 2000       # uniform random residuals before learning starts (the base still steers)
 buffer_transitions: 200000
 batch_size: 128          # sequences per batch (4x rsac's 32)
@@ -24,7 +25,7 @@ tau: 0.05                # 10 x rsac's. The critic's targets follow it at rate t
                          # mean rose linearly, 0.045 per update at reward scale 10 and 0.0045 at 1 (a rate set by tau,
                          # not by the learning rate), and the first attempt's residual degraded after 100k env steps
                          # at the long delays (docs/diagnosis.md). At 0.05 the time constant is 2k updates.
-updates_per_step: 0.02   # 6k gradient steps in all (rsac: 60k of a quarter the size)
+updates_per_step: 0.02   # 2.4k gradient steps in all (rsac: 60k of a quarter the size)
 reward_scale: 1.0        # rsac's is 10; the scale does not matter for what limited the first attempts (tau, above)
 grad_clip: 1.0
 eval_every_steps: 20000
