@@ -24,6 +24,11 @@ setup() {
     python3 -m venv "$VENV"
   fi
   want=$(sed -n 's/^version = "\(.*\)"/\1/p' pyproject.toml | head -n1)
+  # a stamp of what was installed (version + pyproject): a set-up venv skips the import check (~5 s per job)
+  stamp="$want $(sha1sum pyproject.toml | cut -c1-40)"
+  if [ -f "$VENV/.repro-setup" ] && [ "$(cat "$VENV/.repro-setup")" = "$stamp" ] && [ -x "$VENV/bin/repro" ]; then
+    return 0
+  fi
   if ! "$PY" -c "import repro, sapien, torch, rerun, gymnasium, pettingzoo, stable_baselines3, onnx, onnxruntime, ray, jinja2, pytest, pytest_benchmark, xdist, yourdfpy, hypothesis; assert repro.__version__ == '$want'" 2>/dev/null; then
     echo "[setup] installing (CPU torch first, then the package)"
     "$PY" -m pip install -q --upgrade pip
@@ -31,6 +36,7 @@ setup() {
     "$PY" -m pip install -q "torch==2.13.0"
     "$PY" -m pip install -q -e ".[test]"
   fi
+  echo "$stamp" > "$VENV/.repro-setup"
 }
 
 vulkan() {

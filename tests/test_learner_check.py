@@ -1,9 +1,9 @@
 """The learner check's short form (CI): the formation learner's own code on Pendulum-P.
 
 The full check (``repro check pendulum-p``, 50k steps, RESULTS.md) takes ~15 min a run; this
-10k-step form of the shipped RSAC's input form (recurrent actor on the observation, feed-forward
-critic on the observation plus the full pendulum state) takes ~3 min and still separates learning
-from a random policy (about -1,200): seed 0 is at about -130 by 10k steps.
+5k-step form of the shipped RSAC's input form (recurrent actor on the observation, feed-forward
+critic on the observation plus the full pendulum state) takes ~1.5 min and still separates learning
+from a random policy (about -1,200): the full check's seed 0 is at -291 by 5k steps (-130 by 10k).
 """
 import numpy as np
 import pytest
@@ -23,8 +23,8 @@ def test_masks_hide_what_they_should():
 @pytest.mark.slow
 def test_pendulum_p_short_check_learns(tmp_path):
     cfg = load_train_config("configs/checks/pendulum.yaml")
-    s = run_check("pendulum-p", "rsac", cfg, 0, tmp_path, steps=10_000, eval_every=10_000, progress=False)
-    assert s["env_steps"] == 10_000 and (tmp_path / "summary.json").is_file()
+    s = run_check("pendulum-p", "rsac", cfg, 0, tmp_path, steps=5_000, eval_every=5_000, progress=False)
+    assert s["env_steps"] == 5_000 and (tmp_path / "summary.json").is_file()
     # an untrained actor on the same evaluation episodes
     from repro.learn.pomdp_check import algo_config
     from repro.learn.state import TrainState

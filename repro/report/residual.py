@@ -44,8 +44,8 @@ def table(results: Path) -> str:
     if not any(RES in p for p in med.values()):
         return R.missing("robustness_sweep")
     rows = ["| point | best classical, delay hidden | `pid_observer_adaptive` | delay known: `pid_observer_oracle` "
-            "| `rsac_residual` [seed range] | residual / its base | best learned before | best, delay hidden |",
-            "|---|---|---|---|---|---|---|---|"]
+            "| `rsac_residual` [seed range] | residual / its base | best learned before | best, delay hidden | best, delay known |",
+            "|---|---|---|---|---|---|---|---|---|"]
     for (a, v), p in sorted(med.items()):
         if RES not in p:
             continue
@@ -54,9 +54,10 @@ def table(results: Path) -> str:
         rng = f" [{r['distance_seed_min_m']:.3f}-{r['distance_seed_max_m']:.3f}]" if "distance_seed_min_m" in r else ""
         bl = _best(p, LEARNED)
         hidden = _best(p, (*registry.classical_references(), *LEARNED, RES))
+        known = _best(p, (*registry.classical_references(), *LEARNED, RES, ORACLE))
         rows.append(f"| {a} {v:g}{' (harsh)' if HARSH(a, v) else ''} | {_fmt(bc[1])} `{bc[0]}` | {_fmt(base)} | "
                     f"{_fmt(p.get(ORACLE))} | {_fmt(r)}{rng} | {r['distance_m'] / base['distance_m']:.2f} | "
-                    f"{_fmt(bl[1]) + ' `' + bl[0] + '`' if bl else '-'} | `{hidden[0]}` |")
+                    f"{_fmt(bl[1]) + ' `' + bl[0] + '`' if bl else '-'} | `{hidden[0]}` | `{known[0]}` |")
     return "\n".join(rows) + "\n"
 
 
@@ -84,7 +85,10 @@ def bar(results: Path) -> dict:
     adapt = {k: p for k, p in med.items() if ADAPT in p}
     a_lost = [k for k, p in adapt.items() if p[ADAPT]["lost"] > 0]
     a_ratio = {k: p[ADAPT]["distance_m"] / p[ORACLE]["distance_m"] for k, p in adapt.items() if k[0] == "delay_s" and ORACLE in p}
-    return {"seeds": seeds, "n": len(mine), "lost": lost, "above_base": above_base, "harsh_fail": harsh_fail,
+    gains = [p[RES]["distance_m"] / p[ADAPT]["distance_m"] for p in mine.values() if ADAPT in p]
+    best_hidden = sum(1 for p in mine.values()
+                      if _best(p, (*registry.classical_references(), *LEARNED, RES))[0] == RES)
+    return {"gains": gains, "best_hidden": best_hidden, "seeds": seeds, "n": len(mine), "lost": lost, "above_base": above_base, "harsh_fail": harsh_fail,
             "soft_fail": soft_fail, "oracle_wins": oracle_wins, "rate": rate, "adapt_lost": a_lost, "adapt_ratio": a_ratio,
             "n_harsh": sum(HARSH(*k) for k in mine)}
 
@@ -104,7 +108,10 @@ def verdict(results: Path) -> str:
         f"**`pid_observer_adaptive`** (nominal figures plus the training ranges, never told the condition) loses "
         f"{'no leader' if not b['adapt_lost'] else 'leaders at ' + _pts(b['adapt_lost'])} inside the ranges and is within "
         f"{worst:.2f}x of the oracle at every delay up to 0.5 s (bar 1.3x). "
-        f"**`rsac_residual`** ({len(b['seeds'])} weight seeds, median) meets issue 26's bar: **{'yes' if ok else 'no'}**.",
+        f"**`rsac_residual`** ({len(b['seeds'])} weight seeds, median) is below its base alone at "
+        f"{sum(g < 1 for g in b['gains'])} of {len(b['gains'])} in-range points (residual / base "
+        f"{min(b['gains']):.2f}-{max(b['gains']):.2f}), the most precise controller built from the nominal figures at "
+        f"{b['best_hidden']} of them, and meets issue 26's bar: **{'yes' if ok else 'no'}**.",
         "",
         "| bar item | measured |", "|---|---|",
         f"| no lost leader inside the ranges | lost at: {_pts(b['lost'])} |",
