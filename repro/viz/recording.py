@@ -34,7 +34,7 @@ from repro.rollout import Trace
 from repro.io import TMP_PREFIX, OutputError, RecordingError, git_commit
 from repro.sim.world import factory_obstacles, wall_boxes
 
-LABEL_OFFSET = (0.35, 0.35, 1.0)  # m: robot labels float above and beside the body
+LABEL_OFFSET = (0.35, 0.35, 1.5)  # m: robot labels float well above and beside the body
 SLOT_LABEL_Z = 0.0  # m: a slot's label lies on the floor, the other way from its robot's: the two never stack
 TRAIL_POINTS = 100  # at most about this many points per time-true trajectory strip
 PALETTE = [(230, 110, 30), (40, 120, 220), (40, 170, 90), (200, 60, 160), (150, 110, 40), (90, 90, 200)]
@@ -143,7 +143,7 @@ def comparison_blueprint(traces: dict[str, Trace]) -> rrb.Blueprint:
     """One 3D view per controller (same start poses would overlap in one view), each following its own pair and
     named with its line colour; error plots overlaid, with no legend over the curves."""
     from repro import registry
-    views = [rrb.Spatial3DView(name=f"{c} ({colour_name(registry.color(c))} lines)", origin="/", spatial_information=rrb.SpatialInformation(target_frame="world"),
+    views = [rrb.Spatial3DView(name=f"{c} (plots: {colour_name(registry.color(c))})", origin="/", spatial_information=rrb.SpatialInformation(target_frame="world"),
                                contents=["/world/**", f"/{c}/**", *[f"/{urdf_root(c + '/', n)}/**" for n in tr.names]],
                                overrides={f"/{c}/world/route_ghosts": rrb.EntityBehavior(visible=False),
 },
