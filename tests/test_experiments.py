@@ -127,6 +127,7 @@ def _short_env(tmp_path: Path) -> Path:
     return p
 
 
+@pytest.mark.slow
 def test_figure7_every_controller(tmp_path):
     from repro import paper
     pngs = paper.figure7(tmp_path, workers=1, record=False, progress=False)
@@ -167,6 +168,7 @@ def test_ladder_rungs_add_one_difficulty_each_and_tabulate(tmp_path):
     assert "| (a) |" in table and f"{out['pid_tuned']['distance_error_mean_m']:.3f}" in table
 
 
+@pytest.mark.slow
 def test_rerunning_a_figure_rewrites_identical_result_files(tmp_path):
     """Committed result files hold only reproducible numbers: a second run (caches removed) is byte-identical."""
     import hashlib

@@ -32,7 +32,7 @@ class RandomController:
 def test_sac_smoke_training_beats_random(tmp_path):
     cfg = load_train_config("configs/train/sac.yaml").model_copy(update={
         "total_steps": 3000, "warmup_steps": 500, "eval_every_steps": 3000, "eval_episodes": 3, "eval_max_speed": 0.3,
-        "updates_per_step": 1.0, "batch_size": 256,  # a smoke budget learns per update: 2,500 updates
+        "updates_per_step": 1.0, "batch_size": 128,  # a smoke budget learns per update: 2,500 updates of 128
         "torch_threads": 1})  # one thread: the result must not depend on how busy the machine is
     res = train(cfg, EASY, 0, tmp_path, progress=False)
     env = LeaderFollowerEnv(eval_env_config(EASY), max_speed=0.3)

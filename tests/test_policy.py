@@ -64,6 +64,7 @@ def test_the_float64_actor_gives_the_float32_actors_actions(name):
     assert steps >= 20 and worst <= 1e-5, (steps, worst)
 
 
+@pytest.mark.slow
 def test_a_rollout_is_the_same_whichever_kernels_the_cpu_picks():
     """The committed numbers must come back on any x86 CPU. A CPU's instruction set picks oneDNN's LSTM
     kernels and MKL's matrix-product code path; here each is forced to another path (what another CPU would

@@ -24,6 +24,31 @@ def run_cli(*args, timeout=300, **kw):
     return subprocess.run([*REPRO, *map(str, args)], capture_output=True, text=True, timeout=timeout, cwd=ROOT, **kw)
 
 
+class _Result:
+    def __init__(self, returncode: int, stdout: str, stderr: str):
+        self.returncode, self.stdout, self.stderr = returncode, stdout, stderr
+
+
+def run_cli_here(*args) -> _Result:
+    """The console script (``repro.cli.main``) run in this process, as a user's shell would run it: its argv, its
+    exit code, its stdout and stderr. For the error paths, which stop before any work: no interpreter start-up."""
+    import contextlib
+    import io
+
+    from repro.cli import main
+    out, err, argv = io.StringIO(), io.StringIO(), sys.argv
+    sys.argv = ["repro", *map(str, args)]
+    code = 0
+    try:
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            main()
+    except SystemExit as e:
+        code = e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
+    finally:
+        sys.argv = argv
+    return _Result(code, out.getvalue(), err.getvalue())
+
+
 def one_line_error(r) -> None:
     out = (r.stdout + r.stderr).strip()
     assert r.returncode == 2, out[-800:]
@@ -47,6 +72,7 @@ def test_train_into_an_existing_run_refuses_and_keeps_it(tmp_path, flag):
     assert tree_hash(run) == before
 
 
+@pytest.mark.slow
 def test_resuming_a_finished_run_refuses_and_keeps_it(tmp_path):
     """A complete run with its resume state: --resume within the same budget has nothing to do and must not
     rewrite anything (it once re-wrote policy.json with empty final metrics)."""
@@ -65,6 +91,7 @@ def test_resuming_a_finished_run_refuses_and_keeps_it(tmp_path):
 
 
 # ----------------------------------------------------------------------------- 3. one-line errors
+@pytest.mark.slow
 def test_bad_inputs_are_one_line_exit_2(tmp_path):
     ck = tmp_path / "empty_ck"
     ck.mkdir()
@@ -99,7 +126,8 @@ def test_bad_inputs_are_one_line_exit_2(tmp_path):
         ["eval", "path", "--leader", notjsonl, "--controller", "pid", "--out", tmp_path / "o4"],
     ]
     for c in cases:
-        one_line_error(run_cli(*c))
+        one_line_error(run_cli_here(*c))
+    one_line_error(run_cli(*cases[0]))  # and once through a real interpreter, as the shell runs it
     assert not (tmp_path / "t0").exists() and not (tmp_path / "t1").exists() and not (tmp_path / "o2").exists()
 
 

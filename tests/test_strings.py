@@ -118,6 +118,7 @@ def test_the_shipped_columns_are_the_builders_and_start_apart():
     assert np.all(np.abs(xy) < 36.5)  # inside the hall, clear of the racks and pillars
 
 
+@pytest.mark.slow
 def test_an_incompatible_controller_is_refused_in_one_line_and_skipped_in_a_list(tmp_path):
     out = tmp_path / "c"
     cmd = [sys.executable, "-m", "repro.cli", "eval", "formation", "--formation"]

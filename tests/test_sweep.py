@@ -59,6 +59,7 @@ def test_packet_loss_holds_the_last_measurement_and_zero_loss_changes_nothing():
     assert np.array_equal(np.array([base.reset(truth[0], rng)] + [base.push(t, rng) for t in truth[1:]]), none)
 
 
+@pytest.mark.slow
 def test_robustness_quick_sweep_writes_tables_figures_and_recordings(tmp_path):
     from typer.testing import CliRunner
     from repro.cli import app
