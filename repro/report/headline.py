@@ -133,7 +133,7 @@ def controller_table(results: Path) -> str:
         err = f"{r['distance_m']:.3f}" if r else "-"
         how = (f"`{spec.train_config}`" if spec.train_config else f"`{spec.pid_config}`")
         pts = _best_at(med, name)
-        best = (f"{len(pts)} points: " + ", ".join(pts[:4]) + (", ..." if len(pts) > 4 else "")) if pts else "-"
+        best = (f"{len(pts)} point{'' if len(pts) == 1 else 's'}: " + ", ".join(pts[:4]) + (", ..." if len(pts) > 4 else "")) if pts else "-"
         what = spec.label
         rows.append(f"| `{name}` | {what} | {how} | {err} | {'(told the truth) ' if spec.oracle else ''}{best} |")
     return "\n".join(rows) + "\n"
