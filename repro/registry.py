@@ -81,7 +81,7 @@ _ENTRIES = (
                    adaptive=True,
                    note="RSAC + previous action trained across conditions, with CAPS smoothing"),
     ControllerSpec("rsac_residual", "RSAC residual on the adaptive observer", "#17a589", "residual", False,
-                   "configs/train/rsac_residual.yaml", adaptive=True, in_sweep=True, in_fig8=True,
+                   "configs/train/rsac_residual.yaml", adaptive=True, in_sweep=True,
                    note="the recurrent actor as a bounded residual (0.25 of the command range) on pid_observer_adaptive, "
                         "trained across conditions with CAPS on the total command"),
     ControllerSpec("sac_adaptive", "SAC-MLP adaptive", "#0b3d6b", "policy", False, "configs/train/sac_adaptive.yaml",
