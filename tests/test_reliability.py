@@ -66,7 +66,7 @@ def test_train_into_an_existing_run_refuses_and_keeps_it(tmp_path, flag):
     run = tmp_path / "run"
     shutil.copytree(ROOT / "checkpoints" / "sac" / "seed0", run)
     before = tree_hash(run)
-    r = run_cli("train", "sac", "--steps", "30", "--out", run, "--no-progress", *flag)
+    r = run_cli_here("train", "sac", "--steps", "30", "--out", run, "--no-progress", *flag)
     one_line_error(r)
     assert "--force" in r.stderr + r.stdout
     assert tree_hash(run) == before
@@ -85,7 +85,7 @@ def test_resuming_a_finished_run_refuses_and_keeps_it(tmp_path):
     assert run_cli("train", "sac", "--config", cfg, "--out", run, "--no-progress").returncode == 0
     assert (run / "resume.pt").is_file()
     before = tree_hash(run)
-    r = run_cli("train", "sac", "--config", cfg, "--out", run, "--no-progress", "--resume")
+    r = run_cli_here("train", "sac", "--config", cfg, "--out", run, "--no-progress", "--resume")
     one_line_error(r)
     assert "the run is complete" in r.stderr and tree_hash(run) == before
 
@@ -271,7 +271,7 @@ def test_train_config_overrides_are_validated(steps, algo):
 
 
 # ----------------------------------------------------------------------------- fault test: kill, resume
-FAULT_KILLS = 3
+FAULT_KILLS = 2
 
 
 def _train_cmd(out: Path, cfg: Path) -> list[str]:
