@@ -70,7 +70,7 @@ def test_our_sac_solves_pendulum():
     env = gym.make("Pendulum-v1")
     agent = SACAgent(3, 1, recurrent=False, hidden=64, seed=0)
     buf, rng, steps = EpisodeReplayBuffer(100_000, 3, 1), np.random.default_rng(0), 0
-    for ep in range(30):  # 6,000 steps
+    for ep in range(25):  # 5,000 steps (measured: -90 on the 3 evaluation episodes; 6,000 gave the same verdict)
         o, _ = env.reset(seed=ep)
         agent.reset_state()
         obs, acts, rews = [o], [], []
