@@ -30,10 +30,9 @@ from collections import deque
 import numpy as np
 
 from repro.config import EnvConfig
-from repro.control.observer import DriveOdometry, ObserverParams
+from repro.control.observer import DriveOdometry, ObserverParams, SlotTracking
 from repro.control.pid import PIDController, PIDGains
 from repro.envs import task as T
-from repro.sim.kinematics import wrap_scalar
 
 
 class KalmanBank:
@@ -82,7 +81,7 @@ class KalmanBank:
         return -0.5 * (maha + np.log(np.linalg.det(s))[None, :] + 3 * math.log(2 * math.pi))
 
 
-class AdaptiveObserverPIDController:
+class AdaptiveObserverPIDController(SlotTracking):
     """Observer-PID on the most probable of a bank of (delay, noise) hypotheses (MMAE)."""
 
     name = "adaptive observer PID"
@@ -138,25 +137,7 @@ class AdaptiveObserverPIDController:
         i, d = self.best, int(self.hyp_delay[self.best])
         x = self.bank.x.reshape(-1, 6)[i].copy()
         x[:3] += d * self.dt * x[3:]
-        now = self.odo.pose
-        c, s = math.cos(now[2]), math.sin(now[2])
-        dxy = x[:2] - now[:2]
-        e_now = np.array([c * dxy[0] + s * dxy[1], -s * dxy[0] + c * dxy[1], wrap_scalar(x[2] - now[2])])
-        v = x[3:]
-        ff = self.params.feedforward * np.array([c * v[0] + s * v[1], -s * v[0] + c * v[1], v[2]])
-        self.slot_velocity = ff.copy()  # the feedforward the residual controller may read
-        self.pid.lo, self.pid.hi = self.lo - ff, self.hi - ff
-        u = np.clip(ff + self.pid.velocity(e_now), self.lo, self.hi)
-        self.odo.advance(u)
-        self.history.append(self.odo.pose.copy())
-        return u
-
-    def act(self, obs: np.ndarray) -> np.ndarray:
-        # a lost packet repeats the last measurement bit for bit (as in ObserverPIDController.act)
-        fresh = self._last_obs is None or not np.array_equal(obs, self._last_obs)
-        self._last_obs = np.array(obs, copy=True)
-        error = T.error_from_state(obs, self.cfg.task)
-        return T.normalize_action(self.command(error, fresh), self.cfg.robot).astype(np.float32)
+        return self.track(x)
 
     def telemetry(self) -> dict[str, float]:
         """What a recording draws beside the truth: the acted-on delay and noise hypotheses."""

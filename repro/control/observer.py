@@ -133,7 +133,38 @@ class DriveOdometry:
         self.pose = np.array([x, y, th])
 
 
-class ObserverPIDController:
+class SlotTracking:
+    """What every observer-PID shares: from the slot's predicted state (x, y, psi, vx, vy, w) in the odometry
+    frame, feedforward of its velocity plus PID on the predicted error; and the lost-packet detection of ``act``.
+    A subclass has ``cfg``, ``params``, ``pid``, ``odo``, ``history``, ``lo``, ``hi``, ``_last_obs`` and
+    ``command(error, fresh)``."""
+
+    def track(self, slot: np.ndarray) -> np.ndarray:
+        now = self.odo.pose
+        c, s = math.cos(now[2]), math.sin(now[2])
+        d = slot[:2] - now[:2]
+        e_now = np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1], wrap_scalar(slot[2] - now[2])])
+        v = slot[3:]
+        ff = self.params.feedforward * np.array([c * v[0] + s * v[1], -s * v[0] + c * v[1], v[2]])
+        self.slot_velocity = ff.copy()  # the feedforward, in the follower frame (a residual controller reads it)
+        # the PID's anti-windup acts on the total command: shift its limits by the feedforward
+        self.pid.lo, self.pid.hi = self.lo - ff, self.hi - ff
+        u = np.clip(ff + self.pid.velocity(e_now), self.lo, self.hi)
+        self.odo.advance(u)
+        self.history.append(self.odo.pose.copy())
+        return u
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        # a lost packet repeats the last measurement bit for bit: with sensor noise two real
+        # measurements never coincide, so an exact repeat is a lost packet (without noise it can only
+        # be a still error, where skipping the update loses nothing)
+        fresh = self._last_obs is None or not np.array_equal(obs, self._last_obs)
+        self._last_obs = np.array(obs, copy=True)
+        error = T.error_from_state(obs, self.cfg.task)
+        return T.normalize_action(self.command(error, fresh), self.cfg.robot).astype(np.float32)
+
+
+class ObserverPIDController(SlotTracking):
     """PID on the delay-compensated error + Kalman-estimated slot velocity as feedforward."""
 
     name = "observer PID"  # the factory names it after its registry entry
@@ -165,25 +196,5 @@ class ObserverPIDController:
         z = np.array([then[0] + c * error[0] - s * error[1], then[1] + s * error[0] + c * error[1],
                       then[2] + error[2]])
         self.kf.step(z if fresh else None)
-        slot = self.kf.predicted(self.delay_steps)
-        now = self.odo.pose
-        c, s = math.cos(now[2]), math.sin(now[2])
-        d = slot[:2] - now[:2]
-        e_now = np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1], wrap_scalar(slot[2] - now[2])])
-        v = slot[3:]
-        ff = self.params.feedforward * np.array([c * v[0] + s * v[1], -s * v[0] + c * v[1], v[2]])
-        # the PID's anti-windup acts on the total command: shift its limits by the feedforward
-        self.pid.lo, self.pid.hi = self.lo - ff, self.hi - ff
-        u = np.clip(ff + self.pid.velocity(e_now), self.lo, self.hi)
-        self.odo.advance(u)
-        self.history.append(self.odo.pose.copy())
-        return u
+        return self.track(self.kf.predicted(self.delay_steps))
 
-    def act(self, obs: np.ndarray) -> np.ndarray:
-        # a lost packet repeats the last measurement bit for bit: with sensor noise two real
-        # measurements never coincide, so an exact repeat is a lost packet (without noise it can only
-        # be a still error, where skipping the update loses nothing)
-        fresh = self._last_obs is None or not np.array_equal(obs, self._last_obs)
-        self._last_obs = np.array(obs, copy=True)
-        error = T.error_from_state(obs, self.cfg.task)
-        return T.normalize_action(self.command(error, fresh), self.cfg.robot).astype(np.float32)

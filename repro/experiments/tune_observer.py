@@ -27,19 +27,26 @@ DEG_WEIGHT = 0.01  # m per degree
 
 def score(env_cfg: EnvConfig, cfg: ObserverPIDConfig, seeds=TUNING_SEEDS, speeds=SPEEDS) -> tuple[float, float, float]:
     """(score, mean distance error m, mean heading error deg) of one observer config."""
-    from repro.control.base import SafeController
     from repro.control.factory import make_observer
+    return _score(env_cfg, lambda: make_observer(env_cfg, cfg), [env_cfg], seeds, speeds)
+
+
+def _score(env_cfg: EnvConfig, make, conditions, seeds, speeds) -> tuple[float, float, float]:
+    """(score, mean distance error m, mean heading error deg) of the controllers ``make()`` builds, over every run
+    condition x speed x seed (the controller is built from ``env_cfg``, the nominal figures, whatever the run meets)."""
+    from repro.control.base import SafeController
     from repro.envs import task as T
     from repro.experiments.random_motion import random_motion_env
     from repro.rollout import rollout
     d, a = [], []
-    for v in speeds:
-        env = random_motion_env(env_cfg, v)
-        ctrl = SafeController(make_observer(env_cfg, cfg), T.normalize_action([0.0, 0.0, 0.0], env_cfg.robot))
-        for s in seeds:
-            tr = rollout(env, ctrl, s)
-            d.append(tr.distance_error["follower"].mean())
-            a.append(np.rad2deg(tr.angle_error["follower"].mean()))
+    for run_cfg in conditions:
+        for v in speeds:
+            env = random_motion_env(run_cfg, v)
+            ctrl = SafeController(make(), T.normalize_action([0.0, 0.0, 0.0], env_cfg.robot))
+            for s in seeds:
+                tr = rollout(env, ctrl, s)
+                d.append(tr.distance_error["follower"].mean())
+                a.append(np.rad2deg(tr.angle_error["follower"].mean()))
     dist, ang = float(np.mean(d)), float(np.mean(a))
     return dist + DEG_WEIGHT * ang, dist, ang
 
@@ -97,23 +104,10 @@ TUNE_DELAYS = (0.0, 0.1, 0.2, 0.3, 0.4, 0.5)
 def score_adaptive(env_cfg: EnvConfig, cfg, seeds=TUNING_SEEDS, speeds=SPEEDS, delays=TUNE_DELAYS) -> tuple[float, float, float]:
     """(score, mean distance error m, mean heading error deg) of one adaptive config over the delays it is built for:
     the env runs each delay, the controller is built from ``env_cfg`` (the nominal figures)."""
-    from repro.control.base import SafeController
     from repro.control.factory import make_adaptive_observer
-    from repro.envs import task as T
-    from repro.experiments.random_motion import random_motion_env
-    from repro.rollout import rollout
     from repro.sim.condition import with_condition
-    d, a = [], []
-    for delay in delays:
-        for v in speeds:
-            env = random_motion_env(with_condition(env_cfg, delay_s=delay), v)
-            ctrl = SafeController(make_adaptive_observer(env_cfg, cfg), T.normalize_action([0.0, 0.0, 0.0], env_cfg.robot))
-            for s in seeds:
-                tr = rollout(env, ctrl, s)
-                d.append(tr.distance_error["follower"].mean())
-                a.append(np.rad2deg(tr.angle_error["follower"].mean()))
-    dist, ang = float(np.mean(d)), float(np.mean(a))
-    return dist + DEG_WEIGHT * ang, dist, ang
+    return _score(env_cfg, lambda: make_adaptive_observer(env_cfg, cfg), [with_condition(env_cfg, delay_s=x) for x in delays],
+                  seeds, speeds)
 
 
 def run_adaptive(env_cfg: EnvConfig, path, progress=None) -> dict:
