@@ -243,6 +243,8 @@ class ResidualSettings(_Model):
 
     base: str  # a classical registry entry, built from the nominal config (e.g. pid_observer_adaptive)
     bound: float = Field(0.25, gt=0, le=2)  # the largest residual, as a fraction of the normalised command range
+    # weight of the squared residual in the actor's loss (repro.learn.sac.SACAgent): 0 = a free residual
+    penalty: float = Field(0.0, ge=0, le=100)
 
 
 class TrainConfig(_Model):
@@ -335,6 +337,9 @@ class HypothesisBank(_Model):
     noise_m: Interval  # [m] sensor sigma; low > 0 (the nominal sigma), the levels are spaced geometrically
     noise_levels: int = Field(3, ge=1, le=10)
     forgetting: float = Field(0.98, gt=0, le=1)  # per-period decay of the accumulated log-likelihoods
+    # the PID's kp and ki under the largest sigma hypothesis, as a factor of the nominal ones (geometric in between)
+    noise_gain_scale: float = Field(1.0, gt=0, le=1)
+    switch_margin: float = Field(0.0, ge=0, le=100)  # [nats] how far another hypothesis must lead before the switch
 
     def sigmas(self) -> list[float]:
         lo, hi = max(self.noise_m.low, 1e-4), self.noise_m.high

@@ -87,7 +87,8 @@ class AdaptiveObserverPIDController(SlotTracking):
     name = "adaptive observer PID"
 
     def __init__(self, env_cfg: EnvConfig, gains: dict[str, PIDGains], params: ObserverParams,
-                 delays_steps: list[int], sigmas: list[float], forgetting: float = 0.98):
+                 delays_steps: list[int], sigmas: list[float], forgetting: float = 0.98, noise_gain_scale: float = 1.0,
+                 switch_margin: float = 0.0):
         self.cfg, self.params = env_cfg, params
         dt = env_cfg.world.control_dt
         self.delays = np.array(delays_steps, dtype=int)  # hypothesis (i, j): delay delays[i], sensor sigma sigmas[j]
@@ -95,7 +96,13 @@ class AdaptiveObserverPIDController(SlotTracking):
         self.hyp_delay = np.repeat(self.delays, len(self.sigmas))  # flattened (i, j), j fastest
         self.hyp_sigma = np.tile(self.sigmas, len(self.delays))
         self.forgetting = float(forgetting)
+        self.switch_margin = float(switch_margin)
         self.pid = PIDController(env_cfg.robot, env_cfg.task, dt, gains)
+        # gain schedule on the noise hypothesis: the PID's kp and ki times noise_gain_scale ** (j / (S - 1)) under
+        # sigma j (1 at the nominal sigma, noise_gain_scale at the largest): a noisier estimate gets a softer loop
+        frac = np.arange(len(self.sigmas)) / max(len(self.sigmas) - 1, 1)
+        self.kp_of = self.pid.kp[None, :] * float(noise_gain_scale) ** frac[:, None]  # (S, 3)
+        self.ki_of = self.pid.ki[None, :] * float(noise_gain_scale) ** frac[:, None]
         self.bank = KalmanBank(dt, params, len(self.delays), self.sigmas)
         self.odo = DriveOdometry(env_cfg)
         self.lo, self.hi = T.action_limits(env_cfg.robot)
@@ -133,8 +140,12 @@ class AdaptiveObserverPIDController(SlotTracking):
         if scored:
             self.logw = self.forgetting * self.logw + loglik
             self.logw -= self.logw.max()
-            self.best = int(np.argmax(self.logw))
+            # switch only when another hypothesis leads the acted-on one by switch_margin nats (hysteresis: each
+            # switch moves the estimate, so a near tie must not flip it back and forth)
+            if -self.logw[self.best] > self.switch_margin:
+                self.best = int(np.argmax(self.logw))
         i, d = self.best, int(self.hyp_delay[self.best])
+        self.pid.kp, self.pid.ki = self.kp_of[i % len(self.sigmas)], self.ki_of[i % len(self.sigmas)]
         x = self.bank.x.reshape(-1, 6)[i].copy()
         x[:3] += d * self.dt * x[3:]
         return self.track(x)

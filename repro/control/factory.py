@@ -33,7 +33,8 @@ def make_adaptive_observer(env_cfg: EnvConfig, cfg):
     from repro.control.adaptive_observer import AdaptiveObserverPIDController
     o, b = cfg.observer, cfg.bank
     return AdaptiveObserverPIDController(env_cfg, gains_of(cfg), ObserverParams(o.accel_psd, o.yaw_accel_psd, o.feedforward),
-                                         b.delays_steps(env_cfg.world.control_dt), b.sigmas(), b.forgetting)
+                                         b.delays_steps(env_cfg.world.control_dt), b.sigmas(), b.forgetting,
+                                         b.noise_gain_scale, b.switch_margin)
 
 
 def checkpoint_sha1(controller: "str | registry.ControllerSpec", checkpoint: Path | None = None) -> str | None:

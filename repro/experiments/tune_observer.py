@@ -94,46 +94,70 @@ def run(env_cfg: EnvConfig, path, progress=None) -> dict:
 
 
 # ----------------------------------------------------------------------------- pid_observer_adaptive
-# The adaptive observer keeps pid_observer's gains and densities (tuned above) and adds one choice of its own,
-# how fast the bank forgets (the per-period decay of the accumulated log-likelihoods); it is tuned once over
-# the delays it is built for, on the same tuning seeds, with the same score. Fixed before any evaluation.
-FORGETTING = (0.9, 0.95, 0.98, 0.99, 1.0)
+# The adaptive observer keeps pid_observer's gains and densities (tuned above) and adds choices of its own: how fast
+# the bank forgets (the per-period decay of the accumulated log-likelihoods; 0.99 of 0.9-1.0 in the first tuning,
+# 0.9.0), how far it softens the PID under its noisiest hypothesis (noise_gain_scale) and how far another hypothesis
+# must lead before it switches (switch_margin). They are tuned once over the ranges it is built for -- every delay at
+# the nominal noise, and the noise range at the nominal delay -- on the same tuning seeds, with the same score.
+FORGETTING = (0.99,)
+NOISE_GAIN_SCALE = (1.0, 0.7, 0.5, 0.35)
+SWITCH_MARGIN = (0.0, 2.0)
 TUNE_DELAYS = (0.0, 0.1, 0.2, 0.3, 0.4, 0.5)
+TUNE_NOISES = (0.0, 0.025, 0.05)  # [m], at the nominal delay; sigma rad = sigma m, as in the sweep
 
 
-def score_adaptive(env_cfg: EnvConfig, cfg, seeds=TUNING_SEEDS, speeds=SPEEDS, delays=TUNE_DELAYS) -> tuple[float, float, float]:
-    """(score, mean distance error m, mean heading error deg) of one adaptive config over the delays it is built for:
-    the env runs each delay, the controller is built from ``env_cfg`` (the nominal figures)."""
-    from repro.control.factory import make_adaptive_observer
+def tune_conditions(env_cfg: EnvConfig) -> list[EnvConfig]:
     from repro.sim.condition import with_condition
-    return _score(env_cfg, lambda: make_adaptive_observer(env_cfg, cfg), [with_condition(env_cfg, delay_s=x) for x in delays],
-                  seeds, speeds)
+    return ([with_condition(env_cfg, delay_s=x) for x in TUNE_DELAYS]
+            + [with_condition(env_cfg, noise_m=x) for x in TUNE_NOISES])
 
 
-def run_adaptive(env_cfg: EnvConfig, path, progress=None) -> dict:
-    """Tune the adaptive observer's forgetting factor; rewrite ``path`` with the winner and the grid (provenance)."""
+def score_adaptive(env_cfg: EnvConfig, cfg, seeds=TUNING_SEEDS, speeds=SPEEDS) -> tuple[float, float, float]:
+    """(score, mean distance error m, mean heading error deg) of one adaptive config over the conditions it is built
+    for: the env runs each condition, the controller is built from ``env_cfg`` (the nominal figures)."""
+    from repro.control.factory import make_adaptive_observer
+    return _score(env_cfg, lambda: make_adaptive_observer(env_cfg, cfg), tune_conditions(env_cfg), seeds, speeds)
+
+
+def _score_point(args) -> dict:
+    env_doc, doc, point = args
+    from repro.config import AdaptiveObserverPIDConfig
+    sc, dist, ang = score_adaptive(EnvConfig.model_validate(env_doc), AdaptiveObserverPIDConfig.model_validate(doc))
+    return {**point, "score": round(sc, 5), "distance_m": round(dist, 5), "angle_deg": round(ang, 4)}
+
+
+def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> dict:
+    """Tune the adaptive observer's bank settings; rewrite ``path`` with the winner and the grid (provenance)."""
+    import multiprocessing as mp
+
     import yaml
 
-    from repro.config import AdaptiveObserverPIDConfig, load_adaptive_observer_config
+    from repro.config import load_adaptive_observer_config
     t0 = time.perf_counter()
     base = load_adaptive_observer_config(path)
-    grid = []
-    for lam in FORGETTING:
+    points = [{"forgetting": f, "noise_gain_scale": g, "switch_margin": m}
+              for f, g, m in itertools.product(FORGETTING, NOISE_GAIN_SCALE, SWITCH_MARGIN)]
+    jobs = []
+    for pt in points:
         doc = base.model_dump()
-        doc["bank"]["forgetting"] = lam
+        doc["bank"].update(pt)
         doc.pop("tuning", None)
-        sc, dist, ang = score_adaptive(env_cfg, AdaptiveObserverPIDConfig.model_validate(doc))
-        grid.append({"forgetting": lam, "score": round(sc, 5), "distance_m": round(dist, 5), "angle_deg": round(ang, 4)})
-        if progress:
-            progress()
+        jobs.append((env_cfg.model_dump(), doc, pt))
+    grid = []
+    with mp.get_context("spawn").Pool(max(1, workers)) as pool:  # every point is independent and deterministic
+        for row in pool.imap(_score_point, jobs):
+            grid.append(row)
+            if progress:
+                progress()
     best = min(grid, key=lambda g: g["score"])
     doc = base.model_dump()
-    doc["bank"]["forgetting"] = best["forgetting"]
+    doc["bank"].update({k: best[k] for k in points[0]})
     doc["tuning"] = {
-        "procedure": "repro tune observer-adaptive (repro/experiments/tune_observer.py): grid over the bank's forgetting, "
-                     f"gains and densities from pid_observer; delays {list(TUNE_DELAYS)} s x speeds {list(SPEEDS)} m/s, "
-                     f"tuning seeds {list(TUNING_SEEDS)} (no evaluation uses them), score = mean distance error + "
-                     f"{DEG_WEIGHT} m/deg x mean heading error",
+        "procedure": "repro tune observer-adaptive (repro/experiments/tune_observer.py): grid over the bank's forgetting "
+                     "x noise gain scale x switch margin, gains and densities from pid_observer; conditions: delays "
+                     f"{list(TUNE_DELAYS)} s at the nominal noise and noises {list(TUNE_NOISES)} m at the nominal delay, "
+                     f"x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)} (no evaluation uses them), "
+                     f"score = mean distance error + {DEG_WEIGHT} m/deg x mean heading error",
         "best": dict(best), "grid": grid, "git_commit": git_commit(), "wall_time_s": round(time.perf_counter() - t0, 1),
         "command": "repro tune observer-adaptive",
     }
@@ -141,7 +165,7 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None) -> dict:
             "# observer-PID over a bank of (delay, sensor sigma) hypotheses weighted by innovation likelihood (MMAE).\n"
             "# Built from the nominal config plus the ranges under `bank` (the training ranges of\n"
             "# configs/env_randomized.yaml); never told the run's condition. Gains and filter densities are\n"
-            "# pid_observer's; the forgetting is tuned by `repro tune observer-adaptive` (grid under `tuning`).\n")
+            "# pid_observer's; the bank's settings are tuned by `repro tune observer-adaptive` (grid under `tuning`).\n")
     atomic_write_text(path, head + yaml.safe_dump(doc, sort_keys=False, width=120))
     load_adaptive_observer_config(path)  # what was written parses
     return best

@@ -31,7 +31,7 @@ class SACAgent:
                  prev_action: bool = False, critic_prev_action: bool = False, obs_scale: float = 1.0,
                  target_entropy: float | None = None, privileged_dim: int = 0, critic_memory: bool = True,
                  caps_temporal: float = 0.0, caps_spatial: float = 0.0, caps_sigma: float = 0.01, residual_bound: float = 0.0,
-                 base_cols: tuple[int, int] | None = None, seed: int = 0):
+                 base_cols: tuple[int, int] | None = None, residual_penalty: float = 0.0, seed: int = 0):
         """``privileged_dim``: the replayed observations carry that many extra columns of simulator
         state after the ``obs_dim`` the actor reads; only the critic (training) reads them: an
         asymmetric actor-critic. ``critic_memory=False`` gives a recurrent actor a feed-forward critic.
@@ -45,7 +45,9 @@ class SACAgent:
         its mean-action layer starts at zero (the controller starts as its base), its log-std at
         ``RESIDUAL_LOG_STD0`` (it explores near the base), and CAPS acts on the
         total command ``base + residual_bound * a`` with the base's command read from the observation
-        columns ``base_cols`` (start, stop)."""
+        columns ``base_cols`` (start, stop). ``residual_penalty``: weight of the mean squared deterministic
+        residual (``|tanh(mean)|^2`` over the axes, loss steps): the residual pays for moving away from its
+        base, so it stays at zero where the critic sees no gain (a KL to the base, for a fixed std)."""
         torch.manual_seed(seed)
         self.obs_dim, self.act_dim = obs_dim, act_dim
         self.privileged_dim, self.critic_memory = int(privileged_dim), bool(critic_memory)
@@ -74,6 +76,7 @@ class SACAgent:
         self.alpha_opt = torch.optim.Adam([self.log_alpha], lr=lr, fused=True)
         self.gamma, self.tau, self.reward_scale, self.grad_clip = gamma, tau, reward_scale, grad_clip
         self.caps_temporal, self.caps_spatial, self.caps_sigma = float(caps_temporal), float(caps_spatial), float(caps_sigma)
+        self.residual_penalty = float(residual_penalty)
         self.updates = 0
         self.reset_state()
 
@@ -148,9 +151,14 @@ class SACAgent:
 
         q1_pi, q2_pi = self.critic.q(feat_now.detach(), a_pi)
         actor_loss = ((alpha * logp_pi - torch.min(q1_pi, q2_pi)) * w).sum() / n_valid
+        penalty = {}
+        if self.residual_penalty:  # the actor pass above left its mean layer's output in head.last_mean (before CAPS' pass)
+            penalty["residual_l2"] = ((torch.tanh(self.actor.head.last_mean[:, :-1]) ** 2).sum(-1) * mask).sum() / n_valid
+            actor_loss = actor_loss + self.residual_penalty * penalty["residual_l2"]
         smooth = self._caps(x, mask, n_valid) if (self.caps_temporal or self.caps_spatial) else {}
         if smooth:
             actor_loss = actor_loss + self.caps_temporal * smooth["caps_temporal"] + self.caps_spatial * smooth["caps_spatial"]
+        smooth.update(penalty)
         self.actor_opt.zero_grad()
         actor_loss.backward()
         actor_lstm_norm = self._lstm_grad_norm(self.actor)

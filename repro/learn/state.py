@@ -28,7 +28,8 @@ def make_agent(cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int, privileg
                     privileged_dim=privileged_dim if cfg.privileged_critic else 0, critic_memory=cfg.critic_memory,
                     caps_temporal=cfg.caps_temporal, caps_spatial=cfg.caps_spatial, caps_sigma=cfg.caps_sigma,
                     residual_bound=cfg.residual.bound if cfg.residual else 0.0,
-                    base_cols=RESIDUAL_BASE_COLS if cfg.residual else None, seed=seed)
+                    base_cols=RESIDUAL_BASE_COLS if cfg.residual else None,
+                    residual_penalty=cfg.residual.penalty if cfg.residual else 0.0, seed=seed)
 
 
 @dataclass
