@@ -2,7 +2,7 @@
 # observer-PID over a bank of (delay, sensor sigma) hypotheses weighted by innovation likelihood (MMAE).
 # Built from the nominal config plus the ranges under `bank` (the training ranges of
 # configs/env_randomized.yaml); never told the run's condition. Gains and filter densities are
-# pid_observer's; the forgetting is tuned by `repro tune observer-adaptive` (grid under `tuning`).
+# pid_observer's; the bank's settings are tuned by `repro tune observer-adaptive` (grid under `tuning`).
 x:
   kp: 3.0
   ki: 0.5
@@ -20,37 +20,68 @@ observer:
   yaw_accel_psd: 0.1
   feedforward: 1.0
 tuning:
-  procedure: 'repro tune observer-adaptive (repro/experiments/tune_observer.py): grid over the bank''s forgetting, gains and
-    densities from pid_observer; delays [0.0, 0.1, 0.2, 0.3, 0.4, 0.5] s x speeds [0.8, 1.5] m/s, tuning seeds [1000, 1001,
-    1002, 1003, 1004] (no evaluation uses them), score = mean distance error + 0.01 m/deg x mean heading error'
+  procedure: 'repro tune observer-adaptive (repro/experiments/tune_observer.py): grid over the bank''s forgetting x noise
+    gain scale x switch margin, gains and densities from pid_observer; conditions: delays [0.0, 0.1, 0.2, 0.3, 0.4, 0.5] s
+    at the nominal noise and noises [0.0, 0.025, 0.05] m at the nominal delay, x speeds [0.8, 1.5] m/s, tuning seeds [1000,
+    1001, 1002, 1003, 1004] (no evaluation uses them), score = mean distance error + 0.01 m/deg x mean heading error'
   best:
     forgetting: 0.99
-    score: 0.12134
-    distance_m: 0.11348
-    angle_deg: 0.7868
+    noise_gain_scale: 0.5
+    switch_margin: 0.0
+    score: 0.11472
+    distance_m: 0.10561
+    angle_deg: 0.9116
   grid:
-  - forgetting: 0.9
-    score: 0.12479
-    distance_m: 0.11643
-    angle_deg: 0.8364
-  - forgetting: 0.95
-    score: 0.12395
-    distance_m: 0.1158
-    angle_deg: 0.8152
-  - forgetting: 0.98
-    score: 0.12279
-    distance_m: 0.11487
-    angle_deg: 0.7916
   - forgetting: 0.99
-    score: 0.12134
-    distance_m: 0.11348
-    angle_deg: 0.7868
-  - forgetting: 1.0
-    score: 0.12142
-    distance_m: 0.11351
-    angle_deg: 0.7902
-  git_commit: fb87bb954404a854ad6dcd4cb5da6a8421835fdb
-  wall_time_s: 214.1
+    noise_gain_scale: 1.0
+    switch_margin: 0.0
+    score: 0.12251
+    distance_m: 0.11316
+    angle_deg: 0.9342
+  - forgetting: 0.99
+    noise_gain_scale: 1.0
+    switch_margin: 2.0
+    score: 0.126
+    distance_m: 0.11645
+    angle_deg: 0.9551
+  - forgetting: 0.99
+    noise_gain_scale: 0.7
+    switch_margin: 0.0
+    score: 0.11615
+    distance_m: 0.10707
+    angle_deg: 0.9077
+  - forgetting: 0.99
+    noise_gain_scale: 0.7
+    switch_margin: 2.0
+    score: 0.11965
+    distance_m: 0.11028
+    angle_deg: 0.9374
+  - forgetting: 0.99
+    noise_gain_scale: 0.5
+    switch_margin: 0.0
+    score: 0.11472
+    distance_m: 0.10561
+    angle_deg: 0.9116
+  - forgetting: 0.99
+    noise_gain_scale: 0.5
+    switch_margin: 2.0
+    score: 0.11675
+    distance_m: 0.10732
+    angle_deg: 0.9425
+  - forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 0.0
+    score: 0.11481
+    distance_m: 0.10552
+    angle_deg: 0.929
+  - forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    score: 0.11656
+    distance_m: 0.10677
+    angle_deg: 0.9788
+  git_commit: ba3265370504c14957b6b1f9cbdf5d3d3da72ff0
+  wall_time_s: 125.3
   command: repro tune observer-adaptive
 bank:
   delay_s:
@@ -61,3 +92,5 @@ bank:
     high: 0.05
   noise_levels: 3
   forgetting: 0.99
+  noise_gain_scale: 0.5
+  switch_margin: 0.0
