@@ -29,6 +29,51 @@ def test_adaptive_observer_identifies_the_delay(nominal, true_delay):
     assert tr.distance_error["follower"].max() < 1.0  # and holds the leader
 
 
+def test_adaptive_observer_softens_its_loop_under_its_noisiest_hypothesis(nominal):
+    """At a 5 cm sensor it settles on the largest sigma and acts with kp, ki times noise_gain_scale (the gain schedule);
+    at the nominal sensor it keeps pid_observer's gains."""
+    from repro.config import load_adaptive_observer_config
+    from repro.sim.condition import with_condition
+    bank = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml").bank
+    assert bank.noise_gain_scale < 1.0
+    for noise, sigma, scale in ((0.05, bank.sigmas()[-1], bank.noise_gain_scale), (None, bank.sigmas()[0], 1.0)):
+        ctrl = make_controller("pid_observer_adaptive", nominal)
+        run_cfg = with_condition(nominal, noise_m=noise) if noise else nominal
+        tr = rollout(random_motion_env(run_cfg, 1.0), ctrl, seed=3)
+        est = tr.telemetry["follower"]["noise_estimate_m"]
+        assert np.mean(np.isclose(est[len(est) // 2:], sigma)) > 0.8
+        inner = ctrl.inner
+        assert inner.noise_estimate_m == pytest.approx(sigma)  # the last step acted on it, with its gains:
+        np.testing.assert_allclose(inner.pid.kp, np.array([3.0, 3.0, 3.0]) * scale)
+
+
+def test_residual_penalty_keeps_the_residual_near_its_base():
+    """The squared-residual penalty (residual.penalty) is reported and, on the same data, leaves a smaller residual."""
+    import torch
+
+    from repro.learn.buffer import EpisodeReplayBuffer
+    from repro.learn.sac import SACAgent
+    from repro.learn.state import RESIDUAL_BASE_COLS
+
+    def batch(seed):
+        rng = np.random.default_rng(seed)
+        b = EpisodeReplayBuffer(10_000, FEATURES, 3)
+        for _ in range(4):
+            b.add(rng.normal(size=(31, FEATURES)), rng.uniform(-1, 1, (30, 3)), rng.normal(size=30), False)
+        return b.sample(8, 10, 0, rng)
+
+    def residual_after(weight):
+        a = SACAgent(FEATURES, 3, recurrent=True, hidden=16, seed=0, residual_bound=0.25, base_cols=RESIDUAL_BASE_COLS,
+                     residual_penalty=weight)
+        for k in range(60):
+            out = a.update(batch(k % 4))
+        assert ("residual_l2" in out) == (weight > 0)
+        with torch.no_grad():
+            a.actor(torch.from_numpy(batch(9).obs))
+            return float((torch.tanh(a.actor.head.last_mean) ** 2).sum(-1).mean())
+    assert residual_after(20.0) < 0.5 * residual_after(0.0)
+
+
 def test_adaptive_observer_bank_matches_the_training_ranges():
     """The ranges it is built for are the randomised training ranges (configs/env_randomized.yaml)."""
     from repro.config import load_adaptive_observer_config
@@ -75,6 +120,23 @@ def test_residual_composition_is_bounded_and_feeds_back_the_total(nominal):
         prev = total
 
 
+def test_base_dead_reckons_the_total_command_it_did_not_ask_for(nominal):
+    """Under a residual the base's odometry integrates what the robot was sent (base + residual), not the base's own
+    command: its delay compensation then follows the real motion (docs/diagnosis.md, the residual's odometry)."""
+    from repro.control.observer import DriveOdometry
+    from repro.envs import task as T
+    comp = make_composer("pid_observer_adaptive", 0.25, nominal)
+    ctrl = ResidualController(comp, _Const([0.8, -0.6, 0.4]))
+    ctrl.reset()
+    ref = DriveOdometry(nominal)
+    rng = np.random.default_rng(1)
+    for _ in range(15):
+        total = ctrl.act(rng.uniform(-0.2, 0.2, 3).astype(np.float32))
+        ref.advance(T.denormalize_action(total, nominal.robot))
+        np.testing.assert_allclose(comp.base.odo.pose, ref.pose, atol=1e-6)
+    assert np.abs(comp.base.odo.pose).max() > 0.05  # the residual moved it
+
+
 def test_untrained_residual_is_exactly_its_base(nominal):
     """The mean layer starts at zero: at the first step of training the controller is the base, bit for bit."""
     from repro.learn.policy import PolicyController
@@ -119,7 +181,8 @@ def test_residual_trains_end_to_end(tiny_residual, nominal):
     assert res.env_steps >= 700
     meta = json.loads((out / "policy.json").read_text())
     assert meta["architecture"]["obs_dim"] == FEATURES
-    assert meta["train_config"]["residual"] == {"base": "pid_observer_adaptive", "bound": 0.25}
+    assert {k: meta["train_config"]["residual"][k] for k in ("base", "bound")} == {"base": "pid_observer_adaptive",
+                                                                                "bound": 0.25}
     ctrl = make_controller("rsac_residual", nominal, checkpoint=out)
     tr = rollout(random_motion_env(nominal, 1.0), ctrl, 0)
     assert np.isfinite(tr.commands["follower"]).all()

@@ -137,7 +137,7 @@ class SlotTracking:
     """What every observer-PID shares: from the slot's predicted state (x, y, psi, vx, vy, w) in the odometry
     frame, feedforward of its velocity plus PID on the predicted error; and the lost-packet detection of ``act``.
     A subclass has ``cfg``, ``params``, ``pid``, ``odo``, ``history``, ``lo``, ``hi``, ``_last_obs`` and
-    ``command(error, fresh)``."""
+    ``command(error, fresh)``. ``command_out``: this period's command (body twist) before anything is added to it."""
 
     def track(self, slot: np.ndarray) -> np.ndarray:
         now = self.odo.pose
@@ -150,9 +150,20 @@ class SlotTracking:
         # the PID's anti-windup acts on the total command: shift its limits by the feedforward
         self.pid.lo, self.pid.hi = self.lo - ff, self.hi - ff
         u = np.clip(ff + self.pid.velocity(e_now), self.lo, self.hi)
+        self.command_out = u
+        if not self.sends_own_command:
+            self.sent(u)
+        return u
+
+    # True when a composer sends the robot a command of its own (a residual on this base): the composer then calls
+    # ``sent`` with what it really sent, so the dead reckoning -- and with it every delay compensation -- follows the
+    # robot's real motion, not the motion this controller asked for
+    sends_own_command = False
+
+    def sent(self, u: np.ndarray) -> None:
+        """The body twist the robot was sent this period: the odometry integrates it."""
         self.odo.advance(u)
         self.history.append(self.odo.pose.copy())
-        return u
 
     def act(self, obs: np.ndarray) -> np.ndarray:
         # a lost packet repeats the last measurement bit for bit: with sensor noise two real

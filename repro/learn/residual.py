@@ -38,6 +38,11 @@ class ResidualComposer:
         clipped to the bounds it was trained in (the base reads it unclipped, as every PID does)."""
         self.base, self.bound = base, float(bound)
         self.action_high = np.asarray(action_high, float)
+        # a base that dead-reckons its own motion (the observer-PIDs) integrates the *total* command, which is what
+        # the robot executes; otherwise its delay compensation would miss every residual it did not ask for
+        self.tells_base = hasattr(base, "sent")
+        if self.tells_base:
+            base.sends_own_command = True
         self.obs_bound = obs_bound
         self.reset()
 
@@ -59,6 +64,9 @@ class ResidualComposer:
         """The total command of this step from the actor's residual in [-1, 1]^3."""
         total = np.clip(self.base_action + self.bound * np.asarray(residual, np.float32), -1.0, 1.0).astype(np.float32)
         self.prev_total = total
+        if self.tells_base:  # Eq. (10) is affine: the sent twist is the base's plus the residual's share, in m/s, rad/s
+            lo, hi = self.base.lo, self.base.hi
+            self.base.sent(self.base.command_out + (total.astype(float) - self.base_action.astype(float)) * 0.5 * (hi - lo))
         return total
 
 
