@@ -290,11 +290,14 @@ class TrainConfig(_Model):
     chains: ChainsConfig | None = None
     # learn a residual on a classical base instead of the whole command (None: the whole command)
     residual: ResidualSettings | None = None
+    # what the actor reads beyond Eq. (9) (repro.learn.actor_inputs): its slot, the observer's slot-velocity estimate
+    actor_inputs: list[Literal["slot", "slot_velocity"]] = []
 
     @model_serializer(mode="wrap")
     def _omit_unset_new_fields(self, handler):
         d = handler(self)  # configs that do not use them read (and key their results) as before
-        for k, off in (("caps_temporal", 0.0), ("caps_spatial", 0.0), ("caps_sigma", 0.01), ("env", None), ("chains", None), ("residual", None)):
+        for k, off in (("caps_temporal", 0.0), ("caps_spatial", 0.0), ("caps_sigma", 0.01), ("env", None), ("chains", None), ("residual", None),
+                       ("actor_inputs", [])):
             if d.get(k, off) == off:
                 d.pop(k, None)
         return d

@@ -54,12 +54,12 @@ def random_motion_job(args: tuple) -> dict:
 
 
 def _cached(d: Path, controller: str, episodes: int, seed: int) -> bool:
-    """A run can be reused if it has the same episodes, seed and weights."""
-    from repro.control.factory import checkpoint_sha1
+    """A run can be reused if it has the same episodes, seed, weights and classical config."""
+    from repro.control.factory import checkpoint_sha1, config_sha1
     try:
         s = json.loads((d / "summary.json").read_text())
         return (s["episodes"] == episodes and s["seeds"][0] == seed and (d / "errors.npz").is_file()
-                and s.get("checkpoint_sha1") == checkpoint_sha1(controller))
+                and s.get("checkpoint_sha1") == checkpoint_sha1(controller) and s.get("config_sha1") == config_sha1(controller))
     except (OSError, ValueError, KeyError, IndexError):
         return False
 

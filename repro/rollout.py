@@ -94,12 +94,15 @@ def rollout(env, controllers, seed: int, experiment: str = "random-motion", opti
     obs, info = env.reset(seed=seed, options=options)
     single = np.ndim(obs) == 1
     obs = np.atleast_2d(obs)
-    for c in ctrls:
+    desired = env.desired if isinstance(env.desired, dict) else {followers[0]: np.asarray(env.desired)}
+    for f, c in zip(followers, ctrls):
         c.reset()
+        if (set_slot := _method_of(c, "set_slot")) is not None:  # a controller that reads its slot (formation file)
+            set_slot(desired[f])
     rec = _Recorder(list(env.robot_names), followers)
     rec.add(info, with_command=False)
     rewards, lat, clipped = [], [], 0
-    reporters = [_telemetry_of(c) for c in ctrls]
+    reporters = [_method_of(c, "telemetry") for c in ctrls]
     tel: list[list[dict]] = [[] for _ in ctrls]
     while True:
         actions, row = [], []
@@ -119,7 +122,6 @@ def rollout(env, controllers, seed: int, experiment: str = "random-motion", opti
             break
     lat_arr = np.array(lat, dtype=np.int64)
     motion = getattr(env, "motion", None) or getattr(env, "fixed_motion", None)
-    desired = env.desired if isinstance(env.desired, dict) else {followers[0]: np.asarray(env.desired)}
     return Trace(experiment, name or ctrls[0].name, seed, list(env.robot_names), dict(env.leader_of), desired,
                  np.array(rec.rows["time"]), np.array(rec.rows["poses"]), np.array(rec.rows["wheels"]),
                  rec.per_follower("rel"), rec.per_follower("dist"), rec.per_follower("ang"), rec.per_follower("cmd"),
@@ -129,14 +131,15 @@ def rollout(env, controllers, seed: int, experiment: str = "random-motion", opti
                  {f: {k: np.array([r[k] for r in tel[e]]) for k in tel[e][0]} for e, f in enumerate(followers) if tel[e]})
 
 
-def _telemetry_of(controller):
-    """The ``telemetry()`` method of a controller or of the one it wraps (``SafeController.inner``), or None."""
+def _method_of(controller, name: str):
+    """The method ``name`` of a controller or of the one it wraps (``SafeController.inner``), or None."""
     c = controller
     while c is not None:
-        if hasattr(c, "telemetry"):
-            return c.telemetry
+        if hasattr(c, name):
+            return getattr(c, name)
         c = getattr(c, "inner", None)
     return None
+
 
 
 # ----------------------------------------------------------------------------- evaluation-episode file

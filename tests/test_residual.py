@@ -213,3 +213,24 @@ def test_export_names_a_repository_checkpoint_relative_to_the_repository():
     from repro.learn.export import _relative
     from repro.io import REPO_ROOT
     assert _relative(REPO_ROOT / "checkpoints" / "rsac" / "seed0" / "policy_best.pt") == "checkpoints/rsac/seed0/policy_best.pt"
+
+
+def test_actor_inputs_read_the_slot_and_the_observer_told_what_was_sent(nominal):
+    """Issue 26 item 2: the actor reads Eq. (9), its slot (from the episode's desired pose, as a formation file gives
+    it) and the adaptive observer's slot velocity; the observer never steers and dead-reckons the sent commands."""
+    from repro.control.factory import make_actor_inputs
+    from repro.control.observer import DriveOdometry
+    from repro.envs import task as T
+    from repro.learn.actor_inputs import SLOT_SCALE_M, AugmentedController
+    inputs = make_actor_inputs(["slot", "slot_velocity"], nominal)
+    actor = _Const([0.3, -0.2, 0.1])
+    ctrl = AugmentedController(inputs, actor)
+    tr = rollout(random_motion_env(nominal, 1.0), ctrl, seed=4)
+    seen = np.array(actor.seen)
+    assert seen.shape == (len(tr.commands["follower"]), 8)
+    np.testing.assert_allclose(seen[:, 3:5], np.tile(tr.desired["follower"][:2] / SLOT_SCALE_M, (len(seen), 1)), atol=1e-6)
+    assert np.abs(seen[20:, 5:8]).max() > 0.05  # the slot-velocity estimate moves with the leader
+    ref = DriveOdometry(nominal)
+    for _ in range(len(seen)):
+        ref.advance(T.denormalize_action(np.array([0.3, -0.2, 0.1], np.float32), nominal.robot))
+    np.testing.assert_allclose(inputs.observer.odo.pose, ref.pose, atol=1e-6)

@@ -37,6 +37,18 @@ def make_adaptive_observer(env_cfg: EnvConfig, cfg):
                                          b.noise_gain_scale, b.switch_margin)
 
 
+def config_sha1(controller: "str | registry.ControllerSpec") -> str | None:
+    """SHA-1 of the classical config a controller is built from -- its own ``pid_config``, or a residual's base's --
+    (None for anything else): it keys result caches beside the weights, so a retuned config is evaluated again."""
+    spec = registry.resolve(controller)
+    if spec.kind == "residual":
+        from repro.config import load_train_config
+        spec = registry.get(load_train_config(REPO_ROOT / spec.train_config).residual.base)
+    if spec.kind == "onnx" or not spec.pid_config:
+        return None
+    return hashlib.sha1((REPO_ROOT / spec.pid_config).read_bytes()).hexdigest()
+
+
 def checkpoint_sha1(controller: "str | registry.ControllerSpec", checkpoint: Path | None = None) -> str | None:
     """SHA-1 of the weights a trained controller would load (None for PID): keys result caches."""
     spec = registry.resolve(controller)
@@ -120,6 +132,10 @@ def _policy(spec, env_cfg, checkpoint, actor_window, true_cfg):
         from repro.learn.residual import ResidualController
         res = policy.meta["train_config"]["residual"]
         return ResidualController(make_composer(res["base"], res["bound"], env_cfg, true_cfg), policy, spec.name), None
+    extra = policy.meta["train_config"].get("actor_inputs")
+    if extra:  # an actor that reads more than Eq. (9): its inputs clip Eq. (9) themselves
+        from repro.learn.actor_inputs import AugmentedController
+        return AugmentedController(make_actor_inputs(extra, env_cfg, true_cfg), policy, spec.name), None
     return policy, trained_obs_bound(env_cfg)
 
 
@@ -158,9 +174,21 @@ def make_composer(base: str, bound: float, env_cfg: EnvConfig, true_cfg: EnvConf
     return ResidualComposer(inner, bound, T.action_limits(env_cfg.robot)[1], obs_bound=trained_obs_bound(env_cfg))
 
 
+def make_actor_inputs(names: list[str], env_cfg: EnvConfig, true_cfg: EnvConfig | None = None):
+    """The :class:`~repro.learn.actor_inputs.ActorInputs` of ``names``; ``slot_velocity`` is the estimate of a
+    ``pid_observer_adaptive`` built from ``env_cfg`` (the nominal figures and the ranges)."""
+    from repro.learn.actor_inputs import ActorInputs
+    observer = build(registry.get(registry.ADAPTIVE_CLASSICAL), env_cfg, true_cfg=true_cfg).inner \
+        if "slot_velocity" in names else None
+    return ActorInputs(list(names), env_cfg.robot, observer, obs_bound=trained_obs_bound(env_cfg))
+
+
 def composer_factory(cfg, env_cfg: EnvConfig):
     """For a training config with ``residual:``, a callable making a composer over its base (built from ``env_cfg``'s
-    nominal figures), as :func:`repro.learn.train.train` takes it; None for any other config."""
-    if getattr(cfg, "residual", None) is None:
-        return None
-    return lambda: make_composer(cfg.residual.base, cfg.residual.bound, env_cfg)
+    nominal figures); with ``actor_inputs``, a callable making its actor inputs; as :func:`repro.learn.train.train`
+    takes them. None for any other config."""
+    if getattr(cfg, "residual", None) is not None:
+        return lambda: make_composer(cfg.residual.base, cfg.residual.bound, env_cfg)
+    if getattr(cfg, "actor_inputs", None):
+        return lambda: make_actor_inputs(cfg.actor_inputs, env_cfg)
+    return None

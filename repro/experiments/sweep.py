@@ -61,6 +61,9 @@ def eval_job(controller: str, env_cfg, max_speed: float, episodes: int, seed: in
            "weights_sha1": checkpoint_sha1(controller, resolve_repo_path(checkpoint) if checkpoint else None),
            "env": env_cfg.model_dump(), "max_speed": float(max_speed), "episodes": int(episodes), "seed": int(seed),
            "tag": tag or {}}
+    from repro.control.factory import config_sha1
+    if (cfg_sha1 := config_sha1(controller)) is not None:  # a retuned classical config is a new job
+        job["config_sha1"] = cfg_sha1
     if controller_env is not None and controller_env != env_cfg:
         job["controller_env"] = controller_env.model_dump()
     from repro.control.onnx_policy import is_onnx

@@ -56,6 +56,10 @@ def export_policy(checkpoint: Path, out: Path, which: str = "best") -> dict:
         "source": _relative(weights), "source_sha1": hashlib.sha1(weights.read_bytes()).hexdigest(),
         "git_commit": git_commit(), "opset": OPSET, "deterministic": True,
     }
+    extra = (policy.meta.get("train_config") or {}).get("actor_inputs")
+    if extra:  # its inputs need the slot and an observer beside the actor: the file could not be run alone
+        raise CheckpointError(f"{checkpoint}: this actor reads {', '.join(extra)} beyond Eq. (9) "
+                              "(repro/learn/actor_inputs.py); exporting it is not supported (a diagnosis run)")
     residual = (policy.meta.get("train_config") or {}).get("residual")
     if residual:  # the file runs composed with its base (repro.learn.residual): it records which, and how far
         meta["residual"] = {"base": residual["base"], "bound": float(residual["bound"])}

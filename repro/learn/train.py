@@ -114,6 +114,13 @@ def open_run(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, res
                               "pass composer= (repro train builds it with repro.control.factory.make_composer)")
         vec = ResidualVecEnv(vec, [composer() for _ in range(vec.num_pairs)])
         obs_dim = vec.obs_dim
+    elif cfg.actor_inputs:  # the actor reads more than Eq. (9): each pair's inputs are built beside it
+        from repro.learn.actor_inputs import AugmentedVecEnv
+        if vec is None or cfg.chains or composer is None:
+            raise ConfigError("actor_inputs: trains on num_envs > 1 leader-follower pairs (no chains), with composer= "
+                              "(repro train builds it with repro.control.factory.composer_factory)")
+        vec = AugmentedVecEnv(vec, [composer() for _ in range(vec.num_pairs)])
+        obs_dim = vec.obs_dim
     state = TrainState.fresh(cfg, seed, obs_dim, act_dim, privileged_dim=env.privileged_dim)
     meta = policy_metadata(cfg, env_cfg, seed, state.agent, command)
     # evaluated (and the best checkpoint chosen) on one pair at eval_max_speed, whatever the collection scene
@@ -147,7 +154,8 @@ class RunLog:
     meta: dict
     eval_env: object
     threads: int
-    composer: object = None  # a residual's composer factory (its base built from the nominal figures)
+    composer: object = None  # a residual's composer factory (its base built from the nominal figures), or the
+    # actor inputs' factory of an ``actor_inputs`` config
     final_eval: dict = field(default_factory=dict)
     t_start: float = field(default_factory=time.perf_counter)
     wall_before: float = 0.0
@@ -213,6 +221,9 @@ class RunLog:
         if self.cfg.residual:  # the deployed composition: base + bounded residual of the live actor
             from repro.learn.residual import ResidualController
             controller = ResidualController(self.composer(), controller)
+        elif self.cfg.actor_inputs:  # the deployed actor with its extra inputs
+            from repro.learn.actor_inputs import AugmentedController
+            controller = AugmentedController(self.composer(), controller)
         self.final_eval = evaluate(controller, self.eval_env, self.eval_seeds, keep=kept)
         agent.actor.train()
         save_eval_rollouts(self.out_dir / EVAL_ROLLOUTS, st.env_steps, kept)
