@@ -18,6 +18,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from repro.envs.pair_wrapper import PairsWrapper
+
 from repro.envs import task as T
 
 SIZES = {"slot": 2, "slot_velocity": 3}
@@ -90,28 +92,14 @@ class AugmentedController:
         return a
 
 
-class AugmentedVecEnv:
+class AugmentedVecEnv(PairsWrapper):
     """The collection scene of an actor with extra inputs: wraps a
     :class:`~repro.envs.formation.VecLeaderFollowerEnv` with one :class:`ActorInputs` per pair; observations are the
     augmented features, actions unchanged, so the replay buffer and the SAC update are the ordinary ones."""
 
     def __init__(self, vec, inputs: list[ActorInputs]):
-        if len(inputs) != vec.num_pairs:
-            raise ValueError(f"need one ActorInputs per pair ({vec.num_pairs}), got {len(inputs)}")
-        self.vec, self.cfg, self.num_pairs, self.inputs = vec, vec.cfg, vec.num_pairs, inputs
-        self.obs_dim = inputs[0].dim
-        self._last = np.zeros((self.num_pairs, self.obs_dim), np.float32)
-
-    @property
-    def core(self):
-        return self.vec.core
-
-    @property
-    def privileged_dim(self) -> int:
-        return self.vec.privileged_dim
-
-    def privileged_state(self) -> np.ndarray:
-        return self.vec.privileged_state()
+        super().__init__(vec, inputs, inputs[0].dim, "ActorInputs")
+        self.inputs = inputs
 
     def reset_pairs(self, pairs: list[int], seeds: list[int]) -> np.ndarray:
         obs = self.vec.reset_pairs(pairs, seeds)

@@ -25,6 +25,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from repro.envs.pair_wrapper import PairsWrapper
+
 FEATURES = 13
 DELAY_SCALE_S = 0.5  # the delay estimate is fed as delay / 0.5 s (the top of the training range)
 
@@ -103,29 +105,15 @@ class ResidualController:
         return out
 
 
-class ResidualVecEnv:
+class ResidualVecEnv(PairsWrapper):
     """The collection scene of a residual policy: each pair's action is the actor's residual, the env gets the
     total. Wraps a :class:`~repro.envs.formation.VecLeaderFollowerEnv` with one composer per pair (its own base
     controller, built from the nominal config); observations are the 13 features, actions the residuals in
     [-1, 1]^3, so the replay buffer and the SAC update are the ordinary ones."""
 
     def __init__(self, vec, composers: list[ResidualComposer]):
-        if len(composers) != vec.num_pairs:
-            raise ValueError(f"need one composer per pair ({vec.num_pairs}), got {len(composers)}")
-        self.vec, self.cfg, self.num_pairs, self.composers = vec, vec.cfg, vec.num_pairs, composers
-        self.obs_dim = FEATURES
-        self._last = np.zeros((self.num_pairs, FEATURES), np.float32)
-
-    @property
-    def core(self):
-        return self.vec.core
-
-    @property
-    def privileged_dim(self) -> int:
-        return self.vec.privileged_dim
-
-    def privileged_state(self) -> np.ndarray:
-        return self.vec.privileged_state()
+        super().__init__(vec, composers, FEATURES, "composer")
+        self.composers = composers
 
     def _features(self, obs: np.ndarray, pairs) -> np.ndarray:
         for k in pairs:
