@@ -94,3 +94,14 @@ next:
   adaptive_noslot_caps01:
     what: all but the slot randomised, a tenth of the CAPS weights
     seed: 0
+inputs:  # issue 26 item 2: what the observer-PID has, given to the actor (configs/ablations/rsac_prev_action_adaptive_slot*.yaml)
+  adaptive_slot:
+    what: its slot as an actor input
+    seed: 0
+  adaptive_slot_velocity:
+    what: its slot and the observer's slot velocity as actor inputs
+    seed: 0
+residual:  # one change from the shipped rsac_residual (configs/ablations/rsac_residual_*.yaml)
+  residual_penalty03:
+    what: a squared-residual penalty 0.3 in the actor's loss
+    seed: 0

@@ -26,7 +26,8 @@ def _runs(section: str) -> dict[str, tuple[str, int]]:
 _P = read_yaml(RUNS_FILE)["points"]
 # point name -> (sweep axis, sweep value, delay s, loss, noise m): the bar's points and the paper's
 POINTS = {k: (v["axis"], float(v["value"]), float(v["delay_s"]), float(v["loss"]), float(v["noise_m"])) for k, v in _P.items()}
-BUDGET_RUNS, SPLIT_RUNS, NEXT_RUNS = _runs("budget"), _runs("split"), _runs("next")
+BUDGET_RUNS, SPLIT_RUNS, NEXT_RUNS, INPUT_RUNS = _runs("budget"), _runs("split"), _runs("next"), _runs("inputs")
+RESIDUAL_RUNS = _runs("residual")  # one change from the shipped rsac_residual (registry.RESIDUAL)
 
 
 def _cell(s: dict | None) -> str:
@@ -38,14 +39,15 @@ def _cell(s: dict | None) -> str:
     return f"{d:.3f}" + (f" ({lost} lost)" if lost else "") + (f", rate {rate:.2f}" if rate is not None else "")
 
 
-def _shipped(rob: dict, seed: int) -> dict:
+def _shipped(rob: dict, seed: int, base: str = BASE) -> dict:
     return {(r["axis"], json.dumps(r["value"])): r for r in rob.get("rows", [])
-            if r["controller"] == BASE and r["weights_seed"] == seed}
+            if r["controller"] == base and r["weights_seed"] == seed}
 
 
-def table(results: Path, runs: dict = BUDGET_RUNS, nominal: str | None = None) -> str:
-    """Point by point: each diagnosis run of ``runs`` against the shipped weights of its seed (300k), the best
-    classical, and (``nominal``) the sweep's seed 0 of that nominal-trained controller as a reference column."""
+def table(results: Path, runs: dict = BUDGET_RUNS, nominal: str | None = None, base: str = BASE) -> str:
+    """Point by point: each diagnosis run of ``runs`` against the shipped weights of its seed of ``base`` (300k for
+    the adaptive RSAC), the best classical, and (``nominal``) the sweep's seed 0 of that nominal-trained controller
+    as a reference column."""
     results = Path(results)
     rob = load_json(results / R.ROBUSTNESS / R.ROBUSTNESS_JSON) or {}
     med = {(r["controller"], r["axis"], json.dumps(r["value"])): r for r in rob.get("median_rows", [])}
@@ -54,7 +56,8 @@ def table(results: Path, runs: dict = BUDGET_RUNS, nominal: str | None = None) -
         return "_no diagnosis runs evaluated yet_\n"
     ref = {(r["axis"], json.dumps(r["value"])): r for r in rob.get("rows", []) if nominal and r["controller"] == nominal
            and r["weights_seed"] == 0}
-    head = ("| point | " + " | ".join(f"{runs[r][0]}, seed {runs[r][1]}: shipped (300k) → run" for r in done)
+    budget = " (300k)" if base == BASE else ""
+    head = ("| point | " + " | ".join(f"{runs[r][0]}, seed {runs[r][1]}: shipped{budget} → run" for r in done)
             + (f" | {registry.label(nominal)} (nominal-trained, seed 0) |" if ref else " |") + " best classical (nominal-built) |")
     rows = [head, "|---|" + "---|" * (len(done) + bool(ref)) + "---|"]
     for name, (axis, value, *_rest) in POINTS.items():
@@ -62,7 +65,7 @@ def table(results: Path, runs: dict = BUDGET_RUNS, nominal: str | None = None) -
         classical = [(c, med.get((c, *key))) for c in registry.classical_references()]
         classical = [(c, r) for c, r in classical if r]
         best = min(classical, key=lambda x: x[1]["distance_m"]) if classical else None
-        cells = [f"{_cell(_shipped(rob, runs[r][1]).get(key))} → {_cell(load_json(results / R.DIAGNOSTICS / r / name / R.SUMMARY))}"
+        cells = [f"{_cell(_shipped(rob, runs[r][1], base).get(key))} → {_cell(load_json(results / R.DIAGNOSTICS / r / name / R.SUMMARY))}"
                  for r in done] + ([_cell(ref.get(key))] if ref else [])
         rows.append(f"| {name} | " + " | ".join(cells) + " | "
                     + (f"{best[1]['distance_m']:.3f} ({registry.label(best[0])})" if best else "-") + " |")
