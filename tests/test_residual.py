@@ -74,6 +74,23 @@ def test_residual_penalty_keeps_the_residual_near_its_base():
     assert residual_after(20.0) < 0.5 * residual_after(0.0)
 
 
+def test_kalman_bank_is_the_textbook_filter_per_hypothesis():
+    """The bank's per-axis 2x2 arithmetic equals pid_observer's 6x6 matrix Kalman filter (SlotKalmanFilter) under
+    the same sigma, measurements and lost packets."""
+    from repro.control.adaptive_observer import KalmanBank
+    from repro.control.observer import ObserverParams, SlotKalmanFilter
+    params = ObserverParams(0.1, 0.3, 1.0)
+    bank = KalmanBank(0.1, params, 1, np.array([0.02]))
+    ref = SlotKalmanFilter(0.1, params, 0.02, 0.02)
+    ref.reset()
+    rng = np.random.default_rng(5)
+    for t in range(60):
+        z = None if t % 7 == 3 else np.array([0.05 * t, -0.02 * t, 0.01 * t]) + rng.normal(0, 0.02, 3)
+        bank.step(None if z is None else z[None, :])
+        ref.step(z)
+        np.testing.assert_allclose(bank.x[0, 0], ref.x, rtol=1e-9, atol=1e-12)
+
+
 def test_adaptive_observer_bank_matches_the_training_ranges():
     """The ranges it is built for are the randomised training ranges (configs/env_randomized.yaml)."""
     from repro.config import load_adaptive_observer_config

@@ -38,24 +38,23 @@ from repro.envs import task as T
 class KalmanBank:
     """Constant-velocity Kalman filters on (x, y, psi, vx, vy, w), one per (delay, sigma) hypothesis, stepped
     together (numpy, batched). A filter's covariance does not depend on its measurements, only on its sigma and
-    on which packets arrived -- the same for every delay -- so the bank keeps one covariance per sigma."""
+    on which packets arrived -- the same for every delay -- so the bank keeps one covariance per sigma. The model
+    (F, Q, R and the initial covariance) is block-diagonal per axis, so each covariance is three 2x2 blocks
+    (position, velocity) and the innovation covariance is diagonal: the bank steps the blocks' four entries as
+    arrays (S, 3), the same arithmetic as the 6x6 matrix form without its zero products."""
 
     def __init__(self, dt: float, params: ObserverParams, n_delays: int, sigmas: np.ndarray):
-        f = np.eye(6)
-        f[0, 3] = f[1, 4] = f[2, 5] = dt
-        self.F, self.dt = f, dt
-        q = lambda s: s * np.array([[dt**3 / 3, dt**2 / 2], [dt**2 / 2, dt]])
-        self.Q = np.zeros((6, 6))
-        for i, s in ((0, params.accel_psd), (1, params.accel_psd), (2, params.yaw_accel_psd)):
-            self.Q[np.ix_([i, i + 3], [i, i + 3])] = q(s)
-        var = np.maximum(np.asarray(sigmas, float), 1e-4) ** 2
-        self.R = var[:, None, None] * np.eye(3)  # (S, 3, 3)
+        self.dt = dt
+        psd = np.array([params.accel_psd, params.accel_psd, params.yaw_accel_psd])
+        self.q00, self.q01, self.q11 = psd * dt**3 / 3, psd * dt**2 / 2, psd * dt  # (3,) per axis
+        self.r = np.maximum(np.asarray(sigmas, float), 1e-4)[:, None] ** 2  # (S, 1)
         self.n_delays, self.n_sigmas = int(n_delays), len(sigmas)
         self.reset()
 
     def reset(self) -> None:
         self.x = np.zeros((self.n_delays, self.n_sigmas, 6))
-        self.P = np.tile(np.diag([1.0, 1.0, 1.0, 4.0, 4.0, 4.0]), (self.n_sigmas, 1, 1))
+        shape = (self.n_sigmas, 3)
+        self.p00, self.p01, self.p10, self.p11 = np.ones(shape), np.zeros(shape), np.zeros(shape), np.full(shape, 4.0)
         self.initialised = False
 
     def step(self, z: np.ndarray | None) -> np.ndarray:
@@ -66,19 +65,27 @@ class KalmanBank:
                 self.x[:, :, :3] = z[:, None, :]
                 self.initialised = True
             return np.zeros((self.n_delays, self.n_sigmas))
-        self.x = self.x @ self.F.T
-        self.P = self.F @ self.P @ self.F.T + self.Q
+        dt, x = self.dt, self.x
+        x[..., :3] += x[..., 3:] * dt
+        a00, a01 = self.p00 + self.p10 * dt, self.p01 + self.p11 * dt  # F P
+        self.p00 = a00 + a01 * dt + self.q00  # F P F' + Q
+        self.p01 = a01 + self.q01
+        self.p10 = self.p10 + self.p11 * dt + self.q01
+        self.p11 = self.p11 + self.q11
         if z is None:
             return np.zeros((self.n_delays, self.n_sigmas))
-        innov = z[:, None, :] - self.x[:, :, :3]  # (D, S, 3)
+        innov = z[:, None, :] - x[..., :3]  # (D, S, 3)
         innov[..., 2] = (innov[..., 2] + math.pi) % (2 * math.pi) - math.pi
-        s = self.P[:, :3, :3] + self.R  # (S, 3, 3)
-        s_inv = np.linalg.inv(s)
-        k = self.P[:, :, :3] @ s_inv  # (S, 6, 3)
-        self.x = self.x + np.einsum("sij,dsj->dsi", k, innov)
-        self.P = self.P - k @ self.P[:, :3, :]
-        maha = np.einsum("dsi,sij,dsj->ds", innov, s_inv, innov)
-        return -0.5 * (maha + np.log(np.linalg.det(s))[None, :] + 3 * math.log(2 * math.pi))
+        s = self.p00 + self.r  # (S, 3): the diagonal of the innovation covariance
+        s_inv = 1.0 / s
+        k0, k1 = self.p00 * s_inv, self.p10 * s_inv  # the gains of position and velocity
+        x[..., :3] += k0 * innov
+        x[..., 3:] += k1 * innov
+        self.p00, self.p01, self.p10, self.p11 = (self.p00 - k0 * self.p00, self.p01 - k0 * self.p01,
+                                                  self.p10 - k1 * self.p00, self.p11 - k1 * self.p01)
+        maha = (innov * innov * s_inv).sum(-1)
+        log_det = np.log(s[:, 0] * s[:, 1] * s[:, 2])
+        return -0.5 * (maha + log_det[None, :] + 3 * math.log(2 * math.pi))
 
 
 class AdaptiveObserverPIDController(SlotTracking):
