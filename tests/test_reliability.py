@@ -124,6 +124,7 @@ def test_bad_inputs_are_one_line_exit_2(tmp_path):
         ["figure", "fig8", "--speeds", "100", "--out", tmp_path / "f", "--no-record"],
         [*rm, "pid", "--checkpoint", "/nonexistent", "--episodes", "1", "--out", tmp_path / "o3"],
         ["eval", "path", "--leader", notjsonl, "--controller", "pid", "--out", tmp_path / "o4"],
+        ["eval", "validate", "--controller", "rsac_residual", "--checkpoints", tmp_path / "nope"],
     ]
     for c in cases:
         one_line_error(run_cli_here(*c))

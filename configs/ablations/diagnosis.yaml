@@ -102,6 +102,6 @@ inputs:  # issue 26 item 2: what the observer-PID has, given to the actor (confi
     what: its slot and the observer's slot velocity as actor inputs
     seed: 0
 residual:  # one change from the shipped rsac_residual (configs/ablations/rsac_residual_*.yaml)
-  residual_penalty03:
-    what: a squared-residual penalty 0.3 in the actor's loss
+  residual_nopenalty:
+    what: no residual penalty
     seed: 0

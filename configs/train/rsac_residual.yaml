@@ -1,5 +1,5 @@
 # rsac_residual (issue 26): the recurrent actor as a bounded residual on the adaptive observer-PID
-# (repro/control/residual.py). total = clip(base + 0.25 * actor, -1, 1) in Eq. (10) units: the residual
+# (repro/learn/residual.py). total = clip(base + 0.25 * actor, -1, 1) in Eq. (10) units: the residual
 # reaches at most a quarter of the command range (0.5 m/s, 0.375 rad/s), enough to correct the base's
 # lag and overshoot, too little to undo it. The actor's mean layer starts at zero: at step 0 the
 # controller is pid_observer_adaptive. It reads Eq. (9), its previous total command, the base's command,
@@ -44,3 +44,5 @@ caps_temporal: 1.0       # CAPS (Mysore et al. 2021) on the total command base +
 residual:
   base: pid_observer_adaptive
   bound: 0.25
+  penalty: 0.3           # the squared residual in the actor's loss: chosen over no penalty on the tuning seeds
+                         # (median of 3 seeds, docs/diagnosis.md); the residual stays at zero where it gains nothing

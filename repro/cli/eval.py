@@ -221,6 +221,33 @@ def eval_path(leader: Path = typer.Option(..., help="Leader path: CSV with heade
                    leader_motion=motion, title=f"path {leader.name}", cond=cond)
 
 
+@app.command("validate")
+@guarded
+def eval_validate(controller: str = typer.Option(..., help=EVALUABLE),
+                  checkpoints: str = typer.Option("", help="Comma-separated run folders or weights files (trained controllers)."),
+                  env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="The nominal environment config."),
+                  out: Optional[Path] = typer.Option(None, help="Also write the rows as JSON here."),
+                  workers: int = typer.Option(2, min=1, max=64, help="Worker processes.")):
+    """Candidates on the held-out tuning seeds (1000-1004): choose recipes or weights before any evaluation does."""
+    from rich.progress import Progress
+
+    from repro.experiments.validate import CONDITIONS, validate
+    from repro.io import write_json
+    check_controller(controller)
+    cks = [c.strip() for c in checkpoints.split(",") if c.strip()] or [None]
+    for ck in cks:
+        if ck is not None and not Path(ck).exists():
+            fail(f"--checkpoints: {ck} does not exist")
+    with Progress(console=console) as bar:
+        task = bar.add_task("validating", total=len(cks) * len(CONDITIONS))
+        rows = validate([(controller, ck) for ck in cks], str(env_config), workers, progress=lambda: bar.advance(task))
+    for r in rows:
+        console.print(f"{r['checkpoint'] or controller}: mean {r['mean_distance_m']:.4f} m over {len(CONDITIONS)} "
+                      f"conditions, {r['lost']} lost")
+    if out:
+        write_json(rows, out)
+
+
 @app.command("ablations")
 @guarded
 def eval_ablations(only: Optional[str] = typer.Option(None, help="Comma-separated variant names (default: all with weights)."),

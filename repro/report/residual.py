@@ -143,9 +143,34 @@ def design(checkpoints: Path) -> str:
             + "\n".join(rows) + "\n")
 
 
+def validation_table(results: Path) -> str:
+    """The residual's candidate weights on the tuning seeds (``repro eval validate``), with the median per recipe."""
+    import statistics
+
+    from repro.report.common import load_json
+    rows = load_json(Path(results) / R.DIAGNOSTICS / VALIDATION)
+    if not rows:
+        return "_not run yet: `repro eval validate --controller rsac_residual --checkpoints ...`_\n"
+    head = ["| weights | mean of 15 conditions [m] | " + " | ".join(VALIDATION_COLUMNS) + " | lost |",
+            "|---|---|" + "---|" * len(VALIDATION_COLUMNS) + "---|"]
+    recipes: dict[str, list[float]] = {}
+    for r in rows:
+        ck = str(r["checkpoint"])
+        recipes.setdefault(ck.rsplit("/seed", 1)[0], []).append(r["mean_distance_m"])
+        head.append(f"| `{ck}` | {r['mean_distance_m']:.4f} | "
+                    + " | ".join(f"{r['conditions'][c][0]:.3f}" for c in VALIDATION_COLUMNS) + f" | {r['lost']} |")
+    base = load_json(Path(results) / R.DIAGNOSTICS / VALIDATION_BASE)
+    if base:
+        b = base[0]
+        head.append(f"| base alone, `{b['controller']}` | {b['mean_distance_m']:.4f} | "
+                    + " | ".join(f"{b['conditions'][c][0]:.3f}" for c in VALIDATION_COLUMNS) + f" | {b['lost']} |")
+    med = "; ".join(f"`{k}`: median {statistics.median(v):.4f} m over {len(v)} seeds" for k, v in recipes.items())
+    return "\n".join(head) + "\n\n" + med + ".\n"
+
+
 def values(results: Path, checkpoints: Path) -> dict:
     return {"RESIDUAL_VERDICT": verdict(results), "RESIDUAL_TABLE": table(results), "RESIDUAL_DESIGN": design(checkpoints),
-            "RESIDUAL_ATTEMPTS": attempts_table(checkpoints)}
+            "RESIDUAL_ATTEMPTS": attempts_table(checkpoints), "RESIDUAL_VALIDATION": validation_table(results)}
 
 
 
@@ -154,7 +179,12 @@ def values(results: Path, checkpoints: Path) -> dict:
 # the shipped config last: why the critic's target rate (tau) was the limit at this update budget
 ATTEMPTS = (("ablations/rsac_residual_tau005_scale10", "tau 0.005, reward scale 10 (base forgetting 0.98)"),
             ("ablations/rsac_residual_tau005", "tau 0.005, reward scale 1"),
-            (RES, "tau 0.05, reward scale 1 (shipped)"))
+            ("ablations/rsac_residual_v090", "tau 0.05, reward scale 1; base told its own command (0.9.0)"),
+            ("ablations/rsac_residual_nopenalty", "base told the total command, no residual penalty"),
+            (RES, "base told the total command, residual penalty 0.3 (shipped)"))
+VALIDATION = "residual_validation.json"  # results/diagnostics/: `repro eval validate` of the residual's candidates
+VALIDATION_BASE = "residual_validation_base.json"  # the same for the base alone (`--controller pid_observer_adaptive`)
+VALIDATION_COLUMNS = ("delay_s 0.1", "delay_s 0.5", "packet_loss 0.3", "noise_m 0.05", "max_speed 1.5")
 
 
 def attempts_table(checkpoints: Path) -> str:

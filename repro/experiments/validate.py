@@ -1,0 +1,53 @@
+"""``repro eval validate``: compare candidate weights on held-out seeds before any evaluation sees them.
+
+Choosing between training recipes (or checkpoints) on the sweep's own seeds would tune the evaluation. This runs
+each candidate (a trained controller with a checkpoint folder or weights file, or a classical entry) on the
+**tuning seeds** 1000-1004 -- the ones ``repro tune`` uses, no evaluation does -- at one-axis conditions inside the
+training ranges, 5 episodes each, and reports the mean distance error per condition and over them. A recipe is
+compared by the median over its seeds of that mean.
+"""
+from __future__ import annotations
+
+import os
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import numpy as np
+
+from repro.experiments.tune_observer import TUNING_SEEDS
+
+# (axis, value): the sweep's one-axis points inside the training ranges that its bar names, the paper's point first
+CONDITIONS = (("delay_s", 0.1), ("delay_s", 0.0), ("delay_s", 0.2), ("delay_s", 0.3), ("delay_s", 0.5),
+              ("packet_loss", 0.3), ("packet_loss", 0.5), ("noise_m", 0.0), ("noise_m", 0.03), ("noise_m", 0.05),
+              ("max_speed", 0.4), ("max_speed", 1.2), ("max_speed", 1.5), ("mass_scale", 1.3), ("accel_limit_scale", 0.7))
+
+
+def _one(args) -> tuple[float, int]:
+    controller, checkpoint, axis, value, env_path = args
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+    from repro.config import load_env_config
+    from repro.experiments.random_motion import run_random_motion
+    from repro.experiments.robustness import point_setting
+    nominal = load_env_config(env_path)
+    cfg, speed = point_setting(nominal, {"axis": axis, "value": value})
+    _, s, _ = run_random_motion(controller, speed, len(TUNING_SEEDS), TUNING_SEEDS[0], cfg,
+                                Path(checkpoint) if checkpoint else None, controller_cfg=nominal)
+    return float(s["distance_error_mean_m"]), int(s["lost_leader_episodes"])
+
+
+def validate(candidates: list[tuple[str, str | None]], env_path: str, workers: int = 2, progress=None) -> list[dict]:
+    """One row per candidate (controller, checkpoint or None): per-condition (error m, lost) and the mean error."""
+    jobs = [(c, ck, a, v, env_path) for c, ck in candidates for a, v in CONDITIONS]
+    out = []
+    with ProcessPoolExecutor(max(1, workers)) as pool:
+        for r in pool.map(_one, jobs):
+            out.append(r)
+            if progress:
+                progress()
+    n = len(CONDITIONS)
+    rows = []
+    for i, (c, ck) in enumerate(candidates):
+        res = out[i * n:(i + 1) * n]
+        rows.append({"controller": c, "checkpoint": ck, "conditions": {f"{a} {v:g}": r for (a, v), r in zip(CONDITIONS, res)},
+                     "mean_distance_m": float(np.mean([r[0] for r in res])), "lost": int(sum(r[1] for r in res))})
+    return rows
