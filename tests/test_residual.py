@@ -62,16 +62,19 @@ def test_residual_penalty_keeps_the_residual_near_its_base():
             b.add(rng.normal(size=(31, FEATURES)), rng.uniform(-1, 1, (30, 3)), rng.normal(size=30), False)
         return b.sample(8, 10, 0, rng)
 
+    batches, held_out = [batch(k) for k in range(4)], batch(9)
+
     def residual_after(weight):
         a = SACAgent(FEATURES, 3, recurrent=True, hidden=16, seed=0, residual_bound=0.25, base_cols=RESIDUAL_BASE_COLS,
                      residual_penalty=weight)
-        for k in range(60):
-            out = a.update(batch(k % 4))
+        for k in range(25):
+            out = a.update(batches[k % 4])
         assert ("residual_l2" in out) == (weight > 0)
         with torch.no_grad():
-            a.actor(torch.from_numpy(batch(9).obs))
+            a.actor(torch.from_numpy(held_out.obs))
             return float((torch.tanh(a.actor.head.last_mean) ** 2).sum(-1).mean())
-    assert residual_after(20.0) < 0.5 * residual_after(0.0)
+    free, penalised = residual_after(0.0), residual_after(20.0)
+    assert penalised < 0.5 * free, (penalised, free)
 
 
 def test_kalman_bank_is_the_textbook_filter_per_hypothesis():

@@ -14,7 +14,12 @@ under ``d``). A wrong ``d`` attributes the follower's own accelerations to the s
 constant-velocity model cannot explain, so its innovations grow; each hypothesis' log-weight
 accumulates its innovation log-likelihood (with forgetting ``forgetting`` per period, so a weight
 never locks in). The command is the observer-PID's with the most probable hypothesis' filter and
-delay: feedforward of its slot velocity + PID on its delay-compensated error.
+delay: feedforward of its slot velocity + PID on its delay-compensated error. Two classical refinements
+(0.10.0, tuned with the forgetting by ``repro tune observer-adaptive``): a gain schedule on the noise
+hypothesis (``noise_gain_scale``: the PID's kp and ki shrink geometrically to that factor under the noisiest
+sigma, where a stiff loop amplifies the noisy estimate) and a switch margin (hysteresis, in nats; tuned to 0).
+Under a residual (``repro.learn.residual``) the composer calls ``sent`` with the total command, so the dead
+reckoning follows what the robot was really told to do.
 
 Why MMAE and not a cross-correlation of commands with their echo: the correlation needs the
 follower to excite its own motion (it is quiet exactly when it holds the slot), and it gives a
