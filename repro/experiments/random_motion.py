@@ -53,7 +53,8 @@ def run_random_motion(controller: str, max_speed: float, episodes: int, seed: in
     summary = summarize(traces, "random-motion", controller, env_cfg.model_dump(), {
         "max_speed": max_speed, "lost_leader_episodes": lost,
         "obs_clipped_steps": int(sum(t.meta["obs_clipped_steps"] for t in traces)),
-        "checkpoint_sha1": checkpoint_sha1(spec, checkpoint), "config_sha1": config_sha1(spec),
+        "checkpoint_sha1": checkpoint_sha1(spec, checkpoint),
+        **({"config_sha1": c} if (c := config_sha1(spec)) else {}),  # a classical config (or a residual's base)
         "leader_modes": [t.meta["leader_mode"] for t in traces],
         "per_episode_distance_error_mean_m": [float(t.distance_error["follower"].mean()) for t in traces],
         **phase_errors(traces), **command_stats(traces, env_cfg.world.control_hz),
