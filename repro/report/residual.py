@@ -153,17 +153,17 @@ def validation_table(results: Path) -> str:
         return "_not run yet: `repro eval validate --controller rsac_residual --checkpoints ...`_\n"
     head = ["| weights | mean of 15 conditions [m] | " + " | ".join(VALIDATION_COLUMNS) + " | lost |",
             "|---|---|" + "---|" * len(VALIDATION_COLUMNS) + "---|"]
+    def line(label: str, r: dict) -> str:
+        return (f"| {label} | {r['mean_distance_m']:.4f} | " + " | ".join(f"{r['conditions'][c][0]:.3f}" for c in VALIDATION_COLUMNS)
+                + f" | {r['lost']} |")
     recipes: dict[str, list[float]] = {}
     for r in rows:
         ck = str(r["checkpoint"])
         recipes.setdefault(ck.rsplit("/seed", 1)[0], []).append(r["mean_distance_m"])
-        head.append(f"| `{ck}` | {r['mean_distance_m']:.4f} | "
-                    + " | ".join(f"{r['conditions'][c][0]:.3f}" for c in VALIDATION_COLUMNS) + f" | {r['lost']} |")
+        head.append(line(f"`{ck}`", r))
     base = load_json(Path(results) / R.DIAGNOSTICS / VALIDATION_BASE)
     if base:
-        b = base[0]
-        head.append(f"| base alone, `{b['controller']}` | {b['mean_distance_m']:.4f} | "
-                    + " | ".join(f"{b['conditions'][c][0]:.3f}" for c in VALIDATION_COLUMNS) + f" | {b['lost']} |")
+        head.append(line(f"base alone, `{base[0]['controller']}`", base[0]))
     med = "; ".join(f"`{k}`: median {statistics.median(v):.4f} m over {len(v)} seeds" for k, v in recipes.items())
     return "\n".join(head) + "\n\n" + med + ".\n"
 
