@@ -292,12 +292,24 @@ class TrainConfig(_Model):
     residual: ResidualSettings | None = None
     # what the actor reads beyond Eq. (9) (repro.learn.actor_inputs): its slot, the observer's slot-velocity estimate
     actor_inputs: list[Literal["slot", "slot_velocity"]] = []
+    # collect in this many worker processes (repro.learn.collector_pool), each playing its share of the num_envs pairs,
+    # while the main process learns: each round's gradient steps are those the earlier rounds' transitions owe (one
+    # round of policy lag); 0: collect in the main process, updates interleaved with the env steps
+    collect_workers: int = Field(0, ge=0, le=64)
+
+    @model_validator(mode="after")
+    def _workers_share_the_pairs(self) -> "TrainConfig":
+        w = self.collect_workers
+        if w and (self.chains is not None or self.num_envs < w or self.num_envs % w):
+            raise ValueError(f"collect_workers: {w} workers share num_envs {self.num_envs} leader-follower pairs: num_envs "
+                             f"must be a multiple of collect_workers{' (and no chains)' if self.chains is not None else ''}")
+        return self
 
     @model_serializer(mode="wrap")
     def _omit_unset_new_fields(self, handler):
         d = handler(self)  # configs that do not use them read (and key their results) as before
         for k, off in (("caps_temporal", 0.0), ("caps_spatial", 0.0), ("caps_sigma", 0.01), ("env", None), ("chains", None), ("residual", None),
-                       ("actor_inputs", [])):
+                       ("actor_inputs", []), ("collect_workers", 0)):
             if d.get(k, off) == off:
                 d.pop(k, None)
         return d
@@ -343,6 +355,7 @@ class HypothesisBank(_Model):
     # the PID's kp and ki under the largest sigma hypothesis, as a factor of the nominal ones (geometric in between)
     noise_gain_scale: float = Field(1.0, gt=0, le=1)
     switch_margin: float = Field(0.0, ge=0, le=100)  # [nats] how far another hypothesis must lead before the switch
+    prior_nats: float = Field(0.0, ge=0, le=100)  # [nats] the nominal hypothesis' prior lead at each episode start
 
     def sigmas(self) -> list[float]:
         lo, hi = max(self.noise_m.low, 1e-4), self.noise_m.high

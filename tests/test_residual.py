@@ -14,6 +14,17 @@ def nominal():
     return load_env_config("configs/env.yaml")
 
 
+# the smoke-size residual run: the shipped config's networks and threads, 2 pairs, 3 rounds of 2 x 100 steps (an
+# learner beside collection workers takes a round's updates during the next round: round 3 learns from rounds 1-2)
+TINY = {"total_steps": 600, "warmup_steps": 200, "batch_size": 8, "updates_per_step": 0.1, "eval_every_steps": 600,
+        "eval_episodes": 1, "num_envs": 2}
+
+
+def _tiny_env():
+    cfg = load_env_config("configs/env_randomized.yaml")
+    return cfg.model_copy(update={"task": cfg.task.model_copy(update={"episode_s": 10.0})})
+
+
 def _with_delay(cfg, delay_s):
     return cfg.model_copy(update={"sensing": cfg.sensing.model_copy(update={"delay_s": delay_s})})
 
@@ -185,10 +196,8 @@ def tiny_residual(tmp_path_factory):
     from repro.control.factory import composer_factory
     from repro.learn.train import train
     cfg = load_train_config("configs/train/rsac_residual.yaml")
-    cfg = parse_model(type(cfg), {**cfg.model_dump(), "total_steps": 700, "warmup_steps": 300, "batch_size": 8,
-                                  "updates_per_step": 0.02, "eval_every_steps": 700, "eval_episodes": 1, "num_envs": 2,
-                                  "torch_threads": 1}, "smoke")
-    env_cfg = load_env_config("configs/env_randomized.yaml")
+    cfg = parse_model(type(cfg), {**cfg.model_dump(), **TINY}, "smoke")
+    env_cfg = _tiny_env()
     out = tmp_path_factory.mktemp("residual") / "run"
     res = train(cfg, env_cfg, 0, out, progress=False, composer=composer_factory(cfg, env_cfg))
     return out, res
@@ -198,8 +207,9 @@ def test_residual_trains_end_to_end(tiny_residual, nominal):
     """The run writes a loadable residual: 13 inputs, its base and bound recorded, the deployed composition bounded."""
     import json
     out, res = tiny_residual
-    assert res.env_steps >= 700
+    assert res.env_steps >= TINY["total_steps"]
     meta = json.loads((out / "policy.json").read_text())
+    assert meta["updates"] > 0
     assert meta["architecture"]["obs_dim"] == FEATURES
     assert {k: meta["train_config"]["residual"][k] for k in ("base", "bound")} == {"base": "pid_observer_adaptive",
                                                                                 "bound": 0.25}
@@ -208,6 +218,29 @@ def test_residual_trains_end_to_end(tiny_residual, nominal):
     assert np.isfinite(tr.commands["follower"]).all()
     tel = tr.telemetry["follower"]
     assert np.abs(tel["residual_vx"]).max() <= 0.25 + 1e-6
+
+
+def test_learning_beside_collection_workers_is_bit_identical_and_resumes_exactly(tiny_residual, tmp_path):
+    """The shipped residual config collects in a worker process while the main process learns (collect_workers):
+    whatever the processes' timing, the run is the same -- stopped after two of its three rounds and resumed, it ends
+    on the very weights of the uninterrupted fixture run."""
+    import torch
+
+    from repro.control.factory import composer_factory
+    from repro.learn.run_folder import load_tensors
+    from repro.learn.train import train
+    out, res = tiny_residual
+    cfg = load_train_config("configs/train/rsac_residual.yaml")
+    assert cfg.collect_workers == 1 and cfg.torch_threads == 1
+    cfg = parse_model(type(cfg), {**cfg.model_dump(), **TINY, "total_steps": 400}, "smoke")
+    env_cfg = _tiny_env()
+    train(cfg, env_cfg, 0, tmp_path, progress=False, composer=composer_factory(cfg, env_cfg))  # two of the 3 rounds
+    longer = cfg.model_copy(update={"total_steps": TINY["total_steps"]})
+    again = train(longer, env_cfg, 0, tmp_path, resume=True, progress=False, composer=composer_factory(longer, env_cfg))
+    assert again.env_steps == res.env_steps
+    a, b = (load_tensors(d / "policy_final.pt")["actor"] for d in (out, tmp_path))
+    assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
+    assert not all(torch.equal(a[k], torch.zeros_like(a[k])) for k in a if "head.mean" in k)  # it did learn
 
 
 def test_exported_residual_runs_composed_with_its_base(tiny_residual, nominal, tmp_path):

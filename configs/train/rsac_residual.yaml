@@ -32,7 +32,8 @@ grad_clip: 1.0
 eval_every_steps: 20000
 eval_episodes: 5
 eval_max_speed: 1.0
-torch_threads: 2
+torch_threads: 1          # the learner's core; the collection worker has the other
+collect_workers: 1       # a second process collects the 8 pairs while this one learns (repro/learn/collector_pool.py)
 seq_len: 32
 burn_in: 8
 prev_action: false       # the previous *total* command is one of the 13 inputs instead

@@ -100,7 +100,7 @@ class AdaptiveObserverPIDController(SlotTracking):
 
     def __init__(self, env_cfg: EnvConfig, gains: dict[str, PIDGains], params: ObserverParams,
                  delays_steps: list[int], sigmas: list[float], forgetting: float = 0.98, noise_gain_scale: float = 1.0,
-                 switch_margin: float = 0.0):
+                 switch_margin: float = 0.0, prior_nats: float = 0.0):
         self.cfg, self.params = env_cfg, params
         dt = env_cfg.world.control_dt
         self.delays = np.array(delays_steps, dtype=int)  # hypothesis (i, j): delay delays[i], sensor sigma sigmas[j]
@@ -109,6 +109,7 @@ class AdaptiveObserverPIDController(SlotTracking):
         self.hyp_sigma = np.tile(self.sigmas, len(self.delays))
         self.forgetting = float(forgetting)
         self.switch_margin = float(switch_margin)
+        self.prior_nats = float(prior_nats)
         self.pid = PIDController(env_cfg.robot, env_cfg.task, dt, gains)
         # gain schedule on the noise hypothesis: the PID's kp and ki times noise_gain_scale ** (j / (S - 1)) under
         # sigma j (1 at the nominal sigma, noise_gain_scale at the largest): a noisier estimate gets a softer loop
@@ -136,9 +137,12 @@ class AdaptiveObserverPIDController(SlotTracking):
         self.odo.reset()
         self.history: deque[np.ndarray] = deque([self.odo.pose.copy()] * (int(self.hyp_delay.max()) + 1),
                                                 maxlen=int(self.hyp_delay.max()) + 1)
-        self.logw = np.zeros(len(self.hyp_delay))
         self.best = int(np.argmin(np.abs(self.hyp_delay * self.dt - self.cfg.sensing.delay_s)
                                   + np.abs(self.hyp_sigma - self.cfg.sensing.position_noise_std)))  # the nominal hypothesis
+        # the prior: the nominal figures are what the robot was built for, so their hypothesis starts prior_nats ahead
+        # (the lead decays with the forgetting like any evidence); 0 = a flat prior
+        self.logw = np.zeros(len(self.hyp_delay))
+        self.logw[self.best] = self.prior_nats
         self._last_obs: np.ndarray | None = None
 
     def command(self, error: np.ndarray, fresh: bool = True) -> np.ndarray:

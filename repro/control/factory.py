@@ -34,7 +34,7 @@ def make_adaptive_observer(env_cfg: EnvConfig, cfg):
     o, b = cfg.observer, cfg.bank
     return AdaptiveObserverPIDController(env_cfg, gains_of(cfg), ObserverParams(o.accel_psd, o.yaw_accel_psd, o.feedforward),
                                          b.delays_steps(env_cfg.world.control_dt), b.sigmas(), b.forgetting,
-                                         b.noise_gain_scale, b.switch_margin)
+                                         b.noise_gain_scale, b.switch_margin, b.prior_nats)
 
 
 def config_sha1(controller: "str | registry.ControllerSpec") -> str | None:
@@ -186,9 +186,10 @@ def make_actor_inputs(names: list[str], env_cfg: EnvConfig, true_cfg: EnvConfig 
 def composer_factory(cfg, env_cfg: EnvConfig):
     """For a training config with ``residual:``, a callable making a composer over its base (built from ``env_cfg``'s
     nominal figures); with ``actor_inputs``, a callable making its actor inputs; as :func:`repro.learn.train.train`
-    takes them. None for any other config."""
+    takes them (picklable: collection workers are spawned processes). None for any other config."""
+    from functools import partial
     if getattr(cfg, "residual", None) is not None:
-        return lambda: make_composer(cfg.residual.base, cfg.residual.bound, env_cfg)
+        return partial(make_composer, cfg.residual.base, cfg.residual.bound, env_cfg)
     if getattr(cfg, "actor_inputs", None):
-        return lambda: make_actor_inputs(cfg.actor_inputs, env_cfg)
+        return partial(make_actor_inputs, list(cfg.actor_inputs), env_cfg)
     return None

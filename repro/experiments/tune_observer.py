@@ -97,11 +97,15 @@ def run(env_cfg: EnvConfig, path, progress=None) -> dict:
 # The adaptive observer keeps pid_observer's gains and densities (tuned above) and adds choices of its own: how fast
 # the bank forgets (the per-period decay of the accumulated log-likelihoods; 0.99 of 0.9-1.0 in the first tuning,
 # 0.9.0), how far it softens the PID under its noisiest hypothesis (noise_gain_scale) and how far another hypothesis
-# must lead before it switches (switch_margin). They are tuned once over the ranges it is built for -- every delay at
+# must lead before it switches (switch_margin), and how far the nominal hypothesis leads at an episode start
+# (prior_nats). They are tuned once over the ranges it is built for -- every delay at
 # the nominal noise, and the noise range at the nominal delay -- on the same tuning seeds, with the same score.
 FORGETTING = (0.99,)
 NOISE_GAIN_SCALE = (1.0, 0.7, 0.5, 0.35)
 SWITCH_MARGIN = (0.0, 2.0)
+PRIOR_NATS = (0.0, 3.0)
+ADAPTIVE_GRID_SIZE = len(FORGETTING) * len(NOISE_GAIN_SCALE) * len(SWITCH_MARGIN) * len(PRIOR_NATS)  # the nominal hypothesis' lead at an episode start (0.11.0: the bank's early switches cost the
+# nominal point 0.0497 -> 0.0458 m on the tuning seeds, and a larger lead delays finding a long delay)
 TUNE_DELAYS = (0.0, 0.1, 0.2, 0.3, 0.4, 0.5)
 TUNE_NOISES = (0.0, 0.025, 0.05)  # [m], at the nominal delay; sigma rad = sigma m, as in the sweep
 
@@ -135,8 +139,8 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> d
     from repro.config import load_adaptive_observer_config
     t0 = time.perf_counter()
     base = load_adaptive_observer_config(path)
-    points = [{"forgetting": f, "noise_gain_scale": g, "switch_margin": m}
-              for f, g, m in itertools.product(FORGETTING, NOISE_GAIN_SCALE, SWITCH_MARGIN)]
+    points = [{"forgetting": f, "noise_gain_scale": g, "switch_margin": m, "prior_nats": p}
+              for f, g, m, p in itertools.product(FORGETTING, NOISE_GAIN_SCALE, SWITCH_MARGIN, PRIOR_NATS)]
     jobs = []
     for pt in points:
         doc = base.model_dump()
@@ -154,7 +158,7 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> d
     doc["bank"].update({k: best[k] for k in points[0]})
     doc["tuning"] = {
         "procedure": "repro tune observer-adaptive (repro/experiments/tune_observer.py): grid over the bank's forgetting "
-                     "x noise gain scale x switch margin, gains and densities from pid_observer; conditions: delays "
+                     "x noise gain scale x switch margin x nominal prior, gains and densities from pid_observer; conditions: delays "
                      f"{list(TUNE_DELAYS)} s at the nominal noise and noises {list(TUNE_NOISES)} m at the nominal delay, "
                      f"x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)} (no evaluation uses them), "
                      f"score = mean distance error + {DEG_WEIGHT} m/deg x mean heading error",

@@ -41,7 +41,7 @@ def choose_action(state: TrainState, obs: np.ndarray, warmup_steps: int) -> np.n
     if state.env_steps < warmup_steps:
         obs = np.asarray(obs)
         shape = (state.agent.act_dim,) if obs.ndim == 1 else (len(obs), state.agent.act_dim)
-        action = state.rng.uniform(-1, 1, shape).astype(np.float32)
+        action = (state.rng if state.act_rng is None else state.act_rng).uniform(-1, 1, shape).astype(np.float32)
         state.agent.act(obs, deterministic=False)
         state.agent.override_last_action(action)
         return action
@@ -57,6 +57,28 @@ def run_updates(state: TrainState, sched: UpdateSchedule) -> None:
         batch = state.buffer.sample(sched.batch_size, sched.seq_len, sched.burn_in, state.rng, from_start=sched.from_start)
         state.last_update = state.agent.update(batch)
         state.update_debt -= 1.0
+
+
+def accrue_updates(state: TrainState, sched: UpdateSchedule, steps_before: int) -> None:
+    """Collection in workers: add the debt that the transitions collected since ``steps_before`` owe -- what
+    :func:`run_updates` would have added per transition (none before the warm-up ends or while the buffer is empty)."""
+    if len(state.buffer) == 0:
+        return
+    state.update_debt += sched.updates_per_step * max(0, state.env_steps - max(steps_before, sched.warmup_steps - 1))
+
+
+def run_owed_updates(state: TrainState, sched: UpdateSchedule, n: int) -> None:
+    """Take ``n`` gradient steps on batches of the buffer (collection in workers: the round's learning)."""
+    for _ in range(n):
+        batch = state.buffer.sample(sched.batch_size, sched.seq_len, sched.burn_in, state.rng, from_start=sched.from_start)
+        state.last_update = state.agent.update(batch)
+
+
+def owed_updates(state: TrainState) -> int:
+    """Take the whole updates of the accrued debt (the fraction stays for the next round)."""
+    n = int(state.update_debt)
+    state.update_debt -= n
+    return n
 
 
 @dataclass
@@ -111,14 +133,16 @@ def _randomized(env, condition: dict | None) -> dict | None:
     return dict(condition) if condition is not None and getattr(cfg, "randomize", None) is not None else None
 
 
-def collect_round(vec, state: TrainState, sched: UpdateSchedule, reset_seeds: list[int]) -> list[CollectedEpisode]:
+def collect_round(vec, state: TrainState, sched: UpdateSchedule, reset_seeds: list[int],
+                  inline_updates: bool = True) -> list[CollectedEpisode]:
     """K episodes at once on a :class:`~repro.envs.formation.VecLeaderFollowerEnv` (K pairs) or a
     :class:`~repro.envs.chains.VecChainEnv` (K followers in chains), updating as it goes.
 
     All K streams start together; one batched actor call per step serves every pair (K hidden
     states). A pair whose episode has ended idles (its actions are ignored, its steps not counted)
     until the round ends, so a round -- and a checkpoint between rounds -- is exactly reproducible.
-    Updates are paid per collected transition, as in :func:`collect_episode`."""
+    Updates are paid per collected transition, as in :func:`collect_episode` (``inline_updates=False``: not here;
+    a collection worker's learner pays them, ``repro.learn.collector_pool``)."""
     t0 = time.perf_counter()
     k = len(reset_seeds)
     obs = vec.reset_pairs(list(range(k)), reset_seeds)
@@ -136,7 +160,8 @@ def collect_round(vec, state: TrainState, sched: UpdateSchedule, reset_seeds: li
             ep_act[j].append(action[j])
             ep_rew[j].append(reward[j])
             state.env_steps += 1
-            run_updates(state, sched)
+            if inline_updates:
+                run_updates(state, sched)
             if term[j] or trunc[j]:
                 active[j] = False
                 terminal[j] = bool(term[j])

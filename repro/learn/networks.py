@@ -61,11 +61,16 @@ class SquashedGaussianHead(nn.Module):
         self.mean = nn.Linear(hidden, act_dim)
         self.log_std = nn.Linear(hidden, act_dim)
 
-    def forward(self, z: torch.Tensor, deterministic: bool = False, with_logp: bool = True):
+    def forward(self, z: torch.Tensor, deterministic: bool = False, with_logp: bool = True,
+                generator: torch.Generator | None = None):
         mean = self.mean(z)
         log_std = self.log_std(z).clamp(LOG_STD_MIN, LOG_STD_MAX)
         std = log_std.exp()
-        u = mean if deterministic else mean + std * torch.randn_like(mean)
+        if deterministic:
+            u = mean
+        else:  # ``generator``: a stream of its own (overlapped collection acts beside a learner thread)
+            noise = torch.randn_like(mean) if generator is None else torch.randn(mean.shape, generator=generator, dtype=mean.dtype)
+            u = mean + std * noise
         a = torch.tanh(u)
         self.last_mean = mean  # pre-squash mean of the last pass: CAPS squashes it (a reference, no work on the control step)
         if not with_logp:
@@ -86,8 +91,8 @@ class MLPActor(nn.Module):
         self.body = mlp([in_dim] + [hidden] * layers)
         self.head = SquashedGaussianHead(hidden, act_dim)
 
-    def forward(self, x, hc: Hidden = None, deterministic=False, with_logp=True):
-        a, logp = self.head(self.body(self.scale(x)), deterministic, with_logp)
+    def forward(self, x, hc: Hidden = None, deterministic=False, with_logp=True, generator=None):
+        a, logp = self.head(self.body(self.scale(x)), deterministic, with_logp, generator)
         return a, logp, None
 
 
@@ -115,9 +120,9 @@ class RecurrentActor(LSTMTrunk):
         self.post = mlp([hidden, hidden])
         self.head = SquashedGaussianHead(hidden, act_dim)
 
-    def forward(self, x, hc: Hidden = None, deterministic=False, with_logp=True):
+    def forward(self, x, hc: Hidden = None, deterministic=False, with_logp=True, generator=None):
         z, hc = self.trunk(x, hc)
-        a, logp = self.head(self.post(z), deterministic, with_logp)
+        a, logp = self.head(self.post(z), deterministic, with_logp, generator)
         return a, logp, hc
 
 
@@ -161,14 +166,14 @@ class RecurrentCritic(LSTMTrunk):
 
 @torch.no_grad()
 def actor_step(actor: nn.Module, obs: np.ndarray, last_action: np.ndarray | None, hc: Hidden, deterministic: bool,
-               dtype: torch.dtype = torch.float32):
+               dtype: torch.dtype = torch.float32, generator: torch.Generator | None = None):
     """One control step of an actor for K parallel episodes: observations (K, obs_dim), plus the
     previous actions (K, act_dim) for an actor that reads them -> actions (K, act_dim, float32) and the
     new (h, c). Training (``SACAgent.act``) and deployment (``PolicyController.act``) share it; ``dtype``
     is the actor's (deployment computes in float64: ``repro.learn.policy.INFERENCE_DTYPE``)."""
     x = obs if last_action is None else np.concatenate([obs, last_action], -1)
     a, _, hc = actor(torch.from_numpy(np.ascontiguousarray(x, np.float32)).to(dtype).view(len(x), 1, -1), hc, deterministic,
-                     with_logp=False)
+                     with_logp=False, generator=generator)
     return a.view(len(x), -1).numpy().astype(np.float32, copy=False), hc
 
 

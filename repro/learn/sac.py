@@ -31,7 +31,8 @@ class SACAgent:
                  prev_action: bool = False, critic_prev_action: bool = False, obs_scale: float = 1.0,
                  target_entropy: float | None = None, privileged_dim: int = 0, critic_memory: bool = True,
                  caps_temporal: float = 0.0, caps_spatial: float = 0.0, caps_sigma: float = 0.01, residual_bound: float = 0.0,
-                 base_cols: tuple[int, int] | None = None, residual_penalty: float = 0.0, seed: int = 0):
+                 base_cols: tuple[int, int] | None = None, residual_penalty: float = 0.0, seed: int = 0,
+                 acting_only: bool = False):
         """``privileged_dim``: the replayed observations carry that many extra columns of simulator
         state after the ``obs_dim`` the actor reads; only the critic (training) reads them: an
         asymmetric actor-critic. ``critic_memory=False`` gives a recurrent actor a feed-forward critic.
@@ -47,7 +48,10 @@ class SACAgent:
         total command ``base + residual_bound * a`` with the base's command read from the observation
         columns ``base_cols`` (start, stop). ``residual_penalty``: weight of the mean squared deterministic
         residual (``|tanh(mean)|^2`` over the axes, loss steps): the residual pays for moving away from its
-        base, so it stays at zero where the critic sees no gain (a KL to the base, for a fixed std)."""
+        base, so it stays at zero where the critic sees no gain (a KL to the base, for a fixed std).
+
+        ``acting_only``: an agent that only acts (a collection worker's, its weights loaded each round): no target
+        critic and no optimisers (building torch's first optimiser imports torch._dynamo, 2 s)."""
         torch.manual_seed(seed)
         self.obs_dim, self.act_dim = obs_dim, act_dim
         self.privileged_dim, self.critic_memory = int(privileged_dim), bool(critic_memory)
@@ -68,16 +72,20 @@ class SACAgent:
                 # target -act_dim settles at), not ~1, which would drive a whole quarter of the command range at random
                 self.actor.head.log_std.weight.zero_()
                 self.actor.head.log_std.bias.fill_(RESIDUAL_LOG_STD0)
-        self.critic_target = copy.deepcopy(self.critic).requires_grad_(False)
         self.log_alpha = torch.zeros(1, requires_grad=True)
         self.target_entropy = -float(act_dim) if target_entropy is None else float(target_entropy)
-        self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=lr, fused=True)
-        self.critic_opt = torch.optim.Adam(self.critic.parameters(), lr=lr, fused=True)
-        self.alpha_opt = torch.optim.Adam([self.log_alpha], lr=lr, fused=True)
+        if not acting_only:
+            self.critic_target = copy.deepcopy(self.critic).requires_grad_(False)
+            self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=lr, fused=True)
+            self.critic_opt = torch.optim.Adam(self.critic.parameters(), lr=lr, fused=True)
+            self.alpha_opt = torch.optim.Adam([self.log_alpha], lr=lr, fused=True)
         self.gamma, self.tau, self.reward_scale, self.grad_clip = gamma, tau, reward_scale, grad_clip
         self.caps_temporal, self.caps_spatial, self.caps_sigma = float(caps_temporal), float(caps_spatial), float(caps_sigma)
         self.residual_penalty = float(residual_penalty)
         self.updates = 0
+        self._acting: nn.Module | None = None  # overlapped collection's frozen actor (``snapshot_actor``)
+        self.act_generator: torch.Generator | None = None
+        self._seed = seed
         self.reset_state()
 
     # ----------------------------------------------------------------- acting
@@ -98,9 +106,19 @@ class SACAgent:
         single = x.ndim == 1
         x = x.reshape(-1, self.obs_dim)
         last = np.broadcast_to(self._last_action, (len(x), self.act_dim)) if self.prev_action else None
-        action, self._hc = actor_step(self.actor, x, last, self._hc, deterministic)
+        actor = self.actor if self._acting is None else self._acting
+        action, self._hc = actor_step(actor, x, last, self._hc, deterministic, generator=self.act_generator)
         self._last_action = action.astype(np.float32)
         return action[0] if single else action
+
+    def snapshot_actor(self) -> None:
+        """Act from now on with a frozen copy of the actor as it is now, drawing exploration noise from the agent's
+        own generator (``act_generator``), so that a learner thread can update the live actor meanwhile
+        (``TrainConfig.overlap_updates``); call again at each round to refresh the copy."""
+        if self._acting is None:
+            self._acting = copy.deepcopy(self.actor).requires_grad_(False)
+            self.act_generator = torch.Generator().manual_seed(self._seed + 1_000_003)
+        self._acting.load_state_dict(self.actor.state_dict())
 
     # --------------------------------------------------------------- learning
     def _inputs(self, batch: SequenceBatch, with_prev_action: bool, privileged: bool = False) -> torch.Tensor:

@@ -17,7 +17,8 @@ from repro.learn.sac import SACAgent
 RESIDUAL_BASE_COLS = (6, 9)  # the base's command in the residual actor's input (repro.learn.residual.ResidualComposer.features)
 
 
-def make_agent(cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int, privileged_dim: int = 0) -> SACAgent:
+def make_agent(cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int, privileged_dim: int = 0,
+               acting_only: bool = False) -> SACAgent:
     """The SAC agent of ``cfg`` for the given space sizes (RSAC when ``cfg.algo == 'rsac'``);
     ``privileged_dim``: size of the env's training-only state, read by the critic if ``cfg.privileged_critic``."""
     if cfg.privileged_critic and not privileged_dim:
@@ -29,7 +30,14 @@ def make_agent(cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int, privileg
                     caps_temporal=cfg.caps_temporal, caps_spatial=cfg.caps_spatial, caps_sigma=cfg.caps_sigma,
                     residual_bound=cfg.residual.bound if cfg.residual else 0.0,
                     base_cols=RESIDUAL_BASE_COLS if cfg.residual else None,
-                    residual_penalty=cfg.residual.penalty if cfg.residual else 0.0, seed=seed)
+                    residual_penalty=cfg.residual.penalty if cfg.residual else 0.0, seed=seed, acting_only=acting_only)
+
+
+def collector_rng(seed: int, worker: int) -> dict:
+    """The initial random streams of collection worker ``worker``: numpy's (warm-up actions) and torch's (the
+    actor's exploration noise), as states a checkpoint stores."""
+    return {"np": np.random.default_rng([seed, 1, worker]).bit_generator.state,
+            "torch": torch.Generator().manual_seed(seed * 1009 + 1_000_003 + worker).get_state()}
 
 
 @dataclass
@@ -46,11 +54,17 @@ class TrainState:
     update_debt: float = 0.0
     best_meta: dict | None = None
     last_update: dict = field(default_factory=dict)
+    # collection in worker processes (``collect_workers``): each worker's random streams (warm-up actions, exploration
+    # noise), kept here so that a checkpoint holds them; a worker's ``act_rng`` is its warm-up stream (None: ``rng``)
+    collector_rngs: list[dict] | None = None
+    act_rng: np.random.Generator | None = None
 
     @classmethod
     def fresh(cls, cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int, privileged_dim: int = 0) -> "TrainState":
         agent = make_agent(cfg, seed, obs_dim, act_dim, privileged_dim)
-        return cls(agent, EpisodeReplayBuffer(cfg.buffer_transitions, agent.stored_obs_dim, act_dim), np.random.default_rng(seed))
+        buffer = EpisodeReplayBuffer(cfg.buffer_transitions, agent.stored_obs_dim, act_dim)
+        rngs = [collector_rng(seed, w) for w in range(cfg.collect_workers)] if cfg.collect_workers else None
+        return cls(agent, buffer, np.random.default_rng(seed), collector_rngs=rngs)
 
     def save(self, path: Path) -> None:
         eps = list(self.buffer.episodes)
@@ -59,6 +73,8 @@ class TrainState:
             "env_steps": self.env_steps, "wall_time_s": self.wall_time_s, "best": self.best,
             "update_debt": self.update_debt, "np_rng": json.dumps(self.rng.bit_generator.state),
             "torch_rng": torch.get_rng_state(),
+            **({"collector_rngs": [{"np": json.dumps(r["np"]), "torch": r["torch"]} for r in self.collector_rngs]}
+               if self.collector_rngs is not None else {}),
             "buffer": {"obs": [torch.from_numpy(e.obs) for e in eps], "act": [torch.from_numpy(e.act) for e in eps],
                        "rew": [torch.from_numpy(e.rew) for e in eps], "terminal": torch.tensor([e.terminal for e in eps])},
         }, path)
@@ -78,3 +94,8 @@ class TrainState:
         self.best_meta = json.loads(st["best_meta"])
         self.rng.bit_generator.state = json.loads(st["np_rng"])
         torch.set_rng_state(st["torch_rng"])
+        if self.collector_rngs is not None:
+            saved = st.get("collector_rngs")
+            if saved is None or len(saved) != len(self.collector_rngs):
+                raise CheckpointError(f"{path}: written with other collect_workers; resume it with the config it was trained with")
+            self.collector_rngs = [{"np": json.loads(r["np"]), "torch": r["torch"]} for r in saved]

@@ -37,7 +37,9 @@ import torch
 
 from repro.config import EnvConfig, TrainConfig, episode_seed, eval_env_config
 from repro.io import ConfigError, OutputError, clean_stale_temp, folder_lock, read_json, write_json
-from repro.learn.collect import UpdateSchedule, collect_episode, collect_round, evaluate
+from repro.learn.collect import (UpdateSchedule, accrue_updates, collect_episode, collect_round, evaluate, owed_updates,
+                                 run_owed_updates)
+from repro.learn.collector_pool import CollectorPool, collection_scene
 from repro.learn.run_folder import (RUN_FILES, check_out_dir, keep_log_before, last_eval, policy_metadata, save_tensors)
 from repro.learn.state import TrainState
 from repro.rollout import EVAL_ROLLOUTS, save_eval_rollouts
@@ -95,53 +97,54 @@ def open_run(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, res
     """Build the envs and the learner state (fresh, or from ``resume.pt``); prepare the log. ``composer``: for a
     ``residual:`` config, a callable returning a new :class:`~repro.learn.residual.ResidualComposer` (one per pair,
     and one for the evaluations)."""
-    from repro.envs.chains import VecChainEnv
-    from repro.envs.formation import VecLeaderFollowerEnv
     from repro.envs.leader_follower import LeaderFollowerEnv
     topology = cfg.chains.topology if cfg.chains else "predecessor"
     env = LeaderFollowerEnv(env_cfg, topology=topology)
-    if cfg.chains:
-        vec = VecChainEnv(env_cfg, cfg.chains.depths, topology)
-    else:
-        vec = VecLeaderFollowerEnv(env_cfg, cfg.num_envs) if cfg.num_envs > 1 else None
     obs_dim, act_dim = env.observation_space.shape[0], env.action_space.shape[0]
-    if cfg.residual:  # the actor learns a residual on a classical base: it acts on (and reads) the composed scene
-        from repro.learn.residual import ResidualVecEnv
-        if vec is None or cfg.chains:
-            raise ConfigError("residual: a residual policy trains on num_envs > 1 leader-follower pairs (no chains)")
-        if composer is None:
-            raise ConfigError(f"residual: training a residual on {cfg.residual.base} needs its base: "
-                              "pass composer= (repro train builds it with repro.control.factory.make_composer)")
-        vec = ResidualVecEnv(vec, [composer() for _ in range(vec.num_pairs)])
-        obs_dim = vec.obs_dim
-    elif cfg.actor_inputs:  # the actor reads more than Eq. (9): each pair's inputs are built beside it
-        from repro.learn.actor_inputs import AugmentedVecEnv
-        if vec is None or cfg.chains or composer is None:
-            raise ConfigError("actor_inputs: trains on num_envs > 1 leader-follower pairs (no chains), with composer= "
-                              "(repro train builds it with repro.control.factory.composer_factory)")
-        vec = AugmentedVecEnv(vec, [composer() for _ in range(vec.num_pairs)])
-        obs_dim = vec.obs_dim
-    state = TrainState.fresh(cfg, seed, obs_dim, act_dim, privileged_dim=env.privileged_dim)
-    meta = policy_metadata(cfg, env_cfg, seed, state.agent, command)
-    # evaluated (and the best checkpoint chosen) on one pair at eval_max_speed, whatever the collection scene
-    eval_env = LeaderFollowerEnv(eval_env_config(env_cfg), max_speed=cfg.eval_max_speed, topology=topology)
-    log = RunLog(cfg, out_dir, state, meta, eval_env, threads, composer)
-    if resuming:
-        log.resume()
-    else:  # a fresh start: an empty folder, --force, or a run killed before its first checkpoint
-        for f in RUN_FILES:
-            (out_dir / f).unlink(missing_ok=True)
+    if cfg.collect_workers:  # the workers build the scene (in parallel with the rest of this set-up)
+        vec = CollectorPool(cfg, env_cfg, seed, act_dim, env.privileged_dim, composer)
+    else:
+        vec, wrapped_dim = collection_scene(cfg, env_cfg, cfg.num_envs, composer)
+        obs_dim = wrapped_dim or obs_dim
+    try:
+        # evaluated (and the best checkpoint chosen) on one pair at eval_max_speed, whatever the collection scene
+        eval_env = LeaderFollowerEnv(eval_env_config(env_cfg), max_speed=cfg.eval_max_speed, topology=topology)
+        if cfg.collect_workers:
+            obs_dim = vec.wait_ready()
+        state = TrainState.fresh(cfg, seed, obs_dim, act_dim, privileged_dim=env.privileged_dim)
+        meta = policy_metadata(cfg, env_cfg, seed, state.agent, command)
+        log = RunLog(cfg, out_dir, state, meta, eval_env, threads, composer)
+        if resuming:
+            log.resume()
+        else:  # a fresh start: an empty folder, --force, or a run killed before its first checkpoint
+            for f in RUN_FILES:
+                (out_dir / f).unlink(missing_ok=True)
+    except BaseException:
+        if isinstance(vec, CollectorPool):
+            vec.close()
+        raise
     return Run(cfg, seed, out_dir, env, vec, state, UpdateSchedule.of(cfg, state.agent.recurrent), log)
 
 
 def collect(run: Run) -> list:
     """One round: an episode per stream of the collection scene (K pairs or the chains' followers), or one
-    episode; seeds follow the episode count."""
+    episode; seeds follow the episode count. With ``collect_workers`` the workers collect the round
+    (:class:`~repro.learn.collector_pool.CollectorPool`) while this process takes the gradient steps the earlier
+    rounds' transitions owe."""
     streams = run.vec.num_pairs if run.vec is not None else 1
     seeds = [episode_seed(run.seed, run.state.episode + j) for j in range(streams)]
     if run.vec is None:
         return [collect_episode(run.env, run.state, run.sched, reset_seed=seeds[0])]
-    return collect_round(run.vec, run.state, run.sched, seeds)
+    if not isinstance(run.vec, CollectorPool):
+        return collect_round(run.vec, run.state, run.sched, seeds)
+    st, before = run.state, run.state.env_steps
+    run.vec.start_round(st, seeds)  # the workers act with the actor as the earlier rounds' updates left it
+    run_owed_updates(st, run.sched, owed_updates(st))  # meanwhile, learn
+    batch = run.vec.finish_round(st)
+    # what this round's transitions owe is paid during the next round: the last round's share is never taken (one
+    # round in total_steps / (num_envs x episode length)), so that a run resumed at a checkpoint equals one that was not
+    accrue_updates(st, run.sched, before)
+    return batch
 
 
 @dataclass
@@ -275,6 +278,8 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
         finally:
             if bar:
                 bar.stop()
+            if isinstance(run.vec, CollectorPool):
+                run.vec.close()
         return run.log.finish()
 
 
