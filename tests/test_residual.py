@@ -40,6 +40,24 @@ def test_adaptive_observer_identifies_the_delay(nominal, true_delay):
     assert tr.distance_error["follower"].max() < 1.0  # and holds the leader
 
 
+def test_a_nominal_prior_delays_the_switch_to_a_long_delay_but_does_not_prevent_it(nominal):
+    """``bank.prior_nats``: the nominal hypothesis starts that many nats ahead, so the bank holds it longer; the lead
+    decays with the forgetting like any evidence, and the true 0.3 s is found within the episode's first half."""
+    from repro.config import load_adaptive_observer_config
+    from repro.control.base import SafeController
+    from repro.control.factory import make_adaptive_observer
+    from repro.envs import task as T
+    cfg = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
+    first = {}
+    for prior in (0.0, 6.0):
+        c = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={"prior_nats": prior})})
+        ctrl = SafeController(make_adaptive_observer(nominal, c), T.normalize_action([0.0, 0.0, 0.0], nominal.robot))
+        est = rollout(random_motion_env(_with_delay(nominal, 0.3), 1.0), ctrl, seed=2).telemetry["follower"]["delay_estimate_s"]
+        first[prior] = int(np.argmax(np.isclose(est, 0.3)))
+        assert np.isclose(est, 0.3).any() and first[prior] < len(est) // 2
+    assert first[6.0] > first[0.0]
+
+
 def test_adaptive_observer_softens_its_loop_under_its_noisiest_hypothesis(nominal):
     """At a 5 cm sensor it settles on the largest sigma and acts with kp, ki times noise_gain_scale (the gain schedule);
     at the nominal sensor it keeps pid_observer's gains."""

@@ -103,9 +103,10 @@ def run(env_cfg: EnvConfig, path, progress=None) -> dict:
 FORGETTING = (0.99,)
 NOISE_GAIN_SCALE = (1.0, 0.7, 0.5, 0.35)
 SWITCH_MARGIN = (0.0, 2.0)
+# the nominal hypothesis' lead at an episode start (0.11.0): the bank's wrong picks fall in an episode's first
+# periods, before the likelihoods separate, but a lead also delays finding a long delay
 PRIOR_NATS = (0.0, 3.0)
-ADAPTIVE_GRID_SIZE = len(FORGETTING) * len(NOISE_GAIN_SCALE) * len(SWITCH_MARGIN) * len(PRIOR_NATS)  # the nominal hypothesis' lead at an episode start (0.11.0: the bank's early switches cost the
-# nominal point 0.0497 -> 0.0458 m on the tuning seeds, and a larger lead delays finding a long delay)
+ADAPTIVE_GRID_SIZE = len(FORGETTING) * len(NOISE_GAIN_SCALE) * len(SWITCH_MARGIN) * len(PRIOR_NATS)
 TUNE_DELAYS = (0.0, 0.1, 0.2, 0.3, 0.4, 0.5)
 TUNE_NOISES = (0.0, 0.025, 0.05)  # [m], at the nominal delay; sigma rad = sigma m, as in the sweep
 

@@ -181,7 +181,8 @@ ATTEMPTS = (("ablations/rsac_residual_tau005_scale10", "tau 0.005, reward scale 
             ("ablations/rsac_residual_tau005", "tau 0.005, reward scale 1"),
             ("ablations/rsac_residual_v090", "tau 0.05, reward scale 1; base told its own command (0.9.0)"),
             ("ablations/rsac_residual_nopenalty", "base told the total command, no residual penalty"),
-            (RES, "base told the total command, residual penalty 0.3 (shipped)"))
+            ("ablations/rsac_residual_v0100", "base told the total command, residual penalty 0.3, collected in-process (0.10.0)"),
+            (RES, "the same, collected by a worker process while the main one learns (shipped, 0.11.0)"))
 VALIDATION = "residual_validation.json"  # results/diagnostics/: `repro eval validate` of the residual's candidates
 VALIDATION_BASE = "residual_validation_base.json"  # the same for the base alone (`--controller pid_observer_adaptive`)
 VALIDATION_COLUMNS = ("delay_s 0.1", "delay_s 0.5", "packet_loss 0.3", "noise_m 0.05", "max_speed 1.5")
