@@ -14,9 +14,6 @@ The loop, at a glance (``train``)::
 With ``collect_workers`` (``repro.learn.collector_pool``) a round is collected by worker processes while this one
 takes the gradient steps the earlier rounds owe; the loop above is unchanged.
 
-With ``collect_workers`` (``repro.learn.collector_pool``) a round is collected by worker processes while this one
-takes the gradient steps the earlier rounds owe; the loop above is unchanged.
-
 Every episode is motion-augmented (random leader mode and speeds, random desired bearing,
 random start offset; under ``randomize:`` a random condition too). Acting carries (h, c) across
 the episode and zeroes it at each reset. Writes, under ``out_dir``:
