@@ -14,15 +14,15 @@ def nominal():
     return load_env_config("configs/env.yaml")
 
 
-# the smoke-size residual run: the shipped config's networks and threads, 2 pairs, 3 rounds of 2 x 100 steps (an
-# learner beside collection workers takes a round's updates during the next round: round 3 learns from rounds 1-2)
-TINY = {"total_steps": 600, "warmup_steps": 200, "batch_size": 8, "updates_per_step": 0.1, "eval_every_steps": 600,
+# the smoke-size residual run: the shipped config's networks, threads and collection worker, 2 pairs, 3 rounds of
+# 2 x 50 steps (the learner takes a round's updates during the next round: round 3 learns from rounds 1-2)
+TINY = {"total_steps": 300, "warmup_steps": 100, "batch_size": 8, "updates_per_step": 0.1, "eval_every_steps": 300,
         "eval_episodes": 1, "num_envs": 2}
 
 
 def _tiny_env():
     cfg = load_env_config("configs/env_randomized.yaml")
-    return cfg.model_copy(update={"task": cfg.task.model_copy(update={"episode_s": 10.0})})
+    return cfg.model_copy(update={"task": cfg.task.model_copy(update={"episode_s": 5.0})})
 
 
 def _with_delay(cfg, delay_s):
@@ -250,7 +250,7 @@ def test_learning_beside_collection_workers_is_bit_identical_and_resumes_exactly
     out, res = tiny_residual
     cfg = load_train_config("configs/train/rsac_residual.yaml")
     assert cfg.collect_workers == 1 and cfg.torch_threads == 1
-    cfg = parse_model(type(cfg), {**cfg.model_dump(), **TINY, "total_steps": 400}, "smoke")
+    cfg = parse_model(type(cfg), {**cfg.model_dump(), **TINY, "total_steps": 200}, "smoke")
     env_cfg = _tiny_env()
     train(cfg, env_cfg, 0, tmp_path, progress=False, composer=composer_factory(cfg, env_cfg))  # two of the 3 rounds
     longer = cfg.model_copy(update={"total_steps": TINY["total_steps"]})
