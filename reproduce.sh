@@ -65,9 +65,10 @@ if [ -z "$target" ] || ! echo " $TARGETS " | grep -q " $target "; then
 fi
 shift
 RETRAIN=0
+LONG=0
 ARGS=()
 for a in "$@"; do
-  if [ "$a" = "--retrain" ]; then RETRAIN=1; else ARGS+=("$a"); fi
+  if [ "$a" = "--retrain" ]; then RETRAIN=1; elif [ "$a" = "--long" ]; then LONG=1; else ARGS+=("$a"); fi
 done
 
 setup
@@ -76,7 +77,9 @@ case "$target" in
   test)
     vulkan
     # both cores (pytest-xdist); the Ray tests share one worker (xdist_group "ray"). `-n 0` runs serially.
-    exec "$PY" -m pytest -q -n 2 --dist loadgroup tests "${ARGS[@]+"${ARGS[@]}"}" ;;
+    # --long adds the learner's benchmark checks (marker `long`: SAC and RSAC on Pendulum, 3 min of CPU); CI runs them
+    LONGSEL=(-m "not long"); [ "$LONG" = 1 ] && LONGSEL=()
+    exec "$PY" -m pytest -q -n 2 --dist loadgroup "${LONGSEL[@]+"${LONGSEL[@]}"}" tests "${ARGS[@]+"${ARGS[@]}"}" ;;
   ablations)
     # the measured variants of RESULTS.md (registry: repro/experiments/ablations.py), Fig. 8 protocol
     exec "$VENV/bin/repro" eval ablations "${ARGS[@]+"${ARGS[@]}"}" ;;

@@ -4,6 +4,7 @@ The full check (``repro check pendulum-p``, 50k steps, RESULTS.md) takes ~15 min
 5k-step form of the shipped RSAC's input form (recurrent actor on the observation, feed-forward
 critic on the observation plus the full pendulum state) takes ~1.5 min and still separates learning
 from a random policy (about -1,200): the full check's seed 0 is at -291 by 5k steps (-130 by 10k).
+Marked ``long``: CI runs it (``./reproduce.sh test --long``), the quick suite does not.
 """
 import numpy as np
 import pytest
@@ -21,6 +22,7 @@ def test_masks_hide_what_they_should():
 
 
 @pytest.mark.slow
+@pytest.mark.long
 def test_pendulum_p_short_check_learns(tmp_path):
     cfg = load_train_config("configs/checks/pendulum.yaml")
     s = run_check("pendulum-p", "rsac", cfg, 0, tmp_path, steps=5_000, eval_every=5_000, progress=False)

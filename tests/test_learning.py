@@ -59,6 +59,7 @@ def test_rsac_resume_continues_from_checkpoint(tmp_path):
 
 
 @pytest.mark.slow
+@pytest.mark.long
 def test_our_sac_solves_pendulum():
     """Outside sanity check of the SAC update on a standard task (gymnasium Pendulum-v1)."""
     import gymnasium as gym
