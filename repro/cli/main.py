@@ -12,6 +12,7 @@ import sys
 import typer
 
 from repro.cli import eval as eval_cli
+from repro.cli import eval_studies
 from repro.cli import record as record_cli
 from repro.cli import results as results_cli
 from repro.cli import sweep as sweep_cli
@@ -25,6 +26,8 @@ for _name, _fn in (("train", train_cli.train_cmd), ("check", train_cli.check_cmd
                    ("bench", results_cli.bench_cmd), ("report", results_cli.report_cmd)):
     app.command(_name)(_fn)
 app.add_typer(results_cli.world_app, name="world")
+eval_cli.app.command("validate")(eval_studies.eval_validate)
+eval_cli.app.command("ablations")(eval_studies.eval_ablations)
 app.add_typer(eval_cli.app, name="eval")
 app.add_typer(record_cli.app, name="record")
 app.add_typer(sweep_cli.app, name="sweep")

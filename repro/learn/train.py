@@ -39,7 +39,7 @@ import numpy as np
 import torch
 
 from repro.config import EnvConfig, TrainConfig, episode_seed, eval_env_config
-from repro.io import ConfigError, OutputError, clean_stale_temp, folder_lock, read_json, write_json
+from repro.io import OutputError, clean_stale_temp, folder_lock, read_json, write_json
 from repro.learn.collect import (UpdateSchedule, accrue_updates, collect_episode, collect_round, evaluate, owed_updates,
                                  run_owed_updates)
 from repro.learn.collector_pool import CollectorPool, collection_scene
