@@ -41,7 +41,7 @@ def choose_action(state: TrainState, obs: np.ndarray, warmup_steps: int) -> np.n
     if state.env_steps < warmup_steps:
         obs = np.asarray(obs)
         shape = (state.agent.act_dim,) if obs.ndim == 1 else (len(obs), state.agent.act_dim)
-        action = (state.rng if state.act_rng is None else state.act_rng).uniform(-1, 1, shape).astype(np.float32)
+        action = state.rng.uniform(-1, 1, shape).astype(np.float32)
         state.agent.act(obs, deterministic=False)
         state.agent.override_last_action(action)
         return action
@@ -54,9 +54,13 @@ def run_updates(state: TrainState, sched: UpdateSchedule) -> None:
         return
     state.update_debt += sched.updates_per_step
     while state.update_debt >= 1.0:
-        batch = state.buffer.sample(sched.batch_size, sched.seq_len, sched.burn_in, state.rng, from_start=sched.from_start)
-        state.last_update = state.agent.update(batch)
+        _update_once(state, sched)
         state.update_debt -= 1.0
+
+
+def _update_once(state: TrainState, sched: UpdateSchedule) -> None:
+    batch = state.buffer.sample(sched.batch_size, sched.seq_len, sched.burn_in, state.rng, from_start=sched.from_start)
+    state.last_update = state.agent.update(batch)
 
 
 def accrue_updates(state: TrainState, sched: UpdateSchedule, steps_before: int) -> None:
@@ -67,18 +71,13 @@ def accrue_updates(state: TrainState, sched: UpdateSchedule, steps_before: int) 
     state.update_debt += sched.updates_per_step * max(0, state.env_steps - max(steps_before, sched.warmup_steps - 1))
 
 
-def run_owed_updates(state: TrainState, sched: UpdateSchedule, n: int) -> None:
-    """Take ``n`` gradient steps on batches of the buffer (collection in workers: the round's learning)."""
-    for _ in range(n):
-        batch = state.buffer.sample(sched.batch_size, sched.seq_len, sched.burn_in, state.rng, from_start=sched.from_start)
-        state.last_update = state.agent.update(batch)
-
-
-def owed_updates(state: TrainState) -> int:
-    """Take the whole updates of the accrued debt (the fraction stays for the next round)."""
+def pay_owed_updates(state: TrainState, sched: UpdateSchedule) -> None:
+    """Collection in workers, the round's learning: the whole gradient steps of the accrued debt (the fraction
+    stays for the next round)."""
     n = int(state.update_debt)
     state.update_debt -= n
-    return n
+    for _ in range(n):
+        _update_once(state, sched)
 
 
 @dataclass

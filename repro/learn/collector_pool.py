@@ -80,9 +80,9 @@ def _worker(conn, spec: WorkerSpec) -> None:
     try:
         vec, obs_dim = collection_scene(spec.cfg, spec.env_cfg, spec.pairs, spec.composer)
         obs_dim = obs_dim or vec.single_observation_space.shape[0]
-        # an agent to act with: the learner's actor; its weights arrive with every round
+        # an agent to act with: the learner's actor, its weights sent with every round; the state's rng (warm-up actions)
+        # and torch's global generator (exploration noise) are set from the round's streams, and nothing else draws
         agent = make_agent(spec.cfg, spec.seed, obs_dim, spec.act_dim, spec.privileged_dim, acting_only=True)
-        agent.snapshot_actor()
         state = TrainState(agent, EpisodeReplayBuffer(1, agent.stored_obs_dim, spec.act_dim), np.random.default_rng(0))
         sched = UpdateSchedule.of(spec.cfg, state.agent.recurrent)
         conn.send(("ready", obs_dim))
@@ -92,14 +92,12 @@ def _worker(conn, spec: WorkerSpec) -> None:
                 return
             weights, env_steps, seeds, rngs = msg
             state.agent.actor.load_state_dict(weights)
-            state.agent.snapshot_actor()
             state.env_steps = env_steps
-            state.act_rng = np.random.Generator(np.random.PCG64())
-            state.act_rng.bit_generator.state = rngs["np"]
-            state.agent.act_generator.set_state(rngs["torch"])
+            state.rng.bit_generator.state = rngs["np"]
+            torch.set_rng_state(rngs["torch"])
             episodes = collect_round(vec, state, sched, seeds, inline_updates=False)
             conn.send(("round", episodes, state.env_steps - env_steps,
-                       {"np": state.act_rng.bit_generator.state, "torch": state.agent.act_generator.get_state()}))
+                       {"np": state.rng.bit_generator.state, "torch": torch.get_rng_state()}))
     except KeyboardInterrupt:
         return
     except BaseException as e:  # reported to the main process, which raises it there
@@ -122,15 +120,13 @@ class CollectorPool:
             p.start()
             self.conns.append(here)
             self.procs.append(p)
-        self.obs_dim = None
 
     def wait_ready(self) -> int:
         """Block until every worker has built its scene; the actor's observation size."""
         dims = {self._recv(c)[1] for c in self.conns}
         if len(dims) != 1:
             raise RuntimeError(f"collection workers disagree on the observation size: {sorted(dims)}")
-        self.obs_dim = dims.pop()
-        return self.obs_dim
+        return dims.pop()
 
     def _recv(self, conn):
         try:

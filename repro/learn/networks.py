@@ -61,16 +61,11 @@ class SquashedGaussianHead(nn.Module):
         self.mean = nn.Linear(hidden, act_dim)
         self.log_std = nn.Linear(hidden, act_dim)
 
-    def forward(self, z: torch.Tensor, deterministic: bool = False, with_logp: bool = True,
-                generator: torch.Generator | None = None):
+    def forward(self, z: torch.Tensor, deterministic: bool = False, with_logp: bool = True):
         mean = self.mean(z)
         log_std = self.log_std(z).clamp(LOG_STD_MIN, LOG_STD_MAX)
         std = log_std.exp()
-        if deterministic:
-            u = mean
-        else:  # ``generator``: a stream of its own (overlapped collection acts beside a learner thread)
-            noise = torch.randn_like(mean) if generator is None else torch.randn(mean.shape, generator=generator, dtype=mean.dtype)
-            u = mean + std * noise
+        u = mean if deterministic else mean + std * torch.randn_like(mean)
         a = torch.tanh(u)
         self.last_mean = mean  # pre-squash mean of the last pass: CAPS squashes it (a reference, no work on the control step)
         if not with_logp:
@@ -91,8 +86,8 @@ class MLPActor(nn.Module):
         self.body = mlp([in_dim] + [hidden] * layers)
         self.head = SquashedGaussianHead(hidden, act_dim)
 
-    def forward(self, x, hc: Hidden = None, deterministic=False, with_logp=True, generator=None):
-        a, logp = self.head(self.body(self.scale(x)), deterministic, with_logp, generator)
+    def forward(self, x, hc: Hidden = None, deterministic=False, with_logp=True):
+        a, logp = self.head(self.body(self.scale(x)), deterministic, with_logp)
         return a, logp, None
 
 
@@ -120,9 +115,9 @@ class RecurrentActor(LSTMTrunk):
         self.post = mlp([hidden, hidden])
         self.head = SquashedGaussianHead(hidden, act_dim)
 
-    def forward(self, x, hc: Hidden = None, deterministic=False, with_logp=True, generator=None):
+    def forward(self, x, hc: Hidden = None, deterministic=False, with_logp=True):
         z, hc = self.trunk(x, hc)
-        a, logp = self.head(self.post(z), deterministic, with_logp, generator)
+        a, logp = self.head(self.post(z), deterministic, with_logp)
         return a, logp, hc
 
 
@@ -166,14 +161,14 @@ class RecurrentCritic(LSTMTrunk):
 
 @torch.no_grad()
 def actor_step(actor: nn.Module, obs: np.ndarray, last_action: np.ndarray | None, hc: Hidden, deterministic: bool,
-               dtype: torch.dtype = torch.float32, generator: torch.Generator | None = None):
+               dtype: torch.dtype = torch.float32):
     """One control step of an actor for K parallel episodes: observations (K, obs_dim), plus the
     previous actions (K, act_dim) for an actor that reads them -> actions (K, act_dim, float32) and the
     new (h, c). Training (``SACAgent.act``) and deployment (``PolicyController.act``) share it; ``dtype``
     is the actor's (deployment computes in float64: ``repro.learn.policy.INFERENCE_DTYPE``)."""
     x = obs if last_action is None else np.concatenate([obs, last_action], -1)
     a, _, hc = actor(torch.from_numpy(np.ascontiguousarray(x, np.float32)).to(dtype).view(len(x), 1, -1), hc, deterministic,
-                     with_logp=False, generator=generator)
+                     with_logp=False)
     return a.view(len(x), -1).numpy().astype(np.float32, copy=False), hc
 
 

@@ -83,9 +83,6 @@ class SACAgent:
         self.caps_temporal, self.caps_spatial, self.caps_sigma = float(caps_temporal), float(caps_spatial), float(caps_sigma)
         self.residual_penalty = float(residual_penalty)
         self.updates = 0
-        self._acting: nn.Module | None = None  # overlapped collection's frozen actor (``snapshot_actor``)
-        self.act_generator: torch.Generator | None = None
-        self._seed = seed
         self.reset_state()
 
     # ----------------------------------------------------------------- acting
@@ -106,19 +103,9 @@ class SACAgent:
         single = x.ndim == 1
         x = x.reshape(-1, self.obs_dim)
         last = np.broadcast_to(self._last_action, (len(x), self.act_dim)) if self.prev_action else None
-        actor = self.actor if self._acting is None else self._acting
-        action, self._hc = actor_step(actor, x, last, self._hc, deterministic, generator=self.act_generator)
+        action, self._hc = actor_step(self.actor, x, last, self._hc, deterministic)
         self._last_action = action.astype(np.float32)
         return action[0] if single else action
-
-    def snapshot_actor(self) -> None:
-        """Act from now on with a frozen copy of the actor as it is now, drawing exploration noise from the agent's
-        own generator (``act_generator``), so that a learner thread can update the live actor meanwhile
-        (``TrainConfig.overlap_updates``); call again at each round to refresh the copy."""
-        if self._acting is None:
-            self._acting = copy.deepcopy(self.actor).requires_grad_(False)
-            self.act_generator = torch.Generator().manual_seed(self._seed + 1_000_003)
-        self._acting.load_state_dict(self.actor.state_dict())
 
     # --------------------------------------------------------------- learning
     def _inputs(self, batch: SequenceBatch, with_prev_action: bool, privileged: bool = False) -> torch.Tensor:

@@ -35,7 +35,8 @@ def make_agent(cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int, privileg
 
 def collector_rng(seed: int, worker: int) -> dict:
     """The initial random streams of collection worker ``worker``: numpy's (warm-up actions) and torch's (the
-    actor's exploration noise), as states a checkpoint stores."""
+    actor's exploration noise), as states a checkpoint stores. A worker installs them as its process' own
+    generators for a round (it draws from nothing else) and sends them back advanced."""
     return {"np": np.random.default_rng([seed, 1, worker]).bit_generator.state,
             "torch": torch.Generator().manual_seed(seed * 1009 + 1_000_003 + worker).get_state()}
 
@@ -55,9 +56,8 @@ class TrainState:
     best_meta: dict | None = None
     last_update: dict = field(default_factory=dict)
     # collection in worker processes (``collect_workers``): each worker's random streams (warm-up actions, exploration
-    # noise), kept here so that a checkpoint holds them; a worker's ``act_rng`` is its warm-up stream (None: ``rng``)
+    # noise), kept here so that a checkpoint holds them
     collector_rngs: list[dict] | None = None
-    act_rng: np.random.Generator | None = None
 
     @classmethod
     def fresh(cls, cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int, privileged_dim: int = 0) -> "TrainState":

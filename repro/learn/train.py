@@ -40,8 +40,8 @@ import torch
 
 from repro.config import EnvConfig, TrainConfig, episode_seed, eval_env_config
 from repro.io import OutputError, clean_stale_temp, folder_lock, read_json, write_json
-from repro.learn.collect import (UpdateSchedule, accrue_updates, collect_episode, collect_round, evaluate, owed_updates,
-                                 run_owed_updates)
+from repro.learn.collect import (UpdateSchedule, accrue_updates, collect_episode, collect_round, evaluate,
+                                 pay_owed_updates)
 from repro.learn.collector_pool import CollectorPool, collection_scene
 from repro.learn.run_folder import (RUN_FILES, check_out_dir, keep_log_before, last_eval, policy_metadata, save_tensors)
 from repro.learn.state import TrainState
@@ -142,7 +142,7 @@ def collect(run: Run) -> list:
         return collect_round(run.vec, run.state, run.sched, seeds)
     st, before = run.state, run.state.env_steps
     run.vec.start_round(st, seeds)  # the workers act with the actor as the earlier rounds' updates left it
-    run_owed_updates(st, run.sched, owed_updates(st))  # meanwhile, learn
+    pay_owed_updates(st, run.sched)  # meanwhile, learn
     batch = run.vec.finish_round(st)
     # what this round's transitions owe is paid during the next round: the last round's share is never taken (one
     # round in total_steps / (num_envs x episode length)), so that a run resumed at a checkpoint equals one that was not
