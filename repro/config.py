@@ -356,6 +356,10 @@ class HypothesisBank(_Model):
     noise_gain_scale: float = Field(1.0, gt=0, le=1)
     switch_margin: float = Field(0.0, ge=0, le=100)  # [nats] how far another hypothesis must lead before the switch
     prior_nats: float = Field(0.0, ge=0, le=100)  # [nats] the nominal hypothesis' prior lead at each episode start
+    # > 0: the sigma hypothesis is chosen by a robust noise estimate (the MAD of the measurement's second differences
+    # over the last noise_window periods) instead of by the bank's likelihoods, once noise_min_samples exist
+    noise_window: int = Field(0, ge=0, le=1000)
+    noise_min_samples: int = Field(7, ge=1, le=1000)
 
     def sigmas(self) -> list[float]:
         lo, hi = max(self.noise_m.low, 1e-4), self.noise_m.high

@@ -76,6 +76,27 @@ def test_adaptive_observer_softens_its_loop_under_its_noisiest_hypothesis(nomina
         np.testing.assert_allclose(inner.pid.kp, np.array([3.0, 3.0, 3.0]) * scale)
 
 
+def test_second_difference_noise_reads_white_noise_and_ignores_a_manoeuvre():
+    """The sigma estimate of ``noise_window``: white noise of sigma s reads as s (within 15 %); a slot that moves at
+    constant speed and then steps to another speed (a manoeuvre, which the bank's likelihoods read as a noisy sensor)
+    does not move it; a lost packet breaks the run of consecutive measurements instead of spanning the gap."""
+    from repro.control.adaptive_observer import SecondDifferenceNoise
+    rng = np.random.default_rng(0)
+    for sigma in (0.005, 0.05):
+        est = SecondDifferenceNoise(400)
+        for k in range(402):
+            est.add(np.array([[0.1 * k, 0.02 * k, 0.0]]) + rng.normal(0, sigma, (1, 3)))
+        assert est.sigma(0) == pytest.approx(sigma, rel=0.15)
+    est = SecondDifferenceNoise(30)
+    for k in range(32):
+        v = 0.0 if k < 16 else 0.15  # 1.5 m/s from rest in one period
+        est.add(np.array([[v * (k - 16) if k >= 16 else 0.0, 0.0, 0.0]]) + rng.normal(0, 0.005, (1, 3)))
+    assert est.sigma(0) < 0.0075  # the step's one large difference is outvoted: still the 5 mm sensor
+    est = SecondDifferenceNoise(30)
+    est.add(np.zeros((1, 3))); est.add(np.zeros((1, 3))); est.add(None); est.add(np.ones((1, 3)))
+    assert len(est) == 0  # no difference across the lost packet
+
+
 def test_residual_penalty_keeps_the_residual_near_its_base():
     """The squared-residual penalty (residual.penalty) is reported and, on the same data, leaves a smaller residual."""
     import torch

@@ -21,133 +21,167 @@ observer:
   feedforward: 1.0
 tuning:
   procedure: 'repro tune observer-adaptive (repro/experiments/tune_observer.py): grid over the bank''s forgetting x noise
-    gain scale x switch margin x nominal prior, gains and densities from pid_observer; conditions: delays [0.0, 0.1, 0.2,
-    0.3, 0.4, 0.5] s at the nominal noise and noises [0.0, 0.025, 0.05] m at the nominal delay, x speeds [0.8, 1.5] m/s, tuning
-    seeds [1000, 1001, 1002, 1003, 1004] (no evaluation uses them), score = mean distance error + 0.01 m/deg x mean heading
-    error'
+    gain scale x switch margin x nominal prior x sigma estimate, gains and densities from pid_observer; conditions: delays
+    [0.0, 0.1, 0.2, 0.3, 0.4, 0.5] s at the nominal noise and noises [0.0, 0.025, 0.05] m at the nominal delay, x speeds [0.8,
+    1.5] m/s, tuning seeds [1000, 1001, 1002, 1003, 1004] (no evaluation uses them), score = mean distance error + 0.01 m/deg
+    x mean heading error'
   best:
     forgetting: 0.99
-    noise_gain_scale: 0.5
+    noise_gain_scale: 0.35
     switch_margin: 0.0
     prior_nats: 0.0
-    score: 0.11472
-    distance_m: 0.10561
-    angle_deg: 0.9116
+    noise_window: 30
+    noise_min_samples: 7
+    score: 0.11144
+    distance_m: 0.10252
+    angle_deg: 0.8923
   grid:
   - forgetting: 0.99
     noise_gain_scale: 1.0
     switch_margin: 0.0
     prior_nats: 0.0
+    noise_window: 0
+    noise_min_samples: 7
     score: 0.12251
     distance_m: 0.11316
     angle_deg: 0.9342
   - forgetting: 0.99
     noise_gain_scale: 1.0
     switch_margin: 0.0
-    prior_nats: 3.0
-    score: 0.1253
-    distance_m: 0.11573
-    angle_deg: 0.9577
-  - forgetting: 0.99
-    noise_gain_scale: 1.0
-    switch_margin: 2.0
     prior_nats: 0.0
-    score: 0.126
-    distance_m: 0.11645
-    angle_deg: 0.9551
+    noise_window: 30
+    noise_min_samples: 5
+    score: 0.11906
+    distance_m: 0.10987
+    angle_deg: 0.9186
   - forgetting: 0.99
     noise_gain_scale: 1.0
-    switch_margin: 2.0
-    prior_nats: 3.0
-    score: 0.13045
-    distance_m: 0.12083
-    angle_deg: 0.9629
+    switch_margin: 0.0
+    prior_nats: 0.0
+    noise_window: 30
+    noise_min_samples: 7
+    score: 0.11892
+    distance_m: 0.10973
+    angle_deg: 0.9185
+  - forgetting: 0.99
+    noise_gain_scale: 1.0
+    switch_margin: 0.0
+    prior_nats: 0.0
+    noise_window: 30
+    noise_min_samples: 10
+    score: 0.11919
+    distance_m: 0.10996
+    angle_deg: 0.923
   - forgetting: 0.99
     noise_gain_scale: 0.7
     switch_margin: 0.0
     prior_nats: 0.0
+    noise_window: 0
+    noise_min_samples: 7
     score: 0.11615
     distance_m: 0.10707
     angle_deg: 0.9077
   - forgetting: 0.99
     noise_gain_scale: 0.7
     switch_margin: 0.0
-    prior_nats: 3.0
-    score: 0.11876
-    distance_m: 0.10941
-    angle_deg: 0.935
-  - forgetting: 0.99
-    noise_gain_scale: 0.7
-    switch_margin: 2.0
     prior_nats: 0.0
-    score: 0.11965
-    distance_m: 0.11028
-    angle_deg: 0.9374
+    noise_window: 30
+    noise_min_samples: 5
+    score: 0.11419
+    distance_m: 0.10513
+    angle_deg: 0.9061
   - forgetting: 0.99
     noise_gain_scale: 0.7
-    switch_margin: 2.0
-    prior_nats: 3.0
-    score: 0.12392
-    distance_m: 0.11446
-    angle_deg: 0.9459
+    switch_margin: 0.0
+    prior_nats: 0.0
+    noise_window: 30
+    noise_min_samples: 7
+    score: 0.11403
+    distance_m: 0.10497
+    angle_deg: 0.9058
+  - forgetting: 0.99
+    noise_gain_scale: 0.7
+    switch_margin: 0.0
+    prior_nats: 0.0
+    noise_window: 30
+    noise_min_samples: 10
+    score: 0.11402
+    distance_m: 0.10494
+    angle_deg: 0.9076
   - forgetting: 0.99
     noise_gain_scale: 0.5
     switch_margin: 0.0
     prior_nats: 0.0
+    noise_window: 0
+    noise_min_samples: 7
     score: 0.11472
     distance_m: 0.10561
     angle_deg: 0.9116
   - forgetting: 0.99
     noise_gain_scale: 0.5
     switch_margin: 0.0
-    prior_nats: 3.0
-    score: 0.11669
-    distance_m: 0.10726
-    angle_deg: 0.9428
-  - forgetting: 0.99
-    noise_gain_scale: 0.5
-    switch_margin: 2.0
     prior_nats: 0.0
-    score: 0.11675
-    distance_m: 0.10732
-    angle_deg: 0.9425
+    noise_window: 30
+    noise_min_samples: 5
+    score: 0.11241
+    distance_m: 0.10347
+    angle_deg: 0.8943
   - forgetting: 0.99
     noise_gain_scale: 0.5
-    switch_margin: 2.0
-    prior_nats: 3.0
-    score: 0.12232
-    distance_m: 0.11274
-    angle_deg: 0.9577
+    switch_margin: 0.0
+    prior_nats: 0.0
+    noise_window: 30
+    noise_min_samples: 7
+    score: 0.11215
+    distance_m: 0.10322
+    angle_deg: 0.893
+  - forgetting: 0.99
+    noise_gain_scale: 0.5
+    switch_margin: 0.0
+    prior_nats: 0.0
+    noise_window: 30
+    noise_min_samples: 10
+    score: 0.11203
+    distance_m: 0.10308
+    angle_deg: 0.8958
   - forgetting: 0.99
     noise_gain_scale: 0.35
     switch_margin: 0.0
     prior_nats: 0.0
+    noise_window: 0
+    noise_min_samples: 7
     score: 0.11481
     distance_m: 0.10552
     angle_deg: 0.929
   - forgetting: 0.99
     noise_gain_scale: 0.35
     switch_margin: 0.0
-    prior_nats: 3.0
-    score: 0.11681
-    distance_m: 0.10703
-    angle_deg: 0.9778
-  - forgetting: 0.99
-    noise_gain_scale: 0.35
-    switch_margin: 2.0
     prior_nats: 0.0
-    score: 0.11656
-    distance_m: 0.10677
-    angle_deg: 0.9788
+    noise_window: 30
+    noise_min_samples: 5
+    score: 0.11201
+    distance_m: 0.10306
+    angle_deg: 0.8958
   - forgetting: 0.99
     noise_gain_scale: 0.35
-    switch_margin: 2.0
-    prior_nats: 3.0
-    score: 0.1225
-    distance_m: 0.11246
-    angle_deg: 1.0039
-  git_commit: 1786b32aff2e5b721396f6bb740b92a87730af2a-dirty
-  wall_time_s: 237.8
+    switch_margin: 0.0
+    prior_nats: 0.0
+    noise_window: 30
+    noise_min_samples: 7
+    score: 0.11144
+    distance_m: 0.10252
+    angle_deg: 0.8923
+  - forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 0.0
+    prior_nats: 0.0
+    noise_window: 30
+    noise_min_samples: 10
+    score: 0.11151
+    distance_m: 0.10255
+    angle_deg: 0.8962
+  git_commit: df61f76f37bfe713471c711ac0e9247931d9db12-dirty
+  wall_time_s: 172.8
   command: repro tune observer-adaptive
 bank:
   delay_s:
@@ -158,6 +192,8 @@ bank:
     high: 0.05
   noise_levels: 3
   forgetting: 0.99
-  noise_gain_scale: 0.5
+  noise_gain_scale: 0.35
   switch_margin: 0.0
   prior_nats: 0.0
+  noise_window: 30
+  noise_min_samples: 7

@@ -93,6 +93,42 @@ class KalmanBank:
         return -0.5 * (maha + log_det[None, :] + 3 * math.log(2 * math.pi))
 
 
+class SecondDifferenceNoise:
+    """A robust estimate of the sensor sigma: the median absolute second difference of the measured slot position.
+
+    White noise of sigma s gives second differences z_k - 2 z_(k-1) + z_(k-2) of standard deviation sqrt(6) s; a
+    leader manoeuvre (a step in the slot's velocity) gives one or two large ones, which the median ignores. The bank's
+    likelihoods cannot tell the two apart -- a manoeuvre's innovations are large for one period, and a large sigma
+    explains them best -- so under the likelihoods a manoeuvre switches the bank to its noisiest, slowest filter and
+    its softest gains exactly when the slot speeds up (docs/diagnosis.md, 0.12.0). Only three *consecutive* fresh
+    measurements make a difference: a lost packet restarts the run. One estimate per delay hypothesis (the measured
+    position depends on where the follower was when it was taken)."""
+
+    def __init__(self, window: int):
+        self.window = int(window)
+        self.reset()
+
+    def reset(self) -> None:
+        self.last: deque[np.ndarray] = deque(maxlen=3)
+        self.diffs: deque[np.ndarray] = deque(maxlen=self.window)
+
+    def add(self, z: np.ndarray | None) -> None:
+        """``z``: this period's measured slot pose per delay (D, 3), None for a lost packet."""
+        if z is None:
+            self.last.clear()
+            return
+        self.last.append(z[:, :2].copy())
+        if len(self.last) == 3:
+            self.diffs.append(np.abs(self.last[2] - 2.0 * self.last[1] + self.last[0]))  # (D, 2)
+
+    def __len__(self) -> int:
+        return len(self.diffs)
+
+    def sigma(self, delay_index: int) -> float:
+        mad = float(np.median(np.concatenate([d[delay_index] for d in self.diffs])))
+        return mad / (0.6745 * math.sqrt(6.0))  # MAD of a Gaussian = 0.6745 sigma
+
+
 class AdaptiveObserverPIDController(SlotTracking):
     """Observer-PID on the most probable of a bank of (delay, noise) hypotheses (MMAE)."""
 
@@ -100,7 +136,8 @@ class AdaptiveObserverPIDController(SlotTracking):
 
     def __init__(self, env_cfg: EnvConfig, gains: dict[str, PIDGains], params: ObserverParams,
                  delays_steps: list[int], sigmas: list[float], forgetting: float = 0.98, noise_gain_scale: float = 1.0,
-                 switch_margin: float = 0.0, prior_nats: float = 0.0):
+                 switch_margin: float = 0.0, prior_nats: float = 0.0,
+                 noise_window: int = 0, noise_min_samples: int = 7):
         self.cfg, self.params = env_cfg, params
         dt = env_cfg.world.control_dt
         self.delays = np.array(delays_steps, dtype=int)  # hypothesis (i, j): delay delays[i], sensor sigma sigmas[j]
@@ -110,6 +147,8 @@ class AdaptiveObserverPIDController(SlotTracking):
         self.forgetting = float(forgetting)
         self.switch_margin = float(switch_margin)
         self.prior_nats = float(prior_nats)
+        self.noise_mad = SecondDifferenceNoise(noise_window) if noise_window > 0 else None
+        self.noise_min_samples = int(noise_min_samples)
         self.pid = PIDController(env_cfg.robot, env_cfg.task, dt, gains)
         # gain schedule on the noise hypothesis: the PID's kp and ki times noise_gain_scale ** (j / (S - 1)) under
         # sigma j (1 at the nominal sigma, noise_gain_scale at the largest): a noisier estimate gets a softer loop
@@ -144,6 +183,8 @@ class AdaptiveObserverPIDController(SlotTracking):
         self.logw = np.zeros(len(self.hyp_delay))
         self.logw[self.best] = self.prior_nats
         self._last_obs: np.ndarray | None = None
+        if self.noise_mad is not None:
+            self.noise_mad.reset()
 
     def command(self, error: np.ndarray, fresh: bool = True) -> np.ndarray:
         poses = np.array(self.history)  # oldest first; poses[-1 - d] is the pose d periods ago
@@ -156,15 +197,32 @@ class AdaptiveObserverPIDController(SlotTracking):
         if scored:
             self.logw = self.forgetting * self.logw + loglik
             self.logw -= self.logw.max()
-            # switch only when another hypothesis leads the acted-on one by switch_margin nats (hysteresis: each
-            # switch moves the estimate, so a near tie must not flip it back and forth)
-            if -self.logw[self.best] > self.switch_margin:
-                self.best = int(np.argmax(self.logw))
+            self.best = self._pick(z if fresh else None)
         i, d = self.best, int(self.hyp_delay[self.best])
         self.pid.kp, self.pid.ki = self.kp_of[i % len(self.sigmas)], self.ki_of[i % len(self.sigmas)]
         x = self.bank.x.reshape(-1, 6)[i].copy()
         x[:3] += d * self.dt * x[3:]
         return self.track(x)
+
+    def _pick(self, z: np.ndarray | None) -> int:
+        """The hypothesis to act on after this period's scoring."""
+        S = len(self.sigmas)
+        candidates = np.arange(len(self.logw))
+        if self.noise_mad is not None:
+            self.noise_mad.add(z)
+            # the sigma from the robust estimate (the nominal one until it has noise_min_samples), the delay from the
+            # likelihoods within that sigma
+            j = self.best % S if len(self.noise_mad) < self.noise_min_samples else None
+            if j is None:
+                s_hat = max(self.noise_mad.sigma(self.best // S), 1e-5)
+                j = int(np.argmin(np.abs(np.log(self.sigmas) - math.log(s_hat))))
+            candidates = candidates[candidates % S == j]
+        lead = candidates[np.argmax(self.logw[candidates])]
+        # switch only when another hypothesis leads the acted-on one by switch_margin nats (hysteresis: each switch
+        # moves the estimate, so a near tie must not flip it back and forth); a new sigma switches at once
+        if self.best not in candidates or self.logw[lead] - self.logw[self.best] > self.switch_margin:
+            return int(lead)
+        return self.best
 
     def telemetry(self) -> dict[str, float]:
         """What a recording draws beside the truth: the acted-on delay and noise hypotheses."""

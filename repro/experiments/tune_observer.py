@@ -97,16 +97,21 @@ def run(env_cfg: EnvConfig, path, progress=None) -> dict:
 # The adaptive observer keeps pid_observer's gains and densities (tuned above) and adds choices of its own: how fast
 # the bank forgets (the per-period decay of the accumulated log-likelihoods; 0.99 of 0.9-1.0 in the first tuning,
 # 0.9.0), how far it softens the PID under its noisiest hypothesis (noise_gain_scale) and how far another hypothesis
-# must lead before it switches (switch_margin), and how far the nominal hypothesis leads at an episode start
-# (prior_nats). They are tuned once over the ranges it is built for -- every delay at
-# the nominal noise, and the noise range at the nominal delay -- on the same tuning seeds, with the same score.
+# must lead before it switches (switch_margin), how far the nominal hypothesis leads at an episode start
+# (prior_nats), and how it picks its sigma hypothesis (noise_window, noise_min_samples). They are tuned once over the
+# ranges it is built for -- every delay at the nominal noise, and the noise range at the nominal delay -- on the same
+# tuning seeds, with the same score.
 FORGETTING = (0.99,)
 NOISE_GAIN_SCALE = (1.0, 0.7, 0.5, 0.35)
-SWITCH_MARGIN = (0.0, 2.0)
-# the nominal hypothesis' lead at an episode start (0.11.0): the bank's wrong picks fall in an episode's first
-# periods, before the likelihoods separate, but a lead also delays finding a long delay
-PRIOR_NATS = (0.0, 3.0)
-ADAPTIVE_GRID_SIZE = len(FORGETTING) * len(NOISE_GAIN_SCALE) * len(SWITCH_MARGIN) * len(PRIOR_NATS)
+# 0.10.0 and 0.11.0 searched margins (0, 2) and priors (0, 3) and kept 0 and 0 at every gain scale (the grids are in
+# CHANGELOG.md); 0.12.0 holds them there and searches the sigma choice instead
+SWITCH_MARGIN = (0.0,)
+PRIOR_NATS = (0.0,)
+# (noise_window, noise_min_samples): (0, -) = the sigma hypothesis by the bank's likelihoods (0.9.0-0.11.0);
+# (30, n) = by the robust second-difference estimate over 30 periods once n exist (0.12.0; SecondDifferenceNoise)
+NOISE_ESTIMATE = ((0, 7), (30, 5), (30, 7), (30, 10))
+ADAPTIVE_GRID_SIZE = (len(FORGETTING) * len(NOISE_GAIN_SCALE) * len(SWITCH_MARGIN) * len(PRIOR_NATS)
+                      * len(NOISE_ESTIMATE))
 TUNE_DELAYS = (0.0, 0.1, 0.2, 0.3, 0.4, 0.5)
 TUNE_NOISES = (0.0, 0.025, 0.05)  # [m], at the nominal delay; sigma rad = sigma m, as in the sweep
 
@@ -140,8 +145,10 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> d
     from repro.config import load_adaptive_observer_config
     t0 = time.perf_counter()
     base = load_adaptive_observer_config(path)
-    points = [{"forgetting": f, "noise_gain_scale": g, "switch_margin": m, "prior_nats": p}
-              for f, g, m, p in itertools.product(FORGETTING, NOISE_GAIN_SCALE, SWITCH_MARGIN, PRIOR_NATS)]
+    points = [{"forgetting": f, "noise_gain_scale": g, "switch_margin": m, "prior_nats": p, "noise_window": w,
+               "noise_min_samples": n}
+              for f, g, m, p, (w, n) in itertools.product(FORGETTING, NOISE_GAIN_SCALE, SWITCH_MARGIN, PRIOR_NATS,
+                                                          NOISE_ESTIMATE)]
     jobs = []
     for pt in points:
         doc = base.model_dump()
@@ -159,7 +166,7 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> d
     doc["bank"].update({k: best[k] for k in points[0]})
     doc["tuning"] = {
         "procedure": "repro tune observer-adaptive (repro/experiments/tune_observer.py): grid over the bank's forgetting "
-                     "x noise gain scale x switch margin x nominal prior, gains and densities from pid_observer; conditions: delays "
+                     "x noise gain scale x switch margin x nominal prior x sigma estimate, gains and densities from pid_observer; conditions: delays "
                      f"{list(TUNE_DELAYS)} s at the nominal noise and noises {list(TUNE_NOISES)} m at the nominal delay, "
                      f"x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)} (no evaluation uses them), "
                      f"score = mean distance error + {DEG_WEIGHT} m/deg x mean heading error",
