@@ -92,9 +92,36 @@ def test_second_difference_noise_reads_white_noise_and_ignores_a_manoeuvre():
         v = 0.0 if k < 16 else 0.15  # 1.5 m/s from rest in one period
         est.add(np.array([[v * (k - 16) if k >= 16 else 0.0, 0.0, 0.0]]) + rng.normal(0, 0.005, (1, 3)))
     assert est.sigma(0) < 0.0075  # the step's one large difference is outvoted: still the 5 mm sensor
+    est = SecondDifferenceNoise(2000)
+    for k in range(3000):
+        lost = rng.random() < 0.5
+        est.add(None if lost else np.array([[0.1 * k, 0.02 * k, 0.0]]) + rng.normal(0, 0.02, (1, 3)))
+    assert est.sigma(0) == pytest.approx(0.02, rel=0.15)  # half the packets lost: still the sensor's sigma
     est = SecondDifferenceNoise(30)
     est.add(np.zeros((1, 3))); est.add(np.zeros((1, 3))); est.add(None); est.add(np.ones((1, 3)))
     assert len(est) == 0  # no difference across the lost packet
+
+
+def test_a_leader_manoeuvre_no_longer_switches_the_bank_to_its_noisiest_filter(nominal):
+    """The mechanism behind ``noise_window`` (docs/diagnosis.md, 0.12.0), on a tuning seed whose leader speeds up
+    within the first second: picking sigma by the likelihoods, the bank acts on its 5 cm hypothesis (the slowest
+    filter, the softest gains) while the slot speeds up, and trails it; with the robust estimate it never does, and its
+    first 3 s are closer to the slot."""
+    from repro.config import load_adaptive_observer_config
+    from repro.control.base import SafeController
+    from repro.control.factory import make_adaptive_observer
+    from repro.envs import task as T
+    cfg = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
+    assert cfg.bank.noise_window > 0
+    noisiest, early = cfg.bank.sigmas()[-1], {}
+    for window in (0, cfg.bank.noise_window):
+        c = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={"noise_window": window})})
+        ctrl = SafeController(make_adaptive_observer(nominal, c), T.normalize_action([0.0, 0.0, 0.0], nominal.robot))
+        tr = rollout(random_motion_env(nominal, 1.0), ctrl, seed=1002)
+        sigma = tr.telemetry["follower"]["noise_estimate_m"][:30]
+        early[window] = (bool(np.isclose(sigma, noisiest).any()), tr.distance_error["follower"][:30].mean())
+    assert early[0][0] and not early[cfg.bank.noise_window][0]
+    assert early[cfg.bank.noise_window][1] < early[0][1]
 
 
 def test_residual_penalty_keeps_the_residual_near_its_base():

@@ -101,8 +101,10 @@ class SecondDifferenceNoise:
     likelihoods cannot tell the two apart -- a manoeuvre's innovations are large for one period, and a large sigma
     explains them best -- so under the likelihoods a manoeuvre switches the bank to its noisiest, slowest filter and
     its softest gains exactly when the slot speeds up (docs/diagnosis.md, 0.12.0). Only three *consecutive* fresh
-    measurements make a difference: a lost packet restarts the run. One estimate per delay hypothesis (the measured
-    position depends on where the follower was when it was taken)."""
+    measurements make a difference: a lost packet restarts the run (a divided difference across the gap was measured
+    too, and read the slot's motion over the longer span as noise: worse at half the packets lost, on the tuning
+    seeds). One estimate per delay hypothesis (the measured position depends on where the follower was when it
+    was taken)."""
 
     def __init__(self, window: int):
         self.window = int(window)
@@ -113,7 +115,7 @@ class SecondDifferenceNoise:
         self.diffs: deque[np.ndarray] = deque(maxlen=self.window)
 
     def add(self, z: np.ndarray | None) -> None:
-        """``z``: this period's measured slot pose per delay (D, 3), None for a lost packet."""
+        """``z``: this period's measured slot pose per delay (D, 3), None for a lost packet. Called every period."""
         if z is None:
             self.last.clear()
             return
@@ -126,7 +128,7 @@ class SecondDifferenceNoise:
 
     def sigma(self, delay_index: int) -> float:
         mad = float(np.median(np.concatenate([d[delay_index] for d in self.diffs])))
-        return mad / (0.6745 * math.sqrt(6.0))  # MAD of a Gaussian = 0.6745 sigma
+        return mad / (0.6745 * math.sqrt(6.0))  # the MAD of a Gaussian is 0.6745 sigma
 
 
 class AdaptiveObserverPIDController(SlotTracking):
@@ -194,22 +196,23 @@ class AdaptiveObserverPIDController(SlotTracking):
                       then[:, 2] + error[2]], -1)
         scored = fresh and self.bank.initialised  # the first measurement only initialises the filters
         loglik = self.bank.step(z if fresh else None).reshape(-1)
+        if self.noise_mad is not None:
+            self.noise_mad.add(z if fresh else None)  # every period, so that it knows the spacing of what it saw
         if scored:
             self.logw = self.forgetting * self.logw + loglik
             self.logw -= self.logw.max()
-            self.best = self._pick(z if fresh else None)
+            self.best = self._pick()
         i, d = self.best, int(self.hyp_delay[self.best])
         self.pid.kp, self.pid.ki = self.kp_of[i % len(self.sigmas)], self.ki_of[i % len(self.sigmas)]
         x = self.bank.x.reshape(-1, 6)[i].copy()
         x[:3] += d * self.dt * x[3:]
         return self.track(x)
 
-    def _pick(self, z: np.ndarray | None) -> int:
+    def _pick(self) -> int:
         """The hypothesis to act on after this period's scoring."""
         S = len(self.sigmas)
         candidates = np.arange(len(self.logw))
         if self.noise_mad is not None:
-            self.noise_mad.add(z)
             # the sigma from the robust estimate (the nominal one until it has noise_min_samples), the delay from the
             # likelihoods within that sigma
             j = self.best % S if len(self.noise_mad) < self.noise_min_samples else None
