@@ -31,10 +31,10 @@ tuning:
     switch_margin: 0.0
     prior_nats: 0.0
     noise_window: 30
-    noise_min_samples: 7
-    score: 0.11144
-    distance_m: 0.10252
-    angle_deg: 0.8923
+    noise_min_samples: 10
+    score: 0.11123
+    distance_m: 0.10238
+    angle_deg: 0.8852
   grid:
   - forgetting: 0.99
     noise_gain_scale: 1.0
@@ -51,27 +51,27 @@ tuning:
     prior_nats: 0.0
     noise_window: 30
     noise_min_samples: 5
-    score: 0.11906
-    distance_m: 0.10987
-    angle_deg: 0.9186
+    score: 0.11867
+    distance_m: 0.10953
+    angle_deg: 0.9148
   - forgetting: 0.99
     noise_gain_scale: 1.0
     switch_margin: 0.0
     prior_nats: 0.0
     noise_window: 30
     noise_min_samples: 7
-    score: 0.11892
-    distance_m: 0.10973
-    angle_deg: 0.9185
+    score: 0.11845
+    distance_m: 0.10927
+    angle_deg: 0.9175
   - forgetting: 0.99
     noise_gain_scale: 1.0
     switch_margin: 0.0
     prior_nats: 0.0
     noise_window: 30
     noise_min_samples: 10
-    score: 0.11919
-    distance_m: 0.10996
-    angle_deg: 0.923
+    score: 0.11893
+    distance_m: 0.10973
+    angle_deg: 0.9205
   - forgetting: 0.99
     noise_gain_scale: 0.7
     switch_margin: 0.0
@@ -87,27 +87,27 @@ tuning:
     prior_nats: 0.0
     noise_window: 30
     noise_min_samples: 5
-    score: 0.11419
-    distance_m: 0.10513
-    angle_deg: 0.9061
+    score: 0.11428
+    distance_m: 0.10528
+    angle_deg: 0.9005
   - forgetting: 0.99
     noise_gain_scale: 0.7
     switch_margin: 0.0
     prior_nats: 0.0
     noise_window: 30
     noise_min_samples: 7
-    score: 0.11403
-    distance_m: 0.10497
-    angle_deg: 0.9058
+    score: 0.11428
+    distance_m: 0.1052
+    angle_deg: 0.9077
   - forgetting: 0.99
     noise_gain_scale: 0.7
     switch_margin: 0.0
     prior_nats: 0.0
     noise_window: 30
     noise_min_samples: 10
-    score: 0.11402
-    distance_m: 0.10494
-    angle_deg: 0.9076
+    score: 0.11397
+    distance_m: 0.10491
+    angle_deg: 0.9058
   - forgetting: 0.99
     noise_gain_scale: 0.5
     switch_margin: 0.0
@@ -123,27 +123,27 @@ tuning:
     prior_nats: 0.0
     noise_window: 30
     noise_min_samples: 5
-    score: 0.11241
-    distance_m: 0.10347
-    angle_deg: 0.8943
+    score: 0.11295
+    distance_m: 0.10403
+    angle_deg: 0.8919
   - forgetting: 0.99
     noise_gain_scale: 0.5
     switch_margin: 0.0
     prior_nats: 0.0
     noise_window: 30
     noise_min_samples: 7
-    score: 0.11215
-    distance_m: 0.10322
-    angle_deg: 0.893
+    score: 0.11205
+    distance_m: 0.10313
+    angle_deg: 0.8914
   - forgetting: 0.99
     noise_gain_scale: 0.5
     switch_margin: 0.0
     prior_nats: 0.0
     noise_window: 30
     noise_min_samples: 10
-    score: 0.11203
-    distance_m: 0.10308
-    angle_deg: 0.8958
+    score: 0.11225
+    distance_m: 0.10336
+    angle_deg: 0.8886
   - forgetting: 0.99
     noise_gain_scale: 0.35
     switch_margin: 0.0
@@ -159,29 +159,29 @@ tuning:
     prior_nats: 0.0
     noise_window: 30
     noise_min_samples: 5
-    score: 0.11201
-    distance_m: 0.10306
-    angle_deg: 0.8958
+    score: 0.11285
+    distance_m: 0.10396
+    angle_deg: 0.8891
   - forgetting: 0.99
     noise_gain_scale: 0.35
     switch_margin: 0.0
     prior_nats: 0.0
     noise_window: 30
     noise_min_samples: 7
-    score: 0.11144
-    distance_m: 0.10252
-    angle_deg: 0.8923
+    score: 0.11143
+    distance_m: 0.10253
+    angle_deg: 0.8895
   - forgetting: 0.99
     noise_gain_scale: 0.35
     switch_margin: 0.0
     prior_nats: 0.0
     noise_window: 30
     noise_min_samples: 10
-    score: 0.11151
-    distance_m: 0.10255
-    angle_deg: 0.8962
-  git_commit: df61f76f37bfe713471c711ac0e9247931d9db12-dirty
-  wall_time_s: 172.8
+    score: 0.11123
+    distance_m: 0.10238
+    angle_deg: 0.8852
+  git_commit: a4ccf8146d7f64945d6498522b743afe45015ef3
+  wall_time_s: 149.3
   command: repro tune observer-adaptive
 bank:
   delay_s:
@@ -196,4 +196,4 @@ bank:
   switch_margin: 0.0
   prior_nats: 0.0
   noise_window: 30
-  noise_min_samples: 7
+  noise_min_samples: 10
