@@ -359,7 +359,7 @@ class HypothesisBank(_Model):
     # > 0: the sigma hypothesis is chosen by a robust noise estimate (the MAD of the measurement's second differences
     # over the last noise_window periods) instead of by the bank's likelihoods, once noise_min_samples exist
     noise_window: int = Field(0, ge=0, le=1000)
-    noise_min_samples: int = Field(7, ge=1, le=1000)
+    noise_min_samples: int = Field(10, ge=1, le=1000)
 
     def sigmas(self) -> list[float]:
         lo, hi = max(self.noise_m.low, 1e-4), self.noise_m.high

@@ -79,7 +79,7 @@ def test_adaptive_observer_softens_its_loop_under_its_noisiest_hypothesis(nomina
 def test_second_difference_noise_reads_white_noise_and_ignores_a_manoeuvre():
     """The sigma estimate of ``noise_window``: white noise of sigma s reads as s (within 15 %); a slot that moves at
     constant speed and then steps to another speed (a manoeuvre, which the bank's likelihoods read as a noisy sensor)
-    does not move it; a lost packet breaks the run of consecutive measurements instead of spanning the gap."""
+    does not move it; across lost packets the divided difference keeps the same unit."""
     from repro.control.adaptive_observer import SecondDifferenceNoise
     rng = np.random.default_rng(0)
     for sigma in (0.005, 0.05):
@@ -98,8 +98,9 @@ def test_second_difference_noise_reads_white_noise_and_ignores_a_manoeuvre():
         est.add(None if lost else np.array([[0.1 * k, 0.02 * k, 0.0]]) + rng.normal(0, 0.02, (1, 3)))
     assert est.sigma(0) == pytest.approx(0.02, rel=0.15)  # half the packets lost: still the sensor's sigma
     est = SecondDifferenceNoise(30)
-    est.add(np.zeros((1, 3))); est.add(np.zeros((1, 3))); est.add(None); est.add(np.ones((1, 3)))
-    assert len(est) == 0  # no difference across the lost packet
+    for k, lost in enumerate((False, True, True, False, False)):  # a straight line with a gap: no difference
+        est.add(None if lost else np.array([[0.1 * k, 0.0, 0.0]]))
+    assert len(est) == 1 and est.sigma(0) == pytest.approx(0.0, abs=1e-12)
 
 
 def test_a_leader_manoeuvre_no_longer_switches_the_bank_to_its_noisiest_filter(nominal):

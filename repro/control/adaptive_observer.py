@@ -98,37 +98,41 @@ class SecondDifferenceNoise:
 
     White noise of sigma s gives second differences z_k - 2 z_(k-1) + z_(k-2) of standard deviation sqrt(6) s; a
     leader manoeuvre (a step in the slot's velocity) gives one or two large ones, which the median ignores. The bank's
-    likelihoods cannot tell the two apart -- a manoeuvre's innovations are large for one period, and a large sigma
-    explains them best -- so under the likelihoods a manoeuvre switches the bank to its noisiest, slowest filter and
-    its softest gains exactly when the slot speeds up (docs/diagnosis.md, 0.12.0). Only three *consecutive* fresh
-    measurements make a difference: a lost packet restarts the run (a divided difference across the gap was measured
-    too, and read the slot's motion over the longer span as noise: worse at half the packets lost, on the tuning
-    seeds). One estimate per delay hypothesis (the measured position depends on where the follower was when it
-    was taken)."""
+    likelihoods cannot tell the two apart -- a manoeuvre's innovations are large for a period or two, and a large
+    sigma explains them best -- so under the likelihoods a manoeuvre switches the bank to its noisiest, slowest filter
+    and its softest gains exactly when the slot speeds up (docs/diagnosis.md, 0.12.0). Across lost packets the
+    difference is the divided one over the real spacing, scaled to the same unit (a straight line still gives 0; only
+    consecutive measurements was measured too, and waited too long for its samples at high loss). One estimate per
+    delay hypothesis (the measured position depends on where the follower was when it was taken)."""
 
     def __init__(self, window: int):
         self.window = int(window)
         self.reset()
 
     def reset(self) -> None:
-        self.last: deque[np.ndarray] = deque(maxlen=3)
+        self.last: deque[tuple[int, np.ndarray]] = deque(maxlen=3)
         self.diffs: deque[np.ndarray] = deque(maxlen=self.window)
+        self.period = 0
 
     def add(self, z: np.ndarray | None) -> None:
         """``z``: this period's measured slot pose per delay (D, 3), None for a lost packet. Called every period."""
+        self.period += 1
         if z is None:
-            self.last.clear()
             return
-        self.last.append(z[:, :2].copy())
+        self.last.append((self.period, z[:, :2].copy()))
         if len(self.last) == 3:
-            self.diffs.append(np.abs(self.last[2] - 2.0 * self.last[1] + self.last[0]))  # (D, 2)
+            (t0, z0), (t1, z1), (t2, z2) = self.last
+            h1, h2 = t1 - t0, t2 - t1
+            d = (z2 - z1) / h2 - (z1 - z0) / h1
+            # its standard deviation under white noise of sigma s, in units of s (sqrt(6) at unit spacing)
+            scale = math.sqrt(1 / h2**2 + (1 / h1 + 1 / h2) ** 2 + 1 / h1**2)
+            self.diffs.append(np.abs(d) / scale)  # (D, 2), each a draw of |N(0, s^2)| under white noise
 
     def __len__(self) -> int:
         return len(self.diffs)
 
     def sigma(self, delay_index: int) -> float:
-        mad = float(np.median(np.concatenate([d[delay_index] for d in self.diffs])))
-        return mad / (0.6745 * math.sqrt(6.0))  # the MAD of a Gaussian is 0.6745 sigma
+        return float(np.median(np.concatenate([d[delay_index] for d in self.diffs]))) / 0.6745  # MAD = 0.6745 s
 
 
 class AdaptiveObserverPIDController(SlotTracking):
@@ -139,7 +143,7 @@ class AdaptiveObserverPIDController(SlotTracking):
     def __init__(self, env_cfg: EnvConfig, gains: dict[str, PIDGains], params: ObserverParams,
                  delays_steps: list[int], sigmas: list[float], forgetting: float = 0.98, noise_gain_scale: float = 1.0,
                  switch_margin: float = 0.0, prior_nats: float = 0.0,
-                 noise_window: int = 0, noise_min_samples: int = 7):
+                 noise_window: int = 0, noise_min_samples: int = 10):
         self.cfg, self.params = env_cfg, params
         dt = env_cfg.world.control_dt
         self.delays = np.array(delays_steps, dtype=int)  # hypothesis (i, j): delay delays[i], sensor sigma sigmas[j]

@@ -102,18 +102,27 @@ def run(env_cfg: EnvConfig, path, progress=None) -> dict:
 # ranges it is built for -- every delay at the nominal noise, and the noise range at the nominal delay -- on the same
 # tuning seeds, with the same score.
 FORGETTING = (0.99,)
-NOISE_GAIN_SCALE = (1.0, 0.7, 0.5, 0.35)
+# 1.0 (no schedule) scored worst at every setting in 0.10.0-0.12.0; the randomised draws favour softer loops
+NOISE_GAIN_SCALE = (0.7, 0.5, 0.35, 0.25, 0.18)
 # 0.10.0 and 0.11.0 searched margins (0, 2) and priors (0, 3) and kept 0 and 0 at every gain scale (the grids are in
 # CHANGELOG.md); 0.12.0 holds them there and searches the sigma choice instead
 SWITCH_MARGIN = (0.0,)
 PRIOR_NATS = (0.0,)
 # (noise_window, noise_min_samples): (0, -) = the sigma hypothesis by the bank's likelihoods (0.9.0-0.11.0);
-# (30, n) = by the robust second-difference estimate over 30 periods once n exist (0.12.0; SecondDifferenceNoise)
-NOISE_ESTIMATE = ((0, 7), (30, 5), (30, 7), (30, 10))
+# (30, 5) = by the robust second-difference estimate over 30 periods once 5 exist (0.12.0; SecondDifferenceNoise; 7
+# and 10 samples scored worse on the draws at every gain scale in the first 0.12.0 grid)
+NOISE_ESTIMATE = ((0, 10), (30, 5))
 ADAPTIVE_GRID_SIZE = (len(FORGETTING) * len(NOISE_GAIN_SCALE) * len(SWITCH_MARGIN) * len(PRIOR_NATS)
                       * len(NOISE_ESTIMATE))
 TUNE_DELAYS = (0.0, 0.1, 0.2, 0.3, 0.4, 0.5)
 TUNE_NOISES = (0.0, 0.025, 0.05)  # [m], at the nominal delay; sigma rad = sigma m, as in the sweep
+# and the combinations it meets under a residual in training (0.12.0): 40 draws of configs/env_randomized.yaml (delay,
+# loss, noise, drives, mass and slot distance together) at 1.0 m/s on seeds 1000-1039, which no evaluation uses. The
+# score weighs the one-axis conditions and the draws equally: a sigma choice that won the one-axis points alone
+# lost the combinations (docs/diagnosis.md)
+RANDOMIZED_ENV = "configs/env_randomized.yaml"
+RANDOMIZED_SEEDS = tuple(range(1000, 1040))
+RANDOMIZED_SPEED = 1.0
 
 
 def tune_conditions(env_cfg: EnvConfig) -> list[EnvConfig]:
@@ -122,18 +131,26 @@ def tune_conditions(env_cfg: EnvConfig) -> list[EnvConfig]:
             + [with_condition(env_cfg, noise_m=x) for x in TUNE_NOISES])
 
 
-def score_adaptive(env_cfg: EnvConfig, cfg, seeds=TUNING_SEEDS, speeds=SPEEDS) -> tuple[float, float, float]:
-    """(score, mean distance error m, mean heading error deg) of one adaptive config over the conditions it is built
-    for: the env runs each condition, the controller is built from ``env_cfg`` (the nominal figures)."""
+def score_adaptive(env_cfg: EnvConfig, cfg, seeds=TUNING_SEEDS, speeds=SPEEDS) -> dict:
+    """One adaptive config over the conditions it is built for (the env runs each condition, the controller is built
+    from ``env_cfg``, the nominal figures): the one-axis conditions and the randomised draws, each as (score, mean
+    distance error m, mean heading error deg), and ``score``, their mean."""
+    from repro.config import load_env_config
     from repro.control.factory import make_adaptive_observer
-    return _score(env_cfg, lambda: make_adaptive_observer(env_cfg, cfg), tune_conditions(env_cfg), seeds, speeds)
+    from repro.io import REPO_ROOT
+    make = lambda: make_adaptive_observer(env_cfg, cfg)  # noqa: E731
+    one_axis = _score(env_cfg, make, tune_conditions(env_cfg), seeds, speeds)
+    drawn = _score(env_cfg, make, [load_env_config(REPO_ROOT / RANDOMIZED_ENV)], RANDOMIZED_SEEDS, (RANDOMIZED_SPEED,))
+    return {"score": 0.5 * (one_axis[0] + drawn[0]), "one_axis": one_axis, "randomized": drawn}
 
 
 def _score_point(args) -> dict:
     env_doc, doc, point = args
     from repro.config import AdaptiveObserverPIDConfig
-    sc, dist, ang = score_adaptive(EnvConfig.model_validate(env_doc), AdaptiveObserverPIDConfig.model_validate(doc))
-    return {**point, "score": round(sc, 5), "distance_m": round(dist, 5), "angle_deg": round(ang, 4)}
+    r = score_adaptive(EnvConfig.model_validate(env_doc), AdaptiveObserverPIDConfig.model_validate(doc))
+    (s1, d1, a1), (s2, d2, _) = r["one_axis"], r["randomized"]
+    return {**point, "score": round(r["score"], 5), "one_axis_score": round(s1, 5), "randomized_score": round(s2, 5),
+            "distance_m": round(d1, 5), "angle_deg": round(a1, 4), "randomized_distance_m": round(d2, 5)}
 
 
 def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> dict:
@@ -169,7 +186,9 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> d
                      "x noise gain scale x switch margin x nominal prior x sigma estimate, gains and densities from pid_observer; conditions: delays "
                      f"{list(TUNE_DELAYS)} s at the nominal noise and noises {list(TUNE_NOISES)} m at the nominal delay, "
                      f"x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)} (no evaluation uses them), "
-                     f"score = mean distance error + {DEG_WEIGHT} m/deg x mean heading error",
+                     f"and {len(RANDOMIZED_SEEDS)} draws of {RANDOMIZED_ENV} at {RANDOMIZED_SPEED} m/s, seeds "
+                     f"{RANDOMIZED_SEEDS[0]}-{RANDOMIZED_SEEDS[-1]}; per part, mean distance error + {DEG_WEIGHT} m/deg x "
+                     f"mean heading error; score = the mean of the two parts",
         "best": dict(best), "grid": grid, "git_commit": git_commit(), "wall_time_s": round(time.perf_counter() - t0, 1),
         "command": "repro tune observer-adaptive",
     }

@@ -168,9 +168,38 @@ def validation_table(results: Path) -> str:
     return "\n".join(head) + "\n\n" + med + ".\n"
 
 
+def sigma_choice_table() -> str:
+    """The base's tuning grid (``repro tune observer-adaptive``, in its config): the sigma hypothesis chosen by the
+    bank's likelihoods against the robust second-difference estimate, at every gain scale (tuning score, distance)."""
+    from repro.config import load_adaptive_observer_config
+    from repro.io import REPO_ROOT
+    cfg = load_adaptive_observer_config(REPO_ROOT / registry.get(ADAPT).pid_config)
+    grid = (cfg.tuning or {}).get("grid", [])
+    choices = sorted({(g.get("noise_window", 0), g.get("noise_min_samples", 0)) for g in grid})
+    if not grid or len(choices) < 2:
+        return "_not run yet: `repro tune observer-adaptive`_\n"
+    name = lambda w, n: "by the likelihoods" if w == 0 else f"robust, {w} periods, from {n}"  # noqa: E731
+    rows = ["| kp, ki under 5 cm | " + " | ".join(name(*c) for c in choices) + " |", "|---|" + "---|" * len(choices)]
+    for scale in sorted({g["noise_gain_scale"] for g in grid}, reverse=True):
+        cells = {(g.get("noise_window", 0), g.get("noise_min_samples", 0)): g for g in grid if g["noise_gain_scale"] == scale}
+        rows.append(f"| x{scale:g} | " + " | ".join(_grid_cell(cells[c]) if c in cells else "-" for c in choices) + " |")
+    best = cfg.tuning["best"]
+    return ("\n".join(rows) + "\n\nEach cell: the tuning score, then its two parts (one-axis delays and noises at 0.8 and "
+            "1.5 m/s, seeds 1000-1004 / 40 randomised draws at 1.0 m/s, seeds 1000-1039; each the mean distance error + "
+            f"0.01 m/deg x heading error). Chosen: x{best['noise_gain_scale']:g}, "
+            f"{name(best.get('noise_window', 0), best.get('noise_min_samples', 0))} (commit `{str(cfg.tuning['git_commit'])[:7]}`).\n")
+
+
+def _grid_cell(g: dict) -> str:
+    if "randomized_score" not in g:
+        return f"{g['score']:.4f}"
+    return f"{g['score']:.4f} ({g['one_axis_score']:.4f} / {g['randomized_score']:.4f})"
+
+
 def values(results: Path, checkpoints: Path) -> dict:
     return {"RESIDUAL_VERDICT": verdict(results), "RESIDUAL_TABLE": table(results), "RESIDUAL_DESIGN": design(checkpoints),
-            "RESIDUAL_ATTEMPTS": attempts_table(checkpoints), "RESIDUAL_VALIDATION": validation_table(results)}
+            "RESIDUAL_ATTEMPTS": attempts_table(checkpoints), "RESIDUAL_VALIDATION": validation_table(results),
+            "BASE_SIGMA_GRID": sigma_choice_table()}
 
 
 
