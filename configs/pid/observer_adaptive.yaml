@@ -32,7 +32,7 @@ tuning:
     switch_margin: 0.0
     prior_nats: 0.0
     noise_window: 0
-    noise_min_samples: 7
+    noise_min_samples: 10
     score: 0.15203
     one_axis_score: 0.11481
     randomized_score: 0.18925
@@ -41,59 +41,11 @@ tuning:
     randomized_distance_m: 0.17213
   grid:
   - forgetting: 0.99
-    noise_gain_scale: 1.0
-    switch_margin: 0.0
-    prior_nats: 0.0
-    noise_window: 0
-    noise_min_samples: 7
-    score: 0.18656
-    one_axis_score: 0.12251
-    randomized_score: 0.2506
-    distance_m: 0.11316
-    angle_deg: 0.9342
-    randomized_distance_m: 0.23143
-  - forgetting: 0.99
-    noise_gain_scale: 1.0
-    switch_margin: 0.0
-    prior_nats: 0.0
-    noise_window: 30
-    noise_min_samples: 5
-    score: 0.19535
-    one_axis_score: 0.11876
-    randomized_score: 0.27193
-    distance_m: 0.1096
-    angle_deg: 0.9164
-    randomized_distance_m: 0.25216
-  - forgetting: 0.99
-    noise_gain_scale: 1.0
-    switch_margin: 0.0
-    prior_nats: 0.0
-    noise_window: 30
-    noise_min_samples: 7
-    score: 0.19868
-    one_axis_score: 0.11845
-    randomized_score: 0.27892
-    distance_m: 0.10928
-    angle_deg: 0.9175
-    randomized_distance_m: 0.2589
-  - forgetting: 0.99
-    noise_gain_scale: 1.0
-    switch_margin: 0.0
-    prior_nats: 0.0
-    noise_window: 30
-    noise_min_samples: 10
-    score: 0.20361
-    one_axis_score: 0.11891
-    randomized_score: 0.28831
-    distance_m: 0.10971
-    angle_deg: 0.9205
-    randomized_distance_m: 0.26771
-  - forgetting: 0.99
     noise_gain_scale: 0.7
     switch_margin: 0.0
     prior_nats: 0.0
     noise_window: 0
-    noise_min_samples: 7
+    noise_min_samples: 10
     score: 0.16703
     one_axis_score: 0.11615
     randomized_score: 0.21791
@@ -113,35 +65,11 @@ tuning:
     angle_deg: 0.9026
     randomized_distance_m: 0.21823
   - forgetting: 0.99
-    noise_gain_scale: 0.7
-    switch_margin: 0.0
-    prior_nats: 0.0
-    noise_window: 30
-    noise_min_samples: 7
-    score: 0.17718
-    one_axis_score: 0.1143
-    randomized_score: 0.24005
-    distance_m: 0.10522
-    angle_deg: 0.9079
-    randomized_distance_m: 0.22141
-  - forgetting: 0.99
-    noise_gain_scale: 0.7
-    switch_margin: 0.0
-    prior_nats: 0.0
-    noise_window: 30
-    noise_min_samples: 10
-    score: 0.17876
-    one_axis_score: 0.11397
-    randomized_score: 0.24356
-    distance_m: 0.10491
-    angle_deg: 0.9058
-    randomized_distance_m: 0.22404
-  - forgetting: 0.99
     noise_gain_scale: 0.5
     switch_margin: 0.0
     prior_nats: 0.0
     noise_window: 0
-    noise_min_samples: 7
+    noise_min_samples: 10
     score: 0.15524
     one_axis_score: 0.11472
     randomized_score: 0.19577
@@ -161,35 +89,11 @@ tuning:
     angle_deg: 0.8947
     randomized_distance_m: 0.18853
   - forgetting: 0.99
-    noise_gain_scale: 0.5
-    switch_margin: 0.0
-    prior_nats: 0.0
-    noise_window: 30
-    noise_min_samples: 7
-    score: 0.16213
-    one_axis_score: 0.11206
-    randomized_score: 0.2122
-    distance_m: 0.10314
-    angle_deg: 0.8919
-    randomized_distance_m: 0.19419
-  - forgetting: 0.99
-    noise_gain_scale: 0.5
-    switch_margin: 0.0
-    prior_nats: 0.0
-    noise_window: 30
-    noise_min_samples: 10
-    score: 0.16425
-    one_axis_score: 0.11228
-    randomized_score: 0.21623
-    distance_m: 0.10339
-    angle_deg: 0.8886
-    randomized_distance_m: 0.19755
-  - forgetting: 0.99
     noise_gain_scale: 0.35
     switch_margin: 0.0
     prior_nats: 0.0
     noise_window: 0
-    noise_min_samples: 7
+    noise_min_samples: 10
     score: 0.15203
     one_axis_score: 0.11481
     randomized_score: 0.18925
@@ -209,31 +113,55 @@ tuning:
     angle_deg: 0.892
     randomized_distance_m: 0.17906
   - forgetting: 0.99
-    noise_gain_scale: 0.35
+    noise_gain_scale: 0.25
     switch_margin: 0.0
     prior_nats: 0.0
-    noise_window: 30
-    noise_min_samples: 7
-    score: 0.15644
-    one_axis_score: 0.11144
-    randomized_score: 0.20145
-    distance_m: 0.10253
-    angle_deg: 0.8902
-    randomized_distance_m: 0.18339
-  - forgetting: 0.99
-    noise_gain_scale: 0.35
-    switch_margin: 0.0
-    prior_nats: 0.0
-    noise_window: 30
+    noise_window: 0
     noise_min_samples: 10
-    score: 0.15886
-    one_axis_score: 0.11129
-    randomized_score: 0.20644
-    distance_m: 0.10244
-    angle_deg: 0.8853
-    randomized_distance_m: 0.18777
-  git_commit: 628f0060559a287cc2d51c9f73f97eead7e9fcf0-dirty
-  wall_time_s: 207.3
+    score: 0.15324
+    one_axis_score: 0.11691
+    randomized_score: 0.18956
+    distance_m: 0.10731
+    angle_deg: 0.9606
+    randomized_distance_m: 0.17182
+  - forgetting: 0.99
+    noise_gain_scale: 0.25
+    switch_margin: 0.0
+    prior_nats: 0.0
+    noise_window: 30
+    noise_min_samples: 5
+    score: 0.15537
+    one_axis_score: 0.1138
+    randomized_score: 0.19694
+    distance_m: 0.10482
+    angle_deg: 0.8976
+    randomized_distance_m: 0.17857
+  - forgetting: 0.99
+    noise_gain_scale: 0.18
+    switch_margin: 0.0
+    prior_nats: 0.0
+    noise_window: 0
+    noise_min_samples: 10
+    score: 0.15946
+    one_axis_score: 0.12083
+    randomized_score: 0.19809
+    distance_m: 0.11083
+    angle_deg: 1.0007
+    randomized_distance_m: 0.17913
+  - forgetting: 0.99
+    noise_gain_scale: 0.18
+    switch_margin: 0.0
+    prior_nats: 0.0
+    noise_window: 30
+    noise_min_samples: 5
+    score: 0.1605
+    one_axis_score: 0.11686
+    randomized_score: 0.20413
+    distance_m: 0.10767
+    angle_deg: 0.9191
+    randomized_distance_m: 0.18486
+  git_commit: df763978b1a75c7bf8cae08c652c250c32e8548f
+  wall_time_s: 129.8
   command: repro tune observer-adaptive
 bank:
   delay_s:
@@ -248,4 +176,4 @@ bank:
   switch_margin: 0.0
   prior_nats: 0.0
   noise_window: 0
-  noise_min_samples: 7
+  noise_min_samples: 10
