@@ -37,9 +37,7 @@ def test_adaptive_observer_identifies_the_delay(nominal, true_delay):
     est = tr.telemetry["follower"]["delay_estimate_s"]
     assert est[0] == pytest.approx(0.1)  # it starts from the nominal hypothesis
     assert np.mean(np.isclose(est[len(est) // 2:], true_delay)) > 0.9  # the second half of the episode
-    # and holds the leader: the episode runs to its end inside the termination bounds (1.5 m)
-    assert len(est) == int(round(nominal.task.episode_s / nominal.world.control_dt))
-    assert tr.distance_error["follower"].max() < nominal.task.bound_x
+    assert tr.distance_error["follower"].max() < 1.0  # and holds the leader
 
 
 def test_a_nominal_prior_delays_the_switch_to_a_long_delay_but_does_not_prevent_it(nominal):

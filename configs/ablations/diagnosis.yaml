@@ -101,7 +101,3 @@ inputs:  # issue 26 item 2: what the observer-PID has, given to the actor (confi
   adaptive_slot_velocity:
     what: its slot and the observer's slot velocity as actor inputs
     seed: 0
-residual:  # one change from the shipped rsac_residual (configs/ablations/rsac_residual_*.yaml)
-  residual_nopenalty:
-    what: no residual penalty
-    seed: 0

@@ -21,147 +21,133 @@ observer:
   feedforward: 1.0
 tuning:
   procedure: 'repro tune observer-adaptive (repro/experiments/tune_observer.py): grid over the bank''s forgetting x noise
-    gain scale x switch margin x nominal prior x sigma estimate, gains and densities from pid_observer; conditions: delays
-    [0.0, 0.1, 0.2, 0.3, 0.4, 0.5] s at the nominal noise and noises [0.0, 0.025, 0.05] m at the nominal delay, x speeds [0.8,
-    1.5] m/s, tuning seeds [1000, 1001, 1002, 1003, 1004] (no evaluation uses them), and 40 draws of configs/env_randomized.yaml
-    at 1.0 m/s, seeds 1000-1039; per part, mean distance error + 0.01 m/deg x mean heading error; score = the mean of the
-    two parts'
+    gain scale x switch margin x nominal prior, gains and densities from pid_observer; conditions: delays [0.0, 0.1, 0.2,
+    0.3, 0.4, 0.5] s at the nominal noise and noises [0.0, 0.025, 0.05] m at the nominal delay, x speeds [0.8, 1.5] m/s, tuning
+    seeds [1000, 1001, 1002, 1003, 1004] (no evaluation uses them), score = mean distance error + 0.01 m/deg x mean heading
+    error'
   best:
     forgetting: 0.99
-    noise_gain_scale: 0.35
-    switch_margin: 0.0
-    prior_nats: 0.0
-    noise_window: 0
-    noise_min_samples: 10
-    score: 0.15203
-    one_axis_score: 0.11481
-    randomized_score: 0.18925
-    distance_m: 0.10552
-    angle_deg: 0.929
-    randomized_distance_m: 0.17213
-  grid:
-  - forgetting: 0.99
-    noise_gain_scale: 0.7
-    switch_margin: 0.0
-    prior_nats: 0.0
-    noise_window: 0
-    noise_min_samples: 10
-    score: 0.16703
-    one_axis_score: 0.11615
-    randomized_score: 0.21791
-    distance_m: 0.10707
-    angle_deg: 0.9077
-    randomized_distance_m: 0.19999
-  - forgetting: 0.99
-    noise_gain_scale: 0.7
-    switch_margin: 0.0
-    prior_nats: 0.0
-    noise_window: 30
-    noise_min_samples: 5
-    score: 0.17553
-    one_axis_score: 0.11438
-    randomized_score: 0.23667
-    distance_m: 0.10536
-    angle_deg: 0.9026
-    randomized_distance_m: 0.21823
-  - forgetting: 0.99
     noise_gain_scale: 0.5
     switch_margin: 0.0
     prior_nats: 0.0
-    noise_window: 0
-    noise_min_samples: 10
-    score: 0.15524
-    one_axis_score: 0.11472
-    randomized_score: 0.19577
+    score: 0.11472
     distance_m: 0.10561
     angle_deg: 0.9116
-    randomized_distance_m: 0.17871
+  grid:
+  - forgetting: 0.99
+    noise_gain_scale: 1.0
+    switch_margin: 0.0
+    prior_nats: 0.0
+    score: 0.12251
+    distance_m: 0.11316
+    angle_deg: 0.9342
+  - forgetting: 0.99
+    noise_gain_scale: 1.0
+    switch_margin: 0.0
+    prior_nats: 3.0
+    score: 0.1253
+    distance_m: 0.11573
+    angle_deg: 0.9577
+  - forgetting: 0.99
+    noise_gain_scale: 1.0
+    switch_margin: 2.0
+    prior_nats: 0.0
+    score: 0.126
+    distance_m: 0.11645
+    angle_deg: 0.9551
+  - forgetting: 0.99
+    noise_gain_scale: 1.0
+    switch_margin: 2.0
+    prior_nats: 3.0
+    score: 0.13045
+    distance_m: 0.12083
+    angle_deg: 0.9629
+  - forgetting: 0.99
+    noise_gain_scale: 0.7
+    switch_margin: 0.0
+    prior_nats: 0.0
+    score: 0.11615
+    distance_m: 0.10707
+    angle_deg: 0.9077
+  - forgetting: 0.99
+    noise_gain_scale: 0.7
+    switch_margin: 0.0
+    prior_nats: 3.0
+    score: 0.11876
+    distance_m: 0.10941
+    angle_deg: 0.935
+  - forgetting: 0.99
+    noise_gain_scale: 0.7
+    switch_margin: 2.0
+    prior_nats: 0.0
+    score: 0.11965
+    distance_m: 0.11028
+    angle_deg: 0.9374
+  - forgetting: 0.99
+    noise_gain_scale: 0.7
+    switch_margin: 2.0
+    prior_nats: 3.0
+    score: 0.12392
+    distance_m: 0.11446
+    angle_deg: 0.9459
   - forgetting: 0.99
     noise_gain_scale: 0.5
     switch_margin: 0.0
     prior_nats: 0.0
-    noise_window: 30
-    noise_min_samples: 5
-    score: 0.15967
-    one_axis_score: 0.11307
-    randomized_score: 0.20627
-    distance_m: 0.10413
-    angle_deg: 0.8947
-    randomized_distance_m: 0.18853
+    score: 0.11472
+    distance_m: 0.10561
+    angle_deg: 0.9116
+  - forgetting: 0.99
+    noise_gain_scale: 0.5
+    switch_margin: 0.0
+    prior_nats: 3.0
+    score: 0.11669
+    distance_m: 0.10726
+    angle_deg: 0.9428
+  - forgetting: 0.99
+    noise_gain_scale: 0.5
+    switch_margin: 2.0
+    prior_nats: 0.0
+    score: 0.11675
+    distance_m: 0.10732
+    angle_deg: 0.9425
+  - forgetting: 0.99
+    noise_gain_scale: 0.5
+    switch_margin: 2.0
+    prior_nats: 3.0
+    score: 0.12232
+    distance_m: 0.11274
+    angle_deg: 0.9577
   - forgetting: 0.99
     noise_gain_scale: 0.35
     switch_margin: 0.0
     prior_nats: 0.0
-    noise_window: 0
-    noise_min_samples: 10
-    score: 0.15203
-    one_axis_score: 0.11481
-    randomized_score: 0.18925
+    score: 0.11481
     distance_m: 0.10552
     angle_deg: 0.929
-    randomized_distance_m: 0.17213
   - forgetting: 0.99
     noise_gain_scale: 0.35
     switch_margin: 0.0
-    prior_nats: 0.0
-    noise_window: 30
-    noise_min_samples: 5
-    score: 0.15489
-    one_axis_score: 0.11295
-    randomized_score: 0.19683
-    distance_m: 0.10403
-    angle_deg: 0.892
-    randomized_distance_m: 0.17906
+    prior_nats: 3.0
+    score: 0.11681
+    distance_m: 0.10703
+    angle_deg: 0.9778
   - forgetting: 0.99
-    noise_gain_scale: 0.25
-    switch_margin: 0.0
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
     prior_nats: 0.0
-    noise_window: 0
-    noise_min_samples: 10
-    score: 0.15324
-    one_axis_score: 0.11691
-    randomized_score: 0.18956
-    distance_m: 0.10731
-    angle_deg: 0.9606
-    randomized_distance_m: 0.17182
+    score: 0.11656
+    distance_m: 0.10677
+    angle_deg: 0.9788
   - forgetting: 0.99
-    noise_gain_scale: 0.25
-    switch_margin: 0.0
-    prior_nats: 0.0
-    noise_window: 30
-    noise_min_samples: 5
-    score: 0.15537
-    one_axis_score: 0.1138
-    randomized_score: 0.19694
-    distance_m: 0.10482
-    angle_deg: 0.8976
-    randomized_distance_m: 0.17857
-  - forgetting: 0.99
-    noise_gain_scale: 0.18
-    switch_margin: 0.0
-    prior_nats: 0.0
-    noise_window: 0
-    noise_min_samples: 10
-    score: 0.15946
-    one_axis_score: 0.12083
-    randomized_score: 0.19809
-    distance_m: 0.11083
-    angle_deg: 1.0007
-    randomized_distance_m: 0.17913
-  - forgetting: 0.99
-    noise_gain_scale: 0.18
-    switch_margin: 0.0
-    prior_nats: 0.0
-    noise_window: 30
-    noise_min_samples: 5
-    score: 0.1605
-    one_axis_score: 0.11686
-    randomized_score: 0.20413
-    distance_m: 0.10767
-    angle_deg: 0.9191
-    randomized_distance_m: 0.18486
-  git_commit: df763978b1a75c7bf8cae08c652c250c32e8548f
-  wall_time_s: 129.8
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 3.0
+    score: 0.1225
+    distance_m: 0.11246
+    angle_deg: 1.0039
+  git_commit: 1786b32aff2e5b721396f6bb740b92a87730af2a-dirty
+  wall_time_s: 237.8
   command: repro tune observer-adaptive
 bank:
   delay_s:
@@ -172,8 +158,6 @@ bank:
     high: 0.05
   noise_levels: 3
   forgetting: 0.99
-  noise_gain_scale: 0.35
+  noise_gain_scale: 0.5
   switch_margin: 0.0
   prior_nats: 0.0
-  noise_window: 0
-  noise_min_samples: 10

@@ -97,32 +97,18 @@ def run(env_cfg: EnvConfig, path, progress=None) -> dict:
 # The adaptive observer keeps pid_observer's gains and densities (tuned above) and adds choices of its own: how fast
 # the bank forgets (the per-period decay of the accumulated log-likelihoods; 0.99 of 0.9-1.0 in the first tuning,
 # 0.9.0), how far it softens the PID under its noisiest hypothesis (noise_gain_scale) and how far another hypothesis
-# must lead before it switches (switch_margin), how far the nominal hypothesis leads at an episode start
-# (prior_nats), and how it picks its sigma hypothesis (noise_window, noise_min_samples). They are tuned once over the
-# ranges it is built for -- every delay at the nominal noise, and the noise range at the nominal delay -- on the same
-# tuning seeds, with the same score.
+# must lead before it switches (switch_margin), and how far the nominal hypothesis leads at an episode start
+# (prior_nats). They are tuned once over the ranges it is built for -- every delay at
+# the nominal noise, and the noise range at the nominal delay -- on the same tuning seeds, with the same score.
 FORGETTING = (0.99,)
-# 1.0 (no schedule) scored worst at every setting in 0.10.0-0.12.0; the randomised draws favour softer loops
-NOISE_GAIN_SCALE = (0.7, 0.5, 0.35, 0.25, 0.18)
-# 0.10.0 and 0.11.0 searched margins (0, 2) and priors (0, 3) and kept 0 and 0 at every gain scale (the grids are in
-# CHANGELOG.md); 0.12.0 holds them there and searches the sigma choice instead
-SWITCH_MARGIN = (0.0,)
-PRIOR_NATS = (0.0,)
-# (noise_window, noise_min_samples): (0, -) = the sigma hypothesis by the bank's likelihoods (0.9.0-0.11.0);
-# (30, 5) = by the robust second-difference estimate over 30 periods once 5 exist (0.12.0; SecondDifferenceNoise; 7
-# and 10 samples scored worse on the draws at every gain scale in the first 0.12.0 grid)
-NOISE_ESTIMATE = ((0, 10), (30, 5))
-ADAPTIVE_GRID_SIZE = (len(FORGETTING) * len(NOISE_GAIN_SCALE) * len(SWITCH_MARGIN) * len(PRIOR_NATS)
-                      * len(NOISE_ESTIMATE))
+NOISE_GAIN_SCALE = (1.0, 0.7, 0.5, 0.35)
+SWITCH_MARGIN = (0.0, 2.0)
+# the nominal hypothesis' lead at an episode start (0.11.0): the bank's wrong picks fall in an episode's first
+# periods, before the likelihoods separate, but a lead also delays finding a long delay
+PRIOR_NATS = (0.0, 3.0)
+ADAPTIVE_GRID_SIZE = len(FORGETTING) * len(NOISE_GAIN_SCALE) * len(SWITCH_MARGIN) * len(PRIOR_NATS)
 TUNE_DELAYS = (0.0, 0.1, 0.2, 0.3, 0.4, 0.5)
 TUNE_NOISES = (0.0, 0.025, 0.05)  # [m], at the nominal delay; sigma rad = sigma m, as in the sweep
-# and the combinations it meets under a residual in training (0.12.0): 40 draws of configs/env_randomized.yaml (delay,
-# loss, noise, drives, mass and slot distance together) at 1.0 m/s on seeds 1000-1039, which no evaluation uses. The
-# score weighs the one-axis conditions and the draws equally: a sigma choice that won the one-axis points alone
-# lost the combinations (docs/diagnosis.md)
-RANDOMIZED_ENV = "configs/env_randomized.yaml"
-RANDOMIZED_SEEDS = tuple(range(1000, 1040))
-RANDOMIZED_SPEED = 1.0
 
 
 def tune_conditions(env_cfg: EnvConfig) -> list[EnvConfig]:
@@ -131,26 +117,18 @@ def tune_conditions(env_cfg: EnvConfig) -> list[EnvConfig]:
             + [with_condition(env_cfg, noise_m=x) for x in TUNE_NOISES])
 
 
-def score_adaptive(env_cfg: EnvConfig, cfg, seeds=TUNING_SEEDS, speeds=SPEEDS) -> dict:
-    """One adaptive config over the conditions it is built for (the env runs each condition, the controller is built
-    from ``env_cfg``, the nominal figures): the one-axis conditions and the randomised draws, each as (score, mean
-    distance error m, mean heading error deg), and ``score``, their mean."""
-    from repro.config import load_env_config
+def score_adaptive(env_cfg: EnvConfig, cfg, seeds=TUNING_SEEDS, speeds=SPEEDS) -> tuple[float, float, float]:
+    """(score, mean distance error m, mean heading error deg) of one adaptive config over the conditions it is built
+    for: the env runs each condition, the controller is built from ``env_cfg`` (the nominal figures)."""
     from repro.control.factory import make_adaptive_observer
-    from repro.io import REPO_ROOT
-    make = lambda: make_adaptive_observer(env_cfg, cfg)  # noqa: E731
-    one_axis = _score(env_cfg, make, tune_conditions(env_cfg), seeds, speeds)
-    drawn = _score(env_cfg, make, [load_env_config(REPO_ROOT / RANDOMIZED_ENV)], RANDOMIZED_SEEDS, (RANDOMIZED_SPEED,))
-    return {"score": 0.5 * (one_axis[0] + drawn[0]), "one_axis": one_axis, "randomized": drawn}
+    return _score(env_cfg, lambda: make_adaptive_observer(env_cfg, cfg), tune_conditions(env_cfg), seeds, speeds)
 
 
 def _score_point(args) -> dict:
     env_doc, doc, point = args
     from repro.config import AdaptiveObserverPIDConfig
-    r = score_adaptive(EnvConfig.model_validate(env_doc), AdaptiveObserverPIDConfig.model_validate(doc))
-    (s1, d1, a1), (s2, d2, _) = r["one_axis"], r["randomized"]
-    return {**point, "score": round(r["score"], 5), "one_axis_score": round(s1, 5), "randomized_score": round(s2, 5),
-            "distance_m": round(d1, 5), "angle_deg": round(a1, 4), "randomized_distance_m": round(d2, 5)}
+    sc, dist, ang = score_adaptive(EnvConfig.model_validate(env_doc), AdaptiveObserverPIDConfig.model_validate(doc))
+    return {**point, "score": round(sc, 5), "distance_m": round(dist, 5), "angle_deg": round(ang, 4)}
 
 
 def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> dict:
@@ -162,10 +140,8 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> d
     from repro.config import load_adaptive_observer_config
     t0 = time.perf_counter()
     base = load_adaptive_observer_config(path)
-    points = [{"forgetting": f, "noise_gain_scale": g, "switch_margin": m, "prior_nats": p, "noise_window": w,
-               "noise_min_samples": n}
-              for f, g, m, p, (w, n) in itertools.product(FORGETTING, NOISE_GAIN_SCALE, SWITCH_MARGIN, PRIOR_NATS,
-                                                          NOISE_ESTIMATE)]
+    points = [{"forgetting": f, "noise_gain_scale": g, "switch_margin": m, "prior_nats": p}
+              for f, g, m, p in itertools.product(FORGETTING, NOISE_GAIN_SCALE, SWITCH_MARGIN, PRIOR_NATS)]
     jobs = []
     for pt in points:
         doc = base.model_dump()
@@ -183,12 +159,10 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> d
     doc["bank"].update({k: best[k] for k in points[0]})
     doc["tuning"] = {
         "procedure": "repro tune observer-adaptive (repro/experiments/tune_observer.py): grid over the bank's forgetting "
-                     "x noise gain scale x switch margin x nominal prior x sigma estimate, gains and densities from pid_observer; conditions: delays "
+                     "x noise gain scale x switch margin x nominal prior, gains and densities from pid_observer; conditions: delays "
                      f"{list(TUNE_DELAYS)} s at the nominal noise and noises {list(TUNE_NOISES)} m at the nominal delay, "
                      f"x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)} (no evaluation uses them), "
-                     f"and {len(RANDOMIZED_SEEDS)} draws of {RANDOMIZED_ENV} at {RANDOMIZED_SPEED} m/s, seeds "
-                     f"{RANDOMIZED_SEEDS[0]}-{RANDOMIZED_SEEDS[-1]}; per part, mean distance error + {DEG_WEIGHT} m/deg x "
-                     f"mean heading error; score = the mean of the two parts",
+                     f"score = mean distance error + {DEG_WEIGHT} m/deg x mean heading error",
         "best": dict(best), "grid": grid, "git_commit": git_commit(), "wall_time_s": round(time.perf_counter() - t0, 1),
         "command": "repro tune observer-adaptive",
     }

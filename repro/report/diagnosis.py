@@ -27,7 +27,6 @@ _P = read_yaml(RUNS_FILE)["points"]
 # point name -> (sweep axis, sweep value, delay s, loss, noise m): the bar's points and the paper's
 POINTS = {k: (v["axis"], float(v["value"]), float(v["delay_s"]), float(v["loss"]), float(v["noise_m"])) for k, v in _P.items()}
 BUDGET_RUNS, SPLIT_RUNS, NEXT_RUNS, INPUT_RUNS = _runs("budget"), _runs("split"), _runs("next"), _runs("inputs")
-RESIDUAL_RUNS = _runs("residual")  # one change from the shipped rsac_residual (registry.RESIDUAL)
 
 
 def _cell(s: dict | None) -> str:

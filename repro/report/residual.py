@@ -143,12 +143,14 @@ def design(checkpoints: Path) -> str:
             + "\n".join(rows) + "\n")
 
 
-def validation_table(results: Path) -> str:
-    """The residual's candidate weights on the tuning seeds (``repro eval validate``), with the median per recipe."""
+def validation_table(results: Path, name: str | None = None, base_name: str | None = None) -> str:
+    """The residual's candidate weights on the tuning seeds (``repro eval validate``), with the median per recipe
+    (``name``/``base_name``: the candidates' and the base's files under results/diagnostics, default the current)."""
     import statistics
 
     from repro.report.common import load_json
-    rows = load_json(Path(results) / R.DIAGNOSTICS / VALIDATION)
+    name, base_name = name or VALIDATION, base_name or VALIDATION_BASE
+    rows = load_json(Path(results) / R.DIAGNOSTICS / name)
     if not rows:
         return "_not run yet: `repro eval validate --controller rsac_residual --checkpoints ...`_\n"
     head = ["| weights | mean of 15 conditions [m] | " + " | ".join(VALIDATION_COLUMNS) + " | lost |",
@@ -161,45 +163,17 @@ def validation_table(results: Path) -> str:
         ck = str(r["checkpoint"])
         recipes.setdefault(ck.rsplit("/seed", 1)[0], []).append(r["mean_distance_m"])
         head.append(line(f"`{ck}`", r))
-    base = load_json(Path(results) / R.DIAGNOSTICS / VALIDATION_BASE)
+    base = load_json(Path(results) / R.DIAGNOSTICS / base_name)
     if base:
         head.append(line(f"base alone, `{base[0]['controller']}`", base[0]))
     med = "; ".join(f"`{k}`: median {statistics.median(v):.4f} m over {len(v)} seeds" for k, v in recipes.items())
     return "\n".join(head) + "\n\n" + med + ".\n"
 
 
-def sigma_choice_table() -> str:
-    """The base's tuning grid (``repro tune observer-adaptive``, in its config): the sigma hypothesis chosen by the
-    bank's likelihoods against the robust second-difference estimate, at every gain scale (tuning score, distance)."""
-    from repro.config import load_adaptive_observer_config
-    from repro.io import REPO_ROOT
-    cfg = load_adaptive_observer_config(REPO_ROOT / registry.get(ADAPT).pid_config)
-    grid = (cfg.tuning or {}).get("grid", [])
-    choices = sorted({(g.get("noise_window", 0), g.get("noise_min_samples", 0)) for g in grid})
-    if not grid or len(choices) < 2:
-        return "_not run yet: `repro tune observer-adaptive`_\n"
-    name = lambda w, n: "by the likelihoods" if w == 0 else f"robust, {w} periods, from {n}"  # noqa: E731
-    rows = ["| kp, ki under 5 cm | " + " | ".join(name(*c) for c in choices) + " |", "|---|" + "---|" * len(choices)]
-    for scale in sorted({g["noise_gain_scale"] for g in grid}, reverse=True):
-        cells = {(g.get("noise_window", 0), g.get("noise_min_samples", 0)): g for g in grid if g["noise_gain_scale"] == scale}
-        rows.append(f"| x{scale:g} | " + " | ".join(_grid_cell(cells[c]) if c in cells else "-" for c in choices) + " |")
-    best = cfg.tuning["best"]
-    return ("\n".join(rows) + "\n\nEach cell: the tuning score, then its two parts (one-axis delays and noises at 0.8 and "
-            "1.5 m/s, seeds 1000-1004 / 40 randomised draws at 1.0 m/s, seeds 1000-1039; each the mean distance error + "
-            f"0.01 m/deg x heading error). Chosen: x{best['noise_gain_scale']:g}, "
-            f"{name(best.get('noise_window', 0), best.get('noise_min_samples', 0))} (commit `{str(cfg.tuning['git_commit'])[:7]}`).\n")
-
-
-def _grid_cell(g: dict) -> str:
-    if "randomized_score" not in g:
-        return f"{g['score']:.4f}"
-    return f"{g['score']:.4f} ({g['one_axis_score']:.4f} / {g['randomized_score']:.4f})"
-
-
 def values(results: Path, checkpoints: Path) -> dict:
     return {"RESIDUAL_VERDICT": verdict(results), "RESIDUAL_TABLE": table(results), "RESIDUAL_DESIGN": design(checkpoints),
             "RESIDUAL_ATTEMPTS": attempts_table(checkpoints), "RESIDUAL_VALIDATION": validation_table(results),
-            "BASE_SIGMA_GRID": sigma_choice_table()}
+            "RESIDUAL_VALIDATION_BASE035": validation_table(results, VALIDATION_BASE035, VALIDATION_BASE_BASE035)}
 
 
 
@@ -211,9 +185,12 @@ ATTEMPTS = (("ablations/rsac_residual_tau005_scale10", "tau 0.005, reward scale 
             ("ablations/rsac_residual_v090", "tau 0.05, reward scale 1; base told its own command (0.9.0)"),
             ("ablations/rsac_residual_nopenalty", "base told the total command, no residual penalty"),
             ("ablations/rsac_residual_v0100", "base told the total command, residual penalty 0.3, collected in-process (0.10.0)"),
-            (RES, "the same, collected by a worker process while the main one learns (shipped, 0.11.0)"))
+            (RES, "the same, collected by a worker process while the main one learns (shipped, 0.11.0)"),
+            ("ablations/rsac_residual_base035", "the same on a base retuned with randomised draws, x0.35 (0.12.0, not shipped)"))
 VALIDATION = "residual_validation.json"  # results/diagnostics/: `repro eval validate` of the residual's candidates
 VALIDATION_BASE = "residual_validation_base.json"  # the same for the base alone (`--controller pid_observer_adaptive`)
+# the same with the base retuned on randomised draws in place (configs/ablations/observer_adaptive_draws.yaml, 0.12.0)
+VALIDATION_BASE035, VALIDATION_BASE_BASE035 = "residual_validation_base035.json", "residual_validation_base_base035.json"
 VALIDATION_COLUMNS = ("delay_s 0.1", "delay_s 0.5", "packet_loss 0.3", "noise_m 0.05", "max_speed 1.5")
 
 

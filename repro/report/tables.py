@@ -138,6 +138,5 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals["ADAPTIVE_INPUTS_VERDICT"] = diagnosis.budget_verdict(results, diagnosis.INPUT_RUNS)
     vals["INPUTS_VELOCITY_VS_SLOT"] = diagnosis.versus(results, "adaptive_slot_velocity", "adaptive_slot")
     vals["INPUTS_WALL"] = {r: diagnosis.wall_minutes(checkpoints, r) for r in ("slot", "slot_velocity")}
-    vals["RESIDUAL_ONE_CHANGE"] = diagnosis.table(results, diagnosis.RESIDUAL_RUNS, base=registry.RESIDUAL)
     vals["EVAL_RANGE_100K"] = eval_range(checkpoints.parent, long_runs(checkpoints.parent, min_steps=100_000))
     return vals
