@@ -210,3 +210,15 @@ variants:
   controller: sac
   checkpoint: checkpoints/sac/seed2
   what: as sac_seed1, seed 2
+- name: rsac_fast_update_seed0
+  controller: rsac
+  checkpoint: checkpoints/ablations/rsac_fast_update/seed0
+  what: "issue 26 item 4: the nominal rsac recipe with the residual's faster update (batch 128, 0.02 updates/step, burn-in 8, lr 6e-4, tau 0.05, a collection worker), 300k env steps, seed 0"
+- name: rsac_fast_update_seed1
+  controller: rsac
+  checkpoint: checkpoints/ablations/rsac_fast_update/seed1
+  what: as rsac_fast_update_seed0, seed 1
+- name: rsac_fast_update_seed2
+  controller: rsac
+  checkpoint: checkpoints/ablations/rsac_fast_update/seed2
+  what: as rsac_fast_update_seed0, seed 2

@@ -18,6 +18,9 @@ delay: feedforward of its slot velocity + PID on its delay-compensated error. Tw
 (0.10.0, tuned with the forgetting by ``repro tune observer-adaptive``): a gain schedule on the noise
 hypothesis (``noise_gain_scale``: the PID's kp and ki shrink geometrically to that factor under the noisiest
 sigma, where a stiff loop amplifies the noisy estimate) and a switch margin (hysteresis, in nats; tuned to 0).
+An option measured and not used (0.12.0, ``bank.noise_window``): the sigma hypothesis chosen by a robust noise
+estimate (``SecondDifferenceNoise``) that a leader's manoeuvre does not move; it wins the one-axis conditions and
+loses the combinations of the training ranges, where the likelihoods' choice also absorbs the estimate's other errors.
 Under a residual (``repro.learn.residual``) the composer calls ``sent`` with the total command, so the dead
 reckoning follows what the robot was really told to do.
 

@@ -170,10 +170,33 @@ def validation_table(results: Path, name: str | None = None, base_name: str | No
     return "\n".join(head) + "\n\n" + med + ".\n"
 
 
+# issue 26 item 4: the nominal rsac recipe with the residual's faster update, one variant per seed
+# (configs/ablations/variants.yaml, configs/ablations/rsac_fast_update.yaml); accepted for rsac if the median over
+# seeds is at most 0.10 m with no lost leader at 1.0 m/s (the Fig. 8 protocol, 10 episodes)
+FAST_UPDATE_VARIANTS, FAST_UPDATE_BAR_M = tuple(f"rsac_fast_update_seed{s}" for s in (0, 1, 2)), 0.10
+
+
+def fast_update_verdict(results: Path) -> str:
+    import statistics
+
+    from repro.report.common import load_json
+    runs = {n: load_json(Path(results) / R.ABLATIONS / n / R.SUMMARY) for n in FAST_UPDATE_VARIANTS}
+    if not all(runs.values()):
+        return "_not run yet: `repro eval ablations --only " + ",".join(FAST_UPDATE_VARIANTS) + "`_"
+    d = [r["distance_error_mean_m"] for r in runs.values()]
+    lost = sum(r["lost_leader_episodes"] for r in runs.values())
+    ok = statistics.median(d) <= FAST_UPDATE_BAR_M and lost == 0
+    return (f"seeds 0, 1, 2: {', '.join(f'{x:.3f}' for x in d)} m, median {statistics.median(d):.3f} m, "
+            f"{lost} lost leaders in {sum(r['episodes'] for r in runs.values())} episodes at 1.0 m/s: "
+            + ("the bar (median <= 0.10 m, no lost leader) holds" if ok else "the bar (median <= 0.10 m, no lost leader) "
+               "does not hold, so the faster update is not accepted for `rsac`"))
+
+
 def values(results: Path, checkpoints: Path) -> dict:
     return {"RESIDUAL_VERDICT": verdict(results), "RESIDUAL_TABLE": table(results), "RESIDUAL_DESIGN": design(checkpoints),
             "RESIDUAL_ATTEMPTS": attempts_table(checkpoints), "RESIDUAL_VALIDATION": validation_table(results),
-            "RESIDUAL_VALIDATION_BASE035": validation_table(results, VALIDATION_BASE035, VALIDATION_BASE_BASE035)}
+            "RESIDUAL_VALIDATION_BASE035": validation_table(results, VALIDATION_BASE035, VALIDATION_BASE_BASE035),
+            "FAST_UPDATE_VERDICT": fast_update_verdict(results)}
 
 
 
