@@ -245,6 +245,8 @@ class ResidualSettings(_Model):
     bound: float = Field(0.25, gt=0, le=2)  # the largest residual, as a fraction of the normalised command range
     # weight of the squared residual in the actor's loss (repro.learn.sac.SACAgent): 0 = a free residual
     penalty: float = Field(0.0, ge=0, le=100)
+    # also read the base's acted-on sensor-sigma hypothesis (sigma / 0.05 m): which filter and gains it is using
+    noise_input: bool = False
 
 
 class TrainConfig(_Model):

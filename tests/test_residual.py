@@ -217,6 +217,17 @@ def test_residual_composition_is_bounded_and_feeds_back_the_total(nominal):
         prev = total
 
 
+def test_noise_input_adds_the_bases_sigma_hypothesis_as_a_14th_column(nominal):
+    """``residual.noise_input``: the same 13 columns, then the base's acted-on sigma / 0.05 m; off, the 13 alone."""
+    from repro.learn.residual import NOISE_SCALE_M
+    obs = np.array([0.1, -0.05, 0.02], np.float32)
+    plain, extra = (make_composer("pid_observer_adaptive", 0.25, nominal, noise_input=n) for n in (False, True))
+    x, y = plain.features(obs), extra.features(obs)
+    assert x.shape == (FEATURES,) and y.shape == (FEATURES + 1,) and extra.n_features == FEATURES + 1
+    np.testing.assert_array_equal(y[:FEATURES], x)
+    assert y[-1] == pytest.approx(extra.base.noise_estimate_m / NOISE_SCALE_M)
+
+
 def test_base_dead_reckons_the_total_command_it_did_not_ask_for(nominal):
     """Under a residual the base's odometry integrates what the robot was sent (base + residual), not the base's own
     command: its delay compensation then follows the real motion (docs/diagnosis.md, the residual's odometry)."""
@@ -318,7 +329,7 @@ def test_exported_residual_runs_composed_with_its_base(tiny_residual, nominal, t
     out, _ = tiny_residual
     path = tmp_path / "r.onnx"
     meta = export_policy(out, path, "final")
-    assert meta["residual"] == {"base": "pid_observer_adaptive", "bound": 0.25}
+    assert meta["residual"] == {"base": "pid_observer_adaptive", "bound": 0.25, "noise_input": False}
     assert meta["source"].endswith("policy_final.pt")
     env = random_motion_env(nominal, 1.0)
     a = rollout(env, make_controller("rsac_residual", nominal, checkpoint=out / "policy_final.pt"), 1)

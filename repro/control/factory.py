@@ -132,7 +132,8 @@ def _policy(spec, env_cfg, checkpoint, actor_window, true_cfg):
     if spec.kind == "residual":  # base + bounded residual; the composer clips the actor's Eq. (9) columns itself
         from repro.learn.residual import ResidualController
         res = policy.meta["train_config"]["residual"]
-        return ResidualController(make_composer(res["base"], res["bound"], env_cfg, true_cfg), policy, spec.name), None
+        return ResidualController(make_composer(res["base"], res["bound"], env_cfg, true_cfg, res.get("noise_input", False)),
+                                  policy, spec.name), None
     extra = policy.meta["train_config"].get("actor_inputs")
     if extra:  # an actor that reads more than Eq. (9): its inputs clip Eq. (9) themselves
         from repro.learn.actor_inputs import AugmentedController
@@ -147,7 +148,8 @@ def _onnx(spec, env_cfg, checkpoint, actor_window, true_cfg):
     residual = actor.meta.get("residual")
     if residual:
         from repro.learn.residual import ResidualController
-        return ResidualController(make_composer(residual["base"], residual["bound"], env_cfg, true_cfg), actor, spec.name), None
+        return ResidualController(make_composer(residual["base"], residual["bound"], env_cfg, true_cfg,
+                                                residual.get("noise_input", False)), actor, spec.name), None
     return actor, trained_obs_bound(env_cfg)
 
 
@@ -163,7 +165,8 @@ def builder_of(spec: registry.ControllerSpec):
     return None
 
 
-def make_composer(base: str, bound: float, env_cfg: EnvConfig, true_cfg: EnvConfig | None = None):
+def make_composer(base: str, bound: float, env_cfg: EnvConfig, true_cfg: EnvConfig | None = None,
+                  noise_input: bool = False):
     """A :class:`~repro.learn.residual.ResidualComposer` over the classical entry ``base``, built from ``env_cfg``
     (the nominal figures; an oracle base from ``true_cfg``)."""
     from repro.learn.residual import ResidualComposer
@@ -172,7 +175,8 @@ def make_composer(base: str, bound: float, env_cfg: EnvConfig, true_cfg: EnvConf
         raise ReproError(f"residual.base: {base} is not a classical controller (kind {spec.kind}); "
                          f"choose one of {', '.join(n for n, e in registry.REGISTRY.items() if e.kind in ('pid', 'observer', 'adaptive_observer'))}")
     inner = build(spec, env_cfg, true_cfg=true_cfg).inner
-    return ResidualComposer(inner, bound, T.action_limits(env_cfg.robot)[1], obs_bound=trained_obs_bound(env_cfg))
+    return ResidualComposer(inner, bound, T.action_limits(env_cfg.robot)[1], obs_bound=trained_obs_bound(env_cfg),
+                            noise_input=noise_input)
 
 
 def make_actor_inputs(names: list[str], env_cfg: EnvConfig, true_cfg: EnvConfig | None = None):
@@ -190,7 +194,7 @@ def composer_factory(cfg, env_cfg: EnvConfig):
     takes them (picklable: collection workers are spawned processes). None for any other config."""
     from functools import partial
     if getattr(cfg, "residual", None) is not None:
-        return partial(make_composer, cfg.residual.base, cfg.residual.bound, env_cfg)
+        return partial(make_composer, cfg.residual.base, cfg.residual.bound, env_cfg, noise_input=cfg.residual.noise_input)
     if getattr(cfg, "actor_inputs", None):
         return partial(make_actor_inputs, list(cfg.actor_inputs), env_cfg)
     return None

@@ -62,7 +62,8 @@ def export_policy(checkpoint: Path, out: Path, which: str = "best") -> dict:
                               "(repro/learn/actor_inputs.py); exporting it is not supported (a diagnosis run)")
     residual = (policy.meta.get("train_config") or {}).get("residual")
     if residual:  # the file runs composed with its base (repro.learn.residual): it records which, and how far
-        meta["residual"] = {"base": residual["base"], "bound": float(residual["bound"])}
+        meta["residual"] = {"base": residual["base"], "bound": float(residual["bound"]),
+                            "noise_input": bool(residual.get("noise_input", False))}
     model = _OneStep(policy.actor.eval(), recurrent).eval()
     args = (torch.zeros(1, in_dim),) + ((torch.zeros(1, 1, hidden), torch.zeros(1, 1, hidden)) if recurrent else ())
     names_in = ["obs", "h", "c"] if recurrent else ["obs"]

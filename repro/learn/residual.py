@@ -27,14 +27,16 @@ import numpy as np
 
 from repro.envs.pair_wrapper import PairsWrapper
 
-FEATURES = 13
+FEATURES = 13  # 14 with ``noise_input``
 DELAY_SCALE_S = 0.5  # the delay estimate is fed as delay / 0.5 s (the top of the training range)
+NOISE_SCALE_M = 0.05  # the base's sigma hypothesis, with ``noise_input``, as sigma / 0.05 m (the range's top)
 
 
 class ResidualComposer:
     """One follower's base controller and the bookkeeping of the composed command."""
 
-    def __init__(self, base, bound: float, action_high: np.ndarray, obs_bound: float | None = None):
+    def __init__(self, base, bound: float, action_high: np.ndarray, obs_bound: float | None = None,
+                 noise_input: bool = False):
         """``base``: an unwrapped classical controller (``act(obs) -> [-1, 1]^3``); ``action_high``: the
         command limits (vx, vy, wz) that normalise its feedforward; ``obs_bound``: the actor reads Eq. (9)
         clipped to the bounds it was trained in (the base reads it unclipped, as every PID does)."""
@@ -46,6 +48,8 @@ class ResidualComposer:
         if self.tells_base:
             base.sends_own_command = True
         self.obs_bound = obs_bound
+        self.noise_input = bool(noise_input)  # also feed the base's acted-on sigma hypothesis (a 14th column)
+        self.n_features = FEATURES + int(self.noise_input)
         self.reset()
 
     def reset(self) -> None:
@@ -60,7 +64,8 @@ class ResidualComposer:
         ff = getattr(self.base, "slot_velocity", np.zeros(3)) / self.action_high
         delay = getattr(self.base, "delay_estimate_s", 0.0) / DELAY_SCALE_S
         e = obs[:3] if self.obs_bound is None else np.clip(obs[:3], -self.obs_bound, self.obs_bound)
-        return np.concatenate([e, self.prev_total, self.base_action, ff, [delay]]).astype(np.float32)
+        extra = [getattr(self.base, "noise_estimate_m", 0.0) / NOISE_SCALE_M] if self.noise_input else []
+        return np.concatenate([e, self.prev_total, self.base_action, ff, [delay], extra]).astype(np.float32)
 
     def compose(self, residual: np.ndarray) -> np.ndarray:
         """The total command of this step from the actor's residual in [-1, 1]^3."""
@@ -112,7 +117,7 @@ class ResidualVecEnv(PairsWrapper):
     [-1, 1]^3, so the replay buffer and the SAC update are the ordinary ones."""
 
     def __init__(self, vec, composers: list[ResidualComposer]):
-        super().__init__(vec, composers, FEATURES, "composer")
+        super().__init__(vec, composers, composers[0].n_features, "composer")
         self.composers = composers
 
     def _features(self, obs: np.ndarray, pairs) -> np.ndarray:
