@@ -196,6 +196,7 @@ def values(results: Path, checkpoints: Path) -> dict:
     return {"RESIDUAL_VERDICT": verdict(results), "RESIDUAL_TABLE": table(results), "RESIDUAL_DESIGN": design(checkpoints),
             "RESIDUAL_ATTEMPTS": attempts_table(checkpoints), "RESIDUAL_VALIDATION": validation_table(results),
             "RESIDUAL_VALIDATION_BASE035": validation_table(results, VALIDATION_BASE035, VALIDATION_BASE_BASE035),
+            "RESIDUAL_VALIDATION_NOISE_INPUT": validation_table(results, VALIDATION_NOISE_INPUT),
             "FAST_UPDATE_VERDICT": fast_update_verdict(results)}
 
 
@@ -209,11 +210,13 @@ ATTEMPTS = (("ablations/rsac_residual_tau005_scale10", "tau 0.005, reward scale 
             ("ablations/rsac_residual_nopenalty", "base told the total command, no residual penalty"),
             ("ablations/rsac_residual_v0100", "base told the total command, residual penalty 0.3, collected in-process (0.10.0)"),
             (RES, "the same, collected by a worker process while the main one learns (shipped, 0.11.0)"),
-            ("ablations/rsac_residual_base035", "the same on a base retuned with randomised draws, x0.35 (0.12.0, not shipped)"))
+            ("ablations/rsac_residual_base035", "the same on a base retuned with randomised draws, x0.35 (0.12.0, not shipped)"),
+            ("ablations/rsac_residual_noise_input", "the shipped recipe reading its base's sigma hypothesis (0.12.0, not shipped)"))
 VALIDATION = "residual_validation.json"  # results/diagnostics/: `repro eval validate` of the residual's candidates
 VALIDATION_BASE = "residual_validation_base.json"  # the same for the base alone (`--controller pid_observer_adaptive`)
 # the same with the base retuned on randomised draws in place (configs/ablations/observer_adaptive_draws.yaml, 0.12.0)
 VALIDATION_BASE035, VALIDATION_BASE_BASE035 = "residual_validation_base035.json", "residual_validation_base_base035.json"
+VALIDATION_NOISE_INPUT = "residual_validation_noise_input.json"  # the shipped recipe + residual.noise_input (0.12.0)
 VALIDATION_COLUMNS = ("delay_s 0.1", "delay_s 0.5", "packet_loss 0.3", "noise_m 0.05", "max_speed 1.5")
 
 
