@@ -216,22 +216,21 @@ class AdaptiveObserverPIDController(SlotTracking):
         return self.track(x)
 
     def _pick(self) -> int:
-        """The hypothesis to act on after this period's scoring."""
+        """The hypothesis to act on after this period's scoring. Switch only when another hypothesis leads the
+        acted-on one by switch_margin nats (hysteresis: each switch moves the estimate, so a near tie must not flip it
+        back and forth)."""
+        if self.noise_mad is None:  # the most probable (delay, sigma); the log-weights' maximum is 0
+            return int(np.argmax(self.logw)) if -self.logw[self.best] > self.switch_margin else self.best
+        # the sigma from the robust estimate (the acted-on one until it has noise_min_samples), the delay from the
+        # likelihoods within that sigma; a new sigma switches at once
         S = len(self.sigmas)
-        candidates = np.arange(len(self.logw))
-        if self.noise_mad is not None:
-            # the sigma from the robust estimate (the nominal one until it has noise_min_samples), the delay from the
-            # likelihoods within that sigma
-            j = self.best % S if len(self.noise_mad) < self.noise_min_samples else None
-            if j is None:
-                s_hat = max(self.noise_mad.sigma(self.best // S), 1e-5)
-                j = int(np.argmin(np.abs(np.log(self.sigmas) - math.log(s_hat))))
-            candidates = candidates[candidates % S == j]
-        lead = candidates[np.argmax(self.logw[candidates])]
-        # switch only when another hypothesis leads the acted-on one by switch_margin nats (hysteresis: each switch
-        # moves the estimate, so a near tie must not flip it back and forth); a new sigma switches at once
-        if self.best not in candidates or self.logw[lead] - self.logw[self.best] > self.switch_margin:
-            return int(lead)
+        j = self.best % S
+        if len(self.noise_mad) >= self.noise_min_samples:
+            s_hat = max(self.noise_mad.sigma(self.best // S), 1e-5)
+            j = int(np.argmin(np.abs(np.log(self.sigmas) - math.log(s_hat))))
+        lead = j + S * int(np.argmax(self.logw[j::S]))  # hypotheses are (delay, sigma) flattened, sigma fastest
+        if self.best % S != j or self.logw[lead] - self.logw[self.best] > self.switch_margin:
+            return lead
         return self.best
 
     def telemetry(self) -> dict[str, float]:

@@ -184,12 +184,12 @@ def fast_update_verdict(results: Path) -> str:
     if not all(runs.values()):
         return "_not run yet: `repro eval ablations --only " + ",".join(FAST_UPDATE_VARIANTS) + "`_"
     d = [r["distance_error_mean_m"] for r in runs.values()]
-    lost = sum(r["lost_leader_episodes"] for r in runs.values())
-    ok = statistics.median(d) <= FAST_UPDATE_BAR_M and lost == 0
-    return (f"seeds 0, 1, 2: {', '.join(f'{x:.3f}' for x in d)} m, median {statistics.median(d):.3f} m, "
+    med, lost = statistics.median(d), sum(r["lost_leader_episodes"] for r in runs.values())
+    holds = med <= FAST_UPDATE_BAR_M and lost == 0
+    return (f"seeds 0, 1, 2: {', '.join(f'{x:.3f}' for x in d)} m, median {med:.3f} m, "
             f"{lost} lost leaders in {sum(r['episodes'] for r in runs.values())} episodes at 1.0 m/s: "
-            + ("the bar (median <= 0.10 m, no lost leader) holds" if ok else "the bar (median <= 0.10 m, no lost leader) "
-               "does not hold, so the faster update is not accepted for `rsac`"))
+            f"the bar (median <= {FAST_UPDATE_BAR_M:.2f} m, no lost leader) "
+            + ("holds" if holds else "does not hold, so the faster update is not accepted for `rsac`"))
 
 
 def values(results: Path, checkpoints: Path) -> dict:
