@@ -356,12 +356,20 @@ class HypothesisBank(_Model):
     forgetting: float = Field(0.98, gt=0, le=1)  # per-period decay of the accumulated log-likelihoods
     # the PID's kp and ki under the largest sigma hypothesis, as a factor of the nominal ones (geometric in between)
     noise_gain_scale: float = Field(1.0, gt=0, le=1)
-    switch_margin: float = Field(0.0, ge=0, le=100)  # [nats] how far another hypothesis must lead before the switch
-    prior_nats: float = Field(0.0, ge=0, le=100)  # [nats] the nominal hypothesis' prior lead at each episode start
+    # in nats of the evidence (see `evidence`): how far another hypothesis must lead before the switch, and the nominal
+    # hypothesis' prior lead at each episode start
+    switch_margin: float = Field(0.0, ge=0, le=100)
+    prior_nats: float = Field(0.0, ge=0, le=100)
     # > 0: the sigma hypothesis is chosen by a robust noise estimate (the MAD of the measurement's second differences
     # over the last noise_window periods) instead of by the bank's likelihoods, once noise_min_samples exist
     noise_window: int = Field(0, ge=0, le=1000)
     noise_min_samples: int = Field(10, ge=1, le=1000)
+    # what scores the hypotheses each period (0.13.0): "likelihood", each filter's innovation log-likelihood (MMAE);
+    # "prediction", its squared error in predicting this measurement evidence_horizon periods ahead, in units of the
+    # nominal sigma (the filter that predicts best, whatever its own noise figure says). switch_margin and prior_nats
+    # are in the same units
+    evidence: Literal["likelihood", "prediction"] = "likelihood"
+    evidence_horizon: int = Field(2, ge=1, le=10)  # [control periods], with evidence: prediction
 
     def sigmas(self) -> list[float]:
         lo, hi = max(self.noise_m.low, 1e-4), self.noise_m.high

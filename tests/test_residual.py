@@ -50,7 +50,9 @@ def test_a_nominal_prior_delays_the_switch_to_a_long_delay_but_does_not_prevent_
     cfg = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
     first = {}
     for prior in (0.0, 6.0):
-        c = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={"prior_nats": prior})})
+        # in nats of the likelihoods (under evidence: prediction a wrong delay's misses are hundreds of units a period)
+        c = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={"prior_nats": prior, "evidence": "likelihood",
+                                                                         "switch_margin": 0.0})})
         ctrl = SafeController(make_adaptive_observer(nominal, c), T.normalize_action([0.0, 0.0, 0.0], nominal.robot))
         est = rollout(random_motion_env(_with_delay(nominal, 0.3), 1.0), ctrl, seed=2).telemetry["follower"]["delay_estimate_s"]
         first[prior] = int(np.argmax(np.isclose(est, 0.3)))
@@ -59,21 +61,28 @@ def test_a_nominal_prior_delays_the_switch_to_a_long_delay_but_does_not_prevent_
 
 
 def test_adaptive_observer_softens_its_loop_under_its_noisiest_hypothesis(nominal):
-    """At a 5 cm sensor it settles on the largest sigma and acts with kp, ki times noise_gain_scale (the gain schedule);
-    at the nominal sensor it keeps pid_observer's gains."""
+    """The gain schedule: under sigma hypothesis j of S it acts with kp, ki times noise_gain_scale ** (j / (S - 1)).
+    At a 5 cm sensor it settles on the largest sigma, with the softest gains; at the nominal sensor it never acts on
+    the largest in the episode's second half, and its loop is stiffer. (Scored by prediction, the nominal sensor's
+    best 2-period predictor is not always the nominal sigma's filter: a smoother one predicts as well.)"""
     from repro.config import load_adaptive_observer_config
     from repro.sim.condition import with_condition
     bank = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml").bank
+    sigmas = bank.sigmas()
     assert bank.noise_gain_scale < 1.0
-    for noise, sigma, scale in ((0.05, bank.sigmas()[-1], bank.noise_gain_scale), (None, bank.sigmas()[0], 1.0)):
+    kp_last = {}
+    for noise in (0.05, None):
         ctrl = make_controller("pid_observer_adaptive", nominal)
         run_cfg = with_condition(nominal, noise_m=noise) if noise else nominal
         tr = rollout(random_motion_env(run_cfg, 1.0), ctrl, seed=3)
-        est = tr.telemetry["follower"]["noise_estimate_m"]
-        assert np.mean(np.isclose(est[len(est) // 2:], sigma)) > 0.8
+        late = tr.telemetry["follower"]["noise_estimate_m"][100:]
+        on_largest = np.mean(np.isclose(late, sigmas[-1]))
+        assert on_largest > 0.8 if noise else on_largest == 0.0
         inner = ctrl.inner
-        assert inner.noise_estimate_m == pytest.approx(sigma)  # the last step acted on it, with its gains:
-        np.testing.assert_allclose(inner.pid.kp, np.array([3.0, 3.0, 3.0]) * scale)
+        j = sigmas.index(min(sigmas, key=lambda x: abs(x - inner.noise_estimate_m)))  # the last step's sigma, its gains:
+        np.testing.assert_allclose(inner.pid.kp, np.full(3, 3.0) * bank.noise_gain_scale ** (j / (len(sigmas) - 1)))
+        kp_last[noise] = inner.pid.kp[0]
+    assert kp_last[0.05] == pytest.approx(3.0 * bank.noise_gain_scale) and kp_last[None] > kp_last[0.05]
 
 
 def test_second_difference_noise_reads_white_noise_and_ignores_a_manoeuvre():
@@ -104,24 +113,28 @@ def test_second_difference_noise_reads_white_noise_and_ignores_a_manoeuvre():
 
 
 def test_a_leader_manoeuvre_no_longer_switches_the_bank_to_its_noisiest_filter(nominal):
-    """The mechanism behind ``noise_window`` (docs/diagnosis.md, 0.12.0), on a tuning seed whose leader speeds up
-    within the first second: picking sigma by the likelihoods, the bank acts on its 5 cm hypothesis (the slowest
-    filter, the softest gains) while the slot speeds up, and trails it; with the robust estimate it never does, and its
-    first 3 s are closer to the slot."""
+    """The mechanism behind ``noise_window`` (0.12.0) and ``evidence: prediction`` (0.13.0; docs/diagnosis.md), on a
+    tuning seed whose leader speeds up within the first second: scored by the likelihoods, the bank acts on its 5 cm
+    hypothesis (the slowest filter, the softest gains) while the slot speeds up, and trails it; with the robust noise
+    estimate it never does, scored by how well each filter predicts 2 periods ahead only in the start's first periods,
+    and either way its first 3 s are closer to the slot (all three with 0.12.0's gain schedule and switch margin)."""
     from repro.config import load_adaptive_observer_config
     from repro.control.base import SafeController
     from repro.control.factory import make_adaptive_observer
     from repro.envs import task as T
     cfg = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
-    noisiest, early, robust = cfg.bank.sigmas()[-1], {}, 30
-    for window in (0, robust):
-        c = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={"noise_window": window, "noise_min_samples": 5})})
+    noisiest, early = cfg.bank.sigmas()[-1], {}
+    variants = {"likelihood": {"evidence": "likelihood"}, "robust": {"evidence": "likelihood", "noise_window": 30},
+                "prediction": {"evidence": "prediction", "evidence_horizon": 2}}
+    at_0120 = {"noise_window": 0, "noise_min_samples": 5, "switch_margin": 0.0, "noise_gain_scale": 0.5}  # 0.12.0's tuning
+    for name, change in variants.items():
+        c = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={**at_0120, **change})})
         ctrl = SafeController(make_adaptive_observer(nominal, c), T.normalize_action([0.0, 0.0, 0.0], nominal.robot))
         tr = rollout(random_motion_env(nominal, 1.0), ctrl, seed=1002)
         sigma = tr.telemetry["follower"]["noise_estimate_m"][:30]
-        early[window] = (bool(np.isclose(sigma, noisiest).any()), tr.distance_error["follower"][:30].mean())
-    assert early[0][0] and not early[robust][0]
-    assert early[robust][1] < early[0][1]
+        early[name] = (int(np.isclose(sigma, noisiest).sum()), tr.distance_error["follower"][:30].mean())
+    assert early["likelihood"][0] >= 10 and early["robust"][0] == 0 and early["prediction"][0] <= 3
+    assert early["robust"][1] < early["likelihood"][1] and early["prediction"][1] < early["likelihood"][1]
 
 
 def test_residual_penalty_keeps_the_residual_near_its_base():
@@ -169,6 +182,35 @@ def test_kalman_bank_is_the_textbook_filter_per_hypothesis():
         bank.step(None if z is None else z[None, :])
         ref.step(z)
         np.testing.assert_allclose(bank.x[0, 0], ref.x, rtol=1e-9, atol=1e-12)
+
+
+def test_kalman_bank_scores_each_filter_by_its_prediction_h_periods_ahead():
+    """evidence: prediction -- prediction_sq is the squared miss of the constant-velocity prediction made from the
+    filter's own posterior h periods earlier (predict-only periods included); a slot at constant velocity, measured
+    exactly, is predicted exactly once its velocity is known, and a noisy sensor is predicted better by the filter
+    built for it."""
+    from repro.control.adaptive_observer import KalmanBank
+    from repro.control.observer import ObserverParams
+    params, h = ObserverParams(0.1, 0.1, 1.0), 2
+    bank = KalmanBank(0.1, params, 1, np.array([0.005, 0.05]), horizon=h)
+    posts = []
+    for t in range(40):
+        z = None if t % 5 == 4 else np.array([[0.5 * 0.1 * t, 0.2 * 0.1 * t, 0.0]])
+        before = [p.copy() for p in posts[-h:]]
+        bank.step(z)
+        if z is not None and t > h:
+            then = before[0]
+            miss = z[0] - (then[0, :, :3] + h * 0.1 * then[0, :, 3:])
+            np.testing.assert_allclose(bank.prediction_sq[0], (miss * miss).sum(-1), rtol=1e-12, atol=1e-15)
+        posts.append(bank.x.copy())
+    assert bank.prediction_sq.max() < 1e-6
+    rng = np.random.default_rng(0)
+    bank.reset()
+    miss = np.zeros(2)
+    for t in range(400):
+        bank.step(np.array([[0.05 * t, 0.0, 0.0]]) + rng.normal(0, 0.05, (1, 3)))
+        miss += bank.prediction_sq[0] if t > 20 else 0.0
+    assert miss[1] < miss[0]  # under 5 cm of noise the 5 cm filter predicts better than the 5 mm one
 
 
 def test_adaptive_observer_bank_matches_the_training_ranges():

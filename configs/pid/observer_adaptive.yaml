@@ -1,5 +1,5 @@
 # A reference, not a paper controller: pid_observer_adaptive (repro/control/adaptive_observer.py), the
-# observer-PID over a bank of (delay, sensor sigma) hypotheses weighted by innovation likelihood (MMAE).
+# observer-PID over a bank of (delay, sensor sigma) hypotheses, each scored every period (MMAE).
 # Built from the nominal config plus the ranges under `bank` (the training ranges of
 # configs/env_randomized.yaml); never told the run's condition. Gains and filter densities are
 # pid_observer's; the bank's settings are tuned by `repro tune observer-adaptive` (grid under `tuning`).
@@ -20,12 +20,96 @@ observer:
   yaw_accel_psd: 0.1
   feedforward: 1.0
 tuning:
-  procedure: 'repro tune observer-adaptive (repro/experiments/tune_observer.py): grid over the bank''s forgetting x noise
-    gain scale x switch margin x nominal prior, gains and densities from pid_observer; conditions: delays [0.0, 0.1, 0.2,
-    0.3, 0.4, 0.5] s at the nominal noise and noises [0.0, 0.025, 0.05] m at the nominal delay, x speeds [0.8, 1.5] m/s, tuning
-    seeds [1000, 1001, 1002, 1003, 1004] (no evaluation uses them), score = mean distance error + 0.01 m/deg x mean heading
-    error'
+  procedure: 'repro tune observer-adaptive (repro/experiments/tune_observer.py): grid over the bank''s evidence (likelihood,
+    or prediction 2 or 3 periods ahead) x forgetting x noise gain scale x switch margin x nominal prior, gains and densities
+    from pid_observer; conditions: delays [0.0, 0.1, 0.2, 0.3, 0.4, 0.5] s at the nominal noise and noises [0.0, 0.025, 0.05]
+    m at the nominal delay, x speeds [0.8, 1.5] m/s, tuning seeds [1000, 1001, 1002, 1003, 1004] (no evaluation uses them),
+    score = mean distance error + 0.01 m/deg x mean heading error'
   best:
+    evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    score: 0.10116
+    distance_m: 0.09288
+    angle_deg: 0.8276
+  grid:
+  - evidence: likelihood
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 1.0
+    switch_margin: 0.0
+    prior_nats: 0.0
+    score: 0.12251
+    distance_m: 0.11316
+    angle_deg: 0.9342
+  - evidence: likelihood
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 1.0
+    switch_margin: 0.0
+    prior_nats: 3.0
+    score: 0.1253
+    distance_m: 0.11573
+    angle_deg: 0.9577
+  - evidence: likelihood
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 1.0
+    switch_margin: 2.0
+    prior_nats: 0.0
+    score: 0.126
+    distance_m: 0.11645
+    angle_deg: 0.9551
+  - evidence: likelihood
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 1.0
+    switch_margin: 2.0
+    prior_nats: 3.0
+    score: 0.13045
+    distance_m: 0.12083
+    angle_deg: 0.9629
+  - evidence: likelihood
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.7
+    switch_margin: 0.0
+    prior_nats: 0.0
+    score: 0.11615
+    distance_m: 0.10707
+    angle_deg: 0.9077
+  - evidence: likelihood
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.7
+    switch_margin: 0.0
+    prior_nats: 3.0
+    score: 0.11876
+    distance_m: 0.10941
+    angle_deg: 0.935
+  - evidence: likelihood
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.7
+    switch_margin: 2.0
+    prior_nats: 0.0
+    score: 0.11965
+    distance_m: 0.11028
+    angle_deg: 0.9374
+  - evidence: likelihood
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.7
+    switch_margin: 2.0
+    prior_nats: 3.0
+    score: 0.12392
+    distance_m: 0.11446
+    angle_deg: 0.9459
+  - evidence: likelihood
+    evidence_horizon: 2
     forgetting: 0.99
     noise_gain_scale: 0.5
     switch_margin: 0.0
@@ -33,121 +117,467 @@ tuning:
     score: 0.11472
     distance_m: 0.10561
     angle_deg: 0.9116
-  grid:
-  - forgetting: 0.99
-    noise_gain_scale: 1.0
-    switch_margin: 0.0
-    prior_nats: 0.0
-    score: 0.12251
-    distance_m: 0.11316
-    angle_deg: 0.9342
-  - forgetting: 0.99
-    noise_gain_scale: 1.0
-    switch_margin: 0.0
-    prior_nats: 3.0
-    score: 0.1253
-    distance_m: 0.11573
-    angle_deg: 0.9577
-  - forgetting: 0.99
-    noise_gain_scale: 1.0
-    switch_margin: 2.0
-    prior_nats: 0.0
-    score: 0.126
-    distance_m: 0.11645
-    angle_deg: 0.9551
-  - forgetting: 0.99
-    noise_gain_scale: 1.0
-    switch_margin: 2.0
-    prior_nats: 3.0
-    score: 0.13045
-    distance_m: 0.12083
-    angle_deg: 0.9629
-  - forgetting: 0.99
-    noise_gain_scale: 0.7
-    switch_margin: 0.0
-    prior_nats: 0.0
-    score: 0.11615
-    distance_m: 0.10707
-    angle_deg: 0.9077
-  - forgetting: 0.99
-    noise_gain_scale: 0.7
-    switch_margin: 0.0
-    prior_nats: 3.0
-    score: 0.11876
-    distance_m: 0.10941
-    angle_deg: 0.935
-  - forgetting: 0.99
-    noise_gain_scale: 0.7
-    switch_margin: 2.0
-    prior_nats: 0.0
-    score: 0.11965
-    distance_m: 0.11028
-    angle_deg: 0.9374
-  - forgetting: 0.99
-    noise_gain_scale: 0.7
-    switch_margin: 2.0
-    prior_nats: 3.0
-    score: 0.12392
-    distance_m: 0.11446
-    angle_deg: 0.9459
-  - forgetting: 0.99
-    noise_gain_scale: 0.5
-    switch_margin: 0.0
-    prior_nats: 0.0
-    score: 0.11472
-    distance_m: 0.10561
-    angle_deg: 0.9116
-  - forgetting: 0.99
+  - evidence: likelihood
+    evidence_horizon: 2
+    forgetting: 0.99
     noise_gain_scale: 0.5
     switch_margin: 0.0
     prior_nats: 3.0
     score: 0.11669
     distance_m: 0.10726
     angle_deg: 0.9428
-  - forgetting: 0.99
+  - evidence: likelihood
+    evidence_horizon: 2
+    forgetting: 0.99
     noise_gain_scale: 0.5
     switch_margin: 2.0
     prior_nats: 0.0
     score: 0.11675
     distance_m: 0.10732
     angle_deg: 0.9425
-  - forgetting: 0.99
+  - evidence: likelihood
+    evidence_horizon: 2
+    forgetting: 0.99
     noise_gain_scale: 0.5
     switch_margin: 2.0
     prior_nats: 3.0
     score: 0.12232
     distance_m: 0.11274
     angle_deg: 0.9577
-  - forgetting: 0.99
+  - evidence: likelihood
+    evidence_horizon: 2
+    forgetting: 0.99
     noise_gain_scale: 0.35
     switch_margin: 0.0
     prior_nats: 0.0
     score: 0.11481
     distance_m: 0.10552
     angle_deg: 0.929
-  - forgetting: 0.99
+  - evidence: likelihood
+    evidence_horizon: 2
+    forgetting: 0.99
     noise_gain_scale: 0.35
     switch_margin: 0.0
     prior_nats: 3.0
     score: 0.11681
     distance_m: 0.10703
     angle_deg: 0.9778
-  - forgetting: 0.99
+  - evidence: likelihood
+    evidence_horizon: 2
+    forgetting: 0.99
     noise_gain_scale: 0.35
     switch_margin: 2.0
     prior_nats: 0.0
     score: 0.11656
     distance_m: 0.10677
     angle_deg: 0.9788
-  - forgetting: 0.99
+  - evidence: likelihood
+    evidence_horizon: 2
+    forgetting: 0.99
     noise_gain_scale: 0.35
     switch_margin: 2.0
     prior_nats: 3.0
     score: 0.1225
     distance_m: 0.11246
     angle_deg: 1.0039
-  git_commit: 1786b32aff2e5b721396f6bb740b92a87730af2a-dirty
-  wall_time_s: 237.8
+  - evidence: likelihood
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.25
+    switch_margin: 0.0
+    prior_nats: 0.0
+    score: 0.11691
+    distance_m: 0.10731
+    angle_deg: 0.9606
+  - evidence: likelihood
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.25
+    switch_margin: 0.0
+    prior_nats: 3.0
+    score: 0.11957
+    distance_m: 0.10923
+    angle_deg: 1.0338
+  - evidence: likelihood
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.25
+    switch_margin: 2.0
+    prior_nats: 0.0
+    score: 0.1189
+    distance_m: 0.10858
+    angle_deg: 1.0325
+  - evidence: likelihood
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.25
+    switch_margin: 2.0
+    prior_nats: 3.0
+    score: 0.12536
+    distance_m: 0.1147
+    angle_deg: 1.0661
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 1.0
+    switch_margin: 0.0
+    prior_nats: 0.0
+    score: 0.11076
+    distance_m: 0.10184
+    angle_deg: 0.8916
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 1.0
+    switch_margin: 0.0
+    prior_nats: 3.0
+    score: 0.11052
+    distance_m: 0.10162
+    angle_deg: 0.8896
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 1.0
+    switch_margin: 2.0
+    prior_nats: 0.0
+    score: 0.1105
+    distance_m: 0.10159
+    angle_deg: 0.8912
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 1.0
+    switch_margin: 2.0
+    prior_nats: 3.0
+    score: 0.11007
+    distance_m: 0.10117
+    angle_deg: 0.8895
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.7
+    switch_margin: 0.0
+    prior_nats: 0.0
+    score: 0.10529
+    distance_m: 0.09668
+    angle_deg: 0.8608
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.7
+    switch_margin: 0.0
+    prior_nats: 3.0
+    score: 0.105
+    distance_m: 0.09642
+    angle_deg: 0.8578
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.7
+    switch_margin: 2.0
+    prior_nats: 0.0
+    score: 0.10493
+    distance_m: 0.09632
+    angle_deg: 0.8607
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.7
+    switch_margin: 2.0
+    prior_nats: 3.0
+    score: 0.10517
+    distance_m: 0.09659
+    angle_deg: 0.8579
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.5
+    switch_margin: 0.0
+    prior_nats: 0.0
+    score: 0.1029
+    distance_m: 0.09447
+    angle_deg: 0.8425
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.5
+    switch_margin: 0.0
+    prior_nats: 3.0
+    score: 0.10257
+    distance_m: 0.09417
+    angle_deg: 0.8405
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.5
+    switch_margin: 2.0
+    prior_nats: 0.0
+    score: 0.1025
+    distance_m: 0.09408
+    angle_deg: 0.8423
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.5
+    switch_margin: 2.0
+    prior_nats: 3.0
+    score: 0.10274
+    distance_m: 0.09434
+    angle_deg: 0.84
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 0.0
+    prior_nats: 0.0
+    score: 0.10164
+    distance_m: 0.09333
+    angle_deg: 0.8316
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 0.0
+    prior_nats: 3.0
+    score: 0.10163
+    distance_m: 0.09336
+    angle_deg: 0.8275
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    score: 0.10116
+    distance_m: 0.09288
+    angle_deg: 0.8276
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 3.0
+    score: 0.10146
+    distance_m: 0.09324
+    angle_deg: 0.8217
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.25
+    switch_margin: 0.0
+    prior_nats: 0.0
+    score: 0.10335
+    distance_m: 0.09499
+    angle_deg: 0.8363
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.25
+    switch_margin: 0.0
+    prior_nats: 3.0
+    score: 0.10332
+    distance_m: 0.09502
+    angle_deg: 0.8297
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.25
+    switch_margin: 2.0
+    prior_nats: 0.0
+    score: 0.1029
+    distance_m: 0.09458
+    angle_deg: 0.8324
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.25
+    switch_margin: 2.0
+    prior_nats: 3.0
+    score: 0.1036
+    distance_m: 0.09536
+    angle_deg: 0.8241
+  - evidence: prediction
+    evidence_horizon: 3
+    forgetting: 0.99
+    noise_gain_scale: 1.0
+    switch_margin: 0.0
+    prior_nats: 0.0
+    score: 0.10999
+    distance_m: 0.10113
+    angle_deg: 0.8858
+  - evidence: prediction
+    evidence_horizon: 3
+    forgetting: 0.99
+    noise_gain_scale: 1.0
+    switch_margin: 0.0
+    prior_nats: 3.0
+    score: 0.10974
+    distance_m: 0.10088
+    angle_deg: 0.8858
+  - evidence: prediction
+    evidence_horizon: 3
+    forgetting: 0.99
+    noise_gain_scale: 1.0
+    switch_margin: 2.0
+    prior_nats: 0.0
+    score: 0.10972
+    distance_m: 0.10087
+    angle_deg: 0.8858
+  - evidence: prediction
+    evidence_horizon: 3
+    forgetting: 0.99
+    noise_gain_scale: 1.0
+    switch_margin: 2.0
+    prior_nats: 3.0
+    score: 0.1097
+    distance_m: 0.10085
+    angle_deg: 0.8853
+  - evidence: prediction
+    evidence_horizon: 3
+    forgetting: 0.99
+    noise_gain_scale: 0.7
+    switch_margin: 0.0
+    prior_nats: 0.0
+    score: 0.10536
+    distance_m: 0.09675
+    angle_deg: 0.8612
+  - evidence: prediction
+    evidence_horizon: 3
+    forgetting: 0.99
+    noise_gain_scale: 0.7
+    switch_margin: 0.0
+    prior_nats: 3.0
+    score: 0.1051
+    distance_m: 0.0965
+    angle_deg: 0.8605
+  - evidence: prediction
+    evidence_horizon: 3
+    forgetting: 0.99
+    noise_gain_scale: 0.7
+    switch_margin: 2.0
+    prior_nats: 0.0
+    score: 0.10492
+    distance_m: 0.09633
+    angle_deg: 0.8594
+  - evidence: prediction
+    evidence_horizon: 3
+    forgetting: 0.99
+    noise_gain_scale: 0.7
+    switch_margin: 2.0
+    prior_nats: 3.0
+    score: 0.10467
+    distance_m: 0.09609
+    angle_deg: 0.8579
+  - evidence: prediction
+    evidence_horizon: 3
+    forgetting: 0.99
+    noise_gain_scale: 0.5
+    switch_margin: 0.0
+    prior_nats: 0.0
+    score: 0.10391
+    distance_m: 0.09541
+    angle_deg: 0.8499
+  - evidence: prediction
+    evidence_horizon: 3
+    forgetting: 0.99
+    noise_gain_scale: 0.5
+    switch_margin: 0.0
+    prior_nats: 3.0
+    score: 0.10367
+    distance_m: 0.09517
+    angle_deg: 0.8492
+  - evidence: prediction
+    evidence_horizon: 3
+    forgetting: 0.99
+    noise_gain_scale: 0.5
+    switch_margin: 2.0
+    prior_nats: 0.0
+    score: 0.10345
+    distance_m: 0.09496
+    angle_deg: 0.8487
+  - evidence: prediction
+    evidence_horizon: 3
+    forgetting: 0.99
+    noise_gain_scale: 0.5
+    switch_margin: 2.0
+    prior_nats: 3.0
+    score: 0.10315
+    distance_m: 0.09467
+    angle_deg: 0.8473
+  - evidence: prediction
+    evidence_horizon: 3
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 0.0
+    prior_nats: 0.0
+    score: 0.1031
+    distance_m: 0.09469
+    angle_deg: 0.8404
+  - evidence: prediction
+    evidence_horizon: 3
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 0.0
+    prior_nats: 3.0
+    score: 0.10277
+    distance_m: 0.09437
+    angle_deg: 0.8402
+  - evidence: prediction
+    evidence_horizon: 3
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    score: 0.10283
+    distance_m: 0.0944
+    angle_deg: 0.8421
+  - evidence: prediction
+    evidence_horizon: 3
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 3.0
+    score: 0.10264
+    distance_m: 0.09424
+    angle_deg: 0.8397
+  - evidence: prediction
+    evidence_horizon: 3
+    forgetting: 0.99
+    noise_gain_scale: 0.25
+    switch_margin: 0.0
+    prior_nats: 0.0
+    score: 0.10445
+    distance_m: 0.09599
+    angle_deg: 0.8458
+  - evidence: prediction
+    evidence_horizon: 3
+    forgetting: 0.99
+    noise_gain_scale: 0.25
+    switch_margin: 0.0
+    prior_nats: 3.0
+    score: 0.10408
+    distance_m: 0.09562
+    angle_deg: 0.846
+  - evidence: prediction
+    evidence_horizon: 3
+    forgetting: 0.99
+    noise_gain_scale: 0.25
+    switch_margin: 2.0
+    prior_nats: 0.0
+    score: 0.10411
+    distance_m: 0.09562
+    angle_deg: 0.8494
+  - evidence: prediction
+    evidence_horizon: 3
+    forgetting: 0.99
+    noise_gain_scale: 0.25
+    switch_margin: 2.0
+    prior_nats: 3.0
+    score: 0.10398
+    distance_m: 0.0955
+    angle_deg: 0.8475
+  git_commit: 3168474fb9221d9ff8f3042af03610d4c548d1ae-dirty
+  wall_time_s: 486.8
   command: repro tune observer-adaptive
 bank:
   delay_s:
@@ -158,6 +588,10 @@ bank:
     high: 0.05
   noise_levels: 3
   forgetting: 0.99
-  noise_gain_scale: 0.5
-  switch_margin: 0.0
+  noise_gain_scale: 0.35
+  switch_margin: 2.0
   prior_nats: 0.0
+  noise_window: 0
+  noise_min_samples: 10
+  evidence: prediction
+  evidence_horizon: 2

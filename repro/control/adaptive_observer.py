@@ -12,12 +12,18 @@ periods here, so ``d`` in 0..5 covers 0-0.5 s exactly -- each fed the slot measu
 hypothesis would place it, ``z_d = O_{k-d} (+) e_k`` (the odometry pose when the measurement was taken
 under ``d``). A wrong ``d`` attributes the follower's own accelerations to the slot, which a
 constant-velocity model cannot explain, so its innovations grow; each hypothesis' log-weight
-accumulates its innovation log-likelihood (with forgetting ``forgetting`` per period, so a weight
-never locks in). The command is the observer-PID's with the most probable hypothesis' filter and
-delay: feedforward of its slot velocity + PID on its delay-compensated error. Two classical refinements
-(0.10.0, tuned with the forgetting by ``repro tune observer-adaptive``): a gain schedule on the noise
-hypothesis (``noise_gain_scale``: the PID's kp and ki shrink geometrically to that factor under the noisiest
-sigma, where a stiff loop amplifies the noisy estimate) and a switch margin (hysteresis, in nats; tuned to 0).
+accumulates its evidence each period -- its innovation log-likelihood, or (the shipped tuning) minus its
+prediction miss, below -- with forgetting ``forgetting`` per period, so a weight never locks in. The command is the
+observer-PID's with the most probable hypothesis' filter and delay: feedforward of its slot velocity + PID on its
+delay-compensated error. Two classical refinements (0.10.0, tuned with the forgetting by ``repro tune
+observer-adaptive``): a gain schedule on the noise hypothesis (``noise_gain_scale``: the PID's kp and ki shrink
+geometrically to that factor under the noisiest sigma, where a stiff loop amplifies the noisy estimate) and a switch
+margin (hysteresis, in the evidence's units).
+What scores the hypotheses (``bank.evidence``, 0.13.0): a leader's manoeuvre makes every filter's innovations large for
+a period or two, and the largest sigma explains them best, so under the likelihoods the bank acted on its slowest
+filter with its softest gains exactly while the slot sped up. Scored instead by how well each filter *predicted* the
+measurement ``evidence_horizon`` periods ahead (``evidence: prediction``, the squared miss in units of the nominal
+sigma), the fast filter wins a manoeuvre and a smooth one a noisy sensor; the tuning chose it over the likelihoods.
 An option measured and not used (0.12.0, ``bank.noise_window``): the sigma hypothesis chosen by a robust noise
 estimate (``SecondDifferenceNoise``) that a leader's manoeuvre does not move; it wins the one-axis conditions and
 loses the combinations of the training ranges, where the likelihoods' choice also absorbs the estimate's other errors.
@@ -51,8 +57,11 @@ class KalmanBank:
     (position, velocity) and the innovation covariance is diagonal: the bank steps the blocks' four entries as
     arrays (S, 3), the same arithmetic as the 6x6 matrix form without its zero products."""
 
-    def __init__(self, dt: float, params: ObserverParams, n_delays: int, sigmas: np.ndarray):
+    def __init__(self, dt: float, params: ObserverParams, n_delays: int, sigmas: np.ndarray, horizon: int = 0):
         self.dt = dt
+        # > 0: each step also measures how well every filter predicted this measurement ``horizon`` periods ago
+        # (``prediction_sq``); it keeps that many posteriors
+        self.horizon = int(horizon)
         psd = np.array([params.accel_psd, params.accel_psd, params.yaw_accel_psd])
         self.q00, self.q01, self.q11 = psd * dt**3 / 3, psd * dt**2 / 2, psd * dt  # (3,) per axis
         self.r = np.maximum(np.asarray(sigmas, float), 1e-4)[:, None] ** 2  # (S, 1)
@@ -64,14 +73,19 @@ class KalmanBank:
         shape = (self.n_sigmas, 3)
         self.p00, self.p01, self.p10, self.p11 = np.ones(shape), np.zeros(shape), np.zeros(shape), np.full(shape, 4.0)
         self.initialised = False
+        self.past: deque[np.ndarray] = deque(maxlen=max(self.horizon, 1))  # posteriors, newest last
+        self.prediction_sq = np.zeros((self.n_delays, self.n_sigmas))
 
     def step(self, z: np.ndarray | None) -> np.ndarray:
         """Predict one period, then update each filter with its delay's measurement ``z[d]`` (D, 3); ``None``: a
-        lost packet (predict only). Returns the innovation log-likelihoods (D, S) (zeros if none)."""
+        lost packet (predict only). Returns the innovation log-likelihoods (D, S) (zeros if none). With ``horizon``,
+        ``prediction_sq`` (D, S) is then each filter's squared error (m^2 + rad^2) in predicting ``z`` from its
+        posterior ``horizon`` periods ago (fewer at an episode's start), constant velocity."""
         if not self.initialised:
             if z is not None:
                 self.x[:, :, :3] = z[:, None, :]
                 self.initialised = True
+                self.past.append(self.x.copy())
             return np.zeros((self.n_delays, self.n_sigmas))
         dt, x = self.dt, self.x
         x[..., :3] += x[..., 3:] * dt
@@ -81,7 +95,14 @@ class KalmanBank:
         self.p10 = self.p10 + self.p11 * dt + self.q01
         self.p11 = self.p11 + self.q11
         if z is None:
+            self.past.append(x.copy())
             return np.zeros((self.n_delays, self.n_sigmas))
+        if self.horizon:
+            h = min(self.horizon, len(self.past))
+            then = self.past[-h]
+            miss = z[:, None, :] - (then[..., :3] + (h * dt) * then[..., 3:])
+            miss[..., 2] = (miss[..., 2] + math.pi) % (2 * math.pi) - math.pi
+            self.prediction_sq = (miss * miss).sum(-1)
         innov = z[:, None, :] - x[..., :3]  # (D, S, 3)
         innov[..., 2] = (innov[..., 2] + math.pi) % (2 * math.pi) - math.pi
         s = self.p00 + self.r  # (S, 3): the diagonal of the innovation covariance
@@ -91,6 +112,7 @@ class KalmanBank:
         x[..., 3:] += k1 * innov
         self.p00, self.p01, self.p10, self.p11 = (self.p00 - k0 * self.p00, self.p01 - k0 * self.p01,
                                                   self.p10 - k1 * self.p00, self.p11 - k1 * self.p01)
+        self.past.append(x.copy())
         maha = (innov * innov * s_inv).sum(-1)
         log_det = np.log(s[:, 0] * s[:, 1] * s[:, 2])
         return -0.5 * (maha + log_det[None, :] + 3 * math.log(2 * math.pi))
@@ -146,7 +168,8 @@ class AdaptiveObserverPIDController(SlotTracking):
     def __init__(self, env_cfg: EnvConfig, gains: dict[str, PIDGains], params: ObserverParams,
                  delays_steps: list[int], sigmas: list[float], forgetting: float = 0.98, noise_gain_scale: float = 1.0,
                  switch_margin: float = 0.0, prior_nats: float = 0.0,
-                 noise_window: int = 0, noise_min_samples: int = 10):
+                 noise_window: int = 0, noise_min_samples: int = 10, evidence: str = "likelihood",
+                 evidence_horizon: int = 2):
         self.cfg, self.params = env_cfg, params
         dt = env_cfg.world.control_dt
         self.delays = np.array(delays_steps, dtype=int)  # hypothesis (i, j): delay delays[i], sensor sigma sigmas[j]
@@ -158,13 +181,18 @@ class AdaptiveObserverPIDController(SlotTracking):
         self.prior_nats = float(prior_nats)
         self.noise_mad = SecondDifferenceNoise(noise_window) if noise_window > 0 else None
         self.noise_min_samples = int(noise_min_samples)
+        if evidence not in ("likelihood", "prediction"):
+            raise ValueError(f"evidence must be 'likelihood' or 'prediction', got {evidence!r}")
+        self.evidence = evidence
+        self.evidence_unit = float(self.sigmas.min()) ** 2  # prediction errors in units of the nominal sigma
         self.pid = PIDController(env_cfg.robot, env_cfg.task, dt, gains)
         # gain schedule on the noise hypothesis: the PID's kp and ki times noise_gain_scale ** (j / (S - 1)) under
         # sigma j (1 at the nominal sigma, noise_gain_scale at the largest): a noisier estimate gets a softer loop
         frac = np.arange(len(self.sigmas)) / max(len(self.sigmas) - 1, 1)
         self.kp_of = self.pid.kp[None, :] * float(noise_gain_scale) ** frac[:, None]  # (S, 3)
         self.ki_of = self.pid.ki[None, :] * float(noise_gain_scale) ** frac[:, None]
-        self.bank = KalmanBank(dt, params, len(self.delays), self.sigmas)
+        self.bank = KalmanBank(dt, params, len(self.delays), self.sigmas,
+                               horizon=evidence_horizon if evidence == "prediction" else 0)
         self.odo = DriveOdometry(env_cfg)
         self.lo, self.hi = T.action_limits(env_cfg.robot)
         self.dt = dt
@@ -206,6 +234,8 @@ class AdaptiveObserverPIDController(SlotTracking):
         if self.noise_mad is not None:
             self.noise_mad.add(z if fresh else None)  # every period, so that it knows the spacing of what it saw
         if scored:
+            if self.evidence == "prediction":  # the filter that predicts best scores highest (a log-likelihood under
+                loglik = -0.5 * self.bank.prediction_sq.reshape(-1) / self.evidence_unit  # one fixed nominal sigma)
             self.logw = self.forgetting * self.logw + loglik
             self.logw -= self.logw.max()
             self.best = self._pick()

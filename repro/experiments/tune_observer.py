@@ -101,12 +101,16 @@ def run(env_cfg: EnvConfig, path, progress=None) -> dict:
 # (prior_nats). They are tuned once over the ranges it is built for -- every delay at
 # the nominal noise, and the noise range at the nominal delay -- on the same tuning seeds, with the same score.
 FORGETTING = (0.99,)
-NOISE_GAIN_SCALE = (1.0, 0.7, 0.5, 0.35)
+NOISE_GAIN_SCALE = (1.0, 0.7, 0.5, 0.35, 0.25)
 SWITCH_MARGIN = (0.0, 2.0)
 # the nominal hypothesis' lead at an episode start (0.11.0): the bank's wrong picks fall in an episode's first
 # periods, before the likelihoods separate, but a lead also delays finding a long delay
 PRIOR_NATS = (0.0, 3.0)
-ADAPTIVE_GRID_SIZE = len(FORGETTING) * len(NOISE_GAIN_SCALE) * len(SWITCH_MARGIN) * len(PRIOR_NATS)
+# what scores the hypotheses (0.13.0): the innovation likelihood, or the error in predicting each measurement 2 or 3
+# periods ahead (a leader's manoeuvre makes every filter's innovations large, and a large sigma explains them best;
+# the filter that predicts best is the fast one there, and the smooth one under a noisy sensor)
+EVIDENCE = (("likelihood", 2), ("prediction", 2), ("prediction", 3))
+ADAPTIVE_GRID_SIZE = len(FORGETTING) * len(NOISE_GAIN_SCALE) * len(SWITCH_MARGIN) * len(PRIOR_NATS) * len(EVIDENCE)
 TUNE_DELAYS = (0.0, 0.1, 0.2, 0.3, 0.4, 0.5)
 TUNE_NOISES = (0.0, 0.025, 0.05)  # [m], at the nominal delay; sigma rad = sigma m, as in the sweep
 
@@ -140,8 +144,9 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> d
     from repro.config import load_adaptive_observer_config
     t0 = time.perf_counter()
     base = load_adaptive_observer_config(path)
-    points = [{"forgetting": f, "noise_gain_scale": g, "switch_margin": m, "prior_nats": p}
-              for f, g, m, p in itertools.product(FORGETTING, NOISE_GAIN_SCALE, SWITCH_MARGIN, PRIOR_NATS)]
+    points = [{"evidence": e, "evidence_horizon": h, "forgetting": f, "noise_gain_scale": g, "switch_margin": m,
+               "prior_nats": p}
+              for (e, h), f, g, m, p in itertools.product(EVIDENCE, FORGETTING, NOISE_GAIN_SCALE, SWITCH_MARGIN, PRIOR_NATS)]
     jobs = []
     for pt in points:
         doc = base.model_dump()
@@ -158,8 +163,9 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> d
     doc = base.model_dump()
     doc["bank"].update({k: best[k] for k in points[0]})
     doc["tuning"] = {
-        "procedure": "repro tune observer-adaptive (repro/experiments/tune_observer.py): grid over the bank's forgetting "
-                     "x noise gain scale x switch margin x nominal prior, gains and densities from pid_observer; conditions: delays "
+        "procedure": "repro tune observer-adaptive (repro/experiments/tune_observer.py): grid over the bank's evidence "
+                     "(likelihood, or prediction 2 or 3 periods ahead) x forgetting x noise gain scale x switch margin x "
+                     "nominal prior, gains and densities from pid_observer; conditions: delays "
                      f"{list(TUNE_DELAYS)} s at the nominal noise and noises {list(TUNE_NOISES)} m at the nominal delay, "
                      f"x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)} (no evaluation uses them), "
                      f"score = mean distance error + {DEG_WEIGHT} m/deg x mean heading error",
@@ -167,7 +173,7 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> d
         "command": "repro tune observer-adaptive",
     }
     head = ("# A reference, not a paper controller: pid_observer_adaptive (repro/control/adaptive_observer.py), the\n"
-            "# observer-PID over a bank of (delay, sensor sigma) hypotheses weighted by innovation likelihood (MMAE).\n"
+            "# observer-PID over a bank of (delay, sensor sigma) hypotheses, each scored every period (MMAE).\n"
             "# Built from the nominal config plus the ranges under `bank` (the training ranges of\n"
             "# configs/env_randomized.yaml); never told the run's condition. Gains and filter densities are\n"
             "# pid_observer's; the bank's settings are tuned by `repro tune observer-adaptive` (grid under `tuning`).\n")
