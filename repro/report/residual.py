@@ -192,12 +192,36 @@ def fast_update_verdict(results: Path) -> str:
             + ("holds" if holds else "does not hold, so the faster update is not accepted for `rsac`"))
 
 
+def evidence_tuning(config: Path | None = None) -> str:
+    """The adaptive observer's tuning grid (``configs/pid/observer_adaptive.yaml``, written by ``repro tune
+    observer-adaptive``), best row per evidence: what chose the prediction score over the likelihoods (0.13.0)."""
+    import yaml
+
+    from repro.config import CONFIG_DIR
+    doc = yaml.safe_load(Path(config or CONFIG_DIR / "pid" / "observer_adaptive.yaml").read_text())
+    grid = (doc.get("tuning") or {}).get("grid") or []
+    if not grid or "evidence" not in grid[0]:
+        return "_not tuned over the evidence yet: `repro tune observer-adaptive`_\n"
+    best: dict[str, dict] = {}
+    for g in grid:
+        key = "likelihood" if g["evidence"] == "likelihood" else f"prediction, {g['evidence_horizon']} periods ahead"
+        if key not in best or g["score"] < best[key]["score"]:
+            best[key] = g
+    rows = ["| evidence | best score | distance [m] | heading [deg] | noise gain scale | switch margin | prior |",
+            "|---|---|---|---|---|---|---|"]
+    for k, g in sorted(best.items(), key=lambda kv: kv[1]["score"]):
+        rows.append(f"| {k} | {g['score']:.4f} | {g['distance_m']:.4f} | {g['angle_deg']:.2f} | {g['noise_gain_scale']} | "
+                    f"{g['switch_margin']} | {g['prior_nats']} |")
+    return "\n".join(rows) + "\n"
+
+
 def values(results: Path, checkpoints: Path) -> dict:
     return {"RESIDUAL_VERDICT": verdict(results), "RESIDUAL_TABLE": table(results), "RESIDUAL_DESIGN": design(checkpoints),
             "RESIDUAL_ATTEMPTS": attempts_table(checkpoints), "RESIDUAL_VALIDATION": validation_table(results),
             "RESIDUAL_VALIDATION_BASE035": validation_table(results, VALIDATION_BASE035, VALIDATION_BASE_BASE035),
             "RESIDUAL_VALIDATION_NOISE_INPUT": validation_table(results, VALIDATION_NOISE_INPUT),
-            "FAST_UPDATE_VERDICT": fast_update_verdict(results)}
+            "RESIDUAL_VALIDATION_PREDICTION": validation_table(results, VALIDATION_PREDICTION, VALIDATION_BASE_PREDICTION),
+            "EVIDENCE_TUNING": evidence_tuning(), "FAST_UPDATE_VERDICT": fast_update_verdict(results)}
 
 
 
@@ -209,14 +233,17 @@ ATTEMPTS = (("ablations/rsac_residual_tau005_scale10", "tau 0.005, reward scale 
             ("ablations/rsac_residual_v090", "tau 0.05, reward scale 1; base told its own command (0.9.0)"),
             ("ablations/rsac_residual_nopenalty", "base told the total command, no residual penalty"),
             ("ablations/rsac_residual_v0100", "base told the total command, residual penalty 0.3, collected in-process (0.10.0)"),
-            (RES, "the same, collected by a worker process while the main one learns (shipped, 0.11.0)"),
+            ("ablations/rsac_residual_v0110", "the same, collected by a worker process while the main one learns (0.11.0-0.12.0)"),
             ("ablations/rsac_residual_base035", "the same on a base retuned with randomised draws, x0.35 (0.12.0, not shipped)"),
-            ("ablations/rsac_residual_noise_input", "the shipped recipe reading its base's sigma hypothesis (0.12.0, not shipped)"))
+            ("ablations/rsac_residual_noise_input", "the 0.11.0 recipe reading its base's sigma hypothesis (0.12.0, not shipped)"),
+            (RES, "the 0.11.0 recipe on the base scored by prediction (shipped, 0.13.0)"))
 VALIDATION = "residual_validation.json"  # results/diagnostics/: `repro eval validate` of the residual's candidates
 VALIDATION_BASE = "residual_validation_base.json"  # the same for the base alone (`--controller pid_observer_adaptive`)
 # the same with the base retuned on randomised draws in place (configs/ablations/observer_adaptive_draws.yaml, 0.12.0)
 VALIDATION_BASE035, VALIDATION_BASE_BASE035 = "residual_validation_base035.json", "residual_validation_base_base035.json"
 VALIDATION_NOISE_INPUT = "residual_validation_noise_input.json"  # the shipped recipe + residual.noise_input (0.12.0)
+# the shipped recipe retrained on the base scored by prediction (0.13.0), and that base alone
+VALIDATION_PREDICTION, VALIDATION_BASE_PREDICTION = "residual_validation_prediction.json", "residual_validation_base_prediction.json"
 VALIDATION_COLUMNS = ("delay_s 0.1", "delay_s 0.5", "packet_loss 0.3", "noise_m 0.05", "max_speed 1.5")
 
 
