@@ -1,5 +1,6 @@
-# The shipped rsac_residual recipe (configs/train/rsac_residual.yaml) with one change: twice the budget, 240k env
-# steps (issue 26, 0.13.0: on the base scored by prediction, seed 0's training evaluations still fell at 120k).
+# The config the shipped rsac_residual seeds were trained with (0.13.0): the 0.11.0 recipe with one change, twice the
+# budget, 240k env steps (on the base scored by prediction, seed 0's training evaluations still fell at 120k). It
+# validated better than 120k on the tuning seeds and became configs/train/rsac_residual.yaml (same content).
 # rsac_residual (issue 26): the recurrent actor as a bounded residual on the adaptive observer-PID
 # (repro/learn/residual.py). total = clip(base + 0.25 * actor, -1, 1) in Eq. (10) units: the residual
 # reaches at most a quarter of the command range (0.5 m/s, 0.375 rad/s), enough to correct the base's

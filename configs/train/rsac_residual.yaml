@@ -9,11 +9,11 @@
 # pass per update, a third of the update, and the base already filters the sensor noise). The paper's
 # reward is unchanged. The faster update (issue 26 item 4): 4x the batch (128 sequences) at a tenth of the
 # updates per env step (0.02), burn-in 8 instead of 16, the learning rate x2 (Adam's square-root rule for
-# 4x the batch). Budget: 120k env steps, not rsac's 300k: the curves say more does not pay (docs/diagnosis.md).
+# 4x the batch). Budget: 240k env steps (0.13.0; 120k before): on the base scored by prediction, 240k had the lower
+# median over seeds on the held-out tuning seeds (seeds 0 and 1 select the same weights either way; docs/diagnosis.md).
 # Since 0.10.0 the base dead-reckons the total command (repro.learn.residual.ResidualComposer.compose).
 algo: rsac
-total_steps: 120000      # env steps: the seeds' training evaluations are flat from 40-60k on (best at 40k, 80k, 100k;
-                         # docs/diagnosis.md); the registry loads the best-evaluated weights
+total_steps: 240000      # env steps; the registry loads the best-evaluated weights
 warmup_steps: 2000       # uniform random residuals before learning starts (the base still steers)
 buffer_transitions: 200000
 batch_size: 128          # sequences per batch (4x rsac's 32)

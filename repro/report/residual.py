@@ -221,6 +221,7 @@ def values(results: Path, checkpoints: Path) -> dict:
             "RESIDUAL_VALIDATION_BASE035": validation_table(results, VALIDATION_BASE035, VALIDATION_BASE_BASE035),
             "RESIDUAL_VALIDATION_NOISE_INPUT": validation_table(results, VALIDATION_NOISE_INPUT),
             "RESIDUAL_VALIDATION_PREDICTION": validation_table(results, VALIDATION_PREDICTION, VALIDATION_BASE_PREDICTION),
+            "RESIDUAL_VALIDATION_240K": validation_table(results, VALIDATION_240K, VALIDATION_BASE_PREDICTION),
             "EVIDENCE_TUNING": evidence_tuning(), "FAST_UPDATE_VERDICT": fast_update_verdict(results)}
 
 
@@ -236,14 +237,16 @@ ATTEMPTS = (("ablations/rsac_residual_tau005_scale10", "tau 0.005, reward scale 
             ("ablations/rsac_residual_v0110", "the same, collected by a worker process while the main one learns (0.11.0-0.12.0)"),
             ("ablations/rsac_residual_base035", "the same on a base retuned with randomised draws, x0.35 (0.12.0, not shipped)"),
             ("ablations/rsac_residual_noise_input", "the 0.11.0 recipe reading its base's sigma hypothesis (0.12.0, not shipped)"),
-            (RES, "the 0.11.0 recipe on the base scored by prediction (shipped, 0.13.0)"))
+            ("ablations/rsac_residual_pred120k", "the 0.11.0 recipe on the base scored by prediction (0.13.0 candidate)"),
+            (RES, "the same at 240k env steps (shipped, 0.13.0)"))
 VALIDATION = "residual_validation.json"  # results/diagnostics/: `repro eval validate` of the residual's candidates
 VALIDATION_BASE = "residual_validation_base.json"  # the same for the base alone (`--controller pid_observer_adaptive`)
 # the same with the base retuned on randomised draws in place (configs/ablations/observer_adaptive_draws.yaml, 0.12.0)
 VALIDATION_BASE035, VALIDATION_BASE_BASE035 = "residual_validation_base035.json", "residual_validation_base_base035.json"
 VALIDATION_NOISE_INPUT = "residual_validation_noise_input.json"  # the shipped recipe + residual.noise_input (0.12.0)
-# the shipped recipe retrained on the base scored by prediction (0.13.0), and that base alone
-VALIDATION_PREDICTION, VALIDATION_BASE_PREDICTION = "residual_validation_prediction.json", "residual_validation_base_prediction.json"
+# the 0.11.0 recipe retrained on the base scored by prediction (0.13.0), and that base alone; the shipped 240k budget
+VALIDATION_PREDICTION, VALIDATION_BASE_PREDICTION = "residual_validation_pred120k.json", "residual_validation_base_prediction.json"
+VALIDATION_240K = "residual_validation_240k.json"
 VALIDATION_COLUMNS = ("delay_s 0.1", "delay_s 0.5", "packet_loss 0.3", "noise_m 0.05", "max_speed 1.5")
 
 
