@@ -197,8 +197,8 @@ def evidence_tuning(config: Path | None = None) -> str:
     observer-adaptive``), best row per evidence: what chose the prediction score over the likelihoods (0.13.0)."""
     import yaml
 
-    from repro.config import CONFIG_DIR
-    doc = yaml.safe_load(Path(config or CONFIG_DIR / "pid" / "observer_adaptive.yaml").read_text())
+    from repro.config import REPO_ROOT
+    doc = yaml.safe_load(Path(config or REPO_ROOT / registry.get(ADAPT).pid_config).read_text())
     grid = (doc.get("tuning") or {}).get("grid") or []
     if not grid or "evidence" not in grid[0]:
         return "_not tuned over the evidence yet: `repro tune observer-adaptive`_\n"
