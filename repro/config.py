@@ -353,7 +353,7 @@ class HypothesisBank(_Model):
     delay_s: Interval  # [s], the training range of configs/env_randomized.yaml
     noise_m: Interval  # [m] sensor sigma; low > 0 (the nominal sigma), the levels are spaced geometrically
     noise_levels: int = Field(3, ge=1, le=10)
-    forgetting: float = Field(0.98, gt=0, le=1)  # per-period decay of the accumulated log-likelihoods
+    forgetting: float = Field(0.98, gt=0, le=1)  # per-period decay of the accumulated evidence
     # the PID's kp and ki under the largest sigma hypothesis, as a factor of the nominal ones (geometric in between)
     noise_gain_scale: float = Field(1.0, gt=0, le=1)
     # in nats of the evidence (see `evidence`): how far another hypothesis must lead before the switch, and the nominal

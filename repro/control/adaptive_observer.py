@@ -85,7 +85,8 @@ class KalmanBank:
             if z is not None:
                 self.x[:, :, :3] = z[:, None, :]
                 self.initialised = True
-                self.past.append(self.x.copy())
+                if self.horizon:
+                    self.past.append(self.x.copy())
             return np.zeros((self.n_delays, self.n_sigmas))
         dt, x = self.dt, self.x
         x[..., :3] += x[..., 3:] * dt
@@ -95,7 +96,8 @@ class KalmanBank:
         self.p10 = self.p10 + self.p11 * dt + self.q01
         self.p11 = self.p11 + self.q11
         if z is None:
-            self.past.append(x.copy())
+            if self.horizon:
+                self.past.append(x.copy())
             return np.zeros((self.n_delays, self.n_sigmas))
         if self.horizon:
             h = min(self.horizon, len(self.past))
@@ -112,7 +114,8 @@ class KalmanBank:
         x[..., 3:] += k1 * innov
         self.p00, self.p01, self.p10, self.p11 = (self.p00 - k0 * self.p00, self.p01 - k0 * self.p01,
                                                   self.p10 - k1 * self.p00, self.p11 - k1 * self.p01)
-        self.past.append(x.copy())
+        if self.horizon:
+            self.past.append(x.copy())
         maha = (innov * innov * s_inv).sum(-1)
         log_det = np.log(s[:, 0] * s[:, 1] * s[:, 2])
         return -0.5 * (maha + log_det[None, :] + 3 * math.log(2 * math.pi))
@@ -230,13 +233,13 @@ class AdaptiveObserverPIDController(SlotTracking):
         z = np.stack([then[:, 0] + c * error[0] - s * error[1], then[:, 1] + s * error[0] + c * error[1],
                       then[:, 2] + error[2]], -1)
         scored = fresh and self.bank.initialised  # the first measurement only initialises the filters
-        loglik = self.bank.step(z if fresh else None).reshape(-1)
+        score = self.bank.step(z if fresh else None).reshape(-1)  # the innovation log-likelihoods
         if self.noise_mad is not None:
             self.noise_mad.add(z if fresh else None)  # every period, so that it knows the spacing of what it saw
         if scored:
             if self.evidence == "prediction":  # the filter that predicts best scores highest (a log-likelihood under
-                loglik = -0.5 * self.bank.prediction_sq.reshape(-1) / self.evidence_unit  # one fixed nominal sigma)
-            self.logw = self.forgetting * self.logw + loglik
+                score = -0.5 * self.bank.prediction_sq.reshape(-1) / self.evidence_unit  # one fixed nominal sigma)
+            self.logw = self.forgetting * self.logw + score
             self.logw -= self.logw.max()
             self.best = self._pick()
         i, d = self.best, int(self.hyp_delay[self.best])
