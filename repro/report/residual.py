@@ -192,14 +192,25 @@ def fast_update_verdict(results: Path) -> str:
             + ("holds" if holds else "does not hold, so the faster update is not accepted for `rsac`"))
 
 
-def evidence_tuning(config: Path | None = None) -> str:
-    """The adaptive observer's tuning grid (``configs/pid/observer_adaptive.yaml``, written by ``repro tune
-    observer-adaptive``), best row per evidence: what chose the prediction score over the likelihoods (0.13.0)."""
+def _adaptive_config(config: Path | None = None) -> dict:
+    """The adaptive observer's config file as written by ``repro tune observer-adaptive`` (bank and tuning grid)."""
     import yaml
 
     from repro.config import REPO_ROOT
-    doc = yaml.safe_load(Path(config or REPO_ROOT / registry.get(ADAPT).pid_config).read_text())
-    grid = (doc.get("tuning") or {}).get("grid") or []
+    return yaml.safe_load(Path(config or REPO_ROOT / registry.get(ADAPT).pid_config).read_text())
+
+
+def adaptive_bank(config: Path | None = None) -> dict:
+    """What the pages say of the shipped bank: its tuned settings, and whether its gain scale lies inside the grid."""
+    doc = _adaptive_config(config)
+    scales = [g["noise_gain_scale"] for g in (doc.get("tuning") or {}).get("grid") or []] or [doc["bank"]["noise_gain_scale"]]
+    return {**doc["bank"], "smallest_scale": min(scales), "scale_inside": doc["bank"]["noise_gain_scale"] > min(scales)}
+
+
+def evidence_tuning(config: Path | None = None) -> str:
+    """The adaptive observer's tuning grid (``configs/pid/observer_adaptive.yaml``, written by ``repro tune
+    observer-adaptive``), best row per evidence: what chose the prediction score over the likelihoods (0.13.0)."""
+    grid = (_adaptive_config(config).get("tuning") or {}).get("grid") or []
     if not grid or "evidence" not in grid[0]:
         return "_not tuned over the evidence yet: `repro tune observer-adaptive`_\n"
     best: dict[str, dict] = {}
@@ -222,7 +233,7 @@ def values(results: Path, checkpoints: Path) -> dict:
             "RESIDUAL_VALIDATION_NOISE_INPUT": validation_table(results, VALIDATION_NOISE_INPUT),
             "RESIDUAL_VALIDATION_PREDICTION": validation_table(results, VALIDATION_PREDICTION, VALIDATION_BASE_PREDICTION),
             "RESIDUAL_VALIDATION_240K": validation_table(results, VALIDATION_240K, VALIDATION_BASE_PREDICTION),
-            "EVIDENCE_TUNING": evidence_tuning(), "FAST_UPDATE_VERDICT": fast_update_verdict(results)}
+            "EVIDENCE_TUNING": evidence_tuning(), "ADAPTIVE_BANK": adaptive_bank(), "FAST_UPDATE_VERDICT": fast_update_verdict(results)}
 
 
 
