@@ -298,6 +298,12 @@ class TrainConfig(_Model):
     # while the main process learns: each round's gradient steps are those the earlier rounds' transitions owe (one
     # round of policy lag); 0: collect in the main process, updates interleaved with the env steps
     collect_workers: int = Field(0, ge=0, le=64)
+    # which evaluated weights policy_best.pt holds: "training_eval", the highest return of the periodic evaluation
+    # (eval_episodes on the fixed eval seeds); "tuning_seeds" (0.14.0), each evaluation's actor is kept and, after
+    # the last, the one with the lowest mean distance error on the held-out tuning seeds at the one-axis conditions of
+    # `repro eval validate` (repro.experiments.validate) becomes policy_best.pt -- the seeds and kind of conditions
+    # the classical controllers were tuned on, none that an evaluation uses
+    select_on: Literal["training_eval", "tuning_seeds"] = "training_eval"
 
     @model_validator(mode="after")
     def _workers_share_the_pairs(self) -> "TrainConfig":
@@ -311,7 +317,7 @@ class TrainConfig(_Model):
     def _omit_unset_new_fields(self, handler):
         d = handler(self)  # configs that do not use them read (and key their results) as before
         for k, off in (("caps_temporal", 0.0), ("caps_spatial", 0.0), ("caps_sigma", 0.01), ("env", None), ("chains", None), ("residual", None),
-                       ("actor_inputs", []), ("collect_workers", 0)):
+                       ("actor_inputs", []), ("collect_workers", 0), ("select_on", "training_eval")):
             if d.get(k, off) == off:
                 d.pop(k, None)
         return d

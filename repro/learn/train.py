@@ -21,7 +21,9 @@ the episode and zeroes it at each reset. Writes, under ``out_dir``:
 - ``log.jsonl``      one line per episode (return, losses, alpha, grad norms, steps/s, wall time,
                      threads; the drawn condition under ``randomize:``) plus ``eval_*`` fields every
                      ``eval_every_steps`` env steps;
-- ``policy_best.pt`` / ``policy_final.pt`` actor weights (best on the fixed eval seeds, last);
+- ``policy_best.pt`` / ``policy_final.pt`` actor weights (best on the fixed eval seeds, last; with ``select_on:
+                     tuning_seeds`` the best of every evaluation's actor on the held-out tuning seeds, chosen after
+                     the last: :meth:`RunLog.select`);
 - ``policy.json``    architecture, configs, seed, commit, wall time, final metrics, command;
 - ``resume.pt``      full state (networks, optimisers, buffer, RNGs) for ``--resume``, saved at each evaluation.
 
@@ -48,6 +50,7 @@ from repro.learn.state import TrainState
 from repro.rollout import EVAL_ROLLOUTS, save_eval_rollouts
 
 EVAL_SEEDS_BASE = 900_000  # training-time evaluation seeds; experiments use their own seed lists
+CANDIDATE = "policy_step{steps}.pt"  # select_on: tuning_seeds: each evaluation's actor, kept until the selection
 
 
 @dataclass
@@ -120,7 +123,7 @@ def open_run(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, res
         if resuming:
             log.resume()
         else:  # a fresh start: an empty folder, --force, or a run killed before its first checkpoint
-            for f in RUN_FILES:
+            for f in [*RUN_FILES, *(p.name for p in out_dir.glob(CANDIDATE.format(steps="*")))]:
                 (out_dir / f).unlink(missing_ok=True)
     except BaseException:
         if isinstance(vec, CollectorPool):
@@ -234,11 +237,31 @@ class RunLog:
         agent.actor.train()
         save_eval_rollouts(self.out_dir / EVAL_ROLLOUTS, st.env_steps, kept)
         save_tensors({"actor": agent.actor.state_dict()}, self.out_dir / "policy_final.pt")
+        if self.cfg.select_on == "tuning_seeds":
+            save_tensors({"actor": agent.actor.state_dict()}, self.out_dir / CANDIDATE.format(steps=st.env_steps))
         if self.final_eval["eval_return"] > st.best:
             st.best = self.final_eval["eval_return"]
             save_tensors({"actor": agent.actor.state_dict()}, self.out_dir / "policy_best.pt")
             st.best_meta = self.meta["best"] = {"episode": st.episode, **self.final_eval}
         return self.final_eval
+
+    def select(self, score) -> None:
+        """``select_on: tuning_seeds``: score every kept evaluation's actor (``score``: a list of weights files -> their
+        mean distance errors [m] on the tuning seeds, ``repro.experiments.validate``), copy the lowest to
+        ``policy_best.pt`` (the earliest on a tie) and delete the candidates."""
+        files = sorted(self.out_dir.glob(CANDIDATE.format(steps="*")), key=lambda f: int(f.stem.removeprefix("policy_step")))
+        if not files:
+            raise OutputError(f"{self.out_dir}: select_on: tuning_seeds, but no evaluated actor ({CANDIDATE.format(steps='N')}) "
+                              "was kept: the run evaluated nothing")
+        errors = [float(e) for e in score(files)]
+        k = int(np.argmin(errors))
+        steps = int(files[k].stem.removeprefix("policy_step"))
+        save_tensors(torch.load(files[k], map_location="cpu", weights_only=True), self.out_dir / "policy_best.pt")
+        self.state.best_meta = self.meta["best"] = {
+            "env_steps": steps, "selected_on": "tuning_seeds", "validation_distance_m": errors[k],
+            "candidates": {int(f.stem.removeprefix("policy_step")): e for f, e in zip(files, errors)}}
+        for f in files:
+            f.unlink()
 
     def _write_meta(self, complete: bool, final: bool = False) -> None:
         st = self.state
@@ -257,9 +280,12 @@ class RunLog:
 
 # ----------------------------------------------------------------------------- the loop
 def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume: bool = False,
-          progress: bool = True, command: str = "", force: bool = False, composer=None) -> TrainResult:
+          progress: bool = True, command: str = "", force: bool = False, composer=None, select=None) -> TrainResult:
     """Train ``cfg`` in ``env_cfg``; ``composer`` (residual configs only): a callable making a
-    :class:`~repro.learn.residual.ResidualComposer` over the config's base (``repro.control.factory.composer_factory``)."""
+    :class:`~repro.learn.residual.ResidualComposer` over the config's base (``repro.control.factory.composer_factory``);
+    ``select`` (``select_on: tuning_seeds`` only): weights files -> mean distance errors, see :meth:`RunLog.select`."""
+    if cfg.select_on == "tuning_seeds" and select is None:
+        raise ValueError("select_on: tuning_seeds needs a select callable (repro train passes the validation's)")
     threads = cfg.torch_threads if cfg.torch_threads == 1 else choose_threads(cfg.torch_threads, free_cores())
     torch.set_num_threads(threads)
     if threads != cfg.torch_threads:
@@ -283,6 +309,8 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
                 bar.stop()
             if isinstance(run.vec, CollectorPool):
                 run.vec.close()
+        if cfg.select_on == "tuning_seeds":  # the collection's processes are gone: the validation has the cores
+            run.log.select(select)
         return run.log.finish()
 
 
