@@ -313,12 +313,15 @@ def tiny_residual(tmp_path_factory):
     """A smoke-size residual run, trained once for this file: the wrapped K-pair scene and the SAC update with
     CAPS on the total command, end to end."""
     from repro.control.factory import composer_factory
+    from repro.experiments.validate import tuning_seed_selection
     from repro.learn.train import train
     cfg = load_train_config("configs/train/rsac_residual.yaml")
     cfg = parse_model(type(cfg), {**cfg.model_dump(), **TINY}, "smoke")
     env_cfg = _tiny_env()
     out = tmp_path_factory.mktemp("residual") / "run"
-    res = train(cfg, env_cfg, 0, out, progress=False, composer=composer_factory(cfg, env_cfg))
+    assert cfg.select_on == "tuning_seeds"  # one evaluation at this size: nothing to choose, nothing scored
+    res = train(cfg, env_cfg, 0, out, progress=False, composer=composer_factory(cfg, env_cfg),
+                select=tuning_seed_selection("rsac_residual"))
     return out, res
 
 
@@ -353,9 +356,11 @@ def test_learning_beside_collection_workers_is_bit_identical_and_resumes_exactly
     assert cfg.collect_workers == 1 and cfg.torch_threads == 1
     cfg = parse_model(type(cfg), {**cfg.model_dump(), **TINY, "total_steps": 200}, "smoke")
     env_cfg = _tiny_env()
-    train(cfg, env_cfg, 0, tmp_path, progress=False, composer=composer_factory(cfg, env_cfg))  # two of the 3 rounds
+    first = lambda files: [float(i) for i in range(len(files))]  # noqa: E731 (the choice is not what this tests)
+    train(cfg, env_cfg, 0, tmp_path, progress=False, composer=composer_factory(cfg, env_cfg), select=first)  # 2 of 3 rounds
     longer = cfg.model_copy(update={"total_steps": TINY["total_steps"]})
-    again = train(longer, env_cfg, 0, tmp_path, resume=True, progress=False, composer=composer_factory(longer, env_cfg))
+    again = train(longer, env_cfg, 0, tmp_path, resume=True, progress=False, composer=composer_factory(longer, env_cfg),
+                  select=first)
     assert again.env_steps == res.env_steps
     a, b = (load_tensors(d / "policy_final.pt")["actor"] for d in (out, tmp_path))
     assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
@@ -406,3 +411,43 @@ def test_actor_inputs_read_the_slot_and_the_observer_told_what_was_sent(nominal)
     for _ in range(len(seen)):
         ref.advance(T.denormalize_action(np.array([0.3, -0.2, 0.1], np.float32), nominal.robot))
     np.testing.assert_allclose(inputs.observer.odo.pose, ref.pose, atol=1e-6)
+
+
+def test_tuning_seed_selection_makes_the_lowest_scored_evaluation_policy_best(tmp_path):
+    """select_on: tuning_seeds keeps every evaluation's actor; after the last, the one its scorer rates lowest is
+    policy_best.pt bit for bit, policy.json says which and why, and the candidates are gone."""
+    import json
+
+    import torch
+
+    from repro.control.factory import composer_factory
+    from repro.learn.run_folder import load_tensors
+    from repro.learn.train import train
+    cfg = load_train_config("configs/train/rsac_residual.yaml")
+    cfg = parse_model(type(cfg), {**cfg.model_dump(), **TINY, "eval_every_steps": 100, "collect_workers": 0,
+                                  "select_on": "tuning_seeds"}, "smoke")
+    env_cfg = _tiny_env()
+    with pytest.raises(ValueError, match="select callable"):
+        train(cfg, env_cfg, 0, tmp_path / "none", progress=False, composer=composer_factory(cfg, env_cfg))
+    seen = {}
+
+    def score(files):  # rates the second evaluation best
+        for f in files:
+            seen[f.name] = load_tensors(f)["actor"]
+        return [0.2 if i != 1 else 0.1 for i in range(len(files))]
+
+    train(cfg, env_cfg, 0, tmp_path / "run", progress=False, composer=composer_factory(cfg, env_cfg), select=score)
+    names = list(seen)
+    assert len(names) >= 3 and names == sorted(names, key=lambda n: int(n[len("policy_step"):-3]))
+    best = load_tensors(tmp_path / "run" / "policy_best.pt")["actor"]
+    assert all(torch.equal(best[k], seen[names[1]][k]) for k in best)
+    assert not all(torch.equal(best[k], seen[names[-1]][k]) for k in best)  # not simply the last
+    meta = json.loads((tmp_path / "run" / "policy.json").read_text())["best"]
+    assert meta["selected_on"] == "tuning_seeds" and meta["env_steps"] == int(names[1][len("policy_step"):-3])
+    assert meta["validation_distance_m"] == 0.1
+    assert not list((tmp_path / "run").glob("policy_step*.pt"))
+    once = cfg.model_copy(update={"eval_every_steps": TINY["total_steps"]})  # one evaluation: nothing to score
+    train(once, env_cfg, 0, tmp_path / "once", progress=False, composer=composer_factory(once, env_cfg),
+          select=lambda files: pytest.fail("scored a single candidate"))
+    meta = json.loads((tmp_path / "once" / "policy.json").read_text())["best"]
+    assert meta["validation_distance_m"] is None and not list((tmp_path / "once").glob("policy_step*.pt"))

@@ -1,8 +1,9 @@
-# Ablation (issue 26, session 16): the shipped recipe (configs/train/rsac_residual.yaml) with one change, the weights
+# Ablation (issue 26, 0.14.0): 0.13.0's recipe (configs/train/rsac_residual.yaml then) with one change, the weights
 # the registry loads: every evaluation's actor is kept, and after the last the one with the lowest mean distance error
 # on the held-out tuning seeds (1000-1004) at `repro eval validate`'s one-axis conditions becomes policy_best.pt
 # (select_on: tuning_seeds). The classical base was tuned on those seeds and that kind of condition; no evaluation
-# uses them. The training itself is unchanged (bit-identical to the shipped runs).
+# uses them. The training itself is unchanged (bit-identical to 0.13.0's runs). The shipped seeds were trained with
+# this file (0.14.0); configs/train/rsac_residual.yaml has the same content.
 # rsac_residual (issue 26): the recurrent actor as a bounded residual on the adaptive observer-PID
 # (repro/learn/residual.py). total = clip(base + 0.25 * actor, -1, 1) in Eq. (10) units: the residual
 # reaches at most a quarter of the command range (0.5 m/s, 0.375 rad/s), enough to correct the base's

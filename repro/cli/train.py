@@ -46,9 +46,10 @@ def train_cmd(name: str = typer.Argument(..., help=f"What to train: {TRAINABLE}.
     command = "repro " + " ".join(shlex.quote(a) for a in sys.argv[1:])
     if spec.learned:
         from repro.control.factory import composer_factory
+        from repro.experiments.validate import tuning_seed_selection as _selection
         from repro.learn.train import train
         res = train(cfg, env_cfg, seed, out, resume=resume, progress=progress, command=command, force=force,
-                    composer=composer_factory(cfg, env_cfg), select=_tuning_seed_selection(name, progress))
+                    composer=composer_factory(cfg, env_cfg), select=_selection(name, progress))
     else:
         from repro.learn.sb3_baselines import train_sb3
         from repro.learn.run_folder import check_out_dir
@@ -59,28 +60,6 @@ def train_cmd(name: str = typer.Argument(..., help=f"What to train: {TRAINABLE}.
         write_training_recording(out / "log.jsonl", record)
     console.print(f"trained {name} seed {seed}: {res.env_steps} env steps in {res.wall_time_s/60:.1f} min; "
                   f"final eval {res.final_eval}; outputs in {out}")
-
-
-def _tuning_seed_selection(name: str, progress: bool):
-    """``select_on: tuning_seeds``: weights files -> their mean distance errors on the held-out tuning seeds, each
-    loaded as the registry entry ``name`` (``repro eval validate``'s conditions, seeds and nominal config)."""
-    def select(files: list[Path]) -> list[float]:
-        from repro.experiments.validate import CONDITIONS, validate
-        console.print(f"[train] choosing policy_best.pt: {len(files)} evaluated actors on the tuning seeds")
-        bar = None
-        if progress:
-            from rich.progress import Progress
-            bar = Progress(console=console)
-            task = bar.add_task("selecting", total=len(files) * len(CONDITIONS))
-            bar.start()
-        try:
-            rows = validate([(name, str(f)) for f in files], str(CONFIG_DIR / "env.yaml"), workers=2,
-                            progress=(lambda: bar.advance(task)) if bar else None)
-        finally:
-            if bar:
-                bar.stop()
-        return [r["mean_distance_m"] for r in rows]
-    return select
 
 
 @guarded

@@ -52,3 +52,25 @@ def validate(candidates: list[tuple[str, str | None]], env_path: str, workers: i
         rows.append({"controller": c, "checkpoint": ck, "config_sha1": config_sha1(c), "conditions": {f"{a} {v:g}": r for (a, v), r in zip(CONDITIONS, res)},
                      "mean_distance_m": float(np.mean([r[0] for r in res])), "lost": int(sum(r[1] for r in res))})
     return rows
+
+
+def tuning_seed_selection(controller: str, progress: bool = False):
+    """``select_on: tuning_seeds`` (``repro.learn.train.RunLog.select``): weights files -> their mean distance errors
+    on the tuning seeds at :data:`CONDITIONS`, each loaded as the registry entry ``controller``."""
+    def select(files: list[Path]) -> list[float]:
+        from repro.config import CONFIG_DIR
+        print(f"[train] choosing policy_best.pt: {len(files)} evaluated actors on the tuning seeds", flush=True)
+        bar = None
+        if progress:
+            from rich.progress import Progress
+            bar = Progress()
+            task = bar.add_task("selecting", total=len(files) * len(CONDITIONS))
+            bar.start()
+        try:
+            rows = validate([(controller, str(f)) for f in files], str(CONFIG_DIR / "env.yaml"), workers=2,
+                            progress=(lambda: bar.advance(task)) if bar else None)
+        finally:
+            if bar:
+                bar.stop()
+        return [r["mean_distance_m"] for r in rows]
+    return select

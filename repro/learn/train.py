@@ -248,18 +248,20 @@ class RunLog:
     def select(self, score) -> None:
         """``select_on: tuning_seeds``: score every kept evaluation's actor (``score``: a list of weights files -> their
         mean distance errors [m] on the tuning seeds, ``repro.experiments.validate``), copy the lowest to
-        ``policy_best.pt`` (the earliest on a tie) and delete the candidates."""
+        ``policy_best.pt`` (the earliest on a tie) and delete the candidates. A run that evaluated once keeps that
+        actor unscored."""
         files = sorted(self.out_dir.glob(CANDIDATE.format(steps="*")), key=lambda f: int(f.stem.removeprefix("policy_step")))
         if not files:
             raise OutputError(f"{self.out_dir}: select_on: tuning_seeds, but no evaluated actor ({CANDIDATE.format(steps='N')}) "
                               "was kept: the run evaluated nothing")
-        errors = [float(e) for e in score(files)]
-        k = int(np.argmin(errors))
+        # one evaluation (a smoke run's budget): nothing to choose between, so nothing is scored
+        errors = [float(e) for e in score(files)] if len(files) > 1 else [float("nan")]
+        k = int(np.nanargmin(errors)) if len(files) > 1 else 0
         steps = int(files[k].stem.removeprefix("policy_step"))
         save_tensors(torch.load(files[k], map_location="cpu", weights_only=True), self.out_dir / "policy_best.pt")
         self.state.best_meta = self.meta["best"] = {
-            "env_steps": steps, "selected_on": "tuning_seeds", "validation_distance_m": errors[k],
-            "candidates": {int(f.stem.removeprefix("policy_step")): e for f, e in zip(files, errors)}}
+            "env_steps": steps, "selected_on": "tuning_seeds", "validation_distance_m": errors[k] if len(files) > 1 else None,
+            "candidates": {int(f.stem.removeprefix("policy_step")): e for f, e in zip(files, errors) if len(files) > 1}}
         for f in files:
             f.unlink()
 

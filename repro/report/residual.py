@@ -170,6 +170,32 @@ def validation_table(results: Path, name: str | None = None, base_name: str | No
     return "\n".join(head) + "\n\n" + med + ".\n"
 
 
+def selection_table(checkpoints: Path, run: str | None = None) -> str:
+    """Per seed of a ``select_on: tuning_seeds`` run (default: the shipped residual): every evaluated actor's mean
+    distance error on the tuning seeds (``best.candidates`` in policy.json), the chosen one in bold, and the env
+    steps the training evaluation's best return would have chosen."""
+    import json
+    run = run or RES
+    rows = []
+    for s in (0, 1, 2):
+        meta_path = R.path("run_metadata", checkpoints, controller=run, seed=s)
+        if not meta_path.is_file():
+            continue
+        best = json.loads(meta_path.read_text()).get("best", {})
+        if best.get("selected_on") != "tuning_seeds" or not best.get("candidates"):
+            continue
+        evals = [json.loads(x) for x in R.path("run_log", checkpoints, controller=run, seed=s).read_text().splitlines()
+                 if '"eval_return"' in x]
+        by_return = max(evals, key=lambda r: r["eval_return"])["env_steps"] if evals else None
+        cells = [(f"**{int(k) // 1000}k: {v:.4f}**" if int(k) == best["env_steps"] else f"{int(k) // 1000}k: {v:.4f}")
+                 for k, v in best["candidates"].items()]
+        rows.append(f"| {s} | {'; '.join(cells)} | {by_return // 1000 if by_return else '-'}k |")
+    if not rows:
+        return f"_no run of `{run}` chose its weights on the tuning seeds (`select_on: tuning_seeds`)_\n"
+    return ("| seed | env steps: mean distance error on the tuning seeds [m] (chosen in bold) | the training evaluation's "
+            "choice |\n|---|---|---|\n" + "\n".join(rows) + "\n")
+
+
 # issue 26 item 4: the nominal rsac recipe with the residual's faster update, one variant per seed
 # (configs/ablations/variants.yaml, configs/ablations/rsac_fast_update.yaml); accepted for rsac if the median over
 # seeds is at most 0.10 m with no lost leader at 1.0 m/s (the Fig. 8 protocol, 10 episodes)
@@ -233,6 +259,9 @@ def values(results: Path, checkpoints: Path) -> dict:
             "RESIDUAL_VALIDATION_NOISE_INPUT": validation_table(results, VALIDATION_NOISE_INPUT),
             "RESIDUAL_VALIDATION_PREDICTION": validation_table(results, VALIDATION_PREDICTION, VALIDATION_BASE_PREDICTION),
             "RESIDUAL_VALIDATION_240K": validation_table(results, VALIDATION_240K, VALIDATION_BASE_PREDICTION),
+            "RESIDUAL_VALIDATION_EVAL20": validation_table(results, VALIDATION_EVAL20, VALIDATION_BASE_PREDICTION),
+            "RESIDUAL_VALIDATION_SELECT": validation_table(results, VALIDATION_SELECT, VALIDATION_BASE_PREDICTION),
+            "RESIDUAL_SELECTION": selection_table(checkpoints),
             "EVIDENCE_TUNING": evidence_tuning(), "ADAPTIVE_BANK": adaptive_bank(), "FAST_UPDATE_VERDICT": fast_update_verdict(results)}
 
 
@@ -249,7 +278,7 @@ ATTEMPTS = (("ablations/rsac_residual_tau005_scale10", "tau 0.005, reward scale 
             ("ablations/rsac_residual_base035", "the same on a base retuned with randomised draws, x0.35 (0.12.0, not shipped)"),
             ("ablations/rsac_residual_noise_input", "the 0.11.0 recipe reading its base's sigma hypothesis (0.12.0, not shipped)"),
             ("ablations/rsac_residual_pred120k", "the 0.11.0 recipe on the base scored by prediction (0.13.0 candidate)"),
-            (RES, "the same at 240k env steps (shipped, 0.13.0)"))
+            (RES, "the same at 240k env steps (0.13.0); since 0.14.0 the weights chosen on the tuning seeds (shipped)"))
 VALIDATION = "residual_validation.json"  # results/diagnostics/: `repro eval validate` of the residual's candidates
 VALIDATION_BASE = "residual_validation_base.json"  # the same for the base alone (`--controller pid_observer_adaptive`)
 # the same with the base retuned on randomised draws in place (configs/ablations/observer_adaptive_draws.yaml, 0.12.0)
@@ -258,6 +287,8 @@ VALIDATION_NOISE_INPUT = "residual_validation_noise_input.json"  # the shipped r
 # the 0.11.0 recipe retrained on the base scored by prediction (0.13.0), and that base alone; the shipped 240k budget
 VALIDATION_PREDICTION, VALIDATION_BASE_PREDICTION = "residual_validation_pred120k.json", "residual_validation_base_prediction.json"
 VALIDATION_240K = "residual_validation_240k.json"
+# 0.14.0: the checkpoint chosen on 20 training evaluation episodes, and on the tuning seeds (select_on: tuning_seeds)
+VALIDATION_EVAL20, VALIDATION_SELECT = "residual_validation_eval20.json", "residual_validation_select.json"
 VALIDATION_COLUMNS = ("delay_s 0.1", "delay_s 0.5", "packet_loss 0.3", "noise_m 0.05", "max_speed 1.5")
 
 
