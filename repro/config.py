@@ -304,6 +304,9 @@ class TrainConfig(_Model):
     # `repro eval validate` (repro.experiments.validate) becomes policy_best.pt -- the seeds and kind of conditions
     # the classical controllers were tuned on, none that an evaluation uses
     select_on: Literal["training_eval", "tuning_seeds"] = "training_eval"
+    # with select_on: tuning_seeds, episodes per condition: the leader trajectories of seeds 1000, 1001, ... (the same
+    # ones at every condition, so this is how many independent motions rank the candidates)
+    select_episodes: int = Field(5, ge=1, le=100)
 
     @model_validator(mode="after")
     def _workers_share_the_pairs(self) -> "TrainConfig":
@@ -317,7 +320,8 @@ class TrainConfig(_Model):
     def _omit_unset_new_fields(self, handler):
         d = handler(self)  # configs that do not use them read (and key their results) as before
         for k, off in (("caps_temporal", 0.0), ("caps_spatial", 0.0), ("caps_sigma", 0.01), ("env", None), ("chains", None), ("residual", None),
-                       ("actor_inputs", []), ("collect_workers", 0), ("select_on", "training_eval")):
+                       ("actor_inputs", []), ("collect_workers", 0), ("select_on", "training_eval"),
+                       ("select_episodes", 5)):
             if d.get(k, off) == off:
                 d.pop(k, None)
         return d

@@ -49,5 +49,6 @@ residual:
   bound: 0.25
   penalty: 0.3           # the squared residual in the actor's loss: chosen over no penalty on the tuning seeds
                          # (median of 3 seeds, docs/diagnosis.md); the residual stays at zero where it gains nothing
-select_on: tuning_seeds  # each evaluation's actor kept; the lowest on `repro eval validate`'s tuning seeds and
-                         # conditions becomes policy_best.pt (about 13 s per candidate on 2 cores, after the last)
+select_on: tuning_seeds  # each evaluation's actor kept; the lowest on `repro eval validate`'s conditions becomes
+select_episodes: 20      # policy_best.pt, ranked on 20 leader motions (seeds 1000-1019; about 45 s per candidate on
+                         # 2 cores, after the last): on the 5 tuning seeds alone it chose worse weights (docs/diagnosis.md)

@@ -16,7 +16,9 @@ def eval_validate(controller: str = typer.Option(..., help=EVALUABLE),
                   checkpoints: str = typer.Option("", help="Comma-separated run folders or weights files (trained controllers)."),
                   env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="The nominal environment config."),
                   out: Optional[Path] = typer.Option(None, help="Also write the rows as JSON here."),
-                  workers: int = typer.Option(2, min=1, max=64, help="Worker processes.")):
+                  workers: int = typer.Option(2, min=1, max=64, help="Worker processes."),
+                  episodes: int = typer.Option(5, min=1, max=100, help="Episodes per condition: seeds 1000, 1001, ... "
+                                               "(the same leader motions at every condition).")):
     """Candidates on the held-out tuning seeds (1000-1004): choose recipes or weights before any evaluation does."""
     from rich.progress import Progress
 
@@ -29,7 +31,8 @@ def eval_validate(controller: str = typer.Option(..., help=EVALUABLE),
             fail(f"--checkpoints: {ck} does not exist")
     with Progress(console=console) as bar:
         task = bar.add_task("validating", total=len(cks) * len(CONDITIONS))
-        rows = validate([(controller, ck) for ck in cks], str(env_config), workers, progress=lambda: bar.advance(task))
+        rows = validate([(controller, ck) for ck in cks], str(env_config), workers, progress=lambda: bar.advance(task),
+                        episodes=episodes)
     for r in rows:
         console.print(f"{r['checkpoint'] or controller}: mean {r['mean_distance_m']:.4f} m over {len(CONDITIONS)} "
                       f"conditions, {r['lost']} lost")

@@ -49,7 +49,7 @@ def train_cmd(name: str = typer.Argument(..., help=f"What to train: {TRAINABLE}.
         from repro.experiments.validate import tuning_seed_selection as _selection
         from repro.learn.train import train
         res = train(cfg, env_cfg, seed, out, resume=resume, progress=progress, command=command, force=force,
-                    composer=composer_factory(cfg, env_cfg), select=_selection(name, progress))
+                    composer=composer_factory(cfg, env_cfg), select=_selection(name, progress, cfg.select_episodes))
     else:
         from repro.learn.sb3_baselines import train_sb3
         from repro.learn.run_folder import check_out_dir

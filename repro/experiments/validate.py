@@ -23,21 +23,23 @@ CONDITIONS = (("delay_s", 0.1), ("delay_s", 0.0), ("delay_s", 0.2), ("delay_s", 
 
 
 def _one(args) -> tuple[float, int]:
-    controller, checkpoint, axis, value, env_path = args
+    controller, checkpoint, axis, value, env_path, episodes = args
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     from repro.config import load_env_config
     from repro.experiments.random_motion import run_random_motion
     from repro.experiments.robustness import point_setting
     nominal = load_env_config(env_path)
     cfg, speed = point_setting(nominal, {"axis": axis, "value": value})
-    _, s, _ = run_random_motion(controller, speed, len(TUNING_SEEDS), TUNING_SEEDS[0], cfg,
+    _, s, _ = run_random_motion(controller, speed, episodes, TUNING_SEEDS[0], cfg,
                                 Path(checkpoint) if checkpoint else None, controller_cfg=nominal)
     return float(s["distance_error_mean_m"]), int(s["lost_leader_episodes"])
 
 
-def validate(candidates: list[tuple[str, str | None]], env_path: str, workers: int = 2, progress=None) -> list[dict]:
-    """One row per candidate (controller, checkpoint or None): per-condition (error m, lost) and the mean error."""
-    jobs = [(c, ck, a, v, env_path) for c, ck in candidates for a, v in CONDITIONS]
+def validate(candidates: list[tuple[str, str | None]], env_path: str, workers: int = 2, progress=None,
+             episodes: int = len(TUNING_SEEDS)) -> list[dict]:
+    """One row per candidate (controller, checkpoint or None): per-condition (error m, lost) and the mean error.
+    ``episodes``: per condition, seeds 1000, 1001, ... (the tuning seeds are the first five)."""
+    jobs = [(c, ck, a, v, env_path, episodes) for c, ck in candidates for a, v in CONDITIONS]
     out = []
     with ProcessPoolExecutor(max(1, workers)) as pool:
         for r in pool.map(_one, jobs):
@@ -49,17 +51,17 @@ def validate(candidates: list[tuple[str, str | None]], env_path: str, workers: i
     rows = []
     for i, (c, ck) in enumerate(candidates):
         res = out[i * n:(i + 1) * n]
-        rows.append({"controller": c, "checkpoint": ck, "config_sha1": config_sha1(c), "conditions": {f"{a} {v:g}": r for (a, v), r in zip(CONDITIONS, res)},
+        rows.append({"controller": c, "checkpoint": ck, "config_sha1": config_sha1(c), "episodes": episodes, "conditions": {f"{a} {v:g}": r for (a, v), r in zip(CONDITIONS, res)},
                      "mean_distance_m": float(np.mean([r[0] for r in res])), "lost": int(sum(r[1] for r in res))})
     return rows
 
 
-def tuning_seed_selection(controller: str, progress: bool = False):
+def tuning_seed_selection(controller: str, progress: bool = False, episodes: int = len(TUNING_SEEDS)):
     """``select_on: tuning_seeds`` (``repro.learn.train.RunLog.select``): weights files -> their mean distance errors
-    on the tuning seeds at :data:`CONDITIONS`, each loaded as the registry entry ``controller``."""
+    on ``episodes`` seeds from 1000 (``select_episodes``) at :data:`CONDITIONS`, each loaded as the entry ``controller``."""
     def select(files: list[Path]) -> list[float]:
         from repro.config import CONFIG_DIR
-        print(f"[train] choosing policy_best.pt: {len(files)} evaluated actors on the tuning seeds", flush=True)
+        print(f"[train] choosing policy_best.pt: {len(files)} evaluated actors on {episodes} tuning seeds", flush=True)
         bar = None
         if progress:
             from rich.progress import Progress
@@ -68,7 +70,7 @@ def tuning_seed_selection(controller: str, progress: bool = False):
             bar.start()
         try:
             rows = validate([(controller, str(f)) for f in files], str(CONFIG_DIR / "env.yaml"), workers=2,
-                            progress=(lambda: bar.advance(task)) if bar else None)
+                            progress=(lambda: bar.advance(task)) if bar else None, episodes=episodes)
         finally:
             if bar:
                 bar.stop()
