@@ -1,6 +1,7 @@
 # Ablation (issue 26, 0.14.0): configs/ablations/rsac_residual_select.yaml with one change, the candidates ranked on 20
 # leader motions (seeds 1000-1019) instead of the 5 tuning seeds: on 5, seed 1's choice was worse on 20 fresh motions
-# (seeds 2000-2019, by hand) than the training evaluation's. The training itself is unchanged (bit-identical).
+# (seeds 2000-2019, by hand) than the training evaluation's. The training itself is unchanged (bit-identical). The
+# shipped seeds were trained with this file (0.14.0); configs/train/rsac_residual.yaml has the same content.
 # rsac_residual (issue 26): the recurrent actor as a bounded residual on the adaptive observer-PID
 # (repro/learn/residual.py). total = clip(base + 0.25 * actor, -1, 1) in Eq. (10) units: the residual
 # reaches at most a quarter of the command range (0.5 m/s, 0.375 rad/s), enough to correct the base's

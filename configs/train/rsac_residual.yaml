@@ -12,8 +12,8 @@
 # 4x the batch). Budget: 240k env steps (0.13.0; 120k before): on the base scored by prediction, 240k had the lower
 # median over seeds on the held-out tuning seeds (seeds 0 and 1 select the same weights either way; docs/diagnosis.md).
 # Since 0.10.0 the base dead-reckons the total command (repro.learn.residual.ResidualComposer.compose).
-# Since 0.14.0 the registry's weights are the evaluated actor lowest on the held-out tuning seeds (select_on, below),
-# not the best training evaluation: the median over seeds on those seeds was lower (docs/diagnosis.md).
+# Since 0.14.0 the registry's weights are the evaluated actor lowest on held-out tuning motions (select_on, below),
+# not the best training evaluation (docs/diagnosis.md).
 algo: rsac
 total_steps: 240000      # env steps; the registry loads the best-evaluated weights
 warmup_steps: 2000       # uniform random residuals before learning starts (the base still steers)
