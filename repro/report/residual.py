@@ -261,6 +261,7 @@ def values(results: Path, checkpoints: Path) -> dict:
             "RESIDUAL_VALIDATION_240K": validation_table(results, VALIDATION_240K, VALIDATION_BASE_PREDICTION),
             "RESIDUAL_VALIDATION_EVAL20": validation_table(results, VALIDATION_EVAL20, VALIDATION_BASE_PREDICTION),
             "RESIDUAL_VALIDATION_SELECT": validation_table(results, VALIDATION_SELECT, VALIDATION_BASE_PREDICTION),
+            "RESIDUAL_VALIDATION_SELECT5": validation_table(results, VALIDATION_SELECT5, VALIDATION_BASE_PREDICTION),
             "RESIDUAL_SELECTION": selection_table(checkpoints),
             "EVIDENCE_TUNING": evidence_tuning(), "ADAPTIVE_BANK": adaptive_bank(), "FAST_UPDATE_VERDICT": fast_update_verdict(results)}
 
@@ -289,6 +290,7 @@ VALIDATION_PREDICTION, VALIDATION_BASE_PREDICTION = "residual_validation_pred120
 VALIDATION_240K = "residual_validation_240k.json"
 # 0.14.0: the checkpoint chosen on 20 training evaluation episodes, and on the tuning seeds (select_on: tuning_seeds)
 VALIDATION_EVAL20, VALIDATION_SELECT = "residual_validation_eval20.json", "residual_validation_select.json"
+VALIDATION_SELECT5 = "residual_validation_select5.json"  # the choice ranked on the 5 tuning seeds alone (not shipped)
 VALIDATION_COLUMNS = ("delay_s 0.1", "delay_s 0.5", "packet_loss 0.3", "noise_m 0.05", "max_speed 1.5")
 
 
