@@ -57,6 +57,10 @@ ARTEFACTS: dict[str, Artefact] = {
     "ladder_summary": Artefact("ladder/{rung}/{controller}/summary.json", "./reproduce.sh ladder"),
     "ladder_root": Artefact("ladder", "./reproduce.sh ladder"),
     "checks_root": Artefact("checks", "./reproduce.sh checks"),
+    # `repro eval validate` of the residual's candidates on the tuning seeds, one file per recipe (tag "" = the first)
+    "residual_validation": Artefact("diagnostics/residual_validation{tag}.json",
+                                    "repro eval validate --controller rsac_residual --checkpoints DIR,... --out "
+                                    "results/diagnostics/residual_validation{tag}.json"),
     "critic_probe": Artefact("diagnostics/critic_probe_{name}_seed{seed}.json", "python -m repro.experiments.critic_probe"),
     # trained weights
     "run_metadata": Artefact("{controller}/seed{seed}/policy.json", "repro train {controller} --seed {seed}", root="checkpoints"),

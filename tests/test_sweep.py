@@ -6,6 +6,7 @@ import pytest
 from repro.config import EnvConfig
 from repro.experiments import robustness as R
 from repro.experiments import sweep as S
+from repro.sim.condition import with_condition
 
 
 def test_job_keys_change_with_every_input_and_nothing_else():
@@ -13,7 +14,7 @@ def test_job_keys_change_with_every_input_and_nothing_else():
     assert S.job_key(a) == S.job_key(S.eval_job("pid", EnvConfig(), 1.0, 2, 0))
     for other in (S.eval_job("pid_tuned", EnvConfig(), 1.0, 2, 0), S.eval_job("pid", EnvConfig(), 1.1, 2, 0),
                   S.eval_job("pid", EnvConfig(), 1.0, 3, 0), S.eval_job("pid", EnvConfig(), 1.0, 2, 1),
-                  S.eval_job("pid", R.condition(EnvConfig(), packet_loss=0.1), 1.0, 2, 0)):
+                  S.eval_job("pid", with_condition(EnvConfig(), packet_loss=0.1), 1.0, 2, 0)):
         assert S.job_key(other) != S.job_key(a)
 
 
@@ -35,7 +36,7 @@ def test_a_rerun_skips_finished_jobs_and_an_interrupted_sweep_resumes(tmp_path, 
 @pytest.mark.slow
 @pytest.mark.xdist_group("ray")
 def test_local_ray_with_two_workers_gives_the_serial_results(tmp_path):
-    jobs = [S.eval_job(c, R.condition(EnvConfig(), packet_loss=0.3), 1.0, 2, 0) for c in ("pid", "pid_tuned", "pid_observer")]
+    jobs = [S.eval_job(c, with_condition(EnvConfig(), packet_loss=0.3), 1.0, 2, 0) for c in ("pid", "pid_tuned", "pid_observer")]
     serial = S.run_jobs(jobs, tmp_path / "serial", runner="serial")
     ray = S.run_jobs(jobs, tmp_path / "ray", runner="ray", workers=2)
     assert ray == serial

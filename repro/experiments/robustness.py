@@ -25,9 +25,8 @@ import numpy as np
 
 from repro import registry
 from repro.config import EnvConfig
-from repro.sim.condition import with_condition
+from repro.sim.condition import BASE_SPEED, point_setting  # noqa: F401 (point_setting: the sweep's points, re-exported)
 
-BASE_SPEED = 1.0
 DELAYS = (0.0, 0.1, 0.2, 0.3, 0.5, 0.7)  # 0.7: beyond the adaptive training range (0-0.5 s)
 LOSSES = (0.0, 0.1, 0.3, 0.5, 0.7)  # 0.7: beyond the adaptive training range (0-0.5)
 NOISES = (0.0, 0.01, 0.03, 0.05)
@@ -60,10 +59,6 @@ def in_training_range(axis: str, value) -> bool:
     return lo - 1e-9 <= float(value) <= hi + 1e-9 if axis in TRAINING_RANGE else False
 
 
-def condition(env_cfg: EnvConfig, delay_s=None, packet_loss=None, noise_m=None) -> EnvConfig:
-    return with_condition(env_cfg, delay_s=delay_s, packet_loss=packet_loss, noise_m=noise_m)
-
-
 def points(quick: bool = False) -> list[dict]:
     """Every sweep point: the one-axis points and the joint delay x loss grid (duplicates merge by job key)."""
     axes = {k: (v[:1] + v[-1:] if quick else v) for k, v in AXES.items()}
@@ -73,25 +68,6 @@ def points(quick: bool = False) -> list[dict]:
     grid_d, grid_l = (GRID_DELAYS[:1] + GRID_DELAYS[-1:], GRID_LOSSES[:1] + GRID_LOSSES[-1:]) if quick else (GRID_DELAYS, GRID_LOSSES)
     pts += [{"axis": "delay_x_loss", "value": [float(d), float(p)]} for d in grid_d for p in grid_l]
     return pts
-
-
-def point_setting(env_cfg: EnvConfig, pt: dict) -> tuple[EnvConfig, float]:
-    a, v = pt["axis"], pt["value"]
-    if a == "delay_s":
-        return condition(env_cfg, delay_s=v), BASE_SPEED
-    if a == "packet_loss":
-        return condition(env_cfg, packet_loss=v), BASE_SPEED
-    if a == "noise_m":
-        return condition(env_cfg, noise_m=v), BASE_SPEED
-    if a == "max_speed":
-        return env_cfg, float(v)
-    if a == "mass_scale":
-        return with_condition(env_cfg, mass_scale=v), BASE_SPEED
-    if a == "accel_limit_scale":
-        return with_condition(env_cfg, accel_limit_scale=v), BASE_SPEED
-    if a == "delay_x_loss":
-        return condition(env_cfg, delay_s=v[0], packet_loss=v[1]), BASE_SPEED
-    raise ValueError(a)
 
 
 def available_seeds(name: str) -> list[int]:

@@ -27,7 +27,7 @@ def _one(args) -> tuple[float, int]:
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     from repro.config import load_env_config
     from repro.experiments.random_motion import run_random_motion
-    from repro.experiments.robustness import point_setting
+    from repro.sim.condition import point_setting
     nominal = load_env_config(env_path)
     cfg, speed = point_setting(nominal, {"axis": axis, "value": value})
     _, s, _ = run_random_motion(controller, speed, episodes, TUNING_SEEDS[0], cfg,

@@ -150,7 +150,7 @@ def validation_table(results: Path, name: str | None = None, base_name: str | No
 
     from repro.report.common import load_json
     name, base_name = name or VALIDATION, base_name or VALIDATION_BASE
-    rows = load_json(Path(results) / R.DIAGNOSTICS / name)
+    rows = load_json(R.path("residual_validation", Path(results), tag=name))
     if not rows:
         return "_not run yet: `repro eval validate --controller rsac_residual --checkpoints ...`_\n"
     head = ["| weights | mean of 15 conditions [m] | " + " | ".join(VALIDATION_COLUMNS) + " | lost |",
@@ -163,37 +163,11 @@ def validation_table(results: Path, name: str | None = None, base_name: str | No
         ck = str(r["checkpoint"])
         recipes.setdefault(ck.rsplit("/seed", 1)[0], []).append(r["mean_distance_m"])
         head.append(line(f"`{ck}`", r))
-    base = load_json(Path(results) / R.DIAGNOSTICS / base_name)
+    base = load_json(R.path("residual_validation", Path(results), tag=base_name))
     if base:
         head.append(line(f"base alone, `{base[0]['controller']}`", base[0]))
     med = "; ".join(f"`{k}`: median {statistics.median(v):.4f} m over {len(v)} seeds" for k, v in recipes.items())
     return "\n".join(head) + "\n\n" + med + ".\n"
-
-
-def selection_table(checkpoints: Path, run: str | None = None) -> str:
-    """Per seed of a ``select_on: tuning_seeds`` run (default: the shipped residual): every evaluated actor's mean
-    distance error on the tuning seeds (``best.candidates`` in policy.json), the chosen one in bold, and the env
-    steps the training evaluation's best return would have chosen."""
-    import json
-    run = run or RES
-    rows = []
-    for s in (0, 1, 2):
-        meta_path = R.path("run_metadata", checkpoints, controller=run, seed=s)
-        if not meta_path.is_file():
-            continue
-        best = json.loads(meta_path.read_text()).get("best", {})
-        if best.get("selected_on") != "tuning_seeds" or not best.get("candidates"):
-            continue
-        evals = [json.loads(x) for x in R.path("run_log", checkpoints, controller=run, seed=s).read_text().splitlines()
-                 if '"eval_return"' in x]
-        by_return = max(evals, key=lambda r: r["eval_return"])["env_steps"] if evals else None
-        cells = [(f"**{int(k) // 1000}k: {v:.4f}**" if int(k) == best["env_steps"] else f"{int(k) // 1000}k: {v:.4f}")
-                 for k, v in best["candidates"].items()]
-        rows.append(f"| {s} | {'; '.join(cells)} | {by_return // 1000 if by_return else '-'}k |")
-    if not rows:
-        return f"_no run of `{run}` chose its weights on the tuning seeds (`select_on: tuning_seeds`)_\n"
-    return ("| seed | env steps: mean distance error on the tuning seeds [m] (chosen in bold) | the training evaluation's "
-            "choice |\n|---|---|---|\n" + "\n".join(rows) + "\n")
 
 
 # issue 26 item 4: the nominal rsac recipe with the residual's faster update, one variant per seed
@@ -253,6 +227,7 @@ def evidence_tuning(config: Path | None = None) -> str:
 
 
 def values(results: Path, checkpoints: Path) -> dict:
+    from repro.report.selection import selection_table
     return {"RESIDUAL_VERDICT": verdict(results), "RESIDUAL_TABLE": table(results), "RESIDUAL_DESIGN": design(checkpoints),
             "RESIDUAL_ATTEMPTS": attempts_table(checkpoints), "RESIDUAL_VALIDATION": validation_table(results),
             "RESIDUAL_VALIDATION_BASE035": validation_table(results, VALIDATION_BASE035, VALIDATION_BASE_BASE035),
@@ -262,7 +237,7 @@ def values(results: Path, checkpoints: Path) -> dict:
             "RESIDUAL_VALIDATION_EVAL20": validation_table(results, VALIDATION_EVAL20, VALIDATION_BASE_PREDICTION),
             "RESIDUAL_VALIDATION_SELECT": validation_table(results, VALIDATION_SELECT, VALIDATION_BASE_PREDICTION),
             "RESIDUAL_VALIDATION_SELECT5": validation_table(results, VALIDATION_SELECT5, VALIDATION_BASE_PREDICTION),
-            "RESIDUAL_SELECTION": selection_table(checkpoints),
+            "RESIDUAL_SELECTION": selection_table(checkpoints, RES),
             "EVIDENCE_TUNING": evidence_tuning(), "ADAPTIVE_BANK": adaptive_bank(), "FAST_UPDATE_VERDICT": fast_update_verdict(results)}
 
 
@@ -280,17 +255,15 @@ ATTEMPTS = (("ablations/rsac_residual_tau005_scale10", "tau 0.005, reward scale 
             ("ablations/rsac_residual_noise_input", "the 0.11.0 recipe reading its base's sigma hypothesis (0.12.0, not shipped)"),
             ("ablations/rsac_residual_pred120k", "the 0.11.0 recipe on the base scored by prediction (0.13.0 candidate)"),
             (RES, "the same at 240k env steps (0.13.0); since 0.14.0 the weights chosen on the tuning seeds (shipped)"))
-VALIDATION = "residual_validation.json"  # results/diagnostics/: `repro eval validate` of the residual's candidates
-VALIDATION_BASE = "residual_validation_base.json"  # the same for the base alone (`--controller pid_observer_adaptive`)
-# the same with the base retuned on randomised draws in place (configs/ablations/observer_adaptive_draws.yaml, 0.12.0)
-VALIDATION_BASE035, VALIDATION_BASE_BASE035 = "residual_validation_base035.json", "residual_validation_base_base035.json"
-VALIDATION_NOISE_INPUT = "residual_validation_noise_input.json"  # the shipped recipe + residual.noise_input (0.12.0)
-# the 0.11.0 recipe retrained on the base scored by prediction (0.13.0), and that base alone; the shipped 240k budget
-VALIDATION_PREDICTION, VALIDATION_BASE_PREDICTION = "residual_validation_pred120k.json", "residual_validation_base_prediction.json"
-VALIDATION_240K = "residual_validation_240k.json"
-# 0.14.0: the checkpoint chosen on 20 training evaluation episodes, and on the tuning seeds (select_on: tuning_seeds)
-VALIDATION_EVAL20, VALIDATION_SELECT = "residual_validation_eval20.json", "residual_validation_select.json"
-VALIDATION_SELECT5 = "residual_validation_select5.json"  # the choice ranked on the 5 tuning seeds alone (not shipped)
+# the tags of results/diagnostics/residual_validation{tag}.json (R "residual_validation"): the first candidates (""),
+# the base alone ("_base"); the base retuned on randomised draws (0.12.0) and it alone; the 0.11.0 recipe reading its
+# base's sigma hypothesis (0.12.0); the 0.11.0 recipe on the base scored by prediction and that base alone, and the
+# 240k budget (0.13.0); the training evaluation on 20 episodes, the choice on 20 tuning motions (shipped) and on 5 (0.14.0)
+VALIDATION, VALIDATION_BASE = "", "_base"
+VALIDATION_BASE035, VALIDATION_BASE_BASE035 = "_base035", "_base_base035"
+VALIDATION_NOISE_INPUT = "_noise_input"
+VALIDATION_PREDICTION, VALIDATION_BASE_PREDICTION, VALIDATION_240K = "_pred120k", "_base_prediction", "_240k"
+VALIDATION_EVAL20, VALIDATION_SELECT, VALIDATION_SELECT5 = "_eval20", "_select", "_select5"
 VALIDATION_COLUMNS = ("delay_s 0.1", "delay_s 0.5", "packet_loss 0.3", "noise_m 0.05", "max_speed 1.5")
 
 

@@ -80,3 +80,19 @@ def with_condition(cfg: EnvConfig, delay_s: float | None = None, packet_loss: fl
         upd["position_noise_std"] = upd["angle_noise_std"] = float(noise_m)
     plant = {k: float(v) for k, v in (("mass_scale", mass_scale), ("accel_limit_scale", accel_limit_scale)) if v is not None}
     return cfg.model_copy(update={"sensing": cfg.sensing.model_copy(update=upd), "robot": cfg.robot.model_copy(update=plant)})
+
+
+BASE_SPEED = 1.0  # [m/s] the leader's max speed at every sweep point but the speed axis (Fig. 8's 1.0 m/s)
+
+
+def point_setting(env_cfg: EnvConfig, pt: dict) -> tuple[EnvConfig, float]:
+    """A one-axis sweep point ``{"axis", "value"}`` (or the joint ``delay_x_loss``) as the config and leader speed it
+    runs at: the nominal config with that one figure changed (``repro.experiments.robustness``, ``validate``)."""
+    a, v = pt["axis"], pt["value"]
+    if a in ("delay_s", "packet_loss", "noise_m", "mass_scale", "accel_limit_scale"):
+        return with_condition(env_cfg, **{a: v}), BASE_SPEED
+    if a == "max_speed":
+        return env_cfg, float(v)
+    if a == "delay_x_loss":
+        return with_condition(env_cfg, delay_s=v[0], packet_loss=v[1]), BASE_SPEED
+    raise ValueError(a)

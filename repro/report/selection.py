@@ -1,0 +1,32 @@
+"""Which weights a run of ``select_on: tuning_seeds`` chose (``repro.learn.train.RunLog.select``): every evaluated
+actor's score on the held-out tuning motions, from the run's ``policy.json``, beside the training evaluation's pick."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from repro import results as R
+
+
+def selection_table(checkpoints: Path, run: str) -> str:
+    """Per seed of a ``select_on: tuning_seeds`` run ``run`` (a folder under checkpoints/): every evaluated actor's
+    mean distance error on the tuning motions (``best.candidates`` in policy.json), the chosen one in bold, and the
+    env steps the training evaluation's best return would have chosen."""
+    import json
+    rows = []
+    for s in (0, 1, 2):
+        meta_path = R.path("run_metadata", checkpoints, controller=run, seed=s)
+        if not meta_path.is_file():
+            continue
+        best = json.loads(meta_path.read_text()).get("best", {})
+        if best.get("selected_on") != "tuning_seeds" or not best.get("candidates"):
+            continue
+        evals = [json.loads(x) for x in R.path("run_log", checkpoints, controller=run, seed=s).read_text().splitlines()
+                 if '"eval_return"' in x]
+        by_return = max(evals, key=lambda r: r["eval_return"])["env_steps"] if evals else None
+        cells = [(f"**{int(k) // 1000}k: {v:.4f}**" if int(k) == best["env_steps"] else f"{int(k) // 1000}k: {v:.4f}")
+                 for k, v in best["candidates"].items()]
+        rows.append(f"| {s} | {'; '.join(cells)} | {by_return // 1000 if by_return else '-'}k |")
+    if not rows:
+        return f"_no run of `{run}` chose its weights on the tuning seeds (`select_on: tuning_seeds`)_\n"
+    return ("| seed | env steps: mean distance error on the tuning motions [m] (chosen in bold) | the training evaluation's "
+            "choice |\n|---|---|---|\n" + "\n".join(rows) + "\n")
