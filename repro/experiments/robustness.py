@@ -25,7 +25,7 @@ import numpy as np
 
 from repro import registry
 from repro.config import EnvConfig
-from repro.sim.condition import BASE_SPEED, point_setting  # noqa: F401 (point_setting: the sweep's points, re-exported)
+from repro.sim.condition import BASE_SPEED, point_setting
 
 DELAYS = (0.0, 0.1, 0.2, 0.3, 0.5, 0.7)  # 0.7: beyond the adaptive training range (0-0.5 s)
 LOSSES = (0.0, 0.1, 0.3, 0.5, 0.7)  # 0.7: beyond the adaptive training range (0-0.5)

@@ -103,7 +103,8 @@ def run_job(job: dict) -> dict:
         cfg = TrainConfig.model_validate(job["train"])
         res = train(cfg, env_cfg, job["seed"], Path(job["out_dir"]), resume=(Path(job["out_dir"]) / "resume.pt").is_file(),
                     progress=False, command=f"repro sweep train ({job['name']}, seed {job['seed']})",
-                    composer=composer_factory(cfg, env_cfg), select=tuning_seed_selection(job["name"], episodes=cfg.select_episodes))
+                    composer=composer_factory(cfg, env_cfg),
+                    select=tuning_seed_selection(job["name"], episodes=cfg.select_episodes))
         return {"name": job["name"], "seed": job["seed"], "out_dir": job["out_dir"], "final_eval": res.final_eval,
                 "env_steps": res.env_steps}
     raise ValueError(f"unknown job kind {job['kind']!r}")

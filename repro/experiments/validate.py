@@ -51,7 +51,8 @@ def validate(candidates: list[tuple[str, str | None]], env_path: str, workers: i
     rows = []
     for i, (c, ck) in enumerate(candidates):
         res = out[i * n:(i + 1) * n]
-        rows.append({"controller": c, "checkpoint": ck, "config_sha1": config_sha1(c), "episodes": episodes, "conditions": {f"{a} {v:g}": r for (a, v), r in zip(CONDITIONS, res)},
+        rows.append({"controller": c, "checkpoint": ck, "config_sha1": config_sha1(c), "episodes": episodes,
+                     "conditions": {f"{a} {v:g}": r for (a, v), r in zip(CONDITIONS, res)},
                      "mean_distance_m": float(np.mean([r[0] for r in res])), "lost": int(sum(r[1] for r in res))})
     return rows
 

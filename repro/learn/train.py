@@ -250,18 +250,18 @@ class RunLog:
         mean distance errors [m] on the tuning seeds, ``repro.experiments.validate``), copy the lowest to
         ``policy_best.pt`` (the earliest on a tie) and delete the candidates. A run that evaluated once keeps that
         actor unscored."""
-        files = sorted(self.out_dir.glob(CANDIDATE.format(steps="*")), key=lambda f: int(f.stem.removeprefix("policy_step")))
-        if not files:
+        found = {int(f.stem.removeprefix("policy_step")): f for f in self.out_dir.glob(CANDIDATE.format(steps="*"))}
+        if not found:
             raise OutputError(f"{self.out_dir}: select_on: tuning_seeds, but no evaluated actor ({CANDIDATE.format(steps='N')}) "
                               "was kept: the run evaluated nothing")
+        steps, files = zip(*sorted(found.items()))
         # one evaluation (a smoke run's budget): nothing to choose between, so nothing is scored
-        errors = [float(e) for e in score(files)] if len(files) > 1 else [float("nan")]
-        k = int(np.nanargmin(errors)) if len(files) > 1 else 0
-        steps = int(files[k].stem.removeprefix("policy_step"))
+        errors = [float(e) for e in score(list(files))] if len(files) > 1 else []
+        k = int(np.argmin(errors)) if errors else 0
         save_tensors(torch.load(files[k], map_location="cpu", weights_only=True), self.out_dir / "policy_best.pt")
         self.state.best_meta = self.meta["best"] = {
-            "env_steps": steps, "selected_on": "tuning_seeds", "validation_distance_m": errors[k] if len(files) > 1 else None,
-            "candidates": {int(f.stem.removeprefix("policy_step")): e for f, e in zip(files, errors) if len(files) > 1}}
+            "env_steps": steps[k], "selected_on": "tuning_seeds", "validation_distance_m": errors[k] if errors else None,
+            "candidates": dict(zip(steps, errors))}
         for f in files:
             f.unlink()
 

@@ -200,6 +200,11 @@ def _adaptive_config(config: Path | None = None) -> dict:
     return yaml.safe_load(Path(config or REPO_ROOT / registry.get(ADAPT).pid_config).read_text())
 
 
+def _residual_train_config():
+    from repro.config import REPO_ROOT, load_train_config
+    return load_train_config(REPO_ROOT / registry.get(RES).train_config)
+
+
 def adaptive_bank(config: Path | None = None) -> dict:
     """What the pages say of the shipped bank: its tuned settings, and whether its gain scale lies inside the grid."""
     doc = _adaptive_config(config)
@@ -237,7 +242,7 @@ def values(results: Path, checkpoints: Path) -> dict:
             "RESIDUAL_VALIDATION_EVAL20": validation_table(results, VALIDATION_EVAL20, VALIDATION_BASE_PREDICTION),
             "RESIDUAL_VALIDATION_SELECT": validation_table(results, VALIDATION_SELECT, VALIDATION_BASE_PREDICTION),
             "RESIDUAL_VALIDATION_SELECT5": validation_table(results, VALIDATION_SELECT5, VALIDATION_BASE_PREDICTION),
-            "RESIDUAL_SELECTION": selection_table(checkpoints, RES),
+            "RESIDUAL_SELECTION": selection_table(checkpoints, RES), "RESIDUAL_TRAIN": _residual_train_config(),
             "EVIDENCE_TUNING": evidence_tuning(), "ADAPTIVE_BANK": adaptive_bank(), "FAST_UPDATE_VERDICT": fast_update_verdict(results)}
 
 

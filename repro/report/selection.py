@@ -25,7 +25,7 @@ def selection_table(checkpoints: Path, run: str) -> str:
         by_return = max(evals, key=lambda r: r["eval_return"])["env_steps"] if evals else None
         cells = [(f"**{int(k) // 1000}k: {v:.4f}**" if int(k) == best["env_steps"] else f"{int(k) // 1000}k: {v:.4f}")
                  for k, v in best["candidates"].items()]
-        rows.append(f"| {s} | {'; '.join(cells)} | {by_return // 1000 if by_return else '-'}k |")
+        rows.append(f"| {s} | {'; '.join(cells)} | {f'{by_return // 1000}k' if by_return else '-'} |")
     if not rows:
         return f"_no run of `{run}` chose its weights on the tuning seeds (`select_on: tuning_seeds`)_\n"
     return ("| seed | env steps: mean distance error on the tuning motions [m] (chosen in bold) | the training evaluation's "
