@@ -380,6 +380,10 @@ class HypothesisBank(_Model):
     # are in the same units
     evidence: Literal["likelihood", "prediction"] = "likelihood"
     evidence_horizon: int = Field(2, ge=1, le=10)  # [control periods], with evidence: prediction
+    # [scored periods] at each episode start, the bank acts on the nominal sigma hypothesis (the delay is still chosen by
+    # the evidence): the start-up correction makes every filter's prediction misses large, which the noisiest
+    # hypothesis explains best, so the bank would switch to its smoothest filter and softest gains just then (0.15.0)
+    noise_hold_periods: int = Field(0, ge=0, le=1000)
 
     def sigmas(self) -> list[float]:
         lo, hi = max(self.noise_m.low, 1e-4), self.noise_m.high

@@ -126,7 +126,8 @@ def test_a_leader_manoeuvre_no_longer_switches_the_bank_to_its_noisiest_filter(n
     noisiest, early = cfg.bank.sigmas()[-1], {}
     variants = {"likelihood": {"evidence": "likelihood"}, "robust": {"evidence": "likelihood", "noise_window": 30},
                 "prediction": {"evidence": "prediction", "evidence_horizon": 2}}
-    at_0120 = {"noise_window": 0, "noise_min_samples": 5, "switch_margin": 0.0, "noise_gain_scale": 0.5}  # 0.12.0's tuning
+    at_0120 = {"noise_window": 0, "noise_min_samples": 5, "switch_margin": 0.0, "noise_gain_scale": 0.5,  # 0.12.0's tuning
+               "noise_hold_periods": 0}
     for name, change in variants.items():
         c = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={**at_0120, **change})})
         ctrl = SafeController(make_adaptive_observer(nominal, c), T.normalize_action([0.0, 0.0, 0.0], nominal.robot))
@@ -135,6 +136,36 @@ def test_a_leader_manoeuvre_no_longer_switches_the_bank_to_its_noisiest_filter(n
         early[name] = (int(np.isclose(sigma, noisiest).sum()), tr.distance_error["follower"][:30].mean())
     assert early["likelihood"][0] >= 10 and early["robust"][0] == 0 and early["prediction"][0] <= 3
     assert early["robust"][1] < early["likelihood"][1] and early["prediction"][1] < early["likelihood"][1]
+
+
+def test_the_bank_holds_the_nominal_sigma_through_the_start_up_but_still_finds_the_delay(nominal):
+    """``bank.noise_hold_periods`` (0.15.0): for that many scored periods at an episode start the bank acts on the nominal
+    sigma hypothesis -- even behind a 5 cm sensor -- while the delay is still chosen by the evidence; after the hold the
+    5 cm sensor's sigma is found. Without the hold, a tuning seed's start-up correction switches the bank to its
+    noisiest filter at the nominal sensor, and the hold's first 3 s are closer to the slot."""
+    from repro.config import load_adaptive_observer_config
+    from repro.control.base import SafeController
+    from repro.control.factory import make_adaptive_observer
+    from repro.envs import task as T
+    from repro.sim.condition import with_condition
+    cfg = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
+    hold, sigmas = cfg.bank.noise_hold_periods, cfg.bank.sigmas()
+    assert hold > 0
+    zero = T.normalize_action([0.0, 0.0, 0.0], nominal.robot)
+    tr = rollout(random_motion_env(with_condition(nominal, delay_s=0.5, noise_m=0.05), 1.0),
+                 make_controller("pid_observer_adaptive", nominal), seed=2)
+    tel = tr.telemetry["follower"]
+    # step 0 only initialises the filters; steps 1..hold are the held scored periods
+    assert np.allclose(tel["noise_estimate_m"][: hold + 1], sigmas[0])
+    assert np.any(tel["delay_estimate_s"][1: hold + 1] > 0.25)  # the delay moves during the hold
+    assert np.mean(np.isclose(tel["noise_estimate_m"][100:], sigmas[-1])) > 0.8
+    early = {}
+    for n in (0, hold):
+        c = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={"noise_hold_periods": n})})
+        tr = rollout(random_motion_env(nominal, 1.0), SafeController(make_adaptive_observer(nominal, c), zero), seed=1000)
+        early[n] = (int((~np.isclose(tr.telemetry["follower"]["noise_estimate_m"][:30], sigmas[0])).sum()),
+                    tr.distance_error["follower"][:30].mean())
+    assert early[0][0] >= 1 and early[hold][0] == 0 and early[hold][1] < early[0][1]
 
 
 def test_residual_penalty_keeps_the_residual_near_its_base():

@@ -21,10 +21,11 @@ observer:
   feedforward: 1.0
 tuning:
   procedure: 'repro tune observer-adaptive (repro/experiments/tune_observer.py): grid over the bank''s evidence (likelihood,
-    or prediction 2 or 3 periods ahead) x forgetting x noise gain scale x switch margin x nominal prior, gains and densities
-    from pid_observer; conditions: delays [0.0, 0.1, 0.2, 0.3, 0.4, 0.5] s at the nominal noise and noises [0.0, 0.025, 0.05]
-    m at the nominal delay, x speeds [0.8, 1.5] m/s, tuning seeds [1000, 1001, 1002, 1003, 1004] (no evaluation uses them),
-    score = mean distance error + 0.01 m/deg x mean heading error'
+    or prediction 2 or 3 periods ahead) x forgetting x noise gain scale x switch margin x nominal prior, then (stage 2, over
+    the winner) the periods the nominal sigma is held at an episode start [0, 5, 10, 15, 20]; gains and densities from pid_observer;
+    conditions: delays [0.0, 0.1, 0.2, 0.3, 0.4, 0.5] s at the nominal noise and noises [0.0, 0.025, 0.05] m at the nominal
+    delay, x speeds [0.8, 1.5] m/s, tuning seeds [1000, 1001, 1002, 1003, 1004] (no evaluation uses them), score = mean distance
+    error + 0.01 m/deg x mean heading error'
   best:
     evidence: prediction
     evidence_horizon: 2
@@ -32,9 +33,10 @@ tuning:
     noise_gain_scale: 0.35
     switch_margin: 2.0
     prior_nats: 0.0
-    score: 0.10116
-    distance_m: 0.09288
-    angle_deg: 0.8276
+    noise_hold_periods: 10
+    score: 0.09894
+    distance_m: 0.09087
+    angle_deg: 0.8072
   grid:
   - evidence: likelihood
     evidence_horizon: 2
@@ -42,6 +44,7 @@ tuning:
     noise_gain_scale: 1.0
     switch_margin: 0.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.12251
     distance_m: 0.11316
     angle_deg: 0.9342
@@ -51,6 +54,7 @@ tuning:
     noise_gain_scale: 1.0
     switch_margin: 0.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.1253
     distance_m: 0.11573
     angle_deg: 0.9577
@@ -60,6 +64,7 @@ tuning:
     noise_gain_scale: 1.0
     switch_margin: 2.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.126
     distance_m: 0.11645
     angle_deg: 0.9551
@@ -69,6 +74,7 @@ tuning:
     noise_gain_scale: 1.0
     switch_margin: 2.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.13045
     distance_m: 0.12083
     angle_deg: 0.9629
@@ -78,6 +84,7 @@ tuning:
     noise_gain_scale: 0.7
     switch_margin: 0.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.11615
     distance_m: 0.10707
     angle_deg: 0.9077
@@ -87,6 +94,7 @@ tuning:
     noise_gain_scale: 0.7
     switch_margin: 0.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.11876
     distance_m: 0.10941
     angle_deg: 0.935
@@ -96,6 +104,7 @@ tuning:
     noise_gain_scale: 0.7
     switch_margin: 2.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.11965
     distance_m: 0.11028
     angle_deg: 0.9374
@@ -105,6 +114,7 @@ tuning:
     noise_gain_scale: 0.7
     switch_margin: 2.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.12392
     distance_m: 0.11446
     angle_deg: 0.9459
@@ -114,6 +124,7 @@ tuning:
     noise_gain_scale: 0.5
     switch_margin: 0.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.11472
     distance_m: 0.10561
     angle_deg: 0.9116
@@ -123,6 +134,7 @@ tuning:
     noise_gain_scale: 0.5
     switch_margin: 0.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.11669
     distance_m: 0.10726
     angle_deg: 0.9428
@@ -132,6 +144,7 @@ tuning:
     noise_gain_scale: 0.5
     switch_margin: 2.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.11675
     distance_m: 0.10732
     angle_deg: 0.9425
@@ -141,6 +154,7 @@ tuning:
     noise_gain_scale: 0.5
     switch_margin: 2.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.12232
     distance_m: 0.11274
     angle_deg: 0.9577
@@ -150,6 +164,7 @@ tuning:
     noise_gain_scale: 0.35
     switch_margin: 0.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.11481
     distance_m: 0.10552
     angle_deg: 0.929
@@ -159,6 +174,7 @@ tuning:
     noise_gain_scale: 0.35
     switch_margin: 0.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.11681
     distance_m: 0.10703
     angle_deg: 0.9778
@@ -168,6 +184,7 @@ tuning:
     noise_gain_scale: 0.35
     switch_margin: 2.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.11656
     distance_m: 0.10677
     angle_deg: 0.9788
@@ -177,6 +194,7 @@ tuning:
     noise_gain_scale: 0.35
     switch_margin: 2.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.1225
     distance_m: 0.11246
     angle_deg: 1.0039
@@ -186,6 +204,7 @@ tuning:
     noise_gain_scale: 0.25
     switch_margin: 0.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.11691
     distance_m: 0.10731
     angle_deg: 0.9606
@@ -195,6 +214,7 @@ tuning:
     noise_gain_scale: 0.25
     switch_margin: 0.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.11957
     distance_m: 0.10923
     angle_deg: 1.0338
@@ -204,6 +224,7 @@ tuning:
     noise_gain_scale: 0.25
     switch_margin: 2.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.1189
     distance_m: 0.10858
     angle_deg: 1.0325
@@ -213,6 +234,7 @@ tuning:
     noise_gain_scale: 0.25
     switch_margin: 2.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.12536
     distance_m: 0.1147
     angle_deg: 1.0661
@@ -222,6 +244,7 @@ tuning:
     noise_gain_scale: 1.0
     switch_margin: 0.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.11076
     distance_m: 0.10184
     angle_deg: 0.8916
@@ -231,6 +254,7 @@ tuning:
     noise_gain_scale: 1.0
     switch_margin: 0.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.11052
     distance_m: 0.10162
     angle_deg: 0.8896
@@ -240,6 +264,7 @@ tuning:
     noise_gain_scale: 1.0
     switch_margin: 2.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.1105
     distance_m: 0.10159
     angle_deg: 0.8912
@@ -249,6 +274,7 @@ tuning:
     noise_gain_scale: 1.0
     switch_margin: 2.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.11007
     distance_m: 0.10117
     angle_deg: 0.8895
@@ -258,6 +284,7 @@ tuning:
     noise_gain_scale: 0.7
     switch_margin: 0.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.10529
     distance_m: 0.09668
     angle_deg: 0.8608
@@ -267,6 +294,7 @@ tuning:
     noise_gain_scale: 0.7
     switch_margin: 0.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.105
     distance_m: 0.09642
     angle_deg: 0.8578
@@ -276,6 +304,7 @@ tuning:
     noise_gain_scale: 0.7
     switch_margin: 2.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.10493
     distance_m: 0.09632
     angle_deg: 0.8607
@@ -285,6 +314,7 @@ tuning:
     noise_gain_scale: 0.7
     switch_margin: 2.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.10517
     distance_m: 0.09659
     angle_deg: 0.8579
@@ -294,6 +324,7 @@ tuning:
     noise_gain_scale: 0.5
     switch_margin: 0.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.1029
     distance_m: 0.09447
     angle_deg: 0.8425
@@ -303,6 +334,7 @@ tuning:
     noise_gain_scale: 0.5
     switch_margin: 0.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.10257
     distance_m: 0.09417
     angle_deg: 0.8405
@@ -312,6 +344,7 @@ tuning:
     noise_gain_scale: 0.5
     switch_margin: 2.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.1025
     distance_m: 0.09408
     angle_deg: 0.8423
@@ -321,6 +354,7 @@ tuning:
     noise_gain_scale: 0.5
     switch_margin: 2.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.10274
     distance_m: 0.09434
     angle_deg: 0.84
@@ -330,6 +364,7 @@ tuning:
     noise_gain_scale: 0.35
     switch_margin: 0.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.10164
     distance_m: 0.09333
     angle_deg: 0.8316
@@ -339,6 +374,7 @@ tuning:
     noise_gain_scale: 0.35
     switch_margin: 0.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.10163
     distance_m: 0.09336
     angle_deg: 0.8275
@@ -348,6 +384,7 @@ tuning:
     noise_gain_scale: 0.35
     switch_margin: 2.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.10116
     distance_m: 0.09288
     angle_deg: 0.8276
@@ -357,6 +394,7 @@ tuning:
     noise_gain_scale: 0.35
     switch_margin: 2.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.10146
     distance_m: 0.09324
     angle_deg: 0.8217
@@ -366,6 +404,7 @@ tuning:
     noise_gain_scale: 0.25
     switch_margin: 0.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.10335
     distance_m: 0.09499
     angle_deg: 0.8363
@@ -375,6 +414,7 @@ tuning:
     noise_gain_scale: 0.25
     switch_margin: 0.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.10332
     distance_m: 0.09502
     angle_deg: 0.8297
@@ -384,6 +424,7 @@ tuning:
     noise_gain_scale: 0.25
     switch_margin: 2.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.1029
     distance_m: 0.09458
     angle_deg: 0.8324
@@ -393,6 +434,7 @@ tuning:
     noise_gain_scale: 0.25
     switch_margin: 2.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.1036
     distance_m: 0.09536
     angle_deg: 0.8241
@@ -402,6 +444,7 @@ tuning:
     noise_gain_scale: 1.0
     switch_margin: 0.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.10999
     distance_m: 0.10113
     angle_deg: 0.8858
@@ -411,6 +454,7 @@ tuning:
     noise_gain_scale: 1.0
     switch_margin: 0.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.10974
     distance_m: 0.10088
     angle_deg: 0.8858
@@ -420,6 +464,7 @@ tuning:
     noise_gain_scale: 1.0
     switch_margin: 2.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.10972
     distance_m: 0.10087
     angle_deg: 0.8858
@@ -429,6 +474,7 @@ tuning:
     noise_gain_scale: 1.0
     switch_margin: 2.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.1097
     distance_m: 0.10085
     angle_deg: 0.8853
@@ -438,6 +484,7 @@ tuning:
     noise_gain_scale: 0.7
     switch_margin: 0.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.10536
     distance_m: 0.09675
     angle_deg: 0.8612
@@ -447,6 +494,7 @@ tuning:
     noise_gain_scale: 0.7
     switch_margin: 0.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.1051
     distance_m: 0.0965
     angle_deg: 0.8605
@@ -456,6 +504,7 @@ tuning:
     noise_gain_scale: 0.7
     switch_margin: 2.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.10492
     distance_m: 0.09633
     angle_deg: 0.8594
@@ -465,6 +514,7 @@ tuning:
     noise_gain_scale: 0.7
     switch_margin: 2.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.10467
     distance_m: 0.09609
     angle_deg: 0.8579
@@ -474,6 +524,7 @@ tuning:
     noise_gain_scale: 0.5
     switch_margin: 0.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.10391
     distance_m: 0.09541
     angle_deg: 0.8499
@@ -483,6 +534,7 @@ tuning:
     noise_gain_scale: 0.5
     switch_margin: 0.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.10367
     distance_m: 0.09517
     angle_deg: 0.8492
@@ -492,6 +544,7 @@ tuning:
     noise_gain_scale: 0.5
     switch_margin: 2.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.10345
     distance_m: 0.09496
     angle_deg: 0.8487
@@ -501,6 +554,7 @@ tuning:
     noise_gain_scale: 0.5
     switch_margin: 2.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.10315
     distance_m: 0.09467
     angle_deg: 0.8473
@@ -510,6 +564,7 @@ tuning:
     noise_gain_scale: 0.35
     switch_margin: 0.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.1031
     distance_m: 0.09469
     angle_deg: 0.8404
@@ -519,6 +574,7 @@ tuning:
     noise_gain_scale: 0.35
     switch_margin: 0.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.10277
     distance_m: 0.09437
     angle_deg: 0.8402
@@ -528,6 +584,7 @@ tuning:
     noise_gain_scale: 0.35
     switch_margin: 2.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.10283
     distance_m: 0.0944
     angle_deg: 0.8421
@@ -537,6 +594,7 @@ tuning:
     noise_gain_scale: 0.35
     switch_margin: 2.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.10264
     distance_m: 0.09424
     angle_deg: 0.8397
@@ -546,6 +604,7 @@ tuning:
     noise_gain_scale: 0.25
     switch_margin: 0.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.10445
     distance_m: 0.09599
     angle_deg: 0.8458
@@ -555,6 +614,7 @@ tuning:
     noise_gain_scale: 0.25
     switch_margin: 0.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.10408
     distance_m: 0.09562
     angle_deg: 0.846
@@ -564,6 +624,7 @@ tuning:
     noise_gain_scale: 0.25
     switch_margin: 2.0
     prior_nats: 0.0
+    noise_hold_periods: 0
     score: 0.10411
     distance_m: 0.09562
     angle_deg: 0.8494
@@ -573,11 +634,53 @@ tuning:
     noise_gain_scale: 0.25
     switch_margin: 2.0
     prior_nats: 3.0
+    noise_hold_periods: 0
     score: 0.10398
     distance_m: 0.0955
     angle_deg: 0.8475
-  git_commit: 3168474fb9221d9ff8f3042af03610d4c548d1ae-dirty
-  wall_time_s: 486.8
+  stage2:
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 5
+    score: 0.10057
+    distance_m: 0.09244
+    angle_deg: 0.8137
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 10
+    score: 0.09894
+    distance_m: 0.09087
+    angle_deg: 0.8072
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 15
+    score: 0.09968
+    distance_m: 0.09138
+    angle_deg: 0.8296
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 20
+    score: 0.10042
+    distance_m: 0.09216
+    angle_deg: 0.8257
+  git_commit: 57fd63c893b316a8a1dab42d6e9640633f9edab5-dirty
+  wall_time_s: 679.5
   command: repro tune observer-adaptive
 bank:
   delay_s:
@@ -595,3 +698,4 @@ bank:
   noise_min_samples: 10
   evidence: prediction
   evidence_horizon: 2
+  noise_hold_periods: 10

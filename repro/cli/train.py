@@ -134,7 +134,8 @@ def tune_cmd(what: str = typer.Argument(..., help="observer: pid_observer; obser
             task = bar.add_task("tuning pid_observer_adaptive", total=TO.ADAPTIVE_GRID_SIZE)
             best = TO.run_adaptive(env_cfg, out, progress=lambda: bar.advance(task))
             console.print(f"pid_observer_adaptive: best forgetting {best['forgetting']}, noise gain scale "
-                          f"{best['noise_gain_scale']}, switch margin {best['switch_margin']}, prior {best['prior_nats']} nats ({best['distance_m']:.3f} m, "
+                          f"{best['noise_gain_scale']}, switch margin {best['switch_margin']}, prior {best['prior_nats']} "
+                          f"nats, noise hold {best['noise_hold_periods']} periods ({best['distance_m']:.3f} m, "
                           f"{best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}")
             return
         base = load_observer_config(path_of(registry.OBSERVER_PID))

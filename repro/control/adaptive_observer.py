@@ -172,7 +172,7 @@ class AdaptiveObserverPIDController(SlotTracking):
                  delays_steps: list[int], sigmas: list[float], forgetting: float = 0.98, noise_gain_scale: float = 1.0,
                  switch_margin: float = 0.0, prior_nats: float = 0.0,
                  noise_window: int = 0, noise_min_samples: int = 10, evidence: str = "likelihood",
-                 evidence_horizon: int = 2):
+                 evidence_horizon: int = 2, noise_hold_periods: int = 0):
         self.cfg, self.params = env_cfg, params
         dt = env_cfg.world.control_dt
         self.delays = np.array(delays_steps, dtype=int)  # hypothesis (i, j): delay delays[i], sensor sigma sigmas[j]
@@ -184,6 +184,7 @@ class AdaptiveObserverPIDController(SlotTracking):
         self.prior_nats = float(prior_nats)
         self.noise_mad = SecondDifferenceNoise(noise_window) if noise_window > 0 else None
         self.noise_min_samples = int(noise_min_samples)
+        self.noise_hold_periods = int(noise_hold_periods)
         if evidence not in ("likelihood", "prediction"):
             raise ValueError(f"evidence must be 'likelihood' or 'prediction', got {evidence!r}")
         self.evidence = evidence
@@ -218,10 +219,12 @@ class AdaptiveObserverPIDController(SlotTracking):
                                                 maxlen=int(self.hyp_delay.max()) + 1)
         self.best = int(np.argmin(np.abs(self.hyp_delay * self.dt - self.cfg.sensing.delay_s)
                                   + np.abs(self.hyp_sigma - self.cfg.sensing.position_noise_std)))  # the nominal hypothesis
+        self.nominal = self.best
         # the prior: the nominal figures are what the robot was built for, so their hypothesis starts prior_nats ahead
         # (the lead decays with the forgetting like any evidence); 0 = a flat prior
         self.logw = np.zeros(len(self.hyp_delay))
         self.logw[self.best] = self.prior_nats
+        self.scored_periods = 0
         self._last_obs: np.ndarray | None = None
         if self.noise_mad is not None:
             self.noise_mad.reset()
@@ -241,6 +244,7 @@ class AdaptiveObserverPIDController(SlotTracking):
                 score = -0.5 * self.bank.prediction_sq.reshape(-1) / self.evidence_unit  # one fixed nominal sigma)
             self.logw = self.forgetting * self.logw + score
             self.logw -= self.logw.max()
+            self.scored_periods += 1
             self.best = self._pick()
         i, d = self.best, int(self.hyp_delay[self.best])
         self.pid.kp, self.pid.ki = self.kp_of[i % len(self.sigmas)], self.ki_of[i % len(self.sigmas)]
@@ -252,13 +256,16 @@ class AdaptiveObserverPIDController(SlotTracking):
         """The hypothesis to act on after this period's scoring. Switch only when another hypothesis leads the
         acted-on one by switch_margin nats (hysteresis: each switch moves the estimate, so a near tie must not flip it
         back and forth)."""
-        if self.noise_mad is None:  # the most probable (delay, sigma); the log-weights' maximum is 0
-            return int(np.argmax(self.logw)) if -self.logw[self.best] > self.switch_margin else self.best
-        # the sigma from the robust estimate (the acted-on one until it has noise_min_samples), the delay from the
-        # likelihoods within that sigma; a new sigma switches at once
         S = len(self.sigmas)
+        holding = self.scored_periods <= self.noise_hold_periods
+        if self.noise_mad is None and not holding:  # the most probable (delay, sigma); the log-weights' maximum is 0
+            return int(np.argmax(self.logw)) if -self.logw[self.best] > self.switch_margin else self.best
+        # the sigma from the robust estimate (the acted-on one until it has noise_min_samples) or, while holding, the
+        # nominal one; the delay from the evidence within that sigma; a new sigma switches at once
         j = self.best % S
-        if len(self.noise_mad) >= self.noise_min_samples:
+        if holding:
+            j = self.nominal % S
+        elif len(self.noise_mad) >= self.noise_min_samples:
             s_hat = max(self.noise_mad.sigma(self.best // S), 1e-5)
             j = int(np.argmin(np.abs(np.log(self.sigmas) - math.log(s_hat))))
         lead = j + S * int(np.argmax(self.logw[j::S]))  # hypotheses are (delay, sigma) flattened, sigma fastest

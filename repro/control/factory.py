@@ -35,7 +35,8 @@ def make_adaptive_observer(env_cfg: EnvConfig, cfg):
     return AdaptiveObserverPIDController(env_cfg, gains_of(cfg), ObserverParams(o.accel_psd, o.yaw_accel_psd, o.feedforward),
                                          b.delays_steps(env_cfg.world.control_dt), b.sigmas(), b.forgetting,
                                          b.noise_gain_scale, b.switch_margin, b.prior_nats,
-                                         b.noise_window, b.noise_min_samples, b.evidence, b.evidence_horizon)
+                                         b.noise_window, b.noise_min_samples, b.evidence, b.evidence_horizon,
+                                         b.noise_hold_periods)
 
 
 def config_sha1(controller: "str | registry.ControllerSpec") -> str | None:

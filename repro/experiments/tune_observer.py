@@ -76,7 +76,7 @@ def write_config(path, cfg: ObserverPIDConfig, grid: list[dict], wall_s: float) 
         "procedure": "repro tune observer (repro/experiments/tune_observer.py): grid kp x accel_psd, ki 0.5, "
                      f"speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)} (no evaluation uses them), "
                      f"score = mean distance error + {DEG_WEIGHT} m/deg x mean heading error",
-        "best": dict(best), "grid": grid, "git_commit": git_commit(), "wall_time_s": round(wall_s, 1),
+        "best": dict(best), "grid": grid, "stage2": stage2, "git_commit": git_commit(), "wall_time_s": round(wall_s, 1),
         "command": "repro tune observer",
     }
     head = ("# A reference, not a paper controller: pid_observer (repro/control/observer.py), a PID on the\n"
@@ -110,7 +110,12 @@ PRIOR_NATS = (0.0, 3.0)
 # periods ahead (a leader's manoeuvre makes every filter's innovations large, and a large sigma explains them best;
 # the filter that predicts best is the fast one there, and the smooth one under a noisy sensor)
 EVIDENCE = (("likelihood", 2), ("prediction", 2), ("prediction", 3))
-ADAPTIVE_GRID_SIZE = len(FORGETTING) * len(NOISE_GAIN_SCALE) * len(SWITCH_MARGIN) * len(PRIOR_NATS) * len(EVIDENCE)
+# a second stage, over the first stage's winner (0.15.0): how many scored periods at each episode start the bank acts on
+# the nominal sigma hypothesis (an episode's start-up correction makes every filter's prediction misses large, and the
+# noisiest, smoothest hypothesis explains them best, so without the hold the bank softens its gains just then)
+NOISE_HOLD_PERIODS = (0, 5, 10, 15, 20)
+ADAPTIVE_GRID_SIZE = (len(FORGETTING) * len(NOISE_GAIN_SCALE) * len(SWITCH_MARGIN) * len(PRIOR_NATS) * len(EVIDENCE)
+                      + len(NOISE_HOLD_PERIODS))
 TUNE_DELAYS = (0.0, 0.1, 0.2, 0.3, 0.4, 0.5)
 TUNE_NOISES = (0.0, 0.025, 0.05)  # [m], at the nominal delay; sigma rad = sigma m, as in the sweep
 
@@ -145,31 +150,41 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> d
     t0 = time.perf_counter()
     base = load_adaptive_observer_config(path)
     points = [{"evidence": e, "evidence_horizon": h, "forgetting": f, "noise_gain_scale": g, "switch_margin": m,
-               "prior_nats": p}
+               "prior_nats": p, "noise_hold_periods": 0}
               for (e, h), f, g, m, p in itertools.product(EVIDENCE, FORGETTING, NOISE_GAIN_SCALE, SWITCH_MARGIN, PRIOR_NATS)]
-    jobs = []
-    for pt in points:
-        doc = base.model_dump()
-        doc["bank"].update(pt)
-        doc.pop("tuning", None)
-        jobs.append((env_cfg.model_dump(), doc, pt))
-    grid = []
-    with mp.get_context("spawn").Pool(max(1, workers)) as pool:  # every point is independent and deterministic
+
+    def scored(points: list[dict]) -> list[dict]:
+        jobs = []
+        for pt in points:
+            doc = base.model_dump()
+            doc["bank"].update(pt)
+            doc.pop("tuning", None)
+            jobs.append((env_cfg.model_dump(), doc, pt))
+        rows = []
         for row in pool.imap(_score_point, jobs):
-            grid.append(row)
+            rows.append(row)
             if progress:
                 progress()
-    best = min(grid, key=lambda g: g["score"])
+        return rows
+
+    with mp.get_context("spawn").Pool(max(1, workers)) as pool:  # every point is independent and deterministic
+        grid = scored(points)
+        first = min(grid, key=lambda g: g["score"])
+        stage2 = scored([{**{k: first[k] for k in points[0]}, "noise_hold_periods": n} for n in NOISE_HOLD_PERIODS[1:]])
+    best = min(grid + stage2, key=lambda g: g["score"])
     doc = base.model_dump()
     doc["bank"].update({k: best[k] for k in points[0]})
     doc["tuning"] = {
         "procedure": "repro tune observer-adaptive (repro/experiments/tune_observer.py): grid over the bank's evidence "
                      "(likelihood, or prediction 2 or 3 periods ahead) x forgetting x noise gain scale x switch margin x "
-                     "nominal prior, gains and densities from pid_observer; conditions: delays "
+                     "nominal prior, then (stage 2, over the winner) the periods the nominal sigma is held at an episode "
+                     "start "
+                     f"{list(NOISE_HOLD_PERIODS)}; gains and densities from pid_observer; conditions: delays "
                      f"{list(TUNE_DELAYS)} s at the nominal noise and noises {list(TUNE_NOISES)} m at the nominal delay, "
                      f"x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)} (no evaluation uses them), "
                      f"score = mean distance error + {DEG_WEIGHT} m/deg x mean heading error",
-        "best": dict(best), "grid": grid, "git_commit": git_commit(), "wall_time_s": round(time.perf_counter() - t0, 1),
+        "best": dict(best), "grid": grid, "stage2": stage2, "git_commit": git_commit(),
+        "wall_time_s": round(time.perf_counter() - t0, 1),
         "command": "repro tune observer-adaptive",
     }
     head = ("# A reference, not a paper controller: pid_observer_adaptive (repro/control/adaptive_observer.py), the\n"
