@@ -382,7 +382,8 @@ class HypothesisBank(_Model):
     evidence_horizon: int = Field(2, ge=1, le=10)  # [control periods], with evidence: prediction
     # [scored periods] at each episode start, the bank acts on the nominal sigma hypothesis (the delay is still chosen by
     # the evidence): the start-up correction makes every filter's prediction misses large, which the noisiest
-    # hypothesis explains best, so the bank would switch to its smoothest filter and softest gains just then (0.15.0)
+    # hypothesis explains best, so the bank would switch to its smoothest filter and softest gains just then (0.15.0).
+    # The hold ends early once the bank has acted on a delay longer than the nominal one
     noise_hold_periods: int = Field(0, ge=0, le=1000)
 
     def sigmas(self) -> list[float]:

@@ -6,7 +6,7 @@ import jinja2
 import pytest
 
 from repro import registry
-from repro.report import paper_figures, render, tables
+from repro.report import paper_figures, render
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -141,8 +141,9 @@ def test_a_leader_manoeuvre_no_longer_switches_the_bank_to_its_noisiest_filter(n
 def test_the_bank_holds_the_nominal_sigma_through_the_start_up_but_still_finds_the_delay(nominal):
     """``bank.noise_hold_periods`` (0.15.0): for that many scored periods at an episode start the bank acts on the nominal
     sigma hypothesis -- even behind a 5 cm sensor -- while the delay is still chosen by the evidence; after the hold the
-    5 cm sensor's sigma is found. Without the hold, a tuning seed's start-up correction switches the bank to its
-    noisiest filter at the nominal sensor, and the hold's first 3 s are closer to the slot."""
+    5 cm sensor's sigma is found. The hold ends early once the bank has acted on a delay longer than the nominal one.
+    Without the hold, a tuning seed's start-up correction switches the bank's filter at the nominal sensor, and the
+    hold's first 3 s are closer to the slot."""
     from repro.config import load_adaptive_observer_config
     from repro.control.base import SafeController
     from repro.control.factory import make_adaptive_observer
@@ -152,13 +153,17 @@ def test_the_bank_holds_the_nominal_sigma_through_the_start_up_but_still_finds_t
     hold, sigmas = cfg.bank.noise_hold_periods, cfg.bank.sigmas()
     assert hold > 0
     zero = T.normalize_action([0.0, 0.0, 0.0], nominal.robot)
-    tr = rollout(random_motion_env(with_condition(nominal, delay_s=0.5, noise_m=0.05), 1.0),
-                 make_controller("pid_observer_adaptive", nominal), seed=2)
-    tel = tr.telemetry["follower"]
+    ctrl = make_controller("pid_observer_adaptive", nominal)
+    tel = rollout(random_motion_env(with_condition(nominal, delay_s=0.0, noise_m=0.05), 1.0), ctrl, seed=2).telemetry["follower"]
     # step 0 only initialises the filters; steps 1..hold are the held scored periods
     assert np.allclose(tel["noise_estimate_m"][: hold + 1], sigmas[0])
-    assert np.any(tel["delay_estimate_s"][1: hold + 1] > 0.25)  # the delay moves during the hold
+    assert np.any(np.isclose(tel["delay_estimate_s"][1: hold + 1], 0.0))  # the delay moves during the hold
     assert np.mean(np.isclose(tel["noise_estimate_m"][100:], sigmas[-1])) > 0.8
+    # a long delay releases the hold: acting on more than the nominal 0.1 s, the bank may leave the nominal sigma
+    tel = rollout(random_motion_env(with_condition(nominal, delay_s=0.5), 1.0), ctrl, seed=1000).telemetry["follower"]
+    longer = int(np.argmax(tel["delay_estimate_s"] > 0.1 + 1e-9))
+    assert 0 < longer < hold and not np.allclose(tel["noise_estimate_m"][longer: hold + 1], sigmas[0])
+    assert ctrl.inner.hold_released
     early = {}
     for n in (0, hold):
         c = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={"noise_hold_periods": n})})

@@ -4,7 +4,6 @@ import json
 import pytest
 
 from repro.config import EnvConfig
-from repro.experiments import robustness as R
 from repro.experiments import sweep as S
 from repro.sim.condition import with_condition
 

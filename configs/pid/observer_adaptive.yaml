@@ -34,9 +34,9 @@ tuning:
     switch_margin: 2.0
     prior_nats: 0.0
     noise_hold_periods: 10
-    score: 0.09894
-    distance_m: 0.09087
-    angle_deg: 0.8072
+    score: 0.10051
+    distance_m: 0.09228
+    angle_deg: 0.823
   grid:
   - evidence: likelihood
     evidence_horizon: 2
@@ -646,9 +646,9 @@ tuning:
     switch_margin: 2.0
     prior_nats: 0.0
     noise_hold_periods: 5
-    score: 0.10057
-    distance_m: 0.09244
-    angle_deg: 0.8137
+    score: 0.10075
+    distance_m: 0.09254
+    angle_deg: 0.8207
   - evidence: prediction
     evidence_horizon: 2
     forgetting: 0.99
@@ -656,9 +656,9 @@ tuning:
     switch_margin: 2.0
     prior_nats: 0.0
     noise_hold_periods: 10
-    score: 0.09894
-    distance_m: 0.09087
-    angle_deg: 0.8072
+    score: 0.10051
+    distance_m: 0.09228
+    angle_deg: 0.823
   - evidence: prediction
     evidence_horizon: 2
     forgetting: 0.99
@@ -666,9 +666,9 @@ tuning:
     switch_margin: 2.0
     prior_nats: 0.0
     noise_hold_periods: 15
-    score: 0.09968
-    distance_m: 0.09138
-    angle_deg: 0.8296
+    score: 0.10142
+    distance_m: 0.09299
+    angle_deg: 0.8431
   - evidence: prediction
     evidence_horizon: 2
     forgetting: 0.99
@@ -676,11 +676,11 @@ tuning:
     switch_margin: 2.0
     prior_nats: 0.0
     noise_hold_periods: 20
-    score: 0.10042
-    distance_m: 0.09216
-    angle_deg: 0.8257
-  git_commit: 57fd63c893b316a8a1dab42d6e9640633f9edab5-dirty
-  wall_time_s: 679.5
+    score: 0.10212
+    distance_m: 0.09371
+    angle_deg: 0.8401
+  git_commit: 3d37d00e1a40634939cf260709d6aa4f422b10f3-dirty
+  wall_time_s: 519.4
   command: repro tune observer-adaptive
 bank:
   delay_s:

@@ -24,6 +24,13 @@ a period or two, and the largest sigma explains them best, so under the likeliho
 filter with its softest gains exactly while the slot sped up. Scored instead by how well each filter *predicted* the
 measurement ``evidence_horizon`` periods ahead (``evidence: prediction``, the squared miss in units of the nominal
 sigma), the fast filter wins a manoeuvre and a smooth one a noisy sensor; the tuning chose it over the likelihoods.
+The start-up hold (0.15.0, ``bank.noise_hold_periods``, chosen by the tuning's second stage): for the first scored
+periods of an episode the bank acts on the nominal sigma hypothesis, the delay still chosen by the evidence. The
+start-up correction (the follower's first second, from its initial offset) makes every filter's prediction misses
+large, and the smoothest filter explained them best: one period acting on it -- its velocity estimate lags the
+correction -- cost the next half-second (docs/diagnosis.md). The hold ends early once the bank has acted on a delay
+longer than the nominal one: held through a long delay's identification, the base lost leaders at 0.4-0.5 s on fresh
+motions, where the smoother filters had held them.
 An option measured and not used (0.12.0, ``bank.noise_window``): the sigma hypothesis chosen by a robust noise
 estimate (``SecondDifferenceNoise``) that a leader's manoeuvre does not move; it wins the one-axis conditions and
 loses the combinations of the training ranges, where the likelihoods' choice also absorbs the estimate's other errors.
@@ -225,6 +232,7 @@ class AdaptiveObserverPIDController(SlotTracking):
         self.logw = np.zeros(len(self.hyp_delay))
         self.logw[self.best] = self.prior_nats
         self.scored_periods = 0
+        self.hold_released = False
         self._last_obs: np.ndarray | None = None
         if self.noise_mad is not None:
             self.noise_mad.reset()
@@ -257,7 +265,10 @@ class AdaptiveObserverPIDController(SlotTracking):
         acted-on one by switch_margin nats (hysteresis: each switch moves the estimate, so a near tie must not flip it
         back and forth)."""
         S = len(self.sigmas)
-        holding = self.scored_periods <= self.noise_hold_periods
+        # the hold ends early, for the episode, once the bank acts on a delay longer than the nominal one: there every
+        # filter misses more, and the smoother filters are what hold the leader
+        self.hold_released |= bool(self.hyp_delay[self.best] > self.hyp_delay[self.nominal])
+        holding = self.scored_periods <= self.noise_hold_periods and not self.hold_released
         if self.noise_mad is None and not holding:  # the most probable (delay, sigma); the log-weights' maximum is 0
             return int(np.argmax(self.logw)) if -self.logw[self.best] > self.switch_margin else self.best
         # the sigma from the robust estimate (the acted-on one until it has noise_min_samples) or, while holding, the

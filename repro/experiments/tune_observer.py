@@ -76,7 +76,7 @@ def write_config(path, cfg: ObserverPIDConfig, grid: list[dict], wall_s: float) 
         "procedure": "repro tune observer (repro/experiments/tune_observer.py): grid kp x accel_psd, ki 0.5, "
                      f"speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)} (no evaluation uses them), "
                      f"score = mean distance error + {DEG_WEIGHT} m/deg x mean heading error",
-        "best": dict(best), "grid": grid, "stage2": stage2, "git_commit": git_commit(), "wall_time_s": round(wall_s, 1),
+        "best": dict(best), "grid": grid, "git_commit": git_commit(), "wall_time_s": round(wall_s, 1),
         "command": "repro tune observer",
     }
     head = ("# A reference, not a paper controller: pid_observer (repro/control/observer.py), a PID on the\n"

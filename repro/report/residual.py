@@ -192,46 +192,25 @@ def fast_update_verdict(results: Path) -> str:
             + ("holds" if holds else "does not hold, so the faster update is not accepted for `rsac`"))
 
 
-def _adaptive_config(config: Path | None = None) -> dict:
-    """The adaptive observer's config file as written by ``repro tune observer-adaptive`` (bank and tuning grid)."""
-    import yaml
-
-    from repro.config import REPO_ROOT
-    return yaml.safe_load(Path(config or REPO_ROOT / registry.get(ADAPT).pid_config).read_text())
-
-
 def _residual_train_config():
     from repro.config import REPO_ROOT, load_train_config
     return load_train_config(REPO_ROOT / registry.get(RES).train_config)
 
 
-def adaptive_bank(config: Path | None = None) -> dict:
-    """What the pages say of the shipped bank: its tuned settings, and whether its gain scale lies inside the grid."""
-    doc = _adaptive_config(config)
-    scales = [g["noise_gain_scale"] for g in (doc.get("tuning") or {}).get("grid") or []] or [doc["bank"]["noise_gain_scale"]]
-    return {**doc["bank"], "smallest_scale": min(scales), "scale_inside": doc["bank"]["noise_gain_scale"] > min(scales)}
-
-
-def evidence_tuning(config: Path | None = None) -> str:
-    """The adaptive observer's tuning grid (``configs/pid/observer_adaptive.yaml``, written by ``repro tune
-    observer-adaptive``), best row per evidence: what chose the prediction score over the likelihoods (0.13.0)."""
-    grid = (_adaptive_config(config).get("tuning") or {}).get("grid") or []
-    if not grid or "evidence" not in grid[0]:
-        return "_not tuned over the evidence yet: `repro tune observer-adaptive`_\n"
-    best: dict[str, dict] = {}
-    for g in grid:
-        key = "likelihood" if g["evidence"] == "likelihood" else f"prediction, {g['evidence_horizon']} periods ahead"
-        if key not in best or g["score"] < best[key]["score"]:
-            best[key] = g
-    rows = ["| evidence | best score | distance [m] | heading [deg] | noise gain scale | switch margin | prior |",
-            "|---|---|---|---|---|---|---|"]
-    for k, g in sorted(best.items(), key=lambda kv: kv[1]["score"]):
-        rows.append(f"| {k} | {g['score']:.4f} | {g['distance_m']:.4f} | {g['angle_deg']:.2f} | {g['noise_gain_scale']} | "
-                    f"{g['switch_margin']} | {g['prior_nats']} |")
-    return "\n".join(rows) + "\n"
+def _trained_at(checkpoints: Path, run: str = RES) -> str:
+    """The short git commit the run's seeds were trained at (one commit, or every distinct one)."""
+    import json
+    commits = []
+    for s in (0, 1, 2):
+        meta = R.path("run_metadata", checkpoints, controller=run, seed=s)
+        if meta.is_file():
+            c = json.loads(meta.read_text()).get("git_commit", "?")[:7]
+            commits += [c] if c not in commits else []
+    return ", ".join(commits) or "?"
 
 
 def values(results: Path, checkpoints: Path) -> dict:
+    from repro.report.bank import adaptive_bank, evidence_tuning, noise_hold_tuning
     from repro.report.selection import selection_table
     return {"RESIDUAL_VERDICT": verdict(results), "RESIDUAL_TABLE": table(results), "RESIDUAL_DESIGN": design(checkpoints),
             "RESIDUAL_ATTEMPTS": attempts_table(checkpoints), "RESIDUAL_VALIDATION": validation_table(results),
@@ -242,8 +221,13 @@ def values(results: Path, checkpoints: Path) -> dict:
             "RESIDUAL_VALIDATION_EVAL20": validation_table(results, VALIDATION_EVAL20, VALIDATION_BASE_PREDICTION),
             "RESIDUAL_VALIDATION_SELECT": validation_table(results, VALIDATION_SELECT, VALIDATION_BASE_PREDICTION),
             "RESIDUAL_VALIDATION_SELECT5": validation_table(results, VALIDATION_SELECT5, VALIDATION_BASE_PREDICTION),
-            "RESIDUAL_SELECTION": selection_table(checkpoints, RES), "RESIDUAL_TRAIN": _residual_train_config(),
-            "EVIDENCE_TUNING": evidence_tuning(), "ADAPTIVE_BANK": adaptive_bank(), "FAST_UPDATE_VERDICT": fast_update_verdict(results)}
+            "RESIDUAL_VALIDATION_HOLD": validation_table(results, VALIDATION_HOLD, VALIDATION_BASE_HOLD),
+            "RESIDUAL_VALIDATION_HOLD_UNRELEASED": validation_table(results, VALIDATION_HOLD_UNRELEASED,
+                                                                    VALIDATION_BASE_HOLD_UNRELEASED),
+            "RESIDUAL_SELECTION": selection_table(checkpoints, "ablations/rsac_residual_select20"),
+            "RESIDUAL_SELECTION_HOLD": selection_table(checkpoints, RES), "RESIDUAL_COMMIT": _trained_at(checkpoints), "RESIDUAL_TRAIN": _residual_train_config(),
+            "EVIDENCE_TUNING": evidence_tuning(), "ADAPTIVE_BANK": adaptive_bank(), "NOISE_HOLD_TUNING": noise_hold_tuning(),
+            "FAST_UPDATE_VERDICT": fast_update_verdict(results)}
 
 
 
@@ -259,16 +243,22 @@ ATTEMPTS = (("ablations/rsac_residual_tau005_scale10", "tau 0.005, reward scale 
             ("ablations/rsac_residual_base035", "the same on a base retuned with randomised draws, x0.35 (0.12.0, not shipped)"),
             ("ablations/rsac_residual_noise_input", "the 0.11.0 recipe reading its base's sigma hypothesis (0.12.0, not shipped)"),
             ("ablations/rsac_residual_pred120k", "the 0.11.0 recipe on the base scored by prediction (0.13.0 candidate)"),
-            (RES, "the same at 240k env steps (0.13.0); since 0.14.0 the weights chosen on the tuning seeds (shipped)"))
+            ("ablations/rsac_residual_select20", "the same at 240k env steps (0.13.0-0.14.0; since 0.14.0 the weights chosen "
+                                                 "on the tuning seeds)"),
+            (RES, "the same recipe on the base that holds its nominal sigma at an episode start (0.15.0, shipped)"))
 # the tags of results/diagnostics/residual_validation{tag}.json (R "residual_validation"): the first candidates (""),
 # the base alone ("_base"); the base retuned on randomised draws (0.12.0) and it alone; the 0.11.0 recipe reading its
 # base's sigma hypothesis (0.12.0); the 0.11.0 recipe on the base scored by prediction and that base alone, and the
-# 240k budget (0.13.0); the training evaluation on 20 episodes, the choice on 20 tuning motions (shipped) and on 5 (0.14.0)
+# 240k budget (0.13.0); the training evaluation on 20 episodes, the choice on 20 tuning motions and on 5 (0.14.0); the
+# retrained residual on the base with the start-up hold, and that base alone (0.15.0, shipped), and on its first form,
+# whose hold a long delay did not end (0.15.0, not shipped)
 VALIDATION, VALIDATION_BASE = "", "_base"
 VALIDATION_BASE035, VALIDATION_BASE_BASE035 = "_base035", "_base_base035"
 VALIDATION_NOISE_INPUT = "_noise_input"
 VALIDATION_PREDICTION, VALIDATION_BASE_PREDICTION, VALIDATION_240K = "_pred120k", "_base_prediction", "_240k"
 VALIDATION_EVAL20, VALIDATION_SELECT, VALIDATION_SELECT5 = "_eval20", "_select", "_select5"
+VALIDATION_HOLD, VALIDATION_BASE_HOLD = "_hold", "_base_hold"  # 0.15.0: the base with the start-up hold
+VALIDATION_HOLD_UNRELEASED, VALIDATION_BASE_HOLD_UNRELEASED = "_hold_unreleased", "_base_hold_unreleased"
 VALIDATION_COLUMNS = ("delay_s 0.1", "delay_s 0.5", "packet_loss 0.3", "noise_m 0.05", "max_speed 1.5")
 
 

@@ -1,0 +1,57 @@
+"""The adaptive observer's bank as tuned (``configs/pid/observer_adaptive.yaml``, written by ``repro tune
+observer-adaptive``): its settings, and the rows of its tuning grid that chose them."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from repro import registry
+
+
+def _adaptive_config(config: Path | None = None) -> dict:
+    """The adaptive observer's config file as written by ``repro tune observer-adaptive`` (bank and tuning grid)."""
+    import yaml
+
+    from repro.config import REPO_ROOT
+    return yaml.safe_load(Path(config or REPO_ROOT / registry.get(registry.ADAPTIVE_CLASSICAL).pid_config).read_text())
+
+
+def adaptive_bank(config: Path | None = None) -> dict:
+    """What the pages say of the shipped bank: its tuned settings, and whether its gain scale lies inside the grid."""
+    doc = _adaptive_config(config)
+    scales = [g["noise_gain_scale"] for g in (doc.get("tuning") or {}).get("grid") or []] or [doc["bank"]["noise_gain_scale"]]
+    return {**doc["bank"], "smallest_scale": min(scales), "scale_inside": doc["bank"]["noise_gain_scale"] > min(scales)}
+
+
+def evidence_tuning(config: Path | None = None) -> str:
+    """The adaptive observer's tuning grid (``configs/pid/observer_adaptive.yaml``, written by ``repro tune
+    observer-adaptive``), best row per evidence: what chose the prediction score over the likelihoods (0.13.0)."""
+    grid = (_adaptive_config(config).get("tuning") or {}).get("grid") or []
+    if not grid or "evidence" not in grid[0]:
+        return "_not tuned over the evidence yet: `repro tune observer-adaptive`_\n"
+    best: dict[str, dict] = {}
+    for g in grid:
+        key = "likelihood" if g["evidence"] == "likelihood" else f"prediction, {g['evidence_horizon']} periods ahead"
+        if key not in best or g["score"] < best[key]["score"]:
+            best[key] = g
+    rows = ["| evidence | best score | distance [m] | heading [deg] | noise gain scale | switch margin | prior |",
+            "|---|---|---|---|---|---|---|"]
+    for k, g in sorted(best.items(), key=lambda kv: kv[1]["score"]):
+        rows.append(f"| {k} | {g['score']:.4f} | {g['distance_m']:.4f} | {g['angle_deg']:.2f} | {g['noise_gain_scale']} | "
+                    f"{g['switch_margin']} | {g['prior_nats']} |")
+    return "\n".join(rows) + "\n"
+
+
+def noise_hold_tuning(config: Path | None = None) -> str:
+    """The tuning's second stage (0.15.0): the first stage's winner with the nominal sigma held for 0-20 scored periods
+    at each episode start."""
+    tuning = _adaptive_config(config).get("tuning") or {}
+    grid, stage2 = tuning.get("grid") or [], tuning.get("stage2") or []
+    if not stage2:
+        return "_no second tuning stage yet: `repro tune observer-adaptive`_\n"
+    first = min(grid, key=lambda g: g["score"])
+    rows = ["| nominal sigma held [periods] | score | distance [m] | heading [deg] |", "|---|---|---|---|"]
+    for g in sorted([first, *stage2], key=lambda g: g.get("noise_hold_periods", 0)):
+        mark = " (chosen)" if g["score"] == tuning["best"]["score"] else ""
+        rows.append(f"| {g.get('noise_hold_periods', 0)}{mark} | {g['score']:.5f} | {g['distance_m']:.4f} | "
+                    f"{g['angle_deg']:.3f} |")
+    return "\n".join(rows) + "\n"
