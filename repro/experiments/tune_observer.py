@@ -153,9 +153,10 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> d
                "prior_nats": p, "noise_hold_periods": 0}
               for (e, h), f, g, m, p in itertools.product(EVIDENCE, FORGETTING, NOISE_GAIN_SCALE, SWITCH_MARGIN, PRIOR_NATS)]
 
-    def scored(points: list[dict]) -> list[dict]:
+    def scored(pool, pts: list[dict]) -> list[dict]:
+        """Each bank setting of ``pts`` over the tuning conditions, in order (one progress tick per row)."""
         jobs = []
-        for pt in points:
+        for pt in pts:
             doc = base.model_dump()
             doc["bank"].update(pt)
             doc.pop("tuning", None)
@@ -168,9 +169,9 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> d
         return rows
 
     with mp.get_context("spawn").Pool(max(1, workers)) as pool:  # every point is independent and deterministic
-        grid = scored(points)
-        first = min(grid, key=lambda g: g["score"])
-        stage2 = scored([{**{k: first[k] for k in points[0]}, "noise_hold_periods": n} for n in NOISE_HOLD_PERIODS[1:]])
+        grid = scored(pool, points)
+        first = {k: min(grid, key=lambda g: g["score"])[k] for k in points[0]}
+        stage2 = scored(pool, [{**first, "noise_hold_periods": n} for n in NOISE_HOLD_PERIODS[1:]])
     best = min(grid + stage2, key=lambda g: g["score"])
     doc = base.model_dump()
     doc["bank"].update({k: best[k] for k in points[0]})
@@ -178,8 +179,7 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> d
         "procedure": "repro tune observer-adaptive (repro/experiments/tune_observer.py): grid over the bank's evidence "
                      "(likelihood, or prediction 2 or 3 periods ahead) x forgetting x noise gain scale x switch margin x "
                      "nominal prior, then (stage 2, over the winner) the periods the nominal sigma is held at an episode "
-                     "start "
-                     f"{list(NOISE_HOLD_PERIODS)}; gains and densities from pid_observer; conditions: delays "
+                     f"start {list(NOISE_HOLD_PERIODS)}; gains and densities from pid_observer; conditions: delays "
                      f"{list(TUNE_DELAYS)} s at the nominal noise and noises {list(TUNE_NOISES)} m at the nominal delay, "
                      f"x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)} (no evaluation uses them), "
                      f"score = mean distance error + {DEG_WEIGHT} m/deg x mean heading error",

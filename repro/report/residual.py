@@ -93,6 +93,14 @@ def bar(results: Path) -> dict:
             "n_harsh": sum(HARSH(*k) for k in mine)}
 
 
+def _above(results: Path) -> str:
+    """The in-range points where the residual is above its base alone, each with its excess (or "none")."""
+    med, _ = _points(results)
+    b = bar(results)
+    return ", ".join(f"{a} {v:g} (+{100 * (med[(a, v)][RES]['distance_m'] / med[(a, v)][ADAPT]['distance_m'] - 1):.1f} %)"
+                     for a, v in b.get("above_base", [])) or "none"
+
+
 def _pts(ks) -> str:
     return ", ".join(f"{a} {v:g}" for a, v in ks) if ks else "none"
 
@@ -115,7 +123,7 @@ def verdict(results: Path) -> str:
         "",
         "| bar item | measured |", "|---|---|",
         f"| no lost leader inside the ranges | lost at: {_pts(b['lost'])} |",
-        f"| never above its base alone | above at: {_pts(b['above_base'])} |",
+        f"| never above its base alone | above at: {_above(results)} |",
         f"| below the best fair classical at every harsh point | {b['n_harsh'] - len(b['harsh_fail'])}/{b['n_harsh']}; not at: {_pts(b['harsh_fail'])} |",
         f"| at most 5 % above it elsewhere | more than 5 % above at: {_pts(b['soft_fail'])} |",
         f"| paper-point command rate <= `pid_observer`'s | {_num(rate[0])} vs {_num(rate[1])} |",
@@ -200,12 +208,8 @@ def _residual_train_config():
 def _trained_at(checkpoints: Path, run: str = RES) -> str:
     """The short git commit the run's seeds were trained at (one commit, or every distinct one)."""
     import json
-    commits = []
-    for s in (0, 1, 2):
-        meta = R.path("run_metadata", checkpoints, controller=run, seed=s)
-        if meta.is_file():
-            c = json.loads(meta.read_text()).get("git_commit", "?")[:7]
-            commits += [c] if c not in commits else []
+    metas = (R.path("run_metadata", checkpoints, controller=run, seed=s) for s in (0, 1, 2))
+    commits = dict.fromkeys(json.loads(m.read_text()).get("git_commit", "?")[:7] for m in metas if m.is_file())
     return ", ".join(commits) or "?"
 
 
@@ -224,14 +228,16 @@ def values(results: Path, checkpoints: Path) -> dict:
             "RESIDUAL_VALIDATION_HOLD": validation_table(results, VALIDATION_HOLD, VALIDATION_BASE_HOLD),
             "RESIDUAL_VALIDATION_HOLD_UNRELEASED": validation_table(results, VALIDATION_HOLD_UNRELEASED,
                                                                     VALIDATION_BASE_HOLD_UNRELEASED),
-            "RESIDUAL_SELECTION": selection_table(checkpoints, "ablations/rsac_residual_select20"),
-            "RESIDUAL_SELECTION_HOLD": selection_table(checkpoints, RES), "RESIDUAL_COMMIT": _trained_at(checkpoints), "RESIDUAL_TRAIN": _residual_train_config(),
+            "RESIDUAL_SELECTION": selection_table(checkpoints, SELECT20), "RESIDUAL_SELECTION_HOLD": selection_table(checkpoints, RES),
+            "RESIDUAL_COMMIT": _trained_at(checkpoints), "RESIDUAL_ABOVE_BASE": _above(results),
+            "RESIDUAL_TRAIN": _residual_train_config(),
             "EVIDENCE_TUNING": evidence_tuning(), "ADAPTIVE_BANK": adaptive_bank(), "NOISE_HOLD_TUNING": noise_hold_tuning(),
             "FAST_UPDATE_VERDICT": fast_update_verdict(results)}
 
 
 
 
+SELECT20 = "ablations/rsac_residual_select20"  # 0.14.0's shipped weights (trained at 240k, chosen on 20 tuning motions)
 # the residual's earlier attempts (checkpoints/ablations/<run>/seed<s>), each one change from the one before, and
 # the shipped config last: why the critic's target rate (tau) was the limit at this update budget
 ATTEMPTS = (("ablations/rsac_residual_tau005_scale10", "tau 0.005, reward scale 10 (base forgetting 0.98)"),
@@ -243,8 +249,7 @@ ATTEMPTS = (("ablations/rsac_residual_tau005_scale10", "tau 0.005, reward scale 
             ("ablations/rsac_residual_base035", "the same on a base retuned with randomised draws, x0.35 (0.12.0, not shipped)"),
             ("ablations/rsac_residual_noise_input", "the 0.11.0 recipe reading its base's sigma hypothesis (0.12.0, not shipped)"),
             ("ablations/rsac_residual_pred120k", "the 0.11.0 recipe on the base scored by prediction (0.13.0 candidate)"),
-            ("ablations/rsac_residual_select20", "the same at 240k env steps (0.13.0-0.14.0; since 0.14.0 the weights chosen "
-                                                 "on the tuning seeds)"),
+            (SELECT20, "the same at 240k env steps (0.13.0-0.14.0; since 0.14.0 the weights chosen on the tuning seeds)"),
             (RES, "the same recipe on the base that holds its nominal sigma at an episode start (0.15.0, shipped)"))
 # the tags of results/diagnostics/residual_validation{tag}.json (R "residual_validation"): the first candidates (""),
 # the base alone ("_base"); the base retuned on randomised draws (0.12.0) and it alone; the 0.11.0 recipe reading its
