@@ -307,6 +307,18 @@ class TrainConfig(_Model):
     # with select_on: tuning_seeds, episodes per condition: the leader trajectories of seeds 1000, 1001, ... (the same
     # ones at every condition, so this is how many independent motions rank the candidates)
     select_episodes: int = Field(5, ge=1, le=100)
+    # with select_on: tuning_seeds, what ranks the candidates: "mean_distance", the mean over the conditions of the
+    # mean distance error (the high-error conditions weigh most); "ratio_to_base" (residual configs only, 0.16.0), the
+    # geometric mean over the conditions of the candidate's error over its base alone's on the same motions: every
+    # condition weighs the same, as in the bar's "never above its base"
+    select_score: Literal["mean_distance", "ratio_to_base"] = "mean_distance"
+
+    @model_validator(mode="after")
+    def _ratio_needs_a_base(self) -> "TrainConfig":
+        if self.select_score == "ratio_to_base" and (self.residual is None or self.select_on != "tuning_seeds"):
+            raise ValueError("select_score: ratio_to_base ranks a residual's candidates against its base: it needs "
+                             "`residual:` and select_on: tuning_seeds")
+        return self
 
     @model_validator(mode="after")
     def _workers_share_the_pairs(self) -> "TrainConfig":
@@ -321,7 +333,7 @@ class TrainConfig(_Model):
         d = handler(self)  # configs that do not use them read (and key their results) as before
         for k, off in (("caps_temporal", 0.0), ("caps_spatial", 0.0), ("caps_sigma", 0.01), ("env", None), ("chains", None), ("residual", None),
                        ("actor_inputs", []), ("collect_workers", 0), ("select_on", "training_eval"),
-                       ("select_episodes", 5)):
+                       ("select_episodes", 5), ("select_score", "mean_distance")):
             if d.get(k, off) == off:
                 d.pop(k, None)
         return d

@@ -487,3 +487,34 @@ def test_tuning_seed_selection_makes_the_lowest_scored_evaluation_policy_best(tm
           select=lambda files: pytest.fail("scored a single candidate"))
     meta = json.loads((tmp_path / "once" / "policy.json").read_text())["best"]
     assert meta["validation_distance_m"] is None and not list((tmp_path / "once").glob("policy_step*.pt"))
+
+
+def test_ratio_to_base_selection_weighs_every_condition_the_same(monkeypatch):
+    """select_score: ratio_to_base runs the base once on the same motions and scores each candidate by the geometric
+    mean of its per-condition error over the base's, so a candidate 10 % above its base at an easy condition loses to
+    one level with it there even when its mean distance (dominated by the hard conditions) is lower."""
+    import math
+
+    from repro.config import TrainConfig
+    from repro.experiments import validate as V
+    conds = {"delay_s 0": 0.03, "delay_s 0.5": 0.13}  # base alone: an easy and a hard condition
+    made = {"base": conds, "a.pt": {"delay_s 0": 0.033, "delay_s 0.5": 0.115}, "b.pt": {"delay_s 0": 0.030, "delay_s 0.5": 0.12}}
+    asked = []
+
+    def fake_validate(candidates, env_path, workers=2, progress=None, episodes=5):
+        asked.append(candidates)
+        return [{"conditions": {c: (e, 0) for c, e in made["base" if ck is None else ck].items()},
+                 "mean_distance_m": sum(made["base" if ck is None else ck].values()) / 2, "lost": 0} for _, ck in candidates]
+    monkeypatch.setattr(V, "validate", fake_validate)
+    rows = V.tuning_seed_selection("rsac_residual", episodes=20, score="ratio_to_base", base="pid_observer_adaptive")(["a.pt", "b.pt"])
+    assert asked == [[("pid_observer_adaptive", None), ("rsac_residual", "a.pt"), ("rsac_residual", "b.pt")]]
+    assert rows[0]["mean_distance_m"] < rows[1]["mean_distance_m"]  # the mean distance prefers a ...
+    assert rows[0]["score"] == pytest.approx(math.sqrt(1.1 * 0.115 / 0.13))
+    assert rows[1]["score"] < rows[0]["score"]  # ... the ratio prefers b, level with its base where the base is good
+    assert rows[1]["base_conditions"] == conds
+    plain = V.tuning_seed_selection("rsac_residual", score="mean_distance")(["a.pt"])
+    assert asked[-1] == [("rsac_residual", "a.pt")] and plain[0]["score"] == pytest.approx(0.074)
+    cfg = load_train_config("configs/train/rsac_residual.yaml").model_dump()
+    with pytest.raises(ValueError, match="ratio_to_base"):
+        TrainConfig.model_validate({**cfg, "residual": None, "select_score": "ratio_to_base"})
+    assert load_train_config("configs/ablations/rsac_residual_ratio.yaml").select_score == "ratio_to_base"

@@ -46,10 +46,10 @@ def train_cmd(name: str = typer.Argument(..., help=f"What to train: {TRAINABLE}.
     command = "repro " + " ".join(shlex.quote(a) for a in sys.argv[1:])
     if spec.learned:
         from repro.control.factory import composer_factory
-        from repro.experiments.validate import tuning_seed_selection as _selection
+        from repro.experiments.validate import selection_for
         from repro.learn.train import train
         res = train(cfg, env_cfg, seed, out, resume=resume, progress=progress, command=command, force=force,
-                    composer=composer_factory(cfg, env_cfg), select=_selection(name, progress, cfg.select_episodes))
+                    composer=composer_factory(cfg, env_cfg), select=selection_for(cfg, name, progress))
     else:
         from repro.learn.sb3_baselines import train_sb3
         from repro.learn.run_folder import check_out_dir

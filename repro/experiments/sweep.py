@@ -98,13 +98,13 @@ def run_job(job: dict) -> dict:
     if job["kind"] == "train":
         from repro.config import TrainConfig
         from repro.control.factory import composer_factory
-        from repro.experiments.validate import tuning_seed_selection
+        from repro.experiments.validate import selection_for
         from repro.learn.train import train
         cfg = TrainConfig.model_validate(job["train"])
         res = train(cfg, env_cfg, job["seed"], Path(job["out_dir"]), resume=(Path(job["out_dir"]) / "resume.pt").is_file(),
                     progress=False, command=f"repro sweep train ({job['name']}, seed {job['seed']})",
                     composer=composer_factory(cfg, env_cfg),
-                    select=tuning_seed_selection(job["name"], episodes=cfg.select_episodes))
+                    select=selection_for(cfg, job["name"]))
         return {"name": job["name"], "seed": job["seed"], "out_dir": job["out_dir"], "final_eval": res.final_eval,
                 "env_steps": res.env_steps}
     raise ValueError(f"unknown job kind {job['kind']!r}")

@@ -57,23 +57,51 @@ def validate(candidates: list[tuple[str, str | None]], env_path: str, workers: i
     return rows
 
 
-def tuning_seed_selection(controller: str, progress: bool = False, episodes: int = len(TUNING_SEEDS)):
-    """``select_on: tuning_seeds`` (``repro.learn.train.RunLog.select``): weights files -> their mean distance errors
-    on ``episodes`` seeds from 1000 (``select_episodes``) at :data:`CONDITIONS`, each loaded as the entry ``controller``."""
-    def select(files: list[Path]) -> list[float]:
+def tuning_seed_selection(controller: str, progress: bool = False, episodes: int = len(TUNING_SEEDS),
+                          score: str = "mean_distance", base: str | None = None):
+    """``select_on: tuning_seeds`` (``repro.learn.train.RunLog.select``): weights files -> one row each, ``score`` (lower
+    is better) and the per-condition errors, on ``episodes`` seeds from 1000 (``select_episodes``) at :data:`CONDITIONS`,
+    each loaded as the entry ``controller``. ``score`` (``select_score``): "mean_distance", the mean over the
+    conditions of the mean distance error [m]; "ratio_to_base", the geometric mean over the conditions of the
+    candidate's error over that of ``base`` (the classical entry, run once on the same motions)."""
+    if score == "ratio_to_base" and not base:
+        raise ValueError("select_score: ratio_to_base needs the base controller's name")
+
+    def select(files: list[Path]) -> list[dict]:
         from repro.config import CONFIG_DIR
-        print(f"[train] choosing policy_best.pt: {len(files)} evaluated actors on {episodes} tuning seeds", flush=True)
+        ref = [(base, None)] if score == "ratio_to_base" else []
+        print(f"[train] choosing policy_best.pt: {len(files)} evaluated actors on {episodes} tuning seeds"
+              + (f", each against {base} alone" if ref else ""), flush=True)
         bar = None
         if progress:
             from rich.progress import Progress
             bar = Progress()
-            task = bar.add_task("selecting", total=len(files) * len(CONDITIONS))
+            task = bar.add_task("selecting", total=(len(files) + len(ref)) * len(CONDITIONS))
             bar.start()
         try:
-            rows = validate([(controller, str(f)) for f in files], str(CONFIG_DIR / "env.yaml"), workers=2,
+            rows = validate(ref + [(controller, str(f)) for f in files], str(CONFIG_DIR / "env.yaml"), workers=2,
                             progress=(lambda: bar.advance(task)) if bar else None, episodes=episodes)
         finally:
             if bar:
                 bar.stop()
-        return [r["mean_distance_m"] for r in rows]
+        base_row = rows.pop(0) if ref else None
+        out = []
+        for r in rows:
+            errors = {c: v[0] for c, v in r["conditions"].items()}
+            if base_row is None:
+                s = r["mean_distance_m"]
+            else:
+                s = float(np.exp(np.mean([np.log(errors[c] / base_row["conditions"][c][0]) for c in errors])))
+            out.append({"score": float(s), "mean_distance_m": r["mean_distance_m"], "conditions": errors,
+                        "lost": r["lost"], **({"base_conditions": {c: v[0] for c, v in base_row["conditions"].items()}}
+                                              if base_row else {})})
+        return out
     return select
+
+
+def selection_for(cfg, controller: str, progress: bool = False):
+    """The ``select`` callable a training config with ``select_on: tuning_seeds`` asks for (None otherwise)."""
+    if cfg.select_on != "tuning_seeds":
+        return None
+    return tuning_seed_selection(controller, progress, cfg.select_episodes, cfg.select_score,
+                                 cfg.residual.base if cfg.residual else None)

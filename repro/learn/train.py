@@ -256,12 +256,16 @@ class RunLog:
                               "was kept: the run evaluated nothing")
         steps, files = zip(*sorted(found.items()))
         # one evaluation (a smoke run's budget): nothing to choose between, so nothing is scored
-        errors = [float(e) for e in score(list(files))] if len(files) > 1 else []
+        rows = list(score(list(files))) if len(files) > 1 else []
+        errors = [float(r["score"]) if isinstance(r, dict) else float(r) for r in rows]
         k = int(np.argmin(errors)) if errors else 0
         save_tensors(torch.load(files[k], map_location="cpu", weights_only=True), self.out_dir / "policy_best.pt")
         self.state.best_meta = self.meta["best"] = {
             "env_steps": steps[k], "selected_on": "tuning_seeds", "validation_distance_m": errors[k] if errors else None,
             "candidates": dict(zip(steps, errors))}
+        if rows and isinstance(rows[0], dict):  # the scorer's detail: what each candidate scored per condition
+            self.meta["best"].update({"score": self.cfg.select_score, "validation_distance_m": rows[k]["mean_distance_m"],
+                                      "candidate_rows": dict(zip(steps, rows))})
         for f in files:
             f.unlink()
 
