@@ -61,6 +61,11 @@ ARTEFACTS: dict[str, Artefact] = {
     "residual_validation": Artefact("diagnostics/residual_validation{tag}.json",
                                     "repro eval validate --controller rsac_residual --checkpoints DIR,... --out "
                                     "results/diagnostics/residual_validation{tag}.json"),
+    # `repro eval validate --against` of the residual's weights on 40 fresh leader motions (seeds 2000-2039), each
+    # episode paired with its base alone's on the same motion (tag: the recipe, as residual_validation's)
+    "residual_fresh": Artefact("diagnostics/residual_fresh{tag}.json",
+                               "repro eval validate --controller rsac_residual --checkpoints DIR,... --against "
+                               "pid_observer_adaptive --episodes 40 --first-seed 2000 --out results/diagnostics/residual_fresh{tag}.json"),
     "critic_probe": Artefact("diagnostics/critic_probe_{name}_seed{seed}.json", "python -m repro.experiments.critic_probe"),
     # trained weights
     "run_metadata": Artefact("{controller}/seed{seed}/policy.json", "repro train {controller} --seed {seed}", root="checkpoints"),

@@ -518,3 +518,22 @@ def test_ratio_to_base_selection_weighs_every_condition_the_same(monkeypatch):
     with pytest.raises(ValueError, match="ratio_to_base"):
         TrainConfig.model_validate({**cfg, "residual": None, "select_score": "ratio_to_base"})
     assert load_train_config("configs/ablations/rsac_residual_ratio.yaml").select_score == "ratio_to_base"
+
+
+def test_paired_comparison_calls_a_condition_above_only_when_its_interval_excludes_zero():
+    """`repro eval validate --against`: the same motions pair episode by episode, so a small but steady excess is
+    'above' while a larger but erratic one is 'level'; the interval is Student t's (df 4: 2.776)."""
+    from repro.experiments.validate import paired_against, t975
+    assert t975(4) == pytest.approx(2.7764, rel=3e-3) and t975(39) == pytest.approx(2.0227, rel=1e-4)
+    ref = {"per_episode": {"steady": [0.03, 0.05, 0.02, 0.04, 0.06], "erratic": [0.03, 0.05, 0.02, 0.04, 0.06],
+                           "better": [0.03, 0.05, 0.02, 0.04, 0.06]}}
+    row = {"per_episode": {"steady": [0.031, 0.0512, 0.0209, 0.041, 0.0611],   # +1 mm each, +-0.1 mm
+                           "erratic": [0.05, 0.03, 0.05, 0.02, 0.09],          # +6 mm on average, +-2 cm
+                           "better": [0.02, 0.04, 0.01, 0.03, 0.05]}}
+    p = paired_against(row, ref)
+    assert p["steady"]["verdict"] == "above" and p["erratic"]["verdict"] == "level" and p["better"]["verdict"] == "below"
+    d = np.array(row["per_episode"]["erratic"]) - np.array(ref["per_episode"]["erratic"])
+    half = 2.7764 * d.std(ddof=1) / np.sqrt(5)
+    lo, hi = p["erratic"]["ci95_m"]
+    assert (lo + hi) / 2 == pytest.approx(d.mean()) and (hi - lo) / 2 == pytest.approx(half, rel=3e-3)
+    assert p["steady"]["ratio"] == pytest.approx(np.mean(row["per_episode"]["steady"]) / 0.04)

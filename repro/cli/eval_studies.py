@@ -17,25 +17,46 @@ def eval_validate(controller: str = typer.Option(..., help=EVALUABLE),
                   env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="The nominal environment config."),
                   out: Optional[Path] = typer.Option(None, help="Also write the rows as JSON here."),
                   workers: int = typer.Option(2, min=1, max=64, help="Worker processes."),
-                  episodes: int = typer.Option(5, min=1, max=100, help="Episodes per condition: seeds 1000, 1001, ... "
-                                               "(the same leader motions at every condition).")):
-    """Candidates on the held-out tuning seeds (1000-1004): choose recipes or weights before any evaluation does."""
+                  episodes: int = typer.Option(5, min=1, max=100, help="Episodes per condition: seeds FIRST-SEED, "
+                                               "FIRST-SEED + 1, ... (the same leader motions at every condition)."),
+                  first_seed: int = typer.Option(1000, min=0, help="The first episode's seed: 1000 (the tuning seeds); "
+                                                 "2000 and up are fresh motions that no tuning, selection or evaluation uses "
+                                                 "(the sweep's are 0-9)."),
+                  against: Optional[str] = typer.Option(None, help="Also run this classical entry on the same motions and "
+                                                        "compare every candidate with it episode by episode (paired 95 % "
+                                                        "intervals; e.g. a residual against its base alone).")):
+    """Candidates on held-out seeds (the tuning seeds 1000-1004 by default): choose recipes or weights before any
+    evaluation does; with --against, each one's error over a reference's, paired, per condition."""
     from rich.progress import Progress
 
-    from repro.experiments.validate import CONDITIONS, validate
+    from repro.experiments.validate import CONDITIONS, paired_against, validate
     from repro.io import write_json
     check_controller(controller)
+    if against is not None:
+        check_controller(against)
+        from repro import registry
+        if registry.get(against).learned:
+            fail(f"--against: {against} is a trained controller; name a classical entry (it runs without weights)")
+        if episodes < 2:
+            fail("--against: pairs need --episodes >= 2")
     cks = [c.strip() for c in checkpoints.split(",") if c.strip()] or [None]
     for ck in cks:
         if ck is not None and not Path(ck).exists():
             fail(f"--checkpoints: {ck} does not exist")
+    ref = [(against, None)] if against else []
     with Progress(console=console) as bar:
-        task = bar.add_task("validating", total=len(cks) * len(CONDITIONS))
-        rows = validate([(controller, ck) for ck in cks], str(env_config), workers, progress=lambda: bar.advance(task),
-                        episodes=episodes)
+        task = bar.add_task("validating", total=(len(cks) + len(ref)) * len(CONDITIONS))
+        rows = validate(ref + [(controller, ck) for ck in cks], str(env_config), workers,
+                        progress=lambda: bar.advance(task), episodes=episodes, first_seed=first_seed)
+    base = rows[0] if ref else None
     for r in rows:
-        console.print(f"{r['checkpoint'] or controller}: mean {r['mean_distance_m']:.4f} m over {len(CONDITIONS)} "
+        console.print(f"{r['checkpoint'] or r['controller']}: mean {r['mean_distance_m']:.4f} m over {len(CONDITIONS)} "
                       f"conditions, {r['lost']} lost")
+        if base is not None and r is not base:
+            r["paired"] = paired_against(r, base)
+            cells = [f"{c} {p['ratio']:.3f}{' ABOVE' if p['verdict'] == 'above' else (' below' if p['verdict'] == 'below' else '')}"
+                     for c, p in r["paired"].items()]
+            console.print(f"  over {against} (x, paired 95 %): " + "; ".join(cells))
     if out:
         write_json(rows, out)
 

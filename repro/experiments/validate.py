@@ -22,24 +22,27 @@ CONDITIONS = (("delay_s", 0.1), ("delay_s", 0.0), ("delay_s", 0.2), ("delay_s", 
               ("max_speed", 0.4), ("max_speed", 1.2), ("max_speed", 1.5), ("mass_scale", 1.3), ("accel_limit_scale", 0.7))
 
 
-def _one(args) -> tuple[float, int]:
-    controller, checkpoint, axis, value, env_path, episodes = args
+def _one(args) -> tuple[float, int, list[float]]:
+    controller, checkpoint, axis, value, env_path, episodes, first_seed = args
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     from repro.config import load_env_config
     from repro.experiments.random_motion import run_random_motion
     from repro.sim.condition import point_setting
     nominal = load_env_config(env_path)
     cfg, speed = point_setting(nominal, {"axis": axis, "value": value})
-    _, s, _ = run_random_motion(controller, speed, episodes, TUNING_SEEDS[0], cfg,
-                                Path(checkpoint) if checkpoint else None, controller_cfg=nominal)
-    return float(s["distance_error_mean_m"]), int(s["lost_leader_episodes"])
+    traces, s, _ = run_random_motion(controller, speed, episodes, first_seed, cfg,
+                                     Path(checkpoint) if checkpoint else None, controller_cfg=nominal)
+    per_episode = [float(np.mean(np.concatenate([np.asarray(v) for v in t.distance_error.values()]))) for t in traces]
+    return float(s["distance_error_mean_m"]), int(s["lost_leader_episodes"]), per_episode
 
 
 def validate(candidates: list[tuple[str, str | None]], env_path: str, workers: int = 2, progress=None,
-             episodes: int = len(TUNING_SEEDS)) -> list[dict]:
-    """One row per candidate (controller, checkpoint or None): per-condition (error m, lost) and the mean error.
-    ``episodes``: per condition, seeds 1000, 1001, ... (the tuning seeds are the first five)."""
-    jobs = [(c, ck, a, v, env_path, episodes) for c, ck in candidates for a, v in CONDITIONS]
+             episodes: int = len(TUNING_SEEDS), first_seed: int = TUNING_SEEDS[0]) -> list[dict]:
+    """One row per candidate (controller, checkpoint or None): per-condition (error m, lost), the mean error, and
+    each condition's per-episode errors (``per_episode``: the same leader motions for every candidate, so two rows
+    pair episode by episode). ``episodes``: per condition, seeds ``first_seed``, ``first_seed + 1``, ... (by default
+    the tuning seeds 1000-1004; seeds from 2000 are fresh motions no tuning or evaluation uses)."""
+    jobs = [(c, ck, a, v, env_path, episodes, first_seed) for c, ck in candidates for a, v in CONDITIONS]
     out = []
     with ProcessPoolExecutor(max(1, workers)) as pool:
         for r in pool.map(_one, jobs):
@@ -51,10 +54,34 @@ def validate(candidates: list[tuple[str, str | None]], env_path: str, workers: i
     rows = []
     for i, (c, ck) in enumerate(candidates):
         res = out[i * n:(i + 1) * n]
+        keys = [f"{a} {v:g}" for a, v in CONDITIONS]
         rows.append({"controller": c, "checkpoint": ck, "config_sha1": config_sha1(c), "episodes": episodes,
-                     "conditions": {f"{a} {v:g}": r for (a, v), r in zip(CONDITIONS, res)},
-                     "mean_distance_m": float(np.mean([r[0] for r in res])), "lost": int(sum(r[1] for r in res))})
+                     "first_seed": first_seed,
+                     "conditions": {k: (r[0], r[1]) for k, r in zip(keys, res)},
+                     "mean_distance_m": float(np.mean([r[0] for r in res])), "lost": int(sum(r[1] for r in res)),
+                     "per_episode": {k: r[2] for k, r in zip(keys, res)}})
     return rows
+
+
+def t975(df: int) -> float:
+    """Student t's 97.5 % quantile (Cornish-Fisher expansion about the normal's 1.95996; within 0.3 % from 4 degrees
+    of freedom, 0.01 % from 20)."""
+    z = 1.959964
+    return z + (z**3 + z) / (4 * df) + (5 * z**5 + 16 * z**3 + 3 * z) / (96 * df**2) \
+        + (3 * z**7 + 19 * z**5 + 17 * z**3 - 15 * z) / (384 * df**3)
+
+
+def paired_against(row: dict, ref: dict) -> dict[str, dict]:
+    """Per condition: ``row``'s mean error over ``ref``'s (the same motions, so paired episode by episode), and the
+    95 % interval of the mean per-episode difference [m] (Student t); ``above`` / ``below``: the interval excludes 0."""
+    out = {}
+    for c, eps in row["per_episode"].items():
+        d = np.asarray(eps) - np.asarray(ref["per_episode"][c])
+        half = float(t975(len(d) - 1) * d.std(ddof=1) / np.sqrt(len(d))) if len(d) > 1 else float("inf")
+        m = float(d.mean())
+        out[c] = {"ratio": float(np.mean(eps) / np.mean(ref["per_episode"][c])), "diff_m": m, "ci95_m": [m - half, m + half],
+                  "verdict": "above" if m - half > 0 else ("below" if m + half < 0 else "level")}
+    return out
 
 
 def tuning_seed_selection(controller: str, progress: bool = False, episodes: int = len(TUNING_SEEDS),

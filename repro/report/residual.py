@@ -178,6 +178,36 @@ def validation_table(results: Path, name: str | None = None, base_name: str | No
     return "\n".join(head) + "\n\n" + med + ".\n"
 
 
+def fresh_table(results: Path, tag: str) -> str:
+    """The residual's weights against their base alone on fresh leader motions (``repro eval validate --against``):
+    per condition the base's error and each seed's ratio to it, marked where the paired 95 % interval of the
+    per-episode difference excludes zero."""
+    import statistics
+
+    from repro.report.common import load_json
+    rows = load_json(R.path("residual_fresh", Path(results), tag=tag))
+    if not rows:
+        return R.missing("residual_fresh", tag=tag) + "\n"
+    base, mine = rows[0], [r for r in rows[1:] if r.get("paired")]
+    mark = {"above": " (above)", "below": " (below)", "level": ""}
+    head = ["| condition | base alone [m] | " + " | ".join(f"`{r['checkpoint']}`" for r in mine) + " | median of the seeds |",
+            "|---|---|" + "---|" * len(mine) + "---|"]
+    above = {}
+    for c, (err, _) in base["conditions"].items():
+        cells = [f"{r['paired'][c]['ratio']:.3f}{mark[r['paired'][c]['verdict']]}" for r in mine]
+        med = statistics.median(r["paired"][c]["ratio"] for r in mine)
+        head.append(f"| {c} | {err:.4f} | " + " | ".join(cells) + f" | {med:.3f} |")
+        for r in mine:
+            if r["paired"][c]["verdict"] == "above":
+                above.setdefault(c, []).append(r["checkpoint"].rsplit("seed", 1)[-1])
+    lost = sum(r["lost"] for r in mine)
+    note = (f"{base['episodes']} motions (seeds {base['first_seed']}-{base['first_seed'] + base['episodes'] - 1}), the same for "
+            f"every controller; ratios are residual / base; (above) and (below): the paired 95 % interval of the "
+            f"per-episode difference excludes zero. Lost leaders over the seeds: {lost}. Above its base: "
+            + ("; ".join(f"{c} (seed {', '.join(s)})" for c, s in above.items()) or "nowhere") + ".")
+    return "\n".join(head) + "\n\n" + note + "\n"
+
+
 # issue 26 item 4: the nominal rsac recipe with the residual's faster update, one variant per seed
 # (configs/ablations/variants.yaml, configs/ablations/rsac_fast_update.yaml); accepted for rsac if the median over
 # seeds is at most 0.10 m with no lost leader at 1.0 m/s (the Fig. 8 protocol, 10 episodes)
