@@ -66,6 +66,12 @@ ARTEFACTS: dict[str, Artefact] = {
     "residual_fresh": Artefact("diagnostics/residual_fresh{tag}.json",
                                "repro eval validate --controller rsac_residual --checkpoints DIR,... --against "
                                "pid_observer_adaptive --episodes 40 --first-seed 2000 --out results/diagnostics/residual_fresh{tag}.json"),
+    # the classical rivals on the same 40 fresh motions (one `repro eval validate --controller C --episodes 40
+    # --first-seed 2000` row each): the bar's comparison on motions no sweep uses
+    "classical_fresh": Artefact("diagnostics/classical_fresh.json",
+                                "repro eval validate --controller C --episodes 40 --first-seed 2000 --out F.json (C: pid, pid_tuned, pid_observer)"),
+    # a committed sweep's residual and classical rows, kept when the residual's weights change (tag: the recipe)
+    "residual_sweep": Artefact("diagnostics/residual_sweep{tag}.json", "./reproduce.sh robustness (then the rows kept)"),
     "critic_probe": Artefact("diagnostics/critic_probe_{name}_seed{seed}.json", "python -m repro.experiments.critic_probe"),
     # trained weights
     "run_metadata": Artefact("{controller}/seed{seed}/policy.json", "repro train {controller} --seed {seed}", root="checkpoints"),

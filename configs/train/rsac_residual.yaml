@@ -13,7 +13,8 @@
 # median over seeds on the held-out tuning seeds (seeds 0 and 1 select the same weights either way; docs/diagnosis.md).
 # Since 0.10.0 the base dead-reckons the total command (repro.learn.residual.ResidualComposer.compose).
 # Since 0.14.0 the registry's weights are the evaluated actor lowest on held-out tuning motions (select_on, below),
-# not the best training evaluation (docs/diagnosis.md).
+# not the best training evaluation (docs/diagnosis.md). 0.16.0: the residual penalty 1.0, the choice by the ratio to
+# the base (configs/ablations/rsac_residual_penalty1.yaml has the same content).
 algo: rsac
 total_steps: 240000      # env steps; the registry loads the best-evaluated weights
 warmup_steps: 2000       # uniform random residuals before learning starts (the base still steers)
@@ -47,8 +48,11 @@ caps_temporal: 1.0       # CAPS (Mysore et al. 2021) on the total command base +
 residual:
   base: pid_observer_adaptive
   bound: 0.25
-  penalty: 0.3           # the squared residual in the actor's loss: chosen over no penalty on the tuning seeds
-                         # (median of 3 seeds, docs/diagnosis.md); the residual stays at zero where it gains nothing
-select_on: tuning_seeds  # each evaluation's actor kept; the lowest on `repro eval validate`'s conditions becomes
+  penalty: 1.0           # the squared residual in the actor's loss (0.16.0; 0.3 before, chosen then over none): at 0.3
+                         # two of 0.15.0's three seeds were a tenth above their base with no delay on fresh motions;
+                         # at 1.0 the chosen weights are below it at every selection condition (docs/diagnosis.md)
+select_on: tuning_seeds  # each evaluation's actor kept; the lowest scored on `repro eval validate`'s conditions becomes
 select_episodes: 20      # policy_best.pt, ranked on 20 leader motions (seeds 1000-1019; about 45 s per candidate on
                          # 2 cores, after the last): on the 5 tuning seeds alone it chose worse weights (docs/diagnosis.md)
+select_score: ratio_to_base  # 0.16.0: the geometric mean over the conditions of its error over the base alone's on the
+                         # same motions (the base runs once more), so the no-delay point weighs as much as 0.5 s

@@ -33,8 +33,9 @@ def results_context(results: Path, checkpoints: Path) -> dict:
     """Everything ``docs/RESULTS.md.j2`` may name: the values and the per-variant helpers."""
     ctx = {k: v.strip() if isinstance(v, str) else v for k, v in tables.verdict_values(results, checkpoints).items()}
     ctx["prose"] = prose.values(results, checkpoints)
-    from repro.report import headline, residual
+    from repro.report import fresh, headline, residual
     ctx.update(residual.values(results, checkpoints))
+    ctx.update(fresh.values(results, checkpoints))
     ctx["FIG8_COMPACT"] = headline.fig8_compact(results).strip()
     ctx["variant"] = lambda name: paper_figures._variant_phrase(results, name)
     ctx["phases"] = lambda name: common._phases(common.load_json(R.path("random_motion_summary", results, controller=name, speed=1.0)) or {})

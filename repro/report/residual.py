@@ -16,9 +16,11 @@ HARSH = lambda a, v: (a == "delay_s" and v >= 0.3) or (a == "packet_loss" and v 
 LEARNED = tuple(n for n, e in registry.REGISTRY.items() if e.learned and n != RES)
 
 
-def _points(results: Path) -> tuple[dict, list]:
+def _points(results: Path, kept: str | None = None) -> tuple[dict, list]:
+    """The committed sweep's in-range one-axis median rows by point (``kept``: a tag of the rows kept from an earlier
+    sweep, ``residual_sweep``), and all its rows."""
     from repro.experiments.robustness import in_training_range
-    rob = R.load("robustness_sweep", results) or {}
+    rob = (R.load("residual_sweep", results, tag=kept) if kept else R.load("robustness_sweep", results)) or {}
     med = {}
     for r in rob.get("median_rows", []):
         if isinstance(r["value"], list) or not in_training_range(r["axis"], r["value"]):
@@ -93,12 +95,13 @@ def bar(results: Path) -> dict:
             "n_harsh": sum(HARSH(*k) for k in mine)}
 
 
-def _above(results: Path) -> str:
-    """The in-range points where the residual is above its base alone, each with its excess (or "none")."""
-    med, _ = _points(results)
-    b = bar(results)
+def _above(results: Path, kept: str | None = None) -> str:
+    """The in-range points where the residual is above its base alone, each with its excess (or "none"); ``kept``:
+    in the rows kept from an earlier sweep."""
+    med, _ = _points(results, kept)
+    above = [k for k, p in med.items() if RES in p and ADAPT in p and p[RES]["distance_m"] > p[ADAPT]["distance_m"]]
     return ", ".join(f"{a} {v:g} (+{100 * (med[(a, v)][RES]['distance_m'] / med[(a, v)][ADAPT]['distance_m'] - 1):.1f} %)"
-                     for a, v in b.get("above_base", [])) or "none"
+                     for a, v in above) or "none"
 
 
 def _pts(ks) -> str:
@@ -178,36 +181,6 @@ def validation_table(results: Path, name: str | None = None, base_name: str | No
     return "\n".join(head) + "\n\n" + med + ".\n"
 
 
-def fresh_table(results: Path, tag: str) -> str:
-    """The residual's weights against their base alone on fresh leader motions (``repro eval validate --against``):
-    per condition the base's error and each seed's ratio to it, marked where the paired 95 % interval of the
-    per-episode difference excludes zero."""
-    import statistics
-
-    from repro.report.common import load_json
-    rows = load_json(R.path("residual_fresh", Path(results), tag=tag))
-    if not rows:
-        return R.missing("residual_fresh", tag=tag) + "\n"
-    base, mine = rows[0], [r for r in rows[1:] if r.get("paired")]
-    mark = {"above": " (above)", "below": " (below)", "level": ""}
-    head = ["| condition | base alone [m] | " + " | ".join(f"`{r['checkpoint']}`" for r in mine) + " | median of the seeds |",
-            "|---|---|" + "---|" * len(mine) + "---|"]
-    above = {}
-    for c, (err, _) in base["conditions"].items():
-        cells = [f"{r['paired'][c]['ratio']:.3f}{mark[r['paired'][c]['verdict']]}" for r in mine]
-        med = statistics.median(r["paired"][c]["ratio"] for r in mine)
-        head.append(f"| {c} | {err:.4f} | " + " | ".join(cells) + f" | {med:.3f} |")
-        for r in mine:
-            if r["paired"][c]["verdict"] == "above":
-                above.setdefault(c, []).append(r["checkpoint"].rsplit("seed", 1)[-1])
-    lost = sum(r["lost"] for r in mine)
-    note = (f"{base['episodes']} motions (seeds {base['first_seed']}-{base['first_seed'] + base['episodes'] - 1}), the same for "
-            f"every controller; ratios are residual / base; (above) and (below): the paired 95 % interval of the "
-            f"per-episode difference excludes zero. Lost leaders over the seeds: {lost}. Above its base: "
-            + ("; ".join(f"{c} (seed {', '.join(s)})" for c, s in above.items()) or "nowhere") + ".")
-    return "\n".join(head) + "\n\n" + note + "\n"
-
-
 # issue 26 item 4: the nominal rsac recipe with the residual's faster update, one variant per seed
 # (configs/ablations/variants.yaml, configs/ablations/rsac_fast_update.yaml); accepted for rsac if the median over
 # seeds is at most 0.10 m with no lost leader at 1.0 m/s (the Fig. 8 protocol, 10 episodes)
@@ -258,16 +231,17 @@ def values(results: Path, checkpoints: Path) -> dict:
             "RESIDUAL_VALIDATION_HOLD": validation_table(results, VALIDATION_HOLD, VALIDATION_BASE_HOLD),
             "RESIDUAL_VALIDATION_HOLD_UNRELEASED": validation_table(results, VALIDATION_HOLD_UNRELEASED,
                                                                     VALIDATION_BASE_HOLD_UNRELEASED),
-            "RESIDUAL_SELECTION": selection_table(checkpoints, SELECT20), "RESIDUAL_SELECTION_HOLD": selection_table(checkpoints, RES),
-            "RESIDUAL_COMMIT": _trained_at(checkpoints), "RESIDUAL_ABOVE_BASE": _above(results),
+            "RESIDUAL_VALIDATION_PENALTY1": validation_table(results, VALIDATION_PENALTY1, VALIDATION_BASE_HOLD),
+            "RESIDUAL_SELECTION": selection_table(checkpoints, SELECT20), "RESIDUAL_SELECTION_HOLD": selection_table(checkpoints, HOLD),
+            "RESIDUAL_COMMIT": _trained_at(checkpoints), "RESIDUAL_COMMIT_HOLD": _trained_at(checkpoints, HOLD),
+            "RESIDUAL_ABOVE_BASE": _above(results),
             "RESIDUAL_TRAIN": _residual_train_config(),
             "EVIDENCE_TUNING": evidence_tuning(), "ADAPTIVE_BANK": adaptive_bank(), "NOISE_HOLD_TUNING": noise_hold_tuning(),
             "FAST_UPDATE_VERDICT": fast_update_verdict(results)}
 
 
-
-
 SELECT20 = "ablations/rsac_residual_select20"  # 0.14.0's shipped weights (trained at 240k, chosen on 20 tuning motions)
+HOLD = "ablations/rsac_residual_hold"  # 0.15.0's shipped weights (the same recipe on the base with the start-up hold)
 # the residual's earlier attempts (checkpoints/ablations/<run>/seed<s>), each one change from the one before, and
 # the shipped config last: why the critic's target rate (tau) was the limit at this update budget
 ATTEMPTS = (("ablations/rsac_residual_tau005_scale10", "tau 0.005, reward scale 10 (base forgetting 0.98)"),
@@ -280,7 +254,8 @@ ATTEMPTS = (("ablations/rsac_residual_tau005_scale10", "tau 0.005, reward scale 
             ("ablations/rsac_residual_noise_input", "the 0.11.0 recipe reading its base's sigma hypothesis (0.12.0, not shipped)"),
             ("ablations/rsac_residual_pred120k", "the 0.11.0 recipe on the base scored by prediction (0.13.0 candidate)"),
             (SELECT20, "the same at 240k env steps (0.13.0-0.14.0; since 0.14.0 the weights chosen on the tuning seeds)"),
-            (RES, "the same recipe on the base that holds its nominal sigma at an episode start (0.15.0, shipped)"))
+            (HOLD, "the same recipe on the base that holds its nominal sigma at an episode start (0.15.0)"),
+            (RES, "the same with the residual penalty at 1.0, chosen by its ratio to the base (0.16.0, shipped)"))
 # the tags of results/diagnostics/residual_validation{tag}.json (R "residual_validation"): the first candidates (""),
 # the base alone ("_base"); the base retuned on randomised draws (0.12.0) and it alone; the 0.11.0 recipe reading its
 # base's sigma hypothesis (0.12.0); the 0.11.0 recipe on the base scored by prediction and that base alone, and the
@@ -293,6 +268,7 @@ VALIDATION_NOISE_INPUT = "_noise_input"
 VALIDATION_PREDICTION, VALIDATION_BASE_PREDICTION, VALIDATION_240K = "_pred120k", "_base_prediction", "_240k"
 VALIDATION_EVAL20, VALIDATION_SELECT, VALIDATION_SELECT5 = "_eval20", "_select", "_select5"
 VALIDATION_HOLD, VALIDATION_BASE_HOLD = "_hold", "_base_hold"  # 0.15.0: the base with the start-up hold
+VALIDATION_PENALTY1 = "_penalty1"  # 0.16.0 (shipped): the residual penalty at 1.0 (its base: VALIDATION_BASE_HOLD)
 VALIDATION_HOLD_UNRELEASED, VALIDATION_BASE_HOLD_UNRELEASED = "_hold_unreleased", "_base_hold_unreleased"
 VALIDATION_COLUMNS = ("delay_s 0.1", "delay_s 0.5", "packet_loss 0.3", "noise_m 0.05", "max_speed 1.5")
 

@@ -1,0 +1,117 @@
+"""The residual against its base beyond the sweep's 10 episodes (issue 26, 0.16.0): its weights on fresh leader motions
+paired with the base alone (``repro eval validate --against``), the bar measured on those motions, the candidates'
+ratio to the base on the selection motions, and the residual's rows of an earlier sweep beside the committed one."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from repro import results as R
+from repro.report.residual import ADAPT, HARSH, RES, _above, _fmt, _points
+
+# 0.16.0's runs scored with select_score: ratio_to_base, one change each from 0.15.0's recipe (seed 0 unless shipped)
+RATIO_RUNS = (("ablations/rsac_residual_ratio", "0.15.0's recipe, chosen by the ratio (the same weights)"),
+              ("ablations/rsac_residual_caps0", "the same without CAPS"),
+              (RES, "0.15.0's recipe with the residual penalty at 1.0 (0.16.0, shipped)"))
+# the tags of results/diagnostics/residual_fresh{tag}.json: the weights on 40 fresh motions, paired with their base
+FRESH_HOLD, FRESH_PENALTY1 = "_hold", "_penalty1"
+SWEEP_HOLD = "_hold"  # results/diagnostics/residual_sweep_hold.json: 0.15.0's sweep rows (residual_sweep)
+
+
+def fresh_table(results: Path, tag: str) -> str:
+    """The residual's weights against their base alone on fresh leader motions (``repro eval validate --against``):
+    per condition the base's error and each seed's ratio to it, marked where the paired 95 % interval of the
+    per-episode difference excludes zero."""
+    import statistics
+
+    from repro.report.common import load_json
+    rows = load_json(R.path("residual_fresh", Path(results), tag=tag))
+    if not rows:
+        return R.missing("residual_fresh", tag=tag) + "\n"
+    base, mine = rows[0], [r for r in rows[1:] if r.get("paired")]
+    mark = {"above": " (above)", "below": " (below)", "level": ""}
+    head = ["| condition | base alone [m] | " + " | ".join(f"`{r['checkpoint']}`" for r in mine) + " | median of the seeds |",
+            "|---|---|" + "---|" * len(mine) + "---|"]
+    above = {}
+    for c, (err, _) in base["conditions"].items():
+        cells = [f"{r['paired'][c]['ratio']:.3f}{mark[r['paired'][c]['verdict']]}" for r in mine]
+        med = statistics.median(r["paired"][c]["ratio"] for r in mine)
+        head.append(f"| {c} | {err:.4f} | " + " | ".join(cells) + f" | {med:.3f} |")
+        for r in mine:
+            if r["paired"][c]["verdict"] == "above":
+                above.setdefault(c, []).append(r["checkpoint"].rsplit("seed", 1)[-1])
+    lost = sum(r["lost"] for r in mine)
+    note = (f"{base['episodes']} motions (seeds {base['first_seed']}-{base['first_seed'] + base['episodes'] - 1}), the same for "
+            f"every controller; ratios are residual / base; (above) and (below): the paired 95 % interval of the "
+            f"per-episode difference excludes zero. Lost leaders over the seeds: {lost}. Above its base: "
+            + ("; ".join(f"{c} (seed {', '.join(s)})" for c, s in above.items()) or "nowhere") + ".")
+    return "\n".join(head) + "\n\n" + note + "\n"
+
+
+def fresh_bar_table(results: Path, recipes: tuple[tuple[str, str], ...]) -> str:
+    """Issue 26's bar on the 40 fresh motions: per condition the best classical controller there (the classical rows
+    and the base of the ``residual_fresh`` files) and, per recipe (tag, label), the median over its seeds with its
+    ratio to that best and to its base; "short" marks a point where the bar fails (a harsh point not below the best
+    classical, another more than 5 % above it, or above its base by the paired interval for most seeds)."""
+    import statistics
+
+    from repro.report.common import load_json
+    classical = load_json(R.path("classical_fresh", Path(results))) or []
+    runs = [(label, load_json(R.path("residual_fresh", Path(results), tag=tag))) for tag, label in recipes]
+    runs = [(label, rows) for label, rows in runs if rows]
+    if not classical or not runs:
+        return R.missing("classical_fresh") + "\n"
+    base = runs[0][1][0]
+    head = ["| condition | best classical [m] | " + " | ".join(f"{label}: median / best, / base" for label, _ in runs) + " |",
+            "|---|---|" + "---|" * len(runs)]
+    short = {label: [] for label, _ in runs}
+    for c in base["conditions"]:
+        a, v = c.rsplit(" ", 1)
+        best = min([(r["conditions"][c][0], r["controller"]) for r in classical] + [(base["conditions"][c][0], base["controller"])])
+        cells = []
+        for label, rows in runs:
+            mine = rows[1:]
+            med = statistics.median(r["conditions"][c][0] for r in mine)
+            above = sum(r["paired"][c]["verdict"] == "above" for r in mine) * 2 > len(mine)
+            fail = (med >= best[0]) if HARSH(a, float(v)) else (med > 1.05 * best[0])
+            if fail or above or sum(r["conditions"][c][1] for r in mine):
+                short[label].append(c)
+            cells.append(f"{med:.4f}: {med / best[0]:.3f}, {med / base['conditions'][c][0]:.3f}{' **short**' if fail or above else ''}")
+        head.append(f"| {c}{' (harsh)' if HARSH(a, float(v)) else ''} | {best[0]:.4f} `{best[1]}` | " + " | ".join(cells) + " |")
+    note = "; ".join(f"{label}: short at {', '.join(ks) or 'no point'}" for label, ks in short.items())
+    return "\n".join(head) + "\n\n" + note + ".\n"
+
+
+def fresh_short(results: Path, tag: str, label: str) -> str:
+    """Where recipe ``tag`` misses the bar on the fresh motions (the last sentence of :func:`fresh_bar_table`)."""
+    text = fresh_bar_table(results, ((tag, label),))
+    return text.rsplit(f"{label}: short at ", 1)[-1].strip().rstrip(".") if f"{label}: short at " in text else "-"
+
+
+
+
+def sweep_change(results: Path, kept: str, before: str = "before", now: str = "now") -> str:
+    """The residual (median over its weight seeds) and its base at every in-range one-axis point: in the sweep kept as
+    ``kept`` and in the committed one."""
+    old, _ = _points(results, kept)
+    new, _ = _points(results)
+    if not old or not any(RES in p for p in new.values()):
+        return R.missing("residual_sweep", tag=kept) + "\n"
+    rows = [f"| point | base alone | residual, {before} | residual, {now} | {now} / base |", "|---|---|---|---|---|"]
+    for k in sorted(new, key=lambda k: (k[0], k[1])):
+        n, o = new[k], old.get(k, {})
+        if RES not in n or ADAPT not in n:
+            continue
+        rows.append(f"| {k[0]} {k[1]:g} | {_fmt(n[ADAPT])} | {_fmt(o.get(RES))} | {_fmt(n[RES])} | "
+                    f"{n[RES]['distance_m'] / n[ADAPT]['distance_m']:.3f} |")
+    return "\n".join(rows) + "\n"
+
+
+def values(results: Path, checkpoints: Path) -> dict:
+    from repro.report.selection import ratio_table
+    return {"RESIDUAL_RATIO": ratio_table(checkpoints, RATIO_RUNS),
+            "RESIDUAL_FRESH_HOLD": fresh_table(results, FRESH_HOLD), "RESIDUAL_FRESH": fresh_table(results, FRESH_PENALTY1),
+            "RESIDUAL_FRESH_BAR": fresh_bar_table(results, ((FRESH_HOLD, "0.15.0"), (FRESH_PENALTY1, "0.16.0"))),
+            "RESIDUAL_FRESH_SHORT": fresh_short(results, FRESH_PENALTY1, "0.16.0"),
+            "RESIDUAL_FRESH_SHORT_HOLD": fresh_short(results, FRESH_HOLD, "0.15.0"),
+            "RESIDUAL_ABOVE_BASE_HOLD": _above(results, SWEEP_HOLD),
+            "RESIDUAL_SWEEP_CHANGE": sweep_change(results, SWEEP_HOLD, "0.15.0", "0.16.0")}
