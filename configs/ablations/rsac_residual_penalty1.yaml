@@ -1,6 +1,6 @@
 # Ablation (issue 26, 0.16.0): configs/ablations/rsac_residual_ratio.yaml with one change, the residual penalty x3.33 (1.0).
 # With no delay the base is nearly right, and every evaluated actor of 0.15.0's seed 0 but one was above it there on the
-# 20 selection motions, more so the longer it trained (x1.00-1.22); without CAPS it was worse (x1.09-1.61), so the
+# 20 selection motions, more so the longer it trained (x1.00-1.22); without CAPS it was worse (x1.08-1.61), so the
 # smoothing is not the cause. The penalty keeps the residual at zero where it gains nothing: this asks whether a
 # stronger one does that with no delay without giving up the hard points.
 # rsac_residual (issue 26): the recurrent actor as a bounded residual on the adaptive observer-PID
