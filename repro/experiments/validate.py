@@ -30,10 +30,9 @@ def _one(args) -> tuple[float, int, list[float]]:
     from repro.sim.condition import point_setting
     nominal = load_env_config(env_path)
     cfg, speed = point_setting(nominal, {"axis": axis, "value": value})
-    traces, s, _ = run_random_motion(controller, speed, episodes, first_seed, cfg,
-                                     Path(checkpoint) if checkpoint else None, controller_cfg=nominal)
-    per_episode = [float(np.mean(np.concatenate([np.asarray(v) for v in t.distance_error.values()]))) for t in traces]
-    return float(s["distance_error_mean_m"]), int(s["lost_leader_episodes"]), per_episode
+    _, s, _ = run_random_motion(controller, speed, episodes, first_seed, cfg,
+                                Path(checkpoint) if checkpoint else None, controller_cfg=nominal)
+    return float(s["distance_error_mean_m"]), int(s["lost_leader_episodes"]), s["per_episode_distance_error_mean_m"]
 
 
 def validate(candidates: list[tuple[str, str | None]], env_path: str, workers: int = 2, progress=None,

@@ -17,49 +17,66 @@ FRESH_HOLD, FRESH_PENALTY1 = "_hold", "_penalty1"
 SWEEP_HOLD = "_hold"  # results/diagnostics/residual_sweep_hold.json: 0.15.0's sweep rows (residual_sweep)
 
 
+def _fresh_rows(results: Path, tag: str) -> list[dict] | None:
+    from repro.report.common import load_json
+    return load_json(R.path("residual_fresh", Path(results), tag=tag))
+
+
+def _above_base(rows: list[dict]) -> dict[str, list[dict]]:
+    """Per condition, the seeds' rows whose paired interval puts them above the base (row 0)."""
+    return {c: hits for c in rows[0]["conditions"]
+            if (hits := [r for r in rows[1:] if r["paired"][c]["verdict"] == "above"])}
+
+
+def _seed(r: dict) -> str:
+    return r["checkpoint"].rsplit("seed", 1)[-1]
+
+
 def fresh_table(results: Path, tag: str) -> str:
     """The residual's weights against their base alone on fresh leader motions (``repro eval validate --against``):
     per condition the base's error and each seed's ratio to it, marked where the paired 95 % interval of the
     per-episode difference excludes zero."""
     import statistics
 
-    from repro.report.common import load_json
-    rows = load_json(R.path("residual_fresh", Path(results), tag=tag))
+    rows = _fresh_rows(results, tag)
     if not rows:
         return R.missing("residual_fresh", tag=tag) + "\n"
-    base, mine = rows[0], [r for r in rows[1:] if r.get("paired")]
+    base, mine = rows[0], rows[1:]
     mark = {"above": " (above)", "below": " (below)", "level": ""}
     head = ["| condition | base alone [m] | " + " | ".join(f"`{r['checkpoint']}`" for r in mine) + " | median of the seeds |",
             "|---|---|" + "---|" * len(mine) + "---|"]
-    above = {}
     for c, (err, _) in base["conditions"].items():
         cells = [f"{r['paired'][c]['ratio']:.3f}{mark[r['paired'][c]['verdict']]}" for r in mine]
         med = statistics.median(r["paired"][c]["ratio"] for r in mine)
         head.append(f"| {c} | {err:.4f} | " + " | ".join(cells) + f" | {med:.3f} |")
-        for r in mine:
-            if r["paired"][c]["verdict"] == "above":
-                above.setdefault(c, []).append(r["checkpoint"].rsplit("seed", 1)[-1])
     lost = sum(r["lost"] for r in mine)
     note = (f"{base['episodes']} motions (seeds {base['first_seed']}-{base['first_seed'] + base['episodes'] - 1}), the same for "
             f"every controller; ratios are residual / base; (above) and (below): the paired 95 % interval of the "
             f"per-episode difference excludes zero. Lost leaders over the seeds: {lost}. Above its base: "
-            + ("; ".join(f"{c} (seed {', '.join(s)})" for c, s in above.items()) or "nowhere") + ".")
+            + ("; ".join(f"{c} (seed {', '.join(_seed(r) for r in hits)})" for c, hits in _above_base(rows).items())
+               or "nowhere") + ".")
     return "\n".join(head) + "\n\n" + note + "\n"
 
 
-def fresh_bar_table(results: Path, recipes: tuple[tuple[str, str], ...]) -> str:
-    """Issue 26's bar on the 40 fresh motions: per condition the best classical controller there (the classical rows
-    and the base of the ``residual_fresh`` files) and, per recipe (tag, label), the median over its seeds with its
-    ratio to that best and to its base; "short" marks a point where the bar fails (a harsh point not below the best
-    classical, another more than 5 % above it, or above its base by the paired interval for most seeds)."""
+def fresh_above(results: Path, tag: str) -> str:
+    """Where recipe ``tag``'s seeds are above their base on the fresh motions, with their excess (or "nowhere")."""
+    rows = _fresh_rows(results, tag)
+    if not rows:
+        return "-"
+    return "; ".join(f"{c} (seed " + ", ".join(f"{_seed(r)} +{100 * (r['paired'][c]['ratio'] - 1):.1f} %" for r in hits) + ")"
+                     for c, hits in _above_base(rows).items()) or "nowhere"
+
+
+def _fresh_bar(results: Path, recipes: tuple[tuple[str, str], ...]) -> tuple[list[str], dict[str, list[str]]] | None:
+    """Issue 26's bar on the 40 fresh motions: the table's lines and, per recipe label, the conditions it is short at;
+    None when a file is missing. See :func:`fresh_bar_table`."""
     import statistics
 
     from repro.report.common import load_json
     classical = load_json(R.path("classical_fresh", Path(results))) or []
-    runs = [(label, load_json(R.path("residual_fresh", Path(results), tag=tag))) for tag, label in recipes]
-    runs = [(label, rows) for label, rows in runs if rows]
+    runs = [(label, rows) for tag, label in recipes if (rows := _fresh_rows(results, tag))]
     if not classical or not runs:
-        return R.missing("classical_fresh") + "\n"
+        return None
     base = runs[0][1][0]
     head = ["| condition | best classical [m] | " + " | ".join(f"{label}: median / best, / base" for label, _ in runs) + " |",
             "|---|---|" + "---|" * len(runs)]
@@ -77,16 +94,26 @@ def fresh_bar_table(results: Path, recipes: tuple[tuple[str, str], ...]) -> str:
                 short[label].append(c)
             cells.append(f"{med:.4f}: {med / best[0]:.3f}, {med / base['conditions'][c][0]:.3f}{' **short**' if fail or above else ''}")
         head.append(f"| {c}{' (harsh)' if HARSH(a, float(v)) else ''} | {best[0]:.4f} `{best[1]}` | " + " | ".join(cells) + " |")
+    return head, short
+
+
+def fresh_bar_table(results: Path, recipes: tuple[tuple[str, str], ...]) -> str:
+    """Per condition the best classical controller on the fresh motions (the classical rows and the base of the
+    ``residual_fresh`` files) and, per recipe (tag, label), the median over its seeds with its ratio to that best and
+    to its base; "short" marks a point where the bar fails (a harsh point not below the best classical, another more
+    than 5 % above it, or above its base by the paired interval for most seeds)."""
+    bar = _fresh_bar(results, recipes)
+    if bar is None:
+        return R.missing("classical_fresh") + "\n"
+    head, short = bar
     note = "; ".join(f"{label}: short at {', '.join(ks) or 'no point'}" for label, ks in short.items())
     return "\n".join(head) + "\n\n" + note + ".\n"
 
 
-def fresh_short(results: Path, tag: str, label: str) -> str:
-    """Where recipe ``tag`` misses the bar on the fresh motions (the last sentence of :func:`fresh_bar_table`)."""
-    text = fresh_bar_table(results, ((tag, label),))
-    return text.rsplit(f"{label}: short at ", 1)[-1].strip().rstrip(".") if f"{label}: short at " in text else "-"
-
-
+def fresh_short(results: Path, tag: str) -> str:
+    """Where recipe ``tag`` misses the bar on the fresh motions ("no point", or "-" when not measured)."""
+    bar = _fresh_bar(results, ((tag, tag),))
+    return "-" if bar is None else ", ".join(bar[1][tag]) or "no point"
 
 
 def sweep_change(results: Path, kept: str, before: str = "before", now: str = "now") -> str:
@@ -111,7 +138,9 @@ def values(results: Path, checkpoints: Path) -> dict:
     return {"RESIDUAL_RATIO": ratio_table(checkpoints, RATIO_RUNS),
             "RESIDUAL_FRESH_HOLD": fresh_table(results, FRESH_HOLD), "RESIDUAL_FRESH": fresh_table(results, FRESH_PENALTY1),
             "RESIDUAL_FRESH_BAR": fresh_bar_table(results, ((FRESH_HOLD, "0.15.0"), (FRESH_PENALTY1, "0.16.0"))),
-            "RESIDUAL_FRESH_SHORT": fresh_short(results, FRESH_PENALTY1, "0.16.0"),
-            "RESIDUAL_FRESH_SHORT_HOLD": fresh_short(results, FRESH_HOLD, "0.15.0"),
+            "RESIDUAL_FRESH_SHORT": fresh_short(results, FRESH_PENALTY1),
+            "RESIDUAL_FRESH_SHORT_HOLD": fresh_short(results, FRESH_HOLD),
+            "RESIDUAL_FRESH_ABOVE_HOLD": fresh_above(results, FRESH_HOLD),
+            "RESIDUAL_FRESH_ABOVE": fresh_above(results, FRESH_PENALTY1),
             "RESIDUAL_ABOVE_BASE_HOLD": _above(results, SWEEP_HOLD),
             "RESIDUAL_SWEEP_CHANGE": sweep_change(results, SWEEP_HOLD, "0.15.0", "0.16.0")}
