@@ -312,12 +312,19 @@ class TrainConfig(_Model):
     # geometric mean over the conditions of the candidate's error over its base alone's on the same motions: every
     # condition weighs the same, as in the bar's "never above its base"
     select_score: Literal["mean_distance", "ratio_to_base"] = "mean_distance"
+    # with select_score: ratio_to_base (0.17.0): rank only the candidates at or below their base alone at every selection
+    # condition -- the residual's promise, "never above its base", as a constraint instead of one term of a mean; when
+    # none is, the one whose worst condition is the least above it
+    select_not_above_base: bool = False
 
     @model_validator(mode="after")
     def _ratio_needs_a_base(self) -> "TrainConfig":
         if self.select_score == "ratio_to_base" and (self.residual is None or self.select_on != "tuning_seeds"):
             raise ValueError("select_score: ratio_to_base ranks a residual's candidates against its base: it needs "
                              "`residual:` and select_on: tuning_seeds")
+        if self.select_not_above_base and self.select_score != "ratio_to_base":
+            raise ValueError("select_not_above_base: true compares each candidate with its base alone: it needs "
+                             "select_score: ratio_to_base")
         return self
 
     @model_validator(mode="after")
@@ -333,7 +340,7 @@ class TrainConfig(_Model):
         d = handler(self)  # configs that do not use them read (and key their results) as before
         for k, off in (("caps_temporal", 0.0), ("caps_spatial", 0.0), ("caps_sigma", 0.01), ("env", None), ("chains", None), ("residual", None),
                        ("actor_inputs", []), ("collect_workers", 0), ("select_on", "training_eval"),
-                       ("select_episodes", 5), ("select_score", "mean_distance")):
+                       ("select_episodes", 5), ("select_score", "mean_distance"), ("select_not_above_base", False)):
             if d.get(k, off) == off:
                 d.pop(k, None)
         return d

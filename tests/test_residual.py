@@ -520,6 +520,27 @@ def test_ratio_to_base_selection_weighs_every_condition_the_same(monkeypatch):
     assert load_train_config("configs/ablations/rsac_residual_ratio.yaml").select_score == "ratio_to_base"
 
 
+def test_not_above_base_selection_treats_the_base_as_a_bound():
+    """select_not_above_base: the best-scored candidate loses to one never above its base; when every candidate is above
+    it somewhere, the least above it wins; without the flag the plain score decides (the earliest on a tie)."""
+    from repro.config import TrainConfig
+    from repro.learn.train import choose_candidate, worst_ratio_to_base
+    base = {"delay_s 0": 0.030, "noise_m 0.05": 0.120}
+
+    def row(score, d0, n5):
+        return {"score": score, "conditions": {"delay_s 0": d0, "noise_m 0.05": n5}, "base_conditions": base}
+    rows = [row(0.90, 0.033, 0.095), row(0.93, 0.030, 0.105), row(0.95, 0.029, 0.110)]
+    assert worst_ratio_to_base(rows[0]) == pytest.approx(1.1)
+    assert choose_candidate(rows) == 0  # the score alone takes the one 10 % above its base with no delay
+    assert choose_candidate(rows, not_above_base=True) == 1  # level is not above
+    above = [row(0.90, 0.033, 0.095), row(0.92, 0.031, 0.100), row(0.85, 0.036, 0.090)]
+    assert choose_candidate(above, not_above_base=True) == 1  # none qualifies: the least above at its worst
+    assert choose_candidate([0.2, 0.1, 0.1]) == 1 and choose_candidate([]) == 0
+    cfg = load_train_config("configs/train/rsac_residual.yaml").model_dump()
+    with pytest.raises(ValueError, match="select_not_above_base"):
+        TrainConfig.model_validate({**cfg, "select_score": "mean_distance", "select_not_above_base": True})
+
+
 def test_paired_comparison_calls_a_condition_above_only_when_its_interval_excludes_zero():
     """`repro eval validate --against`: the same motions pair episode by episode, so a small but steady excess is
     'above' while a larger but erratic one is 'level'; the interval is Student t's (df 4: 2.776)."""

@@ -1,7 +1,9 @@
-# Ablation (issue 26, 0.17.0): configs/ablations/rsac_residual_penalty1.yaml (= the shipped rsac_residual) with one
-# change, the residual penalty 0.5, between 0.15.0's 0.3 and 0.16.0's 1.0. At 0.3 two of three seeds were a tenth
-# above their base with no delay on fresh motions; at 1.0 the 5 cm sensor was 1.06x pid_tuned's there. Interpolating
-# the two says no weight between them meets both; this run tests that instead of inferring it (seed 0 first).
+# Ablation (issue 26, 0.17.0): configs/ablations/rsac_residual_penalty1.yaml (= 0.16.0's rsac_residual) with the
+# residual penalty 0.5, between 0.15.0's 0.3 and 0.16.0's 1.0. At 0.3 two of three seeds were a tenth above their base
+# with no delay on fresh motions; at 1.0 the 5 cm sensor was 1.06x pid_tuned's there. Seed 0 first, at commit 52b9f48:
+# its best-scored actor was 9 % above the base with no delay on the selection motions, and the next best was below it
+# everywhere. Hence the second change, select_not_above_base (the same candidates, a different choice: training is
+# deterministic, and the selection runs after it).
 algo: rsac
 total_steps: 240000      # env steps; the registry loads the best-evaluated weights
 warmup_steps: 2000       # uniform random residuals before learning starts (the base still steers)
@@ -39,3 +41,4 @@ residual:
 select_on: tuning_seeds  # each evaluation's actor kept; after the last, the lowest scored becomes policy_best.pt
 select_episodes: 20      # ranked on 20 leader motions (seeds 1000-1019) at `repro eval validate`'s conditions
 select_score: ratio_to_base  # geometric mean over the conditions of its error over the base alone's
+select_not_above_base: true  # rank only the candidates at or below the base alone at every selection condition

@@ -258,7 +258,7 @@ class RunLog:
         # one evaluation (a smoke run's budget): nothing to choose between, so nothing is scored
         rows = list(score(list(files))) if len(files) > 1 else []
         errors = [float(r["score"]) if isinstance(r, dict) else float(r) for r in rows]
-        k = int(np.argmin(errors)) if errors else 0
+        k = choose_candidate(rows, self.cfg.select_not_above_base)
         save_tensors(torch.load(files[k], map_location="cpu", weights_only=True), self.out_dir / "policy_best.pt")
         self.state.best_meta = self.meta["best"] = {
             "env_steps": steps[k], "selected_on": "tuning_seeds", "validation_distance_m": errors[k] if errors else None,
@@ -266,6 +266,8 @@ class RunLog:
         if rows and isinstance(rows[0], dict):  # the scorer's detail: what each candidate scored per condition
             self.meta["best"].update({"score": self.cfg.select_score, "validation_distance_m": rows[k]["mean_distance_m"],
                                       "candidate_rows": dict(zip(steps, rows))})
+            if self.cfg.select_not_above_base:
+                self.meta["best"]["not_above_base"] = [s for s, r in zip(steps, rows) if worst_ratio_to_base(r) <= 1.0]
         for f in files:
             f.unlink()
 
@@ -282,6 +284,25 @@ class RunLog:
         self._write_meta(complete=True, final=True)
         st = self.state
         return TrainResult(self.out_dir, st.episode, st.env_steps, st.wall_time_s, st.best, self.final_eval)
+
+
+def worst_ratio_to_base(row: dict) -> float:
+    """A scored candidate's largest error over its base alone's, over the selection conditions (``ratio_to_base`` rows)."""
+    return max(v / row["base_conditions"][c] for c, v in row["conditions"].items())
+
+
+def choose_candidate(rows: list, not_above_base: bool = False) -> int:
+    """Which scored candidate becomes ``policy_best.pt``: the lowest score (the earliest on a tie); with
+    ``not_above_base`` (``select_not_above_base``), the lowest among those at or below their base alone at every
+    condition, or, when none is, the one whose worst condition is the least above it. No rows: the only one, 0."""
+    if not rows:
+        return 0
+    errors = [float(r["score"]) if isinstance(r, dict) else float(r) for r in rows]
+    if not not_above_base:
+        return int(np.argmin(errors))
+    worst = [worst_ratio_to_base(r) for r in rows]
+    ok = [i for i, w in enumerate(worst) if w <= 1.0]
+    return min(ok, key=lambda i: errors[i]) if ok else int(np.argmin(worst))
 
 
 # ----------------------------------------------------------------------------- the loop
