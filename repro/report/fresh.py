@@ -1,4 +1,4 @@
-"""The residual against its base beyond the sweep's 10 episodes (issue 26, 0.16.0): its weights on fresh leader motions
+"""The residual against its base beyond the sweep's 10 episodes (issue 26, 0.16.0-0.17.0): its weights on fresh leader motions
 paired with the base alone (``repro eval validate --against``), the bar measured on those motions, the candidates'
 ratio to the base on the selection motions, and the residual's rows of an earlier sweep beside the committed one."""
 from __future__ import annotations
@@ -12,8 +12,10 @@ from repro.report.residual import ADAPT, HARSH, RES, _above, _fmt, _points
 RATIO_RUNS = (("ablations/rsac_residual_ratio", "0.15.0's recipe, chosen by the ratio (the same weights)"),
               ("ablations/rsac_residual_caps0", "the same without CAPS"),
               (RES, "0.15.0's recipe with the residual penalty at 1.0 (0.16.0, shipped)"))
+# 0.17.0's ablation: the penalty 0.5 and select_not_above_base (configs/ablations/rsac_residual_penalty05.yaml)
+PENALTY05_RUNS = (("ablations/rsac_residual_penalty05", "penalty 0.5, never above the base (0.17.0)"),)
 # the tags of results/diagnostics/residual_fresh{tag}.json: the weights on 40 fresh motions, paired with their base
-FRESH_HOLD, FRESH_PENALTY1 = "_hold", "_penalty1"
+FRESH_HOLD, FRESH_PENALTY1, FRESH_PENALTY05 = "_hold", "_penalty1", "_penalty05"
 SWEEP_HOLD = "_hold"  # results/diagnostics/residual_sweep_hold.json: 0.15.0's sweep rows (residual_sweep)
 
 
@@ -138,6 +140,11 @@ def values(results: Path, checkpoints: Path) -> dict:
     return {"RESIDUAL_RATIO": ratio_table(checkpoints, RATIO_RUNS),
             "RESIDUAL_FRESH_HOLD": fresh_table(results, FRESH_HOLD), "RESIDUAL_FRESH": fresh_table(results, FRESH_PENALTY1),
             "RESIDUAL_FRESH_BAR": fresh_bar_table(results, ((FRESH_HOLD, "0.15.0"), (FRESH_PENALTY1, "0.16.0"))),
+            "RESIDUAL_FRESH_PENALTY05": fresh_table(results, FRESH_PENALTY05),
+            "RESIDUAL_FRESH_BAR_PENALTY05": fresh_bar_table(results, ((FRESH_PENALTY1, "0.16.0, penalty 1.0"),
+                                                                      (FRESH_PENALTY05, "penalty 0.5"))),
+            "RESIDUAL_FRESH_SHORT_PENALTY05": fresh_short(results, FRESH_PENALTY05),
+            "RESIDUAL_RATIO_PENALTY05": "\n".join(ratio_table(checkpoints, PENALTY05_RUNS, c) for c in ("delay_s 0", "noise_m 0.05")),
             "RESIDUAL_FRESH_SHORT": fresh_short(results, FRESH_PENALTY1),
             "RESIDUAL_FRESH_SHORT_HOLD": fresh_short(results, FRESH_HOLD),
             "RESIDUAL_FRESH_ABOVE_HOLD": fresh_above(results, FRESH_HOLD),
