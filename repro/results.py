@@ -70,6 +70,11 @@ ARTEFACTS: dict[str, Artefact] = {
     # --first-seed 2000` row each): the bar's comparison on motions no sweep uses
     "classical_fresh": Artefact("diagnostics/classical_fresh.json",
                                 "repro eval validate --controller C --episodes 40 --first-seed 2000 --out F.json (C: pid, pid_tuned, pid_observer)"),
+    # the base and its bank's parts on the 20 selection motions (seeds 1000-1019), one `repro eval validate` row each:
+    # pid_observer_adaptive as shipped, built from configs/ablations/observer_adaptive_{known_delay,nominal_sigma}.yaml
+    # (--classical-config), and pid_tuned
+    "base_parts": Artefact("diagnostics/base_parts.json",
+                           "repro eval validate --controller C [--classical-config F] --episodes 20 --out F.json (one row each)"),
     # a committed sweep's residual and classical rows, kept when the residual's weights change (tag: the recipe)
     "residual_sweep": Artefact("diagnostics/residual_sweep{tag}.json", "./reproduce.sh robustness (then the rows kept)"),
     "critic_probe": Artefact("diagnostics/critic_probe_{name}_seed{seed}.json", "python -m repro.experiments.critic_probe"),

@@ -186,3 +186,20 @@ def test_two_core_scaling_measures_the_real_update_and_sums_a_consistent_floor(t
                 "groups_ms": {"LSTM backward": 1.0}, "scaling": sc}, tmp_path / "profile.json")
     text = profile_table(tmp_path)
     assert "data-parallel" in text and f"{sc['floor_two_cores_s']:.0f} s on two cores" in text
+
+
+def test_classical_config_builds_the_entry_from_another_file():
+    """`repro eval validate --classical-config`: the registry entry built from a variant of its config -- here the
+    bank collapsed to the nominal delay, its three sigma hypotheses kept -- and nothing else changed."""
+    from pathlib import Path
+
+    from repro.cli.eval_studies import _classical_variant
+    from repro.config import load_env_config
+    from repro.control.factory import config_sha1, make_controller
+    root = Path(__file__).resolve().parents[1]
+    env_cfg = load_env_config(root / "configs/env.yaml")
+    spec = _classical_variant("pid_observer_adaptive", root / "configs/ablations/observer_adaptive_known_delay.yaml")
+    variant, shipped = make_controller(spec, env_cfg).inner, make_controller("pid_observer_adaptive", env_cfg).inner
+    assert list(variant.delays) == [1] and list(shipped.delays) == [0, 1, 2, 3, 4, 5]
+    assert list(variant.sigmas) == list(shipped.sigmas) and len(variant.sigmas) == 3
+    assert spec.name == "pid_observer_adaptive" and config_sha1(spec) != config_sha1("pid_observer_adaptive")

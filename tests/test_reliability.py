@@ -125,6 +125,9 @@ def test_bad_inputs_are_one_line_exit_2(tmp_path):
         [*rm, "pid", "--checkpoint", "/nonexistent", "--episodes", "1", "--out", tmp_path / "o3"],
         ["eval", "path", "--leader", notjsonl, "--controller", "pid", "--out", tmp_path / "o4"],
         ["eval", "validate", "--controller", "rsac_residual", "--checkpoints", tmp_path / "nope"],
+        ["eval", "validate", "--controller", "rsac", "--classical-config", ROOT / "configs/pid/observer_adaptive.yaml"],
+        ["eval", "validate", "--controller", "pid_tuned", "--classical-config", ROOT / "configs/pid/observer_adaptive.yaml"],
+        ["eval", "validate", "--controller", "pid_observer_adaptive", "--classical-config", tmp_path / "nope.yaml"],
     ]
     for c in cases:
         one_line_error(run_cli_here(*c))

@@ -24,7 +24,10 @@ def eval_validate(controller: str = typer.Option(..., help=EVALUABLE),
                                                  "(the sweep's are 0-9)."),
                   against: Optional[str] = typer.Option(None, help="Also run this classical entry on the same motions and "
                                                         "compare every candidate with it episode by episode (paired 95 % "
-                                                        "intervals; e.g. a residual against its base alone).")):
+                                                        "intervals; e.g. a residual against its base alone)."),
+                  classical_config: Optional[Path] = typer.Option(None, help="Build the classical --controller from this "
+                                                                  "config file instead of its registry config (a variant "
+                                                                  "of its gains or its bank; its rows name the file).")):
     """Candidates on held-out seeds (the tuning seeds 1000-1004 by default): choose recipes or weights before any
     evaluation does; with --against, each one's error over a reference's, paired, per condition."""
     from rich.progress import Progress
@@ -39,6 +42,7 @@ def eval_validate(controller: str = typer.Option(..., help=EVALUABLE),
             fail(f"--against: {against} is a trained controller; name a classical entry (it runs without weights)")
         if episodes < 2:
             fail("--against: pairs need --episodes >= 2")
+    candidate = controller if classical_config is None else _classical_variant(controller, classical_config)
     cks = [c.strip() for c in checkpoints.split(",") if c.strip()] or [None]
     for ck in cks:
         if ck is not None and not Path(ck).exists():
@@ -46,11 +50,11 @@ def eval_validate(controller: str = typer.Option(..., help=EVALUABLE),
     ref = [(against, None)] if against else []
     with Progress(console=console) as bar:
         task = bar.add_task("validating", total=(len(cks) + len(ref)) * len(CONDITIONS))
-        rows = validate(ref + [(controller, ck) for ck in cks], str(env_config), workers,
+        rows = validate(ref + [(candidate, ck) for ck in cks], str(env_config), workers,
                         progress=lambda: bar.advance(task), episodes=episodes, first_seed=first_seed)
     base = rows[0] if ref else None
     for r in rows:
-        console.print(f"{r['checkpoint'] or r['controller']}: mean {r['mean_distance_m']:.4f} m over {len(CONDITIONS)} "
+        console.print(f"{r['checkpoint'] or r.get('classical_config') or r['controller']}: mean {r['mean_distance_m']:.4f} m over {len(CONDITIONS)} "
                       f"conditions, {r['lost']} lost")
         if base is not None and r is not base:
             r["paired"] = paired_against(r, base)
@@ -59,6 +63,24 @@ def eval_validate(controller: str = typer.Option(..., help=EVALUABLE),
             console.print(f"  over {against} (x, paired 95 %): " + "; ".join(cells))
     if out:
         write_json(rows, out)
+
+
+def _classical_variant(controller: str, path: Path):
+    """``--classical-config``: the registry entry ``controller`` (a classical one) built from ``path``, which must load
+    as that entry's config (a bad file fails in one line naming it and the field)."""
+    import dataclasses
+
+    from repro import registry
+    from repro.config import load_adaptive_observer_config, load_observer_config, load_pid_config
+    spec = registry.get(controller)
+    loaders = {"pid": load_pid_config, "observer": load_observer_config, "adaptive_observer": load_adaptive_observer_config}
+    if spec.kind not in loaders or spec.oracle:
+        fail(f"--classical-config: {controller} is not built from a classical config; choose one of "
+             f"{', '.join(n for n, e in registry.REGISTRY.items() if e.kind in loaders and not e.oracle)}")
+    if not path.is_file():
+        fail(f"--classical-config: {path} does not exist")
+    loaders[spec.kind](path)
+    return dataclasses.replace(spec, pid_config=str(path.resolve()))
 
 
 @guarded

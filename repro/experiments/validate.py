@@ -37,7 +37,7 @@ def _one(args) -> tuple[float, int, list[float]]:
 
 def validate(candidates: list[tuple[str, str | None]], env_path: str, workers: int = 2, progress=None,
              episodes: int = len(TUNING_SEEDS), first_seed: int = TUNING_SEEDS[0]) -> list[dict]:
-    """One row per candidate (controller, checkpoint or None): per-condition (error m, lost), the mean error, and
+    """One row per candidate (controller -- a registry name or a spec -- and checkpoint or None): per-condition (error m, lost), the mean error, and
     each condition's per-episode errors (``per_episode``: the same leader motions for every candidate, so two rows
     pair episode by episode). ``episodes``: per condition, seeds ``first_seed``, ``first_seed + 1``, ... (by default
     the tuning seeds 1000-1004; seeds from 2000 are fresh motions no tuning or evaluation uses)."""
@@ -50,11 +50,14 @@ def validate(candidates: list[tuple[str, str | None]], env_path: str, workers: i
                 progress()
     from repro.control.factory import config_sha1
     n = len(CONDITIONS)
+    from repro.registry import ControllerSpec
     rows = []
     for i, (c, ck) in enumerate(candidates):
         res = out[i * n:(i + 1) * n]
         keys = [f"{a} {v:g}" for a, v in CONDITIONS]
-        rows.append({"controller": c, "checkpoint": ck, "config_sha1": config_sha1(c), "episodes": episodes,
+        # a spec (``--classical-config``): a registry entry built from another config file, which the row names
+        own = {"classical_config": c.pid_config} if isinstance(c, ControllerSpec) else {}
+        rows.append({"controller": c.name if own else c, **own, "checkpoint": ck, "config_sha1": config_sha1(c), "episodes": episodes,
                      "first_seed": first_seed,
                      "conditions": {k: (r[0], r[1]) for k, r in zip(keys, res)},
                      "mean_distance_m": float(np.mean([r[0] for r in res])), "lost": int(sum(r[1] for r in res)),

@@ -55,3 +55,30 @@ def noise_hold_tuning(config: Path | None = None) -> str:
         rows.append(f"| {g.get('noise_hold_periods', 0)}{mark} | {g['score']:.5f} | {g['distance_m']:.4f} | "
                     f"{g['angle_deg']:.3f} |")
     return "\n".join(rows) + "\n"
+
+
+def base_parts(results: Path) -> str:
+    """The base against the parts of its bank (``results/diagnostics/base_parts.json``): per condition the shipped
+    ``pid_observer_adaptive``, the same with its bank collapsed to the nominal delay or to the nominal sigma
+    (``--classical-config``), and ``pid_tuned``, on the same motions; the known delay is read at the nominal delay only."""
+    from repro import results as R
+    from repro.report.common import load_json
+    rows = load_json(R.path("base_parts", Path(results)))
+    if not rows:
+        return R.missing("base_parts") + "\n"
+
+    def label(r: dict) -> str:
+        return Path(r["classical_config"]).stem.removeprefix("observer_adaptive_").replace("_", " ") if r.get("classical_config") \
+            else f"`{r['controller']}`"
+    shipped = next(r for r in rows if r["controller"] == registry.ADAPTIVE_CLASSICAL and not r.get("classical_config"))
+    out = ["| condition | " + " | ".join(label(r) for r in rows) + " |", "|---|" + "---|" * len(rows)]
+    for c, (err, _) in shipped["conditions"].items():
+        cells = []
+        for r in rows:
+            e = r["conditions"][c][0]
+            off = "known delay" in label(r) and c.startswith("delay_s") and c != "delay_s 0.1"
+            cells.append("-" if off else (f"{e:.4f}" if r is shipped else f"{e:.4f} ({e / err:.2f})"))
+        out.append(f"| {c} | " + " | ".join(cells) + " |")
+    return ("\n".join(out) + f"\n\nMean distance error [m] on {shipped['episodes']} motions (seeds {shipped['first_seed']}-"
+            f"{shipped['first_seed'] + shipped['episodes'] - 1}), the same for every column; in brackets, over the base as "
+            "shipped; the known delay is not read where the true delay is not the nominal one.\n")

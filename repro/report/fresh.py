@@ -136,11 +136,12 @@ def sweep_change(results: Path, kept: str, before: str = "before", now: str = "n
 
 
 def values(results: Path, checkpoints: Path) -> dict:
+    from repro.report.bank import base_parts
     from repro.report.selection import ratio_table
     return {"RESIDUAL_RATIO": ratio_table(checkpoints, RATIO_RUNS),
             "RESIDUAL_FRESH_HOLD": fresh_table(results, FRESH_HOLD), "RESIDUAL_FRESH": fresh_table(results, FRESH_PENALTY1),
             "RESIDUAL_FRESH_BAR": fresh_bar_table(results, ((FRESH_HOLD, "0.15.0"), (FRESH_PENALTY1, "0.16.0"))),
-            "RESIDUAL_FRESH_PENALTY05": fresh_table(results, FRESH_PENALTY05),
+            "RESIDUAL_FRESH_PENALTY05": fresh_table(results, FRESH_PENALTY05), "BASE_PARTS": base_parts(results),
             "RESIDUAL_FRESH_BAR_PENALTY05": fresh_bar_table(results, ((FRESH_PENALTY1, "0.16.0, penalty 1.0"),
                                                                       (FRESH_PENALTY05, "penalty 0.5"))),
             "RESIDUAL_FRESH_SHORT_PENALTY05": fresh_short(results, FRESH_PENALTY05),
