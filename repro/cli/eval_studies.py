@@ -72,14 +72,16 @@ def _classical_variant(controller: str, path: Path):
 
     from repro import registry
     from repro.config import load_adaptive_observer_config, load_observer_config, load_pid_config
+    def loader(e: registry.ControllerSpec):  # the config loader of a classical entry (None: not built from one)
+        return None if e.oracle else (load_pid_config if e.kind == "pid" else load_observer_config if e.kind == "observer"
+                                      else load_adaptive_observer_config if e.kind == "adaptive_observer" else None)
     spec = registry.get(controller)
-    loaders = {"pid": load_pid_config, "observer": load_observer_config, "adaptive_observer": load_adaptive_observer_config}
-    if spec.kind not in loaders or spec.oracle:
+    if loader(spec) is None:
         fail(f"--classical-config: {controller} is not built from a classical config; choose one of "
-             f"{', '.join(n for n, e in registry.REGISTRY.items() if e.kind in loaders and not e.oracle)}")
+             f"{', '.join(n for n, e in registry.REGISTRY.items() if loader(e))}")
     if not path.is_file():
         fail(f"--classical-config: {path} does not exist")
-    loaders[spec.kind](path)
+    loader(spec)(path)
     return dataclasses.replace(spec, pid_config=str(path.resolve()))
 
 
