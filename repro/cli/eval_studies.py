@@ -42,7 +42,7 @@ def eval_validate(controller: str = typer.Option(..., help=EVALUABLE),
             fail(f"--against: {against} is a trained controller; name a classical entry (it runs without weights)")
         if episodes < 2:
             fail("--against: pairs need --episodes >= 2")
-    candidate = controller if classical_config is None else _classical_variant(controller, classical_config)
+    candidate = controller if classical_config is None else _classical_variant(controller, classical_config, env_config)
     cks = [c.strip() for c in checkpoints.split(",") if c.strip()] or [None]
     for ck in cks:
         if ck is not None and not Path(ck).exists():
@@ -65,24 +65,26 @@ def eval_validate(controller: str = typer.Option(..., help=EVALUABLE),
         write_json(rows, out)
 
 
-def _classical_variant(controller: str, path: Path):
-    """``--classical-config``: the registry entry ``controller`` (a classical one) built from ``path``, which must load
-    as that entry's config (a bad file fails in one line naming it and the field)."""
+def _classical_variant(controller: str, path: Path, env_config: Path = CONFIG_DIR / "env.yaml"):
+    """``--classical-config``: the registry entry ``controller`` (a classical one) built from ``path``. The factory builds
+    it once here, so a file that does not load as that entry's config fails in one line naming it and the field."""
     import dataclasses
 
     from repro import registry
-    from repro.config import load_adaptive_observer_config, load_observer_config, load_pid_config
-    def loader(e: registry.ControllerSpec):  # the config loader of a classical entry (None: not built from one)
-        return None if e.oracle else (load_pid_config if e.kind == "pid" else load_observer_config if e.kind == "observer"
-                                      else load_adaptive_observer_config if e.kind == "adaptive_observer" else None)
+    from repro.config import load_env_config
+    from repro.control.factory import make_controller
+
+    def variable(e: registry.ControllerSpec) -> bool:  # built from a classical config of its own, told nothing
+        return bool(e.pid_config) and not e.learned and not e.oracle and e.topology == "predecessor"
     spec = registry.get(controller)
-    if loader(spec) is None:
+    if not variable(spec):
         fail(f"--classical-config: {controller} is not built from a classical config; choose one of "
-             f"{', '.join(n for n, e in registry.REGISTRY.items() if loader(e))}")
+             f"{', '.join(n for n, e in registry.REGISTRY.items() if variable(e))}")
     if not path.is_file():
         fail(f"--classical-config: {path} does not exist")
-    loader(spec)(path)
-    return dataclasses.replace(spec, pid_config=str(path.resolve()))
+    variant = dataclasses.replace(spec, pid_config=str(path.resolve()))
+    make_controller(variant, load_env_config(env_config))
+    return variant
 
 
 @guarded

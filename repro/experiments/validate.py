@@ -49,15 +49,16 @@ def validate(candidates: list[tuple[str, str | None]], env_path: str, workers: i
             if progress:
                 progress()
     from repro.control.factory import config_sha1
-    n = len(CONDITIONS)
     from repro.registry import ControllerSpec
+    n = len(CONDITIONS)
     rows = []
     for i, (c, ck) in enumerate(candidates):
         res = out[i * n:(i + 1) * n]
         keys = [f"{a} {v:g}" for a, v in CONDITIONS]
         # a spec (``--classical-config``): a registry entry built from another config file, which the row names
-        own = {"classical_config": c.pid_config} if isinstance(c, ControllerSpec) else {}
-        rows.append({"controller": c.name if own else c, **own, "checkpoint": ck, "config_sha1": config_sha1(c), "episodes": episodes,
+        variant = isinstance(c, ControllerSpec)
+        rows.append({"controller": c.name if variant else c, **({"classical_config": c.pid_config} if variant else {}),
+                     "checkpoint": ck, "config_sha1": config_sha1(c), "episodes": episodes,
                      "first_seed": first_seed,
                      "conditions": {k: (r[0], r[1]) for k, r in zip(keys, res)},
                      "mean_distance_m": float(np.mean([r[0] for r in res])), "lost": int(sum(r[1] for r in res)),

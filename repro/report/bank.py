@@ -60,7 +60,8 @@ def noise_hold_tuning(config: Path | None = None) -> str:
 def base_parts(results: Path) -> str:
     """The base against the parts of its bank (``results/diagnostics/base_parts.json``): per condition the shipped
     ``pid_observer_adaptive``, the same with its bank collapsed to the nominal delay or to the nominal sigma
-    (``--classical-config``), and ``pid_tuned``, on the same motions; the known delay is read at the nominal delay only."""
+    (``--classical-config``), and ``pid_tuned``, on the same motions; a variant is not read at a true delay its bank
+    does not cover (the known delay is read at the nominal delay only)."""
     from repro import results as R
     from repro.report.common import load_json
     rows = load_json(R.path("base_parts", Path(results)))
@@ -70,14 +71,21 @@ def base_parts(results: Path) -> str:
     def label(r: dict) -> str:
         return Path(r["classical_config"]).stem.removeprefix("observer_adaptive_").replace("_", " ") if r.get("classical_config") \
             else f"`{r['controller']}`"
+    from repro.config import REPO_ROOT, load_adaptive_observer_config
+    delays = {id(r): load_adaptive_observer_config(REPO_ROOT / r["classical_config"]).bank.delay_s
+              for r in rows if r.get("classical_config")}  # the delays each variant's bank may meet
+
+    def told(r: dict, condition: str) -> bool:  # a true delay outside them
+        axis, value = condition.rsplit(" ", 1)
+        d = delays.get(id(r))
+        return axis == "delay_s" and d is not None and not d.low - 1e-9 <= float(value) <= d.high + 1e-9
     shipped = next(r for r in rows if r["controller"] == registry.ADAPTIVE_CLASSICAL and not r.get("classical_config"))
     out = ["| condition | " + " | ".join(label(r) for r in rows) + " |", "|---|" + "---|" * len(rows)]
     for c, (err, _) in shipped["conditions"].items():
         cells = []
         for r in rows:
             e = r["conditions"][c][0]
-            off = "known delay" in label(r) and c.startswith("delay_s") and c != "delay_s 0.1"
-            cells.append("-" if off else (f"{e:.4f}" if r is shipped else f"{e:.4f} ({e / err:.2f})"))
+            cells.append("-" if told(r, c) else (f"{e:.4f}" if r is shipped else f"{e:.4f} ({e / err:.2f})"))
         out.append(f"| {c} | " + " | ".join(cells) + " |")
     return ("\n".join(out) + f"\n\nMean distance error [m] on {shipped['episodes']} motions (seeds {shipped['first_seed']}-"
             f"{shipped['first_seed'] + shipped['episodes'] - 1}), the same for every column; in brackets, over the base as "
