@@ -375,6 +375,33 @@ class ObserverPIDConfig(PIDConfig):
     tuning: dict | None = None  # provenance written by ``repro tune observer``
 
 
+class RawPIDBlend(_Model):
+    """``pid_observer_adaptive``'s blend (0.18.0, ``repro.control.adaptive_observer.RawPIDBlend``): the command is
+    ``w * observer-PID + (1 - w) * PID on the raw error`` (``pid_config``'s gains; ``pid_tuned``'s), with the observer's
+    weight ``w`` the product of two ramps, each from 1 at its ``*_low`` to ``weight_at_*_high`` at its ``*_high``: one on
+    a robust estimate of the sensor sigma (log scale; the MAD of the measured slot's second differences over the last
+    ``window`` periods, once ``min_noise_samples`` exist), one on the share of lost packets over the last ``window``
+    periods (once ``min_loss_samples`` exist). A deployed robot knows both: it sees its measurements and counts its
+    packets."""
+
+    pid_config: str = "configs/pid/tuned.yaml"  # repository-relative: the raw PID's gains
+    window: int = Field(100, ge=3, le=1000)  # [periods]
+    min_noise_samples: int = Field(2, ge=1, le=1000)
+    min_loss_samples: int = Field(10, ge=1, le=1000)
+    noise_low: float = Field(0.01, gt=0, le=1)  # [m]
+    noise_high: float = Field(0.04, gt=0, le=1)
+    weight_at_noise_high: float = Field(0.0, ge=0, le=1)
+    loss_low: float = Field(0.2, ge=0, lt=1)
+    loss_high: float = Field(0.45, gt=0, le=1)
+    weight_at_loss_high: float = Field(0.5, ge=0, le=1)
+
+    @model_validator(mode="after")
+    def _ordered(self):
+        if not (self.noise_low < self.noise_high and self.loss_low < self.loss_high):
+            raise ValueError("blend: noise_low < noise_high and loss_low < loss_high are required")
+        return self
+
+
 class HypothesisBank(_Model):
     """The ranges ``pid_observer_adaptive`` may meet (``repro.control.adaptive_observer``): one Kalman filter per
     (delay, sensor sigma) pair; the delays are every whole control period in ``delay_s``."""
@@ -404,6 +431,9 @@ class HypothesisBank(_Model):
     # hypothesis explains best, so the bank would switch to its smoothest filter and softest gains just then (0.15.0).
     # The hold ends early once the bank has acted on a delay longer than the nominal one
     noise_hold_periods: int = Field(0, ge=0, le=1000)
+    # 0.18.0: the command blended toward a plain PID on the raw measured error where the sensor is noisy or packets are
+    # lost (``RawPIDBlend``); None = the observer-PID alone (0.17.0 and before)
+    blend: RawPIDBlend | None = None
 
     def sigmas(self) -> list[float]:
         lo, hi = max(self.noise_m.low, 1e-4), self.noise_m.high

@@ -127,7 +127,7 @@ def test_a_leader_manoeuvre_no_longer_switches_the_bank_to_its_noisiest_filter(n
     variants = {"likelihood": {"evidence": "likelihood"}, "robust": {"evidence": "likelihood", "noise_window": 30},
                 "prediction": {"evidence": "prediction", "evidence_horizon": 2}}
     at_0120 = {"noise_window": 0, "noise_min_samples": 5, "switch_margin": 0.0, "noise_gain_scale": 0.5,  # 0.12.0's tuning
-               "noise_hold_periods": 0}
+               "noise_hold_periods": 0, "blend": None}  # the bank alone, without 0.18.0's blend
     for name, change in variants.items():
         c = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={**at_0120, **change})})
         ctrl = SafeController(make_adaptive_observer(nominal, c), T.normalize_action([0.0, 0.0, 0.0], nominal.robot))

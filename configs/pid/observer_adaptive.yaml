@@ -25,7 +25,9 @@ tuning:
     the winner) the periods the nominal sigma is held at an episode start [0, 5, 10, 15, 20]; gains and densities from pid_observer;
     conditions: delays [0.0, 0.1, 0.2, 0.3, 0.4, 0.5] s at the nominal noise and noises [0.0, 0.025, 0.05] m at the nominal
     delay, x speeds [0.8, 1.5] m/s, tuning seeds [1000, 1001, 1002, 1003, 1004] (no evaluation uses them), score = mean distance
-    error + 0.01 m/deg x mean heading error'
+    error + 0.01 m/deg x mean heading error; then (stage 3, over the winner, the same conditions plus packet losses [0.3,
+    0.5]) no blend toward a raw PID, or one of window [50, 100] x min noise samples [2, 10] x observer weight at high noise
+    [0.0, 0.5] x at high loss [0.5, 1.0]'
   best:
     evidence: prediction
     evidence_horizon: 2
@@ -679,9 +681,369 @@ tuning:
     score: 0.10212
     distance_m: 0.09371
     angle_deg: 0.8401
-  git_commit: 3d37d00e1a40634939cf260709d6aa4f422b10f3-dirty
-  wall_time_s: 519.4
-  command: repro tune observer-adaptive
+  stage3:
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 10
+    blend: null
+    score: 0.10032
+    distance_m: 0.09219
+    angle_deg: 0.8128
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 10
+    blend:
+      pid_config: configs/pid/tuned.yaml
+      window: 50
+      min_noise_samples: 2
+      min_loss_samples: 10
+      noise_low: 0.01
+      noise_high: 0.04
+      weight_at_noise_high: 0.0
+      loss_low: 0.2
+      loss_high: 0.45
+      weight_at_loss_high: 0.5
+    score: 0.09594
+    distance_m: 0.08703
+    angle_deg: 0.8903
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 10
+    blend:
+      pid_config: configs/pid/tuned.yaml
+      window: 50
+      min_noise_samples: 2
+      min_loss_samples: 10
+      noise_low: 0.01
+      noise_high: 0.04
+      weight_at_noise_high: 0.0
+      loss_low: 0.2
+      loss_high: 0.45
+      weight_at_loss_high: 1.0
+    score: 0.09679
+    distance_m: 0.08802
+    angle_deg: 0.8767
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 10
+    blend:
+      pid_config: configs/pid/tuned.yaml
+      window: 50
+      min_noise_samples: 2
+      min_loss_samples: 10
+      noise_low: 0.01
+      noise_high: 0.04
+      weight_at_noise_high: 0.5
+      loss_low: 0.2
+      loss_high: 0.45
+      weight_at_loss_high: 0.5
+    score: 0.09557
+    distance_m: 0.08697
+    angle_deg: 0.8593
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 10
+    blend:
+      pid_config: configs/pid/tuned.yaml
+      window: 50
+      min_noise_samples: 2
+      min_loss_samples: 10
+      noise_low: 0.01
+      noise_high: 0.04
+      weight_at_noise_high: 0.5
+      loss_low: 0.2
+      loss_high: 0.45
+      weight_at_loss_high: 1.0
+    score: 0.09636
+    distance_m: 0.088
+    angle_deg: 0.8366
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 10
+    blend:
+      pid_config: configs/pid/tuned.yaml
+      window: 50
+      min_noise_samples: 10
+      min_loss_samples: 10
+      noise_low: 0.01
+      noise_high: 0.04
+      weight_at_noise_high: 0.0
+      loss_low: 0.2
+      loss_high: 0.45
+      weight_at_loss_high: 0.5
+    score: 0.09774
+    distance_m: 0.08878
+    angle_deg: 0.8962
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 10
+    blend:
+      pid_config: configs/pid/tuned.yaml
+      window: 50
+      min_noise_samples: 10
+      min_loss_samples: 10
+      noise_low: 0.01
+      noise_high: 0.04
+      weight_at_noise_high: 0.0
+      loss_low: 0.2
+      loss_high: 0.45
+      weight_at_loss_high: 1.0
+    score: 0.09799
+    distance_m: 0.08926
+    angle_deg: 0.8732
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 10
+    blend:
+      pid_config: configs/pid/tuned.yaml
+      window: 50
+      min_noise_samples: 10
+      min_loss_samples: 10
+      noise_low: 0.01
+      noise_high: 0.04
+      weight_at_noise_high: 0.5
+      loss_low: 0.2
+      loss_high: 0.45
+      weight_at_loss_high: 0.5
+    score: 0.09673
+    distance_m: 0.08803
+    angle_deg: 0.8693
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 10
+    blend:
+      pid_config: configs/pid/tuned.yaml
+      window: 50
+      min_noise_samples: 10
+      min_loss_samples: 10
+      noise_low: 0.01
+      noise_high: 0.04
+      weight_at_noise_high: 0.5
+      loss_low: 0.2
+      loss_high: 0.45
+      weight_at_loss_high: 1.0
+    score: 0.0973
+    distance_m: 0.0889
+    angle_deg: 0.8401
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 10
+    blend:
+      pid_config: configs/pid/tuned.yaml
+      window: 100
+      min_noise_samples: 2
+      min_loss_samples: 10
+      noise_low: 0.01
+      noise_high: 0.04
+      weight_at_noise_high: 0.0
+      loss_low: 0.2
+      loss_high: 0.45
+      weight_at_loss_high: 0.5
+    score: 0.09607
+    distance_m: 0.08717
+    angle_deg: 0.8898
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 10
+    blend:
+      pid_config: configs/pid/tuned.yaml
+      window: 100
+      min_noise_samples: 2
+      min_loss_samples: 10
+      noise_low: 0.01
+      noise_high: 0.04
+      weight_at_noise_high: 0.0
+      loss_low: 0.2
+      loss_high: 0.45
+      weight_at_loss_high: 1.0
+    score: 0.09672
+    distance_m: 0.08794
+    angle_deg: 0.8784
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 10
+    blend: &id001
+      pid_config: configs/pid/tuned.yaml
+      window: 100
+      min_noise_samples: 2
+      min_loss_samples: 10
+      noise_low: 0.01
+      noise_high: 0.04
+      weight_at_noise_high: 0.5
+      loss_low: 0.2
+      loss_high: 0.45
+      weight_at_loss_high: 0.5
+    score: 0.09535
+    distance_m: 0.0868
+    angle_deg: 0.8552
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 10
+    blend:
+      pid_config: configs/pid/tuned.yaml
+      window: 100
+      min_noise_samples: 2
+      min_loss_samples: 10
+      noise_low: 0.01
+      noise_high: 0.04
+      weight_at_noise_high: 0.5
+      loss_low: 0.2
+      loss_high: 0.45
+      weight_at_loss_high: 1.0
+    score: 0.09636
+    distance_m: 0.08797
+    angle_deg: 0.8388
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 10
+    blend:
+      pid_config: configs/pid/tuned.yaml
+      window: 100
+      min_noise_samples: 10
+      min_loss_samples: 10
+      noise_low: 0.01
+      noise_high: 0.04
+      weight_at_noise_high: 0.0
+      loss_low: 0.2
+      loss_high: 0.45
+      weight_at_loss_high: 0.5
+    score: 0.0975
+    distance_m: 0.08857
+    angle_deg: 0.8928
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 10
+    blend:
+      pid_config: configs/pid/tuned.yaml
+      window: 100
+      min_noise_samples: 10
+      min_loss_samples: 10
+      noise_low: 0.01
+      noise_high: 0.04
+      weight_at_noise_high: 0.0
+      loss_low: 0.2
+      loss_high: 0.45
+      weight_at_loss_high: 1.0
+    score: 0.09794
+    distance_m: 0.08919
+    angle_deg: 0.8745
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 10
+    blend:
+      pid_config: configs/pid/tuned.yaml
+      window: 100
+      min_noise_samples: 10
+      min_loss_samples: 10
+      noise_low: 0.01
+      noise_high: 0.04
+      weight_at_noise_high: 0.5
+      loss_low: 0.2
+      loss_high: 0.45
+      weight_at_loss_high: 0.5
+    score: 0.0965
+    distance_m: 0.08784
+    angle_deg: 0.8653
+  - evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 10
+    blend:
+      pid_config: configs/pid/tuned.yaml
+      window: 100
+      min_noise_samples: 10
+      min_loss_samples: 10
+      noise_low: 0.01
+      noise_high: 0.04
+      weight_at_noise_high: 0.5
+      loss_low: 0.2
+      loss_high: 0.45
+      weight_at_loss_high: 1.0
+    score: 0.09707
+    distance_m: 0.08867
+    angle_deg: 0.8405
+  best_stage3:
+    evidence: prediction
+    evidence_horizon: 2
+    forgetting: 0.99
+    noise_gain_scale: 0.35
+    switch_margin: 2.0
+    prior_nats: 0.0
+    noise_hold_periods: 10
+    blend: *id001
+    score: 0.09535
+    distance_m: 0.0868
+    angle_deg: 0.8552
+  git_commit: fbe72775db5ae9878a7cbf575b0643276b798188-dirty
+  wall_time_s: 161.0
+  command: repro tune observer-adaptive --blend-only
 bank:
   delay_s:
     low: 0.0
@@ -699,3 +1061,4 @@ bank:
   evidence: prediction
   evidence_horizon: 2
   noise_hold_periods: 10
+  blend: *id001

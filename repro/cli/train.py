@@ -110,7 +110,9 @@ def export_cmd(name: str = typer.Argument(..., help="A trained controller of the
 def tune_cmd(what: str = typer.Argument(..., help="observer: pid_observer; observer-adaptive: pid_observer_adaptive's "
                                                    "forgetting; string: pid_leader_predecessor and pid_observer_string."),
              env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
-             out: Optional[Path] = typer.Option(None, help="Config to (re)write (observer only; default: the registry's).")):
+             out: Optional[Path] = typer.Option(None, help="Config to (re)write (observer only; default: the registry's)."),
+             blend_only: bool = typer.Option(False, "--blend-only", help="observer-adaptive: keep the bank settings and "
+                                             "the grids recorded in the config, run only stage 3 (the raw-PID blend).")):
     """The documented one-time tuning of a classical reference controller (tuning seeds only)."""
     if what not in ("observer", "observer-adaptive", "string"):
         fail(f"unknown tuning target {what!r}; choose observer, observer-adaptive or string")
@@ -131,12 +133,13 @@ def tune_cmd(what: str = typer.Argument(..., help="observer: pid_observer; obser
             return
         if what == "observer-adaptive":
             out = out or path_of(registry.ADAPTIVE_CLASSICAL)
-            task = bar.add_task("tuning pid_observer_adaptive", total=TO.ADAPTIVE_GRID_SIZE)
-            best = TO.run_adaptive(env_cfg, out, progress=lambda: bar.advance(task))
+            task = bar.add_task("tuning pid_observer_adaptive",
+                                total=len(TO.BLEND_GRID) if blend_only else TO.ADAPTIVE_GRID_SIZE)
+            best = TO.run_adaptive(env_cfg, out, progress=lambda: bar.advance(task), blend_only=blend_only)
             console.print(f"pid_observer_adaptive: best forgetting {best['forgetting']}, noise gain scale "
                           f"{best['noise_gain_scale']}, switch margin {best['switch_margin']}, prior {best['prior_nats']} "
-                          f"nats, noise hold {best['noise_hold_periods']} periods ({best['distance_m']:.3f} m, "
-                          f"{best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}")
+                          f"nats, noise hold {best['noise_hold_periods']} periods, blend {best['blend']} "
+                          f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}")
             return
         base = load_observer_config(path_of(registry.OBSERVER_PID))
         for name, grid in ((registry.STRING_REFERENCES[0], S.LP_GRID), (registry.STRING_REFERENCES[1], S.OBS_GRID)):

@@ -170,6 +170,57 @@ class SecondDifferenceNoise:
         return float(np.median(np.concatenate([d[delay_index] for d in self.diffs]))) / 0.6745  # MAD = 0.6745 s
 
 
+class RawPIDBlend:
+    """The blend of 0.18.0 (``bank.blend``, ``repro.config.RawPIDBlend``): where the sensor is noisy or packets are lost,
+    the command moves toward a plain PID on the raw measured error (``pid_tuned``'s gains).
+
+    Why: with a 5 cm sensor or half the packets lost, ``pid_tuned`` -- no filter, no feedforward, no delay
+    compensation -- beat this observer-PID by about a fifth, and a base told its delay and its sigma still did not
+    close the gap at 5 cm (docs/diagnosis.md, 0.17.0); its gains and filter densities were at their optimum (measured
+    by hand: stiffer or softer gains, faster or slower filters under the noisiest hypothesis were all worse). Neither
+    loop is better everywhere, so the blend is scheduled on what the robot can measure: a robust sigma estimate
+    (:class:`SecondDifferenceNoise`, which a leader's manoeuvre does not move) and the share of lost packets. The
+    observer's weight is the product of a ramp on each; where neither is high it is 1, the observer-PID alone."""
+
+    def __init__(self, pid: PIDController, window: int, min_noise_samples: int, min_loss_samples: int,
+                 noise_low: float, noise_high: float, weight_at_noise_high: float,
+                 loss_low: float, loss_high: float, weight_at_loss_high: float):
+        self.pid = pid
+        self.noise = SecondDifferenceNoise(window)
+        self.window = int(window)
+        self.min_noise_samples, self.min_loss_samples = int(min_noise_samples), int(min_loss_samples)
+        self.noise_low, self.noise_high, self.w_noise = float(noise_low), float(noise_high), float(weight_at_noise_high)
+        self.loss_low, self.loss_high, self.w_loss = float(loss_low), float(loss_high), float(weight_at_loss_high)
+        self.reset()
+
+    def reset(self) -> None:
+        self.pid.reset()
+        self.noise.reset()
+        self.arrived: deque[bool] = deque(maxlen=self.window)
+        self.weight = 1.0  # the observer's share of the last command
+        self.sigma_estimate_m = 0.0
+        self.loss_estimate = 0.0
+
+    def mix(self, u_observer: np.ndarray, error: np.ndarray, z: np.ndarray, fresh: bool, delay_index: int) -> np.ndarray:
+        """This period's command: ``u_observer`` (the observer-PID's) blended with the raw PID's on ``error`` (the
+        measured error, repeated on a lost packet, as a plain PID sees it). ``z``: the measured slot pose per delay
+        hypothesis (D, 3); ``delay_index``: the acted-on one, whose measurements the sigma estimate reads."""
+        u_raw = self.pid.velocity(np.asarray(error, float))  # every period, so its integral is always current
+        self.noise.add(z if fresh else None)
+        self.arrived.append(bool(fresh))
+        w = 1.0
+        if len(self.noise) >= self.min_noise_samples:
+            self.sigma_estimate_m = max(self.noise.sigma(delay_index), 1e-6)
+            x = (math.log(self.sigma_estimate_m) - math.log(self.noise_low)) / (math.log(self.noise_high) - math.log(self.noise_low))
+            w *= 1.0 - (1.0 - self.w_noise) * min(max(x, 0.0), 1.0)
+        if len(self.arrived) >= self.min_loss_samples:
+            self.loss_estimate = 1.0 - sum(self.arrived) / len(self.arrived)
+            x = (self.loss_estimate - self.loss_low) / (self.loss_high - self.loss_low)
+            w *= 1.0 - (1.0 - self.w_loss) * min(max(x, 0.0), 1.0)
+        self.weight = w
+        return w * u_observer + (1.0 - w) * u_raw
+
+
 class AdaptiveObserverPIDController(SlotTracking):
     """Observer-PID on the most probable of a bank of (delay, noise) hypotheses (MMAE)."""
 
@@ -179,8 +230,9 @@ class AdaptiveObserverPIDController(SlotTracking):
                  delays_steps: list[int], sigmas: list[float], forgetting: float = 0.98, noise_gain_scale: float = 1.0,
                  switch_margin: float = 0.0, prior_nats: float = 0.0,
                  noise_window: int = 0, noise_min_samples: int = 10, evidence: str = "likelihood",
-                 evidence_horizon: int = 2, noise_hold_periods: int = 0):
+                 evidence_horizon: int = 2, noise_hold_periods: int = 0, blend: RawPIDBlend | None = None):
         self.cfg, self.params = env_cfg, params
+        self.blend = blend  # None: the observer-PID alone
         dt = env_cfg.world.control_dt
         self.delays = np.array(delays_steps, dtype=int)  # hypothesis (i, j): delay delays[i], sensor sigma sigmas[j]
         self.sigmas = np.array(sigmas, dtype=float)
@@ -236,6 +288,8 @@ class AdaptiveObserverPIDController(SlotTracking):
         self._last_obs: np.ndarray | None = None
         if self.noise_mad is not None:
             self.noise_mad.reset()
+        if self.blend is not None:
+            self.blend.reset()
 
     def command(self, error: np.ndarray, fresh: bool = True) -> np.ndarray:
         poses = np.array(self.history)  # oldest first; poses[-1 - d] is the pose d periods ago
@@ -258,7 +312,11 @@ class AdaptiveObserverPIDController(SlotTracking):
         self.pid.kp, self.pid.ki = self.kp_of[i % len(self.sigmas)], self.ki_of[i % len(self.sigmas)]
         x = self.bank.x.reshape(-1, 6)[i].copy()
         x[:3] += d * self.dt * x[3:]
-        return self.track(x)
+        if self.blend is None:
+            return self.track(x)
+        u = self.track(x, send=False)
+        u = np.clip(self.blend.mix(u, error, z, fresh, i // len(self.sigmas)), self.lo, self.hi)
+        return self.send(u)
 
     def _pick(self) -> int:
         """The hypothesis to act on after this period's scoring. Switch only when another hypothesis leads the
@@ -286,4 +344,8 @@ class AdaptiveObserverPIDController(SlotTracking):
 
     def telemetry(self) -> dict[str, float]:
         """What a recording draws beside the truth: the acted-on delay and noise hypotheses."""
-        return {"delay_estimate_s": self.delay_estimate_s, "noise_estimate_m": self.noise_estimate_m}
+        out = {"delay_estimate_s": self.delay_estimate_s, "noise_estimate_m": self.noise_estimate_m}
+        if self.blend is not None:  # the observer's share of the command, and what schedules it
+            out.update({"observer_weight": self.blend.weight, "sigma_estimate_m": self.blend.sigma_estimate_m,
+                        "loss_estimate": self.blend.loss_estimate})
+        return out

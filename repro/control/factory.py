@@ -36,7 +36,17 @@ def make_adaptive_observer(env_cfg: EnvConfig, cfg):
                                          b.delays_steps(env_cfg.world.control_dt), b.sigmas(), b.forgetting,
                                          b.noise_gain_scale, b.switch_margin, b.prior_nats,
                                          b.noise_window, b.noise_min_samples, b.evidence, b.evidence_horizon,
-                                         b.noise_hold_periods)
+                                         b.noise_hold_periods, raw_pid_blend(env_cfg, b.blend))
+
+
+def raw_pid_blend(env_cfg: EnvConfig, cfg):
+    """The :class:`~repro.control.adaptive_observer.RawPIDBlend` of a ``bank.blend`` config (None: none)."""
+    if cfg is None:
+        return None
+    from repro.control.adaptive_observer import RawPIDBlend
+    pid = PIDController(env_cfg.robot, env_cfg.task, env_cfg.world.control_dt, gains_of(load_pid_config(REPO_ROOT / cfg.pid_config)))
+    return RawPIDBlend(pid, cfg.window, cfg.min_noise_samples, cfg.min_loss_samples, cfg.noise_low, cfg.noise_high,
+                       cfg.weight_at_noise_high, cfg.loss_low, cfg.loss_high, cfg.weight_at_loss_high)
 
 
 def config_sha1(controller: "str | registry.ControllerSpec") -> str | None:
@@ -48,7 +58,13 @@ def config_sha1(controller: "str | registry.ControllerSpec") -> str | None:
         spec = registry.get(load_train_config(REPO_ROOT / spec.train_config).residual.base)
     if spec.kind == "onnx" or not spec.pid_config:
         return None
-    return hashlib.sha1((REPO_ROOT / spec.pid_config).read_bytes()).hexdigest()
+    data = (REPO_ROOT / spec.pid_config).read_bytes()
+    if spec.kind == "adaptive_observer":
+        from repro.config import load_adaptive_observer_config
+        blend = load_adaptive_observer_config(REPO_ROOT / spec.pid_config).bank.blend
+        if blend is not None:  # the blend's PID gains are part of the controller
+            data += (REPO_ROOT / blend.pid_config).read_bytes()
+    return hashlib.sha1(data).hexdigest()
 
 
 def checkpoint_sha1(controller: "str | registry.ControllerSpec", checkpoint: Path | None = None) -> str | None:

@@ -139,7 +139,7 @@ class SlotTracking:
     A subclass has ``cfg``, ``params``, ``pid``, ``odo``, ``history``, ``lo``, ``hi``, ``_last_obs`` and
     ``command(error, fresh)``. ``command_out``: this period's command (body twist) before anything is added to it."""
 
-    def track(self, slot: np.ndarray) -> np.ndarray:
+    def track(self, slot: np.ndarray, send: bool = True) -> np.ndarray:
         now = self.odo.pose
         c, s = math.cos(now[2]), math.sin(now[2])
         d = slot[:2] - now[:2]
@@ -150,6 +150,10 @@ class SlotTracking:
         # the PID's anti-windup acts on the total command: shift its limits by the feedforward
         self.pid.lo, self.pid.hi = self.lo - ff, self.hi - ff
         u = np.clip(ff + self.pid.velocity(e_now), self.lo, self.hi)
+        return self.send(u) if send else u
+
+    def send(self, u: np.ndarray) -> np.ndarray:
+        """``u`` is this period's command: record it and, unless a composer sends its own, dead-reckon it."""
         self.command_out = u
         if not self.sends_own_command:
             self.sent(u)

@@ -15,7 +15,7 @@ import time
 import numpy as np
 
 from repro.config import EnvConfig, ObserverPIDConfig, read_yaml
-from repro.io import atomic_write_text, git_commit
+from repro.io import ReproError, atomic_write_text, git_commit
 
 TUNING_SEEDS = (1000, 1001, 1002, 1003, 1004)
 SPEEDS = (0.8, 1.5)
@@ -114,53 +114,69 @@ EVIDENCE = (("likelihood", 2), ("prediction", 2), ("prediction", 3))
 # the nominal sigma hypothesis (an episode's start-up correction makes every filter's prediction misses large, and the
 # noisiest, smoothest hypothesis explains them best, so without the hold the bank softens its gains just then)
 NOISE_HOLD_PERIODS = (0, 5, 10, 15, 20)
+# a third stage, over the second stage's winner (0.18.0): the blend toward a plain PID on the raw error (``bank.blend``,
+# repro.control.adaptive_observer.RawPIDBlend), none or each of this grid; its ramps (sigma 0.01 -> 0.04 m, loss
+# 0.2 -> 0.45) are fixed. Scored on the conditions above plus two packet-loss rates at the nominal delay: without them
+# its loss schedule would have nothing to act on
+BLEND_WINDOW = (50, 100)
+BLEND_MIN_NOISE_SAMPLES = (2, 10)
+BLEND_WEIGHT_AT_NOISE_HIGH = (0.0, 0.5)
+BLEND_WEIGHT_AT_LOSS_HIGH = (0.5, 1.0)
+TUNE_LOSSES = (0.3, 0.5)
+BLEND_GRID = [None] + [{"window": w, "min_noise_samples": m, "weight_at_noise_high": n, "weight_at_loss_high": lo}
+                       for w, m, n, lo in itertools.product(BLEND_WINDOW, BLEND_MIN_NOISE_SAMPLES,
+                                                            BLEND_WEIGHT_AT_NOISE_HIGH, BLEND_WEIGHT_AT_LOSS_HIGH)]
 ADAPTIVE_GRID_SIZE = (len(FORGETTING) * len(NOISE_GAIN_SCALE) * len(SWITCH_MARGIN) * len(PRIOR_NATS) * len(EVIDENCE)
-                      + len(NOISE_HOLD_PERIODS))
+                      + len(NOISE_HOLD_PERIODS) - 1 + len(BLEND_GRID))
 TUNE_DELAYS = (0.0, 0.1, 0.2, 0.3, 0.4, 0.5)
 TUNE_NOISES = (0.0, 0.025, 0.05)  # [m], at the nominal delay; sigma rad = sigma m, as in the sweep
 
 
-def tune_conditions(env_cfg: EnvConfig) -> list[EnvConfig]:
+def tune_conditions(env_cfg: EnvConfig, losses: bool = False) -> list[EnvConfig]:
+    """The tuning conditions; ``losses``: also ``TUNE_LOSSES`` (the blend's stage)."""
     from repro.sim.condition import with_condition
     return ([with_condition(env_cfg, delay_s=x) for x in TUNE_DELAYS]
-            + [with_condition(env_cfg, noise_m=x) for x in TUNE_NOISES])
+            + [with_condition(env_cfg, noise_m=x) for x in TUNE_NOISES]
+            + ([with_condition(env_cfg, packet_loss=x) for x in TUNE_LOSSES] if losses else []))
 
 
-def score_adaptive(env_cfg: EnvConfig, cfg, seeds=TUNING_SEEDS, speeds=SPEEDS) -> tuple[float, float, float]:
+def score_adaptive(env_cfg: EnvConfig, cfg, seeds=TUNING_SEEDS, speeds=SPEEDS, losses: bool = False) -> tuple[float, float, float]:
     """(score, mean distance error m, mean heading error deg) of one adaptive config over the conditions it is built
     for: the env runs each condition, the controller is built from ``env_cfg`` (the nominal figures)."""
     from repro.control.factory import make_adaptive_observer
-    return _score(env_cfg, lambda: make_adaptive_observer(env_cfg, cfg), tune_conditions(env_cfg), seeds, speeds)
+    return _score(env_cfg, lambda: make_adaptive_observer(env_cfg, cfg), tune_conditions(env_cfg, losses), seeds, speeds)
 
 
 def _score_point(args) -> dict:
-    env_doc, doc, point = args
+    env_doc, doc, point, losses = args
     from repro.config import AdaptiveObserverPIDConfig
-    sc, dist, ang = score_adaptive(EnvConfig.model_validate(env_doc), AdaptiveObserverPIDConfig.model_validate(doc))
+    sc, dist, ang = score_adaptive(EnvConfig.model_validate(env_doc), AdaptiveObserverPIDConfig.model_validate(doc),
+                                   losses=losses)
     return {**point, "score": round(sc, 5), "distance_m": round(dist, 5), "angle_deg": round(ang, 4)}
 
 
-def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> dict:
-    """Tune the adaptive observer's bank settings; rewrite ``path`` with the winner and the grid (provenance)."""
+def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2, blend_only: bool = False) -> dict:
+    """Tune the adaptive observer's bank settings; rewrite ``path`` with the winner and the grid (provenance).
+    ``blend_only``: keep the bank settings and the first two stages' grids recorded in ``path`` and run stage 3 only."""
     import multiprocessing as mp
 
     import yaml
 
-    from repro.config import load_adaptive_observer_config
+    from repro.config import RawPIDBlend, load_adaptive_observer_config
     t0 = time.perf_counter()
     base = load_adaptive_observer_config(path)
     points = [{"evidence": e, "evidence_horizon": h, "forgetting": f, "noise_gain_scale": g, "switch_margin": m,
                "prior_nats": p, "noise_hold_periods": 0}
               for (e, h), f, g, m, p in itertools.product(EVIDENCE, FORGETTING, NOISE_GAIN_SCALE, SWITCH_MARGIN, PRIOR_NATS)]
 
-    def scored(pool, pts: list[dict]) -> list[dict]:
+    def scored(pool, pts: list[dict], losses: bool = False) -> list[dict]:
         """Each bank setting of ``pts`` over the tuning conditions, in order (one progress tick per row)."""
         jobs = []
         for pt in pts:
             doc = base.model_dump()
             doc["bank"].update(pt)
             doc.pop("tuning", None)
-            jobs.append((env_cfg.model_dump(), doc, pt))
+            jobs.append((env_cfg.model_dump(), doc, pt, losses))
         rows = []
         for row in pool.imap(_score_point, jobs):
             rows.append(row)
@@ -168,13 +184,23 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> d
                 progress()
         return rows
 
+    blend_defaults = {k: v for k, v in RawPIDBlend().model_dump().items()}
     with mp.get_context("spawn").Pool(max(1, workers)) as pool:  # every point is independent and deterministic
-        grid = scored(pool, points)
-        first = {k: min(grid, key=lambda g: g["score"])[k] for k in points[0]}
-        stage2 = scored(pool, [{**first, "noise_hold_periods": n} for n in NOISE_HOLD_PERIODS[1:]])
-    best = min(grid + stage2, key=lambda g: g["score"])
+        if blend_only:
+            if not (base.tuning and "grid" in base.tuning and "stage2" in base.tuning):
+                raise ReproError(f"{path}: --blend-only needs the first two stages recorded under tuning (grid, stage2)")
+            grid, stage2 = base.tuning["grid"], base.tuning["stage2"]
+        else:
+            grid = scored(pool, points)
+            first = {k: min(grid, key=lambda g: g["score"])[k] for k in points[0]}
+            stage2 = scored(pool, [{**first, "noise_hold_periods": n} for n in NOISE_HOLD_PERIODS[1:]])
+        best = min(grid + stage2, key=lambda g: g["score"])
+        settings = {k: best[k] for k in points[0]}
+        stage3 = scored(pool, [{**settings, "blend": None if b is None else {**blend_defaults, **b}} for b in BLEND_GRID],
+                        losses=True)
+    best3 = min(stage3, key=lambda g: g["score"])
     doc = base.model_dump()
-    doc["bank"].update({k: best[k] for k in points[0]})
+    doc["bank"].update({**settings, "blend": best3["blend"]})
     doc["tuning"] = {
         "procedure": "repro tune observer-adaptive (repro/experiments/tune_observer.py): grid over the bank's evidence "
                      "(likelihood, or prediction 2 or 3 periods ahead) x forgetting x noise gain scale x switch margin x "
@@ -182,10 +208,13 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> d
                      f"start {list(NOISE_HOLD_PERIODS)}; gains and densities from pid_observer; conditions: delays "
                      f"{list(TUNE_DELAYS)} s at the nominal noise and noises {list(TUNE_NOISES)} m at the nominal delay, "
                      f"x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)} (no evaluation uses them), "
-                     f"score = mean distance error + {DEG_WEIGHT} m/deg x mean heading error",
-        "best": dict(best), "grid": grid, "stage2": stage2, "git_commit": git_commit(),
-        "wall_time_s": round(time.perf_counter() - t0, 1),
-        "command": "repro tune observer-adaptive",
+                     f"score = mean distance error + {DEG_WEIGHT} m/deg x mean heading error; then (stage 3, over the "
+                     f"winner, the same conditions plus packet losses {list(TUNE_LOSSES)}) no blend toward a raw PID, or "
+                     f"one of window {list(BLEND_WINDOW)} x min noise samples {list(BLEND_MIN_NOISE_SAMPLES)} x observer "
+                     f"weight at high noise {list(BLEND_WEIGHT_AT_NOISE_HIGH)} x at high loss {list(BLEND_WEIGHT_AT_LOSS_HIGH)}",
+        "best": dict(best), "grid": grid, "stage2": stage2, "stage3": stage3, "best_stage3": dict(best3),
+        "git_commit": git_commit(), "wall_time_s": round(time.perf_counter() - t0, 1),
+        "command": "repro tune observer-adaptive" + (" --blend-only" if blend_only else ""),
     }
     head = ("# A reference, not a paper controller: pid_observer_adaptive (repro/control/adaptive_observer.py), the\n"
             "# observer-PID over a bank of (delay, sensor sigma) hypotheses, each scored every period (MMAE).\n"
@@ -194,4 +223,4 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> d
             "# pid_observer's; the bank's settings are tuned by `repro tune observer-adaptive` (grid under `tuning`).\n")
     atomic_write_text(path, head + yaml.safe_dump(doc, sort_keys=False, width=120))
     load_adaptive_observer_config(path)  # what was written parses
-    return best
+    return best3
