@@ -75,6 +75,10 @@ ARTEFACTS: dict[str, Artefact] = {
     # (--classical-config), and pid_tuned
     "base_parts": Artefact("diagnostics/base_parts.json",
                            "repro eval validate --controller C [--classical-config F] --episodes 20 --out F.json (one row each)"),
+    # the base with and without its blend toward the raw PID (0.18.0) on the 20 selection motions, one `repro eval
+    # validate` row each: configs/ablations/observer_adaptive_no_blend.yaml (--classical-config), as shipped, pid_tuned
+    "base_blend": Artefact("diagnostics/base_blend.json",
+                           "repro eval validate --controller C [--classical-config F] --episodes 20 --out F.json (one row each)"),
     # a committed sweep's residual and classical rows, kept when the residual's weights change (tag: the recipe)
     "residual_sweep": Artefact("diagnostics/residual_sweep{tag}.json", "./reproduce.sh robustness (then the rows kept)"),
     "critic_probe": Artefact("diagnostics/critic_probe_{name}_seed{seed}.json", "python -m repro.experiments.critic_probe"),

@@ -203,3 +203,8 @@ def test_classical_config_builds_the_entry_from_another_file():
     assert list(variant.delays) == [1] and list(shipped.delays) == [0, 1, 2, 3, 4, 5]
     assert list(variant.sigmas) == list(shipped.sigmas) and len(variant.sigmas) == 3
     assert spec.name == "pid_observer_adaptive" and config_sha1(spec) != config_sha1("pid_observer_adaptive")
+    assert spec.pid_config == "configs/ablations/observer_adaptive_known_delay.yaml"  # rows name it repository-relative
+    # the 0.17.0 base is the shipped one without its blend: the blend is all that differs
+    old = make_controller(_classical_variant("pid_observer_adaptive", root / "configs/ablations/observer_adaptive_no_blend.yaml"), env_cfg).inner
+    assert old.blend is None and shipped.blend is not None
+    assert list(old.delays) == list(shipped.delays) and list(old.sigmas) == list(shipped.sigmas)

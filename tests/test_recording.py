@@ -176,3 +176,21 @@ def test_training_recording_holds_the_evaluation_episodes_on_train_step(tmp_path
         rows = [c.to_record_batch() for c in chunks if c.entity_path == f"/rollouts/episode{k}/follower" and not c.is_static]
         steps = sorted(s for rb in rows for s in rb.column(rb.schema.names.index("train_step")).to_pylist())
         assert steps == evals  # one evaluation episode per evaluation, placed at its training step
+
+
+def test_adaptive_base_recording_draws_its_estimates_against_the_truth(tmp_path):
+    """``pid_observer_adaptive``'s recording: its delay and sigma estimates beside the run's true figures, and its blend's
+    lost-packet share (against the true rate) and observer weight, each the trace's per-step telemetry."""
+    from repro.sim.condition import with_condition
+    cfg = with_condition(SHORT, noise_m=0.05, packet_loss=0.3)
+    t = run_random_motion("pid_observer_adaptive", 1.0, 1, 0, cfg, controller_cfg=SHORT)[0][0]
+    chunks = read_chunks(write_recording(t, tmp_path / "oa.rrd", cfg)["path"])
+    tel = t.telemetry["follower"]
+    for group, key, truth in (("delay_s", "delay_estimate_s", 0.1), ("noise_m", "sigma_estimate_m", 0.05),
+                              ("packet_loss", "loss_estimate", 0.3), ("observer_weight", "observer_weight", None)):
+        _, vals = scalar_series(chunks, f"/controller/follower/{group}/{key}")
+        assert np.allclose(vals, tel[key]) and len(vals) == len(t.times) - 1
+        if truth is not None:
+            _, true = scalar_series(chunks, f"/controller/follower/{group}/true")
+            assert np.allclose(true, truth)
+    assert tel["observer_weight"][-1] < 1.0  # a 5 cm sensor: the blend moved the command toward the raw PID

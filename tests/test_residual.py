@@ -558,3 +558,84 @@ def test_paired_comparison_calls_a_condition_above_only_when_its_interval_exclud
     lo, hi = p["erratic"]["ci95_m"]
     assert (lo + hi) / 2 == pytest.approx(d.mean()) and (hi - lo) / 2 == pytest.approx(half, rel=3e-3)
     assert p["steady"]["ratio"] == pytest.approx(np.mean(row["per_episode"]["steady"]) / 0.04)
+
+
+def _blend(**over):
+    from repro.config import RawPIDBlend as BlendConfig, load_pid_config
+    from repro.control.adaptive_observer import RawPIDBlend
+    from repro.control.factory import gains_of
+    from repro.control.pid import PIDController
+    nominal = load_env_config("configs/env.yaml")
+    c = BlendConfig(**over)
+    pid = lambda: PIDController(nominal.robot, nominal.task, nominal.world.control_dt, gains_of(load_pid_config(c.pid_config)))
+    blend = RawPIDBlend(pid(), c.window, c.min_noise_samples, c.min_loss_samples, c.noise_low, c.noise_high,
+                        c.weight_at_noise_high, c.loss_low, c.loss_high, c.weight_at_loss_high)
+    return blend, pid(), c
+
+
+def test_raw_pid_blend_weighs_the_observer_by_the_measured_noise_and_loss():
+    """``bank.blend`` (0.18.0): the command is w * observer + (1 - w) * pid_tuned's PID on the raw error, with w = 1 on a
+    clean sensor, ``weight_at_noise_high`` once the robust sigma estimate reaches ``noise_high``, and
+    ``weight_at_loss_high`` once the share of lost packets reaches ``loss_high``; the raw PID is the plain PID fed the
+    same errors (a lost packet repeats the last one, as a plain PID sees it)."""
+    rng = np.random.default_rng(0)
+    u_obs = np.array([0.3, -0.1, 0.05])
+    cases = {"clean": (0.0, 0.0), "noisy": (0.05, 0.0), "lossy": (0.0, 0.5)}
+    for name, (sigma, loss) in cases.items():
+        blend, raw, c = _blend()
+        error = np.zeros(3)
+        for k in range(150):
+            fresh = k == 0 or (k % 2 == 1 if loss else True)  # every other packet lost
+            if fresh:
+                error = np.array([0.2, 0.1, 0.0]) + rng.normal(0, sigma, 3) * (sigma > 0)
+            z = np.array([[0.01 * k, 0.0, 0.0]]) + (rng.normal(0, sigma, (1, 3)) if sigma else 0.0)  # a slot at 0.1 m/s
+            u = blend.mix(u_obs, error, z, fresh, 0)
+            u_raw = raw.velocity(error)
+        want = {"clean": 1.0, "noisy": c.weight_at_noise_high, "lossy": c.weight_at_loss_high}[name]
+        assert blend.weight == pytest.approx(want), name
+        np.testing.assert_allclose(u, want * u_obs + (1 - want) * u_raw, atol=1e-12)
+    assert blend.loss_estimate == pytest.approx(0.5, abs=0.02)
+
+
+def test_shipped_base_blends_toward_the_raw_pid_only_behind_a_noisy_sensor_or_lost_packets(nominal):
+    """The shipped base (tuned by ``repro tune observer-adaptive`` stage 3): on the nominal sensor the observer-PID
+    steers alone after the first second; behind a 5 cm sensor its sigma estimate reads 5 cm (within 15 %) and the
+    observer's weight falls to ``weight_at_noise_high``; with half the packets lost to ``weight_at_loss_high``."""
+    from repro.config import load_adaptive_observer_config
+    from repro.sim.condition import with_condition
+    blend = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml").bank.blend
+    assert blend is not None
+    tel = {}
+    for name, cfg in (("nominal", nominal), ("noisy", with_condition(nominal, noise_m=0.05)),
+                      ("lossy", with_condition(nominal, packet_loss=0.5))):
+        tel[name] = rollout(random_motion_env(cfg, 1.0), make_controller("pid_observer_adaptive", nominal), seed=1000).telemetry["follower"]
+    assert np.all(tel["nominal"]["observer_weight"][10:] == 1.0)
+    assert np.median(tel["noisy"]["sigma_estimate_m"][50:]) == pytest.approx(0.05, rel=0.15)
+    assert np.median(tel["noisy"]["observer_weight"][50:]) == pytest.approx(blend.weight_at_noise_high)
+    assert np.median(tel["lossy"]["observer_weight"][50:]) == pytest.approx(blend.weight_at_loss_high, abs=0.1)
+
+
+def test_blend_ramps_out_of_order_are_refused_in_one_line(tmp_path):
+    import yaml
+
+    from repro.config import ConfigError, load_adaptive_observer_config
+    doc = yaml.safe_load(open("configs/pid/observer_adaptive.yaml"))
+    doc["bank"]["blend"]["noise_low"] = 0.05  # above noise_high
+    bad = tmp_path / "oa.yaml"
+    bad.write_text(yaml.safe_dump(doc))
+    with pytest.raises(ConfigError) as e:
+        load_adaptive_observer_config(bad)
+    assert "oa.yaml" in str(e.value) and "noise_low < noise_high" in str(e.value) and "\n" not in str(e.value)
+
+
+def test_blend_only_tuning_needs_the_recorded_stages(tmp_path):
+    import yaml
+
+    from repro.experiments.tune_observer import run_adaptive
+    from repro.io import ReproError
+    doc = yaml.safe_load(open("configs/pid/observer_adaptive.yaml"))
+    doc.pop("tuning")
+    p = tmp_path / "oa.yaml"
+    p.write_text(yaml.safe_dump(doc))
+    with pytest.raises(ReproError, match="--blend-only needs the first two stages"):
+        run_adaptive(load_env_config("configs/env.yaml"), p, blend_only=True)

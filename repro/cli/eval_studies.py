@@ -82,7 +82,11 @@ def _classical_variant(controller: str, path: Path, env_config: Path = CONFIG_DI
              f"{', '.join(n for n, e in registry.REGISTRY.items() if variable(e))}")
     if not path.is_file():
         fail(f"--classical-config: {path} does not exist")
-    variant = dataclasses.replace(spec, pid_config=str(path.resolve()))
+    from repro.io import REPO_ROOT
+    where = path.resolve()
+    if where.is_relative_to(REPO_ROOT):  # rows name a repository file relative to the repository
+        where = where.relative_to(REPO_ROOT)
+    variant = dataclasses.replace(spec, pid_config=str(where))
     make_controller(variant, load_env_config(env_config))
     return variant
 

@@ -185,10 +185,10 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2, blen
         return rows
 
     blend_defaults = {k: v for k, v in RawPIDBlend().model_dump().items()}
+    if blend_only and not (base.tuning and "grid" in base.tuning and "stage2" in base.tuning):
+        raise ReproError(f"{path}: --blend-only needs the first two stages recorded under tuning (grid, stage2)")
     with mp.get_context("spawn").Pool(max(1, workers)) as pool:  # every point is independent and deterministic
         if blend_only:
-            if not (base.tuning and "grid" in base.tuning and "stage2" in base.tuning):
-                raise ReproError(f"{path}: --blend-only needs the first two stages recorded under tuning (grid, stage2)")
             grid, stage2 = base.tuning["grid"], base.tuning["stage2"]
         else:
             grid = scored(pool, points)

@@ -90,3 +90,42 @@ def base_parts(results: Path) -> str:
     return ("\n".join(out) + f"\n\nMean distance error [m] on {shipped['episodes']} motions (seeds {shipped['first_seed']}-"
             f"{shipped['first_seed'] + shipped['episodes'] - 1}), the same for every column; in brackets, over the base as "
             "shipped; the known delay is not read where the true delay is not the nominal one.\n")
+
+
+def blend_tuning(config: Path | None = None) -> str:
+    """The tuning's third stage (0.18.0): the second stage's winner with no blend or each blend of the grid, scored on
+    the tuning conditions plus two packet-loss rates."""
+    tuning = _adaptive_config(config).get("tuning") or {}
+    stage3 = tuning.get("stage3") or []
+    if not stage3:
+        return "_no third tuning stage yet: `repro tune observer-adaptive --blend-only`_\n"
+    rows = ["| blend | window [periods] | min noise samples | observer weight, high noise | observer weight, high loss | "
+            "score | distance [m] | heading [deg] |", "|---|---|---|---|---|---|---|---|"]
+    for g in sorted(stage3, key=lambda g: g["score"]):
+        b = g["blend"]
+        mark = " (chosen)" if g == tuning.get("best_stage3") else ""
+        cells = ["-"] * 4 if b is None else [b["window"], b["min_noise_samples"], b["weight_at_noise_high"], b["weight_at_loss_high"]]
+        rows.append(f"| {'none' if b is None else 'yes'}{mark} | " + " | ".join(str(c) for c in cells)
+                    + f" | {g['score']:.5f} | {g['distance_m']:.4f} | {g['angle_deg']:.3f} |")
+    return "\n".join(rows) + "\n"
+
+
+def base_blend(results: Path) -> str:
+    """The base with and without its blend, and ``pid_tuned``, per condition on the same motions
+    (``results/diagnostics/base_blend.json``): the error over the base without the blend (0.17.0's) in brackets."""
+    from repro import results as R
+    from repro.report.common import load_json
+    rows = load_json(R.path("base_blend", Path(results)))
+    if not rows:
+        return R.missing("base_blend") + "\n"
+    ref = next(r for r in rows if r.get("classical_config"))
+    label = lambda r: "without the blend (0.17.0)" if r is ref else f"`{r['controller']}`" + (
+        " (0.18.0, shipped)" if r["controller"] == registry.ADAPTIVE_CLASSICAL else "")
+    out = ["| condition | " + " | ".join(label(r) for r in rows) + " |", "|---|" + "---|" * len(rows)]
+    for c, (err, _) in ref["conditions"].items():
+        out.append(f"| {c} | " + " | ".join(f"{r['conditions'][c][0]:.4f}" + ("" if r is ref else f" ({r['conditions'][c][0] / err:.2f})")
+                                            for r in rows) + " |")
+    out.append("| mean | " + " | ".join(f"{r['mean_distance_m']:.4f}" for r in rows) + " |")
+    return ("\n".join(out) + f"\n\nMean distance error [m] on {ref['episodes']} motions (seeds {ref['first_seed']}-"
+            f"{ref['first_seed'] + ref['episodes'] - 1}), the same for every column; lost leaders per column, "
+            f"all conditions together: {' / '.join(str(r['lost']) for r in rows)}.\n")

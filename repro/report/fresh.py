@@ -1,4 +1,4 @@
-"""The residual against its base beyond the sweep's 10 episodes (issue 26, 0.16.0-0.17.0): its weights on fresh leader motions
+"""The residual against its base beyond the sweep's 10 episodes (issue 26, 0.16.0-0.18.0): its weights on fresh leader motions
 paired with the base alone (``repro eval validate --against``), the bar measured on those motions, the candidates'
 ratio to the base on the selection motions, and the residual's rows of an earlier sweep beside the committed one."""
 from __future__ import annotations
@@ -11,12 +11,14 @@ from repro.report.residual import ADAPT, HARSH, RES, _above, _fmt, _points
 # 0.16.0's runs scored with select_score: ratio_to_base, one change each from 0.15.0's recipe (seed 0 unless shipped)
 RATIO_RUNS = (("ablations/rsac_residual_ratio", "0.15.0's recipe, chosen by the ratio (the same weights)"),
               ("ablations/rsac_residual_caps0", "the same without CAPS"),
-              (RES, "0.15.0's recipe with the residual penalty at 1.0 (0.16.0, shipped)"))
+              ("ablations/rsac_residual_penalty1", "0.15.0's recipe with the residual penalty at 1.0 (0.16.0)"))
 # 0.17.0's ablation: the penalty 0.5 and select_not_above_base (configs/ablations/rsac_residual_penalty05.yaml)
 PENALTY05_RUNS = (("ablations/rsac_residual_penalty05", "penalty 0.5, never above the base (0.17.0)"),)
 # the tags of results/diagnostics/residual_fresh{tag}.json: the weights on 40 fresh motions, paired with their base
-FRESH_HOLD, FRESH_PENALTY1, FRESH_PENALTY05 = "_hold", "_penalty1", "_penalty05"
-SWEEP_HOLD = "_hold"  # results/diagnostics/residual_sweep_hold.json: 0.15.0's sweep rows (residual_sweep)
+FRESH_HOLD, FRESH_PENALTY1, FRESH_PENALTY05, FRESH_BLEND = "_hold", "_penalty1", "_penalty05", "_blend"
+# results/diagnostics/residual_sweep{tag}.json: earlier sweeps' rows (residual_sweep): 0.15.0's, and 0.16.0's weights on
+# 0.17.0's base (the committed sweep since 0.18.0 has the weights retrained on the blended base)
+SWEEP_HOLD, SWEEP_PENALTY1 = "_hold", "_penalty1"
 
 
 def _fresh_rows(results: Path, tag: str) -> list[dict] | None:
@@ -71,7 +73,8 @@ def fresh_above(results: Path, tag: str) -> str:
 
 def _fresh_bar(results: Path, recipes: tuple[tuple[str, str], ...]) -> tuple[list[str], dict[str, list[str]]] | None:
     """Issue 26's bar on the 40 fresh motions: the table's lines and, per recipe label, the conditions it is short at;
-    None when a file is missing. See :func:`fresh_bar_table`."""
+    None when a file is missing. Each recipe is judged against the classical rows and *its own* base (a recipe of
+    another version ran on another base). See :func:`fresh_bar_table`."""
     import statistics
 
     from repro.report.common import load_json
@@ -79,30 +82,32 @@ def _fresh_bar(results: Path, recipes: tuple[tuple[str, str], ...]) -> tuple[lis
     runs = [(label, rows) for tag, label in recipes if (rows := _fresh_rows(results, tag))]
     if not classical or not runs:
         return None
-    base = runs[0][1][0]
-    head = ["| condition | best classical [m] | " + " | ".join(f"{label}: median / best, / base" for label, _ in runs) + " |",
-            "|---|---|" + "---|" * len(runs)]
+    head = ["| condition | best of " + ", ".join(f"`{r['controller']}`" for r in classical) + " [m] | "
+            + " | ".join(f"{label}: its base [m] | {label}: median / best fair classical, / base" for label, _ in runs) + " |",
+            "|---|---|" + "---|---|" * len(runs)]
     short = {label: [] for label, _ in runs}
-    for c in base["conditions"]:
+    for c in runs[0][1][0]["conditions"]:
         a, v = c.rsplit(" ", 1)
-        best = min([(r["conditions"][c][0], r["controller"]) for r in classical] + [(base["conditions"][c][0], base["controller"])])
+        others = min((r["conditions"][c][0], r["controller"]) for r in classical)
         cells = []
         for label, rows in runs:
-            mine = rows[1:]
+            base, mine = rows[0], rows[1:]
+            best = min(others, (base["conditions"][c][0], base["controller"]))
             med = statistics.median(r["conditions"][c][0] for r in mine)
             above = sum(r["paired"][c]["verdict"] == "above" for r in mine) * 2 > len(mine)
             fail = (med >= best[0]) if HARSH(a, float(v)) else (med > 1.05 * best[0])
             if fail or above or sum(r["conditions"][c][1] for r in mine):
                 short[label].append(c)
-            cells.append(f"{med:.4f}: {med / best[0]:.3f}, {med / base['conditions'][c][0]:.3f}{' **short**' if fail or above else ''}")
-        head.append(f"| {c}{' (harsh)' if HARSH(a, float(v)) else ''} | {best[0]:.4f} `{best[1]}` | " + " | ".join(cells) + " |")
+            cells.append(f"{base['conditions'][c][0]:.4f} | {med:.4f}: {med / best[0]:.3f}, {med / base['conditions'][c][0]:.3f}"
+                         f"{' **short**' if fail or above else ''}")
+        head.append(f"| {c}{' (harsh)' if HARSH(a, float(v)) else ''} | {others[0]:.4f} `{others[1]}` | " + " | ".join(cells) + " |")
     return head, short
 
 
 def fresh_bar_table(results: Path, recipes: tuple[tuple[str, str], ...]) -> str:
-    """Per condition the best classical controller on the fresh motions (the classical rows and the base of the
-    ``residual_fresh`` files) and, per recipe (tag, label), the median over its seeds with its ratio to that best and
-    to its base; "short" marks a point where the bar fails (a harsh point not below the best classical, another more
+    """Per condition the best of the classical rows on the fresh motions and, per recipe (tag, label), its base alone and
+    the median over its seeds with its ratio to the best fair classical controller (those rows and its base) and to its
+    base; "short" marks a point where the bar fails (a harsh point not below the best classical, another more
     than 5 % above it, or above its base by the paired interval for most seeds)."""
     bar = _fresh_bar(results, recipes)
     if bar is None:
@@ -118,11 +123,11 @@ def fresh_short(results: Path, tag: str) -> str:
     return "-" if bar is None else ", ".join(bar[1][tag]) or "no point"
 
 
-def sweep_change(results: Path, kept: str, before: str = "before", now: str = "now") -> str:
+def sweep_change(results: Path, kept: str, before: str = "before", now: str = "now", kept_now: str | None = None) -> str:
     """The residual (median over its weight seeds) and its base at every in-range one-axis point: in the sweep kept as
-    ``kept`` and in the committed one."""
+    ``kept`` and in the committed one (or the one kept as ``kept_now``); the base column is the later sweep's."""
     old, _ = _points(results, kept)
-    new, _ = _points(results)
+    new, _ = _points(results, kept_now)
     if not old or not any(RES in p for p in new.values()):
         return R.missing("residual_sweep", tag=kept) + "\n"
     rows = [f"| point | base alone | residual, {before} | residual, {now} | {now} / base |", "|---|---|---|---|---|"]
@@ -136,12 +141,13 @@ def sweep_change(results: Path, kept: str, before: str = "before", now: str = "n
 
 
 def values(results: Path, checkpoints: Path) -> dict:
-    from repro.report.bank import base_parts
+    from repro.report.bank import base_blend, base_parts, blend_tuning
     from repro.report.selection import ratio_table
     return {"RESIDUAL_RATIO": ratio_table(checkpoints, RATIO_RUNS),
             "RESIDUAL_FRESH_HOLD": fresh_table(results, FRESH_HOLD), "RESIDUAL_FRESH": fresh_table(results, FRESH_PENALTY1),
             "RESIDUAL_FRESH_BAR": fresh_bar_table(results, ((FRESH_HOLD, "0.15.0"), (FRESH_PENALTY1, "0.16.0"))),
             "RESIDUAL_FRESH_PENALTY05": fresh_table(results, FRESH_PENALTY05), "BASE_PARTS": base_parts(results),
+            "BASE_BLEND": base_blend(results), "BLEND_TUNING": blend_tuning(),
             "RESIDUAL_FRESH_BAR_PENALTY05": fresh_bar_table(results, ((FRESH_PENALTY1, "0.16.0, penalty 1.0"),
                                                                       (FRESH_PENALTY05, "penalty 0.5"))),
             "RESIDUAL_FRESH_SHORT_PENALTY05": fresh_short(results, FRESH_PENALTY05),
@@ -151,4 +157,8 @@ def values(results: Path, checkpoints: Path) -> dict:
             "RESIDUAL_FRESH_ABOVE_HOLD": fresh_above(results, FRESH_HOLD),
             "RESIDUAL_FRESH_ABOVE": fresh_above(results, FRESH_PENALTY1),
             "RESIDUAL_ABOVE_BASE_HOLD": _above(results, SWEEP_HOLD),
-            "RESIDUAL_SWEEP_CHANGE": sweep_change(results, SWEEP_HOLD, "0.15.0", "0.16.0")}
+            "RESIDUAL_SWEEP_CHANGE": sweep_change(results, SWEEP_HOLD, "0.15.0", "0.16.0", SWEEP_PENALTY1),
+            "RESIDUAL_SWEEP_CHANGE_BLEND": sweep_change(results, SWEEP_PENALTY1, "0.16.0 on 0.17.0's base", "0.18.0"),
+            "RESIDUAL_FRESH_BLEND": fresh_table(results, FRESH_BLEND),
+            "RESIDUAL_FRESH_BAR_BLEND": fresh_bar_table(results, ((FRESH_PENALTY1, "0.16.0"), (FRESH_BLEND, "0.18.0"))),
+            "RESIDUAL_FRESH_SHORT_BLEND": fresh_short(results, FRESH_BLEND)}

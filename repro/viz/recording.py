@@ -319,7 +319,9 @@ def _write(rec: rr.RecordingStream, trace: Trace, env_cfg: EnvConfig, extra: dic
 
 TELEMETRY_GROUPS = {  # controller telemetry (Trace.telemetry) -> the plot it goes in, under <pfx>controller/<follower>/
     "delay_s": ("delay_estimate_s",),
-    "noise_m": ("noise_estimate_m",),
+    "noise_m": ("noise_estimate_m", "sigma_estimate_m"),  # the bank's acted-on sigma; the blend's robust estimate
+    "packet_loss": ("loss_estimate",),  # the blend's share of lost packets
+    "observer_weight": ("observer_weight",),  # the blend's share of the observer-PID in the command (1: all of it)
     "command_vx": ("base_vx", "residual_vx", "total_vx"),
     "command_vy": ("base_vy", "residual_vy", "total_vy"),
     "command_wz": ("base_wz", "residual_wz", "total_wz"),
@@ -328,9 +330,11 @@ TELEMETRY_GROUPS = {  # controller telemetry (Trace.telemetry) -> the plot it go
 
 def _log_telemetry(rec: rr.RecordingStream, trace: Trace, f: str, env_cfg: EnvConfig, pfx: str, idx_act) -> None:
     """A controller's own per-step reports: the adaptive observer's delay (and noise) estimate against the
-    run's truth, a residual's base command, residual and total (Eq. 10 units)."""
+    run's truth, its blend's loss estimate and observer weight, a residual's base command, residual and total (Eq. 10
+    units)."""
     tel = trace.telemetry.get(f, {})
-    truth = {"delay_s": env_cfg.sensing.delay_s, "noise_m": env_cfg.sensing.position_noise_std}
+    truth = {"delay_s": env_cfg.sensing.delay_s, "noise_m": env_cfg.sensing.position_noise_std,
+             "packet_loss": env_cfg.sensing.packet_loss}
     for group, keys in TELEMETRY_GROUPS.items():
         present = [k for k in keys if k in tel]
         if not present:
