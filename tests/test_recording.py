@@ -187,7 +187,7 @@ def test_adaptive_base_recording_draws_its_estimates_against_the_truth(tmp_path)
     chunks = read_chunks(write_recording(t, tmp_path / "oa.rrd", cfg)["path"])
     tel = t.telemetry["follower"]
     for group, key, truth in (("delay_s", "delay_estimate_s", 0.1), ("noise_m", "sigma_estimate_m", 0.05),
-                              ("packet_loss", "loss_estimate", 0.3), ("observer_weight", "observer_weight", None)):
+                              ("blend", "loss_estimate", 0.3), ("blend", "observer_weight", 0.3)):
         _, vals = scalar_series(chunks, f"/controller/follower/{group}/{key}")
         assert np.allclose(vals, tel[key]) and len(vals) == len(t.times) - 1
         if truth is not None:

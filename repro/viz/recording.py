@@ -320,8 +320,8 @@ def _write(rec: rr.RecordingStream, trace: Trace, env_cfg: EnvConfig, extra: dic
 TELEMETRY_GROUPS = {  # controller telemetry (Trace.telemetry) -> the plot it goes in, under <pfx>controller/<follower>/
     "delay_s": ("delay_estimate_s",),
     "noise_m": ("noise_estimate_m", "sigma_estimate_m"),  # the bank's acted-on sigma; the blend's robust estimate
-    "packet_loss": ("loss_estimate",),  # the blend's share of lost packets
-    "observer_weight": ("observer_weight",),  # the blend's share of the observer-PID in the command (1: all of it)
+    # the blend (0.18.0), both shares in [0, 1]: the observer-PID's in the command (1: all of it), and the lost packets'
+    "blend": ("observer_weight", "loss_estimate"),
     "command_vx": ("base_vx", "residual_vx", "total_vx"),
     "command_vy": ("base_vy", "residual_vy", "total_vy"),
     "command_wz": ("base_wz", "residual_wz", "total_wz"),
@@ -333,8 +333,8 @@ def _log_telemetry(rec: rr.RecordingStream, trace: Trace, f: str, env_cfg: EnvCo
     run's truth, its blend's loss estimate and observer weight, a residual's base command, residual and total (Eq. 10
     units)."""
     tel = trace.telemetry.get(f, {})
-    truth = {"delay_s": env_cfg.sensing.delay_s, "noise_m": env_cfg.sensing.position_noise_std,
-             "packet_loss": env_cfg.sensing.packet_loss}
+    truth = {"delay_s": (env_cfg.sensing.delay_s, "true delay_s"), "noise_m": (env_cfg.sensing.position_noise_std, "true noise_m"),
+             "blend": (env_cfg.sensing.packet_loss, "true packet loss")}
     for group, keys in TELEMETRY_GROUPS.items():
         present = [k for k in keys if k in tel]
         if not present:
@@ -344,9 +344,10 @@ def _log_telemetry(rec: rr.RecordingStream, trace: Trace, f: str, env_cfg: EnvCo
             rec.log(ent, rr.SeriesLines(names=[k]), static=True)
             rec.send_columns(ent, indexes=idx_act, columns=rr.Scalars.columns(scalars=tel[k]))
         if group in truth:
+            value, label = truth[group]
             ent = f"{pfx}controller/{f}/{group}/true"
-            rec.log(ent, rr.SeriesLines(names=[f"true {group}"], colors=[(200, 200, 200)]), static=True)
-            rec.send_columns(ent, indexes=idx_act, columns=rr.Scalars.columns(scalars=np.full(len(tel[present[0]]), truth[group])))
+            rec.log(ent, rr.SeriesLines(names=[label], colors=[(200, 200, 200)]), static=True)
+            rec.send_columns(ent, indexes=idx_act, columns=rr.Scalars.columns(scalars=np.full(len(tel[present[0]]), value)))
 
 
 def read_training_log(log_path: str | Path) -> list[dict]:
