@@ -639,3 +639,17 @@ def test_blend_only_tuning_needs_the_recorded_stages(tmp_path):
     p.write_text(yaml.safe_dump(doc))
     with pytest.raises(ReproError, match="--blend-only needs the first two stages"):
         run_adaptive(load_env_config("configs/env.yaml"), p, blend_only=True)
+
+
+def test_second_difference_noise_median_is_numpys_to_the_bit():
+    """The sigma estimate's partial-sort median (it runs every period of every pair) equals ``np.median`` exactly,
+    for odd and even counts and once the ring has wrapped, so a recorded run reproduces to the last digit."""
+    from repro.control.adaptive_observer import SecondDifferenceNoise
+    rng = np.random.default_rng(1)
+    for window in (3, 4, 11, 100):
+        est = SecondDifferenceNoise(window)
+        for _ in range(150):
+            est.add(None if rng.random() < 0.3 else rng.normal(0, 0.05, (6, 3)))
+            for d in range(6 if len(est) else 0):
+                assert est.sigma(d) == float(np.median(est.diffs[:len(est), d])) / 0.6745
+        assert len(est) == window

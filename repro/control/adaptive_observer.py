@@ -146,7 +146,8 @@ class SecondDifferenceNoise:
 
     def reset(self) -> None:
         self.last: deque[tuple[int, np.ndarray]] = deque(maxlen=3)
-        self.diffs: deque[np.ndarray] = deque(maxlen=self.window)
+        self.diffs: np.ndarray | None = None  # (window, D, 2), a ring: the last ``window`` differences
+        self.count = 0  # differences seen (the ring holds the last min(count, window))
         self.period = 0
 
     def add(self, z: np.ndarray | None) -> None:
@@ -161,13 +162,23 @@ class SecondDifferenceNoise:
             d = (z2 - z1) / h2 - (z1 - z0) / h1
             # its standard deviation under white noise of sigma s, in units of s (sqrt(6) at unit spacing)
             scale = math.sqrt(1 / h2**2 + (1 / h1 + 1 / h2) ** 2 + 1 / h1**2)
-            self.diffs.append(np.abs(d) / scale)  # (D, 2), each a draw of |N(0, s^2)| under white noise
+            if self.diffs is None:
+                self.diffs = np.empty((self.window,) + d.shape)
+            self.diffs[self.count % self.window] = np.abs(d) / scale  # (D, 2), each a draw of |N(0, s^2)| under white noise
+            self.count += 1
 
     def __len__(self) -> int:
-        return len(self.diffs)
+        return min(self.count, self.window)
 
     def sigma(self, delay_index: int) -> float:
-        return float(np.median(np.concatenate([d[delay_index] for d in self.diffs]))) / 0.6745  # MAD = 0.6745 s
+        # the median (np.median's value to the bit: the middle one, or the mean of the two) by a partial sort, a tenth
+        # of np.median's cost at these sizes; it runs every period of every pair
+        v = self.diffs[:len(self), delay_index].ravel()
+        h = v.size // 2
+        if v.size % 2:
+            return float(np.partition(v, h)[h]) / 0.6745  # MAD = 0.6745 s
+        p = np.partition(v, (h - 1, h))
+        return float((p[h - 1] + p[h]) / 2) / 0.6745
 
 
 class RawPIDBlend:
