@@ -105,7 +105,8 @@ _ENTRIES = (
     ControllerSpec("pid_observer_adaptive", "PID + adaptive observer (reference)", "#6a3d9a", "adaptive_observer", False,
                    pid_config="configs/pid/observer_adaptive.yaml", in_sweep=True,
                    note="reference: the observer PID over a bank of delay and noise hypotheses (MMAE), built from the "
-                        "nominal config and the training ranges, never told the condition"),
+                        "nominal config and the training ranges, never told the condition; blended toward a raw PID where "
+                        "its measured noise or packet loss is high"),
     ControllerSpec("pid_observer_oracle", "PID + observer, oracle (reference)", "#f7b6d2", "observer", False,
                    pid_config="configs/pid/observer.yaml", oracle=True,
                    note="labelled reference: the observer built from the run's TRUE delay and noise (no deployed robot knows them)"),
