@@ -375,7 +375,7 @@ class ObserverPIDConfig(PIDConfig):
     tuning: dict | None = None  # provenance written by ``repro tune observer``
 
 
-class RawPIDBlend(_Model):
+class RawPIDBlendConfig(_Model):
     """``pid_observer_adaptive``'s blend (0.18.0, ``repro.control.adaptive_observer.RawPIDBlend``): the command is
     ``w * observer-PID + (1 - w) * PID on the raw error`` (``pid_config``'s gains; ``pid_tuned``'s), with the observer's
     weight ``w`` the product of two ramps, each from 1 at its ``*_low`` to ``weight_at_*_high`` at its ``*_high``: one on
@@ -432,8 +432,8 @@ class HypothesisBank(_Model):
     # The hold ends early once the bank has acted on a delay longer than the nominal one
     noise_hold_periods: int = Field(0, ge=0, le=1000)
     # 0.18.0: the command blended toward a plain PID on the raw measured error where the sensor is noisy or packets are
-    # lost (``RawPIDBlend``); None = the observer-PID alone (0.17.0 and before)
-    blend: RawPIDBlend | None = None
+    # lost (``RawPIDBlendConfig``); None = the observer-PID alone (0.17.0 and before)
+    blend: RawPIDBlendConfig | None = None
 
     def sigmas(self) -> list[float]:
         lo, hi = max(self.noise_m.low, 1e-4), self.noise_m.high

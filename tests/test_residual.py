@@ -561,16 +561,13 @@ def test_paired_comparison_calls_a_condition_above_only_when_its_interval_exclud
 
 
 def _blend(**over):
-    from repro.config import RawPIDBlend as BlendConfig, load_pid_config
-    from repro.control.adaptive_observer import RawPIDBlend
-    from repro.control.factory import gains_of
+    from repro.config import RawPIDBlendConfig, load_pid_config
+    from repro.control.factory import gains_of, raw_pid_blend
     from repro.control.pid import PIDController
     nominal = load_env_config("configs/env.yaml")
-    c = BlendConfig(**over)
-    pid = lambda: PIDController(nominal.robot, nominal.task, nominal.world.control_dt, gains_of(load_pid_config(c.pid_config)))
-    blend = RawPIDBlend(pid(), c.window, c.min_noise_samples, c.min_loss_samples, c.noise_low, c.noise_high,
-                        c.weight_at_noise_high, c.loss_low, c.loss_high, c.weight_at_loss_high)
-    return blend, pid(), c
+    c = RawPIDBlendConfig(**over)
+    raw = PIDController(nominal.robot, nominal.task, nominal.world.control_dt, gains_of(load_pid_config(c.pid_config)))
+    return raw_pid_blend(nominal, c), raw, c
 
 
 def test_raw_pid_blend_weighs_the_observer_by_the_measured_noise_and_loss():

@@ -182,7 +182,7 @@ class SecondDifferenceNoise:
 
 
 class RawPIDBlend:
-    """The blend of 0.18.0 (``bank.blend``, ``repro.config.RawPIDBlend``): where the sensor is noisy or packets are lost,
+    """The blend of 0.18.0 (``bank.blend``, ``repro.config.RawPIDBlendConfig``): where the sensor is noisy or packets are lost,
     the command moves toward a plain PID on the raw measured error (``pid_tuned``'s gains).
 
     Why: with a 5 cm sensor or half the packets lost, ``pid_tuned`` -- no filter, no feedforward, no delay

@@ -45,8 +45,7 @@ def raw_pid_blend(env_cfg: EnvConfig, cfg):
         return None
     from repro.control.adaptive_observer import RawPIDBlend
     pid = PIDController(env_cfg.robot, env_cfg.task, env_cfg.world.control_dt, gains_of(load_pid_config(REPO_ROOT / cfg.pid_config)))
-    return RawPIDBlend(pid, cfg.window, cfg.min_noise_samples, cfg.min_loss_samples, cfg.noise_low, cfg.noise_high,
-                       cfg.weight_at_noise_high, cfg.loss_low, cfg.loss_high, cfg.weight_at_loss_high)
+    return RawPIDBlend(pid, **cfg.model_dump(exclude={"pid_config"}))  # the config's fields are its arguments
 
 
 def config_sha1(controller: "str | registry.ControllerSpec") -> str | None:

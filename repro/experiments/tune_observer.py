@@ -162,7 +162,7 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2, blen
 
     import yaml
 
-    from repro.config import RawPIDBlend, load_adaptive_observer_config
+    from repro.config import RawPIDBlendConfig, load_adaptive_observer_config
     t0 = time.perf_counter()
     base = load_adaptive_observer_config(path)
     points = [{"evidence": e, "evidence_horizon": h, "forgetting": f, "noise_gain_scale": g, "switch_margin": m,
@@ -184,7 +184,7 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2, blen
                 progress()
         return rows
 
-    blend_defaults = {k: v for k, v in RawPIDBlend().model_dump().items()}
+    blend_defaults = RawPIDBlendConfig().model_dump()
     if blend_only and not (base.tuning and "grid" in base.tuning and "stage2" in base.tuning):
         raise ReproError(f"{path}: --blend-only needs the first two stages recorded under tuning (grid, stage2)")
     with mp.get_context("spawn").Pool(max(1, workers)) as pool:  # every point is independent and deterministic

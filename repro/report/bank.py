@@ -57,6 +57,19 @@ def noise_hold_tuning(config: Path | None = None) -> str:
     return "\n".join(rows) + "\n"
 
 
+def _versus(rows: list[dict], ref: dict, label, hidden=lambda r, c: False) -> list[str]:
+    """A table of ``repro eval validate`` rows on the same motions: one column per row (headed ``label(row)``), one line
+    per condition, each error with its ratio to ``ref``'s in brackets; "-" where ``hidden(row, condition)``."""
+    out = ["| condition | " + " | ".join(label(r) for r in rows) + " |", "|---|" + "---|" * len(rows)]
+    for c, (err, _) in ref["conditions"].items():
+        cells = []
+        for r in rows:
+            e = r["conditions"][c][0]
+            cells.append("-" if hidden(r, c) else (f"{e:.4f}" if r is ref else f"{e:.4f} ({e / err:.2f})"))
+        out.append(f"| {c} | " + " | ".join(cells) + " |")
+    return out
+
+
 def base_parts(results: Path) -> str:
     """The base against the parts of its bank (``results/diagnostics/base_parts.json``): per condition the shipped
     ``pid_observer_adaptive``, the same with its bank collapsed to the nominal delay or to the nominal sigma
@@ -80,13 +93,7 @@ def base_parts(results: Path) -> str:
         d = delays.get(id(r))
         return axis == "delay_s" and d is not None and not d.low - 1e-9 <= float(value) <= d.high + 1e-9
     shipped = next(r for r in rows if r["controller"] == registry.ADAPTIVE_CLASSICAL and not r.get("classical_config"))
-    out = ["| condition | " + " | ".join(label(r) for r in rows) + " |", "|---|" + "---|" * len(rows)]
-    for c, (err, _) in shipped["conditions"].items():
-        cells = []
-        for r in rows:
-            e = r["conditions"][c][0]
-            cells.append("-" if told(r, c) else (f"{e:.4f}" if r is shipped else f"{e:.4f} ({e / err:.2f})"))
-        out.append(f"| {c} | " + " | ".join(cells) + " |")
+    out = _versus(rows, shipped, label, told)
     return ("\n".join(out) + f"\n\nMean distance error [m] on {shipped['episodes']} motions (seeds {shipped['first_seed']}-"
             f"{shipped['first_seed'] + shipped['episodes'] - 1}), the same for every column; in brackets, over the base as "
             "shipped; the known delay is not read where the true delay is not the nominal one.\n")
@@ -121,10 +128,7 @@ def base_blend(results: Path) -> str:
     ref = next(r for r in rows if r.get("classical_config"))
     label = lambda r: "without the blend (0.17.0)" if r is ref else f"`{r['controller']}`" + (
         " (0.18.0, shipped)" if r["controller"] == registry.ADAPTIVE_CLASSICAL else "")
-    out = ["| condition | " + " | ".join(label(r) for r in rows) + " |", "|---|" + "---|" * len(rows)]
-    for c, (err, _) in ref["conditions"].items():
-        out.append(f"| {c} | " + " | ".join(f"{r['conditions'][c][0]:.4f}" + ("" if r is ref else f" ({r['conditions'][c][0] / err:.2f})")
-                                            for r in rows) + " |")
+    out = _versus(rows, ref, label)
     out.append("| mean | " + " | ".join(f"{r['mean_distance_m']:.4f}" for r in rows) + " |")
     return ("\n".join(out) + f"\n\nMean distance error [m] on {ref['episodes']} motions (seeds {ref['first_seed']}-"
             f"{ref['first_seed'] + ref['episodes'] - 1}), the same for every column; lost leaders per column, "
