@@ -3,6 +3,7 @@
 Targets (README): >= 2,000 env control steps/s on one core (2 robots, 5 substeps); controller
 steps well under the 100 ms control period; gradient-step costs set the training budget.
 """
+
 import numpy as np
 import pytest
 
@@ -22,6 +23,7 @@ def test_env_step(benchmark):
         _, _, term, trunc, _ = env.step(a)
         if term or trunc:
             env.reset()
+
     benchmark.pedantic(step, rounds=3000, iterations=1, warmup_rounds=50)
 
 
@@ -29,6 +31,7 @@ def test_env_step(benchmark):
 def onnx_rsac(tmp_path_factory):
     from repro import registry
     from repro.learn.export import export_policy
+
     path = tmp_path_factory.mktemp("onnx") / "rsac.onnx"
     export_policy(registry.get("rsac").checkpoint(), path)
     return f"onnx:{path}"
@@ -58,22 +61,32 @@ def _agent(config: str):
     from repro.config import load_train_config
     from repro.envs.core import FormationCore
     from repro.learn.state import make_agent
+
     cfg = load_train_config(config)
     return cfg, make_agent(cfg, 0, 3, 3, FormationCore.PRIVILEGED_DIM)
 
 
-@pytest.mark.parametrize("config", [pytest.param("configs/train/rsac.yaml", id="rsac"),
-                                    pytest.param("configs/train/rsac_two_lstm.yaml", id="rsac_two_lstm"),
-                                    pytest.param("configs/train/sac.yaml", id="sac"),
-                                    pytest.param("configs/ablations/rsac_whole_episodes.yaml", id="rsac_whole_episodes")])
+@pytest.mark.parametrize(
+    "config",
+    [
+        pytest.param("configs/train/rsac.yaml", id="rsac"),
+        pytest.param("configs/train/rsac_two_lstm.yaml", id="rsac_two_lstm"),
+        pytest.param("configs/train/sac.yaml", id="sac"),
+        pytest.param("configs/ablations/rsac_whole_episodes.yaml", id="rsac_whole_episodes"),
+    ],
+)
 def test_gradient_step(benchmark, config):
     """One gradient step of each shipped config at its own batch (one thread)."""
     cfg, agent = _agent(config)
     rec = cfg.algo == "rsac"
     b, rng = _buffer(agent.stored_obs_dim)
     seq, burn = (cfg.seq_len, cfg.burn_in) if rec else (1, 0)
-    benchmark.pedantic(lambda: agent.update(b.sample(cfg.batch_size, seq, burn, rng, from_start=cfg.whole_episodes and rec)),
-                       rounds=30, iterations=1, warmup_rounds=3)
+    benchmark.pedantic(
+        lambda: agent.update(b.sample(cfg.batch_size, seq, burn, rng, from_start=cfg.whole_episodes and rec)),
+        rounds=30,
+        iterations=1,
+        warmup_rounds=3,
+    )
 
 
 @pytest.mark.parametrize("batch", [32, 64])
@@ -91,6 +104,7 @@ def test_collector_transitions(benchmark, num_pairs):
 
     ops/s x K = transitions per second."""
     from repro.envs.formation import VecLeaderFollowerEnv
+
     vec = VecLeaderFollowerEnv(EnvConfig(), num_pairs)
     agent = SACAgent(3, 3, recurrent=True, hidden=64)
     obs = vec.reset_pairs(list(range(num_pairs)), list(range(num_pairs)))
@@ -105,9 +119,9 @@ def test_collector_transitions(benchmark, num_pairs):
             o = vec.reset_pairs(done.tolist(), [state["seed"] + i for i in range(len(done))])
             state["seed"] += len(done)
         state["obs"] = o
+
     benchmark.extra_info["transitions_per_call"] = num_pairs
     benchmark.pedantic(step, rounds=600, iterations=1, warmup_rounds=20)
-
 
 
 @pytest.mark.parametrize("mode", ["vector_entry_point", "separate"])
@@ -118,6 +132,7 @@ def test_vector_env_transitions(benchmark, mode):
     import gymnasium as gym
 
     import repro  # noqa: F401
+
     rng = np.random.default_rng(0)
     if mode == "separate":
         envs = [gym.make("repro/LeaderFollower-v0") for _ in range(8)]
@@ -135,6 +150,7 @@ def test_vector_env_transitions(benchmark, mode):
 
         def step():
             venv.step(rng.uniform(-1, 1, (8, 3)).astype(np.float32))
+
     benchmark.extra_info["transitions_per_call"] = 8
     benchmark.pedantic(step, rounds=400, iterations=1, warmup_rounds=20)
 
@@ -144,6 +160,7 @@ def test_world_step(benchmark, num_pairs):
     """The physics alone (``World.step``: drive targets + 5 PhysX substeps) for K moving pairs in one scene:
     the floor under any vectorisation of the K-pair scene (ops/s x K = pair-steps per second)."""
     from repro.envs.formation import VecLeaderFollowerEnv
+
     vec = VecLeaderFollowerEnv(EnvConfig(), num_pairs)
     vec.reset_pairs(list(range(num_pairs)), list(range(num_pairs)))
     world, rng = vec.core.world, np.random.default_rng(0)

@@ -15,5 +15,8 @@ except _metadata.PackageNotFoundError:  # a source tree on sys.path without an i
 import gymnasium as _gym
 
 if "repro/LeaderFollower-v0" not in _gym.registry:
-    _gym.register(id="repro/LeaderFollower-v0", entry_point="repro.envs.leader_follower:LeaderFollowerEnv",
-                  vector_entry_point="repro.envs.multi_agent:LeaderFollowerVectorEnv")
+    _gym.register(
+        id="repro/LeaderFollower-v0",
+        entry_point="repro.envs.leader_follower:LeaderFollowerEnv",
+        vector_entry_point="repro.envs.multi_agent:LeaderFollowerVectorEnv",
+    )

@@ -4,6 +4,7 @@ Every choice the paper leaves open (SPEC section 8) is a field here, with its re
 YAML file under ``configs/``. A bad value raises :class:`ConfigError` whose message names the
 file, the field and the allowed range; the CLI prints it and exits with code 2.
 """
+
 from __future__ import annotations
 
 import math
@@ -109,7 +110,12 @@ class LeaderConfig(_Model):
     """Motion augmentation (paper 3.1): five modes, two-stage random draw per episode."""
 
     modes: list[Literal["straight", "lateral", "diagonal", "rotational", "mixed"]] = [
-        "straight", "lateral", "diagonal", "rotational", "mixed"]
+        "straight",
+        "lateral",
+        "diagonal",
+        "rotational",
+        "mixed",
+    ]
     speed_min: float = Field(0.1, ge=0, le=10)
     speed_max: float = Field(1.5, gt=0, le=10)
     eval_speed_min_fraction: float = Field(0.5, ge=0, le=1)
@@ -151,7 +157,9 @@ class RandomizeConfig(_Model):
     delay_s: Interval | None = None  # communication delay [s]; drawn as a whole number of control periods
     packet_loss: Interval | None = None  # probability a measurement is lost (< 1)
     noise_m: Interval | None = None  # pose noise sigma [m]; the angle's sigma [rad] takes the same number
-    leader_max_speed: Interval | None = None  # [m/s]: the episode's leader speeds are drawn in [f V, V] (eval_speed_min_fraction)
+    leader_max_speed: Interval | None = (
+        None  # [m/s]: the episode's leader speeds are drawn in [f V, V] (eval_speed_min_fraction)
+    )
     bearing_deg: Interval | None = None  # desired slot bearing [deg]
     distance_m: Interval | None = None  # desired slot distance [m]
     mass_scale: Interval | None = None  # follower mass factor (RobotConfig.mass_scale)
@@ -159,9 +167,16 @@ class RandomizeConfig(_Model):
 
     @model_validator(mode="after")
     def _ranges(self) -> "RandomizeConfig":
-        lim = {"delay_s": (0.0, 5.0), "packet_loss": (0.0, 0.99), "noise_m": (0.0, 1.0), "leader_max_speed": (0.05, 10.0),
-               "bearing_deg": (-180.0, 180.0), "distance_m": (0.3, 50.0), "mass_scale": (0.2, 5.0),
-               "accel_limit_scale": (0.2, 5.0)}
+        lim = {
+            "delay_s": (0.0, 5.0),
+            "packet_loss": (0.0, 0.99),
+            "noise_m": (0.0, 1.0),
+            "leader_max_speed": (0.05, 10.0),
+            "bearing_deg": (-180.0, 180.0),
+            "distance_m": (0.3, 50.0),
+            "mass_scale": (0.2, 5.0),
+            "accel_limit_scale": (0.2, 5.0),
+        }
         for k, (lo, hi) in lim.items():
             iv = getattr(self, k)
             if iv is not None and not (lo <= iv.low and iv.high <= hi):
@@ -320,27 +335,44 @@ class TrainConfig(_Model):
     @model_validator(mode="after")
     def _ratio_needs_a_base(self) -> "TrainConfig":
         if self.select_score == "ratio_to_base" and (self.residual is None or self.select_on != "tuning_seeds"):
-            raise ValueError("select_score: ratio_to_base ranks a residual's candidates against its base: it needs "
-                             "`residual:` and select_on: tuning_seeds")
+            raise ValueError(
+                "select_score: ratio_to_base ranks a residual's candidates against its base: it needs "
+                "`residual:` and select_on: tuning_seeds"
+            )
         if self.select_not_above_base and self.select_score != "ratio_to_base":
-            raise ValueError("select_not_above_base: true compares each candidate with its base alone: it needs "
-                             "select_score: ratio_to_base")
+            raise ValueError(
+                "select_not_above_base: true compares each candidate with its base alone: it needs "
+                "select_score: ratio_to_base"
+            )
         return self
 
     @model_validator(mode="after")
     def _workers_share_the_pairs(self) -> "TrainConfig":
         w = self.collect_workers
         if w and (self.chains is not None or self.num_envs < w or self.num_envs % w):
-            raise ValueError(f"collect_workers: {w} workers share num_envs {self.num_envs} leader-follower pairs: num_envs "
-                             f"must be a multiple of collect_workers{' (and no chains)' if self.chains is not None else ''}")
+            raise ValueError(
+                f"collect_workers: {w} workers share num_envs {self.num_envs} leader-follower pairs: num_envs "
+                f"must be a multiple of collect_workers{' (and no chains)' if self.chains is not None else ''}"
+            )
         return self
 
     @model_serializer(mode="wrap")
     def _omit_unset_new_fields(self, handler):
         d = handler(self)  # configs that do not use them read (and key their results) as before
-        for k, off in (("caps_temporal", 0.0), ("caps_spatial", 0.0), ("caps_sigma", 0.01), ("env", None), ("chains", None), ("residual", None),
-                       ("actor_inputs", []), ("collect_workers", 0), ("select_on", "training_eval"),
-                       ("select_episodes", 5), ("select_score", "mean_distance"), ("select_not_above_base", False)):
+        for k, off in (
+            ("caps_temporal", 0.0),
+            ("caps_spatial", 0.0),
+            ("caps_sigma", 0.01),
+            ("env", None),
+            ("chains", None),
+            ("residual", None),
+            ("actor_inputs", []),
+            ("collect_workers", 0),
+            ("select_on", "training_eval"),
+            ("select_episodes", 5),
+            ("select_score", "mean_distance"),
+            ("select_not_above_base", False),
+        ):
             if d.get(k, off) == off:
                 d.pop(k, None)
         return d
@@ -470,8 +502,12 @@ class LeaderPredecessorConfig(_Model):
 # The paper's own figures (SPEC): every command, benchmark and page that quotes them reads them here.
 PAPER = {
     "speeds": tuple(round(0.4 + 0.1 * i, 1) for i in range(12)),  # Fig. 8/9: leader max speeds 0.4 ... 1.5 m/s
-    "cost": {"per_frame_ms": 3.2, "memory_gb": 2.7, "cpu_percent": 41.6,  # paper 4.2
-             "setup": "ROS Noetic, i9-14900K, 32 GB, RTX 4090, 2 robots, 10 Hz"},
+    "cost": {
+        "per_frame_ms": 3.2,
+        "memory_gb": 2.7,
+        "cpu_percent": 41.6,  # paper 4.2
+        "setup": "ROS Noetic, i9-14900K, 32 GB, RTX 4090, 2 robots, 10 Hz",
+    },
 }
 
 

@@ -6,6 +6,7 @@ CLI's error handling) can use it without pulling in heavy dependencies.
 Errors: :class:`ReproError` is the base of every error a user can cause (a bad config, a bad
 checkpoint, a bad recording, a bad CLI value). The CLI turns it into one line and exit 2.
 """
+
 from __future__ import annotations
 
 import json
@@ -126,6 +127,7 @@ def staged_dir(final: Path) -> Iterator[Path]:
 
 def _rmtree(p: Path) -> None:
     import shutil
+
     shutil.rmtree(p, ignore_errors=True)
 
 
@@ -146,6 +148,7 @@ def clean_stale_temp(folder: Path) -> int:
 def folder_lock(folder: Path, what: str) -> Iterator[None]:
     """An exclusive lock on an output folder: a second writer is refused, not raced."""
     import fcntl
+
     folder = Path(folder)
     try:
         folder.mkdir(parents=True, exist_ok=True)
@@ -156,7 +159,9 @@ def folder_lock(folder: Path, what: str) -> Iterator[None]:
         try:
             fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except OSError:
-            raise OutputError(f"{folder}: another {what} is writing into this folder; wait for it or choose another --out") from None
+            raise OutputError(
+                f"{folder}: another {what} is writing into this folder; wait for it or choose another --out"
+            ) from None
         yield
     finally:
         fh.close()
@@ -166,10 +171,17 @@ def folder_lock(folder: Path, what: str) -> Iterator[None]:
 def git_commit() -> str:
     """HEAD of the repository, with ``-dirty`` if tracked code or configs differ from it."""
     try:
-        sha = subprocess.run(["git", "rev-parse", "HEAD"], cwd=REPO_ROOT, capture_output=True, text=True, timeout=5).stdout.strip()
+        sha = subprocess.run(
+            ["git", "rev-parse", "HEAD"], cwd=REPO_ROOT, capture_output=True, text=True, timeout=5
+        ).stdout.strip()
         # code and configs only: weights, logs and results being written do not make the code dirty
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", ".", ":!checkpoints", ":!results"],
-                               cwd=REPO_ROOT, capture_output=True, text=True, timeout=5).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no", "--", ".", ":!checkpoints", ":!results"],
+            cwd=REPO_ROOT,
+            capture_output=True,
+            text=True,
+            timeout=5,
+        ).stdout.strip()
         return (sha or "unknown") + ("-dirty" if dirty else "")
     except Exception:
         return "unknown"

@@ -7,6 +7,7 @@ Kalman leader-velocity observer (``repro.control.observer``); ``sb3``: trained b
 stable-baselines3, shown in Fig. 6 only), its checkpoint folder, its training config, and
 whether it is one of the paper's controllers and which figures show it.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -35,7 +36,9 @@ class ControllerSpec:
     oracle: bool = False  # built from the run's true condition instead of the nominal config (a labelled reference)
     adaptive: bool = False  # trained across conditions (configs/env_randomized.yaml)
     topology: str = "predecessor"  # what it reads in a formation: Eq. (9) only, or also the root's broadcast
-    weights: str = "best"  # which weights of a run folder it loads: "best" (policy_best.pt) or "final" (policy_final.pt)
+    weights: str = (
+        "best"  # which weights of a run folder it loads: "best" (policy_best.pt) or "final" (policy_final.pt)
+    )
     note: str = ""
 
     @property
@@ -54,6 +57,7 @@ class ControllerSpec:
         if not self.train_config:
             return None
         from repro.config import load_train_config
+
         return load_train_config(REPO_ROOT / self.train_config).algo
 
     def checkpoint(self, seed: int = 0) -> Path | None:
@@ -61,65 +65,218 @@ class ControllerSpec:
 
 
 _ENTRIES = (
-    ControllerSpec("rsac", "RSAC", "#d62728", "policy", True, "configs/train/rsac.yaml", in_sweep=True, in_fig8=True, in_v_shape=True,
-                   in_training_curves=True,
-                   note="recurrent SAC: the paper's actor on the paper's input; critic feed-forward on privileged state "
-                        "(training only), 8 pairs, 300k env steps"),
-    ControllerSpec("rsac_prev_action", "RSAC + prev. action", "#ff7f0e", "policy", False, "configs/train/rsac_prev_action.yaml",
-                   in_sweep=True, in_v_shape=True, in_training_curves=True,
-                   note="named deviation: actor and critic also read the previous action"),
-    ControllerSpec("rsac_two_lstm", "RSAC, two LSTMs (paper form)", "#bcbd22", "policy", False,
-                   "configs/train/rsac_two_lstm.yaml", in_sweep=True, in_v_shape=False, in_training_curves=False,
-                   note="the paper's two-LSTM actor-critic, symmetric inputs, 1 pair, 50k env steps"),
-    ControllerSpec("sac", "SAC-MLP", "#1f77b4", "policy", True, "configs/train/sac.yaml", in_sweep=True, in_fig8=True, in_v_shape=True,
-                   in_training_curves=True, note="the paper's common network controller"),
-    ControllerSpec("rsac_adaptive", "RSAC adaptive", "#7b0000", "policy", False, "configs/train/rsac_adaptive.yaml",
-                   in_sweep=True, in_v_shape=False, in_training_curves=False, adaptive=True,
-                   note="the shipped RSAC trained across delays, losses, noise, speeds, slots and plants, with CAPS smoothing"),
-    ControllerSpec("rsac_prev_action_adaptive", "RSAC + prev. action, adaptive", "#b35900", "policy", False,
-                   "configs/train/rsac_prev_action_adaptive.yaml", in_sweep=True, in_v_shape=False, in_training_curves=False,
-                   adaptive=True,
-                   note="RSAC + previous action trained across conditions, with CAPS smoothing"),
-    ControllerSpec("rsac_residual", "RSAC residual on the adaptive observer", "#17a589", "residual", False,
-                   "configs/train/rsac_residual.yaml", adaptive=True, in_sweep=True,
-                   note="the recurrent actor as a bounded residual (0.25 of the command range) on pid_observer_adaptive, "
-                        "trained across conditions with CAPS on the total command"),
-    ControllerSpec("sac_adaptive", "SAC-MLP adaptive", "#0b3d6b", "policy", False, "configs/train/sac_adaptive.yaml",
-                   in_sweep=True, in_v_shape=False, in_training_curves=False, adaptive=True,
-                   note="memory-less control: SAC-MLP trained across conditions, with CAPS smoothing"),
+    ControllerSpec(
+        "rsac",
+        "RSAC",
+        "#d62728",
+        "policy",
+        True,
+        "configs/train/rsac.yaml",
+        in_sweep=True,
+        in_fig8=True,
+        in_v_shape=True,
+        in_training_curves=True,
+        note="recurrent SAC: the paper's actor on the paper's input; critic feed-forward on privileged state "
+        "(training only), 8 pairs, 300k env steps",
+    ),
+    ControllerSpec(
+        "rsac_prev_action",
+        "RSAC + prev. action",
+        "#ff7f0e",
+        "policy",
+        False,
+        "configs/train/rsac_prev_action.yaml",
+        in_sweep=True,
+        in_v_shape=True,
+        in_training_curves=True,
+        note="named deviation: actor and critic also read the previous action",
+    ),
+    ControllerSpec(
+        "rsac_two_lstm",
+        "RSAC, two LSTMs (paper form)",
+        "#bcbd22",
+        "policy",
+        False,
+        "configs/train/rsac_two_lstm.yaml",
+        in_sweep=True,
+        in_v_shape=False,
+        in_training_curves=False,
+        note="the paper's two-LSTM actor-critic, symmetric inputs, 1 pair, 50k env steps",
+    ),
+    ControllerSpec(
+        "sac",
+        "SAC-MLP",
+        "#1f77b4",
+        "policy",
+        True,
+        "configs/train/sac.yaml",
+        in_sweep=True,
+        in_fig8=True,
+        in_v_shape=True,
+        in_training_curves=True,
+        note="the paper's common network controller",
+    ),
+    ControllerSpec(
+        "rsac_adaptive",
+        "RSAC adaptive",
+        "#7b0000",
+        "policy",
+        False,
+        "configs/train/rsac_adaptive.yaml",
+        in_sweep=True,
+        in_v_shape=False,
+        in_training_curves=False,
+        adaptive=True,
+        note="the shipped RSAC trained across delays, losses, noise, speeds, slots and plants, with CAPS smoothing",
+    ),
+    ControllerSpec(
+        "rsac_prev_action_adaptive",
+        "RSAC + prev. action, adaptive",
+        "#b35900",
+        "policy",
+        False,
+        "configs/train/rsac_prev_action_adaptive.yaml",
+        in_sweep=True,
+        in_v_shape=False,
+        in_training_curves=False,
+        adaptive=True,
+        note="RSAC + previous action trained across conditions, with CAPS smoothing",
+    ),
+    ControllerSpec(
+        "rsac_residual",
+        "RSAC residual on the adaptive observer",
+        "#17a589",
+        "residual",
+        False,
+        "configs/train/rsac_residual.yaml",
+        adaptive=True,
+        in_sweep=True,
+        note="the recurrent actor as a bounded residual (0.25 of the command range) on pid_observer_adaptive, "
+        "trained across conditions with CAPS on the total command",
+    ),
+    ControllerSpec(
+        "sac_adaptive",
+        "SAC-MLP adaptive",
+        "#0b3d6b",
+        "policy",
+        False,
+        "configs/train/sac_adaptive.yaml",
+        in_sweep=True,
+        in_v_shape=False,
+        in_training_curves=False,
+        adaptive=True,
+        note="memory-less control: SAC-MLP trained across conditions, with CAPS smoothing",
+    ),
     # the chain-trained entries load their last weights: the best of 5 randomised pair evaluations is too noisy a
     # choice (issue 17's diagnosis: the 1M run's kept best was worse than its last weights at every point)
-    ControllerSpec("rsac_chain", "RSAC chain-trained", "#5e3c99", "policy", False, "configs/train/rsac_chain.yaml",
-                   weights="final",
-                   note="RSAC + previous action, adaptive recipe, trained in chains of 1-5 followers (paper's predecessor topology)"),
-    ControllerSpec("rsac_chain_lp", "RSAC chain-trained, leader-predecessor", "#e66101", "policy", False,
-                   "configs/train/rsac_chain_lp.yaml", topology="leader_predecessor", weights="final",
-                   note="as rsac_chain, every follower also reading the root's broadcast pose and twist (9 inputs)"),
-    ControllerSpec("pid", "PID", "#2ca02c", "pid", True, pid_config="configs/pid/paper.yaml", in_sweep=True, in_fig8=True, in_v_shape=True,
-                   note="the paper's gains"),
-    ControllerSpec("pid_tuned", "PID re-tuned (reference)", "#7f7f7f", "pid", False, pid_config="configs/pid/tuned.yaml",
-                   in_v_shape=True, note="reference: gains re-tuned by hand (kp 2, ki 1)"),
-    ControllerSpec("pid_observer", "PID + leader observer (reference)", "#e377c2", "observer", False,
-                   pid_config="configs/pid/observer.yaml", in_sweep=True, in_fig8=True, in_v_shape=True,
-                   note="reference: Kalman-estimated leader (slot) velocity as feedforward, delay-compensated"),
-    ControllerSpec("pid_observer_adaptive", "PID + adaptive observer (reference)", "#6a3d9a", "adaptive_observer", False,
-                   pid_config="configs/pid/observer_adaptive.yaml", in_sweep=True,
-                   note="reference: the observer PID over a bank of delay and noise hypotheses (MMAE), built from the "
-                        "nominal config and the training ranges, never told the condition; blended toward a raw PID where "
-                        "its measured noise or packet loss is high"),
-    ControllerSpec("pid_observer_oracle", "PID + observer, oracle (reference)", "#f7b6d2", "observer", False,
-                   pid_config="configs/pid/observer.yaml", oracle=True,
-                   note="labelled reference: the observer built from the run's TRUE delay and noise (no deployed robot knows them)"),
-    ControllerSpec("pid_observer_string", "PID + observer, string-damped (reference)", "#8c6d31", "observer", False,
-                   pid_config="configs/pid/observer_string.yaml",
-                   note="reference for long chains: the observer PID re-tuned on a column (no integral, partial feedforward)"),
-    ControllerSpec("pid_leader_predecessor", "PID leader-predecessor (reference)", "#393b79", "string_pid", False,
-                   pid_config="configs/pid/leader_predecessor.yaml", topology="leader_predecessor",
-                   note="reference for long chains: own-leader and root-slot feedback, the root's broadcast twist fed forward"),
+    ControllerSpec(
+        "rsac_chain",
+        "RSAC chain-trained",
+        "#5e3c99",
+        "policy",
+        False,
+        "configs/train/rsac_chain.yaml",
+        weights="final",
+        note="RSAC + previous action, adaptive recipe, trained in chains of 1-5 followers (paper's predecessor topology)",
+    ),
+    ControllerSpec(
+        "rsac_chain_lp",
+        "RSAC chain-trained, leader-predecessor",
+        "#e66101",
+        "policy",
+        False,
+        "configs/train/rsac_chain_lp.yaml",
+        topology="leader_predecessor",
+        weights="final",
+        note="as rsac_chain, every follower also reading the root's broadcast pose and twist (9 inputs)",
+    ),
+    ControllerSpec(
+        "pid",
+        "PID",
+        "#2ca02c",
+        "pid",
+        True,
+        pid_config="configs/pid/paper.yaml",
+        in_sweep=True,
+        in_fig8=True,
+        in_v_shape=True,
+        note="the paper's gains",
+    ),
+    ControllerSpec(
+        "pid_tuned",
+        "PID re-tuned (reference)",
+        "#7f7f7f",
+        "pid",
+        False,
+        pid_config="configs/pid/tuned.yaml",
+        in_v_shape=True,
+        note="reference: gains re-tuned by hand (kp 2, ki 1)",
+    ),
+    ControllerSpec(
+        "pid_observer",
+        "PID + leader observer (reference)",
+        "#e377c2",
+        "observer",
+        False,
+        pid_config="configs/pid/observer.yaml",
+        in_sweep=True,
+        in_fig8=True,
+        in_v_shape=True,
+        note="reference: Kalman-estimated leader (slot) velocity as feedforward, delay-compensated",
+    ),
+    ControllerSpec(
+        "pid_observer_adaptive",
+        "PID + adaptive observer (reference)",
+        "#6a3d9a",
+        "adaptive_observer",
+        False,
+        pid_config="configs/pid/observer_adaptive.yaml",
+        in_sweep=True,
+        note="reference: the observer PID over a bank of delay and noise hypotheses (MMAE), built from the "
+        "nominal config and the training ranges, never told the condition; blended toward a raw PID where "
+        "its measured noise or packet loss is high",
+    ),
+    ControllerSpec(
+        "pid_observer_oracle",
+        "PID + observer, oracle (reference)",
+        "#f7b6d2",
+        "observer",
+        False,
+        pid_config="configs/pid/observer.yaml",
+        oracle=True,
+        note="labelled reference: the observer built from the run's TRUE delay and noise (no deployed robot knows them)",
+    ),
+    ControllerSpec(
+        "pid_observer_string",
+        "PID + observer, string-damped (reference)",
+        "#8c6d31",
+        "observer",
+        False,
+        pid_config="configs/pid/observer_string.yaml",
+        note="reference for long chains: the observer PID re-tuned on a column (no integral, partial feedforward)",
+    ),
+    ControllerSpec(
+        "pid_leader_predecessor",
+        "PID leader-predecessor (reference)",
+        "#393b79",
+        "string_pid",
+        False,
+        pid_config="configs/pid/leader_predecessor.yaml",
+        topology="leader_predecessor",
+        note="reference for long chains: own-leader and root-slot feedback, the root's broadcast twist fed forward",
+    ),
     ControllerSpec("td3", "TD3", "#9467bd", "sb3", True, "configs/train/td3.yaml", in_training_curves=True),
     ControllerSpec("ddpg", "DDPG", "#8c564b", "sb3", True, "configs/train/ddpg.yaml", in_training_curves=True),
-    ControllerSpec("sb3_sac", "SB3 SAC", "#17becf", "sb3", False, "configs/train/sb3_sac.yaml", in_training_curves=True,
-                   note="stable-baselines3's SAC, a check of our SAC update"),
+    ControllerSpec(
+        "sb3_sac",
+        "SB3 SAC",
+        "#17becf",
+        "sb3",
+        False,
+        "configs/train/sb3_sac.yaml",
+        in_training_curves=True,
+        note="stable-baselines3's SAC, a check of our SAC update",
+    ),
 )
 REGISTRY: dict[str, ControllerSpec] = {e.name: e for e in _ENTRIES}
 
@@ -141,7 +298,12 @@ STRING_REFERENCES = ("pid_leader_predecessor", "pid_observer_string")  # `repro 
 # their 3 weight seeds run the columns (`./reproduce.sh formations`, results/formations/seeds/)
 STRING_TRAINED = {"rsac_chain": "rsac_prev_action_adaptive", "rsac_chain_lp": "rsac_prev_action_adaptive"}
 BENCH_CONTROLLERS = ("rsac", "onnx_rsac", "sac", "pid", "pid_observer")  # onnx_rsac: rsac exported to ONNX
-CLASSICAL_REFERENCES = (PAPER_PID, TUNED_PID, OBSERVER_PID, ADAPTIVE_CLASSICAL)  # the fair classical controllers (nominal config)
+CLASSICAL_REFERENCES = (
+    PAPER_PID,
+    TUNED_PID,
+    OBSERVER_PID,
+    ADAPTIVE_CLASSICAL,
+)  # the fair classical controllers (nominal config)
 SB3_CHECK = ("checkpoints/ablations/sac_50k/seed0", "sb3_sac")  # our SAC-MLP and SB3's SAC at the same 50k budget
 LADDER_LEARNERS = {"rsac_two_lstm": "configs/train/rsac_two_lstm.yaml", "sac": "configs/ablations/sac_50k.yaml"}
 LADDER_REFERENCE = "pid_tuned"
@@ -159,6 +321,7 @@ def resolve(controller: "str | ControllerSpec") -> ControllerSpec:
 
 def get(name: str) -> ControllerSpec:
     from repro.io import ReproError
+
     if name not in REGISTRY:
         raise ReproError(f"unknown controller {name!r}; choose one of {', '.join(REGISTRY)}")
     return REGISTRY[name]

@@ -11,6 +11,7 @@ Writers (the CLI defaults, ``repro.paper``, the experiments, ``reproduce.sh`` wh
 A template's fields are ``str.format`` fields; ``{speed:.1f}`` speeds are written with one decimal.
 Paths are relative to a results root (default ``results/``) or a checkpoints root (``checkpoints/``).
 """
+
 from __future__ import annotations
 
 import json
@@ -49,7 +50,9 @@ ARTEFACTS: dict[str, Artefact] = {
     "ablation_summary": Artefact("ablations/{name}/summary.json", "./reproduce.sh ablations"),
     "robustness_sweep": Artefact("robustness/robustness.json", "./reproduce.sh robustness"),
     "robustness_md": Artefact("robustness/robustness.md", "./reproduce.sh robustness"),
-    "diagnosis_summary": Artefact("diagnostics/{name}/{point}/summary.json", "repro sweep robustness (a diagnosis run)"),
+    "diagnosis_summary": Artefact(
+        "diagnostics/{name}/{point}/summary.json", "repro sweep robustness (a diagnosis run)"
+    ),
     "diagnostics_root": Artefact("diagnostics", "repro sweep robustness (a diagnosis run)"),
     "formations_root": Artefact("formations", "./reproduce.sh formations"),
     "formation_summary": Artefact("formations/{formation}/{controller}/summary.json", "./reproduce.sh formations"),
@@ -58,33 +61,51 @@ ARTEFACTS: dict[str, Artefact] = {
     "ladder_root": Artefact("ladder", "./reproduce.sh ladder"),
     "checks_root": Artefact("checks", "./reproduce.sh checks"),
     # `repro eval validate` of the residual's candidates on the tuning seeds, one file per recipe (tag "" = the first)
-    "residual_validation": Artefact("diagnostics/residual_validation{tag}.json",
-                                    "repro eval validate --controller rsac_residual --checkpoints DIR,... --out "
-                                    "results/diagnostics/residual_validation{tag}.json"),
+    "residual_validation": Artefact(
+        "diagnostics/residual_validation{tag}.json",
+        "repro eval validate --controller rsac_residual --checkpoints DIR,... --out "
+        "results/diagnostics/residual_validation{tag}.json",
+    ),
     # `repro eval validate --against` of the residual's weights on 40 fresh leader motions (seeds 2000-2039), each
     # episode paired with its base alone's on the same motion (tag: the recipe, as residual_validation's)
-    "residual_fresh": Artefact("diagnostics/residual_fresh{tag}.json",
-                               "repro eval validate --controller rsac_residual --checkpoints DIR,... --against "
-                               "pid_observer_adaptive --episodes 40 --first-seed 2000 --out results/diagnostics/residual_fresh{tag}.json"),
+    "residual_fresh": Artefact(
+        "diagnostics/residual_fresh{tag}.json",
+        "repro eval validate --controller rsac_residual --checkpoints DIR,... --against "
+        "pid_observer_adaptive --episodes 40 --first-seed 2000 --out results/diagnostics/residual_fresh{tag}.json",
+    ),
     # the classical rivals on the same 40 fresh motions (one `repro eval validate --controller C --episodes 40
     # --first-seed 2000` row each): the bar's comparison on motions no sweep uses
-    "classical_fresh": Artefact("diagnostics/classical_fresh.json",
-                                "repro eval validate --controller C --episodes 40 --first-seed 2000 --out F.json (C: pid, pid_tuned, pid_observer)"),
+    "classical_fresh": Artefact(
+        "diagnostics/classical_fresh.json",
+        "repro eval validate --controller C --episodes 40 --first-seed 2000 --out F.json (C: pid, pid_tuned, pid_observer)",
+    ),
     # the base and its bank's parts on the 20 selection motions (seeds 1000-1019), one `repro eval validate` row each:
     # pid_observer_adaptive as shipped, built from configs/ablations/observer_adaptive_{known_delay,nominal_sigma}.yaml
     # (--classical-config), and pid_tuned
-    "base_parts": Artefact("diagnostics/base_parts.json",
-                           "repro eval validate --controller C [--classical-config F] --episodes 20 --out F.json (one row each)"),
+    "base_parts": Artefact(
+        "diagnostics/base_parts.json",
+        "repro eval validate --controller C [--classical-config F] --episodes 20 --out F.json (one row each)",
+    ),
     # the base with and without its blend toward the raw PID (0.18.0) on the 20 selection motions, one `repro eval
     # validate` row each: configs/ablations/observer_adaptive_no_blend.yaml (--classical-config), as shipped, pid_tuned
-    "base_blend": Artefact("diagnostics/base_blend.json",
-                           "repro eval validate --controller C [--classical-config F] --episodes 20 --out F.json (one row each)"),
+    "base_blend": Artefact(
+        "diagnostics/base_blend.json",
+        "repro eval validate --controller C [--classical-config F] --episodes 20 --out F.json (one row each)",
+    ),
     # a committed sweep's residual and classical rows, kept when the residual's weights change (tag: the recipe)
-    "residual_sweep": Artefact("diagnostics/residual_sweep{tag}.json", "./reproduce.sh robustness (then the rows kept)"),
-    "critic_probe": Artefact("diagnostics/critic_probe_{name}_seed{seed}.json", "python -m repro.experiments.critic_probe"),
+    "residual_sweep": Artefact(
+        "diagnostics/residual_sweep{tag}.json", "./reproduce.sh robustness (then the rows kept)"
+    ),
+    "critic_probe": Artefact(
+        "diagnostics/critic_probe_{name}_seed{seed}.json", "python -m repro.experiments.critic_probe"
+    ),
     # trained weights
-    "run_metadata": Artefact("{controller}/seed{seed}/policy.json", "repro train {controller} --seed {seed}", root="checkpoints"),
-    "run_log": Artefact("{controller}/seed{seed}/log.jsonl", "repro train {controller} --seed {seed}", root="checkpoints"),
+    "run_metadata": Artefact(
+        "{controller}/seed{seed}/policy.json", "repro train {controller} --seed {seed}", root="checkpoints"
+    ),
+    "run_log": Artefact(
+        "{controller}/seed{seed}/log.jsonl", "repro train {controller} --seed {seed}", root="checkpoints"
+    ),
     "run_dir": Artefact("{controller}/seed{seed}", "repro train {controller} --seed {seed}", root="checkpoints"),
 }
 
@@ -138,7 +159,11 @@ def missing(name: str, /, **fields) -> str:
 # than name one artefact. Pages take these instead of spelling them.
 RANDOM_MOTION, V_SHAPE, ABLATIONS, ROBUSTNESS = "random_motion", "v_shape", "ablations", "robustness"
 DIAGNOSTICS, FORMATIONS, LADDER, CHECKS, BENCHMARKS = "diagnostics", "formations", "ladder", "checks", "benchmarks"
-SUMMARY, POLICY, LOG = "summary.json", "policy.json", "log.jsonl"  # a run folder's summary, a training run's metadata and log
+SUMMARY, POLICY, LOG = (
+    "summary.json",
+    "policy.json",
+    "log.jsonl",
+)  # a run folder's summary, a training run's metadata and log
 BENCH_JSON, PROFILE_JSON, THROUGHPUT_JSON = "bench.json", "profile.json", "throughput.json"
 BENCHMARKS_JSON, ROBUSTNESS_JSON, ROBUSTNESS_MD = "benchmarks.json", "robustness.json", "robustness.md"
 REPORT_MD, COST_MD, COST = "report.md", "cost.md", "cost"

@@ -7,6 +7,7 @@ Recording, figures and summaries are functions of the trace; the rollout itself 
 anything, so recording cannot change what is measured. Latency is each controller's own time
 (observation in -> action out), measured with ``perf_counter_ns`` around ``act``.
 """
+
 from __future__ import annotations
 
 import time
@@ -63,7 +64,9 @@ class _Recorder:
     def __init__(self, names: list[str], followers: list[str]):
         self.names, self.followers = names, followers
         self.fidx = [names.index(f) for f in followers]
-        self.rows: dict[str, list] = {k: [] for k in ("time", "poses", "wheels", "rel", "dist", "ang", "ach", "mode", "cmd")}
+        self.rows: dict[str, list] = {
+            k: [] for k in ("time", "poses", "wheels", "rel", "dist", "ang", "ach", "mode", "cmd")
+        }
 
     def add(self, info: dict, with_command: bool) -> None:
         r = self.rows
@@ -83,8 +86,9 @@ class _Recorder:
         return {f: a[:, e] for e, f in enumerate(self.followers)}
 
 
-def rollout(env, controllers, seed: int, experiment: str = "random-motion", options: dict | None = None,
-            name: str | None = None) -> Trace:
+def rollout(
+    env, controllers, seed: int, experiment: str = "random-motion", options: dict | None = None, name: str | None = None
+) -> Trace:
     """One episode: ``controllers`` is one controller (used for every follower, each with its own
     copy of the state: pass a list for several followers) or a list, one per follower."""
     followers = list(env.follower_names)
@@ -122,13 +126,32 @@ def rollout(env, controllers, seed: int, experiment: str = "random-motion", opti
             break
     lat_arr = np.array(lat, dtype=np.int64)
     motion = getattr(env, "motion", None) or getattr(env, "fixed_motion", None)
-    return Trace(experiment, name or ctrls[0].name, seed, list(env.robot_names), dict(env.leader_of), desired,
-                 np.array(rec.rows["time"]), np.array(rec.rows["poses"]), np.array(rec.rows["wheels"]),
-                 rec.per_follower("rel"), rec.per_follower("dist"), rec.per_follower("ang"), rec.per_follower("cmd"),
-                 rec.per_follower("ach"), {f: lat_arr[:, e] for e, f in enumerate(followers)}, list(rec.rows["mode"]),
-                 {"episode_return": float(np.sum(rewards)), "terminated": bool(terminated), "obs_clipped_steps": clipped,
-                  "leader_mode": getattr(motion, "mode", ""), "leader_speed_limit": getattr(motion, "speed_limit", float("nan"))},
-                 {f: {k: np.array([r[k] for r in tel[e]]) for k in tel[e][0]} for e, f in enumerate(followers) if tel[e]})
+    return Trace(
+        experiment,
+        name or ctrls[0].name,
+        seed,
+        list(env.robot_names),
+        dict(env.leader_of),
+        desired,
+        np.array(rec.rows["time"]),
+        np.array(rec.rows["poses"]),
+        np.array(rec.rows["wheels"]),
+        rec.per_follower("rel"),
+        rec.per_follower("dist"),
+        rec.per_follower("ang"),
+        rec.per_follower("cmd"),
+        rec.per_follower("ach"),
+        {f: lat_arr[:, e] for e, f in enumerate(followers)},
+        list(rec.rows["mode"]),
+        {
+            "episode_return": float(np.sum(rewards)),
+            "terminated": bool(terminated),
+            "obs_clipped_steps": clipped,
+            "leader_mode": getattr(motion, "mode", ""),
+            "leader_speed_limit": getattr(motion, "speed_limit", float("nan")),
+        },
+        {f: {k: np.array([r[k] for r in tel[e]]) for k in tel[e][0]} for e, f in enumerate(followers) if tel[e]},
+    )
 
 
 def _method_of(controller, name: str):
@@ -141,7 +164,6 @@ def _method_of(controller, name: str):
     return None
 
 
-
 # ----------------------------------------------------------------------------- evaluation-episode file
 # Training writes its evaluation episodes beside its log (``repro train``); the training recording reads them.
 EVAL_ROLLOUTS = "eval_rollouts.npz"  # the evaluation episodes' poses and errors, for `repro train --record`
@@ -151,9 +173,17 @@ ROLLOUTS_KEPT = 2  # evaluation episodes kept per evaluation
 def save_eval_rollouts(path: Path, env_steps: int, traces: list) -> None:
     """Append this evaluation's first episodes (poses, times, distance errors) to ``path`` (atomic rewrite)."""
     old = load_eval_rollouts(path, below=env_steps)
-    new = old + [{"env_steps": env_steps, "episode": k, "times": t.times, "poses": t.poses,
-                  "distance_error": t.distance_error["follower"], "desired": t.desired["follower"]}
-                 for k, t in enumerate(traces[:ROLLOUTS_KEPT])]
+    new = old + [
+        {
+            "env_steps": env_steps,
+            "episode": k,
+            "times": t.times,
+            "poses": t.poses,
+            "distance_error": t.distance_error["follower"],
+            "desired": t.desired["follower"],
+        }
+        for k, t in enumerate(traces[:ROLLOUTS_KEPT])
+    ]
     arrays = {}
     for i, r in enumerate(new):
         for key in ("times", "poses", "distance_error", "desired"):
@@ -172,6 +202,14 @@ def load_eval_rollouts(path: Path, below: int | None = None) -> list[dict]:
     for i in range(len([k for k in z.files if k.endswith("_meta")])):
         steps, ep = (int(v) for v in z[f"{i}_meta"])
         if below is None or steps < below:
-            out.append({"env_steps": steps, "episode": ep, "times": z[f"{i}_times"], "poses": z[f"{i}_poses"],
-                        "distance_error": z[f"{i}_distance_error"], "desired": z[f"{i}_desired"]})
+            out.append(
+                {
+                    "env_steps": steps,
+                    "episode": ep,
+                    "times": z[f"{i}_times"],
+                    "poses": z[f"{i}_poses"],
+                    "distance_error": z[f"{i}_distance_error"],
+                    "desired": z[f"{i}_desired"],
+                }
+            )
     return out

@@ -1,4 +1,5 @@
 """Training across conditions, fair references and smooth commands (issue 17)."""
+
 import json
 
 import numpy as np
@@ -61,7 +62,9 @@ def test_without_randomize_the_condition_is_the_configs():
     cfg = load_env_config()
     _, info = LeaderFollowerEnv(cfg).reset(seed=3)
     assert {k: info["condition"][k] for k in C.sensing_of(cfg)} == C.sensing_of(cfg)
-    assert "randomize" not in cfg.model_dump() and "mass_scale" not in cfg.model_dump()["robot"]  # old configs read as before
+    assert (
+        "randomize" not in cfg.model_dump() and "mass_scale" not in cfg.model_dump()["robot"]
+    )  # old configs read as before
 
 
 def _accel_phase(mass: float, accel: float) -> float:
@@ -89,6 +92,7 @@ def test_command_stats_closed_form():
 
         def __init__(self, cmd):
             self.commands = {"f": np.asarray(cmd, float)}
+
     steady = command_stats([T(np.tile([0.5, 0.0, 0.1], (40, 1)))], 10.0)
     assert steady["command_rate_mean"] == 0.0 and steady["command_smoothness_caps"] == pytest.approx(0.0, abs=1e-12)
     alt = np.zeros((40, 3))
@@ -121,6 +125,7 @@ def test_caps_makes_the_actor_smoother_on_the_same_data():
             a.actor(torch.from_numpy(_batch(9).obs))
             m = torch.tanh(a.actor.head.last_mean)
         return float((m[:, 1:] - m[:, :-1]).abs().mean())
+
     assert change_after(20.0) < 0.7 * change_after(0.0)
 
 
@@ -134,6 +139,7 @@ def test_thread_choice_takes_the_idle_cores():
 
 def test_fair_reference_runs_the_condition_but_builds_from_the_nominal():
     from repro.experiments.random_motion import run_random_motion
+
     nominal = load_env_config()
     harsh = C.with_condition(nominal, delay_s=0.3)
     _, fair, _ = run_random_motion("pid_observer", 1.0, 1, 0, harsh, controller_cfg=nominal)
@@ -147,9 +153,24 @@ def test_fair_reference_runs_the_condition_but_builds_from_the_nominal():
 
 def test_sweep_median_over_weight_seeds():
     from repro.experiments.robustness import median_rows
-    rows = [{"controller": "rsac", "weights_seed": s, "axis": "delay_s", "value": 0.3, "job": f"j{s}", "episodes": 10,
-             "distance_m": d, "angle_deg": 1.0, "distance_episode_std_m": 0.0, "lost": lost, "command_rate_mean": 0.5,
-             "command_smoothness_caps": 0.01} for s, d, lost in ((0, 0.1, 0), (1, 0.4, 3), (2, 0.2, 1))]
+
+    rows = [
+        {
+            "controller": "rsac",
+            "weights_seed": s,
+            "axis": "delay_s",
+            "value": 0.3,
+            "job": f"j{s}",
+            "episodes": 10,
+            "distance_m": d,
+            "angle_deg": 1.0,
+            "distance_episode_std_m": 0.0,
+            "lost": lost,
+            "command_rate_mean": 0.5,
+            "command_smoothness_caps": 0.01,
+        }
+        for s, d, lost in ((0, 0.1, 0), (1, 0.4, 3), (2, 0.2, 1))
+    ]
     rows.append({**rows[0], "controller": "pid", "weights_seed": None, "distance_m": 0.3})
     med = {r["controller"]: r for r in median_rows(rows)}
     assert med["rsac"]["distance_m"] == pytest.approx(0.2) and med["rsac"]["lost"] == 1
@@ -161,8 +182,23 @@ def test_sweep_median_over_weight_seeds():
 def test_condition_flags_out_of_range_are_one_line():
     import subprocess
     import sys
-    r = subprocess.run([sys.executable, "-c", "from repro.cli import main; main()", "eval", "random-motion",
-                        "--controller", "pid", "--loss", "1.5"], capture_output=True, text=True, timeout=120)
+
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            "from repro.cli import main; main()",
+            "eval",
+            "random-motion",
+            "--controller",
+            "pid",
+            "--loss",
+            "1.5",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert r.returncode == 2 and r.stderr.strip().count("\n") == 0 and "--loss" in r.stderr
 
 
@@ -173,6 +209,7 @@ def test_two_core_scaling_measures_the_real_update_and_sums_a_consistent_floor(t
     from repro.experiments.cost import two_core_scaling
     from repro.io import write_json
     from repro.report.cost import profile_table
+
     torch_threads = torch.get_num_threads()
     try:
         sc = two_core_scaling(str(CONFIG_DIR / "train" / "rsac.yaml"), updates=2, train_steps=4000, repeats=1)
@@ -182,8 +219,17 @@ def test_two_core_scaling_measures_the_real_update_and_sums_a_consistent_floor(t
     assert all(sc["update_ms"][k] > 0 for k in ("1", "2")) and sc["collect_ms_per_transition"] > 0
     cpu_s = (sc["updates"] * sc["update_ms"]["1"] + 4000 * sc["collect_ms_per_transition"]) / 1e3
     assert sc["cpu_s"] == pytest.approx(cpu_s) and sc["floor_two_cores_s"] == pytest.approx(cpu_s / 2)
-    write_json({"config": "rsac.yaml", "updates": 2, "wall_ms_per_update_profiled": 1.0, "load_average_before": 0.0,
-                "groups_ms": {"LSTM backward": 1.0}, "scaling": sc}, tmp_path / "profile.json")
+    write_json(
+        {
+            "config": "rsac.yaml",
+            "updates": 2,
+            "wall_ms_per_update_profiled": 1.0,
+            "load_average_before": 0.0,
+            "groups_ms": {"LSTM backward": 1.0},
+            "scaling": sc,
+        },
+        tmp_path / "profile.json",
+    )
     text = profile_table(tmp_path)
     assert "data-parallel" in text and f"{sc['floor_two_cores_s']:.0f} s on two cores" in text
 
@@ -196,6 +242,7 @@ def test_classical_config_builds_the_entry_from_another_file():
     from repro.cli.eval_studies import _classical_variant
     from repro.config import load_env_config
     from repro.control.factory import config_sha1, make_controller
+
     root = Path(__file__).resolve().parents[1]
     env_cfg = load_env_config(root / "configs/env.yaml")
     spec = _classical_variant("pid_observer_adaptive", root / "configs/ablations/observer_adaptive_known_delay.yaml")
@@ -205,6 +252,8 @@ def test_classical_config_builds_the_entry_from_another_file():
     assert spec.name == "pid_observer_adaptive" and config_sha1(spec) != config_sha1("pid_observer_adaptive")
     assert spec.pid_config == "configs/ablations/observer_adaptive_known_delay.yaml"  # rows name it repository-relative
     # the 0.17.0 base is the shipped one without its blend: the blend is all that differs
-    old = make_controller(_classical_variant("pid_observer_adaptive", root / "configs/ablations/observer_adaptive_no_blend.yaml"), env_cfg).inner
+    old = make_controller(
+        _classical_variant("pid_observer_adaptive", root / "configs/ablations/observer_adaptive_no_blend.yaml"), env_cfg
+    ).inner
     assert old.blend is None and shipped.blend is not None
     assert list(old.delays) == list(shipped.delays) and list(old.sigmas) == list(shipped.sigmas)

@@ -26,9 +26,9 @@ def test_slices_are_contiguous_and_aligned():
     for i in range(64):
         n = int(s.mask[i].sum())
         st = s.starts[i]
-        assert np.array_equal(s.obs[i, :n + 1, 0], np.arange(st, st + n + 1))
+        assert np.array_equal(s.obs[i, : n + 1, 0], np.arange(st, st + n + 1))
         assert np.array_equal(s.rew[i, :n], np.arange(st, st + n))  # reward t pairs with obs t
-        assert np.array_equal(s.prev_act[i, 1:n + 1, 0], s.act[i, :n, 0])
+        assert np.array_equal(s.prev_act[i, 1 : n + 1, 0], s.act[i, :n, 0])
         assert s.prev_act[i, 0, 0] == (st - 1 if st > 0 else 0)
 
 

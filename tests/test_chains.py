@@ -1,4 +1,5 @@
 """String training (issue 18, item 4): the chain collection scene, and a training that runs in it."""
+
 import json
 
 import numpy as np
@@ -39,7 +40,10 @@ def test_each_follower_starts_near_its_own_slot_behind_the_one_ahead(rcfg):
     v.reset_pairs(list(range(5)), list(range(5)))
     tk = rcfg.task
     err = v.core.reset_relative - v.core.desired
-    assert np.all(np.abs(err[:, :2]) <= tk.init_offset_xy * np.sqrt(2) + np.hypot(*v.core.desired[:, :2].T)[:, None] * tk.init_offset_theta + 1e-9)
+    assert np.all(
+        np.abs(err[:, :2])
+        <= tk.init_offset_xy * np.sqrt(2) + np.hypot(*v.core.desired[:, :2].T)[:, None] * tk.init_offset_theta + 1e-9
+    )
     assert len({tuple(np.round(d, 6)) for d in v.core.desired}) == 5  # every edge draws its own slot
 
 
@@ -79,10 +83,14 @@ def test_chains_config_is_validated_and_omitted_when_unset():
 def test_the_safety_clip_bounds_eq9_only():
     class Echo:
         name = "echo"
-        def reset(self): pass
+
+        def reset(self):
+            pass
+
         def act(self, obs):
             self.seen = obs
             return np.zeros(3)
+
     inner = Echo()
     c = SafeController(inner, np.zeros(3), obs_bound=0.5)
     c.act(np.array([0.9, 0.1, -0.7, 0.8, -0.9, 0.6, 1.0, -1.0, 0.2], np.float32))
@@ -91,10 +99,23 @@ def test_the_safety_clip_bounds_eq9_only():
 
 
 def test_a_chain_training_runs_and_ships_a_9_input_policy(tmp_path, rcfg):
-    cfg = load_train_config("configs/train/rsac_chain_lp.yaml").model_copy(update={
-        "total_steps": 200, "warmup_steps": 100, "eval_every_steps": 200, "eval_episodes": 1, "batch_size": 4,
-        "chains": ChainsConfig(depths=[1, 2], topology="leader_predecessor")})
-    res = train(cfg, rcfg.model_copy(update={"task": rcfg.task.model_copy(update={"episode_s": 3.0})}), 0, tmp_path, progress=False)
+    cfg = load_train_config("configs/train/rsac_chain_lp.yaml").model_copy(
+        update={
+            "total_steps": 200,
+            "warmup_steps": 100,
+            "eval_every_steps": 200,
+            "eval_episodes": 1,
+            "batch_size": 4,
+            "chains": ChainsConfig(depths=[1, 2], topology="leader_predecessor"),
+        }
+    )
+    res = train(
+        cfg,
+        rcfg.model_copy(update={"task": rcfg.task.model_copy(update={"episode_s": 3.0})}),
+        0,
+        tmp_path,
+        progress=False,
+    )
     assert res.env_steps >= 200
     meta = json.loads((tmp_path / "policy.json").read_text())
     assert meta["architecture"]["obs_dim"] == 9 and meta["train_config"]["chains"]["depths"] == [1, 2]
@@ -109,6 +130,7 @@ def test_the_chain_trained_entries_load_their_last_weights():
     from repro.config import EnvConfig
     from repro.control.factory import checkpoint_sha1, make_controller
     from repro.learn.run_folder import load_tensors
+
     for name in registry.STRING_TRAINED:
         spec = registry.get(name)
         assert spec.weights == "final"

@@ -79,6 +79,7 @@ def test_seeded_reset_is_reproducible():
             obs, *_ = env.step(np.array([0.2, -0.1, 0.05]))
             out.append(obs)
         return np.array(out)
+
     assert np.array_equal(run(5), run(5))
     assert not np.array_equal(run(5), run(6))
 
@@ -100,6 +101,7 @@ def test_termination_and_truncation():
 
 def test_delay_shifts_observation():
     from repro.config import SensingConfig
+
     cfg = EnvConfig(sensing=SensingConfig(position_noise_std=0, angle_noise_std=0, delay_s=0.2))
     env = LeaderFollowerEnv(cfg)
     env.reset(seed=3)

@@ -1,4 +1,5 @@
 """End-to-end smoke tests on tiny settings: eval, figure and recording paths for every controller."""
+
 import json
 import subprocess
 import sys
@@ -14,8 +15,17 @@ from repro.experiments.random_motion import run_random_motion
 from repro.experiments.v_shape import first_time, run_v_shape
 
 SHORT = EnvConfig(task=TaskConfig(episode_s=2.0))
-SUMMARY_KEYS = {"controller", "experiment", "episodes", "seeds", "distance_error_mean_m", "distance_error_std_m",
-                "angle_error_mean_deg", "angle_error_std_deg", "config"}
+SUMMARY_KEYS = {
+    "controller",
+    "experiment",
+    "episodes",
+    "seeds",
+    "distance_error_mean_m",
+    "distance_error_std_m",
+    "angle_error_mean_deg",
+    "angle_error_std_deg",
+    "config",
+}
 TIMING_KEYS = {"latency_p50_us", "latency_p99_us", "peak_rss_mb", "cpu_percent", "commit", "torch_threads"}
 
 
@@ -67,11 +77,27 @@ def _repro(*args, timeout=300):
 
 
 def test_cli_eval_and_record(tmp_path):
-    r = _repro("eval", "random-motion", "--controller", "pid", "--max-speed", "0.6", "--episodes", "1",
-               "--out", str(tmp_path / "rm"), "--record", str(tmp_path / "rm.rrd"))
+    r = _repro(
+        "eval",
+        "random-motion",
+        "--controller",
+        "pid",
+        "--max-speed",
+        "0.6",
+        "--episodes",
+        "1",
+        "--out",
+        str(tmp_path / "rm"),
+        "--record",
+        str(tmp_path / "rm.rrd"),
+    )
     assert r.returncode == 0, r.stdout + r.stderr
     s = json.loads((tmp_path / "rm" / "summary.json").read_text())
-    assert s["controller"] == "pid" and (tmp_path / "rm" / "steps.csv").is_file() and (tmp_path / "rm.rrd").stat().st_size > 0
+    assert (
+        s["controller"] == "pid"
+        and (tmp_path / "rm" / "steps.csv").is_file()
+        and (tmp_path / "rm.rrd").stat().st_size > 0
+    )
     r = _repro("record", "inspect", str(tmp_path / "rm.rrd"))
     assert r.returncode == 0 and "/tf/follower" in r.stdout
 
@@ -81,7 +107,9 @@ def test_cli_errors_are_one_line_exit_2(tmp_path):
     assert r.returncode == 2 and "unknown controller" in r.stderr and "Traceback" not in r.stderr
     bad = tmp_path / "policy"
     bad.mkdir()
-    (bad / "policy.json").write_text('{"algo": "rsac", "architecture": {"recurrent": true, "hidden": 64, "obs_dim": 3, "act_dim": 3, "prev_action": false}}')
+    (bad / "policy.json").write_text(
+        '{"algo": "rsac", "architecture": {"recurrent": true, "hidden": 64, "obs_dim": 3, "act_dim": 3, "prev_action": false}}'
+    )
     (bad / "policy_best.pt").write_bytes(b"PK\x03\x04 truncated")
     r = _repro("eval", "random-motion", "--controller", "rsac", "--episodes", "1", "--checkpoint", str(bad))
     assert r.returncode == 2 and "not a readable repro checkpoint" in r.stderr and "Traceback" not in r.stderr
@@ -98,22 +126,27 @@ def test_cli_help_lists_command_groups():
 
 def test_figures_from_tiny_runs(tmp_path):
     from repro import paper
-    png = paper.figure8(tmp_path, episodes=1, speeds=(0.5, 1.5), workers=1, record=True, progress=False,
-                        env_path=_short_env(tmp_path))
+
+    png = paper.figure8(
+        tmp_path, episodes=1, speeds=(0.5, 1.5), workers=1, record=True, progress=False, env_path=_short_env(tmp_path)
+    )
     assert png.is_file() and (tmp_path / "fig8_table.md").is_file()
     assert (tmp_path / "random_motion" / "rsac" / "v1.5" / "episode0.rrd").is_file()
-    png9 = paper.figure9(tmp_path, episodes=1, speeds=(0.5, 1.5), workers=1, record=False, progress=False,
-                         env_path=_short_env(tmp_path))  # reuses the cached runs
+    png9 = paper.figure9(
+        tmp_path, episodes=1, speeds=(0.5, 1.5), workers=1, record=False, progress=False, env_path=_short_env(tmp_path)
+    )  # reuses the cached runs
     assert png9.is_file()
     table = (tmp_path / "fig9_table.md").read_text()
     assert "| 1.5 |" in table and "RSAC" in table
     from repro.report import write_report
+
     report = write_report(tmp_path, Path("checkpoints")).read_text()
     assert "| 0.5 |" in report and "| 1.5 |" in report and "RSAC" in report
 
 
 def test_figure6_from_shipped_logs(tmp_path):
     from repro import paper
+
     png = paper.figure6(tmp_path)
     assert png.is_file() and "RSAC" in (tmp_path / "fig6_table.md").read_text()
 
@@ -130,6 +163,7 @@ def _short_env(tmp_path: Path) -> Path:
 @pytest.mark.slow
 def test_figure7_every_controller(tmp_path):
     from repro import paper
+
     pngs = paper.figure7(tmp_path, workers=1, record=False, progress=False)
     assert [p.name for p in pngs] == ["fig7.png"] + [f"fig7_{c}.png" for c in registry.v_shape_controllers()[1:]]
     s = json.loads((tmp_path / "v_shape" / "pid_tuned" / "summary.json").read_text())
@@ -139,6 +173,7 @@ def test_figure7_every_controller(tmp_path):
 def test_ablation_registry_points_at_real_configs_and_runs(tmp_path):
     from repro.io import REPO_ROOT
     from repro.experiments.ablations import available, variants
+
     VARIANTS = variants()
     assert len({v.name for v in VARIANTS}) == len(VARIANTS)
     for v in VARIANTS:
@@ -157,6 +192,7 @@ def test_ladder_rungs_add_one_difficulty_each_and_tabulate(tmp_path):
     from repro.config import load_env_config
     from repro.io import REPO_ROOT
     from repro.experiments.ladder import RUNGS, evaluate_rung, ladder_table
+
     cfgs = [load_env_config(REPO_ROOT / r.env_config) for r in RUNGS]
     a, b, c, d, e = cfgs
     assert a.robot.max_linear_accel > 10 * b.robot.max_linear_accel and a.leader.modes == ["straight"]
@@ -175,11 +211,20 @@ def test_rerunning_a_figure_rewrites_identical_result_files(tmp_path):
     import shutil
 
     def run_and_hash(d):
-        r = _repro("figure", "fig8", "--speeds", "1.0", "--episodes", "2", "--out", str(d), "--no-record", "--workers", "1")
+        r = _repro(
+            "figure", "fig8", "--speeds", "1.0", "--episodes", "2", "--out", str(d), "--no-record", "--workers", "1"
+        )
         assert r.returncode == 0, r.stderr[-500:]
-        keep = [p for p in sorted(d.rglob("*")) if p.is_file() and p.suffix in (".json", ".csv", ".md", ".png")
-                and p.name != "timing.json" and p.name != "steps.csv"]
+        keep = [
+            p
+            for p in sorted(d.rglob("*"))
+            if p.is_file()
+            and p.suffix in (".json", ".csv", ".md", ".png")
+            and p.name != "timing.json"
+            and p.name != "steps.csv"
+        ]
         return {str(p.relative_to(d)): hashlib.sha1(p.read_bytes()).hexdigest() for p in keep}
+
     first = run_and_hash(tmp_path / "a")
     second = run_and_hash(tmp_path / "b")
     assert first == second and any(k.endswith("summary.json") for k in first)

@@ -1,4 +1,5 @@
 """ONNX export: the deployable actor gives the torch actor's actions, without torch."""
+
 import subprocess
 import sys
 
@@ -46,10 +47,12 @@ def test_onnx_actor_matches_torch_over_a_whole_episode(tmp_path, name):
 def test_onnx_evaluation_never_imports_torch(tmp_path):
     path = tmp_path / "rsac.onnx"
     export_policy(registry.get("rsac").checkpoint(), path)
-    code = ("import sys\nfrom repro.config import EnvConfig\nfrom repro.experiments.random_motion import run_random_motion\n"
-            f"tr, s, t = run_random_motion('onnx:{path}', 1.0, 1, 0, EnvConfig())\n"
-            "assert 'torch' not in sys.modules, 'torch was imported'\nassert not t['torch_loaded']\n"
-            "print(s['distance_error_mean_m'])")
+    code = (
+        "import sys\nfrom repro.config import EnvConfig\nfrom repro.experiments.random_motion import run_random_motion\n"
+        f"tr, s, t = run_random_motion('onnx:{path}', 1.0, 1, 0, EnvConfig())\n"
+        "assert 'torch' not in sys.modules, 'torch was imported'\nassert not t['torch_loaded']\n"
+        "print(s['distance_error_mean_m'])"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr[-2000:]
 

@@ -1,4 +1,5 @@
 """Formations at scale: builders, string-stability metrics, the CLI on a shipped formation."""
+
 import json
 import subprocess
 import sys
@@ -32,9 +33,11 @@ def test_string_stability_summary_is_consistent_with_the_per_follower_errors():
     rows = ss["error_vs_depth"]
     assert [r["depth"] for r in rows] == [1, 2, 3]
     assert rows[0]["distance_error_mean_m"] == pytest.approx(per["R2"]["distance_error_mean_m"])
-    assert ss["last_over_first_mean"] == pytest.approx(per["R4"]["distance_error_mean_m"] / per["R2"]["distance_error_mean_m"])
+    assert ss["last_over_first_mean"] == pytest.approx(
+        per["R4"]["distance_error_mean_m"] / per["R2"]["distance_error_mean_m"]
+    )
     e1, e3 = trace.distance_error["R2"], trace.distance_error["R4"]
-    assert rows[2]["l2_gain"] == pytest.approx(np.sqrt(np.mean(e3 ** 2)) / np.sqrt(np.mean(e1 ** 2)))
+    assert rows[2]["l2_gain"] == pytest.approx(np.sqrt(np.mean(e3**2)) / np.sqrt(np.mean(e1**2)))
     assert rows[2]["linf_gain"] == pytest.approx(e3.max() / e1.max()) and rows[0]["l2_gain"] == pytest.approx(1.0)
     assert summary["lost_followers"] == [[f for f in ("R2", "R3", "R4") if trace.distance_error[f].max() > 1.5]]
     assert rows[2]["distance_error_peak_m"] == pytest.approx(float(trace.distance_error["R4"].max()))
@@ -49,13 +52,30 @@ def test_more_than_a_hundred_robots_are_refused():
 
 def test_cli_evaluates_a_shipped_formation_for_two_controllers(tmp_path):
     out = tmp_path / "diamond"
-    r = subprocess.run([sys.executable, "-m", "repro.cli", "eval", "formation", "--formation",
-                        str(REPO_ROOT / "configs/formations/diamond_4.yaml"), "--controllers", "pid,pid_observer",
-                        "--out", str(out)], capture_output=True, text=True, timeout=600)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "repro.cli",
+            "eval",
+            "formation",
+            "--formation",
+            str(REPO_ROOT / "configs/formations/diamond_4.yaml"),
+            "--controllers",
+            "pid,pid_observer",
+            "--out",
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert r.returncode == 0, r.stderr[-1500:]
     for c in ("pid", "pid_observer"):
         s = json.loads((out / c / "summary.json").read_text())
-        assert set(s["per_follower"]) == {"R2", "R3", "R4"} and np.isfinite(s["string_stability"]["last_over_first_peak"])
+        assert set(s["per_follower"]) == {"R2", "R3", "R4"} and np.isfinite(
+            s["string_stability"]["last_over_first_peak"]
+        )
     assert (out / "formation.png").stat().st_size > 10_000
 
 
@@ -63,10 +83,19 @@ def test_a_formation_whose_robots_start_overlapping_is_refused_naming_both():
     from repro.config import EnvConfig, FormationConfig
     from repro.io import ConfigError
     from repro.envs.formation import FormationEnv
-    f = FormationConfig.model_validate({
-        "name": "overlap", "robots": ["A", "B", "C"], "duration_s": 2.0, "leader_path": [{"duration_s": 2.0, "vx": 0.5}],
-        "edges": [{"leader": "A", "follower": "B", "distance": 1.5, "bearing_deg": 20},
-                  {"leader": "A", "follower": "C", "distance": 1.5, "bearing_deg": -20}],
-        "initial_poses": {"A": {"x": 0.0, "y": 0.0}, "B": {"x": -1.5, "y": 0.1}, "C": {"x": -1.5, "y": 0.0}}})
+
+    f = FormationConfig.model_validate(
+        {
+            "name": "overlap",
+            "robots": ["A", "B", "C"],
+            "duration_s": 2.0,
+            "leader_path": [{"duration_s": 2.0, "vx": 0.5}],
+            "edges": [
+                {"leader": "A", "follower": "B", "distance": 1.5, "bearing_deg": 20},
+                {"leader": "A", "follower": "C", "distance": 1.5, "bearing_deg": -20},
+            ],
+            "initial_poses": {"A": {"x": 0.0, "y": 0.0}, "B": {"x": -1.5, "y": 0.1}, "C": {"x": -1.5, "y": 0.0}},
+        }
+    )
     with pytest.raises(ConfigError, match="'B' and 'C' start 0.10 m apart"):
         FormationEnv(EnvConfig(), f, source="overlap.yaml")

@@ -1,12 +1,27 @@
 """Architecture guards: imports run one way through the layers; controller names live in the registry."""
+
 import ast
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 PKG = ROOT / "repro"
 # the layers, lowest first (README "Layout", repro/__init__.py): a module may import its own layer and the ones below
-LAYERS = ["io", "config", "results", "registry", "sim", "envs", "rollout", "learn", "control", "viz", "experiments",
-          "report", "paper", "cli"]
+LAYERS = [
+    "io",
+    "config",
+    "results",
+    "registry",
+    "sim",
+    "envs",
+    "rollout",
+    "learn",
+    "control",
+    "viz",
+    "experiments",
+    "report",
+    "paper",
+    "cli",
+]
 
 
 def layer_of(module: str) -> int | None:
@@ -35,7 +50,9 @@ def module_name(path: Path) -> str:
 
 
 def test_every_package_module_belongs_to_a_layer():
-    unplaced = [module_name(p) for p in PKG.rglob("*.py") if layer_of(module_name(p)) is None and p != PKG / "__init__.py"]
+    unplaced = [
+        module_name(p) for p in PKG.rglob("*.py") if layer_of(module_name(p)) is None and p != PKG / "__init__.py"
+    ]
     assert not unplaced, f"modules outside the layer list {LAYERS}: {unplaced}"
 
 
@@ -61,9 +78,12 @@ def test_the_layer_order_is_stated_where_people_read_it():
 def _kind_or_algo_literals(tree: ast.AST) -> set[int]:
     """ids of string literals compared with ``.kind`` / ``.algo`` (a controller kind such as "pid", an
     algorithm such as "rsac": the same words, other vocabularies)."""
+
     def names_field(x) -> bool:  # x.kind, x.algo, c["kind"], c["algo"]
-        return ((isinstance(x, ast.Attribute) and x.attr in ("kind", "algo"))
-                or (isinstance(x, ast.Subscript) and isinstance(x.slice, ast.Constant) and x.slice.value in ("kind", "algo")))
+        return (isinstance(x, ast.Attribute) and x.attr in ("kind", "algo")) or (
+            isinstance(x, ast.Subscript) and isinstance(x.slice, ast.Constant) and x.slice.value in ("kind", "algo")
+        )
+
     out = set()
     for node in ast.walk(tree):
         if isinstance(node, ast.Compare):
@@ -71,8 +91,11 @@ def _kind_or_algo_literals(tree: ast.AST) -> set[int]:
             if any(names_field(x) for x in sides):
                 out |= {id(c) for x in sides for c in ast.walk(x) if isinstance(c, ast.Constant)}
         if isinstance(node, ast.Dict):  # {"algo": "rsac"}: an algorithm
-            out |= {id(v) for k, v in zip(node.keys, node.values)
-                    if isinstance(k, ast.Constant) and k.value in ("kind", "algo") and isinstance(v, ast.Constant)}
+            out |= {
+                id(v)
+                for k, v in zip(node.keys, node.values)
+                if isinstance(k, ast.Constant) and k.value in ("kind", "algo") and isinstance(v, ast.Constant)
+            }
     return out
 
 
@@ -81,6 +104,7 @@ def test_controller_names_are_spelled_only_in_the_registry():
     everything else asks the registry (its entries' flags, kinds, defaults and rosters). config.py is
     exempt: its ``algo`` field lists the training algorithms, whose names some controllers share."""
     from repro import registry
+
     names = set(registry.REGISTRY) | {"onnx_" + n for n in registry.REGISTRY}
     bad = []
     for p in sorted(PKG.rglob("*.py")):
@@ -89,7 +113,12 @@ def test_controller_names_are_spelled_only_in_the_registry():
         tree = ast.parse(p.read_text())
         skip = _kind_or_algo_literals(tree)
         for node in ast.walk(tree):
-            if isinstance(node, ast.Constant) and isinstance(node.value, str) and node.value in names and id(node) not in skip:
+            if (
+                isinstance(node, ast.Constant)
+                and isinstance(node.value, str)
+                and node.value in names
+                and id(node) not in skip
+            ):
                 bad.append(f"{p.relative_to(ROOT)}:{node.lineno} {node.value!r}")
     assert not bad, "controller names spelled outside the registry:\n" + "\n".join(bad)
 
@@ -101,5 +130,7 @@ def test_the_guards_see_real_violations(tmp_path):
     assert imports_of(f) == [(2, "repro.viz")] and layer_of("repro.viz") > layer_of("repro.learn")
     tree = ast.parse("spec.kind == 'pid'\nname = 'pid'\n")
     skipped = _kind_or_algo_literals(tree)
-    flagged = [n.lineno for n in ast.walk(tree) if isinstance(n, ast.Constant) and n.value == "pid" and id(n) not in skipped]
+    flagged = [
+        n.lineno for n in ast.walk(tree) if isinstance(n, ast.Constant) and n.value == "pid" and id(n) not in skipped
+    ]
     assert flagged == [2]  # a kind comparison is exempt, a bare name is caught

@@ -6,6 +6,7 @@ critic on the observation plus the full pendulum state) takes ~1.5 min and still
 from a random policy (about -1,200): the full check's seed 0 is at -291 by 5k steps (-130 by 10k).
 Marked ``long``: CI runs it (``./reproduce.sh test --long``), the quick suite does not.
 """
+
 import numpy as np
 import pytest
 
@@ -30,6 +31,7 @@ def test_pendulum_p_short_check_learns(tmp_path):
     # an untrained actor on the same evaluation episodes
     from repro.learn.pomdp_check import algo_config
     from repro.learn.state import TrainState
+
     env = make_task("pendulum-p")
     fresh = TrainState.fresh(algo_config(cfg, "rsac"), 0, 2, 1, privileged_dim=FULL_STATE_DIM).agent
     untrained = evaluate_agent(fresh, env, 10, 2.0)

@@ -1,4 +1,5 @@
 """Learning works: a short SAC-MLP run on an easy setting beats a random policy; resume continues."""
+
 import json
 from pathlib import Path
 
@@ -11,8 +12,7 @@ from repro.config import eval_env_config
 from repro.learn.collect import evaluate
 from repro.learn.train import train
 
-EASY = EnvConfig(leader=LeaderConfig(modes=["straight"], speed_min=0.1, speed_max=0.3),
-                 task=TaskConfig(episode_s=10.0))
+EASY = EnvConfig(leader=LeaderConfig(modes=["straight"], speed_min=0.1, speed_max=0.3), task=TaskConfig(episode_s=10.0))
 
 
 class RandomController:
@@ -30,10 +30,18 @@ class RandomController:
 
 @pytest.mark.slow
 def test_sac_smoke_training_beats_random(tmp_path):
-    cfg = load_train_config("configs/train/sac.yaml").model_copy(update={
-        "total_steps": 3000, "warmup_steps": 500, "eval_every_steps": 3000, "eval_episodes": 3, "eval_max_speed": 0.3,
-        "updates_per_step": 1.0, "batch_size": 128,  # a smoke budget learns per update: 2,500 updates of 128
-        "torch_threads": 1})  # one thread: the result must not depend on how busy the machine is
+    cfg = load_train_config("configs/train/sac.yaml").model_copy(
+        update={
+            "total_steps": 3000,
+            "warmup_steps": 500,
+            "eval_every_steps": 3000,
+            "eval_episodes": 3,
+            "eval_max_speed": 0.3,
+            "updates_per_step": 1.0,
+            "batch_size": 128,  # a smoke budget learns per update: 2,500 updates of 128
+            "torch_threads": 1,
+        }
+    )  # one thread: the result must not depend on how busy the machine is
     res = train(cfg, EASY, 0, tmp_path, progress=False)
     env = LeaderFollowerEnv(eval_env_config(EASY), max_speed=0.3)
     rand = evaluate(RandomController(), env, [900_000 + i for i in range(3)])  # same eval seeds as training's
@@ -46,9 +54,17 @@ def test_sac_smoke_training_beats_random(tmp_path):
 
 
 def test_rsac_resume_continues_from_checkpoint(tmp_path):
-    cfg = load_train_config("configs/train/rsac.yaml").model_copy(update={
-        "total_steps": 300, "warmup_steps": 100, "eval_every_steps": 150, "eval_episodes": 1, "batch_size": 4,
-        "num_envs": 1, "torch_threads": 1})  # one pair: 8 pairs' first round of 100-step episodes would already pass the longer budget
+    cfg = load_train_config("configs/train/rsac.yaml").model_copy(
+        update={
+            "total_steps": 300,
+            "warmup_steps": 100,
+            "eval_every_steps": 150,
+            "eval_episodes": 1,
+            "batch_size": 4,
+            "num_envs": 1,
+            "torch_threads": 1,
+        }
+    )  # one pair: 8 pairs' first round of 100-step episodes would already pass the longer budget
     train(cfg, EASY, 1, tmp_path, progress=False)
     rows = [json.loads(l) for l in (tmp_path / "log.jsonl").read_text().splitlines()]
     longer = cfg.model_copy(update={"total_steps": 450})
@@ -67,6 +83,7 @@ def test_our_sac_solves_pendulum():
 
     from repro.learn.buffer import EpisodeReplayBuffer
     from repro.learn.sac import SACAgent
+
     torch.set_num_threads(1)
     env = gym.make("Pendulum-v1")
     agent = SACAgent(3, 1, recurrent=False, hidden=64, seed=0)
@@ -76,7 +93,11 @@ def test_our_sac_solves_pendulum():
         agent.reset_state()
         obs, acts, rews = [o], [], []
         while True:
-            a = rng.uniform(-1, 1, 1).astype(np.float32) if steps < 1000 else agent.act(o.astype(np.float32), deterministic=False)
+            a = (
+                rng.uniform(-1, 1, 1).astype(np.float32)
+                if steps < 1000
+                else agent.act(o.astype(np.float32), deterministic=False)
+            )
             o, r, term, trunc, _ = env.step(2 * a)
             obs.append(o), acts.append(a), rews.append(r)
             steps += 1
@@ -127,6 +148,7 @@ def test_a_checkpoint_may_name_the_last_weights_of_a_run(tmp_path):
     from repro.control.factory import checkpoint_sha1
     from repro.learn.policy import load_policy
     from repro.learn.run_folder import load_tensors, save_tensors
+
     src = Path("checkpoints/rsac/seed0")
     for f in ("policy.json", "policy_best.pt"):
         shutil.copy(src / f, tmp_path / f)
@@ -136,4 +158,7 @@ def test_a_checkpoint_may_name_the_last_weights_of_a_run(tmp_path):
     w = "head.mean.weight"
     assert torch.equal(best.actor.state_dict()[w].float(), sd["actor"][w])  # deployed actors run in float64
     assert torch.allclose(final.actor.state_dict()[w].float(), sd["actor"][w] + 0.01)
-    assert checkpoint_sha1("rsac", tmp_path / "policy_final.pt") == hashlib.sha1((tmp_path / "policy_final.pt").read_bytes()).hexdigest()
+    assert (
+        checkpoint_sha1("rsac", tmp_path / "policy_final.pt")
+        == hashlib.sha1((tmp_path / "policy_final.pt").read_bytes()).hexdigest()
+    )

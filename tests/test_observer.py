@@ -1,4 +1,5 @@
 """pid_observer: the Kalman filter, the drive odometry, and what the controller buys over the PID."""
+
 import numpy as np
 
 from repro.config import load_env_config, load_observer_config
@@ -32,6 +33,7 @@ def test_drive_odometry_follows_the_sapien_robot():
     start = info["poses"][1].copy()
     odo = DriveOdometry(cfg)
     from repro.envs import task as T
+
     for k in range(30):  # 3 s: accelerate forward, then sideways while turning
         u = np.array([1.0, 0.0, 0.0]) if k < 15 else np.array([0.2, 0.6, 0.5])
         _, _, _, _, info = env.step(T.normalize_action(u, cfg.robot).astype(np.float32))

@@ -1,4 +1,5 @@
 """A deployed policy: the float32 actor's actions, and the same rollout on every CPU's kernels."""
+
 import os
 import subprocess
 import sys
@@ -72,10 +73,19 @@ def test_a_rollout_is_the_same_whichever_kernels_the_cpu_picks():
     same actions (in float32 it does not: its Fig. 8 error moved from 0.1035 to 0.1020 m under SSE4.1)."""
     base = {k: v for k, v in os.environ.items() if k not in ("ONEDNN_MAX_CPU_ISA", "MKL_CBWR", "ATEN_CPU_CAPABILITY")}
     runs = {}
-    for label, extra in {"default": {}, "oneDNN SSE4.1": {"ONEDNN_MAX_CPU_ISA": "SSE41"},
-                         "MKL compatible": {"MKL_CBWR": "COMPATIBLE"}, "ATen scalar": {"ATEN_CPU_CAPABILITY": "default"}}.items():
-        out = subprocess.run([sys.executable, "-c", ROLLOUT, "rsac_prev_action"], env={**base, **extra},
-                             capture_output=True, text=True, timeout=120)
+    for label, extra in {
+        "default": {},
+        "oneDNN SSE4.1": {"ONEDNN_MAX_CPU_ISA": "SSE41"},
+        "MKL compatible": {"MKL_CBWR": "COMPATIBLE"},
+        "ATen scalar": {"ATEN_CPU_CAPABILITY": "default"},
+    }.items():
+        out = subprocess.run(
+            [sys.executable, "-c", ROLLOUT, "rsac_prev_action"],
+            env={**base, **extra},
+            capture_output=True,
+            text=True,
+            timeout=120,
+        )
         assert out.returncode == 0, out.stderr[-800:]
         runs[label] = out.stdout.split()
     assert int(runs["default"][0]) >= 20

@@ -1,4 +1,5 @@
 """Ray only where asked: local runs ignore clusters they were not pointed at; a dead address fails in one line."""
+
 import json
 import os
 import secrets
@@ -44,9 +45,13 @@ def ray_head(tmp_path):
     token = {"RAY_AUTH_TOKEN": secrets.token_hex(16)}
     log = (tmp_path / "ray.log").open("w")
     ray_bin = Path(sys.executable).with_name("ray")
-    p = subprocess.Popen([str(ray_bin), "start", "--head", f"--port={port}", "--num-cpus=1", "--include-dashboard=false",
-                          "--block"], stdout=log, stderr=subprocess.STDOUT, env={**os.environ, "RAY_USAGE_STATS_ENABLED": "0", **token},
-                         start_new_session=True)
+    p = subprocess.Popen(
+        [str(ray_bin), "start", "--head", f"--port={port}", "--num-cpus=1", "--include-dashboard=false", "--block"],
+        stdout=log,
+        stderr=subprocess.STDOUT,
+        env={**os.environ, "RAY_USAGE_STATS_ENABLED": "0", **token},
+        start_new_session=True,
+    )
     deadline = time.monotonic() + 90
     while time.monotonic() < deadline and "Ray runtime started" not in (tmp_path / "ray.log").read_text():
         assert p.poll() is None, (tmp_path / "ray.log").read_text()[-500:]

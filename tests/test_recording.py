@@ -1,4 +1,5 @@
 """Recordings hold what they should, read back without the viewer, and never change a rollout."""
+
 import json
 import subprocess
 import sys
@@ -79,11 +80,14 @@ def test_recording_does_not_change_the_rollout(tmp_path):
     (t1,), _, _ = run_random_motion("pid", 1.2, 1, 3, SHORT)
     write_recording(t1, tmp_path / "x.rrd", SHORT)
     (t2,), _, _ = run_random_motion("pid", 1.2, 1, 3, SHORT)
-    assert np.array_equal(t1.poses, t2.poses) and np.array_equal(t1.distance_error["follower"], t2.distance_error["follower"])
+    assert np.array_equal(t1.poses, t2.poses) and np.array_equal(
+        t1.distance_error["follower"], t2.distance_error["follower"]
+    )
 
 
 def test_inspect_rejects_garbage(tmp_path):
     from repro.io import RecordingError
+
     p = tmp_path / "bad.rrd"
     p.write_bytes(b"not a recording")
     with pytest.raises(RecordingError):
@@ -93,12 +97,14 @@ def test_inspect_rejects_garbage(tmp_path):
 @pytest.mark.viewer
 def test_headless_viewer_shows_the_robots(tmp_path, v_trace):
     from repro.viz.screenshot import screenshot, vulkan_available
+
     if not vulkan_available():
         pytest.skip("no Vulkan driver (install mesa-vulkan-drivers) for the headless Rerun viewer")
     trace, _ = v_trace
     path = write_recording(trace, tmp_path / "v.rrd", SHORT)["path"]
     png = screenshot(path, tmp_path / "shot.png", time_s=2.0, size="800x450")
     from PIL import Image
+
     img = np.asarray(Image.open(png).convert("RGB")).astype(int)
     assert img.shape[0] >= 450
     # the chassis colour (orange, from the URDF) must be on screen in the 3D view
@@ -109,9 +115,23 @@ def test_headless_viewer_shows_the_robots(tmp_path, v_trace):
 def test_training_curves_recording(tmp_path):
     import json
     from repro.viz.recording import write_training_recording
+
     log = tmp_path / "log.jsonl"
-    log.write_text("".join(json.dumps({"episode": i, "env_steps": 10 * i, "return": float(i), "alpha": 0.5,
-                                       **({"eval_return": 2.0 * i} if i % 5 == 4 else {})}) + "\n" for i in range(20)))
+    log.write_text(
+        "".join(
+            json.dumps(
+                {
+                    "episode": i,
+                    "env_steps": 10 * i,
+                    "return": float(i),
+                    "alpha": 0.5,
+                    **({"eval_return": 2.0 * i} if i % 5 == 4 else {}),
+                }
+            )
+            + "\n"
+            for i in range(20)
+        )
+    )
     path = write_training_recording(log, tmp_path / "train.rrd")["path"]
     chunks = read_chunks(path)
     ret = []
@@ -132,13 +152,16 @@ def test_trajectory_at_time_t_has_no_point_from_after_t(tmp_path, v_trace):
         for c in read_chunks(path):
             if c.entity_path == f"/world/trajectories/{name}" and not c.is_static:
                 rb = c.to_record_batch()
-                steps, strips = rb.column(rb.schema.names.index("step")).to_pylist(), rb.column(rb.schema.names.index("LineStrips3D:strips"))
+                steps, strips = (
+                    rb.column(rb.schema.names.index("step")).to_pylist(),
+                    rb.column(rb.schema.names.index("LineStrips3D:strips")),
+                )
                 rows.update({k: np.array(strips[j].as_py()[0]) for j, k in enumerate(steps)})
         assert sorted(rows) == list(range(len(trace.times)))
         for k, strip in rows.items():
             assert np.allclose(strip[-1, :2], trace.poses[k, i, :2], atol=1e-5)  # ends where the robot is at t_k
             assert np.allclose(strip[0, :2], trace.poses[0, i, :2], atol=1e-5)  # starts at the start
-            future = trace.poses[k + 1:, i, :2]
+            future = trace.poses[k + 1 :, i, :2]
             if len(future):  # no point of the strip is a pose from after step k (unless the robot revisits it)
                 past = trace.poses[: k + 1, i, :2]
                 for q in strip[:, :2]:
@@ -147,6 +170,7 @@ def test_trajectory_at_time_t_has_no_point_from_after_t(tmp_path, v_trace):
 
 def test_comparison_recording_holds_each_controller_with_equal_steps(tmp_path):
     from repro.viz.recording import write_comparison_recording
+
     traces = {c: run_random_motion(c, 1.0, 1, 4, SHORT)[0][0] for c in ("rsac", "pid")}
     path = write_comparison_recording(traces, tmp_path / "cmp.rrd", SHORT)["path"]
     chunks = read_chunks(path)
@@ -163,17 +187,34 @@ def test_training_recording_holds_the_evaluation_episodes_on_train_step(tmp_path
     from repro.config import LeaderConfig, load_train_config
     from repro.learn.train import train
     from repro.viz.recording import write_training_recording
-    easy = EnvConfig(leader=LeaderConfig(modes=["straight"], speed_min=0.1, speed_max=0.3), task=TaskConfig(episode_s=5.0))
-    cfg = load_train_config("configs/train/sac.yaml").model_copy(update={
-        "total_steps": 300, "warmup_steps": 100, "eval_every_steps": 100, "eval_episodes": 2, "batch_size": 16,
-        "num_envs": 1, "torch_threads": 1})  # one pair: evaluations fall between rounds, and 8 pairs' first round would pass 300 steps
+
+    easy = EnvConfig(
+        leader=LeaderConfig(modes=["straight"], speed_min=0.1, speed_max=0.3), task=TaskConfig(episode_s=5.0)
+    )
+    cfg = load_train_config("configs/train/sac.yaml").model_copy(
+        update={
+            "total_steps": 300,
+            "warmup_steps": 100,
+            "eval_every_steps": 100,
+            "eval_episodes": 2,
+            "batch_size": 16,
+            "num_envs": 1,
+            "torch_threads": 1,
+        }
+    )  # one pair: evaluations fall between rounds, and 8 pairs' first round would pass 300 steps
     train(cfg, easy, 0, tmp_path / "run", progress=False)
     info = write_training_recording(tmp_path / "run" / "log.jsonl", tmp_path / "train.rrd")
-    evals = [json.loads(x)["env_steps"] for x in (tmp_path / "run" / "log.jsonl").read_text().splitlines() if "eval_return" in x]
+    evals = [
+        json.loads(x)["env_steps"]
+        for x in (tmp_path / "run" / "log.jsonl").read_text().splitlines()
+        if "eval_return" in x
+    ]
     assert len(evals) == 3 and info["rollouts"] == 2 * len(evals)
     chunks = read_chunks(tmp_path / "train.rrd")
     for k in (0, 1):
-        rows = [c.to_record_batch() for c in chunks if c.entity_path == f"/rollouts/episode{k}/follower" and not c.is_static]
+        rows = [
+            c.to_record_batch() for c in chunks if c.entity_path == f"/rollouts/episode{k}/follower" and not c.is_static
+        ]
         steps = sorted(s for rb in rows for s in rb.column(rb.schema.names.index("train_step")).to_pylist())
         assert steps == evals  # one evaluation episode per evaluation, placed at its training step
 
@@ -182,12 +223,17 @@ def test_adaptive_base_recording_draws_its_estimates_against_the_truth(tmp_path)
     """``pid_observer_adaptive``'s recording: its delay and sigma estimates beside the run's true figures, and its blend's
     lost-packet share (against the true rate) and observer weight, each the trace's per-step telemetry."""
     from repro.sim.condition import with_condition
+
     cfg = with_condition(SHORT, noise_m=0.05, packet_loss=0.3)
     t = run_random_motion("pid_observer_adaptive", 1.0, 1, 0, cfg, controller_cfg=SHORT)[0][0]
     chunks = read_chunks(write_recording(t, tmp_path / "oa.rrd", cfg)["path"])
     tel = t.telemetry["follower"]
-    for group, key, truth in (("delay_s", "delay_estimate_s", 0.1), ("noise_m", "sigma_estimate_m", 0.05),
-                              ("blend", "loss_estimate", 0.3), ("blend", "observer_weight", 0.3)):
+    for group, key, truth in (
+        ("delay_s", "delay_estimate_s", 0.1),
+        ("noise_m", "sigma_estimate_m", 0.05),
+        ("blend", "loss_estimate", 0.3),
+        ("blend", "observer_weight", 0.3),
+    ):
         _, vals = scalar_series(chunks, f"/controller/follower/{group}/{key}")
         assert np.allclose(vals, tel[key]) and len(vals) == len(t.times) - 1
         if truth is not None:

@@ -1,4 +1,5 @@
 """Nothing lost, nothing misleading: refusals, one-line errors, atomic outputs, kill-and-resume."""
+
 import hashlib
 import json
 import os
@@ -36,6 +37,7 @@ def run_cli_here(*args) -> _Result:
     import io
 
     from repro.cli import main
+
     out, err, argv = io.StringIO(), io.StringIO(), sys.argv
     sys.argv = ["repro", *map(str, args)]
     code = 0
@@ -57,7 +59,9 @@ def one_line_error(r) -> None:
 
 
 def tree_hash(d: Path) -> dict:
-    return {str(p.relative_to(d)): hashlib.sha1(p.read_bytes()).hexdigest() for p in sorted(d.rglob("*")) if p.is_file()}
+    return {
+        str(p.relative_to(d)): hashlib.sha1(p.read_bytes()).hexdigest() for p in sorted(d.rglob("*")) if p.is_file()
+    }
 
 
 # ----------------------------------------------------------------------------- 1. no silent overwrite
@@ -77,6 +81,7 @@ def test_resuming_a_finished_run_refuses_and_keeps_it(tmp_path):
     """A complete run with its resume state: --resume within the same budget has nothing to do and must not
     rewrite anything (it once re-wrote policy.json with empty final metrics)."""
     import yaml
+
     cfg = tmp_path / "tiny.yaml"
     base = load_train_config(ROOT / "configs" / "train" / "sac.yaml").model_dump()
     base.update(total_steps=300, warmup_steps=100, eval_every_steps=150, eval_episodes=1, batch_size=16, num_envs=1)
@@ -126,7 +131,14 @@ def test_bad_inputs_are_one_line_exit_2(tmp_path):
         ["eval", "path", "--leader", notjsonl, "--controller", "pid", "--out", tmp_path / "o4"],
         ["eval", "validate", "--controller", "rsac_residual", "--checkpoints", tmp_path / "nope"],
         ["eval", "validate", "--controller", "rsac", "--classical-config", ROOT / "configs/pid/observer_adaptive.yaml"],
-        ["eval", "validate", "--controller", "pid_tuned", "--classical-config", ROOT / "configs/pid/observer_adaptive.yaml"],
+        [
+            "eval",
+            "validate",
+            "--controller",
+            "pid_tuned",
+            "--classical-config",
+            ROOT / "configs/pid/observer_adaptive.yaml",
+        ],
         ["eval", "validate", "--controller", "pid_observer_adaptive", "--classical-config", tmp_path / "nope.yaml"],
     ]
     for c in cases:
@@ -137,8 +149,11 @@ def test_bad_inputs_are_one_line_exit_2(tmp_path):
 
 def test_resume_survives_a_partly_written_last_log_line(tmp_path):
     from repro.learn.run_folder import keep_log_before
+
     log = tmp_path / "log.jsonl"
-    log.write_text(json.dumps({"episode": 0, "env_steps": 10}) + "\n" + json.dumps({"episode": 1, "env_steps": 20}) + '\n{"episo')
+    log.write_text(
+        json.dumps({"episode": 0, "env_steps": 10}) + "\n" + json.dumps({"episode": 1, "env_steps": 20}) + '\n{"episo'
+    )
     keep_log_before(log, 2)
     assert [json.loads(x)["episode"] for x in log.read_text().splitlines()] == [0, 1]
 
@@ -179,14 +194,17 @@ def test_eval_on_a_full_disk_leaves_nothing_half_written(tmp_path, monkeypatch):
     import errno
 
     from repro.experiments import summary as S
+
     real = Path.write_text
 
     def full(self, *a, **k):
         if self.name == "steps.csv":
             raise OSError(errno.ENOSPC, "No space left on device", str(self))
         return real(self, *a, **k)
+
     monkeypatch.setattr(Path, "write_text", full)
     from repro.io import OutputError
+
     with pytest.raises(OutputError, match="No space"):
         S.write_outputs(tmp_path / "out", {"a": 1}, [], {"latency_p50_us": 1.0})
     assert not (tmp_path / "out" / "summary.json").exists()
@@ -195,6 +213,7 @@ def test_eval_on_a_full_disk_leaves_nothing_half_written(tmp_path, monkeypatch):
 
 def test_two_writers_into_one_folder_are_refused(tmp_path):
     from repro.io import OutputError, folder_lock
+
     with folder_lock(tmp_path, "evaluation"):
         with pytest.raises(OutputError, match="another evaluation"):
             with folder_lock(tmp_path, "evaluation"):
@@ -213,6 +232,7 @@ def test_pid_with_a_checkpoint_is_refused():
     from repro.config import EnvConfig
     from repro.control.factory import make_controller
     from repro.io import ReproError
+
     with pytest.raises(ReproError, match="PID"):
         make_controller("pid", EnvConfig(), Path("/nonexistent"))
 
@@ -220,14 +240,17 @@ def test_pid_with_a_checkpoint_is_refused():
 # ----------------------------------------------------------------------------- 6. UX
 def test_eval_help_lists_every_evaluable_controller():
     from repro import registry
+
     r = run_cli("eval", "random-motion", "--help", env={**os.environ, "COLUMNS": "250"})  # no name wrapped
     for name in registry.evaluable():
         assert name in r.stdout
 
 
 def test_help_does_not_import_torch_or_sapien():
-    code = "import sys; sys.argv=['repro','--help']\nfrom repro.cli import main\ntry: main()\nexcept SystemExit: pass\n" \
-           "print('HEAVY', [m for m in ('torch', 'sapien', 'rerun', 'matplotlib') if m in sys.modules])"
+    code = (
+        "import sys; sys.argv=['repro','--help']\nfrom repro.cli import main\ntry: main()\nexcept SystemExit: pass\n"
+        "print('HEAVY', [m for m in ('torch', 'sapien', 'rerun', 'matplotlib') if m in sys.modules])"
+    )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert "HEAVY []" in r.stdout, r.stdout[-300:]
 
@@ -235,16 +258,32 @@ def test_help_does_not_import_torch_or_sapien():
 # ----------------------------------------------------------------------------- property-based
 N_CONFIG_CASES = 60
 
-BAD_VALUES = st.one_of(st.just(float("nan")), st.just(float("inf")), st.just(-1e9), st.just(1e12),
-                       st.text(max_size=5), st.lists(st.integers(), max_size=2), st.just(None))
-ENV_FIELDS = [("task", "bound_x"), ("task", "episode_s"), ("robot", "wheel_radius"), ("world", "substeps"),
-              ("sensing", "delay_s"), ("leader", "speed_max"), ("task", "reward_offset"), ("robot", "vx")]
+BAD_VALUES = st.one_of(
+    st.just(float("nan")),
+    st.just(float("inf")),
+    st.just(-1e9),
+    st.just(1e12),
+    st.text(max_size=5),
+    st.lists(st.integers(), max_size=2),
+    st.just(None),
+)
+ENV_FIELDS = [
+    ("task", "bound_x"),
+    ("task", "episode_s"),
+    ("robot", "wheel_radius"),
+    ("world", "substeps"),
+    ("sensing", "delay_s"),
+    ("leader", "speed_max"),
+    ("task", "reward_offset"),
+    ("robot", "vx"),
+]
 
 
 @settings(max_examples=N_CONFIG_CASES, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(field=st.sampled_from(ENV_FIELDS), value=BAD_VALUES, unknown=st.booleans(), raw=st.binary(max_size=40))
 def test_malformed_configs_are_one_line_config_errors(tmp_path, field, value, unknown, raw):
     import yaml
+
     p = tmp_path / "env.yaml"
     section, key = field
     data = {section: {key: value}}
@@ -269,6 +308,7 @@ def test_malformed_configs_are_one_line_config_errors(tmp_path, field, value, un
 @given(steps=st.integers(max_value=0), algo=st.sampled_from(["rsac", "sac"]))
 def test_train_config_overrides_are_validated(steps, algo):
     from repro.config import parse_model
+
     cfg = load_train_config(ROOT / "configs" / "train" / f"{algo}.yaml")
     with pytest.raises(ConfigError, match="total_steps"):
         parse_model(type(cfg), {**cfg.model_dump(), "total_steps": steps}, "x.yaml")
@@ -279,7 +319,19 @@ FAULT_KILLS = 2
 
 
 def _train_cmd(out: Path, cfg: Path) -> list[str]:
-    return [*REPRO, "train", "rsac", "--config", str(cfg), "--out", str(out), "--seed", "3", "--no-progress", "--resume"]
+    return [
+        *REPRO,
+        "train",
+        "rsac",
+        "--config",
+        str(cfg),
+        "--out",
+        str(out),
+        "--seed",
+        "3",
+        "--no-progress",
+        "--resume",
+    ]
 
 
 @pytest.mark.slow
@@ -287,11 +339,22 @@ def test_kill_at_random_moments_then_resume_equals_an_uninterrupted_run(tmp_path
     import random
 
     import torch
+
     cfg = tmp_path / "tiny.yaml"
     base = load_train_config(ROOT / "configs" / "train" / "rsac.yaml").model_dump()
-    base.update(total_steps=1200, warmup_steps=100, eval_every_steps=100, eval_episodes=1, batch_size=4, hidden=16, torch_threads=1,
-                seq_len=8, burn_in=4)
+    base.update(
+        total_steps=1200,
+        warmup_steps=100,
+        eval_every_steps=100,
+        eval_episodes=1,
+        batch_size=4,
+        hidden=16,
+        torch_threads=1,
+        seq_len=8,
+        burn_in=4,
+    )
     import yaml
+
     cfg.write_text(yaml.safe_dump(base))
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
     ref, killed = tmp_path / "ref", tmp_path / "killed"
@@ -304,6 +367,7 @@ def test_kill_at_random_moments_then_resume_equals_an_uninterrupted_run(tmp_path
 
     def logged() -> int:
         return len(log.read_text().splitlines()) if log.is_file() else 0
+
     interrupted = 0
     for _ in range(FAULT_KILLS):
         # Kill by progress, not by wall clock: a fixed fraction of the reference run's time misses when the first
@@ -325,7 +389,11 @@ def test_kill_at_random_moments_then_resume_equals_an_uninterrupted_run(tmp_path
 
     def rows(d):  # wall-clock fields differ by nature
         drop = {"wall_time_s", "steps_per_s", "torch_threads"}
-        return [{k: v for k, v in json.loads(x).items() if k not in drop} for x in (d / "log.jsonl").read_text().splitlines()]
+        return [
+            {k: v for k, v in json.loads(x).items() if k not in drop}
+            for x in (d / "log.jsonl").read_text().splitlines()
+        ]
+
     assert rows(killed) == rows(ref)
     for f in ("policy_final.pt", "policy_best.pt"):
         a, b = (torch.load(d / f, weights_only=True)["actor"] for d in (ref, killed))

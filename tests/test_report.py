@@ -1,4 +1,5 @@
 """The report renders with Jinja2 from result files alone: a tiny results tree gives known numbers."""
+
 import json
 from pathlib import Path
 
@@ -12,10 +13,19 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def _summary(d: float, angle: float = 2.0, lost: int = 0) -> dict:
-    return {"distance_error_mean_m": d, "distance_error_std_m": d / 2, "angle_error_mean_deg": angle,
-            "angle_error_std_deg": angle / 2, "lost_leader_episodes": lost, "episodes": 10, "max_speed": 1.0,
-            "distance_error_first_2s_m": 0.5, "angle_error_first_2s_deg": 9.0, "distance_error_last_2s_m": d,
-            "angle_error_last_2s_deg": angle}
+    return {
+        "distance_error_mean_m": d,
+        "distance_error_std_m": d / 2,
+        "angle_error_mean_deg": angle,
+        "angle_error_std_deg": angle / 2,
+        "lost_leader_episodes": lost,
+        "episodes": 10,
+        "max_speed": 1.0,
+        "distance_error_first_2s_m": 0.5,
+        "angle_error_first_2s_deg": 9.0,
+        "distance_error_last_2s_m": d,
+        "angle_error_last_2s_deg": angle,
+    }
 
 
 @pytest.fixture
@@ -41,7 +51,9 @@ def test_results_page_takes_its_numbers_from_the_files(tiny, tmp_path):
     assert not list(tmp_path.glob(".tmp-repro-*"))  # written atomically: no temporary file left
     long = [line for line in text.splitlines() if not line.lstrip().startswith("|") and len(line) > 300]
     assert not long, long[:1]  # generated prose is folded: no line outside a table over 300 characters
-    diag = render.write_results_page(render.DIAGNOSIS_TEMPLATE, tmp_path / "diagnosis.md", results, checkpoints).read_text()
+    diag = render.write_results_page(
+        render.DIAGNOSIS_TEMPLATE, tmp_path / "diagnosis.md", results, checkpoints
+    ).read_text()
     assert "(run ./reproduce.sh ablations)" in diag
 
 
@@ -67,23 +79,36 @@ def test_an_unknown_name_in_a_template_fails_loudly(tmp_path):
 
 def test_seed_values_compare_against_the_registrys_baselines(tiny):
     results, _ = tiny
-    assert paper_figures.seed_values(results, registry.DEFAULT_CONTROLLER)["SEEDS"].startswith("(run")  # seeds 1, 2 missing
+    assert paper_figures.seed_values(results, registry.DEFAULT_CONTROLLER)["SEEDS"].startswith(
+        "(run"
+    )  # seeds 1, 2 missing
     assert set(registry.paper_baselines()) <= set(registry.sweep_controllers())
 
 
 def test_the_prose_quotes_the_probe_and_check_files(tmp_path):
     """The diagnostic paragraphs' figures come from the files: a probe JSON and a learner-check curve."""
     from repro.report import prose
+
     results = tmp_path / "results"
-    step = {"action": {n: {"actor": 0.5, "critic_argmax": 0.5 + gap, "q_at_actor": 100.0, "q_min": 99.0, "q_max": 100.5}
-                       for n, gap in (("vx", 0.2), ("vy", 0.0), ("wz", -0.1))},
-            "pre_squash_std": [0.3, 0.2, 0.1], "error_xy_m_theta_deg": [0.01, -0.05, 2.0]}
+    step = {
+        "action": {
+            n: {"actor": 0.5, "critic_argmax": 0.5 + gap, "q_at_actor": 100.0, "q_min": 99.0, "q_max": 100.5}
+            for n, gap in (("vx", 0.2), ("vy", 0.0), ("wz", -0.1))
+        },
+        "pre_squash_std": [0.3, 0.2, 0.1],
+        "error_xy_m_theta_deg": [0.01, -0.05, 2.0],
+    }
     (results / "diagnostics").mkdir(parents=True)
-    (results / "diagnostics" / "critic_probe_rsac_priv_mlp_critic_seed0.json").write_text(json.dumps({"steps": {"150": step}}))
-    curve = [{"env_steps": s, "return": r} for s, r in ((5000, -900.0), (10000, -250.0), (15000, -320.0), (20000, -200.0))]
+    (results / "diagnostics" / "critic_probe_rsac_priv_mlp_critic_seed0.json").write_text(
+        json.dumps({"steps": {"150": step}})
+    )
+    curve = [
+        {"env_steps": s, "return": r} for s, r in ((5000, -900.0), (10000, -250.0), (15000, -320.0), (20000, -200.0))
+    ]
     (results / "checks" / "pendulum-p" / "sac" / "seed0").mkdir(parents=True)
     (results / "checks" / "pendulum-p" / "sac" / "seed0" / "summary.json").write_text(
-        json.dumps({"final_eval_return": -1234.4, "eval_returns": curve}))
+        json.dumps({"final_eval_return": -1234.4, "eval_returns": curve})
+    )
     v = prose.values(results, tmp_path / "checkpoints")
     assert (v["probe"]["vx_gap"], v["probe"]["vx_gap_mps"], v["probe"]["wz_gap"]) == ("0.20", "0.40", "0.10")
     assert v["probe"]["std"] == "0.10-0.30" and v["probe"]["flat"] == "1.5"
@@ -95,14 +120,29 @@ def test_the_string_seed_table_and_verdict_read_every_weight_seed(tmp_path):
     from repro.report import strings as RS
 
     def col(mean: float, ratio: float, lost: int) -> dict:
-        return {"distance_error_mean_m": mean, "lost_followers": [[f"R{k}" for k in range(lost)], [], []],
-                "string_stability": {"last_over_first_mean": ratio}}
+        return {
+            "distance_error_mean_m": mean,
+            "lost_followers": [[f"R{k}" for k in range(lost)], [], []],
+            "string_stability": {"last_over_first_mean": ratio},
+        }
+
     trained, base = next(iter(registry.STRING_TRAINED.items()))
-    runs = {trained: [(0.20, 1.5, 0), (0.25, 1.8, 0), (0.40, 3.0, 2)], base: [(0.5, 4.0, 3), (0.6, 5.0, 4), (0.7, 6.0, 5)]}
+    runs = {
+        trained: [(0.20, 1.5, 0), (0.25, 1.8, 0), (0.40, 3.0, 2)],
+        base: [(0.5, 4.0, 3), (0.6, 5.0, 4), (0.7, 6.0, 5)],
+    }
     for c, vals in runs.items():
         topo = registry.get(c).topology
         for k, v in enumerate(vals):
-            p = tmp_path / "formations" / RS.SEEDS_DIR / ("column_50" + ("_lp" if topo == "leader_predecessor" else "")) / c / f"seed{k}" / "summary.json"
+            p = (
+                tmp_path
+                / "formations"
+                / RS.SEEDS_DIR
+                / ("column_50" + ("_lp" if topo == "leader_predecessor" else ""))
+                / c
+                / f"seed{k}"
+                / "summary.json"
+            )
             p.parent.mkdir(parents=True)
             p.write_text(json.dumps(col(*v)))
     table = RS.seeds_table(tmp_path)
@@ -120,14 +160,33 @@ def test_the_randomisation_split_table_compares_each_run_with_its_shipped_seed_a
     from repro import registry
     from repro.io import write_json
     from repro.report import diagnosis
+
     rows, med = [], []
     for name, (axis, value, *_r) in diagnosis.POINTS.items():
-        rows += [{"controller": registry.DIAGNOSED_ADAPTIVE, "weights_seed": 0, "axis": axis, "value": value, "distance_m": 0.2, "lost": 0},
-                 {"controller": registry.NOMINAL_OF_DIAGNOSED, "weights_seed": 0, "axis": axis, "value": value, "distance_m": 0.3, "lost": 1}]
+        rows += [
+            {
+                "controller": registry.DIAGNOSED_ADAPTIVE,
+                "weights_seed": 0,
+                "axis": axis,
+                "value": value,
+                "distance_m": 0.2,
+                "lost": 0,
+            },
+            {
+                "controller": registry.NOMINAL_OF_DIAGNOSED,
+                "weights_seed": 0,
+                "axis": axis,
+                "value": value,
+                "distance_m": 0.3,
+                "lost": 1,
+            },
+        ]
         med.append({"controller": registry.TUNED_PID, "axis": axis, "value": value, "distance_m": 0.12, "lost": 0})
         run = 0.1 if name != "delay0.5" else 0.25  # better than shipped and classical except at one point
-        write_json({"distance_error_mean_m": run, "lost_leader_episodes": 0, "command_rate_mean": 0.2},
-                   tmp_path / "diagnostics" / "adaptive_sensing" / name / "summary.json")
+        write_json(
+            {"distance_error_mean_m": run, "lost_leader_episodes": 0, "command_rate_mean": 0.2},
+            tmp_path / "diagnostics" / "adaptive_sensing" / name / "summary.json",
+        )
     write_json({"rows": rows, "median_rows": med}, tmp_path / "robustness" / "robustness.json")
     text = diagnosis.table(tmp_path, diagnosis.SPLIT_RUNS, nominal=registry.NOMINAL_OF_DIAGNOSED)
     head, _sep, *body = text.strip().splitlines()
@@ -143,7 +202,11 @@ def test_results_name_each_artefact_and_a_missing_one_renders_as_its_command(tmp
     README's tables over an empty results tree name the commands instead of failing."""
     from repro import results as R
     from repro.report import headline
-    assert R.path("random_motion_summary", tmp_path, controller="rsac", speed=1.0) == tmp_path / "random_motion/rsac/v1.0/summary.json"
+
+    assert (
+        R.path("random_motion_summary", tmp_path, controller="rsac", speed=1.0)
+        == tmp_path / "random_motion/rsac/v1.0/summary.json"
+    )
     assert R.load("robustness_sweep", tmp_path) is None
     assert R.missing("robustness_sweep") == "_not made yet: run `./reproduce.sh robustness`_"
     table = headline.headline_table(tmp_path, tmp_path)

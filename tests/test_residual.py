@@ -1,4 +1,5 @@
 """The adaptive observer-PID (MMAE over delay and noise hypotheses) and the residual RSAC on top of it."""
+
 import numpy as np
 import pytest
 
@@ -16,8 +17,15 @@ def nominal():
 
 # the smoke-size residual run: the shipped config's networks, threads and collection worker, 2 pairs, 3 rounds of
 # 2 x 50 steps (the learner takes a round's updates during the next round: round 3 learns from rounds 1-2)
-TINY = {"total_steps": 300, "warmup_steps": 100, "batch_size": 8, "updates_per_step": 0.1, "eval_every_steps": 300,
-        "eval_episodes": 1, "num_envs": 2}
+TINY = {
+    "total_steps": 300,
+    "warmup_steps": 100,
+    "batch_size": 8,
+    "updates_per_step": 0.1,
+    "eval_every_steps": 300,
+    "eval_episodes": 1,
+    "num_envs": 2,
+}
 
 
 def _tiny_env():
@@ -36,7 +44,7 @@ def test_adaptive_observer_identifies_the_delay(nominal, true_delay):
     tr = rollout(random_motion_env(_with_delay(nominal, true_delay), 1.0), ctrl, seed=2)
     est = tr.telemetry["follower"]["delay_estimate_s"]
     assert est[0] == pytest.approx(0.1)  # it starts from the nominal hypothesis
-    assert np.mean(np.isclose(est[len(est) // 2:], true_delay)) > 0.9  # the second half of the episode
+    assert np.mean(np.isclose(est[len(est) // 2 :], true_delay)) > 0.9  # the second half of the episode
     assert tr.distance_error["follower"].max() < 1.0  # and holds the leader
 
 
@@ -47,14 +55,22 @@ def test_a_nominal_prior_delays_the_switch_to_a_long_delay_but_does_not_prevent_
     from repro.control.base import SafeController
     from repro.control.factory import make_adaptive_observer
     from repro.envs import task as T
+
     cfg = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
     first = {}
     for prior in (0.0, 6.0):
         # in nats of the likelihoods (under evidence: prediction a wrong delay's misses are hundreds of units a period)
-        c = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={"prior_nats": prior, "evidence": "likelihood",
-                                                                         "switch_margin": 0.0})})
+        c = cfg.model_copy(
+            update={
+                "bank": cfg.bank.model_copy(
+                    update={"prior_nats": prior, "evidence": "likelihood", "switch_margin": 0.0}
+                )
+            }
+        )
         ctrl = SafeController(make_adaptive_observer(nominal, c), T.normalize_action([0.0, 0.0, 0.0], nominal.robot))
-        est = rollout(random_motion_env(_with_delay(nominal, 0.3), 1.0), ctrl, seed=2).telemetry["follower"]["delay_estimate_s"]
+        est = rollout(random_motion_env(_with_delay(nominal, 0.3), 1.0), ctrl, seed=2).telemetry["follower"][
+            "delay_estimate_s"
+        ]
         first[prior] = int(np.argmax(np.isclose(est, 0.3)))
         assert np.isclose(est, 0.3).any() and first[prior] < len(est) // 2
     assert first[6.0] > first[0.0]
@@ -67,6 +83,7 @@ def test_adaptive_observer_softens_its_loop_under_its_noisiest_hypothesis(nomina
     best 2-period predictor is not always the nominal sigma's filter: a smoother one predicts as well.)"""
     from repro.config import load_adaptive_observer_config
     from repro.sim.condition import with_condition
+
     bank = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml").bank
     sigmas = bank.sigmas()
     assert bank.noise_gain_scale < 1.0
@@ -79,7 +96,9 @@ def test_adaptive_observer_softens_its_loop_under_its_noisiest_hypothesis(nomina
         on_largest = np.mean(np.isclose(late, sigmas[-1]))
         assert on_largest > 0.8 if noise else on_largest == 0.0
         inner = ctrl.inner
-        j = sigmas.index(min(sigmas, key=lambda x: abs(x - inner.noise_estimate_m)))  # the last step's sigma, its gains:
+        j = sigmas.index(
+            min(sigmas, key=lambda x: abs(x - inner.noise_estimate_m))
+        )  # the last step's sigma, its gains:
         np.testing.assert_allclose(inner.pid.kp, np.full(3, 3.0) * bank.noise_gain_scale ** (j / (len(sigmas) - 1)))
         kp_last[noise] = inner.pid.kp[0]
     assert kp_last[0.05] == pytest.approx(3.0 * bank.noise_gain_scale) and kp_last[None] > kp_last[0.05]
@@ -90,6 +109,7 @@ def test_second_difference_noise_reads_white_noise_and_ignores_a_manoeuvre():
     constant speed and then steps to another speed (a manoeuvre, which the bank's likelihoods read as a noisy sensor)
     does not move it; across lost packets the divided difference keeps the same unit."""
     from repro.control.adaptive_observer import SecondDifferenceNoise
+
     rng = np.random.default_rng(0)
     for sigma in (0.005, 0.05):
         est = SecondDifferenceNoise(400)
@@ -122,12 +142,22 @@ def test_a_leader_manoeuvre_no_longer_switches_the_bank_to_its_noisiest_filter(n
     from repro.control.base import SafeController
     from repro.control.factory import make_adaptive_observer
     from repro.envs import task as T
+
     cfg = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
     noisiest, early = cfg.bank.sigmas()[-1], {}
-    variants = {"likelihood": {"evidence": "likelihood"}, "robust": {"evidence": "likelihood", "noise_window": 30},
-                "prediction": {"evidence": "prediction", "evidence_horizon": 2}}
-    at_0120 = {"noise_window": 0, "noise_min_samples": 5, "switch_margin": 0.0, "noise_gain_scale": 0.5,  # 0.12.0's tuning
-               "noise_hold_periods": 0, "blend": None}  # the bank alone, without 0.18.0's blend
+    variants = {
+        "likelihood": {"evidence": "likelihood"},
+        "robust": {"evidence": "likelihood", "noise_window": 30},
+        "prediction": {"evidence": "prediction", "evidence_horizon": 2},
+    }
+    at_0120 = {
+        "noise_window": 0,
+        "noise_min_samples": 5,
+        "switch_margin": 0.0,
+        "noise_gain_scale": 0.5,  # 0.12.0's tuning
+        "noise_hold_periods": 0,
+        "blend": None,
+    }  # the bank alone, without 0.18.0's blend
     for name, change in variants.items():
         c = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={**at_0120, **change})})
         ctrl = SafeController(make_adaptive_observer(nominal, c), T.normalize_action([0.0, 0.0, 0.0], nominal.robot))
@@ -149,27 +179,34 @@ def test_the_bank_holds_the_nominal_sigma_through_the_start_up_but_still_finds_t
     from repro.control.factory import make_adaptive_observer
     from repro.envs import task as T
     from repro.sim.condition import with_condition
+
     cfg = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
     hold, sigmas = cfg.bank.noise_hold_periods, cfg.bank.sigmas()
     assert hold > 0
     zero = T.normalize_action([0.0, 0.0, 0.0], nominal.robot)
     ctrl = make_controller("pid_observer_adaptive", nominal)
-    tel = rollout(random_motion_env(with_condition(nominal, delay_s=0.0, noise_m=0.05), 1.0), ctrl, seed=2).telemetry["follower"]
+    tel = rollout(random_motion_env(with_condition(nominal, delay_s=0.0, noise_m=0.05), 1.0), ctrl, seed=2).telemetry[
+        "follower"
+    ]
     # step 0 only initialises the filters; steps 1..hold are the held scored periods
     assert np.allclose(tel["noise_estimate_m"][: hold + 1], sigmas[0])
-    assert np.any(np.isclose(tel["delay_estimate_s"][1: hold + 1], 0.0))  # the delay moves during the hold
+    assert np.any(np.isclose(tel["delay_estimate_s"][1 : hold + 1], 0.0))  # the delay moves during the hold
     assert np.mean(np.isclose(tel["noise_estimate_m"][100:], sigmas[-1])) > 0.8
     # a long delay releases the hold: acting on more than the nominal 0.1 s, the bank may leave the nominal sigma
     tel = rollout(random_motion_env(with_condition(nominal, delay_s=0.5), 1.0), ctrl, seed=1000).telemetry["follower"]
     longer = int(np.argmax(tel["delay_estimate_s"] > 0.1 + 1e-9))
-    assert 0 < longer < hold and not np.allclose(tel["noise_estimate_m"][longer: hold + 1], sigmas[0])
+    assert 0 < longer < hold and not np.allclose(tel["noise_estimate_m"][longer : hold + 1], sigmas[0])
     assert ctrl.inner.hold_released
     early = {}
     for n in (0, hold):
         c = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={"noise_hold_periods": n})})
-        tr = rollout(random_motion_env(nominal, 1.0), SafeController(make_adaptive_observer(nominal, c), zero), seed=1000)
-        early[n] = (int((~np.isclose(tr.telemetry["follower"]["noise_estimate_m"][:30], sigmas[0])).sum()),
-                    tr.distance_error["follower"][:30].mean())
+        tr = rollout(
+            random_motion_env(nominal, 1.0), SafeController(make_adaptive_observer(nominal, c), zero), seed=1000
+        )
+        early[n] = (
+            int((~np.isclose(tr.telemetry["follower"]["noise_estimate_m"][:30], sigmas[0])).sum()),
+            tr.distance_error["follower"][:30].mean(),
+        )
     assert early[0][0] >= 1 and early[hold][0] == 0 and early[hold][1] < early[0][1]
 
 
@@ -191,14 +228,23 @@ def test_residual_penalty_keeps_the_residual_near_its_base():
     batches, held_out = [batch(k) for k in range(4)], batch(9)
 
     def residual_after(weight):
-        a = SACAgent(FEATURES, 3, recurrent=True, hidden=16, seed=0, residual_bound=0.25, base_cols=RESIDUAL_BASE_COLS,
-                     residual_penalty=weight)
+        a = SACAgent(
+            FEATURES,
+            3,
+            recurrent=True,
+            hidden=16,
+            seed=0,
+            residual_bound=0.25,
+            base_cols=RESIDUAL_BASE_COLS,
+            residual_penalty=weight,
+        )
         for k in range(25):
             out = a.update(batches[k % 4])
         assert ("residual_l2" in out) == (weight > 0)
         with torch.no_grad():
             a.actor(torch.from_numpy(held_out.obs))
             return float((torch.tanh(a.actor.head.last_mean) ** 2).sum(-1).mean())
+
     free, penalised = residual_after(0.0), residual_after(20.0)
     assert penalised < 0.5 * free, (penalised, free)
 
@@ -208,6 +254,7 @@ def test_kalman_bank_is_the_textbook_filter_per_hypothesis():
     the same sigma, measurements and lost packets."""
     from repro.control.adaptive_observer import KalmanBank
     from repro.control.observer import ObserverParams, SlotKalmanFilter
+
     params = ObserverParams(0.1, 0.3, 1.0)
     bank = KalmanBank(0.1, params, 1, np.array([0.02]))
     ref = SlotKalmanFilter(0.1, params, 0.02, 0.02)
@@ -227,6 +274,7 @@ def test_kalman_bank_scores_each_filter_by_its_prediction_h_periods_ahead():
     built for it."""
     from repro.control.adaptive_observer import KalmanBank
     from repro.control.observer import ObserverParams
+
     params, h = ObserverParams(0.1, 0.1, 1.0), 2
     bank = KalmanBank(0.1, params, 1, np.array([0.005, 0.05]), horizon=h)
     posts = []
@@ -252,6 +300,7 @@ def test_kalman_bank_scores_each_filter_by_its_prediction_h_periods_ahead():
 def test_adaptive_observer_bank_matches_the_training_ranges():
     """The ranges it is built for are the randomised training ranges (configs/env_randomized.yaml)."""
     from repro.config import load_adaptive_observer_config
+
     bank = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml").bank
     rnd = load_env_config("configs/env_randomized.yaml").randomize
     assert (bank.delay_s.low, bank.delay_s.high) == (rnd.delay_s.low, rnd.delay_s.high)
@@ -298,6 +347,7 @@ def test_residual_composition_is_bounded_and_feeds_back_the_total(nominal):
 def test_noise_input_adds_the_bases_sigma_hypothesis_as_a_14th_column(nominal):
     """``residual.noise_input``: the same 13 columns, then the base's acted-on sigma / 0.05 m; off, the 13 alone."""
     from repro.learn.residual import NOISE_SCALE_M
+
     obs = np.array([0.1, -0.05, 0.02], np.float32)
     plain, extra = (make_composer("pid_observer_adaptive", 0.25, nominal, noise_input=n) for n in (False, True))
     x, y = plain.features(obs), extra.features(obs)
@@ -311,6 +361,7 @@ def test_base_dead_reckons_the_total_command_it_did_not_ask_for(nominal):
     command: its delay compensation then follows the real motion (docs/diagnosis.md, the residual's odometry)."""
     from repro.control.observer import DriveOdometry
     from repro.envs import task as T
+
     comp = make_composer("pid_observer_adaptive", 0.25, nominal)
     ctrl = ResidualController(comp, _Const([0.8, -0.6, 0.4]))
     ctrl.reset()
@@ -327,10 +378,12 @@ def test_untrained_residual_is_exactly_its_base(nominal):
     """The mean layer starts at zero: at the first step of training the controller is the base, bit for bit."""
     from repro.learn.policy import PolicyController
     from repro.learn.state import make_agent
+
     cfg = load_train_config("configs/train/rsac_residual.yaml")
     agent = make_agent(cfg, 0, FEATURES, 3, privileged_dim=15)
-    res = ResidualController(make_composer(cfg.residual.base, cfg.residual.bound, nominal),
-                             PolicyController(agent.actor, "r", 3, False))
+    res = ResidualController(
+        make_composer(cfg.residual.base, cfg.residual.bound, nominal), PolicyController(agent.actor, "r", 3, False)
+    )
     env = random_motion_env(_with_delay(nominal, 0.3), 1.0)
     a = rollout(env, res, 3)
     b = rollout(env, make_controller(cfg.residual.base, nominal), 3)
@@ -340,6 +393,7 @@ def test_untrained_residual_is_exactly_its_base(nominal):
 
 def test_residual_base_must_be_classical(nominal):
     from repro.io import ReproError
+
     with pytest.raises(ReproError, match="not a classical controller"):
         make_composer("rsac", 0.25, nominal)
 
@@ -351,26 +405,37 @@ def tiny_residual(tmp_path_factory):
     from repro.control.factory import composer_factory
     from repro.experiments.validate import tuning_seed_selection
     from repro.learn.train import train
+
     cfg = load_train_config("configs/train/rsac_residual.yaml")
     cfg = parse_model(type(cfg), {**cfg.model_dump(), **TINY}, "smoke")
     env_cfg = _tiny_env()
     out = tmp_path_factory.mktemp("residual") / "run"
     assert cfg.select_on == "tuning_seeds"  # one evaluation at this size: nothing to choose, nothing scored
-    res = train(cfg, env_cfg, 0, out, progress=False, composer=composer_factory(cfg, env_cfg),
-                select=tuning_seed_selection("rsac_residual"))
+    res = train(
+        cfg,
+        env_cfg,
+        0,
+        out,
+        progress=False,
+        composer=composer_factory(cfg, env_cfg),
+        select=tuning_seed_selection("rsac_residual"),
+    )
     return out, res
 
 
 def test_residual_trains_end_to_end(tiny_residual, nominal):
     """The run writes a loadable residual: 13 inputs, its base and bound recorded, the deployed composition bounded."""
     import json
+
     out, res = tiny_residual
     assert res.env_steps >= TINY["total_steps"]
     meta = json.loads((out / "policy.json").read_text())
     assert meta["updates"] > 0
     assert meta["architecture"]["obs_dim"] == FEATURES
-    assert {k: meta["train_config"]["residual"][k] for k in ("base", "bound")} == {"base": "pid_observer_adaptive",
-                                                                                "bound": 0.25}
+    assert {k: meta["train_config"]["residual"][k] for k in ("base", "bound")} == {
+        "base": "pid_observer_adaptive",
+        "bound": 0.25,
+    }
     ctrl = make_controller("rsac_residual", nominal, checkpoint=out)
     tr = rollout(random_motion_env(nominal, 1.0), ctrl, 0)
     assert np.isfinite(tr.commands["follower"]).all()
@@ -387,16 +452,27 @@ def test_learning_beside_collection_workers_is_bit_identical_and_resumes_exactly
     from repro.control.factory import composer_factory
     from repro.learn.run_folder import load_tensors
     from repro.learn.train import train
+
     out, res = tiny_residual
     cfg = load_train_config("configs/train/rsac_residual.yaml")
     assert cfg.collect_workers == 1 and cfg.torch_threads == 1
     cfg = parse_model(type(cfg), {**cfg.model_dump(), **TINY, "total_steps": 200}, "smoke")
     env_cfg = _tiny_env()
     first = lambda files: [float(i) for i in range(len(files))]  # noqa: E731 (the choice is not what this tests)
-    train(cfg, env_cfg, 0, tmp_path, progress=False, composer=composer_factory(cfg, env_cfg), select=first)  # 2 of 3 rounds
+    train(
+        cfg, env_cfg, 0, tmp_path, progress=False, composer=composer_factory(cfg, env_cfg), select=first
+    )  # 2 of 3 rounds
     longer = cfg.model_copy(update={"total_steps": TINY["total_steps"]})
-    again = train(longer, env_cfg, 0, tmp_path, resume=True, progress=False, composer=composer_factory(longer, env_cfg),
-                  select=first)
+    again = train(
+        longer,
+        env_cfg,
+        0,
+        tmp_path,
+        resume=True,
+        progress=False,
+        composer=composer_factory(longer, env_cfg),
+        select=first,
+    )
     assert again.env_steps == res.env_steps
     a, b = (load_tensors(d / "policy_final.pt")["actor"] for d in (out, tmp_path))
     assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
@@ -409,6 +485,7 @@ def test_exported_residual_runs_composed_with_its_base(tiny_residual, nominal, t
     import sys
 
     from repro.learn.export import export_policy
+
     out, _ = tiny_residual
     path = tmp_path / "r.onnx"
     meta = export_policy(out, path, "final")
@@ -425,7 +502,11 @@ def test_exported_residual_runs_composed_with_its_base(tiny_residual, nominal, t
 def test_export_names_a_repository_checkpoint_relative_to_the_repository():
     from repro.learn.export import _relative
     from repro.io import REPO_ROOT
-    assert _relative(REPO_ROOT / "checkpoints" / "rsac" / "seed0" / "policy_best.pt") == "checkpoints/rsac/seed0/policy_best.pt"
+
+    assert (
+        _relative(REPO_ROOT / "checkpoints" / "rsac" / "seed0" / "policy_best.pt")
+        == "checkpoints/rsac/seed0/policy_best.pt"
+    )
 
 
 def test_actor_inputs_read_the_slot_and_the_observer_told_what_was_sent(nominal):
@@ -435,13 +516,16 @@ def test_actor_inputs_read_the_slot_and_the_observer_told_what_was_sent(nominal)
     from repro.control.observer import DriveOdometry
     from repro.envs import task as T
     from repro.learn.actor_inputs import SLOT_SCALE_M, AugmentedController
+
     inputs = make_actor_inputs(["slot", "slot_velocity"], nominal)
     actor = _Const([0.3, -0.2, 0.1])
     ctrl = AugmentedController(inputs, actor)
     tr = rollout(random_motion_env(nominal, 1.0), ctrl, seed=4)
     seen = np.array(actor.seen)
     assert seen.shape == (len(tr.commands["follower"]), 8)
-    np.testing.assert_allclose(seen[:, 3:5], np.tile(tr.desired["follower"][:2] / SLOT_SCALE_M, (len(seen), 1)), atol=1e-6)
+    np.testing.assert_allclose(
+        seen[:, 3:5], np.tile(tr.desired["follower"][:2] / SLOT_SCALE_M, (len(seen), 1)), atol=1e-6
+    )
     assert np.abs(seen[20:, 5:8]).max() > 0.05  # the slot-velocity estimate moves with the leader
     ref = DriveOdometry(nominal)
     for _ in range(len(seen)):
@@ -459,9 +543,13 @@ def test_tuning_seed_selection_makes_the_lowest_scored_evaluation_policy_best(tm
     from repro.control.factory import composer_factory
     from repro.learn.run_folder import load_tensors
     from repro.learn.train import train
+
     cfg = load_train_config("configs/train/rsac_residual.yaml")
-    cfg = parse_model(type(cfg), {**cfg.model_dump(), **TINY, "eval_every_steps": 100, "collect_workers": 0,
-                                  "select_on": "tuning_seeds"}, "smoke")
+    cfg = parse_model(
+        type(cfg),
+        {**cfg.model_dump(), **TINY, "eval_every_steps": 100, "collect_workers": 0, "select_on": "tuning_seeds"},
+        "smoke",
+    )
     env_cfg = _tiny_env()
     with pytest.raises(ValueError, match="select callable"):
         train(cfg, env_cfg, 0, tmp_path / "none", progress=False, composer=composer_factory(cfg, env_cfg))
@@ -474,17 +562,24 @@ def test_tuning_seed_selection_makes_the_lowest_scored_evaluation_policy_best(tm
 
     train(cfg, env_cfg, 0, tmp_path / "run", progress=False, composer=composer_factory(cfg, env_cfg), select=score)
     names = list(seen)
-    assert len(names) >= 3 and names == sorted(names, key=lambda n: int(n[len("policy_step"):-3]))
+    assert len(names) >= 3 and names == sorted(names, key=lambda n: int(n[len("policy_step") : -3]))
     best = load_tensors(tmp_path / "run" / "policy_best.pt")["actor"]
     assert all(torch.equal(best[k], seen[names[1]][k]) for k in best)
     assert not all(torch.equal(best[k], seen[names[-1]][k]) for k in best)  # not simply the last
     meta = json.loads((tmp_path / "run" / "policy.json").read_text())["best"]
-    assert meta["selected_on"] == "tuning_seeds" and meta["env_steps"] == int(names[1][len("policy_step"):-3])
+    assert meta["selected_on"] == "tuning_seeds" and meta["env_steps"] == int(names[1][len("policy_step") : -3])
     assert meta["validation_distance_m"] == 0.1
     assert not list((tmp_path / "run").glob("policy_step*.pt"))
     once = cfg.model_copy(update={"eval_every_steps": TINY["total_steps"]})  # one evaluation: nothing to score
-    train(once, env_cfg, 0, tmp_path / "once", progress=False, composer=composer_factory(once, env_cfg),
-          select=lambda files: pytest.fail("scored a single candidate"))
+    train(
+        once,
+        env_cfg,
+        0,
+        tmp_path / "once",
+        progress=False,
+        composer=composer_factory(once, env_cfg),
+        select=lambda files: pytest.fail("scored a single candidate"),
+    )
     meta = json.loads((tmp_path / "once" / "policy.json").read_text())["best"]
     assert meta["validation_distance_m"] is None and not list((tmp_path / "once").glob("policy_step*.pt"))
 
@@ -497,16 +592,30 @@ def test_ratio_to_base_selection_weighs_every_condition_the_same(monkeypatch):
 
     from repro.config import TrainConfig
     from repro.experiments import validate as V
+
     conds = {"delay_s 0": 0.03, "delay_s 0.5": 0.13}  # base alone: an easy and a hard condition
-    made = {"base": conds, "a.pt": {"delay_s 0": 0.033, "delay_s 0.5": 0.115}, "b.pt": {"delay_s 0": 0.030, "delay_s 0.5": 0.12}}
+    made = {
+        "base": conds,
+        "a.pt": {"delay_s 0": 0.033, "delay_s 0.5": 0.115},
+        "b.pt": {"delay_s 0": 0.030, "delay_s 0.5": 0.12},
+    }
     asked = []
 
     def fake_validate(candidates, env_path, workers=2, progress=None, episodes=5):
         asked.append(candidates)
-        return [{"conditions": {c: (e, 0) for c, e in made["base" if ck is None else ck].items()},
-                 "mean_distance_m": sum(made["base" if ck is None else ck].values()) / 2, "lost": 0} for _, ck in candidates]
+        return [
+            {
+                "conditions": {c: (e, 0) for c, e in made["base" if ck is None else ck].items()},
+                "mean_distance_m": sum(made["base" if ck is None else ck].values()) / 2,
+                "lost": 0,
+            }
+            for _, ck in candidates
+        ]
+
     monkeypatch.setattr(V, "validate", fake_validate)
-    rows = V.tuning_seed_selection("rsac_residual", episodes=20, score="ratio_to_base", base="pid_observer_adaptive")(["a.pt", "b.pt"])
+    rows = V.tuning_seed_selection("rsac_residual", episodes=20, score="ratio_to_base", base="pid_observer_adaptive")(
+        ["a.pt", "b.pt"]
+    )
     assert asked == [[("pid_observer_adaptive", None), ("rsac_residual", "a.pt"), ("rsac_residual", "b.pt")]]
     assert rows[0]["mean_distance_m"] < rows[1]["mean_distance_m"]  # the mean distance prefers a ...
     assert rows[0]["score"] == pytest.approx(math.sqrt(1.1 * 0.115 / 0.13))
@@ -525,10 +634,12 @@ def test_not_above_base_selection_treats_the_base_as_a_bound():
     it somewhere, the least above it wins; without the flag the plain score decides (the earliest on a tie)."""
     from repro.config import TrainConfig
     from repro.learn.train import choose_candidate, worst_ratio_to_base
+
     base = {"delay_s 0": 0.030, "noise_m 0.05": 0.120}
 
     def row(score, d0, n5):
         return {"score": score, "conditions": {"delay_s 0": d0, "noise_m 0.05": n5}, "base_conditions": base}
+
     rows = [row(0.90, 0.033, 0.095), row(0.93, 0.030, 0.105), row(0.95, 0.029, 0.110)]
     assert worst_ratio_to_base(rows[0]) == pytest.approx(1.1)
     assert choose_candidate(rows) == 0  # the score alone takes the one 10 % above its base with no delay
@@ -545,14 +656,26 @@ def test_paired_comparison_calls_a_condition_above_only_when_its_interval_exclud
     """`repro eval validate --against`: the same motions pair episode by episode, so a small but steady excess is
     'above' while a larger but erratic one is 'level'; the interval is Student t's (df 4: 2.776)."""
     from repro.experiments.validate import paired_against, t975
+
     assert t975(4) == pytest.approx(2.7764, rel=3e-3) and t975(39) == pytest.approx(2.0227, rel=1e-4)
-    ref = {"per_episode": {"steady": [0.03, 0.05, 0.02, 0.04, 0.06], "erratic": [0.03, 0.05, 0.02, 0.04, 0.06],
-                           "better": [0.03, 0.05, 0.02, 0.04, 0.06]}}
-    row = {"per_episode": {"steady": [0.031, 0.0512, 0.0209, 0.041, 0.0611],   # +1 mm each, +-0.1 mm
-                           "erratic": [0.05, 0.03, 0.05, 0.02, 0.09],          # +6 mm on average, +-2 cm
-                           "better": [0.02, 0.04, 0.01, 0.03, 0.05]}}
+    ref = {
+        "per_episode": {
+            "steady": [0.03, 0.05, 0.02, 0.04, 0.06],
+            "erratic": [0.03, 0.05, 0.02, 0.04, 0.06],
+            "better": [0.03, 0.05, 0.02, 0.04, 0.06],
+        }
+    }
+    row = {
+        "per_episode": {
+            "steady": [0.031, 0.0512, 0.0209, 0.041, 0.0611],  # +1 mm each, +-0.1 mm
+            "erratic": [0.05, 0.03, 0.05, 0.02, 0.09],  # +6 mm on average, +-2 cm
+            "better": [0.02, 0.04, 0.01, 0.03, 0.05],
+        }
+    }
     p = paired_against(row, ref)
-    assert p["steady"]["verdict"] == "above" and p["erratic"]["verdict"] == "level" and p["better"]["verdict"] == "below"
+    assert (
+        p["steady"]["verdict"] == "above" and p["erratic"]["verdict"] == "level" and p["better"]["verdict"] == "below"
+    )
     d = np.array(row["per_episode"]["erratic"]) - np.array(ref["per_episode"]["erratic"])
     half = 2.7764 * d.std(ddof=1) / np.sqrt(5)
     lo, hi = p["erratic"]["ci95_m"]
@@ -564,6 +687,7 @@ def _blend(**over):
     from repro.config import RawPIDBlendConfig, load_pid_config
     from repro.control.factory import gains_of, raw_pid_blend
     from repro.control.pid import PIDController
+
     nominal = load_env_config("configs/env.yaml")
     c = RawPIDBlendConfig(**over)
     raw = PIDController(nominal.robot, nominal.task, nominal.world.control_dt, gains_of(load_pid_config(c.pid_config)))
@@ -600,12 +724,18 @@ def test_shipped_base_blends_toward_the_raw_pid_only_behind_a_noisy_sensor_or_lo
     observer's weight falls to ``weight_at_noise_high``; with half the packets lost to ``weight_at_loss_high``."""
     from repro.config import load_adaptive_observer_config
     from repro.sim.condition import with_condition
+
     blend = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml").bank.blend
     assert blend is not None
     tel = {}
-    for name, cfg in (("nominal", nominal), ("noisy", with_condition(nominal, noise_m=0.05)),
-                      ("lossy", with_condition(nominal, packet_loss=0.5))):
-        tel[name] = rollout(random_motion_env(cfg, 1.0), make_controller("pid_observer_adaptive", nominal), seed=1000).telemetry["follower"]
+    for name, cfg in (
+        ("nominal", nominal),
+        ("noisy", with_condition(nominal, noise_m=0.05)),
+        ("lossy", with_condition(nominal, packet_loss=0.5)),
+    ):
+        tel[name] = rollout(
+            random_motion_env(cfg, 1.0), make_controller("pid_observer_adaptive", nominal), seed=1000
+        ).telemetry["follower"]
     assert np.all(tel["nominal"]["observer_weight"][10:] == 1.0)
     assert np.median(tel["noisy"]["sigma_estimate_m"][50:]) == pytest.approx(0.05, rel=0.15)
     assert np.median(tel["noisy"]["observer_weight"][50:]) == pytest.approx(blend.weight_at_noise_high)
@@ -616,6 +746,7 @@ def test_blend_ramps_out_of_order_are_refused_in_one_line(tmp_path):
     import yaml
 
     from repro.config import ConfigError, load_adaptive_observer_config
+
     doc = yaml.safe_load(open("configs/pid/observer_adaptive.yaml"))
     doc["bank"]["blend"]["noise_low"] = 0.05  # above noise_high
     bad = tmp_path / "oa.yaml"
@@ -630,6 +761,7 @@ def test_blend_only_tuning_needs_the_recorded_stages(tmp_path):
 
     from repro.experiments.tune_observer import run_adaptive
     from repro.io import ReproError
+
     doc = yaml.safe_load(open("configs/pid/observer_adaptive.yaml"))
     doc.pop("tuning")
     p = tmp_path / "oa.yaml"
@@ -642,11 +774,12 @@ def test_second_difference_noise_median_is_numpys_to_the_bit():
     """The sigma estimate's partial-sort median (it runs every period of every pair) equals ``np.median`` exactly,
     for odd and even counts and once the ring has wrapped, so a recorded run reproduces to the last digit."""
     from repro.control.adaptive_observer import SecondDifferenceNoise
+
     rng = np.random.default_rng(1)
     for window in (3, 4, 11, 100):
         est = SecondDifferenceNoise(window)
         for _ in range(150):
             est.add(None if rng.random() < 0.3 else rng.normal(0, 0.05, (6, 3)))
             for d in range(6 if len(est) else 0):
-                assert est.sigma(d) == float(np.median(est.diffs[:len(est), d])) / 0.6745
+                assert est.sigma(d) == float(np.median(est.diffs[: len(est), d])) / 0.6745
         assert len(est) == min(window, est.count) and (window > 50 or len(est) == window)

@@ -106,13 +106,28 @@ def test_mlp_and_rsac_share_the_update():
 
 def test_save_load_round_trip_identical_actions(tmp_path):
     from repro.learn.policy import load_policy
+
     a = agent(obs_scale=10.0)
     a.update(_batch())
     save_tensors({"actor": a.actor.state_dict()}, tmp_path / "policy_best.pt")
-    write_json({"algo": "rsac", "architecture": {"recurrent": True, "hidden": 16, "obs_dim": 3, "act_dim": 3, "prev_action": False,
-                                                 "obs_scale": 10.0}},
-               tmp_path / "policy.json")
-    pol, deployed = load_policy(tmp_path, dtype=torch.float32), load_policy(tmp_path)  # as trained; as deployed (float64)
+    write_json(
+        {
+            "algo": "rsac",
+            "architecture": {
+                "recurrent": True,
+                "hidden": 16,
+                "obs_dim": 3,
+                "act_dim": 3,
+                "prev_action": False,
+                "obs_scale": 10.0,
+            },
+        },
+        tmp_path / "policy.json",
+    )
+    pol, deployed = (
+        load_policy(tmp_path, dtype=torch.float32),
+        load_policy(tmp_path),
+    )  # as trained; as deployed (float64)
     a.reset_state()
     obs = np.random.default_rng(0).uniform(-0.5, 0.5, (20, 3)).astype(np.float32)
     trained = np.stack([a.act(o) for o in obs])
@@ -127,6 +142,7 @@ def test_truncated_or_foreign_checkpoint_is_one_clear_error(tmp_path):
     with pytest.raises(CheckpointError, match="not a readable repro checkpoint"):
         load_tensors(tmp_path / "trunc.pt")
     import pickle
+
     (tmp_path / "evil.pt").write_bytes(pickle.dumps(print))
     with pytest.raises(CheckpointError):
         load_tensors(tmp_path / "evil.pt")

@@ -1,5 +1,6 @@
 """Long columns (issue 18): the leader_predecessor observation, the string references, the theory,
 the shipped column files, and the multi-agent faces (PettingZoo, Gymnasium vector env)."""
+
 import json
 import subprocess
 import sys
@@ -24,8 +25,10 @@ def _with(f: FormationConfig, **kw) -> FormationConfig:
 
 def test_the_root_slot_of_a_straight_column_is_depth_times_spacing_ahead():
     f = column(5, spacing=1.5)
-    want = T.root_desired_poses({e.follower: e.leader for e in f.edges},
-                                {e.follower: T.desired_relative_pose(e.distance, e.bearing_deg) for e in f.edges})
+    want = T.root_desired_poses(
+        {e.follower: e.leader for e in f.edges},
+        {e.follower: T.desired_relative_pose(e.distance, e.bearing_deg) for e in f.edges},
+    )
     for k in range(2, 6):
         np.testing.assert_allclose(want[f"R{k}"], [1.5 * (k - 1), 0.0, 0.0], atol=1e-12)
 
@@ -37,6 +40,7 @@ def test_root_error_is_eq9s_error_for_the_direct_leader_and_exact_for_a_far_rota
         np.testing.assert_allclose(T.root_error(rel, want), T.pose_error(rel, want), atol=1e-12)
     # a follower exactly in its slot 30 m behind the root but rotated by 0.1 rad: no position error at all
     from repro.sim.kinematics import relative_pose
+
     follower = np.array([-30.0, 0.0, 0.1])
     rel = relative_pose(np.zeros(3), follower)
     e = T.root_error(rel, np.array([30.0, 0.0, 0.0]))
@@ -57,8 +61,13 @@ def test_leader_predecessor_observation_adds_the_root_and_keeps_eq9():
     np.testing.assert_allclose(o_lp[:, :3], o_pre, atol=1e-6)  # Eq. (9) unchanged
     rel = lp.core.relative(lp.world.poses())  # ideal sensing: the measurement is the truth
     for e in range(3):
-        want = T.normalized_error(T.root_error(rel[e] if e == 0 else lp.core._root_truth(lp.world.poses(), np.zeros((4, 3)))[0][e],
-                                               lp.core.root_desired[e]), IDEAL.task)
+        want = T.normalized_error(
+            T.root_error(
+                rel[e] if e == 0 else lp.core._root_truth(lp.world.poses(), np.zeros((4, 3)))[0][e],
+                lp.core.root_desired[e],
+            ),
+            IDEAL.task,
+        )
         np.testing.assert_allclose(o_lp[e, 3:6], want, atol=1e-6)
     assert o_lp[0, 3] == pytest.approx(o_lp[0, 0], abs=1e-6)  # depth 1: the root is the leader (same heading error)
     # the root's twist in the follower frame, over the command half-range
@@ -112,6 +121,7 @@ def test_the_shipped_columns_are_the_builders_and_start_apart():
         assert shipped.model_dump() == f.model_dump(), f"{name}.yaml differs from string_column(): regenerate it"
     f = S.string_column(50)
     from repro.envs.formation import check_no_overlap, validate_tree
+
     validate_tree(f)
     check_no_overlap(f, 0.46)
     xy = np.array([[p.x, p.y] for p in f.initial_poses.values()])
@@ -123,22 +133,45 @@ def test_an_incompatible_controller_is_refused_in_one_line_and_skipped_in_a_list
     out = tmp_path / "c"
     cmd = [sys.executable, "-m", "repro.cli", "eval", "formation", "--formation"]
     diamond = str(REPO_ROOT / "configs/formations/diamond_4.yaml")
-    r = subprocess.run(cmd + [diamond, "--controller", "pid_leader_predecessor", "--out", str(out)],
-                       capture_output=True, text=True, timeout=300)
-    assert r.returncode == 2 and "leader_predecessor" in r.stderr.strip().splitlines()[-1] and "Traceback" not in r.stderr
-    r = subprocess.run(cmd + [diamond, "--controllers", "pid,pid_leader_predecessor", "--out", str(out)],
-                       capture_output=True, text=True, timeout=300)
-    assert r.returncode == 0 and (out / "pid").is_dir() and not (out / "pid_leader_predecessor").exists(), r.stderr[-800:]
+    r = subprocess.run(
+        cmd + [diamond, "--controller", "pid_leader_predecessor", "--out", str(out)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert (
+        r.returncode == 2 and "leader_predecessor" in r.stderr.strip().splitlines()[-1] and "Traceback" not in r.stderr
+    )
+    r = subprocess.run(
+        cmd + [diamond, "--controllers", "pid,pid_leader_predecessor", "--out", str(out)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert r.returncode == 0 and (out / "pid").is_dir() and not (out / "pid_leader_predecessor").exists(), r.stderr[
+        -800:
+    ]
     # under leader_predecessor both run: the PID on Eq. (9), the reference on the broadcast too
     from repro.experiments.formation import to_yaml
+
     lp = tmp_path / "lp.yaml"
     lp.write_text(to_yaml(_with(column(3, duration_s=2.0), topology="leader_predecessor"), "# test\n"))
-    r = subprocess.run(cmd + [str(lp), "--controllers", "pid,pid_leader_predecessor", "--episodes", "2", "--out", str(tmp_path / "lp")],
-                       capture_output=True, text=True, timeout=300)
+    r = subprocess.run(
+        cmd
+        + [str(lp), "--controllers", "pid,pid_leader_predecessor", "--episodes", "2", "--out", str(tmp_path / "lp")],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert r.returncode == 0, r.stderr[-800:]
     for c in ("pid", "pid_leader_predecessor"):
         s = json.loads((tmp_path / "lp" / c / "summary.json").read_text())
-        assert s["episodes"] == 2 and s["seeds"] == [0, 1] and len(s["lost_followers"]) == 2 and s["topology"] == "leader_predecessor"
+        assert (
+            s["episodes"] == 2
+            and s["seeds"] == [0, 1]
+            and len(s["lost_followers"]) == 2
+            and s["topology"] == "leader_predecessor"
+        )
         assert len(s["string_stability"]["per_episode"]) == 2
 
 
@@ -147,6 +180,7 @@ def test_formation_parallel_env_passes_pettingzoo_parallel_api_test():
     from pettingzoo.test import parallel_api_test
 
     from repro.envs import FormationParallelEnv
+
     env = FormationParallelEnv(REPO_ROOT / "configs/formations/v_shape.yaml")
     parallel_api_test(env, num_cycles=60)
     obs, infos = env.reset(seed=0)
@@ -158,10 +192,12 @@ def test_formation_parallel_env_passes_pettingzoo_parallel_api_test():
 
 def test_the_vector_env_steps_pairs_with_next_step_autoreset_and_matches_the_pair_episodes():
     import repro  # noqa: F401
+
     venv = gym.make_vec("repro/LeaderFollower-v0", num_envs=3, vectorization_mode="vector_entry_point")
     obs, _ = venv.reset(seed=5)
     assert obs.shape == (3, 3) and venv.action_space.shape == (3, 3)
     from repro.envs.leader_follower import LeaderFollowerEnv
+
     single, _ = LeaderFollowerEnv().reset(seed=6)  # pair 1's first episode is drawn from seed 5 + 1
     np.testing.assert_allclose(obs[1], single, atol=1e-6)
     ends, after = 0, None
@@ -188,6 +224,7 @@ def test_sb3_sac_learns_on_the_vector_env():
     from repro.envs.leader_follower import LeaderFollowerEnv
     from repro.learn.collect import evaluate
     from repro.learn.sb3_baselines import SB3Controller, SB3VectorEnv
+
     torch.set_num_threads(1)
     venv = gym.make_vec("repro/LeaderFollower-v0", num_envs=4, vectorization_mode="vector_entry_point")
     model = SAC("MlpPolicy", SB3VectorEnv(venv, seed=0), seed=0, learning_starts=500, batch_size=64, verbose=0)
@@ -201,6 +238,7 @@ def test_sb3_sac_learns_on_the_vector_env():
 def test_a_formation_folder_draws_every_controller_evaluated_into_it(tmp_path):
     from repro import registry
     from repro.experiments.formation import folder_summaries
+
     roster = registry.string_controllers()
     old, kept, new = roster[-1], roster[-2], roster[0]
     for c, v in ((old, 1.0), (kept, 2.0)):

@@ -1,5 +1,6 @@
 """The public structure: one simulation core (pairs, formations, K pairs), pluggable leader paths,
 one registry, `import repro` registers the env."""
+
 import math
 import subprocess
 import sys
@@ -59,7 +60,9 @@ def test_waypoint_path_is_tracked_on_a_circle(tmp_path):
     t = np.linspace(0, 10, 101)
     a = 2 * np.pi * t / 20.0
     csv = tmp_path / "arc.csv"
-    csv.write_text("t,x,y\n" + "".join(f"{ti:.2f},{3 * math.sin(ai):.5f},{3 - 3 * math.cos(ai):.5f}\n" for ti, ai in zip(t, a)))
+    csv.write_text(
+        "t,x,y\n" + "".join(f"{ti:.2f},{3 * math.sin(ai):.5f},{3 - 3 * math.cos(ai):.5f}\n" for ti, ai in zip(t, a))
+    )
     path = load_waypoints_csv(csv)
     env = LeaderFollowerEnv(EnvConfig(task=TaskConfig(episode_s=10.0, terminate_on_bounds=False)), leader_motion=path)
     tr = rollout(env, Hold(), 0)
@@ -68,8 +71,15 @@ def test_waypoint_path_is_tracked_on_a_circle(tmp_path):
     assert np.hypot(tr.poses[-1, 0, 0] - 0.0, tr.poses[-1, 0, 1] - 6.0) < 0.1  # half way round at t = 10 s
 
 
-@pytest.mark.parametrize("text, msg", [("a,b\n1,2\n", "header"), ("t,x,y\n0,0,0\n0,1,1\n", "increase"),
-                                       ("t,x,y\n0,0,0\n1,x,1\n", "number"), ("t,x,y\n0,0,0\n", "at least 2")])
+@pytest.mark.parametrize(
+    "text, msg",
+    [
+        ("a,b\n1,2\n", "header"),
+        ("t,x,y\n0,0,0\n0,1,1\n", "increase"),
+        ("t,x,y\n0,0,0\n1,x,1\n", "number"),
+        ("t,x,y\n0,0,0\n", "at least 2"),
+    ],
+)
 def test_bad_waypoint_files_are_one_line_errors(tmp_path, text, msg):
     p = tmp_path / "bad.csv"
     p.write_text(text)
@@ -133,6 +143,7 @@ def test_registry_is_complete():
 
 def test_every_evaluable_controller_builds():
     from repro.control.factory import make_controller
+
     for name in registry.evaluable():
         topology = registry.get(name).topology  # a string reference reads the leader_predecessor observation
         c = make_controller(name, SHORT, topology=topology)

@@ -1,4 +1,5 @@
 """Sweeps: content-hash job keys, skip/resume, Ray == serial, and the robustness outputs."""
+
 import json
 
 import pytest
@@ -11,9 +12,13 @@ from repro.sim.condition import with_condition
 def test_job_keys_change_with_every_input_and_nothing_else():
     a = S.eval_job("pid", EnvConfig(), 1.0, 2, 0)
     assert S.job_key(a) == S.job_key(S.eval_job("pid", EnvConfig(), 1.0, 2, 0))
-    for other in (S.eval_job("pid_tuned", EnvConfig(), 1.0, 2, 0), S.eval_job("pid", EnvConfig(), 1.1, 2, 0),
-                  S.eval_job("pid", EnvConfig(), 1.0, 3, 0), S.eval_job("pid", EnvConfig(), 1.0, 2, 1),
-                  S.eval_job("pid", with_condition(EnvConfig(), packet_loss=0.1), 1.0, 2, 0)):
+    for other in (
+        S.eval_job("pid_tuned", EnvConfig(), 1.0, 2, 0),
+        S.eval_job("pid", EnvConfig(), 1.1, 2, 0),
+        S.eval_job("pid", EnvConfig(), 1.0, 3, 0),
+        S.eval_job("pid", EnvConfig(), 1.0, 2, 1),
+        S.eval_job("pid", with_condition(EnvConfig(), packet_loss=0.1), 1.0, 2, 0),
+    ):
         assert S.job_key(other) != S.job_key(a)
 
 
@@ -35,7 +40,10 @@ def test_a_rerun_skips_finished_jobs_and_an_interrupted_sweep_resumes(tmp_path, 
 @pytest.mark.slow
 @pytest.mark.xdist_group("ray")
 def test_local_ray_with_two_workers_gives_the_serial_results(tmp_path):
-    jobs = [S.eval_job(c, with_condition(EnvConfig(), packet_loss=0.3), 1.0, 2, 0) for c in ("pid", "pid_tuned", "pid_observer")]
+    jobs = [
+        S.eval_job(c, with_condition(EnvConfig(), packet_loss=0.3), 1.0, 2, 0)
+        for c in ("pid", "pid_tuned", "pid_observer")
+    ]
     serial = S.run_jobs(jobs, tmp_path / "serial", runner="serial")
     ray = S.run_jobs(jobs, tmp_path / "ray", runner="ray", workers=2)
     assert ray == serial
@@ -45,11 +53,14 @@ def test_packet_loss_holds_the_last_measurement_and_zero_loss_changes_nothing():
     from repro.config import SensingConfig
     from repro.sim.sensing import RelativePoseSensor
     import numpy as np
+
     truth = [np.array([2.0 + 0.1 * k, 0.0, 0.0]) for k in range(400)]
+
     def run(loss, seed=0):
         s = RelativePoseSensor(SensingConfig(delay_s=0.0, packet_loss=loss), 0.1)
         rng = np.random.default_rng(seed)
         return np.array([s.reset(truth[0], rng)] + [s.push(t, rng) for t in truth[1:]])
+
     none, lossy = run(0.0), run(0.3)
     repeats = np.mean(np.all(lossy[1:] == lossy[:-1], axis=1))
     assert 0.25 < repeats < 0.35  # ~30 % of the periods repeat the previous measurement exactly
@@ -63,8 +74,22 @@ def test_packet_loss_holds_the_last_measurement_and_zero_loss_changes_nothing():
 def test_robustness_quick_sweep_writes_tables_figures_and_recordings(tmp_path):
     from typer.testing import CliRunner
     from repro.cli import app
-    r = CliRunner().invoke(app, ["sweep", "robustness", "--controllers", "pid,pid_observer", "--episodes", "1", "--quick",
-                                 "--serial", "--out", str(tmp_path)])
+
+    r = CliRunner().invoke(
+        app,
+        [
+            "sweep",
+            "robustness",
+            "--controllers",
+            "pid,pid_observer",
+            "--episodes",
+            "1",
+            "--quick",
+            "--serial",
+            "--out",
+            str(tmp_path),
+        ],
+    )
     assert r.exit_code == 0, r.output
     data = json.loads((tmp_path / "robustness.json").read_text())
     axes = {row["axis"] for row in data["rows"]}
@@ -85,6 +110,7 @@ def test_robustness_quick_sweep_writes_tables_figures_and_recordings(tmp_path):
 def test_sweep_train_runs_each_name_and_seed_once(tmp_path):
     from typer.testing import CliRunner
     from repro.cli import app
+
     args = ["sweep", "train", "--names", "sac", "--seeds", "0,1", "--steps", "300", "--serial", "--out", str(tmp_path)]
     r = CliRunner().invoke(app, args)
     assert r.exit_code == 0, r.output
@@ -99,6 +125,7 @@ def test_sweep_train_runs_each_name_and_seed_once(tmp_path):
 def test_a_job_whose_summary_predates_the_current_keys_runs_again(tmp_path):
     from repro.experiments.sweep import EVAL_SUMMARY_KEYS, is_done, job_dir
     from repro.io import write_json
+
     job = {"kind": "eval", "controller": "pid", "tag": {}}
     d = job_dir(tmp_path, job)
     write_json({"distance_error_mean_m": 0.1}, d / "summary.json")  # an old summary: no command rate, no condition

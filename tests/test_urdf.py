@@ -1,4 +1,5 @@
 """The robot URDF is valid for an independent parser and matches the documented model."""
+
 import numpy as np
 import yourdfpy
 
@@ -20,9 +21,15 @@ def test_urdf_valid_for_yourdfpy():
     rc = EnvConfig().robot
     for j in wheels:
         x, y, z = j.origin[:3, 3]
-        assert abs(abs(x) - rc.half_length) < 1e-9 and abs(abs(y) - rc.half_width) < 1e-9 and abs(z - rc.wheel_radius) < 1e-9
+        assert (
+            abs(abs(x) - rc.half_length) < 1e-9
+            and abs(abs(y) - rc.half_width) < 1e-9
+            and abs(z - rc.wheel_radius) < 1e-9
+        )
     # rollers drawn on every wheel; wheels carry no collision geometry (they never touch the floor)
-    assert all(len(links[f"wheel_{w}"].visuals) == 9 and not links[f"wheel_{w}"].collisions for w in ("fl", "fr", "rl", "rr"))
+    assert all(
+        len(links[f"wheel_{w}"].visuals) == 9 and not links[f"wheel_{w}"].collisions for w in ("fl", "fr", "rl", "rr")
+    )
 
 
 def test_planar_copy_has_virtual_joints_and_no_visuals():
@@ -35,6 +42,7 @@ def test_planar_copy_is_written_under_a_temp_name_of_its_own(tmp_path, monkeypat
     half-written file (the old fixed `<name>.tmp` made the second one fail). Simulated exactly: the
     fixed name is taken by another writer's entry, and the copy is still written whole."""
     import tempfile
+
     monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
     urdf = resolve_repo_path(EnvConfig().robot.urdf)
     for keep in (False, True):

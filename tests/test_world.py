@@ -1,4 +1,5 @@
 """The SAPIEN world against the closed-form kinematic model."""
+
 import json
 import subprocess
 import sys
@@ -107,6 +108,7 @@ def test_the_solver_iteration_count_is_part_of_the_physics():
                 w.set_command(i, c[i])
             w.step()
         return w.poses()
+
     assert World(EnvConfig(), ["a"]).robots[0].articulation.get_solver_position_iterations() == 10  # SAPIEN's default
     default = run(None)
     np.testing.assert_array_equal(run(10), default)

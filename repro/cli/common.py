@@ -1,5 +1,6 @@
 """What every command file shares: the consoles, the one-line error path, input guards, options and
 small printing helpers. Nothing heavy is imported here (``repro --help`` stays fast)."""
+
 from __future__ import annotations
 
 import math
@@ -38,18 +39,21 @@ def guarded(fn):
         except OSError as exc:
             where = f"{exc.filename}: " if getattr(exc, "filename", None) else ""
             fail(f"{where}{exc.strerror or exc}")
+
     return wrapper
 
 
 def check_controller(name: str) -> None:
     from repro.control.onnx_policy import is_onnx, onnx_path  # numpy only: the CLI stays light
+
     if is_onnx(name):
         if not onnx_path(name).is_file():
             fail(f"--controller: {onnx_path(name)}: ONNX file not found (make one with `repro export`)")
         return
     if name not in registry.evaluable():
-        fail(f"--controller: unknown controller {name!r}; choose one of {', '.join(registry.evaluable())}, "
-             f"or onnx:FILE")
+        fail(
+            f"--controller: unknown controller {name!r}; choose one of {', '.join(registry.evaluable())}, or onnx:FILE"
+        )
 
 
 def check_speed(v: float, option: str = "--max-speed") -> float:
@@ -61,6 +65,7 @@ def check_speed(v: float, option: str = "--max-speed") -> float:
 
 def pin_threads() -> None:
     import torch
+
     torch.set_num_threads(1)
 
 
@@ -80,6 +85,7 @@ def runner_opts(serial: bool, workers: int, address: Optional[str]) -> dict:
     if workers < 1:
         fail(f"--workers: at least 1 (got {workers})")
     from repro.experiments.sweep import check_reachable, ray_address
+
     if not serial and ray_address(address):
         check_reachable(ray_address(address))  # one line within seconds, before any progress bar
     return {"runner": "serial" if serial else "ray", "workers": workers, "address": address}
@@ -88,6 +94,7 @@ def runner_opts(serial: bool, workers: int, address: Optional[str]) -> dict:
 def run_sweep(jobs, out: Path, opts: dict, title: str):
     from repro.experiments.sweep import run_jobs, unique_jobs
     from repro.io import folder_lock
+
     n = len(unique_jobs(jobs))
     with folder_lock(out, "sweep"):
         with eval_progress(n, title) as bar:
@@ -96,11 +103,18 @@ def run_sweep(jobs, out: Path, opts: dict, title: str):
 
 
 # the condition options of `repro eval random-motion|path`: the env runs them, the controller is not told
-DELAY = typer.Option(None, help="Run under this communication delay in s, 0-5 (the controller keeps the config's figures).")
+DELAY = typer.Option(
+    None, help="Run under this communication delay in s, 0-5 (the controller keeps the config's figures)."
+)
 LOSS = typer.Option(None, help="Run under this packet loss, 0-0.99 (the controller keeps the config's figures).")
-NOISE = typer.Option(None, help="Run under this pose noise sigma in m (the angle alike, in rad), 0-1 (the controller keeps the "
-                     "config's figures).")
-MASS = typer.Option(None, help="Run with the follower's mass x this factor, 0.2-5 (the controller keeps the config's figures).")
+NOISE = typer.Option(
+    None,
+    help="Run under this pose noise sigma in m (the angle alike, in rad), 0-1 (the controller keeps the "
+    "config's figures).",
+)
+MASS = typer.Option(
+    None, help="Run with the follower's mass x this factor, 0.2-5 (the controller keeps the config's figures)."
+)
 DRIVE = typer.Option(None, help="Run with the follower's drive acceleration limit x this factor, 0.2-5.")
 
 
@@ -116,31 +130,58 @@ def print_summary(summary: dict, title: str) -> None:
 
 
 def eval_progress(total: int, label: str):
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
-    return Progress(TextColumn(f"[bold]{label}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                    TextColumn("ETA"), TimeRemainingColumn(), console=err_console, transient=True)
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
+
+    return Progress(
+        TextColumn(f"[bold]{label}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        TextColumn("ETA"),
+        TimeRemainingColumn(),
+        console=err_console,
+        transient=True,
+    )
 
 
 def write_eval(out: Path, summary: dict, traces, timing: dict) -> None:
     from repro.experiments.summary import write_outputs
+
     write_outputs(out, summary, traces, timing, timing_in_summary=True)
 
 
 def record_trace(trace, path: Path, env_cfg, spawn: bool, extra: dict | None = None) -> None:
     from repro.viz.recording import write_recording
+
     info = write_recording(trace, path, env_cfg, extra)
-    console.print(f"recording {info['path']} ({info['bytes']/1e6:.2f} MB, {info['seconds']:.2f} s); open it with: rerun {info['path']}")
+    console.print(
+        f"recording {info['path']} ({info['bytes'] / 1e6:.2f} MB, {info['seconds']:.2f} s); open it with: rerun {info['path']}"
+    )
     if spawn:
         import subprocess
+
         subprocess.Popen(["rerun", str(path)])
 
 
 def formation_controllers(names: list[str], form, source) -> list[str]:
     """A ``--controllers`` list without those that need the root's broadcast when ``form`` gives none (said once)."""
     from repro.control.onnx_policy import is_onnx
+
     heard = {form.edge_topology(e.follower) for e in form.edges}
-    skipped = [c for c in names if not is_onnx(c) and registry.get(c).topology == "leader_predecessor"
-               and "leader_predecessor" not in heard]
+    skipped = [
+        c
+        for c in names
+        if not is_onnx(c) and registry.get(c).topology == "leader_predecessor" and "leader_predecessor" not in heard
+    ]
     if skipped:
-        console.print(f"skipped (need topology leader_predecessor; {source} gives {', '.join(sorted(heard))}): {', '.join(skipped)}")
+        console.print(
+            f"skipped (need topology leader_predecessor; {source} gives {', '.join(sorted(heard))}): {', '.join(skipped)}"
+        )
     return [c for c in names if c not in skipped]

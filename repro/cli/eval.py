@@ -1,4 +1,5 @@
 """``repro eval ...``: evaluate controllers (Fig. 7, 8, 9, formations, your own leader paths, under a condition)."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -7,8 +8,26 @@ from typing import Optional
 import typer
 
 from repro import registry
-from repro.cli.common import (DELAY, DRIVE, EVALUABLE, formation_controllers, LOSS, MASS, NOISE, SPEED_RANGE, check_controller, check_speed, console,
-                              eval_progress, fail, guarded, pin_threads, print_summary, record_trace, write_eval)
+from repro.cli.common import (
+    DELAY,
+    DRIVE,
+    EVALUABLE,
+    formation_controllers,
+    LOSS,
+    MASS,
+    NOISE,
+    SPEED_RANGE,
+    check_controller,
+    check_speed,
+    console,
+    eval_progress,
+    fail,
+    guarded,
+    pin_threads,
+    print_summary,
+    record_trace,
+    write_eval,
+)
 from repro.config import CONFIG_DIR, load_env_config
 
 app = typer.Typer(help="Evaluate controllers (Fig. 7, 8, 9; your own leader paths).", no_args_is_help=True)
@@ -16,28 +35,34 @@ app = typer.Typer(help="Evaluate controllers (Fig. 7, 8, 9; your own leader path
 
 @app.command("v-shape")
 @guarded
-def eval_v_shape(controller: str = typer.Option(registry.DEFAULT_CONTROLLER, help=EVALUABLE),
-                 record: Optional[Path] = typer.Option(None, help="Write a Rerun recording (.rrd) here."),
-                 seed: int = typer.Option(0, min=0, help="Seed (sensor noise, >= 0)."),
-                 out: Path = typer.Option(Path("out/v_shape"), help="Folder for summary.json and steps.csv."),
-                 formation: Path = typer.Option(CONFIG_DIR / "formations" / "v_shape.yaml", help="Formation config."),
-                 leader: Optional[Path] = typer.Option(None, help="Leader path CSV (t,x,y[,yaw]) instead of the formation's."),
-                 env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
-                 checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
-                 spawn: bool = typer.Option(False, help="Also open the Rerun viewer (needs a display).")):
+def eval_v_shape(
+    controller: str = typer.Option(registry.DEFAULT_CONTROLLER, help=EVALUABLE),
+    record: Optional[Path] = typer.Option(None, help="Write a Rerun recording (.rrd) here."),
+    seed: int = typer.Option(0, min=0, help="Seed (sensor noise, >= 0)."),
+    out: Path = typer.Option(Path("out/v_shape"), help="Folder for summary.json and steps.csv."),
+    formation: Path = typer.Option(CONFIG_DIR / "formations" / "v_shape.yaml", help="Formation config."),
+    leader: Optional[Path] = typer.Option(None, help="Leader path CSV (t,x,y[,yaw]) instead of the formation's."),
+    env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
+    checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
+    spawn: bool = typer.Option(False, help="Also open the Rerun viewer (needs a display)."),
+):
     """Fig. 7: five robots form a V; each follower sees only its own leader."""
     from repro.config import load_formation_config
     from repro.experiments.v_shape import run_v_shape
     from repro.io import folder_lock
+
     check_controller(controller)
     env_cfg = load_env_config(env_config)
     form = load_formation_config(formation)
     motion = None
     if leader is not None:
         from repro.sim.leader import load_waypoints_csv
+
         motion = load_waypoints_csv(leader)
     with folder_lock(out, "evaluation"):
-        trace, summary, timing = run_v_shape(controller, env_cfg, form, seed, checkpoint, source=str(formation), leader_motion=motion)
+        trace, summary, timing = run_v_shape(
+            controller, env_cfg, form, seed, checkpoint, source=str(formation), leader_motion=motion
+        )
         write_eval(out, summary, [trace], timing)
         if record:
             record_trace(trace, record, env_cfg, spawn)
@@ -47,21 +72,26 @@ def eval_v_shape(controller: str = typer.Option(registry.DEFAULT_CONTROLLER, hel
 
 @app.command("formation")
 @guarded
-def eval_formation(formation: Path = typer.Option(..., help="Formation config: any tree of up to 100 robots (YAML)."),
-                   controller: str = typer.Option(registry.DEFAULT_FORMATION_CONTROLLER, help=EVALUABLE),
-                   controllers: Optional[str] = typer.Option(None, help="Comma-separated controllers (overrides --controller); "
-                                                             "outputs per controller under OUT/<controller>/."),
-                   seed: int = typer.Option(0, min=0, help="Seed of the first episode (sensor noise, >= 0)."),
-                   episodes: int = typer.Option(1, min=1, max=100, help="Episodes, seeds SEED, SEED+1, ... (1-100)."),
-                   record: Optional[Path] = typer.Option(None, help="Recording of the (first) controller's first episode (.rrd)."),
-                   out: Path = typer.Option(Path("out/formation"), help="Folder for summary.json, steps.csv, formation.png."),
-                   env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
-                   checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (one controller only).")):
+def eval_formation(
+    formation: Path = typer.Option(..., help="Formation config: any tree of up to 100 robots (YAML)."),
+    controller: str = typer.Option(registry.DEFAULT_FORMATION_CONTROLLER, help=EVALUABLE),
+    controllers: Optional[str] = typer.Option(
+        None,
+        help="Comma-separated controllers (overrides --controller); outputs per controller under OUT/<controller>/.",
+    ),
+    seed: int = typer.Option(0, min=0, help="Seed of the first episode (sensor noise, >= 0)."),
+    episodes: int = typer.Option(1, min=1, max=100, help="Episodes, seeds SEED, SEED+1, ... (1-100)."),
+    record: Optional[Path] = typer.Option(None, help="Recording of the (first) controller's first episode (.rrd)."),
+    out: Path = typer.Option(Path("out/formation"), help="Folder for summary.json, steps.csv, formation.png."),
+    env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
+    checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (one controller only)."),
+):
     """Any formation: per-follower errors, error vs depth and the last-over-first ratio (string stability)."""
     from repro.config import load_formation_config
     from repro.experiments.formation import folder_summaries, run_formation
     from repro.io import folder_lock
     from repro.viz.figures import formation_figure
+
     names = [c.strip() for c in controllers.split(",") if c.strip()] if controllers else [controller]
     for c in names:
         check_controller(c)
@@ -76,7 +106,9 @@ def eval_formation(formation: Path = typer.Option(..., help="Formation config: a
         with eval_progress(len(names), "formation runs") as bar:
             task = bar.add_task("controllers", total=len(names))
             for c in names:
-                runs, summary, timing = run_formation(c, env_cfg, form, seed, checkpoint, source=str(formation), episodes=episodes)
+                runs, summary, timing = run_formation(
+                    c, env_cfg, form, seed, checkpoint, source=str(formation), episodes=episodes
+                )
                 write_eval(out / c if nested else out, summary, runs, timing)
                 traces[c], summaries[c] = runs[0], summary
                 bar.advance(task)
@@ -87,21 +119,26 @@ def eval_formation(formation: Path = typer.Option(..., help="Formation config: a
     for c in names:
         ss = summaries[c]["string_stability"]
         lost = sum(len(x) for x in summaries[c]["lost_followers"])
-        console.print(f"{form.name} {c}: mean {summaries[c]['distance_error_mean_m']:.3f} m; depth 1 -> {ss['max_depth']}: "
-                      f"last/first mean {ss['last_over_first_mean']:.2f}, peak {ss['last_over_first_peak']:.2f}; "
-                      f"lost followers {lost} over {episodes} episode(s)")
+        console.print(
+            f"{form.name} {c}: mean {summaries[c]['distance_error_mean_m']:.3f} m; depth 1 -> {ss['max_depth']}: "
+            f"last/first mean {ss['last_over_first_mean']:.2f}, peak {ss['last_over_first_peak']:.2f}; "
+            f"lost followers {lost} over {episodes} episode(s)"
+        )
     console.print(f"outputs in {out}")
 
 
 @app.command("formation-cost")
 @guarded
-def eval_formation_cost(controller: str = typer.Option(registry.DEFAULT_FORMATION_CONTROLLER, help=EVALUABLE),
-                        sizes: str = typer.Option("2,5,10,20,35,50,75,100", help="Robot counts (2-100)."),
-                        out: Path = typer.Option(Path("results/formations/cost"), help="Folder for cost.json/.md/.png.")):
+def eval_formation_cost(
+    controller: str = typer.Option(registry.DEFAULT_FORMATION_CONTROLLER, help=EVALUABLE),
+    sizes: str = typer.Option("2,5,10,20,35,50,75,100", help="Robot counts (2-100)."),
+    out: Path = typer.Option(Path("results/formations/cost"), help="Folder for cost.json/.md/.png."),
+):
     """Cost per control step against the number of robots (1 core, 1 thread): a table and a plot."""
     from repro.experiments.formation import MAX_ROBOTS, cost_table_md, cost_vs_robots
     from repro.io import atomic_write_text, write_json
     from repro.viz.figures import cost_figure
+
     check_controller(controller)
     try:
         ns = [int(x) for x in sizes.split(",")]
@@ -111,8 +148,10 @@ def eval_formation_cost(controller: str = typer.Option(registry.DEFAULT_FORMATIO
         fail(f"--sizes: each robot count must be in [2, {MAX_ROBOTS}] (got {sizes})")
     pin_threads()
     rows = cost_vs_robots(controller, load_env_config(), tuple(ns))
-    write_json({"controller": controller, "rows": rows, "note": "one process, one thread; wall time per 100 ms control step"},
-               out / "cost.json")
+    write_json(
+        {"controller": controller, "rows": rows, "note": "one process, one thread; wall time per 100 ms control step"},
+        out / "cost.json",
+    )
     md = cost_table_md(rows)
     atomic_write_text(out / "cost.md", md)
     cost_figure(rows, out / "cost.png", controller)
@@ -120,10 +159,13 @@ def eval_formation_cost(controller: str = typer.Option(registry.DEFAULT_FORMATIO
     console.print(f"outputs in {out}")
 
 
-def _compare(controllers: str, max_speed, episodes, seed, record, out, env_config, leader_motion=None, cond=(None,) * 5):
+def _compare(
+    controllers: str, max_speed, episodes, seed, record, out, env_config, leader_motion=None, cond=(None,) * 5
+):
     """Each controller on the same seeds; outputs per controller under out/<controller>/; one comparison recording."""
     from repro.experiments.random_motion import condition_configs, run_random_motion
     from repro.io import folder_lock
+
     names = [c.strip() for c in controllers.split(",") if c.strip()]
     for c in names:
         check_controller(c)
@@ -134,37 +176,66 @@ def _compare(controllers: str, max_speed, episodes, seed, record, out, env_confi
     firsts = {}
     with folder_lock(out, "evaluation"):
         for c in names:
-            traces, summary, timing = run_random_motion(c, max_speed, episodes, seed, env_cfg, None, leader_motion=leader_motion,
-                                                        controller_cfg=nominal)
+            traces, summary, timing = run_random_motion(
+                c, max_speed, episodes, seed, env_cfg, None, leader_motion=leader_motion, controller_cfg=nominal
+            )
             write_eval(Path(out) / c, summary, traces, timing)
             firsts[c] = traces[0]
-            console.print(f"{c}: {summary['distance_error_mean_m']:.3f} m, {summary['angle_error_mean_deg']:.1f} deg, "
-                          f"lost leader {summary['lost_leader_episodes']}/{summary['episodes']}")
+            console.print(
+                f"{c}: {summary['distance_error_mean_m']:.3f} m, {summary['angle_error_mean_deg']:.1f} deg, "
+                f"lost leader {summary['lost_leader_episodes']}/{summary['episodes']}"
+            )
     if record:
         from repro.viz.recording import write_comparison_recording
+
         info = write_comparison_recording(firsts, record, env_cfg, {"max_speed": max_speed})
-        console.print(f"comparison recording {info['path']} ({info['bytes']/1e6:.2f} MB); open it with: rerun {info['path']}")
+        console.print(
+            f"comparison recording {info['path']} ({info['bytes'] / 1e6:.2f} MB); open it with: rerun {info['path']}"
+        )
 
 
-def _random_motion(controller, max_speed, episodes, seed, record, record_dir, out, env_config, checkpoint, spawn,
-                   leader_motion=None, title="random motion", cond=(None,) * 5):
+def _random_motion(
+    controller,
+    max_speed,
+    episodes,
+    seed,
+    record,
+    record_dir,
+    out,
+    env_config,
+    checkpoint,
+    spawn,
+    leader_motion=None,
+    title="random motion",
+    cond=(None,) * 5,
+):
     check_controller(controller)
     check_speed(max_speed)
     from repro.experiments.random_motion import condition_configs, run_random_motion
     from repro.io import folder_lock
+
     env_cfg, nominal = condition_configs(load_env_config(env_config), leader_motion, *cond)
     with folder_lock(out, "evaluation"):
         with eval_progress(episodes, f"{controller} episodes") as bar:
             task = bar.add_task("episodes", total=episodes)
-            traces, summary, timing = run_random_motion(controller, max_speed, episodes, seed, env_cfg, checkpoint,
-                                                        progress=lambda: bar.advance(task), leader_motion=leader_motion,
-                                                        controller_cfg=nominal)
+            traces, summary, timing = run_random_motion(
+                controller,
+                max_speed,
+                episodes,
+                seed,
+                env_cfg,
+                checkpoint,
+                progress=lambda: bar.advance(task),
+                leader_motion=leader_motion,
+                controller_cfg=nominal,
+            )
         write_eval(out, summary, traces, timing)
         extra = {"max_speed": max_speed}
         if record:
             record_trace(traces[0], record, env_cfg, spawn, extra)
         if record_dir:
             from repro.control.onnx_policy import is_onnx, onnx_path
+
             stem = onnx_path(controller).stem if is_onnx(controller) else controller
             for tr in traces:
                 record_trace(tr, Path(record_dir) / f"{stem}_v{max_speed:.1f}_seed{tr.seed}.rrd", env_cfg, False, extra)
@@ -174,48 +245,76 @@ def _random_motion(controller, max_speed, episodes, seed, record, record_dir, ou
 
 @app.command("random-motion")
 @guarded
-def eval_random_motion(controller: str = typer.Option(registry.DEFAULT_CONTROLLER, help=EVALUABLE),
-                       max_speed: float = typer.Option(1.0, help="Leader max speed in m/s, 0.05-3 (Fig. 8: 0.4 ... 1.5)."),
-                       episodes: int = typer.Option(10, min=1, help="Episodes, on seeds seed, seed+1, ..."),
-                       seed: int = typer.Option(0, min=0, help="First seed (>= 0)."),
-                       record: Optional[Path] = typer.Option(None, help="Recording of the first episode (.rrd)."),
-                       record_dir: Optional[Path] = typer.Option(None, help="One recording per episode in this folder."),
-                       out: Path = typer.Option(Path("out/random_motion"), help="Folder for summary.json and steps.csv."),
-                       env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
-                       checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
-                       controllers: Optional[str] = typer.Option(None, help="Compare: comma-separated controllers on the same "
-                                                                 "seeds; --record writes one side-by-side recording."),
-                       spawn: bool = typer.Option(False, help="Also open the Rerun viewer (needs a display)."),
-                       delay: Optional[float] = DELAY, loss: Optional[float] = LOSS, noise: Optional[float] = NOISE,
-                       mass_scale: Optional[float] = MASS, accel_limit_scale: Optional[float] = DRIVE):
+def eval_random_motion(
+    controller: str = typer.Option(registry.DEFAULT_CONTROLLER, help=EVALUABLE),
+    max_speed: float = typer.Option(1.0, help="Leader max speed in m/s, 0.05-3 (Fig. 8: 0.4 ... 1.5)."),
+    episodes: int = typer.Option(10, min=1, help="Episodes, on seeds seed, seed+1, ..."),
+    seed: int = typer.Option(0, min=0, help="First seed (>= 0)."),
+    record: Optional[Path] = typer.Option(None, help="Recording of the first episode (.rrd)."),
+    record_dir: Optional[Path] = typer.Option(None, help="One recording per episode in this folder."),
+    out: Path = typer.Option(Path("out/random_motion"), help="Folder for summary.json and steps.csv."),
+    env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
+    checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
+    controllers: Optional[str] = typer.Option(
+        None, help="Compare: comma-separated controllers on the same seeds; --record writes one side-by-side recording."
+    ),
+    spawn: bool = typer.Option(False, help="Also open the Rerun viewer (needs a display)."),
+    delay: Optional[float] = DELAY,
+    loss: Optional[float] = LOSS,
+    noise: Optional[float] = NOISE,
+    mass_scale: Optional[float] = MASS,
+    accel_limit_scale: Optional[float] = DRIVE,
+):
     """Fig. 8/9: two robots, the leader in random motion at a given max speed (optionally under a condition)."""
     cond = (delay, loss, noise, mass_scale, accel_limit_scale)
     if controllers:
         return _compare(controllers, max_speed, episodes, seed, record, out, env_config, cond=cond)
-    _random_motion(controller, max_speed, episodes, seed, record, record_dir, out, env_config, checkpoint, spawn, cond=cond)
+    _random_motion(
+        controller, max_speed, episodes, seed, record, record_dir, out, env_config, checkpoint, spawn, cond=cond
+    )
 
 
 @app.command("path")
 @guarded
-def eval_path(leader: Path = typer.Option(..., help="Leader path: CSV with header t,x,y[,yaw] (s, m, m, rad)."),
-              controller: str = typer.Option(registry.DEFAULT_CONTROLLER, help=EVALUABLE),
-              episodes: int = typer.Option(1, min=1, help="Episodes (the seeds change the follower's start and the noise)."),
-              seed: int = typer.Option(0, min=0, help="First seed (>= 0)."),
-              record: Optional[Path] = typer.Option(None, help="Recording of the first episode (.rrd)."),
-              out: Path = typer.Option(Path("out/path"), help="Folder for summary.json and steps.csv."),
-              env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
-              checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
-              controllers: Optional[str] = typer.Option(None, help="Compare: comma-separated controllers; --record writes "
-                                                        "one side-by-side recording."),
-              spawn: bool = typer.Option(False, help="Also open the Rerun viewer (needs a display)."),
-              delay: Optional[float] = DELAY, loss: Optional[float] = LOSS, noise: Optional[float] = NOISE,
-              mass_scale: Optional[float] = MASS, accel_limit_scale: Optional[float] = DRIVE):
+def eval_path(
+    leader: Path = typer.Option(..., help="Leader path: CSV with header t,x,y[,yaw] (s, m, m, rad)."),
+    controller: str = typer.Option(registry.DEFAULT_CONTROLLER, help=EVALUABLE),
+    episodes: int = typer.Option(1, min=1, help="Episodes (the seeds change the follower's start and the noise)."),
+    seed: int = typer.Option(0, min=0, help="First seed (>= 0)."),
+    record: Optional[Path] = typer.Option(None, help="Recording of the first episode (.rrd)."),
+    out: Path = typer.Option(Path("out/path"), help="Folder for summary.json and steps.csv."),
+    env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
+    checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
+    controllers: Optional[str] = typer.Option(
+        None, help="Compare: comma-separated controllers; --record writes one side-by-side recording."
+    ),
+    spawn: bool = typer.Option(False, help="Also open the Rerun viewer (needs a display)."),
+    delay: Optional[float] = DELAY,
+    loss: Optional[float] = LOSS,
+    noise: Optional[float] = NOISE,
+    mass_scale: Optional[float] = MASS,
+    accel_limit_scale: Optional[float] = DRIVE,
+):
     """Two robots, the leader following YOUR path (a path tracker drives it along the waypoints)."""
     from repro.sim.leader import load_waypoints_csv
+
     motion = load_waypoints_csv(leader)
     speed = min(max(motion.speed_limit, SPEED_RANGE[0]), SPEED_RANGE[1])
     cond = (delay, loss, noise, mass_scale, accel_limit_scale)
     if controllers:
         return _compare(controllers, speed, episodes, seed, record, out, env_config, leader_motion=motion, cond=cond)
-    _random_motion(controller, speed, episodes, seed, record, None, out, env_config, checkpoint, spawn,
-                   leader_motion=motion, title=f"path {leader.name}", cond=cond)
+    _random_motion(
+        controller,
+        speed,
+        episodes,
+        seed,
+        record,
+        None,
+        out,
+        env_config,
+        checkpoint,
+        spawn,
+        leader_motion=motion,
+        title=f"path {leader.name}",
+        cond=cond,
+    )

@@ -5,6 +5,7 @@ Rerun, matplotlib) load inside the commands, so ``--help`` and bad-input errors 
 Every error a user can cause is a ``ReproError`` (or a bad option value): one line on stderr,
 exit code 2, nothing half-written.
 """
+
 from __future__ import annotations
 
 import sys
@@ -19,11 +20,22 @@ from repro.cli import sweep as sweep_cli
 from repro.cli import train as train_cli
 from repro.cli.common import console, err_console
 
-app = typer.Typer(help="Reproduce Li et al. 2024 (recurrent SAC leader-follower formation) in SAPIEN + Rerun.",
-                  no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
-for _name, _fn in (("train", train_cli.train_cmd), ("check", train_cli.check_cmd), ("export", train_cli.export_cmd),
-                   ("tune", train_cli.tune_cmd), ("ladder", train_cli.ladder_cmd), ("figure", results_cli.figure_cmd),
-                   ("bench", results_cli.bench_cmd), ("report", results_cli.report_cmd)):
+app = typer.Typer(
+    help="Reproduce Li et al. 2024 (recurrent SAC leader-follower formation) in SAPIEN + Rerun.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+for _name, _fn in (
+    ("train", train_cli.train_cmd),
+    ("check", train_cli.check_cmd),
+    ("export", train_cli.export_cmd),
+    ("tune", train_cli.tune_cmd),
+    ("ladder", train_cli.ladder_cmd),
+    ("figure", results_cli.figure_cmd),
+    ("bench", results_cli.bench_cmd),
+    ("report", results_cli.report_cmd),
+):
     app.command(_name)(_fn)
 app.add_typer(results_cli.world_app, name="world")
 eval_cli.app.command("validate")(eval_studies.eval_validate)
@@ -52,7 +64,9 @@ def main() -> None:
         err_console.print("aborted")
         sys.exit(130)
     except click.exceptions.UsageError as exc:
-        ctx = f" (see 'repro {' '.join(exc.ctx.command_path.split()[1:])} --help')".replace("  ", " ") if exc.ctx else ""
+        ctx = (
+            f" (see 'repro {' '.join(exc.ctx.command_path.split()[1:])} --help')".replace("  ", " ") if exc.ctx else ""
+        )
         err_console.print(f"[red]error:[/red] {exc.format_message()}{ctx}", highlight=False, soft_wrap=True)
         sys.exit(2)
     except click.exceptions.ClickException as exc:

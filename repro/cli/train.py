@@ -1,4 +1,5 @@
 """``repro train | check | export | tune | ladder``: make controllers."""
+
 from __future__ import annotations
 
 import math
@@ -13,22 +14,28 @@ from repro import registry
 from repro.cli.common import TRAINABLE, check_controller, console, fail, guarded, pin_threads
 from repro.config import CONFIG_DIR, load_env_config, load_train_config
 
+
 @guarded
-def train_cmd(name: str = typer.Argument(..., help=f"What to train: {TRAINABLE}."),
-              config: Optional[Path] = typer.Option(None, help="Training config; default: the registry's config of NAME."),
-              env_config: Optional[Path] = typer.Option(None, help="Environment config; default: the training config's "
-                                                        "env: (configs/env.yaml if none)."),
-              seed: int = typer.Option(0, min=0, help="Seed (>= 0)."),
-              out: Optional[Path] = typer.Option(None, help="Output folder; default runs/NAME/seedN."),
-              resume: bool = typer.Option(False, help="Continue a killed run from out/resume.pt."),
-              force: bool = typer.Option(False, help="Overwrite a run already in --out."),
-              steps: Optional[int] = typer.Option(None, min=1, help="Override the env-step budget (>= 1; smoke runs)."),
-              threads: Optional[int] = typer.Option(None, min=1, max=64,
-                                                    help="Override the config's torch_threads (1 when two trainings share 2 cores)."),
-              progress: bool = typer.Option(True, help="Show a progress bar."),
-              record: Optional[Path] = typer.Option(None, help="Also write the training curves to this .rrd.")):
+def train_cmd(
+    name: str = typer.Argument(..., help=f"What to train: {TRAINABLE}."),
+    config: Optional[Path] = typer.Option(None, help="Training config; default: the registry's config of NAME."),
+    env_config: Optional[Path] = typer.Option(
+        None, help="Environment config; default: the training config's env: (configs/env.yaml if none)."
+    ),
+    seed: int = typer.Option(0, min=0, help="Seed (>= 0)."),
+    out: Optional[Path] = typer.Option(None, help="Output folder; default runs/NAME/seedN."),
+    resume: bool = typer.Option(False, help="Continue a killed run from out/resume.pt."),
+    force: bool = typer.Option(False, help="Overwrite a run already in --out."),
+    steps: Optional[int] = typer.Option(None, min=1, help="Override the env-step budget (>= 1; smoke runs)."),
+    threads: Optional[int] = typer.Option(
+        None, min=1, max=64, help="Override the config's torch_threads (1 when two trainings share 2 cores)."
+    ),
+    progress: bool = typer.Option(True, help="Show a progress bar."),
+    record: Optional[Path] = typer.Option(None, help="Also write the training curves to this .rrd."),
+):
     """Train a controller with motion-augmented episodes; writes weights, log and provenance."""
     from repro.config import parse_model
+
     if name not in registry.trainable():
         fail(f"unknown algorithm {name!r}; choose one of {', '.join(registry.trainable())}")
     spec = registry.get(name)
@@ -37,8 +44,11 @@ def train_cmd(name: str = typer.Argument(..., help=f"What to train: {TRAINABLE}.
     if cfg.algo != spec.algo:
         fail(f"{path}: algo: is {cfg.algo!r} but {name} trains with {spec.algo!r}")
     if steps is not None:
-        cfg = parse_model(type(cfg), {**cfg.model_dump(), "total_steps": steps,
-                                      "eval_every_steps": min(cfg.eval_every_steps, steps)}, f"{path} (with --steps)")
+        cfg = parse_model(
+            type(cfg),
+            {**cfg.model_dump(), "total_steps": steps, "eval_every_steps": min(cfg.eval_every_steps, steps)},
+            f"{path} (with --steps)",
+        )
     if threads is not None:
         cfg = cfg.model_copy(update={"torch_threads": threads})
     env_cfg = load_env_config(env_config or (CONFIG_DIR.parent / cfg.env if cfg.env else CONFIG_DIR / "env.yaml"))
@@ -48,71 +58,115 @@ def train_cmd(name: str = typer.Argument(..., help=f"What to train: {TRAINABLE}.
         from repro.control.factory import composer_factory
         from repro.experiments.validate import selection_for
         from repro.learn.train import train
-        res = train(cfg, env_cfg, seed, out, resume=resume, progress=progress, command=command, force=force,
-                    composer=composer_factory(cfg, env_cfg), select=selection_for(cfg, name, progress))
+
+        res = train(
+            cfg,
+            env_cfg,
+            seed,
+            out,
+            resume=resume,
+            progress=progress,
+            command=command,
+            force=force,
+            composer=composer_factory(cfg, env_cfg),
+            select=selection_for(cfg, name, progress),
+        )
     else:
         from repro.learn.sb3_baselines import train_sb3
         from repro.learn.run_folder import check_out_dir
+
         check_out_dir(out, resume=False, force=force)
         res = train_sb3(cfg, env_cfg, seed, out, progress=progress, command=command)
     if record:
         from repro.viz.recording import write_training_recording
+
         write_training_recording(out / "log.jsonl", record)
-    console.print(f"trained {name} seed {seed}: {res.env_steps} env steps in {res.wall_time_s/60:.1f} min; "
-                  f"final eval {res.final_eval}; outputs in {out}")
+    console.print(
+        f"trained {name} seed {seed}: {res.env_steps} env steps in {res.wall_time_s / 60:.1f} min; "
+        f"final eval {res.final_eval}; outputs in {out}"
+    )
 
 
 @guarded
-def check_cmd(task: str = typer.Argument(..., help="pendulum-p (only cos, sin observed) | pendulum-v (only the velocity)."),
-              algo: str = typer.Option(registry.DEFAULT_CONTROLLER, help="rsac | rsac_critic_prev_action | sac, or a registry RSAC variant."),
-              seed: int = typer.Option(0, min=0, help="Seed (>= 0)."),
-              steps: Optional[int] = typer.Option(None, min=1, help="Env steps (default: the config's, 50k)."),
-              config: Path = typer.Option(CONFIG_DIR / "checks" / "pendulum.yaml", help="The check's learner config."),
-              eval_every: int = typer.Option(5000, min=1, help="Evaluate every N env steps."),
-              eval_episodes: int = typer.Option(10, min=1, help="Deterministic evaluation episodes."),
-              out: Path = typer.Option(Path("out/check"), help="Folder for summary.json and learning_curve.png."),
-              progress: bool = typer.Option(True, help="Show a progress bar.")):
+def check_cmd(
+    task: str = typer.Argument(..., help="pendulum-p (only cos, sin observed) | pendulum-v (only the velocity)."),
+    algo: str = typer.Option(
+        registry.DEFAULT_CONTROLLER, help="rsac | rsac_critic_prev_action | sac, or a registry RSAC variant."
+    ),
+    seed: int = typer.Option(0, min=0, help="Seed (>= 0)."),
+    steps: Optional[int] = typer.Option(None, min=1, help="Env steps (default: the config's, 50k)."),
+    config: Path = typer.Option(CONFIG_DIR / "checks" / "pendulum.yaml", help="The check's learner config."),
+    eval_every: int = typer.Option(5000, min=1, help="Evaluate every N env steps."),
+    eval_episodes: int = typer.Option(10, min=1, help="Deterministic evaluation episodes."),
+    out: Path = typer.Option(Path("out/check"), help="Folder for summary.json and learning_curve.png."),
+    progress: bool = typer.Option(True, help="Show a progress bar."),
+):
     """Learner check: the formation learner's code on Pendulum-v1 behind an observation mask (a standard POMDP)."""
     from repro.learn.pomdp_check import ALGOS, TASKS, run_check
+
     if task not in TASKS:
         fail(f"unknown task {task!r}; choose one of {', '.join(TASKS)}")
     if algo not in ALGOS:
         fail(f"--algo: unknown {algo!r}; choose one of {', '.join(ALGOS)}")
     s = run_check(task, algo, load_train_config(config), seed, out, steps, eval_every, eval_episodes, progress)
     from repro.viz.figures import learning_curve
+
     learning_curve(s, Path(out) / "learning_curve.png")
-    console.print(f"{task} {algo} seed {seed}: final eval return {s['final_eval_return']:.0f} after {s['env_steps']} steps "
-                  f"(bar >= -300; random ~ -1,200); {out}/summary.json, learning_curve.png")
+    console.print(
+        f"{task} {algo} seed {seed}: final eval return {s['final_eval_return']:.0f} after {s['env_steps']} steps "
+        f"(bar >= -300; random ~ -1,200); {out}/summary.json, learning_curve.png"
+    )
 
 
 @guarded
-def export_cmd(name: str = typer.Argument(..., help="A trained controller of the registry: "
-                                             + " | ".join(n for n in registry.evaluable() if registry.get(n).learned)),
-               checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/NAME/seed0)."),
-               which: Optional[str] = typer.Option(None, help="best | final weights (default: the ones the registry entry loads)."),
-               out: Path = typer.Option(..., "-o", "--out", help="The .onnx file to write.")):
+def export_cmd(
+    name: str = typer.Argument(
+        ...,
+        help="A trained controller of the registry: "
+        + " | ".join(n for n in registry.evaluable() if registry.get(n).learned),
+    ),
+    checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/NAME/seed0)."),
+    which: Optional[str] = typer.Option(
+        None, help="best | final weights (default: the ones the registry entry loads)."
+    ),
+    out: Path = typer.Option(..., "-o", "--out", help="The .onnx file to write."),
+):
     """Export a trained actor to ONNX (LSTM state as explicit inputs/outputs); run it with --controller onnx:FILE."""
     check_controller(name)
     spec = registry.get(name)
     if not spec.learned:
-        fail(f"export: {name} is not a trained policy; choose one of "
-             f"{', '.join(n for n in registry.evaluable() if registry.get(n).learned)}")
+        fail(
+            f"export: {name} is not a trained policy; choose one of "
+            f"{', '.join(n for n in registry.evaluable() if registry.get(n).learned)}"
+        )
     which = which or spec.weights
     if which not in ("best", "final"):
         fail(f"--which: choose best or final (got {which!r})")
     from repro.learn.export import export_policy
+
     meta = export_policy(checkpoint or spec.checkpoint(), out, which)
-    console.print(f"wrote {out}: {meta['algo']} ({'LSTM' if meta['recurrent'] else 'MLP'} {meta['hidden']}), "
-                  f"max |torch - onnxruntime| {meta['max_abs_diff']:.1e} over 200 steps")
+    console.print(
+        f"wrote {out}: {meta['algo']} ({'LSTM' if meta['recurrent'] else 'MLP'} {meta['hidden']}), "
+        f"max |torch - onnxruntime| {meta['max_abs_diff']:.1e} over 200 steps"
+    )
 
 
 @guarded
-def tune_cmd(what: str = typer.Argument(..., help="observer: pid_observer; observer-adaptive: pid_observer_adaptive's "
-                                                   "forgetting; string: pid_leader_predecessor and pid_observer_string."),
-             env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
-             out: Optional[Path] = typer.Option(None, help="Config to (re)write (observer only; default: the registry's)."),
-             blend_only: bool = typer.Option(False, "--blend-only", help="observer-adaptive: keep the bank settings and "
-                                             "the grids recorded in the config, run only stage 3 (the raw-PID blend).")):
+def tune_cmd(
+    what: str = typer.Argument(
+        ...,
+        help="observer: pid_observer; observer-adaptive: pid_observer_adaptive's "
+        "forgetting; string: pid_leader_predecessor and pid_observer_string.",
+    ),
+    env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
+    out: Optional[Path] = typer.Option(None, help="Config to (re)write (observer only; default: the registry's)."),
+    blend_only: bool = typer.Option(
+        False,
+        "--blend-only",
+        help="observer-adaptive: keep the bank settings and "
+        "the grids recorded in the config, run only stage 3 (the raw-PID blend).",
+    ),
+):
     """The documented one-time tuning of a classical reference controller (tuning seeds only)."""
     if what not in ("observer", "observer-adaptive", "string"):
         fail(f"unknown tuning target {what!r}; choose observer, observer-adaptive or string")
@@ -121,6 +175,7 @@ def tune_cmd(what: str = typer.Argument(..., help="observer: pid_observer; obser
     from repro.config import load_observer_config
     from repro.experiments import strings as S
     from repro.experiments import tune_observer as TO
+
     env_cfg = load_env_config(env_config)
     path_of = lambda name: CONFIG_DIR.parent / registry.get(name).pid_config
     with Progress(console=console) as bar:
@@ -128,18 +183,23 @@ def tune_cmd(what: str = typer.Argument(..., help="observer: pid_observer; obser
             out = out or path_of(registry.OBSERVER_PID)
             task = bar.add_task("tuning pid_observer", total=len(TO.KP) * len(TO.ACCEL_PSD))
             best = TO.run(env_cfg, out, progress=lambda: bar.advance(task))
-            console.print(f"pid_observer: best kp {best['kp']}, accel_psd {best['accel_psd']} "
-                          f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}")
+            console.print(
+                f"pid_observer: best kp {best['kp']}, accel_psd {best['accel_psd']} "
+                f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}"
+            )
             return
         if what == "observer-adaptive":
             out = out or path_of(registry.ADAPTIVE_CLASSICAL)
-            task = bar.add_task("tuning pid_observer_adaptive",
-                                total=len(TO.BLEND_GRID) if blend_only else TO.ADAPTIVE_GRID_SIZE)
+            task = bar.add_task(
+                "tuning pid_observer_adaptive", total=len(TO.BLEND_GRID) if blend_only else TO.ADAPTIVE_GRID_SIZE
+            )
             best = TO.run_adaptive(env_cfg, out, progress=lambda: bar.advance(task), blend_only=blend_only)
-            console.print(f"pid_observer_adaptive: best forgetting {best['forgetting']}, noise gain scale "
-                          f"{best['noise_gain_scale']}, switch margin {best['switch_margin']}, prior {best['prior_nats']} "
-                          f"nats, noise hold {best['noise_hold_periods']} periods, blend {best['blend']} "
-                          f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}")
+            console.print(
+                f"pid_observer_adaptive: best forgetting {best['forgetting']}, noise gain scale "
+                f"{best['noise_gain_scale']}, switch margin {best['switch_margin']}, prior {best['prior_nats']} "
+                f"nats, noise hold {best['noise_hold_periods']} periods, blend {best['blend']} "
+                f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}"
+            )
             return
         base = load_observer_config(path_of(registry.OBSERVER_PID))
         for name, grid in ((registry.STRING_REFERENCES[0], S.LP_GRID), (registry.STRING_REFERENCES[1], S.OBS_GRID)):
@@ -149,15 +209,18 @@ def tune_cmd(what: str = typer.Argument(..., help="observer: pid_observer; obser
 
 
 @guarded
-def ladder_cmd(rungs: str = typer.Option("a,b,c,d,e", help="Comma-separated rungs (a: easiest ... e: the paper's)."),
-               seed: int = typer.Option(0, min=0, help="Training seed (>= 0)."),
-               steps: Optional[int] = typer.Option(None, min=1, help="Env-step budget per run (default: the registry configs')."),
-               train: bool = typer.Option(True, help="Train missing runs (--no-train: evaluate what exists)."),
-               results: Path = typer.Option(Path("results"), help="Results folder (ladder/<rung>/<controller>/)."),
-               progress: bool = typer.Option(True, help="Show progress bars.")):
+def ladder_cmd(
+    rungs: str = typer.Option("a,b,c,d,e", help="Comma-separated rungs (a: easiest ... e: the paper's)."),
+    seed: int = typer.Option(0, min=0, help="Training seed (>= 0)."),
+    steps: Optional[int] = typer.Option(None, min=1, help="Env-step budget per run (default: the registry configs')."),
+    train: bool = typer.Option(True, help="Train missing runs (--no-train: evaluate what exists)."),
+    results: Path = typer.Option(Path("results"), help="Results folder (ladder/<rung>/<controller>/)."),
+    progress: bool = typer.Option(True, help="Show progress bars."),
+):
     """The difficulty ladder: train RSAC and SAC-MLP on rungs that each add one difficulty, evaluate with the tuned PID."""
     from repro.experiments.ladder import LEARNERS, RUNGS, evaluate_rung, ladder_table, train_rung
     from repro.io import atomic_write_text
+
     names = [r.strip() for r in rungs.split(",") if r.strip()]
     known = {r.name: r for r in RUNGS}
     for n in names:
@@ -169,8 +232,10 @@ def ladder_cmd(rungs: str = typer.Option("a,b,c,d,e", help="Comma-separated rung
             for learner in LEARNERS:
                 train_rung(known[n], learner, seed, steps, progress=progress)
         for c, s in evaluate_rung(known[n], seed, results).items():
-            console.print(f"rung ({n}) {c}: {s['distance_error_mean_m']:.3f} m, {s['angle_error_mean_deg']:.1f} deg, "
-                          f"lost {s['lost_leader_episodes']}/{s['episodes']}")
+            console.print(
+                f"rung ({n}) {c}: {s['distance_error_mean_m']:.3f} m, {s['angle_error_mean_deg']:.1f} deg, "
+                f"lost {s['lost_leader_episodes']}/{s['episodes']}"
+            )
     table = ladder_table(results)
     atomic_write_text(Path(results) / "ladder_table.md", table)
     console.print(table, markup=False, highlight=False)

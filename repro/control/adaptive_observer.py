@@ -43,6 +43,7 @@ delay only, not the filter that goes with it; the bank scores every hypothesis a
 the very filter it then uses, handles a lost packet (every filter only predicts) and a noisier
 sensor (the sigma hypotheses) in the same way, and is a few batched 6x6 operations per period.
 """
+
 from __future__ import annotations
 
 import math
@@ -119,8 +120,12 @@ class KalmanBank:
         k0, k1 = self.p00 * s_inv, self.p10 * s_inv  # the gains of position and velocity
         x[..., :3] += k0 * innov
         x[..., 3:] += k1 * innov
-        self.p00, self.p01, self.p10, self.p11 = (self.p00 - k0 * self.p00, self.p01 - k0 * self.p01,
-                                                  self.p10 - k1 * self.p00, self.p11 - k1 * self.p01)
+        self.p00, self.p01, self.p10, self.p11 = (
+            self.p00 - k0 * self.p00,
+            self.p01 - k0 * self.p01,
+            self.p10 - k1 * self.p00,
+            self.p11 - k1 * self.p01,
+        )
         if self.horizon:
             self.past.append(x.copy())
         maha = (innov * innov * s_inv).sum(-1)
@@ -164,7 +169,9 @@ class SecondDifferenceNoise:
             scale = math.sqrt(1 / h2**2 + (1 / h1 + 1 / h2) ** 2 + 1 / h1**2)
             if self.diffs is None:
                 self.diffs = np.empty((self.window,) + d.shape)
-            self.diffs[self.count % self.window] = np.abs(d) / scale  # (D, 2), each a draw of |N(0, s^2)| under white noise
+            self.diffs[self.count % self.window] = (
+                np.abs(d) / scale
+            )  # (D, 2), each a draw of |N(0, s^2)| under white noise
             self.count += 1
 
     def __len__(self) -> int:
@@ -173,7 +180,7 @@ class SecondDifferenceNoise:
     def sigma(self, delay_index: int) -> float:
         # the median (np.median's value to the bit: the middle one, or the mean of the two) by a partial sort, a tenth
         # of np.median's cost at these sizes; it runs every period of every pair
-        v = self.diffs[:len(self), delay_index].ravel()
+        v = self.diffs[: len(self), delay_index].ravel()
         h = v.size // 2
         if v.size % 2:
             return float(np.partition(v, h)[h]) / 0.6745  # MAD = 0.6745 s
@@ -193,9 +200,19 @@ class RawPIDBlend:
     (:class:`SecondDifferenceNoise`, which a leader's manoeuvre does not move) and the share of lost packets. The
     observer's weight is the product of a ramp on each; where neither is high it is 1, the observer-PID alone."""
 
-    def __init__(self, pid: PIDController, window: int, min_noise_samples: int, min_loss_samples: int,
-                 noise_low: float, noise_high: float, weight_at_noise_high: float,
-                 loss_low: float, loss_high: float, weight_at_loss_high: float):
+    def __init__(
+        self,
+        pid: PIDController,
+        window: int,
+        min_noise_samples: int,
+        min_loss_samples: int,
+        noise_low: float,
+        noise_high: float,
+        weight_at_noise_high: float,
+        loss_low: float,
+        loss_high: float,
+        weight_at_loss_high: float,
+    ):
         self.pid = pid
         self.noise = SecondDifferenceNoise(window)
         self.window = int(window)
@@ -212,7 +229,9 @@ class RawPIDBlend:
         self.sigma_estimate_m = 0.0
         self.loss_estimate = 0.0
 
-    def mix(self, u_observer: np.ndarray, error: np.ndarray, z: np.ndarray, fresh: bool, delay_index: int) -> np.ndarray:
+    def mix(
+        self, u_observer: np.ndarray, error: np.ndarray, z: np.ndarray, fresh: bool, delay_index: int
+    ) -> np.ndarray:
         """This period's command: ``u_observer`` (the observer-PID's) blended with the raw PID's on ``error`` (the
         measured error, repeated on a lost packet, as a plain PID sees it). ``z``: the measured slot pose per delay
         hypothesis (D, 3); ``delay_index``: the acted-on one, whose measurements the sigma estimate reads."""
@@ -222,7 +241,9 @@ class RawPIDBlend:
         w = 1.0
         if len(self.noise) >= self.min_noise_samples:
             self.sigma_estimate_m = max(self.noise.sigma(delay_index), 1e-6)
-            x = (math.log(self.sigma_estimate_m) - math.log(self.noise_low)) / (math.log(self.noise_high) - math.log(self.noise_low))
+            x = (math.log(self.sigma_estimate_m) - math.log(self.noise_low)) / (
+                math.log(self.noise_high) - math.log(self.noise_low)
+            )
             w *= 1.0 - (1.0 - self.w_noise) * min(max(x, 0.0), 1.0)
         if len(self.arrived) >= self.min_loss_samples:
             self.loss_estimate = 1.0 - sum(self.arrived) / len(self.arrived)
@@ -237,11 +258,24 @@ class AdaptiveObserverPIDController(SlotTracking):
 
     name = "adaptive observer PID"
 
-    def __init__(self, env_cfg: EnvConfig, gains: dict[str, PIDGains], params: ObserverParams,
-                 delays_steps: list[int], sigmas: list[float], forgetting: float = 0.98, noise_gain_scale: float = 1.0,
-                 switch_margin: float = 0.0, prior_nats: float = 0.0,
-                 noise_window: int = 0, noise_min_samples: int = 10, evidence: str = "likelihood",
-                 evidence_horizon: int = 2, noise_hold_periods: int = 0, blend: RawPIDBlend | None = None):
+    def __init__(
+        self,
+        env_cfg: EnvConfig,
+        gains: dict[str, PIDGains],
+        params: ObserverParams,
+        delays_steps: list[int],
+        sigmas: list[float],
+        forgetting: float = 0.98,
+        noise_gain_scale: float = 1.0,
+        switch_margin: float = 0.0,
+        prior_nats: float = 0.0,
+        noise_window: int = 0,
+        noise_min_samples: int = 10,
+        evidence: str = "likelihood",
+        evidence_horizon: int = 2,
+        noise_hold_periods: int = 0,
+        blend: RawPIDBlend | None = None,
+    ):
         self.cfg, self.params = env_cfg, params
         self.blend = blend  # None: the observer-PID alone
         dt = env_cfg.world.control_dt
@@ -265,8 +299,9 @@ class AdaptiveObserverPIDController(SlotTracking):
         frac = np.arange(len(self.sigmas)) / max(len(self.sigmas) - 1, 1)
         self.kp_of = self.pid.kp[None, :] * float(noise_gain_scale) ** frac[:, None]  # (S, 3)
         self.ki_of = self.pid.ki[None, :] * float(noise_gain_scale) ** frac[:, None]
-        self.bank = KalmanBank(dt, params, len(self.delays), self.sigmas,
-                               horizon=evidence_horizon if evidence == "prediction" else 0)
+        self.bank = KalmanBank(
+            dt, params, len(self.delays), self.sigmas, horizon=evidence_horizon if evidence == "prediction" else 0
+        )
         self.odo = DriveOdometry(env_cfg)
         self.lo, self.hi = T.action_limits(env_cfg.robot)
         self.dt = dt
@@ -285,10 +320,15 @@ class AdaptiveObserverPIDController(SlotTracking):
         self.pid.reset()
         self.bank.reset()
         self.odo.reset()
-        self.history: deque[np.ndarray] = deque([self.odo.pose.copy()] * (int(self.hyp_delay.max()) + 1),
-                                                maxlen=int(self.hyp_delay.max()) + 1)
-        self.best = int(np.argmin(np.abs(self.hyp_delay * self.dt - self.cfg.sensing.delay_s)
-                                  + np.abs(self.hyp_sigma - self.cfg.sensing.position_noise_std)))  # the nominal hypothesis
+        self.history: deque[np.ndarray] = deque(
+            [self.odo.pose.copy()] * (int(self.hyp_delay.max()) + 1), maxlen=int(self.hyp_delay.max()) + 1
+        )
+        self.best = int(
+            np.argmin(
+                np.abs(self.hyp_delay * self.dt - self.cfg.sensing.delay_s)
+                + np.abs(self.hyp_sigma - self.cfg.sensing.position_noise_std)
+            )
+        )  # the nominal hypothesis
         self.nominal = self.best
         # the prior: the nominal figures are what the robot was built for, so their hypothesis starts prior_nats ahead
         # (the lead decays with the forgetting like any evidence); 0 = a flat prior
@@ -306,8 +346,10 @@ class AdaptiveObserverPIDController(SlotTracking):
         poses = np.array(self.history)  # oldest first; poses[-1 - d] is the pose d periods ago
         then = poses[len(poses) - 1 - self.delays]  # (D, 3) odometry pose when the measurement was taken, per delay
         c, s = np.cos(then[:, 2]), np.sin(then[:, 2])
-        z = np.stack([then[:, 0] + c * error[0] - s * error[1], then[:, 1] + s * error[0] + c * error[1],
-                      then[:, 2] + error[2]], -1)
+        z = np.stack(
+            [then[:, 0] + c * error[0] - s * error[1], then[:, 1] + s * error[0] + c * error[1], then[:, 2] + error[2]],
+            -1,
+        )
         scored = fresh and self.bank.initialised  # the first measurement only initialises the filters
         score = self.bank.step(z if fresh else None).reshape(-1)  # the innovation log-likelihoods
         if self.noise_mad is not None:
@@ -357,6 +399,11 @@ class AdaptiveObserverPIDController(SlotTracking):
         """What a recording draws beside the truth: the acted-on delay and noise hypotheses."""
         out = {"delay_estimate_s": self.delay_estimate_s, "noise_estimate_m": self.noise_estimate_m}
         if self.blend is not None:  # the observer's share of the command, and what schedules it
-            out.update({"observer_weight": self.blend.weight, "sigma_estimate_m": self.blend.sigma_estimate_m,
-                        "loss_estimate": self.blend.loss_estimate})
+            out.update(
+                {
+                    "observer_weight": self.blend.weight,
+                    "sigma_estimate_m": self.blend.sigma_estimate_m,
+                    "loss_estimate": self.blend.loss_estimate,
+                }
+            )
         return out

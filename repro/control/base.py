@@ -3,6 +3,7 @@
 A controller maps the Eq. (9) observation to an Eq. (10) action in [-1, 1]^3 and keeps any
 memory it needs between calls; ``reset()`` clears it at every episode start.
 """
+
 from __future__ import annotations
 
 import logging

@@ -1,4 +1,5 @@
 """Build any registered controller by name (``repro.registry``), wrapped in the same safety layer."""
+
 from __future__ import annotations
 
 import hashlib
@@ -31,12 +32,25 @@ def make_observer(env_cfg: EnvConfig, cfg: ObserverPIDConfig):
 def make_adaptive_observer(env_cfg: EnvConfig, cfg):
     """The (unwrapped) ``pid_observer_adaptive`` controller of an adaptive observer config."""
     from repro.control.adaptive_observer import AdaptiveObserverPIDController
+
     o, b = cfg.observer, cfg.bank
-    return AdaptiveObserverPIDController(env_cfg, gains_of(cfg), ObserverParams(o.accel_psd, o.yaw_accel_psd, o.feedforward),
-                                         b.delays_steps(env_cfg.world.control_dt), b.sigmas(), b.forgetting,
-                                         b.noise_gain_scale, b.switch_margin, b.prior_nats,
-                                         b.noise_window, b.noise_min_samples, b.evidence, b.evidence_horizon,
-                                         b.noise_hold_periods, raw_pid_blend(env_cfg, b.blend))
+    return AdaptiveObserverPIDController(
+        env_cfg,
+        gains_of(cfg),
+        ObserverParams(o.accel_psd, o.yaw_accel_psd, o.feedforward),
+        b.delays_steps(env_cfg.world.control_dt),
+        b.sigmas(),
+        b.forgetting,
+        b.noise_gain_scale,
+        b.switch_margin,
+        b.prior_nats,
+        b.noise_window,
+        b.noise_min_samples,
+        b.evidence,
+        b.evidence_horizon,
+        b.noise_hold_periods,
+        raw_pid_blend(env_cfg, b.blend),
+    )
 
 
 def raw_pid_blend(env_cfg: EnvConfig, cfg):
@@ -44,7 +58,10 @@ def raw_pid_blend(env_cfg: EnvConfig, cfg):
     if cfg is None:
         return None
     from repro.control.adaptive_observer import RawPIDBlend
-    pid = PIDController(env_cfg.robot, env_cfg.task, env_cfg.world.control_dt, gains_of(load_pid_config(REPO_ROOT / cfg.pid_config)))
+
+    pid = PIDController(
+        env_cfg.robot, env_cfg.task, env_cfg.world.control_dt, gains_of(load_pid_config(REPO_ROOT / cfg.pid_config))
+    )
     return RawPIDBlend(pid, **cfg.model_dump(exclude={"pid_config"}))  # the config's fields are its arguments
 
 
@@ -54,12 +71,14 @@ def config_sha1(controller: "str | registry.ControllerSpec") -> str | None:
     spec = registry.resolve(controller)
     if spec.kind == "residual":
         from repro.config import load_train_config
+
         spec = registry.get(load_train_config(REPO_ROOT / spec.train_config).residual.base)
     if spec.kind == "onnx" or not spec.pid_config:
         return None
     data = (REPO_ROOT / spec.pid_config).read_bytes()
     if spec.kind == "adaptive_observer":
         from repro.config import load_adaptive_observer_config
+
         blend = load_adaptive_observer_config(REPO_ROOT / spec.pid_config).bank.blend
         if blend is not None:  # the blend's PID gains are part of the controller
             data += (REPO_ROOT / blend.pid_config).read_bytes()
@@ -74,6 +93,7 @@ def checkpoint_sha1(controller: "str | registry.ControllerSpec", checkpoint: Pat
     if not spec.learned:
         return None
     from repro.learn.policy import weights_path
+
     path = weights_path(checkpoint or spec.checkpoint(), spec.weights)
     return hashlib.sha1(path.read_bytes()).hexdigest() if path.is_file() else None
 
@@ -83,24 +103,36 @@ def trained_obs_bound(env_cfg: EnvConfig) -> float:
     return float(max(T.bounds(env_cfg.task) / (2.0 * T.bounds(env_cfg.task))))
 
 
-def make_controller(controller: "str | registry.ControllerSpec", env_cfg: EnvConfig, checkpoint: Path | None = None,
-                    actor_window: int | None = None, true_cfg: EnvConfig | None = None,
-                    topology: str = "predecessor"):
+def make_controller(
+    controller: "str | registry.ControllerSpec",
+    env_cfg: EnvConfig,
+    checkpoint: Path | None = None,
+    actor_window: int | None = None,
+    true_cfg: EnvConfig | None = None,
+    topology: str = "predecessor",
+):
     """The controller ``controller`` (a registry name, ``onnx:FILE``, or the :class:`~repro.registry.ControllerSpec`
     a caller already resolved: the registry is visited once) for a follower whose formation edge has ``topology``:
     a controller that reads Eq. (9) only gets the first 3 columns of a ``leader_predecessor`` observation (the paper's
     controllers keep Eq. 9); one that needs the root's broadcast is refused elsewhere, in one line."""
     spec = registry.resolve(controller)
     if spec.topology == "leader_predecessor" and topology != "leader_predecessor":  # refused before anything loads
-        raise ReproError(f"--controller: {spec.name} reads the root leader's broadcast (topology leader_predecessor); "
-                         f"run it with `repro eval formation` on a formation whose topology is leader_predecessor "
-                         f"(e.g. configs/formations/column_50_lp.yaml)")
+        raise ReproError(
+            f"--controller: {spec.name} reads the root leader's broadcast (topology leader_predecessor); "
+            f"run it with `repro eval formation` on a formation whose topology is leader_predecessor "
+            f"(e.g. configs/formations/column_50_lp.yaml)"
+        )
     ctrl = build(spec, env_cfg, checkpoint, actor_window, true_cfg)
     return OwnLeaderOnly(ctrl) if topology == "leader_predecessor" and spec.topology == "predecessor" else ctrl
 
 
-def build(spec: registry.ControllerSpec, env_cfg: EnvConfig, checkpoint: Path | None = None,
-          actor_window: int | None = None, true_cfg: EnvConfig | None = None) -> SafeController:
+def build(
+    spec: registry.ControllerSpec,
+    env_cfg: EnvConfig,
+    checkpoint: Path | None = None,
+    actor_window: int | None = None,
+    true_cfg: EnvConfig | None = None,
+) -> SafeController:
     """Build ``spec``'s controller with the builder its kind names (:func:`builder_of`), in the safety wrapper.
 
     ``env_cfg`` is what the controller is built to assume: the nominal figures a deployed robot
@@ -112,12 +144,16 @@ def build(spec: registry.ControllerSpec, env_cfg: EnvConfig, checkpoint: Path | 
         env_cfg = true_cfg
     make = builder_of(spec)
     if make is None:
-        raise ReproError(f"--controller: {spec.name} is trained by stable-baselines3 and shown in Fig. 6 only; "
-                         f"choose one of {', '.join(registry.evaluable())}")
+        raise ReproError(
+            f"--controller: {spec.name} is trained by stable-baselines3 and shown in Fig. 6 only; "
+            f"choose one of {', '.join(registry.evaluable())}"
+        )
     if checkpoint is not None and spec.kind not in ("policy", "residual"):
         what = "an ONNX file" if spec.kind == "onnx" else f"a classical controller (a PID, kind {spec.kind})"
-        raise ReproError(f"--checkpoint: {spec.name} is {what} and loads no {'other ' if spec.kind == 'onnx' else ''}weights "
-                         f"(got {checkpoint})")
+        raise ReproError(
+            f"--checkpoint: {spec.name} is {what} and loads no {'other ' if spec.kind == 'onnx' else ''}weights "
+            f"(got {checkpoint})"
+        )
     stop = T.normalize_action([0.0, 0.0, 0.0], env_cfg.robot)
     ctrl, obs_bound = make(spec, env_cfg, checkpoint, actor_window, true_cfg)
     ctrl.name = spec.name
@@ -127,14 +163,18 @@ def build(spec: registry.ControllerSpec, env_cfg: EnvConfig, checkpoint: Path | 
 def _classical(spec, env_cfg, checkpoint, actor_window, true_cfg):
     path = REPO_ROOT / spec.pid_config
     if spec.kind == "pid":
-        return PIDController(env_cfg.robot, env_cfg.task, env_cfg.world.control_dt, gains_of(load_pid_config(path))), None
+        return PIDController(
+            env_cfg.robot, env_cfg.task, env_cfg.world.control_dt, gains_of(load_pid_config(path))
+        ), None
     if spec.kind == "observer":
         return make_observer(env_cfg, load_observer_config(path)), None
     if spec.kind == "adaptive_observer":
         from repro.config import load_adaptive_observer_config
+
         return make_adaptive_observer(env_cfg, load_adaptive_observer_config(path)), None
     from repro.config import load_leader_predecessor_config
     from repro.control.string_pid import LeaderPredecessorPID
+
     return LeaderPredecessorPID(env_cfg, load_leader_predecessor_config(path)), None
 
 
@@ -142,17 +182,23 @@ def _policy(spec, env_cfg, checkpoint, actor_window, true_cfg):
     import torch
 
     from repro.learn.policy import load_policy
+
     torch.set_num_threads(1)  # per-frame cost is measured (and best) on one pinned thread everywhere
     policy = load_policy(checkpoint or spec.checkpoint(), which=spec.weights, window=actor_window)
     policy.name = spec.name
     if spec.kind == "residual":  # base + bounded residual; the composer clips the actor's Eq. (9) columns itself
         from repro.learn.residual import ResidualController
+
         res = policy.meta["train_config"]["residual"]
-        return ResidualController(make_composer(res["base"], res["bound"], env_cfg, true_cfg, res.get("noise_input", False)),
-                                  policy, spec.name), None
+        return ResidualController(
+            make_composer(res["base"], res["bound"], env_cfg, true_cfg, res.get("noise_input", False)),
+            policy,
+            spec.name,
+        ), None
     extra = policy.meta["train_config"].get("actor_inputs")
     if extra:  # an actor that reads more than Eq. (9): its inputs clip Eq. (9) themselves
         from repro.learn.actor_inputs import AugmentedController
+
         return AugmentedController(make_actor_inputs(extra, env_cfg, true_cfg), policy, spec.name), None
     return policy, trained_obs_bound(env_cfg)
 
@@ -164,8 +210,12 @@ def _onnx(spec, env_cfg, checkpoint, actor_window, true_cfg):
     residual = actor.meta.get("residual")
     if residual:
         from repro.learn.residual import ResidualController
-        return ResidualController(make_composer(residual["base"], residual["bound"], env_cfg, true_cfg,
-                                                residual.get("noise_input", False)), actor, spec.name), None
+
+        return ResidualController(
+            make_composer(residual["base"], residual["bound"], env_cfg, true_cfg, residual.get("noise_input", False)),
+            actor,
+            spec.name,
+        ), None
     return actor, trained_obs_bound(env_cfg)
 
 
@@ -181,26 +231,35 @@ def builder_of(spec: registry.ControllerSpec):
     return None
 
 
-def make_composer(base: str, bound: float, env_cfg: EnvConfig, true_cfg: EnvConfig | None = None,
-                  noise_input: bool = False):
+def make_composer(
+    base: str, bound: float, env_cfg: EnvConfig, true_cfg: EnvConfig | None = None, noise_input: bool = False
+):
     """A :class:`~repro.learn.residual.ResidualComposer` over the classical entry ``base``, built from ``env_cfg``
     (the nominal figures; an oracle base from ``true_cfg``)."""
     from repro.learn.residual import ResidualComposer
+
     spec = registry.get(base)
     if spec.kind not in ("pid", "observer", "adaptive_observer"):
-        raise ReproError(f"residual.base: {base} is not a classical controller (kind {spec.kind}); "
-                         f"choose one of {', '.join(n for n, e in registry.REGISTRY.items() if e.kind in ('pid', 'observer', 'adaptive_observer'))}")
+        raise ReproError(
+            f"residual.base: {base} is not a classical controller (kind {spec.kind}); "
+            f"choose one of {', '.join(n for n, e in registry.REGISTRY.items() if e.kind in ('pid', 'observer', 'adaptive_observer'))}"
+        )
     inner = build(spec, env_cfg, true_cfg=true_cfg).inner
-    return ResidualComposer(inner, bound, T.action_limits(env_cfg.robot)[1], obs_bound=trained_obs_bound(env_cfg),
-                            noise_input=noise_input)
+    return ResidualComposer(
+        inner, bound, T.action_limits(env_cfg.robot)[1], obs_bound=trained_obs_bound(env_cfg), noise_input=noise_input
+    )
 
 
 def make_actor_inputs(names: list[str], env_cfg: EnvConfig, true_cfg: EnvConfig | None = None):
     """The :class:`~repro.learn.actor_inputs.ActorInputs` of ``names``; ``slot_velocity`` is the estimate of a
     ``pid_observer_adaptive`` built from ``env_cfg`` (the nominal figures and the ranges)."""
     from repro.learn.actor_inputs import ActorInputs
-    observer = build(registry.get(registry.ADAPTIVE_CLASSICAL), env_cfg, true_cfg=true_cfg).inner \
-        if "slot_velocity" in names else None
+
+    observer = (
+        build(registry.get(registry.ADAPTIVE_CLASSICAL), env_cfg, true_cfg=true_cfg).inner
+        if "slot_velocity" in names
+        else None
+    )
     return ActorInputs(list(names), env_cfg.robot, observer, obs_bound=trained_obs_bound(env_cfg))
 
 
@@ -209,8 +268,11 @@ def composer_factory(cfg, env_cfg: EnvConfig):
     nominal figures); with ``actor_inputs``, a callable making its actor inputs; as :func:`repro.learn.train.train`
     takes them (picklable: collection workers are spawned processes). None for any other config."""
     from functools import partial
+
     if getattr(cfg, "residual", None) is not None:
-        return partial(make_composer, cfg.residual.base, cfg.residual.bound, env_cfg, noise_input=cfg.residual.noise_input)
+        return partial(
+            make_composer, cfg.residual.base, cfg.residual.bound, env_cfg, noise_input=cfg.residual.noise_input
+        )
     if getattr(cfg, "actor_inputs", None):
         return partial(make_actor_inputs, list(cfg.actor_inputs), env_cfg)
     return None

@@ -26,6 +26,7 @@ Per step ``k`` (observation ``e_k`` = error of the relative pose measured ``d`` 
 Gains and noise densities: ``configs/pid/observer.yaml``, tuned once by ``repro tune observer`` on
 tuning seeds that no evaluation uses (see that file for the procedure and its result).
 """
+
 from __future__ import annotations
 
 import math
@@ -208,8 +209,6 @@ class ObserverPIDController(SlotTracking):
         then only predicts (the feedback still acts on the predicted error)."""
         then = self.history[0]  # odometry pose when the measurement was taken
         c, s = math.cos(then[2]), math.sin(then[2])
-        z = np.array([then[0] + c * error[0] - s * error[1], then[1] + s * error[0] + c * error[1],
-                      then[2] + error[2]])
+        z = np.array([then[0] + c * error[0] - s * error[1], then[1] + s * error[0] + c * error[1], then[2] + error[2]])
         self.kf.step(z if fresh else None)
         return self.track(self.kf.predicted(self.delay_steps))
-

@@ -5,6 +5,7 @@ LSTM state as explicit inputs and outputs (``obs [, h, c] -> action [, h_out, c_
 facts a controller needs in the model's metadata (``repro`` key, JSON). This module imports only
 numpy and onnxruntime -- never torch -- so an ONNX-only evaluation carries no torch in memory.
 """
+
 from __future__ import annotations
 
 import json
@@ -22,7 +23,7 @@ def is_onnx(name: str) -> bool:
 
 
 def onnx_path(name: str) -> Path:
-    return Path(name[len(PREFIX):])
+    return Path(name[len(PREFIX) :])
 
 
 class OnnxPolicyController:
@@ -30,6 +31,7 @@ class OnnxPolicyController:
 
     def __init__(self, path: Path, threads: int = 1):
         import onnxruntime as ort
+
         path = Path(path)
         if not path.is_file():
             raise CheckpointError(f"{path}: ONNX file not found (make one with `repro export`)")
@@ -47,7 +49,11 @@ class OnnxPolicyController:
         self.meta = meta
         self.name = f"{PREFIX}{path}"
         self.obs_dim, self.act_dim = int(meta["obs_dim"]), int(meta["act_dim"])
-        self.prev_action, self.recurrent, self.hidden = bool(meta["prev_action"]), bool(meta["recurrent"]), int(meta["hidden"])
+        self.prev_action, self.recurrent, self.hidden = (
+            bool(meta["prev_action"]),
+            bool(meta["recurrent"]),
+            int(meta["hidden"]),
+        )
         self.reset()
 
     def reset(self) -> None:

@@ -6,6 +6,7 @@ Eq. (10). Anti-windup: conditional integration (the integrator freezes while its
 saturated in the direction of the error) plus a clamp of the integral at output_limit / ki.
 The derivative acts on the error, with a first step of zero (no derivative kick).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass

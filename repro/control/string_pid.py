@@ -19,6 +19,7 @@ the lever arm (5 mrad at 70 m is 0.35 m), so ``kl`` must stay small: a trade-off
 Gains: ``configs/pid/leader_predecessor.yaml``, tuned once by ``repro tune string`` on tuning
 seeds and a formation no evaluation uses (the file records the procedure and the grid).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -51,7 +52,9 @@ class LeaderPredecessorPID:
     def act(self, obs: np.ndarray) -> np.ndarray:
         obs = np.asarray(obs, float)
         if obs.shape[-1] != OBS_DIM:
-            raise ValueError(f"{self.name} reads the leader_predecessor observation ({OBS_DIM} columns), got {obs.shape[-1]}")
+            raise ValueError(
+                f"{self.name} reads the leader_predecessor observation ({OBS_DIM} columns), got {obs.shape[-1]}"
+            )
         e_pred = T.error_from_state(obs[:3], self.task)
         e_root = T.error_from_state(obs[3:6], self.task)
         v_root = obs[6:9] * self.half

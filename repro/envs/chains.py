@@ -13,6 +13,7 @@ The interface is :class:`~repro.envs.formation.VecLeaderFollowerEnv`'s, with one
 (``num_pairs`` streams in chain order), so the trainer's ``collect_round`` serves both; chains are
 reset whole (every stream of a chain, with the seed of its first follower's stream).
 """
+
 from __future__ import annotations
 
 import gymnasium as gym
@@ -44,8 +45,12 @@ def draw_chain_episode(rng: np.random.Generator, cfg: EnvConfig, depth: int) -> 
     poses = [first["leader"]]
     for ep in edges:
         poses.append(follower_start(poses[-1], ep["desired"], ep["offset"]))
-    return {"motion": first["motion"], "condition": first["condition"], "poses": np.array(poses),
-            "desired": np.array([ep["desired"] for ep in edges])}
+    return {
+        "motion": first["motion"],
+        "condition": first["condition"],
+        "poses": np.array(poses),
+        "desired": np.array([ep["desired"] for ep in edges]),
+    }
 
 
 class VecChainEnv(VecStreams):
@@ -55,8 +60,13 @@ class VecChainEnv(VecStreams):
         self.cfg, self.depths, self.topology = env_cfg, [int(d) for d in depths], topology
         names, leader_of = chain_names(self.depths)
         self.num_pairs = sum(self.depths)  # streams (the name the trainer's collector reads)
-        self.core = FormationCore(env_cfg, names, leader_of, separate_robots=True,
-                                  broadcast=[topology == "leader_predecessor"] * self.num_pairs)
+        self.core = FormationCore(
+            env_cfg,
+            names,
+            leader_of,
+            separate_robots=True,
+            broadcast=[topology == "leader_predecessor"] * self.num_pairs,
+        )
         self.first_stream = np.concatenate([[0], np.cumsum(self.depths)[:-1]]).astype(int)
         self.chain_of = np.repeat(np.arange(len(self.depths)), self.depths)  # stream -> its chain
         self.max_steps = int(round(env_cfg.task.episode_s * env_cfg.world.control_hz))
@@ -73,8 +83,10 @@ class VecChainEnv(VecStreams):
         seed_of = dict(zip(streams, seeds))
         chains = sorted({int(self.chain_of[s]) for s in seed_of})
         if sorted(seed_of) != [s for k in chains for s in self.streams_of(k)]:
-            raise ConfigError(f"VecChainEnv.reset_pairs: chains reset whole; streams {sorted(seed_of)} split a chain "
-                              f"(chains start at streams {self.first_stream.tolist()})")
+            raise ConfigError(
+                f"VecChainEnv.reset_pairs: chains reset whole; streams {sorted(seed_of)} split a chain "
+                f"(chains start at streams {self.first_stream.tolist()})"
+            )
         poses, desired, motions, rngs, conditions = [], [], [], [], []
         for k in chains:
             rng = np.random.default_rng(seed_of[int(self.first_stream[k])])
@@ -85,5 +97,6 @@ class VecChainEnv(VecStreams):
             rngs.append(rng)
             conditions.append(ep["condition"])
             self.steps[list(self.streams_of(k))] = 0
-        return self.core.reset(np.concatenate(poses), np.concatenate(desired), motions, rngs, trees=chains,
-                               conditions=conditions)
+        return self.core.reset(
+            np.concatenate(poses), np.concatenate(desired), motions, rngs, trees=chains, conditions=conditions
+        )

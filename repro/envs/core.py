@@ -14,6 +14,7 @@ tree's reset. ``step`` returns arrays indexed by follower plus an ``info`` dict 
 everything a trace needs (poses, twists, wheel angles, relative poses, errors, commands,
 leader modes), so one rollout function (``repro.rollout``) serves every experiment.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -38,8 +39,15 @@ class Tree:
 
 
 class FormationCore:
-    def __init__(self, cfg: EnvConfig, names: list[str], leader_of: dict[str, str], separate_trees: bool = False,
-                 broadcast: list[bool] | None = None, separate_robots: bool = False):
+    def __init__(
+        self,
+        cfg: EnvConfig,
+        names: list[str],
+        leader_of: dict[str, str],
+        separate_trees: bool = False,
+        broadcast: list[bool] | None = None,
+        separate_robots: bool = False,
+    ):
         """``leader_of`` maps follower -> leader name; the graph must be a forest (the caller validates).
 
         ``separate_trees``: robots of different trees never collide (K pairs in one scene);
@@ -61,8 +69,13 @@ class FormationCore:
         self.tree_of = np.empty(len(self.names), dtype=np.int64)
         for k, tr in enumerate(self.trees):
             self.tree_of[list(tr.robots)] = k
-        groups = ([int(self.tree_of[i]) for i in range(len(self.names))] if separate_trees else
-                  list(range(len(self.names))) if separate_robots else None)
+        groups = (
+            [int(self.tree_of[i]) for i in range(len(self.names))]
+            if separate_trees
+            else list(range(len(self.names)))
+            if separate_robots
+            else None
+        )
         self.world = World(cfg, self.names, groups)
         self.sensors = [RelativePoseSensor(cfg.sensing, cfg.world.control_dt) for _ in self.follower_names]
         self.desired = np.zeros((len(self.follower_names), 3))
@@ -92,6 +105,7 @@ class FormationCore:
             while n in self.leader_of:
                 n = self.leader_of[n]
             return n
+
         roots = [n for n in self.names if n not in self.leader_of]
         return [Tree(self.index[r], tuple(self.index[n] for n in self.names if root_of(n) == r)) for r in roots]
 
@@ -105,16 +119,24 @@ class FormationCore:
 
     def relative(self, poses: np.ndarray) -> np.ndarray:
         """(F, 3) true relative pose of each follower's leader in the follower frame (Eq. 2, 5)."""
-        return np.array([relative_pose(poses[li], poses[fi]) for li, fi in zip(self.leaders, self.followers)]).reshape(-1, 3)
+        return np.array([relative_pose(poses[li], poses[fi]) for li, fi in zip(self.leaders, self.followers)]).reshape(
+            -1, 3
+        )
 
     def _edges_of(self, trees) -> list[int]:
         ts = set(trees)
         return [e for e, fi in enumerate(self.followers) if self.tree_of[fi] in ts]
 
     # ----------------------------------------------------------------- reset / step
-    def reset(self, poses: np.ndarray, desired: np.ndarray, motions: list[LeaderPath],
-              rng: np.random.Generator | list[np.random.Generator], trees: list[int] | None = None,
-              conditions: list[dict] | None = None) -> np.ndarray:
+    def reset(
+        self,
+        poses: np.ndarray,
+        desired: np.ndarray,
+        motions: list[LeaderPath],
+        rng: np.random.Generator | list[np.random.Generator],
+        trees: list[int] | None = None,
+        conditions: list[dict] | None = None,
+    ) -> np.ndarray:
         """Reset whole trees (default: all, in order): robot poses (N_t, 3) of those trees' robots in
         core order, desired relative poses (F_t, 3) of their followers, one leader path and one
         random stream (sensor noise) per tree, and optionally one condition per tree
@@ -144,8 +166,10 @@ class FormationCore:
         full[robots] = np.asarray(poses, float).reshape(-1, 3)
         rel = self.reset_relative = self.relative(full)
         if self.broadcasting:
-            want = T.root_desired_poses({f: self.leader_of[f] for f in self.follower_names},
-                                        {f: self.desired[e] for e, f in enumerate(self.follower_names)})
+            want = T.root_desired_poses(
+                {f: self.leader_of[f] for f in self.follower_names},
+                {f: self.desired[e] for e, f in enumerate(self.follower_names)},
+            )
             self.root_desired[edges] = [want[self.follower_names[e]] for e in edges]
             root_rel, root_twist = self._root_truth(full, np.zeros((len(self.names), 3)))
         for e in edges:
@@ -159,8 +183,12 @@ class FormationCore:
 
     def _root_truth(self, poses: np.ndarray, twists: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(F, 3) true pose of each follower's root in the follower frame, and the root's body twist."""
-        return (np.array([relative_pose(poses[r], poses[fi]) for r, fi in zip(self.root_of_edge, self.followers)]).reshape(-1, 3),
-                np.asarray(twists, float)[self.root_of_edge].reshape(-1, 3))
+        return (
+            np.array([relative_pose(poses[r], poses[fi]) for r, fi in zip(self.root_of_edge, self.followers)]).reshape(
+                -1, 3
+            ),
+            np.asarray(twists, float)[self.root_of_edge].reshape(-1, 3),
+        )
 
     def _broadcast_obs(self, e: int, root_rel: np.ndarray, root_twist: np.ndarray) -> np.ndarray:
         """Columns 3-8 of a broadcast follower's observation, from the measured root pose and twist."""
@@ -206,8 +234,9 @@ class FormationCore:
             obs[e, :3] = T.normalized_state(self._measured[e], self.desired[e], tk)
             if self.broadcast[e]:
                 rng = self.broadcast_rngs[self.tree_of[self.followers[e]]]
-                obs[e, 3:] = self._broadcast_obs(e, self.root_sensors[e].push(root_rel[e], rng),
-                                                 self.twist_sensors[e].push(root_twist[e], rng))
+                obs[e, 3:] = self._broadcast_obs(
+                    e, self.root_sensors[e].push(root_rel[e], rng), self.twist_sensors[e].push(root_twist[e], rng)
+                )
             reward[e] = T.formation_reward(rel[e], self.desired[e], tk)
             oob[e] = T.out_of_bounds(rel[e], self.desired[e], tk)
         self._obs = obs
@@ -232,7 +261,9 @@ class FormationCore:
         half = self._half_range
         out = np.empty((len(self.follower_names), self.privileged_dim), np.float32)
         for e, (li, fi) in enumerate(zip(self.leaders, self.followers)):
-            leader_in_f = body_to_world_velocity(rel[e], twists[li])  # rotated by the leader's heading in the follower frame
+            leader_in_f = body_to_world_velocity(
+                rel[e], twists[li]
+            )  # rotated by the leader's heading in the follower frame
             out[e, :3] = T.normalized_state(rel[e], self.desired[e], self.cfg.task)
             out[e, 3:6] = leader_in_f / half
             out[e, 6:9] = twists[fi] / half

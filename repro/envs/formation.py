@@ -11,6 +11,7 @@ Both are faces over :class:`~repro.envs.core.FormationCore`, the same core as
 - :class:`VecLeaderFollowerEnv` -- K leader-follower pairs in one scene, each its own collision
   group, each with its own random episode (the paper's augmentation), reset on its own when it ends.
 """
+
 from __future__ import annotations
 
 import gymnasium as gym
@@ -35,8 +36,10 @@ def validate_tree(cfg: FormationConfig, source: str = "formation") -> str:
             if n not in names:
                 raise ConfigError(f"{source}: edges.{k}.{role}: unknown robot {n!r} (robots: {', '.join(cfg.robots)})")
         if e.follower in leader_of:
-            raise ConfigError(f"{source}: edges.{k}.follower: {e.follower!r} has two leaders "
-                              f"({leader_of[e.follower]!r} and {e.leader!r}); each follower needs exactly one")
+            raise ConfigError(
+                f"{source}: edges.{k}.follower: {e.follower!r} has two leaders "
+                f"({leader_of[e.follower]!r} and {e.leader!r}); each follower needs exactly one"
+            )
         leader_of[e.follower] = e.leader
     for start in cfg.robots:
         seen, n = {start}, start
@@ -60,12 +63,14 @@ def check_no_overlap(cfg: FormationConfig, footprint_m: float, source: str = "fo
     names = list(cfg.robots)
     xy = np.array([[cfg.initial_poses[n].x, cfg.initial_poses[n].y] for n in names])
     for i in range(len(names)):
-        d = np.hypot(*(xy[i + 1:] - xy[i]).T) if i + 1 < len(names) else np.array([])
+        d = np.hypot(*(xy[i + 1 :] - xy[i]).T) if i + 1 < len(names) else np.array([])
         close = np.flatnonzero(d < footprint_m)
         if close.size:
             j = i + 1 + int(close[0])
-            raise ConfigError(f"{source}: initial_poses: robots {names[i]!r} and {names[j]!r} start {d[close[0]]:.2f} m apart, "
-                              f"closer than a robot's footprint ({footprint_m:.2f} m); move one of them")
+            raise ConfigError(
+                f"{source}: initial_poses: robots {names[i]!r} and {names[j]!r} start {d[close[0]]:.2f} m apart, "
+                f"closer than a robot's footprint ({footprint_m:.2f} m); move one of them"
+            )
 
 
 class FormationEnv(gym.Env):
@@ -81,13 +86,25 @@ class FormationEnv(gym.Env):
         self.leader_of = {e.follower: e.leader for e in formation.edges}
         followers = [n for n in self.robot_names if n in self.leader_of]
         self.topology = {f: formation.edge_topology(f) for f in followers}
-        self.core = FormationCore(env_cfg, self.robot_names, self.leader_of,
-                                  broadcast=[self.topology[f] == "leader_predecessor" for f in followers])
+        self.core = FormationCore(
+            env_cfg,
+            self.robot_names,
+            self.leader_of,
+            broadcast=[self.topology[f] == "leader_predecessor" for f in followers],
+        )
         self.follower_names = self.core.follower_names
         by_follower = {e.follower: e for e in formation.edges}
-        self.edge_desired = np.array([T.desired_relative_pose(by_follower[f].distance, by_follower[f].bearing_deg,
-                                                              by_follower[f].heading_deg) for f in self.follower_names])
-        self.fixed_motion = as_leader_path(leader_motion) if leader_motion is not None else scripted_leader_motion(formation.leader_path)
+        self.edge_desired = np.array(
+            [
+                T.desired_relative_pose(by_follower[f].distance, by_follower[f].bearing_deg, by_follower[f].heading_deg)
+                for f in self.follower_names
+            ]
+        )
+        self.fixed_motion = (
+            as_leader_path(leader_motion)
+            if leader_motion is not None
+            else scripted_leader_motion(formation.leader_path)
+        )
         n = len(self.follower_names)
         self.observation_space = gym.spaces.Box(-1.0, 1.0, (n, self.core.obs_dim), np.float32)
         self.action_space = gym.spaces.Box(-1.0, 1.0, (n, 3), np.float32)
@@ -106,7 +123,9 @@ class FormationEnv(gym.Env):
         super().reset(seed=seed)
         opts = options or {}
         motion = as_leader_path(opts["leader_motion"]) if "leader_motion" in opts else self.fixed_motion
-        poses = np.array([[p.x, p.y, np.deg2rad(p.theta_deg)] for p in (self.formation.initial_poses[n] for n in self.robot_names)])
+        poses = np.array(
+            [[p.x, p.y, np.deg2rad(p.theta_deg)] for p in (self.formation.initial_poses[n] for n in self.robot_names)]
+        )
         obs = self.core.reset(poses, self.edge_desired, [motion], self.np_random)
         self.steps = 0
         return obs, self._info(self.core.info())
@@ -160,8 +179,9 @@ class VecLeaderFollowerEnv(VecStreams):
     def __init__(self, env_cfg: EnvConfig, num_pairs: int, max_speed: float | None = None):
         self.cfg, self.num_pairs, self.max_speed = env_cfg, int(num_pairs), max_speed
         names = [n for k in range(self.num_pairs) for n in (f"leader{k}", f"follower{k}")]
-        self.core = FormationCore(env_cfg, names, {f"follower{k}": f"leader{k}" for k in range(self.num_pairs)},
-                                  separate_trees=True)
+        self.core = FormationCore(
+            env_cfg, names, {f"follower{k}": f"leader{k}" for k in range(self.num_pairs)}, separate_trees=True
+        )
         self.max_steps = int(round(env_cfg.task.episode_s * env_cfg.world.control_hz))
         self.steps = np.zeros(self.num_pairs, dtype=np.int64)
         self.rngs = [np.random.default_rng(0) for _ in range(self.num_pairs)]
@@ -181,6 +201,11 @@ class VecLeaderFollowerEnv(VecStreams):
             self.steps[k] = 0
         order = np.argsort(pairs)
         poses = np.array(poses).reshape(-1, 2, 3)[order].reshape(-1, 3)
-        return self.core.reset(poses, np.array(desired)[order], [motions[i] for i in order],
-                               [self.rngs[pairs[i]] for i in order], trees=sorted(pairs),
-                               conditions=[conditions[i] for i in order])
+        return self.core.reset(
+            poses,
+            np.array(desired)[order],
+            [motions[i] for i in order],
+            [self.rngs[pairs[i]] for i in order],
+            trees=sorted(pairs),
+            conditions=[conditions[i] for i in order],
+        )

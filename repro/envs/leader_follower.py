@@ -14,6 +14,7 @@ The leader's motion is the paper's random augmentation by default. Give it any
 Other ``reset`` options: ``leader_start`` (x, y, theta) and ``follower_offset`` (dx, dy, dtheta)
 from the slot, which replace the random draws.
 """
+
 from __future__ import annotations
 
 import gymnasium as gym
@@ -38,8 +39,13 @@ def as_leader_path(motion) -> LeaderPath:
     raise TypeError(f"leader_motion must be a LeaderPath or a callable t -> (vx, vy, wz), got {type(motion).__name__}")
 
 
-def draw_pair_episode(rng: np.random.Generator, cfg: EnvConfig, max_speed: float | None = None,
-                      leader_mode: str | None = None, bearing_deg: float | None = None) -> dict:
+def draw_pair_episode(
+    rng: np.random.Generator,
+    cfg: EnvConfig,
+    max_speed: float | None = None,
+    leader_mode: str | None = None,
+    bearing_deg: float | None = None,
+) -> dict:
     """One random episode of a pair (paper 3.1): leader motion, desired slot, leader start, follower
     offset, and the episode's condition (``repro.sim.condition``).
 
@@ -59,8 +65,12 @@ def draw_pair_episode(rng: np.random.Generator, cfg: EnvConfig, max_speed: float
     distance = drawn.get("distance_m", tk.desired_distance)
     desired = T.desired_relative_pose(distance, bearing, tk.desired_heading_deg)
     leader = np.array([0.0, 0.0, rng.uniform(-np.pi, np.pi)])
-    offset = np.array([*rng.uniform(-tk.init_offset_xy, tk.init_offset_xy, 2),
-                       rng.uniform(-tk.init_offset_theta, tk.init_offset_theta)])
+    offset = np.array(
+        [
+            *rng.uniform(-tk.init_offset_xy, tk.init_offset_xy, 2),
+            rng.uniform(-tk.init_offset_theta, tk.init_offset_theta),
+        ]
+    )
     condition = {**fixed_condition(cfg, speed, float(bearing), float(distance)), **drawn}
     return {"motion": motion, "desired": desired, "leader": leader, "offset": offset, "condition": condition}
 
@@ -76,9 +86,16 @@ def follower_start(leader: np.ndarray, desired: np.ndarray, offset: np.ndarray) 
 class LeaderFollowerEnv(gym.Env):
     metadata = {"render_modes": []}
 
-    def __init__(self, config: EnvConfig | None = None, max_speed: float | None = None,
-                 leader_mode: str | None = None, desired_bearing_deg: float | None = None,
-                 leader_motion=None, render_mode: str | None = None, topology: str = "predecessor"):
+    def __init__(
+        self,
+        config: EnvConfig | None = None,
+        max_speed: float | None = None,
+        leader_mode: str | None = None,
+        desired_bearing_deg: float | None = None,
+        leader_motion=None,
+        render_mode: str | None = None,
+        topology: str = "predecessor",
+    ):
         self.cfg = config or EnvConfig()
         self.max_speed = max_speed
         self.leader_mode = leader_mode
@@ -86,7 +103,9 @@ class LeaderFollowerEnv(gym.Env):
         self.fixed_motion = as_leader_path(leader_motion) if leader_motion is not None else None
         # under leader_predecessor the follower also hears its root -- here its own leader (the chain-trained
         # policies' evaluation pair); the observation then has 9 columns (see FormationCore)
-        self.core = FormationCore(self.cfg, [LEADER, FOLLOWER], {FOLLOWER: LEADER}, broadcast=[topology == "leader_predecessor"])
+        self.core = FormationCore(
+            self.cfg, [LEADER, FOLLOWER], {FOLLOWER: LEADER}, broadcast=[topology == "leader_predecessor"]
+        )
         self.observation_space = gym.spaces.Box(-1.0, 1.0, (self.core.obs_dim,), np.float32)
         self.action_space = gym.spaces.Box(-1.0, 1.0, (3,), np.float32)
         self.max_steps = int(round(self.cfg.task.episode_s * self.cfg.world.control_hz))
@@ -120,8 +139,9 @@ class LeaderFollowerEnv(gym.Env):
             leader = np.asarray(motion.start_pose, float).copy()
         offset = np.asarray(opts.get("follower_offset", ep["offset"]), float)
         follower = follower_start(leader, desired, offset)
-        obs = self.core.reset(np.stack([leader, follower]), desired[None], [motion], self.np_random,
-                              conditions=[ep["condition"]])
+        obs = self.core.reset(
+            np.stack([leader, follower]), desired[None], [motion], self.np_random, conditions=[ep["condition"]]
+        )
         self.steps = 0
         return obs[0], self._info(self.core.info(rel=self.core.reset_relative))
 

@@ -12,6 +12,7 @@
   default): the step after a pair's episode ends returns that pair's first observation of a new
   episode, reward 0 and no termination, and ignores its action.
 """
+
 from __future__ import annotations
 
 import functools
@@ -34,7 +35,9 @@ class FormationParallelEnv(ParallelEnv):
     def __init__(self, formation: FormationConfig | str | Path, env_config: EnvConfig | str | Path | None = None):
         source = str(formation) if not isinstance(formation, FormationConfig) else "formation"
         form = formation if isinstance(formation, FormationConfig) else load_formation_config(formation)
-        env_cfg = env_config if isinstance(env_config, EnvConfig) else load_env_config(env_config or CONFIG_DIR / "env.yaml")
+        env_cfg = (
+            env_config if isinstance(env_config, EnvConfig) else load_env_config(env_config or CONFIG_DIR / "env.yaml")
+        )
         self.terminate_on_bounds = env_cfg.task.terminate_on_bounds
         # the whole-formation env never ends the episode for one follower: agents end one by one here
         cfg = env_cfg.model_copy(update={"task": env_cfg.task.model_copy(update={"terminate_on_bounds": False})})
@@ -47,7 +50,9 @@ class FormationParallelEnv(ParallelEnv):
         self._stop = T.normalize_action([0.0, 0.0, 0.0], cfg.robot).astype(np.float32)
         self._stopped: set[str] = set()
         core = self.formation_env.core
-        self.state_space = gym.spaces.Box(-np.inf, np.inf, (len(self.possible_agents) * core.privileged_dim,), np.float32)
+        self.state_space = gym.spaces.Box(
+            -np.inf, np.inf, (len(self.possible_agents) * core.privileged_dim,), np.float32
+        )
 
     @functools.lru_cache(maxsize=None)
     def observation_space(self, agent: str) -> gym.spaces.Box:
@@ -57,7 +62,9 @@ class FormationParallelEnv(ParallelEnv):
         return self._act_space[agent]
 
     def reset(self, seed: int | None = None, options: dict | None = None):
-        obs, info = self.formation_env.reset(seed=seed, options={k: v for k, v in (options or {}).items() if k == "leader_motion"})
+        obs, info = self.formation_env.reset(
+            seed=seed, options={k: v for k, v in (options or {}).items() if k == "leader_motion"}
+        )
         if seed is not None:
             for k, a in enumerate(self.possible_agents):
                 self._act_space[a].seed(seed + k)
@@ -82,8 +89,12 @@ class FormationParallelEnv(ParallelEnv):
 
     def _agent_info(self, info: dict, agent: str) -> dict:
         k = self._row[agent]
-        return {"leader": self.formation_env.leader_of[agent], "distance_error": float(info["distance_error"][k]),
-                "angle_error": float(info["angle_error"][k]), "time": info["time"]}
+        return {
+            "leader": self.formation_env.leader_of[agent],
+            "distance_error": float(info["distance_error"][k]),
+            "angle_error": float(info["angle_error"][k]),
+            "time": info["time"],
+        }
 
     def state(self) -> np.ndarray:
         return self.formation_env.core.privileged_state().reshape(-1)
@@ -103,9 +114,16 @@ class LeaderFollowerVectorEnv(gym.vector.VectorEnv):
 
     metadata = {"render_modes": [], "autoreset_mode": gym.vector.AutoresetMode.NEXT_STEP}
 
-    def __init__(self, num_envs: int = 8, env_config: EnvConfig | str | Path | None = None, max_speed: float | None = None,
-                 **kwargs):
-        env_cfg = env_config if isinstance(env_config, EnvConfig) else load_env_config(env_config or CONFIG_DIR / "env.yaml")
+    def __init__(
+        self,
+        num_envs: int = 8,
+        env_config: EnvConfig | str | Path | None = None,
+        max_speed: float | None = None,
+        **kwargs,
+    ):
+        env_cfg = (
+            env_config if isinstance(env_config, EnvConfig) else load_env_config(env_config or CONFIG_DIR / "env.yaml")
+        )
         self.pairs = VecLeaderFollowerEnv(env_cfg, int(num_envs), max_speed)
         self.num_envs = int(num_envs)
         self.render_mode = None

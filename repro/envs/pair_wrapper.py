@@ -1,6 +1,7 @@
 """The K-pair scene seen through one adapter per pair (a residual's composer, an actor's extra inputs).
 
 Numpy only: the deployed controllers' modules import it without the simulator."""
+
 from __future__ import annotations
 
 import numpy as np

@@ -5,6 +5,7 @@ Pose bounds are symmetric half-widths about the desired relative pose: x in
 of Eq. (9) is 2 * bound. The observation of Eq. (9) is ordered as in the paper:
 [theta, x, y]. It lies in [-0.5, 0.5] inside the bounds; the environment clips it to [-1, 1].
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -44,6 +45,7 @@ def root_desired_poses(leader_of: dict[str, str], desired: dict[str, np.ndarray]
         if n not in slot:
             slot[n] = slot_pose(slot_of(leader_of[n]), desired[n])
         return slot[n]
+
     return {f: relative_pose(np.zeros(3), slot_of(f)) for f in leader_of}
 
 
@@ -72,7 +74,10 @@ def error_from_state(state, task: TaskConfig) -> np.ndarray:
 
 
 def action_limits(robot: RobotConfig) -> tuple[np.ndarray, np.ndarray]:
-    return (np.array([robot.vx.low, robot.vy.low, robot.wz.low]), np.array([robot.vx.high, robot.vy.high, robot.wz.high]))
+    return (
+        np.array([robot.vx.low, robot.vy.low, robot.wz.low]),
+        np.array([robot.vx.high, robot.vy.high, robot.wz.high]),
+    )
 
 
 def normalize_action(twist, robot: RobotConfig) -> np.ndarray:

@@ -6,6 +6,7 @@ of Eq. 9 depends on the bounds). All of them run the same evaluation as Fig. 8 a
 10 episodes, seeds 0-9, leader max speed 1.0 m/s unless stated. ``repro eval ablations`` runs
 them; ``repro report`` tabulates them.
 """
+
 from __future__ import annotations
 
 from functools import lru_cache
@@ -55,16 +56,22 @@ def long_runs(root: Path, min_steps: int) -> list[str]:
 
 def available(selected=None) -> list[Variant]:
     """Variants whose weights are in this checkout (a variant without weights is skipped, not faked)."""
-    return [v for v in (selected or variants()) if v.checkpoint is None or (REPO_ROOT / v.checkpoint / "policy.json").is_file()]
+    return [
+        v
+        for v in (selected or variants())
+        if v.checkpoint is None or (REPO_ROOT / v.checkpoint / "policy.json").is_file()
+    ]
 
 
 def run_variant(v: Variant, out_root: Path, episodes: int = 10, seed: int = 0) -> dict:
     from repro.experiments.random_motion import run_random_motion
     from repro.experiments.summary import write_outputs
+
     env_cfg = load_env_config(REPO_ROOT / v.env_config)
     ck = REPO_ROOT / v.checkpoint if v.checkpoint else None
-    traces, summary, tm = run_random_motion(v.controller, v.max_speed, episodes, seed, env_cfg, ck,
-                                            actor_window=v.actor_window)
+    traces, summary, tm = run_random_motion(
+        v.controller, v.max_speed, episodes, seed, env_cfg, ck, actor_window=v.actor_window
+    )
     summary["variant"] = v.name
     write_outputs(Path(out_root) / v.name, summary, traces, tm)
     return summary

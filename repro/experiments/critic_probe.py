@@ -8,6 +8,7 @@ holds the replay buffer); retrain with the command in the folder's ``policy.json
 ``results/diagnostics/critic_probe_<run>_<seed>.json``: the actor's action and pre-squash std, the critic's
 argmax per component, and Q's range over the scan (RESULTS.md, "What the critic reads").
 """
+
 from __future__ import annotations
 
 import sys
@@ -20,6 +21,7 @@ from repro import registry
 
 def probe(checkpoint: Path, speed: float = 1.0, steps=(150, 199)) -> dict:
     import torch
+
     torch.set_num_threads(1)
     from repro.config import load_env_config
     from repro.io import REPO_ROOT
@@ -30,12 +32,14 @@ def probe(checkpoint: Path, speed: float = 1.0, steps=(150, 199)) -> dict:
     from repro.config import TrainConfig
     from repro.envs.core import FormationCore
     from repro.sim.leader import CallableMotion
+
     meta = read_json(checkpoint / "policy.json")
     cfg = TrainConfig.model_validate(meta["train_config"])
     agent = make_agent(cfg, 0, 3, 3, FormationCore.PRIVILEGED_DIM)
     agent.load_state_dict(load_tensors(checkpoint / "resume.pt", required=("agent",))["agent"])
-    env = LeaderFollowerEnv(load_env_config(REPO_ROOT / "configs" / "env.yaml"),
-                            leader_motion=CallableMotion(lambda t: (speed, 0.0, 0.0)))
+    env = LeaderFollowerEnv(
+        load_env_config(REPO_ROOT / "configs" / "env.yaml"), leader_motion=CallableMotion(lambda t: (speed, 0.0, 0.0))
+    )
     obs, _ = env.reset(seed=1)
     hc, rows = None, {}
     for k in range(max(steps) + 1):
@@ -58,11 +62,18 @@ def probe(checkpoint: Path, speed: float = 1.0, steps=(150, 199)) -> dict:
                 with torch.no_grad():
                     q1, q2 = agent.critic.q(agent.critic.features(feat), torch.from_numpy(acts.astype(np.float32)))
                 q = torch.min(q1, q2).numpy()
-                per[name] = {"actor": float(a[dim]), "critic_argmax": float(grid[q.argmax()]),
-                             "q_at_actor": float(q[int(np.argmin(np.abs(grid - a[dim])))]), "q_min": float(q.min()),
-                             "q_max": float(q.max())}
-            rows[str(k)] = {"action": per, "pre_squash_std": std.view(-1).numpy().round(4).tolist(),
-                            "error_xy_m_theta_deg": [float(obs[1] * 3.0), float(obs[2] * 3.0), float(np.rad2deg(obs[0] * np.pi))]}
+                per[name] = {
+                    "actor": float(a[dim]),
+                    "critic_argmax": float(grid[q.argmax()]),
+                    "q_at_actor": float(q[int(np.argmin(np.abs(grid - a[dim])))]),
+                    "q_min": float(q.min()),
+                    "q_max": float(q.max()),
+                }
+            rows[str(k)] = {
+                "action": per,
+                "pre_squash_std": std.view(-1).numpy().round(4).tolist(),
+                "error_xy_m_theta_deg": [float(obs[1] * 3.0), float(obs[2] * 3.0), float(np.rad2deg(obs[0] * np.pi))],
+            }
         obs, _, _, _, _ = env.step(a)
     return {"checkpoint": str(checkpoint), "speed": speed, "steps": rows}
 
@@ -70,14 +81,17 @@ def probe(checkpoint: Path, speed: float = 1.0, steps=(150, 199)) -> dict:
 def main(argv: list[str]) -> None:
     from repro.io import REPO_ROOT
     from repro.io import write_json
+
     ck = Path(argv[0]) if argv else registry.get(registry.DEFAULT_CONTROLLER).checkpoint()
     res = probe(ck)
     write_json(res, REPO_ROOT / "results" / "diagnostics" / f"critic_probe_{ck.parent.name}_{ck.name}.json")
     for k, r in res["steps"].items():
         print(f"step {k}: std {r['pre_squash_std']}, error {np.round(r['error_xy_m_theta_deg'], 3).tolist()}")
         for n, v in r["action"].items():
-            print(f"  {n}: actor {v['actor']:+.3f}  critic argmax {v['critic_argmax']:+.3f}  "
-                  f"Q {v['q_min']:.1f}..{v['q_max']:.1f} (at actor {v['q_at_actor']:.1f})")
+            print(
+                f"  {n}: actor {v['actor']:+.3f}  critic argmax {v['critic_argmax']:+.3f}  "
+                f"Q {v['q_min']:.1f}..{v['q_max']:.1f} (at actor {v['q_at_actor']:.1f})"
+            )
 
 
 if __name__ == "__main__":

@@ -14,6 +14,7 @@ Builders (:func:`column`, :func:`grid`, :func:`diamond`) make the shipped YAML f
 robot-count sweep of :func:`cost_vs_robots`: wall time per control step (physics + every
 controller) and controller time per follower, against the number of robots.
 """
+
 from __future__ import annotations
 
 import time
@@ -42,8 +43,14 @@ def first_time(times: np.ndarray, ok: np.ndarray, hold: bool) -> float | None:
 
 
 # ----------------------------------------------------------------------------- builders
-def _formation(name: str, edges: list[tuple[str, str, float, float]], slots: dict[str, tuple[float, float]],
-               leader_path: list[dict], duration_s: float, jitter: float = 0.3) -> FormationConfig:
+def _formation(
+    name: str,
+    edges: list[tuple[str, str, float, float]],
+    slots: dict[str, tuple[float, float]],
+    leader_path: list[dict],
+    duration_s: float,
+    jitter: float = 0.3,
+) -> FormationConfig:
     """Initial poses = the slots (leader facing +x) perturbed by a deterministic +-``jitter`` pattern."""
     names = list(slots)
     poses = {}
@@ -54,10 +61,19 @@ def _formation(name: str, edges: list[tuple[str, str, float, float]], slots: dic
         else:
             sgn = 1.0 if i % 2 else -1.0
             poses[n] = {"x": x - 0.5 * jitter, "y": y + sgn * jitter, "theta_deg": sgn * 10.0}
-    return FormationConfig.model_validate({
-        "name": name, "robots": names,
-        "edges": [{"leader": lf, "follower": f, "distance": d, "bearing_deg": b, "heading_deg": 0.0} for lf, f, d, b in edges],
-        "initial_poses": poses, "leader_path": leader_path, "duration_s": duration_s})
+    return FormationConfig.model_validate(
+        {
+            "name": name,
+            "robots": names,
+            "edges": [
+                {"leader": lf, "follower": f, "distance": d, "bearing_deg": b, "heading_deg": 0.0}
+                for lf, f, d, b in edges
+            ],
+            "initial_poses": poses,
+            "leader_path": leader_path,
+            "duration_s": duration_s,
+        }
+    )
 
 
 def default_path(duration_s: float = 30.0) -> list[dict]:
@@ -68,11 +84,16 @@ def default_path(duration_s: float = 30.0) -> list[dict]:
     column turning at 0.1 rad/s would ask 3.8 m/s of its tail, beyond the 2 m/s command limit)."""
     a = duration_s / 3.0
     lane = min(5.0, a)
-    return [{"duration_s": a, "vx": 0.5}, {"duration_s": lane, "vx": 0.5, "vy": 0.3},
-            {"duration_s": duration_s - a - lane, "vx": 0.5}]
+    return [
+        {"duration_s": a, "vx": 0.5},
+        {"duration_s": lane, "vx": 0.5, "vy": 0.3},
+        {"duration_s": duration_s - a - lane, "vx": 0.5},
+    ]
 
 
-def column(n: int, spacing: float = 2.0, x0: float = 16.0, y0: float = -10.0, duration_s: float = 30.0) -> FormationConfig:
+def column(
+    n: int, spacing: float = 2.0, x0: float = 16.0, y0: float = -10.0, duration_s: float = 30.0
+) -> FormationConfig:
     """R1 leads, R_{i+1} follows R_i ``spacing`` m behind (bearing 0: the leader straight ahead)."""
     names = [f"R{i + 1}" for i in range(n)]
     slots = {nm: (x0 - spacing * i, y0) for i, nm in enumerate(names)}
@@ -80,8 +101,9 @@ def column(n: int, spacing: float = 2.0, x0: float = 16.0, y0: float = -10.0, du
     return _formation(f"column-{n}", edges, slots, default_path(duration_s), duration_s)
 
 
-def grid(rows: int, cols: int, spacing: float = 2.0, x0: float = 10.0, y0: float = -10.0,
-         duration_s: float = 30.0) -> FormationConfig:
+def grid(
+    rows: int, cols: int, spacing: float = 2.0, x0: float = 10.0, y0: float = -10.0, duration_s: float = 30.0
+) -> FormationConfig:
     """Front row abreast (each robot beside its neighbour nearer the centre, bearing +-90 deg); every
     further row follows the robot in front of it (bearing 0). ``cols`` odd puts the leader in the middle."""
     names, slots, edges = [], {}, []
@@ -113,6 +135,7 @@ def diamond(spacing: float = 2.0, x0: float = 10.0, y0: float = -10.0, duration_
 
 def to_yaml(f: FormationConfig, header: str) -> str:
     import yaml
+
     return header + yaml.safe_dump(f.model_dump(exclude_none=True), sort_keys=False, width=120, default_flow_style=None)
 
 
@@ -145,17 +168,28 @@ def string_stability(trace: Trace, formation: FormationConfig, lost_m: float = L
     levels = sorted({dep[f] for f in fs})
     sig = {lv: np.stack([trace.distance_error[f] for f in fs if dep[f] == lv]) for lv in levels}
     l2 = {lv: float(np.sqrt(np.mean(sig[lv] ** 2))) for lv in levels}  # per follower, so levels of any width compare
-    by_depth = [{"depth": lv, "followers": sum(dep[f] == lv for f in fs),
-                 "distance_error_mean_m": float(np.mean([mean[f] for f in fs if dep[f] == lv])),
-                 "distance_error_peak_m": float(np.mean([peak[f] for f in fs if dep[f] == lv])),
-                 "l2_gain": l2[lv] / max(l2[levels[0]], 1e-12),
-                 "linf_gain": float(sig[lv].max()) / max(float(sig[levels[0]].max()), 1e-12)} for lv in levels]
+    by_depth = [
+        {
+            "depth": lv,
+            "followers": sum(dep[f] == lv for f in fs),
+            "distance_error_mean_m": float(np.mean([mean[f] for f in fs if dep[f] == lv])),
+            "distance_error_peak_m": float(np.mean([peak[f] for f in fs if dep[f] == lv])),
+            "l2_gain": l2[lv] / max(l2[levels[0]], 1e-12),
+            "linf_gain": float(sig[lv].max()) / max(float(sig[levels[0]].max()), 1e-12),
+        }
+        for lv in levels
+    ]
     first, last = by_depth[0], by_depth[-1]
-    return {"depth_of": {f: dep[f] for f in fs}, "error_vs_depth": by_depth, "max_depth": levels[-1],
-            "last_over_first_mean": last["distance_error_mean_m"] / max(first["distance_error_mean_m"], 1e-12),
-            "last_over_first_peak": last["distance_error_peak_m"] / max(first["distance_error_peak_m"], 1e-12),
-            "l2_gain_max": max(r["l2_gain"] for r in by_depth), "linf_gain_max": max(r["linf_gain"] for r in by_depth),
-            "lost_followers": [f for f in fs if peak[f] > lost_m]}
+    return {
+        "depth_of": {f: dep[f] for f in fs},
+        "error_vs_depth": by_depth,
+        "max_depth": levels[-1],
+        "last_over_first_mean": last["distance_error_mean_m"] / max(first["distance_error_mean_m"], 1e-12),
+        "last_over_first_peak": last["distance_error_peak_m"] / max(first["distance_error_peak_m"], 1e-12),
+        "l2_gain_max": max(r["l2_gain"] for r in by_depth),
+        "linf_gain_max": max(r["linf_gain"] for r in by_depth),
+        "lost_followers": [f for f in fs if peak[f] > lost_m],
+    }
 
 
 def pool_episodes(per_episode: list[dict]) -> dict:
@@ -164,24 +198,48 @@ def pool_episodes(per_episode: list[dict]) -> dict:
     out = {k: float(np.mean([e[k] for e in per_episode])) for k in keys}
     rows = []
     for k, r in enumerate(per_episode[0]["error_vs_depth"]):
-        rows.append({**r, **{c: float(np.mean([e["error_vs_depth"][k][c] for e in per_episode]))
-                             for c in ("distance_error_mean_m", "distance_error_peak_m", "l2_gain", "linf_gain")}})
-    out.update({"depth_of": per_episode[0]["depth_of"], "max_depth": per_episode[0]["max_depth"], "error_vs_depth": rows,
-                "per_episode": [{k: e[k] for k in (*keys, "lost_followers")} for e in per_episode]})
+        rows.append(
+            {
+                **r,
+                **{
+                    c: float(np.mean([e["error_vs_depth"][k][c] for e in per_episode]))
+                    for c in ("distance_error_mean_m", "distance_error_peak_m", "l2_gain", "linf_gain")
+                },
+            }
+        )
+    out.update(
+        {
+            "depth_of": per_episode[0]["depth_of"],
+            "max_depth": per_episode[0]["max_depth"],
+            "error_vs_depth": rows,
+            "per_episode": [{k: e[k] for k in (*keys, "lost_followers")} for e in per_episode],
+        }
+    )
     return out
 
 
-def formation_episode(controller: str, env_cfg: EnvConfig, formation: FormationConfig, seed: int = 0,
-                      checkpoint: Path | None = None, source: str = "formation", leader_motion=None, make=None):
+def formation_episode(
+    controller: str,
+    env_cfg: EnvConfig,
+    formation: FormationConfig,
+    seed: int = 0,
+    checkpoint: Path | None = None,
+    source: str = "formation",
+    leader_motion=None,
+    make=None,
+):
     """One episode of ``formation`` (evaluations never terminate): its trace, the config it ran (env and formation),
     its per-follower errors and when it formed and settled (:func:`repro.experiments.v_shape.first_time`)."""
     from repro.control.factory import make_controller
     from repro.envs.formation import FormationEnv
     from repro.rollout import rollout
+
     cfg = env_cfg.model_copy(update={"task": env_cfg.task.model_copy(update={"terminate_on_bounds": False})})
     env = FormationEnv(cfg, formation, source, leader_motion=leader_motion)
-    ctrls = [make(env.topology[f]) if make else make_controller(controller, cfg, checkpoint, topology=env.topology[f])
-             for f in env.follower_names]
+    ctrls = [
+        make(env.topology[f]) if make else make_controller(controller, cfg, checkpoint, topology=env.topology[f])
+        for f in env.follower_names
+    ]
     trace = rollout(env, ctrls, seed, experiment="formation", name=controller)
     trace.meta["formation"] = formation.name
     fs, t = trace.followers, trace.times
@@ -189,38 +247,63 @@ def formation_episode(controller: str, env_cfg: EnvConfig, formation: FormationC
     all_a = np.rad2deg(np.stack([trace.angle_error[f] for f in fs]))
     formed = first_time(t, np.all(all_d < FORM_DISTANCE_M, 0), hold=False)
     settled = first_time(t, np.all(all_d < SETTLE_DISTANCE_M, 0) & np.all(all_a < SETTLE_ANGLE_DEG, 0), hold=True)
-    per = {f: {"distance_error_final_m": float(trace.distance_error[f][-1]),
-               "angle_error_final_deg": float(np.rad2deg(trace.angle_error[f][-1])),
-               "distance_error_mean_m": float(trace.distance_error[f].mean())} for f in fs}
+    per = {
+        f: {
+            "distance_error_final_m": float(trace.distance_error[f][-1]),
+            "angle_error_final_deg": float(np.rad2deg(trace.angle_error[f][-1])),
+            "distance_error_mean_m": float(trace.distance_error[f].mean()),
+        }
+        for f in fs
+    }
     trace.meta.update({"time_to_form_s": formed, "time_to_settle_s": settled})
     return trace, {"env": cfg.model_dump(), "formation": formation.model_dump()}, per, formed, settled
 
 
-def run_formation(controller: str, env_cfg: EnvConfig, formation: FormationConfig, seed: int = 0,
-                  checkpoint: Path | None = None, source: str = "formation", leader_motion=None, episodes: int = 1,
-                  make=None):
+def run_formation(
+    controller: str,
+    env_cfg: EnvConfig,
+    formation: FormationConfig,
+    seed: int = 0,
+    checkpoint: Path | None = None,
+    source: str = "formation",
+    leader_motion=None,
+    episodes: int = 1,
+    make=None,
+):
     """``episodes`` episodes of ``formation`` (seeds ``seed``, ``seed + 1``, ...: the sensor noise; the start
     poses are the config's): traces, summary (means over episodes, per follower, string stability, lost
     followers per episode), timing. ``make``: see :func:`repro.experiments.v_shape.run_v_shape`."""
     from repro.io import ConfigError
     from repro.experiments.summary import summarize, timing
+
     if len(formation.robots) > MAX_ROBOTS:
         raise ConfigError(f"{source}: robots: at most {MAX_ROBOTS} robots in one scene (got {len(formation.robots)})")
     traces, pers, t0 = [], [], time.perf_counter()
     for k in range(episodes):
-        trace, config, per, formed, settled = formation_episode(controller, env_cfg, formation, seed + k, checkpoint, source,
-                                                                leader_motion, make)
+        trace, config, per, formed, settled = formation_episode(
+            controller, env_cfg, formation, seed + k, checkpoint, source, leader_motion, make
+        )
         traces.append(trace)
         pers.append(per)
         if k == 0:
             first = {"config": config, "time_to_form_s": formed, "time_to_settle_s": settled}
     wall = time.perf_counter() - t0
     per = [string_stability(t, formation) for t in traces]
-    summary = summarize(traces, "formation", controller, first["config"],
-                        {"time_to_form_s": first["time_to_form_s"], "time_to_settle_s": first["time_to_settle_s"],
-                         "duration_s": formation.duration_s, "topology": formation.topology,
-                         "per_follower": {f: {key: float(np.mean([p[f][key] for p in pers])) for key in pers[0][f]}
-                                          for f in pers[0]}})
+    summary = summarize(
+        traces,
+        "formation",
+        controller,
+        first["config"],
+        {
+            "time_to_form_s": first["time_to_form_s"],
+            "time_to_settle_s": first["time_to_settle_s"],
+            "duration_s": formation.duration_s,
+            "topology": formation.topology,
+            "per_follower": {
+                f: {key: float(np.mean([p[f][key] for p in pers])) for key in pers[0][f]} for f in pers[0]
+            },
+        },
+    )
     summary["lost_followers"] = [e["lost_followers"] for e in per]
     summary["string_stability"] = pool_episodes(per)
     summary["robots"] = len(formation.robots)
@@ -234,23 +317,31 @@ def controller_summaries(folder: Path) -> dict[str, dict]:
     import json
 
     from repro import registry
-    return {c: json.loads((Path(folder) / c / "summary.json").read_text()) for c in registry.REGISTRY
-            if (Path(folder) / c / "summary.json").is_file()}
+
+    return {
+        c: json.loads((Path(folder) / c / "summary.json").read_text())
+        for c in registry.REGISTRY
+        if (Path(folder) / c / "summary.json").is_file()
+    }
 
 
 def folder_summaries(folder: Path, fresh: dict[str, dict]) -> dict[str, dict]:
     """Every controller's summary in a formation folder (``folder/<controller>/summary.json``), the ``fresh``
     ones replacing what was there, string roster first: a run that adds controllers to a folder draws them all."""
     from repro import registry
+
     found = {**controller_summaries(folder), **fresh}
     order = [c for c in registry.string_controllers() if c in found]
     return {c: found[c] for c in order + [c for c in registry.REGISTRY if c in found and c not in order]}
 
 
-def cost_vs_robots(controller: str, env_cfg: EnvConfig, sizes=(2, 5, 10, 20, 35, 50), duration_s: float = 5.0) -> list[dict]:
+def cost_vs_robots(
+    controller: str, env_cfg: EnvConfig, sizes=(2, 5, 10, 20, 35, 50), duration_s: float = 5.0
+) -> list[dict]:
     """Per control step: wall time (physics + all controllers) and controller time per follower, for
     grids of 5 columns (a pair for 2 robots) with ``sizes`` robots. One process, one thread."""
     from repro.experiments.summary import WARMUP_STEPS
+
     run_formation(controller, env_cfg, column(2, duration_s=1.0), source="warm-up")  # first-scene costs excluded
     rows = []
     for n in sizes:
@@ -260,19 +351,35 @@ def cost_vs_robots(controller: str, env_cfg: EnvConfig, sizes=(2, 5, 10, 20, 35,
             cols = 5
             f = grid(int(np.ceil(n / cols)), cols, duration_s=duration_s)
             keep = f.robots[:n]
-            f = FormationConfig.model_validate({**f.model_dump(), "robots": keep,
-                                                "edges": [e.model_dump() for e in f.edges if e.follower in keep],
-                                                "initial_poses": {k: v.model_dump() for k, v in f.initial_poses.items() if k in keep}})
+            f = FormationConfig.model_validate(
+                {
+                    **f.model_dump(),
+                    "robots": keep,
+                    "edges": [e.model_dump() for e in f.edges if e.follower in keep],
+                    "initial_poses": {k: v.model_dump() for k, v in f.initial_poses.items() if k in keep},
+                }
+            )
         (trace,), _, tm = run_formation(controller, env_cfg, f, source=f"{n} robots")
         lat = np.concatenate([trace.latency_ns[x][WARMUP_STEPS:] for x in trace.followers]) / 1e3
-        rows.append({"robots": n, "followers": n - 1, "wall_per_control_step_ms": tm["wall_per_control_step_ms"],
-                     "controller_per_follower_us": float(np.median(lat)),
-                     "realtime_factor": 100.0 / tm["wall_per_control_step_ms"]})
+        rows.append(
+            {
+                "robots": n,
+                "followers": n - 1,
+                "wall_per_control_step_ms": tm["wall_per_control_step_ms"],
+                "controller_per_follower_us": float(np.median(lat)),
+                "realtime_factor": 100.0 / tm["wall_per_control_step_ms"],
+            }
+        )
     return rows
 
 
 def cost_table_md(rows: list[dict]) -> str:
     """The cost-per-step table of :func:`cost_vs_robots` as markdown."""
-    return ("| robots | wall per control step [ms] | controller per follower p50 [µs] | real-time factor |\n|---|---|---|---|\n"
-            + "".join(f"| {r['robots']} | {r['wall_per_control_step_ms']:.2f} | {r['controller_per_follower_us']:.0f} | "
-                      f"{r['realtime_factor']:.1f}x |\n" for r in rows))
+    return (
+        "| robots | wall per control step [ms] | controller per follower p50 [µs] | real-time factor |\n|---|---|---|---|\n"
+        + "".join(
+            f"| {r['robots']} | {r['wall_per_control_step_ms']:.2f} | {r['controller_per_follower_us']:.0f} | "
+            f"{r['realtime_factor']:.1f}x |\n"
+            for r in rows
+        )
+    )

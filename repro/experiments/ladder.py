@@ -15,6 +15,7 @@ gradient step per env step, 50k env steps; the same seed) and evaluated with the
 (10 episodes, seeds 0-9), on the rung's own environment. The table says whether the task,
 the learner or the budget is the limit.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -33,7 +34,11 @@ class Rung:
 
 
 RUNGS = (
-    Rung("a", "configs/ladder/a_straight_ideal.yaml", "straight leader, constant speed, ideal sensing, no acceleration limit"),
+    Rung(
+        "a",
+        "configs/ladder/a_straight_ideal.yaml",
+        "straight leader, constant speed, ideal sensing, no acceleration limit",
+    ),
     Rung("b", "configs/ladder/b_accel_limits.yaml", "+ acceleration limits"),
     Rung("c", "configs/ladder/c_delay.yaml", "+ 0.1 s delay"),
     Rung("d", "configs/ladder/d_noise.yaml", "+ pose noise"),
@@ -49,9 +54,12 @@ def checkpoint_dir(root: Path, rung: str, algo: str, seed: int) -> Path:
     return Path(root) / "checkpoints" / "ladder" / rung / algo / f"seed{seed}"
 
 
-def train_rung(rung: Rung, algo: str, seed: int, steps: int | None, root: Path = REPO_ROOT, progress: bool = True) -> Path:
+def train_rung(
+    rung: Rung, algo: str, seed: int, steps: int | None, root: Path = REPO_ROOT, progress: bool = True
+) -> Path:
     """Train ``algo`` on ``rung`` unless its weights already exist (complete); returns the folder."""
     from repro.learn.train import train
+
     out = checkpoint_dir(root, rung.name, algo, seed)
     meta = out / "policy.json"
     if meta.is_file():
@@ -61,8 +69,11 @@ def train_rung(rung: Rung, algo: str, seed: int, steps: int | None, root: Path =
     config = LADDER_CONFIGS[algo]
     cfg = load_train_config(REPO_ROOT / config)
     if steps is not None:
-        cfg = parse_model(type(cfg), {**cfg.model_dump(), "total_steps": steps,
-                                      "eval_every_steps": min(cfg.eval_every_steps, steps)}, config)
+        cfg = parse_model(
+            type(cfg),
+            {**cfg.model_dump(), "total_steps": steps, "eval_every_steps": min(cfg.eval_every_steps, steps)},
+            config,
+        )
     cmd = f"repro ladder --rungs {rung.name} --seed {seed}" + (f" --steps {steps}" if steps else "")
     train(cfg, load_env_config(REPO_ROOT / rung.env_config), seed, out, resume=True, progress=progress, command=cmd)
     return out
@@ -71,6 +82,7 @@ def train_rung(rung: Rung, algo: str, seed: int, steps: int | None, root: Path =
 def evaluate_rung(rung: Rung, seed: int, results: Path, root: Path = REPO_ROOT) -> dict[str, dict]:
     from repro.experiments.random_motion import run_random_motion
     from repro.experiments.summary import write_outputs
+
     env_cfg = load_env_config(REPO_ROOT / rung.env_config)
     out = {}
     for c in (*LEARNERS, REFERENCE):
@@ -81,8 +93,12 @@ def evaluate_rung(rung: Rung, seed: int, results: Path, root: Path = REPO_ROOT) 
         summary["rung"] = rung.name
         if ck is not None:
             m = read_json(ck / "policy.json")
-            summary["train"] = {"env_steps": m.get("env_steps"), "updates": m.get("updates"), "seed": m.get("seed"),
-                                "wall_time_s": m.get("wall_time_s")}
+            summary["train"] = {
+                "env_steps": m.get("env_steps"),
+                "updates": m.get("updates"),
+                "seed": m.get("seed"),
+                "wall_time_s": m.get("wall_time_s"),
+            }
         write_outputs(Path(results) / "ladder" / rung.name / c, summary, traces, tm)
         out[c] = summary
     return out
@@ -91,8 +107,11 @@ def evaluate_rung(rung: Rung, seed: int, results: Path, root: Path = REPO_ROOT) 
 def ladder_table(results: Path) -> str:
     """Markdown: one row per rung, distance / angle error and lost leaders per controller, and the budget."""
     ctrls = (*LEARNERS, REFERENCE)
-    head = ("| rung | adds | " + " | ".join(f"{registry.label(c)} dist [m] / angle [°] / lost" for c in ctrls)
-            + " | budget (env steps, updates, wall min) |")
+    head = (
+        "| rung | adds | "
+        + " | ".join(f"{registry.label(c)} dist [m] / angle [°] / lost" for c in ctrls)
+        + " | budget (env steps, updates, wall min) |"
+    )
     rows = [head, "|" + "---|" * (len(ctrls) + 3)]
     for r in RUNGS:
         cells, budget = [], "-"
@@ -102,8 +121,10 @@ def ladder_table(results: Path) -> str:
                 cells.append("-")
                 continue
             s = read_json(p)
-            cells.append(f"{s['distance_error_mean_m']:.3f} / {s['angle_error_mean_deg']:.1f} / "
-                         f"{s['lost_leader_episodes']}/{s['episodes']}")
+            cells.append(
+                f"{s['distance_error_mean_m']:.3f} / {s['angle_error_mean_deg']:.1f} / "
+                f"{s['lost_leader_episodes']}/{s['episodes']}"
+            )
             if "train" in s and budget == "-":
                 t = s["train"]
                 budget = f"{t['env_steps']}, {t['updates']}, {(t.get('wall_time_s') or 0) / 60:.1f}"

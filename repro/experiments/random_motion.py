@@ -5,6 +5,7 @@ each sees the same leader modes, speeds and start poses. The follower's slot is 
 behind the leader (bearing 0, r = 2 m, theta = 0). Episodes run their full length: leaving
 the bounds does not end them (it is counted in ``lost_leader_episodes``).
 """
+
 from __future__ import annotations
 
 import time
@@ -23,12 +24,23 @@ from repro.rollout import Trace
 
 
 def random_motion_env(env_cfg: EnvConfig, max_speed: float, leader_motion=None) -> LeaderFollowerEnv:
-    return LeaderFollowerEnv(eval_env_config(env_cfg), max_speed=max_speed, desired_bearing_deg=0.0, leader_motion=leader_motion)
+    return LeaderFollowerEnv(
+        eval_env_config(env_cfg), max_speed=max_speed, desired_bearing_deg=0.0, leader_motion=leader_motion
+    )
 
 
-def run_random_motion(controller: str, max_speed: float, episodes: int, seed: int, env_cfg: EnvConfig,
-                      checkpoint: Path | None = None, progress=None, leader_motion=None,
-                      actor_window: int | None = None, controller_cfg: EnvConfig | None = None) -> tuple[list[Trace], dict, dict]:
+def run_random_motion(
+    controller: str,
+    max_speed: float,
+    episodes: int,
+    seed: int,
+    env_cfg: EnvConfig,
+    checkpoint: Path | None = None,
+    progress=None,
+    leader_motion=None,
+    actor_window: int | None = None,
+    controller_cfg: EnvConfig | None = None,
+) -> tuple[list[Trace], dict, dict]:
     """``episodes`` episodes on seeds ``seed, seed+1, ...``: traces, the deterministic summary, the timing.
 
     ``env_cfg`` is the condition the env runs; ``controller_cfg`` (default: the same) is what the
@@ -48,18 +60,29 @@ def run_random_motion(controller: str, max_speed: float, episodes: int, seed: in
             progress()
     cpu = (time.process_time() - cpu0) / max(time.perf_counter() - t0, 1e-9)
     tk = env_cfg.task
-    lost = sum(int(np.any(np.abs(t.relative["follower"][:, :2] - t.desired["follower"][:2]) > [tk.bound_x, tk.bound_y]))
-               for t in traces)
-    summary = summarize(traces, "random-motion", controller, env_cfg.model_dump(), {
-        "max_speed": max_speed, "lost_leader_episodes": lost,
-        "obs_clipped_steps": int(sum(t.meta["obs_clipped_steps"] for t in traces)),
-        "checkpoint_sha1": checkpoint_sha1(spec, checkpoint),
-        **({"config_sha1": c} if (c := config_sha1(spec)) else {}),  # a classical config (or a residual's base)
-        "leader_modes": [t.meta["leader_mode"] for t in traces],
-        "per_episode_distance_error_mean_m": [float(t.distance_error["follower"].mean()) for t in traces],
-        **phase_errors(traces), **command_stats(traces, env_cfg.world.control_hz),
-        "condition": fixed_condition(env_cfg, max_speed, 0.0, env_cfg.task.desired_distance),
-        "controller_assumes": sensing_of(built)})
+    lost = sum(
+        int(np.any(np.abs(t.relative["follower"][:, :2] - t.desired["follower"][:2]) > [tk.bound_x, tk.bound_y]))
+        for t in traces
+    )
+    summary = summarize(
+        traces,
+        "random-motion",
+        controller,
+        env_cfg.model_dump(),
+        {
+            "max_speed": max_speed,
+            "lost_leader_episodes": lost,
+            "obs_clipped_steps": int(sum(t.meta["obs_clipped_steps"] for t in traces)),
+            "checkpoint_sha1": checkpoint_sha1(spec, checkpoint),
+            **({"config_sha1": c} if (c := config_sha1(spec)) else {}),  # a classical config (or a residual's base)
+            "leader_modes": [t.meta["leader_mode"] for t in traces],
+            "per_episode_distance_error_mean_m": [float(t.distance_error["follower"].mean()) for t in traces],
+            **phase_errors(traces),
+            **command_stats(traces, env_cfg.world.control_hz),
+            "condition": fixed_condition(env_cfg, max_speed, 0.0, env_cfg.task.desired_distance),
+            "controller_assumes": sensing_of(built),
+        },
+    )
     return traces, summary, timing(traces, 100.0 * cpu)
 
 
@@ -69,7 +92,10 @@ PHASE_S = 2.0  # the window of the *_first_2s / *_last_2s summary fields
 def phase_errors(traces: list[Trace]) -> dict:
     """Mean errors over the first and the last 2 s of the episodes: convergence vs. drift."""
     out = {}
-    for name, pick in (("first", lambda t: t.times < t.times[0] + PHASE_S), ("last", lambda t: t.times > t.times[-1] - PHASE_S)):
+    for name, pick in (
+        ("first", lambda t: t.times < t.times[0] + PHASE_S),
+        ("last", lambda t: t.times > t.times[-1] - PHASE_S),
+    ):
         d = np.concatenate([t.distance_error["follower"][pick(t)] for t in traces])
         a = np.concatenate([t.angle_error["follower"][pick(t)] for t in traces])
         out[f"distance_error_{name}_2s_m"] = float(d.mean())
@@ -81,19 +107,28 @@ def path_env(env_cfg: EnvConfig, leader_motion) -> EnvConfig:
     """With a waypoint path the episode lasts as long as the path (plus 1 s to settle)."""
     if leader_motion is None:
         return env_cfg
-    return env_cfg.model_copy(update={"task": env_cfg.task.model_copy(update={"episode_s": float(leader_motion.t[-1]) + 1.0})})
+    return env_cfg.model_copy(
+        update={"task": env_cfg.task.model_copy(update={"episode_s": float(leader_motion.t[-1]) + 1.0})}
+    )
 
 
-CONDITION_LIMITS = {"--delay": (0.0, 5.0), "--loss": (0.0, 0.99), "--noise": (0.0, 1.0), "--mass-scale": (0.2, 5.0),
-                    "--accel-limit-scale": (0.2, 5.0)}
+CONDITION_LIMITS = {
+    "--delay": (0.0, 5.0),
+    "--loss": (0.0, 0.99),
+    "--noise": (0.0, 1.0),
+    "--mass-scale": (0.2, 5.0),
+    "--accel-limit-scale": (0.2, 5.0),
+}
 
 
-def condition_configs(env_cfg: EnvConfig, leader_motion=None, delay=None, loss=None, noise=None, mass=None,
-                      drive=None) -> tuple[EnvConfig, EnvConfig]:
+def condition_configs(
+    env_cfg: EnvConfig, leader_motion=None, delay=None, loss=None, noise=None, mass=None, drive=None
+) -> tuple[EnvConfig, EnvConfig]:
     """(the condition the env runs, what the controller assumes): ``env_cfg`` (the nominal figures)
     with the given values applied to the env only. An out-of-range value is a one-line ReproError."""
     from repro.io import ReproError
     from repro.sim.condition import with_condition
+
     for (opt, (lo, hi)), v in zip(CONDITION_LIMITS.items(), (delay, loss, noise, mass, drive)):
         if v is not None and not (lo <= v <= hi):  # NaN fails too
             raise ReproError(f"{opt}: must lie in [{lo:g}, {hi:g}] (got {v})")

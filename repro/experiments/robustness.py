@@ -16,6 +16,7 @@ mean with the spread over episodes), the joint-grid heatmaps (``robustness_delay
 ``robustness.md`` (tables, lost-leader counts) and ``robustness.json``, and one comparison
 recording per extreme point (``recordings/``).
 """
+
 from __future__ import annotations
 
 import json
@@ -34,14 +35,31 @@ SPEEDS = (0.4, 0.6, 0.8, 1.0, 1.2, 1.5)
 MASSES = (0.7, 1.0, 1.3)  # follower mass factor
 DRIVE_LIMITS = (0.7, 1.0, 1.3)  # follower drive acceleration-limit factor
 GRID_DELAYS, GRID_LOSSES = DELAYS[:5], LOSSES[:4]  # the joint grid stays inside the training range
-AXES = {"delay_s": DELAYS, "packet_loss": LOSSES, "noise_m": NOISES, "max_speed": SPEEDS, "mass_scale": MASSES,
-        "accel_limit_scale": DRIVE_LIMITS}
-AXIS_LABEL = {"delay_s": "communication delay [s]", "packet_loss": "packet loss [fraction]",
-              "noise_m": "pose noise sigma [m] (angle alike, rad)", "max_speed": "leader max speed [m/s]",
-              "mass_scale": "follower mass [x nominal]", "accel_limit_scale": "drive acceleration limit [x nominal]"}
+AXES = {
+    "delay_s": DELAYS,
+    "packet_loss": LOSSES,
+    "noise_m": NOISES,
+    "max_speed": SPEEDS,
+    "mass_scale": MASSES,
+    "accel_limit_scale": DRIVE_LIMITS,
+}
+AXIS_LABEL = {
+    "delay_s": "communication delay [s]",
+    "packet_loss": "packet loss [fraction]",
+    "noise_m": "pose noise sigma [m] (angle alike, rad)",
+    "max_speed": "leader max speed [m/s]",
+    "mass_scale": "follower mass [x nominal]",
+    "accel_limit_scale": "drive acceleration limit [x nominal]",
+}
 # the adaptive forms' training ranges (configs/env_randomized.yaml): points outside show where adaptation ends
-TRAINING_RANGE = {"delay_s": (0.0, 0.5), "packet_loss": (0.0, 0.5), "noise_m": (0.0, 0.05), "max_speed": (0.2, 1.5),
-                  "mass_scale": (0.7, 1.3), "accel_limit_scale": (0.7, 1.3)}
+TRAINING_RANGE = {
+    "delay_s": (0.0, 0.5),
+    "packet_loss": (0.0, 0.5),
+    "noise_m": (0.0, 0.05),
+    "max_speed": (0.2, 1.5),
+    "mass_scale": (0.7, 1.3),
+    "accel_limit_scale": (0.7, 1.3),
+}
 CLASSICAL = registry.CLASSICAL_REFERENCES  # the fair classical references (nominal config)
 
 
@@ -65,7 +83,11 @@ def points(quick: bool = False) -> list[dict]:
     if quick:
         axes["max_speed"] = (SPEEDS[0], BASE_SPEED, SPEEDS[-1])  # the paper's point is the degradation baseline
     pts = [{"axis": a, "value": float(x)} for a, vs in axes.items() for x in vs]
-    grid_d, grid_l = (GRID_DELAYS[:1] + GRID_DELAYS[-1:], GRID_LOSSES[:1] + GRID_LOSSES[-1:]) if quick else (GRID_DELAYS, GRID_LOSSES)
+    grid_d, grid_l = (
+        (GRID_DELAYS[:1] + GRID_DELAYS[-1:], GRID_LOSSES[:1] + GRID_LOSSES[-1:])
+        if quick
+        else (GRID_DELAYS, GRID_LOSSES)
+    )
     pts += [{"axis": "delay_x_loss", "value": [float(d), float(p)]} for d in grid_d for p in grid_l]
     return pts
 
@@ -73,15 +95,20 @@ def points(quick: bool = False) -> list[dict]:
 def available_seeds(name: str) -> list[int]:
     """The weight seeds a trained controller ships (``checkpoints/NAME/seedN/policy_best.pt``)."""
     root = registry.CHECKPOINTS / name
-    return sorted(int(d.name[4:]) for d in root.glob("seed*") if d.name[4:].isdigit() and (d / "policy_best.pt").is_file())
+    return sorted(
+        int(d.name[4:]) for d in root.glob("seed*") if d.name[4:].isdigit() and (d / "policy_best.pt").is_file()
+    )
 
 
-def weight_checkpoints(ctrls: list[str], weight_seeds: list[int] | None) -> dict[str, list[tuple[int | None, str | None]]]:
+def weight_checkpoints(
+    ctrls: list[str], weight_seeds: list[int] | None
+) -> dict[str, list[tuple[int | None, str | None]]]:
     """Per controller, the (weights seed, checkpoint folder) pairs to evaluate: every listed seed of a
     trained controller (a missing one is an error naming it; ``None``: the seeds each one ships), one
     (None, None) for a classical one."""
     from repro.control.onnx_policy import is_onnx
     from repro.io import ReproError
+
     out = {}
     for c in ctrls:
         spec = None if is_onnx(c) else registry.get(c)
@@ -89,48 +116,85 @@ def weight_checkpoints(ctrls: list[str], weight_seeds: list[int] | None) -> dict
             out[c] = [(None, None)]
             continue
         pairs = []
-        for s in (available_seeds(c) if weight_seeds is None else weight_seeds):
+        for s in available_seeds(c) if weight_seeds is None else weight_seeds:
             ck = spec.checkpoint(s)
             if not (ck / "policy_best.pt").is_file():
-                raise ReproError(f"--weight-seeds: {c} has no seed {s} weights ({ck.relative_to(registry.CHECKPOINTS.parent)}"
-                                 f"/policy_best.pt); train it with `repro train {c} --seed {s} --out {ck}` or drop the seed")
+                raise ReproError(
+                    f"--weight-seeds: {c} has no seed {s} weights ({ck.relative_to(registry.CHECKPOINTS.parent)}"
+                    f"/policy_best.pt); train it with `repro train {c} --seed {s} --out {ck}` or drop the seed"
+                )
             pairs.append((s, str(ck.relative_to(registry.CHECKPOINTS.parent))))
         out[c] = pairs
     return out
 
 
-def build_jobs(env_cfg: EnvConfig, ctrls: list[str], episodes: int, seed: int, quick: bool = False,
-               weight_seeds: list[int] | None = (0,)) -> list[dict]:
+def build_jobs(
+    env_cfg: EnvConfig,
+    ctrls: list[str],
+    episodes: int,
+    seed: int,
+    quick: bool = False,
+    weight_seeds: list[int] | None = (0,),
+) -> list[dict]:
     """One job per point, controller and weights seed. Every controller is built from ``env_cfg``
     (the nominal figures); only the env runs the point's condition."""
     from repro.experiments.sweep import eval_job
+
     cks = weight_checkpoints(ctrls, None if weight_seeds is None else list(weight_seeds))
     jobs = []
     for pt in points(quick):
         cfg, speed = point_setting(env_cfg, pt)
         for c in ctrls:
             for ws, ck in cks[c]:
-                jobs.append(eval_job(c, cfg, speed, episodes, seed, checkpoint=ck, controller_env=env_cfg,
-                                     tag={"axis": pt["axis"], "value": pt["value"], "weights_seed": ws}))
+                jobs.append(
+                    eval_job(
+                        c,
+                        cfg,
+                        speed,
+                        episodes,
+                        seed,
+                        checkpoint=ck,
+                        controller_env=env_cfg,
+                        tag={"axis": pt["axis"], "value": pt["value"], "weights_seed": ws},
+                    )
+                )
     return jobs
 
 
 # ----------------------------------------------------------------------------- outputs
 def collect(jobs: list[dict], summaries: list[dict]) -> list[dict]:
     from repro.experiments.sweep import job_key
+
     rows = []
     for j, s in zip(jobs, summaries):
         per_ep = np.array(s.get("per_episode_distance_error_mean_m") or [s["distance_error_mean_m"]])
-        rows.append({"controller": j["controller"], "weights_seed": j["tag"].get("weights_seed"), "axis": j["tag"]["axis"],
-                     "value": j["tag"]["value"], "job": job_key(j),
-                     "distance_m": s["distance_error_mean_m"], "angle_deg": s["angle_error_mean_deg"],
-                     "distance_episode_std_m": float(per_ep.std()), "lost": s["lost_leader_episodes"],
-                     "episodes": j["episodes"], "command_rate_mean": s.get("command_rate_mean"),
-                     "command_smoothness_caps": s.get("command_smoothness_caps")})
+        rows.append(
+            {
+                "controller": j["controller"],
+                "weights_seed": j["tag"].get("weights_seed"),
+                "axis": j["tag"]["axis"],
+                "value": j["tag"]["value"],
+                "job": job_key(j),
+                "distance_m": s["distance_error_mean_m"],
+                "angle_deg": s["angle_error_mean_deg"],
+                "distance_episode_std_m": float(per_ep.std()),
+                "lost": s["lost_leader_episodes"],
+                "episodes": j["episodes"],
+                "command_rate_mean": s.get("command_rate_mean"),
+                "command_smoothness_caps": s.get("command_smoothness_caps"),
+            }
+        )
     return rows
 
 
-MEDIAN_KEYS = ("distance_m", "angle_deg", "distance_episode_std_m", "lost", "command_rate_mean", "command_smoothness_caps")
+MEDIAN_KEYS = (
+    "distance_m",
+    "angle_deg",
+    "distance_episode_std_m",
+    "lost",
+    "command_rate_mean",
+    "command_smoothness_caps",
+)
 
 
 def median_rows(rows: list[dict]) -> list[dict]:
@@ -141,8 +205,14 @@ def median_rows(rows: list[dict]) -> list[dict]:
         groups.setdefault((r["controller"], r["axis"], json.dumps(r["value"])), []).append(r)
     out = []
     for (c, a, _), rs in groups.items():
-        m = {"controller": c, "axis": a, "value": rs[0]["value"], "job": rs[0]["job"], "episodes": rs[0]["episodes"],
-             "weights_seeds": sorted(r["weights_seed"] for r in rs if r["weights_seed"] is not None)}
+        m = {
+            "controller": c,
+            "axis": a,
+            "value": rs[0]["value"],
+            "job": rs[0]["job"],
+            "episodes": rs[0]["episodes"],
+            "weights_seeds": sorted(r["weights_seed"] for r in rs if r["weights_seed"] is not None),
+        }
         for k in MEDIAN_KEYS:
             vals = [r[k] for r in rs if r.get(k) is not None]
             m[k] = float(np.median(vals)) if vals else None
@@ -160,18 +230,25 @@ def degradation(rows: list[dict], ctrls: list[str]) -> dict[str, dict]:
         base = next(r for r in mine if r["axis"] == "max_speed" and r["value"] == BASE_SPEED)
         worst = max(mine, key=lambda r: r["distance_m"])
         joint = [r for r in rows if r["controller"] == c and r["axis"] == "delay_x_loss"]
-        out[c] = {"paper_point_m": base["distance_m"], "worst_m": worst["distance_m"],
-                  "worst_at": f"{worst['axis']}={worst['value']}", "ratio": worst["distance_m"] / max(base["distance_m"], 1e-9),
-                  "joint_worst_m": max(r["distance_m"] for r in joint) if joint else float("nan"),
-                  **_lost(rows, c)}
+        out[c] = {
+            "paper_point_m": base["distance_m"],
+            "worst_m": worst["distance_m"],
+            "worst_at": f"{worst['axis']}={worst['value']}",
+            "ratio": worst["distance_m"] / max(base["distance_m"], 1e-9),
+            "joint_worst_m": max(r["distance_m"] for r in joint) if joint else float("nan"),
+            **_lost(rows, c),
+        }
     return out
 
 
 def _lost(rows: list[dict], c: str) -> dict:
     """Lost-leader episodes over the distinct conditions (the paper's point appears on several axes)."""
     uniq = {r["job"]: r for r in rows if r["controller"] == c}
-    return {"lost_total": sum(r["lost"] for r in uniq.values()), "episodes_total": sum(r["episodes"] for r in uniq.values()),
-            "conditions": len(uniq)}
+    return {
+        "lost_total": sum(r["lost"] for r in uniq.values()),
+        "episodes_total": sum(r["episodes"] for r in uniq.values()),
+        "conditions": len(uniq),
+    }
 
 
 def tables_md(rows: list[dict], ctrls: list[str]) -> str:
@@ -199,30 +276,41 @@ def tables_md(rows: list[dict], ctrls: list[str]) -> str:
             lines.append("| delay \\ loss | " + " | ".join(f"{p:g}" for p in ls) + " |")
             lines.append("|---|" + "---|" * len(ls))
             for d in ds:
-                cells = [next(r for r in joint if r["controller"] == c and r["value"] == [d, p])["distance_m"] for p in ls]
+                cells = [
+                    next(r for r in joint if r["controller"] == c and r["value"] == [d, p])["distance_m"] for p in ls
+                ]
                 lines.append(f"| {d:g} | " + " | ".join(f"{x:.3f}" for x in cells) + " |")
             lines.append("")
     deg = degradation(rows, ctrls)
     lines.append("**degradation** (one-axis points; joint grid separately)\n")
-    lines.append("| controller | at the paper's point [m] | worst one-axis point [m] | where | worst / paper | worst joint point [m] | lost leader (episodes, all distinct conditions) |")
+    lines.append(
+        "| controller | at the paper's point [m] | worst one-axis point [m] | where | worst / paper | worst joint point [m] | lost leader (episodes, all distinct conditions) |"
+    )
     lines.append("|---|---|---|---|---|---|---|")
     for c in sorted(ctrls, key=lambda c: deg[c]["worst_m"]):
         d = deg[c]
-        lines.append(f"| {lab(c)} | {d['paper_point_m']:.3f} | {d['worst_m']:.3f} | {d['worst_at']} | {d['ratio']:.1f}x | "
-                     f"{d['joint_worst_m']:.3f} | {d['lost_total']:g}/{d['episodes_total']} |")
+        lines.append(
+            f"| {lab(c)} | {d['paper_point_m']:.3f} | {d['worst_m']:.3f} | {d['worst_at']} | {d['ratio']:.1f}x | "
+            f"{d['joint_worst_m']:.3f} | {d['lost_total']:g}/{d['episodes_total']} |"
+        )
     return "\n".join(lines) + "\n"
 
 
 def figures(rows: list[dict], ctrls: list[str], out: Path) -> list[Path]:
     """The sweep's figures (``repro.viz.figures.robustness_figures``) for this sweep's axes."""
     from repro.viz.figures import robustness_figures
+
     return robustness_figures(rows, ctrls, out, AXES, AXIS_LABEL, TRAINING_RANGE)
 
 
 def extreme_points(quick: bool = False) -> list[dict]:
-    pts = [{"axis": "delay_s", "value": DELAYS[-1]}, {"axis": "packet_loss", "value": LOSSES[-1]},
-           {"axis": "noise_m", "value": NOISES[-1]}, {"axis": "max_speed", "value": SPEEDS[-1]},
-           {"axis": "delay_x_loss", "value": [GRID_DELAYS[-1], GRID_LOSSES[-1]]}]
+    pts = [
+        {"axis": "delay_s", "value": DELAYS[-1]},
+        {"axis": "packet_loss", "value": LOSSES[-1]},
+        {"axis": "noise_m", "value": NOISES[-1]},
+        {"axis": "max_speed", "value": SPEEDS[-1]},
+        {"axis": "delay_x_loss", "value": [GRID_DELAYS[-1], GRID_LOSSES[-1]]},
+    ]
     return pts
 
 
@@ -230,6 +318,7 @@ def record_extremes(env_cfg: EnvConfig, ctrls: list[str], out: Path, seed: int) 
     """One side-by-side recording (every controller, episode ``seed``) per extreme point."""
     from repro.experiments.random_motion import run_random_motion
     from repro.viz.recording import write_comparison_recording
+
     paths = []
     for pt in extreme_points():
         cfg, speed = point_setting(env_cfg, pt)

@@ -10,6 +10,7 @@ Two kinds of numbers, kept apart:
   ``repro eval`` also copies them into its own ``summary.json`` (a user's output folder) so
   one file answers; ``repro figure`` never does, so re-running it leaves ``git status`` clean.
 """
+
 from __future__ import annotations
 
 import csv
@@ -34,8 +35,10 @@ def error_stats(traces: list[Trace]) -> dict:
     d = np.concatenate([t.distance_error[f] for t in traces for f in t.followers])
     a = np.rad2deg(np.concatenate([t.angle_error[f] for t in traces for f in t.followers]))
     return {
-        "distance_error_mean_m": float(d.mean()), "distance_error_std_m": float(d.std()),
-        "angle_error_mean_deg": float(a.mean()), "angle_error_std_deg": float(a.std()),
+        "distance_error_mean_m": float(d.mean()),
+        "distance_error_std_m": float(d.std()),
+        "angle_error_mean_deg": float(a.mean()),
+        "angle_error_std_deg": float(a.std()),
         "distance_error_max_m": float(d.max()),
     }
 
@@ -62,22 +65,39 @@ def command_stats(traces: list[Trace], control_hz: float) -> dict:
     if not rates:
         return {}
     r = np.concatenate(rates)
-    return {"command_rate_mean": float(r.sum(1).mean()), "command_rate_vx": float(r[:, 0].mean()),
-            "command_rate_vy": float(r[:, 1].mean()), "command_rate_wz": float(r[:, 2].mean()),
-            "command_smoothness_caps": float(np.mean(sm))}
+    return {
+        "command_rate_mean": float(r.sum(1).mean()),
+        "command_rate_vx": float(r[:, 0].mean()),
+        "command_rate_vy": float(r[:, 1].mean()),
+        "command_rate_wz": float(r[:, 2].mean()),
+        "command_smoothness_caps": float(np.mean(sm)),
+    }
 
 
 def latency_stats(traces: list[Trace]) -> dict:
     """Per-frame controller latency, p50 / p99 in microseconds, warm-up steps excluded."""
-    lat = np.concatenate([t.latency_ns[f][WARMUP_STEPS:] if len(t.latency_ns[f]) > 2 * WARMUP_STEPS else t.latency_ns[f]
-                          for t in traces for f in t.followers]) / 1e3
+    lat = (
+        np.concatenate(
+            [
+                t.latency_ns[f][WARMUP_STEPS:] if len(t.latency_ns[f]) > 2 * WARMUP_STEPS else t.latency_ns[f]
+                for t in traces
+                for f in t.followers
+            ]
+        )
+        / 1e3
+    )
     return {"latency_p50_us": float(np.percentile(lat, 50)), "latency_p99_us": float(np.percentile(lat, 99))}
 
 
 def summarize(traces: list[Trace], experiment: str, controller: str, config: dict, extra: dict | None = None) -> dict:
     """The deterministic summary: nothing here depends on the machine or its load."""
-    out = {"controller": controller, "experiment": experiment, "episodes": len(traces),
-           "seeds": [t.seed for t in traces], **error_stats(traces)}
+    out = {
+        "controller": controller,
+        "experiment": experiment,
+        "episodes": len(traces),
+        "seeds": [t.seed for t in traces],
+        **error_stats(traces),
+    }
     out.update(extra or {})
     out["config"] = config
     return out
@@ -87,18 +107,46 @@ def timing(traces: list[Trace], cpu_percent: float | None = None) -> dict:
     """The machine-specific numbers of a run (see the module docstring). Torch's thread count is
     reported only where torch is loaded: an ONNX-only evaluation never imports it."""
     import sys
+
     torch = sys.modules.get("torch")
-    return {**latency_stats(traces), "peak_rss_mb": peak_rss_mb(), "cpu_percent": cpu_percent,
-            "torch_threads": torch.get_num_threads() if torch else None, "torch_loaded": torch is not None,
-            "commit": git_commit()}
+    return {
+        **latency_stats(traces),
+        "peak_rss_mb": peak_rss_mb(),
+        "cpu_percent": cpu_percent,
+        "torch_threads": torch.get_num_threads() if torch else None,
+        "torch_loaded": torch is not None,
+        "commit": git_commit(),
+    }
 
 
 def steps_csv(traces: list[Trace]) -> str:
     buf = io.StringIO()
     w = csv.writer(buf)
-    w.writerow(["episode", "seed", "follower", "step", "time_s", "leader_x", "leader_y", "leader_theta",
-                "follower_x", "follower_y", "follower_theta", "rel_x", "rel_y", "rel_theta",
-                "distance_error_m", "angle_error_rad", "cmd_vx", "cmd_vy", "cmd_wz", "latency_us", "leader_mode"])
+    w.writerow(
+        [
+            "episode",
+            "seed",
+            "follower",
+            "step",
+            "time_s",
+            "leader_x",
+            "leader_y",
+            "leader_theta",
+            "follower_x",
+            "follower_y",
+            "follower_theta",
+            "rel_x",
+            "rel_y",
+            "rel_theta",
+            "distance_error_m",
+            "angle_error_rad",
+            "cmd_vx",
+            "cmd_vy",
+            "cmd_wz",
+            "latency_us",
+            "leader_mode",
+        ]
+    )
     for e, t in enumerate(traces):
         for f in t.followers:
             li, fi = t.names.index(t.leader_of[f]), t.names.index(f)
@@ -106,18 +154,38 @@ def steps_csv(traces: list[Trace]) -> str:
             for k in range(n):
                 cmd = t.commands[f][k] if k < n - 1 else (np.nan,) * 3
                 lat = t.latency_ns[f][k] / 1e3 if k < n - 1 else np.nan
-                w.writerow([e, t.seed, f, k, f"{t.times[k]:.3f}", *(f"{v:.5f}" for v in t.poses[k, li]),
-                            *(f"{v:.5f}" for v in t.poses[k, fi]), *(f"{v:.5f}" for v in t.relative[f][k]),
-                            f"{t.distance_error[f][k]:.5f}", f"{t.angle_error[f][k]:.5f}", *(f"{v:.4f}" for v in cmd),
-                            f"{lat:.1f}", t.leader_modes[k] if k < len(t.leader_modes) else ""])
+                w.writerow(
+                    [
+                        e,
+                        t.seed,
+                        f,
+                        k,
+                        f"{t.times[k]:.3f}",
+                        *(f"{v:.5f}" for v in t.poses[k, li]),
+                        *(f"{v:.5f}" for v in t.poses[k, fi]),
+                        *(f"{v:.5f}" for v in t.relative[f][k]),
+                        f"{t.distance_error[f][k]:.5f}",
+                        f"{t.angle_error[f][k]:.5f}",
+                        *(f"{v:.4f}" for v in cmd),
+                        f"{lat:.1f}",
+                        t.leader_modes[k] if k < len(t.leader_modes) else "",
+                    ]
+                )
     return buf.getvalue()
 
 
-def write_outputs(out_dir: Path, summary: dict, traces: list[Trace], timing_info: dict | None = None,
-                  timing_in_summary: bool = False, extra_files: dict | None = None) -> None:
+def write_outputs(
+    out_dir: Path,
+    summary: dict,
+    traces: list[Trace],
+    timing_info: dict | None = None,
+    timing_in_summary: bool = False,
+    extra_files: dict | None = None,
+) -> None:
     """Write summary.json, steps.csv (and timing.json, and ``extra_files``: name -> writer(path))
     as one set: into a temporary folder first, then moved into ``out_dir``; a failure leaves none."""
     from repro.io import staged_dir
+
     text = steps_csv(traces)
     with staged_dir(Path(out_dir)) as tmp:
         write_json({**summary, **timing_info} if (timing_in_summary and timing_info) else summary, tmp / "summary.json")

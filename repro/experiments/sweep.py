@@ -12,6 +12,7 @@ machine, ``ray start --address HEAD:6379`` on the others, then ``repro sweep ...
 HEAD:6379`` on any of them; every node needs this package and the same checkout). Each Ray task runs exactly the serial code (:func:`run_job`) with one
 torch thread, so results are identical to the serial path.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -21,6 +22,7 @@ from pathlib import Path
 from typing import Callable
 
 from repro.io import read_json, write_json
+
 
 def job_key(job: dict) -> str:
     """SHA-1 of what determines the result; ``tag`` (where a sweep shows the job) is not part of it,
@@ -34,7 +36,13 @@ def job_dir(out: Path, job: dict) -> Path:
 
 
 # what an evaluation job's summary holds today: a finished job whose summary predates a key is run again
-EVAL_SUMMARY_KEYS = ("distance_error_mean_m", "lost_leader_episodes", "command_rate_mean", "condition", "controller_assumes")
+EVAL_SUMMARY_KEYS = (
+    "distance_error_mean_m",
+    "lost_leader_episodes",
+    "command_rate_mean",
+    "condition",
+    "controller_assumes",
+)
 
 
 def is_done(out: Path, job: dict) -> bool:
@@ -50,69 +58,113 @@ def is_done(out: Path, job: dict) -> bool:
 
 
 # ----------------------------------------------------------------------------- the jobs
-def eval_job(controller: str, env_cfg, max_speed: float, episodes: int, seed: int, tag: dict | None = None,
-             checkpoint: str | None = None, controller_env=None) -> dict:
+def eval_job(
+    controller: str,
+    env_cfg,
+    max_speed: float,
+    episodes: int,
+    seed: int,
+    tag: dict | None = None,
+    checkpoint: str | None = None,
+    controller_env=None,
+) -> dict:
     """A random-motion evaluation (Fig. 8 protocol) under ``env_cfg``; ``tag`` labels it (not its result).
 
     ``controller_env``: the config the controller is built from (the nominal figures; default ``env_cfg``)."""
     from repro.config import resolve_repo_path
     from repro.control.factory import checkpoint_sha1
-    job = {"kind": "eval", "controller": controller, "checkpoint": checkpoint,
-           "weights_sha1": checkpoint_sha1(controller, resolve_repo_path(checkpoint) if checkpoint else None),
-           "env": env_cfg.model_dump(), "max_speed": float(max_speed), "episodes": int(episodes), "seed": int(seed),
-           "tag": tag or {}}
+
+    job = {
+        "kind": "eval",
+        "controller": controller,
+        "checkpoint": checkpoint,
+        "weights_sha1": checkpoint_sha1(controller, resolve_repo_path(checkpoint) if checkpoint else None),
+        "env": env_cfg.model_dump(),
+        "max_speed": float(max_speed),
+        "episodes": int(episodes),
+        "seed": int(seed),
+        "tag": tag or {},
+    }
     from repro.control.factory import config_sha1
+
     if (cfg_sha1 := config_sha1(controller)) is not None:  # a retuned classical config is a new job
         job["config_sha1"] = cfg_sha1
     if controller_env is not None and controller_env != env_cfg:
         job["controller_env"] = controller_env.model_dump()
     from repro.control.onnx_policy import is_onnx
+
     if job["weights_sha1"] and not is_onnx(controller):  # a torch policy: what it computes in is part of its result
         from repro.learn.policy import INFERENCE_DTYPE
+
         job["inference"] = str(INFERENCE_DTYPE).removeprefix("torch.")
     return job
 
 
 def train_job(name: str, train_cfg, env_cfg, seed: int, out_dir: str) -> dict:
-    return {"kind": "train", "name": name, "train": train_cfg.model_dump(), "env": env_cfg.model_dump(), "seed": int(seed),
-            "out_dir": str(out_dir)}
+    return {
+        "kind": "train",
+        "name": name,
+        "train": train_cfg.model_dump(),
+        "env": env_cfg.model_dump(),
+        "seed": int(seed),
+        "out_dir": str(out_dir),
+    }
 
 
 def run_job(job: dict) -> dict:
     """Run one job in this process; returns its summary (deterministic: no timings)."""
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     from repro.config import EnvConfig
+
     env_cfg = EnvConfig.model_validate(job["env"])
     if job["kind"] == "eval":
         from repro.control.onnx_policy import is_onnx
+
         if not is_onnx(job["controller"]):
             import torch
+
             torch.set_num_threads(1)
         from repro.experiments.random_motion import run_random_motion
         from repro.config import resolve_repo_path
+
         ck = resolve_repo_path(job["checkpoint"]) if job["checkpoint"] else None
         ctrl_cfg = EnvConfig.model_validate(job["controller_env"]) if job.get("controller_env") else None
-        _, summary, _ = run_random_motion(job["controller"], job["max_speed"], job["episodes"], job["seed"], env_cfg, ck,
-                                          controller_cfg=ctrl_cfg)
+        _, summary, _ = run_random_motion(
+            job["controller"], job["max_speed"], job["episodes"], job["seed"], env_cfg, ck, controller_cfg=ctrl_cfg
+        )
         return summary
     if job["kind"] == "train":
         from repro.config import TrainConfig
         from repro.control.factory import composer_factory
         from repro.experiments.validate import selection_for
         from repro.learn.train import train
+
         cfg = TrainConfig.model_validate(job["train"])
-        res = train(cfg, env_cfg, job["seed"], Path(job["out_dir"]), resume=(Path(job["out_dir"]) / "resume.pt").is_file(),
-                    progress=False, command=f"repro sweep train ({job['name']}, seed {job['seed']})",
-                    composer=composer_factory(cfg, env_cfg),
-                    select=selection_for(cfg, job["name"]))
-        return {"name": job["name"], "seed": job["seed"], "out_dir": job["out_dir"], "final_eval": res.final_eval,
-                "env_steps": res.env_steps}
+        res = train(
+            cfg,
+            env_cfg,
+            job["seed"],
+            Path(job["out_dir"]),
+            resume=(Path(job["out_dir"]) / "resume.pt").is_file(),
+            progress=False,
+            command=f"repro sweep train ({job['name']}, seed {job['seed']})",
+            composer=composer_factory(cfg, env_cfg),
+            select=selection_for(cfg, job["name"]),
+        )
+        return {
+            "name": job["name"],
+            "seed": job["seed"],
+            "out_dir": job["out_dir"],
+            "final_eval": res.final_eval,
+            "env_steps": res.env_steps,
+        }
     raise ValueError(f"unknown job kind {job['kind']!r}")
 
 
 def prune(out: Path, keep: list[dict]) -> int:
     """Delete job folders under ``out/jobs`` that no job of ``keep`` maps to; returns how many."""
     import shutil
+
     wanted = {job_key(j) for j in keep}
     root = Path(out) / "jobs"
     stale = [d for d in root.iterdir() if d.is_dir() and d.name not in wanted] if root.is_dir() else []
@@ -128,8 +180,14 @@ def _store(out: Path, job: dict, summary: dict) -> None:
 
 
 # ----------------------------------------------------------------------------- runners
-def run_jobs(jobs: list[dict], out: Path, runner: str = "ray", workers: int = 2, address: str | None = None,
-             progress: Callable[[], None] | None = None) -> list[dict]:
+def run_jobs(
+    jobs: list[dict],
+    out: Path,
+    runner: str = "ray",
+    workers: int = 2,
+    address: str | None = None,
+    progress: Callable[[], None] | None = None,
+) -> list[dict]:
     """Run every unfinished job; return all summaries in ``jobs`` order (finished ones read back)."""
     out = Path(out)
     todo = [j for j in unique_jobs(jobs) if not is_done(out, j)]
@@ -157,8 +215,9 @@ def unique_jobs(jobs: list[dict]) -> list[dict]:
     return out
 
 
-def map_tasks(fn: Callable, items: list, workers: int, address: str | None = None,
-              progress: Callable[[], None] | None = None) -> list:
+def map_tasks(
+    fn: Callable, items: list, workers: int, address: str | None = None, progress: Callable[[], None] | None = None
+) -> list:
     """``[fn(x) for x in items]`` as Ray tasks (serial in this process when ``workers <= 1`` and no
     ``address``); results in ``items`` order. ``repro figure`` runs its cells through this."""
     if workers <= 1 and not ray_address(address):
@@ -169,6 +228,7 @@ def map_tasks(fn: Callable, items: list, workers: int, address: str | None = Non
                 progress()
         return out
     import ray
+
     with _ray_session(workers, address):
         remote = ray.remote(num_cpus=1, max_retries=1)(fn)
         refs = [remote.remote(x) for x in items]
@@ -191,6 +251,7 @@ def check_reachable(address: str, timeout_s: float = 5.0) -> None:
     import socket
 
     from repro.io import ReproError
+
     if address == "auto" or "://" in address:
         return  # Ray resolves these itself
     host, _, port = address.rpartition(":")
@@ -200,8 +261,10 @@ def check_reachable(address: str, timeout_s: float = 5.0) -> None:
         with socket.create_connection((host, int(port)), timeout=timeout_s):
             pass
     except OSError as exc:
-        raise ReproError(f"--address {address}: no Ray cluster answers there ({exc.strerror or exc}); "
-                         "start one with `ray start --head`, or drop --address to run on a local Ray") from None
+        raise ReproError(
+            f"--address {address}: no Ray cluster answers there ({exc.strerror or exc}); "
+            "start one with `ray start --head`, or drop --address to run on a local Ray"
+        ) from None
 
 
 class _ray_session:
@@ -219,6 +282,7 @@ class _ray_session:
         import logging
 
         import ray
+
         if ray.is_initialized():
             return self
         env_vars = {"OMP_NUM_THREADS": "1", "CI": os.environ.get("CI", "1")}
@@ -235,11 +299,13 @@ class _ray_session:
     def __exit__(self, *exc):
         if self.started:
             import ray
+
             ray.shutdown()
 
 
 def _run_on_ray(todo: list[dict], out: Path, workers: int, address: str | None, progress) -> None:
     import ray
+
     with _ray_session(workers, address):
         remote = ray.remote(num_cpus=1, max_retries=1)(run_job)
         pending = {remote.remote(j): j for j in todo}

@@ -7,6 +7,7 @@ uses (Fig. 8/9, the sweeps and the checks use seeds from 0). The score is the me
 plus 0.01 m per degree of mean heading error, averaged over the two speeds; the lowest score wins.
 The result and the whole grid are written into the config's ``tuning`` field (provenance).
 """
+
 from __future__ import annotations
 
 import itertools
@@ -28,6 +29,7 @@ DEG_WEIGHT = 0.01  # m per degree
 def score(env_cfg: EnvConfig, cfg: ObserverPIDConfig, seeds=TUNING_SEEDS, speeds=SPEEDS) -> tuple[float, float, float]:
     """(score, mean distance error m, mean heading error deg) of one observer config."""
     from repro.control.factory import make_observer
+
     return _score(env_cfg, lambda: make_observer(env_cfg, cfg), [env_cfg], seeds, speeds)
 
 
@@ -38,6 +40,7 @@ def _score(env_cfg: EnvConfig, make, conditions, seeds, speeds) -> tuple[float, 
     from repro.envs import task as T
     from repro.experiments.random_motion import random_motion_env
     from repro.rollout import rollout
+
     d, a = [], []
     for run_cfg in conditions:
         for v in speeds:
@@ -53,15 +56,24 @@ def _score(env_cfg: EnvConfig, make, conditions, seeds, speeds) -> tuple[float, 
 
 def candidate(kp: float, psd: float) -> ObserverPIDConfig:
     axis = {"kp": kp, "ki": KI, "kd": 0.0}
-    return ObserverPIDConfig.model_validate({"x": axis, "y": axis, "z": axis,
-                                             "observer": {"accel_psd": psd, "yaw_accel_psd": psd, "feedforward": 1.0}})
+    return ObserverPIDConfig.model_validate(
+        {"x": axis, "y": axis, "z": axis, "observer": {"accel_psd": psd, "yaw_accel_psd": psd, "feedforward": 1.0}}
+    )
 
 
 def tune(env_cfg: EnvConfig, progress=None) -> tuple[ObserverPIDConfig, list[dict]]:
     grid = []
     for kp, psd in itertools.product(KP, ACCEL_PSD):
         sc, dist, ang = score(env_cfg, candidate(kp, psd))
-        grid.append({"kp": kp, "accel_psd": psd, "score": round(sc, 5), "distance_m": round(dist, 5), "angle_deg": round(ang, 4)})
+        grid.append(
+            {
+                "kp": kp,
+                "accel_psd": psd,
+                "score": round(sc, 5),
+                "distance_m": round(dist, 5),
+                "angle_deg": round(ang, 4),
+            }
+        )
         if progress:
             progress()
     best = min(grid, key=lambda g: g["score"])
@@ -70,18 +82,24 @@ def tune(env_cfg: EnvConfig, progress=None) -> tuple[ObserverPIDConfig, list[dic
 
 def write_config(path, cfg: ObserverPIDConfig, grid: list[dict], wall_s: float) -> None:
     import yaml
+
     best = min(grid, key=lambda g: g["score"])
     doc = cfg.model_dump()
     doc["tuning"] = {
         "procedure": "repro tune observer (repro/experiments/tune_observer.py): grid kp x accel_psd, ki 0.5, "
-                     f"speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)} (no evaluation uses them), "
-                     f"score = mean distance error + {DEG_WEIGHT} m/deg x mean heading error",
-        "best": dict(best), "grid": grid, "git_commit": git_commit(), "wall_time_s": round(wall_s, 1),
+        f"speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)} (no evaluation uses them), "
+        f"score = mean distance error + {DEG_WEIGHT} m/deg x mean heading error",
+        "best": dict(best),
+        "grid": grid,
+        "git_commit": git_commit(),
+        "wall_time_s": round(wall_s, 1),
         "command": "repro tune observer",
     }
-    head = ("# A reference, not a paper controller: pid_observer (repro/control/observer.py), a PID on the\n"
-            "# delay-compensated error plus the Kalman-estimated slot velocity as feedforward.\n"
-            "# Written by `repro tune observer`; the procedure and the whole grid are under `tuning`.\n")
+    head = (
+        "# A reference, not a paper controller: pid_observer (repro/control/observer.py), a PID on the\n"
+        "# delay-compensated error plus the Kalman-estimated slot velocity as feedforward.\n"
+        "# Written by `repro tune observer`; the procedure and the whole grid are under `tuning`.\n"
+    )
     atomic_write_text(path, head + yaml.safe_dump(doc, sort_keys=False, width=120))
 
 
@@ -123,11 +141,18 @@ BLEND_MIN_NOISE_SAMPLES = (2, 10)
 BLEND_WEIGHT_AT_NOISE_HIGH = (0.0, 0.5)
 BLEND_WEIGHT_AT_LOSS_HIGH = (0.5, 1.0)
 TUNE_LOSSES = (0.3, 0.5)
-BLEND_GRID = [None] + [{"window": w, "min_noise_samples": m, "weight_at_noise_high": n, "weight_at_loss_high": lo}
-                       for w, m, n, lo in itertools.product(BLEND_WINDOW, BLEND_MIN_NOISE_SAMPLES,
-                                                            BLEND_WEIGHT_AT_NOISE_HIGH, BLEND_WEIGHT_AT_LOSS_HIGH)]
-ADAPTIVE_GRID_SIZE = (len(FORGETTING) * len(NOISE_GAIN_SCALE) * len(SWITCH_MARGIN) * len(PRIOR_NATS) * len(EVIDENCE)
-                      + len(NOISE_HOLD_PERIODS) - 1 + len(BLEND_GRID))
+BLEND_GRID = [None] + [
+    {"window": w, "min_noise_samples": m, "weight_at_noise_high": n, "weight_at_loss_high": lo}
+    for w, m, n, lo in itertools.product(
+        BLEND_WINDOW, BLEND_MIN_NOISE_SAMPLES, BLEND_WEIGHT_AT_NOISE_HIGH, BLEND_WEIGHT_AT_LOSS_HIGH
+    )
+]
+ADAPTIVE_GRID_SIZE = (
+    len(FORGETTING) * len(NOISE_GAIN_SCALE) * len(SWITCH_MARGIN) * len(PRIOR_NATS) * len(EVIDENCE)
+    + len(NOISE_HOLD_PERIODS)
+    - 1
+    + len(BLEND_GRID)
+)
 TUNE_DELAYS = (0.0, 0.1, 0.2, 0.3, 0.4, 0.5)
 TUNE_NOISES = (0.0, 0.025, 0.05)  # [m], at the nominal delay; sigma rad = sigma m, as in the sweep
 
@@ -135,23 +160,33 @@ TUNE_NOISES = (0.0, 0.025, 0.05)  # [m], at the nominal delay; sigma rad = sigma
 def tune_conditions(env_cfg: EnvConfig, losses: bool = False) -> list[EnvConfig]:
     """The tuning conditions; ``losses``: also ``TUNE_LOSSES`` (the blend's stage)."""
     from repro.sim.condition import with_condition
-    return ([with_condition(env_cfg, delay_s=x) for x in TUNE_DELAYS]
-            + [with_condition(env_cfg, noise_m=x) for x in TUNE_NOISES]
-            + ([with_condition(env_cfg, packet_loss=x) for x in TUNE_LOSSES] if losses else []))
+
+    return (
+        [with_condition(env_cfg, delay_s=x) for x in TUNE_DELAYS]
+        + [with_condition(env_cfg, noise_m=x) for x in TUNE_NOISES]
+        + ([with_condition(env_cfg, packet_loss=x) for x in TUNE_LOSSES] if losses else [])
+    )
 
 
-def score_adaptive(env_cfg: EnvConfig, cfg, seeds=TUNING_SEEDS, speeds=SPEEDS, losses: bool = False) -> tuple[float, float, float]:
+def score_adaptive(
+    env_cfg: EnvConfig, cfg, seeds=TUNING_SEEDS, speeds=SPEEDS, losses: bool = False
+) -> tuple[float, float, float]:
     """(score, mean distance error m, mean heading error deg) of one adaptive config over the conditions it is built
     for: the env runs each condition, the controller is built from ``env_cfg`` (the nominal figures)."""
     from repro.control.factory import make_adaptive_observer
-    return _score(env_cfg, lambda: make_adaptive_observer(env_cfg, cfg), tune_conditions(env_cfg, losses), seeds, speeds)
+
+    return _score(
+        env_cfg, lambda: make_adaptive_observer(env_cfg, cfg), tune_conditions(env_cfg, losses), seeds, speeds
+    )
 
 
 def _score_point(args) -> dict:
     env_doc, doc, point, losses = args
     from repro.config import AdaptiveObserverPIDConfig
-    sc, dist, ang = score_adaptive(EnvConfig.model_validate(env_doc), AdaptiveObserverPIDConfig.model_validate(doc),
-                                   losses=losses)
+
+    sc, dist, ang = score_adaptive(
+        EnvConfig.model_validate(env_doc), AdaptiveObserverPIDConfig.model_validate(doc), losses=losses
+    )
     return {**point, "score": round(sc, 5), "distance_m": round(dist, 5), "angle_deg": round(ang, 4)}
 
 
@@ -163,11 +198,21 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2, blen
     import yaml
 
     from repro.config import RawPIDBlendConfig, load_adaptive_observer_config
+
     t0 = time.perf_counter()
     base = load_adaptive_observer_config(path)
-    points = [{"evidence": e, "evidence_horizon": h, "forgetting": f, "noise_gain_scale": g, "switch_margin": m,
-               "prior_nats": p, "noise_hold_periods": 0}
-              for (e, h), f, g, m, p in itertools.product(EVIDENCE, FORGETTING, NOISE_GAIN_SCALE, SWITCH_MARGIN, PRIOR_NATS)]
+    points = [
+        {
+            "evidence": e,
+            "evidence_horizon": h,
+            "forgetting": f,
+            "noise_gain_scale": g,
+            "switch_margin": m,
+            "prior_nats": p,
+            "noise_hold_periods": 0,
+        }
+        for (e, h), f, g, m, p in itertools.product(EVIDENCE, FORGETTING, NOISE_GAIN_SCALE, SWITCH_MARGIN, PRIOR_NATS)
+    ]
 
     def scored(pool, pts: list[dict], losses: bool = False) -> list[dict]:
         """Each bank setting of ``pts`` over the tuning conditions, in order (one progress tick per row)."""
@@ -196,31 +241,41 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2, blen
             stage2 = scored(pool, [{**first, "noise_hold_periods": n} for n in NOISE_HOLD_PERIODS[1:]])
         best = min(grid + stage2, key=lambda g: g["score"])
         settings = {k: best[k] for k in points[0]}
-        stage3 = scored(pool, [{**settings, "blend": None if b is None else {**blend_defaults, **b}} for b in BLEND_GRID],
-                        losses=True)
+        stage3 = scored(
+            pool,
+            [{**settings, "blend": None if b is None else {**blend_defaults, **b}} for b in BLEND_GRID],
+            losses=True,
+        )
     best3 = min(stage3, key=lambda g: g["score"])
     doc = base.model_dump()
     doc["bank"].update({**settings, "blend": best3["blend"]})
     doc["tuning"] = {
         "procedure": "repro tune observer-adaptive (repro/experiments/tune_observer.py): grid over the bank's evidence "
-                     "(likelihood, or prediction 2 or 3 periods ahead) x forgetting x noise gain scale x switch margin x "
-                     "nominal prior, then (stage 2, over the winner) the periods the nominal sigma is held at an episode "
-                     f"start {list(NOISE_HOLD_PERIODS)}; gains and densities from pid_observer; conditions: delays "
-                     f"{list(TUNE_DELAYS)} s at the nominal noise and noises {list(TUNE_NOISES)} m at the nominal delay, "
-                     f"x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)} (no evaluation uses them), "
-                     f"score = mean distance error + {DEG_WEIGHT} m/deg x mean heading error; then (stage 3, over the "
-                     f"winner, the same conditions plus packet losses {list(TUNE_LOSSES)}) no blend toward a raw PID, or "
-                     f"one of window {list(BLEND_WINDOW)} x min noise samples {list(BLEND_MIN_NOISE_SAMPLES)} x observer "
-                     f"weight at high noise {list(BLEND_WEIGHT_AT_NOISE_HIGH)} x at high loss {list(BLEND_WEIGHT_AT_LOSS_HIGH)}",
-        "best": dict(best), "grid": grid, "stage2": stage2, "stage3": stage3, "best_stage3": dict(best3),
-        "git_commit": git_commit(), "wall_time_s": round(time.perf_counter() - t0, 1),
+        "(likelihood, or prediction 2 or 3 periods ahead) x forgetting x noise gain scale x switch margin x "
+        "nominal prior, then (stage 2, over the winner) the periods the nominal sigma is held at an episode "
+        f"start {list(NOISE_HOLD_PERIODS)}; gains and densities from pid_observer; conditions: delays "
+        f"{list(TUNE_DELAYS)} s at the nominal noise and noises {list(TUNE_NOISES)} m at the nominal delay, "
+        f"x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)} (no evaluation uses them), "
+        f"score = mean distance error + {DEG_WEIGHT} m/deg x mean heading error; then (stage 3, over the "
+        f"winner, the same conditions plus packet losses {list(TUNE_LOSSES)}) no blend toward a raw PID, or "
+        f"one of window {list(BLEND_WINDOW)} x min noise samples {list(BLEND_MIN_NOISE_SAMPLES)} x observer "
+        f"weight at high noise {list(BLEND_WEIGHT_AT_NOISE_HIGH)} x at high loss {list(BLEND_WEIGHT_AT_LOSS_HIGH)}",
+        "best": dict(best),
+        "grid": grid,
+        "stage2": stage2,
+        "stage3": stage3,
+        "best_stage3": dict(best3),
+        "git_commit": git_commit(),
+        "wall_time_s": round(time.perf_counter() - t0, 1),
         "command": "repro tune observer-adaptive" + (" --blend-only" if blend_only else ""),
     }
-    head = ("# A reference, not a paper controller: pid_observer_adaptive (repro/control/adaptive_observer.py), the\n"
-            "# observer-PID over a bank of (delay, sensor sigma) hypotheses, each scored every period (MMAE).\n"
-            "# Built from the nominal config plus the ranges under `bank` (the training ranges of\n"
-            "# configs/env_randomized.yaml); never told the run's condition. Gains and filter densities are\n"
-            "# pid_observer's; the bank's settings are tuned by `repro tune observer-adaptive` (grid under `tuning`).\n")
+    head = (
+        "# A reference, not a paper controller: pid_observer_adaptive (repro/control/adaptive_observer.py), the\n"
+        "# observer-PID over a bank of (delay, sensor sigma) hypotheses, each scored every period (MMAE).\n"
+        "# Built from the nominal config plus the ranges under `bank` (the training ranges of\n"
+        "# configs/env_randomized.yaml); never told the run's condition. Gains and filter densities are\n"
+        "# pid_observer's; the bank's settings are tuned by `repro tune observer-adaptive` (grid under `tuning`).\n"
+    )
     atomic_write_text(path, head + yaml.safe_dump(doc, sort_keys=False, width=120))
     load_adaptive_observer_config(path)  # what was written parses
     return best3

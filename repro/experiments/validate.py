@@ -6,6 +6,7 @@ each candidate (a trained controller with a checkpoint folder or weights file, o
 training ranges, 5 episodes each, and reports the mean distance error per condition and over them. A recipe is
 compared by the median over its seeds of that mean.
 """
+
 from __future__ import annotations
 
 import os
@@ -17,9 +18,23 @@ import numpy as np
 from repro.experiments.tune_observer import TUNING_SEEDS
 
 # (axis, value): the sweep's one-axis points inside the training ranges that its bar names, the paper's point first
-CONDITIONS = (("delay_s", 0.1), ("delay_s", 0.0), ("delay_s", 0.2), ("delay_s", 0.3), ("delay_s", 0.5),
-              ("packet_loss", 0.3), ("packet_loss", 0.5), ("noise_m", 0.0), ("noise_m", 0.03), ("noise_m", 0.05),
-              ("max_speed", 0.4), ("max_speed", 1.2), ("max_speed", 1.5), ("mass_scale", 1.3), ("accel_limit_scale", 0.7))
+CONDITIONS = (
+    ("delay_s", 0.1),
+    ("delay_s", 0.0),
+    ("delay_s", 0.2),
+    ("delay_s", 0.3),
+    ("delay_s", 0.5),
+    ("packet_loss", 0.3),
+    ("packet_loss", 0.5),
+    ("noise_m", 0.0),
+    ("noise_m", 0.03),
+    ("noise_m", 0.05),
+    ("max_speed", 0.4),
+    ("max_speed", 1.2),
+    ("max_speed", 1.5),
+    ("mass_scale", 1.3),
+    ("accel_limit_scale", 0.7),
+)
 
 
 def _one(args) -> tuple[float, int, list[float]]:
@@ -28,15 +43,23 @@ def _one(args) -> tuple[float, int, list[float]]:
     from repro.config import load_env_config
     from repro.experiments.random_motion import run_random_motion
     from repro.sim.condition import point_setting
+
     nominal = load_env_config(env_path)
     cfg, speed = point_setting(nominal, {"axis": axis, "value": value})
-    _, s, _ = run_random_motion(controller, speed, episodes, first_seed, cfg,
-                                Path(checkpoint) if checkpoint else None, controller_cfg=nominal)
+    _, s, _ = run_random_motion(
+        controller, speed, episodes, first_seed, cfg, Path(checkpoint) if checkpoint else None, controller_cfg=nominal
+    )
     return float(s["distance_error_mean_m"]), int(s["lost_leader_episodes"]), s["per_episode_distance_error_mean_m"]
 
 
-def validate(candidates: list[tuple[str, str | None]], env_path: str, workers: int = 2, progress=None,
-             episodes: int = len(TUNING_SEEDS), first_seed: int = TUNING_SEEDS[0]) -> list[dict]:
+def validate(
+    candidates: list[tuple[str, str | None]],
+    env_path: str,
+    workers: int = 2,
+    progress=None,
+    episodes: int = len(TUNING_SEEDS),
+    first_seed: int = TUNING_SEEDS[0],
+) -> list[dict]:
     """One row per candidate (controller -- a registry name or a spec -- and checkpoint or None): per-condition (error m, lost), the mean error, and
     each condition's per-episode errors (``per_episode``: the same leader motions for every candidate, so two rows
     pair episode by episode). ``episodes``: per condition, seeds ``first_seed``, ``first_seed + 1``, ... (by default
@@ -50,19 +73,28 @@ def validate(candidates: list[tuple[str, str | None]], env_path: str, workers: i
                 progress()
     from repro.control.factory import config_sha1
     from repro.registry import ControllerSpec
+
     n = len(CONDITIONS)
     rows = []
     for i, (c, ck) in enumerate(candidates):
-        res = out[i * n:(i + 1) * n]
+        res = out[i * n : (i + 1) * n]
         keys = [f"{a} {v:g}" for a, v in CONDITIONS]
         # a spec (``--classical-config``): a registry entry built from another config file, which the row names
         variant = isinstance(c, ControllerSpec)
-        rows.append({"controller": c.name if variant else c, **({"classical_config": c.pid_config} if variant else {}),
-                     "checkpoint": ck, "config_sha1": config_sha1(c), "episodes": episodes,
-                     "first_seed": first_seed,
-                     "conditions": {k: (r[0], r[1]) for k, r in zip(keys, res)},
-                     "mean_distance_m": float(np.mean([r[0] for r in res])), "lost": int(sum(r[1] for r in res)),
-                     "per_episode": {k: r[2] for k, r in zip(keys, res)}})
+        rows.append(
+            {
+                "controller": c.name if variant else c,
+                **({"classical_config": c.pid_config} if variant else {}),
+                "checkpoint": ck,
+                "config_sha1": config_sha1(c),
+                "episodes": episodes,
+                "first_seed": first_seed,
+                "conditions": {k: (r[0], r[1]) for k, r in zip(keys, res)},
+                "mean_distance_m": float(np.mean([r[0] for r in res])),
+                "lost": int(sum(r[1] for r in res)),
+                "per_episode": {k: r[2] for k, r in zip(keys, res)},
+            }
+        )
     return rows
 
 
@@ -70,8 +102,12 @@ def t975(df: int) -> float:
     """Student t's 97.5 % quantile (Cornish-Fisher expansion about the normal's 1.95996; within 0.3 % from 4 degrees
     of freedom, 0.01 % from 20)."""
     z = 1.959964
-    return z + (z**3 + z) / (4 * df) + (5 * z**5 + 16 * z**3 + 3 * z) / (96 * df**2) \
+    return (
+        z
+        + (z**3 + z) / (4 * df)
+        + (5 * z**5 + 16 * z**3 + 3 * z) / (96 * df**2)
         + (3 * z**7 + 19 * z**5 + 17 * z**3 - 15 * z) / (384 * df**3)
+    )
 
 
 def paired_against(row: dict, ref: dict) -> dict[str, dict]:
@@ -82,13 +118,22 @@ def paired_against(row: dict, ref: dict) -> dict[str, dict]:
         d = np.asarray(eps) - np.asarray(ref["per_episode"][c])
         half = float(t975(len(d) - 1) * d.std(ddof=1) / np.sqrt(len(d))) if len(d) > 1 else float("inf")
         m = float(d.mean())
-        out[c] = {"ratio": float(np.mean(eps) / np.mean(ref["per_episode"][c])), "diff_m": m, "ci95_m": [m - half, m + half],
-                  "verdict": "above" if m - half > 0 else ("below" if m + half < 0 else "level")}
+        out[c] = {
+            "ratio": float(np.mean(eps) / np.mean(ref["per_episode"][c])),
+            "diff_m": m,
+            "ci95_m": [m - half, m + half],
+            "verdict": "above" if m - half > 0 else ("below" if m + half < 0 else "level"),
+        }
     return out
 
 
-def tuning_seed_selection(controller: str, progress: bool = False, episodes: int = len(TUNING_SEEDS),
-                          score: str = "mean_distance", base: str | None = None):
+def tuning_seed_selection(
+    controller: str,
+    progress: bool = False,
+    episodes: int = len(TUNING_SEEDS),
+    score: str = "mean_distance",
+    base: str | None = None,
+):
     """``select_on: tuning_seeds`` (``repro.learn.train.RunLog.select``): weights files -> one row each, ``score`` (lower
     is better) and the per-condition errors, on ``episodes`` seeds from 1000 (``select_episodes``) at :data:`CONDITIONS`,
     each loaded as the entry ``controller``. ``score`` (``select_score``): "mean_distance", the mean over the
@@ -99,18 +144,28 @@ def tuning_seed_selection(controller: str, progress: bool = False, episodes: int
 
     def select(files: list[Path]) -> list[dict]:
         from repro.config import CONFIG_DIR
+
         ref = [(base, None)] if score == "ratio_to_base" else []
-        print(f"[train] choosing policy_best.pt: {len(files)} evaluated actors on {episodes} tuning seeds"
-              + (f", each against {base} alone" if ref else ""), flush=True)
+        print(
+            f"[train] choosing policy_best.pt: {len(files)} evaluated actors on {episodes} tuning seeds"
+            + (f", each against {base} alone" if ref else ""),
+            flush=True,
+        )
         bar = None
         if progress:
             from rich.progress import Progress
+
             bar = Progress()
             task = bar.add_task("selecting", total=(len(files) + len(ref)) * len(CONDITIONS))
             bar.start()
         try:
-            rows = validate(ref + [(controller, str(f)) for f in files], str(CONFIG_DIR / "env.yaml"), workers=2,
-                            progress=(lambda: bar.advance(task)) if bar else None, episodes=episodes)
+            rows = validate(
+                ref + [(controller, str(f)) for f in files],
+                str(CONFIG_DIR / "env.yaml"),
+                workers=2,
+                progress=(lambda: bar.advance(task)) if bar else None,
+                episodes=episodes,
+            )
         finally:
             if bar:
                 bar.stop()
@@ -122,10 +177,17 @@ def tuning_seed_selection(controller: str, progress: bool = False, episodes: int
                 s = r["mean_distance_m"]
             else:
                 s = float(np.exp(np.mean([np.log(errors[c] / base_row["conditions"][c][0]) for c in errors])))
-            out.append({"score": float(s), "mean_distance_m": r["mean_distance_m"], "conditions": errors,
-                        "lost": r["lost"], **({"base_conditions": {c: v[0] for c, v in base_row["conditions"].items()}}
-                                              if base_row else {})})
+            out.append(
+                {
+                    "score": float(s),
+                    "mean_distance_m": r["mean_distance_m"],
+                    "conditions": errors,
+                    "lost": r["lost"],
+                    **({"base_conditions": {c: v[0] for c, v in base_row["conditions"].items()}} if base_row else {}),
+                }
+            )
         return out
+
     return select
 
 
@@ -133,5 +195,6 @@ def selection_for(cfg, controller: str, progress: bool = False):
     """The ``select`` callable a training config with ``select_on: tuning_seeds`` asks for (None otherwise)."""
     if cfg.select_on != "tuning_seeds":
         return None
-    return tuning_seed_selection(controller, progress, cfg.select_episodes, cfg.select_score,
-                                 cfg.residual.base if cfg.residual else None)
+    return tuning_seed_selection(
+        controller, progress, cfg.select_episodes, cfg.select_score, cfg.residual.base if cfg.residual else None
+    )

@@ -14,6 +14,7 @@ in deployment (:class:`AugmentedController`), so the two cannot drift apart. The
 episode from whoever knows it (the rollout passes the env's desired pose, ``set_slot``): the episode's slot, never
 its condition.
 """
+
 from __future__ import annotations
 
 import numpy as np

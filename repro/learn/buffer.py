@@ -15,6 +15,7 @@ with ``seq_len`` >= the episode length that is whole-episode training (pomdp-bas
 Memory: ``4 * (2 * obs_dim + act_dim + 1)`` bytes per transition (float32), i.e. 40 B for the
 3-D observation and action here, so 200k transitions take ~8 MB.
 """
+
 from __future__ import annotations
 
 from collections import deque
@@ -58,7 +59,9 @@ class EpisodeReplayBuffer:
         return len(self.episodes)
 
     def add(self, obs, act, rew, terminal: bool) -> None:
-        ep = Episode(np.asarray(obs, np.float32), np.asarray(act, np.float32), np.asarray(rew, np.float32), bool(terminal))
+        ep = Episode(
+            np.asarray(obs, np.float32), np.asarray(act, np.float32), np.asarray(rew, np.float32), bool(terminal)
+        )
         if ep.obs.shape != (len(ep) + 1, self.obs_dim) or ep.act.shape != (len(ep), self.act_dim) or len(ep) == 0:
             raise ValueError(f"bad episode shapes obs {ep.obs.shape} act {ep.act.shape} rew {ep.rew.shape}")
         self.episodes.append(ep)
@@ -70,8 +73,9 @@ class EpisodeReplayBuffer:
     def nbytes(self) -> int:
         return sum(e.obs.nbytes + e.act.nbytes + e.rew.nbytes for e in self.episodes)
 
-    def sample(self, batch: int, seq_len: int, burn_in: int, rng: np.random.Generator,
-               from_start: bool = False) -> SequenceBatch:
+    def sample(
+        self, batch: int, seq_len: int, burn_in: int, rng: np.random.Generator, from_start: bool = False
+    ) -> SequenceBatch:
         """``from_start``: every window starts at the episode's first step (whole-episode training
         when ``seq_len`` >= the episode length), so the LSTM trains on the states it acts with."""
         W = burn_in + seq_len

@@ -4,6 +4,7 @@ Gradient updates interleave with environment steps at ``updates_per_step`` after
 ``warmup_steps`` of uniform random actions (:class:`UpdateSchedule`); both collectors pay the
 update debt per collected transition, so one pair and K pairs follow the same schedule.
 """
+
 from __future__ import annotations
 
 import time
@@ -32,7 +33,9 @@ class UpdateSchedule:
     @classmethod
     def of(cls, cfg: TrainConfig, recurrent: bool) -> "UpdateSchedule":
         seq_len, burn_in = (cfg.seq_len, cfg.burn_in) if recurrent else (1, 0)
-        return cls(cfg.warmup_steps, cfg.updates_per_step, cfg.batch_size, seq_len, burn_in, cfg.whole_episodes and recurrent)
+        return cls(
+            cfg.warmup_steps, cfg.updates_per_step, cfg.batch_size, seq_len, burn_in, cfg.whole_episodes and recurrent
+        )
 
 
 def choose_action(state: TrainState, obs: np.ndarray, warmup_steps: int) -> np.ndarray:
@@ -100,8 +103,13 @@ def _stored_obs(env, agent: SACAgent) -> Callable[[np.ndarray], np.ndarray]:
     return lambda obs: np.concatenate([np.asarray(obs, np.float32), env.privileged_state()], -1)
 
 
-def collect_episode(env, state: TrainState, sched: UpdateSchedule, reset_seed: int,
-                    transform: Callable[[np.ndarray], np.ndarray] | None = None) -> CollectedEpisode:
+def collect_episode(
+    env,
+    state: TrainState,
+    sched: UpdateSchedule,
+    reset_seed: int,
+    transform: Callable[[np.ndarray], np.ndarray] | None = None,
+) -> CollectedEpisode:
     """One training episode on a Gymnasium env, updating the agent as it goes.
 
     ``transform`` maps the policy's action in [-1, 1] to the env's action (identity here;
@@ -122,8 +130,14 @@ def collect_episode(env, state: TrainState, sched: UpdateSchedule, reset_seed: i
         run_updates(state, sched)
         if terminated or truncated:
             break
-    return CollectedEpisode(np.array(ep_obs), np.array(ep_act), np.array(ep_rew, dtype=np.float64), bool(terminated),
-                            time.perf_counter() - t0, _randomized(env, info.get("condition")))
+    return CollectedEpisode(
+        np.array(ep_obs),
+        np.array(ep_act),
+        np.array(ep_rew, dtype=np.float64),
+        bool(terminated),
+        time.perf_counter() - t0,
+        _randomized(env, info.get("condition")),
+    )
 
 
 def _randomized(env, condition: dict | None) -> dict | None:
@@ -132,8 +146,9 @@ def _randomized(env, condition: dict | None) -> dict | None:
     return dict(condition) if condition is not None and getattr(cfg, "randomize", None) is not None else None
 
 
-def collect_round(vec, state: TrainState, sched: UpdateSchedule, reset_seeds: list[int],
-                  inline_updates: bool = True) -> list[CollectedEpisode]:
+def collect_round(
+    vec, state: TrainState, sched: UpdateSchedule, reset_seeds: list[int], inline_updates: bool = True
+) -> list[CollectedEpisode]:
     """K episodes at once on a :class:`~repro.envs.formation.VecLeaderFollowerEnv` (K pairs) or a
     :class:`~repro.envs.chains.VecChainEnv` (K followers in chains), updating as it goes.
 
@@ -167,13 +182,23 @@ def collect_round(vec, state: TrainState, sched: UpdateSchedule, reset_seeds: li
     dt = time.perf_counter() - t0
     core = vec.core  # stream j is the core's follower j; its condition is its tree's
     conds = [core.conditions[core.tree_of[fi]] for fi in core.followers]
-    return [CollectedEpisode(np.array(ep_obs[j]), np.array(ep_act[j]), np.array(ep_rew[j], dtype=np.float64), bool(terminal[j]),
-                             dt / k, _randomized(vec, conds[j])) for j in range(k)]
+    return [
+        CollectedEpisode(
+            np.array(ep_obs[j]),
+            np.array(ep_act[j]),
+            np.array(ep_rew[j], dtype=np.float64),
+            bool(terminal[j]),
+            dt / k,
+            _randomized(vec, conds[j]),
+        )
+        for j in range(k)
+    ]
 
 
 def evaluate(controller, env, seeds: list[int], keep: list | None = None) -> dict:
     """Deterministic episodes of ``controller`` on ``env``: mean return and errors (``keep`` receives the traces)."""
     from repro.rollout import rollout
+
     traces = [rollout(env, controller, s) for s in seeds]
     if keep is not None:
         keep.extend(traces)

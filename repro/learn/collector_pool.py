@@ -16,6 +16,7 @@ from streams the main process holds and checkpoints (:attr:`TrainState.collector
 whatever the processes' timing, and a resumed run equals one that was never stopped. A round's own updates are paid
 during the next round, so the last round's share is never taken (1 round in ``total_steps / (K x episode length)``).
 """
+
 from __future__ import annotations
 
 import multiprocessing as mp
@@ -37,6 +38,7 @@ def collection_scene(cfg: TrainConfig, env_cfg: EnvConfig, num_pairs: int, compo
     single-pair env's)."""
     from repro.envs.chains import VecChainEnv
     from repro.envs.formation import VecLeaderFollowerEnv
+
     topology = cfg.chains.topology if cfg.chains else "predecessor"
     if cfg.chains:
         vec = VecChainEnv(env_cfg, cfg.chains.depths, topology)
@@ -44,18 +46,24 @@ def collection_scene(cfg: TrainConfig, env_cfg: EnvConfig, num_pairs: int, compo
         vec = VecLeaderFollowerEnv(env_cfg, num_pairs) if num_pairs > 1 or cfg.collect_workers else None
     if cfg.residual:  # the actor learns a residual on a classical base: it acts on (and reads) the composed scene
         from repro.learn.residual import ResidualVecEnv
+
         if vec is None or cfg.chains:
             raise ConfigError("residual: a residual policy trains on num_envs > 1 leader-follower pairs (no chains)")
         if composer is None:
-            raise ConfigError(f"residual: training a residual on {cfg.residual.base} needs its base: "
-                              "pass composer= (repro train builds it with repro.control.factory.make_composer)")
+            raise ConfigError(
+                f"residual: training a residual on {cfg.residual.base} needs its base: "
+                "pass composer= (repro train builds it with repro.control.factory.make_composer)"
+            )
         vec = ResidualVecEnv(vec, [composer() for _ in range(vec.num_pairs)])
         return vec, vec.obs_dim
     if cfg.actor_inputs:  # the actor reads more than Eq. (9): each pair's inputs are built beside it
         from repro.learn.actor_inputs import AugmentedVecEnv
+
         if vec is None or cfg.chains or composer is None:
-            raise ConfigError("actor_inputs: trains on num_envs > 1 leader-follower pairs (no chains), with composer= "
-                              "(repro train builds it with repro.control.factory.composer_factory)")
+            raise ConfigError(
+                "actor_inputs: trains on num_envs > 1 leader-follower pairs (no chains), with composer= "
+                "(repro train builds it with repro.control.factory.composer_factory)"
+            )
         vec = AugmentedVecEnv(vec, [composer() for _ in range(vec.num_pairs)])
         return vec, vec.obs_dim
     return vec, None
@@ -96,8 +104,14 @@ def _worker(conn, spec: WorkerSpec) -> None:
             state.rng.bit_generator.state = rngs["np"]
             torch.set_rng_state(rngs["torch"])
             episodes = collect_round(vec, state, sched, seeds, inline_updates=False)
-            conn.send(("round", episodes, state.env_steps - env_steps,
-                       {"np": state.rng.bit_generator.state, "torch": torch.get_rng_state()}))
+            conn.send(
+                (
+                    "round",
+                    episodes,
+                    state.env_steps - env_steps,
+                    {"np": state.rng.bit_generator.state, "torch": torch.get_rng_state()},
+                )
+            )
     except KeyboardInterrupt:
         return
     except BaseException as e:  # reported to the main process, which raises it there
@@ -108,7 +122,9 @@ class CollectorPool:
     """``W`` worker processes sharing the config's ``num_envs`` pairs; :meth:`start_round` / :meth:`finish_round`
     bracket the learner's work of a round."""
 
-    def __init__(self, cfg: TrainConfig, env_cfg: EnvConfig, seed: int, act_dim: int, privileged_dim: int, composer=None):
+    def __init__(
+        self, cfg: TrainConfig, env_cfg: EnvConfig, seed: int, act_dim: int, privileged_dim: int, composer=None
+    ):
         w = cfg.collect_workers
         self.num_pairs, self.per_worker = cfg.num_envs, cfg.num_envs // w
         ctx = mp.get_context("spawn")
@@ -134,8 +150,10 @@ class CollectorPool:
         except EOFError:  # the worker died without a word (killed, out of memory, or a script without a main guard)
             codes = [p.exitcode for p in self.procs]
             self.close()
-            raise RuntimeError(f"a collection worker exited unexpectedly (exit codes {codes}); a script that calls "
-                               "repro.learn.train.train with collect_workers must guard it with if __name__ == '__main__'") from None
+            raise RuntimeError(
+                f"a collection worker exited unexpectedly (exit codes {codes}); a script that calls "
+                "repro.learn.train.train with collect_workers must guard it with if __name__ == '__main__'"
+            ) from None
         if msg[0] == "error":
             self.close()
             raise RuntimeError(f"a collection worker failed: {msg[1]}")
@@ -145,7 +163,7 @@ class CollectorPool:
         weights = {k: v.detach().clone() for k, v in state.agent.actor.state_dict().items()}
         n = self.per_worker
         for i, conn in enumerate(self.conns):
-            conn.send((weights, state.env_steps, seeds[i * n:(i + 1) * n], state.collector_rngs[i]))
+            conn.send((weights, state.env_steps, seeds[i * n : (i + 1) * n], state.collector_rngs[i]))
 
     def finish_round(self, state: TrainState) -> list:
         """The round's episodes in pair order; advances the state's env-step count and the workers' streams."""

@@ -8,6 +8,7 @@ The LSTM state is an explicit input and output, so the caller owns it. The model
 the exporter replays a 200-step random observation sequence through torch and onnxruntime and
 refuses the file if any action differs by more than ``TOLERANCE``.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -51,19 +52,31 @@ def export_policy(checkpoint: Path, out: Path, which: str = "best") -> dict:
     hidden = int(arch["hidden"])
     weights = checkpoint / f"policy_{which}.pt"
     meta = {
-        "algo": policy.meta.get("algo"), "obs_dim": int(arch["obs_dim"]), "act_dim": int(arch["act_dim"]),
-        "prev_action": bool(policy.prev_action), "recurrent": recurrent, "hidden": hidden,
-        "source": _relative(weights), "source_sha1": hashlib.sha1(weights.read_bytes()).hexdigest(),
-        "git_commit": git_commit(), "opset": OPSET, "deterministic": True,
+        "algo": policy.meta.get("algo"),
+        "obs_dim": int(arch["obs_dim"]),
+        "act_dim": int(arch["act_dim"]),
+        "prev_action": bool(policy.prev_action),
+        "recurrent": recurrent,
+        "hidden": hidden,
+        "source": _relative(weights),
+        "source_sha1": hashlib.sha1(weights.read_bytes()).hexdigest(),
+        "git_commit": git_commit(),
+        "opset": OPSET,
+        "deterministic": True,
     }
     extra = (policy.meta.get("train_config") or {}).get("actor_inputs")
     if extra:  # its inputs need the slot and an observer beside the actor: the file could not be run alone
-        raise CheckpointError(f"{checkpoint}: this actor reads {', '.join(extra)} beyond Eq. (9) "
-                              "(repro/learn/actor_inputs.py); exporting it is not supported (a diagnosis run)")
+        raise CheckpointError(
+            f"{checkpoint}: this actor reads {', '.join(extra)} beyond Eq. (9) "
+            "(repro/learn/actor_inputs.py); exporting it is not supported (a diagnosis run)"
+        )
     residual = (policy.meta.get("train_config") or {}).get("residual")
     if residual:  # the file runs composed with its base (repro.learn.residual): it records which, and how far
-        meta["residual"] = {"base": residual["base"], "bound": float(residual["bound"]),
-                            "noise_input": bool(residual.get("noise_input", False))}
+        meta["residual"] = {
+            "base": residual["base"],
+            "bound": float(residual["bound"]),
+            "noise_input": bool(residual.get("noise_input", False)),
+        }
     model = _OneStep(policy.actor.eval(), recurrent).eval()
     args = (torch.zeros(1, in_dim),) + ((torch.zeros(1, 1, hidden), torch.zeros(1, 1, hidden)) if recurrent else ())
     names_in = ["obs", "h", "c"] if recurrent else ["obs"]
@@ -71,18 +84,28 @@ def export_policy(checkpoint: Path, out: Path, which: str = "best") -> dict:
 
     def write(tmp: str) -> None:
         import onnx
+
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            torch.onnx.export(model, args, tmp, input_names=names_in, output_names=names_out, opset_version=OPSET,
-                              dynamo=False, do_constant_folding=True)
+            torch.onnx.export(
+                model,
+                args,
+                tmp,
+                input_names=names_in,
+                output_names=names_out,
+                opset_version=OPSET,
+                dynamo=False,
+                do_constant_folding=True,
+            )
         m = onnx.load(tmp)
         m.metadata_props.add(key="repro", value=json.dumps(meta))
         onnx.checker.check_model(m)
         onnx.save(m, tmp)
         meta["max_abs_diff"] = _compare(policy, tmp)
         if meta["max_abs_diff"] > TOLERANCE:
-            raise CheckpointError(f"{out}: exported actor differs from torch by {meta['max_abs_diff']:.2e} "
-                                  f"(> {TOLERANCE:g}); not written")
+            raise CheckpointError(
+                f"{out}: exported actor differs from torch by {meta['max_abs_diff']:.2e} (> {TOLERANCE:g}); not written"
+            )
 
     atomic_write_bytes(out, write)
     return meta
@@ -91,6 +114,7 @@ def export_policy(checkpoint: Path, out: Path, which: str = "best") -> dict:
 def _relative(path: Path) -> str:
     """``path`` relative to the repository when it lies inside it (the file names its source portably)."""
     from repro.io import REPO_ROOT
+
     p = Path(path).resolve()
     try:
         return str(p.relative_to(REPO_ROOT))
@@ -103,6 +127,7 @@ def _compare(policy, path: str, steps: int = 200) -> float:
     both fed the same inputs (the ONNX graph gets torch's previous action where the actor reads it).
     (The deployed controller, ``repro.control.onnx_policy``, is tested against torch the same way.)"""
     import onnxruntime as ort
+
     so = ort.SessionOptions()
     so.intra_op_num_threads = 1
     sess = ort.InferenceSession(path, so, providers=["CPUExecutionProvider"])

@@ -6,6 +6,7 @@ difference. RSAC uses two independent LSTMs (SPEC section 3): one inside the act
 inside the critic; the critic's LSTM output is concatenated with the encoded action and
 feeds both soft-Q heads.
 """
+
 from __future__ import annotations
 
 import math
@@ -52,8 +53,8 @@ def init_lstm(lstm: nn.LSTM) -> None:
         elif "bias" in name:
             nn.init.zeros_(p)
             h = p.shape[0] // 4
-            p.data[h:2 * h] = 0.5  # ih + hh biases sum to a forget bias of 1
-    
+            p.data[h : 2 * h] = 0.5  # ih + hh biases sum to a forget bias of 1
+
 
 class SquashedGaussianHead(nn.Module):
     def __init__(self, hidden: int, act_dim: int):
@@ -67,7 +68,9 @@ class SquashedGaussianHead(nn.Module):
         std = log_std.exp()
         u = mean if deterministic else mean + std * torch.randn_like(mean)
         a = torch.tanh(u)
-        self.last_mean = mean  # pre-squash mean of the last pass: CAPS squashes it (a reference, no work on the control step)
+        self.last_mean = (
+            mean  # pre-squash mean of the last pass: CAPS squashes it (a reference, no work on the control step)
+        )
         if not with_logp:
             return a, None
         logp = (-0.5 * ((u - mean) / std) ** 2 - log_std - 0.5 * math.log(2 * math.pi)).sum(-1)
@@ -80,7 +83,9 @@ class MLPActor(nn.Module):
 
     recurrent = False
 
-    def __init__(self, in_dim: int, act_dim: int, hidden: int, layers: int = 4, obs_dim: int = 3, obs_scale: float = 1.0):
+    def __init__(
+        self, in_dim: int, act_dim: int, hidden: int, layers: int = 4, obs_dim: int = 3, obs_scale: float = 1.0
+    ):
         super().__init__()
         self.scale = InputScale(in_dim, obs_dim, obs_scale)
         self.body = mlp([in_dim] + [hidden] * layers)
@@ -126,7 +131,9 @@ class MLPCritic(nn.Module):
 
     recurrent = False
 
-    def __init__(self, in_dim: int, act_dim: int, hidden: int, layers: int = 3, obs_dim: int = 3, obs_scale: float = 1.0):
+    def __init__(
+        self, in_dim: int, act_dim: int, hidden: int, layers: int = 3, obs_dim: int = 3, obs_scale: float = 1.0
+    ):
         super().__init__()
         self.scale = InputScale(in_dim, obs_dim, obs_scale)
         self.q1 = nn.Sequential(mlp([in_dim + act_dim] + [hidden] * layers), nn.Linear(hidden, 1))
@@ -160,20 +167,38 @@ class RecurrentCritic(LSTMTrunk):
 
 
 @torch.no_grad()
-def actor_step(actor: nn.Module, obs: np.ndarray, last_action: np.ndarray | None, hc: Hidden, deterministic: bool,
-               dtype: torch.dtype = torch.float32):
+def actor_step(
+    actor: nn.Module,
+    obs: np.ndarray,
+    last_action: np.ndarray | None,
+    hc: Hidden,
+    deterministic: bool,
+    dtype: torch.dtype = torch.float32,
+):
     """One control step of an actor for K parallel episodes: observations (K, obs_dim), plus the
     previous actions (K, act_dim) for an actor that reads them -> actions (K, act_dim, float32) and the
     new (h, c). Training (``SACAgent.act``) and deployment (``PolicyController.act``) share it; ``dtype``
     is the actor's (deployment computes in float64: ``repro.learn.policy.INFERENCE_DTYPE``)."""
     x = obs if last_action is None else np.concatenate([obs, last_action], -1)
-    a, _, hc = actor(torch.from_numpy(np.ascontiguousarray(x, np.float32)).to(dtype).view(len(x), 1, -1), hc, deterministic,
-                     with_logp=False)
+    a, _, hc = actor(
+        torch.from_numpy(np.ascontiguousarray(x, np.float32)).to(dtype).view(len(x), 1, -1),
+        hc,
+        deterministic,
+        with_logp=False,
+    )
     return a.view(len(x), -1).numpy().astype(np.float32, copy=False), hc
 
 
-def build_networks(recurrent: bool, in_dim: int, act_dim: int, hidden: int, obs_dim: int = 3, obs_scale: float = 1.0,
-                   critic_in_dim: int | None = None, critic_recurrent: bool | None = None):
+def build_networks(
+    recurrent: bool,
+    in_dim: int,
+    act_dim: int,
+    hidden: int,
+    obs_dim: int = 3,
+    obs_scale: float = 1.0,
+    critic_in_dim: int | None = None,
+    critic_recurrent: bool | None = None,
+):
     """Actor and critic; ``critic_in_dim`` (default ``in_dim``) lets the critic read more than the actor,
     ``critic_recurrent`` (default ``recurrent``) gives a recurrent actor a feed-forward critic (one that
     reads a Markov, privileged state needs no memory)."""

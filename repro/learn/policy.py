@@ -1,4 +1,5 @@
 """Load a trained SAC-MLP / RSAC policy from ``policy.pt`` + ``policy.json`` as a controller."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -27,8 +28,16 @@ class PolicyController:
     state over the last ``window`` inputs at every step -- exactly the windows it was trained
     on (a diagnostic: does the carried state drift where training never took it?)."""
 
-    def __init__(self, actor: torch.nn.Module, name: str, act_dim: int, prev_action: bool, meta: dict | None = None,
-                 window: int | None = None, dtype: torch.dtype = torch.float32):
+    def __init__(
+        self,
+        actor: torch.nn.Module,
+        name: str,
+        act_dim: int,
+        prev_action: bool,
+        meta: dict | None = None,
+        window: int | None = None,
+        dtype: torch.dtype = torch.float32,
+    ):
         """``dtype``: what the actor computes in (it is converted in place); :func:`load_policy` passes
         :data:`INFERENCE_DTYPE`, training's evaluation of its live actor the default."""
         self.actor, self.name, self.act_dim, self.prev_action = actor.to(dtype).eval(), name, act_dim, prev_action
@@ -48,13 +57,19 @@ class PolicyController:
             x = np.asarray(obs, np.float32)
             if self.prev_action:
                 x = np.concatenate([x, self._last])
-            self._history = (self._history + [x])[-self.window:]
+            self._history = (self._history + [x])[-self.window :]
             seq = torch.from_numpy(np.stack(self._history)).to(self.dtype).view(1, len(self._history), -1)
             a = self.actor(seq, None, True, with_logp=False)[0][:, -1]
             self._last = a.reshape(-1).numpy().astype(np.float32)
         else:
-            a, self._hc = actor_step(self.actor, np.asarray(obs, np.float32)[None],
-                                     self._last[None] if self.prev_action else None, self._hc, True, self.dtype)
+            a, self._hc = actor_step(
+                self.actor,
+                np.asarray(obs, np.float32)[None],
+                self._last[None] if self.prev_action else None,
+                self._hc,
+                True,
+                self.dtype,
+            )
             self._last = a.reshape(-1).astype(np.float32)
         return self._last.copy()
 
@@ -66,8 +81,9 @@ def weights_path(checkpoint: str | Path, which: str = "best") -> Path:
     return p if p.suffix == ".pt" else p / f"policy_{which}.pt"
 
 
-def load_policy(policy_dir: str | Path, which: str = "best", window: int | None = None,
-                dtype: torch.dtype = INFERENCE_DTYPE) -> PolicyController:
+def load_policy(
+    policy_dir: str | Path, which: str = "best", window: int | None = None, dtype: torch.dtype = INFERENCE_DTYPE
+) -> PolicyController:
     """Load ``policy_dir/policy_{which}.pt`` described by ``policy_dir/policy.json`` (``policy_dir`` may also
     name one weights file of a run folder, e.g. ``run/policy_final.pt``); it computes in ``dtype``."""
     weights = weights_path(policy_dir, which)
@@ -87,6 +103,9 @@ def load_policy(policy_dir: str | Path, which: str = "best", window: int | None 
     try:
         actor.load_state_dict(weights)
     except RuntimeError as exc:
-        raise CheckpointError(f"{weights}: weights do not match policy.json ({str(exc).splitlines()[0][:120]})") from None
-    return PolicyController(actor, meta.get("algo", "policy"), act_dim, prev, meta, window=window if recurrent else None,
-                            dtype=dtype)
+        raise CheckpointError(
+            f"{weights}: weights do not match policy.json ({str(exc).splitlines()[0][:120]})"
+        ) from None
+    return PolicyController(
+        actor, meta.get("algo", "policy"), act_dim, prev, meta, window=window if recurrent else None, dtype=dtype
+    )

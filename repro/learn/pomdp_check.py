@@ -12,6 +12,7 @@ The check trains with the *same* code as the formation training (:class:`SACAgen
 config (``configs/checks/pendulum.yaml``: pomdp-baselines tunes gamma per task too). Returns:
 random policy about -1,200, fully observed SAC about -150; the bar is >= -300.
 """
+
 from __future__ import annotations
 
 import time
@@ -62,8 +63,13 @@ def algo_config(base: TrainConfig, algo: str) -> TrainConfig:
     if algo in CHECK_ONLY:
         return base.model_copy(update=CHECK_ONLY[algo])
     tc = load_train_config(REPO_ROOT / registry.get(algo).train_config)
-    upd = {"algo": tc.algo, "prev_action": tc.prev_action, "critic_prev_action": tc.critic_prev_action,
-           "privileged_critic": tc.privileged_critic, "critic_memory": tc.critic_memory}
+    upd = {
+        "algo": tc.algo,
+        "prev_action": tc.prev_action,
+        "critic_prev_action": tc.critic_prev_action,
+        "privileged_critic": tc.privileged_critic,
+        "critic_memory": tc.critic_memory,
+    }
     if tc.algo == "sac":
         upd["batch_size"] = max(base.batch_size, 64)  # single transitions: the paper's batch 64
     return base.model_copy(update=upd)
@@ -85,39 +91,84 @@ def evaluate_agent(agent, env: gym.Env, episodes: int, max_torque: float) -> flo
     return float(np.mean(rets))
 
 
-def run_check(task: str, algo: str, cfg: TrainConfig, seed: int, out: Path, steps: int | None = None,
-              eval_every: int = 5000, eval_episodes: int = 10, progress: bool = True) -> dict:
+def run_check(
+    task: str,
+    algo: str,
+    cfg: TrainConfig,
+    seed: int,
+    out: Path,
+    steps: int | None = None,
+    eval_every: int = 5000,
+    eval_episodes: int = 10,
+    progress: bool = True,
+) -> dict:
     torch.set_num_threads(cfg.torch_threads)
     cfg = algo_config(cfg, algo)
     total = int(steps or cfg.total_steps)
     env, eval_env = make_task(task), make_task(task)
     max_torque = float(env.action_space.high[0])
-    state = TrainState.fresh(cfg, seed, env.observation_space.shape[0], env.action_space.shape[0],
-                             privileged_dim=FULL_STATE_DIM if cfg.privileged_critic else 0)
+    state = TrainState.fresh(
+        cfg,
+        seed,
+        env.observation_space.shape[0],
+        env.action_space.shape[0],
+        privileged_dim=FULL_STATE_DIM if cfg.privileged_critic else 0,
+    )
     sched = UpdateSchedule.of(cfg, state.agent.recurrent)
     evals: list[dict] = []
     t0 = time.perf_counter()
     next_eval = eval_every
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
-    with Progress(TextColumn(f"[bold]{task} {algo} seed {seed}"), BarColumn(), MofNCompleteColumn(),
-                  TextColumn("eval {task.fields[ret]:7.0f}"), TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(),
-                  disable=not progress) as bar:
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
+
+    with Progress(
+        TextColumn(f"[bold]{task} {algo} seed {seed}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("eval {task.fields[ret]:7.0f}"),
+        TimeElapsedColumn(),
+        TextColumn("ETA"),
+        TimeRemainingColumn(),
+        disable=not progress,
+    ) as bar:
         bt = bar.add_task("check", total=total, ret=float("nan"))
         while state.env_steps < total:
-            ep = collect_episode(env, state, sched, reset_seed=episode_seed(seed, state.episode),
-                                 transform=lambda a: max_torque * a)
+            ep = collect_episode(
+                env, state, sched, reset_seed=episode_seed(seed, state.episode), transform=lambda a: max_torque * a
+            )
             state.buffer.add(ep.obs, ep.act, ep.rew, ep.terminated)
             state.episode += 1
             if state.env_steps >= next_eval or state.env_steps >= total:
                 next_eval += eval_every
                 ret = evaluate_agent(state.agent, eval_env, eval_episodes, max_torque)
-                evals.append({"env_steps": state.env_steps, "return": ret, "wall_time_s": time.perf_counter() - t0,
-                              "alpha": state.last_update.get("alpha"), "entropy": state.last_update.get("entropy")})
+                evals.append(
+                    {
+                        "env_steps": state.env_steps,
+                        "return": ret,
+                        "wall_time_s": time.perf_counter() - t0,
+                        "alpha": state.last_update.get("alpha"),
+                        "entropy": state.last_update.get("entropy"),
+                    }
+                )
                 bar.update(bt, ret=ret)
             bar.update(bt, completed=state.env_steps)
-    summary = {"task": task, "algo": algo, "seed": seed, "env_steps": state.env_steps,
-               "final_eval_return": evals[-1]["return"], "eval_returns": evals, "eval_episodes": eval_episodes,
-               "updates": state.agent.updates, "config": cfg.model_dump()}
+    summary = {
+        "task": task,
+        "algo": algo,
+        "seed": seed,
+        "env_steps": state.env_steps,
+        "final_eval_return": evals[-1]["return"],
+        "eval_returns": evals,
+        "eval_episodes": eval_episodes,
+        "updates": state.agent.updates,
+        "config": cfg.model_dump(),
+    }
     out = Path(out)
     write_json(summary, out / "summary.json")
     timing = {"wall_time_s": time.perf_counter() - t0}

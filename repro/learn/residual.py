@@ -21,6 +21,7 @@ in deployment (:class:`ResidualController`, torch or onnxruntime actor), so the 
 module knows no controller by name: whoever builds it (``repro.control.factory.make_composer``) hands it the
 base controller.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -35,8 +36,9 @@ NOISE_SCALE_M = 0.05  # the base's sigma hypothesis, with ``noise_input``, as si
 class ResidualComposer:
     """One follower's base controller and the bookkeeping of the composed command."""
 
-    def __init__(self, base, bound: float, action_high: np.ndarray, obs_bound: float | None = None,
-                 noise_input: bool = False):
+    def __init__(
+        self, base, bound: float, action_high: np.ndarray, obs_bound: float | None = None, noise_input: bool = False
+    ):
         """``base``: an unwrapped classical controller (``act(obs) -> [-1, 1]^3``); ``action_high``: the
         command limits (vx, vy, wz) that normalise its feedforward; ``obs_bound``: the actor reads Eq. (9)
         clipped to the bounds it was trained in (the base reads it unclipped, as every PID does)."""
@@ -73,7 +75,9 @@ class ResidualComposer:
         self.prev_total = total
         if self.tells_base:  # Eq. (10) is affine: the sent twist is the base's plus the residual's share, in m/s, rad/s
             lo, hi = self.base.lo, self.base.hi
-            self.base.sent(self.base.command_out + (total.astype(float) - self.base_action.astype(float)) * 0.5 * (hi - lo))
+            self.base.sent(
+                self.base.command_out + (total.astype(float) - self.base_action.astype(float)) * 0.5 * (hi - lo)
+            )
         return total
 
 
@@ -102,7 +106,9 @@ class ResidualController:
     def telemetry(self) -> dict[str, float]:
         """What a recording draws: the base command, the residual (scaled, Eq. 10 units) and the total."""
         out = {f"base_{k}": float(v) for k, v in zip(("vx", "vy", "wz"), self.composer.base_action)}
-        out.update({f"residual_{k}": float(v) for k, v in zip(("vx", "vy", "wz"), self.composer.bound * self.last_residual)})
+        out.update(
+            {f"residual_{k}": float(v) for k, v in zip(("vx", "vy", "wz"), self.composer.bound * self.last_residual)}
+        )
         out.update({f"total_{k}": float(v) for k, v in zip(("vx", "vy", "wz"), self.composer.prev_total)})
         base_t = getattr(self.composer.base, "telemetry", None)
         if base_t is not None:

@@ -5,6 +5,7 @@ A shipped policy is two files: ``policy_best.pt`` (tensors only, read with
 provenance). A missing, empty, truncated or foreign file raises :class:`CheckpointError` with
 one clear line; the CLI turns it into exit code 2. Every file is written atomically.
 """
+
 from __future__ import annotations
 
 import json
@@ -51,18 +52,24 @@ def check_out_dir(out_dir: Path, resume: bool, force: bool) -> bool:
         if (out_dir / "resume.pt").is_file():
             return True
         if weights and not force:
-            raise OutputError(f"{out_dir}: --resume: no resume.pt here (the run's state is saved only at evaluations); "
-                              f"the folder holds {', '.join(held)}: choose another --out, or --force to overwrite it")
+            raise OutputError(
+                f"{out_dir}: --resume: no resume.pt here (the run's state is saved only at evaluations); "
+                f"the folder holds {', '.join(held)}: choose another --out, or --force to overwrite it"
+            )
         return False
     if held and not force:
-        raise OutputError(f"{out_dir}: already holds a training run ({', '.join(held)}); "
-                          "use --resume to continue it, --force to overwrite it, or choose another --out")
+        raise OutputError(
+            f"{out_dir}: already holds a training run ({', '.join(held)}); "
+            "use --resume to continue it, --force to overwrite it, or choose another --out"
+        )
     return False
 
 
 def last_eval(log_path: Path) -> dict:
     """The evaluation metrics of the last evaluated episode in the log (empty if none)."""
-    rows = [json.loads(x) for x in log_path.read_text().splitlines() if '"eval_return"' in x] if log_path.is_file() else []
+    rows = (
+        [json.loads(x) for x in log_path.read_text().splitlines() if '"eval_return"' in x] if log_path.is_file() else []
+    )
     return {k: v for k, v in rows[-1].items() if k.startswith("eval_")} if rows else {}
 
 
@@ -84,9 +91,18 @@ def keep_log_before(log_path: Path, episode: int) -> None:
 def policy_metadata(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, agent, command: str) -> dict:
     return {
         "algo": cfg.algo,
-        "architecture": {"recurrent": agent.recurrent, "hidden": agent.hidden, "obs_dim": agent.obs_dim,
-                         "act_dim": agent.act_dim, "prev_action": agent.prev_action,
-                         "critic_prev_action": agent.critic_prev_action, "obs_scale": agent.obs_scale},
-        "seed": seed, "git_commit": git_commit(), "command": command,
-        "train_config": cfg.model_dump(), "env_config": env_cfg.model_dump(),
+        "architecture": {
+            "recurrent": agent.recurrent,
+            "hidden": agent.hidden,
+            "obs_dim": agent.obs_dim,
+            "act_dim": agent.act_dim,
+            "prev_action": agent.prev_action,
+            "critic_prev_action": agent.critic_prev_action,
+            "obs_scale": agent.obs_scale,
+        },
+        "seed": seed,
+        "git_commit": git_commit(),
+        "command": command,
+        "train_config": cfg.model_dump(),
+        "env_config": env_cfg.model_dump(),
     }

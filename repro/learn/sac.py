@@ -10,6 +10,7 @@ rate). Both forms have the same fixed point; the V-less one has one network fewe
 Every sampled sequence starts from a zero LSTM state (SPEC section 3); losses are averaged
 over the valid (masked) steps only; a time-limit truncation bootstraps.
 """
+
 from __future__ import annotations
 
 import copy
@@ -26,13 +27,33 @@ RESIDUAL_LOG_STD0 = -2.0  # a residual actor's initial log-std (its exploration 
 
 
 class SACAgent:
-    def __init__(self, obs_dim: int, act_dim: int, *, recurrent: bool, hidden: int, lr: float = 3e-4,
-                 gamma: float = 0.99, tau: float = 0.005, reward_scale: float = 1.0, grad_clip: float = 1.0,
-                 prev_action: bool = False, critic_prev_action: bool = False, obs_scale: float = 1.0,
-                 target_entropy: float | None = None, privileged_dim: int = 0, critic_memory: bool = True,
-                 caps_temporal: float = 0.0, caps_spatial: float = 0.0, caps_sigma: float = 0.01, residual_bound: float = 0.0,
-                 base_cols: tuple[int, int] | None = None, residual_penalty: float = 0.0, seed: int = 0,
-                 acting_only: bool = False):
+    def __init__(
+        self,
+        obs_dim: int,
+        act_dim: int,
+        *,
+        recurrent: bool,
+        hidden: int,
+        lr: float = 3e-4,
+        gamma: float = 0.99,
+        tau: float = 0.005,
+        reward_scale: float = 1.0,
+        grad_clip: float = 1.0,
+        prev_action: bool = False,
+        critic_prev_action: bool = False,
+        obs_scale: float = 1.0,
+        target_entropy: float | None = None,
+        privileged_dim: int = 0,
+        critic_memory: bool = True,
+        caps_temporal: float = 0.0,
+        caps_spatial: float = 0.0,
+        caps_sigma: float = 0.01,
+        residual_bound: float = 0.0,
+        base_cols: tuple[int, int] | None = None,
+        residual_penalty: float = 0.0,
+        seed: int = 0,
+        acting_only: bool = False,
+    ):
         """``privileged_dim``: the replayed observations carry that many extra columns of simulator
         state after the ``obs_dim`` the actor reads; only the critic (training) reads them: an
         asymmetric actor-critic. ``critic_memory=False`` gives a recurrent actor a feed-forward critic.
@@ -61,8 +82,16 @@ class SACAgent:
         self.in_dim = obs_dim + (act_dim if prev_action else 0)
         critic_in = self.stored_obs_dim + (act_dim if self.critic_prev_action else 0)
         self.obs_scale = obs_scale
-        self.actor, self.critic = build_networks(recurrent, self.in_dim, act_dim, hidden, obs_dim, obs_scale, critic_in,
-                                                 critic_recurrent=recurrent and self.critic_memory)
+        self.actor, self.critic = build_networks(
+            recurrent,
+            self.in_dim,
+            act_dim,
+            hidden,
+            obs_dim,
+            obs_scale,
+            critic_in,
+            critic_recurrent=recurrent and self.critic_memory,
+        )
         self.residual_bound, self.base_cols = float(residual_bound), base_cols
         if self.residual_bound:
             with torch.no_grad():  # the residual starts at zero: at the first step the controller is its base
@@ -80,7 +109,11 @@ class SACAgent:
             self.critic_opt = torch.optim.Adam(self.critic.parameters(), lr=lr, fused=True)
             self.alpha_opt = torch.optim.Adam([self.log_alpha], lr=lr, fused=True)
         self.gamma, self.tau, self.reward_scale, self.grad_clip = gamma, tau, reward_scale, grad_clip
-        self.caps_temporal, self.caps_spatial, self.caps_sigma = float(caps_temporal), float(caps_spatial), float(caps_sigma)
+        self.caps_temporal, self.caps_spatial, self.caps_sigma = (
+            float(caps_temporal),
+            float(caps_spatial),
+            float(caps_sigma),
+        )
         self.residual_penalty = float(residual_penalty)
         self.updates = 0
         self.reset_state()
@@ -157,12 +190,18 @@ class SACAgent:
         q1_pi, q2_pi = self.critic.q(feat_now.detach(), a_pi)
         actor_loss = ((alpha * logp_pi - torch.min(q1_pi, q2_pi)) * w).sum() / n_valid
         penalty = {}
-        if self.residual_penalty:  # the actor pass above left its mean layer's output in head.last_mean (before CAPS' pass)
-            penalty["residual_l2"] = ((torch.tanh(self.actor.head.last_mean[:, :-1]) ** 2).sum(-1) * mask).sum() / n_valid
+        if (
+            self.residual_penalty
+        ):  # the actor pass above left its mean layer's output in head.last_mean (before CAPS' pass)
+            penalty["residual_l2"] = (
+                (torch.tanh(self.actor.head.last_mean[:, :-1]) ** 2).sum(-1) * mask
+            ).sum() / n_valid
             actor_loss = actor_loss + self.residual_penalty * penalty["residual_l2"]
         smooth = self._caps(x, mask, n_valid) if (self.caps_temporal or self.caps_spatial) else {}
         if smooth:
-            actor_loss = actor_loss + self.caps_temporal * smooth["caps_temporal"] + self.caps_spatial * smooth["caps_spatial"]
+            actor_loss = (
+                actor_loss + self.caps_temporal * smooth["caps_temporal"] + self.caps_spatial * smooth["caps_spatial"]
+            )
         smooth.update(penalty)
         self.actor_opt.zero_grad()
         actor_loss.backward()
@@ -180,9 +219,13 @@ class SACAgent:
                 pt.mul_(1.0 - self.tau).add_(p, alpha=self.tau)
         self.updates += 1
         return {
-            "critic_loss": float(critic_loss.detach()), "actor_loss": float(actor_loss.detach()), "alpha": float(alpha),
-            "q_mean": float((q1.detach() * w).sum() / n_valid), "entropy": float(-(logp.detach() * mask).sum() / n_valid),
-            "actor_lstm_grad_norm": actor_lstm_norm, "critic_lstm_grad_norm": critic_lstm_norm,
+            "critic_loss": float(critic_loss.detach()),
+            "actor_loss": float(actor_loss.detach()),
+            "alpha": float(alpha),
+            "q_mean": float((q1.detach() * w).sum() / n_valid),
+            "entropy": float(-(logp.detach() * mask).sum() / n_valid),
+            "actor_lstm_grad_norm": actor_lstm_norm,
+            "critic_lstm_grad_norm": critic_lstm_norm,
             **{k: float(v.detach()) for k, v in smooth.items()},
         }
 
@@ -218,10 +261,14 @@ class SACAgent:
     # ------------------------------------------------------------ persistence
     def state_dict(self) -> dict:
         return {
-            "actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
-            "critic_target": self.critic_target.state_dict(), "log_alpha": self.log_alpha.detach().clone(),
-            "actor_opt": self.actor_opt.state_dict(), "critic_opt": self.critic_opt.state_dict(),
-            "alpha_opt": self.alpha_opt.state_dict(), "updates": self.updates,
+            "actor": self.actor.state_dict(),
+            "critic": self.critic.state_dict(),
+            "critic_target": self.critic_target.state_dict(),
+            "log_alpha": self.log_alpha.detach().clone(),
+            "actor_opt": self.actor_opt.state_dict(),
+            "critic_opt": self.critic_opt.state_dict(),
+            "alpha_opt": self.alpha_opt.state_dict(),
+            "updates": self.updates,
         }
 
     def load_state_dict(self, sd: dict) -> None:

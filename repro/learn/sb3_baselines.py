@@ -6,6 +6,7 @@ steps, learning rate, batch, gamma and tau as our own runs, and write the same `
 provenance. Weights are saved as a tensor-only state dict of the SB3 policy
 (``policy_final.pt``); SB3's own zip format is not used because loading it unpickles code.
 """
+
 from __future__ import annotations
 
 import json
@@ -100,8 +101,19 @@ class SB3Controller:
         return self.model.predict(obs, deterministic=True)[0]
 
 
-SB3_UNSUPPORTED = ("seq_len", "burn_in", "prev_action", "critic_prev_action", "whole_episodes", "obs_scale",
-                   "grad_clip", "target_entropy", "privileged_critic", "critic_memory", "num_envs")
+SB3_UNSUPPORTED = (
+    "seq_len",
+    "burn_in",
+    "prev_action",
+    "critic_prev_action",
+    "whole_episodes",
+    "obs_scale",
+    "grad_clip",
+    "target_entropy",
+    "privileged_critic",
+    "critic_memory",
+    "num_envs",
+)
 
 
 def sb3_schedule(updates_per_step: float) -> tuple[int, int] | None:
@@ -116,30 +128,47 @@ def sb3_schedule(updates_per_step: float) -> tuple[int, int] | None:
 def check_sb3_options(cfg: TrainConfig, source: str = "train config") -> None:
     """Refuse options stable-baselines3 cannot honour instead of ignoring them silently."""
     from repro.io import ConfigError
+
     for name in SB3_UNSUPPORTED:
         if name in cfg.model_fields_set and getattr(cfg, name) != TrainConfig.model_fields[name].default:
-            raise ConfigError(f"{source}: {name}: {cfg.algo} is trained by stable-baselines3, which has no such option; remove it")
+            raise ConfigError(
+                f"{source}: {name}: {cfg.algo} is trained by stable-baselines3, which has no such option; remove it"
+            )
     if sb3_schedule(cfg.updates_per_step) is None:
-        raise ConfigError(f"{source}: updates_per_step: {cfg.algo} (stable-baselines3) needs a whole number n or 1/k "
-                          f"(one gradient step every k env steps), got {cfg.updates_per_step}")
+        raise ConfigError(
+            f"{source}: updates_per_step: {cfg.algo} (stable-baselines3) needs a whole number n or 1/k "
+            f"(one gradient step every k env steps), got {cfg.updates_per_step}"
+        )
 
 
 def build_model(cfg: TrainConfig, env, seed: int):
     from stable_baselines3 import DDPG, SAC, TD3
+
     check_sb3_options(cfg)
     from stable_baselines3.common.noise import NormalActionNoise
 
-    common = dict(learning_rate=cfg.lr, batch_size=cfg.batch_size, gamma=cfg.gamma, tau=cfg.tau,
-                  buffer_size=cfg.buffer_transitions, learning_starts=cfg.warmup_steps, seed=seed, verbose=0,
-                  policy_kwargs={"net_arch": [cfg.hidden] * 3}, device="cpu",
-                  **dict(zip(("train_freq", "gradient_steps"), sb3_schedule(cfg.updates_per_step))))
+    common = dict(
+        learning_rate=cfg.lr,
+        batch_size=cfg.batch_size,
+        gamma=cfg.gamma,
+        tau=cfg.tau,
+        buffer_size=cfg.buffer_transitions,
+        learning_starts=cfg.warmup_steps,
+        seed=seed,
+        verbose=0,
+        policy_kwargs={"net_arch": [cfg.hidden] * 3},
+        device="cpu",
+        **dict(zip(("train_freq", "gradient_steps"), sb3_schedule(cfg.updates_per_step))),
+    )
     if cfg.algo == "sb3_sac":
         return SAC("MlpPolicy", env, **common)
     noise = NormalActionNoise(np.zeros(3), 0.1 * np.ones(3))
     return (TD3 if cfg.algo == "td3" else DDPG)("MlpPolicy", env, action_noise=noise, **common)
 
 
-def train_sb3(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, progress: bool = True, command: str = "") -> TrainResult:
+def train_sb3(
+    cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, progress: bool = True, command: str = ""
+) -> TrainResult:
     from stable_baselines3.common.callbacks import BaseCallback
 
     torch.set_num_threads(cfg.torch_threads)
@@ -160,8 +189,13 @@ def train_sb3(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, pr
                 if "repro_episode" not in info:
                     continue
                 ep = info["repro_episode"]
-                row = {"episode": state["episode"], "env_steps": self.num_timesteps, "return": float(ep["r"]),
-                       "length": int(ep["l"]), "wall_time_s": time.perf_counter() - t0}
+                row = {
+                    "episode": state["episode"],
+                    "env_steps": self.num_timesteps,
+                    "return": float(ep["r"]),
+                    "length": int(ep["l"]),
+                    "wall_time_s": time.perf_counter() - t0,
+                }
                 if self.num_timesteps >= state["next_eval"]:
                     state["next_eval"] += cfg.eval_every_steps
                     state["final"] = evaluate(SB3Controller(self.model, cfg.algo), eval_env, eval_seeds)
@@ -178,9 +212,23 @@ def train_sb3(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, pr
     wall = time.perf_counter() - t0
     save_tensors({"policy": model.policy.state_dict()}, out_dir / "policy_final.pt")
     import stable_baselines3
-    write_json({"algo": cfg.algo, "library": f"stable-baselines3 {stable_baselines3.__version__}", "seed": seed,
-                "git_commit": git_commit(), "command": command, "train_config": cfg.model_dump(),
-                "env_config": env_cfg.model_dump(), "wall_time_s": wall, "episodes": state["episode"],
-                "env_steps": cfg.total_steps, "final": final, "eval_seeds": eval_seeds, "eval_max_speed": cfg.eval_max_speed},
-               out_dir / "policy.json")
+
+    write_json(
+        {
+            "algo": cfg.algo,
+            "library": f"stable-baselines3 {stable_baselines3.__version__}",
+            "seed": seed,
+            "git_commit": git_commit(),
+            "command": command,
+            "train_config": cfg.model_dump(),
+            "env_config": env_cfg.model_dump(),
+            "wall_time_s": wall,
+            "episodes": state["episode"],
+            "env_steps": cfg.total_steps,
+            "final": final,
+            "eval_seeds": eval_seeds,
+            "eval_max_speed": cfg.eval_max_speed,
+        },
+        out_dir / "policy.json",
+    )
     return TrainResult(out_dir, state["episode"], cfg.total_steps, wall, final["eval_return"], final)

@@ -1,4 +1,5 @@
 """The learner's state: the agent a config builds, and everything a run needs to continue bit-identically."""
+
 from __future__ import annotations
 
 import json
@@ -14,31 +15,54 @@ from repro.learn.buffer import EpisodeReplayBuffer
 from repro.learn.run_folder import load_tensors, save_tensors
 from repro.learn.sac import SACAgent
 
-RESIDUAL_BASE_COLS = (6, 9)  # the base's command in the residual actor's input (repro.learn.residual.ResidualComposer.features)
+RESIDUAL_BASE_COLS = (
+    6,
+    9,
+)  # the base's command in the residual actor's input (repro.learn.residual.ResidualComposer.features)
 
 
-def make_agent(cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int, privileged_dim: int = 0,
-               acting_only: bool = False) -> SACAgent:
+def make_agent(
+    cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int, privileged_dim: int = 0, acting_only: bool = False
+) -> SACAgent:
     """The SAC agent of ``cfg`` for the given space sizes (RSAC when ``cfg.algo == 'rsac'``);
     ``privileged_dim``: size of the env's training-only state, read by the critic if ``cfg.privileged_critic``."""
     if cfg.privileged_critic and not privileged_dim:
         raise ConfigError("privileged_critic: this environment has no privileged state (formation training only)")
-    return SACAgent(obs_dim, act_dim, recurrent=cfg.algo == "rsac", hidden=cfg.hidden, lr=cfg.lr, gamma=cfg.gamma,
-                    tau=cfg.tau, reward_scale=cfg.reward_scale, grad_clip=cfg.grad_clip, prev_action=cfg.prev_action,
-                    critic_prev_action=cfg.critic_prev_action, obs_scale=cfg.obs_scale, target_entropy=cfg.target_entropy,
-                    privileged_dim=privileged_dim if cfg.privileged_critic else 0, critic_memory=cfg.critic_memory,
-                    caps_temporal=cfg.caps_temporal, caps_spatial=cfg.caps_spatial, caps_sigma=cfg.caps_sigma,
-                    residual_bound=cfg.residual.bound if cfg.residual else 0.0,
-                    base_cols=RESIDUAL_BASE_COLS if cfg.residual else None,
-                    residual_penalty=cfg.residual.penalty if cfg.residual else 0.0, seed=seed, acting_only=acting_only)
+    return SACAgent(
+        obs_dim,
+        act_dim,
+        recurrent=cfg.algo == "rsac",
+        hidden=cfg.hidden,
+        lr=cfg.lr,
+        gamma=cfg.gamma,
+        tau=cfg.tau,
+        reward_scale=cfg.reward_scale,
+        grad_clip=cfg.grad_clip,
+        prev_action=cfg.prev_action,
+        critic_prev_action=cfg.critic_prev_action,
+        obs_scale=cfg.obs_scale,
+        target_entropy=cfg.target_entropy,
+        privileged_dim=privileged_dim if cfg.privileged_critic else 0,
+        critic_memory=cfg.critic_memory,
+        caps_temporal=cfg.caps_temporal,
+        caps_spatial=cfg.caps_spatial,
+        caps_sigma=cfg.caps_sigma,
+        residual_bound=cfg.residual.bound if cfg.residual else 0.0,
+        base_cols=RESIDUAL_BASE_COLS if cfg.residual else None,
+        residual_penalty=cfg.residual.penalty if cfg.residual else 0.0,
+        seed=seed,
+        acting_only=acting_only,
+    )
 
 
 def collector_rng(seed: int, worker: int) -> dict:
     """The initial random streams of collection worker ``worker``: numpy's (warm-up actions) and torch's (the
     actor's exploration noise), as states a checkpoint stores. A worker installs them as its process' own
     generators for a round (it draws from nothing else) and sends them back advanced."""
-    return {"np": np.random.default_rng([seed, 1, worker]).bit_generator.state,
-            "torch": torch.Generator().manual_seed(seed * 1009 + 1_000_003 + worker).get_state()}
+    return {
+        "np": np.random.default_rng([seed, 1, worker]).bit_generator.state,
+        "torch": torch.Generator().manual_seed(seed * 1009 + 1_000_003 + worker).get_state(),
+    }
 
 
 @dataclass
@@ -68,16 +92,31 @@ class TrainState:
 
     def save(self, path: Path) -> None:
         eps = list(self.buffer.episodes)
-        save_tensors({
-            "best_meta": json.dumps(self.best_meta), "agent": self.agent.state_dict(), "episode": self.episode,
-            "env_steps": self.env_steps, "wall_time_s": self.wall_time_s, "best": self.best,
-            "update_debt": self.update_debt, "np_rng": json.dumps(self.rng.bit_generator.state),
-            "torch_rng": torch.get_rng_state(),
-            **({"collector_rngs": [{"np": json.dumps(r["np"]), "torch": r["torch"]} for r in self.collector_rngs]}
-               if self.collector_rngs is not None else {}),
-            "buffer": {"obs": [torch.from_numpy(e.obs) for e in eps], "act": [torch.from_numpy(e.act) for e in eps],
-                       "rew": [torch.from_numpy(e.rew) for e in eps], "terminal": torch.tensor([e.terminal for e in eps])},
-        }, path)
+        save_tensors(
+            {
+                "best_meta": json.dumps(self.best_meta),
+                "agent": self.agent.state_dict(),
+                "episode": self.episode,
+                "env_steps": self.env_steps,
+                "wall_time_s": self.wall_time_s,
+                "best": self.best,
+                "update_debt": self.update_debt,
+                "np_rng": json.dumps(self.rng.bit_generator.state),
+                "torch_rng": torch.get_rng_state(),
+                **(
+                    {"collector_rngs": [{"np": json.dumps(r["np"]), "torch": r["torch"]} for r in self.collector_rngs]}
+                    if self.collector_rngs is not None
+                    else {}
+                ),
+                "buffer": {
+                    "obs": [torch.from_numpy(e.obs) for e in eps],
+                    "act": [torch.from_numpy(e.act) for e in eps],
+                    "rew": [torch.from_numpy(e.rew) for e in eps],
+                    "terminal": torch.tensor([e.terminal for e in eps]),
+                },
+            },
+            path,
+        )
 
     def load(self, path: Path) -> None:
         st = load_tensors(path, required=("agent", "episode", "buffer"))
@@ -89,7 +128,11 @@ class TrainState:
         b = st["buffer"]
         for o, a, r, term in zip(b["obs"], b["act"], b["rew"], b["terminal"].tolist()):
             self.buffer.add(o.numpy(), a.numpy(), r.numpy(), bool(term))
-        self.episode, self.env_steps, self.wall_time_s = int(st["episode"]), int(st["env_steps"]), float(st["wall_time_s"])
+        self.episode, self.env_steps, self.wall_time_s = (
+            int(st["episode"]),
+            int(st["env_steps"]),
+            float(st["wall_time_s"]),
+        )
         self.best, self.update_debt = float(st["best"]), float(st["update_debt"])
         self.best_meta = json.loads(st["best_meta"])
         self.rng.bit_generator.state = json.loads(st["np_rng"])
@@ -97,5 +140,7 @@ class TrainState:
         if self.collector_rngs is not None:
             saved = st.get("collector_rngs")
             if saved is None or len(saved) != len(self.collector_rngs):
-                raise CheckpointError(f"{path}: written with other collect_workers; resume it with the config it was trained with")
+                raise CheckpointError(
+                    f"{path}: written with other collect_workers; resume it with the config it was trained with"
+                )
             self.collector_rngs = [{"np": json.loads(r["np"]), "torch": r["torch"]} for r in saved]

@@ -30,6 +30,7 @@ the episode and zeroes it at each reset. Writes, under ``out_dir``:
 An output folder that already holds a run is refused unless ``resume`` finds its
 ``resume.pt`` or ``force`` is given (:func:`~repro.learn.run_folder.check_out_dir`); a log is never deleted.
 """
+
 from __future__ import annotations
 
 import json
@@ -42,10 +43,16 @@ import torch
 
 from repro.config import EnvConfig, TrainConfig, episode_seed, eval_env_config
 from repro.io import OutputError, clean_stale_temp, folder_lock, read_json, write_json
-from repro.learn.collect import (UpdateSchedule, accrue_updates, collect_episode, collect_round, evaluate,
-                                 pay_owed_updates)
+from repro.learn.collect import (
+    UpdateSchedule,
+    accrue_updates,
+    collect_episode,
+    collect_round,
+    evaluate,
+    pay_owed_updates,
+)
 from repro.learn.collector_pool import CollectorPool, collection_scene
-from repro.learn.run_folder import (RUN_FILES, check_out_dir, keep_log_before, last_eval, policy_metadata, save_tensors)
+from repro.learn.run_folder import RUN_FILES, check_out_dir, keep_log_before, last_eval, policy_metadata, save_tensors
 from repro.learn.state import TrainState
 from repro.rollout import EVAL_ROLLOUTS, save_eval_rollouts
 
@@ -69,6 +76,7 @@ def free_cores(sample_s: float = 0.3) -> float:
     import os
 
     import psutil
+
     mine = sorted(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else list(range(os.cpu_count() or 1))
     busy = psutil.cpu_percent(interval=sample_s, percpu=True)
     return float(sum(1.0 - busy[i] / 100.0 for i in mine if i < len(busy)))
@@ -98,12 +106,21 @@ class Run:
     log: "RunLog"
 
 
-def open_run(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resuming: bool, command: str,
-             threads: int, composer=None) -> Run:
+def open_run(
+    cfg: TrainConfig,
+    env_cfg: EnvConfig,
+    seed: int,
+    out_dir: Path,
+    resuming: bool,
+    command: str,
+    threads: int,
+    composer=None,
+) -> Run:
     """Build the envs and the learner state (fresh, or from ``resume.pt``); prepare the log. ``composer``: for a
     ``residual:`` config, a callable returning a new :class:`~repro.learn.residual.ResidualComposer` (one per pair,
     and one for the evaluations)."""
     from repro.envs.leader_follower import LeaderFollowerEnv
+
     topology = cfg.chains.topology if cfg.chains else "predecessor"
     env = LeaderFollowerEnv(env_cfg, topology=topology)
     obs_dim, act_dim = env.observation_space.shape[0], env.action_space.shape[0]
@@ -182,10 +199,14 @@ class RunLog:
         st, cfg = self.state, self.cfg
         st.load(self.out_dir / "resume.pt")
         if st.env_steps >= cfg.total_steps:
-            done = read_json(self.out_dir / "policy.json", OutputError) if (self.out_dir / "policy.json").is_file() else {}
+            done = (
+                read_json(self.out_dir / "policy.json", OutputError) if (self.out_dir / "policy.json").is_file() else {}
+            )
             if done.get("complete") and done.get("env_steps") == st.env_steps:  # leave a finished run as it is
-                raise OutputError(f"{self.out_dir}: --resume: the run is complete ({st.env_steps} env steps >= total_steps "
-                                  f"{cfg.total_steps}); nothing to resume: pass a larger --steps, or --force")
+                raise OutputError(
+                    f"{self.out_dir}: --resume: the run is complete ({st.env_steps} env steps >= total_steps "
+                    f"{cfg.total_steps}); nothing to resume: pass a larger --steps, or --force"
+                )
             # killed after the last checkpoint but before the final metadata: the loop has nothing left to run
             self.final_eval = last_eval(self.path)
         if st.best_meta is not None:
@@ -204,9 +225,18 @@ class RunLog:
         """Log one stored episode; between rounds, evaluate and checkpoint when due. Returns the log row."""
         st = self.state
         st.wall_time_s = self._wall()
-        row = {"episode": st.episode, "env_steps": st.env_steps, "return": float(np.sum(ep.rew)), "length": len(ep.rew),
-               "terminated": ep.terminated, "updates": st.agent.updates, "steps_per_s": len(ep.rew) / ep.seconds,
-               "wall_time_s": st.wall_time_s, "torch_threads": self.threads, **st.last_update}
+        row = {
+            "episode": st.episode,
+            "env_steps": st.env_steps,
+            "return": float(np.sum(ep.rew)),
+            "length": len(ep.rew),
+            "terminated": ep.terminated,
+            "updates": st.agent.updates,
+            "steps_per_s": len(ep.rew) / ep.seconds,
+            "wall_time_s": st.wall_time_s,
+            "torch_threads": self.threads,
+            **st.last_update,
+        }
         if ep.condition is not None:
             row["condition"] = ep.condition
         evaluated = last_of_round and self._eval_due()
@@ -223,15 +253,18 @@ class RunLog:
     def _evaluate(self) -> dict:
         """The deployed controller class, on the live actor: evaluation sees what a user will load."""
         from repro.learn.policy import PolicyController
+
         st, agent = self.state, self.state.agent
         self.evaluated_at = st.env_steps
         kept: list = []
         controller = PolicyController(agent.actor, self.cfg.algo, agent.act_dim, agent.prev_action)
         if self.cfg.residual:  # the deployed composition: base + bounded residual of the live actor
             from repro.learn.residual import ResidualController
+
             controller = ResidualController(self.composer(), controller)
         elif self.cfg.actor_inputs:  # the deployed actor with its extra inputs
             from repro.learn.actor_inputs import AugmentedController
+
             controller = AugmentedController(self.composer(), controller)
         self.final_eval = evaluate(controller, self.eval_env, self.eval_seeds, keep=kept)
         agent.actor.train()
@@ -252,8 +285,10 @@ class RunLog:
         actor unscored."""
         found = {int(f.stem.removeprefix("policy_step")): f for f in self.out_dir.glob(CANDIDATE.format(steps="*"))}
         if not found:
-            raise OutputError(f"{self.out_dir}: select_on: tuning_seeds, but no evaluated actor ({CANDIDATE.format(steps='N')}) "
-                              "was kept: the run evaluated nothing")
+            raise OutputError(
+                f"{self.out_dir}: select_on: tuning_seeds, but no evaluated actor ({CANDIDATE.format(steps='N')}) "
+                "was kept: the run evaluated nothing"
+            )
         steps, files = zip(*sorted(found.items()))
         # one evaluation (a smoke run's budget): nothing to choose between, so nothing is scored
         rows = list(score(list(files))) if len(files) > 1 else []
@@ -261,11 +296,19 @@ class RunLog:
         k = choose_candidate(rows, self.cfg.select_not_above_base)
         save_tensors(torch.load(files[k], map_location="cpu", weights_only=True), self.out_dir / "policy_best.pt")
         self.state.best_meta = self.meta["best"] = {
-            "env_steps": steps[k], "selected_on": "tuning_seeds", "validation_distance_m": errors[k] if errors else None,
-            "candidates": dict(zip(steps, errors))}
+            "env_steps": steps[k],
+            "selected_on": "tuning_seeds",
+            "validation_distance_m": errors[k] if errors else None,
+            "candidates": dict(zip(steps, errors)),
+        }
         if rows and isinstance(rows[0], dict):  # the scorer's detail: what each candidate scored per condition
-            self.meta["best"].update({"score": self.cfg.select_score, "validation_distance_m": rows[k]["mean_distance_m"],
-                                      "candidate_rows": dict(zip(steps, rows))})
+            self.meta["best"].update(
+                {
+                    "score": self.cfg.select_score,
+                    "validation_distance_m": rows[k]["mean_distance_m"],
+                    "candidate_rows": dict(zip(steps, rows)),
+                }
+            )
             if self.cfg.select_not_above_base:
                 self.meta["best"]["not_above_base"] = [s for s, r in zip(steps, rows) if worst_ratio_to_base(r) <= 1.0]
         for f in files:
@@ -273,8 +316,16 @@ class RunLog:
 
     def _write_meta(self, complete: bool, final: bool = False) -> None:
         st = self.state
-        self.meta.update({"wall_time_s": st.wall_time_s, "episodes": st.episode, "env_steps": st.env_steps,
-                          "updates": st.agent.updates, "final": self.final_eval, "complete": complete})
+        self.meta.update(
+            {
+                "wall_time_s": st.wall_time_s,
+                "episodes": st.episode,
+                "env_steps": st.env_steps,
+                "updates": st.agent.updates,
+                "final": self.final_eval,
+                "complete": complete,
+            }
+        )
         if final:
             self.meta.update({"eval_seeds": self.eval_seeds, "eval_max_speed": self.cfg.eval_max_speed})
         write_json(self.meta, self.out_dir / "policy.json")
@@ -306,8 +357,18 @@ def choose_candidate(rows: list, not_above_base: bool = False) -> int:
 
 
 # ----------------------------------------------------------------------------- the loop
-def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume: bool = False,
-          progress: bool = True, command: str = "", force: bool = False, composer=None, select=None) -> TrainResult:
+def train(
+    cfg: TrainConfig,
+    env_cfg: EnvConfig,
+    seed: int,
+    out_dir: Path,
+    resume: bool = False,
+    progress: bool = True,
+    command: str = "",
+    force: bool = False,
+    composer=None,
+    select=None,
+) -> TrainResult:
     """Train ``cfg`` in ``env_cfg``; ``composer`` (residual configs only): a callable making a
     :class:`~repro.learn.residual.ResidualComposer` over the config's base (``repro.control.factory.composer_factory``);
     ``select`` (``select_on: tuning_seeds`` only): weights files -> mean distance errors, see :meth:`RunLog.select`."""
@@ -316,7 +377,10 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
     threads = cfg.torch_threads if cfg.torch_threads == 1 else choose_threads(cfg.torch_threads, free_cores())
     torch.set_num_threads(threads)
     if threads != cfg.torch_threads:
-        print(f"[train] {threads} gradient thread(s), not the config's {cfg.torch_threads}: the other cores are busy", flush=True)
+        print(
+            f"[train] {threads} gradient thread(s), not the config's {cfg.torch_threads}: the other cores are busy",
+            flush=True,
+        )
     out_dir = Path(out_dir)
     resuming = check_out_dir(out_dir, resume, force)
     with folder_lock(out_dir, "training run"):
@@ -330,7 +394,9 @@ def train(cfg: TrainConfig, env_cfg: EnvConfig, seed: int, out_dir: Path, resume
                     run.state.buffer.add(ep.obs, ep.act, ep.rew, ep.terminated)
                     row = run.log.episode(ep, last_of_round=n == len(batch) - 1)  # evaluate only between rounds
                     if bar:
-                        bar.update(bar.task_ids[0], completed=run.state.env_steps, ret=row["return"], sps=row["steps_per_s"])
+                        bar.update(
+                            bar.task_ids[0], completed=run.state.env_steps, ret=row["return"], sps=row["steps_per_s"]
+                        )
         finally:
             if bar:
                 bar.stop()
@@ -345,10 +411,25 @@ def _progress(enabled: bool, cfg: TrainConfig, seed: int, done: int):
     """A started rich progress bar (ETA, return, steps/s) with one task, or None."""
     if not enabled:
         return None
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
-    bar = Progress(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
-                   TextColumn("return {task.fields[ret]:7.1f}"), TextColumn("{task.fields[sps]:6.0f} steps/s"),
-                   TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn())
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
+
+    bar = Progress(
+        TextColumn("[bold]{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("return {task.fields[ret]:7.1f}"),
+        TextColumn("{task.fields[sps]:6.0f} steps/s"),
+        TimeElapsedColumn(),
+        TextColumn("ETA"),
+        TimeRemainingColumn(),
+    )
     bar.add_task(f"{cfg.algo} seed {seed}", total=cfg.total_steps, completed=done, ret=float("nan"), sps=0.0)
     bar.start()
     return bar

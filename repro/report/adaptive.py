@@ -1,5 +1,6 @@
 """Issue 17's tables: the fair comparison at the conditions that matter, the adaptive RSACs' bar, memory,
 smoothness and their training curves (from the committed robustness sweep and the run folders)."""
+
 from __future__ import annotations
 
 import json
@@ -7,7 +8,21 @@ from pathlib import Path
 
 from repro import registry
 from repro import results as R
-from repro.report.common import ADAPTIVE, BEYOND, HARSH, LABEL, PAPER_POINT, PLANT, _best_classical, _cell, _median, _robustness, _row, _versus_best, load_json
+from repro.report.common import (
+    ADAPTIVE,
+    BEYOND,
+    HARSH,
+    LABEL,
+    PAPER_POINT,
+    PLANT,
+    _best_classical,
+    _cell,
+    _median,
+    _robustness,
+    _row,
+    _versus_best,
+    load_json,
+)
 
 
 def fair_comparison_table(results: Path) -> str:
@@ -17,18 +32,23 @@ def fair_comparison_table(results: Path) -> str:
         return "_no robustness sweep with medians yet: `./reproduce.sh robustness`_\n"
     med = _median(rob)
     shown = [c for c in rob["controllers"] if c not in registry.classical_references()]
-    rows = ["| condition | best classical (nominal config) | " + " | ".join(LABEL.get(c, c) for c in shown) + " |",
-            "|---|---|" + "---|" * len(shown)]
+    rows = [
+        "| condition | best classical (nominal config) | " + " | ".join(LABEL.get(c, c) for c in shown) + " |",
+        "|---|---|" + "---|" * len(shown),
+    ]
     for axis, value in (PAPER_POINT, *HARSH, *BEYOND, *PLANT):
         best = _best_classical(med, axis, value)
         b = f"{LABEL[best[0]]}: {_cell(best[1])}" if best else "-"
-        rows.append(f"| {axis} = {value:g} | {b} | " + " | ".join(_cell(_row(med, c, axis, value)) for c in shown) + " |")
+        rows.append(
+            f"| {axis} = {value:g} | {b} | " + " | ".join(_cell(_row(med, c, axis, value)) for c in shown) + " |"
+        )
     return "\n".join(rows) + "\n"
 
 
 def adaptive_bar(results: Path) -> str:
     """Issue 17's bar for each adaptive RSAC, from the committed sweep (median over weight seeds)."""
     from repro.experiments.robustness import AXES, in_training_range
+
     rob = _robustness(results)
     if not rob or not rob.get("median_rows"):
         return "_no robustness sweep with medians yet_"
@@ -39,22 +59,41 @@ def adaptive_bar(results: Path) -> str:
         if not _row(med, c, *PAPER_POINT):
             continue
         seeds = len(_row(med, c, *PAPER_POINT)["weights_seeds"])
-        lost = [f"{a}={v:g}" for a in AXES for v in AXES[a]
-                if in_training_range(a, v) and (_row(med, c, a, v) or {}).get("lost", 0) > 0]
+        lost = [
+            f"{a}={v:g}"
+            for a in AXES
+            for v in AXES[a]
+            if in_training_range(a, v) and (_row(med, c, a, v) or {}).get("lost", 0) > 0
+        ]
         harsh = [(a, v) for a, v in HARSH if in_training_range(a, v)]  # delay >= 0.3, loss >= 0.3, noise >= 0.03 inside
-        losing = [f"{a}={v:g} ({r['distance_m']:.3f} vs {LABEL[b[0]]} {b[1]['distance_m']:.3f})"
-                  for a, v, r, b in _versus_best(med, c, harsh)[1]]
-        wins = [f"{a}={v:g} ({r['distance_m']:.3f} vs {b[1]['distance_m']:.3f})"
-                for a, v, r, b in _versus_best(med, c, (*HARSH, *BEYOND, *PLANT))[0]]
+        losing = [
+            f"{a}={v:g} ({r['distance_m']:.3f} vs {LABEL[b[0]]} {b[1]['distance_m']:.3f})"
+            for a, v, r, b in _versus_best(med, c, harsh)[1]
+        ]
+        wins = [
+            f"{a}={v:g} ({r['distance_m']:.3f} vs {b[1]['distance_m']:.3f})"
+            for a, v, r, b in _versus_best(med, c, (*HARSH, *BEYOND, *PLANT))[0]
+        ]
         p = _row(med, c, *PAPER_POINT)
         rate = p.get("command_rate_mean")
-        ok = seeds >= 3 and not lost and not losing and p["distance_m"] <= 0.10 and rate is not None and obs_rate is not None \
+        ok = (
+            seeds >= 3
+            and not lost
+            and not losing
+            and p["distance_m"] <= 0.10
+            and rate is not None
+            and obs_rate is not None
             and rate <= obs_rate
-        lines.append(f"| {LABEL[c]} | {seeds} | {p['distance_m']:.3f} | {rate:.2f} ({obs_rate:.2f}) | {', '.join(lost) or 'none'} | "
-                     f"{'; '.join(losing) or 'none'} | {'; '.join(wins) or 'none'} | {'**met**' if ok else '**not met**'} |")
-    head = ["| form | weight seeds | paper point [m] (bar 0.10) | command rate (observer) | lost leaders inside the ranges at | "
-            "not below the best classical at (harsh, in range) | below it at (harsh, beyond, plant) | issue 17's bar |",
-            "|---|---|---|---|---|---|---|---|"]
+        )
+        lines.append(
+            f"| {LABEL[c]} | {seeds} | {p['distance_m']:.3f} | {rate:.2f} ({obs_rate:.2f}) | {', '.join(lost) or 'none'} | "
+            f"{'; '.join(losing) or 'none'} | {'; '.join(wins) or 'none'} | {'**met**' if ok else '**not met**'} |"
+        )
+    head = [
+        "| form | weight seeds | paper point [m] (bar 0.10) | command rate (observer) | lost leaders inside the ranges at | "
+        "not below the best classical at (harsh, in range) | below it at (harsh, beyond, plant) | issue 17's bar |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
     return "\n".join(head + lines) if lines else "_no adaptive controller in the sweep yet_"
 
 
@@ -80,14 +119,21 @@ def memory_verdict(results: Path) -> str:
 
 def smoothness_table(results: Path, speed: float = 1.0) -> str:
     """Command rate and CAPS smoothness of every Fig. 8 controller at one speed (its summary.json)."""
-    rows = ["| controller | command rate (mean \\|dvx\\|+\\|dvy\\|+\\|dwz\\| per step) | \\|dvx\\| | \\|dvy\\| | \\|dwz\\| | "
-            "CAPS smoothness Sm (lower is smoother) | mean distance [m] |", "|---|---|---|---|---|---|---|"]
+    rows = [
+        "| controller | command rate (mean \\|dvx\\|+\\|dvy\\|+\\|dwz\\| per step) | \\|dvx\\| | \\|dvy\\| | \\|dwz\\| | "
+        "CAPS smoothness Sm (lower is smoother) | mean distance [m] |",
+        "|---|---|---|---|---|---|---|",
+    ]
     for c in registry.sweep_controllers():
         s = load_json(results / R.RANDOM_MOTION / c / f"v{speed:.1f}" / R.SUMMARY)
         if s and "command_rate_mean" in s:
-            rows.append(f"| {LABEL[c]} | {s['command_rate_mean']:.3f} | {s['command_rate_vx']:.3f} | {s['command_rate_vy']:.3f} | "
-                        f"{s['command_rate_wz']:.3f} | {s['command_smoothness_caps']:.4f} | {s['distance_error_mean_m']:.3f} |")
-    return "\n".join(rows) + "\n" if len(rows) > 2 else "_no Fig. 8 runs with command rates yet: `./reproduce.sh fig8`_\n"
+            rows.append(
+                f"| {LABEL[c]} | {s['command_rate_mean']:.3f} | {s['command_rate_vx']:.3f} | {s['command_rate_vy']:.3f} | "
+                f"{s['command_rate_wz']:.3f} | {s['command_smoothness_caps']:.4f} | {s['distance_error_mean_m']:.3f} |"
+            )
+    return (
+        "\n".join(rows) + "\n" if len(rows) > 2 else "_no Fig. 8 runs with command rates yet: `./reproduce.sh fig8`_\n"
+    )
 
 
 def adaptive_curve(checkpoints: Path) -> str:
@@ -95,18 +141,28 @@ def adaptive_curve(checkpoints: Path) -> str:
     rows = []
     for c in ADAPTIVE:
         for d in sorted((checkpoints / c).glob("seed*")):
-            evals = [json.loads(x) for x in (d / R.LOG).read_text().splitlines() if '"eval_return"' in x] \
-                if (d / R.LOG).is_file() else []
+            evals = (
+                [json.loads(x) for x in (d / R.LOG).read_text().splitlines() if '"eval_return"' in x]
+                if (d / R.LOG).is_file()
+                else []
+            )
             if len(evals) >= 2:
                 best = max(evals, key=lambda r: r["eval_return"])
                 rows.append((c, d.name, evals[0], evals[-1], best))
     if not rows:
         return "no adaptive training logs"
     late = sum(1 for *_, b in rows if b["env_steps"] >= 240_000)
-    out = [f"{late} of {len(rows)} runs had their best evaluation in the last 60k of 300k env steps:", "",
-           "| run | first eval return | last eval return | best at |", "|---|---|---|---|"]
-    out += [f"| {c} {s} | {a['eval_return']:.0f} at {a['env_steps'] // 1000}k | {z['eval_return']:.0f} at {z['env_steps'] // 1000}k | "
-            f"{b['env_steps'] // 1000}k |" for c, s, a, z, b in rows]
+    out = [
+        f"{late} of {len(rows)} runs had their best evaluation in the last 60k of 300k env steps:",
+        "",
+        "| run | first eval return | last eval return | best at |",
+        "|---|---|---|---|",
+    ]
+    out += [
+        f"| {c} {s} | {a['eval_return']:.0f} at {a['env_steps'] // 1000}k | {z['eval_return']:.0f} at {z['env_steps'] // 1000}k | "
+        f"{b['env_steps'] // 1000}k |"
+        for c, s, a, z, b in rows
+    ]
     return "\n".join(out)
 
 
@@ -114,6 +170,7 @@ def adaptive_summary(results: Path) -> str:
     """One sentence: the adaptive form with the lowest median error over the harsh in-range points, its
     range there, where it beats the best classical controller and where not, and the bar."""
     from repro.experiments.robustness import in_training_range
+
     rob = _robustness(results)
     if not rob or not rob.get("median_rows"):
         return "(run ./reproduce.sh robustness)"
@@ -131,8 +188,10 @@ def adaptive_summary(results: Path) -> str:
     wins, losses = ([short(a, v) for a, v, _, _ in side] for side in _versus_best(med, c, (*HARSH, *BEYOND)))
     p = _row(med, c, *PAPER_POINT)
     d = [r["distance_m"] for r in rows]
-    return (f"the best adaptive form, {LABEL[c]} (median of {len(p['weights_seeds'])} seeds), holds {min(d):.2f}-{max(d):.2f} m "
-            f"at every harsh point inside its training ranges and {p['distance_m']:.3f} m at the paper's point; it is below "
-            f"the best classical controller (built from the nominal figures) at {', '.join(wins) or 'no point'} and above "
-            f"it at {', '.join(losses) or 'no point'}; issue 17's bar is "
-            f"{'met' if '**met**' in adaptive_bar(results) else 'not met'}")
+    return (
+        f"the best adaptive form, {LABEL[c]} (median of {len(p['weights_seeds'])} seeds), holds {min(d):.2f}-{max(d):.2f} m "
+        f"at every harsh point inside its training ranges and {p['distance_m']:.3f} m at the paper's point; it is below "
+        f"the best classical controller (built from the nominal figures) at {', '.join(wins) or 'no point'} and above "
+        f"it at {', '.join(losses) or 'no point'}; issue 17's bar is "
+        f"{'met' if '**met**' in adaptive_bar(results) else 'not met'}"
+    )

@@ -1,5 +1,6 @@
 """What every results page shares: reading a result file, the registry labels, the robustness sweep's medians and
 the points the verdicts name (the paper's point, the harsh points, the plant points)."""
+
 from __future__ import annotations
 
 import json
@@ -29,15 +30,24 @@ def load_json(p: Path) -> dict | None:
 def _phases(s: dict) -> str:
     if "distance_error_first_2s_m" not in s:
         return "-"
-    return (f"{s['distance_error_first_2s_m']:.2f} m / {s['angle_error_first_2s_deg']:.0f}° → "
-            f"{s['distance_error_last_2s_m']:.2f} m / {s['angle_error_last_2s_deg']:.0f}°")
+    return (
+        f"{s['distance_error_first_2s_m']:.2f} m / {s['angle_error_first_2s_deg']:.0f}° → "
+        f"{s['distance_error_last_2s_m']:.2f} m / {s['angle_error_last_2s_deg']:.0f}°"
+    )
 
 
 # ------------------------------------------------------------------ issue 17: fair references, adaptation, smoothness
 ADAPTIVE = registry.adaptive_controllers()
 
 
-HARSH = (("delay_s", 0.3), ("delay_s", 0.5), ("packet_loss", 0.3), ("packet_loss", 0.5), ("noise_m", 0.03), ("noise_m", 0.05))
+HARSH = (
+    ("delay_s", 0.3),
+    ("delay_s", 0.5),
+    ("packet_loss", 0.3),
+    ("packet_loss", 0.5),
+    ("noise_m", 0.03),
+    ("noise_m", 0.05),
+)
 
 
 BEYOND = (("delay_s", 0.7), ("packet_loss", 0.7))
@@ -81,6 +91,9 @@ def _versus_best(med: dict, c: str, points) -> tuple[list, list]:
 def _cell(r: dict | None) -> str:
     if not r:
         return "-"
-    spread = (f" [{r['distance_seed_min_m']:.3f}-{r['distance_seed_max_m']:.3f}]"
-              if len(r.get("weights_seeds") or []) > 1 else "")
+    spread = (
+        f" [{r['distance_seed_min_m']:.3f}-{r['distance_seed_max_m']:.3f}]"
+        if len(r.get("weights_seeds") or []) > 1
+        else ""
+    )
     return f"{r['distance_m']:.3f}{spread} / {r['lost']:g}"

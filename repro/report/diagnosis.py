@@ -5,6 +5,7 @@ bar's points with ``repro eval random-motion --checkpoint DIR[/policy_final.pt] 
 --loss P --noise M --out results/diagnostics/<run>/<point>`` (the sweep's protocol and seeds). The
 shipped seed 0's numbers at the same points come from the committed sweep (``robustness.json``).
 """
+
 from __future__ import annotations
 
 from repro import results as R
@@ -25,7 +26,9 @@ def _runs(section: str) -> dict[str, tuple[str, int]]:
 
 _P = read_yaml(RUNS_FILE)["points"]
 # point name -> (sweep axis, sweep value, delay s, loss, noise m): the bar's points and the paper's
-POINTS = {k: (v["axis"], float(v["value"]), float(v["delay_s"]), float(v["loss"]), float(v["noise_m"])) for k, v in _P.items()}
+POINTS = {
+    k: (v["axis"], float(v["value"]), float(v["delay_s"]), float(v["loss"]), float(v["noise_m"])) for k, v in _P.items()
+}
 BUDGET_RUNS, SPLIT_RUNS, NEXT_RUNS, INPUT_RUNS = _runs("budget"), _runs("split"), _runs("next"), _runs("inputs")
 
 
@@ -39,8 +42,11 @@ def _cell(s: dict | None) -> str:
 
 
 def _shipped(rob: dict, seed: int, base: str = BASE) -> dict:
-    return {(r["axis"], json.dumps(r["value"])): r for r in rob.get("rows", [])
-            if r["controller"] == base and r["weights_seed"] == seed}
+    return {
+        (r["axis"], json.dumps(r["value"])): r
+        for r in rob.get("rows", [])
+        if r["controller"] == base and r["weights_seed"] == seed
+    }
 
 
 def table(results: Path, runs: dict = BUDGET_RUNS, nominal: str | None = None, base: str = BASE) -> str:
@@ -53,21 +59,35 @@ def table(results: Path, runs: dict = BUDGET_RUNS, nominal: str | None = None, b
     done = [r for r in runs if (results / R.DIAGNOSTICS / r).is_dir()]
     if not done:
         return "_no diagnosis runs evaluated yet_\n"
-    ref = {(r["axis"], json.dumps(r["value"])): r for r in rob.get("rows", []) if nominal and r["controller"] == nominal
-           and r["weights_seed"] == 0}
+    ref = {
+        (r["axis"], json.dumps(r["value"])): r
+        for r in rob.get("rows", [])
+        if nominal and r["controller"] == nominal and r["weights_seed"] == 0
+    }
     budget = " (300k)" if base == BASE else ""
-    head = ("| point | " + " | ".join(f"{runs[r][0]}, seed {runs[r][1]}: shipped{budget} → run" for r in done)
-            + (f" | {registry.label(nominal)} (nominal-trained, seed 0) |" if ref else " |") + " best classical (nominal-built) |")
+    head = (
+        "| point | "
+        + " | ".join(f"{runs[r][0]}, seed {runs[r][1]}: shipped{budget} → run" for r in done)
+        + (f" | {registry.label(nominal)} (nominal-trained, seed 0) |" if ref else " |")
+        + " best classical (nominal-built) |"
+    )
     rows = [head, "|---|" + "---|" * (len(done) + bool(ref)) + "---|"]
     for name, (axis, value, *_rest) in POINTS.items():
         key = (axis, json.dumps(value))
         classical = [(c, med.get((c, *key))) for c in registry.classical_references()]
         classical = [(c, r) for c, r in classical if r]
         best = min(classical, key=lambda x: x[1]["distance_m"]) if classical else None
-        cells = [f"{_cell(_shipped(rob, runs[r][1], base).get(key))} → {_cell(load_json(results / R.DIAGNOSTICS / r / name / R.SUMMARY))}"
-                 for r in done] + ([_cell(ref.get(key))] if ref else [])
-        rows.append(f"| {name} | " + " | ".join(cells) + " | "
-                    + (f"{best[1]['distance_m']:.3f} ({registry.label(best[0])})" if best else "-") + " |")
+        cells = [
+            f"{_cell(_shipped(rob, runs[r][1], base).get(key))} → {_cell(load_json(results / R.DIAGNOSTICS / r / name / R.SUMMARY))}"
+            for r in done
+        ] + ([_cell(ref.get(key))] if ref else [])
+        rows.append(
+            f"| {name} | "
+            + " | ".join(cells)
+            + " | "
+            + (f"{best[1]['distance_m']:.3f} ({registry.label(best[0])})" if best else "-")
+            + " |"
+        )
     return "\n".join(rows) + "\n"
 
 
@@ -89,12 +109,17 @@ def budget_verdict(results: Path, runs: dict = BUDGET_RUNS) -> str:
             better += bool(old and pts[n]["distance_error_mean_m"] < old["distance_m"])
             if n != "paper":
                 harsh += 1
-                best = min((med[(c, *key)]["distance_m"] for c in registry.classical_references() if (c, *key) in med), default=None)
+                best = min(
+                    (med[(c, *key)]["distance_m"] for c in registry.classical_references() if (c, *key) in med),
+                    default=None,
+                )
                 wins += bool(best is not None and pts[n]["distance_error_mean_m"] < best)
         p = pts["paper"]
-        out.append(f"{what}, seed {seed}: paper point {p['distance_error_mean_m']:.3f} m (shipped seed {seed}: "
-                   f"{seed0[('delay_s', '0.1')]['distance_m']:.3f} m), command rate {p['command_rate_mean']:.2f}; lower than the shipped "
-                   f"seed {seed} at {better} of {len(POINTS)} points; below the best classical controller at {wins} of {harsh} harsh points")
+        out.append(
+            f"{what}, seed {seed}: paper point {p['distance_error_mean_m']:.3f} m (shipped seed {seed}: "
+            f"{seed0[('delay_s', '0.1')]['distance_m']:.3f} m), command rate {p['command_rate_mean']:.2f}; lower than the shipped "
+            f"seed {seed} at {better} of {len(POINTS)} points; below the best classical controller at {wins} of {harsh} harsh points"
+        )
     return "; ".join(out) + "." if out else "(no diagnosis run evaluated yet)"
 
 
@@ -108,8 +133,10 @@ def versus(results: Path, run: str, base: str) -> str:
         return "(not evaluated yet)"
     higher = sum(a[n]["distance_error_mean_m"] > b[n]["distance_error_mean_m"] for n in POINTS)
     p, q = a["paper"], b["paper"]
-    return (f"higher at {higher} of {len(POINTS)} points; at the paper's point {p['distance_error_mean_m']:.3f} m against "
-            f"{q['distance_error_mean_m']:.3f} m, command rate {p['command_rate_mean']:.2f} against {q['command_rate_mean']:.2f}")
+    return (
+        f"higher at {higher} of {len(POINTS)} points; at the paper's point {p['distance_error_mean_m']:.3f} m against "
+        f"{q['distance_error_mean_m']:.3f} m, command rate {p['command_rate_mean']:.2f} against {q['command_rate_mean']:.2f}"
+    )
 
 
 def wall_minutes(checkpoints: Path, run: str, seed: int = 0) -> str:

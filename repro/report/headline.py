@@ -3,6 +3,7 @@
 Every number is read from a result file (:mod:`repro.results`); a missing file renders as the command
 that makes it.
 """
+
 from __future__ import annotations
 
 import json
@@ -17,8 +18,11 @@ PAPER_POINT = ("delay_s", 0.1)  # 1.0 m/s, 0.1 s delay, 5 mm noise: the paper's 
 
 def _median_rows(results: Path) -> dict:
     rob = R.load("robustness_sweep", results) or {}
-    return {(r["controller"], r["axis"], json.dumps(float(r["value"]))): r
-            for r in rob.get("median_rows", []) if not isinstance(r["value"], list)}
+    return {
+        (r["controller"], r["axis"], json.dumps(float(r["value"]))): r
+        for r in rob.get("median_rows", [])
+        if not isinstance(r["value"], list)
+    }
 
 
 def _d(results: Path, c: str, v: float = 1.0) -> float | None:
@@ -86,23 +90,28 @@ def _sweep_cell(results: Path, c: str) -> str:
 
 def _in_range(axis: str, value: float) -> bool:
     from repro.experiments.robustness import in_training_range
+
     return in_training_range(axis, value)
 
 
 def _strings_cell(results: Path) -> str:
     from repro.report.strings import met_controllers
+
     met = met_controllers(results)
     return ("50-robot column bar met by " + ", ".join(f"`{c}`" for c in met)) if met else R.missing("formations_root")
 
 
 def headline_table(results: Path, checkpoints: Path) -> str:
-    rows = ["| item | the paper claims | we measure | section |", "|---|---|---|---|",
-            f"| Fig. 6 training curves | RSAC converges highest | {_fig6_cell(checkpoints)} | [Fig. 6](RESULTS.md#fig-6--training-curves) |",
-            f"| Fig. 7 V shape | formed in about 2 s | {_fig7_cell(results)} | [Fig. 7](RESULTS.md#fig-7--v-shape-five-robots) |",
-            f"| Fig. 8 distance error | RSAC far below PID and SAC-MLP | {_fig8_cell(results)} | [Fig. 8](RESULTS.md#fig-8--fig-9--random-motion-two-robots) |",
-            f"| Fig. 9 angle error | RSAC below both at 0.8 m/s and up | {_fig8_cell(results, angle=True)} | [Fig. 9](RESULTS.md#fig-8--fig-9--random-motion-two-robots) |",
-            f"| adaptive sweep (ours) | - | {_sweep_cell(results, registry.RESIDUAL)} | [sweep](RESULTS.md#robustness-sweeps) |",
-            f"| 50-robot column (ours) | - | {_strings_cell(results)} | [strings](RESULTS.md#string-stability-long-columns-issue-18) |"]
+    rows = [
+        "| item | the paper claims | we measure | section |",
+        "|---|---|---|---|",
+        f"| Fig. 6 training curves | RSAC converges highest | {_fig6_cell(checkpoints)} | [Fig. 6](RESULTS.md#fig-6--training-curves) |",
+        f"| Fig. 7 V shape | formed in about 2 s | {_fig7_cell(results)} | [Fig. 7](RESULTS.md#fig-7--v-shape-five-robots) |",
+        f"| Fig. 8 distance error | RSAC far below PID and SAC-MLP | {_fig8_cell(results)} | [Fig. 8](RESULTS.md#fig-8--fig-9--random-motion-two-robots) |",
+        f"| Fig. 9 angle error | RSAC below both at 0.8 m/s and up | {_fig8_cell(results, angle=True)} | [Fig. 9](RESULTS.md#fig-8--fig-9--random-motion-two-robots) |",
+        f"| adaptive sweep (ours) | - | {_sweep_cell(results, registry.RESIDUAL)} | [sweep](RESULTS.md#robustness-sweeps) |",
+        f"| 50-robot column (ours) | - | {_strings_cell(results)} | [strings](RESULTS.md#string-stability-long-columns-issue-18) |",
+    ]
     return "\n".join(rows) + "\n"
 
 
@@ -119,21 +128,37 @@ def _best_at(med: dict, c: str) -> list[str]:
     return out
 
 
-AXIS_SHORT = {"delay_s": "delay", "packet_loss": "loss", "noise_m": "noise", "max_speed": "speed", "mass_scale": "mass",
-              "accel_limit_scale": "drive"}
+AXIS_SHORT = {
+    "delay_s": "delay",
+    "packet_loss": "loss",
+    "noise_m": "noise",
+    "max_speed": "speed",
+    "mass_scale": "mass",
+    "accel_limit_scale": "drive",
+}
 
 
 def controller_table(results: Path) -> str:
     med = _median_rows(results)
-    rows = ["| controller | what it is | trained / tuned | error at the paper's point [m] | best of all at |",
-            "|---|---|---|---|---|"]
+    rows = [
+        "| controller | what it is | trained / tuned | error at the paper's point [m] | best of all at |",
+        "|---|---|---|---|---|",
+    ]
     for name in registry.evaluable():
         spec = registry.get(name)
         r = med.get((name, PAPER_POINT[0], json.dumps(PAPER_POINT[1])))
         err = f"{r['distance_m']:.3f}" if r else "-"
-        how = (f"`{spec.train_config}`" if spec.train_config else f"`{spec.pid_config}`")
+        how = f"`{spec.train_config}`" if spec.train_config else f"`{spec.pid_config}`"
         pts = _best_at(med, name)
-        best = (f"{len(pts)} point{'' if len(pts) == 1 else 's'}: " + ", ".join(pts[:4]) + (", ..." if len(pts) > 4 else "")) if pts else "-"
+        best = (
+            (
+                f"{len(pts)} point{'' if len(pts) == 1 else 's'}: "
+                + ", ".join(pts[:4])
+                + (", ..." if len(pts) > 4 else "")
+            )
+            if pts
+            else "-"
+        )
         what = spec.label
         rows.append(f"| `{name}` | {what} | {how} | {err} | {'(told the truth) ' if spec.oracle else ''}{best} |")
     return "\n".join(rows) + "\n"
@@ -150,6 +175,11 @@ def fig8_compact(results: Path) -> str:
         cells = []
         for c in ctrls:
             s = R.load("random_motion_summary", results, controller=c, speed=v)
-            cells.append("-" if not s else f"{s['distance_error_mean_m']:.3f}" + (f" ({s['lost_leader_episodes']})" if s["lost_leader_episodes"] else ""))
+            cells.append(
+                "-"
+                if not s
+                else f"{s['distance_error_mean_m']:.3f}"
+                + (f" ({s['lost_leader_episodes']})" if s["lost_leader_episodes"] else "")
+            )
         rows.append(f"| {v:.1f} | " + " | ".join(cells) + " |")
     return "\n".join(rows) + "\n"

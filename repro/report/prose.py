@@ -4,6 +4,7 @@
 the running text cites (the critic probe, the ladder's rungs, the learner checks, training logs),
 so that no paragraph carries a hand-typed result. A missing file leaves the command that makes it.
 """
+
 from __future__ import annotations
 
 from repro import results as R
@@ -13,10 +14,17 @@ from pathlib import Path
 from repro import registry
 from repro.report.common import load_json
 
-PROBED = ("rsac_priv_mlp_critic", "rsac_asym")  # the critic probes: the 50k-step run, the shipped seed 0 (named rsac_asym then)
-AGAIN = {"probe": "(run python -m repro.experiments.critic_probe)", "rungs": "(run ./reproduce.sh ladder)",
-         "pomdp": "(run ./reproduce.sh checks)", "variants": "(run ./reproduce.sh ablations)",
-         "bench": "(run ./reproduce.sh bench)"}
+PROBED = (
+    "rsac_priv_mlp_critic",
+    "rsac_asym",
+)  # the critic probes: the 50k-step run, the shipped seed 0 (named rsac_asym then)
+AGAIN = {
+    "probe": "(run python -m repro.experiments.critic_probe)",
+    "rungs": "(run ./reproduce.sh ladder)",
+    "pomdp": "(run ./reproduce.sh checks)",
+    "variants": "(run ./reproduce.sh ablations)",
+    "bench": "(run ./reproduce.sh bench)",
+}
 
 
 def _span(xs, fmt: str = ".2f") -> str:
@@ -26,26 +34,49 @@ def _span(xs, fmt: str = ".2f") -> str:
 
 def _q_flatness_pct(steps: dict) -> float:
     """The largest change of the critic's value over a scan, in % of its value at the actor's action."""
-    return max(100.0 * (a["q_max"] - a["q_min"]) / abs(a["q_at_actor"]) for s in steps.values() for a in s["action"].values())
+    return max(
+        100.0 * (a["q_max"] - a["q_min"]) / abs(a["q_at_actor"]) for s in steps.values() for a in s["action"].values()
+    )
 
 
 def critic_probe(results: Path, vx_high_mps: float = 2.0) -> dict[str, str]:
     """The two probes of RESULTS "What made the difference" (`repro.experiments.critic_probe`)."""
     early, shipped = (R.load("critic_probe", Path(results), name=n, seed=0) for n in PROBED)
-    out = {k: AGAIN["probe"] for k in ("vx_gap", "vx_gap_mps", "wz_gap", "std", "flat", "err_along", "err_across",
-                                       "err_deg", "std_shipped", "flat_shipped")}
+    out = {
+        k: AGAIN["probe"]
+        for k in (
+            "vx_gap",
+            "vx_gap_mps",
+            "wz_gap",
+            "std",
+            "flat",
+            "err_along",
+            "err_across",
+            "err_deg",
+            "std_shipped",
+            "flat_shipped",
+        )
+    }
     if early:
         st = early["steps"].values()
         vx = [s["action"]["vx"]["critic_argmax"] - s["action"]["vx"]["actor"] for s in st]
-        out.update(vx_gap=_span(vx), vx_gap_mps=_span([vx_high_mps * v for v in vx]),
-                   wz_gap=_span([abs(s["action"]["wz"]["critic_argmax"] - s["action"]["wz"]["actor"]) for s in st]),
-                   std=_span([x for s in st for x in s["pre_squash_std"]]), flat=f"{_q_flatness_pct(early['steps']):.1f}")
+        out.update(
+            vx_gap=_span(vx),
+            vx_gap_mps=_span([vx_high_mps * v for v in vx]),
+            wz_gap=_span([abs(s["action"]["wz"]["critic_argmax"] - s["action"]["wz"]["actor"]) for s in st]),
+            std=_span([x for s in st for x in s["pre_squash_std"]]),
+            flat=f"{_q_flatness_pct(early['steps']):.1f}",
+        )
     if shipped:
         st = shipped["steps"].values()
         err = [s["error_xy_m_theta_deg"] for s in st]
-        out.update(err_along=_span([abs(e[0]) for e in err], ".3f"), err_across=_span([abs(e[1]) for e in err]),
-                   err_deg=_span([abs(e[2]) for e in err], ".1f"), std_shipped=_span([x for s in st for x in s["pre_squash_std"]]),
-                   flat_shipped=f"{_q_flatness_pct(shipped['steps']):.1f}")
+        out.update(
+            err_along=_span([abs(e[0]) for e in err], ".3f"),
+            err_across=_span([abs(e[1]) for e in err]),
+            err_deg=_span([abs(e[2]) for e in err], ".1f"),
+            std_shipped=_span([x for s in st for x in s["pre_squash_std"]]),
+            flat_shipped=f"{_q_flatness_pct(shipped['steps']):.1f}",
+        )
     return out
 
 
@@ -66,6 +97,7 @@ def ladder(results: Path, checkpoints: Path, speed_mps: float = 1.0) -> dict:
     """Rung (a), (c), (e) errors per learner and the reference, the memoryless gain that rung (a)'s
     SAC-MLP error implies (a lagging follower's error is speed / gain), and the final temperatures."""
     from repro.experiments.ladder import LEARNERS, REFERENCE
+
     out: dict = {}
     for rung in ("a", "c", "e"):
         out[rung] = {}
@@ -132,7 +164,9 @@ def best_checkpoint_steps(checkpoints: Path, runs=("rsac_asym_fast", "rsac_asym_
         ep = (meta.get("best") or {}).get("episode")
         at = [r["env_steps"] for r in _log_rows(d / R.LOG) if r.get("episode") == ep]
         out[run] = f"{round(at[0], -4) // 1000:.0f}k" if at else AGAIN["variants"]
-        out[run + "_stopped"] = f"{round(meta['env_steps'], -4) // 1000:.0f}k" if meta.get("env_steps") else AGAIN["variants"]
+        out[run + "_stopped"] = (
+            f"{round(meta['env_steps'], -4) // 1000:.0f}k" if meta.get("env_steps") else AGAIN["variants"]
+        )
     return out
 
 
@@ -141,25 +175,46 @@ def training_wall(results: Path, checkpoints: Path) -> dict[str, str]:
     tp = load_json(Path(results) / R.THROUGHPUT_JSON)
     meta = load_json(Path(checkpoints) / registry.DEFAULT_CONTROLLER / "seed0" / R.POLICY)
     steps = (meta or {}).get("env_steps")
-    grad = next((x["stats"]["median"] for x in (load_json(Path(results) / R.BENCHMARKS / R.BENCHMARKS_JSON) or {}).get(R.BENCH_ROWS, [])
-                 if x["name"] == f"test_gradient_step[{registry.DEFAULT_CONTROLLER}]"), None)
+    grad = next(
+        (
+            x["stats"]["median"]
+            for x in (load_json(Path(results) / R.BENCHMARKS / R.BENCHMARKS_JSON) or {}).get(R.BENCH_ROWS, [])
+            if x["name"] == f"test_gradient_step[{registry.DEFAULT_CONTROLLER}]"
+        ),
+        None,
+    )
     upd = (meta or {}).get("train_config", {}).get("updates_per_step")
     share = grad * upd * tp["steps"] / tp["wall_s"] if grad and upd and tp else None
-    return {"update_share": f"{100 * share:.0f} %" if share else AGAIN["bench"],
-            "shipped_min_at_bench": f"{tp['min_per_1m_steps'] * steps / 1e6:.0f}" if tp and steps else AGAIN["bench"],
-            "shipped_fraction": f"{steps / 1e6:.1f}" if steps else AGAIN["bench"],
-            "shipped_wall_min": f"{meta['wall_time_s'] / 60:.0f}" if meta and meta.get("wall_time_s") else AGAIN["bench"]}
+    return {
+        "update_share": f"{100 * share:.0f} %" if share else AGAIN["bench"],
+        "shipped_min_at_bench": f"{tp['min_per_1m_steps'] * steps / 1e6:.0f}" if tp and steps else AGAIN["bench"],
+        "shipped_fraction": f"{steps / 1e6:.1f}" if steps else AGAIN["bench"],
+        "shipped_wall_min": f"{meta['wall_time_s'] / 60:.0f}" if meta and meta.get("wall_time_s") else AGAIN["bench"],
+    }
 
 
 def stopped_run(checkpoints: Path, run: str = "rsac_critic_prev_noterm") -> dict[str, str]:
     """The last training evaluation of a run stopped before its end (its env steps and distance error)."""
     ev = [r for r in _log_rows(Path(checkpoints) / R.ABLATIONS / run / "seed0" / R.LOG) if "eval_distance_error_m" in r]
-    return ({"steps": f"{ev[-1]['env_steps'] // 1000}k", "distance": f"{ev[-1]['eval_distance_error_m']:.0f}", "evals": str(len(ev))}
-            if ev else {k: AGAIN["variants"] for k in ("steps", "distance", "evals")})
+    return (
+        {
+            "steps": f"{ev[-1]['env_steps'] // 1000}k",
+            "distance": f"{ev[-1]['eval_distance_error_m']:.0f}",
+            "evals": str(len(ev)),
+        }
+        if ev
+        else {k: AGAIN["variants"] for k in ("steps", "distance", "evals")}
+    )
 
 
 def values(results: Path, checkpoints: Path) -> dict:
     """Everything the prose names, as one ``prose`` mapping in the template's context."""
-    return {"probe": critic_probe(results), "rungs": ladder(results, checkpoints),
-            "pomdp": learner_checks(results), "wall": training_wall(results, checkpoints),
-            "noterm": stopped_run(checkpoints), "curves": check_curves(results), "best": best_checkpoint_steps(checkpoints)}
+    return {
+        "probe": critic_probe(results),
+        "rungs": ladder(results, checkpoints),
+        "pomdp": learner_checks(results),
+        "wall": training_wall(results, checkpoints),
+        "noterm": stopped_run(checkpoints),
+        "curves": check_curves(results),
+        "best": best_checkpoint_steps(checkpoints),
+    }

@@ -4,6 +4,7 @@ The templates hold prose and Jinja2 expressions only; every value comes from
 :mod:`repro.report.tables` (read from result files). Undefined names fail loudly
 (``StrictUndefined``), and every page is written atomically (a temporary file, then a rename).
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -21,8 +22,12 @@ README_START, README_END = "<!-- results:start -->", "<!-- results:end -->"
 
 
 def environment(folder: Path) -> jinja2.Environment:
-    return jinja2.Environment(loader=jinja2.FileSystemLoader(str(folder)), undefined=jinja2.StrictUndefined,
-                              keep_trailing_newline=True, autoescape=False)
+    return jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(folder)),
+        undefined=jinja2.StrictUndefined,
+        keep_trailing_newline=True,
+        autoescape=False,
+    )
 
 
 def render(template: Path, context: dict) -> str:
@@ -34,11 +39,14 @@ def results_context(results: Path, checkpoints: Path) -> dict:
     ctx = {k: v.strip() if isinstance(v, str) else v for k, v in tables.verdict_values(results, checkpoints).items()}
     ctx["prose"] = prose.values(results, checkpoints)
     from repro.report import fresh, headline, residual
+
     ctx.update(residual.values(results, checkpoints))
     ctx.update(fresh.values(results, checkpoints))
     ctx["FIG8_COMPACT"] = headline.fig8_compact(results).strip()
     ctx["variant"] = lambda name: paper_figures._variant_phrase(results, name)
-    ctx["phases"] = lambda name: common._phases(common.load_json(R.path("random_motion_summary", results, controller=name, speed=1.0)) or {})
+    ctx["phases"] = lambda name: common._phases(
+        common.load_json(R.path("random_motion_summary", results, controller=name, speed=1.0)) or {}
+    )
     return ctx
 
 
@@ -57,6 +65,7 @@ def wrap_prose(text: str, width: int = 110, longest: int = 300) -> str:
     """Fold a generated prose line longer than ``longest`` characters at ``width`` (Markdown joins the lines of a
     paragraph again); tables, headings and fenced code are left as they are."""
     import textwrap
+
     out, fenced = [], False
     for line in text.split("\n"):
         if line.lstrip().startswith("```"):
@@ -66,8 +75,11 @@ def wrap_prose(text: str, width: int = 110, longest: int = 300) -> str:
             continue
         lead = line[: len(line) - len(line.lstrip())]
         bullet = lead + ("  " if line.lstrip().startswith(("- ", "* ")) else "")
-        out.append(textwrap.fill(line, width, initial_indent="", subsequent_indent=bullet, break_long_words=False,
-                                 break_on_hyphens=False))
+        out.append(
+            textwrap.fill(
+                line, width, initial_indent="", subsequent_indent=bullet, break_long_words=False, break_on_hyphens=False
+            )
+        )
     return "\n".join(out)
 
 
@@ -83,7 +95,10 @@ def update_readme(readme: Path, results: Path, checkpoints: Path) -> None:
     """Replace what lies between the README's results markers (numbers from files: ``repro.report.headline``)."""
     text = readme.read_text()
     from repro.report import headline
-    block = {"headline": headline.headline_table(results, checkpoints).strip(),
-             "controllers": headline.controller_table(results).strip()}
+
+    block = {
+        "headline": headline.headline_table(results, checkpoints).strip(),
+        "controllers": headline.controller_table(results).strip(),
+    }
     text = _between(text, README_START, README_END, render(TEMPLATES / "readme_block.md.j2", block))
     atomic_write_text(readme, text)

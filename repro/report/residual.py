@@ -3,6 +3,7 @@
 Read from the committed sweep (``robustness``: median over weight seeds) and the residual's run folders; a
 missing file renders as the command that makes it.
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -12,7 +13,9 @@ from repro import results as R
 
 RES, ADAPT = registry.RESIDUAL, registry.ADAPTIVE_CLASSICAL
 ORACLE = next(n for n, e in registry.REGISTRY.items() if e.oracle)
-HARSH = lambda a, v: (a == "delay_s" and v >= 0.3) or (a == "packet_loss" and v >= 0.3) or (a == "noise_m" and v >= 0.03)  # noqa: E731
+HARSH = lambda a, v: (
+    (a == "delay_s" and v >= 0.3) or (a == "packet_loss" and v >= 0.3) or (a == "noise_m" and v >= 0.03)
+)  # noqa: E731
 LEARNED = tuple(n for n, e in registry.REGISTRY.items() if e.learned and n != RES)
 
 
@@ -20,6 +23,7 @@ def _points(results: Path, kept: str | None = None) -> tuple[dict, list]:
     """The committed sweep's in-range one-axis median rows by point (``kept``: a tag of the rows kept from an earlier
     sweep, ``residual_sweep``), and all its rows."""
     from repro.experiments.robustness import in_training_range
+
     rob = (R.load("residual_sweep", results, tag=kept) if kept else R.load("robustness_sweep", results)) or {}
     med = {}
     for r in rob.get("median_rows", []):
@@ -45,9 +49,11 @@ def table(results: Path) -> str:
     med, _ = _points(results)
     if not any(RES in p for p in med.values()):
         return R.missing("robustness_sweep")
-    rows = ["| point | best classical, delay hidden | `pid_observer_adaptive` | delay known: `pid_observer_oracle` "
-            "| `rsac_residual` [seed range] | residual / its base | best learned before | best, delay hidden | best, delay known |",
-            "|---|---|---|---|---|---|---|---|---|"]
+    rows = [
+        "| point | best classical, delay hidden | `pid_observer_adaptive` | delay known: `pid_observer_oracle` "
+        "| `rsac_residual` [seed range] | residual / its base | best learned before | best, delay hidden | best, delay known |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
     for (a, v), p in sorted(med.items()):
         if RES not in p:
             continue
@@ -57,9 +63,11 @@ def table(results: Path) -> str:
         bl = _best(p, LEARNED)
         hidden = _best(p, (*registry.classical_references(), *LEARNED, RES))
         known = _best(p, (*registry.classical_references(), *LEARNED, RES, ORACLE))
-        rows.append(f"| {a} {v:g}{' (harsh)' if HARSH(a, v) else ''} | {_fmt(bc[1])} `{bc[0]}` | {_fmt(base)} | "
-                    f"{_fmt(p.get(ORACLE))} | {_fmt(r)}{rng} | {r['distance_m'] / base['distance_m']:.2f} | "
-                    f"{_fmt(bl[1]) + ' `' + bl[0] + '`' if bl else '-'} | `{hidden[0]}` | `{known[0]}` |")
+        rows.append(
+            f"| {a} {v:g}{' (harsh)' if HARSH(a, v) else ''} | {_fmt(bc[1])} `{bc[0]}` | {_fmt(base)} | "
+            f"{_fmt(p.get(ORACLE))} | {_fmt(r)}{rng} | {r['distance_m'] / base['distance_m']:.2f} | "
+            f"{_fmt(bl[1]) + ' `' + bl[0] + '`' if bl else '-'} | `{hidden[0]}` | `{known[0]}` |"
+        )
     return "\n".join(rows) + "\n"
 
 
@@ -86,13 +94,28 @@ def bar(results: Path) -> dict:
     rate = (pp.get(RES, {}).get("command_rate_mean"), pp.get(registry.OBSERVER_PID, {}).get("command_rate_mean"))
     adapt = {k: p for k, p in med.items() if ADAPT in p}
     a_lost = [k for k, p in adapt.items() if p[ADAPT]["lost"] > 0]
-    a_ratio = {k: p[ADAPT]["distance_m"] / p[ORACLE]["distance_m"] for k, p in adapt.items() if k[0] == "delay_s" and ORACLE in p}
+    a_ratio = {
+        k: p[ADAPT]["distance_m"] / p[ORACLE]["distance_m"]
+        for k, p in adapt.items()
+        if k[0] == "delay_s" and ORACLE in p
+    }
     gains = [p[RES]["distance_m"] / p[ADAPT]["distance_m"] for p in mine.values() if ADAPT in p]
-    best_hidden = sum(1 for p in mine.values()
-                      if _best(p, (*registry.classical_references(), *LEARNED, RES))[0] == RES)
-    return {"gains": gains, "best_hidden": best_hidden, "seeds": seeds, "n": len(mine), "lost": lost, "above_base": above_base, "harsh_fail": harsh_fail,
-            "soft_fail": soft_fail, "oracle_wins": oracle_wins, "rate": rate, "adapt_lost": a_lost, "adapt_ratio": a_ratio,
-            "n_harsh": sum(HARSH(*k) for k in mine)}
+    best_hidden = sum(1 for p in mine.values() if _best(p, (*registry.classical_references(), *LEARNED, RES))[0] == RES)
+    return {
+        "gains": gains,
+        "best_hidden": best_hidden,
+        "seeds": seeds,
+        "n": len(mine),
+        "lost": lost,
+        "above_base": above_base,
+        "harsh_fail": harsh_fail,
+        "soft_fail": soft_fail,
+        "oracle_wins": oracle_wins,
+        "rate": rate,
+        "adapt_lost": a_lost,
+        "adapt_ratio": a_ratio,
+        "n_harsh": sum(HARSH(*k) for k in mine),
+    }
 
 
 def _above(results: Path, kept: str | None = None) -> str:
@@ -100,8 +123,13 @@ def _above(results: Path, kept: str | None = None) -> str:
     in the rows kept from an earlier sweep."""
     med, _ = _points(results, kept)
     above = [k for k, p in med.items() if RES in p and ADAPT in p and p[RES]["distance_m"] > p[ADAPT]["distance_m"]]
-    return ", ".join(f"{a} {v:g} (+{100 * (med[(a, v)][RES]['distance_m'] / med[(a, v)][ADAPT]['distance_m'] - 1):.1f} %)"
-                     for a, v in above) or "none"
+    return (
+        ", ".join(
+            f"{a} {v:g} (+{100 * (med[(a, v)][RES]['distance_m'] / med[(a, v)][ADAPT]['distance_m'] - 1):.1f} %)"
+            for a, v in above
+        )
+        or "none"
+    )
 
 
 def _pts(ks) -> str:
@@ -114,7 +142,11 @@ def verdict(results: Path) -> str:
         return f"Not measured yet: {R.missing('robustness_sweep')}"
     worst = max(b["adapt_ratio"].values()) if b["adapt_ratio"] else float("nan")
     rate = b["rate"]
-    ok = not (b["lost"] or b["above_base"] or b["harsh_fail"] or b["soft_fail"]) and rate[0] is not None and rate[0] <= rate[1]
+    ok = (
+        not (b["lost"] or b["above_base"] or b["harsh_fail"] or b["soft_fail"])
+        and rate[0] is not None
+        and rate[0] <= rate[1]
+    )
     lines = [
         f"**`pid_observer_adaptive`** (nominal figures plus the training ranges, never told the condition) loses "
         f"{'no leader' if not b['adapt_lost'] else 'leaders at ' + _pts(b['adapt_lost'])} inside the ranges and is within "
@@ -124,7 +156,8 @@ def verdict(results: Path) -> str:
         f"{min(b['gains']):.2f}-{max(b['gains']):.2f}), the most precise controller built from the nominal figures at "
         f"{b['best_hidden']} of them, and meets issue 26's bar: **{'yes' if ok else 'no'}**.",
         "",
-        "| bar item | measured |", "|---|---|",
+        "| bar item | measured |",
+        "|---|---|",
         f"| no lost leader inside the ranges | lost at: {_pts(b['lost'])} |",
         f"| never above its base alone | above at: {_above(results)} |",
         f"| below the best fair classical at every harsh point | {b['n_harsh'] - len(b['harsh_fail'])}/{b['n_harsh']}; not at: {_pts(b['harsh_fail'])} |",
@@ -146,12 +179,17 @@ def design(checkpoints: Path) -> str:
         m = R.load("run_metadata", checkpoints, controller=RES, seed=s)
         if m:
             f = m.get("final", {})
-            rows.append(f"| {s} | {m.get('env_steps')} | {m.get('updates')} | {m.get('wall_time_s', 0) / 60:.1f} | "
-                        f"{f.get('eval_distance_error_m', float('nan')):.3f} | `{str(m.get('git_commit'))[:7]}` |")
+            rows.append(
+                f"| {s} | {m.get('env_steps')} | {m.get('updates')} | {m.get('wall_time_s', 0) / 60:.1f} | "
+                f"{f.get('eval_distance_error_m', float('nan')):.3f} | `{str(m.get('git_commit'))[:7]}` |"
+            )
     if len(rows) == 2:
         return R.missing("run_metadata", controller=RES, seed=0)
-    return ("The residual's runs (`configs/train/rsac_residual.yaml`; training evaluations are 5 randomised episodes):\n\n"
-            + "\n".join(rows) + "\n")
+    return (
+        "The residual's runs (`configs/train/rsac_residual.yaml`; training evaluations are 5 randomised episodes):\n\n"
+        + "\n".join(rows)
+        + "\n"
+    )
 
 
 def validation_table(results: Path, name: str | None = None, base_name: str | None = None) -> str:
@@ -160,15 +198,23 @@ def validation_table(results: Path, name: str | None = None, base_name: str | No
     import statistics
 
     from repro.report.common import load_json
+
     name, base_name = name or VALIDATION, base_name or VALIDATION_BASE
     rows = load_json(R.path("residual_validation", Path(results), tag=name))
     if not rows:
         return "_not run yet: `repro eval validate --controller rsac_residual --checkpoints ...`_\n"
-    head = ["| weights | mean of 15 conditions [m] | " + " | ".join(VALIDATION_COLUMNS) + " | lost |",
-            "|---|---|" + "---|" * len(VALIDATION_COLUMNS) + "---|"]
+    head = [
+        "| weights | mean of 15 conditions [m] | " + " | ".join(VALIDATION_COLUMNS) + " | lost |",
+        "|---|---|" + "---|" * len(VALIDATION_COLUMNS) + "---|",
+    ]
+
     def line(label: str, r: dict) -> str:
-        return (f"| {label} | {r['mean_distance_m']:.4f} | " + " | ".join(f"{r['conditions'][c][0]:.3f}" for c in VALIDATION_COLUMNS)
-                + f" | {r['lost']} |")
+        return (
+            f"| {label} | {r['mean_distance_m']:.4f} | "
+            + " | ".join(f"{r['conditions'][c][0]:.3f}" for c in VALIDATION_COLUMNS)
+            + f" | {r['lost']} |"
+        )
+
     recipes: dict[str, list[float]] = {}
     for r in rows:
         ck = str(r["checkpoint"])
@@ -191,26 +237,31 @@ def fast_update_verdict(results: Path) -> str:
     import statistics
 
     from repro.report.common import load_json
+
     runs = {n: load_json(Path(results) / R.ABLATIONS / n / R.SUMMARY) for n in FAST_UPDATE_VARIANTS}
     if not all(runs.values()):
         return "_not run yet: `repro eval ablations --only " + ",".join(FAST_UPDATE_VARIANTS) + "`_"
     d = [r["distance_error_mean_m"] for r in runs.values()]
     med, lost = statistics.median(d), sum(r["lost_leader_episodes"] for r in runs.values())
     holds = med <= FAST_UPDATE_BAR_M and lost == 0
-    return (f"seeds 0, 1, 2: {', '.join(f'{x:.3f}' for x in d)} m, median {med:.3f} m, "
-            f"{lost} lost leaders in {sum(r['episodes'] for r in runs.values())} episodes at 1.0 m/s: "
-            f"the bar (median <= {FAST_UPDATE_BAR_M:.2f} m, no lost leader) "
-            + ("holds" if holds else "does not hold, so the faster update is not accepted for `rsac`"))
+    return (
+        f"seeds 0, 1, 2: {', '.join(f'{x:.3f}' for x in d)} m, median {med:.3f} m, "
+        f"{lost} lost leaders in {sum(r['episodes'] for r in runs.values())} episodes at 1.0 m/s: "
+        f"the bar (median <= {FAST_UPDATE_BAR_M:.2f} m, no lost leader) "
+        + ("holds" if holds else "does not hold, so the faster update is not accepted for `rsac`")
+    )
 
 
 def _residual_train_config():
     from repro.config import REPO_ROOT, load_train_config
+
     return load_train_config(REPO_ROOT / registry.get(RES).train_config)
 
 
 def _trained_at(checkpoints: Path, run: str = RES) -> str:
     """The short git commit the run's seeds were trained at (one commit, or every distinct one)."""
     import json
+
     metas = (R.path("run_metadata", checkpoints, controller=run, seed=s) for s in (0, 1, 2))
     commits = dict.fromkeys(json.loads(m.read_text()).get("git_commit", "?")[:7] for m in metas if m.is_file())
     return ", ".join(commits) or "?"
@@ -219,43 +270,68 @@ def _trained_at(checkpoints: Path, run: str = RES) -> str:
 def values(results: Path, checkpoints: Path) -> dict:
     from repro.report.bank import adaptive_bank, evidence_tuning, noise_hold_tuning
     from repro.report.selection import selection_table
-    return {"RESIDUAL_VERDICT": verdict(results), "RESIDUAL_TABLE": table(results), "RESIDUAL_DESIGN": design(checkpoints),
-            "RESIDUAL_ATTEMPTS": attempts_table(checkpoints), "RESIDUAL_VALIDATION": validation_table(results),
-            "RESIDUAL_VALIDATION_BASE035": validation_table(results, VALIDATION_BASE035, VALIDATION_BASE_BASE035),
-            "RESIDUAL_VALIDATION_NOISE_INPUT": validation_table(results, VALIDATION_NOISE_INPUT),
-            "RESIDUAL_VALIDATION_PREDICTION": validation_table(results, VALIDATION_PREDICTION, VALIDATION_BASE_PREDICTION),
-            "RESIDUAL_VALIDATION_240K": validation_table(results, VALIDATION_240K, VALIDATION_BASE_PREDICTION),
-            "RESIDUAL_VALIDATION_EVAL20": validation_table(results, VALIDATION_EVAL20, VALIDATION_BASE_PREDICTION),
-            "RESIDUAL_VALIDATION_SELECT": validation_table(results, VALIDATION_SELECT, VALIDATION_BASE_PREDICTION),
-            "RESIDUAL_VALIDATION_SELECT5": validation_table(results, VALIDATION_SELECT5, VALIDATION_BASE_PREDICTION),
-            "RESIDUAL_VALIDATION_HOLD": validation_table(results, VALIDATION_HOLD, VALIDATION_BASE_HOLD),
-            "RESIDUAL_VALIDATION_HOLD_UNRELEASED": validation_table(results, VALIDATION_HOLD_UNRELEASED,
-                                                                    VALIDATION_BASE_HOLD_UNRELEASED),
-            "RESIDUAL_VALIDATION_PENALTY1": validation_table(results, VALIDATION_PENALTY1, VALIDATION_BASE_HOLD),
-            "RESIDUAL_SELECTION": selection_table(checkpoints, SELECT20), "RESIDUAL_SELECTION_HOLD": selection_table(checkpoints, HOLD),
-            "RESIDUAL_COMMIT": _trained_at(checkpoints), "RESIDUAL_COMMIT_HOLD": _trained_at(checkpoints, HOLD),
-            "RESIDUAL_ABOVE_BASE": _above(results),
-            "RESIDUAL_TRAIN": _residual_train_config(),
-            "EVIDENCE_TUNING": evidence_tuning(), "ADAPTIVE_BANK": adaptive_bank(), "NOISE_HOLD_TUNING": noise_hold_tuning(),
-            "FAST_UPDATE_VERDICT": fast_update_verdict(results)}
+
+    return {
+        "RESIDUAL_VERDICT": verdict(results),
+        "RESIDUAL_TABLE": table(results),
+        "RESIDUAL_DESIGN": design(checkpoints),
+        "RESIDUAL_ATTEMPTS": attempts_table(checkpoints),
+        "RESIDUAL_VALIDATION": validation_table(results),
+        "RESIDUAL_VALIDATION_BASE035": validation_table(results, VALIDATION_BASE035, VALIDATION_BASE_BASE035),
+        "RESIDUAL_VALIDATION_NOISE_INPUT": validation_table(results, VALIDATION_NOISE_INPUT),
+        "RESIDUAL_VALIDATION_PREDICTION": validation_table(results, VALIDATION_PREDICTION, VALIDATION_BASE_PREDICTION),
+        "RESIDUAL_VALIDATION_240K": validation_table(results, VALIDATION_240K, VALIDATION_BASE_PREDICTION),
+        "RESIDUAL_VALIDATION_EVAL20": validation_table(results, VALIDATION_EVAL20, VALIDATION_BASE_PREDICTION),
+        "RESIDUAL_VALIDATION_SELECT": validation_table(results, VALIDATION_SELECT, VALIDATION_BASE_PREDICTION),
+        "RESIDUAL_VALIDATION_SELECT5": validation_table(results, VALIDATION_SELECT5, VALIDATION_BASE_PREDICTION),
+        "RESIDUAL_VALIDATION_HOLD": validation_table(results, VALIDATION_HOLD, VALIDATION_BASE_HOLD),
+        "RESIDUAL_VALIDATION_HOLD_UNRELEASED": validation_table(
+            results, VALIDATION_HOLD_UNRELEASED, VALIDATION_BASE_HOLD_UNRELEASED
+        ),
+        "RESIDUAL_VALIDATION_PENALTY1": validation_table(results, VALIDATION_PENALTY1, VALIDATION_BASE_HOLD),
+        "RESIDUAL_SELECTION": selection_table(checkpoints, SELECT20),
+        "RESIDUAL_SELECTION_HOLD": selection_table(checkpoints, HOLD),
+        "RESIDUAL_COMMIT": _trained_at(checkpoints),
+        "RESIDUAL_COMMIT_HOLD": _trained_at(checkpoints, HOLD),
+        "RESIDUAL_ABOVE_BASE": _above(results),
+        "RESIDUAL_TRAIN": _residual_train_config(),
+        "EVIDENCE_TUNING": evidence_tuning(),
+        "ADAPTIVE_BANK": adaptive_bank(),
+        "NOISE_HOLD_TUNING": noise_hold_tuning(),
+        "FAST_UPDATE_VERDICT": fast_update_verdict(results),
+    }
 
 
 SELECT20 = "ablations/rsac_residual_select20"  # 0.14.0's shipped weights (trained at 240k, chosen on 20 tuning motions)
 HOLD = "ablations/rsac_residual_hold"  # 0.15.0's shipped weights (the same recipe on the base with the start-up hold)
 # the residual's earlier attempts (checkpoints/ablations/<run>/seed<s>), each one change from the one before, and
 # the shipped config last: why the critic's target rate (tau) was the limit at this update budget
-ATTEMPTS = (("ablations/rsac_residual_tau005_scale10", "tau 0.005, reward scale 10 (base forgetting 0.98)"),
-            ("ablations/rsac_residual_tau005", "tau 0.005, reward scale 1"),
-            ("ablations/rsac_residual_v090", "tau 0.05, reward scale 1; base told its own command (0.9.0)"),
-            ("ablations/rsac_residual_nopenalty", "base told the total command, no residual penalty"),
-            ("ablations/rsac_residual_v0100", "base told the total command, residual penalty 0.3, collected in-process (0.10.0)"),
-            ("ablations/rsac_residual_v0110", "the same, collected by a worker process while the main one learns (0.11.0-0.12.0)"),
-            ("ablations/rsac_residual_base035", "the same on a base retuned with randomised draws, x0.35 (0.12.0, not shipped)"),
-            ("ablations/rsac_residual_noise_input", "the 0.11.0 recipe reading its base's sigma hypothesis (0.12.0, not shipped)"),
-            ("ablations/rsac_residual_pred120k", "the 0.11.0 recipe on the base scored by prediction (0.13.0 candidate)"),
-            (SELECT20, "the same at 240k env steps (0.13.0-0.14.0; since 0.14.0 the weights chosen on the tuning seeds)"),
-            (HOLD, "the same recipe on the base that holds its nominal sigma at an episode start (0.15.0)"),
-            (RES, "the same with the residual penalty at 1.0, chosen by its ratio to the base (0.16.0, shipped)"))
+ATTEMPTS = (
+    ("ablations/rsac_residual_tau005_scale10", "tau 0.005, reward scale 10 (base forgetting 0.98)"),
+    ("ablations/rsac_residual_tau005", "tau 0.005, reward scale 1"),
+    ("ablations/rsac_residual_v090", "tau 0.05, reward scale 1; base told its own command (0.9.0)"),
+    ("ablations/rsac_residual_nopenalty", "base told the total command, no residual penalty"),
+    (
+        "ablations/rsac_residual_v0100",
+        "base told the total command, residual penalty 0.3, collected in-process (0.10.0)",
+    ),
+    (
+        "ablations/rsac_residual_v0110",
+        "the same, collected by a worker process while the main one learns (0.11.0-0.12.0)",
+    ),
+    (
+        "ablations/rsac_residual_base035",
+        "the same on a base retuned with randomised draws, x0.35 (0.12.0, not shipped)",
+    ),
+    (
+        "ablations/rsac_residual_noise_input",
+        "the 0.11.0 recipe reading its base's sigma hypothesis (0.12.0, not shipped)",
+    ),
+    ("ablations/rsac_residual_pred120k", "the 0.11.0 recipe on the base scored by prediction (0.13.0 candidate)"),
+    (SELECT20, "the same at 240k env steps (0.13.0-0.14.0; since 0.14.0 the weights chosen on the tuning seeds)"),
+    (HOLD, "the same recipe on the base that holds its nominal sigma at an episode start (0.15.0)"),
+    (RES, "the same with the residual penalty at 1.0, chosen by its ratio to the base (0.16.0, shipped)"),
+)
 # the tags of results/diagnostics/residual_validation{tag}.json (R "residual_validation"): the first candidates (""),
 # the base alone ("_base"); the base retuned on randomised draws (0.12.0) and it alone; the 0.11.0 recipe reading its
 # base's sigma hypothesis (0.12.0); the 0.11.0 recipe on the base scored by prediction and that base alone, and the
@@ -276,6 +352,7 @@ VALIDATION_COLUMNS = ("delay_s 0.1", "delay_s 0.5", "packet_loss 0.3", "noise_m 
 def attempts_table(checkpoints: Path) -> str:
     """Training evaluation (5 randomised episodes) and the critic's mean Q at each evaluation, per attempt and seed."""
     import json
+
     rows = ["| attempt | seed | env steps: eval distance [m] / mean Q (last update) |", "|---|---|---|"]
     for run, what in ATTEMPTS:
         for s in (0, 1, 2):

@@ -6,32 +6,58 @@ acceleration limit, :meth:`repro.sim.world.World.set_plant`), the leader's top s
 follower's slot. It is a plain dict with the keys of :data:`CONDITION_KEYS`, exposed in every
 step's ``info["condition"]`` and written to each evaluation's ``summary.json``.
 """
+
 from __future__ import annotations
 
 import numpy as np
 
 from repro.config import EnvConfig, SensingConfig
 
-CONDITION_KEYS = ("delay_s", "packet_loss", "position_noise_std", "angle_noise_std", "mass_scale", "accel_limit_scale",
-                  "leader_max_speed", "bearing_deg", "distance_m")
+CONDITION_KEYS = (
+    "delay_s",
+    "packet_loss",
+    "position_noise_std",
+    "angle_noise_std",
+    "mass_scale",
+    "accel_limit_scale",
+    "leader_max_speed",
+    "bearing_deg",
+    "distance_m",
+)
 # what a privileged critic reads of a condition, each divided by the edge of the training range
 # (delay 0.5 s, loss 0.5, noise 0.05 m, mass and drive limit +-30 %, speed 1.5 m/s), so all lie near [0, 1]
-FEATURE_SCALE = {"delay_s": 0.5, "packet_loss": 0.5, "position_noise_std": 0.05, "mass_scale": 0.3,
-                 "accel_limit_scale": 0.3, "leader_max_speed": 1.5}
+FEATURE_SCALE = {
+    "delay_s": 0.5,
+    "packet_loss": 0.5,
+    "position_noise_std": 0.05,
+    "mass_scale": 0.3,
+    "accel_limit_scale": 0.3,
+    "leader_max_speed": 1.5,
+}
 FEATURE_DIM = len(FEATURE_SCALE)
 
 
 def sensing_of(cfg: EnvConfig) -> dict:
     """The sensing and plant values of a config (what a controller built from it assumes)."""
     s, r = cfg.sensing, cfg.robot
-    return {"delay_s": s.delay_s, "packet_loss": s.packet_loss, "position_noise_std": s.position_noise_std,
-            "angle_noise_std": s.angle_noise_std, "mass_scale": r.mass_scale, "accel_limit_scale": r.accel_limit_scale}
+    return {
+        "delay_s": s.delay_s,
+        "packet_loss": s.packet_loss,
+        "position_noise_std": s.position_noise_std,
+        "angle_noise_std": s.angle_noise_std,
+        "mass_scale": r.mass_scale,
+        "accel_limit_scale": r.accel_limit_scale,
+    }
 
 
 def fixed_condition(cfg: EnvConfig, max_speed: float | None, bearing_deg: float, distance_m: float) -> dict:
     """The condition of an episode of a config without ``randomize:``."""
-    return {**sensing_of(cfg), "leader_max_speed": float(max_speed if max_speed is not None else cfg.leader.speed_max),
-            "bearing_deg": float(bearing_deg), "distance_m": float(distance_m)}
+    return {
+        **sensing_of(cfg),
+        "leader_max_speed": float(max_speed if max_speed is not None else cfg.leader.speed_max),
+        "bearing_deg": float(bearing_deg),
+        "distance_m": float(distance_m),
+    }
 
 
 def draw_condition(rng: np.random.Generator, cfg: EnvConfig) -> dict:
@@ -56,18 +82,26 @@ def draw_condition(rng: np.random.Generator, cfg: EnvConfig) -> dict:
 
 def sensing_config(cfg: EnvConfig, cond: dict) -> SensingConfig:
     """The sensor settings of a condition."""
-    return cfg.sensing.model_copy(update={k: float(cond[k]) for k in ("delay_s", "packet_loss", "position_noise_std",
-                                                                       "angle_noise_std")})
+    return cfg.sensing.model_copy(
+        update={k: float(cond[k]) for k in ("delay_s", "packet_loss", "position_noise_std", "angle_noise_std")}
+    )
 
 
 def features(cond: dict) -> np.ndarray:
     """(FEATURE_DIM,) what a privileged critic reads of a condition (scaled, see FEATURE_SCALE)."""
-    return np.array([(cond[k] - (1.0 if k.endswith("_scale") else 0.0)) / s for k, s in FEATURE_SCALE.items()], np.float32)
+    return np.array(
+        [(cond[k] - (1.0 if k.endswith("_scale") else 0.0)) / s for k, s in FEATURE_SCALE.items()], np.float32
+    )
 
 
-def with_condition(cfg: EnvConfig, delay_s: float | None = None, packet_loss: float | None = None,
-                   noise_m: float | None = None, mass_scale: float | None = None,
-                   accel_limit_scale: float | None = None) -> EnvConfig:
+def with_condition(
+    cfg: EnvConfig,
+    delay_s: float | None = None,
+    packet_loss: float | None = None,
+    noise_m: float | None = None,
+    mass_scale: float | None = None,
+    accel_limit_scale: float | None = None,
+) -> EnvConfig:
     """``cfg`` run under another condition (None keeps a value): what the env meets, not what a
     controller built from ``cfg`` assumes. ``noise_m`` sets the position sigma [m] and the angle
     sigma [rad] to the same number (the default's 5 mrad per 5 mm)."""
@@ -78,8 +112,12 @@ def with_condition(cfg: EnvConfig, delay_s: float | None = None, packet_loss: fl
         upd["packet_loss"] = float(packet_loss)
     if noise_m is not None:
         upd["position_noise_std"] = upd["angle_noise_std"] = float(noise_m)
-    plant = {k: float(v) for k, v in (("mass_scale", mass_scale), ("accel_limit_scale", accel_limit_scale)) if v is not None}
-    return cfg.model_copy(update={"sensing": cfg.sensing.model_copy(update=upd), "robot": cfg.robot.model_copy(update=plant)})
+    plant = {
+        k: float(v) for k, v in (("mass_scale", mass_scale), ("accel_limit_scale", accel_limit_scale)) if v is not None
+    }
+    return cfg.model_copy(
+        update={"sensing": cfg.sensing.model_copy(update=upd), "robot": cfg.robot.model_copy(update=plant)}
+    )
 
 
 BASE_SPEED = 1.0  # [m/s] the leader's max speed at every sweep point but the speed axis (Fig. 8's 1.0 m/s)

@@ -3,6 +3,7 @@
 Pure numpy, no simulator: tests use it as the reference the SAPIEN world must track.
 Poses are (x, y, theta) in the world frame F0; twists are body-frame (vx, vy, wz).
 """
+
 from __future__ import annotations
 
 import math
@@ -62,11 +63,13 @@ def relative_pose_rate(rel, leader_twist, follower_twist) -> np.ndarray:
     x, y, th = rel
     vlx, vly, wl = leader_twist
     vfx, vfy, wf = follower_twist
-    return np.array([
-        wf * y + vlx * np.cos(th) - vly * np.sin(th) - vfx,
-        -wf * x + vlx * np.sin(th) + vly * np.cos(th) - vfy,
-        wl - wf,
-    ])
+    return np.array(
+        [
+            wf * y + vlx * np.cos(th) - vly * np.sin(th) - vfx,
+            -wf * x + vlx * np.sin(th) + vly * np.cos(th) - vfy,
+            wl - wf,
+        ]
+    )
 
 
 def slot_pose(leader_pose, desired_rel) -> np.ndarray:

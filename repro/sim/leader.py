@@ -20,6 +20,7 @@ rotational mode is ``yaw_rate_per_speed * speed`` (default 0.5 rad/s per m/s: a 
 from the leader then moves at the drawn speed). ``mixed`` is piecewise constant: every
 ``mixed_segment_s`` seconds it draws one of the four primitive modes afresh.
 """
+
 from __future__ import annotations
 
 import csv
@@ -80,8 +81,13 @@ def primitive_twist(mode: str, speed: float, rng: np.random.Generator, cfg: Lead
     raise ValueError(f"unknown leader mode {mode!r}")
 
 
-def draw_leader_motion(rng: np.random.Generator, cfg: LeaderConfig, duration_s: float,
-                       max_speed: float | None = None, mode: str | None = None) -> LeaderMotion:
+def draw_leader_motion(
+    rng: np.random.Generator,
+    cfg: LeaderConfig,
+    duration_s: float,
+    max_speed: float | None = None,
+    mode: str | None = None,
+) -> LeaderMotion:
     """Draw one episode's leader motion: first the mode, then the speeds."""
     if max_speed is None:
         lo, hi = cfg.speed_min, cfg.speed_max
@@ -101,8 +107,9 @@ def scripted_leader_motion(segments: list[LeaderSegment]) -> LeaderMotion:
     """A fixed leader path from config (the V-shape run of Fig. 7)."""
     starts = np.cumsum([0.0] + [s.duration_s for s in segments[:-1]])
     twists = np.array([[s.vx, s.vy, s.wz] for s in segments])
-    return LeaderMotion("scripted", float(np.max(np.hypot(twists[:, 0], twists[:, 1]))), starts, twists,
-                        ["scripted"] * len(segments))
+    return LeaderMotion(
+        "scripted", float(np.max(np.hypot(twists[:, 0], twists[:, 1]))), starts, twists, ["scripted"] * len(segments)
+    )
 
 
 @dataclass

@@ -3,6 +3,7 @@
 Paper 4.4 assumes positioning error <= 0.01 m and delay <= 0.1 s; the defaults (sigma 5 mm,
 5 mrad, one 0.1 s control period) sit inside those. Both are off when set to zero.
 """
+
 from __future__ import annotations
 
 from collections import deque

@@ -13,6 +13,7 @@ never touch the floor: simulated rollers are slow and fragile.
 Determinism: the scene is built once; ``reset`` only writes joint positions, velocities and
 drive targets, so the same commands give bit-identical trajectories.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -55,7 +56,9 @@ def planar_urdf(robot_urdf: Path, keep_visuals: bool = False) -> Path:
         for link in root.findall("link"):
             for vis in link.findall("visual"):
                 link.remove(vis)
-    tiny = '<inertial><mass value="0.01"/><inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial>'
+    tiny = (
+        '<inertial><mass value="0.01"/><inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial>'
+    )
     extra = [
         f'<link name="planar_root">{tiny}</link>',
         f'<link name="planar_x_link">{tiny}</link>',
@@ -83,8 +86,12 @@ def factory_obstacles(cfg: WorldConfig) -> list[Obstacle]:
         obs.append(Obstacle(name=f"rack_n{k}", kind="rack", x=float(x), y=h - 2.0, size_x=4.0, size_y=1.0, height=2.5))
         obs.append(Obstacle(name=f"rack_s{k}", kind="rack", x=float(x), y=-h + 2.0, size_x=4.0, size_y=1.0, height=2.5))
     for k, y in enumerate(np.linspace(-0.6 * h, 0.6 * h, 4)):
-        obs.append(Obstacle(name=f"pillar_e{k}", kind="pillar", x=h - 3.0, y=float(y), size_x=0.6, size_y=0.6, height=6.0))
-        obs.append(Obstacle(name=f"pillar_w{k}", kind="pillar", x=-h + 3.0, y=float(y), size_x=0.6, size_y=0.6, height=6.0))
+        obs.append(
+            Obstacle(name=f"pillar_e{k}", kind="pillar", x=h - 3.0, y=float(y), size_x=0.6, size_y=0.6, height=6.0)
+        )
+        obs.append(
+            Obstacle(name=f"pillar_w{k}", kind="pillar", x=-h + 3.0, y=float(y), size_x=0.6, size_y=0.6, height=6.0)
+        )
     return obs
 
 
@@ -158,13 +165,29 @@ class World:
             # yaw inertia about the base origin: each link's largest principal moment (the z
             # moment for the flat chassis) plus the parallel-axis term of the off-centre wheels
             yaw_inertia = sum(float(np.max(l.get_inertia())) for n, l in links.items() if not n.startswith("planar"))
-            yaw_inertia += sum(links[f"wheel_{w}"].get_mass() * (self.robot_cfg.half_length**2 + self.robot_cfg.half_width**2)
-                               for w in ("fl", "fr", "rl", "rr"))
+            yaw_inertia += sum(
+                links[f"wheel_{w}"].get_mass() * (self.robot_cfg.half_length**2 + self.robot_cfg.half_width**2)
+                for w in ("fl", "fr", "rl", "rr")
+            )
             self._configure_drives(joints, mass, yaw_inertia)
-            body = tuple((l, float(l.get_mass()), np.array(l.get_inertia(), dtype=np.float64))
-                         for n, l in links.items() if not n.startswith("planar"))
-            self.robots.append(RobotHandle(name, art, [joints[n] for n in PLANAR_JOINTS], [joints[n] for n in WHEEL_JOINTS],
-                                           mass, yaw_inertia, np.zeros(3), np.zeros(4), body))
+            body = tuple(
+                (l, float(l.get_mass()), np.array(l.get_inertia(), dtype=np.float64))
+                for n, l in links.items()
+                if not n.startswith("planar")
+            )
+            self.robots.append(
+                RobotHandle(
+                    name,
+                    art,
+                    [joints[n] for n in PLANAR_JOINTS],
+                    [joints[n] for n in WHEEL_JOINTS],
+                    mass,
+                    yaw_inertia,
+                    np.zeros(3),
+                    np.zeros(4),
+                    body,
+                )
+            )
         self.time = 0.0
         if (self.robot_cfg.mass_scale, self.robot_cfg.accel_limit_scale) != (1.0, 1.0):
             for i in range(len(self.robots)):
@@ -281,4 +304,6 @@ class World:
     def wheel_twist(self, index: int) -> np.ndarray:
         """Body twist implied by the wheel joint speeds (mecanum forward kinematics)."""
         rc = self.robot_cfg
-        return mecanum_forward(self.robots[index].articulation.get_qvel()[3:7], rc.half_length, rc.half_width, rc.wheel_radius)
+        return mecanum_forward(
+            self.robots[index].articulation.get_qvel()[3:7], rc.half_length, rc.half_width, rc.wheel_radius
+        )

@@ -2,6 +2,7 @@
 
 Every figure is a function of logs or traces the project produced; nothing here invents data.
 """
+
 from __future__ import annotations
 
 import json
@@ -44,13 +45,16 @@ def curve_on_grid(rows: list[dict], grid: np.ndarray, window: int = 20) -> np.nd
     ret = np.array([r["return"] for r in rows], float)
     k = min(window, len(ret))
     smooth = np.convolve(ret, np.ones(k) / k, mode="valid")
-    return np.interp(grid, steps[k - 1:], smooth, left=np.nan, right=np.nan)
+    return np.interp(grid, steps[k - 1 :], smooth, left=np.nan, right=np.nan)
 
 
 def figure6(logs: dict[str, list[Path]], out: Path) -> tuple[Path, str]:
     """Training curves: return per episode (moving average), mean and min-max over seeds."""
     fig, ax = plt.subplots(figsize=(8, 4.5))
-    rows_md = ["| algorithm | seeds | env steps | final return (last 20 episodes, mean over seeds) | spread (min-max over seeds) |", "|---|---|---|---|---|"]
+    rows_md = [
+        "| algorithm | seeds | env steps | final return (last 20 episodes, mean over seeds) | spread (min-max over seeds) |",
+        "|---|---|---|---|---|",
+    ]
     csv = ["algorithm,seeds,env_steps,final_return_mean,final_return_min,final_return_max"]
     for algo, paths in logs.items():
         runs = [read_log(p) for p in paths if Path(p).is_file()]
@@ -63,11 +67,18 @@ def figure6(logs: dict[str, list[Path]], out: Path) -> tuple[Path, str]:
         seen = np.isfinite(curves).any(0)  # grid points no seed's moving average reaches yet stay empty (NaN)
         mean, lo, hi = (np.full(len(grid), np.nan) for _ in range(3))
         mean[seen], lo[seen], hi[seen] = (f(curves[:, seen], 0) for f in (np.nanmean, np.nanmin, np.nanmax))
-        ax.plot(grid, mean, color=COLORS.get(algo), label=f"{LABELS.get(algo, algo)} ({len(runs)} seed{'s' if len(runs) > 1 else ''})")
+        ax.plot(
+            grid,
+            mean,
+            color=COLORS.get(algo),
+            label=f"{LABELS.get(algo, algo)} ({len(runs)} seed{'s' if len(runs) > 1 else ''})",
+        )
         if len(runs) > 1:
             ax.fill_between(grid, lo, hi, color=COLORS.get(algo), alpha=0.2)
         finals = [np.mean([x["return"] for x in r[-20:]]) for r in runs]
-        rows_md.append(f"| {LABELS.get(algo, algo)} | {len(runs)} | {top} | {np.mean(finals):.1f} | {min(finals):.1f} to {max(finals):.1f} |")
+        rows_md.append(
+            f"| {LABELS.get(algo, algo)} | {len(runs)} | {top} | {np.mean(finals):.1f} | {min(finals):.1f} to {max(finals):.1f} |"
+        )
         csv.append(f"{algo},{len(runs)},{top},{np.mean(finals):.3f},{min(finals):.3f},{max(finals):.3f}")
     ax.set_xlabel("environment steps")
     ax.set_ylabel("episode return (20-episode moving average)")
@@ -85,7 +96,9 @@ def figure6(logs: dict[str, list[Path]], out: Path) -> tuple[Path, str]:
 def _robot_polygon(pose, length=0.5, width=0.4):
     x, y, th = pose
     c, s = np.cos(th), np.sin(th)
-    pts = np.array([[length / 2, width / 2], [length / 2, -width / 2], [-length / 2, -width / 2], [-length / 2, width / 2]])
+    pts = np.array(
+        [[length / 2, width / 2], [length / 2, -width / 2], [-length / 2, -width / 2], [-length / 2, width / 2]]
+    )
     return pts @ np.array([[c, s], [-s, c]]) + [x, y]
 
 
@@ -141,15 +154,18 @@ def figure7(trace: Trace, out: Path, stem: str = "fig7") -> Path:
         axs.set_title(f"({letter}) t = {trace.times[k]:.0f} s")
     form, settle = trace.meta.get("time_to_form_s"), trace.meta.get("time_to_settle_s")
     when = lambda t: "never" if t is None else f"at {t:.1f} s"  # noqa: E731
-    fig.suptitle(f"Fig. 7 - V shape, 5 robots, {LABELS.get(trace.controller, trace.controller)}: "
-                 f"formed (all < 0.1 m) {when(form)}, settled (< 0.05 m and < 2 deg to the end) {when(settle)}")
+    fig.suptitle(
+        f"Fig. 7 - V shape, 5 robots, {LABELS.get(trace.controller, trace.controller)}: "
+        f"formed (all < 0.1 m) {when(form)}, settled (< 0.05 m and < 2 deg to the end) {when(settle)}"
+    )
     fig.tight_layout()
     return _save(fig, out / f"{stem}.png")
 
 
 # ----------------------------------------------------------------------------- Fig. 8 / 9
-def figure_speed_sweep(runs: dict[str, dict[float, dict]], out: Path, quantity: str, stem: str | None = None,
-                       title: str | None = None) -> tuple[Path, str]:
+def figure_speed_sweep(
+    runs: dict[str, dict[float, dict]], out: Path, quantity: str, stem: str | None = None, title: str | None = None
+) -> tuple[Path, str]:
     """``runs[controller][speed] = {"times", "curve" (episode 0), "mean", "std"}``; quantity 'distance' | 'angle'.
     ``stem``: the file name (default fig8 / fig9); ``title``: the figure's title (default the paper's)."""
     fig_no, unit, name = ("8", "m", "distance") if quantity == "distance" else ("9", "deg", "angle")
@@ -173,8 +189,15 @@ def figure_speed_sweep(runs: dict[str, dict[float, dict]], out: Path, quantity: 
     width = 0.8 / max(len(runs), 1)
     for i, (c, by_speed) in enumerate(runs.items()):
         xs = np.arange(len(speeds)) + (i - (len(runs) - 1) / 2) * width
-        ax.bar(xs, [by_speed[v]["mean"] for v in speeds], width, yerr=[by_speed[v]["std"] for v in speeds],
-               color=COLORS.get(c), label=LABELS.get(c, c), capsize=2)
+        ax.bar(
+            xs,
+            [by_speed[v]["mean"] for v in speeds],
+            width,
+            yerr=[by_speed[v]["std"] for v in speeds],
+            color=COLORS.get(c),
+            label=LABELS.get(c, c),
+            capsize=2,
+        )
     ax.set_xticks(np.arange(len(speeds)), [f"{v:.1f}" for v in speeds])
     ax.set_xlabel("leader max speed [m/s]")
     ax.set_ylabel(f"mean +- std {name} error [{unit}]")
@@ -182,7 +205,10 @@ def figure_speed_sweep(runs: dict[str, dict[float, dict]], out: Path, quantity: 
     ax.grid(alpha=0.3, axis="y")
     ax.legend(ncol=min(len(runs), 5), fontsize=7, loc="upper left")  # above the low bars, clear of the tall ones
     ax.set_ylim(top=ax.get_ylim()[1] * 1.25)
-    fig.suptitle(title or f"Fig. {fig_no} - relative {name}, leader in random motion (panels a-l: first episode; m: all episodes)")
+    fig.suptitle(
+        title
+        or f"Fig. {fig_no} - relative {name}, leader in random motion (panels a-l: first episode; m: all episodes)"
+    )
     fig.tight_layout()
     png = _save(fig, out / f"{stem}.png")
     ctrl = list(runs)
@@ -190,11 +216,18 @@ def figure_speed_sweep(runs: dict[str, dict[float, dict]], out: Path, quantity: 
     lines = [header, "|" + "---|" * (len(ctrl) + 1)]
     csv = ["max_speed," + ",".join(f"{c}_mean,{c}_std" for c in ctrl)]
     for v in speeds:
-        lines.append(f"| {v:.1f} | " + " | ".join(f"{runs[c][v]['mean']:.3f} +- {runs[c][v]['std']:.3f}" for c in ctrl) + " |")
+        lines.append(
+            f"| {v:.1f} | " + " | ".join(f"{runs[c][v]['mean']:.3f} +- {runs[c][v]['std']:.3f}" for c in ctrl) + " |"
+        )
         csv.append(f"{v}," + ",".join(f"{runs[c][v]['mean']:.5f},{runs[c][v]['std']:.5f}" for c in ctrl))
     if quantity == "distance" and all(runs[c][v].get("command_rate") is not None for c in ctrl for v in speeds):
-        lines += ["", "command rate: mean |dvx| + |dvy| + |dwz| between consecutive 0.1 s commands [m/s, m/s, rad/s per step]", "",
-                  "| max speed [m/s] | " + " | ".join(LABELS.get(c, c) for c in ctrl) + " |", "|" + "---|" * (len(ctrl) + 1)]
+        lines += [
+            "",
+            "command rate: mean |dvx| + |dvy| + |dwz| between consecutive 0.1 s commands [m/s, m/s, rad/s per step]",
+            "",
+            "| max speed [m/s] | " + " | ".join(LABELS.get(c, c) for c in ctrl) + " |",
+            "|" + "---|" * (len(ctrl) + 1),
+        ]
         for v in speeds:
             lines.append(f"| {v:.1f} | " + " | ".join(f"{runs[c][v]['command_rate']:.3f}" for c in ctrl) + " |")
         csv[0] += "," + ",".join(f"{c}_command_rate" for c in ctrl)
@@ -214,8 +247,13 @@ def learning_curve(summaries: list[dict] | dict, path: Path, bar: float = -300.0
     fig, ax = plt.subplots(figsize=(6, 3.6))
     for s in summaries:
         ev = s["eval_returns"]
-        ax.plot([e["env_steps"] for e in ev], [e["return"] for e in ev], marker="o", ms=3,
-                label=f"{s['algo']} seed {s['seed']}")
+        ax.plot(
+            [e["env_steps"] for e in ev],
+            [e["return"] for e in ev],
+            marker="o",
+            ms=3,
+            label=f"{s['algo']} seed {s['seed']}",
+        )
     ax.axhline(bar, color="k", ls="--", lw=0.8, label=f"bar {bar:.0f}")
     ax.set_xlabel("env steps")
     ax.set_ylabel("eval return (deterministic)")
@@ -235,7 +273,9 @@ def formation_figure(traces: dict[str, Trace], summaries: dict[str, dict], out: 
     axes = [fig.add_subplot(gs[0, :]), fig.add_subplot(gs[1, 0]), fig.add_subplot(gs[1, 1])]
     ax = axes[0]
     for i, n in enumerate(tr.names):
-        ax.plot(tr.poses[:, i, 0], tr.poses[:, i, 1], lw=0.8, color="k" if i == 0 else plt.cm.viridis(i / len(tr.names)))
+        ax.plot(
+            tr.poses[:, i, 0], tr.poses[:, i, 1], lw=0.8, color="k" if i == 0 else plt.cm.viridis(i / len(tr.names))
+        )
     _draw_robots(ax, tr, len(tr.times) - 1)
     ax.set_aspect("equal")
     ax.set(title=f"(a) paths, {registry.label(first)}", xlabel="x [m]", ylabel="y [m]")
@@ -246,16 +286,30 @@ def formation_figure(traces: dict[str, Trace], summaries: dict[str, dict], out: 
         ax.plot(tr.times, tr.distance_error[f], lw=0.8, color=plt.cm.viridis(dep[f] / max(dmax, 1)))
     sm = plt.cm.ScalarMappable(cmap="viridis", norm=plt.Normalize(1, max(dmax, 1)))
     fig.colorbar(sm, ax=ax, label="depth in the tree")
-    ax.set(title=f"(b) distance error per follower, {registry.label(first)}", xlabel="t [s]", ylabel="distance error [m]")
+    ax.set(
+        title=f"(b) distance error per follower, {registry.label(first)}", xlabel="t [s]", ylabel="distance error [m]"
+    )
     ax = axes[2]
     for name, s in summaries.items():
         rows = s["string_stability"]["error_vs_depth"]
         d = [r["depth"] for r in rows]
         col = registry.color(name)
-        ax.plot(d, [r["distance_error_mean_m"] for r in rows], "-o", ms=3, color=col, label=f"{registry.label(name)} mean")
-        ax.plot(d, [r["distance_error_peak_m"] for r in rows], "--", color=col, lw=0.8, label=f"{registry.label(name)} peak")
-    return _finish_log(fig, ax, out, title, fontsize=7, title_ax="(c) error vs depth (string stability)",
-                       xlabel="depth (1 = follows the root)", ylabel="distance error [m]")
+        ax.plot(
+            d, [r["distance_error_mean_m"] for r in rows], "-o", ms=3, color=col, label=f"{registry.label(name)} mean"
+        )
+        ax.plot(
+            d, [r["distance_error_peak_m"] for r in rows], "--", color=col, lw=0.8, label=f"{registry.label(name)} peak"
+        )
+    return _finish_log(
+        fig,
+        ax,
+        out,
+        title,
+        fontsize=7,
+        title_ax="(c) error vs depth (string stability)",
+        xlabel="depth (1 = follows the root)",
+        ylabel="distance error [m]",
+    )
 
 
 def _finish_log(fig, ax, out: Path, title: str, fontsize: int, **labels) -> Path:
@@ -271,18 +325,27 @@ def _finish_log(fig, ax, out: Path, title: str, fontsize: int, **labels) -> Path
 def cost_figure(rows: list[dict], out: Path, controller: str) -> Path:
     fig, ax = plt.subplots(figsize=(6, 4))
     n = [r["robots"] for r in rows]
-    ax.plot(n, [r["wall_per_control_step_ms"] for r in rows], "-o", label="whole control step (physics + all controllers)")
-    ax.plot(n, [r["controller_per_follower_us"] * r["followers"] / 1e3 for r in rows], "-s",
-            label=f"controllers only ({registry.label(controller)})")
+    ax.plot(
+        n, [r["wall_per_control_step_ms"] for r in rows], "-o", label="whole control step (physics + all controllers)"
+    )
+    ax.plot(
+        n,
+        [r["controller_per_follower_us"] * r["followers"] / 1e3 for r in rows],
+        "-s",
+        label=f"controllers only ({registry.label(controller)})",
+    )
     ax.axhline(100.0, color="r", ls=":", lw=1, label="control period (100 ms)")
-    ax.set(xlabel="robots in the scene", ylabel="time per control step [ms]", title="cost vs number of robots (one core)")
+    ax.set(
+        xlabel="robots in the scene", ylabel="time per control step [ms]", title="cost vs number of robots (one core)"
+    )
     ax.legend(fontsize=8)
     fig.tight_layout()
     return _save(fig, out)
 
 
-def robustness_figures(rows: list[dict], ctrls: list[str], out: Path, axes_values: dict, axis_label: dict,
-                       training_range: dict) -> list[Path]:
+def robustness_figures(
+    rows: list[dict], ctrls: list[str], out: Path, axes_values: dict, axis_label: dict, training_range: dict
+) -> list[Path]:
     """Robustness sweep figures: error vs each one-axis condition (median over weight seeds, band = spread
     over episodes, grey = beyond the adaptive forms' training range), and the delay x loss heatmaps."""
     fig, axes = plt.subplots(2, 3, figsize=(17, 8.6))
@@ -301,9 +364,11 @@ def robustness_figures(rows: list[dict], ctrls: list[str], out: Path, axes_value
             ax.axvspan(hi, max(axes_values[a]), color="0.85", alpha=0.5, lw=0)
         ax.grid(alpha=0.3)
     axes.flat[0].legend(fontsize=7)
-    fig.suptitle("Robustness: one axis at a time around the paper's setting (1.0 m/s, 0.1 s, 5 mm), every controller built "
-                 "from the nominal config;\nmedian over weight seeds; band = spread over episodes; grey = beyond the adaptive "
-                 "forms' training range")
+    fig.suptitle(
+        "Robustness: one axis at a time around the paper's setting (1.0 m/s, 0.1 s, 5 mm), every controller built "
+        "from the nominal config;\nmedian over weight seeds; band = spread over episodes; grey = beyond the adaptive "
+        "forms' training range"
+    )
     fig.tight_layout()
     paths = [_save(fig, out / "robustness_axes.png")]
     joint = [r for r in rows if r["axis"] == "delay_x_loss"]
@@ -312,19 +377,37 @@ def robustness_figures(rows: list[dict], ctrls: list[str], out: Path, axes_value
         ls = sorted({r["value"][1] for r in joint})
         n = len(ctrls)
         cols = min(n, 3)
-        fig, axes = plt.subplots(int(np.ceil(n / cols)), cols, figsize=(5 * cols, 4.2 * int(np.ceil(n / cols))), squeeze=False,
-                                 constrained_layout=True)
+        fig, axes = plt.subplots(
+            int(np.ceil(n / cols)),
+            cols,
+            figsize=(5 * cols, 4.2 * int(np.ceil(n / cols))),
+            squeeze=False,
+            constrained_layout=True,
+        )
         vmax = max(r["distance_m"] for r in joint)
         vmin = max(min(r["distance_m"] for r in joint), 1e-3)
         from matplotlib.colors import LogNorm
+
         for k, c in enumerate(ctrls):
             ax = axes.flat[k]
-            m = np.array([[next(r for r in joint if r["controller"] == c and r["value"] == [d, p])["distance_m"] for p in ls] for d in ds])
+            m = np.array(
+                [
+                    [next(r for r in joint if r["controller"] == c and r["value"] == [d, p])["distance_m"] for p in ls]
+                    for d in ds
+                ]
+            )
             im = ax.imshow(m, origin="lower", cmap="magma_r", norm=LogNorm(vmin, vmax), aspect="auto")
             for i in range(len(ds)):
                 for jj in range(len(ls)):
-                    ax.text(jj, i, f"{m[i, jj]:.2f}", ha="center", va="center", fontsize=7,
-                            color="white" if m[i, jj] > np.sqrt(vmin * vmax) else "black")
+                    ax.text(
+                        jj,
+                        i,
+                        f"{m[i, jj]:.2f}",
+                        ha="center",
+                        va="center",
+                        fontsize=7,
+                        color="white" if m[i, jj] > np.sqrt(vmin * vmax) else "black",
+                    )
             ax.set_xticks(range(len(ls)), [f"{p:g}" for p in ls])
             ax.set_yticks(range(len(ds)), [f"{d:g}" for d in ds])
             ax.set(title=registry.label(c), xlabel="packet loss", ylabel="delay [s]")
@@ -351,23 +434,40 @@ def residual_figure(rows: list[dict], out: Path, axes_values: dict, axis_label: 
         pts = [r for r in rows if r["axis"] == a and lo - 1e-9 <= r["value"] <= hi + 1e-9]
         get = lambda c: sorted((r for r in pts if r["controller"] == c), key=lambda r: r["value"])  # noqa: E731
         xs = sorted({r["value"] for r in pts})
-        best = [min((r["distance_m"] for r in pts if r["value"] == x and r["controller"] in others), default=np.nan) for x in xs]
+        best = [
+            min((r["distance_m"] for r in pts if r["value"] == x and r["controller"] in others), default=np.nan)
+            for x in xs
+        ]
         ax.plot(xs, best, ":", color="0.3", label="best other classical (pid, pid_tuned, pid_observer)")
         for c, style in ((oracle, "--"), (base, "-"), (res, "-")):
             rs = get(c)
             if rs:
-                ax.plot([r["value"] for r in rs], [r["distance_m"] for r in rs], style, marker="o", ms=3,
-                        color=registry.color(c), label=registry.label(c))
+                ax.plot(
+                    [r["value"] for r in rs],
+                    [r["distance_m"] for r in rs],
+                    style,
+                    marker="o",
+                    ms=3,
+                    color=registry.color(c),
+                    label=registry.label(c),
+                )
         rs = get(res)
         if rs and "distance_seed_min_m" in rs[0]:
-            ax.fill_between([r["value"] for r in rs], [r["distance_seed_min_m"] for r in rs],
-                            [r["distance_seed_max_m"] for r in rs], color=registry.color(res), alpha=0.2)
+            ax.fill_between(
+                [r["value"] for r in rs],
+                [r["distance_seed_min_m"] for r in rs],
+                [r["distance_seed_max_m"] for r in rs],
+                color=registry.color(res),
+                alpha=0.2,
+            )
         ax.set(xlabel=axis_label[a], ylabel="mean distance error [m]")
         ax.set_ylim(bottom=0)
         ax.grid(alpha=0.3)
     axes.flat[0].legend(fontsize=7)
-    fig.suptitle("The residual RSAC against its base, the best other classical controller and the oracle, inside the "
-                 "training ranges\n(median over weight seeds; band = their range; 1.0 m/s, 10 episodes a point)")
+    fig.suptitle(
+        "The residual RSAC against its base, the best other classical controller and the oracle, inside the "
+        "training ranges\n(median over weight seeds; band = their range; 1.0 m/s, 10 episodes a point)"
+    )
     fig.tight_layout()
     return _save(fig, out / "residual.png")
 
@@ -382,11 +482,21 @@ def string_figure(panels: dict[str, dict[str, dict]], theory: dict[str, float], 
     for ax, f in zip(axes, names):
         for c, s in panels[f].items():
             rows = s["string_stability"]["error_vs_depth"]
-            ax.plot([r["depth"] for r in rows], [r["distance_error_mean_m"] for r in rows], "-", lw=1.2,
-                    color=registry.color(c), label=registry.label(c))
+            ax.plot(
+                [r["depth"] for r in rows],
+                [r["distance_error_mean_m"] for r in rows],
+                "-",
+                lw=1.2,
+                color=registry.color(c),
+                label=registry.label(c),
+            )
         ax.axhline(0.3, color="k", lw=0.6, ls=":", label="bar: column mean 0.3 m")
         ax.set_yscale("log")
-        ax.set(title=f"{f}: mean distance error vs depth", xlabel="depth (1 = follows the root)", ylabel="distance error [m]")
+        ax.set(
+            title=f"{f}: mean distance error vs depth",
+            xlabel="depth (1 = follows the root)",
+            ylabel="distance error [m]",
+        )
         ax.legend(fontsize=6, ncol=2)
     ax = axes[-1]
     for f, ls in zip(names, ("-", "-.")):
@@ -395,10 +505,27 @@ def string_figure(panels: dict[str, dict[str, dict]], theory: dict[str, float], 
                 continue
             rows = s["string_stability"]["error_vs_depth"]
             d = np.array([r["depth"] for r in rows])
-            ax.plot(d, [r["l2_gain"] for r in rows], ls, color=registry.color(c), lw=1.2, label=f"{registry.label(c)}, {f}")
+            ax.plot(
+                d, [r["l2_gain"] for r in rows], ls, color=registry.color(c), lw=1.2, label=f"{registry.label(c)}, {f}"
+            )
     for c, peak in theory.items():
         d = np.arange(1, 50)
-        ax.plot(d, np.clip(peak ** (d - 1), 1e-2, 1e3), "--", color=registry.color(c), lw=0.8, label=f"theory bound {peak:.3f}^(depth-1)")
+        ax.plot(
+            d,
+            np.clip(peak ** (d - 1), 1e-2, 1e3),
+            "--",
+            color=registry.color(c),
+            lw=0.8,
+            label=f"theory bound {peak:.3f}^(depth-1)",
+        )
     ax.set_ylim(1e-2, 1e3)
-    return _finish_log(fig, ax, out, title, fontsize=6, title_ax="l2 gain from depth 1, measured (solid) vs linear theory (dashed)",
-                       xlabel="depth", ylabel="||e_k||2 / ||e_1||2")
+    return _finish_log(
+        fig,
+        ax,
+        out,
+        title,
+        fontsize=6,
+        title_ax="l2 gain from depth 1, measured (solid) vs linear theory (dashed)",
+        xlabel="depth",
+        ylabel="||e_k||2 / ||e_1||2",
+    )

@@ -1,4 +1,5 @@
 """Read a recording back (``rerun.chunk.RrdReader``, no extra dependency): what does it hold?"""
+
 from __future__ import annotations
 
 import json
@@ -12,6 +13,7 @@ import numpy as np
 
 def read_chunks(path: str | Path):
     import rerun.chunk as rc
+
     return rc.RrdReader(str(path)).stream().to_chunks()
 
 
@@ -34,6 +36,7 @@ def scalar_series(chunks, entity: str) -> tuple[np.ndarray, np.ndarray]:
 def check_recording(path: str | Path) -> None:
     """A one-line RecordingError unless ``path`` is a complete, readable .rrd (``rerun rrd verify``-like)."""
     import rerun.chunk as rc
+
     path = Path(path)
     if not path.is_file():
         raise RecordingError(f"{path}: recording not found")
@@ -47,6 +50,7 @@ def check_recording(path: str | Path) -> None:
 
 def inspect_recording(path: str | Path) -> dict:
     import rerun.chunk as rc
+
     path = Path(path)
     if not path.is_file():
         raise RecordingError(f"{path}: recording not found")
@@ -81,14 +85,21 @@ def inspect_recording(path: str | Path) -> dict:
         if "/metrics/distance_error/" in ent or "/metrics/angle_error_deg/" in ent:
             _, v = scalar_series(chunks, ent)
             errors[ent] = {"mean": float(np.nanmean(v)), "max": float(np.nanmax(v)), "n": int(len(v))}
-    return {"entities": dict(rows), "timelines": sorted(timelines), "steps": len(steps), "duration_s": duration,
-            "properties": props, "errors": errors, "blueprints": len(reader.blueprints()),
-            "recordings": [json.dumps(s.recording_id) for s in reader.recordings()]}
+    return {
+        "entities": dict(rows),
+        "timelines": sorted(timelines),
+        "steps": len(steps),
+        "duration_s": duration,
+        "properties": props,
+        "errors": errors,
+        "blueprints": len(reader.blueprints()),
+        "recordings": [json.dumps(s.recording_id) for s in reader.recordings()],
+    }
 
 
-
-
-def summarize_entities(entities: dict[str, int], robots: list[str]) -> tuple[dict[str, int], dict[str, tuple[int, int]]]:
+def summarize_entities(
+    entities: dict[str, int], robots: list[str]
+) -> tuple[dict[str, int], dict[str, tuple[int, int]]]:
     """Split entity rows into (other entities, robot models): each robot's URDF geometry, its static
     transforms and its joint transforms fold into one (entities, rows) pair per robot."""
     models: dict[str, list[int]] = {}

@@ -16,6 +16,7 @@ What a recording holds (entity paths):
 Timelines: ``sim_time`` (duration) and ``step`` (sequence). All time-varying data is written in
 bulk with ``send_columns``; a default blueprint (3D view + error and latency plots) is stored.
 """
+
 from __future__ import annotations
 
 import json
@@ -59,24 +60,39 @@ def camera(trace: Trace) -> rrb.EyeControls3D:
     centre = (lo + hi) / 2
     ext = max(float(np.max(hi - lo)), 6.0)
     heading = float(trace.poses[0, 0, 2])
-    back = -np.array([np.cos(heading), np.sin(heading)]) * 0.7 * ext + np.array([np.sin(heading), -np.cos(heading)]) * 0.35 * ext
-    return rrb.EyeControls3D(kind="Orbital", position=[centre[0] + back[0], centre[1] + back[1], 0.6 * ext],
-                             look_target=[centre[0], centre[1], 0.0], eye_up=[0, 0, 1])
+    back = (
+        -np.array([np.cos(heading), np.sin(heading)]) * 0.7 * ext
+        + np.array([np.sin(heading), -np.cos(heading)]) * 0.35 * ext
+    )
+    return rrb.EyeControls3D(
+        kind="Orbital",
+        position=[centre[0] + back[0], centre[1] + back[1], 0.6 * ext],
+        look_target=[centre[0], centre[1], 0.0],
+        eye_up=[0, 0, 1],
+    )
 
 
 def blueprint(trace: Trace) -> rrb.Blueprint:
     return rrb.Blueprint(
         rrb.Horizontal(
-            rrb.Spatial3DView(name="factory floor", origin="/", spatial_information=rrb.SpatialInformation(target_frame="world"),
-                              contents=["/world/**", "/tf/**", "/tf_static/**"] + [f"/{n}/**" for n in trace.names],
-                              overrides={"/world/route_ghosts": rrb.EntityBehavior(visible=False)},
-                              eye_controls=camera(trace)),
+            rrb.Spatial3DView(
+                name="factory floor",
+                origin="/",
+                spatial_information=rrb.SpatialInformation(target_frame="world"),
+                contents=["/world/**", "/tf/**", "/tf_static/**"] + [f"/{n}/**" for n in trace.names],
+                overrides={"/world/route_ghosts": rrb.EntityBehavior(visible=False)},
+                eye_controls=camera(trace),
+            ),
             rrb.Vertical(
                 rrb.TimeSeriesView(name="distance error [m]", origin="/metrics/distance_error"),
                 rrb.TimeSeriesView(name="angle error [deg]", origin="/metrics/angle_error_deg"),
                 rrb.TimeSeriesView(name="controller latency [us]", origin="/metrics/latency_us"),
-                *[rrb.TimeSeriesView(name=f"{f}: {g}", origin=f"/controller/{f}/{g}") for f, tel in trace.telemetry.items()
-                  for g, keys in TELEMETRY_GROUPS.items() if any(k in tel for k in keys)],
+                *[
+                    rrb.TimeSeriesView(name=f"{f}: {g}", origin=f"/controller/{f}/{g}")
+                    for f, tel in trace.telemetry.items()
+                    for g, keys in TELEMETRY_GROUPS.items()
+                    if any(k in tel for k in keys)
+                ],
             ),
             column_shares=[3, 2],
         ),
@@ -89,20 +105,41 @@ def _scene(rec: rr.RecordingStream, env_cfg: EnvConfig) -> None:
     wc = env_cfg.world
     rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, rr.CoordinateFrame("world"), static=True)
     h = wc.floor_half_size
-    rec.log("world/floor", rr.Boxes3D(centers=[[0, 0, -0.01]], half_sizes=[[h, h, 0.01]], colors=[(120, 124, 128)],
-                                      fill_mode="solid"), rr.CoordinateFrame("world"), static=True)
+    rec.log(
+        "world/floor",
+        rr.Boxes3D(centers=[[0, 0, -0.01]], half_sizes=[[h, h, 0.01]], colors=[(120, 124, 128)], fill_mode="solid"),
+        rr.CoordinateFrame("world"),
+        static=True,
+    )
     # painted aisle grid every 5 m
     lines = [[[x, -h, 0.001], [x, h, 0.001]] for x in np.arange(-h, h + 1e-6, 5.0)]
     lines += [[[-h, y, 0.001], [h, y, 0.001]] for y in np.arange(-h, h + 1e-6, 5.0)]
-    rec.log("world/floor_grid", rr.LineStrips3D(lines, colors=[(230, 200, 60)], radii=0.015), rr.CoordinateFrame("world"), static=True)
+    rec.log(
+        "world/floor_grid",
+        rr.LineStrips3D(lines, colors=[(230, 200, 60)], radii=0.015),
+        rr.CoordinateFrame("world"),
+        static=True,
+    )
     for name, c, half in wall_boxes(wc):
-        rec.log(f"world/walls/{name}", rr.Boxes3D(centers=[c], half_sizes=[half], colors=[(170, 170, 175)], fill_mode="solid"),
-                rr.CoordinateFrame("world"), static=True)
+        rec.log(
+            f"world/walls/{name}",
+            rr.Boxes3D(centers=[c], half_sizes=[half], colors=[(170, 170, 175)], fill_mode="solid"),
+            rr.CoordinateFrame("world"),
+            static=True,
+        )
     for ob in factory_obstacles(wc):
         color = (60, 90, 160) if ob.kind == "rack" else (200, 200, 40)
-        rec.log(f"world/obstacles/{ob.name}", rr.Boxes3D(centers=[[ob.x, ob.y, ob.height / 2]],
-                half_sizes=[[ob.size_x / 2, ob.size_y / 2, ob.height / 2]], colors=[color], fill_mode="solid"),
-                rr.CoordinateFrame("world"), static=True)
+        rec.log(
+            f"world/obstacles/{ob.name}",
+            rr.Boxes3D(
+                centers=[[ob.x, ob.y, ob.height / 2]],
+                half_sizes=[[ob.size_x / 2, ob.size_y / 2, ob.height / 2]],
+                colors=[color],
+                fill_mode="solid",
+            ),
+            rr.CoordinateFrame("world"),
+            static=True,
+        )
 
 
 def write_recording(trace: Trace, path: str | Path, env_cfg: EnvConfig, extra_meta: dict | None = None) -> dict:
@@ -121,21 +158,40 @@ def follow_camera(trace: Trace, entity: str) -> rrb.EyeControls3D:
     centre = trace.poses[0, :2, :2].mean(0)
     heading = float(trace.poses[0, 0, 2])
     back = -np.array([np.cos(heading), np.sin(heading)]) * 3.0 + np.array([np.sin(heading), -np.cos(heading)]) * 1.5
-    return rrb.EyeControls3D(kind="Orbital", position=[centre[0] + back[0], centre[1] + back[1], 2.5],
-                             look_target=[centre[0], centre[1], 0.0], eye_up=[0, 0, 1], tracking_entity=entity)
+    return rrb.EyeControls3D(
+        kind="Orbital",
+        position=[centre[0] + back[0], centre[1] + back[1], 2.5],
+        look_target=[centre[0], centre[1], 0.0],
+        eye_up=[0, 0, 1],
+        tracking_entity=entity,
+    )
 
 
-NAMED_COLOURS = {"red": (214, 39, 40), "orange": (255, 127, 14), "olive": (188, 189, 34), "blue": (31, 119, 180),
-                 "dark red": (123, 0, 0), "brown": (179, 89, 0), "teal": (23, 165, 137), "navy": (11, 61, 107),
-                 "purple": (94, 60, 153), "green": (44, 160, 44), "grey": (127, 127, 127), "pink": (227, 119, 194),
-                 "violet": (106, 61, 154), "light pink": (247, 182, 210), "ochre": (140, 109, 49), "indigo": (57, 59, 121)}
+NAMED_COLOURS = {
+    "red": (214, 39, 40),
+    "orange": (255, 127, 14),
+    "olive": (188, 189, 34),
+    "blue": (31, 119, 180),
+    "dark red": (123, 0, 0),
+    "brown": (179, 89, 0),
+    "teal": (23, 165, 137),
+    "navy": (11, 61, 107),
+    "purple": (94, 60, 153),
+    "green": (44, 160, 44),
+    "grey": (127, 127, 127),
+    "pink": (227, 119, 194),
+    "violet": (106, 61, 154),
+    "light pink": (247, 182, 210),
+    "ochre": (140, 109, 49),
+    "indigo": (57, 59, 121),
+}
 
 
 def colour_name(hex_colour: str | None) -> str:
     """The nearest of a few named colours to a registry colour (the comparison panels name each line's colour)."""
     if not hex_colour:
         return "default"
-    rgb = np.array([int(hex_colour[k:k + 2], 16) for k in (1, 3, 5)])
+    rgb = np.array([int(hex_colour[k : k + 2], 16) for k in (1, 3, 5)])
     return min(NAMED_COLOURS, key=lambda n: float(np.sum((np.array(NAMED_COLOURS[n]) - rgb) ** 2)))
 
 
@@ -143,27 +199,52 @@ def comparison_blueprint(traces: dict[str, Trace]) -> rrb.Blueprint:
     """One 3D view per controller (same start poses would overlap in one view), each following its own pair and
     named with its line colour; error plots overlaid, with no legend over the curves."""
     from repro import registry
-    views = [rrb.Spatial3DView(name=f"{c} (plots: {colour_name(registry.color(c))})", origin="/", spatial_information=rrb.SpatialInformation(target_frame="world"),
-                               contents=["/world/**", f"/{c}/**", *[f"/{urdf_root(c + '/', n)}/**" for n in tr.names]],
-                               overrides={f"/{c}/world/route_ghosts": rrb.EntityBehavior(visible=False),
-},
-                               eye_controls=follow_camera(tr, f"/{c}/world/pair_centre")) for c, tr in traces.items()]
+
+    views = [
+        rrb.Spatial3DView(
+            name=f"{c} (plots: {colour_name(registry.color(c))})",
+            origin="/",
+            spatial_information=rrb.SpatialInformation(target_frame="world"),
+            contents=["/world/**", f"/{c}/**", *[f"/{urdf_root(c + '/', n)}/**" for n in tr.names]],
+            overrides={
+                f"/{c}/world/route_ghosts": rrb.EntityBehavior(visible=False),
+            },
+            eye_controls=follow_camera(tr, f"/{c}/world/pair_centre"),
+        )
+        for c, tr in traces.items()
+    ]
     legend = rrb.PlotLegend(visible=False)  # the panels' names say each controller's colour: no legend over the curves
     return rrb.Blueprint(
         rrb.Horizontal(
             rrb.Grid(*views),
             rrb.Vertical(
-                rrb.TimeSeriesView(name="distance error [m]", origin="/", plot_legend=legend,
-                                   contents=[f"/{c}/metrics/distance_error/**" for c in traces]),
-                rrb.TimeSeriesView(name="angle error [deg]", origin="/", plot_legend=legend,
-                                   contents=[f"/{c}/metrics/angle_error_deg/**" for c in traces]),
-                rrb.TimeSeriesView(name="command rate |dvx|+|dvy|+|dwz| per step", origin="/", plot_legend=legend,
-                                   contents=[f"/{c}/metrics/command_rate/**" for c in traces]),
+                rrb.TimeSeriesView(
+                    name="distance error [m]",
+                    origin="/",
+                    plot_legend=legend,
+                    contents=[f"/{c}/metrics/distance_error/**" for c in traces],
+                ),
+                rrb.TimeSeriesView(
+                    name="angle error [deg]",
+                    origin="/",
+                    plot_legend=legend,
+                    contents=[f"/{c}/metrics/angle_error_deg/**" for c in traces],
+                ),
+                rrb.TimeSeriesView(
+                    name="command rate |dvx|+|dvy|+|dwz| per step",
+                    origin="/",
+                    plot_legend=legend,
+                    contents=[f"/{c}/metrics/command_rate/**" for c in traces],
+                ),
                 # what an adaptive observer or a residual reports of itself: its delay estimate against the truth,
                 # the base command, the residual and the total (forward axis)
-                *[rrb.TimeSeriesView(name=f"{c}: {g.replace('_', ' ')}", origin=f"/{c}/controller/{f}/{g}")
-                  for c, tr in traces.items() for f, tel in tr.telemetry.items() for g in ("delay_s", "command_vx")
-                  if any(k in tel for k in TELEMETRY_GROUPS[g])],
+                *[
+                    rrb.TimeSeriesView(name=f"{c}: {g.replace('_', ' ')}", origin=f"/{c}/controller/{f}/{g}")
+                    for c, tr in traces.items()
+                    for f, tel in tr.telemetry.items()
+                    for g in ("delay_s", "command_vx")
+                    if any(k in tel for k in TELEMETRY_GROUPS[g])
+                ],
             ),
             column_shares=[3, 2],
         ),
@@ -172,22 +253,31 @@ def comparison_blueprint(traces: dict[str, Trace]) -> rrb.Blueprint:
     )
 
 
-def write_comparison_recording(traces: dict[str, Trace], path: str | Path, env_cfg: EnvConfig,
-                               extra_meta: dict | None = None) -> dict:
+def write_comparison_recording(
+    traces: dict[str, Trace], path: str | Path, env_cfg: EnvConfig, extra_meta: dict | None = None
+) -> dict:
     """Several controllers' runs of the same episode in one recording, each under ``<controller>/``."""
     from repro import registry
+
     t0 = time.perf_counter()
     path = Path(path)
     first = next(iter(traces.values()))
     rid = f"{first.experiment}-compare-{'-'.join(traces)}-seed{first.seed}"
     with _atomic_rrd(path, rid, comparison_blueprint(traces)) as rec:
         rec.send_recording_name(f"{first.experiment} / {' vs '.join(traces)} / seed {first.seed}")
-        rec.send_property("repro", rr.AnyValues(controllers=json.dumps(list(traces)), seed=str(first.seed),
-                                                experiment=first.experiment, commit=git_commit()))
+        rec.send_property(
+            "repro",
+            rr.AnyValues(
+                controllers=json.dumps(list(traces)),
+                seed=str(first.seed),
+                experiment=first.experiment,
+                commit=git_commit(),
+            ),
+        )
         _scene(rec, env_cfg)
         for c, tr in traces.items():
             col = registry.color(c)
-            rgb = tuple(int(col[k:k + 2], 16) for k in (1, 3, 5)) if col else None
+            rgb = tuple(int(col[k : k + 2], 16) for k in (1, 3, 5)) if col else None
             _write(rec, tr, env_cfg, extra_meta or {}, pfx=f"{c}/", line_color=rgb)
     return {"path": str(path), "bytes": path.stat().st_size, "seconds": time.perf_counter() - t0}
 
@@ -217,94 +307,201 @@ def _atomic_rrd(path: Path, recording_id: str, bp) -> Iterator[rr.RecordingStrea
                 raise OutputError(f"{path}: the recording could not be written (disk full?)")
 
 
-def _write(rec: rr.RecordingStream, trace: Trace, env_cfg: EnvConfig, extra: dict, pfx: str = "",
-           line_color: tuple | None = None) -> None:
+def _write(
+    rec: rr.RecordingStream,
+    trace: Trace,
+    env_cfg: EnvConfig,
+    extra: dict,
+    pfx: str = "",
+    line_color: tuple | None = None,
+) -> None:
     """Log one trace. ``pfx`` ("ctrl/") puts every entity but the shared scene under a prefix (comparison
     recordings); ``line_color`` colours its metric lines (one colour per controller)."""
     n = len(trace.times)
     idx = [rr.TimeColumn("sim_time", duration=trace.times), rr.TimeColumn("step", sequence=np.arange(n))]
     idx_act = [rr.TimeColumn("sim_time", duration=trace.times[:-1]), rr.TimeColumn("step", sequence=np.arange(n - 1))]
-    meta = {"experiment": trace.experiment, "controller": trace.controller, "seed": trace.seed, "commit": git_commit(),
-            "robots": trace.names, "leader_of": trace.leader_of, **{k: v for k, v in trace.meta.items()}, **extra}
+    meta = {
+        "experiment": trace.experiment,
+        "controller": trace.controller,
+        "seed": trace.seed,
+        "commit": git_commit(),
+        "robots": trace.names,
+        "leader_of": trace.leader_of,
+        **{k: v for k, v in trace.meta.items()},
+        **extra,
+    }
     if not pfx:
         rec.send_recording_name(f"{trace.experiment} / {trace.controller} / seed {trace.seed}")
         rec.send_property("repro", rr.AnyValues(**{k: json.dumps(v, default=str) for k, v in meta.items()}))
         _scene(rec, env_cfg)
-    rec.log(f"{pfx}meta", rr.TextDocument("```json\n" + json.dumps({**meta, "config": env_cfg.model_dump()}, indent=2, default=str)
-                                    + "\n```", media_type="text/markdown"), static=True)
+    rec.log(
+        f"{pfx}meta",
+        rr.TextDocument(
+            "```json\n" + json.dumps({**meta, "config": env_cfg.model_dump()}, indent=2, default=str) + "\n```",
+            media_type="text/markdown",
+        ),
+        static=True,
+    )
 
     for i, name in enumerate(trace.names):
-        tree = rr.urdf.UrdfTree.from_file_path(resolve_repo_path(env_cfg.robot.urdf), entity_path_prefix=urdf_root(pfx, name),
-                                               frame_prefix=f"{pfx}{name}/",
-                                               static_transform_entity_path=f"/{pfx}tf_static/{name}")
+        tree = rr.urdf.UrdfTree.from_file_path(
+            resolve_repo_path(env_cfg.robot.urdf),
+            entity_path_prefix=urdf_root(pfx, name),
+            frame_prefix=f"{pfx}{name}/",
+            static_transform_entity_path=f"/{pfx}tf_static/{name}",
+        )
         tree.log_urdf_to_recording(rec)
         p = trace.poses[:, i]
-        rec.send_columns(f"{pfx}tf/{name}", indexes=idx, columns=rr.Transform3D.columns(
-            translation=np.stack([p[:, 0], p[:, 1], np.zeros(n)], 1), quaternion=_yaw_quat(p[:, 2]),
-            parent_frame=["world"] * n, child_frame=[f"{pfx}{name}/base_link"] * n))
+        rec.send_columns(
+            f"{pfx}tf/{name}",
+            indexes=idx,
+            columns=rr.Transform3D.columns(
+                translation=np.stack([p[:, 0], p[:, 1], np.zeros(n)], 1),
+                quaternion=_yaw_quat(p[:, 2]),
+                parent_frame=["world"] * n,
+                child_frame=[f"{pfx}{name}/base_link"] * n,
+            ),
+        )
         for j, joint in enumerate(tree.joints()):
-            rec.send_columns(f"{pfx}tf/{name}/{joint.name}", indexes=idx,
-                             columns=joint.compute_transform_columns(trace.wheel_angles[:, i, j].tolist(), clamp=False))
+            rec.send_columns(
+                f"{pfx}tf/{name}/{joint.name}",
+                indexes=idx,
+                columns=joint.compute_transform_columns(trace.wheel_angles[:, i, j].tolist(), clamp=False),
+            )
         color = PALETTE[i % len(PALETTE)]
         xyz = np.stack([p[:, 0], p[:, 1], np.full(n, 0.02)], 1).astype(np.float32)
         # time-true: at step k the strip holds the path up to k only (decimated to <= ~100 points)
-        strips = [np.vstack([xyz[: k + 1: max(1, (k + 1) // TRAIL_POINTS)], xyz[k: k + 1]]) for k in range(n)]
-        rec.log(f"{pfx}world/trajectories/{name}", rr.LineStrips3D.from_fields(colors=[color], radii=0.02),
-                rr.CoordinateFrame("world"), static=True)
-        rec.send_columns(f"{pfx}world/trajectories/{name}", indexes=idx,
-                         columns=rr.LineStrips3D.columns(strips=strips).partition([1] * n))
+        strips = [np.vstack([xyz[: k + 1 : max(1, (k + 1) // TRAIL_POINTS)], xyz[k : k + 1]]) for k in range(n)]
+        rec.log(
+            f"{pfx}world/trajectories/{name}",
+            rr.LineStrips3D.from_fields(colors=[color], radii=0.02),
+            rr.CoordinateFrame("world"),
+            static=True,
+        )
+        rec.send_columns(
+            f"{pfx}world/trajectories/{name}",
+            indexes=idx,
+            columns=rr.LineStrips3D.columns(strips=strips).partition([1] * n),
+        )
         # the robot's name, above and beside its body, in its trace colour (labels never sit on a chassis)
-        rec.log(f"{pfx}world/labels/{name}", rr.Points3D.from_fields(labels=[name], colors=[color], radii=0.03,
-                                                                  show_labels=True), rr.CoordinateFrame("world"), static=True)
-        rec.send_columns(f"{pfx}world/labels/{name}", indexes=idx, columns=rr.Points3D.columns(
-            positions=np.stack([p[:, 0] + LABEL_OFFSET[0], p[:, 1] + LABEL_OFFSET[1], np.full(n, LABEL_OFFSET[2])], 1)
-        ).partition([1] * n))
+        rec.log(
+            f"{pfx}world/labels/{name}",
+            rr.Points3D.from_fields(labels=[name], colors=[color], radii=0.03, show_labels=True),
+            rr.CoordinateFrame("world"),
+            static=True,
+        )
+        rec.send_columns(
+            f"{pfx}world/labels/{name}",
+            indexes=idx,
+            columns=rr.Points3D.columns(
+                positions=np.stack(
+                    [p[:, 0] + LABEL_OFFSET[0], p[:, 1] + LABEL_OFFSET[1], np.full(n, LABEL_OFFSET[2])], 1
+                )
+            ).partition([1] * n),
+        )
         # the whole path, faint, for orientation: hidden in the default blueprint, toggle it on in the viewer
-        rec.log(f"{pfx}world/route_ghosts/{name}", rr.LineStrips3D([xyz], colors=[(*color, 60)], radii=0.01),
-                rr.CoordinateFrame("world"), static=True)
+        rec.log(
+            f"{pfx}world/route_ghosts/{name}",
+            rr.LineStrips3D([xyz], colors=[(*color, 60)], radii=0.01),
+            rr.CoordinateFrame("world"),
+            static=True,
+        )
 
     # the pair's (the formation's) centre over time: what a comparison panel's eye tracks (hidden there)
     ctr = trace.poses[:, :, :2].mean(1)
-    rec.send_columns(f"{pfx}tf/pair_centre", indexes=idx, columns=rr.Transform3D.columns(
-        translation=np.stack([ctr[:, 0], ctr[:, 1], np.zeros(n)], 1), parent_frame=["world"] * n,
-        child_frame=[f"{pfx}pair_centre"] * n))
-    rec.log(f"{pfx}world/pair_centre", rr.Points3D([[0.0, 0.0, 0.0]], radii=0.001), rr.CoordinateFrame(f"{pfx}pair_centre"),
-            static=True)
+    rec.send_columns(
+        f"{pfx}tf/pair_centre",
+        indexes=idx,
+        columns=rr.Transform3D.columns(
+            translation=np.stack([ctr[:, 0], ctr[:, 1], np.zeros(n)], 1),
+            parent_frame=["world"] * n,
+            child_frame=[f"{pfx}pair_centre"] * n,
+        ),
+    )
+    rec.log(
+        f"{pfx}world/pair_centre",
+        rr.Points3D([[0.0, 0.0, 0.0]], radii=0.001),
+        rr.CoordinateFrame(f"{pfx}pair_centre"),
+        static=True,
+    )
 
     for k, f in enumerate(trace.followers):
         color = PALETTE[(trace.names.index(f)) % len(PALETTE)]
         slots = trace.slots(f)
-        rec.log(f"{pfx}world/slots/{f}", rr.Boxes3D.from_fields(half_sizes=[[0.25, 0.2, 0.1]], colors=[(*color, 90)], fill_mode="solid"),
-                rr.CoordinateFrame("world"), static=True)
+        rec.log(
+            f"{pfx}world/slots/{f}",
+            rr.Boxes3D.from_fields(half_sizes=[[0.25, 0.2, 0.1]], colors=[(*color, 90)], fill_mode="solid"),
+            rr.CoordinateFrame("world"),
+            static=True,
+        )
         # the slot's label: white text on the robot's colour, offset the other way from the robot's label
-        rec.log(f"{pfx}world/slot_labels/{f}", rr.Points3D.from_fields(labels=[f"{f} slot"], colors=[(255, 255, 255)], radii=0.02,
-                                                                   show_labels=True), rr.CoordinateFrame("world"), static=True)
-        rec.send_columns(f"{pfx}world/slot_labels/{f}", indexes=idx, columns=rr.Points3D.columns(
-            positions=np.stack([slots[:, 0] - LABEL_OFFSET[0], slots[:, 1] - LABEL_OFFSET[1], np.full(n, SLOT_LABEL_Z)], 1)
-        ).partition([1] * n))
-        rec.send_columns(f"{pfx}world/slots/{f}", indexes=idx, columns=rr.Boxes3D.columns(
-            centers=np.stack([slots[:, 0], slots[:, 1], np.full(n, 0.1)], 1),
-            quaternions=_yaw_quat(slots[:, 2])).partition([1] * n))
-        for ent, values in ((f"{pfx}metrics/distance_error/{f}", trace.distance_error[f]),
-                            (f"{pfx}metrics/angle_error_deg/{f}", np.rad2deg(trace.angle_error[f]))):
+        rec.log(
+            f"{pfx}world/slot_labels/{f}",
+            rr.Points3D.from_fields(labels=[f"{f} slot"], colors=[(255, 255, 255)], radii=0.02, show_labels=True),
+            rr.CoordinateFrame("world"),
+            static=True,
+        )
+        rec.send_columns(
+            f"{pfx}world/slot_labels/{f}",
+            indexes=idx,
+            columns=rr.Points3D.columns(
+                positions=np.stack(
+                    [slots[:, 0] - LABEL_OFFSET[0], slots[:, 1] - LABEL_OFFSET[1], np.full(n, SLOT_LABEL_Z)], 1
+                )
+            ).partition([1] * n),
+        )
+        rec.send_columns(
+            f"{pfx}world/slots/{f}",
+            indexes=idx,
+            columns=rr.Boxes3D.columns(
+                centers=np.stack([slots[:, 0], slots[:, 1], np.full(n, 0.1)], 1), quaternions=_yaw_quat(slots[:, 2])
+            ).partition([1] * n),
+        )
+        for ent, values in (
+            (f"{pfx}metrics/distance_error/{f}", trace.distance_error[f]),
+            (f"{pfx}metrics/angle_error_deg/{f}", np.rad2deg(trace.angle_error[f])),
+        ):
             rec.log(ent, rr.SeriesLines(colors=[line_color or color], names=[f"{pfx}{f}"]), static=True)
             rec.send_columns(ent, indexes=idx, columns=rr.Scalars.columns(scalars=values))
         # how much the command changes from one control step to the next (issue 17's command rate)
         cmd = np.asarray(trace.commands[f], float)
         if len(cmd) > 1:
             rate = np.abs(np.diff(cmd, axis=0)).sum(1)
-            rec.log(f"{pfx}metrics/command_rate/{f}", rr.SeriesLines(colors=[line_color or color], names=[f"{pfx}{f}"]), static=True)
-            rec.send_columns(f"{pfx}metrics/command_rate/{f}", indexes=[
-                rr.TimeColumn("sim_time", duration=trace.times[1:n - 1]), rr.TimeColumn("step", sequence=np.arange(1, n - 1))],
-                columns=rr.Scalars.columns(scalars=rate))
-        rec.log(f"{pfx}metrics/latency_us/{f}", rr.SeriesLines(colors=[line_color or color], names=[f"{pfx}{f}"]), static=True)
-        rec.send_columns(f"{pfx}metrics/latency_us/{f}", indexes=idx_act, columns=rr.Scalars.columns(scalars=trace.latency_ns[f] / 1e3))
+            rec.log(
+                f"{pfx}metrics/command_rate/{f}",
+                rr.SeriesLines(colors=[line_color or color], names=[f"{pfx}{f}"]),
+                static=True,
+            )
+            rec.send_columns(
+                f"{pfx}metrics/command_rate/{f}",
+                indexes=[
+                    rr.TimeColumn("sim_time", duration=trace.times[1 : n - 1]),
+                    rr.TimeColumn("step", sequence=np.arange(1, n - 1)),
+                ],
+                columns=rr.Scalars.columns(scalars=rate),
+            )
+        rec.log(
+            f"{pfx}metrics/latency_us/{f}",
+            rr.SeriesLines(colors=[line_color or color], names=[f"{pfx}{f}"]),
+            static=True,
+        )
+        rec.send_columns(
+            f"{pfx}metrics/latency_us/{f}",
+            indexes=idx_act,
+            columns=rr.Scalars.columns(scalars=trace.latency_ns[f] / 1e3),
+        )
         names3 = ["vx [m/s]", "vy [m/s]", "wz [rad/s]"]
         rec.log(f"{pfx}velocity/{f}/commanded", rr.SeriesLines(names=[f"cmd {s}" for s in names3]), static=True)
-        rec.send_columns(f"{pfx}velocity/{f}/commanded", indexes=idx_act, columns=rr.Scalars.columns(scalars=trace.commands[f]))
+        rec.send_columns(
+            f"{pfx}velocity/{f}/commanded", indexes=idx_act, columns=rr.Scalars.columns(scalars=trace.commands[f])
+        )
         rec.log(f"{pfx}velocity/{f}/achieved", rr.SeriesLines(names=[f"achieved {s}" for s in names3]), static=True)
-        rec.send_columns(f"{pfx}velocity/{f}/achieved", indexes=idx, columns=rr.Scalars.columns(scalars=trace.achieved[f]))
-        rec.log(f"{pfx}relative_pose/{f}", rr.SeriesLines(names=["x_lf [m]", "y_lf [m]", "theta_lf [rad]"]), static=True)
+        rec.send_columns(
+            f"{pfx}velocity/{f}/achieved", indexes=idx, columns=rr.Scalars.columns(scalars=trace.achieved[f])
+        )
+        rec.log(
+            f"{pfx}relative_pose/{f}", rr.SeriesLines(names=["x_lf [m]", "y_lf [m]", "theta_lf [rad]"]), static=True
+        )
         rec.send_columns(f"{pfx}relative_pose/{f}", indexes=idx, columns=rr.Scalars.columns(scalars=trace.relative[f]))
 
         _log_telemetry(rec, trace, f, env_cfg, pfx, idx_act)
@@ -333,8 +530,11 @@ def _log_telemetry(rec: rr.RecordingStream, trace: Trace, f: str, env_cfg: EnvCo
     run's truth, its blend's loss estimate and observer weight, a residual's base command, residual and total (Eq. 10
     units)."""
     tel = trace.telemetry.get(f, {})
-    truth = {"delay_s": (env_cfg.sensing.delay_s, "true delay_s"), "noise_m": (env_cfg.sensing.position_noise_std, "true noise_m"),
-             "blend": (env_cfg.sensing.packet_loss, "true packet loss")}
+    truth = {
+        "delay_s": (env_cfg.sensing.delay_s, "true delay_s"),
+        "noise_m": (env_cfg.sensing.position_noise_std, "true noise_m"),
+        "blend": (env_cfg.sensing.packet_loss, "true packet loss"),
+    }
     for group, keys in TELEMETRY_GROUPS.items():
         present = [k for k in keys if k in tel]
         if not present:
@@ -347,7 +547,9 @@ def _log_telemetry(rec: rr.RecordingStream, trace: Trace, f: str, env_cfg: EnvCo
             value, label = truth[group]
             ent = f"{pfx}controller/{f}/{group}/true"
             rec.log(ent, rr.SeriesLines(names=[label], colors=[(200, 200, 200)]), static=True)
-            rec.send_columns(ent, indexes=idx_act, columns=rr.Scalars.columns(scalars=np.full(len(tel[present[0]]), value)))
+            rec.send_columns(
+                ent, indexes=idx_act, columns=rr.Scalars.columns(scalars=np.full(len(tel[present[0]]), value))
+            )
 
 
 def read_training_log(log_path: str | Path) -> list[dict]:
@@ -383,6 +585,7 @@ def _log_eval_rollouts(rec: rr.RecordingStream, rollouts: list[dict]) -> None:
     At train_step S the entities hold the paths of the evaluation run at S (leader, follower, and
     the follower's slot), and ``training/rollout_error/<k>`` its distance error along the episode."""
     from repro.sim.kinematics import slot_pose
+
     for r in rollouts:
         k = r["episode"]
         rec.set_time("train_step", sequence=int(r["env_steps"]))
@@ -392,8 +595,15 @@ def _log_eval_rollouts(rec: rr.RecordingStream, rollouts: list[dict]) -> None:
             xyz = np.c_[p[:, i, :2] - origin, np.full(len(p), 0.02 + 0.01 * i)]
             rec.log(f"rollouts/episode{k}/{name}", rr.LineStrips3D([xyz], colors=[color], radii=0.03, labels=[name]))
         slots = np.array([slot_pose(q, r["desired"]) for q in p[:, 0]])
-        rec.log(f"rollouts/episode{k}/slot", rr.LineStrips3D([np.c_[slots[:, :2] - origin, np.full(len(p), 0.01)]],
-                                                            colors=[(200, 200, 200)], radii=0.015, labels=["slot"]))
+        rec.log(
+            f"rollouts/episode{k}/slot",
+            rr.LineStrips3D(
+                [np.c_[slots[:, :2] - origin, np.full(len(p), 0.01)]],
+                colors=[(200, 200, 200)],
+                radii=0.015,
+                labels=["slot"],
+            ),
+        )
         rec.log(f"training/rollout_error/episode{k}", rr.Scalars(float(np.mean(r["distance_error"]))))
     rec.reset_time()
 
@@ -405,26 +615,44 @@ def write_training_recording(log_path: str | Path, path: str | Path, rollouts: l
     path = Path(path)
     if rollouts is None:
         from repro.rollout import EVAL_ROLLOUTS, load_eval_rollouts
+
         rollouts = load_eval_rollouts(Path(log_path).parent / EVAL_ROLLOUTS)
-    bp = rrb.Blueprint(rrb.Horizontal(
-        rrb.Vertical(rrb.TimeSeriesView(name="episode return", origin="/training/return"),
-                     rrb.TimeSeriesView(name="losses", origin="/training/loss"),
-                     rrb.TimeSeriesView(name="alpha, entropy", origin="/training/entropy"),
-                     rrb.TimeSeriesView(name="evaluation", origin="/training/eval")),
-        rrb.Spatial3DView(name="evaluation episodes (scrub train_step)", origin="/rollouts"),
-        column_shares=[2, 3]))
+    bp = rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Vertical(
+                rrb.TimeSeriesView(name="episode return", origin="/training/return"),
+                rrb.TimeSeriesView(name="losses", origin="/training/loss"),
+                rrb.TimeSeriesView(name="alpha, entropy", origin="/training/entropy"),
+                rrb.TimeSeriesView(name="evaluation", origin="/training/eval"),
+            ),
+            rrb.Spatial3DView(name="evaluation episodes (scrub train_step)", origin="/rollouts"),
+            column_shares=[2, 3],
+        )
+    )
     with _atomic_rrd(path, f"training-{Path(log_path).parent.name}", bp) as rec:
         _log_eval_rollouts(rec, rollouts)
-        fields = {"return": "training/return", "critic_loss": "training/loss/critic", "actor_loss": "training/loss/actor",
-                  "alpha": "training/entropy/alpha", "entropy": "training/entropy/entropy", "steps_per_s": "training/steps_per_s",
-                  "eval_return": "training/eval/return", "eval_distance_error_m": "training/eval/distance_error_m",
-                  "eval_angle_error_deg": "training/eval/angle_error_deg"}
+        fields = {
+            "return": "training/return",
+            "critic_loss": "training/loss/critic",
+            "actor_loss": "training/loss/actor",
+            "alpha": "training/entropy/alpha",
+            "entropy": "training/entropy/entropy",
+            "steps_per_s": "training/steps_per_s",
+            "eval_return": "training/eval/return",
+            "eval_distance_error_m": "training/eval/distance_error_m",
+            "eval_angle_error_deg": "training/eval/angle_error_deg",
+        }
         for key, ent in fields.items():
             sel = [r for r in rows if key in r]
             if not sel:
                 continue
-            rec.send_columns(ent, indexes=[rr.TimeColumn("episode", sequence=[r["episode"] for r in sel]),
-                                           rr.TimeColumn("env_steps", sequence=[r["env_steps"] for r in sel]),
-                                           rr.TimeColumn("train_step", sequence=[r["env_steps"] for r in sel])],
-                             columns=rr.Scalars.columns(scalars=[float(r[key]) for r in sel]))
+            rec.send_columns(
+                ent,
+                indexes=[
+                    rr.TimeColumn("episode", sequence=[r["episode"] for r in sel]),
+                    rr.TimeColumn("env_steps", sequence=[r["env_steps"] for r in sel]),
+                    rr.TimeColumn("train_step", sequence=[r["env_steps"] for r in sel]),
+                ],
+                columns=rr.Scalars.columns(scalars=[float(r[key]) for r in sel]),
+            )
     return {"path": str(path), "bytes": path.stat().st_size, "episodes": len(rows), "rollouts": len(rollouts)}

@@ -4,6 +4,7 @@ Needs a Vulkan driver (Debian: ``mesa-vulkan-drivers``, software rendering). Sta
 ``rerun --headless`` on a free loopback port, opens the file, waits until it is loaded, sets
 the time, saves a screenshot, and kills the viewer's whole process group.
 """
+
 from __future__ import annotations
 
 import os
@@ -40,8 +41,9 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-def screenshot(recording: str | Path, out: str | Path, time_s: float | None = None, size: str = "1600x900",
-               timeout_s: float = 60.0) -> Path:
+def screenshot(
+    recording: str | Path, out: str | Path, time_s: float | None = None, size: str = "1600x900", timeout_s: float = 60.0
+) -> Path:
     from rerun.experimental import ViewerClient
 
     if not vulkan_available():
@@ -50,9 +52,23 @@ def screenshot(recording: str | Path, out: str | Path, time_s: float | None = No
     out.parent.mkdir(parents=True, exist_ok=True)
     port = _free_port()
     env = {**os.environ, "CI": "1"}
-    proc = subprocess.Popen([_rerun_exe(), "--headless", "--port", str(port), "--bind", "127.0.0.1", "--hide-welcome-screen",
-                             "--window-size", size], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env,
-                            start_new_session=True)
+    proc = subprocess.Popen(
+        [
+            _rerun_exe(),
+            "--headless",
+            "--port",
+            str(port),
+            "--bind",
+            "127.0.0.1",
+            "--hide-welcome-screen",
+            "--window-size",
+            size,
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        env=env,
+        start_new_session=True,
+    )
     try:
         deadline = time.monotonic() + timeout_s
         client = None
