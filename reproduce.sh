@@ -29,12 +29,13 @@ setup() {
   if [ -f "$VENV/.repro-setup" ] && [ "$(cat "$VENV/.repro-setup")" = "$stamp" ] && [ -x "$VENV/bin/repro" ]; then
     return 0
   fi
-  if ! "$PY" -c "import repro, sapien, torch, rerun, gymnasium, pettingzoo, stable_baselines3, onnx, onnxruntime, ray, jinja2, pytest, pytest_benchmark, xdist, yourdfpy, hypothesis; assert repro.__version__ == '$want'" 2>/dev/null; then
+  if ! "$PY" -c "import repro, sapien, torch, rerun, gymnasium, pettingzoo, stable_baselines3, onnx, onnxruntime, ray, jinja2, pytest, pytest_benchmark, xdist, yourdfpy, hypothesis, mypy; assert repro.__version__ == '$want'" 2>/dev/null || [ ! -x "$VENV/bin/ruff" ]; then
     echo "[setup] installing (CPU torch first, then the package)"
     "$PY" -m pip install -q --upgrade pip
     # the pinned CPU wheel: an unpinned torch would pull a multi-GB CUDA build
     "$PY" -m pip install -q "torch==2.13.0"
-    "$PY" -m pip install -q -e ".[test]"
+    # every extra (Ray, SB3, ONNX, PettingZoo: repro/extras.py) and the test tools (pytest, ruff, mypy)
+    "$PY" -m pip install -q -e ".[all,test]"
   fi
   echo "$stamp" > "$VENV/.repro-setup"
 }
@@ -76,6 +77,11 @@ case "$target" in
   setup) exit 0 ;;
   test)
     vulkan
+    # lint, format and types first (seconds): a finding fails the run like a failing test
+    echo "[test] ruff check, ruff format --check, mypy"
+    "$VENV/bin/ruff" check repro tests benchmarks
+    "$VENV/bin/ruff" format --check repro tests benchmarks
+    "$VENV/bin/mypy"
     # both cores (pytest-xdist); the Ray tests share one worker (xdist_group "ray"). `-n 0` runs serially.
     # --long adds the learner's benchmark checks (marker `long`: SAC and RSAC on Pendulum, 3 min of CPU); CI runs them
     LONGSEL=(-m "not long"); [ "$LONG" = 1 ] && LONGSEL=()

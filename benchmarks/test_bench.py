@@ -91,7 +91,8 @@ def test_gradient_step(benchmark, config):
 
 @pytest.mark.parametrize("batch", [32, 64])
 def test_gradient_samples(benchmark, batch):
-    """The shipped RSAC's gradient step at the default windows (16 + 32 steps): ops/s x batch x 32 = loss samples per second."""
+    """The shipped RSAC's gradient step at the default windows (16 + 32 steps): ops/s x batch x 32 = loss samples per
+    second."""
     _, agent = _agent("configs/train/rsac.yaml")
     b, rng = _buffer(agent.stored_obs_dim)
     benchmark.extra_info["loss_samples_per_call"] = batch * 32

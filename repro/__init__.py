@@ -1,7 +1,7 @@
 """repro: reproduction of Li et al. (2024), recurrent SAC for leader-follower formation control.
 
 Layout: imports run one way, each layer using only those before it (tests/test_layering.py):
-  io → config → results → registry → sim → envs → rollout → learn → control → viz → experiments → report/paper → cli
+  io → extras → config → results → registry → runs → sim → envs → rollout → learn → control → viz → experiments → report/paper → cli
 ``registry`` names every controller; ``import repro`` registers ``repro/LeaderFollower-v0``.
 """
 

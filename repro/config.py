@@ -12,7 +12,15 @@ from pathlib import Path
 from typing import Annotated, Any, Literal, TypeVar
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_serializer, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    SerializerFunctionWrapHandler,
+    ValidationError,
+    model_serializer,
+    model_validator,
+)
 
 from repro.io import REPO_ROOT, ConfigError
 
@@ -28,7 +36,7 @@ class Interval(_Model):
     high: float
 
     @model_validator(mode="after")
-    def _ordered(self) -> "Interval":
+    def _ordered(self) -> Interval:
         if not self.low < self.high:
             raise ValueError(f"low must be < high (got low={self.low}, high={self.high})")
         return self
@@ -56,7 +64,7 @@ class RobotConfig(_Model):
     accel_limit_scale: float = Field(1.0, ge=0.2, le=5.0)
 
     @model_serializer(mode="wrap")
-    def _omit_nominal_plant(self, handler):
+    def _omit_nominal_plant(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
         # the nominal plant is not written out, so configs (and the results keyed by them) read as before
         d = handler(self)
         for k in ("mass_scale", "accel_limit_scale"):
@@ -124,7 +132,7 @@ class LeaderConfig(_Model):
     mixed_segment_s: float = Field(5.0, gt=0, le=1000)
 
     @model_validator(mode="after")
-    def _speeds(self) -> "LeaderConfig":
+    def _speeds(self) -> LeaderConfig:
         if self.speed_min > self.speed_max:
             raise ValueError(f"speed_min must be <= speed_max (got {self.speed_min} > {self.speed_max})")
         if not self.modes:
@@ -166,7 +174,7 @@ class RandomizeConfig(_Model):
     accel_limit_scale: Interval | None = None  # follower drive acceleration limit factor
 
     @model_validator(mode="after")
-    def _ranges(self) -> "RandomizeConfig":
+    def _ranges(self) -> RandomizeConfig:
         lim = {
             "delay_s": (0.0, 5.0),
             "packet_loss": (0.0, 0.99),
@@ -193,7 +201,7 @@ class EnvConfig(_Model):
     randomize: RandomizeConfig | None = None
 
     @model_serializer(mode="wrap")
-    def _omit_no_randomize(self, handler):
+    def _omit_no_randomize(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
         d = handler(self)
         if d.get("randomize") is None:
             d.pop("randomize", None)  # a fixed-condition config reads as before
@@ -327,13 +335,14 @@ class TrainConfig(_Model):
     # geometric mean over the conditions of the candidate's error over its base alone's on the same motions: every
     # condition weighs the same, as in the bar's "never above its base"
     select_score: Literal["mean_distance", "ratio_to_base"] = "mean_distance"
-    # with select_score: ratio_to_base (0.17.0): rank only the candidates at or below their base alone at every selection
+    # with select_score: ratio_to_base (0.17.0): rank only the candidates at or below their base alone at every
+    # selection
     # condition -- the residual's promise, "never above its base", as a constraint instead of one term of a mean; when
     # none is, the one whose worst condition is the least above it
     select_not_above_base: bool = False
 
     @model_validator(mode="after")
-    def _ratio_needs_a_base(self) -> "TrainConfig":
+    def _ratio_needs_a_base(self) -> TrainConfig:
         if self.select_score == "ratio_to_base" and (self.residual is None or self.select_on != "tuning_seeds"):
             raise ValueError(
                 "select_score: ratio_to_base ranks a residual's candidates against its base: it needs "
@@ -347,7 +356,7 @@ class TrainConfig(_Model):
         return self
 
     @model_validator(mode="after")
-    def _workers_share_the_pairs(self) -> "TrainConfig":
+    def _workers_share_the_pairs(self) -> TrainConfig:
         w = self.collect_workers
         if w and (self.chains is not None or self.num_envs < w or self.num_envs % w):
             raise ValueError(
@@ -357,7 +366,7 @@ class TrainConfig(_Model):
         return self
 
     @model_serializer(mode="wrap")
-    def _omit_unset_new_fields(self, handler):
+    def _omit_unset_new_fields(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
         d = handler(self)  # configs that do not use them read (and key their results) as before
         for k, off in (
             ("caps_temporal", 0.0),
@@ -410,7 +419,8 @@ class ObserverPIDConfig(PIDConfig):
 class RawPIDBlendConfig(_Model):
     """``pid_observer_adaptive``'s blend (0.18.0, ``repro.control.adaptive_observer.RawPIDBlend``): the command is
     ``w * observer-PID + (1 - w) * PID on the raw error`` (``pid_config``'s gains; ``pid_tuned``'s), with the observer's
-    weight ``w`` the product of two ramps, each from 1 at its ``*_low`` to ``weight_at_*_high`` at its ``*_high``: one on
+    weight ``w`` the product of two ramps, each from 1 at its ``*_low`` to ``weight_at_*_high`` at its ``*_high``: one
+    on
     a robust estimate of the sensor sigma (log scale; the MAD of the measured slot's second differences over the last
     ``window`` periods, once ``min_noise_samples`` exist), one on the share of lost packets over the last ``window``
     periods (once ``min_loss_samples`` exist). A deployed robot knows both: it sees its measurements and counts its
@@ -428,7 +438,7 @@ class RawPIDBlendConfig(_Model):
     weight_at_loss_high: float = Field(0.5, ge=0, le=1)
 
     @model_validator(mode="after")
-    def _ordered(self):
+    def _ordered(self) -> RawPIDBlendConfig:
         if not (self.noise_low < self.noise_high and self.loss_low < self.loss_high):
             raise ValueError("blend: noise_low < noise_high and loss_low < loss_high are required")
         return self
@@ -458,7 +468,8 @@ class HypothesisBank(_Model):
     # are in the same units
     evidence: Literal["likelihood", "prediction"] = "likelihood"
     evidence_horizon: int = Field(2, ge=1, le=10)  # [control periods], with evidence: prediction
-    # [scored periods] at each episode start, the bank acts on the nominal sigma hypothesis (the delay is still chosen by
+    # [scored periods] at each episode start, the bank acts on the nominal sigma hypothesis (the delay is still chosen
+    # by
     # the evidence): the start-up correction makes every filter's prediction misses large, which the noisiest
     # hypothesis explains best, so the bank would switch to its smoothest filter and softest gains just then (0.15.0).
     # The hold ends early once the bank has acted on a delay longer than the nominal one
@@ -500,7 +511,7 @@ class LeaderPredecessorConfig(_Model):
 
 
 # The paper's own figures (SPEC): every command, benchmark and page that quotes them reads them here.
-PAPER = {
+PAPER: dict[str, Any] = {
     "speeds": tuple(round(0.4 + 0.1 * i, 1) for i in range(12)),  # Fig. 8/9: leader max speeds 0.4 ... 1.5 m/s
     "cost": {
         "per_frame_ms": 3.2,
@@ -587,7 +598,7 @@ def load_observer_config(path: str | Path) -> ObserverPIDConfig:
     return parse_model(ObserverPIDConfig, read_yaml(path), path)
 
 
-def load_adaptive_observer_config(path: str | Path) -> "AdaptiveObserverPIDConfig":
+def load_adaptive_observer_config(path: str | Path) -> AdaptiveObserverPIDConfig:
     return parse_model(AdaptiveObserverPIDConfig, read_yaml(path), path)
 
 

@@ -13,9 +13,10 @@ import json
 import os
 import subprocess
 import tempfile
-from contextlib import contextmanager
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager, suppress
 from pathlib import Path
-from typing import Any, Callable, Iterator
+from typing import Any
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 TMP_PREFIX = ".tmp-repro-"  # every temporary file or folder we write starts with this
@@ -47,7 +48,7 @@ def _umask_mode(mode: int = 0o666) -> int:
     return mode & ~cur
 
 
-def atomic_write_bytes(path: Path, write: Callable[[str], None]) -> None:
+def atomic_write_bytes(path: Path, write: Callable[[str], object]) -> None:
     """Call ``write(tmp_path)`` then rename over ``path``: readers never see half a file.
 
     The file gets the usual permissions (0644 under the common umask), not mkstemp's 0600.
@@ -94,10 +95,8 @@ def read_json(path: Path, error: type[ReproError] = CheckpointError) -> dict:
 
 
 def _unlink(p: str | Path) -> None:
-    try:
+    with suppress(OSError):
         os.unlink(p)
-    except OSError:
-        pass
 
 
 @contextmanager
@@ -152,7 +151,7 @@ def folder_lock(folder: Path, what: str) -> Iterator[None]:
     folder = Path(folder)
     try:
         folder.mkdir(parents=True, exist_ok=True)
-        fh = open(folder / ".lock", "w")
+        fh = open(folder / ".lock", "w")  # noqa: SIM115 -- held open for the lock's whole life, closed in `finally`
     except OSError as exc:
         raise OutputError(f"{folder}: cannot write here ({exc.strerror or exc})") from None
     try:

@@ -21,8 +21,8 @@ import numpy as np
 
 from repro import registry
 from repro.config import CONFIG_DIR, PAPER, load_env_config, load_formation_config
-from repro.io import REPO_ROOT, read_json
 from repro.experiments.sweep import map_tasks
+from repro.io import REPO_ROOT, read_json
 
 FIG8_SPEEDS = PAPER["speeds"]
 CONTROLLERS = registry.fig8_controllers()  # Fig. 8 / 9
@@ -48,7 +48,7 @@ def random_motion_job(args: tuple) -> dict:
     t = traces[0]
     errors = lambda p: np.savez_compressed(
         p,
-        times=t.times,  # noqa: E731
+        times=t.times,
         distance=np.stack([tr.distance_error["follower"] for tr in traces]),
         angle=np.rad2deg(np.stack([tr.angle_error["follower"] for tr in traces])),
     )
@@ -147,7 +147,8 @@ def _run_parallel(fn, jobs, workers, progress, label) -> list:
 def comparison_recordings(
     out: Path, speeds, seed: int, env_path: Path, controllers=CONTROLLERS, runs: dict | None = None
 ) -> list[Path]:
-    """One side-by-side recording per speed: every controller on the sweep's first episode (Fig. 8 panel a, interactive).
+    """One side-by-side recording per speed: every controller on the sweep's first episode (Fig. 8 panel a,
+    interactive).
     ``runs`` (from :func:`speed_sweep`) hands over the episode-0 traces its jobs just made; a cached run's is re-run
     (the same seed gives the same trace)."""
     import torch

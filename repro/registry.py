@@ -23,7 +23,8 @@ class ControllerSpec:
     name: str
     label: str
     color: str
-    kind: str  # "policy" | "residual" | "pid" | "observer" | "adaptive_observer" | "string_pid" | "sb3" | "onnx" (an export);
+    # "policy" | "residual" | "pid" | "observer" | "adaptive_observer" | "string_pid" | "sb3" | "onnx" (an export);
+    kind: str
     # the factory builds each evaluable kind with the builder it names (repro.control.factory.builder_of)
     paper: bool  # one of the paper's compared controllers
     train_config: str | None = None  # configs/train/*.yaml, relative to the repository root
@@ -36,9 +37,8 @@ class ControllerSpec:
     oracle: bool = False  # built from the run's true condition instead of the nominal config (a labelled reference)
     adaptive: bool = False  # trained across conditions (configs/env_randomized.yaml)
     topology: str = "predecessor"  # what it reads in a formation: Eq. (9) only, or also the root's broadcast
-    weights: str = (
-        "best"  # which weights of a run folder it loads: "best" (policy_best.pt) or "final" (policy_final.pt)
-    )
+    # which weights of a run folder it loads: "best" (policy_best.pt) or "final" (policy_final.pt)
+    weights: str = "best"
     note: str = ""
 
     @property
@@ -58,7 +58,21 @@ class ControllerSpec:
             return None
         from repro.config import load_train_config
 
-        return load_train_config(REPO_ROOT / self.train_config).algo
+        return load_train_config(self.train_path).algo
+
+    @property
+    def train_path(self) -> Path:
+        """Its training config's path (an entry without one is a programming error)."""
+        if self.train_config is None:
+            raise ValueError(f"{self.name} has no train_config")
+        return REPO_ROOT / self.train_config
+
+    @property
+    def pid_path(self) -> Path:
+        """Its classical config's path (an entry without one is a programming error)."""
+        if self.pid_config is None:
+            raise ValueError(f"{self.name} has no pid_config")
+        return REPO_ROOT / self.pid_config
 
     def checkpoint(self, seed: int = 0) -> Path | None:
         return CHECKPOINTS / self.name / f"seed{seed}" if self.kind in ("policy", "residual", "sb3") else None
@@ -177,7 +191,8 @@ _ENTRIES = (
         False,
         "configs/train/rsac_chain.yaml",
         weights="final",
-        note="RSAC + previous action, adaptive recipe, trained in chains of 1-5 followers (paper's predecessor topology)",
+        note="RSAC + previous action, adaptive recipe, trained in chains of 1-5 followers (paper's predecessor "
+        "topology)",
     ),
     ControllerSpec(
         "rsac_chain_lp",
@@ -244,7 +259,8 @@ _ENTRIES = (
         False,
         pid_config="configs/pid/observer.yaml",
         oracle=True,
-        note="labelled reference: the observer built from the run's TRUE delay and noise (no deployed robot knows them)",
+        note="labelled reference: the observer built from the run's TRUE delay and noise (no deployed robot "
+        "knows them)",
     ),
     ControllerSpec(
         "pid_observer_string",
@@ -309,7 +325,7 @@ LADDER_LEARNERS = {"rsac_two_lstm": "configs/train/rsac_two_lstm.yaml", "sac": "
 LADDER_REFERENCE = "pid_tuned"
 
 
-def resolve(controller: "str | ControllerSpec") -> ControllerSpec:
+def resolve(controller: str | ControllerSpec) -> ControllerSpec:
     """The spec of a registry name, of ``onnx:FILE`` (an exported actor: kind ``onnx``), or ``controller`` itself when
     it already is one -- resolve once at the entry and hand the spec on."""
     if isinstance(controller, ControllerSpec):

@@ -77,7 +77,8 @@ ARTEFACTS: dict[str, Artefact] = {
     # --first-seed 2000` row each): the bar's comparison on motions no sweep uses
     "classical_fresh": Artefact(
         "diagnostics/classical_fresh.json",
-        "repro eval validate --controller C --episodes 40 --first-seed 2000 --out F.json (C: pid, pid_tuned, pid_observer)",
+        "repro eval validate --controller C --episodes 40 --first-seed 2000 --out F.json (C: pid, pid_tuned, "
+        "pid_observer)",
     ),
     # the base and its bank's parts on the 20 selection motions (seeds 1000-1019), one `repro eval validate` row each:
     # pid_observer_adaptive as shipped, built from configs/ablations/observer_adaptive_{known_delay,nominal_sigma}.yaml
@@ -122,13 +123,13 @@ def artefact(name: str, /) -> Artefact:
     return ARTEFACTS[name]
 
 
-def path(name: str, root: Path | None = None, /, **fields) -> Path:
+def path(name: str, root: Path | None = None, /, **fields: object) -> Path:
     """Where artefact ``name`` lies (under ``root``: default ``results/`` or ``checkpoints/``)."""
     a = artefact(name)
     return _root(a, root) / a.template.format(**fields)
 
 
-def command(name: str, /, **fields) -> str:
+def command(name: str, /, **fields: object) -> str:
     """The command that writes artefact ``name``."""
     a = artefact(name)
     try:
@@ -137,7 +138,7 @@ def command(name: str, /, **fields) -> str:
         return a.command
 
 
-def load(name: str, root: Path | None = None, /, **fields) -> dict | None:
+def load(name: str, root: Path | None = None, /, **fields: object) -> dict | None:
     """The artefact's JSON, or None when it is missing or unreadable (a page then names :func:`command`)."""
     try:
         return json.loads(path(name, root, **fields).read_text())
@@ -145,12 +146,12 @@ def load(name: str, root: Path | None = None, /, **fields) -> dict | None:
         return None
 
 
-def text(name: str, root: Path | None = None, /, **fields) -> str | None:
+def text(name: str, root: Path | None = None, /, **fields: object) -> str | None:
     p = path(name, root, **fields)
     return p.read_text() if p.is_file() else None
 
 
-def missing(name: str, /, **fields) -> str:
+def missing(name: str, /, **fields: object) -> str:
     """What a page shows in place of an artefact that was never made."""
     return f"_not made yet: run `{command(name, **fields)}`_"
 

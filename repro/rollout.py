@@ -13,11 +13,11 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from repro.io import atomic_write_bytes
-
 from repro.sim.kinematics import slot_pose
 
 
@@ -87,7 +87,12 @@ class _Recorder:
 
 
 def rollout(
-    env, controllers, seed: int, experiment: str = "random-motion", options: dict | None = None, name: str | None = None
+    env: Any,
+    controllers: Any,
+    seed: int,
+    experiment: str = "random-motion",
+    options: dict | None = None,
+    name: str | None = None,
 ) -> Trace:
     """One episode: ``controllers`` is one controller (used for every follower, each with its own
     copy of the state: pass a list for several followers) or a list, one per follower."""
@@ -99,7 +104,7 @@ def rollout(
     single = np.ndim(obs) == 1
     obs = np.atleast_2d(obs)
     desired = env.desired if isinstance(env.desired, dict) else {followers[0]: np.asarray(env.desired)}
-    for f, c in zip(followers, ctrls):
+    for f, c in zip(followers, ctrls, strict=True):
         c.reset()
         if (set_slot := _method_of(c, "set_slot")) is not None:  # a controller that reads its slot (formation file)
             set_slot(desired[f])
@@ -110,7 +115,7 @@ def rollout(
     tel: list[list[dict]] = [[] for _ in ctrls]
     while True:
         actions, row = [], []
-        for j, (c, o) in enumerate(zip(ctrls, obs)):
+        for j, (c, o) in enumerate(zip(ctrls, obs, strict=True)):
             t0 = time.perf_counter_ns()
             actions.append(c.act(o))
             row.append(time.perf_counter_ns() - t0)
@@ -154,7 +159,7 @@ def rollout(
     )
 
 
-def _method_of(controller, name: str):
+def _method_of(controller: Any, name: str) -> Any:
     """The method ``name`` of a controller or of the one it wraps (``SafeController.inner``), or None."""
     c = controller
     while c is not None:
@@ -189,7 +194,12 @@ def save_eval_rollouts(path: Path, env_steps: int, traces: list) -> None:
         for key in ("times", "poses", "distance_error", "desired"):
             arrays[f"{i}_{key}"] = np.asarray(r[key])
         arrays[f"{i}_meta"] = np.array([r["env_steps"], r["episode"]])
-    atomic_write_bytes(path, lambda tmp: np.savez_compressed(open(tmp, "wb"), **arrays))
+
+    def write(tmp: str) -> None:
+        with open(tmp, "wb") as fh:  # a handle: savez would append .npz to the temporary file's name
+            np.savez_compressed(fh, allow_pickle=False, **arrays)
+
+    atomic_write_bytes(path, write)
 
 
 def load_eval_rollouts(path: Path, below: int | None = None) -> list[dict]:

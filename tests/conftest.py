@@ -3,9 +3,9 @@ import os
 os.environ.setdefault("CI", "1")  # keeps Rerun analytics off
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
-import pytest  # noqa: E402
+import pytest
 
-from repro.config import EnvConfig, SensingConfig  # noqa: E402
+from repro.config import EnvConfig, SensingConfig
 
 
 @pytest.fixture

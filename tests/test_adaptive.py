@@ -5,6 +5,7 @@ import json
 import numpy as np
 import pytest
 import torch
+from test_sac import _batch  # the same synthetic replay batches as the SAC update tests
 
 from repro.config import CONFIG_DIR, EnvConfig, load_env_config
 from repro.envs.formation import VecLeaderFollowerEnv
@@ -14,7 +15,6 @@ from repro.learn.sac import SACAgent
 from repro.learn.train import choose_threads
 from repro.sim import condition as C
 from repro.sim.world import World
-from test_sac import _batch  # the same synthetic replay batches as the SAC update tests
 
 RANDOMIZED = CONFIG_DIR / "env_randomized.yaml"
 
@@ -88,7 +88,7 @@ def test_command_stats_closed_form():
     from repro.rollout import Trace
 
     class T:  # the two fields command_stats reads
-        followers = ["f"]
+        followers = ("f",)
 
         def __init__(self, cmd):
             self.commands = {"f": np.asarray(cmd, float)}

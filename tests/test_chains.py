@@ -3,6 +3,7 @@
 import json
 
 import numpy as np
+import pydantic
 import pytest
 
 from repro.config import ChainsConfig, load_env_config, load_train_config
@@ -72,7 +73,7 @@ def test_chains_reset_whole_and_end_per_follower(rcfg):
 
 
 def test_chains_config_is_validated_and_omitted_when_unset():
-    with pytest.raises(Exception):
+    with pytest.raises(pydantic.ValidationError):
         ChainsConfig(depths=[0])
     base = load_train_config("configs/train/rsac_prev_action_adaptive.yaml")
     assert "chains" not in base.model_dump()  # the pair configs key their results as before

@@ -4,8 +4,8 @@ import sys
 import pytest
 
 from repro.config import FormationConfig, load_env_config, load_formation_config, load_train_config
-from repro.io import ConfigError
 from repro.envs.formation import validate_tree
+from repro.io import ConfigError
 
 
 def test_shipped_configs_load():
@@ -28,7 +28,7 @@ def test_bad_value_names_file_field_and_range(tmp_path):
 def test_unknown_field_and_bad_yaml(tmp_path):
     p = tmp_path / "env.yaml"
     p.write_text("task:\n  boundx: 1.0\n")
-    with pytest.raises(ConfigError, match="task.boundx"):
+    with pytest.raises(ConfigError, match=r"task\.boundx"):
         load_env_config(p)
     p.write_text("task: [unclosed\n")
     with pytest.raises(ConfigError, match="not valid YAML"):

@@ -51,7 +51,7 @@ def test_observations_and_rewards_stay_in_bounds():
     obs, _ = env.reset(seed=0)
     rng = np.random.default_rng(0)
     for _ in range(300):
-        obs, r, term, trunc, info = env.step(rng.uniform(-1, 1, 3))
+        obs, r, term, trunc, _info = env.step(rng.uniform(-1, 1, 3))
         assert env.observation_space.contains(obs)
         assert -2.0 <= r <= TASK.reward_offset
         if not term:
@@ -75,7 +75,7 @@ def test_seeded_reset_is_reproducible():
         env = LeaderFollowerEnv()
         obs, _ = env.reset(seed=seed)
         out = [obs]
-        for k in range(30):
+        for _k in range(30):
             obs, *_ = env.step(np.array([0.2, -0.1, 0.05]))
             out.append(obs)
         return np.array(out)
@@ -87,16 +87,17 @@ def test_seeded_reset_is_reproducible():
 def test_termination_and_truncation():
     env = LeaderFollowerEnv(EnvConfig(task=TaskConfig(episode_s=3.0)))
     env.reset(seed=2)
-    for k in range(30):
+    for _ in range(30):
         _, _, term, trunc, _ = env.step(np.array([-1.0, 1.0, 1.0]))  # drive away from the leader
         if term:
             break
     assert term and not trunc
     env = LeaderFollowerEnv(EnvConfig(task=TaskConfig(episode_s=3.0, terminate_on_bounds=False)))
     env.reset(seed=2)
-    for k in range(30):
+    steps = 0
+    for steps in range(1, 31):  # noqa: B007 -- the count is the assertion
         _, _, term, trunc, _ = env.step(np.array([-1.0, 1.0, 1.0]))
-    assert trunc and not term and k == 29
+    assert trunc and not term and steps == 30
 
 
 def test_delay_shifts_observation():

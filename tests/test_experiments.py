@@ -33,7 +33,7 @@ TIMING_KEYS = {"latency_p50_us", "latency_p99_us", "peak_rss_mb", "cpu_percent",
 def test_random_motion_every_controller(controller):
     traces, s, tm = run_random_motion(controller, 0.8, 2, 0, SHORT)
     assert SUMMARY_KEYS | {"max_speed"} <= set(s)
-    assert not (TIMING_KEYS & set(s)) and TIMING_KEYS <= set(tm)  # machine-specific numbers live apart
+    assert not (TIMING_KEYS & set(s)) and set(tm) >= TIMING_KEYS  # machine-specific numbers live apart
     assert s["seeds"] == [0, 1] and s["episodes"] == 2 and s["max_speed"] == 0.8
     assert all(len(t.times) == 21 for t in traces)  # whole episodes, no early termination
     assert np.isfinite(s["distance_error_mean_m"]) and tm["latency_p50_us"] > 0
@@ -42,7 +42,7 @@ def test_random_motion_every_controller(controller):
 def test_every_controller_sees_the_same_episodes():
     a, _, _ = run_random_motion("pid", 1.0, 2, 5, SHORT)
     b, _, _ = run_random_motion("rsac", 1.0, 2, 5, SHORT)
-    for x, y in zip(a, b):
+    for x, y in zip(a, b, strict=True):
         assert x.meta["leader_mode"] == y.meta["leader_mode"]
         assert np.array_equal(x.poses[0], y.poses[0])  # same start poses
         assert np.allclose(x.poses[:, 0], y.poses[:, 0])  # same leader path
@@ -52,7 +52,7 @@ def test_v_shape_every_follower_tracks_its_own_leader():
     f = load_formation_config("configs/formations/v_shape.yaml")
     trace, s, _ = run_v_shape("pid", SHORT, FormationConfig(**{**f.model_dump(), "duration_s": 2.0}))
     assert trace.leader_of == {"R2": "R1", "R3": "R1", "R4": "R2", "R5": "R3"}
-    assert set(s["per_follower"]) == {"R2", "R3", "R4", "R5"} and SUMMARY_KEYS <= set(s)
+    assert set(s["per_follower"]) == {"R2", "R3", "R4", "R5"} and set(s) >= SUMMARY_KEYS
     assert trace.poses.shape == (21, 5, 3)
 
 
@@ -108,7 +108,8 @@ def test_cli_errors_are_one_line_exit_2(tmp_path):
     bad = tmp_path / "policy"
     bad.mkdir()
     (bad / "policy.json").write_text(
-        '{"algo": "rsac", "architecture": {"recurrent": true, "hidden": 64, "obs_dim": 3, "act_dim": 3, "prev_action": false}}'
+        '{"algo": "rsac", "architecture": {"recurrent": true, "hidden": 64, "obs_dim": 3, "act_dim": 3, '
+        '"prev_action": false}}'
     )
     (bad / "policy_best.pt").write_bytes(b"PK\x03\x04 truncated")
     r = _repro("eval", "random-motion", "--controller", "rsac", "--episodes", "1", "--checkpoint", str(bad))
@@ -171,8 +172,8 @@ def test_figure7_every_controller(tmp_path):
 
 
 def test_ablation_registry_points_at_real_configs_and_runs(tmp_path):
-    from repro.io import REPO_ROOT
     from repro.experiments.ablations import available, variants
+    from repro.io import REPO_ROOT
 
     VARIANTS = variants()
     assert len({v.name for v in VARIANTS}) == len(VARIANTS)
@@ -190,8 +191,8 @@ def test_ablation_registry_points_at_real_configs_and_runs(tmp_path):
 
 def test_ladder_rungs_add_one_difficulty_each_and_tabulate(tmp_path):
     from repro.config import load_env_config
-    from repro.io import REPO_ROOT
     from repro.experiments.ladder import RUNGS, evaluate_rung, ladder_table
+    from repro.io import REPO_ROOT
 
     cfgs = [load_env_config(REPO_ROOT / r.env_config) for r in RUNGS]
     a, b, c, d, e = cfgs

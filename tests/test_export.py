@@ -48,7 +48,8 @@ def test_onnx_evaluation_never_imports_torch(tmp_path):
     path = tmp_path / "rsac.onnx"
     export_policy(registry.get("rsac").checkpoint(), path)
     code = (
-        "import sys\nfrom repro.config import EnvConfig\nfrom repro.experiments.random_motion import run_random_motion\n"
+        "import sys\nfrom repro.config import EnvConfig\nfrom repro.experiments.random_motion import "
+        "run_random_motion\n"
         f"tr, s, t = run_random_motion('onnx:{path}', 1.0, 1, 0, EnvConfig())\n"
         "assert 'torch' not in sys.modules, 'torch was imported'\nassert not t['torch_loaded']\n"
         "print(s['distance_error_mean_m'])"

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 from repro.config import EnvConfig, load_formation_config
-from repro.io import REPO_ROOT, ConfigError
 from repro.envs.formation import validate_tree
 from repro.experiments.formation import column, depths, diamond, grid, run_formation
+from repro.io import REPO_ROOT, ConfigError
 
 
 def test_builders_make_valid_trees_with_the_expected_depths():
@@ -81,8 +81,8 @@ def test_cli_evaluates_a_shipped_formation_for_two_controllers(tmp_path):
 
 def test_a_formation_whose_robots_start_overlapping_is_refused_naming_both():
     from repro.config import EnvConfig, FormationConfig
-    from repro.io import ConfigError
     from repro.envs.formation import FormationEnv
+    from repro.io import ConfigError
 
     f = FormationConfig.model_validate(
         {
@@ -97,5 +97,5 @@ def test_a_formation_whose_robots_start_overlapping_is_refused_naming_both():
             "initial_poses": {"A": {"x": 0.0, "y": 0.0}, "B": {"x": -1.5, "y": 0.1}, "C": {"x": -1.5, "y": 0.0}},
         }
     )
-    with pytest.raises(ConfigError, match="'B' and 'C' start 0.10 m apart"):
+    with pytest.raises(ConfigError, match=r"'B' and 'C' start 0\.10 m apart"):
         FormationEnv(EnvConfig(), f, source="overlap.yaml")

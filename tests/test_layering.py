@@ -8,9 +8,11 @@ PKG = ROOT / "repro"
 # the layers, lowest first (README "Layout", repro/__init__.py): a module may import its own layer and the ones below
 LAYERS = [
     "io",
+    "extras",
     "config",
     "results",
     "registry",
+    "runs",
     "sim",
     "envs",
     "rollout",
@@ -93,7 +95,7 @@ def _kind_or_algo_literals(tree: ast.AST) -> set[int]:
         if isinstance(node, ast.Dict):  # {"algo": "rsac"}: an algorithm
             out |= {
                 id(v)
-                for k, v in zip(node.keys, node.values)
+                for k, v in zip(node.keys, node.values, strict=True)
                 if isinstance(k, ast.Constant) and k.value in ("kind", "algo") and isinstance(v, ast.Constant)
             }
     return out

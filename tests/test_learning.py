@@ -6,9 +6,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from repro.config import EnvConfig, LeaderConfig, TaskConfig, load_train_config
+from repro.config import EnvConfig, LeaderConfig, TaskConfig, eval_env_config, load_train_config
 from repro.envs.leader_follower import LeaderFollowerEnv
-from repro.config import eval_env_config
 from repro.learn.collect import evaluate
 from repro.learn.train import train
 

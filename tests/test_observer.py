@@ -3,11 +3,11 @@
 import numpy as np
 
 from repro.config import load_env_config, load_observer_config
-from repro.io import REPO_ROOT
 from repro.control.factory import make_controller, make_observer
 from repro.control.observer import DriveOdometry, ObserverParams, SlotKalmanFilter
 from repro.envs.leader_follower import LeaderFollowerEnv
 from repro.experiments.random_motion import random_motion_env
+from repro.io import REPO_ROOT
 from repro.rollout import rollout
 from repro.sim.leader import CallableMotion
 

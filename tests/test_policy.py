@@ -38,7 +38,7 @@ print(len(acts), hashlib.sha1(np.stack(acts).astype(np.float32).tobytes()).hexdi
 
 def test_deployed_policies_compute_in_float64_and_act_in_float32():
     ctrl = load_policy(registry.get("rsac_prev_action").checkpoint())
-    assert INFERENCE_DTYPE == torch.float64 and all(p.dtype == torch.float64 for p in ctrl.actor.parameters())
+    assert torch.float64 == INFERENCE_DTYPE and all(p.dtype == torch.float64 for p in ctrl.actor.parameters())
     a = ctrl.act(np.zeros(3, np.float32))
     assert a.dtype == np.float32 and a.shape == (3,)
 

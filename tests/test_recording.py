@@ -114,6 +114,7 @@ def test_headless_viewer_shows_the_robots(tmp_path, v_trace):
 
 def test_training_curves_recording(tmp_path):
     import json
+
     from repro.viz.recording import write_training_recording
 
     log = tmp_path / "log.jsonl"
@@ -220,7 +221,8 @@ def test_training_recording_holds_the_evaluation_episodes_on_train_step(tmp_path
 
 
 def test_adaptive_base_recording_draws_its_estimates_against_the_truth(tmp_path):
-    """``pid_observer_adaptive``'s recording: its delay and sigma estimates beside the run's true figures, and its blend's
+    """``pid_observer_adaptive``'s recording: its delay and sigma estimates beside the run's true figures, and its
+    blend's
     lost-packet share (against the true rate) and observer weight, each the trace's per-step telemetry."""
     from repro.sim.condition import with_condition
 

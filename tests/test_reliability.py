@@ -15,7 +15,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from repro.config import load_env_config, load_train_config
-from repro.io import ConfigError, TMP_PREFIX, atomic_write_text, clean_stale_temp, staged_dir
+from repro.io import TMP_PREFIX, ConfigError, atomic_write_text, clean_stale_temp, staged_dir
 
 ROOT = Path(__file__).resolve().parent.parent
 REPRO = [sys.executable, "-c", "from repro.cli import main; main()"]
@@ -161,10 +161,9 @@ def test_resume_survives_a_partly_written_last_log_line(tmp_path):
 # ----------------------------------------------------------------------------- 4. atomic outputs
 def test_staged_output_set_lands_whole_or_not_at_all(tmp_path):
     out = tmp_path / "out"
-    with pytest.raises(RuntimeError):
-        with staged_dir(out) as tmp:
-            (tmp / "summary.json").write_text("{}")
-            raise RuntimeError("disk full while writing steps.csv")
+    with pytest.raises(RuntimeError), staged_dir(out) as tmp:
+        (tmp / "summary.json").write_text("{}")
+        raise RuntimeError("disk full while writing steps.csv")
     assert not (out / "summary.json").exists()
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(TMP_PREFIX)]
     with staged_dir(out) as tmp:
@@ -214,10 +213,12 @@ def test_eval_on_a_full_disk_leaves_nothing_half_written(tmp_path, monkeypatch):
 def test_two_writers_into_one_folder_are_refused(tmp_path):
     from repro.io import OutputError, folder_lock
 
-    with folder_lock(tmp_path, "evaluation"):
-        with pytest.raises(OutputError, match="another evaluation"):
-            with folder_lock(tmp_path, "evaluation"):
-                pass
+    with (
+        folder_lock(tmp_path, "evaluation"),
+        pytest.raises(OutputError, match="another evaluation"),
+        folder_lock(tmp_path, "evaluation"),
+    ):
+        pass
 
 
 # ----------------------------------------------------------------------------- 5. silent acceptance
@@ -300,7 +301,7 @@ def test_malformed_configs_are_one_line_config_errors(tmp_path, field, value, un
         msg = str(exc)
         assert "\n" not in msg and str(p) in msg
     else:  # only a value that is valid after all may pass, and then it must be what was asked
-        assert raw and raw[0] % 3 == 0 or getattr(getattr(cfg, section), key) == value
+        assert (raw and raw[0] % 3 == 0) or getattr(getattr(cfg, section), key) == value
     assert sorted(tmp_path.iterdir()) == before  # nothing written
 
 

@@ -154,7 +154,8 @@ def test_the_string_seed_table_and_verdict_read_every_weight_seed(tmp_path):
 
 
 def test_the_randomisation_split_table_compares_each_run_with_its_shipped_seed_and_the_references(tmp_path):
-    """RESULTS' one-change table (issue 17): a run's cell is 'shipped seed -> run' at each bar point, the nominal-trained
+    """RESULTS' one-change table (issue 17): a run's cell is 'shipped seed -> run' at each bar point, the
+    nominal-trained
     form is a reference column, and the verdict counts the points where the run beats the shipped seed and the best
     classical controller."""
     from repro import registry

@@ -1,12 +1,14 @@
 """The adaptive observer-PID (MMAE over delay and noise hypotheses) and the residual RSAC on top of it."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 from repro.config import load_env_config, load_train_config, parse_model
 from repro.control.factory import make_composer, make_controller
-from repro.learn.residual import FEATURES, ResidualController
 from repro.experiments.random_motion import random_motion_env
+from repro.learn.residual import FEATURES, ResidualController
 from repro.rollout import rollout
 
 
@@ -169,7 +171,8 @@ def test_a_leader_manoeuvre_no_longer_switches_the_bank_to_its_noisiest_filter(n
 
 
 def test_the_bank_holds_the_nominal_sigma_through_the_start_up_but_still_finds_the_delay(nominal):
-    """``bank.noise_hold_periods`` (0.15.0): for that many scored periods at an episode start the bank acts on the nominal
+    """``bank.noise_hold_periods`` (0.15.0): for that many scored periods at an episode start the bank acts on the
+    nominal
     sigma hypothesis -- even behind a 5 cm sensor -- while the delay is still chosen by the evidence; after the hold the
     5 cm sensor's sigma is found. The hold ends early once the bank has acted on a delay longer than the nominal one.
     Without the hold, a tuning seed's start-up correction switches the bank's filter at the nominal sensor, and the
@@ -458,7 +461,7 @@ def test_learning_beside_collection_workers_is_bit_identical_and_resumes_exactly
     assert cfg.collect_workers == 1 and cfg.torch_threads == 1
     cfg = parse_model(type(cfg), {**cfg.model_dump(), **TINY, "total_steps": 200}, "smoke")
     env_cfg = _tiny_env()
-    first = lambda files: [float(i) for i in range(len(files))]  # noqa: E731 (the choice is not what this tests)
+    first = lambda files: [float(i) for i in range(len(files))]
     train(
         cfg, env_cfg, 0, tmp_path, progress=False, composer=composer_factory(cfg, env_cfg), select=first
     )  # 2 of 3 rounds
@@ -500,8 +503,8 @@ def test_exported_residual_runs_composed_with_its_base(tiny_residual, nominal, t
 
 
 def test_export_names_a_repository_checkpoint_relative_to_the_repository():
-    from repro.learn.export import _relative
     from repro.io import REPO_ROOT
+    from repro.learn.export import _relative
 
     assert (
         _relative(REPO_ROOT / "checkpoints" / "rsac" / "seed0" / "policy_best.pt")
@@ -695,7 +698,8 @@ def _blend(**over):
 
 
 def test_raw_pid_blend_weighs_the_observer_by_the_measured_noise_and_loss():
-    """``bank.blend`` (0.18.0): the command is w * observer + (1 - w) * pid_tuned's PID on the raw error, with w = 1 on a
+    """``bank.blend`` (0.18.0): the command is w * observer + (1 - w) * pid_tuned's PID on the raw error, with w = 1 on
+    a
     clean sensor, ``weight_at_noise_high`` once the robust sigma estimate reaches ``noise_high``, and
     ``weight_at_loss_high`` once the share of lost packets reaches ``loss_high``; the raw PID is the plain PID fed the
     same errors (a lost packet repeats the last one, as a plain PID sees it)."""
@@ -747,7 +751,7 @@ def test_blend_ramps_out_of_order_are_refused_in_one_line(tmp_path):
 
     from repro.config import ConfigError, load_adaptive_observer_config
 
-    doc = yaml.safe_load(open("configs/pid/observer_adaptive.yaml"))
+    doc = yaml.safe_load(Path("configs/pid/observer_adaptive.yaml").read_text())
     doc["bank"]["blend"]["noise_low"] = 0.05  # above noise_high
     bad = tmp_path / "oa.yaml"
     bad.write_text(yaml.safe_dump(doc))
@@ -762,7 +766,7 @@ def test_blend_only_tuning_needs_the_recorded_stages(tmp_path):
     from repro.experiments.tune_observer import run_adaptive
     from repro.io import ReproError
 
-    doc = yaml.safe_load(open("configs/pid/observer_adaptive.yaml"))
+    doc = yaml.safe_load(Path("configs/pid/observer_adaptive.yaml").read_text())
     doc.pop("tuning")
     p = tmp_path / "oa.yaml"
     p.write_text(yaml.safe_dump(doc))

@@ -2,8 +2,8 @@ import numpy as np
 import pytest
 import torch
 
-from repro.learn.buffer import EpisodeReplayBuffer
 from repro.io import CheckpointError, write_json
+from repro.learn.buffer import EpisodeReplayBuffer
 from repro.learn.run_folder import load_tensors, save_tensors
 from repro.learn.sac import SACAgent
 
@@ -94,7 +94,7 @@ def test_feed_forward_critic_on_loss_steps_only_equals_the_whole_window():
     for k in ("critic_loss", "actor_loss", "q_mean", "entropy", "alpha"):
         assert out_fast[k] == pytest.approx(out_full[k], rel=1e-5, abs=1e-7), k
     for net in ("actor", "critic"):
-        for (n, a), b in zip(getattr(fast, net).named_parameters(), getattr(full, net).parameters()):
+        for (n, a), b in zip(getattr(fast, net).named_parameters(), getattr(full, net).parameters(), strict=True):
             assert torch.allclose(a, b, atol=1e-6), (net, n)
 
 

@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 
 from repro.config import EnvConfig, FormationConfig, SensingConfig, load_formation_config
-from repro.io import REPO_ROOT
 from repro.envs import task as T
 from repro.envs.formation import FormationEnv
 from repro.experiments import strings as S
 from repro.experiments.formation import column, run_formation
+from repro.io import REPO_ROOT
 
 IDEAL = EnvConfig(sensing=SensingConfig(position_noise_std=0, angle_noise_std=0, delay_s=0))
 
@@ -134,7 +134,7 @@ def test_an_incompatible_controller_is_refused_in_one_line_and_skipped_in_a_list
     cmd = [sys.executable, "-m", "repro.cli", "eval", "formation", "--formation"]
     diamond = str(REPO_ROOT / "configs/formations/diamond_4.yaml")
     r = subprocess.run(
-        cmd + [diamond, "--controller", "pid_leader_predecessor", "--out", str(out)],
+        [*cmd, diamond, "--controller", "pid_leader_predecessor", "--out", str(out)],
         capture_output=True,
         text=True,
         timeout=300,
@@ -143,7 +143,7 @@ def test_an_incompatible_controller_is_refused_in_one_line_and_skipped_in_a_list
         r.returncode == 2 and "leader_predecessor" in r.stderr.strip().splitlines()[-1] and "Traceback" not in r.stderr
     )
     r = subprocess.run(
-        cmd + [diamond, "--controllers", "pid,pid_leader_predecessor", "--out", str(out)],
+        [*cmd, diamond, "--controllers", "pid,pid_leader_predecessor", "--out", str(out)],
         capture_output=True,
         text=True,
         timeout=300,
@@ -157,8 +157,16 @@ def test_an_incompatible_controller_is_refused_in_one_line_and_skipped_in_a_list
     lp = tmp_path / "lp.yaml"
     lp.write_text(to_yaml(_with(column(3, duration_s=2.0), topology="leader_predecessor"), "# test\n"))
     r = subprocess.run(
-        cmd
-        + [str(lp), "--controllers", "pid,pid_leader_predecessor", "--episodes", "2", "--out", str(tmp_path / "lp")],
+        [
+            *cmd,
+            str(lp),
+            "--controllers",
+            "pid,pid_leader_predecessor",
+            "--episodes",
+            "2",
+            "--out",
+            str(tmp_path / "lp"),
+        ],
         capture_output=True,
         text=True,
         timeout=300,
@@ -185,7 +193,7 @@ def test_formation_parallel_env_passes_pettingzoo_parallel_api_test():
     parallel_api_test(env, num_cycles=60)
     obs, infos = env.reset(seed=0)
     assert list(obs) == ["R2", "R3", "R4", "R5"] and obs["R2"].shape == (3,) and infos["R4"]["leader"] == "R2"
-    _, rew, term, trunc, _ = env.step({a: np.zeros(3, np.float32) for a in env.agents})
+    _, rew, _term, _trunc, _ = env.step({a: np.zeros(3, np.float32) for a in env.agents})
     assert set(rew) == set(obs) and all(isinstance(r, float) for r in rew.values())
     assert env.state().shape == env.state_space.shape
 

@@ -61,7 +61,8 @@ def test_waypoint_path_is_tracked_on_a_circle(tmp_path):
     a = 2 * np.pi * t / 20.0
     csv = tmp_path / "arc.csv"
     csv.write_text(
-        "t,x,y\n" + "".join(f"{ti:.2f},{3 * math.sin(ai):.5f},{3 - 3 * math.cos(ai):.5f}\n" for ti, ai in zip(t, a))
+        "t,x,y\n"
+        + "".join(f"{ti:.2f},{3 * math.sin(ai):.5f},{3 - 3 * math.cos(ai):.5f}\n" for ti, ai in zip(t, a, strict=True))
     )
     path = load_waypoints_csv(csv)
     env = LeaderFollowerEnv(EnvConfig(task=TaskConfig(episode_s=10.0, terminate_on_bounds=False)), leader_motion=path)
@@ -103,7 +104,7 @@ def test_k_pairs_in_one_scene_equal_k_separate_envs():
     actions = rng.uniform(-1, 1, (20, k, 3))
     vec_obs = [obs]
     for a in actions:
-        o, r, term, trunc, info = vec.step(a)
+        o, _r, _term, trunc, _info = vec.step(a)
         vec_obs.append(o)
     assert trunc.all()
     for j, s in enumerate(seeds):

@@ -50,9 +50,10 @@ def test_local_ray_with_two_workers_gives_the_serial_results(tmp_path):
 
 
 def test_packet_loss_holds_the_last_measurement_and_zero_loss_changes_nothing():
+    import numpy as np
+
     from repro.config import SensingConfig
     from repro.sim.sensing import RelativePoseSensor
-    import numpy as np
 
     truth = [np.array([2.0 + 0.1 * k, 0.0, 0.0]) for k in range(400)]
 
@@ -73,6 +74,7 @@ def test_packet_loss_holds_the_last_measurement_and_zero_loss_changes_nothing():
 @pytest.mark.slow
 def test_robustness_quick_sweep_writes_tables_figures_and_recordings(tmp_path):
     from typer.testing import CliRunner
+
     from repro.cli import app
 
     r = CliRunner().invoke(
@@ -109,6 +111,7 @@ def test_robustness_quick_sweep_writes_tables_figures_and_recordings(tmp_path):
 
 def test_sweep_train_runs_each_name_and_seed_once(tmp_path):
     from typer.testing import CliRunner
+
     from repro.cli import app
 
     args = ["sweep", "train", "--names", "sac", "--seeds", "0,1", "--steps", "300", "--serial", "--out", str(tmp_path)]

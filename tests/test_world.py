@@ -73,9 +73,9 @@ def test_nan_command_stops_the_robot():
 def _trajectory(seed_twists):
     w = World(EnvConfig(), ["a", "b"])
     out = []
-    for episode in range(2):  # reset in place between episodes
+    for _episode in range(2):  # reset in place between episodes
         w.reset(np.array([[0.0, 0.0, 0.1], [-2.0, 0.5, 0.0]]))
-        for k, tw in enumerate(seed_twists):
+        for _k, tw in enumerate(seed_twists):
             w.set_command(0, tw)
             w.set_command(1, tw[::-1])
             w.step()

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Optional
+from typing import NoReturn
 
 import typer
 from rich.console import Console
@@ -21,8 +21,11 @@ TRAINABLE = " | ".join(registry.trainable())
 SPEED_RANGE = (0.05, 3.0)  # m/s: leader max speeds an evaluation accepts
 
 
-def fail(msg: str, code: int = 2) -> None:
-    err_console.print(f"[red]error:[/red] {msg}", highlight=False, soft_wrap=True)
+def fail(msg: str, code: int = 2) -> NoReturn:
+    from rich.markup import escape
+
+    # escaped: a message's own brackets ("pip install 'repro[ray]'", "[0, 1]") are text, not rich markup
+    err_console.print(f"[red]error:[/red] {escape(msg)}", highlight=False, soft_wrap=True)
     raise typer.Exit(code)
 
 
@@ -81,13 +84,18 @@ WORKERS = typer.Option(2, help="Local Ray: CPUs (parallel jobs) to use.")
 ADDRESS = typer.Option(None, help="An existing Ray cluster (HOST:PORT from `ray start --head`); default: local Ray.")
 
 
-def runner_opts(serial: bool, workers: int, address: Optional[str]) -> dict:
+def runner_opts(serial: bool, workers: int, address: str | None) -> dict:
     if workers < 1:
         fail(f"--workers: at least 1 (got {workers})")
     from repro.experiments.sweep import check_reachable, ray_address
 
-    if not serial and ray_address(address):
-        check_reachable(ray_address(address))  # one line within seconds, before any progress bar
+    if not serial:
+        from repro.extras import require
+
+        where = ray_address(address)
+        require("ray", "--address" if where else "a Ray sweep (give --serial to run it here without Ray)")
+        if where:
+            check_reachable(where)  # one line within seconds, before any progress bar
     return {"runner": "serial" if serial else "ray", "workers": workers, "address": address}
 
 
@@ -96,10 +104,9 @@ def run_sweep(jobs, out: Path, opts: dict, title: str):
     from repro.io import folder_lock
 
     n = len(unique_jobs(jobs))
-    with folder_lock(out, "sweep"):
-        with eval_progress(n, title) as bar:
-            task = bar.add_task("jobs", total=n)
-            return run_jobs(jobs, out, progress=lambda: bar.advance(task), **opts)
+    with folder_lock(out, "sweep"), eval_progress(n, title) as bar:
+        task = bar.add_task("jobs", total=n)
+        return run_jobs(jobs, out, progress=lambda: bar.advance(task), **opts)
 
 
 # the condition options of `repro eval random-motion|path`: the env runs them, the controller is not told
@@ -162,7 +169,8 @@ def record_trace(trace, path: Path, env_cfg, spawn: bool, extra: dict | None = N
 
     info = write_recording(trace, path, env_cfg, extra)
     console.print(
-        f"recording {info['path']} ({info['bytes'] / 1e6:.2f} MB, {info['seconds']:.2f} s); open it with: rerun {info['path']}"
+        f"recording {info['path']} ({info['bytes'] / 1e6:.2f} MB, {info['seconds']:.2f} s); open it with: "
+        f"rerun {info['path']}"
     )
     if spawn:
         import subprocess
@@ -182,6 +190,7 @@ def formation_controllers(names: list[str], form, source) -> list[str]:
     ]
     if skipped:
         console.print(
-            f"skipped (need topology leader_predecessor; {source} gives {', '.join(sorted(heard))}): {', '.join(skipped)}"
+            f"skipped (need topology leader_predecessor; {source} gives {', '.join(sorted(heard))}): "
+            f"{', '.join(skipped)}"
         )
     return [c for c in names if c not in skipped]

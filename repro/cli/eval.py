@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Optional
 
 import typer
 
@@ -12,7 +11,6 @@ from repro.cli.common import (
     DELAY,
     DRIVE,
     EVALUABLE,
-    formation_controllers,
     LOSS,
     MASS,
     NOISE,
@@ -22,6 +20,7 @@ from repro.cli.common import (
     console,
     eval_progress,
     fail,
+    formation_controllers,
     guarded,
     pin_threads,
     print_summary,
@@ -37,13 +36,13 @@ app = typer.Typer(help="Evaluate controllers (Fig. 7, 8, 9; your own leader path
 @guarded
 def eval_v_shape(
     controller: str = typer.Option(registry.DEFAULT_CONTROLLER, help=EVALUABLE),
-    record: Optional[Path] = typer.Option(None, help="Write a Rerun recording (.rrd) here."),
+    record: Path | None = typer.Option(None, help="Write a Rerun recording (.rrd) here."),
     seed: int = typer.Option(0, min=0, help="Seed (sensor noise, >= 0)."),
     out: Path = typer.Option(Path("out/v_shape"), help="Folder for summary.json and steps.csv."),
     formation: Path = typer.Option(CONFIG_DIR / "formations" / "v_shape.yaml", help="Formation config."),
-    leader: Optional[Path] = typer.Option(None, help="Leader path CSV (t,x,y[,yaw]) instead of the formation's."),
+    leader: Path | None = typer.Option(None, help="Leader path CSV (t,x,y[,yaw]) instead of the formation's."),
     env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
-    checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
+    checkpoint: Path | None = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
     spawn: bool = typer.Option(False, help="Also open the Rerun viewer (needs a display)."),
 ):
     """Fig. 7: five robots form a V; each follower sees only its own leader."""
@@ -75,16 +74,16 @@ def eval_v_shape(
 def eval_formation(
     formation: Path = typer.Option(..., help="Formation config: any tree of up to 100 robots (YAML)."),
     controller: str = typer.Option(registry.DEFAULT_FORMATION_CONTROLLER, help=EVALUABLE),
-    controllers: Optional[str] = typer.Option(
+    controllers: str | None = typer.Option(
         None,
         help="Comma-separated controllers (overrides --controller); outputs per controller under OUT/<controller>/.",
     ),
     seed: int = typer.Option(0, min=0, help="Seed of the first episode (sensor noise, >= 0)."),
     episodes: int = typer.Option(1, min=1, max=100, help="Episodes, seeds SEED, SEED+1, ... (1-100)."),
-    record: Optional[Path] = typer.Option(None, help="Recording of the (first) controller's first episode (.rrd)."),
+    record: Path | None = typer.Option(None, help="Recording of the (first) controller's first episode (.rrd)."),
     out: Path = typer.Option(Path("out/formation"), help="Folder for summary.json, steps.csv, formation.png."),
     env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
-    checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (one controller only)."),
+    checkpoint: Path | None = typer.Option(None, help="Policy folder (one controller only)."),
 ):
     """Any formation: per-follower errors, error vs depth and the last-over-first ratio (string stability)."""
     from repro.config import load_formation_config
@@ -250,20 +249,20 @@ def eval_random_motion(
     max_speed: float = typer.Option(1.0, help="Leader max speed in m/s, 0.05-3 (Fig. 8: 0.4 ... 1.5)."),
     episodes: int = typer.Option(10, min=1, help="Episodes, on seeds seed, seed+1, ..."),
     seed: int = typer.Option(0, min=0, help="First seed (>= 0)."),
-    record: Optional[Path] = typer.Option(None, help="Recording of the first episode (.rrd)."),
-    record_dir: Optional[Path] = typer.Option(None, help="One recording per episode in this folder."),
+    record: Path | None = typer.Option(None, help="Recording of the first episode (.rrd)."),
+    record_dir: Path | None = typer.Option(None, help="One recording per episode in this folder."),
     out: Path = typer.Option(Path("out/random_motion"), help="Folder for summary.json and steps.csv."),
     env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
-    checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
-    controllers: Optional[str] = typer.Option(
+    checkpoint: Path | None = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
+    controllers: str | None = typer.Option(
         None, help="Compare: comma-separated controllers on the same seeds; --record writes one side-by-side recording."
     ),
     spawn: bool = typer.Option(False, help="Also open the Rerun viewer (needs a display)."),
-    delay: Optional[float] = DELAY,
-    loss: Optional[float] = LOSS,
-    noise: Optional[float] = NOISE,
-    mass_scale: Optional[float] = MASS,
-    accel_limit_scale: Optional[float] = DRIVE,
+    delay: float | None = DELAY,
+    loss: float | None = LOSS,
+    noise: float | None = NOISE,
+    mass_scale: float | None = MASS,
+    accel_limit_scale: float | None = DRIVE,
 ):
     """Fig. 8/9: two robots, the leader in random motion at a given max speed (optionally under a condition)."""
     cond = (delay, loss, noise, mass_scale, accel_limit_scale)
@@ -281,19 +280,19 @@ def eval_path(
     controller: str = typer.Option(registry.DEFAULT_CONTROLLER, help=EVALUABLE),
     episodes: int = typer.Option(1, min=1, help="Episodes (the seeds change the follower's start and the noise)."),
     seed: int = typer.Option(0, min=0, help="First seed (>= 0)."),
-    record: Optional[Path] = typer.Option(None, help="Recording of the first episode (.rrd)."),
+    record: Path | None = typer.Option(None, help="Recording of the first episode (.rrd)."),
     out: Path = typer.Option(Path("out/path"), help="Folder for summary.json and steps.csv."),
     env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
-    checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
-    controllers: Optional[str] = typer.Option(
+    checkpoint: Path | None = typer.Option(None, help="Policy folder (default checkpoints/CONTROLLER/seed0)."),
+    controllers: str | None = typer.Option(
         None, help="Compare: comma-separated controllers; --record writes one side-by-side recording."
     ),
     spawn: bool = typer.Option(False, help="Also open the Rerun viewer (needs a display)."),
-    delay: Optional[float] = DELAY,
-    loss: Optional[float] = LOSS,
-    noise: Optional[float] = NOISE,
-    mass_scale: Optional[float] = MASS,
-    accel_limit_scale: Optional[float] = DRIVE,
+    delay: float | None = DELAY,
+    loss: float | None = LOSS,
+    noise: float | None = NOISE,
+    mass_scale: float | None = MASS,
+    accel_limit_scale: float | None = DRIVE,
 ):
     """Two robots, the leader following YOUR path (a path tracker drives it along the waypoints)."""
     from repro.sim.leader import load_waypoints_csv

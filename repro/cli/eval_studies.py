@@ -4,7 +4,6 @@ on the held-out tuning seeds, and the measured variants of RESULTS.md."""
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Optional
 
 import typer
 
@@ -17,7 +16,7 @@ def eval_validate(
     controller: str = typer.Option(..., help=EVALUABLE),
     checkpoints: str = typer.Option("", help="Comma-separated run folders or weights files (trained controllers)."),
     env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="The nominal environment config."),
-    out: Optional[Path] = typer.Option(None, help="Also write the rows as JSON here."),
+    out: Path | None = typer.Option(None, help="Also write the rows as JSON here."),
     workers: int = typer.Option(2, min=1, max=64, help="Worker processes."),
     episodes: int = typer.Option(
         5,
@@ -33,13 +32,13 @@ def eval_validate(
         "2000 and up are fresh motions that no tuning, selection or evaluation uses "
         "(the sweep's are 0-9).",
     ),
-    against: Optional[str] = typer.Option(
+    against: str | None = typer.Option(
         None,
         help="Also run this classical entry on the same motions and "
         "compare every candidate with it episode by episode (paired 95 % "
         "intervals; e.g. a residual against its base alone).",
     ),
-    classical_config: Optional[Path] = typer.Option(
+    classical_config: Path | None = typer.Option(
         None,
         help="Build the classical --controller from this "
         "config file instead of its registry config (a variant "
@@ -63,7 +62,7 @@ def eval_validate(
         if episodes < 2:
             fail("--against: pairs need --episodes >= 2")
     candidate = controller if classical_config is None else _classical_variant(controller, classical_config, env_config)
-    cks = [c.strip() for c in checkpoints.split(",") if c.strip()] or [None]
+    cks: list[str | None] = [c.strip() for c in checkpoints.split(",") if c.strip()] or [None]
     for ck in cks:
         if ck is not None and not Path(ck).exists():
             fail(f"--checkpoints: {ck} does not exist")
@@ -81,22 +80,22 @@ def eval_validate(
     base = rows[0] if ref else None
     for r in rows:
         console.print(
-            f"{r['checkpoint'] or r.get('classical_config') or r['controller']}: mean {r['mean_distance_m']:.4f} m over {len(CONDITIONS)} "
+            f"{r['checkpoint'] or r.get('classical_config') or r['controller']}: mean "
+            f"{r['mean_distance_m']:.4f} m over {len(CONDITIONS)} "
             f"conditions, {r['lost']} lost"
         )
         if base is not None and r is not base:
             r["paired"] = paired_against(r, base)
-            cells = [
-                f"{c} {p['ratio']:.3f}{' ABOVE' if p['verdict'] == 'above' else (' below' if p['verdict'] == 'below' else '')}"
-                for c, p in r["paired"].items()
-            ]
+            mark = {"above": " ABOVE", "below": " below"}
+            cells = [f"{c} {p['ratio']:.3f}{mark.get(p['verdict'], '')}" for c, p in r["paired"].items()]
             console.print(f"  over {against} (x, paired 95 %): " + "; ".join(cells))
     if out:
         write_json(rows, out)
 
 
 def _classical_variant(controller: str, path: Path, env_config: Path = CONFIG_DIR / "env.yaml"):
-    """``--classical-config``: the registry entry ``controller`` (a classical one) built from ``path``. The factory builds
+    """``--classical-config``: the registry entry ``controller`` (a classical one) built from ``path``. The factory
+    builds
     it once here, so a file that does not load as that entry's config fails in one line naming it and the field."""
     import dataclasses
 
@@ -127,11 +126,11 @@ def _classical_variant(controller: str, path: Path, env_config: Path = CONFIG_DI
 
 @guarded
 def eval_ablations(
-    only: Optional[str] = typer.Option(None, help="Comma-separated variant names (default: all with weights)."),
+    only: str | None = typer.Option(None, help="Comma-separated variant names (default: all with weights)."),
     out: Path = typer.Option(Path("results/ablations"), help="Folder; one sub-folder per variant."),
     episodes: int = typer.Option(10, min=1, help="Episodes per variant, on seeds 0, 1, ..."),
 ):
-    """The measured variants of RESULTS.md on the Fig. 8 protocol (configs/ablations/variants.yaml)."""
+    """The measured variants of RESULTS.md on the Fig. 8 protocol (configs/runs.yaml variants)."""
     from repro.experiments.ablations import available, run_variant, variants
 
     names = {v.name for v in variants()}

@@ -16,6 +16,7 @@ from repro.cli import eval as eval_cli
 from repro.cli import eval_studies
 from repro.cli import record as record_cli
 from repro.cli import results as results_cli
+from repro.cli import runs as runs_cli
 from repro.cli import sweep as sweep_cli
 from repro.cli import train as train_cli
 from repro.cli.common import console, err_console
@@ -43,16 +44,20 @@ eval_cli.app.command("ablations")(eval_studies.eval_ablations)
 app.add_typer(eval_cli.app, name="eval")
 app.add_typer(record_cli.app, name="record")
 app.add_typer(sweep_cli.app, name="sweep")
+app.add_typer(runs_cli.app, name="runs")
 
 
 def main() -> None:
     """The console script: typer's app, with usage errors as one line (exit 2) instead of a panel."""
+    import importlib
+
+    from rich.markup import escape
+
     try:  # typer >= 0.2x vendors its own click; a separately installed click (ray needs one) is not typer's
-        from typer import _click as click
-        from typer._click.exceptions import NoArgsIsHelpError
+        click = importlib.import_module("typer._click")
     except ImportError:
-        import click
-        from click.exceptions import NoArgsIsHelpError  # click >= 8.2
+        click = importlib.import_module("click")
+    NoArgsIsHelpError = click.exceptions.NoArgsIsHelpError  # click >= 8.2
     try:
         rv = app(standalone_mode=False)
     except (typer.Exit, getattr(click.exceptions, "Exit", typer.Exit)) as exc:
@@ -67,10 +72,10 @@ def main() -> None:
         ctx = (
             f" (see 'repro {' '.join(exc.ctx.command_path.split()[1:])} --help')".replace("  ", " ") if exc.ctx else ""
         )
-        err_console.print(f"[red]error:[/red] {exc.format_message()}{ctx}", highlight=False, soft_wrap=True)
+        err_console.print(f"[red]error:[/red] {escape(exc.format_message() + ctx)}", highlight=False, soft_wrap=True)
         sys.exit(2)
     except click.exceptions.ClickException as exc:
-        err_console.print(f"[red]error:[/red] {exc.format_message()}", highlight=False, soft_wrap=True)
+        err_console.print(f"[red]error:[/red] {escape(exc.format_message())}", highlight=False, soft_wrap=True)
         sys.exit(exc.exit_code)
     except KeyboardInterrupt:
         err_console.print("interrupted")

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Optional
 
 import typer
 from rich.table import Table
@@ -68,7 +67,7 @@ def record_training(
 @guarded
 def record_screenshot(
     path: Path = typer.Argument(..., help="A .rrd file."),
-    time_s: Optional[float] = typer.Option(None, "--time", help="sim_time to show, in s."),
+    time_s: float | None = typer.Option(None, "--time", help="sim_time to show, in s."),
     output: Path = typer.Option(Path("shot.png"), "-o", "--output", help="PNG to write."),
     size: str = typer.Option("1600x900", help="Window size WxH."),
 ):

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import time
 from pathlib import Path
-from typing import Optional
 
 import typer
 from rich.table import Table
@@ -42,13 +41,16 @@ def world_info(
     console.print(t)
     rc, wc = cfg.robot, cfg.world
     console.print(
-        f"wheel radius {rc.wheel_radius} m, lx {rc.half_length} m, ly {rc.half_width} m, wheel limit {rc.max_wheel_speed} rad/s"
+        f"wheel radius {rc.wheel_radius} m, lx {rc.half_length} m, ly {rc.half_width} m, wheel limit "
+        f"{rc.max_wheel_speed} rad/s"
     )
     console.print(
-        f"command limits vx [{rc.vx.low}, {rc.vx.high}] m/s, vy [{rc.vy.low}, {rc.vy.high}] m/s, wz [{rc.wz.low}, {rc.wz.high}] rad/s"
+        f"command limits vx [{rc.vx.low}, {rc.vx.high}] m/s, vy [{rc.vy.low}, {rc.vy.high}] m/s, wz "
+        f"[{rc.wz.low}, {rc.wz.high}] rad/s"
     )
     console.print(
-        f"accel limits {rc.max_linear_accel} m/s^2, {rc.max_angular_accel} rad/s^2; control {wc.control_hz} Hz x {wc.substeps} substeps; floor {2 * wc.floor_half_size:.0f} m square"
+        f"accel limits {rc.max_linear_accel} m/s^2, {rc.max_angular_accel} rad/s^2; control {wc.control_hz} Hz "
+        f"x {wc.substeps} substeps; floor {2 * wc.floor_half_size:.0f} m square"
     )
     world.reset(np.array([[0, 0, 0], [-2, 0, 0]]))
     world.set_command(0, [1.0, 0, 0.2])
@@ -69,8 +71,8 @@ def figure_cmd(
     out: Path = typer.Option(Path("results"), help="Output folder."),
     episodes: int = typer.Option(10, min=1, help="Episodes per speed and controller (fig8/fig9)."),
     seed: int = typer.Option(0, min=0, help="First seed (same for every controller, >= 0)."),
-    speeds: Optional[str] = typer.Option(None, help="Comma-separated speeds (default 0.4,0.5,...,1.5)."),
-    workers: Optional[int] = typer.Option(None, min=1, help="Parallel worker processes (default: CPU count)."),
+    speeds: str | None = typer.Option(None, help="Comma-separated speeds (default 0.4,0.5,...,1.5)."),
+    workers: int | None = typer.Option(None, min=1, help="Parallel worker processes (default: CPU count)."),
     record: bool = typer.Option(True, help="Save Rerun recordings next to the figures."),
     force: bool = typer.Option(False, help="Re-run cached random-motion runs."),
     env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
@@ -139,7 +141,7 @@ def bench_cmd(
     if profile:
         from repro.experiments.cost import compiled_update, profile_gradient_step, two_core_scaling
 
-        config = str(CONFIG_DIR.parent / registry.get(registry.DEFAULT_CONTROLLER).train_config)
+        config = str(registry.get(registry.DEFAULT_CONTROLLER).train_path)
         res = profile_gradient_step(config)
         res["scaling"] = sc = two_core_scaling(config)
         res["compiled"] = cu = compiled_update(config)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Optional
 
 import typer
 
@@ -23,7 +22,6 @@ from repro.cli.common import (
     runner_opts,
 )
 from repro.config import CONFIG_DIR, load_env_config, load_train_config
-from repro.io import REPO_ROOT
 
 app = typer.Typer(
     help="Sweeps as independent jobs on Ray (local by default, --address for a cluster); "
@@ -43,7 +41,7 @@ def sweep_eval(
     out: Path = typer.Option(Path("out/sweep_eval"), help="Sweep folder (jobs/<key>/summary.json)."),
     serial: bool = SERIAL,
     workers: int = WORKERS,
-    address: Optional[str] = ADDRESS,
+    address: str | None = ADDRESS,
 ):
     """Evaluate controllers x speeds (the Fig. 8 protocol), one job each."""
     from repro.experiments.sweep import eval_job, job_dir
@@ -58,7 +56,7 @@ def sweep_eval(
     env_cfg = load_env_config(env_config)
     jobs = [eval_job(c, env_cfg, v, episodes, seed) for c in names for v in vs]
     res = run_sweep(jobs, out, runner_opts(serial, workers, address), "eval jobs")
-    for j, s in zip(jobs, res):
+    for j, s in zip(jobs, res, strict=True):
         console.print(
             f"{j['controller']} @ {j['max_speed']} m/s: {s['distance_error_mean_m']:.4f} m, "
             f"{s['angle_error_mean_deg']:.2f} deg ({job_dir(out, j)})"
@@ -70,13 +68,13 @@ def sweep_eval(
 def sweep_train(
     names: str = typer.Option(registry.DEFAULT_CONTROLLER, help=f"Comma-separated: {TRAINABLE}."),
     seeds: str = typer.Option("0,1,2", help="Comma-separated seeds."),
-    config: Optional[Path] = typer.Option(None, help="Training config for every name (default: each registry config)."),
-    steps: Optional[int] = typer.Option(None, min=1, help="Override the env-step budget."),
+    config: Path | None = typer.Option(None, help="Training config for every name (default: each registry config)."),
+    steps: int | None = typer.Option(None, min=1, help="Override the env-step budget."),
     env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
     out: Path = typer.Option(Path("out/sweep_train"), help="Sweep folder: runs in OUT/runs/<name>/seed<k>."),
     serial: bool = SERIAL,
     workers: int = WORKERS,
-    address: Optional[str] = ADDRESS,
+    address: str | None = ADDRESS,
 ):
     """Train names x seeds, one job each (RSAC and SAC-MLP; a killed sweep resumes every run)."""
     from repro.config import parse_model
@@ -95,7 +93,7 @@ def sweep_train(
             fail(
                 f"--names: {n!r} is not one of {', '.join(x for x in registry.trainable() if registry.get(x).learned)}"
             )
-        path = config or (REPO_ROOT / registry.get(n).train_config)
+        path = config or (registry.get(n).train_path)
         cfg = load_train_config(path)
         if steps:
             cfg = parse_model(
@@ -114,7 +112,7 @@ def sweep_train(
 @app.command("robustness")
 @guarded
 def sweep_robustness(
-    controllers: Optional[str] = typer.Option(
+    controllers: str | None = typer.Option(
         None, help="Comma-separated (default: every shipped controller + pid_tuned + pid_observer)."
     ),
     episodes: int = typer.Option(10, min=1, help="Episodes per point (seeds seed, seed+1, ...)."),
@@ -131,7 +129,7 @@ def sweep_robustness(
     out: Path = typer.Option(Path("results/robustness"), help="Output folder."),
     serial: bool = SERIAL,
     workers: int = WORKERS,
-    address: Optional[str] = ADDRESS,
+    address: str | None = ADDRESS,
 ):
     """Delay, packet loss, pose noise, leader speed (one at a time) and delay x loss: figures, tables, recordings."""
     from repro.experiments import robustness as R

@@ -6,7 +6,6 @@ import math
 import shlex
 import sys
 from pathlib import Path
-from typing import Optional
 
 import typer
 
@@ -18,20 +17,20 @@ from repro.config import CONFIG_DIR, load_env_config, load_train_config
 @guarded
 def train_cmd(
     name: str = typer.Argument(..., help=f"What to train: {TRAINABLE}."),
-    config: Optional[Path] = typer.Option(None, help="Training config; default: the registry's config of NAME."),
-    env_config: Optional[Path] = typer.Option(
+    config: Path | None = typer.Option(None, help="Training config; default: the registry's config of NAME."),
+    env_config: Path | None = typer.Option(
         None, help="Environment config; default: the training config's env: (configs/env.yaml if none)."
     ),
     seed: int = typer.Option(0, min=0, help="Seed (>= 0)."),
-    out: Optional[Path] = typer.Option(None, help="Output folder; default runs/NAME/seedN."),
+    out: Path | None = typer.Option(None, help="Output folder; default runs/NAME/seedN."),
     resume: bool = typer.Option(False, help="Continue a killed run from out/resume.pt."),
     force: bool = typer.Option(False, help="Overwrite a run already in --out."),
-    steps: Optional[int] = typer.Option(None, min=1, help="Override the env-step budget (>= 1; smoke runs)."),
-    threads: Optional[int] = typer.Option(
+    steps: int | None = typer.Option(None, min=1, help="Override the env-step budget (>= 1; smoke runs)."),
+    threads: int | None = typer.Option(
         None, min=1, max=64, help="Override the config's torch_threads (1 when two trainings share 2 cores)."
     ),
     progress: bool = typer.Option(True, help="Show a progress bar."),
-    record: Optional[Path] = typer.Option(None, help="Also write the training curves to this .rrd."),
+    record: Path | None = typer.Option(None, help="Also write the training curves to this .rrd."),
 ):
     """Train a controller with motion-augmented episodes; writes weights, log and provenance."""
     from repro.config import parse_model
@@ -39,7 +38,7 @@ def train_cmd(
     if name not in registry.trainable():
         fail(f"unknown algorithm {name!r}; choose one of {', '.join(registry.trainable())}")
     spec = registry.get(name)
-    path = config or (CONFIG_DIR.parent / spec.train_config)
+    path = config or (spec.train_path)
     cfg = load_train_config(path)
     if cfg.algo != spec.algo:
         fail(f"{path}: algo: is {cfg.algo!r} but {name} trains with {spec.algo!r}")
@@ -72,8 +71,11 @@ def train_cmd(
             select=selection_for(cfg, name, progress),
         )
     else:
-        from repro.learn.sb3_baselines import train_sb3
+        from repro.extras import require
         from repro.learn.run_folder import check_out_dir
+
+        require("stable_baselines3", f"repro train {name}")
+        from repro.learn.sb3_baselines import train_sb3
 
         check_out_dir(out, resume=False, force=force)
         res = train_sb3(cfg, env_cfg, seed, out, progress=progress, command=command)
@@ -94,7 +96,7 @@ def check_cmd(
         registry.DEFAULT_CONTROLLER, help="rsac | rsac_critic_prev_action | sac, or a registry RSAC variant."
     ),
     seed: int = typer.Option(0, min=0, help="Seed (>= 0)."),
-    steps: Optional[int] = typer.Option(None, min=1, help="Env steps (default: the config's, 50k)."),
+    steps: int | None = typer.Option(None, min=1, help="Env steps (default: the config's, 50k)."),
     config: Path = typer.Option(CONFIG_DIR / "checks" / "pendulum.yaml", help="The check's learner config."),
     eval_every: int = typer.Option(5000, min=1, help="Evaluate every N env steps."),
     eval_episodes: int = typer.Option(10, min=1, help="Deterministic evaluation episodes."),
@@ -125,10 +127,8 @@ def export_cmd(
         help="A trained controller of the registry: "
         + " | ".join(n for n in registry.evaluable() if registry.get(n).learned),
     ),
-    checkpoint: Optional[Path] = typer.Option(None, help="Policy folder (default checkpoints/NAME/seed0)."),
-    which: Optional[str] = typer.Option(
-        None, help="best | final weights (default: the ones the registry entry loads)."
-    ),
+    checkpoint: Path | None = typer.Option(None, help="Policy folder (default checkpoints/NAME/seed0)."),
+    which: str | None = typer.Option(None, help="best | final weights (default: the ones the registry entry loads)."),
     out: Path = typer.Option(..., "-o", "--out", help="The .onnx file to write."),
 ):
     """Export a trained actor to ONNX (LSTM state as explicit inputs/outputs); run it with --controller onnx:FILE."""
@@ -144,7 +144,10 @@ def export_cmd(
         fail(f"--which: choose best or final (got {which!r})")
     from repro.learn.export import export_policy
 
-    meta = export_policy(checkpoint or spec.checkpoint(), out, which)
+    folder = checkpoint or spec.checkpoint()
+    if folder is None:
+        fail(f"{name} has no weights to export")
+    meta = export_policy(folder, out, which)
     console.print(
         f"wrote {out}: {meta['algo']} ({'LSTM' if meta['recurrent'] else 'MLP'} {meta['hidden']}), "
         f"max |torch - onnxruntime| {meta['max_abs_diff']:.1e} over 200 steps"
@@ -159,7 +162,7 @@ def tune_cmd(
         "forgetting; string: pid_leader_predecessor and pid_observer_string.",
     ),
     env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
-    out: Optional[Path] = typer.Option(None, help="Config to (re)write (observer only; default: the registry's)."),
+    out: Path | None = typer.Option(None, help="Config to (re)write (observer only; default: the registry's)."),
     blend_only: bool = typer.Option(
         False,
         "--blend-only",
@@ -177,12 +180,12 @@ def tune_cmd(
     from repro.experiments import tune_observer as TO
 
     env_cfg = load_env_config(env_config)
-    path_of = lambda name: CONFIG_DIR.parent / registry.get(name).pid_config
+    path_of = lambda name: registry.get(name).pid_path
     with Progress(console=console) as bar:
         if what == "observer":
             out = out or path_of(registry.OBSERVER_PID)
             task = bar.add_task("tuning pid_observer", total=len(TO.KP) * len(TO.ACCEL_PSD))
-            best = TO.run(env_cfg, out, progress=lambda: bar.advance(task))
+            best = TO.run(env_cfg, out, progress=lambda task=task: bar.advance(task))
             console.print(
                 f"pid_observer: best kp {best['kp']}, accel_psd {best['accel_psd']} "
                 f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}"
@@ -204,7 +207,7 @@ def tune_cmd(
         base = load_observer_config(path_of(registry.OBSERVER_PID))
         for name, grid in ((registry.STRING_REFERENCES[0], S.LP_GRID), (registry.STRING_REFERENCES[1], S.OBS_GRID)):
             task = bar.add_task(f"tuning {name}", total=math.prod(len(v) for v in grid.values()))
-            best = S.run(env_cfg, name, path_of(name), base, progress=lambda: bar.advance(task))
+            best = S.run(env_cfg, name, path_of(name), base, progress=lambda task=task: bar.advance(task))
             console.print(f"{name}: best {best} on the tuning seeds; wrote {path_of(name)}")
 
 
@@ -212,12 +215,13 @@ def tune_cmd(
 def ladder_cmd(
     rungs: str = typer.Option("a,b,c,d,e", help="Comma-separated rungs (a: easiest ... e: the paper's)."),
     seed: int = typer.Option(0, min=0, help="Training seed (>= 0)."),
-    steps: Optional[int] = typer.Option(None, min=1, help="Env-step budget per run (default: the registry configs')."),
+    steps: int | None = typer.Option(None, min=1, help="Env-step budget per run (default: the registry configs')."),
     train: bool = typer.Option(True, help="Train missing runs (--no-train: evaluate what exists)."),
     results: Path = typer.Option(Path("results"), help="Results folder (ladder/<rung>/<controller>/)."),
     progress: bool = typer.Option(True, help="Show progress bars."),
 ):
-    """The difficulty ladder: train RSAC and SAC-MLP on rungs that each add one difficulty, evaluate with the tuned PID."""
+    """The difficulty ladder: train RSAC and SAC-MLP on rungs that each add one difficulty, evaluate with the tuned
+    PID."""
     from repro.experiments.ladder import LEARNERS, RUNGS, evaluate_rung, ladder_table, train_rung
     from repro.io import atomic_write_text
 

@@ -168,7 +168,7 @@ class SecondDifferenceNoise:
             # its standard deviation under white noise of sigma s, in units of s (sqrt(6) at unit spacing)
             scale = math.sqrt(1 / h2**2 + (1 / h1 + 1 / h2) ** 2 + 1 / h1**2)
             if self.diffs is None:
-                self.diffs = np.empty((self.window,) + d.shape)
+                self.diffs = np.empty((self.window, *d.shape))
             self.diffs[self.count % self.window] = (
                 np.abs(d) / scale
             )  # (D, 2), each a draw of |N(0, s^2)| under white noise
@@ -180,6 +180,8 @@ class SecondDifferenceNoise:
     def sigma(self, delay_index: int) -> float:
         # the median (np.median's value to the bit: the middle one, or the mean of the two) by a partial sort, a tenth
         # of np.median's cost at these sizes; it runs every period of every pair
+        if self.diffs is None:
+            raise RuntimeError("sigma() before any difference was added")
         v = self.diffs[: len(self), delay_index].ravel()
         h = v.size // 2
         if v.size % 2:
@@ -189,7 +191,8 @@ class SecondDifferenceNoise:
 
 
 class RawPIDBlend:
-    """The blend of 0.18.0 (``bank.blend``, ``repro.config.RawPIDBlendConfig``): where the sensor is noisy or packets are lost,
+    """The blend of 0.18.0 (``bank.blend``, ``repro.config.RawPIDBlendConfig``): where the sensor is noisy or packets
+    are lost,
     the command moves toward a plain PID on the raw measured error (``pid_tuned``'s gains).
 
     Why: with a 5 cm sensor or half the packets lost, ``pid_tuned`` -- no filter, no feedforward, no delay
@@ -336,7 +339,7 @@ class AdaptiveObserverPIDController(SlotTracking):
         self.logw[self.best] = self.prior_nats
         self.scored_periods = 0
         self.hold_released = False
-        self._last_obs: np.ndarray | None = None
+        self._last_obs = None
         if self.noise_mad is not None:
             self.noise_mad.reset()
         if self.blend is not None:
@@ -387,7 +390,7 @@ class AdaptiveObserverPIDController(SlotTracking):
         j = self.best % S
         if holding:
             j = self.nominal % S
-        elif len(self.noise_mad) >= self.noise_min_samples:
+        elif self.noise_mad is not None and len(self.noise_mad) >= self.noise_min_samples:
             s_hat = max(self.noise_mad.sigma(self.best // S), 1e-5)
             j = int(np.argmin(np.abs(np.log(self.sigmas) - math.log(s_hat))))
         lead = j + S * int(np.argmax(self.logw[j::S]))  # hypotheses are (delay, sigma) flattened, sigma fastest

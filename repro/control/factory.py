@@ -3,33 +3,57 @@
 from __future__ import annotations
 
 import hashlib
+from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 from repro import registry
 from repro.config import EnvConfig, ObserverPIDConfig, load_observer_config, load_pid_config
-from repro.io import REPO_ROOT, ReproError
 from repro.control.base import OwnLeaderOnly, SafeController
-from repro.control.onnx_policy import OnnxPolicyController, onnx_path
 from repro.control.observer import ObserverParams, ObserverPIDController
+from repro.control.onnx_policy import OnnxPolicyController, onnx_path
 from repro.control.pid import PIDController, PIDGains
 from repro.envs import task as T
+from repro.io import REPO_ROOT, ReproError
+
+if TYPE_CHECKING:
+    from repro.config import AdaptiveObserverPIDConfig, RawPIDBlendConfig, TrainConfig
+    from repro.control.adaptive_observer import AdaptiveObserverPIDController, RawPIDBlend
+    from repro.learn.actor_inputs import ActorInputs
+    from repro.learn.residual import ResidualComposer
+
+
+class BuildRequest(NamedTuple):
+    """What a kind's builder gets: the entry, the nominal config it is built from, its weights folder (None: the
+    shipped ones), a sliding actor window, and the run's true condition (an oracle entry's only)."""
+
+    spec: registry.ControllerSpec
+    env_cfg: EnvConfig
+    checkpoint: Path | None
+    actor_window: int | None
+    true_cfg: EnvConfig | None
+
+
+# a kind's builder: the request -> (the controller, the observation bound its inputs are clipped to, or None)
+Builder = Callable[[BuildRequest], "tuple[Any, float | None]"]
 
 
 def pid_gains(name: str) -> dict[str, PIDGains]:
-    return gains_of(load_pid_config(REPO_ROOT / registry.get(name).pid_config))
+    return gains_of(load_pid_config(registry.get(name).pid_path))
 
 
-def gains_of(cfg) -> dict[str, PIDGains]:
+def gains_of(cfg: Any) -> dict[str, PIDGains]:
+    """The three axes' gains of a PID config (any config with ``x``, ``y`` and ``z`` gains)."""
     return {ax: PIDGains(g.kp, g.ki, g.kd) for ax, g in (("x", cfg.x), ("y", cfg.y), ("z", cfg.z))}
 
 
-def make_observer(env_cfg: EnvConfig, cfg: ObserverPIDConfig):
+def make_observer(env_cfg: EnvConfig, cfg: ObserverPIDConfig) -> ObserverPIDController:
     """The (unwrapped) ``pid_observer`` controller of an observer config."""
     o = cfg.observer
     return ObserverPIDController(env_cfg, gains_of(cfg), ObserverParams(o.accel_psd, o.yaw_accel_psd, o.feedforward))
 
 
-def make_adaptive_observer(env_cfg: EnvConfig, cfg):
+def make_adaptive_observer(env_cfg: EnvConfig, cfg: AdaptiveObserverPIDConfig) -> AdaptiveObserverPIDController:
     """The (unwrapped) ``pid_observer_adaptive`` controller of an adaptive observer config."""
     from repro.control.adaptive_observer import AdaptiveObserverPIDController
 
@@ -53,7 +77,7 @@ def make_adaptive_observer(env_cfg: EnvConfig, cfg):
     )
 
 
-def raw_pid_blend(env_cfg: EnvConfig, cfg):
+def raw_pid_blend(env_cfg: EnvConfig, cfg: RawPIDBlendConfig | None) -> RawPIDBlend | None:
     """The :class:`~repro.control.adaptive_observer.RawPIDBlend` of a ``bank.blend`` config (None: none)."""
     if cfg is None:
         return None
@@ -65,27 +89,29 @@ def raw_pid_blend(env_cfg: EnvConfig, cfg):
     return RawPIDBlend(pid, **cfg.model_dump(exclude={"pid_config"}))  # the config's fields are its arguments
 
 
-def config_sha1(controller: "str | registry.ControllerSpec") -> str | None:
+def config_sha1(controller: str | registry.ControllerSpec) -> str | None:
     """SHA-1 of the classical config a controller is built from -- its own ``pid_config``, or a residual's base's --
     (None for anything else): it keys result caches beside the weights, so a retuned config is evaluated again."""
     spec = registry.resolve(controller)
     if spec.kind == "residual":
         from repro.config import load_train_config
 
-        spec = registry.get(load_train_config(REPO_ROOT / spec.train_config).residual.base)
+        residual = load_train_config(spec.train_path).residual
+        assert residual is not None  # a residual entry's config has a residual: section (tested)
+        spec = registry.get(residual.base)
     if spec.kind == "onnx" or not spec.pid_config:
         return None
-    data = (REPO_ROOT / spec.pid_config).read_bytes()
+    data = (spec.pid_path).read_bytes()
     if spec.kind == "adaptive_observer":
         from repro.config import load_adaptive_observer_config
 
-        blend = load_adaptive_observer_config(REPO_ROOT / spec.pid_config).bank.blend
+        blend = load_adaptive_observer_config(spec.pid_path).bank.blend
         if blend is not None:  # the blend's PID gains are part of the controller
             data += (REPO_ROOT / blend.pid_config).read_bytes()
     return hashlib.sha1(data).hexdigest()
 
 
-def checkpoint_sha1(controller: "str | registry.ControllerSpec", checkpoint: Path | None = None) -> str | None:
+def checkpoint_sha1(controller: str | registry.ControllerSpec, checkpoint: Path | None = None) -> str | None:
     """SHA-1 of the weights a trained controller would load (None for PID): keys result caches."""
     spec = registry.resolve(controller)
     if spec.kind == "onnx":
@@ -94,7 +120,10 @@ def checkpoint_sha1(controller: "str | registry.ControllerSpec", checkpoint: Pat
         return None
     from repro.learn.policy import weights_path
 
-    path = weights_path(checkpoint or spec.checkpoint(), spec.weights)
+    folder = checkpoint or spec.checkpoint()
+    if folder is None:
+        return None
+    path = weights_path(folder, spec.weights)
     return hashlib.sha1(path.read_bytes()).hexdigest() if path.is_file() else None
 
 
@@ -104,13 +133,14 @@ def trained_obs_bound(env_cfg: EnvConfig) -> float:
 
 
 def make_controller(
-    controller: "str | registry.ControllerSpec",
+    controller: str | registry.ControllerSpec,
     env_cfg: EnvConfig,
     checkpoint: Path | None = None,
     actor_window: int | None = None,
     true_cfg: EnvConfig | None = None,
     topology: str = "predecessor",
-):
+    check_critic: bool = True,
+) -> SafeController | OwnLeaderOnly:
     """The controller ``controller`` (a registry name, ``onnx:FILE``, or the :class:`~repro.registry.ControllerSpec`
     a caller already resolved: the registry is visited once) for a follower whose formation edge has ``topology``:
     a controller that reads Eq. (9) only gets the first 3 columns of a ``leader_predecessor`` observation (the paper's
@@ -122,6 +152,11 @@ def make_controller(
             f"run it with `repro eval formation` on a formation whose topology is leader_predecessor "
             f"(e.g. configs/formations/column_50_lp.yaml)"
         )
+    if spec.learned and (folder := checkpoint or spec.checkpoint()) is not None:
+        from repro.learn.form import check_form
+
+        # weights of another form: one line naming both, never a result labelled with a controller that did not make it
+        check_form(spec.name, folder, critic=check_critic)
     ctrl = build(spec, env_cfg, checkpoint, actor_window, true_cfg)
     return OwnLeaderOnly(ctrl) if topology == "leader_predecessor" and spec.topology == "predecessor" else ctrl
 
@@ -155,13 +190,14 @@ def build(
             f"(got {checkpoint})"
         )
     stop = T.normalize_action([0.0, 0.0, 0.0], env_cfg.robot)
-    ctrl, obs_bound = make(spec, env_cfg, checkpoint, actor_window, true_cfg)
+    ctrl, obs_bound = make(BuildRequest(spec, env_cfg, checkpoint, actor_window, true_cfg))
     ctrl.name = spec.name
     return SafeController(ctrl, stop, obs_bound=obs_bound)
 
 
-def _classical(spec, env_cfg, checkpoint, actor_window, true_cfg):
-    path = REPO_ROOT / spec.pid_config
+def _classical(req: BuildRequest) -> tuple[Any, float | None]:
+    spec, env_cfg = req.spec, req.env_cfg
+    path = spec.pid_path
     if spec.kind == "pid":
         return PIDController(
             env_cfg.robot, env_cfg.task, env_cfg.world.control_dt, gains_of(load_pid_config(path))
@@ -178,13 +214,16 @@ def _classical(spec, env_cfg, checkpoint, actor_window, true_cfg):
     return LeaderPredecessorPID(env_cfg, load_leader_predecessor_config(path)), None
 
 
-def _policy(spec, env_cfg, checkpoint, actor_window, true_cfg):
+def _policy(req: BuildRequest) -> tuple[Any, float | None]:
+    spec, env_cfg, checkpoint, actor_window, true_cfg = req
     import torch
 
     from repro.learn.policy import load_policy
 
     torch.set_num_threads(1)  # per-frame cost is measured (and best) on one pinned thread everywhere
-    policy = load_policy(checkpoint or spec.checkpoint(), which=spec.weights, window=actor_window)
+    folder = checkpoint or spec.checkpoint()
+    assert folder is not None  # a learned entry has a weights folder
+    policy = load_policy(folder, which=spec.weights, window=actor_window)
     policy.name = spec.name
     if spec.kind == "residual":  # base + bounded residual; the composer clips the actor's Eq. (9) columns itself
         from repro.learn.residual import ResidualController
@@ -203,9 +242,10 @@ def _policy(spec, env_cfg, checkpoint, actor_window, true_cfg):
     return policy, trained_obs_bound(env_cfg)
 
 
-def _onnx(spec, env_cfg, checkpoint, actor_window, true_cfg):
+def _onnx(req: BuildRequest) -> tuple[Any, float | None]:
     """An exported actor on onnxruntime: no torch on this path; an exported residual runs composed with the base
     its file records (numpy + onnxruntime)."""
+    spec, env_cfg, true_cfg = req.spec, req.env_cfg, req.true_cfg
     actor = OnnxPolicyController(onnx_path(spec.name))
     residual = actor.meta.get("residual")
     if residual:
@@ -219,7 +259,7 @@ def _onnx(spec, env_cfg, checkpoint, actor_window, true_cfg):
     return actor, trained_obs_bound(env_cfg)
 
 
-def builder_of(spec: registry.ControllerSpec):
+def builder_of(spec: registry.ControllerSpec) -> Builder | None:
     """The builder ``spec``'s kind names: (spec, nominal cfg, checkpoint, window, true cfg) -> (the unwrapped
     controller, the observation bound its inputs are clipped to or None); None for a kind that is not evaluable."""
     if spec.kind in ("pid", "observer", "adaptive_observer", "string_pid"):
@@ -233,7 +273,7 @@ def builder_of(spec: registry.ControllerSpec):
 
 def make_composer(
     base: str, bound: float, env_cfg: EnvConfig, true_cfg: EnvConfig | None = None, noise_input: bool = False
-):
+) -> ResidualComposer:
     """A :class:`~repro.learn.residual.ResidualComposer` over the classical entry ``base``, built from ``env_cfg``
     (the nominal figures; an oracle base from ``true_cfg``)."""
     from repro.learn.residual import ResidualComposer
@@ -242,7 +282,8 @@ def make_composer(
     if spec.kind not in ("pid", "observer", "adaptive_observer"):
         raise ReproError(
             f"residual.base: {base} is not a classical controller (kind {spec.kind}); "
-            f"choose one of {', '.join(n for n, e in registry.REGISTRY.items() if e.kind in ('pid', 'observer', 'adaptive_observer'))}"
+            "choose one of "
+            + ", ".join(n for n, e in registry.REGISTRY.items() if e.kind in ("pid", "observer", "adaptive_observer"))
         )
     inner = build(spec, env_cfg, true_cfg=true_cfg).inner
     return ResidualComposer(
@@ -250,7 +291,7 @@ def make_composer(
     )
 
 
-def make_actor_inputs(names: list[str], env_cfg: EnvConfig, true_cfg: EnvConfig | None = None):
+def make_actor_inputs(names: list[str], env_cfg: EnvConfig, true_cfg: EnvConfig | None = None) -> ActorInputs:
     """The :class:`~repro.learn.actor_inputs.ActorInputs` of ``names``; ``slot_velocity`` is the estimate of a
     ``pid_observer_adaptive`` built from ``env_cfg`` (the nominal figures and the ranges)."""
     from repro.learn.actor_inputs import ActorInputs
@@ -263,16 +304,15 @@ def make_actor_inputs(names: list[str], env_cfg: EnvConfig, true_cfg: EnvConfig 
     return ActorInputs(list(names), env_cfg.robot, observer, obs_bound=trained_obs_bound(env_cfg))
 
 
-def composer_factory(cfg, env_cfg: EnvConfig):
+def composer_factory(cfg: TrainConfig, env_cfg: EnvConfig) -> Callable[[], Any] | None:
     """For a training config with ``residual:``, a callable making a composer over its base (built from ``env_cfg``'s
     nominal figures); with ``actor_inputs``, a callable making its actor inputs; as :func:`repro.learn.train.train`
     takes them (picklable: collection workers are spawned processes). None for any other config."""
     from functools import partial
 
-    if getattr(cfg, "residual", None) is not None:
-        return partial(
-            make_composer, cfg.residual.base, cfg.residual.bound, env_cfg, noise_input=cfg.residual.noise_input
-        )
+    residual = getattr(cfg, "residual", None)
+    if residual is not None:
+        return partial(make_composer, residual.base, residual.bound, env_cfg, noise_input=residual.noise_input)
     if getattr(cfg, "actor_inputs", None):
         return partial(make_actor_inputs, list(cfg.actor_inputs), env_cfg)
     return None

@@ -140,6 +140,18 @@ class SlotTracking:
     A subclass has ``cfg``, ``params``, ``pid``, ``odo``, ``history``, ``lo``, ``hi``, ``_last_obs`` and
     ``command(error, fresh)``. ``command_out``: this period's command (body twist) before anything is added to it."""
 
+    cfg: EnvConfig
+    params: ObserverParams
+    pid: PIDController
+    odo: DriveOdometry
+    history: deque[np.ndarray]
+    lo: np.ndarray
+    hi: np.ndarray
+    _last_obs: np.ndarray | None
+
+    def command(self, error: np.ndarray, fresh: bool = True) -> np.ndarray:
+        raise NotImplementedError
+
     def track(self, slot: np.ndarray, send: bool = True) -> np.ndarray:
         now = self.odo.pose
         c, s = math.cos(now[2]), math.sin(now[2])
@@ -199,8 +211,8 @@ class ObserverPIDController(SlotTracking):
         self.pid.reset()
         self.kf.reset()
         self.odo.reset()
-        self.history: deque[np.ndarray] = deque([self.odo.pose.copy()], maxlen=self.delay_steps + 1)
-        self._last_obs: np.ndarray | None = None
+        self.history = deque([self.odo.pose.copy()], maxlen=self.delay_steps + 1)
+        self._last_obs = None
 
     def command(self, error: np.ndarray, fresh: bool = True) -> np.ndarray:
         """Error (ex, ey, etheta) measured ``delay`` ago -> follower body twist (m/s, m/s, rad/s).

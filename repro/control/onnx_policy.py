@@ -30,7 +30,9 @@ class OnnxPolicyController:
     """Same interface and numbers as :class:`repro.learn.policy.PolicyController`, on onnxruntime."""
 
     def __init__(self, path: Path, threads: int = 1):
-        import onnxruntime as ort
+        from repro.extras import require
+
+        ort = require("onnxruntime", "--controller onnx:FILE")
 
         path = Path(path)
         if not path.is_file():

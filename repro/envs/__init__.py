@@ -5,12 +5,14 @@ scene as its vector entry point (``gym.make_vec(..., vectorization_mode="vector_
 ``FormationParallelEnv`` (PettingZoo) and ``LeaderFollowerVectorEnv`` live in ``repro.envs.multi_agent``
 and are imported on first use, so ``import repro.envs`` does not import PettingZoo."""
 
+from typing import Any
+
 import repro  # noqa: F401  (registers the environment)
 
 __all__ = ["FormationParallelEnv", "LeaderFollowerVectorEnv"]
 
 
-def __getattr__(name: str):
+def __getattr__(name: str) -> Any:
     if name in __all__:
         from repro.envs import multi_agent
 

@@ -80,7 +80,7 @@ class VecChainEnv(VecStreams):
     def reset_pairs(self, streams: list[int], seeds: list[int]) -> np.ndarray:
         """Start new episodes for the chains ``streams`` cover (whole chains only); chain k draws its
         episode from the seed given for its first stream. Returns the (F, obs) observations."""
-        seed_of = dict(zip(streams, seeds))
+        seed_of = dict(zip(streams, seeds, strict=True))
         chains = sorted({int(self.chain_of[s]) for s in seed_of})
         if sorted(seed_of) != [s for k in chains for s in self.streams_of(k)]:
             raise ConfigError(

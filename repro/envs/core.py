@@ -17,6 +17,7 @@ leader modes), so one rollout function (``repro.rollout``) serves every experime
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 import numpy as np
@@ -119,11 +120,11 @@ class FormationCore:
 
     def relative(self, poses: np.ndarray) -> np.ndarray:
         """(F, 3) true relative pose of each follower's leader in the follower frame (Eq. 2, 5)."""
-        return np.array([relative_pose(poses[li], poses[fi]) for li, fi in zip(self.leaders, self.followers)]).reshape(
-            -1, 3
-        )
+        return np.array(
+            [relative_pose(poses[li], poses[fi]) for li, fi in zip(self.leaders, self.followers, strict=True)]
+        ).reshape(-1, 3)
 
-    def _edges_of(self, trees) -> list[int]:
+    def _edges_of(self, trees: Iterable[int]) -> list[int]:
         ts = set(trees)
         return [e for e, fi in enumerate(self.followers) if self.tree_of[fi] in ts]
 
@@ -146,17 +147,17 @@ class FormationCore:
         if sorted(trees) != trees:
             raise ValueError("trees must be given in increasing order")
         rngs = rng if isinstance(rng, (list, tuple)) else [rng] * len(trees)
-        for k, r in zip(trees, rngs):
+        for k, r in zip(trees, rngs, strict=True):
             self.rngs[k] = r
             if self.broadcasting:
                 self.broadcast_rngs[k] = r.spawn(1)[0]
         robots = sorted(i for k in trees for i in self.trees[k].robots)
         self.world.reset(np.asarray(poses, float).reshape(-1, 3), None if len(trees) == len(self.trees) else robots)
-        for k, m in zip(trees, motions):
+        for k, m in zip(trees, motions, strict=True):
             self.motions[k] = m
             self.steps[k] = 0
         if conditions is not None:
-            for k, cond in zip(trees, conditions):
+            for k, cond in zip(trees, conditions, strict=True):
                 self._apply_condition(k, cond)
         edges = self._edges_of(trees)
         self.desired[edges] = np.asarray(desired, float).reshape(-1, 3)
@@ -177,16 +178,16 @@ class FormationCore:
             self._obs[e, :3] = T.normalized_state(self._measured[e], self.desired[e], self.cfg.task)
             if self.broadcast[e]:
                 rng = self.broadcast_rngs[self.tree_of[self.followers[e]]]
-                m = self.root_sensors[e].reset(root_rel[e], rng)
-                self._obs[e, 3:] = self._broadcast_obs(e, m, self.twist_sensors[e].reset(root_twist[e], rng))
+                root_m = self.root_sensors[e].reset(root_rel[e], rng)
+                self._obs[e, 3:] = self._broadcast_obs(e, root_m, self.twist_sensors[e].reset(root_twist[e], rng))
         return self._obs.copy()
 
     def _root_truth(self, poses: np.ndarray, twists: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(F, 3) true pose of each follower's root in the follower frame, and the root's body twist."""
         return (
-            np.array([relative_pose(poses[r], poses[fi]) for r, fi in zip(self.root_of_edge, self.followers)]).reshape(
-                -1, 3
-            ),
+            np.array(
+                [relative_pose(poses[r], poses[fi]) for r, fi in zip(self.root_of_edge, self.followers, strict=True)]
+            ).reshape(-1, 3),
             np.asarray(twists, float)[self.root_of_edge].reshape(-1, 3),
         )
 
@@ -218,7 +219,10 @@ class FormationCore:
             self.commands[e] = self.world.set_command(int(fi), T.denormalize_action(actions[e], self.cfg.robot))
         poses = self.world.poses()
         for k, tr in enumerate(self.trees):
-            self.world.set_command(tr.root, self.motions[k].twist(self.tree_time(k), poses[tr.root]))
+            motion = self.motions[k]
+            if motion is None:
+                raise RuntimeError("step() before reset(): a tree has no leader path")
+            self.world.set_command(tr.root, motion.twist(self.tree_time(k), poses[tr.root]))
         self.world.step()
         self.steps += 1
         poses = self.world.poses()
@@ -260,7 +264,7 @@ class FormationCore:
         rel = self.relative(poses)
         half = self._half_range
         out = np.empty((len(self.follower_names), self.privileged_dim), np.float32)
-        for e, (li, fi) in enumerate(zip(self.leaders, self.followers)):
+        for e, (li, fi) in enumerate(zip(self.leaders, self.followers, strict=True)):
             leader_in_f = body_to_world_velocity(
                 rel[e], twists[li]
             )  # rotated by the leader's heading in the follower frame
@@ -283,8 +287,8 @@ class FormationCore:
             "relative_pose": rel,
             "measured_relative_pose": self._measured.copy(),
             "desired_relative_pose": self.desired.copy(),
-            "distance_error": np.array([T.distance_error(r, d) for r, d in zip(rel, self.desired)]),
-            "angle_error": np.array([T.angle_error(r, d) for r, d in zip(rel, self.desired)]),
+            "distance_error": np.array([T.distance_error(r, d) for r, d in zip(rel, self.desired, strict=True)]),
+            "angle_error": np.array([T.angle_error(r, d) for r, d in zip(rel, self.desired, strict=True)]),
             "follower_command": self.commands.copy(),
             "leader_mode": [m.mode_at(self.tree_time(k)) if m is not None else "" for k, m in enumerate(self.motions)],
             "condition": [dict(c) for c in self.conditions],

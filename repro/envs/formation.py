@@ -14,14 +14,19 @@ Both are faces over :class:`~repro.envs.core.FormationCore`, the same core as
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from repro.sim.world import World
+
 import gymnasium as gym
 import numpy as np
 
 from repro.config import EnvConfig, FormationConfig
-from repro.io import ConfigError
 from repro.envs import task as T
 from repro.envs.core import FormationCore
 from repro.envs.leader_follower import as_leader_path, draw_pair_episode, follower_start
+from repro.io import ConfigError
 from repro.sim.leader import scripted_leader_motion
 
 
@@ -76,9 +81,11 @@ def check_no_overlap(cfg: FormationConfig, footprint_m: float, source: str = "fo
 class FormationEnv(gym.Env):
     """A whole formation: (F, 3) observations in, (F, 3) actions out, one row per follower."""
 
-    metadata = {"render_modes": []}
+    metadata = {"render_modes": []}  # noqa: RUF012 -- gymnasium declares it an instance attribute
 
-    def __init__(self, env_cfg: EnvConfig, formation: FormationConfig, source: str = "formation", leader_motion=None):
+    def __init__(
+        self, env_cfg: EnvConfig, formation: FormationConfig, source: str = "formation", leader_motion: Any = None
+    ) -> None:
         self.cfg, self.formation = env_cfg, formation
         self.root = validate_tree(formation, source)
         check_no_overlap(formation, 2.0 * max(env_cfg.robot.half_length, env_cfg.robot.half_width), source)
@@ -112,14 +119,14 @@ class FormationEnv(gym.Env):
         self.steps = 0
 
     @property
-    def world(self):
+    def world(self) -> World:
         return self.core.world
 
     @property
     def desired(self) -> dict[str, np.ndarray]:
         return {f: self.core.desired[e].copy() for e, f in enumerate(self.follower_names)}
 
-    def reset(self, *, seed: int | None = None, options: dict | None = None):
+    def reset(self, *, seed: int | None = None, options: dict | None = None) -> tuple[np.ndarray, dict]:
         super().reset(seed=seed)
         opts = options or {}
         motion = as_leader_path(opts["leader_motion"]) if "leader_motion" in opts else self.fixed_motion
@@ -130,7 +137,7 @@ class FormationEnv(gym.Env):
         self.steps = 0
         return obs, self._info(self.core.info())
 
-    def step(self, actions):
+    def step(self, actions: Any) -> tuple[np.ndarray, float, bool, bool, dict]:
         obs, reward, oob, info = self.core.step(actions)
         self.steps += 1
         terminated = bool(self.cfg.task.terminate_on_bounds and oob.any())
@@ -151,15 +158,22 @@ class VecStreams:
     follower stream, ``step`` with per-stream ends, and the privileged state the critic may read.
     Subclasses set ``cfg``, ``core``, ``steps`` (per stream) and ``max_steps``."""
 
+    cfg: EnvConfig
+    core: FormationCore
+    steps: np.ndarray
+    max_steps: int
+    render_mode: str | None = None  # the collection scenes draw nothing (Rerun records traces instead)
+
     @property
     def privileged_dim(self) -> int:
         return self.core.privileged_dim
 
     def privileged_state(self) -> np.ndarray:
-        """(K, privileged_dim) training-only simulator state of every stream (see ``FormationCore.privileged_state``)."""
+        """(K, privileged_dim) training-only simulator state of every stream (see
+        ``FormationCore.privileged_state``)."""
         return self.core.privileged_state()
 
-    def step(self, actions: np.ndarray):
+    def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict]:
         obs, reward, oob, info = self.core.step(actions)
         self.steps += 1
         terminated = oob & self.cfg.task.terminate_on_bounds
@@ -191,7 +205,7 @@ class VecLeaderFollowerEnv(VecStreams):
     def reset_pairs(self, pairs: list[int], seeds: list[int]) -> np.ndarray:
         """Start new episodes for ``pairs`` (drawn exactly as LeaderFollowerEnv.reset(seed=...) draws them)."""
         poses, desired, motions, conditions = [], [], [], []
-        for k, s in zip(pairs, seeds):
+        for k, s in zip(pairs, seeds, strict=True):
             rng = self.rngs[k] = np.random.default_rng(s)
             ep = draw_pair_episode(rng, self.cfg, self.max_speed)
             poses += [ep["leader"], follower_start(ep["leader"], ep["desired"], ep["offset"])]
@@ -200,9 +214,9 @@ class VecLeaderFollowerEnv(VecStreams):
             conditions.append(ep["condition"])
             self.steps[k] = 0
         order = np.argsort(pairs)
-        poses = np.array(poses).reshape(-1, 2, 3)[order].reshape(-1, 3)
+        start = np.array(poses).reshape(-1, 2, 3)[order].reshape(-1, 3)
         return self.core.reset(
-            poses,
+            start,
             np.array(desired)[order],
             [motions[i] for i in order],
             [self.rngs[pairs[i]] for i in order],

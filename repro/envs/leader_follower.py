@@ -17,6 +17,11 @@ from the slot, which replace the random draws.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from repro.sim.world import World
+
 import gymnasium as gym
 import numpy as np
 
@@ -30,7 +35,7 @@ from repro.sim.leader import CallableMotion, LeaderPath, draw_leader_motion
 LEADER, FOLLOWER = "leader", "follower"
 
 
-def as_leader_path(motion) -> LeaderPath:
+def as_leader_path(motion: Any) -> LeaderPath:
     """A LeaderPath as is; a plain callable ``t -> twist`` wrapped."""
     if hasattr(motion, "twist") and hasattr(motion, "mode_at"):
         return motion
@@ -84,7 +89,7 @@ def follower_start(leader: np.ndarray, desired: np.ndarray, offset: np.ndarray) 
 
 
 class LeaderFollowerEnv(gym.Env):
-    metadata = {"render_modes": []}
+    metadata = {"render_modes": []}  # noqa: RUF012 -- gymnasium declares it an instance attribute
 
     def __init__(
         self,
@@ -92,10 +97,10 @@ class LeaderFollowerEnv(gym.Env):
         max_speed: float | None = None,
         leader_mode: str | None = None,
         desired_bearing_deg: float | None = None,
-        leader_motion=None,
+        leader_motion: Any = None,
         render_mode: str | None = None,
         topology: str = "predecessor",
-    ):
+    ) -> None:
         self.cfg = config or EnvConfig()
         self.max_speed = max_speed
         self.leader_mode = leader_mode
@@ -106,8 +111,8 @@ class LeaderFollowerEnv(gym.Env):
         self.core = FormationCore(
             self.cfg, [LEADER, FOLLOWER], {FOLLOWER: LEADER}, broadcast=[topology == "leader_predecessor"]
         )
-        self.observation_space = gym.spaces.Box(-1.0, 1.0, (self.core.obs_dim,), np.float32)
-        self.action_space = gym.spaces.Box(-1.0, 1.0, (3,), np.float32)
+        self.observation_space: gym.spaces.Box = gym.spaces.Box(-1.0, 1.0, (self.core.obs_dim,), np.float32)
+        self.action_space: gym.spaces.Box = gym.spaces.Box(-1.0, 1.0, (3,), np.float32)
         self.max_steps = int(round(self.cfg.task.episode_s * self.cfg.world.control_hz))
         self.robot_names = [LEADER, FOLLOWER]
         self.leader_of = {FOLLOWER: LEADER}
@@ -123,10 +128,10 @@ class LeaderFollowerEnv(gym.Env):
         return self.core.desired[0].copy()
 
     @property
-    def world(self):
+    def world(self) -> World:
         return self.core.world
 
-    def reset(self, *, seed: int | None = None, options: dict | None = None):
+    def reset(self, *, seed: int | None = None, options: dict | None = None) -> tuple[np.ndarray, dict]:
         super().reset(seed=seed)
         opts = options or {}
         ep = draw_pair_episode(self.np_random, self.cfg, self.max_speed, self.leader_mode, self.fixed_bearing)
@@ -153,7 +158,7 @@ class LeaderFollowerEnv(gym.Env):
         """(privileged_dim,) training-only simulator state of the pair (see ``FormationCore.privileged_state``)."""
         return self.core.privileged_state()[0]
 
-    def step(self, action):
+    def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict]:
         obs, reward, oob, info = self.core.step(np.asarray(action, float)[None])
         self.steps += 1
         terminated = bool(self.cfg.task.terminate_on_bounds and oob[0])

@@ -17,20 +17,24 @@ from __future__ import annotations
 
 import functools
 from pathlib import Path
+from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
-from pettingzoo import ParallelEnv
 
 from repro.config import CONFIG_DIR, EnvConfig, FormationConfig, load_env_config, load_formation_config
 from repro.envs import task as T
 from repro.envs.formation import FormationEnv, VecLeaderFollowerEnv
+from repro.extras import require
+
+require("pettingzoo", "the PettingZoo environment (repro.envs.FormationParallelEnv)")
+from pettingzoo import ParallelEnv  # noqa: E402 -- after the one-line check that it is installed
 
 
 class FormationParallelEnv(ParallelEnv):
     """A formation config (or its YAML path) as a PettingZoo parallel environment."""
 
-    metadata = {"name": "repro_formation_v0", "render_modes": [], "is_parallelizable": True}
+    metadata: ClassVar[dict] = {"name": "repro_formation_v0", "render_modes": [], "is_parallelizable": True}
 
     def __init__(self, formation: FormationConfig | str | Path, env_config: EnvConfig | str | Path | None = None):
         source = str(formation) if not isinstance(formation, FormationConfig) else "formation"
@@ -54,14 +58,14 @@ class FormationParallelEnv(ParallelEnv):
             -np.inf, np.inf, (len(self.possible_agents) * core.privileged_dim,), np.float32
         )
 
-    @functools.lru_cache(maxsize=None)
+    @functools.cache  # noqa: B019 -- PettingZoo's documented idiom; one env lives as long as its spaces
     def observation_space(self, agent: str) -> gym.spaces.Box:
         return self._obs_space
 
     def action_space(self, agent: str) -> gym.spaces.Box:
         return self._act_space[agent]
 
-    def reset(self, seed: int | None = None, options: dict | None = None):
+    def reset(self, seed: int | None = None, options: dict | None = None) -> tuple[dict, dict]:
         obs, info = self.formation_env.reset(
             seed=seed, options={k: v for k, v in (options or {}).items() if k == "leader_motion"}
         )
@@ -72,7 +76,7 @@ class FormationParallelEnv(ParallelEnv):
         self._stopped = set()
         return {a: obs[self._row[a]] for a in self.agents}, {a: self._agent_info(info, a) for a in self.agents}
 
-    def step(self, actions: dict[str, np.ndarray]):
+    def step(self, actions: dict[str, np.ndarray]) -> tuple[dict, dict, dict, dict, dict]:
         act = np.tile(self._stop, (len(self.possible_agents), 1))
         for a, u in actions.items():
             if a in self.agents:
@@ -99,7 +103,7 @@ class FormationParallelEnv(ParallelEnv):
     def state(self) -> np.ndarray:
         return self.formation_env.core.privileged_state().reshape(-1)
 
-    def render(self):
+    def render(self) -> None:
         return None
 
     def close(self) -> None:
@@ -112,15 +116,15 @@ class LeaderFollowerVectorEnv(gym.vector.VectorEnv):
     Episode ``j`` of pair ``k`` after ``reset(seed=s)`` is drawn from seed ``s + k + num_envs * j``;
     without a seed the pairs draw from a seed sequence of their own."""
 
-    metadata = {"render_modes": [], "autoreset_mode": gym.vector.AutoresetMode.NEXT_STEP}
+    metadata = {"render_modes": [], "autoreset_mode": gym.vector.AutoresetMode.NEXT_STEP}  # noqa: RUF012 -- an instance attribute in gymnasium
 
     def __init__(
         self,
         num_envs: int = 8,
         env_config: EnvConfig | str | Path | None = None,
         max_speed: float | None = None,
-        **kwargs,
-    ):
+        **kwargs: Any,
+    ) -> None:
         env_cfg = (
             env_config if isinstance(env_config, EnvConfig) else load_env_config(env_config or CONFIG_DIR / "env.yaml")
         )
@@ -145,7 +149,7 @@ class LeaderFollowerVectorEnv(gym.vector.VectorEnv):
     def _seed(self, k: int) -> int:
         return int(self._base + k + self.num_envs * self._episodes[k])
 
-    def reset(self, *, seed: int | None = None, options: dict | None = None):
+    def reset(self, *, seed: int | None = None, options: dict | None = None) -> tuple[np.ndarray, dict]:
         super().reset(seed=seed)
         self._base = int(seed) if seed is not None else int(self.np_random.integers(2**31 - 1))
         if seed is not None:
@@ -156,7 +160,7 @@ class LeaderFollowerVectorEnv(gym.vector.VectorEnv):
         self._obs = self.pairs.reset_pairs(ks, [self._seed(k) for k in ks]).astype(np.float32)
         return self._obs.copy(), {}
 
-    def step(self, actions):
+    def step(self, actions: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict]:
         actions = np.asarray(actions, np.float32).reshape(self.num_envs, 3).copy()
         again = np.flatnonzero(self._autoreset)
         actions[again] = self._stop  # a pair that ended last step stands still until its reset below
@@ -178,5 +182,5 @@ class LeaderFollowerVectorEnv(gym.vector.VectorEnv):
             self._autoreset[again] = False
         return self._obs.copy()
 
-    def close_extras(self, **kwargs) -> None:
+    def close_extras(self, **kwargs: Any) -> None:
         pass

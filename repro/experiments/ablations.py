@@ -1,4 +1,5 @@
-"""The measured variants of RESULTS.md: one list (``configs/ablations/variants.yaml``), evaluated on the Fig. 8 protocol.
+"""The measured variants of RESULTS.md: one list (the ``variants:`` of ``configs/runs.yaml``), evaluated on the Fig. 8
+protocol.
 
 Each variant is a trained checkpoint (``repro train`` with the config named in its
 ``policy.json``) plus the environment config it was trained on (the observation normalisation
@@ -14,10 +15,11 @@ from pathlib import Path
 
 from pydantic import Field
 
-from repro.config import _Model, load_env_config, parse_model, read_yaml
+from repro.config import _Model, load_env_config, parse_model
 from repro.io import REPO_ROOT, read_json
+from repro.runs import CATALOGUE, section
 
-VARIANTS_FILE = REPO_ROOT / "configs" / "ablations" / "variants.yaml"
+VARIANTS_FILE = CATALOGUE  # its variants: section
 
 
 class Variant(_Model):
@@ -36,7 +38,7 @@ class VariantList(_Model):
 
 @lru_cache(maxsize=1)
 def variants() -> tuple[Variant, ...]:
-    return tuple(parse_model(VariantList, read_yaml(VARIANTS_FILE), VARIANTS_FILE).variants)
+    return tuple(parse_model(VariantList, {"variants": section("variants")}, VARIANTS_FILE).variants)
 
 
 def variant_with(controller: str, max_speed: float) -> str:
@@ -46,10 +48,10 @@ def variant_with(controller: str, max_speed: float) -> str:
 
 def long_runs(root: Path, min_steps: int) -> list[str]:
     """Checkpoint folders (relative to ``root``) of variants trained for at least ``min_steps`` env steps."""
-    out = []
+    out: list[str] = []
     for v in variants():
         meta = root / v.checkpoint / "policy.json" if v.checkpoint else None
-        if meta and meta.is_file() and read_json(meta).get("env_steps", 0) >= min_steps:
+        if v.checkpoint and meta and meta.is_file() and read_json(meta).get("env_steps", 0) >= min_steps:
             out.append(v.checkpoint)
     return out
 
@@ -69,8 +71,9 @@ def run_variant(v: Variant, out_root: Path, episodes: int = 10, seed: int = 0) -
 
     env_cfg = load_env_config(REPO_ROOT / v.env_config)
     ck = REPO_ROOT / v.checkpoint if v.checkpoint else None
+    # a catalogued variant is checked on its actor's form: several are critic ablations (repro.learn.form)
     traces, summary, tm = run_random_motion(
-        v.controller, v.max_speed, episodes, seed, env_cfg, ck, actor_window=v.actor_window
+        v.controller, v.max_speed, episodes, seed, env_cfg, ck, actor_window=v.actor_window, check_critic=False
     )
     summary["variant"] = v.name
     write_outputs(Path(out_root) / v.name, summary, traces, tm)

@@ -22,7 +22,9 @@ def _export(args) -> str:
     from repro import registry
     from repro.learn.export import export_policy
 
-    export_policy(registry.get(name).checkpoint(), path)
+    folder = registry.get(name).checkpoint()
+    assert folder is not None  # a learned entry
+    export_policy(folder, path)
     return path
 
 
@@ -45,7 +47,7 @@ def _one(args) -> dict:
     return {
         **latency_stats(traces),
         "latency_mean_us": float(lat.mean()),
-        "frames": int(len(lat)),
+        "frames": len(lat),
         "peak_rss_mb": peak_rss_mb(),
         "cpu_percent": cpu,
         "cpu_percent_note": "whole process (simulation + controller), one core = 100 %",
@@ -114,7 +116,7 @@ def measure_costs(
 
     return {
         "machine": f"{platform.processor() or platform.machine()}, {__import__('os').cpu_count()} cores",
-        "controllers": dict(zip(controllers, results)),
+        "controllers": dict(zip(controllers, results, strict=True)),
         "recording_60s_v_shape": recording,
         "paper": dict(PAPER["cost"]),
     }
@@ -190,9 +192,10 @@ def cpu_model() -> str:
     """The processor's name (timings move with it: the same code ran 12 ms and 18 ms per gradient step on two
     2-core machines of this project's kind), written beside every timing."""
     try:
-        for line in open("/proc/cpuinfo"):
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
+        with open("/proc/cpuinfo") as fh:
+            for line in fh:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
     except OSError:
         pass
     import platform
@@ -366,7 +369,7 @@ def compiled_update(config: str, updates: int = 40, seed: int = 0, repeats: int 
     import torch
 
     torch.set_num_threads(1)
-    cfg, eager, batches = _agent_and_batches(config, updates + 5, seed)
+    _, eager, batches = _agent_and_batches(config, updates + 5, seed)
     _cfg, compiled, _b = _agent_and_batches(config, 1, seed)
     compiled.actor.compile(dynamic=True)
     for c in (compiled.critic, compiled.critic_target):

@@ -2,7 +2,8 @@
 
 ``python -m repro.experiments.critic_probe [CHECKPOINT_DIR]`` (default ``checkpoints/rsac/seed0``),
 which must hold ``resume.pt``: the critic is saved only there, and ``resume.pt`` is not in git (it
-holds the replay buffer); retrain with the command in the folder's ``policy.json`` to get it. Drives the leader straight at
+holds the replay buffer); retrain with the command in the folder's ``policy.json`` to get it. Drives the leader
+straight at
 1.0 m/s (seed 1), runs the deterministic actor, and at steps 150 and 199 scans the critic's Q over
 +-0.3 (normalised, within [-1, 1]) of each action component around the actor's mean. Prints and writes
 ``results/diagnostics/critic_probe_<run>_<seed>.json``: the actor's action and pre-squash std, the critic's
@@ -23,14 +24,12 @@ def probe(checkpoint: Path, speed: float = 1.0, steps=(150, 199)) -> dict:
     import torch
 
     torch.set_num_threads(1)
-    from repro.config import load_env_config
-    from repro.io import REPO_ROOT
+    from repro.config import TrainConfig, load_env_config
+    from repro.envs.core import FormationCore
     from repro.envs.leader_follower import LeaderFollowerEnv
-    from repro.io import read_json
+    from repro.io import REPO_ROOT, read_json
     from repro.learn.run_folder import load_tensors
     from repro.learn.state import make_agent
-    from repro.config import TrainConfig
-    from repro.envs.core import FormationCore
     from repro.sim.leader import CallableMotion
 
     meta = read_json(checkpoint / "policy.json")
@@ -79,10 +78,10 @@ def probe(checkpoint: Path, speed: float = 1.0, steps=(150, 199)) -> dict:
 
 
 def main(argv: list[str]) -> None:
-    from repro.io import REPO_ROOT
-    from repro.io import write_json
+    from repro.io import REPO_ROOT, write_json
 
     ck = Path(argv[0]) if argv else registry.get(registry.DEFAULT_CONTROLLER).checkpoint()
+    assert ck is not None  # the default controller is a policy
     res = probe(ck)
     write_json(res, REPO_ROOT / "results" / "diagnostics" / f"critic_probe_{ck.parent.name}_{ck.name}.json")
     for k, r in res["steps"].items():

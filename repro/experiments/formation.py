@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -195,7 +196,7 @@ def string_stability(trace: Trace, formation: FormationConfig, lost_m: float = L
 def pool_episodes(per_episode: list[dict]) -> dict:
     """Episodes' string-stability results -> their means (ratios, gains, error vs depth) and the per-episode lists."""
     keys = ("last_over_first_mean", "last_over_first_peak", "l2_gain_max", "linf_gain_max")
-    out = {k: float(np.mean([e[k] for e in per_episode])) for k in keys}
+    out: dict[str, Any] = {k: float(np.mean([e[k] for e in per_episode])) for k in keys}
     rows = []
     for k, r in enumerate(per_episode[0]["error_vs_depth"]):
         rows.append(
@@ -273,8 +274,8 @@ def run_formation(
     """``episodes`` episodes of ``formation`` (seeds ``seed``, ``seed + 1``, ...: the sensor noise; the start
     poses are the config's): traces, summary (means over episodes, per follower, string stability, lost
     followers per episode), timing. ``make``: see :func:`repro.experiments.v_shape.run_v_shape`."""
-    from repro.io import ConfigError
     from repro.experiments.summary import summarize, timing
+    from repro.io import ConfigError
 
     if len(formation.robots) > MAX_ROBOTS:
         raise ConfigError(f"{source}: robots: at most {MAX_ROBOTS} robots in one scene (got {len(formation.robots)})")
@@ -376,7 +377,8 @@ def cost_vs_robots(
 def cost_table_md(rows: list[dict]) -> str:
     """The cost-per-step table of :func:`cost_vs_robots` as markdown."""
     return (
-        "| robots | wall per control step [ms] | controller per follower p50 [µs] | real-time factor |\n|---|---|---|---|\n"
+        "| robots | wall per control step [ms] | controller per follower p50 [µs] | real-time factor "
+        "|\n|---|---|---|---|\n"
         + "".join(
             f"| {r['robots']} | {r['wall_per_control_step_ms']:.2f} | {r['controller_per_follower_us']:.0f} | "
             f"{r['realtime_factor']:.1f}x |\n"

@@ -11,7 +11,8 @@ Each rung adds one difficulty to the one before (configs in ``configs/ladder/``)
 
 On every rung RSAC and SAC-MLP are trained from scratch with the budget the project had when the
 ladder was run (``LADDER_CONFIGS``: the paper's two-LSTM RSAC, SAC-MLP at batch 64, one pair, one
-gradient step per env step, 50k env steps; the same seed) and evaluated with the hand-tuned PID on the Fig. 8 protocol at 1.0 m/s
+gradient step per env step, 50k env steps; the same seed) and evaluated with the hand-tuned PID on the Fig. 8 protocol
+at 1.0 m/s
 (10 episodes, seeds 0-9), on the rung's own environment. The table says whether the task,
 the learner or the budget is the limit.
 """

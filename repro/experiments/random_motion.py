@@ -13,14 +13,13 @@ from pathlib import Path
 
 import numpy as np
 
+from repro import registry
 from repro.config import EnvConfig, eval_env_config
 from repro.control.factory import checkpoint_sha1, config_sha1, make_controller
 from repro.envs.leader_follower import LeaderFollowerEnv
-from repro.rollout import rollout
-from repro import registry
 from repro.experiments.summary import command_stats, summarize, timing
+from repro.rollout import Trace, rollout
 from repro.sim.condition import fixed_condition, sensing_of
-from repro.rollout import Trace
 
 
 def random_motion_env(env_cfg: EnvConfig, max_speed: float, leader_motion=None) -> LeaderFollowerEnv:
@@ -40,6 +39,7 @@ def run_random_motion(
     leader_motion=None,
     actor_window: int | None = None,
     controller_cfg: EnvConfig | None = None,
+    check_critic: bool = True,
 ) -> tuple[list[Trace], dict, dict]:
     """``episodes`` episodes on seeds ``seed, seed+1, ...``: traces, the deterministic summary, the timing.
 
@@ -49,7 +49,9 @@ def run_random_motion(
     (``condition``, ``controller_assumes``). ``progress``: optional callable, called after each episode."""
     env = random_motion_env(env_cfg, max_speed, leader_motion)
     spec = registry.resolve(controller)  # the one registry visit of this run
-    ctrl = make_controller(spec, controller_cfg or env_cfg, checkpoint, actor_window, true_cfg=env_cfg)
+    ctrl = make_controller(
+        spec, controller_cfg or env_cfg, checkpoint, actor_window, true_cfg=env_cfg, check_critic=check_critic
+    )
     built = env_cfg if (controller_cfg is None or spec.oracle) else controller_cfg
     seeds = [seed + i for i in range(episodes)]
     cpu0, t0 = time.process_time(), time.perf_counter()
@@ -129,7 +131,7 @@ def condition_configs(
     from repro.io import ReproError
     from repro.sim.condition import with_condition
 
-    for (opt, (lo, hi)), v in zip(CONDITION_LIMITS.items(), (delay, loss, noise, mass, drive)):
+    for (opt, (lo, hi)), v in zip(CONDITION_LIMITS.items(), (delay, loss, noise, mass, drive), strict=True):
         if v is not None and not (lo <= v <= hi):  # NaN fails too
             raise ReproError(f"{opt}: must lie in [{lo:g}, {hi:g}] (got {v})")
     nominal = path_env(env_cfg, leader_motion)

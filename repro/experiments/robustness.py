@@ -20,6 +20,7 @@ recording per extreme point (``recordings/``).
 from __future__ import annotations
 
 import json
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -101,7 +102,7 @@ def available_seeds(name: str) -> list[int]:
 
 
 def weight_checkpoints(
-    ctrls: list[str], weight_seeds: list[int] | None
+    ctrls: list[str], weight_seeds: Sequence[int] | None
 ) -> dict[str, list[tuple[int | None, str | None]]]:
     """Per controller, the (weights seed, checkpoint folder) pairs to evaluate: every listed seed of a
     trained controller (a missing one is an error naming it; ``None``: the seeds each one ships), one
@@ -109,15 +110,16 @@ def weight_checkpoints(
     from repro.control.onnx_policy import is_onnx
     from repro.io import ReproError
 
-    out = {}
+    out: dict[str, list[tuple[int | None, str | None]]] = {}
     for c in ctrls:
         spec = None if is_onnx(c) else registry.get(c)
         if spec is None or not spec.learned:
             out[c] = [(None, None)]
             continue
-        pairs = []
+        pairs: list[tuple[int | None, str | None]] = []
         for s in available_seeds(c) if weight_seeds is None else weight_seeds:
             ck = spec.checkpoint(s)
+            assert ck is not None  # a learned entry has weight folders
             if not (ck / "policy_best.pt").is_file():
                 raise ReproError(
                     f"--weight-seeds: {c} has no seed {s} weights ({ck.relative_to(registry.CHECKPOINTS.parent)}"
@@ -134,7 +136,7 @@ def build_jobs(
     episodes: int,
     seed: int,
     quick: bool = False,
-    weight_seeds: list[int] | None = (0,),
+    weight_seeds: Sequence[int] | None = (0,),
 ) -> list[dict]:
     """One job per point, controller and weights seed. Every controller is built from ``env_cfg``
     (the nominal figures); only the env runs the point's condition."""
@@ -166,7 +168,7 @@ def collect(jobs: list[dict], summaries: list[dict]) -> list[dict]:
     from repro.experiments.sweep import job_key
 
     rows = []
-    for j, s in zip(jobs, summaries):
+    for j, s in zip(jobs, summaries, strict=True):
         per_ep = np.array(s.get("per_episode_distance_error_mean_m") or [s["distance_error_mean_m"]])
         rows.append(
             {
@@ -254,7 +256,7 @@ def _lost(rows: list[dict], c: str) -> dict:
 def tables_md(rows: list[dict], ctrls: list[str]) -> str:
     lab = registry.label
     lines = []
-    for a, vs in AXES.items():
+    for a, _vs in AXES.items():
         vals = sorted({r["value"] for r in rows if r["axis"] == a})
         lines.append(f"**{AXIS_LABEL[a]}** (mean distance error [m] / lost leader of episodes)\n")
         lines.append("| " + a + " | " + " | ".join(lab(c) for c in ctrls) + " |")
@@ -284,7 +286,8 @@ def tables_md(rows: list[dict], ctrls: list[str]) -> str:
     deg = degradation(rows, ctrls)
     lines.append("**degradation** (one-axis points; joint grid separately)\n")
     lines.append(
-        "| controller | at the paper's point [m] | worst one-axis point [m] | where | worst / paper | worst joint point [m] | lost leader (episodes, all distinct conditions) |"
+        "| controller | at the paper's point [m] | worst one-axis point [m] | where | worst / paper | worst "
+        "joint point [m] | lost leader (episodes, all distinct conditions) |"
     )
     lines.append("|---|---|---|---|---|---|---|")
     for c in sorted(ctrls, key=lambda c: deg[c]["worst_m"]):
@@ -304,7 +307,7 @@ def figures(rows: list[dict], ctrls: list[str], out: Path) -> list[Path]:
 
 
 def extreme_points(quick: bool = False) -> list[dict]:
-    pts = [
+    pts: list[dict] = [
         {"axis": "delay_s", "value": DELAYS[-1]},
         {"axis": "packet_loss", "value": LOSSES[-1]},
         {"axis": "noise_m", "value": NOISES[-1]},

@@ -20,8 +20,8 @@ from pathlib import Path
 
 import numpy as np
 
-from repro.rollout import Trace
 from repro.io import git_commit, write_json
+from repro.rollout import Trace
 
 
 def peak_rss_mb() -> float:

@@ -9,7 +9,8 @@ stopped, and two sweeps that share a job share its result.
 Runners: ``serial`` (in this process) or Ray -- by default a local Ray started on this machine
 with ``workers`` CPUs, or an existing cluster with ``address`` (``ray start --head`` on one
 machine, ``ray start --address HEAD:6379`` on the others, then ``repro sweep ... --address
-HEAD:6379`` on any of them; every node needs this package and the same checkout). Each Ray task runs exactly the serial code (:func:`run_job`) with one
+HEAD:6379`` on any of them; every node needs this package and the same checkout). Each Ray task runs exactly the serial
+code (:func:`run_job`) with one
 torch thread, so results are identical to the serial path.
 """
 
@@ -18,9 +19,10 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+from collections.abc import Callable
 from pathlib import Path
-from typing import Callable
 
+from repro.extras import require
 from repro.io import read_json, write_json
 
 
@@ -124,8 +126,8 @@ def run_job(job: dict) -> dict:
             import torch
 
             torch.set_num_threads(1)
-        from repro.experiments.random_motion import run_random_motion
         from repro.config import resolve_repo_path
+        from repro.experiments.random_motion import run_random_motion
 
         ck = resolve_repo_path(job["checkpoint"]) if job["checkpoint"] else None
         ctrl_cfg = EnvConfig.model_validate(job["controller_env"]) if job.get("controller_env") else None
@@ -227,14 +229,14 @@ def map_tasks(
             if progress:
                 progress()
         return out
-    import ray
+    ray = require("ray", "a Ray run (run it with --serial, or install Ray)")
 
     with _ray_session(workers, address):
         remote = ray.remote(num_cpus=1, max_retries=1)(fn)
         refs = [remote.remote(x) for x in items]
         pending = list(refs)
         while pending:
-            done, pending = ray.wait(pending, num_returns=1)
+            _done, pending = ray.wait(pending, num_returns=1)
             if progress:
                 progress()
         return ray.get(refs)
@@ -281,7 +283,7 @@ class _ray_session:
     def __enter__(self):
         import logging
 
-        import ray
+        ray = require("ray", "--address" if self.address else "a Ray run (run it with --serial, or install Ray)")
 
         if ray.is_initialized():
             return self
@@ -304,7 +306,7 @@ class _ray_session:
 
 
 def _run_on_ray(todo: list[dict], out: Path, workers: int, address: str | None, progress) -> None:
-    import ray
+    ray = require("ray", "a Ray sweep (run it with --serial, or install Ray)")
 
     with _ray_session(workers, address):
         remote = ray.remote(num_cpus=1, max_retries=1)(run_job)

@@ -230,11 +230,12 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2, blen
         return rows
 
     blend_defaults = RawPIDBlendConfig().model_dump()
-    if blend_only and not (base.tuning and "grid" in base.tuning and "stage2" in base.tuning):
+    recorded = base.tuning or {}
+    if blend_only and not ("grid" in recorded and "stage2" in recorded):
         raise ReproError(f"{path}: --blend-only needs the first two stages recorded under tuning (grid, stage2)")
     with mp.get_context("spawn").Pool(max(1, workers)) as pool:  # every point is independent and deterministic
         if blend_only:
-            grid, stage2 = base.tuning["grid"], base.tuning["stage2"]
+            grid, stage2 = recorded["grid"], recorded["stage2"]
         else:
             grid = scored(pool, points)
             first = {k: min(grid, key=lambda g: g["score"])[k] for k in points[0]}

@@ -28,7 +28,7 @@ def run_v_shape(
     """Fig. 7: one episode of ``formation`` (:func:`repro.experiments.formation.run_formation` with one episode), every
     follower driven by its own ``controller`` (the registry's; or, with ``make``, by ``make(topology)`` for each
     follower: a candidate under tuning), summarised with the V's metrics: when it formed and when it settled."""
-    (trace,), fs, tm = run_formation(controller, env_cfg, formation, seed, checkpoint, source, leader_motion, 1, make)
+    (trace,), fs, _tm = run_formation(controller, env_cfg, formation, seed, checkpoint, source, leader_motion, 1, make)
     trace.experiment = "v-shape"
     summary = summarize(
         [trace],

@@ -9,6 +9,11 @@ compared by the median over its seeds of that mean.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from repro.registry import ControllerSpec
+
 import os
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -53,14 +58,15 @@ def _one(args) -> tuple[float, int, list[float]]:
 
 
 def validate(
-    candidates: list[tuple[str, str | None]],
+    candidates: list[tuple[str | ControllerSpec, str | None]],
     env_path: str,
     workers: int = 2,
     progress=None,
     episodes: int = len(TUNING_SEEDS),
     first_seed: int = TUNING_SEEDS[0],
 ) -> list[dict]:
-    """One row per candidate (controller -- a registry name or a spec -- and checkpoint or None): per-condition (error m, lost), the mean error, and
+    """One row per candidate (controller -- a registry name or a spec -- and checkpoint or None): per-condition (error
+    m, lost), the mean error, and
     each condition's per-episode errors (``per_episode``: the same leader motions for every candidate, so two rows
     pair episode by episode). ``episodes``: per condition, seeds ``first_seed``, ``first_seed + 1``, ... (by default
     the tuning seeds 1000-1004; seeds from 2000 are fresh motions no tuning or evaluation uses)."""
@@ -80,19 +86,18 @@ def validate(
         res = out[i * n : (i + 1) * n]
         keys = [f"{a} {v:g}" for a, v in CONDITIONS]
         # a spec (``--classical-config``): a registry entry built from another config file, which the row names
-        variant = isinstance(c, ControllerSpec)
         rows.append(
             {
-                "controller": c.name if variant else c,
-                **({"classical_config": c.pid_config} if variant else {}),
+                "controller": c.name if isinstance(c, ControllerSpec) else c,
+                **({"classical_config": c.pid_config} if isinstance(c, ControllerSpec) else {}),
                 "checkpoint": ck,
                 "config_sha1": config_sha1(c),
                 "episodes": episodes,
                 "first_seed": first_seed,
-                "conditions": {k: (r[0], r[1]) for k, r in zip(keys, res)},
+                "conditions": {k: (r[0], r[1]) for k, r in zip(keys, res, strict=True)},
                 "mean_distance_m": float(np.mean([r[0] for r in res])),
                 "lost": int(sum(r[1] for r in res)),
-                "per_episode": {k: r[2] for k, r in zip(keys, res)},
+                "per_episode": {k: r[2] for k, r in zip(keys, res, strict=True)},
             }
         )
     return rows
@@ -134,8 +139,10 @@ def tuning_seed_selection(
     score: str = "mean_distance",
     base: str | None = None,
 ):
-    """``select_on: tuning_seeds`` (``repro.learn.train.RunLog.select``): weights files -> one row each, ``score`` (lower
-    is better) and the per-condition errors, on ``episodes`` seeds from 1000 (``select_episodes``) at :data:`CONDITIONS`,
+    """``select_on: tuning_seeds`` (``repro.learn.train.RunLog.select``): weights files -> one row each, ``score``
+    (lower
+    is better) and the per-condition errors, on ``episodes`` seeds from 1000 (``select_episodes``) at
+    :data:`CONDITIONS`,
     each loaded as the entry ``controller``. ``score`` (``select_score``): "mean_distance", the mean over the
     conditions of the mean distance error [m]; "ratio_to_base", the geometric mean over the conditions of the
     candidate's error over that of ``base`` (the classical entry, run once on the same motions)."""
@@ -145,7 +152,7 @@ def tuning_seed_selection(
     def select(files: list[Path]) -> list[dict]:
         from repro.config import CONFIG_DIR
 
-        ref = [(base, None)] if score == "ratio_to_base" else []
+        ref: list[tuple[str | ControllerSpec, str | None]] = [(base, None)] if base and score == "ratio_to_base" else []
         print(
             f"[train] choosing policy_best.pt: {len(files)} evaluated actors on {episodes} tuning seeds"
             + (f", each against {base} alone" if ref else ""),

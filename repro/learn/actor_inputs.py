@@ -19,9 +19,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro.envs.pair_wrapper import PairsWrapper
-
 from repro.envs import task as T
+from repro.envs.pair_wrapper import PairsWrapper
 
 SIZES = {"slot": 2, "slot_velocity": 3}
 SLOT_SCALE_M = 2.5  # the top of the training range of the slot distance (configs/env_randomized.yaml)

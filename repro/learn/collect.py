@@ -8,8 +8,8 @@ update debt per collected transition, so one pair and K pairs follow the same sc
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 import numpy as np
 
@@ -31,7 +31,7 @@ class UpdateSchedule:
     from_start: bool
 
     @classmethod
-    def of(cls, cfg: TrainConfig, recurrent: bool) -> "UpdateSchedule":
+    def of(cls, cfg: TrainConfig, recurrent: bool) -> UpdateSchedule:
         seq_len, burn_in = (cfg.seq_len, cfg.burn_in) if recurrent else (1, 0)
         return cls(
             cfg.warmup_steps, cfg.updates_per_step, cfg.batch_size, seq_len, burn_in, cfg.whole_episodes and recurrent
@@ -163,7 +163,9 @@ def collect_round(
     state.agent.reset_state(k)
     stored = _stored_obs(vec, state.agent)
     active = np.ones(k, dtype=bool)
-    ep_obs, ep_act, ep_rew = [[o] for o in stored(obs)], [[] for _ in range(k)], [[] for _ in range(k)]
+    ep_obs = [[o] for o in stored(obs)]
+    ep_act: list[list[np.ndarray]] = [[] for _ in range(k)]
+    ep_rew: list[list[float]] = [[] for _ in range(k)]
     terminal = np.zeros(k, dtype=bool)
     while active.any():
         action = choose_action(state, obs, sched.warmup_steps)

@@ -19,16 +19,18 @@ during the next round, so the last round's share is never taken (1 round in ``to
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing as mp
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import torch
 
 from repro.config import EnvConfig, TrainConfig
 from repro.io import ConfigError
-from repro.learn.collect import UpdateSchedule, collect_round
 from repro.learn.buffer import EpisodeReplayBuffer
+from repro.learn.collect import UpdateSchedule, collect_round
 from repro.learn.state import TrainState, make_agent
 
 
@@ -40,6 +42,7 @@ def collection_scene(cfg: TrainConfig, env_cfg: EnvConfig, num_pairs: int, compo
     from repro.envs.formation import VecLeaderFollowerEnv
 
     topology = cfg.chains.topology if cfg.chains else "predecessor"
+    vec: Any
     if cfg.chains:
         vec = VecChainEnv(env_cfg, cfg.chains.depths, topology)
     else:
@@ -88,7 +91,8 @@ def _worker(conn, spec: WorkerSpec) -> None:
     try:
         vec, obs_dim = collection_scene(spec.cfg, spec.env_cfg, spec.pairs, spec.composer)
         obs_dim = obs_dim or vec.single_observation_space.shape[0]
-        # an agent to act with: the learner's actor, its weights sent with every round; the state's rng (warm-up actions)
+        # an agent to act with: the learner's actor, its weights sent with every round; the state's rng (warm-up
+        # actions)
         # and torch's global generator (exploration noise) are set from the round's streams, and nothing else draws
         agent = make_agent(spec.cfg, spec.seed, obs_dim, spec.act_dim, spec.privileged_dim, acting_only=True)
         state = TrainState(agent, EpisodeReplayBuffer(1, agent.stored_obs_dim, spec.act_dim), np.random.default_rng(0))
@@ -162,12 +166,14 @@ class CollectorPool:
     def start_round(self, state: TrainState, seeds: list[int]) -> None:
         weights = {k: v.detach().clone() for k, v in state.agent.actor.state_dict().items()}
         n = self.per_worker
+        assert state.collector_rngs is not None  # set by the pool's first round
         for i, conn in enumerate(self.conns):
             conn.send((weights, state.env_steps, seeds[i * n : (i + 1) * n], state.collector_rngs[i]))
 
     def finish_round(self, state: TrainState) -> list:
         """The round's episodes in pair order; advances the state's env-step count and the workers' streams."""
         episodes, steps = [], 0
+        assert state.collector_rngs is not None
         for i, conn in enumerate(self.conns):
             _, eps, n, rngs = self._recv(conn)
             episodes += eps
@@ -178,10 +184,8 @@ class CollectorPool:
 
     def close(self) -> None:
         for conn in self.conns:
-            try:
+            with contextlib.suppress(BrokenPipeError, OSError):
                 conn.send(None)
-            except (BrokenPipeError, OSError):
-                pass
         for p in self.procs:  # a worker holds nothing to flush: it need not wait for its interpreter's teardown
             p.join(timeout=0.2)
             if p.is_alive():

@@ -15,10 +15,12 @@ import hashlib
 import json
 import warnings
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import torch
 
+from repro.extras import require
 from repro.io import CheckpointError, OutputError, atomic_write_bytes, git_commit
 from repro.learn.policy import load_policy
 
@@ -41,6 +43,8 @@ class _OneStep(torch.nn.Module):
 
 def export_policy(checkpoint: Path, out: Path, which: str = "best") -> dict:
     """Write ``out`` (.onnx) from ``checkpoint/policy_{which}.pt``; returns the metadata and the check."""
+    require("onnx", "repro export")
+    require("onnxruntime", "repro export")
     torch.set_num_threads(1)
     checkpoint, out = Path(checkpoint), Path(out)
     if not out.parent.is_dir():
@@ -51,7 +55,7 @@ def export_policy(checkpoint: Path, out: Path, which: str = "best") -> dict:
     in_dim = int(arch["obs_dim"]) + (int(arch["act_dim"]) if policy.prev_action else 0)
     hidden = int(arch["hidden"])
     weights = checkpoint / f"policy_{which}.pt"
-    meta = {
+    meta: dict[str, Any] = {
         "algo": policy.meta.get("algo"),
         "obs_dim": int(arch["obs_dim"]),
         "act_dim": int(arch["act_dim"]),
@@ -83,7 +87,7 @@ def export_policy(checkpoint: Path, out: Path, which: str = "best") -> dict:
     names_out = ["action", "h_out", "c_out"] if recurrent else ["action"]
 
     def write(tmp: str) -> None:
-        import onnx
+        onnx = require("onnx", "repro export")
 
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
@@ -126,7 +130,7 @@ def _compare(policy, path: str, steps: int = 200) -> float:
     """Largest |action difference| between torch and onnxruntime over one random observation sequence,
     both fed the same inputs (the ONNX graph gets torch's previous action where the actor reads it).
     (The deployed controller, ``repro.control.onnx_policy``, is tested against torch the same way.)"""
-    import onnxruntime as ort
+    ort = require("onnxruntime", "repro export")
 
     so = ort.SessionOptions()
     so.intra_op_num_threads = 1

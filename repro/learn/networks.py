@@ -9,6 +9,7 @@ feeds both soft-Q heads.
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -21,7 +22,7 @@ Hidden = tuple[torch.Tensor, torch.Tensor] | None
 
 def mlp(sizes: list[int]) -> nn.Sequential:
     layers: list[nn.Module] = []
-    for a, b in zip(sizes[:-1], sizes[1:]):
+    for a, b in itertools.pairwise(sizes):
         layers += [nn.Linear(a, b), nn.ReLU()]
     return nn.Sequential(*layers)
 
@@ -37,6 +38,7 @@ class InputScale(nn.Module):
         super().__init__()
         scale = torch.ones(in_dim)
         scale[:obs_dim] = obs_scale
+        self.scale: torch.Tensor
         self.register_buffer("scale", scale)
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
@@ -202,9 +204,10 @@ def build_networks(
     """Actor and critic; ``critic_in_dim`` (default ``in_dim``) lets the critic read more than the actor,
     ``critic_recurrent`` (default ``recurrent``) gives a recurrent actor a feed-forward critic (one that
     reads a Markov, privileged state needs no memory)."""
-    kw = {"obs_dim": obs_dim, "obs_scale": obs_scale}
     c_in = in_dim if critic_in_dim is None else critic_in_dim
     c_rec = recurrent if critic_recurrent is None else critic_recurrent
-    actor = RecurrentActor(in_dim, act_dim, hidden, **kw) if recurrent else MLPActor(in_dim, act_dim, hidden, **kw)
-    critic = RecurrentCritic(c_in, act_dim, hidden, **kw) if c_rec else MLPCritic(c_in, act_dim, hidden, **kw)
+    actor_cls = RecurrentActor if recurrent else MLPActor
+    critic_cls = RecurrentCritic if c_rec else MLPCritic
+    actor = actor_cls(in_dim, act_dim, hidden, obs_dim=obs_dim, obs_scale=obs_scale)
+    critic = critic_cls(c_in, act_dim, hidden, obs_dim=obs_dim, obs_scale=obs_scale)
     return actor, critic

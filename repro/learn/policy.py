@@ -8,8 +8,8 @@ import numpy as np
 import torch
 
 from repro.io import CheckpointError, read_json
-from repro.learn.run_folder import load_tensors
 from repro.learn.networks import actor_step, build_networks
+from repro.learn.run_folder import load_tensors
 
 # A deployed actor computes in float64 and acts in float32. In float32 the kernels round differently per
 # instruction set and vendor (oneDNN's LSTM, MKL's matrix products pick AVX2 or AVX-512 code at run time),
@@ -57,7 +57,7 @@ class PolicyController:
             x = np.asarray(obs, np.float32)
             if self.prev_action:
                 x = np.concatenate([x, self._last])
-            self._history = (self._history + [x])[-self.window :]
+            self._history = ([*self._history, x])[-self.window :]
             seq = torch.from_numpy(np.stack(self._history)).to(self.dtype).view(1, len(self._history), -1)
             a = self.actor(seq, None, True, with_logp=False)[0][:, -1]
             self._last = a.reshape(-1).numpy().astype(np.float32)
@@ -98,10 +98,10 @@ def load_policy(
         raise CheckpointError(f"{policy_dir / 'policy.json'}: missing or bad 'architecture' section") from None
     sd = load_tensors(weights, required=("actor",))
     actor, _ = build_networks(recurrent, obs_dim + (act_dim if prev else 0), act_dim, hidden, obs_dim, obs_scale)
-    weights = dict(sd["actor"])
-    weights.setdefault("scale.scale", actor.scale.scale.clone())  # files from before InputScale: scale 1
+    actor_weights = dict(sd["actor"])
+    actor_weights.setdefault("scale.scale", actor.scale.scale.clone())  # files from before InputScale: scale 1
     try:
-        actor.load_state_dict(weights)
+        actor.load_state_dict(actor_weights)
     except RuntimeError as exc:
         raise CheckpointError(
             f"{weights}: weights do not match policy.json ({str(exc).splitlines()[0][:120]})"

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import time
 from pathlib import Path
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -24,7 +25,7 @@ import torch
 
 from repro import registry
 from repro.config import TrainConfig, episode_seed, load_train_config
-from repro.io import REPO_ROOT, write_json
+from repro.io import write_json
 from repro.learn.collect import UpdateSchedule, collect_episode
 from repro.learn.state import TrainState
 
@@ -43,6 +44,7 @@ class MaskedObservation(gym.ObservationWrapper):
         super().__init__(env)
         self.keep = np.array(keep)
         box = env.observation_space
+        assert isinstance(box, gym.spaces.Box)
         self.observation_space = gym.spaces.Box(box.low[self.keep], box.high[self.keep], dtype=np.float32)
 
     def observation(self, obs):
@@ -50,7 +52,7 @@ class MaskedObservation(gym.ObservationWrapper):
 
     def privileged_state(self) -> np.ndarray:
         """The full (cos th, sin th, th_dot) of the current state: what an asymmetric critic reads."""
-        th, thdot = self.env.unwrapped.state
+        th, thdot = self.env.unwrapped.state  # type: ignore[attr-defined]  # gymnasium's PendulumEnv keeps it there
         return np.array([np.cos(th), np.sin(th), thdot], np.float32)
 
 
@@ -62,8 +64,8 @@ def algo_config(base: TrainConfig, algo: str) -> TrainConfig:
     """The check's config for ``algo``: the check's hyperparameters with ``algo``'s inputs and network kind."""
     if algo in CHECK_ONLY:
         return base.model_copy(update=CHECK_ONLY[algo])
-    tc = load_train_config(REPO_ROOT / registry.get(algo).train_config)
-    upd = {
+    tc = load_train_config(registry.get(algo).train_path)
+    upd: dict[str, Any] = {
         "algo": tc.algo,
         "prev_action": tc.prev_action,
         "critic_prev_action": tc.critic_prev_action,
@@ -106,12 +108,14 @@ def run_check(
     cfg = algo_config(cfg, algo)
     total = int(steps or cfg.total_steps)
     env, eval_env = make_task(task), make_task(task)
-    max_torque = float(env.action_space.high[0])
+    obs_space, act_space = env.observation_space, env.action_space
+    assert isinstance(obs_space, gym.spaces.Box) and isinstance(act_space, gym.spaces.Box)
+    max_torque = float(act_space.high[0])
     state = TrainState.fresh(
         cfg,
         seed,
-        env.observation_space.shape[0],
-        env.action_space.shape[0],
+        obs_space.shape[0],
+        act_space.shape[0],
         privileged_dim=FULL_STATE_DIM if cfg.privileged_critic else 0,
     )
     sched = UpdateSchedule.of(cfg, state.agent.recurrent)

@@ -105,11 +105,14 @@ class ResidualController:
 
     def telemetry(self) -> dict[str, float]:
         """What a recording draws: the base command, the residual (scaled, Eq. 10 units) and the total."""
-        out = {f"base_{k}": float(v) for k, v in zip(("vx", "vy", "wz"), self.composer.base_action)}
+        out = {f"base_{k}": float(v) for k, v in zip(("vx", "vy", "wz"), self.composer.base_action, strict=True)}
         out.update(
-            {f"residual_{k}": float(v) for k, v in zip(("vx", "vy", "wz"), self.composer.bound * self.last_residual)}
+            {
+                f"residual_{k}": float(v)
+                for k, v in zip(("vx", "vy", "wz"), self.composer.bound * self.last_residual, strict=True)
+            }
         )
-        out.update({f"total_{k}": float(v) for k, v in zip(("vx", "vy", "wz"), self.composer.prev_total)})
+        out.update({f"total_{k}": float(v) for k, v in zip(("vx", "vy", "wz"), self.composer.prev_total, strict=True)})
         base_t = getattr(self.composer.base, "telemetry", None)
         if base_t is not None:
             out.update(base_t())
@@ -138,6 +141,6 @@ class ResidualVecEnv(PairsWrapper):
         return self._features(obs, pairs)
 
     def step(self, residuals: np.ndarray):
-        total = np.stack([c.compose(r) for c, r in zip(self.composers, np.asarray(residuals, np.float32))])
+        total = np.stack([c.compose(r) for c, r in zip(self.composers, np.asarray(residuals, np.float32), strict=True)])
         obs, reward, term, trunc, info = self.vec.step(total)
         return self._features(obs, range(self.num_pairs)), reward, term, trunc, info

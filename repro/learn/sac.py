@@ -22,7 +22,6 @@ from torch import nn
 from repro.learn.buffer import SequenceBatch
 from repro.learn.networks import actor_step, build_networks
 
-
 RESIDUAL_LOG_STD0 = -2.0  # a residual actor's initial log-std (its exploration around the base)
 
 
@@ -215,7 +214,7 @@ class SACAgent:
         self.alpha_opt.step()
 
         with torch.no_grad():
-            for p, pt in zip(self.critic.parameters(), self.critic_target.parameters()):
+            for p, pt in zip(self.critic.parameters(), self.critic_target.parameters(), strict=True):
                 pt.mul_(1.0 - self.tau).add_(p, alpha=self.tau)
         self.updates += 1
         return {
@@ -245,7 +244,7 @@ class SACAgent:
     def _commanded(self, x: torch.Tensor, a: torch.Tensor) -> torch.Tensor:
         """What is commanded for actor output ``a``: itself, or base + bound * a for a residual actor (the
         base read from the unperturbed input columns; smoothness is of the command the robot gets)."""
-        if not self.residual_bound:
+        if not self.residual_bound or self.base_cols is None:
             return a
         lo, hi = self.base_cols
         return x[..., lo:hi] + self.residual_bound * a

@@ -12,19 +12,22 @@ from __future__ import annotations
 import json
 import time
 from pathlib import Path
+from typing import Any
 
+import gymnasium as gym
 import numpy as np
 import torch
-import gymnasium as gym
-from stable_baselines3.common.vec_env import VecEnv
 
-from repro.config import EnvConfig, TrainConfig, episode_seed
+from repro.config import EnvConfig, TrainConfig, episode_seed, eval_env_config
 from repro.envs.leader_follower import LeaderFollowerEnv
+from repro.extras import require
 from repro.io import git_commit, write_json
-from repro.learn.run_folder import save_tensors
-from repro.config import eval_env_config
 from repro.learn.collect import evaluate
+from repro.learn.run_folder import save_tensors
 from repro.learn.train import EVAL_SEEDS_BASE, TrainResult
+
+require("stable_baselines3", "the stable-baselines3 learners and adapter (repro.learn.sb3_baselines)")
+from stable_baselines3.common.vec_env import VecEnv  # noqa: E402 -- after the one-line check that it is installed
 
 
 class ScaledReward(gym.Wrapper):
@@ -54,8 +57,9 @@ class SB3VectorEnv(VecEnv):
     adapter calls its ``reset_ended`` right away (the same seeds either way)."""
 
     def __init__(self, venv, seed: int = 0):
+        self.venv = venv  # before VecEnv.__init__, which reads the env's render_mode through get_attr
         super().__init__(venv.num_envs, venv.single_observation_space, venv.single_action_space)
-        self.venv, self._reset_seed, self._actions = venv, seed, None
+        self._reset_seed, self._actions = seed, None
 
     def reset(self):
         obs, _ = self.venv.reset(seed=self._reset_seed)
@@ -147,7 +151,10 @@ def build_model(cfg: TrainConfig, env, seed: int):
     check_sb3_options(cfg)
     from stable_baselines3.common.noise import NormalActionNoise
 
-    common = dict(
+    schedule = sb3_schedule(cfg.updates_per_step)
+    assert schedule is not None  # check_sb3_options refused the rest
+    train_freq, gradient_steps = schedule
+    common: dict[str, Any] = dict(
         learning_rate=cfg.lr,
         batch_size=cfg.batch_size,
         gamma=cfg.gamma,
@@ -158,7 +165,8 @@ def build_model(cfg: TrainConfig, env, seed: int):
         verbose=0,
         policy_kwargs={"net_arch": [cfg.hidden] * 3},
         device="cpu",
-        **dict(zip(("train_freq", "gradient_steps"), sb3_schedule(cfg.updates_per_step))),
+        train_freq=train_freq,
+        gradient_steps=gradient_steps,
     )
     if cfg.algo == "sb3_sac":
         return SAC("MlpPolicy", env, **common)
@@ -181,7 +189,7 @@ def train_sb3(
     model = build_model(cfg, env, seed)
     log_path = out_dir / "log.jsonl"
     t0 = time.perf_counter()
-    state = {"episode": 0, "next_eval": cfg.eval_every_steps, "final": {}}
+    state: dict[str, Any] = {"episode": 0, "next_eval": cfg.eval_every_steps, "final": {}}
 
     class Logger(BaseCallback):
         def _on_step(self) -> bool:

@@ -84,7 +84,7 @@ class TrainState:
     collector_rngs: list[dict] | None = None
 
     @classmethod
-    def fresh(cls, cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int, privileged_dim: int = 0) -> "TrainState":
+    def fresh(cls, cfg: TrainConfig, seed: int, obs_dim: int, act_dim: int, privileged_dim: int = 0) -> TrainState:
         agent = make_agent(cfg, seed, obs_dim, act_dim, privileged_dim)
         buffer = EpisodeReplayBuffer(cfg.buffer_transitions, agent.stored_obs_dim, act_dim)
         rngs = [collector_rng(seed, w) for w in range(cfg.collect_workers)] if cfg.collect_workers else None
@@ -126,7 +126,7 @@ class TrainState:
             detail = (str(e).splitlines()[1:] or [str(e)])[0].strip()  # line 0 only names the module
             raise CheckpointError(f"{path}: does not match this config's networks ({detail[:120]})") from None
         b = st["buffer"]
-        for o, a, r, term in zip(b["obs"], b["act"], b["rew"], b["terminal"].tolist()):
+        for o, a, r, term in zip(b["obs"], b["act"], b["rew"], b["terminal"].tolist(), strict=True):
             self.buffer.add(o.numpy(), a.numpy(), r.numpy(), bool(term))
         self.episode, self.env_steps, self.wall_time_s = (
             int(st["episode"]),

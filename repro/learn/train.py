@@ -37,6 +37,7 @@ import json
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import torch
@@ -100,10 +101,10 @@ class Run:
     seed: int
     out_dir: Path
     env: object
-    vec: object | None
+    vec: Any  # CollectorPool | VecLeaderFollowerEnv | VecChainEnv | a wrapped one | None
     state: TrainState
     sched: UpdateSchedule
-    log: "RunLog"
+    log: RunLog
 
 
 def open_run(
@@ -180,7 +181,7 @@ class RunLog:
     meta: dict
     eval_env: object
     threads: int
-    composer: object = None  # a residual's composer factory (its base built from the nominal figures), or the
+    composer: Any = None  # a residual's composer factory (its base built from the nominal figures), or the
     # actor inputs' factory of an ``actor_inputs`` config
     final_eval: dict = field(default_factory=dict)
     t_start: float = field(default_factory=time.perf_counter)
@@ -257,7 +258,7 @@ class RunLog:
         st, agent = self.state, self.state.agent
         self.evaluated_at = st.env_steps
         kept: list = []
-        controller = PolicyController(agent.actor, self.cfg.algo, agent.act_dim, agent.prev_action)
+        controller: Any = PolicyController(agent.actor, self.cfg.algo, agent.act_dim, agent.prev_action)
         if self.cfg.residual:  # the deployed composition: base + bounded residual of the live actor
             from repro.learn.residual import ResidualController
 
@@ -289,7 +290,7 @@ class RunLog:
                 f"{self.out_dir}: select_on: tuning_seeds, but no evaluated actor ({CANDIDATE.format(steps='N')}) "
                 "was kept: the run evaluated nothing"
             )
-        steps, files = zip(*sorted(found.items()))
+        steps, files = zip(*sorted(found.items()), strict=True)
         # one evaluation (a smoke run's budget): nothing to choose between, so nothing is scored
         rows = list(score(list(files))) if len(files) > 1 else []
         errors = [float(r["score"]) if isinstance(r, dict) else float(r) for r in rows]
@@ -299,18 +300,21 @@ class RunLog:
             "env_steps": steps[k],
             "selected_on": "tuning_seeds",
             "validation_distance_m": errors[k] if errors else None,
-            "candidates": dict(zip(steps, errors)),
+            # no errors when one actor was kept unscored: then no candidates
+            "candidates": dict(zip(steps, errors, strict=True)) if errors else {},
         }
         if rows and isinstance(rows[0], dict):  # the scorer's detail: what each candidate scored per condition
             self.meta["best"].update(
                 {
                     "score": self.cfg.select_score,
                     "validation_distance_m": rows[k]["mean_distance_m"],
-                    "candidate_rows": dict(zip(steps, rows)),
+                    "candidate_rows": dict(zip(steps, rows, strict=True)),
                 }
             )
             if self.cfg.select_not_above_base:
-                self.meta["best"]["not_above_base"] = [s for s, r in zip(steps, rows) if worst_ratio_to_base(r) <= 1.0]
+                self.meta["best"]["not_above_base"] = [
+                    s for s, r in zip(steps, rows, strict=True) if worst_ratio_to_base(r) <= 1.0
+                ]
         for f in files:
             f.unlink()
 
@@ -338,7 +342,8 @@ class RunLog:
 
 
 def worst_ratio_to_base(row: dict) -> float:
-    """A scored candidate's largest error over its base alone's, over the selection conditions (``ratio_to_base`` rows)."""
+    """A scored candidate's largest error over its base alone's, over the selection conditions (``ratio_to_base``
+    rows)."""
     return max(v / row["base_conditions"][c] for c, v in row["conditions"].items())
 
 

@@ -85,16 +85,28 @@ def adaptive_bar(results: Path) -> str:
             and obs_rate is not None
             and rate <= obs_rate
         )
+        n_lost = sum(1 for a in AXES for v in AXES[a] if in_training_range(a, v))
         lines.append(
-            f"| {LABEL[c]} | {seeds} | {p['distance_m']:.3f} | {rate:.2f} ({obs_rate:.2f}) | {', '.join(lost) or 'none'} | "
-            f"{'; '.join(losing) or 'none'} | {'; '.join(wins) or 'none'} | {'**met**' if ok else '**not met**'} |"
+            f"| {LABEL[c]} | {seeds} | {p['distance_m']:.3f} | {rate:.2f} ({obs_rate:.2f}) | "
+            f"{_points_cell(lost, n_lost, ', ')} | {_points_cell(losing, len(harsh), '; ')} | "
+            f"{_points_cell(wins, len((*HARSH, *BEYOND, *PLANT)), '; ')} | {'**met**' if ok else '**not met**'} |"
         )
     head = [
-        "| form | weight seeds | paper point [m] (bar 0.10) | command rate (observer) | lost leaders inside the ranges at | "
+        "| form | weight seeds | paper point [m] (bar 0.10) | command rate (observer) | lost leaders inside "
+        "the ranges at | "
         "not below the best classical at (harsh, in range) | below it at (harsh, beyond, plant) | issue 17's bar |",
         "|---|---|---|---|---|---|---|---|",
     ]
     return "\n".join(head + lines) if lines else "_no adaptive controller in the sweep yet_"
+
+
+def _points_cell(points: list[str], of: int, sep: str) -> str:
+    """A table cell naming a few sweep points, or counting many (the robustness figure draws them all)."""
+    if not points:
+        return "none"
+    if len(points) <= 2:
+        return sep.join(points)
+    return f"{len(points)} of {of} points ([figure](results/robustness/robustness_axes.png))"
 
 
 def memory_verdict(results: Path) -> str:
@@ -120,7 +132,8 @@ def memory_verdict(results: Path) -> str:
 def smoothness_table(results: Path, speed: float = 1.0) -> str:
     """Command rate and CAPS smoothness of every Fig. 8 controller at one speed (its summary.json)."""
     rows = [
-        "| controller | command rate (mean \\|dvx\\|+\\|dvy\\|+\\|dwz\\| per step) | \\|dvx\\| | \\|dvy\\| | \\|dwz\\| | "
+        "| controller | command rate (mean \\|dvx\\|+\\|dvy\\|+\\|dwz\\| per step) | \\|dvx\\| | \\|dvy\\| | "
+        "\\|dwz\\| | "
         "CAPS smoothness Sm (lower is smoother) | mean distance [m] |",
         "|---|---|---|---|---|---|---|",
     ]
@@ -128,7 +141,8 @@ def smoothness_table(results: Path, speed: float = 1.0) -> str:
         s = load_json(results / R.RANDOM_MOTION / c / f"v{speed:.1f}" / R.SUMMARY)
         if s and "command_rate_mean" in s:
             rows.append(
-                f"| {LABEL[c]} | {s['command_rate_mean']:.3f} | {s['command_rate_vx']:.3f} | {s['command_rate_vy']:.3f} | "
+                f"| {LABEL[c]} | {s['command_rate_mean']:.3f} | {s['command_rate_vx']:.3f} | "
+                f"{s['command_rate_vy']:.3f} | "
                 f"{s['command_rate_wz']:.3f} | {s['command_smoothness_caps']:.4f} | {s['distance_error_mean_m']:.3f} |"
             )
     return (
@@ -137,7 +151,8 @@ def smoothness_table(results: Path, speed: float = 1.0) -> str:
 
 
 def adaptive_curve(checkpoints: Path) -> str:
-    """First and last training evaluation (return, distance) of each adaptive controller's seeds, and where the best fell."""
+    """First and last training evaluation (return, distance) of each adaptive controller's seeds, and where the best
+    fell."""
     rows = []
     for c in ADAPTIVE:
         for d in sorted((checkpoints / c).glob("seed*")):
@@ -159,7 +174,8 @@ def adaptive_curve(checkpoints: Path) -> str:
         "|---|---|---|---|",
     ]
     out += [
-        f"| {c} {s} | {a['eval_return']:.0f} at {a['env_steps'] // 1000}k | {z['eval_return']:.0f} at {z['env_steps'] // 1000}k | "
+        f"| {c} {s} | {a['eval_return']:.0f} at {a['env_steps'] // 1000}k | {z['eval_return']:.0f} at "
+        f"{z['env_steps'] // 1000}k | "
         f"{b['env_steps'] // 1000}k |"
         for c, s, a, z, b in rows
     ]
@@ -184,13 +200,15 @@ def adaptive_summary(results: Path) -> str:
     if not scored:
         return "(run ./reproduce.sh robustness)"
     _, c, rows = min(scored)
-    short = lambda a, v: f"{a.replace('_s', '').replace('_m', '')} {v:g}"  # noqa: E731
+    short = lambda a, v: f"{a.replace('_s', '').replace('_m', '')} {v:g}"
     wins, losses = ([short(a, v) for a, v, _, _ in side] for side in _versus_best(med, c, (*HARSH, *BEYOND)))
     p = _row(med, c, *PAPER_POINT)
     d = [r["distance_m"] for r in rows]
     return (
-        f"the best adaptive form, {LABEL[c]} (median of {len(p['weights_seeds'])} seeds), holds {min(d):.2f}-{max(d):.2f} m "
-        f"at every harsh point inside its training ranges and {p['distance_m']:.3f} m at the paper's point; it is below "
+        f"the best adaptive form, {LABEL[c]} (median of {len(p['weights_seeds'])} seeds), holds "
+        f"{min(d):.2f}-{max(d):.2f} m "
+        f"at every harsh point inside its training ranges and {p['distance_m']:.3f} m at the paper's point; it "
+        "is below "
         f"the best classical controller (built from the nominal figures) at {', '.join(wins) or 'no point'} and above "
         f"it at {', '.join(losses) or 'no point'}; issue 17's bar is "
         f"{'met' if '**met**' in adaptive_bar(results) else 'not met'}"

@@ -12,9 +12,7 @@ def _adaptive_config(config: Path | None = None) -> dict:
     """The adaptive observer's config file as written by ``repro tune observer-adaptive`` (bank and tuning grid)."""
     import yaml
 
-    from repro.config import REPO_ROOT
-
-    return yaml.safe_load(Path(config or REPO_ROOT / registry.get(registry.ADAPTIVE_CLASSICAL).pid_config).read_text())
+    return yaml.safe_load(Path(config or registry.get(registry.ADAPTIVE_CLASSICAL).pid_path).read_text())
 
 
 def adaptive_bank(config: Path | None = None) -> dict:

@@ -5,10 +5,10 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 from repro import registry
 from repro import results as R
-
 
 LABEL = {name: spec.label for name, spec in registry.REGISTRY.items()}
 
@@ -19,7 +19,7 @@ RECURRENT_ALGO = registry.get(registry.DEFAULT_CONTROLLER).algo  # the recurrent
 ONNX = registry.DEFAULT_CONTROLLER  # the controller `repro bench` also runs exported to ONNX
 
 
-def load_json(p: Path) -> dict | None:
+def load_json(p: Path) -> Any:
     """A result file's JSON, or None when it is missing or unreadable (the page then names the command)."""
     try:
         return json.loads(Path(p).read_text())
@@ -67,20 +67,20 @@ def _median(rob: dict) -> dict:
     return {(r["controller"], r["axis"], json.dumps(r["value"])): r for r in rob.get("median_rows", [])}
 
 
-def _row(med: dict, c: str, axis: str, value) -> dict | None:
+def _row(med: dict, c: str, axis: str, value) -> Any:
     return med.get((c, axis, json.dumps(float(value))))
 
 
 def _best_classical(med: dict, axis: str, value) -> tuple[str, dict] | None:
-    rows = [(c, _row(med, c, axis, value)) for c in registry.classical_references()]
-    rows = [(c, r) for c, r in rows if r]
+    rows = [(c, r) for c in registry.classical_references() if (r := _row(med, c, axis, value))]
     return min(rows, key=lambda cr: cr[1]["distance_m"]) if rows else None
 
 
 def _versus_best(med: dict, c: str, points) -> tuple[list, list]:
     """(below, not below): the points where ``c``'s median is below the best classical controller's, and the
     rest; each entry (axis, value, c's row, (best name, best row))."""
-    below, above = [], []
+    below: list[tuple] = []
+    above: list[tuple] = []
     for a, v in points:
         r, best = _row(med, c, a, v), _best_classical(med, a, v)
         if r and best:

@@ -9,7 +9,6 @@ from repro import results as R
 from repro.config import PAPER
 from repro.report.common import LABEL, ONNX, load_json
 
-
 BAR_S_PER_20K = 36  # issue 17: <= 30 min per 1M env steps
 
 
@@ -24,7 +23,8 @@ def cost_table(results: Path) -> str:
     for c, r in b["controllers"].items():
         name = f"{LABEL[ONNX]} exported to ONNX (onnxruntime)" if c == "onnx_" + ONNX else LABEL.get(c, c)
         rows.append(
-            f"| {name} | {r['latency_p50_us']:.0f} | {r['latency_p99_us']:.0f} | {r['peak_rss_mb']:.0f} | {r['cpu_percent']:.0f} |"
+            f"| {name} | {r['latency_p50_us']:.0f} | {r['latency_p99_us']:.0f} | {r['peak_rss_mb']:.0f} | "
+            f"{r['cpu_percent']:.0f} |"
         )
     p = PAPER["cost"]
     rows.append(
@@ -35,7 +35,8 @@ def cost_table(results: Path) -> str:
     if r:
         rows.append(
             f"\nRecording cost, 60 s five-robot V shape ({r['steps']} steps): rollout {r['rollout_s']:.1f} s, "
-            f"recording {r['recording_s']:.2f} s ({r['overhead_percent']:.1f} % of the rollout), file {r['file_mb']:.1f} MB."
+            f"recording {r['recording_s']:.2f} s ({r['overhead_percent']:.1f} % of the rollout), file "
+            f"{r['file_mb']:.1f} MB."
         )
     return "\n".join(rows) + "\n"
 
@@ -116,9 +117,12 @@ def throughput_sentence(results: Path) -> str:
     if not t:
         return "_no end-to-end training timing yet: `repro bench --train-steps 20000`_"
     return (
-        f"1M env steps of RSAC training (`repro train rsac`, the shipped config) take about **{t['min_per_1m_steps']:.0f} min** "
-        f"here: `repro train rsac --steps {t['steps']}` ran {t['wall_s']:.0f} s end to end (start-up, warm-up, learning and its "
-        f"evaluation; load average {t['load_average_before']:.2f} before it, {t['cpus']} CPUs{_on(t.get('cpu'))}; `repro bench --train-steps {t['steps']}`)."
+        "1M env steps of RSAC training (`repro train rsac`, the shipped config) take about "
+        f"**{t['min_per_1m_steps']:.0f} min** "
+        f"here: `repro train rsac --steps {t['steps']}` ran {t['wall_s']:.0f} s end to end (start-up, warm-up, "
+        "learning and its "
+        f"evaluation; load average {t['load_average_before']:.2f} before it, {t['cpus']} "
+        f"CPUs{_on(t.get('cpu'))}; `repro bench --train-steps {t['steps']}`)."
     )
 
 
@@ -143,11 +147,14 @@ def throughput_lines(results: Path) -> str:
     est = 1e6 * (per_tr8 + 0.2 * grad) / 60e3
     cpu = _bench_cpu(results)
     return (
-        parts
-        + f" Its parts (pytest-benchmark, one thread{', ' + cpu if cpu else ''}): collection {1e3 / per_tr1:.0f} transitions/s with one pair, "
-        f"{1e3 / per_tr8:.0f} transitions/s with 8 pairs in one scene (one batched actor call); one gradient step of the "
-        f"shipped RSAC (32 windows of 16 + 32 steps, feed-forward critic): {grad:.1f} ms ({32 * 32 / grad * 1e3:.0f} loss "
-        f"samples/s); at 0.2 gradient steps per env step these parts alone add up to about {est:.0f} min per 1M env steps "
+        parts + f" Its parts (pytest-benchmark, one thread{', ' + cpu if cpu else ''}): collection "
+        f"{1e3 / per_tr1:.0f} transitions/s with one pair, "
+        f"{1e3 / per_tr8:.0f} transitions/s with 8 pairs in one scene (one batched actor call); one gradient "
+        "step of the "
+        f"shipped RSAC (32 windows of 16 + 32 steps, feed-forward critic): {grad:.1f} ms "
+        f"({32 * 32 / grad * 1e3:.0f} loss "
+        f"samples/s); at 0.2 gradient steps per env step these parts alone add up to about {est:.0f} min per "
+        "1M env steps "
         f"on one thread (no replay sampling, evaluations or start-up; the end-to-end run uses 2 gradient threads)."
     )
 
@@ -177,14 +184,16 @@ def profile_table(results: Path) -> str:
         f"| gradient step, 1 intra-op thread | {u['1']:.2f} | 1.00x |",
         f"| gradient step, 2 intra-op threads | {u['2']:.2f} | {u['1'] / u['2']:.2f}x |",
         f"| the update's actor + critic passes (fwd + bwd), whole batch on 1 thread | {whole:.2f} | 1.00x |",
-        f"| the same passes, the batch's two halves at once on 2 threads (a data-parallel update's ceiling) | {halves:.2f} | {whole / halves:.2f}x |",
+        "| the same passes, the batch's two halves at once on 2 threads (a data-parallel update's ceiling) | "
+        f"{halves:.2f} | {whole / halves:.2f}x |",
         f"| collection, per transition (8-pair scene, batched actor) | {sc['collect_ms_per_transition']:.3f} | |",
     ]
     blocks = sc.get("update_ms_blocks", {})
     spread = (
         (
             f"Each figure is the fastest of {len(blocks['1'])} interleaved blocks; the one-thread blocks ran "
-            f"{min(blocks['1']):.1f}-{max(blocks['1']):.1f} ms, the two-thread ones {min(blocks['2']):.1f}-{max(blocks['2']):.1f} ms "
+            f"{min(blocks['1']):.1f}-{max(blocks['1']):.1f} ms, the two-thread ones "
+            f"{min(blocks['2']):.1f}-{max(blocks['2']):.1f} ms "
             "(a shared host: the same code, quiet, varies this much from minute to minute)."
         )
         if blocks
@@ -196,12 +205,15 @@ def profile_table(results: Path) -> str:
         + "\n".join(rows)
         + f"\n\n{spread} For `repro train rsac --steps {sc['train_steps']}` ({sc['updates']:.0f} gradient "
         f"steps): {sc['cpu_s']:.0f} CPU-seconds of gradient steps (1 thread) and collection, so at least "
-        f"**{sc['floor_two_cores_s']:.0f} s on two cores even if both were kept perfectly busy** (`repro bench --profile`, "
+        f"**{sc['floor_two_cores_s']:.0f} s on two cores even if both were kept perfectly busy** (`repro bench "
+        "--profile`, "
         f"`two_core_scaling`; load average {sc['load_average_before']:.2f} before it). "
         + (
-            f"That is above the target's {BAR_S_PER_20K} s for 20k env steps, so no schedule of the same update meets it here."
+            f"That is above the target's {BAR_S_PER_20K} s for 20k env steps, so no schedule of the same "
+            "update meets it here."
             if sc["floor_two_cores_s"] * 20_000 / sc["train_steps"] > BAR_S_PER_20K
-            else f"That is below the target's {BAR_S_PER_20K} s for 20k env steps: only a schedule that kept both cores "
+            else f"That is below the target's {BAR_S_PER_20K} s for 20k env steps: only a schedule that kept "
+            "both cores "
             "busy almost all the time would meet it."
         )
         + "\n"

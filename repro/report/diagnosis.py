@@ -8,23 +8,24 @@ shipped seed 0's numbers at the same points come from the committed sweep (``rob
 
 from __future__ import annotations
 
-from repro import results as R
 import json
 from pathlib import Path
 
 from repro import registry
-from repro.config import CONFIG_DIR, read_yaml
+from repro import results as R
 from repro.report.common import load_json
+from repro.runs import section
 
 BASE = registry.DIAGNOSED_ADAPTIVE
-RUNS_FILE = CONFIG_DIR / "ablations" / "diagnosis.yaml"  # the run lists, as data (what changed, the seed compared with)
+# the run lists, as data (what changed, the seed compared with): the diagnosis: section of configs/runs.yaml
+RUNS = section("diagnosis")
 
 
-def _runs(section: str) -> dict[str, tuple[str, int]]:
-    return {k: (v["what"], int(v["seed"])) for k, v in (read_yaml(RUNS_FILE).get(section) or {}).items()}
+def _runs(part: str) -> dict[str, tuple[str, int]]:
+    return {k: (v["what"], int(v["seed"])) for k, v in (RUNS.get(part) or {}).items()}
 
 
-_P = read_yaml(RUNS_FILE)["points"]
+_P = RUNS["points"]
 # point name -> (sweep axis, sweep value, delay s, loss, noise m): the bar's points and the paper's
 POINTS = {
     k: (v["axis"], float(v["value"]), float(v["delay_s"]), float(v["loss"]), float(v["noise_m"])) for k, v in _P.items()
@@ -68,17 +69,17 @@ def table(results: Path, runs: dict = BUDGET_RUNS, nominal: str | None = None, b
     head = (
         "| point | "
         + " | ".join(f"{runs[r][0]}, seed {runs[r][1]}: shipped{budget} → run" for r in done)
-        + (f" | {registry.label(nominal)} (nominal-trained, seed 0) |" if ref else " |")
+        + (f" | {registry.label(nominal)} (nominal-trained, seed 0) |" if ref and nominal else " |")
         + " best classical (nominal-built) |"
     )
     rows = [head, "|---|" + "---|" * (len(done) + bool(ref)) + "---|"]
     for name, (axis, value, *_rest) in POINTS.items():
         key = (axis, json.dumps(value))
-        classical = [(c, med.get((c, *key))) for c in registry.classical_references()]
-        classical = [(c, r) for c, r in classical if r]
+        classical = [(c, r) for c in registry.classical_references() if (r := med.get((c, *key)))]
         best = min(classical, key=lambda x: x[1]["distance_m"]) if classical else None
         cells = [
-            f"{_cell(_shipped(rob, runs[r][1], base).get(key))} → {_cell(load_json(results / R.DIAGNOSTICS / r / name / R.SUMMARY))}"
+            f"{_cell(_shipped(rob, runs[r][1], base).get(key))} → "
+            f"{_cell(load_json(results / R.DIAGNOSTICS / r / name / R.SUMMARY))}"
             for r in done
         ] + ([_cell(ref.get(key))] if ref else [])
         rows.append(
@@ -117,8 +118,10 @@ def budget_verdict(results: Path, runs: dict = BUDGET_RUNS) -> str:
         p = pts["paper"]
         out.append(
             f"{what}, seed {seed}: paper point {p['distance_error_mean_m']:.3f} m (shipped seed {seed}: "
-            f"{seed0[('delay_s', '0.1')]['distance_m']:.3f} m), command rate {p['command_rate_mean']:.2f}; lower than the shipped "
-            f"seed {seed} at {better} of {len(POINTS)} points; below the best classical controller at {wins} of {harsh} harsh points"
+            f"{seed0[('delay_s', '0.1')]['distance_m']:.3f} m), command rate {p['command_rate_mean']:.2f}; "
+            "lower than the shipped "
+            f"seed {seed} at {better} of {len(POINTS)} points; below the best classical controller at {wins} "
+            f"of {harsh} harsh points"
         )
     return "; ".join(out) + "." if out else "(no diagnosis run evaluated yet)"
 
@@ -135,7 +138,8 @@ def versus(results: Path, run: str, base: str) -> str:
     p, q = a["paper"], b["paper"]
     return (
         f"higher at {higher} of {len(POINTS)} points; at the paper's point {p['distance_error_mean_m']:.3f} m against "
-        f"{q['distance_error_mean_m']:.3f} m, command rate {p['command_rate_mean']:.2f} against {q['command_rate_mean']:.2f}"
+        f"{q['distance_error_mean_m']:.3f} m, command rate {p['command_rate_mean']:.2f} against "
+        f"{q['command_rate_mean']:.2f}"
     )
 
 

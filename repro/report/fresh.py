@@ -1,4 +1,5 @@
-"""The residual against its base beyond the sweep's 10 episodes (issue 26, 0.16.0-0.18.0): its weights on fresh leader motions
+"""The residual against its base beyond the sweep's 10 episodes (issue 26, 0.16.0-0.18.0): its weights on fresh leader
+motions
 paired with the base alone (``repro eval validate --against``), the bar measured on those motions, the candidates'
 ratio to the base on the selection motions, and the residual's rows of an earlier sweep beside the committed one."""
 
@@ -7,16 +8,12 @@ from __future__ import annotations
 from pathlib import Path
 
 from repro import results as R
+from repro import runs
 from repro.report.residual import ADAPT, HARSH, RES, _above, _fmt, _points
 
-# 0.16.0's runs scored with select_score: ratio_to_base, one change each from 0.15.0's recipe (seed 0 unless shipped)
-RATIO_RUNS = (
-    ("ablations/rsac_residual_ratio", "0.15.0's recipe, chosen by the ratio (the same weights)"),
-    ("ablations/rsac_residual_caps0", "the same without CAPS"),
-    ("ablations/rsac_residual_penalty1", "0.15.0's recipe with the residual penalty at 1.0 (0.16.0)"),
-)
-# 0.17.0's ablation: the penalty 0.5 and select_not_above_base (configs/ablations/rsac_residual_penalty05.yaml)
-PENALTY05_RUNS = (("ablations/rsac_residual_penalty05", "penalty 0.5, never above the base (0.17.0)"),)
+# 0.16.0's runs scored with select_score: ratio_to_base, one change each from 0.15.0's recipe (seed 0 unless shipped),
+# and 0.17.0's ablation, the penalty 0.5 with select_not_above_base: the catalogue's runs tagged residual-ratio and
+# residual-penalty05 (configs/runs.yaml)
 # the tags of results/diagnostics/residual_fresh{tag}.json: the weights on 40 fresh motions, paired with their base
 FRESH_HOLD, FRESH_PENALTY1, FRESH_PENALTY05, FRESH_BLEND = "_hold", "_penalty1", "_penalty05", "_blend"
 # results/diagnostics/residual_sweep{tag}.json: earlier sweeps' rows (residual_sweep): 0.15.0's, and 0.16.0's weights on
@@ -66,7 +63,8 @@ def fresh_table(results: Path, tag: str) -> str:
         head.append(f"| {c} | {err:.4f} | " + " | ".join(cells) + f" | {med:.3f} |")
     lost = sum(r["lost"] for r in mine)
     note = (
-        f"{base['episodes']} motions (seeds {base['first_seed']}-{base['first_seed'] + base['episodes'] - 1}), the same for "
+        f"{base['episodes']} motions (seeds {base['first_seed']}-{base['first_seed'] + base['episodes'] - 1}), "
+        "the same for "
         f"every controller; ratios are residual / base; (above) and (below): the paired 95 % interval of the "
         f"per-episode difference excludes zero. Lost leaders over the seeds: {lost}. Above its base: "
         + (
@@ -112,7 +110,7 @@ def _fresh_bar(results: Path, recipes: tuple[tuple[str, str], ...]) -> tuple[lis
         + " |",
         "|---|---|" + "---|---|" * len(runs),
     ]
-    short = {label: [] for label, _ in runs}
+    short: dict[str, list] = {label: [] for label, _ in runs}
     for c in runs[0][1][0]["conditions"]:
         a, v = c.rsplit(" ", 1)
         others = min((r["conditions"][c][0], r["controller"]) for r in classical)
@@ -138,7 +136,8 @@ def _fresh_bar(results: Path, recipes: tuple[tuple[str, str], ...]) -> tuple[lis
 
 
 def fresh_bar_table(results: Path, recipes: tuple[tuple[str, str], ...]) -> str:
-    """Per condition the best of the classical rows on the fresh motions and, per recipe (tag, label), its base alone and
+    """Per condition the best of the classical rows on the fresh motions and, per recipe (tag, label), its base alone
+    and
     the median over its seeds with its ratio to the best fair classical controller (those rows and its base) and to its
     base; "short" marks a point where the bar fails (a harsh point not below the best classical, another more
     than 5 % above it, or above its base by the paired interval for most seeds)."""
@@ -182,7 +181,7 @@ def values(results: Path, checkpoints: Path) -> dict:
     from repro.report.selection import ratio_table
 
     return {
-        "RESIDUAL_RATIO": ratio_table(checkpoints, RATIO_RUNS),
+        "RESIDUAL_RATIO": ratio_table(checkpoints, runs.labelled("residual-ratio")),
         "RESIDUAL_FRESH_HOLD": fresh_table(results, FRESH_HOLD),
         "RESIDUAL_FRESH": fresh_table(results, FRESH_PENALTY1),
         "RESIDUAL_FRESH_BAR": fresh_bar_table(results, ((FRESH_HOLD, "0.15.0"), (FRESH_PENALTY1, "0.16.0"))),
@@ -195,7 +194,7 @@ def values(results: Path, checkpoints: Path) -> dict:
         ),
         "RESIDUAL_FRESH_SHORT_PENALTY05": fresh_short(results, FRESH_PENALTY05),
         "RESIDUAL_RATIO_PENALTY05": "\n".join(
-            ratio_table(checkpoints, PENALTY05_RUNS, c) for c in ("delay_s 0", "noise_m 0.05")
+            ratio_table(checkpoints, runs.labelled("residual-penalty05"), c) for c in ("delay_s 0", "noise_m 0.05")
         ),
         "RESIDUAL_FRESH_SHORT": fresh_short(results, FRESH_PENALTY1),
         "RESIDUAL_FRESH_SHORT_HOLD": fresh_short(results, FRESH_HOLD),

@@ -45,12 +45,16 @@ def _fig8_cell(results: Path, angle: bool = False) -> str:
     for v in speeds:
         mine = R.load("random_motion_summary", results, controller=c, speed=v)
         rest = [R.load("random_motion_summary", results, controller=o, speed=v) for o in others]
-        if mine and all(rest) and all(mine[key] < r[key] for r in rest):
+        if mine and all(rest) and all(r is not None and mine[key] < r[key] for r in rest):
             below += 1
     unit = "°" if angle else " m"
-    lo = min(R.load("random_motion_summary", results, controller=c, speed=v)[key] for v in speeds)
-    hi = max(R.load("random_motion_summary", results, controller=c, speed=v)[key] for v in speeds)
-    return f"`rsac` {lo:.{1 if angle else 2}f}-{hi:.{1 if angle else 2}f}{unit}, below PID and SAC-MLP at {below}/{len(speeds)} speeds"
+    mine_all = [R.load("random_motion_summary", results, controller=c, speed=v) for v in speeds]
+    lo = min(s[key] for s in mine_all if s)
+    hi = max(s[key] for s in mine_all if s)
+    return (
+        f"`rsac` {lo:.{1 if angle else 2}f}-{hi:.{1 if angle else 2}f}{unit}, below PID and SAC-MLP at "
+        f"{below}/{len(speeds)} speeds"
+    )
 
 
 def _fig6_cell(checkpoints: Path) -> str:
@@ -66,8 +70,11 @@ def _fig6_cell(checkpoints: Path) -> str:
             finals[c] = statistics.mean(vals)
     if not finals:
         return R.missing("run_log", controller=registry.DEFAULT_CONTROLLER, seed=0)
-    best = max(finals, key=finals.get)
-    return f"highest final return: `{best}` ({finals[best]:.0f}; SAC-MLP {finals.get(registry.MEMORYLESS, float('nan')):.0f})"
+    best = max(finals, key=lambda a: finals[a])
+    return (
+        f"highest final return: `{best}` ({finals[best]:.0f}; SAC-MLP "
+        f"{finals.get(registry.MEMORYLESS, float('nan')):.0f})"
+    )
 
 
 def _fig7_cell(results: Path) -> str:
@@ -105,12 +112,18 @@ def headline_table(results: Path, checkpoints: Path) -> str:
     rows = [
         "| item | the paper claims | we measure | section |",
         "|---|---|---|---|",
-        f"| Fig. 6 training curves | RSAC converges highest | {_fig6_cell(checkpoints)} | [Fig. 6](RESULTS.md#fig-6--training-curves) |",
-        f"| Fig. 7 V shape | formed in about 2 s | {_fig7_cell(results)} | [Fig. 7](RESULTS.md#fig-7--v-shape-five-robots) |",
-        f"| Fig. 8 distance error | RSAC far below PID and SAC-MLP | {_fig8_cell(results)} | [Fig. 8](RESULTS.md#fig-8--fig-9--random-motion-two-robots) |",
-        f"| Fig. 9 angle error | RSAC below both at 0.8 m/s and up | {_fig8_cell(results, angle=True)} | [Fig. 9](RESULTS.md#fig-8--fig-9--random-motion-two-robots) |",
-        f"| adaptive sweep (ours) | - | {_sweep_cell(results, registry.RESIDUAL)} | [sweep](RESULTS.md#robustness-sweeps) |",
-        f"| 50-robot column (ours) | - | {_strings_cell(results)} | [strings](RESULTS.md#string-stability-long-columns-issue-18) |",
+        f"| Fig. 6 training curves | RSAC converges highest | {_fig6_cell(checkpoints)} | [Fig. "
+        "6](RESULTS.md#fig-6--training-curves) |",
+        f"| Fig. 7 V shape | formed in about 2 s | {_fig7_cell(results)} | [Fig. "
+        "7](RESULTS.md#fig-7--v-shape-five-robots) |",
+        f"| Fig. 8 distance error | RSAC far below PID and SAC-MLP | {_fig8_cell(results)} | [Fig. "
+        "8](RESULTS.md#fig-8--fig-9--random-motion-two-robots) |",
+        f"| Fig. 9 angle error | RSAC below both at 0.8 m/s and up | {_fig8_cell(results, angle=True)} | [Fig. "
+        "9](RESULTS.md#fig-8--fig-9--random-motion-two-robots) |",
+        f"| adaptive sweep (ours) | - | {_sweep_cell(results, registry.RESIDUAL)} | "
+        "[sweep](RESULTS.md#robustness-sweeps) |",
+        f"| 50-robot column (ours) | - | {_strings_cell(results)} | "
+        "[strings](RESULTS.md#string-stability-long-columns-issue-18) |",
     ]
     return "\n".join(rows) + "\n"
 

@@ -38,7 +38,8 @@ def random_motion_table(results: Path, speeds=None) -> str:
 
 def v_shape_table(results: Path) -> str:
     rows = [
-        "| controller | mean dist [m] | mean angle [deg] | final dist per follower [m] | formed (< 0.1 m) | settled (< 0.05 m, < 2°) |",
+        "| controller | mean dist [m] | mean angle [deg] | final dist per follower [m] | formed (< 0.1 m) | "
+        "settled (< 0.05 m, < 2°) |",
         "|---|---|---|---|---|---|",
     ]
     for c in registry.v_shape_controllers():
@@ -46,7 +47,7 @@ def v_shape_table(results: Path) -> str:
         if s is None:
             continue
         fin = ", ".join(f"{f} {v['distance_error_final_m']:.2f}" for f, v in s["per_follower"].items())
-        when = lambda t: "never" if t is None else f"{t:.1f} s"  # noqa: E731
+        when = lambda t: "never" if t is None else f"{t:.1f} s"
         rows.append(
             f"| {LABEL[c]} | {s['distance_error_mean_m']:.3f} | {s['angle_error_mean_deg']:.1f} | {fin} | "
             f"{when(s['time_to_form_s'])} | {when(s['time_to_settle_s'])} |"
@@ -56,7 +57,8 @@ def v_shape_table(results: Path) -> str:
 
 def training_table(checkpoints: Path) -> str:
     rows = [
-        "| algorithm | seed | env steps | wall time [min] | best eval dist [m] | best eval angle [deg] | final eval dist [m] | final eval angle [deg] |",
+        "| algorithm | seed | env steps | wall time [min] | best eval dist [m] | best eval angle [deg] | final "
+        "eval dist [m] | final eval angle [deg] |",
         "|---|---|---|---|---|---|---|---|",
     ]
     for algo in registry.trainable():
@@ -65,9 +67,10 @@ def training_table(checkpoints: Path) -> str:
             if not m:
                 continue
             b, f = m.get("best", {}), m.get("final", {})
-            fmt = lambda x, k, p: f"{x[k]:.{p}f}" if k in x else "-"  # noqa: E731
+            fmt = lambda x, k, p: f"{x[k]:.{p}f}" if k in x else "-"
             rows.append(
-                f"| {LABEL.get(algo, algo)} | {m.get('seed')} | {m.get('env_steps')} | {m.get('wall_time_s', 0) / 60:.1f} | "
+                f"| {LABEL.get(algo, algo)} | {m.get('seed')} | {m.get('env_steps')} | "
+                f"{m.get('wall_time_s', 0) / 60:.1f} | "
                 f"{fmt(b, 'eval_distance_error_m', 3)} | {fmt(b, 'eval_angle_error_deg', 1)} | "
                 f"{fmt(f, 'eval_distance_error_m', 3)} | {fmt(f, 'eval_angle_error_deg', 1)} |"
             )
@@ -79,7 +82,8 @@ def ablation_table(results: Path, checkpoints: Path | None = None) -> str:
 
     root = (checkpoints or R.CHECKPOINTS_ROOT).parent
     rows = [
-        "| variant | what | seed | env steps | max speed [m/s] | dist [m] | angle [deg] | lost leader | first 2 s → last 2 s |",
+        "| variant | what | seed | env steps | max speed [m/s] | dist [m] | angle [deg] | lost leader | first "
+        "2 s → last 2 s |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for v in variants():
@@ -89,8 +93,10 @@ def ablation_table(results: Path, checkpoints: Path | None = None) -> str:
         m = load_json(root / v.checkpoint / R.POLICY) if v.checkpoint else None
         seed, steps = (m.get("seed", "-"), m.get("env_steps", "-")) if m else ("-", "-")
         rows.append(
-            f"| {v.name} | {v.what} | {seed} | {steps} | {v.max_speed} | {s['distance_error_mean_m']:.3f} ± {s['distance_error_std_m']:.3f} | "
-            f"{s['angle_error_mean_deg']:.1f} ± {s['angle_error_std_deg']:.1f} | {s['lost_leader_episodes']}/{s['episodes']} | "
+            f"| {v.name} | {v.what} | {seed} | {steps} | {v.max_speed} | {s['distance_error_mean_m']:.3f} ± "
+            f"{s['distance_error_std_m']:.3f} | "
+            f"{s['angle_error_mean_deg']:.1f} ± {s['angle_error_std_deg']:.1f} | "
+            f"{s['lost_leader_episodes']}/{s['episodes']} | "
             f"{_phases(s)} |"
         )
     return "\n".join(rows) + "\n"
@@ -105,7 +111,8 @@ def formations_table(results: Path, only: tuple[str, ...] | None = None) -> str:
     """One row per formation and controller: errors, string-stability ratios and gains, lost followers."""
     base = results / R.FORMATIONS
     rows = [
-        "| formation | robots | topology | controller | episodes | mean dist [m] | first follower mean [m] | deepest mean [m] | "
+        "| formation | robots | topology | controller | episodes | mean dist [m] | first follower mean [m] | "
+        "deepest mean [m] | "
         "last/first mean | last/first peak | max l2 gain | max l∞ gain | lost followers |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
@@ -117,7 +124,8 @@ def formations_table(results: Path, only: tuple[str, ...] | None = None) -> str:
             lost = s.get("lost_followers", [])
             rows.append(
                 f"| {d.name} | {s['robots']} | {s.get('topology', 'predecessor')} | {LABEL[c]} | {s['episodes']} | "
-                f"{s['distance_error_mean_m']:.3f} | {ev[0]['distance_error_mean_m']:.3f} | {ev[-1]['distance_error_mean_m']:.3f} | "
+                f"{s['distance_error_mean_m']:.3f} | {ev[0]['distance_error_mean_m']:.3f} | "
+                f"{ev[-1]['distance_error_mean_m']:.3f} | "
                 f"{ss['last_over_first_mean']:.2f} | {ss['last_over_first_peak']:.2f} | {ss['l2_gain_max']:.2f} | "
                 f"{ss['linf_gain_max']:.2f} | {' / '.join(str(len(x)) for x in lost)} |"
             )
@@ -223,7 +231,8 @@ def checks_table(results: Path) -> str:
     """Learner checks (repro check): final deterministic return per task, algorithm and seed."""
     base = results / R.CHECKS
     rows = [
-        "| task | learner (what the actor / critic read) | gamma | seeds | final eval return per seed | passes (>= -300 within 50k) |",
+        "| task | learner (what the actor / critic read) | gamma | seeds | final eval return per seed | passes "
+        "(>= -300 within 50k) |",
         "|---|---|---|---|---|---|",
     ]
 
@@ -244,24 +253,16 @@ def checks_table(results: Path) -> str:
                     groups.setdefault((reads(sm["config"]), sm["config"]["gamma"]), []).append(sm)
             for (what, gamma), sms in sorted(groups.items()):
                 finals = [x["final_eval_return"] for x in sms]
-                ok = sum(f >= -300 and x["env_steps"] <= 50_000 for f, x in zip(finals, sms))
+                ok = sum(f >= -300 and x["env_steps"] <= 50_000 for f, x in zip(finals, sms, strict=True))
                 rows.append(
                     f"| {task_dir.name} | {algo_dir.name.split('__')[0]}: {what} | {gamma} | "
-                    f"{', '.join(str(x['seed']) for x in sms)} | {', '.join(f'{f:.0f}' for f in finals)} | {ok}/{len(sms)} |"
+                    f"{', '.join(str(x['seed']) for x in sms)} | {', '.join(f'{f:.0f}' for f in finals)} | "
+                    f"{ok}/{len(sms)} |"
                 )
     return "\n".join(rows) + "\n" if len(rows) > 2 else "_no learner checks yet: `./reproduce.sh checks`_\n"
 
 
 # ------------------------------------------------------------------ RESULTS.md from its template
-def _fmt_speed_row(results: Path, v: float, key: str, unit_fmt: str) -> str:
-    parts = []
-    for c in registry.sweep_controllers():
-        s = load_json(results / R.RANDOM_MOTION / c / f"v{v:.1f}" / R.SUMMARY)
-        if s:
-            parts.append(f"{LABEL[c]} {s[key]:{unit_fmt}}")
-    return f"{v:.1f} m/s: " + ", ".join(parts)
-
-
 def _variant_phrase(results: Path, name: str) -> str:
     s = load_json(results / R.ABLATIONS / name / R.SUMMARY)
     if not s:

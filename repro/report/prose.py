@@ -7,11 +7,11 @@ so that no paragraph carries a hand-typed result. A missing file leaves the comm
 
 from __future__ import annotations
 
-from repro import results as R
 import json
 from pathlib import Path
 
 from repro import registry
+from repro import results as R
 from repro.report.common import load_json
 
 PROBED = (

@@ -8,10 +8,11 @@ The templates hold prose and Jinja2 expressions only; every value comes from
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
-from repro import results as R
 import jinja2
 
+from repro import results as R
 from repro.io import REPO_ROOT, atomic_write_text
 from repro.report import common, paper_figures, prose, tables
 
@@ -36,7 +37,8 @@ def render(template: Path, context: dict) -> str:
 
 def results_context(results: Path, checkpoints: Path) -> dict:
     """Everything ``docs/RESULTS.md.j2`` may name: the values and the per-variant helpers."""
-    ctx = {k: v.strip() if isinstance(v, str) else v for k, v in tables.verdict_values(results, checkpoints).items()}
+    values = tables.verdict_values(results, checkpoints)
+    ctx: dict[str, Any] = {k: v.strip() if isinstance(v, str) else v for k, v in values.items()}
     ctx["prose"] = prose.values(results, checkpoints)
     from repro.report import fresh, headline, residual
 

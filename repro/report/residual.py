@@ -8,14 +8,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from repro import registry
+from repro import registry, runs
 from repro import results as R
 
 RES, ADAPT = registry.RESIDUAL, registry.ADAPTIVE_CLASSICAL
 ORACLE = next(n for n, e in registry.REGISTRY.items() if e.oracle)
 HARSH = lambda a, v: (
     (a == "delay_s" and v >= 0.3) or (a == "packet_loss" and v >= 0.3) or (a == "noise_m" and v >= 0.03)
-)  # noqa: E731
+)
 LEARNED = tuple(n for n, e in registry.REGISTRY.items() if e.learned and n != RES)
 
 
@@ -25,7 +25,7 @@ def _points(results: Path, kept: str | None = None) -> tuple[dict, list]:
     from repro.experiments.robustness import in_training_range
 
     rob = (R.load("residual_sweep", results, tag=kept) if kept else R.load("robustness_sweep", results)) or {}
-    med = {}
+    med: dict = {}
     for r in rob.get("median_rows", []):
         if isinstance(r["value"], list) or not in_training_range(r["axis"], r["value"]):
             continue
@@ -45,24 +45,33 @@ def _best(p: dict, names) -> tuple[str, dict] | None:
     return min(rows, key=lambda cr: cr[1]["distance_m"]) if rows else None
 
 
+def _lowest(p: dict, names) -> tuple[str, dict]:
+    """``_best`` where a row must exist (every sweep point has the classical references' rows)."""
+    best = _best(p, names)
+    if best is None:
+        raise ValueError(f"no row of {', '.join(names)} at this point")
+    return best
+
+
 def table(results: Path) -> str:
     med, _ = _points(results)
     if not any(RES in p for p in med.values()):
         return R.missing("robustness_sweep")
     rows = [
         "| point | best classical, delay hidden | `pid_observer_adaptive` | delay known: `pid_observer_oracle` "
-        "| `rsac_residual` [seed range] | residual / its base | best learned before | best, delay hidden | best, delay known |",
+        "| `rsac_residual` [seed range] | residual / its base | best learned before | best, delay hidden | "
+        "best, delay known |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for (a, v), p in sorted(med.items()):
         if RES not in p:
             continue
-        bc = _best(p, registry.classical_references())
+        bc = _lowest(p, registry.classical_references())
         r, base = p[RES], p.get(ADAPT)
         rng = f" [{r['distance_seed_min_m']:.3f}-{r['distance_seed_max_m']:.3f}]" if "distance_seed_min_m" in r else ""
         bl = _best(p, LEARNED)
-        hidden = _best(p, (*registry.classical_references(), *LEARNED, RES))
-        known = _best(p, (*registry.classical_references(), *LEARNED, RES, ORACLE))
+        hidden = _lowest(p, (*registry.classical_references(), *LEARNED, RES))
+        known = _lowest(p, (*registry.classical_references(), *LEARNED, RES, ORACLE))
         rows.append(
             f"| {a} {v:g}{' (harsh)' if HARSH(a, v) else ''} | {_fmt(bc[1])} `{bc[0]}` | {_fmt(base)} | "
             f"{_fmt(p.get(ORACLE))} | {_fmt(r)}{rng} | {r['distance_m'] / base['distance_m']:.2f} | "
@@ -83,7 +92,7 @@ def bar(results: Path) -> dict:
     harsh_fail, soft_fail, oracle_wins = [], [], 0
     for k, p in mine.items():
         d = p[RES]["distance_m"]
-        bc = _best(p, registry.classical_references())
+        bc = _lowest(p, registry.classical_references())
         if HARSH(*k) and not d < bc[1]["distance_m"]:
             harsh_fail.append(k)
         if not HARSH(*k) and d > 1.05 * bc[1]["distance_m"]:
@@ -100,7 +109,8 @@ def bar(results: Path) -> dict:
         if k[0] == "delay_s" and ORACLE in p
     }
     gains = [p[RES]["distance_m"] / p[ADAPT]["distance_m"] for p in mine.values() if ADAPT in p]
-    best_hidden = sum(1 for p in mine.values() if _best(p, (*registry.classical_references(), *LEARNED, RES))[0] == RES)
+    hidden_names = (*registry.classical_references(), *LEARNED, RES)
+    best_hidden = sum(1 for p in mine.values() if _lowest(p, hidden_names)[0] == RES)
     return {
         "gains": gains,
         "best_hidden": best_hidden,
@@ -149,7 +159,8 @@ def verdict(results: Path) -> str:
     )
     lines = [
         f"**`pid_observer_adaptive`** (nominal figures plus the training ranges, never told the condition) loses "
-        f"{'no leader' if not b['adapt_lost'] else 'leaders at ' + _pts(b['adapt_lost'])} inside the ranges and is within "
+        f"{'no leader' if not b['adapt_lost'] else 'leaders at ' + _pts(b['adapt_lost'])} inside the ranges "
+        "and is within "
         f"{worst:.2f}x of the oracle at every delay up to 0.5 s (bar 1.3x). "
         f"**`rsac_residual`** ({len(b['seeds'])} weight seeds, median) is below its base alone at "
         f"{sum(g < 1 for g in b['gains'])} of {len(b['gains'])} in-range points (residual / base "
@@ -160,7 +171,8 @@ def verdict(results: Path) -> str:
         "|---|---|",
         f"| no lost leader inside the ranges | lost at: {_pts(b['lost'])} |",
         f"| never above its base alone | above at: {_above(results)} |",
-        f"| below the best fair classical at every harsh point | {b['n_harsh'] - len(b['harsh_fail'])}/{b['n_harsh']}; not at: {_pts(b['harsh_fail'])} |",
+        "| below the best fair classical at every harsh point | "
+        f"{b['n_harsh'] - len(b['harsh_fail'])}/{b['n_harsh']}; not at: {_pts(b['harsh_fail'])} |",
         f"| at most 5 % above it elsewhere | more than 5 % above at: {_pts(b['soft_fail'])} |",
         f"| paper-point command rate <= `pid_observer`'s | {_num(rate[0])} vs {_num(rate[1])} |",
         f"| goal: below the oracle everywhere in range | {b['oracle_wins']}/{b['n']} points |",
@@ -228,7 +240,7 @@ def validation_table(results: Path, name: str | None = None, base_name: str | No
 
 
 # issue 26 item 4: the nominal rsac recipe with the residual's faster update, one variant per seed
-# (configs/ablations/variants.yaml, configs/ablations/rsac_fast_update.yaml); accepted for rsac if the median over
+# (configs/runs.yaml variants, configs/ablations/rsac_fast_update.yaml); accepted for rsac if the median over
 # seeds is at most 0.10 m with no lost leader at 1.0 m/s (the Fig. 8 protocol, 10 episodes)
 FAST_UPDATE_VARIANTS, FAST_UPDATE_BAR_M = tuple(f"rsac_fast_update_seed{s}" for s in (0, 1, 2)), 0.10
 
@@ -253,9 +265,9 @@ def fast_update_verdict(results: Path) -> str:
 
 
 def _residual_train_config():
-    from repro.config import REPO_ROOT, load_train_config
+    from repro.config import load_train_config
 
-    return load_train_config(REPO_ROOT / registry.get(RES).train_config)
+    return load_train_config(registry.get(RES).train_path)
 
 
 def _trained_at(checkpoints: Path, run: str = RES) -> str:
@@ -304,34 +316,15 @@ def values(results: Path, checkpoints: Path) -> dict:
 
 SELECT20 = "ablations/rsac_residual_select20"  # 0.14.0's shipped weights (trained at 240k, chosen on 20 tuning motions)
 HOLD = "ablations/rsac_residual_hold"  # 0.15.0's shipped weights (the same recipe on the base with the start-up hold)
+
+
 # the residual's earlier attempts (checkpoints/ablations/<run>/seed<s>), each one change from the one before, and
-# the shipped config last: why the critic's target rate (tau) was the limit at this update budget
-ATTEMPTS = (
-    ("ablations/rsac_residual_tau005_scale10", "tau 0.005, reward scale 10 (base forgetting 0.98)"),
-    ("ablations/rsac_residual_tau005", "tau 0.005, reward scale 1"),
-    ("ablations/rsac_residual_v090", "tau 0.05, reward scale 1; base told its own command (0.9.0)"),
-    ("ablations/rsac_residual_nopenalty", "base told the total command, no residual penalty"),
-    (
-        "ablations/rsac_residual_v0100",
-        "base told the total command, residual penalty 0.3, collected in-process (0.10.0)",
-    ),
-    (
-        "ablations/rsac_residual_v0110",
-        "the same, collected by a worker process while the main one learns (0.11.0-0.12.0)",
-    ),
-    (
-        "ablations/rsac_residual_base035",
-        "the same on a base retuned with randomised draws, x0.35 (0.12.0, not shipped)",
-    ),
-    (
-        "ablations/rsac_residual_noise_input",
-        "the 0.11.0 recipe reading its base's sigma hypothesis (0.12.0, not shipped)",
-    ),
-    ("ablations/rsac_residual_pred120k", "the 0.11.0 recipe on the base scored by prediction (0.13.0 candidate)"),
-    (SELECT20, "the same at 240k env steps (0.13.0-0.14.0; since 0.14.0 the weights chosen on the tuning seeds)"),
-    (HOLD, "the same recipe on the base that holds its nominal sigma at an episode start (0.15.0)"),
-    (RES, "the same with the residual penalty at 1.0, chosen by its ratio to the base (0.16.0, shipped)"),
-)
+# the shipped config last: why the critic's target rate (tau) was the limit at this update budget (the runs tagged
+# residual-attempt in the catalogue, configs/runs.yaml, in its order)
+def attempts() -> tuple[tuple[str, str], ...]:
+    return runs.labelled("residual-attempt")
+
+
 # the tags of results/diagnostics/residual_validation{tag}.json (R "residual_validation"): the first candidates (""),
 # the base alone ("_base"); the base retuned on randomised draws (0.12.0) and it alone; the 0.11.0 recipe reading its
 # base's sigma hypothesis (0.12.0); the 0.11.0 recipe on the base scored by prediction and that base alone, and the
@@ -354,7 +347,7 @@ def attempts_table(checkpoints: Path) -> str:
     import json
 
     rows = ["| attempt | seed | env steps: eval distance [m] / mean Q (last update) |", "|---|---|---|"]
-    for run, what in ATTEMPTS:
+    for run, what in attempts():
         for s in (0, 1, 2):
             log = R.path("run_log", checkpoints, controller=run, seed=s)
             if not log.is_file():

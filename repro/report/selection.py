@@ -36,7 +36,8 @@ def selection_table(checkpoints: Path, run: str) -> str:
     if not rows:
         return f"_no run of `{run}` chose its weights on the tuning seeds (`select_on: tuning_seeds`)_\n"
     return (
-        "| seed | env steps: mean distance error on the tuning motions [m] (chosen in bold) | the training evaluation's "
+        "| seed | env steps: mean distance error on the tuning motions [m] (chosen in bold) | the training "
+        "evaluation's "
         "choice |\n|---|---|---|\n" + "\n".join(rows) + "\n"
     )
 
@@ -59,7 +60,10 @@ def ratio_table(checkpoints: Path, runs: tuple[tuple[str, str], ...], condition:
                 continue
             cells = []
             for k, r in cand.items():
-                cell = f"{int(k) // 1000}k: {r['conditions'][condition] / r['base_conditions'][condition]:.2f} ({r['score']:.3f})"
+                cell = (
+                    f"{int(k) // 1000}k: {r['conditions'][condition] / r['base_conditions'][condition]:.2f} "
+                    f"({r['score']:.3f})"
+                )
                 cells.append(f"**{cell}**" if int(k) == best["env_steps"] else cell)
             rows.append(f"| {label} | {s} | {'; '.join(cells)} |")
     if not rows:

@@ -8,10 +8,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from repro import results as R
 import numpy as np
 
 from repro import registry
+from repro import results as R
 from repro.config import EnvConfig
 from repro.experiments import strings as S
 from repro.report.common import load_json
@@ -36,7 +36,8 @@ def _lost(s: dict) -> str:
 
 def bar_table(results: Path, n: int = S.LONGEST) -> str:
     rows = [
-        "| topology | controller | column mean [m] | first follower [m] | deepest [m] | last/first mean | last/first peak | "
+        "| topology | controller | column mean [m] | first follower [m] | deepest [m] | last/first mean | "
+        "last/first peak | "
         "max l2 gain | lost followers per episode | bar |",
         "|---|---|---|---|---|---|---|---|---|---|",
     ]
@@ -79,7 +80,8 @@ def theory_table(results: Path, env_cfg: EnvConfig | None = None, n: int = S.LON
     cfg = env_cfg or EnvConfig()
     th = S.theory(cfg)
     rows = [
-        f"| controller | law (lateral axis) | predicted per-hop peak gain | at ω [rad/s] | predicted bound at depth {n - 1} | "
+        "| controller | law (lateral axis) | predicted per-hop peak gain | at ω [rad/s] | predicted bound at "
+        f"depth {n - 1} | "
         f"measured max l2 gain, {n} robots (predecessor / leader-predecessor) |",
         "|---|---|---|---|---|---|",
     ]
@@ -112,9 +114,12 @@ def vector_line(results: Path) -> str:
     return (
         f"8 pairs through the vector env: {8 / vec * 1e3:,.0f} transitions/s; 8 separate envs stepped in turn: "
         f"{8 / sep * 1e3:,.0f} transitions/s: **{sep / vec:.2f}x** (bar ≥ 3x, **not met**). The physics alone "
-        f"(`World.step`, drive targets + 5 PhysX substeps, moving robots) costs {w8 / 8:.3f} ms per pair per control step "
-        f"in the 8-pair scene against {w1:.3f} ms in a one-pair scene, so even with no Python at all the vector env could "
-        f"reach at most {sep / 8 / (w8 / 8):.2f}x: PhysX's CPU cost grows with the bodies, and one scene shares little of it "
+        f"(`World.step`, drive targets + 5 PhysX substeps, moving robots) costs {w8 / 8:.3f} ms per pair per "
+        "control step "
+        f"in the 8-pair scene against {w1:.3f} ms in a one-pair scene, so even with no Python at all the "
+        "vector env could "
+        f"reach at most {sep / 8 / (w8 / 8):.2f}x: PhysX's CPU cost grows with the bodies, and one scene "
+        "shares little of it "
         "(`test_world_step`, `test_vector_env_transitions`, quiet machine, one thread)"
     )
 
@@ -126,7 +131,8 @@ def lever_arm_line(results: Path) -> str:
         return "(not measured: see the command above)"
     on = S.column_summaries(results, f"column_{S.LONGEST}_lp").get(registry.STRING_REFERENCES[0])
     fmt = lambda s: (
-        f"column mean {s['distance_error_mean_m']:.3f} m, deepest {s['string_stability']['error_vs_depth'][-1]['distance_error_mean_m']:.3f} m, "
+        f"column mean {s['distance_error_mean_m']:.3f} m, deepest "
+        f"{s['string_stability']['error_vs_depth'][-1]['distance_error_mean_m']:.3f} m, "
         f"last/first {s['string_stability']['last_over_first_mean']:.2f}"
     )
     return f"without angle noise {fmt(off)}" + (f"; with it (the table) {fmt(on)}" if on else "")
@@ -135,9 +141,8 @@ def lever_arm_line(results: Path) -> str:
 def observer_string_law() -> str:
     """The tuned law of ``pid_observer_string``, from its config (``repro tune string`` wrote it)."""
     from repro.config import load_observer_config
-    from repro.io import REPO_ROOT
 
-    c = load_observer_config(REPO_ROOT / registry.get(registry.STRING_REFERENCES[1]).pid_config)
+    c = load_observer_config(registry.get(registry.STRING_REFERENCES[1]).pid_path)
     return (
         f"integral gain {c.y.ki:g}, {c.observer.feedforward:g} of the estimated leader velocity fed forward, "
         f"proportional gain {c.y.kp:g} s⁻¹"
@@ -180,7 +185,8 @@ def seeds_table(results: Path) -> str:
                 continue
             mean, ratio = [_mean(s) for s in ss], [_ratio(s) for s in ss]
             rows.append(
-                f"| {registry.label(c)} | {topo} | {n} | {' / '.join(f'{x:.3f}' for x in mean)} ({np.median(mean):.3f}) | "
+                f"| {registry.label(c)} | {topo} | {n} | {' / '.join(f'{x:.3f}' for x in mean)} "
+                f"({np.median(mean):.3f}) | "
                 f"{' / '.join(f'{x:.2f}' for x in ratio)} ({np.median(ratio):.2f}) | "
                 f"{' / '.join(str(S.lost_total(s)) for s in ss)} | {sum(map(S.meets_bar, ss))} of {len(ss)} |"
             )
@@ -198,25 +204,27 @@ def trained_verdict(results: Path, n: int = S.LONGEST) -> str:
         ref = list(_seed_summaries(results, _own_column(n, base), base).values())
         if not mine or not ref:
             continue
-        med = lambda ss, key: float(np.median([key(s) for s in ss]))  # noqa: E731
+        med = lambda ss, key: float(np.median([key(s) for s in ss]))
         out.append(
             f"{registry.label(c)} ({registry.get(c).topology}): median column mean {med(mine, _mean):.3f} m, "
             f"last/first {med(mine, _ratio):.2f}, {med(mine, S.lost_total):.0f} followers lost over 3 episodes, "
             f"{sum(map(S.meets_bar, mine))} of {len(mine)} seeds meeting the bar, against the pair-trained "
-            f"{registry.label(base)}'s {med(ref, _mean):.3f} m, {med(ref, _ratio):.2f} and {med(ref, S.lost_total):.0f} lost "
+            f"{registry.label(base)}'s {med(ref, _mean):.3f} m, {med(ref, _ratio):.2f} and "
+            f"{med(ref, S.lost_total):.0f} lost "
             f"({sum(map(S.meets_bar, ref))} of {len(ref)} seeds)"
         )
     return "; ".join(out) + "." if out else "(no weight-seed column runs yet: `./reproduce.sh formations`)"
 
 
-BEST_DIR = "strings_best_seed0"  # results/diagnostics/<this>/<column>/<controller>/summary.json: seed 0's best-evaluated weights
+# results/diagnostics/<this>/<column>/<controller>/summary.json: seed 0's best-evaluated weights
+BEST_DIR = "strings_best_seed0"
 
 
 def best_checkpoint_line(results: Path) -> str:
     """Seed 0 of each string-trained controller with the best-evaluated weights of its run instead of its last
     (the one change), against the shipped last weights on the same column."""
     out = []
-    fmt = lambda s: f"{_mean(s):.3f} m, last/first {_ratio(s):.2f}, {S.lost_total(s)} lost"  # noqa: E731
+    fmt = lambda s: f"{_mean(s):.3f} m, last/first {_ratio(s):.2f}, {S.lost_total(s)} lost"
     for c in registry.STRING_TRAINED:
         for n in S.SIZES:
             col = _own_column(n, c)

@@ -13,9 +13,25 @@ from pathlib import Path
 from repro import registry
 from repro import results as R
 from repro.config import PAPER
+from repro.report.adaptive import (
+    adaptive_bar,
+    adaptive_curve,
+    adaptive_summary,
+    fair_comparison_table,
+    memory_verdict,
+    smoothness_table,
+)
 from repro.report.common import LABEL, ONNX, load_json
+from repro.report.cost import (
+    _bench_means_ms,
+    benchmark_table,
+    cost_table,
+    onnx_line,
+    profile_table,
+    run_cost_minutes,
+    throughput_lines,
+)
 from repro.report.paper_figures import (
-    _fmt_speed_row,
     ablation_table,
     checks_table,
     eval_range,
@@ -28,23 +44,6 @@ from repro.report.paper_figures import (
     seed_values,
     training_table,
     v_shape_table,
-)
-from repro.report.cost import (
-    _bench_means_ms,
-    benchmark_table,
-    cost_table,
-    onnx_line,
-    profile_table,
-    run_cost_minutes,
-    throughput_lines,
-)
-from repro.report.adaptive import (
-    adaptive_bar,
-    adaptive_curve,
-    adaptive_summary,
-    fair_comparison_table,
-    memory_verdict,
-    smoothness_table,
 )
 
 
@@ -99,12 +98,12 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
         table = list(csvlib.DictReader(csv.read_text().splitlines()))
         final_col = next((k for k in (table[0] if table else {}) if k.startswith("final")), None)
         finals = {r["algorithm"]: float(r[final_col]) for r in table if final_col and r.get(final_col)}
-        best = max(finals, key=finals.get) if finals else None
+        best = max(finals, key=lambda a: finals[a]) if finals else None
         rows = [f"{LABEL.get(a, a)} {v:.1f}" for a, v in finals.items()]
         vals["FIG6_VERDICT"] = (
             "final return (last 20 episodes, mean over seeds): "
             + ", ".join(rows)
-            + f"; highest: {LABEL.get(best, best)}"
+            + f"; highest: {LABEL.get(best, best) if best else best}"
         )
     v7 = []
     for c in registry.v_shape_controllers():
@@ -115,13 +114,15 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
                 f"{LABEL[c]}: formed {f}, mean {s['distance_error_mean_m']:.2f} m / {s['angle_error_mean_deg']:.0f}°"
             )
     vals["FIG7_VERDICT"] = "; ".join(v7)
+    # the paper's controllers only, over the speeds; every controller is in the figure and the table it points to
+    fig8_table = "[the table](#fig-8--fig-9--random-motion-two-robots)"
     vals["FIG8_VERDICT"] = (
-        "; ".join(_fmt_speed_row(results, v, "distance_error_mean_m", ".2f") for v in (0.4, 0.8, 1.0, 1.5))
-        + " (mean distance error, m)"
+        _paper_ranges(results, "distance_error_mean_m", ".2f", " m")
+        + f" mean distance error over 0.4-1.5 m/s; every controller: [Fig. 8](results/fig8.png), {fig8_table}"
     )
     vals["FIG9_VERDICT"] = (
-        "; ".join(_fmt_speed_row(results, v, "angle_error_mean_deg", ".1f") for v in (0.4, 0.8, 1.0, 1.5))
-        + " (mean angle error, deg)"
+        _paper_ranges(results, "angle_error_mean_deg", ".1f", "°")
+        + f" mean angle error over 0.4-1.5 m/s; every controller: [Fig. 9](results/fig9.png), {fig8_table}"
     )
     b = load_json(results / R.BENCH_JSON)
     if b:
@@ -140,7 +141,8 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     )
     if ours and sb3:
         vals["SB3_CHECK"] = (
-            f"final evaluation of our SAC-MLP {ours['final']['eval_distance_error_m']:.3f} m / {ours['final']['eval_angle_error_deg']:.1f}°, "
+            f"final evaluation of our SAC-MLP {ours['final']['eval_distance_error_m']:.3f} m / "
+            f"{ours['final']['eval_angle_error_deg']:.1f}°, "
             f"SB3 SAC {sb3['final']['eval_distance_error_m']:.3f} m / {sb3['final']['eval_angle_error_deg']:.1f}° "
             f"(return {ours['final']['eval_return']:.1f} vs {sb3['final']['eval_return']:.1f})."
         )
@@ -219,3 +221,17 @@ def verdict_values(results: Path, checkpoints: Path) -> dict[str, str]:
     vals["INPUTS_WALL"] = {r: diagnosis.wall_minutes(checkpoints, r) for r in ("slot", "slot_velocity")}
     vals["EVAL_RANGE_100K"] = eval_range(checkpoints.parent, long_runs(checkpoints.parent, min_steps=100_000))
     return vals
+
+
+def _paper_ranges(results: Path, key: str, fmt: str, unit: str) -> str:
+    """``RSAC lo-hi, SAC-MLP lo-hi, PID lo-hi``: the paper's compared controllers' range of ``key`` over the speeds."""
+    parts = []
+    for c in (registry.DEFAULT_CONTROLLER, *registry.paper_baselines()):
+        vals = [
+            s[key]
+            for v in PAPER["speeds"]
+            if (s := load_json(R.path("random_motion_summary", results, controller=c, speed=v)))
+        ]
+        if vals:
+            parts.append(f"{LABEL[c]} {min(vals):{fmt}}-{max(vals):{fmt}}{unit}")
+    return ", ".join(parts) or "(run ./reproduce.sh fig8)"

@@ -62,7 +62,7 @@ def fixed_condition(cfg: EnvConfig, max_speed: float | None, bearing_deg: float,
 
 def draw_condition(rng: np.random.Generator, cfg: EnvConfig) -> dict:
     """One episode's randomised values (only the keys ``cfg.randomize`` names), in a fixed order."""
-    rz, out = cfg.randomize, {}
+    rz, out = cfg.randomize, dict[str, float]()
     if rz is None:
         return out
     dt = cfg.world.control_dt

@@ -19,11 +19,11 @@ from __future__ import annotations
 import hashlib
 import math
 import tempfile
+import warnings
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
-
-import warnings
+from typing import Any
 
 import numpy as np
 
@@ -117,7 +117,7 @@ def _set_robot_group(articulation, group: int) -> None:
 @dataclass
 class RobotHandle:
     name: str
-    articulation: object
+    articulation: Any  # sapien.physx.PhysxArticulation (SAPIEN ships no type information)
     planar: list
     wheels: list
     mass: float
@@ -151,7 +151,7 @@ class World:
         loader.fix_root_link = True
         self.robots: list[RobotHandle] = []
         groups = list(groups) if groups is not None else [0] * len(self.names)
-        for name, group in zip(self.names, groups):
+        for name, group in zip(self.names, groups, strict=True):
             art = loader.load(str(urdf))
             art.set_name(name)
             if len(set(groups)) > 1:
@@ -160,19 +160,21 @@ class World:
             order = [j.get_name() for j in art.get_active_joints()]
             if order[:3] != list(PLANAR_JOINTS):
                 raise RuntimeError(f"unexpected joint order {order}")
-            links = {l.get_name(): l for l in art.get_links()}
-            mass = sum(l.get_mass() for n, l in links.items() if n not in ("planar_root", "planar_x_link"))
+            links = {link.get_name(): link for link in art.get_links()}
+            mass = sum(link.get_mass() for n, link in links.items() if n not in ("planar_root", "planar_x_link"))
             # yaw inertia about the base origin: each link's largest principal moment (the z
             # moment for the flat chassis) plus the parallel-axis term of the off-centre wheels
-            yaw_inertia = sum(float(np.max(l.get_inertia())) for n, l in links.items() if not n.startswith("planar"))
+            yaw_inertia = sum(
+                float(np.max(link.get_inertia())) for n, link in links.items() if not n.startswith("planar")
+            )
             yaw_inertia += sum(
                 links[f"wheel_{w}"].get_mass() * (self.robot_cfg.half_length**2 + self.robot_cfg.half_width**2)
                 for w in ("fl", "fr", "rl", "rr")
             )
             self._configure_drives(joints, mass, yaw_inertia)
             body = tuple(
-                (l, float(l.get_mass()), np.array(l.get_inertia(), dtype=np.float64))
-                for n, l in links.items()
+                (link, float(link.get_mass()), np.array(link.get_inertia(), dtype=np.float64))
+                for n, link in links.items()
                 if not n.startswith("planar")
             )
             self.robots.append(
@@ -238,7 +240,7 @@ class World:
         Resetting every robot also sets the world clock to 0; a partial reset (one pair of a
         vectorised env) leaves the clock and the other robots alone."""
         idx = range(len(self.robots)) if indices is None else list(indices)
-        for i, p in zip(idx, np.asarray(poses, float)):
+        for i, p in zip(idx, np.asarray(poses, float), strict=True):
             r = self.robots[i]
             q = np.zeros(r.articulation.dof, dtype=np.float32)
             q[:3] = [p[0], p[1], wrap_scalar(p[2])]
@@ -261,7 +263,7 @@ class World:
         r = self.robots[index]
         r.twist_cmd[:] = sat
         r.wheel_cmd[:] = wheels
-        for j, w in zip(r.wheels, wheels):
+        for j, w in zip(r.wheels, wheels, strict=True):
             j.set_drive_velocity_target(float(w))
         return sat
 
@@ -299,7 +301,7 @@ class World:
 
     def wheel_angles(self) -> np.ndarray:
         """(N, 4) wheel joint angles (FL, FR, RL, RR)."""
-        return np.stack([np.asarray(r.articulation.get_qpos()[3:7], float) for r in self.robots])
+        return np.stack([np.asarray(r.articulation.get_qpos()[3:7], dtype=np.float64) for r in self.robots])
 
     def wheel_twist(self, index: int) -> np.ndarray:
         """Body twist implied by the wheel joint speeds (mecanum forward kinematics)."""

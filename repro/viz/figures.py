@@ -11,13 +11,13 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.patches import Polygon  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.patches import Polygon
 
-from repro.rollout import Trace  # noqa: E402
-from repro import registry  # noqa: E402
-from repro.io import atomic_write_bytes  # noqa: E402
+from repro import registry
+from repro.io import atomic_write_bytes
+from repro.rollout import Trace
 
 COLORS = {name: spec.color for name, spec in registry.REGISTRY.items()}
 LABELS = {name: spec.label for name, spec in registry.REGISTRY.items()}
@@ -52,7 +52,8 @@ def figure6(logs: dict[str, list[Path]], out: Path) -> tuple[Path, str]:
     """Training curves: return per episode (moving average), mean and min-max over seeds."""
     fig, ax = plt.subplots(figsize=(8, 4.5))
     rows_md = [
-        "| algorithm | seeds | env steps | final return (last 20 episodes, mean over seeds) | spread (min-max over seeds) |",
+        "| algorithm | seeds | env steps | final return (last 20 episodes, mean over seeds) | spread (min-max "
+        "over seeds) |",
         "|---|---|---|---|---|",
     ]
     csv = ["algorithm,seeds,env_steps,final_return_mean,final_return_min,final_return_max"]
@@ -77,7 +78,8 @@ def figure6(logs: dict[str, list[Path]], out: Path) -> tuple[Path, str]:
             ax.fill_between(grid, lo, hi, color=COLORS.get(algo), alpha=0.2)
         finals = [np.mean([x["return"] for x in r[-20:]]) for r in runs]
         rows_md.append(
-            f"| {LABELS.get(algo, algo)} | {len(runs)} | {top} | {np.mean(finals):.1f} | {min(finals):.1f} to {max(finals):.1f} |"
+            f"| {LABELS.get(algo, algo)} | {len(runs)} | {top} | {np.mean(finals):.1f} | {min(finals):.1f} to "
+            f"{max(finals):.1f} |"
         )
         csv.append(f"{algo},{len(runs)},{top},{np.mean(finals):.3f},{min(finals):.3f},{max(finals):.3f}")
     ax.set_xlabel("environment steps")
@@ -141,7 +143,7 @@ def figure7(trace: Trace, out: Path, stem: str = "fig7") -> Path:
     for a in (axd, axa):
         a.grid(alpha=0.3)
         a.legend(fontsize=7)
-    for j, (t, letter) in enumerate(zip((0, 2, 4, 6), "defg")):
+    for j, (t, letter) in enumerate(zip((0, 2, 4, 6), "defg", strict=True)):
         axs = fig.add_subplot(gs[1, j])
         k = int(np.argmin(np.abs(trace.times - t)))
         _draw_robots(axs, trace, k)
@@ -153,7 +155,7 @@ def figure7(trace: Trace, out: Path, stem: str = "fig7") -> Path:
         axs.grid(alpha=0.3)
         axs.set_title(f"({letter}) t = {trace.times[k]:.0f} s")
     form, settle = trace.meta.get("time_to_form_s"), trace.meta.get("time_to_settle_s")
-    when = lambda t: "never" if t is None else f"at {t:.1f} s"  # noqa: E731
+    when = lambda t: "never" if t is None else f"at {t:.1f} s"
     fig.suptitle(
         f"Fig. 7 - V shape, 5 robots, {LABELS.get(trace.controller, trace.controller)}: "
         f"formed (all < 0.1 m) {when(form)}, settled (< 0.05 m and < 2 deg to the end) {when(settle)}"
@@ -272,7 +274,7 @@ def formation_figure(traces: dict[str, Trace], summaries: dict[str, dict], out: 
     gs = fig.add_gridspec(2, 2, height_ratios=[1, 1.1])
     axes = [fig.add_subplot(gs[0, :]), fig.add_subplot(gs[1, 0]), fig.add_subplot(gs[1, 1])]
     ax = axes[0]
-    for i, n in enumerate(tr.names):
+    for i, _n in enumerate(tr.names):
         ax.plot(
             tr.poses[:, i, 0], tr.poses[:, i, 1], lw=0.8, color="k" if i == 0 else plt.cm.viridis(i / len(tr.names))
         )
@@ -349,7 +351,7 @@ def robustness_figures(
     """Robustness sweep figures: error vs each one-axis condition (median over weight seeds, band = spread
     over episodes, grey = beyond the adaptive forms' training range), and the delay x loss heatmaps."""
     fig, axes = plt.subplots(2, 3, figsize=(17, 8.6))
-    for ax, (a, _) in zip(axes.flat, axes_values.items()):
+    for ax, (a, _) in zip(axes.flat, axes_values.items(), strict=False):
         for c in ctrls:
             rs = sorted((r for r in rows if r["axis"] == a and r["controller"] == c), key=lambda r: r["value"])
             x = np.array([r["value"] for r in rs])
@@ -429,10 +431,10 @@ def residual_figure(rows: list[dict], out: Path, axes_values: dict, axis_label: 
     oracle = next(n for n, e in registry.REGISTRY.items() if e.oracle)
     others = [c for c in registry.classical_references() if c != base]
     fig, axes = plt.subplots(2, 3, figsize=(17, 8.6))
-    for ax, a in zip(axes.flat, axes_values):
+    for ax, a in zip(axes.flat, axes_values, strict=False):
         lo, hi = training_range[a]
         pts = [r for r in rows if r["axis"] == a and lo - 1e-9 <= r["value"] <= hi + 1e-9]
-        get = lambda c: sorted((r for r in pts if r["controller"] == c), key=lambda r: r["value"])  # noqa: E731
+        get = lambda c, pts=pts: sorted((r for r in pts if r["controller"] == c), key=lambda r: r["value"])
         xs = sorted({r["value"] for r in pts})
         best = [
             min((r["distance_m"] for r in pts if r["value"] == x and r["controller"] in others), default=np.nan)
@@ -479,7 +481,7 @@ def string_figure(panels: dict[str, dict[str, dict]], theory: dict[str, float], 
     peak^(depth-1) (``theory``: controller -> predicted per-hop peak gain; dashed)."""
     names = list(panels)
     fig, axes = plt.subplots(1, len(names) + 1, figsize=(6 * (len(names) + 1), 4.6))
-    for ax, f in zip(axes, names):
+    for ax, f in zip(axes, names, strict=False):
         for c, s in panels[f].items():
             rows = s["string_stability"]["error_vs_depth"]
             ax.plot(
@@ -499,7 +501,7 @@ def string_figure(panels: dict[str, dict[str, dict]], theory: dict[str, float], 
         )
         ax.legend(fontsize=6, ncol=2)
     ax = axes[-1]
-    for f, ls in zip(names, ("-", "-.")):
+    for f, ls in zip(names, ("-", "-."), strict=False):
         for c, s in panels[f].items():
             if c not in theory:
                 continue

@@ -6,9 +6,9 @@ import json
 from collections import defaultdict
 from pathlib import Path
 
-from repro.io import RecordingError
-
 import numpy as np
+
+from repro.io import RecordingError
 
 
 def read_chunks(path: str | Path):
@@ -19,7 +19,8 @@ def read_chunks(path: str | Path):
 
 def scalar_series(chunks, entity: str) -> tuple[np.ndarray, np.ndarray]:
     """(step indices, values) of a Scalars entity, rows summed across chunks, sorted by step."""
-    steps, vals = [], []
+    steps: list[int] = []
+    vals: list[float] = []
     for c in chunks:
         if c.entity_path != entity or c.is_static:
             continue
@@ -30,7 +31,7 @@ def scalar_series(chunks, entity: str) -> tuple[np.ndarray, np.ndarray]:
         steps.extend(rb.column(names.index("step")).to_pylist())
         vals.extend(v[0] if v else np.nan for v in rb.column(names.index("Scalars:scalars")).to_pylist())
     order = np.argsort(steps)
-    return np.asarray(steps)[order], np.asarray(vals, float)[order]
+    return np.asarray(steps)[order], np.asarray(vals, dtype=np.float64)[order]
 
 
 def check_recording(path: str | Path) -> None:
@@ -84,7 +85,7 @@ def inspect_recording(path: str | Path) -> dict:
     for ent in sorted(rows):
         if "/metrics/distance_error/" in ent or "/metrics/angle_error_deg/" in ent:
             _, v = scalar_series(chunks, ent)
-            errors[ent] = {"mean": float(np.nanmean(v)), "max": float(np.nanmax(v)), "n": int(len(v))}
+            errors[ent] = {"mean": float(np.nanmean(v)), "max": float(np.nanmax(v)), "n": len(v)}
     return {
         "entities": dict(rows),
         "timelines": sorted(timelines),
@@ -109,9 +110,9 @@ def summarize_entities(
         robot = None
         if parts and parts[0] in robots:
             robot = parts[0]
-        elif parts[0] == "tf_static" and len(parts) > 1 and parts[1] in robots:
-            robot = parts[1]
-        elif parts[0] == "tf" and len(parts) > 2 and parts[1] in robots:  # wheel joints
+        elif (parts[0] == "tf_static" and len(parts) > 1 and parts[1] in robots) or (
+            parts[0] == "tf" and len(parts) > 2 and parts[1] in robots
+        ):
             robot = parts[1]
         if robot is None:
             rest[ent] = n

@@ -22,17 +22,18 @@ from __future__ import annotations
 import json
 import os
 import time
+from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Iterator
+from typing import Any
 
 import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
 from repro.config import EnvConfig, resolve_repo_path
-from repro.rollout import Trace
 from repro.io import TMP_PREFIX, OutputError, RecordingError, git_commit
+from repro.rollout import Trace
 from repro.sim.world import factory_obstacles, wall_boxes
 
 LABEL_OFFSET = (0.35, 0.35, 1.5)  # m: robot labels float well above and beside the body
@@ -332,7 +333,8 @@ def _write(
     }
     if not pfx:
         rec.send_recording_name(f"{trace.experiment} / {trace.controller} / seed {trace.seed}")
-        rec.send_property("repro", rr.AnyValues(**{k: json.dumps(v, default=str) for k, v in meta.items()}))
+        props: dict[str, Any] = {k: json.dumps(v, default=str) for k, v in meta.items()}
+        rec.send_property("repro", rr.AnyValues(**props))
         _scene(rec, env_cfg)
     rec.log(
         f"{pfx}meta",
@@ -425,7 +427,7 @@ def _write(
         static=True,
     )
 
-    for k, f in enumerate(trace.followers):
+    for _k, f in enumerate(trace.followers):
         color = PALETTE[(trace.names.index(f)) % len(PALETTE)]
         slots = trace.slots(f)
         rec.log(

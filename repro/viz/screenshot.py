@@ -7,6 +7,7 @@ the time, saves a screenshot, and kills the viewer's whole process group.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import signal
@@ -15,7 +16,6 @@ import subprocess
 import sys
 import time
 from pathlib import Path
-
 
 from repro.io import ReproError
 
@@ -97,8 +97,6 @@ def screenshot(
             time.sleep(0.1)
         return out
     finally:
-        try:
+        with contextlib.suppress(ProcessLookupError):
             os.killpg(proc.pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
         proc.wait()
