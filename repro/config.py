@@ -103,15 +103,85 @@ class WorldConfig(_Model):
         return self.control_dt / self.substeps
 
 
+LinkKey = Literal["delay_s", "jitter_s", "packet_loss", "burst_len"]
+
+
+class LinkEvent(_Model):
+    """A scheduled change of the link (``sensing.events``): from ``t_s`` on, ``key`` is ``value``; with ``ramp_s`` > 0
+    it moves there linearly over that long (a delay ramp). A burst window is two events on ``packet_loss``."""
+
+    t_s: float = Field(ge=0, le=3600)
+    key: LinkKey
+    value: float = Field(ge=0, le=100)
+    ramp_s: float = Field(0.0, ge=0, le=3600)
+
+    @model_validator(mode="after")
+    def _in_range(self) -> LinkEvent:
+        lim = {"delay_s": (0.0, 5.0), "jitter_s": (0.0, 1.0), "packet_loss": (0.0, 0.99), "burst_len": (1.0, 100.0)}
+        lo, hi = lim[self.key]
+        if not lo <= self.value <= hi:
+            raise ValueError(f"events: {self.key} must lie in [{lo:g}, {hi:g}] (got {self.value})")
+        return self
+
+
+# the link keys of issue 39 and their "off" values: with every one off, the link is today's (repro.sim.sensing), and
+# configs that do not use them read -- and key their results -- as before
+LINK_OFF: dict[str, Any] = {
+    "jitter_s": 0.0,
+    "burst_len": 1.0,
+    "clock_phase_s": 0.0,
+    "outlier_share": 0.0,
+    "outlier_m": 0.2,
+    "events": [],
+    "clock_sync_s": 0.001,
+}
+
+
 class SensingConfig(_Model):
-    """What the follower measures of its leader (paper 4.4: error <= 0.01 m, delay <= 0.1 s)."""
+    """What the follower measures of its leader (paper 4.4: error <= 0.01 m, delay <= 0.1 s), and the link it comes
+    over (``repro.sim.link``, issue 39: jitter, bursts of losses, scheduled changes, outliers)."""
 
     position_noise_std: float = Field(0.005, ge=0, le=1)
     angle_noise_std: float = Field(0.005, ge=0, le=1)
     delay_s: float = Field(0.1, ge=0, le=5)
     # probability that a measurement is lost; the follower then holds the last one it received
-    # (robustness sweeps; 0 = the paper's link, and no random draw is made)
+    # (robustness sweeps; 0 = the paper's link, and no random draw is made). With burst_len > 1 the average loss of a
+    # Gilbert-Elliott channel
     packet_loss: float = Field(0.0, ge=0, lt=1)
+    # std [s] of each packet's latency around delay_s (normal, clipped at 0; continuous, not whole periods)
+    jitter_s: float = Field(0.0, ge=0, le=1)
+    # the Gilbert-Elliott channel's burst factor L: a loss burst lasts L / (1 - packet_loss) packets on average, L
+    # times an i.i.d. channel's; L = 1 is i.i.d. loss
+    burst_len: float = Field(1.0, ge=1, le=100)
+    # [s] the sender captures at every control tick + this offset (its clock's phase), in [0, one period)
+    clock_phase_s: float = Field(0.0, ge=0, le=1)
+    # share of measurements with an outlier: an extra N(0, outlier_m) on the position (heavy-tailed pose noise)
+    outlier_share: float = Field(0.0, ge=0, lt=1)
+    outlier_m: float = Field(0.2, gt=0, le=10)
+    events: list[LinkEvent] = []  # scheduled changes (time, key, value): delay steps, ramps, burst windows
+    # [s] the error of the follower's reading of a packet's age (synchronised clocks: PTP, chrony); read only by a
+    # controller whose registry entry has reads_stamp
+    clock_sync_s: float = Field(0.001, ge=0, le=1)
+
+    @property
+    def link_active(self) -> bool:
+        """Any of issue 39's link keys on (the packet link of ``repro.sim.link``); off: today's sensor, bit for bit.
+        The stamp reading's error alone does not change what the follower receives."""
+        return any(getattr(self, k) != v for k, v in LINK_OFF.items() if k not in ("clock_sync_s", "outlier_m"))
+
+    @model_validator(mode="after")
+    def _events_in_order(self) -> SensingConfig:
+        if self.events != sorted(self.events, key=lambda e: e.t_s):
+            raise ValueError("events: list them in time order (t_s increasing)")
+        return self
+
+    @model_serializer(mode="wrap")
+    def _omit_link_off(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
+        d = handler(self)
+        for k, off in LINK_OFF.items():
+            if d.get(k, off) == off:
+                d.pop(k, None)
+        return d
 
 
 class LeaderConfig(_Model):
@@ -199,6 +269,15 @@ class EnvConfig(_Model):
     leader: LeaderConfig = LeaderConfig()
     task: TaskConfig = TaskConfig()
     randomize: RandomizeConfig | None = None
+
+    @model_validator(mode="after")
+    def _phase_within_a_period(self) -> EnvConfig:
+        if not self.sensing.clock_phase_s < self.world.control_dt:
+            raise ValueError(
+                f"sensing.clock_phase_s: must lie in [0, {self.world.control_dt:g}) s, one control period "
+                f"(got {self.sensing.clock_phase_s})"
+            )
+        return self
 
     @model_serializer(mode="wrap")
     def _omit_no_randomize(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:

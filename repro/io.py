@@ -18,7 +18,24 @@ from contextlib import contextmanager, suppress
 from pathlib import Path
 from typing import Any
 
-REPO_ROOT = Path(__file__).resolve().parent.parent
+
+def find_repo_root() -> Path:
+    """The repository whose configs, URDF and weights the package reads: the source tree it runs from (an editable
+    install, ``./reproduce.sh``); for a package installed into site-packages (``pip install .``), ``$REPRO_ROOT``, or
+    else the repository the command runs in (the working directory or one above it)."""
+    here = Path(__file__).resolve().parent.parent
+    if (here / "configs" / "env.yaml").is_file():
+        return here
+    if env := os.environ.get("REPRO_ROOT"):
+        return Path(env).resolve()
+    cwd = Path.cwd().resolve()
+    for p in (cwd, *cwd.parents):
+        if (p / "configs" / "env.yaml").is_file() and (p / "repro").is_dir():
+            return p
+    return here
+
+
+REPO_ROOT = find_repo_root()
 TMP_PREFIX = ".tmp-repro-"  # every temporary file or folder we write starts with this
 
 

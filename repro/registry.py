@@ -35,6 +35,9 @@ class ControllerSpec:
     in_v_shape: bool = False  # Fig. 7
     in_training_curves: bool = False  # Fig. 6
     oracle: bool = False  # built from the run's true condition instead of the nominal config (a labelled reference)
+    # reads each packet's age from its stamp (synchronised clocks, issue 39): told the age of what it measures, not the
+    # run's condition; its own category in every verdict, never one of the hidden-delay controllers
+    reads_stamp: bool = False
     adaptive: bool = False  # trained across conditions (configs/env_randomized.yaml)
     topology: str = "predecessor"  # what it reads in a formation: Eq. (9) only, or also the root's broadcast
     # which weights of a run folder it loads: "best" (policy_best.pt) or "final" (policy_final.pt)
@@ -238,6 +241,17 @@ _ENTRIES = (
         in_fig8=True,
         in_v_shape=True,
         note="reference: Kalman-estimated leader (slot) velocity as feedforward, delay-compensated",
+    ),
+    ControllerSpec(
+        "pid_observer_stamped",
+        "PID + observer, stamped packets (reference)",
+        "#17becf",
+        "observer",
+        False,
+        pid_config="configs/pid/observer.yaml",
+        reads_stamp=True,
+        note="reference (issue 39): pid_observer driven by each packet's age, read from its stamp on synchronised "
+        "clocks (off by sensing.clock_sync_s); it learns the age of what it measures, not the run's condition",
     ),
     ControllerSpec(
         "pid_observer_adaptive",

@@ -112,10 +112,14 @@ def rollout(
     rec.add(info, with_command=False)
     rewards, lat, clipped = [], [], 0
     reporters = [_method_of(c, "telemetry") for c in ctrls]
+    # a packet's age from its stamp goes to the controllers that read it (registry: reads_stamp), and to no other
+    stamp_readers = [_method_of(c, "read_stamp") for c in ctrls]
     tel: list[list[dict]] = [[] for _ in ctrls]
     while True:
         actions, row = [], []
         for j, (c, o) in enumerate(zip(ctrls, obs, strict=True)):
+            if stamp_readers[j] is not None:
+                stamp_readers[j](float(np.atleast_1d(info["stamp_age_s"])[j]))
             t0 = time.perf_counter_ns()
             actions.append(c.act(o))
             row.append(time.perf_counter_ns() - t0)

@@ -30,8 +30,9 @@ def test_randomized_episode_conditions_are_seeded_in_range_and_in_info(rcfg):
     seen = []
     for seed in range(12):
         _, info = env.reset(seed=seed)
-        cond = info["condition"]
-        assert env.reset(seed=seed)[1]["condition"] == cond  # the seed fixes the draw
+        cond = C.drawn(info["condition"])
+        assert C.drawn(env.reset(seed=seed)[1]["condition"]) == cond  # the seed fixes the draw
+        assert info["condition"]["packet_age_s"] == [pytest.approx(cond["delay_s"])]  # the first packet's true age
         assert rz.delay_s.low <= cond["delay_s"] <= rz.delay_s.high
         assert abs(cond["delay_s"] / dt - round(cond["delay_s"] / dt)) < 1e-9  # whole control periods
         assert env.core.sensors[0].delay_steps == round(cond["delay_s"] / dt)  # and the sensor runs it
@@ -42,7 +43,7 @@ def test_randomized_episode_conditions_are_seeded_in_range_and_in_info(rcfg):
         assert env.world.robots[0].plant == (1.0, 1.0)  # the leader is driven by its path
         assert np.hypot(*env.desired[:2]) == pytest.approx(cond["distance_m"])
         _, _, _, _, info = env.step(np.zeros(3))
-        assert info["condition"] == cond
+        assert C.drawn(info["condition"]) == cond
         seen.append(cond["delay_s"])
     assert len(set(seen)) > 2  # different seeds, different conditions
     assert env.privileged_dim == env.core.PRIVILEGED_DIM + C.FEATURE_DIM
@@ -54,7 +55,7 @@ def test_vector_pairs_draw_the_conditions_of_the_same_seeds(rcfg):
     vec.reset_pairs([0, 1, 2], [7, 8, 9])
     single = LeaderFollowerEnv(rcfg)
     for k, s in enumerate((7, 8, 9)):
-        assert vec.core.conditions[k] == single.reset(seed=s)[1]["condition"]
+        assert vec.core.conditions[k] == C.drawn(single.reset(seed=s)[1]["condition"])
     assert vec.privileged_state().shape == (3, 15)
 
 

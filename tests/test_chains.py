@@ -12,6 +12,7 @@ from repro.envs.chains import VecChainEnv, chain_names
 from repro.envs.leader_follower import LeaderFollowerEnv
 from repro.io import ConfigError
 from repro.learn.train import train
+from repro.sim import condition as C
 
 
 @pytest.fixture(scope="module")
@@ -33,7 +34,7 @@ def test_a_chains_first_edge_is_the_pair_episode_of_the_same_seed(rcfg):
     for stream, seed, tree in ((0, 11, 0), (2, 13, 1)):
         _, info = LeaderFollowerEnv(rcfg).reset(seed=seed)
         np.testing.assert_allclose(rel0[stream], info["relative_pose"], atol=1e-9)
-        assert v.core.conditions[tree] == info["condition"]
+        assert v.core.conditions[tree] == C.drawn(info["condition"])
 
 
 def test_each_follower_starts_near_its_own_slot_behind_the_one_ahead(rcfg):

@@ -123,6 +123,33 @@ MASS = typer.Option(
     None, help="Run with the follower's mass x this factor, 0.2-5 (the controller keeps the config's figures)."
 )
 DRIVE = typer.Option(None, help="Run with the follower's drive acceleration limit x this factor, 0.2-5.")
+JITTER = typer.Option(
+    None, help="Run with this std [s] of each packet's latency around the delay, 0-1 (normal, clipped at 0)."
+)
+BURST = typer.Option(
+    None, help="Losses in bursts: the Gilbert-Elliott burst factor, 1-100 (1 = i.i.d.; --loss is the average)."
+)
+DELAY_STEP = typer.Option(None, help="T:S -- at T seconds the base delay becomes S seconds (network congestion).")
+OUTLIERS = typer.Option(None, help="Run with this share of outlier measurements, 0-0.99 (an extra N(0, 0.2 m)).")
+
+
+def link_options(jitter: float | None, burst: float | None, delay_step: str | None, outliers: float | None) -> dict:
+    """Issue 39's link options as ``condition_configs``' ``link`` (``--delay-step T:S`` parsed; one-line errors)."""
+    step = None
+    if delay_step is not None:
+        parts = delay_step.split(":")
+        try:
+            if len(parts) != 2:
+                raise ValueError
+            step = (float(parts[0]), float(parts[1]))
+        except ValueError:
+            fail(
+                f"--delay-step: give T:S, seconds into the episode and the new delay in s, e.g. 10:0.4 "
+                f"(got {delay_step!r})"
+            )
+        if not all(math.isfinite(x) for x in step):
+            fail(f"--delay-step: T and S must be finite numbers (got {delay_step!r})")
+    return {"jitter_s": jitter, "burst_len": burst, "delay_step": step, "outlier_share": outliers}
 
 
 def print_summary(summary: dict, title: str) -> None:

@@ -8,12 +8,16 @@ import typer
 
 from repro import registry
 from repro.cli.common import (
+    BURST,
     DELAY,
+    DELAY_STEP,
     DRIVE,
     EVALUABLE,
+    JITTER,
     LOSS,
     MASS,
     NOISE,
+    OUTLIERS,
     SPEED_RANGE,
     check_controller,
     check_speed,
@@ -22,12 +26,16 @@ from repro.cli.common import (
     fail,
     formation_controllers,
     guarded,
+    link_options,
     pin_threads,
     print_summary,
     record_trace,
     write_eval,
 )
 from repro.config import CONFIG_DIR, load_env_config
+
+# --delay --loss --noise --mass-scale --accel-limit-scale (None: the config's figure)
+Condition = tuple[float | None, float | None, float | None, float | None, float | None]
 
 app = typer.Typer(help="Evaluate controllers (Fig. 7, 8, 9; your own leader paths).", no_args_is_help=True)
 
@@ -159,7 +167,16 @@ def eval_formation_cost(
 
 
 def _compare(
-    controllers: str, max_speed, episodes, seed, record, out, env_config, leader_motion=None, cond=(None,) * 5
+    controllers: str,
+    max_speed,
+    episodes,
+    seed,
+    record,
+    out,
+    env_config,
+    leader_motion=None,
+    cond: Condition = (None,) * 5,
+    link: dict | None = None,
 ):
     """Each controller on the same seeds; outputs per controller under out/<controller>/; one comparison recording."""
     from repro.experiments.random_motion import condition_configs, run_random_motion
@@ -171,7 +188,7 @@ def _compare(
     if len(set(names)) < 2:
         fail(f"--controllers: name at least two different controllers (got {controllers!r})")
     check_speed(max_speed)
-    env_cfg, nominal = condition_configs(load_env_config(env_config), leader_motion, *cond)
+    env_cfg, nominal = condition_configs(load_env_config(env_config), leader_motion, *cond, link=link)
     firsts = {}
     with folder_lock(out, "evaluation"):
         for c in names:
@@ -206,14 +223,15 @@ def _random_motion(
     spawn,
     leader_motion=None,
     title="random motion",
-    cond=(None,) * 5,
+    cond: Condition = (None,) * 5,
+    link: dict | None = None,
 ):
     check_controller(controller)
     check_speed(max_speed)
     from repro.experiments.random_motion import condition_configs, run_random_motion
     from repro.io import folder_lock
 
-    env_cfg, nominal = condition_configs(load_env_config(env_config), leader_motion, *cond)
+    env_cfg, nominal = condition_configs(load_env_config(env_config), leader_motion, *cond, link=link)
     with folder_lock(out, "evaluation"):
         with eval_progress(episodes, f"{controller} episodes") as bar:
             task = bar.add_task("episodes", total=episodes)
@@ -263,13 +281,30 @@ def eval_random_motion(
     noise: float | None = NOISE,
     mass_scale: float | None = MASS,
     accel_limit_scale: float | None = DRIVE,
+    jitter: float | None = JITTER,
+    burst: float | None = BURST,
+    delay_step: str | None = DELAY_STEP,
+    outliers: float | None = OUTLIERS,
 ):
-    """Fig. 8/9: two robots, the leader in random motion at a given max speed (optionally under a condition)."""
+    """Fig. 8/9: two robots, the leader in random motion at a given max speed (optionally under a condition, and over
+    a link with jitter, bursts of losses, a delay step and outliers)."""
     cond = (delay, loss, noise, mass_scale, accel_limit_scale)
+    link = link_options(jitter, burst, delay_step, outliers)
     if controllers:
-        return _compare(controllers, max_speed, episodes, seed, record, out, env_config, cond=cond)
+        return _compare(controllers, max_speed, episodes, seed, record, out, env_config, cond=cond, link=link)
     _random_motion(
-        controller, max_speed, episodes, seed, record, record_dir, out, env_config, checkpoint, spawn, cond=cond
+        controller,
+        max_speed,
+        episodes,
+        seed,
+        record,
+        record_dir,
+        out,
+        env_config,
+        checkpoint,
+        spawn,
+        cond=cond,
+        link=link,
     )
 
 
@@ -293,6 +328,10 @@ def eval_path(
     noise: float | None = NOISE,
     mass_scale: float | None = MASS,
     accel_limit_scale: float | None = DRIVE,
+    jitter: float | None = JITTER,
+    burst: float | None = BURST,
+    delay_step: str | None = DELAY_STEP,
+    outliers: float | None = OUTLIERS,
 ):
     """Two robots, the leader following YOUR path (a path tracker drives it along the waypoints)."""
     from repro.sim.leader import load_waypoints_csv
@@ -300,8 +339,11 @@ def eval_path(
     motion = load_waypoints_csv(leader)
     speed = min(max(motion.speed_limit, SPEED_RANGE[0]), SPEED_RANGE[1])
     cond = (delay, loss, noise, mass_scale, accel_limit_scale)
+    link = link_options(jitter, burst, delay_step, outliers)
     if controllers:
-        return _compare(controllers, speed, episodes, seed, record, out, env_config, leader_motion=motion, cond=cond)
+        return _compare(
+            controllers, speed, episodes, seed, record, out, env_config, leader_motion=motion, cond=cond, link=link
+        )
     _random_motion(
         controller,
         speed,
@@ -316,4 +358,5 @@ def eval_path(
         leader_motion=motion,
         title=f"path {leader.name}",
         cond=cond,
+        link=link,
     )

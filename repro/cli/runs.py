@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import typer
 
@@ -37,3 +38,36 @@ def runs_list(
         table.add_row(r.id, r.role, r.config or "-", (r.commit or "-")[:12], ", ".join(r.tags), r.label[:60])
     console.print(table)
     console.print(f"{len(rows)} runs (configs/runs.yaml)")
+
+
+@app.command("pin-base")
+@guarded
+def runs_pin_base(
+    folders: list[Path] = typer.Argument(..., help="Residual run folders (with policy.json) that pin no base yet."),
+) -> None:
+    """Pin, in a residual run that predates 0.19.0, the base of the repository's configs/pid/ as they are now.
+
+    A residual run records the base it was trained with (policy.json's residual_base) and loading it builds that
+    base. A run trained before 0.19.0 recorded only its base's name, and its committed results were evaluated on the
+    configs of their time: pin the base those results came from (the commit of the results), then evaluate again."""
+    from repro.control.factory import base_pin
+    from repro.io import CheckpointError, git_commit, read_json, write_json
+
+    for folder in folders:
+        meta_path = folder / "policy.json"
+        meta = read_json(meta_path)
+        residual = (meta.get("train_config") or {}).get("residual")
+        if not residual:
+            raise CheckpointError(f"{meta_path}: not a residual run (its train_config has no residual: section)")
+        if meta.get("residual_base"):
+            console.print(
+                f"{folder}: already pins {meta['residual_base']['controller']} ({meta['residual_base']['sha1'][:12]})"
+            )
+            continue
+        pin = base_pin(residual["base"])
+        pin["pinned_after_training"] = (
+            f"pinned at {git_commit()} to configs/pid/ as then; trained at {meta.get('git_commit')}: the base its "
+            "results were evaluated on, which may differ from the one it was trained with"
+        )
+        write_json({**meta, "residual_base": pin}, meta_path)
+        console.print(f"{folder}: pinned {pin['controller']} ({pin['sha1'][:12]})")

@@ -163,11 +163,12 @@ def sweep_robustness(
             "each point's true condition",
             "rows": rows,
             "median_rows": med,
+            "network_controllers": [c for c in R.network_controllers() if any(r["controller"] == c for r in rows)],
             "degradation": R.degradation(med, names),
         },
         out / "robustness.json",
     )
-    md = R.tables_md(med, names)
+    md = R.tables_md(R.stationary(med), names) + "\n\n## Network axes (issue 39)\n\n" + R.network_tables_md(med)
     atomic_write_text(out / "robustness.md", md)
     R.figures(med, names, out)
     if record:

@@ -53,8 +53,11 @@ def make_observer(env_cfg: EnvConfig, cfg: ObserverPIDConfig) -> ObserverPIDCont
     return ObserverPIDController(env_cfg, gains_of(cfg), ObserverParams(o.accel_psd, o.yaw_accel_psd, o.feedforward))
 
 
-def make_adaptive_observer(env_cfg: EnvConfig, cfg: AdaptiveObserverPIDConfig) -> AdaptiveObserverPIDController:
-    """The (unwrapped) ``pid_observer_adaptive`` controller of an adaptive observer config."""
+def make_adaptive_observer(
+    env_cfg: EnvConfig, cfg: AdaptiveObserverPIDConfig, files: dict[str, str] | None = None
+) -> AdaptiveObserverPIDController:
+    """The (unwrapped) ``pid_observer_adaptive`` controller of an adaptive observer config; ``files``: the texts of
+    the config files it names (a pinned base's, :func:`base_pin`), read instead of the repository's."""
     from repro.control.adaptive_observer import AdaptiveObserverPIDController
 
     o, b = cfg.observer, cfg.bank
@@ -73,27 +76,61 @@ def make_adaptive_observer(env_cfg: EnvConfig, cfg: AdaptiveObserverPIDConfig) -
         b.evidence,
         b.evidence_horizon,
         b.noise_hold_periods,
-        raw_pid_blend(env_cfg, b.blend),
+        raw_pid_blend(env_cfg, b.blend, files),
     )
 
 
-def raw_pid_blend(env_cfg: EnvConfig, cfg: RawPIDBlendConfig | None) -> RawPIDBlend | None:
+def raw_pid_blend(
+    env_cfg: EnvConfig, cfg: RawPIDBlendConfig | None, files: dict[str, str] | None = None
+) -> RawPIDBlend | None:
     """The :class:`~repro.control.adaptive_observer.RawPIDBlend` of a ``bank.blend`` config (None: none)."""
     if cfg is None:
         return None
+    from repro.config import PIDConfig
     from repro.control.adaptive_observer import RawPIDBlend
 
-    pid = PIDController(
-        env_cfg.robot, env_cfg.task, env_cfg.world.control_dt, gains_of(load_pid_config(REPO_ROOT / cfg.pid_config))
-    )
+    gains = _config_from(PIDConfig, cfg.pid_config, files) if files else load_pid_config(REPO_ROOT / cfg.pid_config)
+    pid = PIDController(env_cfg.robot, env_cfg.task, env_cfg.world.control_dt, gains_of(gains))
     return RawPIDBlend(pid, **cfg.model_dump(exclude={"pid_config"}))  # the config's fields are its arguments
 
 
-def config_sha1(controller: str | registry.ControllerSpec) -> str | None:
-    """SHA-1 of the classical config a controller is built from -- its own ``pid_config``, or a residual's base's --
-    (None for anything else): it keys result caches beside the weights, so a retuned config is evaluated again."""
+def config_files(spec: registry.ControllerSpec) -> dict[str, str]:
+    """The config files a classical entry is built from, in order (relative path -> text): its ``pid_config``, and
+    for the adaptive observer its blend's PID gains."""
+    if not spec.pid_config:
+        return {}
+    files = {spec.pid_config: spec.pid_path.read_text()}
+    if spec.kind == "adaptive_observer":
+        from repro.config import load_adaptive_observer_config
+
+        blend = load_adaptive_observer_config(spec.pid_path).bank.blend
+        if blend is not None:  # the blend's PID gains are part of the controller
+            files[blend.pid_config] = (REPO_ROOT / blend.pid_config).read_text()
+    return files
+
+
+def _files_sha1(files: dict[str, str]) -> str:
+    return hashlib.sha1(b"".join(t.encode() for t in files.values())).hexdigest()
+
+
+def base_pin(base: str) -> dict[str, Any]:
+    """What a residual run records of its base (``policy.json``'s ``residual_base``, issue 39): the entry, the full
+    text of every config file it is built from, and their SHA-1 (:func:`config_sha1`'s). Loading the run builds the
+    base from these texts, whatever the repository's files say by then."""
+    spec = registry.get(base)
+    files = config_files(spec)
+    return {"controller": base, "kind": spec.kind, "files": files, "sha1": _files_sha1(files)}
+
+
+def config_sha1(controller: str | registry.ControllerSpec, checkpoint: Path | None = None) -> str | None:
+    """SHA-1 of the classical config a controller is built from -- its own ``pid_config``, or for a residual the base
+    pinned in its run folder (``checkpoint``, default the shipped seed 0) -- (None for anything else): it keys result
+    caches beside the weights, so a retuned config is evaluated again."""
     spec = registry.resolve(controller)
     if spec.kind == "residual":
+        pin = pinned_base(checkpoint or spec.checkpoint(), required=False)
+        if pin is not None:
+            return str(pin["sha1"])
         from repro.config import load_train_config
 
         residual = load_train_config(spec.train_path).residual
@@ -101,14 +138,64 @@ def config_sha1(controller: str | registry.ControllerSpec) -> str | None:
         spec = registry.get(residual.base)
     if spec.kind == "onnx" or not spec.pid_config:
         return None
-    data = (spec.pid_path).read_bytes()
-    if spec.kind == "adaptive_observer":
-        from repro.config import load_adaptive_observer_config
+    return _files_sha1(config_files(spec))
 
-        blend = load_adaptive_observer_config(spec.pid_path).bank.blend
-        if blend is not None:  # the blend's PID gains are part of the controller
-            data += (REPO_ROOT / blend.pid_config).read_bytes()
-    return hashlib.sha1(data).hexdigest()
+
+def pinned_base(folder: Path | None, required: bool = True) -> dict[str, Any] | None:
+    """The base pinned in a residual run folder's ``policy.json`` (None without one, unless ``required``: then a run
+    that pins no base is refused in one line, never run quietly on the repository's current base)."""
+    from repro.io import CheckpointError, read_json
+
+    if folder is None:
+        return None
+    folder = Path(folder)
+    meta_path = (folder.parent if folder.is_file() else folder) / "policy.json"
+    pin = read_json(meta_path).get("residual_base") if meta_path.is_file() else None
+    if pin is None and required:
+        raise CheckpointError(
+            f"{meta_path}: the run pins no base (residual_base, since 0.19.0): it would run on whatever "
+            "configs/pid/ holds now; retrain it, or pin the base it was evaluated on (docs/training.md)"
+        )
+    return pin
+
+
+def _config_from(model: Any, rel: str, files: dict[str, str]) -> Any:
+    """A config model parsed from a pinned file's text (one-line error naming the file and the field)."""
+    import yaml
+
+    from repro.config import parse_model
+
+    if rel not in files:
+        raise ReproError(f"pinned base: {rel} is not among its files ({', '.join(files)})")
+    return parse_model(model, yaml.safe_load(files[rel]), f"{rel} (pinned)")
+
+
+def build_pinned_base(pin: dict[str, Any], env_cfg: EnvConfig, true_cfg: EnvConfig | None = None) -> Any:
+    """The (unwrapped) classical base of a residual run from its pin, or a one-line error when today's code cannot
+    build it (a field that no longer exists, a kind that changed)."""
+    from repro.config import AdaptiveObserverPIDConfig, ObserverPIDConfig, PIDConfig
+    from repro.io import CheckpointError
+
+    spec = registry.get(pin["controller"])
+    if spec.kind != pin.get("kind") or not spec.pid_config:
+        raise CheckpointError(
+            f"pinned base {pin['controller']}: it was a {pin.get('kind')} controller, the registry has a {spec.kind}"
+        )
+    files = dict(pin["files"])
+    if _files_sha1(files) != pin["sha1"]:
+        raise CheckpointError(f"pinned base {pin['controller']}: its files do not match its SHA-1 (edited by hand?)")
+    cfg_env = true_cfg if spec.oracle and true_cfg is not None else env_cfg
+    try:
+        if spec.kind == "adaptive_observer":
+            return make_adaptive_observer(
+                cfg_env, _config_from(AdaptiveObserverPIDConfig, spec.pid_config, files), files
+            )
+        if spec.kind == "observer":
+            return make_observer(cfg_env, _config_from(ObserverPIDConfig, spec.pid_config, files))
+        cfg = _config_from(PIDConfig, spec.pid_config, files)
+        return PIDController(cfg_env.robot, cfg_env.task, cfg_env.world.control_dt, gains_of(cfg))
+    except ReproError as exc:
+        raise CheckpointError(f"pinned base {pin['controller']} cannot be rebuilt: {exc}") from None
 
 
 def checkpoint_sha1(controller: str | registry.ControllerSpec, checkpoint: Path | None = None) -> str | None:
@@ -202,6 +289,13 @@ def _classical(req: BuildRequest) -> tuple[Any, float | None]:
         return PIDController(
             env_cfg.robot, env_cfg.task, env_cfg.world.control_dt, gains_of(load_pid_config(path))
         ), None
+    if spec.kind == "observer" and spec.reads_stamp:  # told each packet's age by its stamp (issue 39)
+        from repro.control.stamped_observer import StampedObserverPIDController
+
+        cfg = load_observer_config(path)
+        o = cfg.observer
+        params = ObserverParams(o.accel_psd, o.yaw_accel_psd, o.feedforward)
+        return StampedObserverPIDController(env_cfg, gains_of(cfg), params), None
     if spec.kind == "observer":
         return make_observer(env_cfg, load_observer_config(path)), None
     if spec.kind == "adaptive_observer":
@@ -229,8 +323,9 @@ def _policy(req: BuildRequest) -> tuple[Any, float | None]:
         from repro.learn.residual import ResidualController
 
         res = policy.meta["train_config"]["residual"]
+        pin = pinned_base(folder)  # the base it was trained with, from its own record (refused without one)
         return ResidualController(
-            make_composer(res["base"], res["bound"], env_cfg, true_cfg, res.get("noise_input", False)),
+            make_composer(res["base"], res["bound"], env_cfg, true_cfg, res.get("noise_input", False), pin=pin),
             policy,
             spec.name,
         ), None
@@ -252,7 +347,14 @@ def _onnx(req: BuildRequest) -> tuple[Any, float | None]:
         from repro.learn.residual import ResidualController
 
         return ResidualController(
-            make_composer(residual["base"], residual["bound"], env_cfg, true_cfg, residual.get("noise_input", False)),
+            make_composer(
+                residual["base"],
+                residual["bound"],
+                env_cfg,
+                true_cfg,
+                residual.get("noise_input", False),
+                pin=actor.meta.get("residual_base"),
+            ),
             actor,
             spec.name,
         ), None
@@ -272,10 +374,16 @@ def builder_of(spec: registry.ControllerSpec) -> Builder | None:
 
 
 def make_composer(
-    base: str, bound: float, env_cfg: EnvConfig, true_cfg: EnvConfig | None = None, noise_input: bool = False
+    base: str,
+    bound: float,
+    env_cfg: EnvConfig,
+    true_cfg: EnvConfig | None = None,
+    noise_input: bool = False,
+    pin: dict[str, Any] | None = None,
 ) -> ResidualComposer:
     """A :class:`~repro.learn.residual.ResidualComposer` over the classical entry ``base``, built from ``env_cfg``
-    (the nominal figures; an oracle base from ``true_cfg``)."""
+    (the nominal figures; an oracle base from ``true_cfg``): from the run's pinned base (``pin``, what a trained
+    residual loads) or, to train one, from the repository's config (the composer then carries that pin)."""
     from repro.learn.residual import ResidualComposer
 
     spec = registry.get(base)
@@ -285,10 +393,16 @@ def make_composer(
             "choose one of "
             + ", ".join(n for n, e in registry.REGISTRY.items() if e.kind in ("pid", "observer", "adaptive_observer"))
         )
-    inner = build(spec, env_cfg, true_cfg=true_cfg).inner
-    return ResidualComposer(
+    if pin is not None and pin["controller"] != base:
+        raise ReproError(f"residual.base: the run pins {pin['controller']}, its config names {base}")
+    inner = (
+        build_pinned_base(pin, env_cfg, true_cfg) if pin is not None else build(spec, env_cfg, true_cfg=true_cfg).inner
+    )
+    composer = ResidualComposer(
         inner, bound, T.action_limits(env_cfg.robot)[1], obs_bound=trained_obs_bound(env_cfg), noise_input=noise_input
     )
+    composer.base_pin = pin if pin is not None else base_pin(base)
+    return composer
 
 
 def make_actor_inputs(names: list[str], env_cfg: EnvConfig, true_cfg: EnvConfig | None = None) -> ActorInputs:

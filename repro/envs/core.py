@@ -27,7 +27,7 @@ from repro.envs import task as T
 from repro.sim import condition as C
 from repro.sim.kinematics import body_to_world_velocity, relative_pose
 from repro.sim.leader import LeaderPath
-from repro.sim.sensing import RelativePoseSensor
+from repro.sim.link import make_sensor
 from repro.sim.world import World
 
 
@@ -78,7 +78,7 @@ class FormationCore:
             else None
         )
         self.world = World(cfg, self.names, groups)
-        self.sensors = [RelativePoseSensor(cfg.sensing, cfg.world.control_dt) for _ in self.follower_names]
+        self.sensors = [make_sensor(cfg.sensing, cfg.world.control_dt) for _ in self.follower_names]
         self.desired = np.zeros((len(self.follower_names), 3))
         self.motions: list[LeaderPath | None] = [None] * len(self.trees)
         self.steps = np.zeros(len(self.trees), dtype=np.int64)  # control steps since each tree's reset
@@ -92,8 +92,8 @@ class FormationCore:
         lo, hi = T.action_limits(cfg.robot)
         self._half_range = (hi - lo) / 2.0  # twists in observations are over the command half-range (Eq. 10's scale)
         self.root_of_edge = np.array([self.trees[self.tree_of[fi]].root for fi in self.followers], dtype=np.int64)
-        self.root_sensors = [RelativePoseSensor(cfg.sensing, cfg.world.control_dt) for _ in self.follower_names]
-        self.twist_sensors = [RelativePoseSensor(cfg.sensing, cfg.world.control_dt) for _ in self.follower_names]
+        self.root_sensors = [make_sensor(cfg.sensing, cfg.world.control_dt) for _ in self.follower_names]
+        self.twist_sensors = [make_sensor(cfg.sensing, cfg.world.control_dt) for _ in self.follower_names]
         self.root_desired = np.zeros((len(self.follower_names), 3))
         # the broadcast's noise and losses draw from a child of each tree's stream (Generator.spawn does not
         # advance the parent), so a follower's Eq. (9) channel is the same with or without the broadcast
@@ -201,9 +201,9 @@ class FormationCore:
         sensing = C.sensing_config(self.cfg, cond)
         for e in self._edges_of([k]):
             if self.sensors[e].cfg != sensing:
-                self.sensors[e] = RelativePoseSensor(sensing, self.dt)
-                self.root_sensors[e] = RelativePoseSensor(sensing, self.dt)
-                self.twist_sensors[e] = RelativePoseSensor(sensing, self.dt)
+                self.sensors[e] = make_sensor(sensing, self.dt)
+                self.root_sensors[e] = make_sensor(sensing, self.dt)
+                self.twist_sensors[e] = make_sensor(sensing, self.dt)
             self.world.set_plant(int(self.followers[e]), cond["mass_scale"], cond["accel_limit_scale"])
         self.conditions[k] = dict(cond)
 
@@ -275,8 +275,22 @@ class FormationCore:
                 out[e, 9:] = C.features(self.conditions[self.tree_of[fi]])
         return out
 
+    def _conditions_now(self) -> list[dict]:
+        """Each tree's condition, with the true age of each of its followers' measurements in use (``packet_age_s``,
+        in core order) and, on a scheduled link, the base delay in force now (``delay_now_s``)."""
+        out = []
+        for k, c in enumerate(self.conditions):
+            d = dict(c)
+            edges = [e for e, fi in enumerate(self.followers) if self.tree_of[fi] == k]
+            d["packet_age_s"] = [self.sensors[e].age_s for e in edges]
+            if self.cfg.sensing.events:
+                d["delay_now_s"] = self.sensors[edges[0]].delay_now() if edges else d["delay_s"]
+            out.append(d)
+        return out
+
     def info(self, poses: np.ndarray | None = None, rel: np.ndarray | None = None) -> dict:
         """Everything a trace needs about the current state."""
+        ages = np.array([s.age_s for s in self.sensors])
         poses = self.world.poses() if poses is None else poses
         rel = self.relative(poses) if rel is None else rel
         return {
@@ -291,5 +305,10 @@ class FormationCore:
             "angle_error": np.array([T.angle_error(r, d) for r, d in zip(rel, self.desired, strict=True)]),
             "follower_command": self.commands.copy(),
             "leader_mode": [m.mode_at(self.tree_time(k)) if m is not None else "" for k, m in enumerate(self.motions)],
-            "condition": [dict(c) for c in self.conditions],
+            "condition": self._conditions_now(),
+            # the link (repro.sim.link): the true age of each follower's measurement in use, the age a follower with
+            # synchronised clocks reads from its stamp (off by sensing.clock_sync_s), and the channel's burst state
+            "packet_age_s": ages,
+            "stamp_age_s": ages + self.cfg.sensing.clock_sync_s,
+            "link_bad": np.array([s.bad for s in self.sensors], dtype=bool),
         }

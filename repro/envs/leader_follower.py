@@ -171,8 +171,9 @@ class LeaderFollowerEnv(gym.Env):
         info = dict(core_info)
         for k in ("relative_pose", "measured_relative_pose", "desired_relative_pose", "follower_command"):
             info[k] = core_info[k][0]
-        for k in ("distance_error", "angle_error"):
+        for k in ("distance_error", "angle_error", "packet_age_s", "stamp_age_s"):
             info[k] = float(core_info[k][0])
+        info["link_bad"] = bool(core_info["link_bad"][0])
         info["time"] = float(core_info["time"][0])
         info["leader_mode"] = core_info["leader_mode"][0]
         info["condition"] = core_info["condition"][0]

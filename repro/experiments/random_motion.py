@@ -83,9 +83,50 @@ def run_random_motion(
             **command_stats(traces, env_cfg.world.control_hz),
             "condition": fixed_condition(env_cfg, max_speed, 0.0, env_cfg.task.desired_distance),
             "controller_assumes": sensing_of(built),
+            **step_metrics(traces, env_cfg),
         },
     )
     return traces, summary, timing(traces, 100.0 * cpu)
+
+
+PRE_STEP_S, HOLD_S, RECOVERY_FLOOR_M = 5.0, 2.0, 0.1  # the recovery_s definition (docs/robustness.md)
+
+
+def step_recovery(times: np.ndarray, dist: np.ndarray, t_step: float) -> tuple[float, float | None]:
+    """(peak, recovery) of one episode after a delay step at ``t_step``: the largest distance error after the step
+    [m], and the time [s] from the step until the error is back below max(0.1 m, 1.5 x its mean over the 5 s before
+    the step) and stays there for 2 s (None: not within the episode)."""
+    after = times >= t_step - 1e-9
+    before = (times >= t_step - PRE_STEP_S - 1e-9) & (times < t_step - 1e-9)
+    peak = float(dist[after].max()) if after.any() else float("nan")
+    limit = max(RECOVERY_FLOOR_M, 1.5 * float(dist[before].mean())) if before.any() else RECOVERY_FLOOR_M
+    t_a, d_a = times[after], dist[after]
+    dt = float(np.median(np.diff(times))) if len(times) > 1 else 0.1
+    hold = int(round(HOLD_S / dt))
+    below = d_a < limit
+    for i in range(len(d_a)):
+        if i + hold <= len(d_a) and below[i : i + hold].all():
+            return peak, float(t_a[i] - t_step)
+    return peak, None
+
+
+def step_metrics(traces: list[Trace], env_cfg: EnvConfig) -> dict:
+    """On a run whose delay steps (``sensing.events``), per episode and as medians: ``peak_after_step_m`` and
+    ``recovery_s`` (:func:`step_recovery`; a median of None-or-times counts an unrecovered episode as infinite)."""
+    steps = [e for e in env_cfg.sensing.events if e.key == "delay_s"]
+    if not steps:
+        return {}
+    t_step = steps[0].t_s
+    res = [step_recovery(t.times, t.distance_error["follower"], t_step) for t in traces]
+    rec = np.array([np.inf if r is None else r for _, r in res])
+    med = float(np.median(rec))
+    return {
+        "step_at_s": t_step,
+        "peak_after_step_m": float(np.median([p for p, _ in res])),
+        "recovery_s": med if np.isfinite(med) else None,
+        "per_episode_peak_after_step_m": [p for p, _ in res],
+        "per_episode_recovery_s": [r for _, r in res],
+    }
 
 
 PHASE_S = 2.0  # the window of the *_first_2s / *_last_2s summary fields
@@ -123,8 +164,18 @@ CONDITION_LIMITS = {
 }
 
 
+LINK_LIMITS = {"--jitter": (0.0, 1.0), "--burst": (1.0, 100.0), "--outliers": (0.0, 0.99)}
+
+
 def condition_configs(
-    env_cfg: EnvConfig, leader_motion=None, delay=None, loss=None, noise=None, mass=None, drive=None
+    env_cfg: EnvConfig,
+    leader_motion=None,
+    delay=None,
+    loss=None,
+    noise=None,
+    mass=None,
+    drive=None,
+    link: dict | None = None,
 ) -> tuple[EnvConfig, EnvConfig]:
     """(the condition the env runs, what the controller assumes): ``env_cfg`` (the nominal figures)
     with the given values applied to the env only. An out-of-range value is a one-line ReproError."""
@@ -135,4 +186,27 @@ def condition_configs(
         if v is not None and not (lo <= v <= hi):  # NaN fails too
             raise ReproError(f"{opt}: must lie in [{lo:g}, {hi:g}] (got {v})")
     nominal = path_env(env_cfg, leader_motion)
-    return with_condition(nominal, delay, loss, noise, mass, drive), nominal
+    link = link or {}
+    for opt, key in (("--jitter", "jitter_s"), ("--burst", "burst_len"), ("--outliers", "outlier_share")):
+        lo, hi = LINK_LIMITS[opt]
+        v = link.get(key)
+        if v is not None and not (lo <= v <= hi):
+            raise ReproError(f"{opt}: must lie in [{lo:g}, {hi:g}] (got {v})")
+    step = link.get("delay_step")
+    if step is not None:
+        t, s = step
+        length = nominal.task.episode_s
+        if not (0.0 <= t <= length) or not (0.0 <= s <= 5.0):
+            raise ReproError(
+                f"--delay-step: T:S with T in [0, {length:g}] s (the episode) and S in [0, 5] s (got {t}:{s})"
+            )
+    from repro.sim.condition import with_link
+
+    run = with_link(
+        with_condition(nominal, delay, loss, noise, mass, drive),
+        link.get("jitter_s"),
+        link.get("burst_len"),
+        step,
+        link.get("outlier_share"),
+    )
+    return run, nominal

@@ -62,6 +62,22 @@ TRAINING_RANGE = {
     "accel_limit_scale": (0.7, 1.3),
 }
 CLASSICAL = registry.CLASSICAL_REFERENCES  # the fair classical references (nominal config)
+# the network axes of issue 39 (repro.sim.link), at the paper's point but for the link: jitter [s] (the std of each
+# packet's latency around the 0.1 s base), loss bursts (the burst factor, at an average loss of 0.3), and a step of
+# the delay at t = 10 s, up from 0.1 s to the value or down from the value to 0.1 s
+NETWORK_AXES = {
+    "jitter_s": (0.02, 0.05, 0.1),
+    "burst_len": (1.0, 3.0, 10.0),
+    "delay_step_up": (0.3, 0.4, 0.5),
+    "delay_step_down": (0.3, 0.4, 0.5),
+}
+NETWORK_AXIS_LABEL = {
+    "jitter_s": "latency jitter (std) around 0.1 s [s]",
+    "burst_len": "loss burst factor at 30 % loss (1 = i.i.d.)",
+    "delay_step_up": "delay after the step up from 0.1 s [s]",
+    "delay_step_down": "delay before the step down to 0.1 s [s]",
+}
+STEP_AXES = ("delay_step_up", "delay_step_down")
 
 
 def controllers() -> list[str]:
@@ -71,6 +87,22 @@ def controllers() -> list[str]:
         if extra not in names:
             names.append(extra)
     return names
+
+
+def network_controllers() -> list[str]:
+    """Who runs the network axes: the fair hidden-delay classical controllers, the stamped observer (its own
+    category: it reads each packet's age) and the residual, all from the nominal figures."""
+    stamped = [n for n, e in registry.REGISTRY.items() if e.reads_stamp]
+    return [*registry.classical_references(), *stamped, registry.RESIDUAL]
+
+
+def network_points(quick: bool = False) -> list[dict]:
+    return [{"axis": a, "value": float(x)} for a, vs in NETWORK_AXES.items() for x in (vs[-1:] if quick else vs)]
+
+
+def stationary(rows: list[dict]) -> list[dict]:
+    """The rows of the stationary axes and the joint grid (the network axes are reported on their own)."""
+    return [r for r in rows if r["axis"] not in NETWORK_AXES]
 
 
 def in_training_range(axis: str, value) -> bool:
@@ -137,16 +169,23 @@ def build_jobs(
     seed: int,
     quick: bool = False,
     weight_seeds: Sequence[int] | None = (0,),
+    network: bool = True,
 ) -> list[dict]:
     """One job per point, controller and weights seed. Every controller is built from ``env_cfg``
-    (the nominal figures); only the env runs the point's condition."""
+    (the nominal figures); only the env runs the point's condition. ``network``: also the network axes, for
+    :func:`network_controllers` (added to ``ctrls`` there)."""
     from repro.experiments.sweep import eval_job
 
-    cks = weight_checkpoints(ctrls, None if weight_seeds is None else list(weight_seeds))
+    net = network_controllers()
+    extra = [c for c in net if c not in ctrls and network]
+    cks = weight_checkpoints([*ctrls, *extra], None if weight_seeds is None else list(weight_seeds))
     jobs = []
-    for pt in points(quick):
+    pts = [(p, ctrls) for p in points(quick)] + (
+        [(p, [c for c in [*ctrls, *extra] if c in net]) for p in network_points(quick)] if network else []
+    )
+    for pt, who in pts:
         cfg, speed = point_setting(env_cfg, pt)
-        for c in ctrls:
+        for c in who:
             for ws, ck in cks[c]:
                 jobs.append(
                     eval_job(
@@ -184,9 +223,13 @@ def collect(jobs: list[dict], summaries: list[dict]) -> list[dict]:
                 "episodes": j["episodes"],
                 "command_rate_mean": s.get("command_rate_mean"),
                 "command_smoothness_caps": s.get("command_smoothness_caps"),
+                **({k: s.get(k) for k in STEP_KEYS} if j["tag"]["axis"] in STEP_AXES else {}),
             }
         )
     return rows
+
+
+STEP_KEYS = ("peak_after_step_m", "recovery_s")  # a step row's (median over episodes: docs/robustness.md)
 
 
 MEDIAN_KEYS = (
@@ -218,6 +261,10 @@ def median_rows(rows: list[dict]) -> list[dict]:
         for k in MEDIAN_KEYS:
             vals = [r[k] for r in rs if r.get(k) is not None]
             m[k] = float(np.median(vals)) if vals else None
+        if a in STEP_AXES:  # an unrecovered seed counts as never (infinite) in the median
+            m["peak_after_step_m"] = float(np.median([r["peak_after_step_m"] for r in rs]))
+            rec = float(np.median([np.inf if r["recovery_s"] is None else r["recovery_s"] for r in rs]))
+            m["recovery_s"] = rec if np.isfinite(rec) else None
         m["distance_seed_min_m"] = min(r["distance_m"] for r in rs)
         m["distance_seed_max_m"] = max(r["distance_m"] for r in rs)
         out.append(m)
@@ -227,6 +274,7 @@ def median_rows(rows: list[dict]) -> list[dict]:
 def degradation(rows: list[dict], ctrls: list[str]) -> dict[str, dict]:
     """Per controller: error at the paper's point, the worst one-axis point, and the worst/paper ratio."""
     out = {}
+    rows = stationary(rows)
     for c in ctrls:
         mine = [r for r in rows if r["controller"] == c and r["axis"] != "delay_x_loss"]
         base = next(r for r in mine if r["axis"] == "max_speed" and r["value"] == BASE_SPEED)
@@ -301,9 +349,44 @@ def tables_md(rows: list[dict], ctrls: list[str]) -> str:
 
 def figures(rows: list[dict], ctrls: list[str], out: Path) -> list[Path]:
     """The sweep's figures (``repro.viz.figures.robustness_figures``) for this sweep's axes."""
-    from repro.viz.figures import robustness_figures
+    from repro.viz.figures import network_figure, robustness_figures
 
-    return robustness_figures(rows, ctrls, out, AXES, AXIS_LABEL, TRAINING_RANGE)
+    paths = robustness_figures(stationary(rows), ctrls, out, AXES, AXIS_LABEL, TRAINING_RANGE)
+    if any(r["axis"] in NETWORK_AXES for r in rows):
+        net = [c for c in network_controllers() if any(r["controller"] == c for r in rows)]
+        paths.append(network_figure(rows, net, out, NETWORK_AXES, NETWORK_AXIS_LABEL))
+    return paths
+
+
+def network_tables_md(rows: list[dict]) -> str:
+    """The network axes: mean distance error / lost leaders per point (and on the step axes the peak after the step
+    and the recovery time), the controllers of :func:`network_controllers`."""
+    lab = registry.label
+    ctrls = [c for c in network_controllers() if any(r["controller"] == c for r in rows)]
+    lines = []
+    for a, vs in NETWORK_AXES.items():
+        step = a in STEP_AXES
+        what = "distance [m] / lost / peak after the step [m] / recovery [s]" if step else "distance [m] / lost"
+        lines += [
+            f"**{NETWORK_AXIS_LABEL[a]}** ({what})\n",
+            "| " + a + " | " + " | ".join(lab(c) for c in ctrls) + " |",
+        ]
+        lines.append("|---|" + "---|" * len(ctrls))
+        for v in vs:
+            cells = []
+            for c in ctrls:
+                r = next((r for r in rows if r["axis"] == a and r["value"] == v and r["controller"] == c), None)
+                if r is None:
+                    cells.append("-")
+                    continue
+                cell = f"{r['distance_m']:.3f} / {r['lost']:g}"
+                if step:
+                    rec = "never" if r.get("recovery_s") is None else f"{r['recovery_s']:.1f}"
+                    cell += f" / {r['peak_after_step_m']:.2f} / {rec}"
+                cells.append(cell)
+            lines.append(f"| {v:g} | " + " | ".join(cells) + " |")
+        lines.append("")
+    return "\n".join(lines)
 
 
 def extreme_points(quick: bool = False) -> list[dict]:

@@ -81,6 +81,8 @@ def export_policy(checkpoint: Path, out: Path, which: str = "best") -> dict:
             "bound": float(residual["bound"]),
             "noise_input": bool(residual.get("noise_input", False)),
         }
+        if policy.meta.get("residual_base"):  # the base the run pins (issue 39): the deployed file builds that one
+            meta["residual_base"] = policy.meta["residual_base"]
     model = _OneStep(policy.actor.eval(), recurrent).eval()
     args = (torch.zeros(1, in_dim),) + ((torch.zeros(1, 1, hidden), torch.zeros(1, 1, hidden)) if recurrent else ())
     names_in = ["obs", "h", "c"] if recurrent else ["obs"]

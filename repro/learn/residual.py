@@ -43,6 +43,7 @@ class ResidualComposer:
         command limits (vx, vy, wz) that normalise its feedforward; ``obs_bound``: the actor reads Eq. (9)
         clipped to the bounds it was trained in (the base reads it unclipped, as every PID does)."""
         self.base, self.bound = base, float(bound)
+        self.base_pin: dict | None = None  # what a run records of its base (repro.control.factory.base_pin)
         self.action_high = np.asarray(action_high, float)
         # a base that dead-reckons its own motion (the observer-PIDs) integrates the *total* command, which is what
         # the robot executes; otherwise its delay compensation would miss every residual it did not ask for

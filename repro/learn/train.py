@@ -137,6 +137,8 @@ def open_run(
             obs_dim = vec.wait_ready()
         state = TrainState.fresh(cfg, seed, obs_dim, act_dim, privileged_dim=env.privileged_dim)
         meta = policy_metadata(cfg, env_cfg, seed, state.agent, command)
+        if cfg.residual and composer is not None:  # the run pins its base: the full text of its config files
+            meta["residual_base"] = composer().base_pin
         log = RunLog(cfg, out_dir, state, meta, eval_env, threads, composer)
         if resuming:
             log.resume()

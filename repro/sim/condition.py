@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro.config import EnvConfig, SensingConfig
+from repro.config import EnvConfig, LinkEvent, SensingConfig
 
 CONDITION_KEYS = (
     "delay_s",
@@ -37,10 +37,36 @@ FEATURE_SCALE = {
 FEATURE_DIM = len(FEATURE_SCALE)
 
 
+# what a step's info["condition"] adds to the episode's condition: the true age of each follower's measurement in use
+# (the link of issue 39), and on a scheduled link the base delay in force now
+STEP_KEYS = ("packet_age_s", "delay_now_s")
+
+
+def drawn(cond: dict) -> dict:
+    """A step's ``info["condition"]`` without its per-step values (:data:`STEP_KEYS`): the episode's condition."""
+    return {k: v for k, v in cond.items() if k not in STEP_KEYS}
+
+
+def link_of(s: SensingConfig) -> dict:
+    """Issue 39's link settings (``repro.sim.link``) a run used, for its summary's condition; {} when all are off."""
+    if not s.link_active:
+        return {}
+    return {
+        "jitter_s": s.jitter_s,
+        "burst_len": s.burst_len,
+        "clock_phase_s": s.clock_phase_s,
+        "outlier_share": s.outlier_share,
+        **({"outlier_m": s.outlier_m} if s.outlier_share > 0 else {}),
+        "events": [e.model_dump() for e in s.events],
+    }
+
+
 def sensing_of(cfg: EnvConfig) -> dict:
-    """The sensing and plant values of a config (what a controller built from it assumes)."""
+    """The sensing and plant values of a config (what a controller built from it assumes); with a link of issue 39
+    on, its settings too (:func:`link_of`)."""
     s, r = cfg.sensing, cfg.robot
     return {
+        **link_of(s),
         "delay_s": s.delay_s,
         "packet_loss": s.packet_loss,
         "position_noise_std": s.position_noise_std,
@@ -94,6 +120,31 @@ def features(cond: dict) -> np.ndarray:
     )
 
 
+def with_link(
+    cfg: EnvConfig,
+    jitter_s: float | None = None,
+    burst_len: float | None = None,
+    delay_step: tuple[float, float] | None = None,
+    outlier_share: float | None = None,
+) -> EnvConfig:
+    """``cfg`` run over another link (None keeps a value): per-packet jitter [s], the loss channel's burst factor,
+    a step of the base delay (at t [s] it becomes s [s]) and a share of outliers (``repro.sim.link``)."""
+    upd: dict = {}
+    if jitter_s is not None:
+        upd["jitter_s"] = float(jitter_s)
+    if burst_len is not None:
+        upd["burst_len"] = float(burst_len)
+    if outlier_share is not None:
+        upd["outlier_share"] = float(outlier_share)
+    if delay_step is not None:
+        t, s = delay_step
+        upd["events"] = [*cfg.sensing.events, LinkEvent(t_s=float(t), key="delay_s", value=float(s))]
+    if not upd:
+        return cfg
+    sensing = SensingConfig.model_validate({**cfg.sensing.model_dump(), **{k: v for k, v in upd.items()}})
+    return cfg.model_copy(update={"sensing": sensing})
+
+
 def with_condition(
     cfg: EnvConfig,
     delay_s: float | None = None,
@@ -120,6 +171,8 @@ def with_condition(
     )
 
 
+BURST_LOSS = 0.3  # the average loss of the burst_len axis
+STEP_AT_S = 10.0  # [s] when the delay steps on the delay_step_* axes (episodes last 20 s)
 BASE_SPEED = 1.0  # [m/s] the leader's max speed at every sweep point but the speed axis (Fig. 8's 1.0 m/s)
 
 
@@ -133,4 +186,14 @@ def point_setting(env_cfg: EnvConfig, pt: dict) -> tuple[EnvConfig, float]:
         return env_cfg, float(v)
     if a == "delay_x_loss":
         return with_condition(env_cfg, delay_s=v[0], packet_loss=v[1]), BASE_SPEED
+    # the network axes (issue 39), each at the paper's point but for the link
+    if a == "jitter_s":  # the std of each packet's latency around the 0.1 s base
+        return with_link(env_cfg, jitter_s=v), BASE_SPEED
+    if a == "burst_len":  # losses in bursts at an average loss of BURST_LOSS (1: i.i.d.)
+        return with_link(with_condition(env_cfg, packet_loss=BURST_LOSS), burst_len=v), BASE_SPEED
+    if a == "delay_step_up":  # the delay steps from the nominal 0.1 s up to v at STEP_AT_S
+        return with_link(env_cfg, delay_step=(STEP_AT_S, v)), BASE_SPEED
+    if a == "delay_step_down":  # it starts at v and steps down to the nominal 0.1 s at STEP_AT_S
+        start = with_condition(env_cfg, delay_s=v)
+        return with_link(start, delay_step=(STEP_AT_S, env_cfg.sensing.delay_s)), BASE_SPEED
     raise ValueError(a)

@@ -531,3 +531,50 @@ def string_figure(panels: dict[str, dict[str, dict]], theory: dict[str, float], 
         xlabel="depth",
         ylabel="||e_k||2 / ||e_1||2",
     )
+
+
+# ----------------------------------------------------------------------------- the network axes (issue 39)
+def network_figure(rows: list[dict], ctrls: list[str], out: Path, axes_values: dict, axis_label: dict) -> Path:
+    """The network sweep in one picture: the mean distance error along each network axis (median over weight seeds,
+    band = their range), and on the two delay-step axes the peak error after the step and the recovery time."""
+    fig, axes = plt.subplots(2, 3, figsize=(17, 8.6))
+    panels = [(a, "distance_m", "mean distance error [m]") for a in axes_values] + [
+        ("delay_step_up", "peak_after_step_m", "peak error after the step [m]"),
+        ("delay_step_down", "peak_after_step_m", "peak error after the step [m]"),
+    ]
+    for ax, (a, key, ylabel) in zip(axes.flat, panels, strict=True):
+        for c in ctrls:
+            pts = sorted((r for r in rows if r["axis"] == a and r["controller"] == c), key=lambda r: r["value"])
+            if not pts:
+                continue
+            xs = [r["value"] for r in pts]
+            ys = [r.get(key) if r.get(key) is not None else np.nan for r in pts]
+            ls = "--" if registry.get(c).reads_stamp else "-"
+            ax.plot(xs, ys, ls, marker="o", ms=3, lw=1.4, color=registry.color(c), label=registry.label(c))
+            if key == "distance_m" and "distance_seed_min_m" in pts[0] and len(pts[0].get("weights_seeds", [])) > 1:
+                ax.fill_between(
+                    xs,
+                    [r["distance_seed_min_m"] for r in pts],
+                    [r["distance_seed_max_m"] for r in pts],
+                    color=registry.color(c),
+                    alpha=0.15,
+                    lw=0,
+                )
+            for r in pts:
+                if r.get("lost"):
+                    ax.annotate(
+                        f"{r['lost']:g} lost", (r["value"], r.get(key) or 0), fontsize=6, color=registry.color(c)
+                    )
+        if key == "peak_after_step_m":
+            ax.axhline(0.75, color="k", lw=0.6, ls=":", label="bar: 0.75 m")
+        ax.set_yscale("log")
+        ax.set(title=f"{a}: {ylabel.split(' [')[0]}", xlabel=axis_label[a], ylabel=ylabel)
+        ax.grid(alpha=0.3)
+    axes.flat[0].legend(fontsize=7)
+    fig.suptitle(
+        "Networks as they are (issue 39): jitter, loss bursts, delay steps at t = 10 s; every controller from the "
+        "nominal figures\n(dashed: reads each packet's age from its stamp; median over weight seeds, band = their "
+        "range; 1.0 m/s, 10 episodes a point)"
+    )
+    fig.tight_layout()
+    return _save(fig, out / "network.png")
