@@ -515,12 +515,28 @@ class RawPIDBlendConfig(_Model):
     loss_low: float = Field(0.2, ge=0, lt=1)
     loss_high: float = Field(0.45, gt=0, le=1)
     weight_at_loss_high: float = Field(0.5, ge=0, le=1)
+    # 0.19.0 (issue 39): a third ramp on the current outage, the packets lost in a row [periods], from 1 at outage_low
+    # to weight_at_outage_high at outage_high: through a burst of losses the observer's extrapolation of its last
+    # velocity estimate drifts for seconds, where the raw PID only holds its last error. outage_high 0: off
+    outage_low: int = Field(0, ge=0, le=1000)
+    outage_high: int = Field(0, ge=0, le=1000)
+    weight_at_outage_high: float = Field(1.0, ge=0, le=1)
 
     @model_validator(mode="after")
     def _ordered(self) -> RawPIDBlendConfig:
         if not (self.noise_low < self.noise_high and self.loss_low < self.loss_high):
             raise ValueError("blend: noise_low < noise_high and loss_low < loss_high are required")
+        if self.outage_high and not self.outage_low < self.outage_high:
+            raise ValueError("blend: outage_low < outage_high is required (or outage_high 0: off)")
         return self
+
+    @model_serializer(mode="wrap")
+    def _omit_outage_off(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
+        d = handler(self)  # a blend without the outage ramp reads (and pins) as before
+        if d.get("outage_high") == 0:
+            for k in ("outage_low", "outage_high", "weight_at_outage_high"):
+                d.pop(k, None)
+        return d
 
 
 class HypothesisBank(_Model):

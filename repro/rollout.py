@@ -47,6 +47,9 @@ class Trace:
     # follower -> {name: (T,)} what a controller reports of itself per step (``telemetry()``): e.g. the adaptive
     # observer's delay estimate, a residual's base command and residual; empty for controllers that report nothing
     telemetry: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
+    # follower -> {"packet_age_s": (T+1,) the true age of the measurement in use, "burst_bad": (T+1,) the loss
+    # channel's state} (the link, issue 39); the link's scheduled events are in meta["link_events"]
+    link: dict[str, dict[str, np.ndarray]] = field(default_factory=dict)
 
     @property
     def followers(self) -> list[str]:
@@ -65,7 +68,7 @@ class _Recorder:
         self.names, self.followers = names, followers
         self.fidx = [names.index(f) for f in followers]
         self.rows: dict[str, list] = {
-            k: [] for k in ("time", "poses", "wheels", "rel", "dist", "ang", "ach", "mode", "cmd")
+            k: [] for k in ("time", "poses", "wheels", "rel", "dist", "ang", "ach", "mode", "cmd", "age", "bad")
         }
 
     def add(self, info: dict, with_command: bool) -> None:
@@ -78,6 +81,9 @@ class _Recorder:
         r["ang"].append(np.atleast_1d(info["angle_error"]).astype(float))
         r["ach"].append(np.asarray(info["twists"], float)[self.fidx])
         r["mode"].append(info["leader_mode"])
+        if "packet_age_s" in info:
+            r["age"].append(np.atleast_1d(info["packet_age_s"]).astype(float))
+            r["bad"].append(np.atleast_1d(info["link_bad"]).astype(bool))
         if with_command:
             r["cmd"].append(np.asarray(info["follower_command"], float).reshape(-1, 3))
 
@@ -135,6 +141,13 @@ def rollout(
             break
     lat_arr = np.array(lat, dtype=np.int64)
     motion = getattr(env, "motion", None) or getattr(env, "fixed_motion", None)
+    sensing = getattr(getattr(env, "cfg", None), "sensing", None)
+    events = [e.model_dump() for e in sensing.events] if sensing is not None else []
+    link = (
+        {f: {"packet_age_s": rec.per_follower("age")[f], "burst_bad": rec.per_follower("bad")[f]} for f in followers}
+        if rec.rows["age"]
+        else {}
+    )
     return Trace(
         experiment,
         name or ctrls[0].name,
@@ -158,8 +171,10 @@ def rollout(
             "obs_clipped_steps": clipped,
             "leader_mode": getattr(motion, "mode", ""),
             "leader_speed_limit": getattr(motion, "speed_limit", float("nan")),
+            **({"link_events": events} if events else {}),
         },
         {f: {k: np.array([r[k] for r in tel[e]]) for k in tel[e][0]} for e, f in enumerate(followers) if tel[e]},
+        link,
     )
 
 

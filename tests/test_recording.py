@@ -238,7 +238,29 @@ def test_adaptive_base_recording_draws_its_estimates_against_the_truth(tmp_path)
     ):
         _, vals = scalar_series(chunks, f"/controller/follower/{group}/{key}")
         assert np.allclose(vals, tel[key]) and len(vals) == len(t.times) - 1
-        if truth is not None:
-            _, true = scalar_series(chunks, f"/controller/follower/{group}/true")
+        _, true = scalar_series(chunks, f"/controller/follower/{group}/true")
+        if group == "delay_s":  # against the true age of each measurement in use: the delay, plus a period per loss
+            assert np.allclose(true, t.link["follower"]["packet_age_s"][:-1]) and true.min() == pytest.approx(truth)
+        else:
             assert np.allclose(true, truth)
     assert tel["observer_weight"][-1] < 1.0  # a 5 cm sensor: the blend moved the command toward the raw PID
+
+
+def test_a_delay_step_recording_draws_the_packet_age_the_burst_state_and_the_event(tmp_path):
+    """The link (issue 39): the true age of each measurement in use, the loss channel's state and the scheduled
+    delay step as a marker; a stamped observer's read age beside the true one."""
+    from repro.experiments.random_motion import condition_configs, run_random_motion
+
+    run, built = condition_configs(EnvConfig(), link={"delay_step": (10.0, 0.4), "burst_len": 3.0}, loss=0.2)
+    traces, _, _ = run_random_motion("pid_observer_stamped", 1.0, 1, 0, run, controller_cfg=built)
+    path = tmp_path / "step.rrd"
+    write_recording(traces[0], path, run)
+    chunks = read_chunks(path)
+    steps, age = scalar_series(chunks, "/link/follower/packet_age_s")
+    assert age[steps < 95].min() == pytest.approx(0.1) and age[steps > 120].min() >= 0.4 - 1e-9
+    _, bad = scalar_series(chunks, "/link/follower/burst_bad")
+    assert 0 < bad.mean() < 0.5  # some packets lost in bursts, most delivered
+    _, read = scalar_series(chunks, "/controller/follower/delay_s/stamp_age_s")
+    assert np.allclose(read, age[: len(read)] + run.sensing.clock_sync_s)  # its reading: the truth + the sync error
+    events = [c for c in chunks if c.entity_path == "/link/events" and not c.is_static]
+    assert events and "t = 10 s: delay_s -> 0.4" in str(events[0].to_record_batch())

@@ -787,3 +787,30 @@ def test_second_difference_noise_median_is_numpys_to_the_bit():
             for d in range(6 if len(est) else 0):
                 assert est.sigma(d) == float(np.median(est.diffs[: len(est), d])) / 0.6745
         assert len(est) == min(window, est.count) and (window > 50 or len(est) == window)
+
+
+def test_the_outage_ramp_moves_the_command_toward_the_raw_pid_through_a_burst_of_losses():
+    """``blend.outage_*`` (0.19.0): the observer's weight falls from 1 at ``outage_low`` packets lost in a row to
+    ``weight_at_outage_high`` at ``outage_high``, and is back to 1 with the next packet; off (``outage_high`` 0) it
+    never moves, and a config without it dumps (and pins) as before."""
+    from repro.config import EnvConfig, RawPIDBlendConfig
+    from repro.control.adaptive_observer import RawPIDBlend
+    from repro.control.pid import PIDController, PIDGains
+
+    cfg = EnvConfig()
+    g = {ax: PIDGains(2.0, 1.0, 0.01) for ax in "xyz"}
+    blend = RawPIDBlend(
+        PIDController(cfg.robot, cfg.task, 0.1, g), 100, 2, 1000, 0.01, 0.04, 0.5, 0.2, 0.45, 0.5, 2, 6, 0.2
+    )
+    z, e = np.zeros((1, 3)), np.array([0.1, 0.0, 0.0])
+    weights = []
+    for k in range(12):
+        blend.mix(np.zeros(3), e, z + 0.001 * k, k == 0 or k > 9, 0)
+        weights.append(blend.weight)
+    # lost from k = 1: outages 1..9; the ramp: 1 up to 2 lost in a row, 0.2 from 6 on, linear between
+    assert weights[:3] == [1.0, 1.0, 1.0] and weights[4] == pytest.approx(1 - 0.8 * 2 / 4)
+    assert weights[6:10] == [pytest.approx(0.2)] * 4 and weights[10] == 1.0
+    assert "outage_high" not in RawPIDBlendConfig().model_dump()
+    assert RawPIDBlendConfig(outage_low=1, outage_high=5).model_dump()["outage_high"] == 5
+    with pytest.raises(ValueError, match="outage_low < outage_high"):
+        RawPIDBlendConfig(outage_low=5, outage_high=5)

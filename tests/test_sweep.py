@@ -95,7 +95,10 @@ def test_robustness_quick_sweep_writes_tables_figures_and_recordings(tmp_path):
     assert r.exit_code == 0, r.output
     data = json.loads((tmp_path / "robustness.json").read_text())
     axes = {row["axis"] for row in data["rows"]}
-    assert axes == {"delay_s", "packet_loss", "noise_m", "max_speed", "mass_scale", "accel_limit_scale", "delay_x_loss"}
+    stationary = {"delay_s", "packet_loss", "noise_m", "max_speed", "mass_scale", "accel_limit_scale", "delay_x_loss"}
+    assert axes == stationary | {"jitter_s", "burst_len", "delay_step_up", "delay_step_down"}  # + issue 39's network
+    steps = [r for r in data["median_rows"] if r["axis"] == "delay_step_up"]
+    assert steps and all("peak_after_step_m" in r and "recovery_s" in r for r in steps)
     assert set(data["degradation"]) == {"pid", "pid_observer"}
     assert {r["controller"] for r in data["median_rows"]} == {"pid", "pid_observer"}
     assert all(r["weights_seed"] is None for r in data["rows"])  # classical: no weights

@@ -1044,6 +1044,167 @@ tuning:
   git_commit: fbe72775db5ae9878a7cbf575b0643276b798188-dirty
   wall_time_s: 161.0
   command: repro tune observer-adaptive --blend-only
+  stage4:
+  - forgetting: 0.99
+    outage: null
+    score: 0.10756
+    distance_m: 0.09785
+    angle_deg: 0.9707
+  - forgetting: 0.99
+    outage:
+    - 1
+    - 5
+    - 0.3
+    score: 0.11024
+    distance_m: 0.10036
+    angle_deg: 0.988
+  - forgetting: 0.99
+    outage:
+    - 2
+    - 10
+    - 0.0
+    score: 0.11119
+    distance_m: 0.10114
+    angle_deg: 1.0053
+  - forgetting: 0.97
+    outage: null
+    score: 0.10123
+    distance_m: 0.09202
+    angle_deg: 0.9209
+  - forgetting: 0.97
+    outage:
+    - 1
+    - 5
+    - 0.3
+    score: 0.10394
+    distance_m: 0.09445
+    angle_deg: 0.9488
+  - forgetting: 0.97
+    outage:
+    - 2
+    - 10
+    - 0.0
+    score: 0.10436
+    distance_m: 0.09479
+    angle_deg: 0.9569
+  - forgetting: 0.95
+    outage: null
+    score: 0.09939
+    distance_m: 0.09027
+    angle_deg: 0.9122
+  - forgetting: 0.95
+    outage:
+    - 1
+    - 5
+    - 0.3
+    score: 0.10375
+    distance_m: 0.09402
+    angle_deg: 0.9729
+  - forgetting: 0.95
+    outage:
+    - 2
+    - 10
+    - 0.0
+    score: 0.10318
+    distance_m: 0.09362
+    angle_deg: 0.9557
+  - forgetting: 0.92
+    outage: null
+    score: 0.09939
+    distance_m: 0.09006
+    angle_deg: 0.9327
+  - forgetting: 0.92
+    outage:
+    - 1
+    - 5
+    - 0.3
+    score: 0.10089
+    distance_m: 0.09139
+    angle_deg: 0.9494
+  - forgetting: 0.92
+    outage:
+    - 2
+    - 10
+    - 0.0
+    score: 0.10298
+    distance_m: 0.09336
+    angle_deg: 0.9622
+  - forgetting: 0.9
+    outage: null
+    score: 0.09884
+    distance_m: 0.08952
+    angle_deg: 0.9325
+  - forgetting: 0.9
+    outage:
+    - 1
+    - 5
+    - 0.3
+    score: 0.09985
+    distance_m: 0.09029
+    angle_deg: 0.9556
+  - forgetting: 0.9
+    outage:
+    - 2
+    - 10
+    - 0.0
+    score: 0.10177
+    distance_m: 0.09207
+    angle_deg: 0.9694
+  - forgetting: 0.85
+    outage: null
+    score: 0.09866
+    distance_m: 0.08929
+    angle_deg: 0.9366
+  - forgetting: 0.85
+    outage:
+    - 1
+    - 5
+    - 0.3
+    score: 0.10038
+    distance_m: 0.09089
+    angle_deg: 0.9496
+  - forgetting: 0.85
+    outage:
+    - 2
+    - 10
+    - 0.0
+    score: 0.10269
+    distance_m: 0.09295
+    angle_deg: 0.9735
+  - forgetting: 0.8
+    outage: null
+    score: 0.0982
+    distance_m: 0.08879
+    angle_deg: 0.9406
+  - forgetting: 0.8
+    outage:
+    - 1
+    - 5
+    - 0.3
+    score: 0.09986
+    distance_m: 0.0902
+    angle_deg: 0.9656
+  - forgetting: 0.8
+    outage:
+    - 2
+    - 10
+    - 0.0
+    score: 0.10148
+    distance_m: 0.09173
+    angle_deg: 0.975
+  best_stage4:
+    forgetting: 0.8
+    outage: null
+    score: 0.0982
+    distance_m: 0.08879
+    angle_deg: 0.9406
+  procedure_stage4: 'repro tune observer-adaptive --network-only (0.19.0, issue 39): over the recorded winner, the bank''s
+    forgetting [0.99, 0.97, 0.95, 0.92, 0.9, 0.85, 0.8] x the blend''s outage ramp [None, (1, 5, 0.3), (2, 10, 0.0)] (packets
+    lost in a row: from 1 at outage_low to weight_at_outage_high at outage_high; None: off), on stage 3''s conditions plus
+    a delay step 0.1 -> 0.35 s and 0.35 -> 0.1 s at t = 10 s, bursts (factor 5) at 30 % loss and 0.07 s of jitter, x speeds
+    [0.8, 1.5] m/s, tuning seeds [1000, 1001, 1002, 1003, 1004]'
+  git_commit_stage4: 2583579142ec66eb9a07f669b05cb35aa1f2dd57-dirty
+  wall_time_s_stage4: 165.5
 bank:
   delay_s:
     low: 0.0
@@ -1052,7 +1213,7 @@ bank:
     low: 0.005
     high: 0.05
   noise_levels: 3
-  forgetting: 0.99
+  forgetting: 0.8
   noise_gain_scale: 0.35
   switch_margin: 2.0
   prior_nats: 0.0
@@ -1061,4 +1222,14 @@ bank:
   evidence: prediction
   evidence_horizon: 2
   noise_hold_periods: 10
-  blend: *id001
+  blend:
+    pid_config: configs/pid/tuned.yaml
+    window: 100
+    min_noise_samples: 2
+    min_loss_samples: 10
+    noise_low: 0.01
+    noise_high: 0.04
+    weight_at_noise_high: 0.5
+    loss_low: 0.2
+    loss_high: 0.45
+    weight_at_loss_high: 0.5

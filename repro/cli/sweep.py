@@ -143,7 +143,7 @@ def sweep_robustness(
     if items != ["shipped"] and not all(x.isdigit() for x in items):
         fail(f"--weight-seeds: seeds are whole numbers >= 0, comma-separated, or 'shipped' (got {weight_seeds!r})")
     seeds = None if items == ["shipped"] else sorted({int(x) for x in items})
-    jobs = R.build_jobs(env_cfg, names, episodes, seed, quick, seeds)
+    jobs = R.build_jobs(env_cfg, names, episodes, seed, quick, seeds, network_extra=controllers is None)
     res = run_sweep(jobs, out, runner_opts(serial, workers, address), "robustness jobs")
     rows = R.collect(jobs, res)
     med = R.median_rows(rows)

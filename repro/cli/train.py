@@ -169,6 +169,12 @@ def tune_cmd(
         help="observer-adaptive: keep the bank settings and "
         "the grids recorded in the config, run only stage 3 (the raw-PID blend).",
     ),
+    network_only: bool = typer.Option(
+        False,
+        "--network-only",
+        help="observer-adaptive: keep the three recorded stages, run only stage 4 (issue 39): the bank's forgetting x "
+        "the blend's outage ramp, with time-varying links (delay steps, bursts, jitter) among the conditions.",
+    ),
 ):
     """The documented one-time tuning of a classical reference controller (tuning seeds only)."""
     if what not in ("observer", "observer-adaptive", "string"):
@@ -188,6 +194,15 @@ def tune_cmd(
             best = TO.run(env_cfg, out, progress=lambda task=task: bar.advance(task))
             console.print(
                 f"pid_observer: best kp {best['kp']}, accel_psd {best['accel_psd']} "
+                f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}"
+            )
+            return
+        if what == "observer-adaptive" and network_only:
+            out = out or path_of(registry.ADAPTIVE_CLASSICAL)
+            task = bar.add_task("tuning pid_observer_adaptive, stage 4", total=TO.NETWORK_GRID_SIZE)
+            best = TO.run_network_stage(env_cfg, out, progress=lambda: bar.advance(task))
+            console.print(
+                f"pid_observer_adaptive stage 4: forgetting {best['forgetting']}, outage ramp {best['outage']} "
                 f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}"
             )
             return

@@ -215,8 +215,16 @@ class RawPIDBlend:
         loss_low: float,
         loss_high: float,
         weight_at_loss_high: float,
+        outage_low: int = 0,
+        outage_high: int = 0,
+        weight_at_outage_high: float = 1.0,
     ):
         self.pid = pid
+        self.outage_low, self.outage_high, self.w_outage = (
+            int(outage_low),
+            int(outage_high),
+            float(weight_at_outage_high),
+        )
         self.noise = SecondDifferenceNoise(window)
         self.window = int(window)
         self.min_noise_samples, self.min_loss_samples = int(min_noise_samples), int(min_loss_samples)
@@ -229,6 +237,7 @@ class RawPIDBlend:
         self.noise.reset()
         self.arrived: deque[bool] = deque(maxlen=self.window)
         self.weight = 1.0  # the observer's share of the last command
+        self.outage = 0  # packets lost in a row
         self.sigma_estimate_m = 0.0
         self.loss_estimate = 0.0
 
@@ -252,6 +261,10 @@ class RawPIDBlend:
             self.loss_estimate = 1.0 - sum(self.arrived) / len(self.arrived)
             x = (self.loss_estimate - self.loss_low) / (self.loss_high - self.loss_low)
             w *= 1.0 - (1.0 - self.w_loss) * min(max(x, 0.0), 1.0)
+        self.outage = 0 if fresh else self.outage + 1
+        if self.outage_high > 0:
+            x = (self.outage - self.outage_low) / (self.outage_high - self.outage_low)
+            w *= 1.0 - (1.0 - self.w_outage) * min(max(x, 0.0), 1.0)
         self.weight = w
         return w * u_observer + (1.0 - w) * u_raw
 

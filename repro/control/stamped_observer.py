@@ -92,6 +92,10 @@ class StampedObserverPIDController(SlotTracking):
         self.age_s = float(self.cfg.sensing.delay_s)  # until the first reading: the nominal delay
         self.capture_s: float | None = None  # capture time of the last packet used
 
+    def telemetry(self) -> dict[str, float]:
+        """The age it acted on this period (its reading of the stamp), for the recording beside the true age."""
+        return {"stamp_age_s": self.age_s}
+
     def read_stamp(self, age_s: float) -> None:
         """This period's reading of the held packet's age [s] (from its stamp; synchronised clocks)."""
         self.age_s = max(0.0, float(age_s))

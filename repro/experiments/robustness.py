@@ -170,14 +170,16 @@ def build_jobs(
     quick: bool = False,
     weight_seeds: Sequence[int] | None = (0,),
     network: bool = True,
+    network_extra: bool = False,
 ) -> list[dict]:
     """One job per point, controller and weights seed. Every controller is built from ``env_cfg``
-    (the nominal figures); only the env runs the point's condition. ``network``: also the network axes, for
-    :func:`network_controllers` (added to ``ctrls`` there)."""
+    (the nominal figures); only the env runs the point's condition. ``network``: also the network axes, for those of
+    ``ctrls`` among :func:`network_controllers`; ``network_extra``: for all of those (the default sweep, whose
+    ``ctrls`` lack the stamped observer: it runs the network axes only)."""
     from repro.experiments.sweep import eval_job
 
     net = network_controllers()
-    extra = [c for c in net if c not in ctrls and network]
+    extra = [c for c in net if c not in ctrls and network and network_extra]
     cks = weight_checkpoints([*ctrls, *extra], None if weight_seeds is None else list(weight_seeds))
     jobs = []
     pts = [(p, ctrls) for p in points(quick)] + (

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import itertools
 import time
+from typing import Any
 
 import numpy as np
 
@@ -280,3 +281,99 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2, blen
     atomic_write_text(path, head + yaml.safe_dump(doc, sort_keys=False, width=120))
     load_adaptive_observer_config(path)  # what was written parses
     return best3
+
+
+# ----------------------------------------------------------------------------- stage 4 (0.19.0, issue 39)
+# the bank's evidence memory and the blend's outage ramp, on the stage-3 conditions plus time-varying links: a delay
+# step up and one down at t = 10 s, loss bursts and jitter (the sweep's network axes use other values and other seeds)
+NETWORK_FORGETTING = (0.99, 0.97, 0.95, 0.92, 0.9, 0.85, 0.8)
+NETWORK_OUTAGE = (None, (1, 5, 0.3), (2, 10, 0.0))  # (outage_low, outage_high, weight_at_outage_high); None: off
+NETWORK_GRID_SIZE = len(NETWORK_FORGETTING) * len(NETWORK_OUTAGE)
+
+
+def network_conditions(env_cfg: EnvConfig) -> list[EnvConfig]:
+    from repro.sim.condition import with_condition, with_link
+
+    return [
+        *tune_conditions(env_cfg, losses=True),
+        with_link(env_cfg, delay_step=(10.0, 0.35)),
+        with_link(with_condition(env_cfg, delay_s=0.35), delay_step=(10.0, env_cfg.sensing.delay_s)),
+        with_link(with_condition(env_cfg, packet_loss=0.3), burst_len=5.0),
+        with_link(env_cfg, jitter_s=0.07),
+    ]
+
+
+def _score_network_point(args) -> dict:
+    env_doc, doc, point = args
+    from repro.config import AdaptiveObserverPIDConfig
+    from repro.control.factory import make_adaptive_observer
+
+    env_cfg, cfg = EnvConfig.model_validate(env_doc), AdaptiveObserverPIDConfig.model_validate(doc)
+    sc, dist, ang = _score(
+        env_cfg, lambda: make_adaptive_observer(env_cfg, cfg), network_conditions(env_cfg), TUNING_SEEDS, SPEEDS
+    )
+    return {**point, "score": round(sc, 5), "distance_m": round(dist, 5), "angle_deg": round(ang, 4)}
+
+
+def run_network_stage(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> dict:
+    """Stage 4: over the recorded stages' winner, the bank's forgetting x the blend's outage ramp on the stage-3
+    conditions plus a delay step up and down, loss bursts and jitter (tuning seeds); rewrite ``path`` with the winner
+    and the grid under ``tuning.stage4``, the earlier stages as recorded."""
+    import multiprocessing as mp
+
+    import yaml
+
+    from repro.config import load_adaptive_observer_config
+
+    t0 = time.perf_counter()
+    base = load_adaptive_observer_config(path)
+    if not base.tuning or "best_stage3" not in base.tuning:
+        raise ReproError(f"{path}: --network-only needs the first three stages recorded under tuning (best_stage3)")
+    if base.bank.blend is None:
+        raise ReproError(f"{path}: stage 4 tunes the blend's outage ramp: the bank needs a blend")
+    points: list[dict[str, Any]] = [
+        {"forgetting": f, "outage": None if o is None else list(o)} for f in NETWORK_FORGETTING for o in NETWORK_OUTAGE
+    ]
+    jobs = []
+    for pt in points:
+        doc = base.model_dump()
+        doc.pop("tuning", None)
+        doc["bank"]["forgetting"] = pt["forgetting"]
+        if pt["outage"] is not None:
+            lo, hi, w = pt["outage"]
+            doc["bank"]["blend"].update({"outage_low": lo, "outage_high": hi, "weight_at_outage_high": w})
+        jobs.append((env_cfg.model_dump(), doc, pt))
+    rows = []
+    with mp.get_context("spawn").Pool(max(1, workers)) as pool:
+        for row in pool.imap(_score_network_point, jobs):
+            rows.append(row)
+            if progress:
+                progress()
+    best = min(rows, key=lambda r: r["score"])
+    doc = base.model_dump()
+    doc["bank"]["forgetting"] = best["forgetting"]
+    if best["outage"] is not None:
+        lo, hi, w = best["outage"]
+        doc["bank"]["blend"].update({"outage_low": lo, "outage_high": hi, "weight_at_outage_high": w})
+    doc["tuning"] = {
+        **(base.tuning or {}),
+        "stage4": rows,
+        "best_stage4": dict(best),
+        "procedure_stage4": "repro tune observer-adaptive --network-only (0.19.0, issue 39): over the recorded "
+        f"winner, the bank's forgetting {list(NETWORK_FORGETTING)} x the blend's outage ramp {list(NETWORK_OUTAGE)} "
+        "(packets lost in a row: from 1 at outage_low to weight_at_outage_high at outage_high; None: off), on "
+        "stage 3's conditions plus a delay step 0.1 -> 0.35 s and 0.35 -> 0.1 s at t = 10 s, bursts (factor 5) at "
+        f"30 % loss and 0.07 s of jitter, x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)}",
+        "git_commit_stage4": git_commit(),
+        "wall_time_s_stage4": round(time.perf_counter() - t0, 1),
+    }
+    head = (
+        "# A reference, not a paper controller: pid_observer_adaptive (repro/control/adaptive_observer.py), the\n"
+        "# observer-PID over a bank of (delay, sensor sigma) hypotheses, each scored every period (MMAE).\n"
+        "# Built from the nominal config plus the ranges under `bank` (the training ranges of\n"
+        "# configs/env_randomized.yaml); never told the run's condition. Gains and filter densities are\n"
+        "# pid_observer's; the bank's settings are tuned by `repro tune observer-adaptive` (grid under `tuning`).\n"
+    )
+    atomic_write_text(path, head + yaml.safe_dump(doc, sort_keys=False, width=120))
+    load_adaptive_observer_config(path)
+    return best

@@ -17,11 +17,14 @@ PAPER_POINT = ("delay_s", 0.1)  # 1.0 m/s, 0.1 s delay, 5 mm noise: the paper's 
 
 
 def _median_rows(results: Path) -> dict:
+    """The stationary one-axis rows (the network axes of issue 39 have their own section)."""
+    from repro.experiments.robustness import NETWORK_AXES
+
     rob = R.load("robustness_sweep", results) or {}
     return {
         (r["controller"], r["axis"], json.dumps(float(r["value"]))): r
         for r in rob.get("median_rows", [])
-        if not isinstance(r["value"], list)
+        if not isinstance(r["value"], list) and r["axis"] not in NETWORK_AXES
     }
 
 

@@ -44,6 +44,9 @@ def results_context(results: Path, checkpoints: Path) -> dict:
 
     ctx.update(residual.values(results, checkpoints))
     ctx.update(fresh.values(results, checkpoints))
+    from repro.report import network
+
+    ctx.update(network.values(results))
     ctx["FIG8_COMPACT"] = headline.fig8_compact(results).strip()
     ctx["variant"] = lambda name: paper_figures._variant_phrase(results, name)
     ctx["phases"] = lambda name: common._phases(

@@ -74,6 +74,7 @@ def camera(trace: Trace) -> rrb.EyeControls3D:
 
 
 def blueprint(trace: Trace) -> rrb.Blueprint:
+    varies, events = _link_varies(trace), bool(trace.meta.get("link_events"))
     return rrb.Blueprint(
         rrb.Horizontal(
             rrb.Spatial3DView(
@@ -94,6 +95,8 @@ def blueprint(trace: Trace) -> rrb.Blueprint:
                     for g, keys in TELEMETRY_GROUPS.items()
                     if any(k in tel for k in keys)
                 ],
+                *[rrb.TimeSeriesView(name=f"{f}: link", origin=f"/link/{f}") for f in trace.link if varies],
+                *([rrb.TextLogView(name="link events", origin="/link/events")] if events else []),
             ),
             column_shares=[3, 2],
         ),
@@ -507,6 +510,7 @@ def _write(
         rec.send_columns(f"{pfx}relative_pose/{f}", indexes=idx, columns=rr.Scalars.columns(scalars=trace.relative[f]))
 
         _log_telemetry(rec, trace, f, env_cfg, pfx, idx_act)
+        _log_link(rec, trace, f, pfx, idx)
 
     root = trace.names[0]
     lp = trace.poses[:, 0]
@@ -517,7 +521,7 @@ def _write(
 
 
 TELEMETRY_GROUPS = {  # controller telemetry (Trace.telemetry) -> the plot it goes in, under <pfx>controller/<follower>/
-    "delay_s": ("delay_estimate_s",),
+    "delay_s": ("delay_estimate_s", "stamp_age_s"),  # the bank's delay estimate; a stamped observer's read age
     "noise_m": ("noise_estimate_m", "sigma_estimate_m"),  # the bank's acted-on sigma; the blend's robust estimate
     # the blend (0.18.0), both shares in [0, 1]: the observer-PID's in the command (1: all of it), and the lost packets'
     "blend": ("observer_weight", "loss_estimate"),
@@ -525,6 +529,41 @@ TELEMETRY_GROUPS = {  # controller telemetry (Trace.telemetry) -> the plot it go
     "command_vy": ("base_vy", "residual_vy", "total_vy"),
     "command_wz": ("base_wz", "residual_wz", "total_wz"),
 }
+
+
+def _link_varies(trace: Trace) -> bool:
+    """Whether the recording shows the link's plots: on a link of issue 39 (jitter, bursts, events) only."""
+    return bool(trace.meta.get("link_events")) or any(
+        np.ptp(v["packet_age_s"]) > 1e-9 or v["burst_bad"].any() for v in trace.link.values()
+    )
+
+
+def _log_link(rec: rr.RecordingStream, trace: Trace, f: str, pfx: str, idx) -> None:
+    """The link (issue 39): the true age of the measurement in use, the loss channel's burst state (1: bad), and each
+    scheduled event (a delay step, a burst window) as a marker on the timeline."""
+    link = trace.link.get(f)
+    if not link:
+        return
+    rec.log(f"{pfx}link/{f}/packet_age_s", rr.SeriesLines(names=["true packet age [s]"]), static=True)
+    rec.send_columns(
+        f"{pfx}link/{f}/packet_age_s", indexes=idx, columns=rr.Scalars.columns(scalars=link["packet_age_s"])
+    )
+    rec.log(
+        f"{pfx}link/{f}/burst_bad",
+        rr.SeriesLines(names=["burst state (1: losing)"], colors=[(214, 39, 40)]),
+        static=True,
+    )
+    rec.send_columns(
+        f"{pfx}link/{f}/burst_bad", indexes=idx, columns=rr.Scalars.columns(scalars=link["burst_bad"].astype(float))
+    )
+    events = trace.meta.get("link_events", [])
+    if events and f == trace.followers[0]:  # one timeline of the scheduled events
+        at = [int(np.argmin(np.abs(trace.times - e["t_s"]))) for e in events]
+        rec.send_columns(
+            f"{pfx}link/events",
+            indexes=[rr.TimeColumn("sim_time", duration=trace.times[at]), rr.TimeColumn("step", sequence=at)],
+            columns=rr.TextLog.columns(text=[f"t = {e['t_s']:g} s: {e['key']} -> {e['value']:g}" for e in events]),
+        )
 
 
 def _log_telemetry(rec: rr.RecordingStream, trace: Trace, f: str, env_cfg: EnvConfig, pfx: str, idx_act) -> None:
@@ -545,7 +584,12 @@ def _log_telemetry(rec: rr.RecordingStream, trace: Trace, f: str, env_cfg: EnvCo
             ent = f"{pfx}controller/{f}/{group}/{k}"
             rec.log(ent, rr.SeriesLines(names=[k]), static=True)
             rec.send_columns(ent, indexes=idx_act, columns=rr.Scalars.columns(scalars=tel[k]))
-        if group in truth:
+        if group == "delay_s" and f in trace.link:  # the true age of each measurement in use, step by step
+            ent = f"{pfx}controller/{f}/{group}/true"
+            rec.log(ent, rr.SeriesLines(names=["true packet age [s]"], colors=[(200, 200, 200)]), static=True)
+            age = trace.link[f]["packet_age_s"][: len(tel[present[0]])]
+            rec.send_columns(ent, indexes=idx_act, columns=rr.Scalars.columns(scalars=age))
+        elif group in truth:
             value, label = truth[group]
             ent = f"{pfx}controller/{f}/{group}/true"
             rec.log(ent, rr.SeriesLines(names=[label], colors=[(200, 200, 200)]), static=True)
