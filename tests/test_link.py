@@ -29,7 +29,7 @@ def test_with_the_link_keys_off_the_sensor_and_the_config_are_today_s():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("controller", ["pid", "pid_observer_adaptive"])
+@pytest.mark.parametrize("controller", ["pid", "rsac_residual"])  # the residual: on its pinned 0.18.0 base
 def test_committed_random_motion_results_reproduce_bit_for_bit(tmp_path, controller):
     """With the link keys off, `repro eval random-motion` gives the committed Fig. 8 episodes to the last bit."""
     import subprocess

@@ -30,7 +30,14 @@ def test_every_residual_run_pins_its_base_with_the_sha1_its_rows_carry():
     pin = pinned_base(SHIPPED)
     assert pin is not None and pin["controller"] == registry.ADAPTIVE_CLASSICAL
     assert set(pin["files"]) == {"configs/pid/observer_adaptive.yaml", "configs/pid/tuned.yaml"}
-    assert config_sha1(registry.RESIDUAL) == pin["sha1"] == base_pin(registry.ADAPTIVE_CLASSICAL)["sha1"]
+    assert config_sha1(registry.RESIDUAL) == pin["sha1"]  # what its rows carry, whatever configs/pid/ holds now
+    committed = json.loads((ROOT / "results/robustness/robustness.json").read_text())
+    jobs = {r["job"] for r in committed["rows"] if r["controller"] == registry.RESIDUAL}
+    for job in list(jobs)[:5]:
+        summary = json.loads((ROOT / "results/robustness/jobs" / job / "summary.json").read_text())
+        assert summary["config_sha1"] == pin["sha1"]
+    # 0.19.0 retuned the base (stage 4): the repository's config is no longer the one the residual was trained on
+    assert base_pin(registry.ADAPTIVE_CLASSICAL)["sha1"] != pin["sha1"]
     for p in (ROOT / "checkpoints").rglob("policy.json"):
         meta = json.loads(p.read_text())
         if (meta.get("train_config") or {}).get("residual"):

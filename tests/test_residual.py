@@ -35,6 +35,24 @@ def _tiny_env():
     return cfg.model_copy(update={"task": cfg.task.model_copy(update={"episode_s": 5.0})})
 
 
+def _memory_0180():
+    """The shipped config at 0.18.0's evidence memory (forgetting 0.99): the mechanisms below (the delay
+    identification, the gain schedule, the start-up hold, the manoeuvre) were built and are tested at it; 0.19.0's
+    stage 4 shortened the memory to track delay steps (``test_the_stage_4_base_holds_a_delay_step``)."""
+    from repro.config import load_adaptive_observer_config
+
+    cfg = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
+    return cfg.model_copy(update={"bank": cfg.bank.model_copy(update={"forgetting": 0.99})})
+
+
+def _adaptive_0180(env_cfg):
+    from repro.control.base import SafeController
+    from repro.control.factory import make_adaptive_observer
+    from repro.envs import task as T
+
+    return SafeController(make_adaptive_observer(env_cfg, _memory_0180()), T.normalize_action([0, 0, 0], env_cfg.robot))
+
+
 def _with_delay(cfg, delay_s):
     return cfg.model_copy(update={"sensing": cfg.sensing.model_copy(update={"delay_s": delay_s})})
 
@@ -42,7 +60,7 @@ def _with_delay(cfg, delay_s):
 @pytest.mark.parametrize("true_delay", [0.0, 0.3, 0.5])
 def test_adaptive_observer_identifies_the_delay(nominal, true_delay):
     """Built from the nominal 0.1 s and never told the truth, it settles on the run's delay (whole periods)."""
-    ctrl = make_controller("pid_observer_adaptive", nominal)
+    ctrl = _adaptive_0180(nominal)
     tr = rollout(random_motion_env(_with_delay(nominal, true_delay), 1.0), ctrl, seed=2)
     est = tr.telemetry["follower"]["delay_estimate_s"]
     assert est[0] == pytest.approx(0.1)  # it starts from the nominal hypothesis
@@ -83,15 +101,14 @@ def test_adaptive_observer_softens_its_loop_under_its_noisiest_hypothesis(nomina
     At a 5 cm sensor it settles on the largest sigma, with the softest gains; at the nominal sensor it never acts on
     the largest in the episode's second half, and its loop is stiffer. (Scored by prediction, the nominal sensor's
     best 2-period predictor is not always the nominal sigma's filter: a smoother one predicts as well.)"""
-    from repro.config import load_adaptive_observer_config
     from repro.sim.condition import with_condition
 
-    bank = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml").bank
+    bank = _memory_0180().bank
     sigmas = bank.sigmas()
     assert bank.noise_gain_scale < 1.0
     kp_last = {}
     for noise in (0.05, None):
-        ctrl = make_controller("pid_observer_adaptive", nominal)
+        ctrl = _adaptive_0180(nominal)
         run_cfg = with_condition(nominal, noise_m=noise) if noise else nominal
         tr = rollout(random_motion_env(run_cfg, 1.0), ctrl, seed=3)
         late = tr.telemetry["follower"]["noise_estimate_m"][100:]
@@ -140,12 +157,11 @@ def test_a_leader_manoeuvre_no_longer_switches_the_bank_to_its_noisiest_filter(n
     hypothesis (the slowest filter, the softest gains) while the slot speeds up, and trails it; with the robust noise
     estimate it never does, scored by how well each filter predicts 2 periods ahead only in the start's first periods,
     and either way its first 3 s are closer to the slot (all three with 0.12.0's gain schedule and switch margin)."""
-    from repro.config import load_adaptive_observer_config
     from repro.control.base import SafeController
     from repro.control.factory import make_adaptive_observer
     from repro.envs import task as T
 
-    cfg = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
+    cfg = _memory_0180()
     noisiest, early = cfg.bank.sigmas()[-1], {}
     variants = {
         "likelihood": {"evidence": "likelihood"},
@@ -177,17 +193,16 @@ def test_the_bank_holds_the_nominal_sigma_through_the_start_up_but_still_finds_t
     5 cm sensor's sigma is found. The hold ends early once the bank has acted on a delay longer than the nominal one.
     Without the hold, a tuning seed's start-up correction switches the bank's filter at the nominal sensor, and the
     hold's first 3 s are closer to the slot."""
-    from repro.config import load_adaptive_observer_config
     from repro.control.base import SafeController
     from repro.control.factory import make_adaptive_observer
     from repro.envs import task as T
     from repro.sim.condition import with_condition
 
-    cfg = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
+    cfg = _memory_0180()
     hold, sigmas = cfg.bank.noise_hold_periods, cfg.bank.sigmas()
     assert hold > 0
     zero = T.normalize_action([0.0, 0.0, 0.0], nominal.robot)
-    ctrl = make_controller("pid_observer_adaptive", nominal)
+    ctrl = _adaptive_0180(nominal)
     tel = rollout(random_motion_env(with_condition(nominal, delay_s=0.0, noise_m=0.05), 1.0), ctrl, seed=2).telemetry[
         "follower"
     ]
@@ -814,3 +829,20 @@ def test_the_outage_ramp_moves_the_command_toward_the_raw_pid_through_a_burst_of
     assert RawPIDBlendConfig(outage_low=1, outage_high=5).model_dump()["outage_high"] == 5
     with pytest.raises(ValueError, match="outage_low < outage_high"):
         RawPIDBlendConfig(outage_low=5, outage_high=5)
+
+
+def test_the_stage_4_base_holds_a_delay_step(nominal):
+    """0.19.0's stage 4 (``repro tune observer-adaptive --network-only``) shortened the bank's memory: through a step of
+    the delay from 0.1 to 0.4 s at t = 10 s the shipped base acts on the new delay from 3 s after the step on, and
+    stays closer to its slot, where 0.18.0's memory still acts on a wrong one for most of that time."""
+    from repro.experiments.random_motion import condition_configs
+
+    run, built = condition_configs(nominal, link={"delay_step": (10.0, 0.4)})
+    env = random_motion_env(run, 1.0)
+    after = {}
+    for name, ctrl in (("shipped", make_controller("pid_observer_adaptive", built)), ("0.18.0", _adaptive_0180(built))):
+        tr = rollout(env, ctrl, seed=2)
+        est, t = tr.telemetry["follower"]["delay_estimate_s"], tr.times[:-1]
+        after[name] = (float(np.mean(np.isclose(est[(t >= 13.0) & (t < 15.0)], 0.4))), tr.distance_error["follower"])
+    assert after["shipped"][0] > 0.95 and after["0.18.0"][0] < 0.5
+    assert after["shipped"][1].max() < after["0.18.0"][1].max()

@@ -1202,9 +1202,9 @@ tuning:
     forgetting [0.99, 0.97, 0.95, 0.92, 0.9, 0.85, 0.8] x the blend''s outage ramp [None, (1, 5, 0.3), (2, 10, 0.0)] (packets
     lost in a row: from 1 at outage_low to weight_at_outage_high at outage_high; None: off), on stage 3''s conditions plus
     a delay step 0.1 -> 0.35 s and 0.35 -> 0.1 s at t = 10 s, bursts (factor 5) at 30 % loss and 0.07 s of jitter, x speeds
-    [0.8, 1.5] m/s, tuning seeds [1000, 1001, 1002, 1003, 1004]'
-  git_commit_stage4: 2583579142ec66eb9a07f669b05cb35aa1f2dd57-dirty
-  wall_time_s_stage4: 165.5
+    [0.8, 1.5] m/s, tuning seeds [1000, 1001, 1002, 1003, 1004]; the choice: the lowest score'
+  git_commit_stage4: 2dbbe600fb7536b66d71655569809720e2cbcb76-dirty
+  wall_time_s_stage4: 175.3
 bank:
   delay_s:
     low: 0.0

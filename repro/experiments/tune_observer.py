@@ -289,6 +289,9 @@ def run_adaptive(env_cfg: EnvConfig, path, progress=None, workers: int = 2, blen
 NETWORK_FORGETTING = (0.99, 0.97, 0.95, 0.92, 0.9, 0.85, 0.8)
 NETWORK_OUTAGE = (None, (1, 5, 0.3), (2, 10, 0.0))  # (outage_low, outage_high, weight_at_outage_high); None: off
 NETWORK_GRID_SIZE = len(NETWORK_FORGETTING) * len(NETWORK_OUTAGE)
+# the choice is the lowest score, as in stages 1-3. A shorter memory makes the bank flicker between neighbouring delay
+# hypotheses (measured: at a constant 0.3 s it acts on the true one in 73 % of the second half's periods at 0.8, 96 %
+# at 0.95, 100 % at 0.99), which the score does not see: the error it costs is in the score
 
 
 def network_conditions(env_cfg: EnvConfig) -> list[EnvConfig]:
@@ -363,7 +366,8 @@ def run_network_stage(env_cfg: EnvConfig, path, progress=None, workers: int = 2)
         f"winner, the bank's forgetting {list(NETWORK_FORGETTING)} x the blend's outage ramp {list(NETWORK_OUTAGE)} "
         "(packets lost in a row: from 1 at outage_low to weight_at_outage_high at outage_high; None: off), on "
         "stage 3's conditions plus a delay step 0.1 -> 0.35 s and 0.35 -> 0.1 s at t = 10 s, bursts (factor 5) at "
-        f"30 % loss and 0.07 s of jitter, x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)}",
+        f"30 % loss and 0.07 s of jitter, x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)}; the choice: "
+        "the lowest score",
         "git_commit_stage4": git_commit(),
         "wall_time_s_stage4": round(time.perf_counter() - t0, 1),
     }
