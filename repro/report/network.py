@@ -125,11 +125,7 @@ def stage4(results: Path) -> tuple[str, str]:
         else (f"forgetting {best['forgetting']:g}, outage ramp {best['outage']}")
     )
     if old is not None:
-        choice += (
-            f" (score {best['score']:.4f} against 0.18.0's {old['score']:.4f}; the score is within 1 % from 0.95 down, "
-            "and the shorter memory makes the bank flicker between neighbouring delays, which costs nothing the score "
-            "sees)"
-        )
+        choice += f" (score {best['score']:.4f} against 0.18.0's {old['score']:.4f}; its bank flickers more)"
     path = Path(results) / "diagnostics" / "adaptive_stage4.json"
     if not path.is_file():
         return choice, "-"
