@@ -833,8 +833,9 @@ def test_the_outage_ramp_moves_the_command_toward_the_raw_pid_through_a_burst_of
 
 def test_the_stage_4_base_holds_a_delay_step(nominal):
     """0.19.0's stage 4 (``repro tune observer-adaptive --network-only``) shortened the bank's memory: through a step of
-    the delay from 0.1 to 0.4 s at t = 10 s the shipped base acts on the new delay from 3 s after the step on, and
-    stays closer to its slot, where 0.18.0's memory still acts on a wrong one for most of that time."""
+    the delay from 0.1 to 0.4 s at t = 10 s the shipped base acts on the new delay (or its neighbour: the short memory
+    flickers) from 1 s after the step on, and stays closer to its slot, where 0.18.0's memory is still far from it
+    3 s after the step."""
     from repro.experiments.random_motion import condition_configs
 
     run, built = condition_configs(nominal, link={"delay_step": (10.0, 0.4)})
@@ -843,6 +844,7 @@ def test_the_stage_4_base_holds_a_delay_step(nominal):
     for name, ctrl in (("shipped", make_controller("pid_observer_adaptive", built)), ("0.18.0", _adaptive_0180(built))):
         tr = rollout(env, ctrl, seed=2)
         est, t = tr.telemetry["follower"]["delay_estimate_s"], tr.times[:-1]
-        after[name] = (float(np.mean(np.isclose(est[(t >= 13.0) & (t < 15.0)], 0.4))), tr.distance_error["follower"])
-    assert after["shipped"][0] > 0.95 and after["0.18.0"][0] < 0.5
+        near = np.abs(est[(t >= 11.0) & (t < 13.0)] - 0.4) <= 0.1 + 1e-9
+        after[name] = (float(np.mean(near)), tr.distance_error["follower"])
+    assert after["shipped"][0] > 0.95 and after["0.18.0"][0] < 0.1
     assert after["shipped"][1].max() < after["0.18.0"][1].max()
