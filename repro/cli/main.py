@@ -13,12 +13,13 @@ import sys
 import typer
 
 from repro.cli import eval as eval_cli
-from repro.cli import eval_studies
+from repro.cli import eval_motion, eval_studies
 from repro.cli import record as record_cli
 from repro.cli import results as results_cli
 from repro.cli import runs as runs_cli
 from repro.cli import sweep as sweep_cli
 from repro.cli import train as train_cli
+from repro.cli import tune as tune_cli
 from repro.cli.common import console, err_console
 
 app = typer.Typer(
@@ -31,7 +32,7 @@ for _name, _fn in (
     ("train", train_cli.train_cmd),
     ("check", train_cli.check_cmd),
     ("export", train_cli.export_cmd),
-    ("tune", train_cli.tune_cmd),
+    ("tune", tune_cli.tune_cmd),
     ("ladder", train_cli.ladder_cmd),
     ("figure", results_cli.figure_cmd),
     ("bench", results_cli.bench_cmd),
@@ -39,6 +40,8 @@ for _name, _fn in (
 ):
     app.command(_name)(_fn)
 app.add_typer(results_cli.world_app, name="world")
+eval_cli.app.command("random-motion")(eval_motion.eval_random_motion)
+eval_cli.app.command("path")(eval_motion.eval_path)
 eval_cli.app.command("validate")(eval_studies.eval_validate)
 eval_cli.app.command("ablations")(eval_studies.eval_ablations)
 app.add_typer(eval_cli.app, name="eval")

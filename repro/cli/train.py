@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 import shlex
 import sys
 from pathlib import Path
@@ -152,78 +151,6 @@ def export_cmd(
         f"wrote {out}: {meta['algo']} ({'LSTM' if meta['recurrent'] else 'MLP'} {meta['hidden']}), "
         f"max |torch - onnxruntime| {meta['max_abs_diff']:.1e} over 200 steps"
     )
-
-
-@guarded
-def tune_cmd(
-    what: str = typer.Argument(
-        ...,
-        help="observer: pid_observer; observer-adaptive: pid_observer_adaptive's "
-        "forgetting; string: pid_leader_predecessor and pid_observer_string.",
-    ),
-    env_config: Path = typer.Option(CONFIG_DIR / "env.yaml", help="Environment config."),
-    out: Path | None = typer.Option(None, help="Config to (re)write (observer only; default: the registry's)."),
-    blend_only: bool = typer.Option(
-        False,
-        "--blend-only",
-        help="observer-adaptive: keep the bank settings and "
-        "the grids recorded in the config, run only stage 3 (the raw-PID blend).",
-    ),
-    network_only: bool = typer.Option(
-        False,
-        "--network-only",
-        help="observer-adaptive: keep the three recorded stages, run only stage 4 (issue 39): the bank's forgetting x "
-        "the blend's outage ramp, with time-varying links (delay steps, bursts, jitter) among the conditions.",
-    ),
-):
-    """The documented one-time tuning of a classical reference controller (tuning seeds only)."""
-    if what not in ("observer", "observer-adaptive", "string"):
-        fail(f"unknown tuning target {what!r}; choose observer, observer-adaptive or string")
-    from rich.progress import Progress
-
-    from repro.config import load_observer_config
-    from repro.experiments import strings as S
-    from repro.experiments import tune_observer as TO
-
-    env_cfg = load_env_config(env_config)
-    path_of = lambda name: registry.get(name).pid_path
-    with Progress(console=console) as bar:
-        if what == "observer":
-            out = out or path_of(registry.OBSERVER_PID)
-            task = bar.add_task("tuning pid_observer", total=len(TO.KP) * len(TO.ACCEL_PSD))
-            best = TO.run(env_cfg, out, progress=lambda task=task: bar.advance(task))
-            console.print(
-                f"pid_observer: best kp {best['kp']}, accel_psd {best['accel_psd']} "
-                f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}"
-            )
-            return
-        if what == "observer-adaptive" and network_only:
-            out = out or path_of(registry.ADAPTIVE_CLASSICAL)
-            task = bar.add_task("tuning pid_observer_adaptive, stage 4", total=TO.NETWORK_GRID_SIZE)
-            best = TO.run_network_stage(env_cfg, out, progress=lambda: bar.advance(task))
-            console.print(
-                f"pid_observer_adaptive stage 4: forgetting {best['forgetting']}, outage ramp {best['outage']} "
-                f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}"
-            )
-            return
-        if what == "observer-adaptive":
-            out = out or path_of(registry.ADAPTIVE_CLASSICAL)
-            task = bar.add_task(
-                "tuning pid_observer_adaptive", total=len(TO.BLEND_GRID) if blend_only else TO.ADAPTIVE_GRID_SIZE
-            )
-            best = TO.run_adaptive(env_cfg, out, progress=lambda: bar.advance(task), blend_only=blend_only)
-            console.print(
-                f"pid_observer_adaptive: best forgetting {best['forgetting']}, noise gain scale "
-                f"{best['noise_gain_scale']}, switch margin {best['switch_margin']}, prior {best['prior_nats']} "
-                f"nats, noise hold {best['noise_hold_periods']} periods, blend {best['blend']} "
-                f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}"
-            )
-            return
-        base = load_observer_config(path_of(registry.OBSERVER_PID))
-        for name, grid in ((registry.STRING_REFERENCES[0], S.LP_GRID), (registry.STRING_REFERENCES[1], S.OBS_GRID)):
-            task = bar.add_task(f"tuning {name}", total=math.prod(len(v) for v in grid.values()))
-            best = S.run(env_cfg, name, path_of(name), base, progress=lambda task=task: bar.advance(task))
-            console.print(f"{name}: best {best} on the tuning seeds; wrote {path_of(name)}")
 
 
 @guarded
