@@ -127,6 +127,8 @@ def headline_table(results: Path, checkpoints: Path) -> str:
         "[sweep](RESULTS.md#robustness-sweeps) |",
         f"| 50-robot column (ours) | - | {_strings_cell(results)} | "
         "[strings](RESULTS.md#string-stability-long-columns-issue-18) |",
+        f"| network sweep (ours) | - | {_network_cell(results)} | "
+        "[network](RESULTS.md#networks-as-they-are-issue-39) |",
     ]
     return "\n".join(rows) + "\n"
 
@@ -199,3 +201,18 @@ def fig8_compact(results: Path) -> str:
             )
         rows.append(f"| {v:.1f} | " + " | ".join(cells) + " |")
     return "\n".join(rows) + "\n"
+
+
+def _network_cell(results: Path) -> str:
+    """Issue 39's network axes in one cell: the residual against the best fair classical controller, and the points
+    where the residual or the adaptive base lose a leader."""
+    from repro.report.network import bar
+
+    b = bar(results)
+    if not b["n"]:
+        return R.missing("robustness_sweep")
+    lost = sum(1 for s in b["short"] if " lost " in s)
+    return (
+        f"`{registry.RESIDUAL}` below the best fair classical at {b['below_fair']}/{b['n']} points; "
+        f"{lost} lost-leader shortfalls (bursts, steps up)"
+    )
