@@ -226,6 +226,32 @@ class TaskConfig(_Model):
     init_offset_theta: float = Field(0.3, ge=0, le=math.pi)
 
 
+class LinkRandomize(_Model):
+    """A per-episode link schedule (``randomize.link``, issue 39 item 5): each named quantity drawn uniformly from its
+    interval, and one step of the delay to ``delay_step_to_s`` at a time in ``delay_step_at_s`` (up or down from the
+    episode's delay). The draws come after every other key's, so a config without ``link`` draws as before."""
+
+    jitter_s: Interval | None = None  # the std of each packet's latency [s]
+    burst_len: Interval | None = None  # the loss channel's burst factor (1: i.i.d.)
+    delay_step_to_s: Interval | None = None  # the delay after the episode's one step [s]
+    delay_step_at_s: Interval = Interval(low=2.0, high=18.0)  # when it steps [s]
+    outlier_share: Interval | None = None
+
+    @model_validator(mode="after")
+    def _ranges(self) -> LinkRandomize:
+        lim = {
+            "jitter_s": (0.0, 1.0),
+            "burst_len": (1.0, 100.0),
+            "delay_step_to_s": (0.0, 5.0),
+            "outlier_share": (0.0, 0.99),
+        }
+        for k, (lo, hi) in lim.items():
+            iv = getattr(self, k)
+            if iv is not None and not (lo <= iv.low and iv.high <= hi):
+                raise ValueError(f"link.{k}: the interval must lie in [{lo:g}, {hi:g}] (got {iv.low:g} .. {iv.high:g})")
+        return self
+
+
 class RandomizeConfig(_Model):
     """Training across conditions (``randomize:`` in an env config): per episode and per pair, each
     named quantity is drawn uniformly from its interval (a missing key keeps the config's value).
@@ -242,6 +268,14 @@ class RandomizeConfig(_Model):
     distance_m: Interval | None = None  # desired slot distance [m]
     mass_scale: Interval | None = None  # follower mass factor (RobotConfig.mass_scale)
     accel_limit_scale: Interval | None = None  # follower drive acceleration limit factor
+    link: LinkRandomize | None = None  # a per-episode link schedule (issue 39): jitter, bursts, a delay step
+
+    @model_serializer(mode="wrap")
+    def _omit_no_link(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
+        d = handler(self)
+        if d.get("link") is None:
+            d.pop("link", None)  # a config without a link schedule reads (and keys its runs) as before
+        return d
 
     @model_validator(mode="after")
     def _ranges(self) -> RandomizeConfig:

@@ -146,3 +146,30 @@ def test_the_stamped_observer_holds_through_a_delay_step_on_its_read_ages():
     _, s, _ = run_random_motion("pid_observer_stamped", 1.0, 3, 0, run, controller_cfg=built)
     assert s["lost_leader_episodes"] == 0 and s["distance_error_mean_m"] < 0.12
     assert s["condition"]["events"] == [{"t_s": 10.0, "key": "delay_s", "value": 0.4, "ramp_s": 0.0}]
+
+
+def test_a_randomised_link_schedule_is_drawn_per_episode_and_leaves_other_configs_draws_alone():
+    """``randomize.link`` (issue 39 item 5): per episode a jitter, a burst factor and one delay step, all in range and
+    run by the sensor; the draws come after every other key's, so configs without a link schedule draw as before."""
+    from repro.config import load_env_config, load_train_config
+    from repro.envs.leader_follower import LeaderFollowerEnv
+    from repro.sim.condition import draw_condition, drawn
+
+    net = load_env_config(ROOT / "configs/env_randomized_network.yaml")
+    old = load_env_config(ROOT / "configs/env_randomized.yaml")
+    assert "link" not in old.model_dump()["randomize"]
+    env = LeaderFollowerEnv(net)
+    for seed in range(6):
+        a = draw_condition(np.random.default_rng(seed), net)
+        b = draw_condition(np.random.default_rng(seed), old)
+        assert {k: a[k] for k in b} == b  # the link's draws come last
+        assert 0 <= a["jitter_s"] <= 0.1 and 1 <= a["burst_len"] <= 10
+        assert 0 <= a["delay_step_to_s"] <= 0.5 and 2 <= a["delay_step_at_s"] <= 18
+        _, info = env.reset(seed=seed)
+        sensor = env.core.sensors[0]
+        assert (
+            isinstance(sensor, PacketLinkSensor)
+            and sensor.cfg.events[-1].t_s == drawn(info["condition"])["delay_step_at_s"]
+        )
+    cfg = load_train_config(ROOT / "configs/ablations/rsac_residual_network.yaml")
+    assert cfg.env == "configs/env_randomized_network.yaml" and cfg.residual is not None

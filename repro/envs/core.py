@@ -283,8 +283,8 @@ class FormationCore:
             d = dict(c)
             edges = [e for e, fi in enumerate(self.followers) if self.tree_of[fi] == k]
             d["packet_age_s"] = [self.sensors[e].age_s for e in edges]
-            if self.cfg.sensing.events:
-                d["delay_now_s"] = self.sensors[edges[0]].delay_now() if edges else d["delay_s"]
+            if edges and self.sensors[edges[0]].cfg.events:  # the config's schedule, or the episode's drawn one
+                d["delay_now_s"] = self.sensors[edges[0]].delay_now()
             out.append(d)
         return out
 

@@ -103,14 +103,30 @@ def draw_condition(rng: np.random.Generator, cfg: EnvConfig) -> dict:
         iv = getattr(rz, key)
         if iv is not None:
             out[key] = float(rng.uniform(iv.low, iv.high))
+    if rz.link is not None:  # after every other draw: a config without a link schedule draws as before
+        lk = rz.link
+        for key in ("jitter_s", "burst_len", "outlier_share"):
+            iv = getattr(lk, key)
+            if iv is not None:
+                out[key] = float(rng.uniform(iv.low, iv.high))
+        if lk.delay_step_to_s is not None:
+            out["delay_step_at_s"] = float(rng.uniform(lk.delay_step_at_s.low, lk.delay_step_at_s.high))
+            out["delay_step_to_s"] = float(rng.uniform(lk.delay_step_to_s.low, lk.delay_step_to_s.high))
     return out
 
 
 def sensing_config(cfg: EnvConfig, cond: dict) -> SensingConfig:
-    """The sensor settings of a condition."""
-    return cfg.sensing.model_copy(
-        update={k: float(cond[k]) for k in ("delay_s", "packet_loss", "position_noise_std", "angle_noise_std")}
-    )
+    """The sensor settings of a condition (with a drawn link schedule: its jitter, bursts, outliers and delay step)."""
+    upd: dict = {k: float(cond[k]) for k in ("delay_s", "packet_loss", "position_noise_std", "angle_noise_std")}
+    for k in ("jitter_s", "burst_len", "outlier_share"):
+        if k in cond:
+            upd[k] = float(cond[k])
+    if "delay_step_to_s" in cond:
+        step = LinkEvent(t_s=float(cond["delay_step_at_s"]), key="delay_s", value=float(cond["delay_step_to_s"]))
+        upd["events"] = [*cfg.sensing.events, step]
+    if len(upd) == 4:
+        return cfg.sensing.model_copy(update=upd)  # today's: the link keys stay the config's
+    return SensingConfig.model_validate({**cfg.sensing.model_dump(), **upd})
 
 
 def features(cond: dict) -> np.ndarray:
