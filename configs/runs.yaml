@@ -1178,6 +1178,24 @@ runs:
   - rung-e
   label: 'difficulty ladder rung e: sac'
 
+- id: ablations/rsac_residual_network/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_network.yaml
+  commit: 8343e8c15e432fc8fb8a717a7555db033a7ee499
+  seed: 0
+  tags:
+  - residual-network
+  label: rsac_residual retrained on per-episode link schedules, on the stage-4 base (issue 39 item 5; 2 of 3 seeds, trained
+    in a worktree at /tmp, copied here)
+- id: ablations/rsac_residual_network/seed1
+  role: ablation
+  config: configs/ablations/rsac_residual_network.yaml
+  commit: 8343e8c15e432fc8fb8a717a7555db033a7ee499
+  seed: 1
+  tags:
+  - residual-network
+  label: rsac_residual retrained on per-episode link schedules, on the stage-4 base (issue 39 item 5; 2 of 3 seeds, trained
+    in a worktree at /tmp, copied here)
 # ---------------------------------------------------------------------------------------------------------------
 # variants: the measured variants of RESULTS.md (repro eval ablations; ./reproduce.sh ablations), read by
 # repro.experiments.ablations through repro.runs.

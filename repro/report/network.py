@@ -147,8 +147,49 @@ def values(results: Path) -> dict[str, Any]:
         "ADAPTIVE_STAGE4": choice,
         "ADAPTIVE_STATIONARY_COST": cost,
         "NETWORK_TABLE": table(results).strip(),
+        "NETWORK_RETRAINED": retrained(results).strip(),
         "NETWORK_BAR": b,
         "NETWORK_SHORT": "\n".join(f"- {x}" for x in b["short"]) or "- nowhere",
         "NETWORK_STAMP": stamp_pays(results),
         "NETWORK_LABELS": {c: LABEL.get(c, c) for c in (registry.RESIDUAL, _stamped())},
     }
+
+
+RETRAINED = "residual_network"  # results/diagnostics/<this>/seed<S>/<point>/summary.json (issue 39 item 5)
+RETRAINED_POINTS = (
+    "paper",
+    "delay_0.5",
+    "noise_0.05",
+    "loss_0.5",
+    "jitter_0.1",
+    "burst_3",
+    "burst_10",
+    "step_up_0.3",
+    "step_up_0.4",
+    "step_up_0.5",
+    "step_down_0.5",
+)
+
+
+def retrained(results: Path) -> str:
+    """The residual retrained on per-episode link schedules (``configs/ablations/rsac_residual_network.yaml``), seed by
+    seed at a few points: distance [m] / lost leaders, beside the shipped residual's and its base's sweep rows."""
+    import json
+
+    root = Path(results) / "diagnostics" / RETRAINED
+    seeds = sorted(p for p in root.glob("seed*") if p.is_dir())
+    if not seeds:
+        return "_not trained yet: `repro train rsac_residual --config configs/ablations/rsac_residual_network.yaml`_"
+    head = "| point | " + " | ".join(f"retrained {s.name}" for s in seeds) + " |"
+    rows = [head, "|---|" + "---|" * len(seeds)]
+    for pt in RETRAINED_POINTS:
+        cells = []
+        for s in seeds:
+            f = s / pt / "summary.json"
+            if f.is_file():
+                j = json.loads(f.read_text())
+                cells.append(f"{j['distance_error_mean_m']:.3f} / {j['lost_leader_episodes']}")
+            else:
+                cells.append("-")
+        rows.append(f"| {pt} | " + " | ".join(cells) + " |")
+    return "\n".join(rows) + "\n"
