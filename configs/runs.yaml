@@ -1196,6 +1196,15 @@ runs:
   - residual-network
   label: rsac_residual retrained on per-episode link schedules, on the stage-4 base (issue 39 item 5; 2 of 3 seeds, trained
     in a worktree at /tmp, copied here)
+- id: ablations/rsac_residual_network/seed2
+  role: ablation
+  config: configs/ablations/rsac_residual_network.yaml
+  commit: 4037a618be868a3c215948ecf7190dfa88fe92ac
+  seed: 2
+  tags:
+  - residual-network
+  label: rsac_residual retrained on per-episode link schedules, on the stage-4 base (issue 39 item 5; seed 2, trained in a
+    worktree at this commit)
 # ---------------------------------------------------------------------------------------------------------------
 # variants: the measured variants of RESULTS.md (repro eval ablations; ./reproduce.sh ablations), read by
 # repro.experiments.ablations through repro.runs.
