@@ -14,7 +14,6 @@
 from __future__ import annotations
 
 import importlib
-import importlib.util
 from types import ModuleType
 
 from repro.io import ReproError
@@ -45,8 +44,3 @@ def require(module: str, feature: str) -> ModuleType:
         if exc.name is None or exc.name.split(".")[0] != top:
             raise  # the extra is there but something it needs is broken: not ours to hide
         raise ExtraMissing(f"{feature} needs {WHAT[extra]}: pip install 'repro[{extra}]'") from None
-
-
-def available(module: str) -> bool:
-    """Whether ``module`` can be imported (an extra is installed), without importing it."""
-    return importlib.util.find_spec(module) is not None

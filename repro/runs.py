@@ -105,13 +105,6 @@ def labelled(tag: str) -> tuple[tuple[str, str], ...]:
     return tuple(out.items())
 
 
-def get(run_id: str) -> Run:
-    for r in catalogue():
-        if r.id == run_id:
-            return r
-    raise KeyError(run_id)
-
-
 def weight_folders(root: Path = CHECKPOINTS) -> list[str]:
     """Every folder under ``root`` that holds weights (``*.pt``), relative to the repository."""
     return sorted({str(p.parent.relative_to(REPO_ROOT)) for p in Path(root).rglob("*.pt")})

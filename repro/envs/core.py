@@ -78,6 +78,7 @@ class FormationCore:
             else None
         )
         self.world = World(cfg, self.names, groups)
+        self.tree_edges = [self._edges_of([k]) for k in range(len(self.trees))]  # each tree's followers (edges)
         self.sensors = [make_sensor(cfg.sensing, cfg.world.control_dt) for _ in self.follower_names]
         self.desired = np.zeros((len(self.follower_names), 3))
         self.motions: list[LeaderPath | None] = [None] * len(self.trees)
@@ -275,14 +276,14 @@ class FormationCore:
                 out[e, 9:] = C.features(self.conditions[self.tree_of[fi]])
         return out
 
-    def _conditions_now(self) -> list[dict]:
+    def _conditions_now(self, ages: np.ndarray) -> list[dict]:
         """Each tree's condition, with the true age of each of its followers' measurements in use (``packet_age_s``,
-        in core order) and, on a scheduled link, the base delay in force now (``delay_now_s``)."""
+        from ``ages``, per follower in core order) and, on a scheduled link, the base delay in force now
+        (``delay_now_s``)."""
         out = []
-        for k, c in enumerate(self.conditions):
+        for c, edges in zip(self.conditions, self.tree_edges, strict=True):
             d = dict(c)
-            edges = [e for e, fi in enumerate(self.followers) if self.tree_of[fi] == k]
-            d["packet_age_s"] = [self.sensors[e].age_s for e in edges]
+            d["packet_age_s"] = [float(ages[e]) for e in edges]
             if edges and self.sensors[edges[0]].cfg.events:  # the config's schedule, or the episode's drawn one
                 d["delay_now_s"] = self.sensors[edges[0]].delay_now()
             out.append(d)
@@ -305,7 +306,7 @@ class FormationCore:
             "angle_error": np.array([T.angle_error(r, d) for r, d in zip(rel, self.desired, strict=True)]),
             "follower_command": self.commands.copy(),
             "leader_mode": [m.mode_at(self.tree_time(k)) if m is not None else "" for k, m in enumerate(self.motions)],
-            "condition": self._conditions_now(),
+            "condition": self._conditions_now(ages),
             # the link (repro.sim.link): the true age of each follower's measurement in use, the age a follower with
             # synchronised clocks reads from its stamp (off by sensing.clock_sync_s), and the channel's burst state
             "packet_age_s": ages,
