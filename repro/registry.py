@@ -172,6 +172,18 @@ _ENTRIES = (
         "trained across conditions with CAPS on the total command",
     ),
     ControllerSpec(
+        "rsac_residual_string",
+        "RSAC residual on the string-damped observer",
+        "#1b7837",
+        "residual",
+        False,
+        "configs/train/rsac_residual_string.yaml",
+        adaptive=True,
+        weights="final",
+        note="rsac_residual's bounded residual on pid_observer_string, trained in chains of 1-5 followers under the "
+        "paper's predecessor topology (issue 40); the last weights, as rsac_chain's",
+    ),
+    ControllerSpec(
         "sac_adaptive",
         "SAC-MLP adaptive",
         "#0b3d6b",

@@ -50,8 +50,8 @@ def collection_scene(cfg: TrainConfig, env_cfg: EnvConfig, num_pairs: int, compo
     if cfg.residual:  # the actor learns a residual on a classical base: it acts on (and reads) the composed scene
         from repro.learn.residual import ResidualVecEnv
 
-        if vec is None or cfg.chains:
-            raise ConfigError("residual: a residual policy trains on num_envs > 1 leader-follower pairs (no chains)")
+        if vec is None:
+            raise ConfigError("residual: a residual policy trains on num_envs > 1 leader-follower pairs, or in chains")
         if composer is None:
             raise ConfigError(
                 f"residual: training a residual on {cfg.residual.base} needs its base: "
