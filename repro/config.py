@@ -359,6 +359,23 @@ class FormationConfig(_Model):
     leader_path: list[LeaderSegment]
     duration_s: float = Field(gt=0, le=3600)
     topology: Topology = "predecessor"  # every edge's, unless the edge names its own
+    # the hall this formation runs in (world.floor_half_size, m) when it needs a larger one than the world config's:
+    # a 100-robot column is 148.5 m long (None: the world config's hall)
+    hall_half_size_m: float | None = Field(None, gt=5, le=500)
+
+    @model_serializer(mode="wrap")
+    def _omit_default_hall(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
+        d = handler(self)  # formations in the world's hall read (and key their results) as before
+        if d.get("hall_half_size_m") is None:
+            d.pop("hall_half_size_m", None)
+        return d
+
+    def world_of(self, env_cfg: EnvConfig) -> EnvConfig:
+        """``env_cfg`` in this formation's hall (itself when the formation names none)."""
+        if self.hall_half_size_m is None or env_cfg.world.floor_half_size == self.hall_half_size_m:
+            return env_cfg
+        world = env_cfg.world.model_copy(update={"floor_half_size": self.hall_half_size_m})
+        return env_cfg.model_copy(update={"world": world})
 
     def edge_topology(self, follower: str) -> str:
         e = next(e for e in self.edges if e.follower == follower)

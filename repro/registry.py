@@ -184,6 +184,18 @@ _ENTRIES = (
         "paper's predecessor topology (issue 40); the last weights, as rsac_chain's",
     ),
     ControllerSpec(
+        "rsac_residual_forming",
+        "RSAC residual, trained to form",
+        "#66c2a5",
+        "residual",
+        False,
+        "configs/train/rsac_residual_forming.yaml",
+        adaptive=True,
+        weights="final",
+        note="rsac_residual's residual on pid_observer_adaptive trained in chains of 1-5 followers with Fig. 7's start "
+        "errors in the draw of start offsets (issue 40); the last weights",
+    ),
+    ControllerSpec(
         "sac_adaptive",
         "SAC-MLP adaptive",
         "#0b3d6b",

@@ -9,7 +9,7 @@ import pytest
 
 from repro.config import EnvConfig, load_formation_config
 from repro.envs.formation import validate_tree
-from repro.experiments.formation import column, depths, diamond, grid, run_formation
+from repro.experiments.formation import column, depths, diamond, grid, peak_window_start_s, run_formation
 from repro.io import REPO_ROOT, ConfigError
 
 
@@ -41,7 +41,19 @@ def test_string_stability_summary_is_consistent_with_the_per_follower_errors():
     assert rows[2]["linf_gain"] == pytest.approx(e3.max() / e1.max()) and rows[0]["l2_gain"] == pytest.approx(1.0)
     assert summary["lost_followers"] == [[f for f in ("R2", "R3", "R4") if trace.distance_error[f].max() > 1.5]]
     assert rows[2]["distance_error_peak_m"] == pytest.approx(float(trace.distance_error["R4"].max()))
+    # the successive peak ratio: each depth's peak (after the leader's first segment) over the depth ahead's
+    after = trace.times >= peak_window_start_s(f)
+    peaks = [float(trace.distance_error[r][after].max()) for r in ("R2", "R3", "R4")]
+    assert [r["peak_after_start_m"] for r in rows] == pytest.approx(peaks)
+    assert ss["successive_peak_ratio_max"] == pytest.approx(max(peaks[1] / peaks[0], peaks[2] / peaks[1]))
     assert timing["wall_per_control_step_ms"] > 0 and summary["robots"] == 4
+
+
+def test_the_peak_window_starts_after_the_leaders_first_segment():
+    from repro.experiments.strings import string_column
+
+    assert peak_window_start_s(string_column(10)) == 5.0
+    assert peak_window_start_s(column(3, duration_s=2.0).model_copy(update={"leader_path": []})) == 0.0
 
 
 def test_more_than_a_hundred_robots_are_refused():

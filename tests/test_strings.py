@@ -119,13 +119,26 @@ def test_the_shipped_columns_are_the_builders_and_start_apart():
     for name, f in S.shipped_files().items():
         shipped = load_formation_config(REPO_ROOT / "configs" / "formations" / f"{name}.yaml")
         assert shipped.model_dump() == f.model_dump(), f"{name}.yaml differs from string_column(): regenerate it"
-    f = S.string_column(50)
     from repro.envs.formation import check_no_overlap, validate_tree
 
-    validate_tree(f)
-    check_no_overlap(f, 0.46)
-    xy = np.array([[p.x, p.y] for p in f.initial_poses.values()])
-    assert np.all(np.abs(xy) < 36.5)  # inside the hall, clear of the racks and pillars
+    for n, hall in ((50, 40.0), (100, 75.0)):
+        f = S.string_column(n)
+        validate_tree(f)
+        check_no_overlap(f, 0.46)
+        assert (f.hall_half_size_m or 40.0) == hall and f.world_of(EnvConfig()).world.floor_half_size == hall
+        xy = np.array([[p.x, p.y] for p in f.initial_poses.values()])
+        assert np.all(np.abs(xy) < hall - 3.5)  # inside the hall, clear of the racks and pillars
+        # the leader's whole path (the arc included) stays clear of the racks (y = hall - 2) and the pillars
+        lead = f.initial_poses["R1"]
+        x, y, th = lead.x, lead.y, np.deg2rad(lead.theta_deg)
+        for seg in f.leader_path:
+            for _ in range(int(round(seg.duration_s / 0.05))):
+                x += 0.05 * (seg.vx * np.cos(th) - seg.vy * np.sin(th))
+                y += 0.05 * (seg.vx * np.sin(th) + seg.vy * np.cos(th))
+                th += 0.05 * seg.wz
+                assert max(abs(x), abs(y)) < hall - 4.0, (n, x, y)
+        assert any(seg.wz != 0.0 for seg in f.leader_path)  # the arc (issue 40)
+    assert all(seg.wz == 0.0 for seg in S.string_column(20).leader_path)  # the tuning column is unchanged
 
 
 @pytest.mark.slow

@@ -110,7 +110,7 @@ def eval_formation(
         drawn = folder_summaries(out, summaries) if nested else summaries  # (c) also the folder's earlier controllers
         formation_figure(traces, drawn, out / "formation.png", f"{form.name}: {len(form.robots)} robots")
         if record:
-            record_trace(traces[names[0]], record, env_cfg, False)
+            record_trace(traces[names[0]], record, form.world_of(env_cfg), False)
     for c in names:
         ss = summaries[c]["string_stability"]
         lost = sum(len(x) for x in summaries[c]["lost_followers"])

@@ -166,6 +166,10 @@ def string_stability(trace: Trace, formation: FormationConfig, lost_m: float = L
     fs = trace.followers
     mean = {f: float(trace.distance_error[f].mean()) for f in fs}
     peak = {f: float(trace.distance_error[f].max()) for f in fs}
+    # after the leader's first segment: the peaks of what the leader's manoeuvres do to the string, not of the start
+    # offsets every follower is given (docs/formations.md, "successive peak ratio")
+    after = trace.times >= peak_window_start_s(formation)
+    peak_after = {f: float(trace.distance_error[f][after].max()) if after.any() else peak[f] for f in fs}
     levels = sorted({dep[f] for f in fs})
     sig = {lv: np.stack([trace.distance_error[f] for f in fs if dep[f] == lv]) for lv in levels}
     l2 = {lv: float(np.sqrt(np.mean(sig[lv] ** 2))) for lv in levels}  # per follower, so levels of any width compare
@@ -177,9 +181,12 @@ def string_stability(trace: Trace, formation: FormationConfig, lost_m: float = L
             "distance_error_peak_m": float(np.mean([peak[f] for f in fs if dep[f] == lv])),
             "l2_gain": l2[lv] / max(l2[levels[0]], 1e-12),
             "linf_gain": float(sig[lv].max()) / max(float(sig[levels[0]].max()), 1e-12),
+            "peak_after_start_m": float(np.mean([peak_after[f] for f in fs if dep[f] == lv])),
         }
         for lv in levels
     ]
+    for prev, row in zip(by_depth, by_depth[1:], strict=False):  # depth k's peak over depth k - 1's
+        row["peak_ratio"] = row["peak_after_start_m"] / max(prev["peak_after_start_m"], 1e-12)
     first, last = by_depth[0], by_depth[-1]
     return {
         "depth_of": {f: dep[f] for f in fs},
@@ -189,13 +196,23 @@ def string_stability(trace: Trace, formation: FormationConfig, lost_m: float = L
         "last_over_first_peak": last["distance_error_peak_m"] / max(first["distance_error_peak_m"], 1e-12),
         "l2_gain_max": max(r["l2_gain"] for r in by_depth),
         "linf_gain_max": max(r["linf_gain"] for r in by_depth),
+        # the largest ratio of peak errors between successive depths (1.0 for a single depth): above 1, some hop
+        # amplified the leader's disturbance
+        "successive_peak_ratio_max": max((r["peak_ratio"] for r in by_depth[1:]), default=1.0),
         "lost_followers": [f for f in fs if peak[f] > lost_m],
     }
 
 
+def peak_window_start_s(formation: FormationConfig) -> float:
+    """Where the successive peak ratio's window starts: the end of the leader's first path segment (the start
+    offsets' transient; 5 s on the shipped columns), or the start when the path has a single segment."""
+    path = formation.leader_path
+    return float(path[0].duration_s) if len(path) > 1 else 0.0
+
+
 def pool_episodes(per_episode: list[dict]) -> dict:
     """Episodes' string-stability results -> their means (ratios, gains, error vs depth) and the per-episode lists."""
-    keys = ("last_over_first_mean", "last_over_first_peak", "l2_gain_max", "linf_gain_max")
+    keys = ("last_over_first_mean", "last_over_first_peak", "l2_gain_max", "linf_gain_max", "successive_peak_ratio_max")
     out: dict[str, Any] = {k: float(np.mean([e[k] for e in per_episode])) for k in keys}
     rows = []
     for k, r in enumerate(per_episode[0]["error_vs_depth"]):
@@ -204,7 +221,14 @@ def pool_episodes(per_episode: list[dict]) -> dict:
                 **r,
                 **{
                     c: float(np.mean([e["error_vs_depth"][k][c] for e in per_episode]))
-                    for c in ("distance_error_mean_m", "distance_error_peak_m", "l2_gain", "linf_gain")
+                    for c in (
+                        "distance_error_mean_m",
+                        "distance_error_peak_m",
+                        "l2_gain",
+                        "linf_gain",
+                        "peak_after_start_m",
+                        *(("peak_ratio",) if "peak_ratio" in r else ()),
+                    )
                 },
             }
         )
@@ -279,6 +303,7 @@ def run_formation(
 
     if len(formation.robots) > MAX_ROBOTS:
         raise ConfigError(f"{source}: robots: at most {MAX_ROBOTS} robots in one scene (got {len(formation.robots)})")
+    env_cfg = formation.world_of(env_cfg)  # a formation may need a larger hall (hall_half_size_m)
     traces, pers, t0 = [], [], time.perf_counter()
     for k in range(episodes):
         trace, config, per, formed, settled = formation_episode(

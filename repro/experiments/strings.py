@@ -42,14 +42,30 @@ from repro.io import atomic_write_text, git_commit
 SPACING_M = 1.5
 START_OFFSET = (-0.3, 0.4, 20.0)  # along (m), across (m, alternating side), heading (deg, alternating)
 HEADING_DEG = 45.0  # along the hall's diagonal
-TAIL_S = -50.0  # where the last robot of the longest column starts, along the diagonal from the centre (m)
+TAIL_S = -50.0  # where the last robot of a 50-robot column starts, along the diagonal from the centre (m)
 LONGEST = 50
-SIZES = (10, 20, 50)
+SIZES = (10, 20, 50, 100)
+LP_SIZES = (10, 20, 50)  # the leader_predecessor copies (``*_lp``): the 100-robot column is the paper's topology only
+ARC_FROM = 50  # columns of this many robots or more drive the gentle arc (issue 40)
+ARC_WZ = -0.05  # rad/s for 10 s at 0.7 m/s: a 29 deg right-hand arc of radius 14 m, away from the racks
+# a 100-robot column is 148.5 m long: it starts in a larger hall (world.floor_half_size) with its tail here
+BIG_HALL = {100: (75.0, -95.0)}  # robots: (floor half size [m], tail start along the diagonal [m])
 
 
-def string_path() -> list[dict]:
+def string_path(arc: bool = False) -> list[dict]:
     """40 s: 0.4 m/s, speed-up to 0.7, a lane change to the left (0.3 m/s sideways for 5 s, heading
-    kept), 0.7, slow-down to 0.4. No turn: a rigid column turning at w asks w x its length of its tail."""
+    kept), 0.7, slow-down to 0.4. ``arc`` (the 50- and 100-robot columns, issue 40): after the lane change, 5 s
+    straight then a gentle arc at 0.7 m/s (``ARC_WZ`` for 10 s), then the slow-down. Under the predecessor topology
+    each follower keeps its slot behind its own leader, so the column trails the arc instead of turning rigidly."""
+    if arc:
+        return [
+            {"duration_s": 5.0, "vx": 0.4},
+            {"duration_s": 5.0, "vx": 0.7},
+            {"duration_s": 5.0, "vx": 0.7, "vy": 0.3},
+            {"duration_s": 5.0, "vx": 0.7},
+            {"duration_s": 10.0, "vx": 0.7, "wz": ARC_WZ},
+            {"duration_s": 10.0, "vx": 0.4},
+        ]
     return [
         {"duration_s": 5.0, "vx": 0.4},
         {"duration_s": 5.0, "vx": 0.7},
@@ -61,11 +77,13 @@ def string_path() -> list[dict]:
 
 
 def string_column(n: int, topology: str = "predecessor", spacing: float = SPACING_M) -> FormationConfig:
-    """R1 leads; R_{i+1} follows R_i ``spacing`` m behind; the leader starts where the longest column's would."""
+    """R1 leads; R_{i+1} follows R_i ``spacing`` m behind. Up to 50 robots the leader starts where the 50-robot
+    column's would; a longer column (``BIG_HALL``) starts with its tail further back, in a hall sized for it."""
     names = [f"R{i + 1}" for i in range(n)]
     th = np.deg2rad(HEADING_DEG)
     u, v = np.array([np.cos(th), np.sin(th)]), np.array([-np.sin(th), np.cos(th)])
-    lead_s = TAIL_S + spacing * (LONGEST - 1)
+    hall, tail = BIG_HALL.get(n, (None, TAIL_S))
+    lead_s = tail + spacing * ((n if n in BIG_HALL else LONGEST) - 1)
     along, across, rot = START_OFFSET
     poses = {}
     for i, nm in enumerate(names):
@@ -76,33 +94,34 @@ def string_column(n: int, topology: str = "predecessor", spacing: float = SPACIN
             "y": round(float(p[1]), 4),
             "theta_deg": HEADING_DEG + (0.0 if i == 0 else side * rot),
         }
-    return FormationConfig.model_validate(
-        {
-            "name": f"column-{n}" + ("-lp" if topology == "leader_predecessor" else ""),
-            "robots": names,
-            "edges": [
-                {
-                    "leader": names[i],
-                    "follower": names[i + 1],
-                    "distance": spacing,
-                    "bearing_deg": 0.0,
-                    "heading_deg": 0.0,
-                }
-                for i in range(n - 1)
-            ],
-            "initial_poses": poses,
-            "leader_path": string_path(),
-            "duration_s": 40.0,
-            "topology": topology,
-        }
-    )
+    doc = {
+        "name": f"column-{n}" + ("-lp" if topology == "leader_predecessor" else ""),
+        "robots": names,
+        "edges": [
+            {
+                "leader": names[i],
+                "follower": names[i + 1],
+                "distance": spacing,
+                "bearing_deg": 0.0,
+                "heading_deg": 0.0,
+            }
+            for i in range(n - 1)
+        ],
+        "initial_poses": poses,
+        "leader_path": string_path(arc=n >= ARC_FROM),
+        "duration_s": 40.0,
+        "topology": topology,
+    }
+    if hall is not None:
+        doc["hall_half_size_m"] = hall
+    return FormationConfig.model_validate(doc)
 
 
 def shipped_files() -> dict[str, FormationConfig]:
-    """``configs/formations/column_{10,20,50}[_lp].yaml``."""
+    """``configs/formations/column_{10,20,50,100}.yaml`` and ``column_{10,20,50}_lp.yaml``."""
     out = {}
     for n in SIZES:
-        for topology in ("predecessor", "leader_predecessor"):
+        for topology in ("predecessor", "leader_predecessor") if n in LP_SIZES else ("predecessor",):
             out[column_name(n, topology)] = string_column(n, topology)
     return out
 
@@ -123,8 +142,11 @@ def write_shipped(folder) -> list:
             "(issue 18):"
             f" {len(f.robots)} robots {SPACING_M} m apart\n# along the hall's diagonal, each following the "
             "robot ahead; the leader"
-            " speeds up, changes lane, slows down; followers start 0.5 m / 20 deg off their slots.\n"
+            f" speeds up, changes lane,{' drives a gentle arc,' if len(f.robots) >= ARC_FROM else ''} slows down; "
+            "followers start 0.5 m / 20 deg off their slots.\n"
         )
+        if f.hall_half_size_m is not None:
+            head += f"# In a {2 * f.hall_half_size_m:.0f} m hall (hall_half_size_m): the column is {SPACING_M * (len(f.robots) - 1):.1f} m long.\n"
         if lp:
             head += "# Topology leader_predecessor: every follower also hears the root's broadcast pose and twist.\n"
         path = Path(folder) / f"{name}.yaml"
