@@ -17,6 +17,7 @@ controller) and controller time per follower, against the number of robots.
 
 from __future__ import annotations
 
+import itertools
 import time
 from pathlib import Path
 from typing import Any
@@ -185,7 +186,7 @@ def string_stability(trace: Trace, formation: FormationConfig, lost_m: float = L
         }
         for lv in levels
     ]
-    for prev, row in zip(by_depth, by_depth[1:], strict=False):  # depth k's peak over depth k - 1's
+    for prev, row in itertools.pairwise(by_depth):  # depth k's peak over depth k - 1's
         row["peak_ratio"] = row["peak_after_start_m"] / max(prev["peak_after_start_m"], 1e-12)
     first, last = by_depth[0], by_depth[-1]
     return {

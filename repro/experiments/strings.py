@@ -146,7 +146,9 @@ def write_shipped(folder) -> list:
             "followers start 0.5 m / 20 deg off their slots.\n"
         )
         if f.hall_half_size_m is not None:
-            head += f"# In a {2 * f.hall_half_size_m:.0f} m hall (hall_half_size_m): the column is {SPACING_M * (len(f.robots) - 1):.1f} m long.\n"
+            length = SPACING_M * (len(f.robots) - 1)
+            hall = 2 * f.hall_half_size_m
+            head += f"# In a {hall:.0f} m hall (hall_half_size_m): the column is {length:.1f} m long.\n"
         if lp:
             head += "# Topology leader_predecessor: every follower also hears the root's broadcast pose and twist.\n"
         path = Path(folder) / f"{name}.yaml"
