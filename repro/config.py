@@ -389,6 +389,17 @@ class ChainsConfig(_Model):
 
     depths: list[Annotated[int, Field(ge=1, le=20)]] = Field(min_length=1, max_length=32)
     topology: Topology = "predecessor"  # what every follower reads: Eq. (9), or also the root's broadcast
+    # issue 40: a follower behind a follower also loses string_penalty x max(0, its distance error - its leader's) per
+    # step, the hop's amplification of what it is given (|e_k| <= |e_{k-1}| is string stability's condition); 0: the
+    # paper's reward alone. A training-only term: the deployed actor reads what it read before
+    string_penalty: float = Field(0.0, ge=0, le=100)
+
+    @model_serializer(mode="wrap")
+    def _omit_no_penalty(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
+        d = handler(self)  # configs without it read (and key their results) as before
+        if d.get("string_penalty") == 0.0:
+            d.pop("string_penalty", None)
+        return d
 
 
 class ResidualSettings(_Model):

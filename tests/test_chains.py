@@ -141,3 +141,18 @@ def test_the_chain_trained_entries_load_their_last_weights():
         got = ctrl.inner.actor.state_dict()
         assert all(torch.equal(got[k], final[k]) for k in final)
         assert checkpoint_sha1(name) == checkpoint_sha1(name, spec.checkpoint() / "policy_final.pt")
+
+
+def test_the_string_penalty_charges_each_follower_its_excess_over_its_leaders_error(rcfg):
+    plain, pen = VecChainEnv(rcfg, [1, 3]), VecChainEnv(rcfg, [1, 3], string_penalty=2.0)
+    plain.reset_pairs([0, 1, 2, 3], [5, 6, 7, 8])
+    pen.reset_pairs([0, 1, 2, 3], [5, 6, 7, 8])
+    np.testing.assert_array_equal(pen.leader_stream, [-1, -1, 1, 2])  # streams 0 and 1 follow their chains' roots
+    for a in np.random.default_rng(1).uniform(-0.3, 0.3, (20, 4, 3)):
+        _, r0, *_, info = plain.step(a)
+        _, r1, *_ = pen.step(a)
+        d = info["distance_error"]
+        want = np.array([0.0, 0.0, max(0.0, d[2] - d[1]), max(0.0, d[3] - d[2])])
+        np.testing.assert_allclose(r0 - r1, 2.0 * want, atol=1e-12)
+    assert "string_penalty" not in ChainsConfig(depths=[1]).model_dump()
+    assert ChainsConfig(depths=[1], string_penalty=1.0).model_dump()["string_penalty"] == 1.0

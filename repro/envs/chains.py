@@ -56,8 +56,11 @@ def draw_chain_episode(rng: np.random.Generator, cfg: EnvConfig, depth: int) -> 
 class VecChainEnv(VecStreams):
     """Chains of ``depths`` followers stepping together; (F, obs) in and out, F = sum(depths)."""
 
-    def __init__(self, env_cfg: EnvConfig, depths: list[int], topology: str = "predecessor"):
+    def __init__(
+        self, env_cfg: EnvConfig, depths: list[int], topology: str = "predecessor", string_penalty: float = 0.0
+    ):
         self.cfg, self.depths, self.topology = env_cfg, [int(d) for d in depths], topology
+        self.string_penalty = float(string_penalty)
         names, leader_of = chain_names(self.depths)
         self.num_pairs = sum(self.depths)  # streams (the name the trainer's collector reads)
         self.core = FormationCore(
@@ -69,6 +72,9 @@ class VecChainEnv(VecStreams):
         )
         self.first_stream = np.concatenate([[0], np.cumsum(self.depths)[:-1]]).astype(int)
         self.chain_of = np.repeat(np.arange(len(self.depths)), self.depths)  # stream -> its chain
+        # stream -> the stream of its leader (-1: its leader is the chain's root, which has no error)
+        self.leader_stream = np.arange(self.num_pairs) - 1
+        self.leader_stream[self.first_stream] = -1
         self.max_steps = int(round(env_cfg.task.episode_s * env_cfg.world.control_hz))
         self.steps = np.zeros(self.num_pairs, dtype=np.int64)
         self.single_observation_space = gym.spaces.Box(-1.0, 1.0, (self.core.obs_dim,), np.float32)
@@ -100,3 +106,15 @@ class VecChainEnv(VecStreams):
         return self.core.reset(
             np.concatenate(poses), np.concatenate(desired), motions, rngs, trees=chains, conditions=conditions
         )
+
+    def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict]:
+        """As every collection scene's; with ``string_penalty``, a follower behind a follower also pays for having a
+        larger distance error than its leader (:class:`~repro.config.ChainsConfig`)."""
+        obs, reward, terminated, truncated, info = super().step(actions)
+        if self.string_penalty:
+            d = info["distance_error"]
+            behind = self.leader_stream >= 0
+            excess = np.zeros_like(d)
+            excess[behind] = np.maximum(0.0, d[behind] - d[self.leader_stream[behind]])
+            reward = reward - self.string_penalty * excess
+        return obs, reward, terminated, truncated, info
