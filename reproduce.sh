@@ -2,6 +2,7 @@
 # One command per job; sets itself up on a fresh machine.
 #   ./reproduce.sh test            run the test suite (what CI runs)
 #   ./reproduce.sh fig6|fig7|fig8|fig9|all [--retrain] [extra repro figure options]
+#   ./reproduce.sh fig7-forms      the companion of Fig. 7: the V by the newer entries, their forming times, the bound
 #   ./reproduce.sh fig8-forms      the companion of Fig. 8/9: the other learned forms and the adaptive observer
 #   ./reproduce.sh ablations       evaluate the measured variants (results/ablations/)
 #   ./reproduce.sh ladder          the difficulty ladder: train + evaluate on 5 rungs (results/ladder_table.md)
@@ -16,7 +17,7 @@ export CI="${CI:-1}"            # keeps Rerun analytics off
 export OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}"
 VENV=.venv
 PY="$VENV/bin/python"
-TARGETS="test fig6 fig7 fig8 fig9 fig8-forms all ablations ladder checks robustness formations bench setup"
+TARGETS="test fig6 fig7 fig7-forms fig8 fig9 fig8-forms all ablations ladder checks robustness formations bench setup"
 
 setup() {
   if [ ! -x "$PY" ]; then
@@ -137,7 +138,7 @@ esac
 [ "$RETRAIN" = 1 ] && retrain
 vulkan
 figs="$target"
-[ "$target" = all ] && figs="fig6 fig7 fig8 fig9 fig8-forms"
+[ "$target" = all ] && figs="fig6 fig7 fig7-forms fig8 fig9 fig8-forms"
 for f in $figs; do
   "$VENV/bin/repro" figure "$f" --out results "${ARGS[@]+"${ARGS[@]}"}"
 done

@@ -286,3 +286,34 @@ def figure6(out: Path, checkpoints: Path | None = None) -> Path:
     ck = checkpoints or REPO_ROOT / "checkpoints"
     logs = {a: sorted((ck / a).glob("seed*/log.jsonl")) for a in registry.training_curve_algos()}
     return draw({a: p for a, p in logs.items() if p}, Path(out))[0]
+
+
+def figure7_forms(
+    out: Path,
+    seed: int = 0,
+    env_path: Path | None = None,
+    formation_path: Path | None = None,
+    workers: int | None = None,
+    record: bool = True,
+    progress: bool = True,
+) -> Path:
+    """Fig. 7's companion (issue 40): the V formed by the shipped rsac and the newer entries, with their forming and
+    settling times and the physical bound on forming (``results/fig7_forms.png``, ``fig7_forms_table.md``,
+    ``v_shape/forming_bound.json``)."""
+    from repro.experiments.forming_bound import forming_bound
+    from repro.io import write_json
+    from repro.viz.forming import figure7_forms as draw
+    from repro.viz.forming import write_forms_table
+
+    env_path = env_path or CONFIG_DIR / "env.yaml"
+    formation_path = formation_path or CONFIG_DIR / "formations" / "v_shape.yaml"
+    env_cfg, formation = load_env_config(env_path), load_formation_config(formation_path)
+    controllers = registry.fig7_form_controllers()
+    jobs = [(c, seed, str(out), str(env_path), str(formation_path), record) for c in controllers]
+    done = _run_parallel(v_shape_job, jobs, workers or min(len(jobs), os.cpu_count() or 1), progress, "V-shape runs")
+    by_name = {r["controller"]: r for r in done}
+    runs = {c: (by_name[c]["trace"], read_json(Path(by_name[c]["dir"]) / "summary.json")) for c in controllers}
+    bound = forming_bound(formation, env_cfg)
+    write_json(bound, Path(out) / "v_shape" / "forming_bound.json")
+    write_forms_table(runs, bound, Path(out))
+    return draw(runs, bound, Path(out))

@@ -33,6 +33,7 @@ class ControllerSpec:
     in_fig8: bool = False  # drawn in Fig. 8 / 9 themselves (the paper's controllers and the references a reader needs);
     # the other in_sweep entries are drawn in the companion figure (`./reproduce.sh fig8-forms`)
     in_v_shape: bool = False  # Fig. 7
+    in_fig7_forms: bool = False  # Fig. 7's companion (`./reproduce.sh fig7-forms`, issue 40), beside the shipped rsac
     in_training_curves: bool = False  # Fig. 6
     oracle: bool = False  # built from the run's true condition instead of the nominal config (a labelled reference)
     # reads each packet's age from its stamp (synchronised clocks, issue 39): told the age of what it measures, not the
@@ -168,6 +169,7 @@ _ENTRIES = (
         "configs/train/rsac_residual.yaml",
         adaptive=True,
         in_sweep=True,
+        in_fig7_forms=True,
         note="the recurrent actor as a bounded residual (0.25 of the command range) on pid_observer_adaptive, "
         "trained across conditions with CAPS on the total command",
     ),
@@ -180,6 +182,7 @@ _ENTRIES = (
         "configs/train/rsac_residual_string.yaml",
         adaptive=True,
         weights="final",
+        in_fig7_forms=True,
         note="rsac_residual's bounded residual on pid_observer_string, trained in chains of 1-5 followers under the "
         "paper's predecessor topology (issue 40); the last weights, as rsac_chain's",
     ),
@@ -192,6 +195,7 @@ _ENTRIES = (
         "configs/train/rsac_residual_forming.yaml",
         adaptive=True,
         weights="final",
+        in_fig7_forms=True,
         note="rsac_residual's residual on pid_observer_adaptive trained in chains of 1-5 followers with Fig. 7's start "
         "errors in the draw of start offsets (issue 40); the last weights",
     ),
@@ -285,6 +289,7 @@ _ENTRIES = (
         False,
         pid_config="configs/pid/observer_adaptive.yaml",
         in_sweep=True,
+        in_fig7_forms=True,
         note="reference: the observer PID over a bank of delay and noise hypotheses (MMAE), built from the "
         "nominal config and the training ranges, never told the condition; blended toward a raw PID where "
         "its measured noise or packet loss is high",
@@ -432,6 +437,11 @@ def fig8_form_controllers() -> tuple[str, ...]:
 
 def v_shape_controllers() -> tuple[str, ...]:
     return tuple(e.name for e in _ENTRIES if e.in_v_shape)
+
+
+def fig7_form_controllers() -> tuple[str, ...]:
+    """Fig. 7's companion (`./reproduce.sh fig7-forms`): the shipped rsac (the reproduction), then the newer entries."""
+    return (DEFAULT_CONTROLLER, *(e.name for e in _ENTRIES if e.in_fig7_forms))
 
 
 def training_curve_algos() -> tuple[str, ...]:

@@ -264,3 +264,24 @@ def test_a_delay_step_recording_draws_the_packet_age_the_burst_state_and_the_eve
     assert np.allclose(read, age[: len(read)] + run.sensing.clock_sync_s)  # its reading: the truth + the sync error
     events = [c for c in chunks if c.entity_path == "/link/events" and not c.is_static]
     assert events and "t = 10 s: delay_s -> 0.4" in str(events[0].to_record_batch())
+
+
+def test_a_long_column_recording_shows_the_string_as_a_heat_strip_and_a_bar_chart(tmp_path):
+    """Issue 40: a formation of 10 followers or more gets a heat strip (follower by depth x step: every distance
+    error, static) and the errors by follower per step; its per-follower panels show the first ones and the last."""
+    from repro.experiments.formation import column, run_formation
+    from repro.viz.recording import panel_followers, string_order
+
+    (trace,), _, _ = run_formation("pid_tuned", SHORT, column(12, duration_s=1.0))
+    path = tmp_path / "col.rrd"
+    write_recording(trace, path, SHORT)
+    chunks = read_chunks(path)
+    order = string_order(trace)
+    assert order == [f"R{i}" for i in range(2, 13)]  # depth order: R2 follows the root
+    heat = [c for c in chunks if c.entity_path == "/metrics/string/heat_strip"]
+    assert heat and all(c.is_static for c in heat)
+    bars = [c for c in chunks if c.entity_path == "/metrics/string/by_follower"]
+    assert sum(c.num_rows for c in bars) == len(trace.times)
+    assert len(panel_followers(trace)) == 4 and panel_followers(trace)[-1] == "R12"
+    (short,), _, _ = run_formation("pid_tuned", SHORT, column(4, duration_s=0.5))
+    assert panel_followers(short) == short.followers  # a short formation keeps every panel and no string views

@@ -66,7 +66,8 @@ def world_info(
 def figure_cmd(
     which: str = typer.Argument(
         ...,
-        help="fig6 | fig7 | fig8 | fig9 | fig8-forms (the other learned forms) | strings (the long columns, issue 18)",
+        help="fig6 | fig7 | fig7-forms (the V by the newer entries) | fig8 | fig9 | fig8-forms (the other learned forms) "
+        "| strings (the long columns, issue 18)",
     ),
     out: Path = typer.Option(Path("results"), help="Output folder."),
     episodes: int = typer.Option(10, min=1, help="Episodes per speed and controller (fig8/fig9)."),
@@ -85,6 +86,8 @@ def figure_cmd(
         png = paper.figure6(out)
     elif which == "fig7":
         png = paper.figure7(out, seed=seed, env_path=env_config, workers=workers, record=record)[0]
+    elif which == "fig7-forms":
+        png = paper.figure7_forms(out, seed=seed, env_path=env_config, workers=workers, record=record)
     elif which in ("fig8", "fig9", "fig8-forms"):
         try:
             sp = tuple(float(x) for x in speeds.split(",")) if speeds else paper.FIG8_SPEEDS
@@ -110,7 +113,7 @@ def figure_cmd(
         if png is None:
             fail(f"no column results under {out}/formations: run ./reproduce.sh formations")
     else:
-        fail(f"unknown figure {which!r}; choose one of fig6, fig7, fig8, fig9, fig8-forms, strings")
+        fail(f"unknown figure {which!r}; choose one of fig6, fig7, fig7-forms, fig8, fig9, fig8-forms, strings")
     console.print(f"{which}: {png} (and its table) in {time.perf_counter() - t0:.0f} s; recordings under {out}")
 
 

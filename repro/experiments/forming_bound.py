@@ -17,7 +17,7 @@ The model, each part an optimistic relaxation of the robot (so the bound is a lo
   follower is already in its ideal slot (the V as it should be), wherever its own bound puts it.
 - **Chained as the tree is**: a follower reads only its own leader, so it learns its final target no sooner than
   one sensing delay (the nominal ``sensing.delay_s``) after its leader has reached its own:
-  ``t(f) >= t(leader(f)) + delay`` for a leader that is a follower.
+  ``t(f) >= t(leader(f)) + delay`` for a leader that is a follower and not in place from the start.
 
 ``forming_bound`` returns each follower's own time, its chained time and the formation's (the slowest follower's),
 and the same rounded up to the control period (the metric is read once per period).
@@ -34,6 +34,7 @@ from repro.envs import task as T
 from repro.experiments.formation import FORM_DISTANCE_M, depths
 
 DT_S = 0.005  # the bound's time grid
+PAPER_FORM_S, PAPER_SETTLE_S = 2.0, 4.0  # the paper's Fig. 7: formed in about 2 s, stable at about 4 s (SPEC)
 
 
 def reach(t: float | np.ndarray, accel: float, speed: float) -> np.ndarray:
@@ -119,8 +120,9 @@ def forming_bound(formation: FormationConfig, env_cfg: EnvConfig, tol: float = F
         p0 = formation.initial_poses[f]
         own = own_time(np.array([p0.x, p0.y, math.radians(p0.theta_deg)]), lead, desired, times, env_cfg, tol)
         chained = own
-        if e.leader in per and own is not None and per[e.leader]["chained_s"] is not None:
-            chained = max(own, per[e.leader]["chained_s"] + delay)
+        lead_s = per[e.leader]["chained_s"] if e.leader in per else 0.0
+        if own is not None and lead_s:  # a leader in place from the start is seen in place from the start
+            chained = max(own, lead_s + delay)
         per[f] = {"leader": e.leader, "depth": dep[f], "own_s": own, "chained_s": chained}
     chained_all = [p["chained_s"] for p in per.values()]
     total = None if any(c is None for c in chained_all) else max(c for c in chained_all if c is not None)

@@ -75,6 +75,16 @@ def camera(trace: Trace) -> rrb.EyeControls3D:
 
 def blueprint(trace: Trace) -> rrb.Blueprint:
     varies, events = _link_varies(trace), bool(trace.meta.get("link_events"))
+    shown = set(panel_followers(trace))
+    string_views = (
+        [
+            rrb.Spatial2DView(name="string: distance error, follower x time", origin="/metrics/string/heat_strip"),
+            rrb.BarChartView(name="string: distance error by follower [m]", origin="/metrics/string/by_follower"),
+            rrb.TextDocumentView(name="string views", origin="/metrics/string/legend"),
+        ]
+        if len(trace.followers) >= STRING_VIEW_FROM
+        else []
+    )
     return rrb.Blueprint(
         rrb.Horizontal(
             rrb.Spatial3DView(
@@ -86,16 +96,22 @@ def blueprint(trace: Trace) -> rrb.Blueprint:
                 eye_controls=camera(trace),
             ),
             rrb.Vertical(
+                *string_views,  # a long formation's string first: its per-follower lines are noise
                 rrb.TimeSeriesView(name="distance error [m]", origin="/metrics/distance_error"),
                 rrb.TimeSeriesView(name="angle error [deg]", origin="/metrics/angle_error_deg"),
                 rrb.TimeSeriesView(name="controller latency [us]", origin="/metrics/latency_us"),
                 *[
                     rrb.TimeSeriesView(name=f"{f}: {g}", origin=f"/controller/{f}/{g}")
                     for f, tel in trace.telemetry.items()
+                    if f in shown
                     for g, keys in TELEMETRY_GROUPS.items()
                     if any(k in tel for k in keys)
                 ],
-                *[rrb.TimeSeriesView(name=f"{f}: link", origin=f"/link/{f}") for f in trace.link if varies],
+                *[
+                    rrb.TimeSeriesView(name=f"{f}: link", origin=f"/link/{f}")
+                    for f in trace.link
+                    if varies and f in shown
+                ],
                 *([rrb.TextLogView(name="link events", origin="/link/events")] if events else []),
             ),
             column_shares=[3, 2],
@@ -512,12 +528,73 @@ def _write(
         _log_telemetry(rec, trace, f, env_cfg, pfx, idx_act)
         _log_link(rec, trace, f, pfx, idx)
 
+    if len(trace.followers) >= STRING_VIEW_FROM:
+        _log_string(rec, trace, pfx)
+
     root = trace.names[0]
     lp = trace.poses[:, 0]
     speed = np.hypot(np.gradient(lp[:, 0], trace.times), np.gradient(lp[:, 1], trace.times)) if n > 1 else np.zeros(n)
     rec.send_columns(f"{pfx}leader/speed", indexes=idx, columns=rr.Scalars.columns(scalars=speed))
     modes = trace.leader_modes if len(trace.leader_modes) == n else [trace.meta.get("leader_mode", "")] * n
     rec.send_columns(f"{pfx}leader/mode", indexes=idx, columns=rr.TextLog.columns(text=[f"{root}: {m}" for m in modes]))
+
+
+STRING_VIEW_FROM = 10  # followers: a formation this long also gets the string views, where that many lines are noise
+STRING_VIEWED = 3  # with the string views, the per-follower panels (telemetry, link) show the first ones and the last
+
+
+def follower_depths(trace: Trace) -> dict[str, int]:
+    """Each follower's depth in the trace's tree (1: it follows the root)."""
+    out: dict[str, int] = {}
+    for f in trace.followers:
+        d, n = 0, f
+        while n in trace.leader_of:
+            n, d = trace.leader_of[n], d + 1
+        out[f] = d
+    return out
+
+
+def string_order(trace: Trace) -> list[str]:
+    """The followers by depth, then by name order in the trace (a column's R2, R3, ... R100)."""
+    dep = follower_depths(trace)
+    return sorted(trace.followers, key=lambda f: (dep[f], trace.names.index(f)))
+
+
+def _log_string(rec: rr.RecordingStream, trace: Trace, pfx: str) -> None:
+    """The string at a glance (issue 40): a heat strip of every follower's distance error (row: follower by depth,
+    column: control step; static), and the errors by follower as a bar chart at each step (scrub to see the wave)."""
+    order = string_order(trace)
+    err = np.stack([trace.distance_error[f] for f in order]).astype(np.float32)  # (F, T)
+    top = max(0.3, float(np.quantile(err, 0.99)))
+    rec.log(
+        f"{pfx}metrics/string/heat_strip",
+        rr.DepthImage(err, meter=1.0, colormap="turbo", depth_range=[0.0, top]),
+        static=True,
+    )
+    rec.log(
+        f"{pfx}metrics/string/legend",
+        rr.TextDocument(
+            f"Heat strip: rows = the {len(order)} followers by depth ({order[0]} at the top, {order[-1]} at the "
+            f"bottom), columns = control steps (0.1 s), colour = distance error, 0 (blue) to {top:.2f} m (red) "
+            "(turbo). The bar chart beside it shows the errors by follower at the scrubbed step."
+        ),
+        static=True,
+    )
+    for k, t in enumerate(trace.times):
+        rec.set_time("sim_time", duration=float(t))
+        rec.set_time("step", sequence=k)
+        rec.log(f"{pfx}metrics/string/by_follower", rr.BarChart(err[:, k]))
+    rec.reset_time()
+
+
+def panel_followers(trace: Trace) -> list[str]:
+    """The followers with their own telemetry and link panels: all of them, or in a long formation the first
+    ``STRING_VIEWED`` and the last."""
+    fs = trace.followers
+    if len(fs) < STRING_VIEW_FROM:
+        return list(fs)
+    order = string_order(trace)
+    return [*order[:STRING_VIEWED], order[-1]]
 
 
 TELEMETRY_GROUPS = {  # controller telemetry (Trace.telemetry) -> the plot it goes in, under <pfx>controller/<follower>/
