@@ -66,8 +66,8 @@ def world_info(
 def figure_cmd(
     which: str = typer.Argument(
         ...,
-        help="fig6 | fig7 | fig7-forms (the V by the newer entries) | fig8 | fig9 | fig8-forms (the other learned forms) "
-        "| strings (the long columns, issue 18)",
+        help="fig6 | fig7 | fig7-forms (the V by the newer entries) | fig8 | fig9 | fig8-forms (the other learned "
+        "forms) | strings (the long columns, issue 18)",
     ),
     out: Path = typer.Option(Path("results"), help="Output folder."),
     episodes: int = typer.Option(10, min=1, help="Episodes per speed and controller (fig8/fig9)."),
