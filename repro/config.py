@@ -402,6 +402,10 @@ class ChainsConfig(_Model):
         return d
 
 
+ResidualAxis = Literal["vx", "vy", "wz"]
+RESIDUAL_AXES: tuple[ResidualAxis, ...] = ("vx", "vy", "wz")
+
+
 class ResidualSettings(_Model):
     """A residual policy (``rsac_residual``): total = clip(base + bound * actor, -1, 1) in Eq. (10) units."""
 
@@ -411,6 +415,16 @@ class ResidualSettings(_Model):
     penalty: float = Field(0.0, ge=0, le=100)
     # also read the base's acted-on sensor-sigma hypothesis (sigma / 0.05 m): which filter and gains it is using
     noise_input: bool = False
+    # the command channels the residual acts on (issue 40); the others are the base's alone. In a predecessor column a
+    # follower's slot is in its leader's frame, so a small lateral or heading bias of every follower adds up along it
+    axes: list[ResidualAxis] = Field(default_factory=lambda: list(RESIDUAL_AXES), min_length=1)
+
+    @model_serializer(mode="wrap")
+    def _omit_all_axes(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
+        d = handler(self)  # a residual on every channel reads (and keys its results) as before
+        if d.get("axes") == list(RESIDUAL_AXES):
+            d.pop("axes", None)
+        return d
 
 
 class TrainConfig(_Model):

@@ -848,3 +848,24 @@ def test_the_stage_4_base_holds_a_delay_step(nominal):
         after[name] = (float(np.mean(near)), tr.distance_error["follower"])
     assert after["shipped"][0] > 0.95 and after["0.18.0"][0] < 0.1
     assert after["shipped"][1].max() < after["0.18.0"][1].max()
+
+
+def test_a_residual_on_some_axes_leaves_the_others_to_its_base():
+    """Issue 40: ``residual.axes``: the residual reaches only the channels it names; the config omits the default."""
+    from repro.config import ResidualSettings
+    from repro.learn.residual import ResidualComposer
+
+    class Base:
+        def reset(self):
+            pass
+
+        def act(self, obs):
+            return np.array([0.1, -0.2, 0.3])
+
+    c = ResidualComposer(Base(), 0.25, np.array([2.0, 2.0, 1.5]), axes=("vx",))
+    c.features(np.zeros(3, np.float32))
+    np.testing.assert_allclose(c.compose(np.array([1.0, 1.0, -1.0])), [0.35, -0.2, 0.3], atol=1e-6)
+    assert "axes" not in ResidualSettings(base="pid").model_dump()
+    assert ResidualSettings(base="pid", axes=["vx"]).model_dump()["axes"] == ["vx"]
+    with pytest.raises(ValueError, match="residual axes"):
+        ResidualComposer(Base(), 0.25, np.array([2.0, 2.0, 1.5]), axes=("vz",))

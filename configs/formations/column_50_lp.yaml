@@ -111,7 +111,8 @@ leader_path:
 - {duration_s: 5.0, vx: 0.7, vy: 0.0, wz: 0.0}
 - {duration_s: 5.0, vx: 0.7, vy: 0.3, wz: 0.0}
 - {duration_s: 5.0, vx: 0.7, vy: 0.0, wz: 0.0}
-- {duration_s: 10.0, vx: 0.7, vy: 0.0, wz: -0.05}
+- {duration_s: 5.0, vx: 0.7, vy: 0.0, wz: -0.02}
+- {duration_s: 5.0, vx: 0.7, vy: 0.0, wz: 0.02}
 - {duration_s: 10.0, vx: 0.4, vy: 0.0, wz: 0.0}
 duration_s: 40.0
 topology: leader_predecessor

@@ -15,6 +15,7 @@ from repro.control.onnx_policy import OnnxPolicyController, onnx_path
 from repro.control.pid import PIDController, PIDGains
 from repro.envs import task as T
 from repro.io import REPO_ROOT, ReproError
+from repro.learn.residual import AXES
 
 if TYPE_CHECKING:
     from repro.config import AdaptiveObserverPIDConfig, RawPIDBlendConfig, TrainConfig
@@ -325,7 +326,15 @@ def _policy(req: BuildRequest) -> tuple[Any, float | None]:
         res = policy.meta["train_config"]["residual"]
         pin = pinned_base(folder)  # the base it was trained with, from its own record (refused without one)
         return ResidualController(
-            make_composer(res["base"], res["bound"], env_cfg, true_cfg, res.get("noise_input", False), pin=pin),
+            make_composer(
+                res["base"],
+                res["bound"],
+                env_cfg,
+                true_cfg,
+                res.get("noise_input", False),
+                pin=pin,
+                axes=tuple(res.get("axes", AXES)),
+            ),
             policy,
             spec.name,
         ), None
@@ -354,6 +363,7 @@ def _onnx(req: BuildRequest) -> tuple[Any, float | None]:
                 true_cfg,
                 residual.get("noise_input", False),
                 pin=actor.meta.get("residual_base"),
+                axes=tuple(residual.get("axes", AXES)),
             ),
             actor,
             spec.name,
@@ -380,6 +390,7 @@ def make_composer(
     true_cfg: EnvConfig | None = None,
     noise_input: bool = False,
     pin: dict[str, Any] | None = None,
+    axes: tuple[str, ...] = AXES,
 ) -> ResidualComposer:
     """A :class:`~repro.learn.residual.ResidualComposer` over the classical entry ``base``, built from ``env_cfg``
     (the nominal figures; an oracle base from ``true_cfg``): from the run's pinned base (``pin``, what a trained
@@ -399,7 +410,12 @@ def make_composer(
         build_pinned_base(pin, env_cfg, true_cfg) if pin is not None else build(spec, env_cfg, true_cfg=true_cfg).inner
     )
     composer = ResidualComposer(
-        inner, bound, T.action_limits(env_cfg.robot)[1], obs_bound=trained_obs_bound(env_cfg), noise_input=noise_input
+        inner,
+        bound,
+        T.action_limits(env_cfg.robot)[1],
+        obs_bound=trained_obs_bound(env_cfg),
+        noise_input=noise_input,
+        axes=axes,
     )
     composer.base_pin = pin if pin is not None else base_pin(base)
     return composer
@@ -426,7 +442,14 @@ def composer_factory(cfg: TrainConfig, env_cfg: EnvConfig) -> Callable[[], Any] 
 
     residual = getattr(cfg, "residual", None)
     if residual is not None:
-        return partial(make_composer, residual.base, residual.bound, env_cfg, noise_input=residual.noise_input)
+        return partial(
+            make_composer,
+            residual.base,
+            residual.bound,
+            env_cfg,
+            noise_input=residual.noise_input,
+            axes=tuple(residual.axes),
+        )
     if getattr(cfg, "actor_inputs", None):
         return partial(make_actor_inputs, list(cfg.actor_inputs), env_cfg)
     return None

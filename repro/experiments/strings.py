@@ -47,7 +47,12 @@ LONGEST = 50
 SIZES = (10, 20, 50, 100)
 LP_SIZES = (10, 20, 50)  # the leader_predecessor copies (``*_lp``): the 100-robot column is the paper's topology only
 ARC_FROM = 50  # columns of this many robots or more drive the gentle arc (issue 40)
-ARC_WZ = -0.05  # rad/s for 10 s at 0.7 m/s: a 29 deg right-hand arc of radius 14 m, away from the racks
+# rad/s: 5 s of a right-hand arc of radius 35 m at 0.7 m/s, then 5 s back to the heading it had: the path bends by
+# 5.7 deg and straightens. Each follower keeps its slot behind its own leader *in its leader's frame*, so a net turn of
+# the leader swings the whole column about it, its tail by the turn x the column's length (a 29 deg arc, measured first,
+# swept the 50-robot column's tail 40 m across the hall and into the pillars); a bend that straightens is the string's
+# disturbance without the sweep
+ARC_WZ = -0.02
 # a 100-robot column is 148.5 m long: it starts in a larger hall (world.floor_half_size) with its tail here
 BIG_HALL = {100: (75.0, -95.0)}  # robots: (floor half size [m], tail start along the diagonal [m])
 
@@ -55,15 +60,15 @@ BIG_HALL = {100: (75.0, -95.0)}  # robots: (floor half size [m], tail start alon
 def string_path(arc: bool = False) -> list[dict]:
     """40 s: 0.4 m/s, speed-up to 0.7, a lane change to the left (0.3 m/s sideways for 5 s, heading
     kept), 0.7, slow-down to 0.4. ``arc`` (the 50- and 100-robot columns, issue 40): after the lane change, 5 s
-    straight then a gentle arc at 0.7 m/s (``ARC_WZ`` for 10 s), then the slow-down. Under the predecessor topology
-    each follower keeps its slot behind its own leader, so the column trails the arc instead of turning rigidly."""
+    straight then a gentle arc at 0.7 m/s (``ARC_WZ`` for 5 s, and back for 5 s), then the slow-down."""
     if arc:
         return [
             {"duration_s": 5.0, "vx": 0.4},
             {"duration_s": 5.0, "vx": 0.7},
             {"duration_s": 5.0, "vx": 0.7, "vy": 0.3},
             {"duration_s": 5.0, "vx": 0.7},
-            {"duration_s": 10.0, "vx": 0.7, "wz": ARC_WZ},
+            {"duration_s": 5.0, "vx": 0.7, "wz": ARC_WZ},
+            {"duration_s": 5.0, "vx": 0.7, "wz": -ARC_WZ},
             {"duration_s": 10.0, "vx": 0.4},
         ]
     return [

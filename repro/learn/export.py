@@ -80,6 +80,7 @@ def export_policy(checkpoint: Path, out: Path, which: str = "best") -> dict:
             "base": residual["base"],
             "bound": float(residual["bound"]),
             "noise_input": bool(residual.get("noise_input", False)),
+            **({"axes": list(residual["axes"])} if "axes" in residual else {}),
         }
         if policy.meta.get("residual_base"):  # the base the run pins (issue 39): the deployed file builds that one
             meta["residual_base"] = policy.meta["residual_base"]

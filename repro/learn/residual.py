@@ -4,6 +4,8 @@ Silver et al. 2018 (arXiv 1812.06298) and Johannink et al. 2019 (arXiv 1812.0320
 
     total = clip(base + bound * residual, -1, 1)          (Eq. 10 units, [-1, 1]^3)
 
+(on the channels ``axes`` names, all three unless a config says otherwise; the others are the base's command)
+
 where ``base`` is a classical controller built from the nominal config (here ``pid_observer_adaptive``)
 and ``residual`` in [-1, 1]^3 is the recurrent actor's output. The actor's last layer starts at zero, so
 at the first step of training the controller *is* its base, and it learns only what the base gets wrong.
@@ -29,6 +31,7 @@ import numpy as np
 from repro.envs.pair_wrapper import PairsWrapper
 
 FEATURES = 13  # 14 with ``noise_input``
+AXES = ("vx", "vy", "wz")  # the command channels, in Eq. (10)'s order
 DELAY_SCALE_S = 0.5  # the delay estimate is fed as delay / 0.5 s (the top of the training range)
 NOISE_SCALE_M = 0.05  # the base's sigma hypothesis, with ``noise_input``, as sigma / 0.05 m (the range's top)
 
@@ -37,12 +40,24 @@ class ResidualComposer:
     """One follower's base controller and the bookkeeping of the composed command."""
 
     def __init__(
-        self, base, bound: float, action_high: np.ndarray, obs_bound: float | None = None, noise_input: bool = False
+        self,
+        base,
+        bound: float,
+        action_high: np.ndarray,
+        obs_bound: float | None = None,
+        noise_input: bool = False,
+        axes: tuple[str, ...] = AXES,
     ):
         """``base``: an unwrapped classical controller (``act(obs) -> [-1, 1]^3``); ``action_high``: the
         command limits (vx, vy, wz) that normalise its feedforward; ``obs_bound``: the actor reads Eq. (9)
         clipped to the bounds it was trained in (the base reads it unclipped, as every PID does)."""
         self.base, self.bound = base, float(bound)
+        unknown = [a for a in axes if a not in AXES]
+        if unknown or not axes:
+            raise ValueError(f"residual axes: {list(axes)}; choose some of {list(AXES)}")
+        self.axes = tuple(axes)
+        # the residual's reach per channel: ``bound`` on its axes, 0 on the base's alone
+        self.scale = np.array([self.bound if a in self.axes else 0.0 for a in AXES], np.float32)
         self.base_pin: dict | None = None  # what a run records of its base (repro.control.factory.base_pin)
         self.action_high = np.asarray(action_high, float)
         # a base that dead-reckons its own motion (the observer-PIDs) integrates the *total* command, which is what
@@ -72,7 +87,7 @@ class ResidualComposer:
 
     def compose(self, residual: np.ndarray) -> np.ndarray:
         """The total command of this step from the actor's residual in [-1, 1]^3."""
-        total = np.clip(self.base_action + self.bound * np.asarray(residual, np.float32), -1.0, 1.0).astype(np.float32)
+        total = np.clip(self.base_action + self.scale * np.asarray(residual, np.float32), -1.0, 1.0).astype(np.float32)
         self.prev_total = total
         if self.tells_base:  # Eq. (10) is affine: the sent twist is the base's plus the residual's share, in m/s, rad/s
             lo, hi = self.base.lo, self.base.hi
@@ -108,10 +123,7 @@ class ResidualController:
         """What a recording draws: the base command, the residual (scaled, Eq. 10 units) and the total."""
         out = {f"base_{k}": float(v) for k, v in zip(("vx", "vy", "wz"), self.composer.base_action, strict=True)}
         out.update(
-            {
-                f"residual_{k}": float(v)
-                for k, v in zip(("vx", "vy", "wz"), self.composer.bound * self.last_residual, strict=True)
-            }
+            {f"residual_{k}": float(v) for k, v in zip(AXES, self.composer.scale * self.last_residual, strict=True)}
         )
         out.update({f"total_{k}": float(v) for k, v in zip(("vx", "vy", "wz"), self.composer.prev_total, strict=True)})
         base_t = getattr(self.composer.base, "telemetry", None)
