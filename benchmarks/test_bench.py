@@ -169,3 +169,27 @@ def test_world_step(benchmark, num_pairs):
         world.set_command(i, np.array([0.5, rng.uniform(-0.2, 0.2), 0.1]))
     benchmark.extra_info["transitions_per_call"] = num_pairs
     benchmark.pedantic(world.step, rounds=400, iterations=1, warmup_rounds=20)
+
+
+@pytest.mark.parametrize("controller", ["pid_observer_string", "rsac_residual_string"])
+def test_column_100_control_step(benchmark, controller):
+    """One control step of configs/formations/column_100.yaml (100 robots, predecessor topology; issue 40): 99
+    controllers act, then the physics steps. Real time is 100 ms a step; the bar is faster than that."""
+    from repro.config import load_formation_config
+    from repro.envs.formation import FormationEnv
+
+    form = load_formation_config("configs/formations/column_100.yaml")
+    cfg = form.world_of(EnvConfig())
+    cfg = cfg.model_copy(update={"task": cfg.task.model_copy(update={"terminate_on_bounds": False})})
+    env = FormationEnv(cfg, form)
+    ctrls = [make_controller(controller, cfg, topology=env.topology[f]) for f in env.follower_names]
+    obs, _ = env.reset(seed=0)
+    for c in ctrls:
+        c.reset()
+    state = {"obs": obs}
+
+    def step():
+        act = np.stack([c.act(o) for c, o in zip(ctrls, state["obs"], strict=True)])
+        state["obs"], *_ = env.step(act)
+
+    benchmark.pedantic(step, rounds=100, iterations=1, warmup_rounds=5)
