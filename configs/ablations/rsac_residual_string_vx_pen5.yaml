@@ -4,9 +4,9 @@
 # against its leader (+0.43 / -0.71 deg a hop) and a lateral one (rel_y +0.15 / -0.10 m), the base -0.01 deg and 0.03 m.
 # In a predecessor column those add up hop by hop. The base's own error there is longitudinal: feedforward 0.8 and
 # kp 0.5 leave 0.2 x 0.7 / 0.5 = 0.28 m of lag at 0.7 m/s, which a residual on vx can take out.
-# rsac_residual_string (issue 40): configs/train/rsac_residual.yaml's residual (same actor, 13 inputs, bound 0.25,
 # With string_penalty 2 (seed 0, column_50, 1 episode): 0.213 m against the base's 0.256, none lost, but last/first
 # 1.65 (0.15 m at depth 1 growing to 0.25 m at 49); a larger weight asks each hop harder not to add to its leader's error.
+# rsac_residual_string (issue 40): configs/train/rsac_residual.yaml's residual (same actor, 13 inputs, bound 0.25,
 # zero start, residual penalty, CAPS on the total command) on pid_observer_string, the observer PID damped for long
 # columns, instead of the adaptive observer; trained in chains of 1-5 followers under the paper's predecessor topology,
 # as rsac_chain was (configs/train/rsac_chain.yaml): five chains (15 streams, 20 robots) in one SAPIEN scene, every
