@@ -6,8 +6,8 @@
 # Per episode and per pair in the K-pair scene each quantity below is drawn uniformly from its
 # interval (repro.sim.condition.draw_condition), seeded by the episode's seed, exposed in
 # info["condition"] and read by the privileged critic only; the deployed actor reads Eq. (9).
-robot: robot.yaml
-world: world.yaml
+robot: ../robot.yaml
+world: ../world.yaml
 sensing:                      # the nominal values: what a controller built from this file assumes
   position_noise_std: 0.005
   angle_noise_std: 0.005
