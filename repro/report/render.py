@@ -47,6 +47,9 @@ def results_context(results: Path, checkpoints: Path) -> dict:
     from repro.report import network
 
     ctx.update(network.values(results))
+    from repro.report import topology
+
+    ctx.update(topology.values(results))
     ctx["FIG8_COMPACT"] = headline.fig8_compact(results).strip()
     ctx["variant"] = lambda name: paper_figures._variant_phrase(results, name)
     ctx["phases"] = lambda name: common._phases(

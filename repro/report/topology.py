@@ -1,0 +1,182 @@
+"""RESULTS.md's and docs/diagnosis.md's topology section (issue 40): the learned residual on the string-damped
+observer on the 50- and 100-robot columns, the attempts behind it, and the V formed against its physical bound."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from repro import registry
+from repro import results as R
+from repro import runs as catalogue
+from repro.experiments import strings as S
+from repro.report.common import load_json
+
+STRING_LEARNED = "rsac_residual_string"
+FORMING_LEARNED = "rsac_residual_forming"
+BAR_SIZES = (50, 100)  # the bar's columns
+ATTEMPTS_DIR = "residual_string"  # results/diagnostics/<this>/<run id>/<column>/summary.json (seed 0 of each attempt)
+ATTEMPT_COLUMNS = ("column_20", "column_50", "column_100")  # column_20 on the tuning seeds 1000-1001, the others seed 0
+FORMING_DIR = "residual_forming"  # results/diagnostics/<this>/<run id>/summary.json (the V, seed 0 of each attempt)
+ATTEMPT_TAG, FORMING_TAG = "residual-string-attempt", "residual-forming-attempt"
+
+
+def _lost(s: dict) -> int:
+    return S.lost_total(s)
+
+
+def _ratio(s: dict) -> float:
+    return float(s["string_stability"]["last_over_first_mean"])
+
+
+def _mean(s: dict) -> float:
+    return float(s["distance_error_mean_m"])
+
+
+def seed_summaries(results: Path, n: int, controller: str = STRING_LEARNED) -> list[dict]:
+    root = Path(results) / R.FORMATIONS / "seeds" / S.column_name(n) / controller
+    return [s for s in (load_json(d / R.SUMMARY) for d in sorted(root.glob("seed*"))) if s]
+
+
+def bar_rows(results: Path) -> list[dict]:
+    """Per bar column: the learned residual's median over weight seeds (3 episodes each) against pid_observer_string's
+    3 episodes, and whether each bar item holds."""
+    out = []
+    for n in BAR_SIZES:
+        seeds = seed_summaries(results, n)
+        ref = S.column_summaries(results, S.column_name(n)).get(registry.STRING_REFERENCES[1])
+        if not seeds or ref is None:
+            continue
+        mean, ratio = float(np.median([_mean(s) for s in seeds])), float(np.median([_ratio(s) for s in seeds]))
+        lost = sum(_lost(s) for s in seeds)
+        peak = float(np.median([s["string_stability"].get("successive_peak_ratio_max", np.nan) for s in seeds]))
+        out.append(
+            {
+                "robots": n,
+                "seeds": len(seeds),
+                "mean": mean,
+                "ratio": ratio,
+                "lost": lost,
+                "peak_ratio": peak,
+                "per_seed": [(_mean(s), _ratio(s), _lost(s)) for s in seeds],
+                "ref_mean": _mean(ref),
+                "ref_ratio": _ratio(ref),
+                "ref_lost": _lost(ref),
+                "ref_peak_ratio": ref["string_stability"].get("successive_peak_ratio_max", float("nan")),
+                "met": lost == 0 and ratio <= 1.0 and mean < _mean(ref),
+            }
+        )
+    return out
+
+
+def bar_table(results: Path) -> str:
+    rows = bar_rows(results)
+    if not rows:
+        return "_no column runs yet: `./reproduce.sh formations`_\n"
+    lines = [
+        f"| robots | `{STRING_LEARNED}` per seed: mean [m], last/first, lost | median: mean, last/first, "
+        "successive peak ratio | `pid_observer_string`: mean, last/first, lost, peak ratio | bar |",
+        "|---|---|---|---|---|",
+    ]
+    for r in rows:
+        per = " / ".join(f"{m:.3f}, {q:.2f}, {lo}" for m, q, lo in r["per_seed"])
+        why = (
+            []
+            if r["met"]
+            else [
+                k
+                for k, bad in (
+                    ("lost", r["lost"]),
+                    ("last/first", r["ratio"] > 1.0),
+                    ("mean", r["mean"] >= r["ref_mean"]),
+                )
+                if bad
+            ]
+        )
+        lines.append(
+            f"| {r['robots']} | {per} | {r['mean']:.3f}, {r['ratio']:.2f}, {r['peak_ratio']:.2f} | "
+            f"{r['ref_mean']:.3f}, {r['ref_ratio']:.2f}, {r['ref_lost']}, {r['ref_peak_ratio']:.2f} | "
+            f"{'**met**' if r['met'] else 'no: ' + ', '.join(why)} |"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def bar_verdict(results: Path) -> str:
+    rows = bar_rows(results)
+    if not rows:
+        return "(not run yet)"
+    met = [r["robots"] for r in rows if r["met"]]
+    goal = next((r for r in rows if r["robots"] == 100), None)
+    goal_txt = (
+        f"; the goal at 100 robots (mean <= 0.10 m, last/first <= 1.0) is "
+        f"{'met' if goal['mean'] <= 0.10 and goal['ratio'] <= 1.0 else 'not met'} ({goal['mean']:.3f} m)"
+        if goal
+        else ""
+    )
+    return (
+        f"the bar holds at {', '.join(map(str, met)) or 'neither column'} of "
+        f"{', '.join(str(r['robots']) for r in rows)} robots{goal_txt}"
+    )
+
+
+def _attempt_runs(tag: str) -> list:
+    return catalogue.runs(tag=tag)
+
+
+def attempts_table(results: Path) -> str:
+    """Seed 0 of every catalogued attempt at rsac_residual_string, on the tuning column (column_20, tuning seeds
+    1000-1001: the choice) and on the held-out 50- and 100-robot columns (seed 0), beside pid_observer_string."""
+    root = Path(results) / R.DIAGNOSTICS / ATTEMPTS_DIR
+    rows = [(registry.STRING_REFERENCES[1], "the base alone", root / registry.STRING_REFERENCES[1])]
+    rows += [(r.id, r.label, root / r.id.removeprefix("ablations/")) for r in _attempt_runs(ATTEMPT_TAG)]
+    lines = [
+        "| run | what changes | column_20 (tuning): score, mean, last/first, lost | column_50: mean, last/first, "
+        "lost | column_100: mean, last/first, lost |",
+        "|---|---|---|---|---|",
+    ]
+    for rid, label, d in rows:
+        cells = []
+        for col in ATTEMPT_COLUMNS:
+            s = load_json(d / col / R.SUMMARY)
+            if s is None:
+                cells.append("-")
+                continue
+            head = f"{S.score(s):.3f}, " if col == ATTEMPT_COLUMNS[0] else ""
+            cells.append(f"{head}{_mean(s):.3f}, {_ratio(s):.2f}, {_lost(s)}")
+        lines.append(f"| `{rid}` | {label} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def forming_table(results: Path) -> str:
+    """Seed 0 of every catalogued attempt at a residual that forms the V fast, and the V's bound."""
+    root = Path(results) / R.DIAGNOSTICS / FORMING_DIR
+    lines = [
+        "| run | what changes | time to form [s] | time to settle [s] | mean distance error [m] |",
+        "|---|---|---|---|---|",
+    ]
+    for r in _attempt_runs(FORMING_TAG):
+        s = load_json(root / r.id.removeprefix("ablations/") / R.SUMMARY)
+        if s is None:
+            continue
+        when = lambda t: "never" if t is None else f"{t:.1f}"
+        lines.append(
+            f"| `{r.id}` | {r.label} | {when(s.get('time_to_form_s'))} | {when(s.get('time_to_settle_s'))} | "
+            f"{_mean(s):.3f} |"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def fig7_forms_table(results: Path) -> str:
+    p = Path(results) / "fig7_forms_table.md"
+    return p.read_text() if p.is_file() else "_not run yet: `./reproduce.sh fig7-forms`_\n"
+
+
+def values(results: Path) -> dict[str, str]:
+    return {
+        "TOPOLOGY_BAR_TABLE": bar_table(results),
+        "TOPOLOGY_BAR_VERDICT": bar_verdict(results),
+        "TOPOLOGY_ATTEMPTS_TABLE": attempts_table(results),
+        "TOPOLOGY_FORMING_TABLE": forming_table(results),
+        "FIG7_FORMS_TABLE": fig7_forms_table(results),
+    }
