@@ -8,7 +8,7 @@
 #   ./reproduce.sh ladder          the difficulty ladder: train + evaluate on 5 rungs (results/ladder_table.md)
 #   ./reproduce.sh checks          learner checks: RSAC forms and SAC-MLP on Pendulum-P (results/checks/)
 #   ./reproduce.sh robustness      delay / loss / noise / speed sweeps on Ray (results/robustness/)
-#   ./reproduce.sh formations      10/20/50-robot columns (both topologies), grid, diamond + cost vs robot count
+#   ./reproduce.sh formations      10/20/50-robot columns (both topologies), the 100-robot column, grid, diamond + cost
 #   ./reproduce.sh bench           pytest-benchmark suite (JSON in results/benchmarks/)
 #   ./reproduce.sh setup           only create .venv and install
 set -euo pipefail
@@ -122,6 +122,28 @@ case "$target" in
           "$VENV/bin/repro" eval formation --formation "configs/formations/$f.yaml" --controller "$c" --checkpoint "$d" \
             --episodes 3 --out "results/formations/seeds/$f/$c/$(basename "$d")"
         done
+      done
+    done
+    # the 100-robot column (issue 40, predecessor only): the string references, the learned controllers of the topology
+    # issue and their pair-trained forms, 3 seeded episodes; then the string residual's every weight seed at 50 and 100
+    "$VENV/bin/repro" eval formation --formation configs/formations/column_100.yaml --episodes 3 \
+      --controllers "$("$PY" -c "from repro import registry; print(','.join(registry.long_column_controllers()))")" \
+      --out results/formations/column_100 --record results/formations/column_100/column_100.rrd
+    c=$("$PY" -c "from repro import registry; print(registry.STRING_RESIDUAL)")
+    for n in 50 100; do for d in checkpoints/$c/seed*; do
+      "$VENV/bin/repro" eval formation --formation "configs/formations/column_$n.yaml" --controller "$c" --checkpoint "$d" \
+        --episodes 3 --out "results/formations/seeds/column_$n/$c/$(basename "$d")"
+    done; done
+    # issue 40's attempts at the string residual (seed 0 of each, the runs catalogue's tag): the tuning column on the
+    # tuning seeds (how the recipe was chosen), the 50- and 100-robot columns on seed 0; and the base alone the same way
+    for id in "$c" $("$PY" -c "from repro import runs; print(' '.join(r.id for r in runs.runs(tag='residual-string-attempt')))"); do
+      out="results/diagnostics/residual_string/${id#ablations/}"; ck=(--checkpoint "checkpoints/$id"); ctl="$c"
+      [ "$id" = "$c" ] && { out=results/diagnostics/residual_string/pid_observer_string; ck=(); ctl=pid_observer_string; }
+      "$VENV/bin/repro" eval formation --formation configs/formations/column_20.yaml --controller "$ctl" "${ck[@]}" \
+        --seed 1000 --episodes 2 --out "$out/column_20"
+      for n in 50 100; do
+        "$VENV/bin/repro" eval formation --formation "configs/formations/column_$n.yaml" --controller "$ctl" "${ck[@]}" \
+          --episodes 1 --out "$out/column_$n"
       done
     done
     for f in grid_3x5 diamond_4; do

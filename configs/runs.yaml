@@ -1205,6 +1205,84 @@ runs:
   - residual-network
   label: rsac_residual retrained on per-episode link schedules, on the stage-4 base (issue 39 item 5; seed 2, trained in a
     worktree at this commit)
+- id: ablations/rsac_residual_string_all_axes/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_string_all_axes.yaml
+  commit: 6d39bf3810490654e91f7e42414913211a023624
+  seed: 0
+  tags:
+  - residual-string-attempt
+  label: 'residual on all three channels, chains 1-5 (the first recipe)'
+- id: ablations/rsac_residual_string_all_axes/seed1
+  role: ablation
+  config: configs/ablations/rsac_residual_string_all_axes.yaml
+  commit: 6d39bf3810490654e91f7e42414913211a023624
+  seed: 1
+  tags: []
+  label: 'residual on all three channels, chains 1-5 (the first recipe), seed 1'
+- id: ablations/rsac_residual_string_all_axes/seed2
+  role: ablation
+  config: configs/ablations/rsac_residual_string_all_axes.yaml
+  commit: 6d39bf3810490654e91f7e42414913211a023624
+  seed: 2
+  tags: []
+  label: 'residual on all three channels, chains 1-5 (the first recipe), seed 2'
+- id: ablations/rsac_residual_string_penalty2/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_string_penalty2.yaml
+  commit: 0e6e83bbf38a6ad84b6305c00e8566d3996f4bb4
+  seed: 0
+  tags:
+  - residual-string-attempt
+  label: 'all channels, string_penalty 2'
+- id: ablations/rsac_residual_string_penalty5/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_string_penalty5.yaml
+  commit: 0e6e83bbf38a6ad84b6305c00e8566d3996f4bb4
+  seed: 0
+  tags:
+  - residual-string-attempt
+  label: 'all channels, string_penalty 5'
+- id: ablations/rsac_residual_string_vx/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_string_vx.yaml
+  commit: 089d8a31e9d4aa5aff0f173d4c48cdf9fd2e88a7
+  seed: 0
+  tags:
+  - residual-string-attempt
+  label: 'vx only (the one change from the first recipe)'
+- id: ablations/rsac_residual_string_vx_pen10/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_string_vx_pen10.yaml
+  commit: ab9c6dec61504566fef9b4ea061a34186f2568ab
+  seed: 0
+  tags:
+  - residual-string-attempt
+  label: 'vx only, string_penalty 10'
+- id: ablations/rsac_residual_forming_bound025/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_forming_bound025.yaml
+  commit: 9bb9e9345b69beb27498dcd512e1a2e6f72c77cd
+  seed: 0
+  tags:
+  - residual-forming-attempt
+  label: 'bound 0.25, Fig. 7 start offsets, chains 1-5 (the first recipe)'
+- id: ablations/rsac_residual_forming_bound075/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_forming_bound075.yaml
+  commit: 77d0637f02ee3cecd232cb020cf3a6bd73320768
+  seed: 0
+  tags:
+  - residual-forming-attempt
+  label: 'bound 0.75'
+- id: ablations/rsac_residual_forming_bound1_8s/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_forming_bound1_8s.yaml
+  commit: 3d5a19179963fadf46e34dc26926e707356f14c4
+  seed: 0
+  tags:
+  - residual-forming-attempt
+  label: 'bound 1.0, 8 s episodes'
 # ---------------------------------------------------------------------------------------------------------------
 # variants: the measured variants of RESULTS.md (repro eval ablations; ./reproduce.sh ablations), read by
 # repro.experiments.ablations through repro.runs.

@@ -356,6 +356,18 @@ STRING_REFERENCES = ("pid_leader_predecessor", "pid_observer_string")  # `repro 
 # trained in chains (issue 18), each with the pair-trained recipe it changes in one thing (the collection scene):
 # their 3 weight seeds run the columns (`./reproduce.sh formations`, results/formations/seeds/)
 STRING_TRAINED = {"rsac_chain": "rsac_prev_action_adaptive", "rsac_chain_lp": "rsac_prev_action_adaptive"}
+STRING_RESIDUAL = "rsac_residual_string"  # issue 40: the learned controller of the paper's topology at scale
+FORMING_RESIDUAL = "rsac_residual_forming"  # issue 40: the learned controller trained to form the V fast
+# the 100-robot column's roster (issue 40): the string references, the learned entries of the topology issues and
+# the pair-trained ones they are compared with
+LONG_COLUMN_CONTROLLERS = (
+    "pid_observer_string",
+    STRING_RESIDUAL,
+    "rsac_chain",
+    RESIDUAL,
+    ADAPTIVE_CLASSICAL,
+    TUNED_PID,
+)
 BENCH_CONTROLLERS = ("rsac", "onnx_rsac", "sac", "pid", "pid_observer")  # onnx_rsac: rsac exported to ONNX
 CLASSICAL_REFERENCES = (
     PAPER_PID,
@@ -401,6 +413,11 @@ def string_seed_runs() -> list[tuple[str, str]]:
     """(controller, topology) of the columns' weight-seed runs: the string-trained ones and their pair-trained bases."""
     out = [(c, get(c).topology) for c in STRING_TRAINED]
     return out + sorted({(b, get(b).topology) for b in STRING_TRAINED.values()} - set(out))
+
+
+def long_column_controllers() -> tuple[str, ...]:
+    """The 100-robot column's roster (``./reproduce.sh formations``, issue 40)."""
+    return LONG_COLUMN_CONTROLLERS
 
 
 def trainable() -> list[str]:

@@ -13,8 +13,8 @@ from repro import runs as catalogue
 from repro.experiments import strings as S
 from repro.report.common import load_json
 
-STRING_LEARNED = "rsac_residual_string"
-FORMING_LEARNED = "rsac_residual_forming"
+STRING_LEARNED = registry.STRING_RESIDUAL
+FORMING_LEARNED = registry.FORMING_RESIDUAL
 BAR_SIZES = (50, 100)  # the bar's columns
 ATTEMPTS_DIR = "residual_string"  # results/diagnostics/<this>/<run id>/<column>/summary.json (seed 0 of each attempt)
 ATTEMPT_COLUMNS = ("column_20", "column_50", "column_100")  # column_20 on the tuning seeds 1000-1001, the others seed 0
