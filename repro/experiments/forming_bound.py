@@ -129,6 +129,7 @@ def forming_bound(formation: FormationConfig, env_cfg: EnvConfig, tol: float = F
     period = env_cfg.world.control_dt
     return {
         "tolerance_m": tol,
+        "paper_form_s": PAPER_FORM_S,
         "per_follower": per,
         "bound_s": total,
         "bound_control_periods_s": None if total is None else math.ceil(total / period - 1e-9) * period,

@@ -11,8 +11,6 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from repro import registry
-from repro.experiments.formation import FORM_DISTANCE_M
-from repro.experiments.forming_bound import PAPER_FORM_S as FIG7_FORM_S
 from repro.io import atomic_write_text
 from repro.rollout import Trace
 
@@ -30,18 +28,18 @@ def figure7_forms(runs: dict[str, tuple[Trace, dict]], bound: dict, out: Path, s
     cols = 3
     rows = int(np.ceil((len(names) + 1) / cols))
     fig, axes = plt.subplots(rows, cols, figsize=(4.6 * cols, 3.4 * rows), squeeze=False)
-    lb = bound["bound_s"]
+    lb, form_m, paper_s = bound["bound_s"], bound["tolerance_m"], bound["paper_form_s"]
     for ax, c in zip(axes.flat, names, strict=False):
         trace, summary = runs[c]
         for f in trace.followers:
             ax.plot(trace.times, trace.distance_error[f], color=f"C{trace.names.index(f)}", lw=1.2, label=f)
-        ax.axhline(FORM_DISTANCE_M, color="k", lw=0.8, ls=":")
+        ax.axhline(form_m, color="k", lw=0.8, ls=":")
         t = summary.get("time_to_form_s")
         if t is not None:
             ax.axvline(t, color="C3", lw=1.2, label=f"formed {t:.1f} s")
         if lb is not None:
             ax.axvspan(0.0, lb, color="0.85", zorder=0, label=f"bound {lb:.2f} s")
-        ax.axvline(FIG7_FORM_S, color="0.4", lw=0.8, ls="--", label=f"paper ~{FIG7_FORM_S:.0f} s")
+        ax.axvline(paper_s, color="0.4", lw=0.8, ls="--", label=f"paper ~{paper_s:.0f} s")
         ax.set_xlim(0.0, WINDOW_S)
         ax.set_ylim(0.0, 1.6)
         settled = _when(summary.get("time_to_settle_s"))
@@ -58,7 +56,7 @@ def figure7_forms(runs: dict[str, tuple[Trace, dict]], bound: dict, out: Path, s
         ax.text(0.05, k, _when(t), va="center", fontsize=7, color="w")
     if lb is not None:
         ax.axvline(lb, color="k", lw=1.0, label=f"physical bound {lb:.2f} s")
-    ax.axvline(FIG7_FORM_S, color="0.4", lw=1.0, ls="--", label=f"paper ~{FIG7_FORM_S:.0f} s")
+    ax.axvline(paper_s, color="0.4", lw=1.0, ls="--", label=f"paper ~{paper_s:.0f} s")
     ax.set_yticks(y, [registry.label(c) for c in names], fontsize=7)
     ax.invert_yaxis()
     ax.set_xlabel("time to form [s] (every follower < 0.1 m)")
@@ -79,7 +77,7 @@ def figure7_forms(runs: dict[str, tuple[Trace, dict]], bound: dict, out: Path, s
 
 def forms_table_md(runs: dict[str, tuple[Trace, dict]], bound: dict) -> str:
     """The companion's table: forming and settling times, the run's mean error, the time over the bound."""
-    lb = bound["bound_s"]
+    lb, paper_s = bound["bound_s"], bound["paper_form_s"]
     lines = [
         "| controller | time to form [s] | time to settle [s] | mean distance error [m] | formed / bound |",
         "|---|---|---|---|---|",
@@ -96,7 +94,7 @@ def forms_table_md(runs: dict[str, tuple[Trace, dict]], bound: dict) -> str:
     lines.append("")
     lines.append(
         f"Physical bound (repro/experiments/forming_bound.py): {_when(lb)} ({per}); the paper: about "
-        f"{FIG7_FORM_S:.0f} s."
+        f"{paper_s:.0f} s."
     )
     return "\n".join(lines) + "\n"
 
