@@ -146,12 +146,19 @@ case "$target" in
           --episodes 1 --out "$out/column_$n"
       done
     done
+    # issue 40's attempts at a residual that forms the V fast (seed 0 of each): Fig. 7's V, seed 0
+    c=$("$PY" -c "from repro import registry; print(registry.FORMING_RESIDUAL)")
+    for id in $("$PY" -c "from repro import runs; print(' '.join(r.id for r in runs.runs(tag='residual-forming-attempt')))"); do
+      "$VENV/bin/repro" eval v-shape --controller "$c" --checkpoint "checkpoints/$id" \
+        --out "results/diagnostics/residual_forming/${id#ablations/}"
+    done
     for f in grid_3x5 diamond_4; do
       "$VENV/bin/repro" eval formation --formation "configs/formations/$f.yaml" \
         --controllers pid,pid_tuned,pid_observer,rsac,rsac_prev_action,sac --out "results/formations/$f" \
         --record "results/formations/$f/$f.rrd"
     done
     "$VENV/bin/repro" eval formation-cost --controller pid_tuned --sizes 2,5,10,20,35,50,75,100 --out results/formations/cost
+    "$VENV/bin/repro" figure strings --out results
     exec "$VENV/bin/repro" report ;;
   bench)
     mkdir -p results/benchmarks

@@ -356,12 +356,13 @@ def meets_bar(summary: dict) -> bool:
 
 
 def figure(results, env_cfg: EnvConfig, n: int = LONGEST):
-    """``results/formations/strings.png``: the n-robot columns under both topologies, and the theory."""
+    """``results/formations/strings.png``: the n-robot columns under both topologies, the longest column (issue 40),
+    and the theory."""
     from pathlib import Path
 
     from repro.viz.figures import string_figure
 
-    panels = {f: column_summaries(results, f) for f in (f"column_{n}", f"column_{n}_lp")}
+    panels = {f: column_summaries(results, f) for f in (f"column_{n}", f"column_{n}_lp", f"column_{SIZES[-1]}")}
     panels = {f: s for f, s in panels.items() if s}
     if not panels:
         return None
@@ -370,5 +371,5 @@ def figure(results, env_cfg: EnvConfig, n: int = LONGEST):
         panels,
         th,
         Path(results) / "formations" / "strings.png",
-        f"String stability: {n}-robot columns, {SPACING_M} m apart (3 episodes each; means)",
+        f"String stability: {n}- and {SIZES[-1]}-robot columns, {SPACING_M} m apart (3 episodes each; means)",
     )

@@ -12,6 +12,7 @@ from pathlib import Path
 
 from repro import registry
 from repro import results as R
+from repro.report.common import load_json
 
 PAPER_POINT = ("delay_s", 0.1)  # 1.0 m/s, 0.1 s delay, 5 mm noise: the paper's condition (a sweep point)
 
@@ -111,6 +112,33 @@ def _strings_cell(results: Path) -> str:
     return ("50-robot column bar met by " + ", ".join(f"`{c}`" for c in met)) if met else R.missing("formations_root")
 
 
+def _topology_cell(results: Path) -> str:
+    from repro.report.topology import bar_rows
+
+    rows = bar_rows(results)
+    if not rows:
+        return R.missing("formations_root")
+    return f"`{registry.STRING_RESIDUAL}` (median of {rows[0]['seeds']} seeds): " + "; ".join(
+        f"{r['robots']}: {r['mean']:.3f} m (base {r['ref_mean']:.3f}), last/first {r['ratio']:.2f}, {r['lost']} lost"
+        for r in rows
+    )
+
+
+def _forming_cell(results: Path) -> str:
+    """The fastest learned registry controller's time to form the V (Fig. 7 and its companion), and the bound."""
+    times = {}
+    for c in registry.REGISTRY:
+        s = load_json(results / R.V_SHAPE / c / R.SUMMARY)
+        if s and registry.get(c).learned and s.get("time_to_form_s") is not None:
+            times[c] = s["time_to_form_s"]
+    if not times:
+        return "(run ./reproduce.sh fig7-forms)"
+    best = min(times, key=lambda c: times[c])
+    b = load_json(results / R.V_SHAPE / "forming_bound.json")
+    bound = f" (physical bound {b['bound_s']:.2f} s)" if b and b.get("bound_s") is not None else ""
+    return f"fastest learned: `{best}` {times[best]:.1f} s{bound}"
+
+
 def headline_table(results: Path, checkpoints: Path) -> str:
     rows = [
         "| item | the paper claims | we measure | section |",
@@ -126,9 +154,13 @@ def headline_table(results: Path, checkpoints: Path) -> str:
         f"| adaptive sweep (ours) | - | {_sweep_cell(results, registry.RESIDUAL)} | "
         "[sweep](RESULTS.md#robustness-sweeps) |",
         f"| 50-robot column (ours) | - | {_strings_cell(results)} | "
-        "[strings](RESULTS.md#string-stability-long-columns-issue-18) |",
+        "[strings](RESULTS.md#string-stability-long-columns-issues-18-40) |",
         f"| network sweep (ours) | - | {_network_cell(results)} | "
         "[network](RESULTS.md#networks-as-they-are-issue-39) |",
+        f"| 50/100-robot columns, paper's topology (ours) | - | {_topology_cell(results)} | "
+        "[strings](RESULTS.md#string-stability-long-columns-issues-18-40) |",
+        f"| Fig. 7, learned and fast (ours) | formed in about 2 s | {_forming_cell(results)} | "
+        "[Fig. 7](RESULTS.md#fig-7--v-shape-five-robots) |",
     ]
     return "\n".join(rows) + "\n"
 

@@ -172,8 +172,17 @@ def fig7_forms_table(results: Path) -> str:
     return p.read_text() if p.is_file() else "_not run yet: `./reproduce.sh fig7-forms`_\n"
 
 
+def forming_bound_line(results: Path) -> str:
+    b = load_json(Path(results) / R.V_SHAPE / "forming_bound.json")
+    if b is None or b.get("bound_s") is None:
+        return "(not computed yet: `./reproduce.sh fig7-forms`)"
+    per = ", ".join(f"{f} {p['chained_s']:.2f} s" for f, p in b["per_follower"].items() if p["chained_s"] is not None)
+    return f"{b['bound_s']:.2f} s ({b['bound_control_periods_s']:.1f} s on the 0.1 s control grid; {per})"
+
+
 def values(results: Path) -> dict[str, str]:
     return {
+        "FORMING_BOUND_LINE": forming_bound_line(results),
         "TOPOLOGY_BAR_TABLE": bar_table(results),
         "TOPOLOGY_BAR_VERDICT": bar_verdict(results),
         "TOPOLOGY_ATTEMPTS_TABLE": attempts_table(results),

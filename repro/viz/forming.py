@@ -93,8 +93,7 @@ def forms_table_md(runs: dict[str, tuple[Trace, dict]], bound: dict) -> str:
     )
     lines.append("")
     lines.append(
-        f"Physical bound (repro/experiments/forming_bound.py): {_when(lb)} ({per}); the paper: about "
-        f"{paper_s:.0f} s."
+        f"Physical bound (repro/experiments/forming_bound.py): {_when(lb)} ({per}); the paper: about {paper_s:.0f} s."
     )
     return "\n".join(lines) + "\n"
 
