@@ -136,7 +136,7 @@ case "$target" in
     done; done
     # issue 40's attempts at the string residual (seed 0 of each, the runs catalogue's tag): the tuning column on the
     # tuning seeds (how the recipe was chosen), the 50- and 100-robot columns on seed 0; and the base alone the same way
-    for id in "$c" $("$PY" -c "from repro import runs; print(' '.join(r.id for r in runs.runs(tag='residual-string-attempt')))"); do
+    for id in "$c" "$c/seed0" $("$PY" -c "from repro import runs; print(' '.join(r.id for r in runs.runs(tag='residual-string-attempt')))"); do
       out="results/diagnostics/residual_string/${id#ablations/}"; ck=(--checkpoint "checkpoints/$id"); ctl="$c"
       [ "$id" = "$c" ] && { out=results/diagnostics/residual_string/pid_observer_string; ck=(); ctl=pid_observer_string; }
       "$VENV/bin/repro" eval formation --formation configs/formations/column_20.yaml --controller "$ctl" "${ck[@]}" \

@@ -1283,6 +1283,49 @@ runs:
   tags:
   - residual-forming-attempt
   label: 'bound 1.0, 8 s episodes'
+- id: rsac_residual_string/seed0
+  role: shipped
+  config: configs/train/rsac_residual_string.yaml
+  commit: 9d9df6ad873e7d24de5af7afa292406956acea1c
+  seed: 0
+  tags: []
+  label: 'rsac_residual_string, vx residual in chains of 5/10/15 (issue 40)'
+- id: rsac_residual_string/seed1
+  role: shipped
+  config: configs/train/rsac_residual_string.yaml
+  commit: 9d9df6ad873e7d24de5af7afa292406956acea1c
+  seed: 1
+  tags: []
+  label: 'rsac_residual_string, vx residual in chains of 5/10/15 (issue 40)'
+- id: rsac_residual_string/seed2
+  role: shipped
+  config: configs/train/rsac_residual_string.yaml
+  commit: 9d9df6ad873e7d24de5af7afa292406956acea1c
+  seed: 2
+  tags: []
+  label: 'rsac_residual_string, vx residual in chains of 5/10/15 (issue 40)'
+- id: ablations/rsac_residual_string_vx_pen2/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_string_vx_pen2.yaml
+  commit: 089d8a31e9d4aa5aff0f173d4c48cdf9fd2e88a7
+  seed: 0
+  tags:
+  - residual-string-attempt
+  label: 'vx only, string_penalty 2 (the runner-up: tuning score median 0.213)'
+- id: ablations/rsac_residual_string_vx_pen2/seed1
+  role: ablation
+  config: configs/ablations/rsac_residual_string_vx_pen2.yaml
+  commit: 3d5a19179963fadf46e34dc26926e707356f14c4
+  seed: 1
+  tags: []
+  label: 'vx only, string_penalty 2, seed 1'
+- id: ablations/rsac_residual_string_vx_pen2/seed2
+  role: ablation
+  config: configs/ablations/rsac_residual_string_vx_pen2.yaml
+  commit: 3d5a19179963fadf46e34dc26926e707356f14c4
+  seed: 2
+  tags: []
+  label: 'vx only, string_penalty 2, seed 2'
 # ---------------------------------------------------------------------------------------------------------------
 # variants: the measured variants of RESULTS.md (repro eval ablations; ./reproduce.sh ablations), read by
 # repro.experiments.ablations through repro.runs.

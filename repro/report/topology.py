@@ -130,6 +130,8 @@ def attempts_table(results: Path) -> str:
     root = Path(results) / R.DIAGNOSTICS / ATTEMPTS_DIR
     rows = [(registry.STRING_REFERENCES[1], "the base alone", root / registry.STRING_REFERENCES[1])]
     rows += [(r.id, r.label, root / r.id.removeprefix("ablations/")) for r in _attempt_runs(ATTEMPT_TAG)]
+    shipped = f"{STRING_LEARNED}/seed0"
+    rows.append((shipped, "**shipped**: vx only, chains of 5, 10 and 15 followers", root / shipped))
     lines = [
         "| run | what changes | column_20 (tuning): score, mean, last/first, lost | column_50: mean, last/first, "
         "lost | column_100: mean, last/first, lost |",
