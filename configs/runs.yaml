@@ -1326,6 +1326,21 @@ runs:
   seed: 2
   tags: []
   label: 'vx only, string_penalty 2, seed 2'
+- id: rsac_residual_forming/seed0
+  role: shipped
+  config: configs/train/rsac_residual_forming.yaml
+  commit: 8569c5ae729c52498e4327d20e40d71f6117c43a
+  seed: 0
+  tags: []
+  label: 'rsac_residual_forming, bound 1.0, Fig. 7 start offsets, chains 1-5 (issue 40)'
+- id: ablations/rsac_residual_forming_bound1_480k/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_forming_bound1_480k.yaml
+  commit: d454583d0b23bac45c2efcc9d88ed995f6821e67
+  seed: 0
+  tags:
+  - residual-forming-attempt
+  label: 'bound 1.0, 480k env steps'
 # ---------------------------------------------------------------------------------------------------------------
 # variants: the measured variants of RESULTS.md (repro eval ablations; ./reproduce.sh ablations), read by
 # repro.experiments.ablations through repro.runs.

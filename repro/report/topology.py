@@ -157,14 +157,20 @@ def forming_table(results: Path) -> str:
         "| run | what changes | time to form [s] | time to settle [s] | mean distance error [m] |",
         "|---|---|---|---|---|",
     ]
+    when = lambda t: "never" if t is None else f"{t:.1f}"
     for r in _attempt_runs(FORMING_TAG):
         s = load_json(root / r.id.removeprefix("ablations/") / R.SUMMARY)
         if s is None:
             continue
-        when = lambda t: "never" if t is None else f"{t:.1f}"
         lines.append(
             f"| `{r.id}` | {r.label} | {when(s.get('time_to_form_s'))} | {when(s.get('time_to_settle_s'))} | "
             f"{_mean(s):.3f} |"
+        )
+    s = load_json(Path(results) / R.V_SHAPE / FORMING_LEARNED / R.SUMMARY)  # the shipped seed 0 (fig7-forms)
+    if s is not None:
+        lines.append(
+            f"| `{FORMING_LEARNED}/seed0` | **shipped**: bound 1.0 | {when(s.get('time_to_form_s'))} | "
+            f"{when(s.get('time_to_settle_s'))} | {_mean(s):.3f} |"
         )
     return "\n".join(lines) + "\n"
 
