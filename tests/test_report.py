@@ -153,6 +153,35 @@ def test_the_string_seed_table_and_verdict_read_every_weight_seed(tmp_path):
     assert "0.600 m, 5.00 and 4 lost (0 of 3 seeds)" in verdict
 
 
+def test_the_topology_bar_takes_the_median_over_seeds_against_the_string_reference(tmp_path):
+    """Issue 40's bar per column: the learned residual's median over its weight seeds (no follower lost in any seed,
+    last/first <= 1.0, a mean below pid_observer_string's 3 episodes)."""
+    from repro.report import topology as RT
+
+    def col(mean: float, ratio: float, lost: int) -> dict:
+        return {
+            "distance_error_mean_m": mean,
+            "lost_followers": [[f"R{k}" for k in range(lost)], [], []],
+            "string_stability": {"last_over_first_mean": ratio, "successive_peak_ratio_max": 1.1},
+        }
+
+    seeds = {50: [(0.20, 0.9, 0), (0.22, 0.95, 0), (0.30, 1.4, 0)], 100: [(0.18, 0.5, 0), (0.19, 0.6, 1), (0.2, 0.7, 0)]}
+    for n, vals in seeds.items():
+        for k, v in enumerate(vals):
+            p = tmp_path / "formations" / "seeds" / f"column_{n}" / registry.STRING_RESIDUAL / f"seed{k}" / "summary.json"
+            p.parent.mkdir(parents=True)
+            p.write_text(json.dumps(col(*v)))
+        ref = tmp_path / "formations" / f"column_{n}" / registry.STRING_REFERENCES[1] / "summary.json"
+        ref.parent.mkdir(parents=True)
+        ref.write_text(json.dumps(col(0.25, 0.8, 0)))
+    rows = {r["robots"]: r for r in RT.bar_rows(tmp_path)}
+    assert rows[50]["mean"] == pytest.approx(0.22) and rows[50]["ratio"] == pytest.approx(0.95) and rows[50]["met"]
+    assert rows[100]["lost"] == 1 and not rows[100]["met"]  # one follower lost in one seed's episodes fails it
+    table = RT.bar_table(tmp_path)
+    assert "**met**" in table and "no: lost" in table
+    assert RT.bar_verdict(tmp_path).startswith("the bar holds at 50 of 50, 100 robots")
+
+
 def test_the_randomisation_split_table_compares_each_run_with_its_shipped_seed_and_the_references(tmp_path):
     """RESULTS' one-change table (issue 17): a run's cell is 'shipped seed -> run' at each bar point, the
     nominal-trained

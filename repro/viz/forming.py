@@ -36,7 +36,7 @@ def figure7_forms(runs: dict[str, tuple[Trace, dict]], bound: dict, out: Path, s
         ax.axhline(form_m, color="k", lw=0.8, ls=":")
         t = summary.get("time_to_form_s")
         if t is not None:
-            ax.axvline(t, color="C3", lw=1.2, label=f"formed {t:.1f} s")
+            ax.axvline(t, color="k", lw=1.2, label=f"formed {t:.1f} s")
         if lb is not None:
             ax.axvspan(0.0, lb, color="0.85", zorder=0, label=f"bound {lb:.2f} s")
         ax.axvline(paper_s, color="0.4", lw=0.8, ls="--", label=f"paper ~{paper_s:.0f} s")
