@@ -165,10 +165,14 @@ def test_the_topology_bar_takes_the_median_over_seeds_against_the_string_referen
             "string_stability": {"last_over_first_mean": ratio, "successive_peak_ratio_max": 1.1},
         }
 
-    seeds = {50: [(0.20, 0.9, 0), (0.22, 0.95, 0), (0.30, 1.4, 0)], 100: [(0.18, 0.5, 0), (0.19, 0.6, 1), (0.2, 0.7, 0)]}
+    seeds = {
+        50: [(0.20, 0.9, 0), (0.22, 0.95, 0), (0.30, 1.4, 0)],
+        100: [(0.18, 0.5, 0), (0.19, 0.6, 1), (0.2, 0.7, 0)],
+    }
     for n, vals in seeds.items():
         for k, v in enumerate(vals):
-            p = tmp_path / "formations" / "seeds" / f"column_{n}" / registry.STRING_RESIDUAL / f"seed{k}" / "summary.json"
+            folder = tmp_path / "formations" / "seeds" / f"column_{n}" / registry.STRING_RESIDUAL
+            p = folder / f"seed{k}" / "summary.json"
             p.parent.mkdir(parents=True)
             p.write_text(json.dumps(col(*v)))
         ref = tmp_path / "formations" / f"column_{n}" / registry.STRING_REFERENCES[1] / "summary.json"
