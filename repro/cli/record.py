@@ -70,6 +70,7 @@ def record_screenshot(
     time_s: float | None = typer.Option(None, "--time", help="sim_time to show, in s."),
     output: Path = typer.Option(Path("shot.png"), "-o", "--output", help="PNG to write."),
     size: str = typer.Option("1600x900", help="Window size WxH."),
+    settle: float = typer.Option(1.0, min=0.0, max=120.0, help="Seconds to let the viewer draw before the shot."),
 ):
     """Render a recording with the real Rerun viewer, headless, to a PNG."""
     from repro.viz.inspect import check_recording
@@ -84,4 +85,4 @@ def record_screenshot(
     if not (len(size.split("x")) == 2 and all(p.isdigit() and 0 < int(p) <= 8192 for p in size.split("x"))):
         fail(f"--size: expected WxH in pixels, e.g. 1600x900 (got {size!r})")
     check_recording(path)
-    console.print(f"screenshot: {screenshot(path, output, time_s, size)}")
+    console.print(f"screenshot: {screenshot(path, output, time_s, size, settle_s=settle)}")

@@ -42,7 +42,12 @@ def _free_port() -> int:
 
 
 def screenshot(
-    recording: str | Path, out: str | Path, time_s: float | None = None, size: str = "1600x900", timeout_s: float = 60.0
+    recording: str | Path,
+    out: str | Path,
+    time_s: float | None = None,
+    size: str = "1600x900",
+    timeout_s: float = 60.0,
+    settle_s: float = 1.0,
 ) -> Path:
     from rerun.experimental import ViewerClient
 
@@ -90,7 +95,7 @@ def screenshot(
         time.sleep(0.5)
         if time_s is not None:
             client.set_time("sim_time", duration=float(time_s), play_state="paused")
-            time.sleep(1.0)
+        time.sleep(settle_s)  # let it draw (a large recording on a busy machine needs longer)
         client.save_screenshot(str(out))
         t_end = time.monotonic() + 10
         while not out.exists() and time.monotonic() < t_end:
