@@ -148,7 +148,8 @@ case "$target" in
     done
     # issue 40's attempts at a residual that forms the V fast (seed 0 of each): Fig. 7's V, seed 0
     c=$("$PY" -c "from repro import registry; print(registry.FORMING_RESIDUAL)")
-    for id in $("$PY" -c "from repro import runs; print(' '.join(r.id for r in runs.runs(tag='residual-forming-attempt')))"); do
+    for id in $("$PY" -c "from repro import runs; print(' '.join(r.id for r in runs.runs(tag='residual-forming-attempt')))") \
+      "$c/seed0" "$c/seed1" "$c/seed2"; do
       "$VENV/bin/repro" eval v-shape --controller "$c" --checkpoint "checkpoints/$id" \
         --out "results/diagnostics/residual_forming/${id#ablations/}"
     done
@@ -158,6 +159,9 @@ case "$target" in
         --record "results/formations/$f/$f.rrd"
     done
     "$VENV/bin/repro" eval formation-cost --controller pid_tuned --sizes 2,5,10,20,35,50,75,100 --out results/formations/cost
+    for c in $("$PY" -c "from repro import registry; print(registry.STRING_REFERENCES[1], registry.STRING_RESIDUAL)"); do
+      "$VENV/bin/repro" eval formation-cost --controller "$c" --sizes 100 --out "results/formations/cost_100/$c"
+    done
     "$VENV/bin/repro" figure strings --out results
     exec "$VENV/bin/repro" report ;;
   bench)

@@ -1341,6 +1341,20 @@ runs:
   tags:
   - residual-forming-attempt
   label: 'bound 1.0, 480k env steps'
+- id: rsac_residual_forming/seed1
+  role: shipped
+  config: configs/train/rsac_residual_forming.yaml
+  commit: fa7f726c38577271369ad7a643997369e28dae9d
+  seed: 1
+  tags: []
+  label: 'rsac_residual_forming, bound 1.0, Fig. 7 start offsets, chains 1-5 (issue 40)'
+- id: rsac_residual_forming/seed2
+  role: shipped
+  config: configs/train/rsac_residual_forming.yaml
+  commit: fa7f726c38577271369ad7a643997369e28dae9d
+  seed: 2
+  tags: []
+  label: 'rsac_residual_forming, bound 1.0, Fig. 7 start offsets, chains 1-5 (issue 40)'
 # ---------------------------------------------------------------------------------------------------------------
 # variants: the measured variants of RESULTS.md (repro eval ablations; ./reproduce.sh ablations), read by
 # repro.experiments.ablations through repro.runs.

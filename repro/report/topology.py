@@ -166,12 +166,13 @@ def forming_table(results: Path) -> str:
             f"| `{r.id}` | {r.label} | {when(s.get('time_to_form_s'))} | {when(s.get('time_to_settle_s'))} | "
             f"{_mean(s):.3f} |"
         )
-    s = load_json(Path(results) / R.V_SHAPE / FORMING_LEARNED / R.SUMMARY)  # the shipped seed 0 (fig7-forms)
-    if s is not None:
-        lines.append(
-            f"| `{FORMING_LEARNED}/seed0` | **shipped**: bound 1.0 | {when(s.get('time_to_form_s'))} | "
-            f"{when(s.get('time_to_settle_s'))} | {_mean(s):.3f} |"
-        )
+    for k in range(3):  # the shipped recipe's weight seeds
+        s = load_json(root / FORMING_LEARNED / f"seed{k}" / R.SUMMARY)
+        if s is not None:
+            lines.append(
+                f"| `{FORMING_LEARNED}/seed{k}` | **shipped**: bound 1.0 | {when(s.get('time_to_form_s'))} | "
+                f"{when(s.get('time_to_settle_s'))} | {_mean(s):.3f} |"
+            )
     return "\n".join(lines) + "\n"
 
 
@@ -188,8 +189,52 @@ def forming_bound_line(results: Path) -> str:
     return f"{b['bound_s']:.2f} s ({b['bound_control_periods_s']:.1f} s on the 0.1 s control grid; {per})"
 
 
+COST_100_DIR = "cost_100"  # results/formations/<this>/<controller>/cost.json (repro eval formation-cost --sizes 100)
+
+
+def _cost_100(results: Path) -> dict[str, dict]:
+    out = {}
+    for c in (registry.STRING_REFERENCES[1], STRING_LEARNED):
+        j = load_json(Path(results) / R.FORMATIONS / COST_100_DIR / c / "cost.json")
+        if j and j.get("rows"):
+            out[c] = j["rows"][0]
+    return out
+
+
+def cost_100_line(results: Path) -> str:
+    rows = _cost_100(results)
+    if not rows:
+        return "(100 robots: not measured yet, `repro eval formation-cost --sizes 100`)."
+    return (
+        "at 100 robots "
+        + "; ".join(
+            f"`{c}` {r['wall_per_control_step_ms']:.1f} ms a 100 ms step ({r['realtime_factor']:.1f}x real time)"
+            for c, r in rows.items()
+        )
+        + "."
+    )
+
+
+def cost_100_detail(results: Path) -> str:
+    rows = _cost_100(results)
+    if not rows:
+        return "(not measured yet)."
+    parts = []
+    for c, r in rows.items():
+        ctrl_ms = r["controller_per_follower_us"] * r["followers"] / 1e3
+        rest = r["wall_per_control_step_ms"] - ctrl_ms
+        parts.append(
+            f"`{c}`: {r['wall_per_control_step_ms']:.1f} ms a step, {r['realtime_factor']:.1f}x faster than real "
+            f"time; its {r['followers']} controllers {ctrl_ms:.1f} ms ({r['controller_per_follower_us']:.0f} µs each, "
+            f"median), the physics and the env's bookkeeping the other {rest:.1f} ms"
+        )
+    return "; ".join(parts) + "."
+
+
 def values(results: Path) -> dict[str, str]:
     return {
+        "COST_100_LINE": cost_100_line(results),
+        "COST_100_DETAIL": cost_100_detail(results),
         "FORMING_BOUND_LINE": forming_bound_line(results),
         "TOPOLOGY_BAR_TABLE": bar_table(results),
         "TOPOLOGY_BAR_VERDICT": bar_verdict(results),
