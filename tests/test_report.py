@@ -183,7 +183,7 @@ def test_the_topology_bar_takes_the_median_over_seeds_against_the_string_referen
     assert rows[100]["lost"] == 1 and not rows[100]["met"]  # one follower lost in one seed's episodes fails it
     table = RT.bar_table(tmp_path)
     assert "**met**" in table and "no: lost" in table
-    assert RT.bar_verdict(tmp_path).startswith("the bar holds at 50 of 50, 100 robots")
+    assert RT.bar_verdict(tmp_path).startswith("the bar holds on the 50-robot column only")
 
 
 def test_the_randomisation_split_table_compares_each_run_with_its_shipped_seed_and_the_references(tmp_path):

@@ -114,10 +114,13 @@ def bar_verdict(results: Path) -> str:
         if goal
         else ""
     )
-    return (
-        f"the bar holds at {', '.join(map(str, met)) or 'neither column'} of "
-        f"{', '.join(str(r['robots']) for r in rows)} robots{goal_txt}"
+    sizes = [r["robots"] for r in rows]
+    where = (
+        "on every column (" + " and ".join(map(str, sizes)) + " robots)"
+        if met == sizes
+        else ("on the " + " and ".join(map(str, met)) + "-robot column only" if met else "on no column")
     )
+    return f"the bar holds {where}{goal_txt}"
 
 
 def _attempt_runs(tag: str) -> list:
@@ -228,6 +231,16 @@ def cost_100_detail(results: Path) -> str:
             f"time; its {r['followers']} controllers {ctrl_ms:.1f} ms ({r['controller_per_follower_us']:.0f} µs each, "
             f"median), the physics and the env's bookkeeping the other {rest:.1f} ms"
         )
+    bench = load_json(Path(results) / R.BENCHMARKS / "column_100.json")
+    if bench:
+        med = {b["param"]: b["stats"]["median"] * 1e3 for b in bench.get("benchmarks", []) if b.get("param")}
+        if med:
+            parts.append(
+                "the bare step without the rollout's trace (`test_column_100_control_step`, pytest-benchmark, "
+                "results/benchmarks/column_100.json): "
+                + ", ".join(f"`{c}` {ms:.1f} ms" for c, ms in med.items())
+                + "; the rest of a rollout's step is its bookkeeping (the trace, the telemetry)"
+            )
     return "; ".join(parts) + "."
 
 
