@@ -31,6 +31,7 @@ import numpy as np
 
 from repro.config import EnvConfig, FormationConfig
 from repro.envs import task as T
+from repro.envs.formation import validate_tree
 from repro.experiments.formation import FORM_DISTANCE_M, depths
 
 DT_S = 0.005  # the bound's time grid
@@ -53,18 +54,17 @@ def top_speed(env_cfg: EnvConfig) -> float:
 
 
 def _root_path(formation: FormationConfig, times: np.ndarray) -> np.ndarray:
-    """(len(times), 3) the root's pose along its scripted path (body-frame twists, integrated exactly per step)."""
-    root = next(r for r in formation.robots if r not in {e.follower for e in formation.edges})
-    p0 = formation.initial_poses[root]
+    """(len(times), 3) the root's pose along its scripted path (body-frame twists, Euler steps of DT_S)."""
+    p0 = formation.initial_poses[validate_tree(formation)]
     x, y, th = p0.x, p0.y, math.radians(p0.theta_deg)
     out = np.empty((len(times), 3))
     seg_end = np.cumsum([s.duration_s for s in formation.leader_path])
     for k, t in enumerate(times):
         out[k] = (x, y, th)
         i = int(np.searchsorted(seg_end, t, side="right"))
-        s = formation.leader_path[min(i, len(formation.leader_path) - 1)] if formation.leader_path else None
-        if s is None or i >= len(formation.leader_path):
+        if i >= len(formation.leader_path):  # the path has ended: the root stands
             continue
+        s = formation.leader_path[i]
         x += DT_S * (s.vx * math.cos(th) - s.vy * math.sin(th))
         y += DT_S * (s.vx * math.sin(th) + s.vy * math.cos(th))
         th += DT_S * s.wz
@@ -107,8 +107,7 @@ def forming_bound(formation: FormationConfig, env_cfg: EnvConfig, tol: float = F
     dep = depths(formation)
     edges = {e.follower: e for e in formation.edges}
     pose: dict[str, np.ndarray | None] = dict.fromkeys(formation.robots)
-    root = next(r for r in formation.robots if r not in edges)
-    pose[root] = _root_path(formation, times)
+    pose[validate_tree(formation)] = _root_path(formation, times)
     delay = env_cfg.sensing.delay_s
     per: dict[str, dict] = {}
     for f in sorted(edges, key=lambda n: dep[n]):  # leaders first

@@ -152,17 +152,17 @@ def observer_string_law() -> str:
 SEEDS_DIR = "seeds"  # results/formations/seeds/<column>/<controller>/seed<k>/summary.json
 
 
-def _seed_summaries(results: Path, column: str, controller: str) -> dict[int, dict]:
+def seed_summaries(results: Path, column: str, controller: str) -> dict[int, dict]:
     root = Path(results) / R.FORMATIONS / SEEDS_DIR / column / controller
     found = {int(d.name[4:]): load_json(d / R.SUMMARY) for d in sorted(root.glob("seed*")) if d.name[4:].isdigit()}
     return {k: v for k, v in found.items() if v}
 
 
-def _mean(s: dict) -> float:
+def column_mean(s: dict) -> float:
     return s["distance_error_mean_m"]
 
 
-def _ratio(s: dict) -> float:
+def last_over_first(s: dict) -> float:
     return s["string_stability"]["last_over_first_mean"]
 
 
@@ -180,10 +180,10 @@ def seeds_table(results: Path) -> str:
     ]
     for c, topo in registry.string_seed_runs():
         for n in S.SIZES:
-            ss = list(_seed_summaries(results, S.column_name(n, topo), c).values())
+            ss = list(seed_summaries(results, S.column_name(n, topo), c).values())
             if not ss:
                 continue
-            mean, ratio = [_mean(s) for s in ss], [_ratio(s) for s in ss]
+            mean, ratio = [column_mean(s) for s in ss], [last_over_first(s) for s in ss]
             rows.append(
                 f"| {registry.label(c)} | {topo} | {n} | {' / '.join(f'{x:.3f}' for x in mean)} "
                 f"({np.median(mean):.3f}) | "
@@ -200,16 +200,17 @@ def trained_verdict(results: Path, n: int = S.LONGEST) -> str:
     base's (the one change: the collection scene), and how many seeds meet the bar."""
     out = []
     for c, base in registry.STRING_TRAINED.items():
-        mine = list(_seed_summaries(results, _own_column(n, c), c).values())
-        ref = list(_seed_summaries(results, _own_column(n, base), base).values())
+        mine = list(seed_summaries(results, _own_column(n, c), c).values())
+        ref = list(seed_summaries(results, _own_column(n, base), base).values())
         if not mine or not ref:
             continue
         med = lambda ss, key: float(np.median([key(s) for s in ss]))
         out.append(
-            f"{registry.label(c)} ({registry.get(c).topology}): median column mean {med(mine, _mean):.3f} m, "
-            f"last/first {med(mine, _ratio):.2f}, {med(mine, S.lost_total):.0f} followers lost over 3 episodes, "
+            f"{registry.label(c)} ({registry.get(c).topology}): median column mean {med(mine, column_mean):.3f} m, "
+            f"last/first {med(mine, last_over_first):.2f}, {med(mine, S.lost_total):.0f} followers lost over 3 "
+            "episodes, "
             f"{sum(map(S.meets_bar, mine))} of {len(mine)} seeds meeting the bar, against the pair-trained "
-            f"{registry.label(base)}'s {med(ref, _mean):.3f} m, {med(ref, _ratio):.2f} and "
+            f"{registry.label(base)}'s {med(ref, column_mean):.3f} m, {med(ref, last_over_first):.2f} and "
             f"{med(ref, S.lost_total):.0f} lost "
             f"({sum(map(S.meets_bar, ref))} of {len(ref)} seeds)"
         )
@@ -224,7 +225,7 @@ def best_checkpoint_line(results: Path) -> str:
     """Seed 0 of each string-trained controller with the best-evaluated weights of its run instead of its last
     (the one change), against the shipped last weights on the same column."""
     out = []
-    fmt = lambda s: f"{_mean(s):.3f} m, last/first {_ratio(s):.2f}, {S.lost_total(s)} lost"
+    fmt = lambda s: f"{column_mean(s):.3f} m, last/first {last_over_first(s):.2f}, {S.lost_total(s)} lost"
     for c in registry.STRING_TRAINED:
         for n in S.SIZES:
             col = _own_column(n, c)

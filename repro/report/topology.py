@@ -12,6 +12,9 @@ from repro import results as R
 from repro import runs as catalogue
 from repro.experiments import strings as S
 from repro.report.common import load_json
+from repro.report.strings import column_mean as _mean
+from repro.report.strings import last_over_first as _ratio
+from repro.report.strings import seed_summaries
 
 STRING_LEARNED = registry.STRING_RESIDUAL
 FORMING_LEARNED = registry.FORMING_RESIDUAL
@@ -22,34 +25,17 @@ FORMING_DIR = "residual_forming"  # results/diagnostics/<this>/<run id>/summary.
 ATTEMPT_TAG, FORMING_TAG = "residual-string-attempt", "residual-forming-attempt"
 
 
-def _lost(s: dict) -> int:
-    return S.lost_total(s)
-
-
-def _ratio(s: dict) -> float:
-    return float(s["string_stability"]["last_over_first_mean"])
-
-
-def _mean(s: dict) -> float:
-    return float(s["distance_error_mean_m"])
-
-
-def seed_summaries(results: Path, n: int, controller: str = STRING_LEARNED) -> list[dict]:
-    root = Path(results) / R.FORMATIONS / "seeds" / S.column_name(n) / controller
-    return [s for s in (load_json(d / R.SUMMARY) for d in sorted(root.glob("seed*"))) if s]
-
-
 def bar_rows(results: Path) -> list[dict]:
     """Per bar column: the learned residual's median over weight seeds (3 episodes each) against pid_observer_string's
     3 episodes, and whether each bar item holds."""
     out = []
     for n in BAR_SIZES:
-        seeds = seed_summaries(results, n)
+        seeds = list(seed_summaries(results, S.column_name(n), STRING_LEARNED).values())
         ref = S.column_summaries(results, S.column_name(n)).get(registry.STRING_REFERENCES[1])
         if not seeds or ref is None:
             continue
         mean, ratio = float(np.median([_mean(s) for s in seeds])), float(np.median([_ratio(s) for s in seeds]))
-        lost = sum(_lost(s) for s in seeds)
+        lost = sum(S.lost_total(s) for s in seeds)
         peak = float(np.median([s["string_stability"].get("successive_peak_ratio_max", np.nan) for s in seeds]))
         out.append(
             {
@@ -59,10 +45,10 @@ def bar_rows(results: Path) -> list[dict]:
                 "ratio": ratio,
                 "lost": lost,
                 "peak_ratio": peak,
-                "per_seed": [(_mean(s), _ratio(s), _lost(s)) for s in seeds],
+                "per_seed": [(_mean(s), _ratio(s), S.lost_total(s)) for s in seeds],
                 "ref_mean": _mean(ref),
                 "ref_ratio": _ratio(ref),
-                "ref_lost": _lost(ref),
+                "ref_lost": S.lost_total(ref),
                 "ref_peak_ratio": ref["string_stability"].get("successive_peak_ratio_max", float("nan")),
                 "met": lost == 0 and ratio <= 1.0 and mean < _mean(ref),
             }
@@ -81,19 +67,8 @@ def bar_table(results: Path) -> str:
     ]
     for r in rows:
         per = " / ".join(f"{m:.3f}, {q:.2f}, {lo}" for m, q, lo in r["per_seed"])
-        why = (
-            []
-            if r["met"]
-            else [
-                k
-                for k, bad in (
-                    ("lost", r["lost"]),
-                    ("last/first", r["ratio"] > 1.0),
-                    ("mean", r["mean"] >= r["ref_mean"]),
-                )
-                if bad
-            ]
-        )
+        checks = (("lost", r["lost"] > 0), ("last/first", r["ratio"] > 1.0), ("mean", r["mean"] >= r["ref_mean"]))
+        why = [k for k, bad in checks if bad]
         lines.append(
             f"| {r['robots']} | {per} | {r['mean']:.3f}, {r['ratio']:.2f}, {r['peak_ratio']:.2f} | "
             f"{r['ref_mean']:.3f}, {r['ref_ratio']:.2f}, {r['ref_lost']}, {r['ref_peak_ratio']:.2f} | "
@@ -148,7 +123,7 @@ def attempts_table(results: Path) -> str:
                 cells.append("-")
                 continue
             head = f"{S.score(s):.3f}, " if col == ATTEMPT_COLUMNS[0] else ""
-            cells.append(f"{head}{_mean(s):.3f}, {_ratio(s):.2f}, {_lost(s)}")
+            cells.append(f"{head}{_mean(s):.3f}, {_ratio(s):.2f}, {S.lost_total(s)}")
         lines.append(f"| `{rid}` | {label} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 
