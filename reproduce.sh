@@ -134,17 +134,20 @@ case "$target" in
       "$VENV/bin/repro" eval formation --formation "configs/formations/column_$n.yaml" --controller "$c" --checkpoint "$d" \
         --episodes 3 --out "results/formations/seeds/column_$n/$c/$(basename "$d")"
     done; done
-    # issue 40's attempts at the string residual (seed 0 of each, the runs catalogue's tag): the tuning column on the
-    # tuning seeds (how the recipe was chosen), the 50- and 100-robot columns on seed 0; and the base alone the same way
-    for id in "$c" "$c/seed0" $("$PY" -c "from repro import runs; print(' '.join(r.id for r in runs.runs(tag='residual-string-attempt')))"); do
-      out="results/diagnostics/residual_string/${id#ablations/}"; ck=(--checkpoint "checkpoints/$id"); ctl="$c"
-      [ "$id" = "$c" ] && { out=results/diagnostics/residual_string/pid_observer_string; ck=(); ctl=pid_observer_string; }
-      "$VENV/bin/repro" eval formation --formation configs/formations/column_20.yaml --controller "$ctl" "${ck[@]}" \
+    # issue 40's attempts at the string residual (seed 0 of each, the runs catalogue's tag) and the base alone: the
+    # tuning column on the tuning seeds (how the recipe was chosen), the 50- and 100-robot columns on seed 0
+    attempt() {  # attempt OUT CONTROLLER [--checkpoint DIR]
+      local out=$1; shift
+      "$VENV/bin/repro" eval formation --formation configs/formations/column_20.yaml --controller "$@" \
         --seed 1000 --episodes 2 --out "$out/column_20"
       for n in 50 100; do
-        "$VENV/bin/repro" eval formation --formation "configs/formations/column_$n.yaml" --controller "$ctl" "${ck[@]}" \
+        "$VENV/bin/repro" eval formation --formation "configs/formations/column_$n.yaml" --controller "$@" \
           --episodes 1 --out "$out/column_$n"
       done
+    }
+    attempt results/diagnostics/residual_string/pid_observer_string "$("$PY" -c "from repro import registry; print(registry.STRING_REFERENCES[1])")"
+    for id in "$c/seed0" $("$PY" -c "from repro import runs; print(' '.join(r.id for r in runs.runs(tag='residual-string-attempt')))"); do
+      attempt "results/diagnostics/residual_string/${id#ablations/}" "$c" --checkpoint "checkpoints/$id"
     done
     # issue 40's attempts at a residual that forms the V fast (seed 0 of each): Fig. 7's V, seed 0
     c=$("$PY" -c "from repro import registry; print(registry.FORMING_RESIDUAL)")
