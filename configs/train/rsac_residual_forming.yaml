@@ -8,7 +8,7 @@
 #   at 0.75, 2.2 s at 1.0; at 1.0 on 8 s episodes, or with 480k env steps, it no longer held the V (docs/diagnosis.md).
 # The same content as configs/ablations/rsac_residual_forming_bound1.yaml, which trained seed 0. collect_workers 0 and the
 # last weights (weights: final), as every chain-trained entry. A forming specialist: at the paper's random-motion point
-# (1.0 m/s) seed 0 is at 0.078 m against its base's 0.050 m.
+# (1.0 m/s) seed 0 is at 0.078 m against its base's 0.050 m (docs/probes/string_residual_probe.py).
 algo: rsac
 total_steps: 240000
 warmup_steps: 2000

@@ -7,7 +7,7 @@
 #   lateral bias against its leader, which adds up along a predecessor column (it lost 7-28 of 49 followers);
 # - chains of 5, 10 and 15 followers (30 streams, 33 robots in one scene) instead of 1-5.
 # Chosen over the vx residual with string_penalty 2 on the tuning column only (column_20, tuning seeds 1000-1001, the
-# score of `repro tune string`, median over 3 weight seeds: 0.207 against 0.213). The same content as
+# score of `repro tune string`, median over 3 weight seeds: 0.207 against 0.213; docs/probes/string_residual_probe.py). The same content as
 # configs/ablations/rsac_residual_string_vx_deep.yaml, which trained the shipped seeds.
 # collect_workers 0 (the chain scene steps in the learner's process; chains reset whole) and the last weights
 # (registry weights: final), as rsac_chain: a pair's tuning motions do not show what a column amplifies.
