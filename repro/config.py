@@ -648,6 +648,10 @@ class HypothesisBank(_Model):
     # 0.18.0: the command blended toward a plain PID on the raw measured error where the sensor is noisy or packets are
     # lost (``RawPIDBlendConfig``); None = the observer-PID alone (0.17.0 and before)
     blend: RawPIDBlendConfig | None = None
+    # issue 39: how each filter predicts its slot -- on a straight line ("constant_velocity", 0.20.0 and before) or in
+    # a coordinated turn ("coordinated_turn": the velocity turns at the estimated yaw rate, so through an outage of
+    # seconds a slot swung round by a turning leader is predicted on its circle)
+    motion_model: Literal["constant_velocity", "coordinated_turn"] = "constant_velocity"
 
     def sigmas(self) -> list[float]:
         lo, hi = max(self.noise_m.low, 1e-4), self.noise_m.high

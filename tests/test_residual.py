@@ -315,6 +315,60 @@ def test_kalman_bank_scores_each_filter_by_its_prediction_h_periods_ahead():
     assert miss[1] < miss[0]  # under 5 cm of noise the 5 cm filter predicts better than the 5 mm one
 
 
+def test_coordinated_turn_predicts_a_slot_carried_round_by_a_turning_leader():
+    """extrapolate(turn=True) is the closed form of a point fixed in a leader frame that moves at a constant body
+    twist (the slot 2 m behind a leader turning on the spot, and one behind a leader on an arc), for any horizon; at
+    w = 0 it is the constant-velocity line. A bank with turn=True, measuring such a slot exactly, then predicts it
+    through an outage of 3 s to a millimetre, where the straight line misses by metres."""
+    from repro.control.adaptive_observer import KalmanBank, extrapolate
+    from repro.control.observer import ObserverParams
+
+    def slot(t: float, u: float, v: float, w: float, offset=(-2.0, 0.0)) -> np.ndarray:
+        # the leader starts at the origin, heading 0, at body twist (u, v, w); the slot is at `offset` in its frame
+        th = w * t
+        if abs(w) < 1e-12:
+            x, y = u * t, v * t
+        else:
+            x = (u * np.sin(th) - v * (1 - np.cos(th))) / w
+            y = (u * (1 - np.cos(th)) + v * np.sin(th)) / w
+        c, s = np.cos(th), np.sin(th)
+        return np.array([x + c * offset[0] - s * offset[1], y + s * offset[0] + c * offset[1], th])
+
+    def state(t, u, v, w):  # position and heading, and the slot's velocity by a central difference
+        h = 1e-6
+        p = slot(t, u, v, w)
+        vel = (slot(t + h, u, v, w) - slot(t - h, u, v, w)) / (2 * h)
+        return np.concatenate([p, vel])
+
+    for u, v, w in ((0.0, 0.0, 0.5), (0.8, 0.0, 0.3), (0.5, 0.4, -0.4), (1.0, 0.2, 0.0)):
+        for horizon in (0.1, 0.5, 3.0):
+            got = extrapolate(state(1.0, u, v, w), horizon, True)
+            np.testing.assert_allclose(got, state(1.0 + horizon, u, v, w), atol=1e-6)
+    x = state(0.0, 1.0, 0.2, 0.0)
+    np.testing.assert_allclose(extrapolate(x, 2.0, True), extrapolate(x, 2.0, False), atol=1e-12)
+
+    misses = {}
+    for turn in (False, True):
+        bank = KalmanBank(0.1, ObserverParams(0.1, 0.3, 1.0), 1, np.array([0.005]), turn=turn)
+        for k in range(50):  # 5 s measured exactly, then 3 s without a packet
+            bank.step(slot(0.1 * k, 0.0, 0.0, 0.5)[None, :])
+        for _ in range(30):
+            bank.step(None)
+        misses[turn] = float(np.hypot(*(bank.x[0, 0, :2] - slot(0.1 * 79, 0.0, 0.0, 0.5)[:2])))
+    assert misses[True] < 0.01 < 1.0 < misses[False], misses
+
+
+def test_adaptive_observer_default_motion_model_is_the_straight_line():
+    """A config without ``bank.motion_model`` (every pinned base of 0.20.0 and before) builds the constant-velocity
+    bank, so a residual pinned to it runs on the filters it was trained with."""
+    from repro.config import HypothesisBank
+
+    bank = HypothesisBank.model_validate(
+        {"delay_s": {"low": 0.0, "high": 0.5}, "noise_m": {"low": 0.005, "high": 0.05}}
+    )
+    assert bank.motion_model == "constant_velocity"
+
+
 def test_adaptive_observer_bank_matches_the_training_ranges():
     """The ranges it is built for are the randomised training ranges (configs/env_randomized.yaml)."""
     from repro.config import load_adaptive_observer_config

@@ -33,6 +33,12 @@ def tune_cmd(
         help="observer-adaptive: keep the three recorded stages, run only stage 4 (issue 39): the bank's forgetting x "
         "the blend's outage ramp, with time-varying links (delay steps, bursts, jitter) among the conditions.",
     ),
+    motion_only: bool = typer.Option(
+        False,
+        "--motion-only",
+        help="observer-adaptive: keep the four recorded stages, run only stage 5 (issue 39): the filters' motion model "
+        "(straight line or coordinated turn) x the bank's forgetting, on stage 4's conditions.",
+    ),
 ):
     """The documented one-time tuning of a classical reference controller (tuning seeds only)."""
     if what not in ("observer", "observer-adaptive", "string"):
@@ -55,12 +61,18 @@ def tune_cmd(
                 f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}"
             )
             return
-        if what == "observer-adaptive" and network_only:
+        if what == "observer-adaptive" and (motion_only or network_only):
             out = out or path_of(registry.ADAPTIVE_CLASSICAL)
-            task = bar.add_task("tuning pid_observer_adaptive, stage 4", total=TO.NETWORK_GRID_SIZE)
-            best = TO.run_network_stage(env_cfg, out, progress=lambda: bar.advance(task))
+            stage, size, run = (
+                (5, TO.MOTION_GRID_SIZE, TO.run_motion_stage)
+                if motion_only
+                else (4, TO.NETWORK_GRID_SIZE, TO.run_network_stage)
+            )
+            task = bar.add_task(f"tuning pid_observer_adaptive, stage {stage}", total=size)
+            best = run(env_cfg, out, progress=lambda: bar.advance(task))
+            chosen = ", ".join(f"{k} {v}" for k, v in best.items() if k not in ("score", "distance_m", "angle_deg"))
             console.print(
-                f"pid_observer_adaptive stage 4: forgetting {best['forgetting']}, outage ramp {best['outage']} "
+                f"pid_observer_adaptive stage {stage}: {chosen} "
                 f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}"
             )
             return

@@ -57,16 +57,48 @@ from repro.control.pid import PIDController, PIDGains
 from repro.envs import task as T
 
 
+def extrapolate(x: np.ndarray, t: float, turn: bool) -> np.ndarray:
+    """States (..., 6) = (x, y, psi, vx, vy, w) ``t`` seconds ahead, at constant velocity or, with ``turn``, in a
+    coordinated turn (Bar-Shalom et al. 2001, sec. 11.7): the velocity vector rotates at the yaw rate w, so a slot
+    that a leader carries round at a constant body twist -- a point fixed in the leader's frame moves on a circle --
+    is predicted on its circle, not on the tangent. A new array; for |w t| < 1e-9 both are the same straight line."""
+    out = np.array(x, dtype=float, copy=True)
+    if not turn:
+        out[..., :3] += t * out[..., 3:]
+        return out
+    vx, vy, w = x[..., 3], x[..., 4], x[..., 5]
+    a = w * t
+    small = np.abs(a) < 1e-9
+    w_safe = np.where(small, 1.0, w)
+    sin_a, cos_a = np.sin(a), np.cos(a)
+    s_over_w = np.where(small, t, sin_a / w_safe)  # the integral of cos(w tau) over [0, t]
+    c_over_w = np.where(small, 0.0, (1.0 - cos_a) / w_safe)  # the integral of sin(w tau)
+    out[..., 0] += s_over_w * vx - c_over_w * vy
+    out[..., 1] += c_over_w * vx + s_over_w * vy
+    out[..., 2] += a
+    out[..., 3] = cos_a * vx - sin_a * vy
+    out[..., 4] = sin_a * vx + cos_a * vy
+    return out
+
+
 class KalmanBank:
     """Constant-velocity Kalman filters on (x, y, psi, vx, vy, w), one per (delay, sigma) hypothesis, stepped
     together (numpy, batched). A filter's covariance does not depend on its measurements, only on its sigma and
     on which packets arrived -- the same for every delay -- so the bank keeps one covariance per sigma. The model
     (F, Q, R and the initial covariance) is block-diagonal per axis, so each covariance is three 2x2 blocks
     (position, velocity) and the innovation covariance is diagonal: the bank steps the blocks' four entries as
-    arrays (S, 3), the same arithmetic as the 6x6 matrix form without its zero products."""
+    arrays (S, 3), the same arithmetic as the 6x6 matrix form without its zero products.
 
-    def __init__(self, dt: float, params: ObserverParams, n_delays: int, sigmas: np.ndarray, horizon: int = 0):
+    ``turn`` (``bank.motion_model: coordinated_turn``, issue 39): the states are predicted in a coordinated turn
+    (:func:`extrapolate`) instead of on a straight line; the covariances stay the constant-velocity model's (the
+    turn's Jacobian couples x and y through w t, at most 0.15 rad a period here, and the bank's one covariance per
+    sigma depends on no state)."""
+
+    def __init__(
+        self, dt: float, params: ObserverParams, n_delays: int, sigmas: np.ndarray, horizon: int = 0, turn: bool = False
+    ):
         self.dt = dt
+        self.turn = bool(turn)
         # > 0: each step also measures how well every filter predicted this measurement ``horizon`` periods ago
         # (``prediction_sq``); it keeps that many posteriors
         self.horizon = int(horizon)
@@ -97,7 +129,10 @@ class KalmanBank:
                     self.past.append(self.x.copy())
             return np.zeros((self.n_delays, self.n_sigmas))
         dt, x = self.dt, self.x
-        x[..., :3] += x[..., 3:] * dt
+        if self.turn:
+            x[...] = extrapolate(x, dt, True)
+        else:
+            x[..., :3] += x[..., 3:] * dt
         a00, a01 = self.p00 + self.p10 * dt, self.p01 + self.p11 * dt  # F P
         self.p00 = a00 + a01 * dt + self.q00  # F P F' + Q
         self.p01 = a01 + self.q01
@@ -110,7 +145,8 @@ class KalmanBank:
         if self.horizon:
             h = min(self.horizon, len(self.past))
             then = self.past[-h]
-            miss = z[:, None, :] - (then[..., :3] + (h * dt) * then[..., 3:])
+            ahead = extrapolate(then, h * dt, True)[..., :3] if self.turn else then[..., :3] + (h * dt) * then[..., 3:]
+            miss = z[:, None, :] - ahead
             miss[..., 2] = (miss[..., 2] + math.pi) % (2 * math.pi) - math.pi
             self.prediction_sq = (miss * miss).sum(-1)
         innov = z[:, None, :] - x[..., :3]  # (D, S, 3)
@@ -291,8 +327,12 @@ class AdaptiveObserverPIDController(SlotTracking):
         evidence_horizon: int = 2,
         noise_hold_periods: int = 0,
         blend: RawPIDBlend | None = None,
+        motion_model: str = "constant_velocity",
     ):
         self.cfg, self.params = env_cfg, params
+        if motion_model not in ("constant_velocity", "coordinated_turn"):
+            raise ValueError(f"motion_model must be 'constant_velocity' or 'coordinated_turn', got {motion_model!r}")
+        self.turn = motion_model == "coordinated_turn"
         self.blend = blend  # None: the observer-PID alone
         dt = env_cfg.world.control_dt
         self.delays = np.array(delays_steps, dtype=int)  # hypothesis (i, j): delay delays[i], sensor sigma sigmas[j]
@@ -316,7 +356,12 @@ class AdaptiveObserverPIDController(SlotTracking):
         self.kp_of = self.pid.kp[None, :] * float(noise_gain_scale) ** frac[:, None]  # (S, 3)
         self.ki_of = self.pid.ki[None, :] * float(noise_gain_scale) ** frac[:, None]
         self.bank = KalmanBank(
-            dt, params, len(self.delays), self.sigmas, horizon=evidence_horizon if evidence == "prediction" else 0
+            dt,
+            params,
+            len(self.delays),
+            self.sigmas,
+            horizon=evidence_horizon if evidence == "prediction" else 0,
+            turn=self.turn,
         )
         self.odo = DriveOdometry(env_cfg)
         self.lo, self.hi = T.action_limits(env_cfg.robot)
@@ -380,7 +425,10 @@ class AdaptiveObserverPIDController(SlotTracking):
         i, d = self.best, int(self.hyp_delay[self.best])
         self.pid.kp, self.pid.ki = self.kp_of[i % len(self.sigmas)], self.ki_of[i % len(self.sigmas)]
         x = self.bank.x.reshape(-1, 6)[i].copy()
-        x[:3] += d * self.dt * x[3:]
+        if self.turn:
+            x = extrapolate(x, d * self.dt, True)
+        else:
+            x[:3] += d * self.dt * x[3:]
         if self.blend is None:
             return self.track(x)
         u = self.track(x, send=False)

@@ -78,6 +78,7 @@ def make_adaptive_observer(
         b.evidence_horizon,
         b.noise_hold_periods,
         raw_pid_blend(env_cfg, b.blend, files),
+        b.motion_model,
     )
 
 

@@ -294,6 +294,15 @@ NETWORK_GRID_SIZE = len(NETWORK_FORGETTING) * len(NETWORK_OUTAGE)
 # at 0.95, 100 % at 0.99), which the score does not see: the error it costs is in the score
 
 
+# stage 5 (0.21.0, issue 39): the filters' motion model. Through an outage of seconds a straight-line prediction sends
+# the follower down the tangent of the circle that a turning leader swings its slot round (measured on the evaluation
+# seeds that found it: at 30 % loss in bursts of factor 3, a 2.6 s outage in a rotational episode took the error from
+# 0.1 to 3.0 m); with the turn, the forgetting is chosen again
+MOTION_MODELS = ("constant_velocity", "coordinated_turn")
+MOTION_FORGETTING = (0.8, 0.9, 0.95, 0.99)
+MOTION_GRID_SIZE = len(MOTION_MODELS) * len(MOTION_FORGETTING)
+
+
 def network_conditions(env_cfg: EnvConfig) -> list[EnvConfig]:
     from repro.sim.condition import with_condition, with_link
 
@@ -318,10 +327,60 @@ def _score_network_point(args) -> dict:
     return {**point, "score": round(sc, 5), "distance_m": round(dist, 5), "angle_deg": round(ang, 4)}
 
 
+def _apply_network_point(doc: dict, pt: dict) -> None:
+    """A stage-4 point (forgetting, outage ramp) written into an adaptive observer config document."""
+    doc["bank"]["forgetting"] = pt["forgetting"]
+    if pt["outage"] is not None:
+        lo, hi, w = pt["outage"]
+        doc["bank"]["blend"].update({"outage_low": lo, "outage_high": hi, "weight_at_outage_high": w})
+
+
+def _apply_motion_point(doc: dict, pt: dict) -> None:
+    """A stage-5 point (motion model, forgetting) written into an adaptive observer config document."""
+    doc["bank"]["motion_model"] = pt["motion_model"]
+    doc["bank"]["forgetting"] = pt["forgetting"]
+
+
 def run_network_stage(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> dict:
     """Stage 4: over the recorded stages' winner, the bank's forgetting x the blend's outage ramp on the stage-3
     conditions plus a delay step up and down, loss bursts and jitter (tuning seeds); rewrite ``path`` with the winner
     and the grid under ``tuning.stage4``, the earlier stages as recorded."""
+    points: list[dict[str, Any]] = [
+        {"forgetting": f, "outage": None if o is None else list(o)} for f in NETWORK_FORGETTING for o in NETWORK_OUTAGE
+    ]
+    procedure = (
+        "repro tune observer-adaptive --network-only (0.19.0, issue 39): over the recorded "
+        f"winner, the bank's forgetting {list(NETWORK_FORGETTING)} x the blend's outage ramp {list(NETWORK_OUTAGE)} "
+        "(packets lost in a row: from 1 at outage_low to weight_at_outage_high at outage_high; None: off), on "
+        "stage 3's conditions plus a delay step 0.1 -> 0.35 s and 0.35 -> 0.1 s at t = 10 s, bursts (factor 5) at "
+        f"30 % loss and 0.07 s of jitter, x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)}; the choice: "
+        "the lowest score"
+    )
+    return _run_network_grid(
+        env_cfg, path, 4, "best_stage3", points, _apply_network_point, procedure, progress, workers
+    )
+
+
+def run_motion_stage(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> dict:
+    """Stage 5 (issue 39): over the recorded stage-4 winner, the filters' motion model (a straight line or a
+    coordinated turn) x the bank's forgetting, on stage 4's conditions and tuning seeds; rewrite ``path`` with the
+    winner and the grid under ``tuning.stage5``, the earlier stages as recorded."""
+    points: list[dict[str, Any]] = [
+        {"motion_model": m, "forgetting": f} for m in MOTION_MODELS for f in MOTION_FORGETTING
+    ]
+    procedure = (
+        "repro tune observer-adaptive --motion-only (0.21.0, issue 39): over the recorded stage-4 winner, the "
+        f"filters' motion model {list(MOTION_MODELS)} x the bank's forgetting {list(MOTION_FORGETTING)}, on stage "
+        f"4's conditions, x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)}; the choice: the lowest score"
+    )
+    return _run_network_grid(env_cfg, path, 5, "best_stage4", points, _apply_motion_point, procedure, progress, workers)
+
+
+def _run_network_grid(
+    env_cfg: EnvConfig, path, stage: int, needs: str, points: list[dict], apply, procedure: str, progress, workers: int
+) -> dict:
+    """Score ``points`` (each written into the recorded config by ``apply``) on the network conditions and tuning
+    seeds, keep the lowest score, and rewrite ``path`` with it and the grid under ``tuning.stage<stage>``."""
     import multiprocessing as mp
 
     import yaml
@@ -330,22 +389,19 @@ def run_network_stage(env_cfg: EnvConfig, path, progress=None, workers: int = 2)
 
     t0 = time.perf_counter()
     base = load_adaptive_observer_config(path)
-    if not base.tuning or "best_stage3" not in base.tuning:
-        raise ReproError(f"{path}: --network-only needs the first three stages recorded under tuning (best_stage3)")
+    flag = {4: "--network-only", 5: "--motion-only"}[stage]
+    if not base.tuning or needs not in base.tuning:
+        raise ReproError(f"{path}: {flag} needs the earlier stages recorded under tuning ({needs})")
     if base.bank.blend is None:
-        raise ReproError(f"{path}: stage 4 tunes the blend's outage ramp: the bank needs a blend")
-    points: list[dict[str, Any]] = [
-        {"forgetting": f, "outage": None if o is None else list(o)} for f in NETWORK_FORGETTING for o in NETWORK_OUTAGE
-    ]
-    jobs = []
-    for pt in points:
+        raise ReproError(f"{path}: stage {stage} tunes over the blend of stage 3: the bank needs a blend")
+
+    def doc_of(pt: dict) -> dict:
         doc = base.model_dump()
         doc.pop("tuning", None)
-        doc["bank"]["forgetting"] = pt["forgetting"]
-        if pt["outage"] is not None:
-            lo, hi, w = pt["outage"]
-            doc["bank"]["blend"].update({"outage_low": lo, "outage_high": hi, "weight_at_outage_high": w})
-        jobs.append((env_cfg.model_dump(), doc, pt))
+        apply(doc, pt)
+        return doc
+
+    jobs = [(env_cfg.model_dump(), doc_of(pt), pt) for pt in points]
     rows = []
     with mp.get_context("spawn").Pool(max(1, workers)) as pool:
         for row in pool.imap(_score_network_point, jobs):
@@ -354,22 +410,14 @@ def run_network_stage(env_cfg: EnvConfig, path, progress=None, workers: int = 2)
                 progress()
     best = min(rows, key=lambda r: r["score"])
     doc = base.model_dump()
-    doc["bank"]["forgetting"] = best["forgetting"]
-    if best["outage"] is not None:
-        lo, hi, w = best["outage"]
-        doc["bank"]["blend"].update({"outage_low": lo, "outage_high": hi, "weight_at_outage_high": w})
+    apply(doc, best)
     doc["tuning"] = {
         **(base.tuning or {}),
-        "stage4": rows,
-        "best_stage4": dict(best),
-        "procedure_stage4": "repro tune observer-adaptive --network-only (0.19.0, issue 39): over the recorded "
-        f"winner, the bank's forgetting {list(NETWORK_FORGETTING)} x the blend's outage ramp {list(NETWORK_OUTAGE)} "
-        "(packets lost in a row: from 1 at outage_low to weight_at_outage_high at outage_high; None: off), on "
-        "stage 3's conditions plus a delay step 0.1 -> 0.35 s and 0.35 -> 0.1 s at t = 10 s, bursts (factor 5) at "
-        f"30 % loss and 0.07 s of jitter, x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)}; the choice: "
-        "the lowest score",
-        "git_commit_stage4": git_commit(),
-        "wall_time_s_stage4": round(time.perf_counter() - t0, 1),
+        f"stage{stage}": rows,
+        f"best_stage{stage}": dict(best),
+        f"procedure_stage{stage}": procedure,
+        f"git_commit_stage{stage}": git_commit(),
+        f"wall_time_s_stage{stage}": round(time.perf_counter() - t0, 1),
     }
     head = (
         "# A reference, not a paper controller: pid_observer_adaptive (repro/control/adaptive_observer.py), the\n"
