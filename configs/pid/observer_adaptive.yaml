@@ -1205,6 +1205,59 @@ tuning:
     [0.8, 1.5] m/s, tuning seeds [1000, 1001, 1002, 1003, 1004]; the choice: the lowest score'
   git_commit_stage4: 2dbbe600fb7536b66d71655569809720e2cbcb76-dirty
   wall_time_s_stage4: 175.3
+  stage5:
+  - motion_model: constant_velocity
+    forgetting: 0.8
+    score: 0.0982
+    distance_m: 0.08879
+    angle_deg: 0.9406
+  - motion_model: constant_velocity
+    forgetting: 0.9
+    score: 0.09884
+    distance_m: 0.08952
+    angle_deg: 0.9325
+  - motion_model: constant_velocity
+    forgetting: 0.95
+    score: 0.09939
+    distance_m: 0.09027
+    angle_deg: 0.9122
+  - motion_model: constant_velocity
+    forgetting: 0.99
+    score: 0.10756
+    distance_m: 0.09785
+    angle_deg: 0.9707
+  - motion_model: coordinated_turn
+    forgetting: 0.8
+    score: 0.087
+    distance_m: 0.07769
+    angle_deg: 0.9302
+  - motion_model: coordinated_turn
+    forgetting: 0.9
+    score: 0.0874
+    distance_m: 0.07824
+    angle_deg: 0.9155
+  - motion_model: coordinated_turn
+    forgetting: 0.95
+    score: 0.08806
+    distance_m: 0.07918
+    angle_deg: 0.8882
+  - motion_model: coordinated_turn
+    forgetting: 0.99
+    score: 0.09908
+    distance_m: 0.08959
+    angle_deg: 0.9494
+  best_stage5:
+    motion_model: coordinated_turn
+    forgetting: 0.8
+    score: 0.087
+    distance_m: 0.07769
+    angle_deg: 0.9302
+  procedure_stage5: 'repro tune observer-adaptive --motion-only (0.21.0, issue 39): over the recorded stage-4 winner, the
+    filters'' motion model [''constant_velocity'', ''coordinated_turn''] x the bank''s forgetting [0.8, 0.9, 0.95, 0.99],
+    on stage 4''s conditions, x speeds [0.8, 1.5] m/s, tuning seeds [1000, 1001, 1002, 1003, 1004]; the choice: the lowest
+    score'
+  git_commit_stage5: 0cb9c9ae2d47cd3b65cb307eb82dbf7842d55e65
+  wall_time_s_stage5: 138.9
 bank:
   delay_s:
     low: 0.0
@@ -1233,3 +1286,4 @@ bank:
     loss_low: 0.2
     loss_high: 0.45
     weight_at_loss_high: 0.5
+  motion_model: coordinated_turn
