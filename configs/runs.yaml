@@ -1355,6 +1355,22 @@ runs:
   seed: 2
   tags: []
   label: 'rsac_residual_forming, bound 1.0, Fig. 7 start offsets, chains 1-5 (issue 40)'
+- id: ablations/rsac_residual_forming_pen025/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_forming_pen025.yaml
+  commit: 1bdcef216605cb96084ea16dd9a1b086989dd9de
+  seed: 0
+  tags:
+  - residual-forming-attempt
+  label: 'bound 1.0, residual L2 penalty 0.25'
+- id: ablations/rsac_residual_forming_caps025/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_forming_caps025.yaml
+  commit: 1bdcef216605cb96084ea16dd9a1b086989dd9de
+  seed: 0
+  tags:
+  - residual-forming-attempt
+  label: 'bound 1.0, CAPS 0.25'
 # ---------------------------------------------------------------------------------------------------------------
 # variants: the measured variants of RESULTS.md (repro eval ablations; ./reproduce.sh ablations), read by
 # repro.experiments.ablations through repro.runs.
