@@ -1371,6 +1371,14 @@ runs:
   tags:
   - residual-forming-attempt
   label: 'bound 1.0, CAPS 0.25'
+- id: ablations/rsac_residual_forming_turn/seed0
+  role: ablation
+  config: configs/train/rsac_residual_forming.yaml
+  commit: f7e318cf74e1581b3dc9865c5eb6f9f1db7e644c
+  seed: 0
+  tags:
+  - residual-forming-attempt
+  label: 'bound 1.0 on the coordinated-turn base (0.21.0)'
 # ---------------------------------------------------------------------------------------------------------------
 # variants: the measured variants of RESULTS.md (repro eval ablations; ./reproduce.sh ablations), read by
 # repro.experiments.ablations through repro.runs.
