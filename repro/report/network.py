@@ -109,7 +109,6 @@ def stamp_pays(results: Path) -> str:
 def stage4(results: Path) -> tuple[str, str]:
     """(stage 4's choice, what it cost the base at the stationary points): from ``configs/pid/observer_adaptive.yaml``
     (its ``tuning.stage4``) and ``results/diagnostics/adaptive_stage4.json`` (the rows before and after)."""
-    import json
 
     import yaml
 
@@ -126,24 +125,56 @@ def stage4(results: Path) -> tuple[str, str]:
     )
     if old is not None:
         choice += f" (score {best['score']:.4f} against 0.18.0's {old['score']:.4f}; its bank flickers more)"
-    path = Path(results) / "diagnostics" / "adaptive_stage4.json"
+    return choice, _cost(results, "adaptive_stage4.json", "0.18.0's")
+
+
+def _cost(results: Path, name: str, before: str) -> str:
+    """What a retuning changed at the base's committed one-axis points (``results/diagnostics/<name>``: its rows
+    before and after, written by ``docs/probes/adaptive_stage_rows.py``)."""
+    import json
+
+    path = Path(results) / "diagnostics" / name
     if not path.is_file():
-        return choice, "-"
-    pts = json.loads(path.read_text())["points"]
+        return "-"
+    pts = [p for p in json.loads(path.read_text())["points"] if p["axis"] not in NETWORK]
     worst = max(pts, key=lambda p: p["ratio"])
     ratios = sorted(p["ratio"] for p in pts)
-    cost = (
-        f"{ratios[len(ratios) // 2]:.2f}x 0.18.0's error at the median one-axis point, up to {worst['ratio']:.2f}x at "
-        f"{worst['axis']} {worst['value']:g}, no leader lost that was not before "
-        f"(`results/diagnostics/adaptive_stage4.json`)"
+    new_losses = [p for p in pts if p["lost_after"] > p["lost_before"]]
+    return (
+        f"{ratios[len(ratios) // 2]:.2f}x {before} error at the median one-axis point, up to {worst['ratio']:.2f}x at "
+        f"{worst['axis']} {worst['value']:g}, "
+        + (
+            "no leader lost that was not before"
+            if not new_losses
+            else "leaders lost that were not before at " + ", ".join(f"{p['axis']} {p['value']:g}" for p in new_losses)
+        )
+        + f" (`results/diagnostics/{name}`)"
     )
-    return choice, cost
+
+
+def stage5(results: Path) -> tuple[str, str]:
+    """(stage 5's choice of motion model and forgetting, what it changed at the base's one-axis points)."""
+    import yaml
+
+    cfg = yaml.safe_load(registry.get(registry.ADAPTIVE_CLASSICAL).pid_path.read_text())
+    rows = (cfg.get("tuning") or {}).get("stage5") or []
+    if not rows:
+        return "(not tuned yet: repro tune observer-adaptive --motion-only)", "-"
+    best = min(rows, key=lambda r: r["score"])
+    line = next((r for r in rows if r["motion_model"] == "constant_velocity" and r["forgetting"] == 0.8), None)
+    choice = f"{best['motion_model'].replace('_', ' ')}, forgetting {best['forgetting']:g}"
+    if line is not None:
+        choice += f" (score {best['score']:.4f} against the straight line's {line['score']:.4f})"
+    return choice, _cost(results, "adaptive_stage5.json", "0.20.0's")
 
 
 def values(results: Path) -> dict[str, Any]:
     b = bar(results)
     choice, cost = stage4(results)
+    choice5, cost5 = stage5(results)
     return {
+        "ADAPTIVE_STAGE5": choice5,
+        "ADAPTIVE_STAGE5_COST": cost5,
         "ADAPTIVE_STAGE4": choice,
         "ADAPTIVE_STATIONARY_COST": cost,
         "NETWORK_TABLE": table(results).strip(),
