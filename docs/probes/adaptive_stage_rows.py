@@ -17,17 +17,18 @@ CONTROLLER = "pid_observer_adaptive"
 
 
 def rows(doc: dict) -> dict:
-    return {(r["axis"], r["value"]): r for r in doc["median_rows"] if r["controller"] == CONTROLLER}
+    key = lambda v: tuple(v) if isinstance(v, list) else v  # the delay x loss grid's values are pairs
+    return {(r["axis"], key(r["value"])): r for r in doc["median_rows"] if r["controller"] == CONTROLLER}
 
 
 old = rows(json.loads(subprocess.run(["git", "show", f"{before_rev}:{SWEEP}"], capture_output=True, text=True, check=True).stdout))
 new = rows(json.loads(Path(SWEEP).read_text()))
 points = []
-for key in sorted(set(old) & set(new)):
+for key in sorted(set(old) & set(new), key=str):
     o, n = old[key], new[key]
     p = {
         "axis": key[0],
-        "value": key[1],
+        "value": list(key[1]) if isinstance(key[1], tuple) else key[1],
         "before_m": o["distance_m"],
         "after_m": n["distance_m"],
         "ratio": n["distance_m"] / o["distance_m"],
