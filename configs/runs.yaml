@@ -1379,6 +1379,30 @@ runs:
   tags:
   - residual-forming-attempt
   label: 'bound 1.0 on the coordinated-turn base (0.21.0)'
+- id: ablations/rsac_residual_network_turn/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_network_turn.yaml
+  commit: f7e318cf74e1581b3dc9865c5eb6f9f1db7e644c
+  seed: 0
+  tags:
+  - residual-network-turn
+  label: 'rsac_residual retrained on per-episode link schedules, on the coordinated-turn base (issue 39, 0.21.0)'
+- id: ablations/rsac_residual_network_turn/seed1
+  role: ablation
+  config: configs/ablations/rsac_residual_network_turn.yaml
+  commit: f7e318cf74e1581b3dc9865c5eb6f9f1db7e644c
+  seed: 1
+  tags:
+  - residual-network-turn
+  label: 'rsac_residual retrained on per-episode link schedules, on the coordinated-turn base (issue 39, 0.21.0)'
+- id: ablations/rsac_residual_network_turn/seed2
+  role: ablation
+  config: configs/ablations/rsac_residual_network_turn.yaml
+  commit: f7e318cf74e1581b3dc9865c5eb6f9f1db7e644c
+  seed: 2
+  tags:
+  - residual-network-turn
+  label: 'rsac_residual retrained on per-episode link schedules, on the coordinated-turn base (issue 39, 0.21.0)'
 # ---------------------------------------------------------------------------------------------------------------
 # variants: the measured variants of RESULTS.md (repro eval ablations; ./reproduce.sh ablations), read by
 # repro.experiments.ablations through repro.runs.
