@@ -517,39 +517,69 @@ runs:
   label: 0.15.0's shipped rsac_residual weights
   labels:
     residual-attempt: the same recipe on the base that holds its nominal sigma at an episode start (0.15.0)
+- id: ablations/rsac_residual_blend/seed0
+  role: ablation
+  config: null
+  commit: 17ceeb890e937c83ea8eef9fd4c9ba390a3cac84
+  seed: 0
+  tags:
+  - residual-attempt
+  label: 0.18.0-0.20.0's shipped rsac_residual weights (on the straight-line base with the blend)
+  labels:
+    residual-attempt: the same with the residual penalty at 1.0, chosen by its ratio to the base (0.16.0-0.20.0)
+- id: ablations/rsac_residual_blend/seed1
+  role: ablation
+  config: null
+  commit: 17ceeb890e937c83ea8eef9fd4c9ba390a3cac84
+  seed: 1
+  tags:
+  - residual-attempt
+  label: 0.18.0-0.20.0's shipped rsac_residual weights (on the straight-line base with the blend)
+  labels:
+    residual-attempt: the same with the residual penalty at 1.0, chosen by its ratio to the base (0.16.0-0.20.0)
+- id: ablations/rsac_residual_blend/seed2
+  role: ablation
+  config: null
+  commit: 17ceeb890e937c83ea8eef9fd4c9ba390a3cac84
+  seed: 2
+  tags:
+  - residual-attempt
+  label: 0.18.0-0.20.0's shipped rsac_residual weights (on the straight-line base with the blend)
+  labels:
+    residual-attempt: the same with the residual penalty at 1.0, chosen by its ratio to the base (0.16.0-0.20.0)
 - id: rsac_residual/seed0
   role: shipped
-  config: configs/train/rsac_residual.yaml
-  commit: 17ceeb890e937c83ea8eef9fd4c9ba390a3cac84
+  config: configs/ablations/rsac_residual_turn.yaml
+  commit: 834975ab4b91aace5a41f8b56e91e427a70375ca
   seed: 0
   tags:
   - rsac_residual
   - residual-attempt
   label: RSAC residual on the adaptive observer
   labels:
-    residual-attempt: the same with the residual penalty at 1.0, chosen by its ratio to the base (0.16.0, shipped)
+    residual-attempt: the same recipe retrained on the coordinated-turn base (0.21.0, shipped)
 - id: rsac_residual/seed1
   role: shipped
-  config: configs/train/rsac_residual.yaml
-  commit: 17ceeb890e937c83ea8eef9fd4c9ba390a3cac84
+  config: configs/ablations/rsac_residual_turn.yaml
+  commit: 834975ab4b91aace5a41f8b56e91e427a70375ca
   seed: 1
   tags:
   - rsac_residual
   - residual-attempt
   label: RSAC residual on the adaptive observer
   labels:
-    residual-attempt: the same with the residual penalty at 1.0, chosen by its ratio to the base (0.16.0, shipped)
+    residual-attempt: the same recipe retrained on the coordinated-turn base (0.21.0, shipped)
 - id: rsac_residual/seed2
   role: shipped
-  config: configs/train/rsac_residual.yaml
-  commit: 17ceeb890e937c83ea8eef9fd4c9ba390a3cac84
+  config: configs/ablations/rsac_residual_turn.yaml
+  commit: 834975ab4b91aace5a41f8b56e91e427a70375ca
   seed: 2
   tags:
   - rsac_residual
   - residual-attempt
   label: RSAC residual on the adaptive observer
   labels:
-    residual-attempt: the same with the residual penalty at 1.0, chosen by its ratio to the base (0.16.0, shipped)
+    residual-attempt: the same recipe retrained on the coordinated-turn base (0.21.0, shipped)
 - id: ablations/rsac_residual_ratio/seed0
   role: ablation
   config: null

@@ -136,7 +136,12 @@ def _cost(results: Path, name: str, before: str) -> str:
     path = Path(results) / "diagnostics" / name
     if not path.is_file():
         return "-"
-    pts = [p for p in json.loads(path.read_text())["points"] if p["axis"] not in NETWORK]
+    # the one-axis points (the delay x loss grid's values are pairs; the network axes have their own table)
+    pts = [
+        p
+        for p in json.loads(path.read_text())["points"]
+        if p["axis"] not in NETWORK and not isinstance(p["value"], list)
+    ]
     worst = max(pts, key=lambda p: p["ratio"])
     ratios = sorted(p["ratio"] for p in pts)
     new_losses = [p for p in pts if p["lost_after"] > p["lost_before"]]
