@@ -243,8 +243,9 @@ def _network_cell(results: Path) -> str:
     b = bar(results)
     if not b["n"]:
         return R.missing("robustness_sweep")
-    lost = sum(1 for s in b["short"] if " lost " in s)
+    lost = [s.split(":")[0] for s in b["short"] if " lost " in s]  # "axis value: `controller` lost N (allowed M)"
+    where = f" ({', '.join(dict.fromkeys(lost))})" if lost else ""
     return (
         f"`{registry.RESIDUAL}` below the best fair classical at {b['below_fair']}/{b['n']} points; "
-        f"{lost} lost-leader shortfalls (bursts, steps up)"
+        f"{len(lost)} lost-leader shortfall{'' if len(lost) == 1 else 's'}{where}"
     )
