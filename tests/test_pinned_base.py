@@ -36,8 +36,11 @@ def test_every_residual_run_pins_its_base_with_the_sha1_its_rows_carry():
     for job in list(jobs)[:5]:
         summary = json.loads((ROOT / "results/robustness/jobs" / job / "summary.json").read_text())
         assert summary["config_sha1"] == pin["sha1"]
-    # 0.19.0 retuned the base (stage 4): the repository's config is no longer the one the residual was trained on
-    assert base_pin(registry.ADAPTIVE_CLASSICAL)["sha1"] != pin["sha1"]
+    # 0.21.0 retrained the shipped residual on the repository's base (stage 5); 0.18.0's weights, kept as an ablation,
+    # pin the base they were trained on, which the repository no longer has (stages 4 and 5 retuned it)
+    assert base_pin(registry.ADAPTIVE_CLASSICAL)["sha1"] == pin["sha1"]
+    old = pinned_base(ROOT / "checkpoints/ablations/rsac_residual_blend/seed0")
+    assert old is not None and old["sha1"] != pin["sha1"]
     for p in (ROOT / "checkpoints").rglob("policy.json"):
         meta = json.loads(p.read_text())
         if (meta.get("train_config") or {}).get("residual"):
