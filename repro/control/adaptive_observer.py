@@ -128,11 +128,8 @@ class KalmanBank:
                 if self.horizon:
                     self.past.append(self.x.copy())
             return np.zeros((self.n_delays, self.n_sigmas))
-        dt, x = self.dt, self.x
-        if self.turn:
-            x[...] = extrapolate(x, dt, True)
-        else:
-            x[..., :3] += x[..., 3:] * dt
+        dt = self.dt
+        self.x = x = extrapolate(self.x, dt, self.turn)
         a00, a01 = self.p00 + self.p10 * dt, self.p01 + self.p11 * dt  # F P
         self.p00 = a00 + a01 * dt + self.q00  # F P F' + Q
         self.p01 = a01 + self.q01
@@ -145,8 +142,7 @@ class KalmanBank:
         if self.horizon:
             h = min(self.horizon, len(self.past))
             then = self.past[-h]
-            ahead = extrapolate(then, h * dt, True)[..., :3] if self.turn else then[..., :3] + (h * dt) * then[..., 3:]
-            miss = z[:, None, :] - ahead
+            miss = z[:, None, :] - extrapolate(then, h * dt, self.turn)[..., :3]
             miss[..., 2] = (miss[..., 2] + math.pi) % (2 * math.pi) - math.pi
             self.prediction_sq = (miss * miss).sum(-1)
         innov = z[:, None, :] - x[..., :3]  # (D, S, 3)
@@ -424,11 +420,7 @@ class AdaptiveObserverPIDController(SlotTracking):
             self.best = self._pick()
         i, d = self.best, int(self.hyp_delay[self.best])
         self.pid.kp, self.pid.ki = self.kp_of[i % len(self.sigmas)], self.ki_of[i % len(self.sigmas)]
-        x = self.bank.x.reshape(-1, 6)[i].copy()
-        if self.turn:
-            x = extrapolate(x, d * self.dt, True)
-        else:
-            x[:3] += d * self.dt * x[3:]
+        x = extrapolate(self.bank.x.reshape(-1, 6)[i], d * self.dt, self.turn)
         if self.blend is None:
             return self.track(x)
         u = self.track(x, send=False)
