@@ -296,8 +296,8 @@ NETWORK_GRID_SIZE = len(NETWORK_FORGETTING) * len(NETWORK_OUTAGE)
 
 # stage 5 (0.21.0, issue 39): the filters' motion model. Through an outage of seconds a straight-line prediction sends
 # the follower down the tangent of the circle that a turning leader swings its slot round (measured on the evaluation
-# seeds that found it: at 30 % loss in bursts of factor 3, a 2.6 s outage in a rotational episode took the error from
-# 0.1 to 3.0 m); with the turn, the forgetting is chosen again
+# seeds that found it: at 30 % loss in bursts of factor 3, a 3.0 s outage in a rotational episode took the error from
+# 0.1 to 2.7 m, docs/probes/burst_outage_probe.py); with the turn, the forgetting is chosen again
 MOTION_MODELS = ("constant_velocity", "coordinated_turn")
 MOTION_FORGETTING = (0.8, 0.9, 0.95, 0.99)
 MOTION_GRID_SIZE = len(MOTION_MODELS) * len(MOTION_FORGETTING)

@@ -110,10 +110,7 @@ def stage4(results: Path) -> tuple[str, str]:
     """(stage 4's choice, what it cost the base at the stationary points): from ``configs/pid/observer_adaptive.yaml``
     (its ``tuning.stage4``) and ``results/diagnostics/adaptive_stage4.json`` (the rows before and after)."""
 
-    import yaml
-
-    cfg = yaml.safe_load(registry.get(registry.ADAPTIVE_CLASSICAL).pid_path.read_text())
-    rows = (cfg.get("tuning") or {}).get("stage4") or []
+    rows = _tuning().get("stage4") or []
     if not rows:
         return "(not tuned yet: repro tune observer-adaptive --network-only)", "-"
     best = min(rows, key=lambda r: r["score"])
@@ -157,19 +154,57 @@ def _cost(results: Path, name: str, before: str) -> str:
     )
 
 
-def stage5(results: Path) -> tuple[str, str]:
-    """(stage 5's choice of motion model and forgetting, what it changed at the base's one-axis points)."""
+STAGE5_POINTS = (("burst_len", 3.0), ("burst_len", 10.0), ("delay_step_up", 0.4))  # where the outages showed
+
+
+def stage5_table(results: Path) -> str:
+    """The base before and after stage 5 at the points where the straight line failed, beside `pid_tuned`: distance
+    [m] / lost leaders, from ``results/diagnostics/adaptive_stage5.json`` and the committed sweep."""
+    import json
+
+    path = Path(results) / "diagnostics" / "adaptive_stage5.json"
+    if not path.is_file():
+        return R.missing("robustness_sweep") + "\n"
+    before_after = {(p["axis"], p["value"]): p for p in json.loads(path.read_text())["points"]}
+    pts = _points(results)
+    rows = ["| point | straight line | coordinated turn | `pid_tuned` |", "|---|---|---|---|"]
+    for key in STAGE5_POINTS:
+        p, tuned = before_after.get(key), pts.get(key, {}).get("pid_tuned")
+        if p is None or tuned is None:
+            continue
+        rows.append(
+            f"| `{key[0]}` {key[1]:g} | {p['before_m']:.3f} / {p['lost_before']:g} | {p['after_m']:.3f} / "
+            f"{p['lost_after']:g} | {tuned['distance_m']:.3f} / {tuned['lost']:g} |"
+        )
+    return "\n".join(rows) + "\n"
+
+
+def _tuning() -> dict:
+    """The ``tuning`` record of ``configs/pid/observer_adaptive.yaml`` (every stage's grid)."""
     import yaml
 
     cfg = yaml.safe_load(registry.get(registry.ADAPTIVE_CLASSICAL).pid_path.read_text())
-    rows = (cfg.get("tuning") or {}).get("stage5") or []
+    return cfg.get("tuning") or {}
+
+
+def stage5(results: Path) -> tuple[str, str]:
+    """(stage 5's choice of motion model and forgetting, what it changed at the base's one-axis points)."""
+    tuning = _tuning()
+    rows = tuning.get("stage5") or []
     if not rows:
         return "(not tuned yet: repro tune observer-adaptive --motion-only)", "-"
     best = min(rows, key=lambda r: r["score"])
-    line = next((r for r in rows if r["motion_model"] == "constant_velocity" and r["forgetting"] == 0.8), None)
+    before = tuning.get("best_stage4") or {}  # the straight line at stage 4's forgetting: stage 4's winner again
+    line = next(
+        (r for r in rows if r["motion_model"] == "constant_velocity" and r["forgetting"] == before.get("forgetting")),
+        None,
+    )
     choice = f"{best['motion_model'].replace('_', ' ')}, forgetting {best['forgetting']:g}"
     if line is not None:
-        choice += f" (score {best['score']:.4f} against the straight line's {line['score']:.4f})"
+        choice += (
+            f" (score {best['score']:.4f} against the straight line's {line['score']:.4f}, which is stage 4's winner's "
+            f"{before.get('score', float('nan')):.4f} again)"
+        )
     return choice, _cost(results, "adaptive_stage5.json", "0.20.0's")
 
 
@@ -180,6 +215,7 @@ def values(results: Path) -> dict[str, Any]:
     return {
         "ADAPTIVE_STAGE5": choice5,
         "ADAPTIVE_STAGE5_COST": cost5,
+        "ADAPTIVE_STAGE5_TABLE": stage5_table(results).strip(),
         "ADAPTIVE_STAGE4": choice,
         "ADAPTIVE_STATIONARY_COST": cost,
         "NETWORK_TABLE": table(results).strip(),
