@@ -165,7 +165,7 @@ def stage5_table(results: Path) -> str:
     path = Path(results) / "diagnostics" / "adaptive_stage5.json"
     if not path.is_file():
         return R.missing("robustness_sweep") + "\n"
-    before_after = {(p["axis"], p["value"]): p for p in json.loads(path.read_text())["points"]}
+    before_after = {(p["axis"], p["value"]): p for p in json.loads(path.read_text())["points"] if p["axis"] in NETWORK}
     pts = _points(results)
     rows = ["| point | straight line | coordinated turn | `pid_tuned` |", "|---|---|---|---|"]
     for key in STAGE5_POINTS:
