@@ -167,9 +167,9 @@ def stage5_table(results: Path) -> str:
         return R.missing("robustness_sweep") + "\n"
     before_after = {(p["axis"], p["value"]): p for p in json.loads(path.read_text())["points"] if p["axis"] in NETWORK}
     pts = _points(results)
-    rows = ["| point | straight line | coordinated turn | `pid_tuned` |", "|---|---|---|---|"]
+    rows = ["| point | straight line | coordinated turn | `" + registry.TUNED_PID + "` |", "|---|---|---|---|"]
     for key in STAGE5_POINTS:
-        p, tuned = before_after.get(key), pts.get(key, {}).get("pid_tuned")
+        p, tuned = before_after.get(key), pts.get(key, {}).get(registry.TUNED_PID)
         if p is None or tuned is None:
             continue
         rows.append(
