@@ -481,7 +481,10 @@ class TrainConfig(_Model):
     # the last, the one with the lowest mean distance error on the held-out tuning seeds at the one-axis conditions of
     # `repro eval validate` (repro.experiments.validate) becomes policy_best.pt -- the seeds and kind of conditions
     # the classical controllers were tuned on, none that an evaluation uses
-    select_on: Literal["training_eval", "tuning_seeds"] = "training_eval"
+    # "v_shape_starts" (0.22.0, issue 40): each evaluation's actor kept and, after the last, the one that forms Fig. 7's
+    # V fastest from perturbed starts (repro.experiments.validate.v_shape_selection: the V's follower start poses moved
+    # by draws of seeds 1000, 1001, ..., never the V an evaluation runs) becomes policy_best.pt
+    select_on: Literal["training_eval", "tuning_seeds", "v_shape_starts"] = "training_eval"
     # with select_on: tuning_seeds, episodes per condition: the leader trajectories of seeds 1000, 1001, ... (the same
     # ones at every condition, so this is how many independent motions rank the candidates)
     select_episodes: int = Field(5, ge=1, le=100)

@@ -198,8 +198,85 @@ def tuning_seed_selection(
     return select
 
 
+# select_on: v_shape_starts: each follower's start pose in Fig. 7's V moved by up to this much per axis (uniform), on
+# draws of the tuning seeds; the root and the leader path as in configs/formations/v_shape.yaml
+V_START_OFFSET_M = 0.3
+V_START_OFFSET_DEG = 15.0
+
+
+def perturbed_v_starts(formation, k: int):
+    """Fig. 7's formation with every follower's start pose moved by the draw of seed ``1000 + k`` (uniform, up to
+    :data:`V_START_OFFSET_M` per axis and :data:`V_START_OFFSET_DEG`); the root's pose and the path unchanged."""
+    from repro.config import Pose2D
+
+    rng = np.random.default_rng(TUNING_SEEDS[0] + k)
+    followers = {e.follower for e in formation.edges}
+    poses = {}
+    for name in formation.robots:
+        p = formation.initial_poses[name]
+        if name in followers:
+            dx, dy = rng.uniform(-V_START_OFFSET_M, V_START_OFFSET_M, 2)
+            dth = rng.uniform(-V_START_OFFSET_DEG, V_START_OFFSET_DEG)
+            p = Pose2D(x=p.x + float(dx), y=p.y + float(dy), theta_deg=p.theta_deg + float(dth))
+        poses[name] = p
+    return formation.model_copy(update={"initial_poses": poses})
+
+
+def v_shape_selection(controller: str, progress: bool = False, episodes: int = 8):
+    """``select_on: v_shape_starts``: weights files -> one row each, ``score`` the mean time to form the V [s] (a V
+    never formed counts as the episode's duration) over ``episodes`` perturbed starts (:func:`perturbed_v_starts`,
+    env seeds 1000, 1001, ...), each loaded as the entry ``controller``."""
+
+    def select(files: list[Path]) -> list[dict]:
+        from repro.config import CONFIG_DIR, load_env_config, load_formation_config
+        from repro.experiments.v_shape import run_v_shape
+
+        env_cfg = load_env_config(CONFIG_DIR / "env.yaml")
+        v_shape = load_formation_config(CONFIG_DIR / "formations" / "v_shape.yaml")
+        starts = [perturbed_v_starts(v_shape, k) for k in range(episodes)]
+        print(
+            f"[train] choosing policy_best.pt: {len(files)} evaluated actors on {episodes} perturbed V starts",
+            flush=True,
+        )
+        bar = None
+        if progress:
+            from rich.progress import Progress
+
+            bar = Progress()
+            task = bar.add_task("selecting", total=len(files) * episodes)
+            bar.start()
+        out = []
+        try:
+            for f in files:
+                formed, dist = {}, []
+                for k, form in enumerate(starts):
+                    _, summary, _ = run_v_shape(controller, env_cfg, form, TUNING_SEEDS[0] + k, Path(f))
+                    t = summary["time_to_form_s"]
+                    formed[f"v_start_{TUNING_SEEDS[0] + k}"] = float(t) if t is not None else float(form.duration_s)
+                    dist.append(float(summary["distance_error_mean_m"]))
+                    if bar:
+                        bar.advance(task)
+                out.append(
+                    {
+                        "score": float(np.mean(list(formed.values()))),
+                        "mean_distance_m": float(np.mean(dist)),
+                        "conditions": formed,
+                        "lost": 0,
+                    }
+                )
+        finally:
+            if bar:
+                bar.stop()
+        return out
+
+    return select
+
+
 def selection_for(cfg, controller: str, progress: bool = False):
-    """The ``select`` callable a training config with ``select_on: tuning_seeds`` asks for (None otherwise)."""
+    """The ``select`` callable a training config with ``select_on: tuning_seeds`` or ``v_shape_starts`` asks for
+    (None otherwise)."""
+    if cfg.select_on == "v_shape_starts":
+        return v_shape_selection(controller, progress, cfg.select_episodes)
     if cfg.select_on != "tuning_seeds":
         return None
     return tuning_seed_selection(

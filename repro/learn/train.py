@@ -273,7 +273,7 @@ class RunLog:
         agent.actor.train()
         save_eval_rollouts(self.out_dir / EVAL_ROLLOUTS, st.env_steps, kept)
         save_tensors({"actor": agent.actor.state_dict()}, self.out_dir / "policy_final.pt")
-        if self.cfg.select_on == "tuning_seeds":
+        if self.cfg.select_on != "training_eval":  # kept for the selection after the last evaluation
             save_tensors({"actor": agent.actor.state_dict()}, self.out_dir / CANDIDATE.format(steps=st.env_steps))
         if self.final_eval["eval_return"] > st.best:
             st.best = self.final_eval["eval_return"]
@@ -289,8 +289,8 @@ class RunLog:
         found = {int(f.stem.removeprefix("policy_step")): f for f in self.out_dir.glob(CANDIDATE.format(steps="*"))}
         if not found:
             raise OutputError(
-                f"{self.out_dir}: select_on: tuning_seeds, but no evaluated actor ({CANDIDATE.format(steps='N')}) "
-                "was kept: the run evaluated nothing"
+                f"{self.out_dir}: select_on: {self.cfg.select_on}, but no evaluated actor "
+                f"({CANDIDATE.format(steps='N')}) was kept: the run evaluated nothing"
             )
         steps, files = zip(*sorted(found.items()), strict=True)
         # one evaluation (a smoke run's budget): nothing to choose between, so nothing is scored
@@ -300,7 +300,7 @@ class RunLog:
         save_tensors(torch.load(files[k], map_location="cpu", weights_only=True), self.out_dir / "policy_best.pt")
         self.state.best_meta = self.meta["best"] = {
             "env_steps": steps[k],
-            "selected_on": "tuning_seeds",
+            "selected_on": self.cfg.select_on,
             "validation_distance_m": errors[k] if errors else None,
             # no errors when one actor was kept unscored: then no candidates
             "candidates": dict(zip(steps, errors, strict=True)) if errors else {},
@@ -308,7 +308,7 @@ class RunLog:
         if rows and isinstance(rows[0], dict):  # the scorer's detail: what each candidate scored per condition
             self.meta["best"].update(
                 {
-                    "score": self.cfg.select_score,
+                    "score": self.cfg.select_score if self.cfg.select_on == "tuning_seeds" else "mean_time_to_form_s",
                     "validation_distance_m": rows[k]["mean_distance_m"],
                     "candidate_rows": dict(zip(steps, rows, strict=True)),
                 }
@@ -379,8 +379,8 @@ def train(
     """Train ``cfg`` in ``env_cfg``; ``composer`` (residual configs only): a callable making a
     :class:`~repro.learn.residual.ResidualComposer` over the config's base (``repro.control.factory.composer_factory``);
     ``select`` (``select_on: tuning_seeds`` only): weights files -> mean distance errors, see :meth:`RunLog.select`."""
-    if cfg.select_on == "tuning_seeds" and select is None:
-        raise ValueError("select_on: tuning_seeds needs a select callable (repro train passes the validation's)")
+    if cfg.select_on != "training_eval" and select is None:
+        raise ValueError(f"select_on: {cfg.select_on} needs a select callable (repro train passes the validation's)")
     threads = cfg.torch_threads if cfg.torch_threads == 1 else choose_threads(cfg.torch_threads, free_cores())
     torch.set_num_threads(threads)
     if threads != cfg.torch_threads:
@@ -409,7 +409,7 @@ def train(
                 bar.stop()
             if isinstance(run.vec, CollectorPool):
                 run.vec.close()
-        if cfg.select_on == "tuning_seeds":  # the collection's processes are gone: the validation has the cores
+        if cfg.select_on != "training_eval":  # the collection's processes are gone: the validation has the cores
             run.log.select(select)
         return run.log.finish()
 
