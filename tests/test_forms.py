@@ -87,3 +87,56 @@ def test_the_cli_refuses_foreign_weights_in_one_line(tmp_path, controller, weigh
     assert len([ln for ln in out.splitlines() if ln.strip()]) <= 3, out
     assert f"checkpoints/{weights}/seed0 holds" in out and f"`{controller}` needs" in out, out
     assert not (tmp_path / "summary.json").exists()
+
+
+def test_v_shape_selection_starts_are_held_out_perturbations_of_fig7():
+    """select_on: v_shape_starts ranks candidates on Fig. 7's V from perturbed starts: the root and the path are the
+    V's, every follower moves by at most the stated offsets, the draws are fixed by the tuning seeds, and none is the
+    V that `repro eval v-shape` runs."""
+    from repro.config import CONFIG_DIR, load_formation_config
+    from repro.experiments.validate import V_START_OFFSET_DEG, V_START_OFFSET_M, perturbed_v_starts
+
+    v = load_formation_config(CONFIG_DIR / "formations" / "v_shape.yaml")
+    root = next(r for r in v.robots if r not in {e.follower for e in v.edges})
+    starts = [perturbed_v_starts(v, k) for k in range(10)]
+    assert perturbed_v_starts(v, 3) == starts[3]  # deterministic
+    for s in starts:
+        assert s.leader_path == v.leader_path and s.edges == v.edges
+        assert s.initial_poses[root] == v.initial_poses[root]
+        moved = 0.0
+        for name in v.robots:
+            a, b = v.initial_poses[name], s.initial_poses[name]
+            assert abs(a.x - b.x) <= V_START_OFFSET_M and abs(a.y - b.y) <= V_START_OFFSET_M
+            assert abs(a.theta_deg - b.theta_deg) <= V_START_OFFSET_DEG
+            moved += abs(a.x - b.x) + abs(a.y - b.y)
+        assert moved > 0.1  # not the evaluated V
+    assert len({s.initial_poses["R4"].x for s in starts}) == 10
+    from repro.config import EnvConfig
+    from repro.envs.formation import check_no_overlap
+
+    robot = EnvConfig().robot
+    for s in starts:  # every start is one the formation env accepts
+        check_no_overlap(s, 2.0 * max(robot.half_length, robot.half_width))
+
+
+def test_v_shape_selection_scores_time_to_form_and_counts_a_v_never_formed_as_the_whole_run(monkeypatch):
+    """The scorer's row per candidate: the mean time to form over the starts, a V never formed counting as the
+    episode's duration, so a candidate that never forms ranks last."""
+    from pathlib import Path
+
+    import repro.experiments.v_shape as vs
+    from repro.experiments.validate import v_shape_selection
+
+    times = {"fast.pt": [1.5, 2.5], "never.pt": [None, 1.0]}
+    calls: dict[str, int] = {}
+
+    def fake(controller, env_cfg, form, seed, checkpoint):
+        k = calls.setdefault(checkpoint.name, 0)
+        calls[checkpoint.name] += 1
+        return None, {"time_to_form_s": times[checkpoint.name][k], "distance_error_mean_m": 0.1}, {}
+
+    monkeypatch.setattr(vs, "run_v_shape", fake)
+    rows = v_shape_selection("rsac_residual_forming", episodes=2)([Path("fast.pt"), Path("never.pt")])
+    assert rows[0]["score"] == 2.0 and rows[0]["conditions"] == {"v_start_1000": 1.5, "v_start_1001": 2.5}
+    assert rows[1]["score"] == (15.0 + 1.0) / 2  # the V's 15 s
+    assert calls == {"fast.pt": 2, "never.pt": 2}

@@ -202,24 +202,30 @@ def tuning_seed_selection(
 # draws of the tuning seeds; the root and the leader path as in configs/formations/v_shape.yaml
 V_START_OFFSET_M = 0.3
 V_START_OFFSET_DEG = 15.0
+V_START_MIN_GAP_M = 0.6  # between any two robots' start centres (a robot's footprint is 0.46 m)
 
 
-def perturbed_v_starts(formation, k: int):
+def perturbed_v_starts(formation, k: int, min_gap_m: float = V_START_MIN_GAP_M):
     """Fig. 7's formation with every follower's start pose moved by the draw of seed ``1000 + k`` (uniform, up to
-    :data:`V_START_OFFSET_M` per axis and :data:`V_START_OFFSET_DEG`); the root's pose and the path unchanged."""
+    :data:`V_START_OFFSET_M` per axis and :data:`V_START_OFFSET_DEG`); the root's pose and the path unchanged. A draw
+    that puts two robots closer than ``min_gap_m`` is drawn again from the same generator."""
     from repro.config import Pose2D
 
     rng = np.random.default_rng(TUNING_SEEDS[0] + k)
     followers = {e.follower for e in formation.edges}
-    poses = {}
-    for name in formation.robots:
-        p = formation.initial_poses[name]
-        if name in followers:
-            dx, dy = rng.uniform(-V_START_OFFSET_M, V_START_OFFSET_M, 2)
-            dth = rng.uniform(-V_START_OFFSET_DEG, V_START_OFFSET_DEG)
-            p = Pose2D(x=p.x + float(dx), y=p.y + float(dy), theta_deg=p.theta_deg + float(dth))
-        poses[name] = p
-    return formation.model_copy(update={"initial_poses": poses})
+    while True:
+        poses = {}
+        for name in formation.robots:
+            p = formation.initial_poses[name]
+            if name in followers:
+                dx, dy = rng.uniform(-V_START_OFFSET_M, V_START_OFFSET_M, 2)
+                dth = rng.uniform(-V_START_OFFSET_DEG, V_START_OFFSET_DEG)
+                p = Pose2D(x=p.x + float(dx), y=p.y + float(dy), theta_deg=p.theta_deg + float(dth))
+            poses[name] = p
+        xy = np.array([[p.x, p.y] for p in poses.values()])
+        gaps = np.hypot(*(xy[:, None] - xy[None]).transpose(2, 0, 1))
+        if gaps[np.triu_indices(len(xy), 1)].min() >= min_gap_m:
+            return formation.model_copy(update={"initial_poses": poses})
 
 
 def v_shape_selection(controller: str, progress: bool = False, episodes: int = 8):
