@@ -656,6 +656,59 @@ def test_tuning_seed_selection_makes_the_lowest_scored_evaluation_policy_best(tm
     assert meta["validation_distance_m"] is None and not list((tmp_path / "once").glob("policy_step*.pt"))
 
 
+def test_a_run_stopped_in_its_selection_resumes_into_it(tmp_path):
+    """A selection that fails (or is killed) leaves every evaluated actor in the folder; --resume then runs the
+    selection alone, with no more env steps, and a finished run still refuses to resume."""
+    import json
+
+    from repro.control.factory import composer_factory
+    from repro.io import OutputError
+    from repro.learn.train import train
+
+    cfg = load_train_config("configs/train/rsac_residual.yaml")
+    cfg = parse_model(
+        type(cfg),
+        {**cfg.model_dump(), **TINY, "eval_every_steps": 100, "collect_workers": 0, "select_on": "tuning_seeds"},
+        "smoke",
+    )
+    env_cfg = _tiny_env()
+
+    def broken(files):
+        raise RuntimeError("killed in the selection")
+
+    with pytest.raises(RuntimeError, match="killed"):
+        train(cfg, env_cfg, 0, tmp_path, progress=False, composer=composer_factory(cfg, env_cfg), select=broken)
+    kept = sorted(tmp_path.glob("policy_step*.pt"), key=lambda f: int(f.stem.removeprefix("policy_step")))
+    assert len(kept) >= 2
+    steps = json.loads((tmp_path / "policy.json").read_text())["env_steps"]
+    seen = []
+    res = train(
+        cfg,
+        env_cfg,
+        0,
+        tmp_path,
+        resume=True,
+        progress=False,
+        composer=composer_factory(cfg, env_cfg),
+        select=lambda files: seen.extend(files) or [0.2 if i else 0.1 for i in range(len(files))],
+    )
+    assert [f.name for f in seen] == [f.name for f in kept] and res.env_steps == steps
+    meta = json.loads((tmp_path / "policy.json").read_text())
+    assert meta["complete"] and meta["best"]["env_steps"] == int(kept[0].stem.removeprefix("policy_step"))
+    assert not list(tmp_path.glob("policy_step*.pt"))
+    with pytest.raises(OutputError, match="complete"):
+        train(
+            cfg,
+            env_cfg,
+            0,
+            tmp_path,
+            resume=True,
+            progress=False,
+            composer=composer_factory(cfg, env_cfg),
+            select=broken,
+        )
+
+
 def test_ratio_to_base_selection_weighs_every_condition_the_same(monkeypatch):
     """select_score: ratio_to_base runs the base once on the same motions and scores each candidate by the geometric
     mean of its per-condition error over the base's, so a candidate 10 % above its base at an easy condition loses to

@@ -205,12 +205,15 @@ class RunLog:
             done = (
                 read_json(self.out_dir / "policy.json", OutputError) if (self.out_dir / "policy.json").is_file() else {}
             )
-            if done.get("complete") and done.get("env_steps") == st.env_steps:  # leave a finished run as it is
+            # a run stopped in its selection (select_on: every evaluated actor still kept) resumes into it
+            pending = cfg.select_on != "training_eval" and any(self.out_dir.glob(CANDIDATE.format(steps="*")))
+            if done.get("complete") and done.get("env_steps") == st.env_steps and not pending:  # leave a finished run
                 raise OutputError(
                     f"{self.out_dir}: --resume: the run is complete ({st.env_steps} env steps >= total_steps "
                     f"{cfg.total_steps}); nothing to resume: pass a larger --steps, or --force"
                 )
-            # killed after the last checkpoint but before the final metadata: the loop has nothing left to run
+            # killed after the last checkpoint but before the final metadata (or in the selection): the loop has
+            # nothing left to run
             self.final_eval = last_eval(self.path)
         if st.best_meta is not None:
             self.meta["best"] = st.best_meta
