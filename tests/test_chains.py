@@ -156,3 +156,37 @@ def test_the_string_penalty_charges_each_follower_its_excess_over_its_leaders_er
         np.testing.assert_allclose(r0 - r1, 2.0 * want, atol=1e-12)
     assert "string_penalty" not in ChainsConfig(depths=[1]).model_dump()
     assert ChainsConfig(depths=[1], string_penalty=1.0).model_dump()["string_penalty"] == 1.0
+
+
+def test_a_run_that_chose_its_weights_after_training_loads_them_whatever_its_entry_s_default(tmp_path):
+    """An entry that loads its runs' last weights (weights: final) loads policy_best.pt from a run whose policy.json
+    records a selection after training (select_on: tuning_seeds or v_shape_starts): that selection chose them."""
+    import json
+    import shutil
+
+    import torch
+
+    from repro import registry
+    from repro.config import EnvConfig
+    from repro.control.factory import checkpoint_sha1, make_controller
+    from repro.learn.policy import deployed_weights
+    from repro.learn.run_folder import load_tensors
+
+    name = "rsac_chain"
+    spec = registry.get(name)
+    run = tmp_path / "run"
+    shutil.copytree(spec.checkpoint(), run)
+    assert deployed_weights(run, spec.weights) == "final"
+    meta = json.loads((run / "policy.json").read_text())
+    meta["best"] = {**(meta.get("best") or {}), "selected_on": "v_shape_starts"}
+    (run / "policy.json").write_text(json.dumps(meta))
+    assert (
+        deployed_weights(run, spec.weights) == "best" and deployed_weights(run / "policy_final.pt", "final") == "final"
+    )
+    ctrl = make_controller(name, EnvConfig(), topology=spec.topology, checkpoint=run)
+    best = load_tensors(run / "policy_best.pt", required=("actor",))["actor"]
+    final = load_tensors(run / "policy_final.pt", required=("actor",))["actor"]
+    assert not all(torch.equal(best[k], final[k]) for k in best)
+    got = ctrl.inner.actor.state_dict()
+    assert all(torch.equal(got[k], best[k]) for k in best)
+    assert checkpoint_sha1(name, run) == checkpoint_sha1(name, run / "policy_best.pt")

@@ -138,14 +138,15 @@ def export_cmd(
             f"export: {name} is not a trained policy; choose one of "
             f"{', '.join(n for n in registry.evaluable() if registry.get(n).learned)}"
         )
-    which = which or spec.weights
-    if which not in ("best", "final"):
+    if which not in (None, "best", "final"):
         fail(f"--which: choose best or final (got {which!r})")
     from repro.learn.export import export_policy
+    from repro.learn.policy import deployed_weights
 
     folder = checkpoint or spec.checkpoint()
     if folder is None:
         fail(f"{name} has no weights to export")
+    which = which or deployed_weights(folder, spec.weights)
     meta = export_policy(folder, out, which)
     console.print(
         f"wrote {out}: {meta['algo']} ({'LSTM' if meta['recurrent'] else 'MLP'} {meta['hidden']}), "

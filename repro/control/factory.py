@@ -207,12 +207,12 @@ def checkpoint_sha1(controller: str | registry.ControllerSpec, checkpoint: Path 
         return hashlib.sha1(onnx_path(spec.name).read_bytes()).hexdigest()
     if not spec.learned:
         return None
-    from repro.learn.policy import weights_path
+    from repro.learn.policy import deployed_weights, weights_path
 
     folder = checkpoint or spec.checkpoint()
     if folder is None:
         return None
-    path = weights_path(folder, spec.weights)
+    path = weights_path(folder, deployed_weights(folder, spec.weights))
     return hashlib.sha1(path.read_bytes()).hexdigest() if path.is_file() else None
 
 
@@ -314,12 +314,12 @@ def _policy(req: BuildRequest) -> tuple[Any, float | None]:
     spec, env_cfg, checkpoint, actor_window, true_cfg = req
     import torch
 
-    from repro.learn.policy import load_policy
+    from repro.learn.policy import deployed_weights, load_policy
 
     torch.set_num_threads(1)  # per-frame cost is measured (and best) on one pinned thread everywhere
     folder = checkpoint or spec.checkpoint()
     assert folder is not None  # a learned entry has a weights folder
-    policy = load_policy(folder, which=spec.weights, window=actor_window)
+    policy = load_policy(folder, which=deployed_weights(folder, spec.weights), window=actor_window)
     policy.name = spec.name
     if spec.kind == "residual":  # base + bounded residual; the composer clips the actor's Eq. (9) columns itself
         from repro.learn.residual import ResidualController

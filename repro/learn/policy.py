@@ -74,6 +74,21 @@ class PolicyController:
         return self._last.copy()
 
 
+# a run that chose its deployed weights after training (``select_on``, repro.learn.train.RunLog.select) wrote them to
+# policy_best.pt, so its folder loads those whatever its entry's default (``ControllerSpec.weights``)
+SELECTED_AFTER_TRAINING = ("tuning_seeds", "v_shape_starts")
+
+
+def deployed_weights(folder: str | Path, default: str) -> str:
+    """Which weights (``best`` or ``final``) a registry entry loads from the run folder ``folder``: ``best`` for a run
+    that chose them after training (its policy.json's ``best.selected_on``), else the entry's ``default``."""
+    meta = Path(folder) / "policy.json"
+    if Path(folder).suffix == ".pt" or not meta.is_file():
+        return default
+    best = read_json(meta).get("best") or {}
+    return "best" if best.get("selected_on") in SELECTED_AFTER_TRAINING else default
+
+
 def weights_path(checkpoint: str | Path, which: str = "best") -> Path:
     """The weights file a checkpoint names: a run folder means its ``policy_{which}.pt``; a weights file
     of a run folder (``.../policy_final.pt``, the last checkpoint instead of the best) means itself."""
