@@ -1433,6 +1433,46 @@ runs:
   tags:
   - residual-network-turn
   label: 'rsac_residual retrained on per-episode link schedules, on the coordinated-turn base (issue 39, 0.21.0)'
+- id: ablations/rsac_residual_forming_vselect/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_forming_vselect.yaml
+  commit: bc40ecc706f8f15d8294b0c528d6e4577c87c90c
+  seed: 0
+  tags:
+  - residual-forming-attempt
+  label: 'bound 1.0, the weights chosen on 10 perturbed V starts (0.22.0)'
+- id: ablations/rsac_residual_forming_vselect/seed1
+  role: ablation
+  config: configs/ablations/rsac_residual_forming_vselect.yaml
+  commit: bc40ecc706f8f15d8294b0c528d6e4577c87c90c
+  seed: 1
+  tags:
+  - residual-forming-attempt
+  label: 'bound 1.0, the weights chosen on 10 perturbed V starts (0.22.0)'
+- id: ablations/rsac_residual_forming_vselect/seed2
+  role: ablation
+  config: configs/ablations/rsac_residual_forming_vselect.yaml
+  commit: 85bed4be4c5e931c6fd4c253db0bcb55b9415273
+  seed: 2
+  tags:
+  - residual-forming-attempt
+  label: 'bound 1.0, the weights chosen on 10 perturbed V starts (0.22.0)'
+- id: ablations/rsac_residual_forming_vselect_480k/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_forming_vselect_480k.yaml
+  commit: 85bed4be4c5e931c6fd4c253db0bcb55b9415273
+  seed: 0
+  tags:
+  - residual-forming-attempt
+  label: 'chosen on perturbed V starts, 480k env steps'
+- id: ablations/rsac_residual_forming_vselect_caps025/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_forming_vselect_caps025.yaml
+  commit: 0d0d79ca4dd571b683957b87fa3412f8f3b120b2
+  seed: 0
+  tags:
+  - residual-forming-attempt
+  label: 'chosen on perturbed V starts, CAPS 0.25'
 # ---------------------------------------------------------------------------------------------------------------
 # variants: the measured variants of RESULTS.md (repro eval ablations; ./reproduce.sh ablations), read by
 # repro.experiments.ablations through repro.runs.
