@@ -1356,13 +1356,14 @@ runs:
   seed: 2
   tags: []
   label: 'vx only, string_penalty 2, seed 2'
-- id: rsac_residual_forming/seed0
-  role: shipped
-  config: configs/train/rsac_residual_forming.yaml
+- id: ablations/rsac_residual_forming_final/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_forming_final.yaml
   commit: 8569c5ae729c52498e4327d20e40d71f6117c43a
   seed: 0
-  tags: []
-  label: 'rsac_residual_forming, bound 1.0, Fig. 7 start offsets, chains 1-5 (issue 40)'
+  tags:
+  - residual-forming-attempt
+  label: 'bound 1.0, its last weights (shipped in 0.20.0-0.21.0)'
 - id: ablations/rsac_residual_forming_bound1_480k/seed0
   role: ablation
   config: configs/ablations/rsac_residual_forming_bound1_480k.yaml
@@ -1371,20 +1372,22 @@ runs:
   tags:
   - residual-forming-attempt
   label: 'bound 1.0, 480k env steps'
-- id: rsac_residual_forming/seed1
-  role: shipped
-  config: configs/train/rsac_residual_forming.yaml
+- id: ablations/rsac_residual_forming_final/seed1
+  role: ablation
+  config: configs/ablations/rsac_residual_forming_final.yaml
   commit: fa7f726c38577271369ad7a643997369e28dae9d
   seed: 1
-  tags: []
-  label: 'rsac_residual_forming, bound 1.0, Fig. 7 start offsets, chains 1-5 (issue 40)'
-- id: rsac_residual_forming/seed2
-  role: shipped
-  config: configs/train/rsac_residual_forming.yaml
+  tags:
+  - residual-forming-attempt
+  label: 'bound 1.0, its last weights (shipped in 0.20.0-0.21.0)'
+- id: ablations/rsac_residual_forming_final/seed2
+  role: ablation
+  config: configs/ablations/rsac_residual_forming_final.yaml
   commit: fa7f726c38577271369ad7a643997369e28dae9d
   seed: 2
-  tags: []
-  label: 'rsac_residual_forming, bound 1.0, Fig. 7 start offsets, chains 1-5 (issue 40)'
+  tags:
+  - residual-forming-attempt
+  label: 'bound 1.0, its last weights (shipped in 0.20.0-0.21.0)'
 - id: ablations/rsac_residual_forming_pen025/seed0
   role: ablation
   config: configs/ablations/rsac_residual_forming_pen025.yaml
@@ -1457,14 +1460,6 @@ runs:
   tags:
   - residual-forming-attempt
   label: 'bound 1.0, the weights chosen on 10 perturbed V starts (0.22.0)'
-- id: ablations/rsac_residual_forming_vselect_480k/seed0
-  role: ablation
-  config: configs/ablations/rsac_residual_forming_vselect_480k.yaml
-  commit: 85bed4be4c5e931c6fd4c253db0bcb55b9415273
-  seed: 0
-  tags:
-  - residual-forming-attempt
-  label: 'chosen on perturbed V starts, 480k env steps'
 - id: ablations/rsac_residual_forming_vselect_caps025/seed0
   role: ablation
   config: configs/ablations/rsac_residual_forming_vselect_caps025.yaml
@@ -1473,6 +1468,27 @@ runs:
   tags:
   - residual-forming-attempt
   label: 'chosen on perturbed V starts, CAPS 0.25'
+- id: rsac_residual_forming/seed0
+  role: shipped
+  config: configs/train/rsac_residual_forming.yaml
+  commit: 85bed4be4c5e931c6fd4c253db0bcb55b9415273
+  seed: 0
+  tags: []
+  label: 'rsac_residual_forming, bound 1.0, Fig. 7 start offsets, chains 1-5, 480k env steps, the weights chosen on 10 perturbed V starts (issue 40, 0.22.0)'
+- id: rsac_residual_forming/seed1
+  role: shipped
+  config: configs/train/rsac_residual_forming.yaml
+  commit: 85bed4be4c5e931c6fd4c253db0bcb55b9415273
+  seed: 1
+  tags: []
+  label: 'rsac_residual_forming, bound 1.0, Fig. 7 start offsets, chains 1-5, 480k env steps, the weights chosen on 10 perturbed V starts (issue 40, 0.22.0)'
+- id: rsac_residual_forming/seed2
+  role: shipped
+  config: configs/train/rsac_residual_forming.yaml
+  commit: 85bed4be4c5e931c6fd4c253db0bcb55b9415273
+  seed: 2
+  tags: []
+  label: 'rsac_residual_forming, bound 1.0, Fig. 7 start offsets, chains 1-5, 480k env steps, the weights chosen on 10 perturbed V starts (issue 40, 0.22.0)'
 # ---------------------------------------------------------------------------------------------------------------
 # variants: the measured variants of RESULTS.md (repro eval ablations; ./reproduce.sh ablations), read by
 # repro.experiments.ablations through repro.runs.

@@ -197,7 +197,8 @@ _ENTRIES = (
         weights="final",
         in_fig7_forms=True,
         note="rsac_residual's residual on pid_observer_adaptive trained in chains of 1-5 followers with Fig. 7's start "
-        "errors in the draw of start offsets (issue 40); the last weights",
+        "errors in the draw of start offsets (issue 40); the weights its run chose on perturbed V starts (a run "
+        "without that choice: its last weights)",
     ),
     ControllerSpec(
         "sac_adaptive",

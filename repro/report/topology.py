@@ -128,29 +128,39 @@ def attempts_table(results: Path) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _validation(folder: Path) -> str:
+    """The mean time to form over the perturbed V starts that a `select_on: v_shape_starts` run chose its weights on
+    (its policy.json), or "-" for a run that chose none."""
+    meta = load_json(Path(folder) / "policy.json") or {}
+    best = meta.get("best") or {}
+    row = (best.get("candidate_rows") or {}).get(str(best.get("env_steps")))
+    return f"{row['score']:.2f}" if best.get("selected_on") == "v_shape_starts" and row else "-"
+
+
 def forming_table(results: Path) -> str:
-    """Seed 0 of every catalogued attempt at a residual that forms the V fast, and the V's bound."""
+    """Every catalogued attempt at a residual that forms the V fast and the shipped seeds: the V (seed 0), and for a
+    run that chose its weights on perturbed V starts, what they scored there."""
     root = Path(results) / R.DIAGNOSTICS / FORMING_DIR
     lines = [
-        "| run | what changes | time to form [s] | time to settle [s] | mean distance error [m] |",
-        "|---|---|---|---|---|",
+        "| run | what changes | time to form [s] | time to settle [s] | mean distance error [m] | choice: mean time to "
+        "form on 10 perturbed starts [s] |",
+        "|---|---|---|---|---|---|",
     ]
     when = lambda t: "never" if t is None else f"{t:.1f}"
-    for r in _attempt_runs(FORMING_TAG):
-        s = load_json(root / r.id.removeprefix("ablations/") / R.SUMMARY)
-        if s is None:
+    rows = [(r.id, r.label, r.folder, root / r.id.removeprefix("ablations/")) for r in _attempt_runs(FORMING_TAG)]
+    shipped = registry.get(FORMING_LEARNED)
+    rows += [
+        (f"{FORMING_LEARNED}/seed{k}", "**shipped**", shipped.checkpoint(k), root / FORMING_LEARNED / f"seed{k}")
+        for k in range(3)
+    ]
+    for rid, label, folder, out in rows:
+        s = load_json(out / R.SUMMARY)
+        if s is None or folder is None:
             continue
         lines.append(
-            f"| `{r.id}` | {r.label} | {when(s.get('time_to_form_s'))} | {when(s.get('time_to_settle_s'))} | "
-            f"{_mean(s):.3f} |"
+            f"| `{rid}` | {label} | {when(s.get('time_to_form_s'))} | {when(s.get('time_to_settle_s'))} | "
+            f"{_mean(s):.3f} | {_validation(folder)} |"
         )
-    for k in range(3):  # the shipped recipe's weight seeds
-        s = load_json(root / FORMING_LEARNED / f"seed{k}" / R.SUMMARY)
-        if s is not None:
-            lines.append(
-                f"| `{FORMING_LEARNED}/seed{k}` | **shipped**: bound 1.0 | {when(s.get('time_to_form_s'))} | "
-                f"{when(s.get('time_to_settle_s'))} | {_mean(s):.3f} |"
-            )
     return "\n".join(lines) + "\n"
 
 

@@ -1,0 +1,26 @@
+"""Probe behind docs/diagnosis.md's "Forming the V fast" (issue 40, 0.22.0): each run's deployed weights (the ones its
+registry entry loads from the folder) scored as `select_on: v_shape_starts` scores candidates -- the mean time to form
+Fig. 7's V over 10 perturbed starts (seeds 1000-1009; repro.experiments.validate.v_shape_selection), never the V that
+`repro eval v-shape` runs. Run from the repository, with catalogue ids:
+
+    .venv/bin/python docs/probes/forming_validation.py rsac_residual_forming/seed0 \
+        ablations/rsac_residual_forming_final/seed0
+
+Not part of the package, not a test."""
+import sys
+from pathlib import Path
+
+from repro import registry
+from repro.experiments.validate import v_shape_selection
+from repro.learn.policy import deployed_weights, weights_path
+
+name = registry.FORMING_RESIDUAL
+spec = registry.get(name)
+select = v_shape_selection(name, episodes=10)
+for run_id in sys.argv[1:]:
+    folder = Path("checkpoints") / run_id
+    weights = weights_path(folder, deployed_weights(folder, spec.weights))
+    (row,) = select([weights])
+    times = ", ".join(f"{t:.1f}" for t in row["conditions"].values())
+    err = row["mean_distance_m"]
+    print(f"{run_id} ({weights.name}): mean time to form {row['score']:.2f} s [{times}], error {err:.3f} m")
