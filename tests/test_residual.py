@@ -605,6 +605,17 @@ def test_actor_inputs_read_the_slot_and_the_observer_told_what_was_sent(nominal)
     np.testing.assert_allclose(inputs.observer.odo.pose, ref.pose, atol=1e-6)
 
 
+def _selecting_smoke_config():
+    """rsac_residual's recipe at smoke size, evaluated every 100 env steps and choosing its weights on the tuning
+    seeds."""
+    cfg = load_train_config("configs/train/rsac_residual.yaml")
+    return parse_model(
+        type(cfg),
+        {**cfg.model_dump(), **TINY, "eval_every_steps": 100, "collect_workers": 0, "select_on": "tuning_seeds"},
+        "smoke",
+    )
+
+
 def test_tuning_seed_selection_makes_the_lowest_scored_evaluation_policy_best(tmp_path):
     """select_on: tuning_seeds keeps every evaluation's actor; after the last, the one its scorer rates lowest is
     policy_best.pt bit for bit, policy.json says which and why, and the candidates are gone."""
@@ -616,12 +627,7 @@ def test_tuning_seed_selection_makes_the_lowest_scored_evaluation_policy_best(tm
     from repro.learn.run_folder import load_tensors
     from repro.learn.train import train
 
-    cfg = load_train_config("configs/train/rsac_residual.yaml")
-    cfg = parse_model(
-        type(cfg),
-        {**cfg.model_dump(), **TINY, "eval_every_steps": 100, "collect_workers": 0, "select_on": "tuning_seeds"},
-        "smoke",
-    )
+    cfg = _selecting_smoke_config()
     env_cfg = _tiny_env()
     with pytest.raises(ValueError, match="select callable"):
         train(cfg, env_cfg, 0, tmp_path / "none", progress=False, composer=composer_factory(cfg, env_cfg))
@@ -665,12 +671,7 @@ def test_a_run_stopped_in_its_selection_resumes_into_it(tmp_path):
     from repro.io import OutputError
     from repro.learn.train import train
 
-    cfg = load_train_config("configs/train/rsac_residual.yaml")
-    cfg = parse_model(
-        type(cfg),
-        {**cfg.model_dump(), **TINY, "eval_every_steps": 100, "collect_workers": 0, "select_on": "tuning_seeds"},
-        "smoke",
-    )
+    cfg = _selecting_smoke_config()
     env_cfg = _tiny_env()
 
     def broken(files):

@@ -210,6 +210,8 @@ def perturbed_v_starts(formation, k: int, min_gap_m: float = V_START_MIN_GAP_M):
     :data:`V_START_OFFSET_M` per axis and :data:`V_START_OFFSET_DEG`); the root's pose and the path unchanged. A draw
     that puts two robots closer than ``min_gap_m`` is drawn again from the same generator."""
     from repro.config import Pose2D
+    from repro.envs.formation import check_no_overlap
+    from repro.io import ConfigError
 
     rng = np.random.default_rng(TUNING_SEEDS[0] + k)
     followers = {e.follower for e in formation.edges}
@@ -222,10 +224,12 @@ def perturbed_v_starts(formation, k: int, min_gap_m: float = V_START_MIN_GAP_M):
                 dth = rng.uniform(-V_START_OFFSET_DEG, V_START_OFFSET_DEG)
                 p = Pose2D(x=p.x + float(dx), y=p.y + float(dy), theta_deg=p.theta_deg + float(dth))
             poses[name] = p
-        xy = np.array([[p.x, p.y] for p in poses.values()])
-        gaps = np.hypot(*(xy[:, None] - xy[None]).transpose(2, 0, 1))
-        if gaps[np.triu_indices(len(xy), 1)].min() >= min_gap_m:
-            return formation.model_copy(update={"initial_poses": poses})
+        drawn = formation.model_copy(update={"initial_poses": poses})
+        try:
+            check_no_overlap(drawn, min_gap_m)
+        except ConfigError:
+            continue
+        return drawn
 
 
 def v_shape_selection(controller: str, progress: bool = False, episodes: int = 8):
