@@ -164,6 +164,20 @@ def forming_table(results: Path) -> str:
     return "\n".join(lines) + "\n"
 
 
+def forming_seeds(results: Path) -> str:
+    """The shipped forming residual's time to form Fig. 7's V per weight seed ("2.1, 1.9 and 2.2 s"), from its
+    diagnostics (``./reproduce.sh formations``)."""
+    root = Path(results) / R.DIAGNOSTICS / FORMING_DIR / FORMING_LEARNED
+    times = [
+        "never" if (t := s.get("time_to_form_s")) is None else f"{t:.1f}"
+        for k in range(3)
+        if (s := load_json(root / f"seed{k}" / R.SUMMARY)) is not None
+    ]
+    if not times:
+        return "_not run yet: `./reproduce.sh formations`_"
+    return (", ".join(times[:-1]) + " and " + times[-1] if len(times) > 1 else times[0]) + " s"
+
+
 def fig7_forms_table(results: Path) -> str:
     p = Path(results) / "fig7_forms_table.md"
     return p.read_text() if p.is_file() else "_not run yet: `./reproduce.sh fig7-forms`_\n"
@@ -238,5 +252,6 @@ def values(results: Path) -> dict[str, str]:
         "TOPOLOGY_BAR_VERDICT": bar_verdict(results),
         "TOPOLOGY_ATTEMPTS_TABLE": attempts_table(results),
         "TOPOLOGY_FORMING_TABLE": forming_table(results),
+        "FORMING_SEEDS": forming_seeds(results),
         "FIG7_FORMS_TABLE": fig7_forms_table(results),
     }
