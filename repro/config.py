@@ -393,12 +393,18 @@ class ChainsConfig(_Model):
     # step, the hop's amplification of what it is given (|e_k| <= |e_{k-1}| is string stability's condition); 0: the
     # paper's reward alone. A training-only term: the deployed actor reads what it read before
     string_penalty: float = Field(0.0, ge=0, le=100)
+    # issue 40 (0.23.0): a follower's reward is (1 - follower_share) x its own + follower_share x that of the follower
+    # behind it (the last of a chain keeps its own): each follower is also paid for the string behind it, as a leader
+    # of the V whose turn swings its follower's slot should be. Rewards stay in [0, A]. Centralised training,
+    # decentralised execution: a training-only term, the deployed actor reads what it read before; 0: the paper's reward
+    follower_share: float = Field(0.0, ge=0, lt=1)
 
     @model_serializer(mode="wrap")
     def _omit_no_penalty(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
-        d = handler(self)  # configs without it read (and key their results) as before
-        if d.get("string_penalty") == 0.0:
-            d.pop("string_penalty", None)
+        d = handler(self)  # configs without them read (and key their results) as before
+        for key in ("string_penalty", "follower_share"):
+            if d.get(key) == 0.0:
+                d.pop(key, None)
         return d
 
 

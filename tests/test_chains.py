@@ -190,3 +190,19 @@ def test_a_run_that_chose_its_weights_after_training_loads_them_whatever_its_ent
     got = ctrl.inner.actor.state_dict()
     assert all(torch.equal(got[k], best[k]) for k in best)
     assert checkpoint_sha1(name, run) == checkpoint_sha1(name, run / "policy_best.pt")
+
+
+def test_the_follower_share_pays_each_follower_a_share_of_the_reward_of_the_one_behind_it(rcfg):
+    plain, mixed = VecChainEnv(rcfg, [1, 3]), VecChainEnv(rcfg, [1, 3], follower_share=0.4)
+    plain.reset_pairs([0, 1, 2, 3], [5, 6, 7, 8])
+    mixed.reset_pairs([0, 1, 2, 3], [5, 6, 7, 8])
+    np.testing.assert_array_equal(mixed.follower_stream, [-1, 2, 3, -1])  # the last of each chain has no follower
+    for a in np.random.default_rng(1).uniform(-0.3, 0.3, (20, 4, 3)):
+        _, r0, *_ = plain.step(a)
+        _, r1, *_ = mixed.step(a)
+        want = np.array([r0[0], 0.6 * r0[1] + 0.4 * r0[2], 0.6 * r0[2] + 0.4 * r0[3], r0[3]])
+        np.testing.assert_allclose(r1, want, atol=1e-12)
+        assert np.all((r1 >= 0.0) & (r1 <= rcfg.task.reward_offset))
+    assert "follower_share" not in ChainsConfig(depths=[1]).model_dump()
+    with pytest.raises(ValueError):
+        ChainsConfig(depths=[1], follower_share=1.0)

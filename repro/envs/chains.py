@@ -57,10 +57,15 @@ class VecChainEnv(VecStreams):
     """Chains of ``depths`` followers stepping together; (F, obs) in and out, F = sum(depths)."""
 
     def __init__(
-        self, env_cfg: EnvConfig, depths: list[int], topology: str = "predecessor", string_penalty: float = 0.0
+        self,
+        env_cfg: EnvConfig,
+        depths: list[int],
+        topology: str = "predecessor",
+        string_penalty: float = 0.0,
+        follower_share: float = 0.0,
     ):
         self.cfg, self.depths, self.topology = env_cfg, [int(d) for d in depths], topology
-        self.string_penalty = float(string_penalty)
+        self.string_penalty, self.follower_share = float(string_penalty), float(follower_share)
         names, leader_of = chain_names(self.depths)
         self.num_pairs = sum(self.depths)  # streams (the name the trainer's collector reads)
         self.core = FormationCore(
@@ -75,6 +80,10 @@ class VecChainEnv(VecStreams):
         # stream -> the stream of its leader (-1: its leader is the chain's root, which has no error)
         self.leader_stream = np.arange(self.num_pairs) - 1
         self.leader_stream[self.first_stream] = -1
+        # stream -> the stream of the follower behind it (-1: the last of its chain)
+        self.follower_stream = np.full(self.num_pairs, -1)
+        behind = self.leader_stream >= 0
+        self.follower_stream[self.leader_stream[behind]] = np.flatnonzero(behind)
         self.max_steps = int(round(env_cfg.task.episode_s * env_cfg.world.control_hz))
         self.steps = np.zeros(self.num_pairs, dtype=np.int64)
         self.single_observation_space = gym.spaces.Box(-1.0, 1.0, (self.core.obs_dim,), np.float32)
@@ -109,8 +118,15 @@ class VecChainEnv(VecStreams):
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict]:
         """As every collection scene's; with ``string_penalty``, a follower behind a follower also pays for having a
-        larger distance error than its leader (:class:`~repro.config.ChainsConfig`)."""
+        larger distance error than its leader; with ``follower_share``, a follower with a follower behind it is paid
+        that share of its follower's reward in place of its own (:class:`~repro.config.ChainsConfig`)."""
         obs, reward, terminated, truncated, info = super().step(actions)
+        if self.follower_share:
+            ahead = self.follower_stream >= 0
+            reward = reward.copy()
+            reward[ahead] = (1.0 - self.follower_share) * reward[ahead] + self.follower_share * reward[
+                self.follower_stream[ahead]
+            ]
         if self.string_penalty:
             d = info["distance_error"]
             behind = self.leader_stream >= 0

@@ -44,7 +44,7 @@ def collection_scene(cfg: TrainConfig, env_cfg: EnvConfig, num_pairs: int, compo
     topology = cfg.chains.topology if cfg.chains else "predecessor"
     vec: Any
     if cfg.chains:
-        vec = VecChainEnv(env_cfg, cfg.chains.depths, topology, cfg.chains.string_penalty)
+        vec = VecChainEnv(env_cfg, cfg.chains.depths, topology, cfg.chains.string_penalty, cfg.chains.follower_share)
     else:
         vec = VecLeaderFollowerEnv(env_cfg, num_pairs) if num_pairs > 1 or cfg.collect_workers else None
     if cfg.residual:  # the actor learns a residual on a classical base: it acts on (and reads) the composed scene
