@@ -9,6 +9,7 @@ follower's odometry says it is now. Run from the repository:
     .venv/bin/python docs/probes/outage_probe.py lost    # lost leaders under bursts, tuning seeds 1000-1049
 
 Both on the tuning seeds (1000-), the base built from the nominal figures. Not part of the package, not a test."""
+
 import math
 import sys
 
@@ -65,8 +66,11 @@ if sys.argv[1] == "score":
     conds = network_conditions(nominal)
     for label, make in VARIANTS.items():
         parts = [_score(nominal, make, [x], TUNING_SEEDS, SPEEDS) for x in conds]
-        print(f"{label:30s}: score {np.mean([p[0] for p in parts]):.5f}; per condition [m] "
-              + " ".join(f"{p[1]:.4f}" for p in parts), flush=True)
+        print(
+            f"{label:30s}: score {np.mean([p[0] for p in parts]):.5f}; per condition [m] "
+            + " ".join(f"{p[1]:.4f}" for p in parts),
+            flush=True,
+        )
 elif sys.argv[1] == "lost":
     seeds = range(1000, 1050)
     for burst in (3.0, 10.0):
