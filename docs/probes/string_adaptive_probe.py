@@ -3,7 +3,8 @@
 no integral, feedforward 0.8). Its adaptive twin here: the same gains and feedforward on pid_observer_adaptive's bank
 (the delay and sigma hypotheses, forgetting, evidence and start-up hold of configs/pid/observer_adaptive.yaml), without
 the blend toward the raw PID (an integral, which a string must not have); with the bank's gain schedule on the noise
-hypothesis (kp x 0.35 under the noisiest sigma), and without it (the string gains were tuned without one). Run from the repository:
+hypothesis (kp x 0.35 under the noisiest sigma), and without it (the string gains were tuned without one). Run from
+the repository:
 
     .venv/bin/python docs/probes/string_adaptive_probe.py pair     # one pair, 1.0 m/s, delays 0-0.5 s, tuning seeds
     .venv/bin/python docs/probes/string_adaptive_probe.py column   # column-20, the string tuning's seeds 1000-1001
@@ -18,10 +19,10 @@ from repro.config import EnvConfig, load_adaptive_observer_config, load_observer
 from repro.control.base import SafeController
 from repro.control.factory import make_adaptive_observer, make_observer
 from repro.envs import task as T
+from repro.experiments.formation import run_formation
 from repro.experiments.random_motion import random_motion_env
 from repro.experiments.strings import TUNING_SEEDS as COLUMN_SEEDS
 from repro.experiments.strings import lost_total, string_column
-from repro.experiments.formation import run_formation
 from repro.rollout import rollout
 from repro.sim.condition import with_condition
 
