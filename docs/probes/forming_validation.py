@@ -6,7 +6,11 @@ Fig. 7's V over 10 perturbed starts (seeds 1000-1009; repro.experiments.validate
     .venv/bin/python docs/probes/forming_validation.py rsac_residual_forming/seed0 \
         ablations/rsac_residual_forming_final/seed0
 
-Not part of the package, not a test."""
+With ``--test`` first (0.23.0): 30 further perturbed starts (draws 1010-1039) that no run's choice has seen, so a
+recipe's chosen weights are not scored on the very starts they were chosen on (the minimum over 24-48 candidates
+of a 10-start mean is biased low). A run folder may be given instead of a catalogue id. Not part of the package,
+not a test."""
+
 import sys
 from pathlib import Path
 
@@ -16,9 +20,13 @@ from repro.learn.policy import deployed_weights, weights_path
 
 name = registry.FORMING_RESIDUAL
 spec = registry.get(name)
-select = v_shape_selection(name, episodes=10)
-for run_id in sys.argv[1:]:
-    folder = Path("checkpoints") / run_id
+args = sys.argv[1:]
+test = bool(args) and args[0] == "--test"
+if test:
+    args = args[1:]
+select = v_shape_selection(name, episodes=30, first=10) if test else v_shape_selection(name, episodes=10)
+for run_id in args:
+    folder = Path(run_id) if Path(run_id).is_dir() else Path("checkpoints") / run_id
     weights = weights_path(folder, deployed_weights(folder, spec.weights))
     (row,) = select([weights])
     times = ", ".join(f"{t:.1f}" for t in row["conditions"].values())

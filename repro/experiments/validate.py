@@ -232,10 +232,11 @@ def perturbed_v_starts(formation, k: int, min_gap_m: float = V_START_MIN_GAP_M):
         return drawn
 
 
-def v_shape_selection(controller: str, progress: bool = False, episodes: int = 8):
+def v_shape_selection(controller: str, progress: bool = False, episodes: int = 8, first: int = 0):
     """``select_on: v_shape_starts``: weights files -> one row each, ``score`` the mean time to form the V [s] (a V
-    never formed counts as the episode's duration) over ``episodes`` perturbed starts (:func:`perturbed_v_starts`,
-    env seeds 1000, 1001, ...), each loaded as the entry ``controller``."""
+    never formed counts as the episode's duration) over ``episodes`` perturbed starts (:func:`perturbed_v_starts`
+    ``first``, ``first + 1``, ..., env seeds 1000 + k), each loaded as the entry ``controller``. A training chooses on
+    the first ones; ``first`` past them gives starts that no choice has seen (a recipe's test, not its selection)."""
 
     def select(files: list[Path]) -> list[dict]:
         from repro.config import CONFIG_DIR, load_env_config, load_formation_config
@@ -243,7 +244,7 @@ def v_shape_selection(controller: str, progress: bool = False, episodes: int = 8
 
         env_cfg = load_env_config(CONFIG_DIR / "env.yaml")
         v_shape = load_formation_config(CONFIG_DIR / "formations" / "v_shape.yaml")
-        starts = [perturbed_v_starts(v_shape, k) for k in range(episodes)]
+        starts = {k: perturbed_v_starts(v_shape, k) for k in range(first, first + episodes)}
         print(
             f"[train] choosing policy_best.pt: {len(files)} evaluated actors on {episodes} perturbed V starts",
             flush=True,
@@ -259,7 +260,7 @@ def v_shape_selection(controller: str, progress: bool = False, episodes: int = 8
         try:
             for f in files:
                 formed, dist = {}, []
-                for k, form in enumerate(starts):
+                for k, form in starts.items():
                     _, summary, _ = run_v_shape(controller, env_cfg, form, TUNING_SEEDS[0] + k, Path(f))
                     t = summary["time_to_form_s"]
                     formed[f"v_start_{TUNING_SEEDS[0] + k}"] = float(t) if t is not None else float(form.duration_s)
