@@ -1468,27 +1468,51 @@ runs:
   tags:
   - residual-forming-attempt
   label: 'chosen on perturbed V starts, CAPS 0.25'
+- id: ablations/rsac_residual_forming_vselect_480k/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_forming_vselect_480k.yaml
+  commit: 85bed4be4c5e931c6fd4c253db0bcb55b9415273
+  seed: 0
+  tags:
+  - residual-forming-attempt
+  label: 'chosen on 10 perturbed V starts, 480k env steps (shipped in 0.22.0)'
+- id: ablations/rsac_residual_forming_vselect_480k/seed1
+  role: ablation
+  config: configs/ablations/rsac_residual_forming_vselect_480k.yaml
+  commit: 85bed4be4c5e931c6fd4c253db0bcb55b9415273
+  seed: 1
+  tags:
+  - residual-forming-attempt
+  label: 'chosen on 10 perturbed V starts, 480k env steps (shipped in 0.22.0)'
+- id: ablations/rsac_residual_forming_vselect_480k/seed2
+  role: ablation
+  config: configs/ablations/rsac_residual_forming_vselect_480k.yaml
+  commit: 85bed4be4c5e931c6fd4c253db0bcb55b9415273
+  seed: 2
+  tags:
+  - residual-forming-attempt
+  label: 'chosen on 10 perturbed V starts, 480k env steps (shipped in 0.22.0)'
 - id: rsac_residual_forming/seed0
   role: shipped
   config: configs/train/rsac_residual_forming.yaml
-  commit: 85bed4be4c5e931c6fd4c253db0bcb55b9415273
+  commit: a9d11f24eb65defd010093d4a26dccea2faf2df4
   seed: 0
   tags: []
-  label: 'rsac_residual_forming, bound 1.0, Fig. 7 start offsets, chains 1-5, 480k env steps, the weights chosen on 10 perturbed V starts (issue 40, 0.22.0)'
+  label: 'rsac_residual_forming, bound 1.0, Fig. 7 start offsets, chains 1-5, follower_share 0.5, 480k env steps, the weights chosen on 10 perturbed V starts (issue 40, 0.23.0)'
 - id: rsac_residual_forming/seed1
   role: shipped
   config: configs/train/rsac_residual_forming.yaml
-  commit: 85bed4be4c5e931c6fd4c253db0bcb55b9415273
+  commit: a9d11f24eb65defd010093d4a26dccea2faf2df4
   seed: 1
   tags: []
-  label: 'rsac_residual_forming, bound 1.0, Fig. 7 start offsets, chains 1-5, 480k env steps, the weights chosen on 10 perturbed V starts (issue 40, 0.22.0)'
+  label: 'rsac_residual_forming, bound 1.0, Fig. 7 start offsets, chains 1-5, follower_share 0.5, 480k env steps, the weights chosen on 10 perturbed V starts (issue 40, 0.23.0)'
 - id: rsac_residual_forming/seed2
   role: shipped
   config: configs/train/rsac_residual_forming.yaml
-  commit: 85bed4be4c5e931c6fd4c253db0bcb55b9415273
+  commit: a9d11f24eb65defd010093d4a26dccea2faf2df4
   seed: 2
   tags: []
-  label: 'rsac_residual_forming, bound 1.0, Fig. 7 start offsets, chains 1-5, 480k env steps, the weights chosen on 10 perturbed V starts (issue 40, 0.22.0)'
+  label: 'rsac_residual_forming, bound 1.0, Fig. 7 start offsets, chains 1-5, follower_share 0.5, 480k env steps, the weights chosen on 10 perturbed V starts (issue 40, 0.23.0)'
 # ---------------------------------------------------------------------------------------------------------------
 # variants: the measured variants of RESULTS.md (repro eval ablations; ./reproduce.sh ablations), read by
 # repro.experiments.ablations through repro.runs.

@@ -1,4 +1,5 @@
-# ablation (0.23.0 attempt): rsac_residual_forming with chains.follower_share 0.5. Base recipe:
+# rsac_residual_forming as shipped in 0.23.0 (checkpoints/rsac_residual_forming/PROVENANCE.md): 0.22.0's recipe with
+# chains.follower_share 0.5. 0.22.0's recipe:
 # rsac_residual_forming (issue 40 item 3): issue 26's residual on pid_observer_adaptive (the same actor, 13 inputs, zero
 # start, penalty 1.0, CAPS on the total command), trained to *form* the paper's V fast:
 # - the start offsets cover Fig. 7's poor initial positions (configs/env_randomized_forming.yaml: 1.2 m per axis and

@@ -9,7 +9,10 @@
 #   10 perturbed starts becomes policy_best.pt, which the registry loads (select_on: v_shape_starts; the starts: every
 #   follower moved by up to 0.3 m per axis and 15 deg, draws of seeds 1000-1009, never the V `repro eval v-shape` runs).
 #   0.20.0-0.21.0 kept the last weights of 240k env steps: configs/ablations/rsac_residual_forming_final.yaml.
-# The same content as configs/ablations/rsac_residual_forming_vselect_480k.yaml, which trained the shipped seeds
+# - 0.23.0: chains.follower_share 0.5, each follower paid half its own reward and half that of the follower behind it
+#   (training only), so that a leader of the V learns a turn that does not swing its follower's slot away. 0.22.0's
+#   recipe without it: configs/ablations/rsac_residual_forming_vselect_480k.yaml.
+# The same content as configs/ablations/rsac_residual_forming_share05.yaml, which trained the shipped seeds
 # (checkpoints/rsac_residual_forming/PROVENANCE.md). collect_workers 0, as every chain-trained entry. A forming
 # specialist: see docs/probes/string_residual_probe.py for its random-motion error.
 algo: rsac
@@ -44,3 +47,4 @@ residual:
 chains:
   depths: [1, 2, 3, 4, 5]
   topology: predecessor
+  follower_share: 0.5   # 0.23.0: each follower paid half its own reward and half its follower's
