@@ -39,7 +39,8 @@ for run_id in args:
     err = row["mean_distance_m"]
     print(f"{run_id} ({weights.name}): mean time to form {row['score']:.2f} s [{times}], error {err:.3f} m")
     if out is not None:
-        doc = json.loads(out.read_text()) if out.is_file() else {"starts": "1010-1039" if test else "1000-1009", "runs": {}}
+        fresh = {"starts": "1010-1039" if test else "1000-1009", "runs": {}}
+        doc = json.loads(out.read_text()) if out.is_file() else fresh
         res = {"weights": weights.name, "score": row["score"], "mean_distance_m": err, "times": row["conditions"]}
         doc["runs"][run_id] = res
         atomic_write_text(out, json.dumps(doc, indent=1, sort_keys=True) + "\n")
