@@ -4,6 +4,7 @@ observer on the 50- and 100-robot columns, the attempts behind it, and the V for
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -137,14 +138,22 @@ def _validation(folder: Path) -> str:
     return f"{row['score']:.2f}" if best.get("selected_on") == "v_shape_starts" and row else "-"
 
 
+HELDOUT = "heldout_starts.json"  # docs/probes/forming_validation.py --test --out: 30 further perturbed starts (0.23.0)
+
+
+def _heldout(row: dict | None) -> str:
+    return "-" if row is None else f"{row['score']:.2f}"
+
+
 def forming_table(results: Path) -> str:
     """Every catalogued attempt at a residual that forms the V fast and the shipped seeds: the V (seed 0), and for a
-    run that chose its weights on perturbed V starts, what they scored there."""
+    run that chose its weights on perturbed V starts, what they scored there and on 30 starts no choice has seen."""
     root = Path(results) / R.DIAGNOSTICS / FORMING_DIR
+    heldout = (load_json(root / HELDOUT) or {}).get("runs", {})
     lines = [
         "| run | what changes | time to form [s] | time to settle [s] | mean distance error [m] | choice: mean time to "
-        "form on 10 perturbed starts [s] |",
-        "|---|---|---|---|---|---|",
+        "form on 10 perturbed starts [s] | held out: on 30 further starts [s] |",
+        "|---|---|---|---|---|---|---|",
     ]
     when = lambda t: "never" if t is None else f"{t:.1f}"
     rows = [(r.id, r.label, r.folder, root / r.id.removeprefix("ablations/")) for r in _attempt_runs(FORMING_TAG)]
@@ -159,7 +168,7 @@ def forming_table(results: Path) -> str:
             continue
         lines.append(
             f"| `{rid}` | {label} | {when(s.get('time_to_form_s'))} | {when(s.get('time_to_settle_s'))} | "
-            f"{_mean(s):.3f} | {_validation(folder)} |"
+            f"{_mean(s):.3f} | {_validation(folder)} | {_heldout(heldout.get(rid))} |"
         )
     return "\n".join(lines) + "\n"
 
@@ -243,8 +252,36 @@ def cost_100_detail(results: Path) -> str:
     return "; ".join(parts) + "."
 
 
-def values(results: Path) -> dict[str, str]:
+def _heldout_runs(results: Path, prefix: str) -> list[dict]:
+    """The held-out rows of ``prefix``'s seed 0, 1, 2 (catalogue ids ``prefix/seedK``) that exist."""
+    runs = (load_json(Path(results) / R.DIAGNOSTICS / FORMING_DIR / HELDOUT) or {}).get("runs", {})
+    return [runs[f"{prefix}/seed{k}"] for k in range(3) if f"{prefix}/seed{k}" in runs]
+
+
+def forming_heldout(results: Path, prefix: str) -> str:
+    """Two table cells: the seeds' mean times to form on the 30 held-out perturbed starts, and their median."""
+    rows = _heldout_runs(results, prefix)
+    if not rows:
+        return "- | -"
+    cells = ", ".join(f"{r['score']:.2f}" for r in rows)
+    return f"{cells} (seed 0) | -" if len(rows) == 1 else f"{cells} | {np.median([r['score'] for r in rows]):.2f}"
+
+
+def forming_heldout_median(results: Path, prefix: str) -> str:
+    rows = _heldout_runs(results, prefix)
+    return f"{np.median([r['score'] for r in rows]):.2f}" if rows else "(not run)"
+
+
+def forming_seeds_list(results: Path) -> str:
+    """The shipped forming residual's times to form the V per weight seed, comma-separated ("2.0, 1.9, 1.9")."""
+    return forming_seeds(results).removesuffix(" s").replace(" and ", ", ")
+
+
+def values(results: Path) -> dict[str, Any]:
     return {
+        "FORMING_HELDOUT": lambda prefix: forming_heldout(results, prefix),
+        "FORMING_HELDOUT_MEDIAN": lambda prefix: forming_heldout_median(results, prefix),
+        "FORMING_SEEDS_LIST": forming_seeds_list(results),
         "COST_100_LINE": cost_100_line(results),
         "COST_100_DETAIL": cost_100_detail(results),
         "FORMING_BOUND_LINE": forming_bound_line(results),
