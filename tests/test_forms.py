@@ -140,3 +140,27 @@ def test_v_shape_selection_scores_time_to_form_and_counts_a_v_never_formed_as_th
     assert rows[0]["score"] == 2.0 and rows[0]["conditions"] == {"v_start_1000": 1.5, "v_start_1001": 2.5}
     assert rows[1]["score"] == (15.0 + 1.0) / 2  # the V's 15 s
     assert calls == {"fast.pt": 2, "never.pt": 2}
+
+
+def test_v_shape_selection_first_scores_the_held_out_starts_past_the_selections(monkeypatch):
+    """``first``: the starts ``first, first + 1, ...`` (draws and env seeds 1000 + k), none of the selection's own, so a
+    recipe's chosen weights can be scored on starts that no choice has seen."""
+    from pathlib import Path
+
+    import repro.experiments.v_shape as vs
+    from repro.config import CONFIG_DIR, load_formation_config
+    from repro.experiments.validate import perturbed_v_starts, v_shape_selection
+
+    v = load_formation_config(CONFIG_DIR / "formations" / "v_shape.yaml")
+    seen: list[tuple[int, object]] = []
+
+    def fake(controller, env_cfg, form, seed, checkpoint):
+        seen.append((seed, form))
+        return None, {"time_to_form_s": 2.0, "distance_error_mean_m": 0.1}, {}
+
+    monkeypatch.setattr(vs, "run_v_shape", fake)
+    (row,) = v_shape_selection("rsac_residual_forming", episodes=3, first=10)([Path("w.pt")])
+    assert list(row["conditions"]) == ["v_start_1010", "v_start_1011", "v_start_1012"]
+    assert [s for s, _ in seen] == [1010, 1011, 1012]
+    assert [f for _, f in seen] == [perturbed_v_starts(v, k) for k in (10, 11, 12)]
+    assert all(f != perturbed_v_starts(v, k) for _, f in seen for k in range(10))  # never a selection start
