@@ -129,16 +129,26 @@ def attempts_table(results: Path) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _validation(folder: Path) -> str:
-    """The mean time to form over the perturbed V starts that a `select_on: v_shape_starts` run chose its weights on
-    (its policy.json), or "-" for a run that chose none."""
-    meta = load_json(Path(folder) / "policy.json") or {}
-    best = meta.get("best") or {}
+def _chosen_row(folder: Path) -> dict | None:
+    """The chosen weights' row of a `select_on: v_shape_starts` run (its policy.json), or None for a run that chose
+    none."""
+    best = (load_json(Path(folder) / "policy.json") or {}).get("best") or {}
     row = (best.get("candidate_rows") or {}).get(str(best.get("env_steps")))
-    return f"{row['score']:.2f}" if best.get("selected_on") == "v_shape_starts" and row else "-"
+    return row if best.get("selected_on") == "v_shape_starts" else None
+
+
+def _validation(folder: Path) -> str:
+    """The mean time to form over the perturbed V starts that run chose its weights on, or "-"."""
+    row = _chosen_row(folder)
+    return "-" if row is None else f"{row['score']:.2f}"
 
 
 HELDOUT = "heldout_starts.json"  # docs/probes/forming_validation.py --test --out: 30 further perturbed starts (0.23.0)
+
+
+def _heldout_file(results: Path) -> dict[str, dict]:
+    """Catalogue id -> the run's row on the held-out perturbed starts (empty before the probe has run)."""
+    return (load_json(Path(results) / R.DIAGNOSTICS / FORMING_DIR / HELDOUT) or {}).get("runs", {})
 
 
 def _heldout(row: dict | None) -> str:
@@ -149,7 +159,7 @@ def forming_table(results: Path) -> str:
     """Every catalogued attempt at a residual that forms the V fast and the shipped seeds: the V (seed 0), and for a
     run that chose its weights on perturbed V starts, what they scored there and on 30 starts no choice has seen."""
     root = Path(results) / R.DIAGNOSTICS / FORMING_DIR
-    heldout = (load_json(root / HELDOUT) or {}).get("runs", {})
+    heldout = _heldout_file(results)
     lines = [
         "| run | what changes | time to form [s] | time to settle [s] | mean distance error [m] | choice: mean time to "
         "form on 10 perturbed starts [s] | held out: on 30 further starts [s] |",
@@ -173,17 +183,25 @@ def forming_table(results: Path) -> str:
     return "\n".join(lines) + "\n"
 
 
-def forming_seeds(results: Path) -> str:
-    """The shipped forming residual's time to form Fig. 7's V per weight seed ("2.1, 1.9 and 2.2 s"), from its
+NOT_RUN_FORMATIONS = "_not run yet: `./reproduce.sh formations`_"
+
+
+def _forming_times(results: Path) -> list[str]:
+    """The shipped forming residual's time to form Fig. 7's V per weight seed ("2.1", or "never"), from its
     diagnostics (``./reproduce.sh formations``)."""
     root = Path(results) / R.DIAGNOSTICS / FORMING_DIR / FORMING_LEARNED
-    times = [
+    return [
         "never" if (t := s.get("time_to_form_s")) is None else f"{t:.1f}"
         for k in range(3)
         if (s := load_json(root / f"seed{k}" / R.SUMMARY)) is not None
     ]
+
+
+def forming_seeds(results: Path) -> str:
+    """Those times as prose ("2.1, 1.9 and 2.2 s")."""
+    times = _forming_times(results)
     if not times:
-        return "_not run yet: `./reproduce.sh formations`_"
+        return NOT_RUN_FORMATIONS
     return (", ".join(times[:-1]) + " and " + times[-1] if len(times) > 1 else times[0]) + " s"
 
 
@@ -254,8 +272,20 @@ def cost_100_detail(results: Path) -> str:
 
 def _heldout_runs(results: Path, prefix: str) -> list[dict]:
     """The held-out rows of ``prefix``'s seed 0, 1, 2 (catalogue ids ``prefix/seedK``) that exist."""
-    runs = (load_json(Path(results) / R.DIAGNOSTICS / FORMING_DIR / HELDOUT) or {}).get("runs", {})
+    runs = _heldout_file(results)
     return [runs[f"{prefix}/seed{k}"] for k in range(3) if f"{prefix}/seed{k}" in runs]
+
+
+def forming_choice(prefix: str) -> str:
+    """Two table cells: what the chosen weights of ``prefix``'s seeds scored on the 10 perturbed starts they were
+    chosen on (their policy.json), and the median."""
+    scores = [
+        row["score"] for k in range(3) if (row := _chosen_row(registry.CHECKPOINTS / prefix / f"seed{k}")) is not None
+    ]
+    if not scores:
+        return "- | -"
+    cells = ", ".join(f"{x:.2f}" for x in scores)
+    return f"{cells} (seed 0) | -" if len(scores) == 1 else f"{cells} | {np.median(scores):.2f}"
 
 
 def forming_heldout(results: Path, prefix: str) -> str:
@@ -273,12 +303,13 @@ def forming_heldout_median(results: Path, prefix: str) -> str:
 
 
 def forming_seeds_list(results: Path) -> str:
-    """The shipped forming residual's times to form the V per weight seed, comma-separated ("2.0, 1.9, 1.9")."""
-    return forming_seeds(results).removesuffix(" s").replace(" and ", ", ")
+    """The same times comma-separated, for a table cell ("2.0, 1.9, 1.9")."""
+    return ", ".join(_forming_times(results)) or NOT_RUN_FORMATIONS
 
 
 def values(results: Path) -> dict[str, Any]:
     return {
+        "FORMING_CHOICE": forming_choice,
         "FORMING_HELDOUT": lambda prefix: forming_heldout(results, prefix),
         "FORMING_HELDOUT_MEDIAN": lambda prefix: forming_heldout_median(results, prefix),
         "FORMING_SEEDS_LIST": forming_seeds_list(results),
