@@ -606,6 +606,9 @@ class RawPIDBlendConfig(_Model):
     outage_low: int = Field(0, ge=0, le=1000)
     outage_high: int = Field(0, ge=0, le=1000)
     weight_at_outage_high: float = Field(1.0, ge=0, le=1)
+    # 0.24.0 (issue 39): until this many packets have arrived, a lost packet's raw PID holds the last measured slot
+    # (seen from the odometry pose) instead of repeating the last error, which carries no measured motion yet. 0: off
+    hold_slot_until_packets: int = Field(0, ge=0, le=1000)
 
     @model_validator(mode="after")
     def _ordered(self) -> RawPIDBlendConfig:
@@ -621,6 +624,8 @@ class RawPIDBlendConfig(_Model):
         if d.get("outage_high") == 0:
             for k in ("outage_low", "outage_high", "weight_at_outage_high"):
                 d.pop(k, None)
+        if d.get("hold_slot_until_packets") == 0:
+            d.pop("hold_slot_until_packets")  # off: reads and pins as before 0.24.0
         return d
 
 

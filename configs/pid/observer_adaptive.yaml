@@ -1258,6 +1258,34 @@ tuning:
     score'
   git_commit_stage5: 0cb9c9ae2d47cd3b65cb307eb82dbf7842d55e65
   wall_time_s_stage5: 138.9
+  stage6:
+  - hold_slot_until_packets: 0
+    score: 0.087
+    distance_m: 0.07769
+    angle_deg: 0.9302
+  - hold_slot_until_packets: 2
+    score: 0.08693
+    distance_m: 0.07764
+    angle_deg: 0.9287
+  - hold_slot_until_packets: 3
+    score: 0.08693
+    distance_m: 0.07765
+    angle_deg: 0.9287
+  - hold_slot_until_packets: 5
+    score: 0.08696
+    distance_m: 0.07765
+    angle_deg: 0.9316
+  best_stage6:
+    hold_slot_until_packets: 2
+    score: 0.08693
+    distance_m: 0.07764
+    angle_deg: 0.9287
+  procedure_stage6: 'repro tune observer-adaptive --startup-only (0.24.0, issue 39): over the recorded stage-5 winner, the
+    blend''s start-up hold [0, 2, 3, 5] (until that many packets have arrived, a lost packet''s raw PID holds the last measured
+    slot seen from the odometry pose instead of repeating the last error; 0: off), on stage 4''s conditions, x speeds [0.8,
+    1.5] m/s, tuning seeds [1000, 1001, 1002, 1003, 1004]; the choice: the lowest score'
+  git_commit_stage6: b829154a326fb9c7560457832a0fb1cd552f129b-dirty
+  wall_time_s_stage6: 59.9
 bank:
   delay_s:
     low: 0.0
@@ -1286,4 +1314,5 @@ bank:
     loss_low: 0.2
     loss_high: 0.45
     weight_at_loss_high: 0.5
+    hold_slot_until_packets: 2
   motion_model: coordinated_turn

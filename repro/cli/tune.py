@@ -39,6 +39,12 @@ def tune_cmd(
         help="observer-adaptive: keep the four recorded stages, run only stage 5 (issue 39): the filters' motion model "
         "(straight line or coordinated turn) x the bank's forgetting, on stage 4's conditions.",
     ),
+    startup_only: bool = typer.Option(
+        False,
+        "--startup-only",
+        help="observer-adaptive: keep the five recorded stages, run only stage 6 (issue 39): the blend's start-up hold "
+        "(the packets until which a lost packet's raw PID holds the last measured slot), on stage 4's conditions.",
+    ),
 ):
     """The documented one-time tuning of a classical reference controller (tuning seeds only)."""
     if what not in ("observer", "observer-adaptive", "string"):
@@ -61,10 +67,12 @@ def tune_cmd(
                 f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}"
             )
             return
-        if what == "observer-adaptive" and (motion_only or network_only):
+        if what == "observer-adaptive" and (motion_only or network_only or startup_only):
             out = out or path_of(registry.ADAPTIVE_CLASSICAL)
             stage, size, run = (
-                (5, TO.MOTION_GRID_SIZE, TO.run_motion_stage)
+                (6, TO.STARTUP_GRID_SIZE, TO.run_startup_stage)
+                if startup_only
+                else (5, TO.MOTION_GRID_SIZE, TO.run_motion_stage)
                 if motion_only
                 else (4, TO.NETWORK_GRID_SIZE, TO.run_network_stage)
             )

@@ -222,6 +222,14 @@ class SecondDifferenceNoise:
         return float((p[h - 1] + p[h]) / 2) / 0.6745
 
 
+def hold_slot_error(slot: np.ndarray, now: np.ndarray) -> np.ndarray:
+    """The error to ``slot`` (x, y, heading in the odometry frame) seen from the odometry pose ``now``: the error a
+    raw PID reads when it holds the last measured slot fixed in the world instead of repeating the last error."""
+    d = slot[:2] - now[:2]
+    c, s = math.cos(now[2]), math.sin(now[2])
+    return np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1], slot[2] - now[2]])
+
+
 class RawPIDBlend:
     """The blend of 0.18.0 (``bank.blend``, ``repro.config.RawPIDBlendConfig``): where the sensor is noisy or packets
     are lost,
@@ -233,7 +241,13 @@ class RawPIDBlend:
     by hand: stiffer or softer gains, faster or slower filters under the noisiest hypothesis were all worse). Neither
     loop is better everywhere, so the blend is scheduled on what the robot can measure: a robust sigma estimate
     (:class:`SecondDifferenceNoise`, which a leader's manoeuvre does not move) and the share of lost packets. The
-    observer's weight is the product of a ramp on each; where neither is high it is 1, the observer-PID alone."""
+    observer's weight is the product of a ramp on each; where neither is high it is 1, the observer-PID alone.
+
+    The start-up hold (0.24.0, ``hold_slot_until_packets``): until that many packets have arrived, a lost packet's raw
+    PID reads the last measured slot seen from the odometry pose now (:func:`hold_slot_error`), not the last error
+    repeated. Repeating the error extrapolates the relative motion it saw, which usually pays; before a second packet
+    it has seen none, and through an outage right after the first packet it drives the follower on past a slot it has
+    already reached (docs/diagnosis.md, "The start-up outage at burst_len 3")."""
 
     def __init__(
         self,
@@ -250,8 +264,10 @@ class RawPIDBlend:
         outage_low: int = 0,
         outage_high: int = 0,
         weight_at_outage_high: float = 1.0,
+        hold_slot_until_packets: int = 0,
     ):
         self.pid = pid
+        self.hold_slot_until_packets = int(hold_slot_until_packets)
         self.outage_low, self.outage_high, self.w_outage = (
             int(outage_low),
             int(outage_high),
@@ -272,13 +288,27 @@ class RawPIDBlend:
         self.outage = 0  # packets lost in a row
         self.sigma_estimate_m = 0.0
         self.loss_estimate = 0.0
+        self.packets = 0  # packets arrived this episode
+        self.last_slot: np.ndarray | None = None  # the last measured slot (odometry frame, the acted-on delay's)
 
     def mix(
-        self, u_observer: np.ndarray, error: np.ndarray, z: np.ndarray, fresh: bool, delay_index: int
+        self,
+        u_observer: np.ndarray,
+        error: np.ndarray,
+        z: np.ndarray,
+        fresh: bool,
+        delay_index: int,
+        now: np.ndarray | None = None,
     ) -> np.ndarray:
         """This period's command: ``u_observer`` (the observer-PID's) blended with the raw PID's on ``error`` (the
         measured error, repeated on a lost packet, as a plain PID sees it). ``z``: the measured slot pose per delay
-        hypothesis (D, 3); ``delay_index``: the acted-on one, whose measurements the sigma estimate reads."""
+        hypothesis (D, 3); ``delay_index``: the acted-on one, whose measurements the sigma estimate reads; ``now``:
+        the odometry pose this period (before this command), which the start-up hold reads."""
+        self.packets += int(bool(fresh))
+        if fresh:
+            self.last_slot = np.array(z[delay_index], float)
+        elif 0 < self.packets < self.hold_slot_until_packets and now is not None and self.last_slot is not None:
+            error = hold_slot_error(self.last_slot, now)  # 0.24.0: no velocity seen yet, so hold the slot
         u_raw = self.pid.velocity(np.asarray(error, float))  # every period, so its integral is always current
         self.noise.add(z if fresh else None)
         self.arrived.append(bool(fresh))
@@ -424,7 +454,7 @@ class AdaptiveObserverPIDController(SlotTracking):
         if self.blend is None:
             return self.track(x)
         u = self.track(x, send=False)
-        u = np.clip(self.blend.mix(u, error, z, fresh, i // len(self.sigmas)), self.lo, self.hi)
+        u = np.clip(self.blend.mix(u, error, z, fresh, i // len(self.sigmas), self.odo.pose), self.lo, self.hi)
         return self.send(u)
 
     def _pick(self) -> int:

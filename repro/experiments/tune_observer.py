@@ -303,6 +303,15 @@ MOTION_FORGETTING = (0.8, 0.9, 0.95, 0.99)
 MOTION_GRID_SIZE = len(MOTION_MODELS) * len(MOTION_FORGETTING)
 
 
+# stage 6 (0.24.0, issue 39): the blend's start-up hold. Until a second packet has arrived no relative motion has been
+# measured, so the raw PID's repeated error carries none; through an outage right after the first packet it drove the
+# follower on past its slot (the committed sweep's burst_len 3 point, episode 7; docs/probes/outage_probe.py). Holding
+# the slot for the whole episode scored 0.1042 against 0.0870 there (measured with that probe): after the start the
+# repeated error is a velocity extrapolation that usually pays
+STARTUP_HOLD = (0, 2, 3, 5)  # hold_slot_until_packets; 0: off
+STARTUP_GRID_SIZE = len(STARTUP_HOLD)
+
+
 def network_conditions(env_cfg: EnvConfig) -> list[EnvConfig]:
     from repro.sim.condition import with_condition, with_link
 
@@ -361,6 +370,27 @@ def run_network_stage(env_cfg: EnvConfig, path, progress=None, workers: int = 2)
     )
 
 
+def _apply_startup_point(doc: dict, pt: dict) -> None:
+    """A stage-6 point (the start-up hold) written into an adaptive observer config document."""
+    doc["bank"]["blend"]["hold_slot_until_packets"] = pt["hold_slot_until_packets"]
+
+
+def run_startup_stage(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> dict:
+    """Stage 6 (issue 39): over the recorded stage-5 winner, the blend's start-up hold (the packets until which a
+    lost packet's raw PID holds the last measured slot), on stage 4's conditions and tuning seeds; rewrite ``path``
+    with the winner and the grid under ``tuning.stage6``, the earlier stages as recorded."""
+    points: list[dict[str, Any]] = [{"hold_slot_until_packets": n} for n in STARTUP_HOLD]
+    procedure = (
+        "repro tune observer-adaptive --startup-only (0.24.0, issue 39): over the recorded stage-5 winner, the blend's "
+        f"start-up hold {list(STARTUP_HOLD)} (until that many packets have arrived, a lost packet's raw PID holds the "
+        "last measured slot seen from the odometry pose instead of repeating the last error; 0: off), on stage 4's "
+        f"conditions, x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)}; the choice: the lowest score"
+    )
+    return _run_network_grid(
+        env_cfg, path, 6, "best_stage5", points, _apply_startup_point, procedure, progress, workers
+    )
+
+
 def run_motion_stage(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> dict:
     """Stage 5 (issue 39): over the recorded stage-4 winner, the filters' motion model (a straight line or a
     coordinated turn) x the bank's forgetting, on stage 4's conditions and tuning seeds; rewrite ``path`` with the
@@ -389,7 +419,7 @@ def _run_network_grid(
 
     t0 = time.perf_counter()
     base = load_adaptive_observer_config(path)
-    flag = {4: "--network-only", 5: "--motion-only"}[stage]
+    flag = {4: "--network-only", 5: "--motion-only", 6: "--startup-only"}[stage]
     if not base.tuning or needs not in base.tuning:
         raise ReproError(f"{path}: {flag} needs the earlier stages recorded under tuning ({needs})")
     if base.bank.blend is None:
