@@ -977,3 +977,77 @@ def test_a_residual_on_some_axes_leaves_the_others_to_its_base():
     assert ResidualSettings(base="pid", axes=["vx"]).model_dump()["axes"] == ["vx"]
     with pytest.raises(ValueError, match="residual axes"):
         ResidualComposer(Base(), 0.25, np.array([2.0, 2.0, 1.5]), axes=("vz",))
+
+
+def test_hold_slot_error_is_the_slot_seen_from_the_pose():
+    """The start-up hold's error (0.24.0) is the world-fixed slot in the follower's body frame: a slot 1 m ahead of
+    a follower turned 90 degrees to the left lies 1 m to its right; at the slot itself the error is zero."""
+    from repro.control.adaptive_observer import hold_slot_error
+
+    np.testing.assert_allclose(
+        hold_slot_error(np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, np.pi / 2])), [0.0, -1.0, -np.pi / 2], atol=1e-12
+    )
+    np.testing.assert_allclose(hold_slot_error(np.array([2.0, -1.0, 0.3]), np.array([2.0, -1.0, 0.3])), 0.0)
+
+
+def test_the_start_up_hold_holds_the_slot_until_a_second_packet_then_repeats_the_error():
+    """``blend.hold_slot_until_packets`` (0.24.0): after the first packet and before the second, a lost packet's raw
+    PID reads the last measured slot seen from the odometry pose now, so a follower that has reached the slot gets no
+    further push; from the second packet on it repeats the last error, as before. Off (0) it never holds, and a config
+    without it dumps (and pins) as before."""
+    from repro.config import EnvConfig, RawPIDBlendConfig
+    from repro.control.adaptive_observer import RawPIDBlend
+    from repro.control.pid import PIDController, PIDGains
+
+    cfg = EnvConfig()
+    g = {ax: PIDGains(2.0, 0.0, 0.0) for ax in "xyz"}
+
+    def blend(hold: int) -> RawPIDBlend:  # the observer's weight 0 from the first lost packet: the raw PID alone
+        return RawPIDBlend(
+            PIDController(cfg.robot, cfg.task, 0.1, g),
+            100,
+            1000,
+            1000,
+            0.01,
+            0.04,
+            0.5,
+            0.2,
+            0.45,
+            0.5,
+            0,
+            1,
+            0.0,
+            hold,
+        )
+
+    slot, e = np.array([[0.8, 0.0, 0.0]]), np.array([0.8, 0.0, 0.0])  # measured from the origin: 0.8 m ahead
+    at_slot = np.array([0.8, 0.0, 0.0])  # the follower's odometry pose: it has reached the slot
+    held, repeated = blend(2), blend(0)
+    for b in (held, repeated):
+        b.mix(np.zeros(3), e, slot, True, 0, np.zeros(3))
+    u_held = held.mix(np.zeros(3), e, slot, False, 0, at_slot)
+    u_repeated = repeated.mix(np.zeros(3), e, slot, False, 0, at_slot)
+    np.testing.assert_allclose(u_held, 0.0, atol=1e-12)  # the slot is reached: nothing left to drive
+    assert u_repeated[0] > 0.5  # the repeated 0.8 m error still drives it on
+    # the second packet: from now on a lost packet repeats the error in both
+    for b in (held, repeated):
+        b.mix(np.zeros(3), e, slot, True, 0, np.zeros(3))
+    np.testing.assert_allclose(
+        held.mix(np.zeros(3), e, slot, False, 0, at_slot), repeated.mix(np.zeros(3), e, slot, False, 0, at_slot)
+    )
+    assert "hold_slot_until_packets" not in RawPIDBlendConfig().model_dump()
+    assert RawPIDBlendConfig(hold_slot_until_packets=2).model_dump()["hold_slot_until_packets"] == 2
+
+
+def test_startup_tuning_needs_the_recorded_stage_5(tmp_path):
+    import yaml
+
+    from repro.experiments.tune_observer import run_startup_stage
+    from repro.io import ReproError
+
+    doc = yaml.safe_load(Path("configs/pid/observer_adaptive.yaml").read_text())
+    doc["tuning"].pop("best_stage5")
+    p = tmp_path / "oa.yaml"
+    p.write_text(yaml.safe_dump(doc))
+    with pytest.raises(ReproError, match="--startup-only needs the earlier stages"):
+        run_startup_stage(load_env_config("configs/env.yaml"), p)
