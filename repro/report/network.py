@@ -208,11 +208,51 @@ def stage5(results: Path) -> tuple[str, str]:
     return choice, _cost(results, "adaptive_stage5.json", "0.20.0's")
 
 
+def stage6() -> str:
+    """Stage 6's scores of the start-up hold, as recorded in the config (0.24.0)."""
+    rows = _tuning().get("stage6") or []
+    if not rows:
+        return "(not tuned yet: repro tune observer-adaptive --startup-only)"
+    return "; ".join(
+        f"{'off' if r['hold_slot_until_packets'] == 0 else 'up to ' + str(r['hold_slot_until_packets'])} "
+        f"{r['score']:.5f}"
+        for r in rows
+    )
+
+
+STARTUP_CHOICE = "residual_startup_choice.json"  # results/diagnostics/: docs/probes/startup_choice.py (0.24.0)
+
+
+def startup_retrain(results: Path) -> str:
+    """The outcome of 0.24.0's shipping rule for the residual retrained on the stage-6 base."""
+    import json
+
+    path = Path(results) / "diagnostics" / STARTUP_CHOICE
+    if not path.is_file():
+        return "(not applied yet: `docs/probes/startup_choice.py`)"
+    doc = json.loads(path.read_text())
+    parts = []
+    for name, c in doc["candidates"].items():
+        net, r2 = c["network_shortfalls"], c["residual2_shortfalls"]
+        parts.append(
+            f"{name}: {len(net)} network shortfalls ({'; '.join(net) or 'none'}) and {len(r2)} `residual-2` "
+            f"shortfalls ({'; '.join(r2) or 'none'})"
+        )
+    ships = "the retrained seeds ship" if doc["ships"] == "retrained" else "the earlier seeds stay"
+    return (
+        f"Applied (`docs/probes/startup_choice.py`, `results/diagnostics/{STARTUP_CHOICE}`): "
+        + ". ".join(parts)
+        + f". So {ships}."
+    )
+
+
 def values(results: Path) -> dict[str, Any]:
     b = bar(results)
     choice, cost = stage4(results)
     choice5, cost5 = stage5(results)
     return {
+        "ADAPTIVE_STAGE6": stage6(),
+        "STARTUP_RETRAIN": startup_retrain(results),
         "ADAPTIVE_STAGE5": choice5,
         "ADAPTIVE_STAGE5_COST": cost5,
         "ADAPTIVE_STAGE5_TABLE": stage5_table(results).strip(),
