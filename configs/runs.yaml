@@ -547,39 +547,69 @@ runs:
   label: 0.18.0-0.20.0's shipped rsac_residual weights (on the straight-line base with the blend)
   labels:
     residual-attempt: the same with the residual penalty at 1.0, chosen by its ratio to the base (0.16.0-0.20.0)
-- id: rsac_residual/seed0
-  role: shipped
+- id: ablations/rsac_residual_turn/seed0
+  role: ablation
   config: configs/ablations/rsac_residual_turn.yaml
   commit: 834975ab4b91aace5a41f8b56e91e427a70375ca
+  seed: 0
+  tags:
+  - residual-attempt
+  label: 0.21.0-0.23.0's shipped rsac_residual weights (on the coordinated-turn base)
+  labels:
+    residual-attempt: the same recipe retrained on the coordinated-turn base (0.21.0-0.23.0)
+- id: ablations/rsac_residual_turn/seed1
+  role: ablation
+  config: configs/ablations/rsac_residual_turn.yaml
+  commit: 834975ab4b91aace5a41f8b56e91e427a70375ca
+  seed: 1
+  tags:
+  - residual-attempt
+  label: 0.21.0-0.23.0's shipped rsac_residual weights (on the coordinated-turn base)
+  labels:
+    residual-attempt: the same recipe retrained on the coordinated-turn base (0.21.0-0.23.0)
+- id: ablations/rsac_residual_turn/seed2
+  role: ablation
+  config: configs/ablations/rsac_residual_turn.yaml
+  commit: 834975ab4b91aace5a41f8b56e91e427a70375ca
+  seed: 2
+  tags:
+  - residual-attempt
+  label: 0.21.0-0.23.0's shipped rsac_residual weights (on the coordinated-turn base)
+  labels:
+    residual-attempt: the same recipe retrained on the coordinated-turn base (0.21.0-0.23.0)
+- id: rsac_residual/seed0
+  role: shipped
+  config: configs/ablations/rsac_residual_startup.yaml
+  commit: f548c12303ed0269b588baef0d3f84e1299bef3f
   seed: 0
   tags:
   - rsac_residual
   - residual-attempt
   label: RSAC residual on the adaptive observer
   labels:
-    residual-attempt: the same recipe retrained on the coordinated-turn base (0.21.0, shipped)
+    residual-attempt: the same recipe retrained on the base with the start-up hold (0.24.0, shipped)
 - id: rsac_residual/seed1
   role: shipped
-  config: configs/ablations/rsac_residual_turn.yaml
-  commit: 834975ab4b91aace5a41f8b56e91e427a70375ca
+  config: configs/ablations/rsac_residual_startup.yaml
+  commit: f548c12303ed0269b588baef0d3f84e1299bef3f
   seed: 1
   tags:
   - rsac_residual
   - residual-attempt
   label: RSAC residual on the adaptive observer
   labels:
-    residual-attempt: the same recipe retrained on the coordinated-turn base (0.21.0, shipped)
+    residual-attempt: the same recipe retrained on the base with the start-up hold (0.24.0, shipped)
 - id: rsac_residual/seed2
   role: shipped
-  config: configs/ablations/rsac_residual_turn.yaml
-  commit: 834975ab4b91aace5a41f8b56e91e427a70375ca
+  config: configs/ablations/rsac_residual_startup.yaml
+  commit: f548c12303ed0269b588baef0d3f84e1299bef3f
   seed: 2
   tags:
   - rsac_residual
   - residual-attempt
   label: RSAC residual on the adaptive observer
   labels:
-    residual-attempt: the same recipe retrained on the coordinated-turn base (0.21.0, shipped)
+    residual-attempt: the same recipe retrained on the base with the start-up hold (0.24.0, shipped)
 - id: ablations/rsac_residual_ratio/seed0
   role: ablation
   config: null

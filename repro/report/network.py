@@ -246,12 +246,29 @@ def startup_retrain(results: Path) -> str:
     )
 
 
+def startup_ships(results: Path) -> str:
+    """One line: which seeds the 0.24.0 rule ships, with each candidate's shortfall counts."""
+    import json
+
+    path = Path(results) / "diagnostics" / STARTUP_CHOICE
+    if not path.is_file():
+        return "not applied yet"
+    doc = json.loads(path.read_text())
+    counts = ", ".join(
+        f"{name} {len(c['network_shortfalls'])} network and {len(c['residual2_shortfalls'])} `residual-2` shortfalls"
+        for name, c in doc["candidates"].items()
+    )
+    return ("the retrained seeds ship" if doc["ships"] == "retrained" else "the earlier seeds stay") + f": {counts}"
+
+
 def values(results: Path) -> dict[str, Any]:
     b = bar(results)
     choice, cost = stage4(results)
     choice5, cost5 = stage5(results)
     return {
         "ADAPTIVE_STAGE6": stage6(),
+        "ADAPTIVE_STAGE6_COST": _cost(results, "adaptive_stage6.json", "0.23.0's"),
+        "STARTUP_SHIPS": startup_ships(results),
         "STARTUP_RETRAIN": startup_retrain(results),
         "ADAPTIVE_STAGE5": choice5,
         "ADAPTIVE_STAGE5_COST": cost5,
