@@ -97,6 +97,14 @@ ARTEFACTS: dict[str, Artefact] = {
     "residual_sweep": Artefact(
         "diagnostics/residual_sweep{tag}.json", "./reproduce.sh robustness (then the rows kept)"
     ),
+    # pid_observer_adaptive's committed sweep rows before and after tuning stage {stage} (issue 39)
+    "adaptive_stage_rows": Artefact(
+        "diagnostics/adaptive_stage{stage}.json", "python docs/probes/adaptive_stage_rows.py BEFORE OUT.json WHAT"
+    ),
+    # 0.24.0's shipping rule for the residual retrained on the stage-6 base, applied to the committed sweep
+    "residual_startup_choice": Artefact(
+        "diagnostics/residual_startup_choice.json", "python docs/probes/startup_choice.py BEFORE OUT.json"
+    ),
     "critic_probe": Artefact(
         "diagnostics/critic_probe_{name}_seed{seed}.json", "python -m repro.experiments.critic_probe"
     ),

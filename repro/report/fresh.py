@@ -17,6 +17,7 @@ from repro.report.residual import ADAPT, HARSH, RES, _above, _fmt, _points
 # the tags of results/diagnostics/residual_fresh{tag}.json: the weights on 40 fresh motions, paired with their base
 FRESH_HOLD, FRESH_PENALTY1, FRESH_PENALTY05, FRESH_BLEND = "_hold", "_penalty1", "_penalty05", "_blend"
 FRESH_TURN = "_turn"  # 0.21.0's weights on the coordinated-turn base (measured in 0.22.0)
+FRESH_STARTUP = "_startup"  # 0.24.0's weights on the base with the start-up hold
 # results/diagnostics/residual_sweep{tag}.json: earlier sweeps' rows (residual_sweep): 0.15.0's, and 0.16.0's weights on
 # 0.17.0's base (the committed sweep since 0.18.0 has the weights retrained on the blended base)
 SWEEP_HOLD, SWEEP_PENALTY1 = "_hold", "_penalty1"
@@ -212,4 +213,6 @@ def values(results: Path, checkpoints: Path) -> dict:
         "RESIDUAL_FRESH_TURN": fresh_table(results, FRESH_TURN),
         "RESIDUAL_FRESH_BAR_TURN": fresh_bar_table(results, ((FRESH_BLEND, "0.18.0"), (FRESH_TURN, "0.21.0"))),
         "RESIDUAL_FRESH_SHORT_TURN": fresh_short(results, FRESH_TURN),
+        "RESIDUAL_FRESH_STARTUP": fresh_table(results, FRESH_STARTUP),
+        "RESIDUAL_FRESH_BAR_STARTUP": fresh_bar_table(results, ((FRESH_TURN, "0.21.0"), (FRESH_STARTUP, "0.24.0"))),
     }

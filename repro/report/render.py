@@ -47,9 +47,15 @@ def results_context(results: Path, checkpoints: Path) -> dict:
     from repro.report import network
 
     ctx.update(network.values(results))
+    from repro.report import network_tuning
+
+    ctx.update(network_tuning.values(results))
     from repro.report import topology
 
     ctx.update(topology.values(results))
+    from repro.report import column_cost
+
+    ctx.update(column_cost.values(results))
     ctx["FIG8_COMPACT"] = headline.fig8_compact(results).strip()
     ctx["variant"] = lambda name: paper_figures._variant_phrase(results, name)
     ctx["phases"] = lambda name: common._phases(
