@@ -73,7 +73,7 @@ def bar(results: Path) -> dict[str, Any]:
         if p[res]["distance_m"] < best[0]:
             below_fair += 1
         else:
-            short.append(f"{tag}: `{res}` {p[res]['distance_m']:.3f} m, not below `{best[1]}` {best[0]:.3f}")
+            short.append(f"{tag}: `{res}` {p[res]['distance_m']:.4f} m, not below `{best[1]}` {best[0]:.4f}")
         if a in STEPS:
             rec, peak = p[res].get("recovery_s"), p[res]["peak_after_step_m"]
             if rec is None or rec > 2.0 or peak >= 0.75:
