@@ -979,15 +979,17 @@ def test_a_residual_on_some_axes_leaves_the_others_to_its_base():
         ResidualComposer(Base(), 0.25, np.array([2.0, 2.0, 1.5]), axes=("vz",))
 
 
-def test_hold_slot_error_is_the_slot_seen_from_the_pose():
+def test_body_frame_error_is_the_slot_seen_from_the_pose():
     """The start-up hold's error (0.24.0) is the world-fixed slot in the follower's body frame: a slot 1 m ahead of
     a follower turned 90 degrees to the left lies 1 m to its right; at the slot itself the error is zero."""
-    from repro.control.adaptive_observer import hold_slot_error
+    from repro.control.observer import body_frame_error
 
     np.testing.assert_allclose(
-        hold_slot_error(np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, np.pi / 2])), [0.0, -1.0, -np.pi / 2], atol=1e-12
+        body_frame_error(np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, np.pi / 2])),
+        [0.0, -1.0, -np.pi / 2],
+        atol=1e-12,
     )
-    np.testing.assert_allclose(hold_slot_error(np.array([2.0, -1.0, 0.3]), np.array([2.0, -1.0, 0.3])), 0.0)
+    np.testing.assert_allclose(body_frame_error(np.array([2.0, -1.0, 0.3]), np.array([2.0, -1.0, 0.3])), 0.0)
 
 
 def test_the_start_up_hold_holds_the_slot_until_a_second_packet_then_repeats_the_error():

@@ -52,7 +52,7 @@ from collections import deque
 import numpy as np
 
 from repro.config import EnvConfig
-from repro.control.observer import DriveOdometry, ObserverParams, SlotTracking
+from repro.control.observer import DriveOdometry, ObserverParams, SlotTracking, body_frame_error
 from repro.control.pid import PIDController, PIDGains
 from repro.envs import task as T
 
@@ -222,14 +222,6 @@ class SecondDifferenceNoise:
         return float((p[h - 1] + p[h]) / 2) / 0.6745
 
 
-def hold_slot_error(slot: np.ndarray, now: np.ndarray) -> np.ndarray:
-    """The error to ``slot`` (x, y, heading in the odometry frame) seen from the odometry pose ``now``: the error a
-    raw PID reads when it holds the last measured slot fixed in the world instead of repeating the last error."""
-    d = slot[:2] - now[:2]
-    c, s = math.cos(now[2]), math.sin(now[2])
-    return np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1], slot[2] - now[2]])
-
-
 class RawPIDBlend:
     """The blend of 0.18.0 (``bank.blend``, ``repro.config.RawPIDBlendConfig``): where the sensor is noisy or packets
     are lost,
@@ -244,10 +236,10 @@ class RawPIDBlend:
     observer's weight is the product of a ramp on each; where neither is high it is 1, the observer-PID alone.
 
     The start-up hold (0.24.0, ``hold_slot_until_packets``): until that many packets have arrived, a lost packet's raw
-    PID reads the last measured slot seen from the odometry pose now (:func:`hold_slot_error`), not the last error
-    repeated. Repeating the error extrapolates the relative motion it saw, which usually pays; before a second packet
-    it has seen none, and through an outage right after the first packet it drives the follower on past a slot it has
-    already reached (docs/diagnosis.md, "The start-up outage at burst_len 3")."""
+    PID reads the last measured slot seen from the odometry pose now (``observer.body_frame_error``), not the last
+    error repeated. Repeating the error extrapolates the relative motion it saw, which usually pays; before a second
+    packet it has seen none, and through an outage right after the first packet it drives the follower on past a slot
+    it has already reached (docs/diagnosis.md, "The start-up outage at burst_len 3")."""
 
     def __init__(
         self,
@@ -305,10 +297,11 @@ class RawPIDBlend:
         hypothesis (D, 3); ``delay_index``: the acted-on one, whose measurements the sigma estimate reads; ``now``:
         the odometry pose this period (before this command), which the start-up hold reads."""
         self.packets += int(bool(fresh))
-        if fresh:
-            self.last_slot = np.array(z[delay_index], float)
-        elif 0 < self.packets < self.hold_slot_until_packets and now is not None and self.last_slot is not None:
-            error = hold_slot_error(self.last_slot, now)  # 0.24.0: no velocity seen yet, so hold the slot
+        if self.packets < self.hold_slot_until_packets:  # the start-up hold (0.24.0); off: never
+            if fresh:
+                self.last_slot = np.array(z[delay_index], float)
+            elif self.last_slot is not None and now is not None:
+                error = body_frame_error(self.last_slot, now)  # no velocity seen yet, so hold the slot
         u_raw = self.pid.velocity(np.asarray(error, float))  # every period, so its integral is always current
         self.noise.add(z if fresh else None)
         self.arrived.append(bool(fresh))

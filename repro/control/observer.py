@@ -134,6 +134,14 @@ class DriveOdometry:
         self.pose = np.array([x, y, th])
 
 
+def body_frame_error(slot: np.ndarray, pose: np.ndarray) -> np.ndarray:
+    """The error (ex, ey, etheta) to ``slot`` (x, y, heading, ...: odometry frame) seen from the odometry ``pose``, in
+    the follower's body frame: what an observer-PID tracks, and what the blend's raw PID reads while it holds a slot."""
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    d = slot[:2] - pose[:2]
+    return np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1], wrap_scalar(slot[2] - pose[2])])
+
+
 class SlotTracking:
     """What every observer-PID shares: from the slot's predicted state (x, y, psi, vx, vy, w) in the odometry
     frame, feedforward of its velocity plus PID on the predicted error; and the lost-packet detection of ``act``.
@@ -155,8 +163,7 @@ class SlotTracking:
     def track(self, slot: np.ndarray, send: bool = True) -> np.ndarray:
         now = self.odo.pose
         c, s = math.cos(now[2]), math.sin(now[2])
-        d = slot[:2] - now[:2]
-        e_now = np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1], wrap_scalar(slot[2] - now[2])])
+        e_now = body_frame_error(slot, now)
         v = slot[3:]
         ff = self.params.feedforward * np.array([c * v[0] + s * v[1], -s * v[0] + c * v[1], v[2]])
         self.slot_velocity = ff.copy()  # the feedforward, in the follower frame (a residual controller reads it)
