@@ -69,13 +69,12 @@ def tune_cmd(
             return
         if what == "observer-adaptive" and (motion_only or network_only or startup_only):
             out = out or path_of(registry.ADAPTIVE_CLASSICAL)
-            stage, size, run = (
-                (6, TO.STARTUP_GRID_SIZE, TO.run_startup_stage)
-                if startup_only
-                else (5, TO.MOTION_GRID_SIZE, TO.run_motion_stage)
-                if motion_only
-                else (4, TO.NETWORK_GRID_SIZE, TO.run_network_stage)
-            )
+            stage = 6 if startup_only else 5 if motion_only else 4
+            size, run = {
+                4: (TO.NETWORK_GRID_SIZE, TO.run_network_stage),
+                5: (TO.MOTION_GRID_SIZE, TO.run_motion_stage),
+                6: (TO.STARTUP_GRID_SIZE, TO.run_startup_stage),
+            }[stage]
             task = bar.add_task(f"tuning pid_observer_adaptive, stage {stage}", total=size)
             best = run(env_cfg, out, progress=lambda: bar.advance(task))
             chosen = ", ".join(f"{k} {v}" for k, v in best.items() if k not in ("score", "distance_m", "angle_deg"))

@@ -224,25 +224,24 @@ def _heldout_runs(results: Path, prefix: str) -> list[dict]:
     return [runs[f"{prefix}/seed{k}"] for k in range(3) if f"{prefix}/seed{k}" in runs]
 
 
-def forming_choice(prefix: str) -> str:
-    """Two table cells: what the chosen weights of ``prefix``'s seeds scored on the 10 perturbed starts they were
-    chosen on (their policy.json), and the median."""
-    scores = [
-        row["score"] for k in range(3) if (row := _chosen_row(registry.CHECKPOINTS / prefix / f"seed{k}")) is not None
-    ]
+def _seed_cells(scores: list[float]) -> str:
+    """Two table cells: the seeds' scores, and their median ("- | -" for none; one seed has no median)."""
     if not scores:
         return "- | -"
     cells = ", ".join(f"{x:.2f}" for x in scores)
     return f"{cells} (seed 0) | -" if len(scores) == 1 else f"{cells} | {np.median(scores):.2f}"
 
 
+def forming_choice(prefix: str) -> str:
+    """What the chosen weights of ``prefix``'s seeds scored on the 10 perturbed starts they were chosen on (their
+    policy.json), and the median: two table cells."""
+    rows = (_chosen_row(registry.CHECKPOINTS / prefix / f"seed{k}") for k in range(3))
+    return _seed_cells([row["score"] for row in rows if row is not None])
+
+
 def forming_heldout(results: Path, prefix: str) -> str:
-    """Two table cells: the seeds' mean times to form on the 30 held-out perturbed starts, and their median."""
-    rows = _heldout_runs(results, prefix)
-    if not rows:
-        return "- | -"
-    cells = ", ".join(f"{r['score']:.2f}" for r in rows)
-    return f"{cells} (seed 0) | -" if len(rows) == 1 else f"{cells} | {np.median([r['score'] for r in rows]):.2f}"
+    """The seeds' mean times to form on the 30 held-out perturbed starts, and their median: two table cells."""
+    return _seed_cells([r["score"] for r in _heldout_runs(results, prefix)])
 
 
 def forming_heldout_median(results: Path, prefix: str) -> str:
