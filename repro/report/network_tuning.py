@@ -169,6 +169,38 @@ def startup_ships(results: Path) -> str:
     return ("the retrained seeds ship" if doc["ships"] == "retrained" else "the earlier seeds stay") + f": {counts}"
 
 
+STARTUP_POINTS = (
+    ("burst_len", 3.0),
+    ("delay_step_up", 0.3),
+    ("delay_step_down", 0.3),
+    ("jitter_s", 0.1),
+    ("delay_s", 0.0),
+)
+
+
+def startup_margins(results: Path) -> str:
+    """At the points the 0.24.0 retraining was about: the base before (the kept 0.23.0 sweep) and now, the residual's
+    median, its seeds' range, and its ratio to the base, from the committed sweeps: distance [m] / lost leaders."""
+    now, then = R.load("robustness_sweep", Path(results)), R.load("residual_sweep", Path(results), tag="_turn")
+    if not now or not then:
+        return R.missing("robustness_sweep") + "\n"
+    base, res = registry.ADAPTIVE_CLASSICAL, registry.RESIDUAL
+    med = lambda doc, c, k: next(r for r in doc["median_rows"] if r["controller"] == c and (r["axis"], r["value"]) == k)
+    rows = [
+        "| point | base, 0.23.0 | base, 0.24.0 | residual, 0.24.0 (seeds) | residual / base |",
+        "|---|---|---|---|---|",
+    ]
+    for k in STARTUP_POINTS:
+        b0, b, r = med(then, base, k), med(now, base, k), med(now, res, k)
+        seeds = [x["distance_m"] for x in now["rows"] if x["controller"] == res and (x["axis"], x["value"]) == k]
+        rows.append(
+            f"| `{k[0]}` {k[1]:g} | {b0['distance_m']:.4f} / {b0['lost']:g} | {b['distance_m']:.4f} / {b['lost']:g} | "
+            f"{r['distance_m']:.4f} / {r['lost']:g} ({min(seeds):.4f}-{max(seeds):.4f}) | "
+            f"{r['distance_m'] / b['distance_m']:.3f} |"
+        )
+    return "\n".join(rows) + "\n"
+
+
 def values(results: Path) -> dict[str, Any]:
     choice, cost = stage4(results)
     choice5, cost5 = stage5(results)
@@ -177,6 +209,7 @@ def values(results: Path) -> dict[str, Any]:
         "ADAPTIVE_STAGE6_COST": _cost(results, 6, "0.23.0's"),
         "STARTUP_SHIPS": startup_ships(results),
         "STARTUP_RETRAIN": startup_retrain(results),
+        "STARTUP_MARGINS": startup_margins(results).strip(),
         "ADAPTIVE_STAGE5": choice5,
         "ADAPTIVE_STAGE5_COST": cost5,
         "ADAPTIVE_STAGE5_TABLE": stage5_table(results).strip(),
