@@ -666,6 +666,22 @@ class HypothesisBank(_Model):
     # a coordinated turn ("coordinated_turn": the velocity turns at the estimated yaw rate, so through an outage of
     # seconds a slot swung round by a turning leader is predicted on its circle)
     motion_model: Literal["constant_velocity", "coordinated_turn"] = "constant_velocity"
+    # 0.25.0 (issue 39): the sigma hypothesis chosen on the same evidence forgotten at noise_forgetting per period
+    # (summed over the delays), the delay within it on the bank's own forgetting; None: one forgetting for both. On half
+    # a second of memory the bank read a leader's manoeuvre as sensor noise and acted on its softest gains with no delay
+    noise_forgetting: float | None = Field(None, gt=0, le=1)
+    # 0.25.0: a gain schedule on the acted-on delay d: the PID's kp and ki also times
+    # delay_gain_scale ** ((d - shortest) / (longest - shortest)), the role the noise hypothesis played; 1: off
+    delay_gain_scale: float = Field(1.0, gt=0, le=1)
+
+    @model_serializer(mode="wrap")
+    def _omit_schedule_off(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
+        d = handler(self)  # a bank without the two 0.25.0 options reads (and pins) as before
+        if d.get("noise_forgetting") is None:
+            d.pop("noise_forgetting", None)
+        if d.get("delay_gain_scale") == 1.0:
+            d.pop("delay_gain_scale", None)
+        return d
 
     def sigmas(self) -> list[float]:
         lo, hi = max(self.noise_m.low, 1e-4), self.noise_m.high

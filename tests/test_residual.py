@@ -1041,15 +1041,76 @@ def test_the_start_up_hold_holds_the_slot_until_a_second_packet_then_repeats_the
     assert RawPIDBlendConfig(hold_slot_until_packets=2).model_dump()["hold_slot_until_packets"] == 2
 
 
-def test_startup_tuning_needs_the_recorded_stage_5(tmp_path):
+def _bank_with(**over):
+    from repro.config import load_adaptive_observer_config
+
+    cfg = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
+    return cfg.model_copy(update={"bank": cfg.bank.model_copy(update=over)})
+
+
+def test_the_delay_gain_schedule_softens_the_loop_geometrically_in_the_acted_on_delay(nominal):
+    """kp and ki times delay_gain_scale ** ((d - shortest) / (longest - shortest)) under the acted-on delay d, on top of
+    the sigma's schedule; at 1 (off) exactly the sigma's gains."""
+    from repro.control.factory import make_adaptive_observer
+
+    for scale in (1.0, 0.5):
+        c = make_adaptive_observer(nominal, _bank_with(delay_gain_scale=scale, noise_forgetting=None))
+        S, D = len(c.sigmas), len(c.delays)
+        for i in (0, S * (D // 2) + 1, len(c.hyp_delay) - 1):  # shortest, a middle, the longest delay hypothesis
+            c.reset()
+            c.best = i  # one period acted on hypothesis i (a lost packet: the bank only predicts, no new pick)
+            c.command(np.array([0.3, -0.2, 0.1]), fresh=False)
+            frac = (c.hyp_delay[i] - c.delays.min()) / (c.delays.max() - c.delays.min())
+            np.testing.assert_allclose(c.pid.kp, c.kp_of[i % S] * scale**frac)
+            np.testing.assert_allclose(c.pid.ki, c.ki_of[i % S] * scale**frac)
+            if scale == 1.0:
+                assert np.array_equal(c.pid.kp, c.kp_of[i % S])
+
+
+def test_the_sigma_on_slower_evidence_ignores_one_period_that_favours_the_noisiest_filter(nominal):
+    """With noise_forgetting the sigma is the one whose slow evidence, summed over the delays, leads, and the delay
+    within it is the bank's own (fast) choice: one period's evidence for the noisiest sigma (a leader's manoeuvre)
+    moves the fast weights to it and leaves the slow choice on the sigma that predicted well before."""
+    from repro.control.factory import make_adaptive_observer
+
+    c = make_adaptive_observer(nominal, _bank_with(noise_forgetting=0.95))
+    S = len(c.sigmas)
+    c.reset()
+    c.scored_periods, c.hold_released = 10**6, True  # past the start-up hold
+    c.logw_noise = np.tile(np.array([0.0, -2.0, -4.0]), len(c.delays))  # ten periods ago: sigma 0 predicted best
+    c.logw = np.tile(np.array([-6.0, -3.0, 0.0]), len(c.delays))  # this period: the noisiest sigma leads...
+    c.logw[2 * S + 0] = -1.0  # ...and within sigma 0 the delay hypothesis 2 leads
+    assert c._pick() == 2 * S + 0
+    fast = make_adaptive_observer(nominal, _bank_with(noise_forgetting=None))
+    fast.reset()
+    fast.scored_periods, fast.hold_released, fast.logw = 10**6, True, c.logw.copy()
+    assert fast._pick() % S == S - 1  # one forgetting: the noisiest sigma
+
+
+def test_the_two_schedule_options_off_dump_and_pin_as_before():
+    from repro.config import HypothesisBank
+
+    cfg = _bank_with()
+    doc = cfg.bank.model_dump()
+    off = HypothesisBank.model_validate({**doc, "noise_forgetting": None, "delay_gain_scale": 1.0}).model_dump()
+    assert "noise_forgetting" not in off and "delay_gain_scale" not in off
+    on = HypothesisBank.model_validate({**doc, "noise_forgetting": 0.95, "delay_gain_scale": 0.7}).model_dump()
+    assert on["noise_forgetting"] == 0.95 and on["delay_gain_scale"] == 0.7
+
+
+@pytest.mark.parametrize(
+    "run, needs, flag",
+    [("run_startup_stage", "best_stage5", "--startup-only"), ("run_schedule_stage", "best_stage6", "--schedule-only")],
+)
+def test_a_late_tuning_stage_needs_the_recorded_stage_before_it(tmp_path, run, needs, flag):
     import yaml
 
-    from repro.experiments.tune_observer import run_startup_stage
+    from repro.experiments import tune_observer
     from repro.io import ReproError
 
     doc = yaml.safe_load(Path("configs/pid/observer_adaptive.yaml").read_text())
-    doc["tuning"].pop("best_stage5")
+    doc["tuning"].pop(needs)
     p = tmp_path / "oa.yaml"
     p.write_text(yaml.safe_dump(doc))
-    with pytest.raises(ReproError, match="--startup-only needs the earlier stages"):
-        run_startup_stage(load_env_config("configs/env.yaml"), p)
+    with pytest.raises(ReproError, match=f"{flag} needs the earlier stages"):
+        getattr(tune_observer, run)(load_env_config("configs/env.yaml"), p)

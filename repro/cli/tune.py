@@ -45,6 +45,12 @@ def tune_cmd(
         help="observer-adaptive: keep the five recorded stages, run only stage 6 (issue 39): the blend's start-up hold "
         "(the packets until which a lost packet's raw PID holds the last measured slot), on stage 4's conditions.",
     ),
+    schedule_only: bool = typer.Option(
+        False,
+        "--schedule-only",
+        help="observer-adaptive: keep the six recorded stages, run only stage 7 (issue 39): the memory of the evidence "
+        "that chooses the sigma hypothesis x a gain schedule on the acted-on delay, on stage 4's conditions.",
+    ),
 ):
     """The documented one-time tuning of a classical reference controller (tuning seeds only)."""
     if what not in ("observer", "observer-adaptive", "string"):
@@ -67,13 +73,14 @@ def tune_cmd(
                 f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}"
             )
             return
-        if what == "observer-adaptive" and (motion_only or network_only or startup_only):
+        if what == "observer-adaptive" and (motion_only or network_only or startup_only or schedule_only):
             out = out or path_of(registry.ADAPTIVE_CLASSICAL)
-            stage = 6 if startup_only else 5 if motion_only else 4
+            stage = 7 if schedule_only else 6 if startup_only else 5 if motion_only else 4
             size, run = {
                 4: (TO.NETWORK_GRID_SIZE, TO.run_network_stage),
                 5: (TO.MOTION_GRID_SIZE, TO.run_motion_stage),
                 6: (TO.STARTUP_GRID_SIZE, TO.run_startup_stage),
+                7: (TO.SCHEDULE_GRID_SIZE, TO.run_schedule_stage),
             }[stage]
             task = bar.add_task(f"tuning pid_observer_adaptive, stage {stage}", total=size)
             best = run(env_cfg, out, progress=lambda: bar.advance(task))

@@ -347,6 +347,8 @@ class AdaptiveObserverPIDController(SlotTracking):
         noise_hold_periods: int = 0,
         blend: RawPIDBlend | None = None,
         motion_model: str = "constant_velocity",
+        noise_forgetting: float | None = None,
+        delay_gain_scale: float = 1.0,
     ):
         self.cfg, self.params = env_cfg, params
         if motion_model not in ("constant_velocity", "coordinated_turn"):
@@ -359,6 +361,14 @@ class AdaptiveObserverPIDController(SlotTracking):
         self.hyp_delay = np.repeat(self.delays, len(self.sigmas))  # flattened (i, j), j fastest
         self.hyp_sigma = np.tile(self.sigmas, len(self.delays))
         self.forgetting = float(forgetting)
+        # the sigma on slower evidence (None: on the bank's own), and a gain schedule on the acted-on delay (1: off)
+        self.noise_forgetting = None if noise_forgetting is None else float(noise_forgetting)
+        span = max(int(self.delays.max() - self.delays.min()), 1)
+        self.delay_gain = (
+            None
+            if delay_gain_scale == 1.0
+            else float(delay_gain_scale) ** ((self.hyp_delay - self.delays.min()) / span)  # per hypothesis
+        )
         self.switch_margin = float(switch_margin)
         self.prior_nats = float(prior_nats)
         self.noise_mad = SecondDifferenceNoise(noise_window) if noise_window > 0 else None
@@ -414,6 +424,7 @@ class AdaptiveObserverPIDController(SlotTracking):
         # (the lead decays with the forgetting like any evidence); 0 = a flat prior
         self.logw = np.zeros(len(self.hyp_delay))
         self.logw[self.best] = self.prior_nats
+        self.logw_noise = np.zeros(len(self.hyp_delay))  # the sigma's slower evidence (noise_forgetting), no prior
         self.scored_periods = 0
         self.hold_released = False
         self._last_obs = None
@@ -439,10 +450,15 @@ class AdaptiveObserverPIDController(SlotTracking):
                 score = -0.5 * self.bank.prediction_sq.reshape(-1) / self.evidence_unit  # one fixed nominal sigma)
             self.logw = self.forgetting * self.logw + score
             self.logw -= self.logw.max()
+            if self.noise_forgetting is not None:
+                self.logw_noise = self.noise_forgetting * self.logw_noise + score
+                self.logw_noise -= self.logw_noise.max()
             self.scored_periods += 1
             self.best = self._pick()
         i, d = self.best, int(self.hyp_delay[self.best])
         self.pid.kp, self.pid.ki = self.kp_of[i % len(self.sigmas)], self.ki_of[i % len(self.sigmas)]
+        if self.delay_gain is not None:
+            self.pid.kp, self.pid.ki = self.pid.kp * self.delay_gain[i], self.pid.ki * self.delay_gain[i]
         x = extrapolate(self.bank.x.reshape(-1, 6)[i], d * self.dt, self.turn)
         if self.blend is None:
             return self.track(x)
@@ -459,7 +475,9 @@ class AdaptiveObserverPIDController(SlotTracking):
         # filter misses more, and the smoother filters are what hold the leader
         self.hold_released |= bool(self.hyp_delay[self.best] > self.hyp_delay[self.nominal])
         holding = self.scored_periods <= self.noise_hold_periods and not self.hold_released
-        if self.noise_mad is None and not holding:  # the most probable (delay, sigma); the log-weights' maximum is 0
+        if (
+            self.noise_mad is None and self.noise_forgetting is None and not holding
+        ):  # the most probable (delay, sigma); the log-weights' maximum is 0
             return int(np.argmax(self.logw)) if -self.logw[self.best] > self.switch_margin else self.best
         # the sigma from the robust estimate (the acted-on one until it has noise_min_samples) or, while holding, the
         # nominal one; the delay from the evidence within that sigma; a new sigma switches at once
@@ -469,6 +487,9 @@ class AdaptiveObserverPIDController(SlotTracking):
         elif self.noise_mad is not None and len(self.noise_mad) >= self.noise_min_samples:
             s_hat = max(self.noise_mad.sigma(self.best // S), 1e-5)
             j = int(np.argmin(np.abs(np.log(self.sigmas) - math.log(s_hat))))
+        elif self.noise_forgetting is not None:  # the sigma whose evidence, summed over the delays, is largest
+            slow = self.logw_noise.reshape(-1, S)
+            j = int(np.argmax(np.exp(slow - slow.max()).sum(0)))
         lead = j + S * int(np.argmax(self.logw[j::S]))  # hypotheses are (delay, sigma) flattened, sigma fastest
         if self.best % S != j or self.logw[lead] - self.logw[self.best] > self.switch_margin:
             return lead

@@ -79,6 +79,8 @@ def make_adaptive_observer(
         b.noise_hold_periods,
         raw_pid_blend(env_cfg, b.blend, files),
         b.motion_model,
+        b.noise_forgetting,
+        b.delay_gain_scale,
     )
 
 

@@ -312,6 +312,15 @@ STARTUP_HOLD = (0, 2, 3, 5)  # hold_slot_until_packets; 0: off
 STARTUP_GRID_SIZE = len(STARTUP_HOLD)
 
 
+# stage 7 (0.25.0, issue 39): the sigma's memory and a gain schedule on the delay. With no delay the bank, on half a
+# second of memory, read a leader's manoeuvre as sensor noise and acted on its softest gains (seeds 1000-1002: its
+# noisiest sigma in 42-85 % of periods, docs/probes/delay0_probe.py); a slower sigma alone fixed that and cost at the
+# long delays, where the noise hypothesis had doubled as a delay gain schedule. So the two are tuned together
+SCHEDULE_NOISE_FORGETTING = (None, 0.9, 0.95, 0.97)  # None: the bank's own forgetting (off)
+SCHEDULE_DELAY_GAIN = (1.0, 0.8, 0.7, 0.5)  # kp and ki at the longest delay hypothesis, as a factor; 1: off
+SCHEDULE_GRID_SIZE = len(SCHEDULE_NOISE_FORGETTING) * len(SCHEDULE_DELAY_GAIN)
+
+
 def network_conditions(env_cfg: EnvConfig) -> list[EnvConfig]:
     from repro.sim.condition import with_condition, with_link
 
@@ -391,6 +400,31 @@ def run_startup_stage(env_cfg: EnvConfig, path, progress=None, workers: int = 2)
     )
 
 
+def _apply_schedule_point(doc: dict, pt: dict) -> None:
+    """A stage-7 point (the sigma's forgetting, the delay gain schedule) written into an adaptive observer config."""
+    doc["bank"]["noise_forgetting"] = pt["noise_forgetting"]
+    doc["bank"]["delay_gain_scale"] = pt["delay_gain_scale"]
+
+
+def run_schedule_stage(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> dict:
+    """Stage 7 (issue 39): over the recorded stage-6 winner, the forgetting of the evidence that chooses the sigma
+    hypothesis x a gain schedule on the acted-on delay, on stage 4's conditions and tuning seeds; rewrite ``path``
+    with the winner and the grid under ``tuning.stage7``, the earlier stages as recorded."""
+    points: list[dict[str, Any]] = [
+        {"noise_forgetting": f, "delay_gain_scale": g} for f in SCHEDULE_NOISE_FORGETTING for g in SCHEDULE_DELAY_GAIN
+    ]
+    procedure = (
+        "repro tune observer-adaptive --schedule-only (0.25.0, issue 39): over the recorded stage-6 winner, the "
+        f"forgetting of the sigma hypothesis' evidence {list(SCHEDULE_NOISE_FORGETTING)} (summed over the delays; the "
+        "delay within it on the bank's own forgetting; None: one forgetting) x the PID's kp and ki at the longest "
+        f"delay hypothesis {list(SCHEDULE_DELAY_GAIN)} (geometric in the acted-on delay; 1: off), on stage 4's "
+        f"conditions, x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)}; the choice: the lowest score"
+    )
+    return _run_network_grid(
+        env_cfg, path, 7, "best_stage6", points, _apply_schedule_point, procedure, progress, workers
+    )
+
+
 def run_motion_stage(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> dict:
     """Stage 5 (issue 39): over the recorded stage-4 winner, the filters' motion model (a straight line or a
     coordinated turn) x the bank's forgetting, on stage 4's conditions and tuning seeds; rewrite ``path`` with the
@@ -419,7 +453,7 @@ def _run_network_grid(
 
     t0 = time.perf_counter()
     base = load_adaptive_observer_config(path)
-    flag = {4: "--network-only", 5: "--motion-only", 6: "--startup-only"}[stage]
+    flag = {4: "--network-only", 5: "--motion-only", 6: "--startup-only", 7: "--schedule-only"}[stage]
     if not base.tuning or needs not in base.tuning:
         raise ReproError(f"{path}: {flag} needs the earlier stages recorded under tuning ({needs})")
     if base.bank.blend is None:
