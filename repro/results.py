@@ -105,6 +105,10 @@ ARTEFACTS: dict[str, Artefact] = {
     "residual_startup_choice": Artefact(
         "diagnostics/residual_startup_choice.json", "python docs/probes/startup_choice.py BEFORE OUT.json"
     ),
+    # 0.25.0's, the same rule for the residual retrained on the stage-7 base
+    "residual_schedule_choice": Artefact(
+        "diagnostics/residual_schedule_choice.json", "python docs/probes/startup_choice.py BEFORE OUT.json"
+    ),
     "critic_probe": Artefact(
         "diagnostics/critic_probe_{name}_seed{seed}.json", "python -m repro.experiments.critic_probe"
     ),

@@ -5,8 +5,11 @@ at 0.033 m. Run from the repository:
     .venv/bin/python docs/probes/delay0_probe.py picks      # what the bank acts on at delay 0 (seeds 1000-1002, 1 m/s)
     .venv/bin/python docs/probes/delay0_probe.py two-rate   # the sigma chosen on slower evidence, and a delay gain
                                                             # schedule, on stage 4's conditions (about 6 min)
+    .venv/bin/python docs/probes/delay0_probe.py schedule   # stage 7's choice against stage 6's base, condition by
+                                                            # condition (0.25.0; about 2 min)
 
-Both on the tuning seeds (1000-), the base built from the nominal figures. Not part of the package, not a test."""
+All on the tuning seeds (1000-), the base built from the nominal figures; the first two on stage 6's base (0.24.0,
+before stage 7's two options). Not part of the package, not a test."""
 import sys
 
 import numpy as np
@@ -22,7 +25,11 @@ from repro.rollout import rollout
 from repro.sim.condition import with_condition
 
 nominal = EnvConfig()
-cfg = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
+shipped = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
+# stage 6's base (0.24.0): stage 7's options off
+cfg = shipped.model_copy(
+    update={"bank": shipped.bank.model_copy(update={"noise_forgetting": None, "delay_gain_scale": 1.0})}
+)
 
 
 def with_bank(**kw):
@@ -127,3 +134,10 @@ elif sys.argv[1] == "two-rate":
         parts = [_score(nominal, make, [c], TUNING_SEEDS, SPEEDS)[1] for c in pick]
         total = np.mean([_score(nominal, make, [c], TUNING_SEEDS, SPEEDS)[0] for c in conds])
         print(f"{label:26s}: " + ", ".join(f"{n} {v:.4f} m" for n, v in zip(names, parts)) + f", score {total:.5f}")
+elif sys.argv[1] == "schedule":
+    names = ["delay " + str(x) for x in (0, 0.1, 0.2, 0.3, 0.4, 0.5)] + ["noise 0", "noise 0.025", "noise 0.05"]
+    names += ["loss 0.3", "loss 0.5", "step up 0.1 -> 0.35 s", "step down 0.35 -> 0.1 s", "bursts of 5", "jitter 0.07 s"]
+    conds = network_conditions(nominal)
+    for label, c in [("stage 6 (both off)", cfg), ("stage 7", shipped)]:
+        parts = [_score(nominal, lambda: make_adaptive_observer(nominal, c), [x], TUNING_SEEDS, SPEEDS)[1] for x in conds]
+        print(f"{label}: " + ", ".join(f"{n} {v:.4f}" for n, v in zip(names, parts)))

@@ -1,5 +1,6 @@
-"""The shipping rule of 0.24.0's retrained rsac_residual (issue 39; docs/diagnosis.md, "The start-up outage at
-burst_len 3"), applied to the committed sweep: the new seeds' rows (``results/robustness/robustness.json`` now) and
+"""The shipping rule of a retrained rsac_residual (issue 39; docs/diagnosis.md: 0.24.0's in "The start-up outage at
+burst_len 3", BEFORE b829154a; 0.25.0's in "The sigma's memory", BEFORE 760d213e),
+applied to the committed sweep: the new seeds' rows (``results/robustness/robustness.json`` now) and
 the earlier seeds' rows (that file at git revision BEFORE, whose residual rows are pinned to their own base), each
 against the same classical rows, today's. Counted for each: issue 39's per-point shortfalls on the 12 network points
 (``repro.report.network.bar``) and issue 26's residual-2 shortfalls on the stationary axes (the check's own logic).

@@ -22,6 +22,7 @@ FRESH_STARTUP = "_startup"  # 0.24.0's weights on the base with the start-up hol
 # 0.17.0's base (the committed sweep since 0.18.0 has the weights retrained on the blended base)
 SWEEP_HOLD, SWEEP_PENALTY1 = "_hold", "_penalty1"
 SWEEP_TURN = "_turn"  # 0.23.0's sweep: the 0.21.0 weights on their coordinated-turn base (kept in 0.24.0)
+SWEEP_STARTUP = "_startup"  # 0.24.0's sweep: its weights on their start-up-hold base (kept in 0.25.0)
 
 
 def _fresh_rows(results: Path, tag: str) -> list[dict] | None:
@@ -206,7 +207,9 @@ def values(results: Path, checkpoints: Path) -> dict:
         "RESIDUAL_ABOVE_BASE_HOLD": _above(results, SWEEP_HOLD),
         "RESIDUAL_SWEEP_CHANGE": sweep_change(results, SWEEP_HOLD, "0.15.0", "0.16.0", SWEEP_PENALTY1),
         "RESIDUAL_SWEEP_CHANGE_BLEND": sweep_change(results, SWEEP_PENALTY1, "0.16.0 on 0.17.0's base", "0.18.0"),
-        "RESIDUAL_SWEEP_CHANGE_STARTUP": sweep_change(results, SWEEP_TURN, "0.21.0 (0.23.0's sweep)", "0.24.0"),
+        "RESIDUAL_SWEEP_CHANGE_STARTUP": sweep_change(
+            results, SWEEP_TURN, "0.21.0 (0.23.0's sweep)", "0.24.0", SWEEP_STARTUP
+        ),
         "RESIDUAL_FRESH_BLEND": fresh_table(results, FRESH_BLEND),
         "RESIDUAL_FRESH_BAR_BLEND": fresh_bar_table(results, ((FRESH_PENALTY1, "0.16.0"), (FRESH_BLEND, "0.18.0"))),
         "RESIDUAL_FRESH_SHORT_BLEND": fresh_short(results, FRESH_BLEND),

@@ -131,40 +131,65 @@ def stage6() -> str:
     )
 
 
-def startup_retrain(results: Path) -> str:
-    """The outcome of 0.24.0's shipping rule for the residual retrained on the stage-6 base."""
+def stage7() -> str:
+    """Stage 7's scores (0.25.0): the sigma's forgetting x the delay gain schedule, as recorded in the config."""
+    rows = _tuning().get("stage7") or []
+    if not rows:
+        return "(not tuned yet: repro tune observer-adaptive --schedule-only)"
+    scales = sorted({r["delay_gain_scale"] for r in rows}, reverse=True)
+    forgets = list(dict.fromkeys(r["noise_forgetting"] for r in rows))
+    score = {(r["noise_forgetting"], r["delay_gain_scale"]): r["score"] for r in rows}
+    best = min(rows, key=lambda r: r["score"])
+    cell = lambda f, g: (
+        f"**{score[f, g]:.5f}**"
+        if (f, g) == (best["noise_forgetting"], best["delay_gain_scale"])
+        else f"{score[f, g]:.5f}"
+    )
+    out = [
+        "| sigma's forgetting | " + " | ".join(f"delay gain {g:g}" for g in scales) + " |",
+        "|---|" + "---|" * len(scales),
+    ]
+    for f in forgets:
+        out.append(
+            "| "
+            + ("the bank's (off)" if f is None else f"{f:g}")
+            + " | "
+            + " | ".join(cell(f, g) if (f, g) in score else "-" for g in scales)
+            + " |"
+        )
+    return "\n".join(out) + "\n"
+
+
+def retrain_outcome(results: Path, name: str) -> str:
+    """The outcome of a retrained residual's shipping rule (R ``name``: the 0.24.0 or 0.25.0 choice)."""
     import json
 
-    path = R.path("residual_startup_choice", Path(results))
+    path = R.path(name, Path(results))
     if not path.is_file():
         return "(not applied yet: `docs/probes/startup_choice.py`)"
     doc = json.loads(path.read_text())
     parts = []
-    for name, c in doc["candidates"].items():
+    for cand, c in doc["candidates"].items():
         net, r2 = c["network_shortfalls"], c["residual2_shortfalls"]
         parts.append(
-            f"{name}: {len(net)} network shortfalls ({'; '.join(net) or 'none'}) and {len(r2)} `residual-2` "
+            f"{cand}: {len(net)} network shortfalls ({'; '.join(net) or 'none'}) and {len(r2)} `residual-2` "
             f"shortfalls ({'; '.join(r2) or 'none'})"
         )
     ships = "the retrained seeds ship" if doc["ships"] == "retrained" else "the earlier seeds stay"
-    return (
-        f"Applied (`docs/probes/startup_choice.py`, `{_shown('residual_startup_choice')}`): "
-        + ". ".join(parts)
-        + f". So {ships}."
-    )
+    return f"Applied (`docs/probes/startup_choice.py`, `{_shown(name)}`): " + ". ".join(parts) + f". So {ships}."
 
 
-def startup_ships(results: Path) -> str:
-    """One line: which seeds the 0.24.0 rule ships, with each candidate's shortfall counts."""
+def retrain_ships(results: Path, name: str) -> str:
+    """One line: which seeds a retrained residual's rule ships, with each candidate's shortfall counts."""
     import json
 
-    path = R.path("residual_startup_choice", Path(results))
+    path = R.path(name, Path(results))
     if not path.is_file():
         return "not applied yet"
     doc = json.loads(path.read_text())
     counts = ", ".join(
-        f"{name} {len(c['network_shortfalls'])} network and {len(c['residual2_shortfalls'])} `residual-2` shortfalls"
-        for name, c in doc["candidates"].items()
+        f"{cand} {len(c['network_shortfalls'])} network and {len(c['residual2_shortfalls'])} `residual-2` shortfalls"
+        for cand, c in doc["candidates"].items()
     )
     return ("the retrained seeds ship" if doc["ships"] == "retrained" else "the earlier seeds stay") + f": {counts}"
 
@@ -179,9 +204,9 @@ STARTUP_POINTS = (
 
 
 def startup_margins(results: Path) -> str:
-    """At the points the 0.24.0 retraining was about: the base before (the kept 0.23.0 sweep) and now, the residual's
-    median, its seeds' range, and its ratio to the base, from the committed sweeps: distance [m] / lost leaders."""
-    now, then = R.load("robustness_sweep", Path(results)), R.load("residual_sweep", Path(results), tag="_turn")
+    """At the points the 0.24.0 retraining was about: the base before and after it (the kept 0.23.0 and 0.24.0
+    sweeps), the residual's median, its seeds' range, and its ratio to the base: distance [m] / lost leaders."""
+    now, then = (R.load("residual_sweep", Path(results), tag=t) for t in ("_startup", "_turn"))
     if not now or not then:
         return R.missing("robustness_sweep") + "\n"
     base, res = registry.ADAPTIVE_CLASSICAL, registry.RESIDUAL
@@ -207,8 +232,12 @@ def values(results: Path) -> dict[str, Any]:
     return {
         "ADAPTIVE_STAGE6": stage6(),
         "ADAPTIVE_STAGE6_COST": _cost(results, 6, "0.23.0's"),
-        "STARTUP_SHIPS": startup_ships(results),
-        "STARTUP_RETRAIN": startup_retrain(results),
+        "STARTUP_SHIPS": retrain_ships(results, "residual_startup_choice"),
+        "STARTUP_RETRAIN": retrain_outcome(results, "residual_startup_choice"),
+        "ADAPTIVE_STAGE7": stage7().strip(),
+        "ADAPTIVE_STAGE7_COST": _cost(results, 7, "0.24.0's"),
+        "SCHEDULE_SHIPS": retrain_ships(results, "residual_schedule_choice"),
+        "SCHEDULE_RETRAIN": retrain_outcome(results, "residual_schedule_choice"),
         "STARTUP_MARGINS": startup_margins(results).strip(),
         "ADAPTIVE_STAGE5": choice5,
         "ADAPTIVE_STAGE5_COST": cost5,
