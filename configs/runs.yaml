@@ -577,6 +577,36 @@ runs:
   label: 0.21.0-0.23.0's shipped rsac_residual weights (on the coordinated-turn base)
   labels:
     residual-attempt: the same recipe retrained on the coordinated-turn base (0.21.0-0.23.0)
+- id: ablations/rsac_residual_schedule/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_schedule.yaml
+  commit: 074def4f8c0aa8ce55e6939c5ddf1a6d64fec2cb
+  seed: 0
+  tags:
+  - residual-attempt
+  label: rsac_residual retrained on the stage-7 base (0.25.0, not shipped)
+  labels:
+    residual-attempt: the same recipe retrained on the stage-7 base (0.25.0, not adopted)
+- id: ablations/rsac_residual_schedule/seed1
+  role: ablation
+  config: configs/ablations/rsac_residual_schedule.yaml
+  commit: 074def4f8c0aa8ce55e6939c5ddf1a6d64fec2cb
+  seed: 1
+  tags:
+  - residual-attempt
+  label: rsac_residual retrained on the stage-7 base (0.25.0, not shipped)
+  labels:
+    residual-attempt: the same recipe retrained on the stage-7 base (0.25.0, not adopted)
+- id: ablations/rsac_residual_schedule/seed2
+  role: ablation
+  config: configs/ablations/rsac_residual_schedule.yaml
+  commit: 074def4f8c0aa8ce55e6939c5ddf1a6d64fec2cb
+  seed: 2
+  tags:
+  - residual-attempt
+  label: rsac_residual retrained on the stage-7 base (0.25.0, not shipped)
+  labels:
+    residual-attempt: the same recipe retrained on the stage-7 base (0.25.0, not adopted)
 - id: rsac_residual/seed0
   role: shipped
   config: configs/ablations/rsac_residual_startup.yaml

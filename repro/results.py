@@ -109,6 +109,14 @@ ARTEFACTS: dict[str, Artefact] = {
     "residual_schedule_choice": Artefact(
         "diagnostics/residual_schedule_choice.json", "python docs/probes/startup_choice.py BEFORE OUT.json"
     ),
+    # 0.25.0's stage 7, not adopted: its grid as the tuning wrote it, and the base of both stages on 40 fresh motions
+    "adaptive_stage_grid": Artefact(
+        "diagnostics/adaptive_stage{stage}_grid.json",
+        "repro tune observer-adaptive --schedule-only (then the grid kept)",
+    ),
+    "adaptive_stage_fresh": Artefact(
+        "diagnostics/adaptive_stage{stage}_fresh.json", "python docs/probes/delay0_probe.py fresh"
+    ),
     "critic_probe": Artefact(
         "diagnostics/critic_probe_{name}_seed{seed}.json", "python -m repro.experiments.critic_probe"
     ),

@@ -38,11 +38,13 @@ def _tiny_env():
 def _memory_0180():
     """The shipped config at 0.18.0's evidence memory (forgetting 0.99): the mechanisms below (the delay
     identification, the gain schedule, the start-up hold, the manoeuvre) were built and are tested at it; 0.19.0's
-    stage 4 shortened the memory to track delay steps (``test_the_stage_4_base_holds_a_delay_step``)."""
+    stage 4 shortened the memory to track delay steps (``test_the_stage_4_base_holds_a_delay_step``), and 0.25.0's
+    stage 7 gave the sigma its own memory and the delay a gain schedule (both off here)."""
     from repro.config import load_adaptive_observer_config
 
     cfg = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
-    return cfg.model_copy(update={"bank": cfg.bank.model_copy(update={"forgetting": 0.99})})
+    off = {"forgetting": 0.99, "noise_forgetting": None, "delay_gain_scale": 1.0}
+    return cfg.model_copy(update={"bank": cfg.bank.model_copy(update=off)})
 
 
 def _adaptive_0180(env_cfg):
@@ -1114,3 +1116,27 @@ def test_a_late_tuning_stage_needs_the_recorded_stage_before_it(tmp_path, run, n
     p.write_text(yaml.safe_dump(doc))
     with pytest.raises(ReproError, match=f"{flag} needs the earlier stages"):
         getattr(tune_observer, run)(load_env_config("configs/env.yaml"), p)
+
+
+def test_the_sigma_on_slower_evidence_keeps_the_nominal_loop_through_manoeuvres_with_no_delay(nominal):
+    """Stage 7's mechanism (docs/diagnosis.md, 0.25.0; measured, not adopted): with no delay and the nominal sensor,
+    the bank on one half-second memory acts on its noisiest sigma, and so on its softest gains, through a leader's
+    manoeuvres; with the sigma on slower evidence it mostly does not, and follows closer (tuning seed 1001, 1 m/s)."""
+    from repro.control.base import SafeController
+    from repro.control.factory import make_adaptive_observer
+    from repro.envs import task as T
+    from repro.sim.condition import with_condition
+
+    env = random_motion_env(with_condition(nominal, delay_s=0.0), 1.0)
+    noisiest, error = {}, {}
+    for nf in (None, 0.95):
+        cfg = _bank_with(noise_forgetting=nf)
+        tr = rollout(
+            env,
+            SafeController(make_adaptive_observer(nominal, cfg), T.normalize_action([0, 0, 0], nominal.robot)),
+            1001,
+        )
+        noisiest[nf] = np.mean(np.isclose(tr.telemetry["follower"]["noise_estimate_m"], cfg.bank.sigmas()[-1]))
+        error[nf] = tr.distance_error["follower"].mean()
+    assert noisiest[None] > 0.3 and noisiest[0.95] < 0.15
+    assert error[0.95] < 0.95 * error[None]

@@ -1286,100 +1286,6 @@ tuning:
     1.5] m/s, tuning seeds [1000, 1001, 1002, 1003, 1004]; the choice: the lowest score'
   git_commit_stage6: b829154a326fb9c7560457832a0fb1cd552f129b-dirty
   wall_time_s_stage6: 59.9
-  stage7:
-  - noise_forgetting: null
-    delay_gain_scale: 1.0
-    score: 0.08693
-    distance_m: 0.07764
-    angle_deg: 0.9287
-  - noise_forgetting: null
-    delay_gain_scale: 0.8
-    score: 0.08654
-    distance_m: 0.07724
-    angle_deg: 0.93
-  - noise_forgetting: null
-    delay_gain_scale: 0.7
-    score: 0.08659
-    distance_m: 0.0772
-    angle_deg: 0.9392
-  - noise_forgetting: null
-    delay_gain_scale: 0.5
-    score: 0.08814
-    distance_m: 0.07834
-    angle_deg: 0.9802
-  - noise_forgetting: 0.9
-    delay_gain_scale: 1.0
-    score: 0.08839
-    distance_m: 0.07908
-    angle_deg: 0.9313
-  - noise_forgetting: 0.9
-    delay_gain_scale: 0.8
-    score: 0.08693
-    distance_m: 0.07766
-    angle_deg: 0.9272
-  - noise_forgetting: 0.9
-    delay_gain_scale: 0.7
-    score: 0.0864
-    distance_m: 0.07699
-    angle_deg: 0.9402
-  - noise_forgetting: 0.9
-    delay_gain_scale: 0.5
-    score: 0.08756
-    distance_m: 0.07782
-    angle_deg: 0.9747
-  - noise_forgetting: 0.95
-    delay_gain_scale: 1.0
-    score: 0.08899
-    distance_m: 0.07972
-    angle_deg: 0.9275
-  - noise_forgetting: 0.95
-    delay_gain_scale: 0.8
-    score: 0.08647
-    distance_m: 0.0772
-    angle_deg: 0.9271
-  - noise_forgetting: 0.95
-    delay_gain_scale: 0.7
-    score: 0.08607
-    distance_m: 0.07673
-    angle_deg: 0.9332
-  - noise_forgetting: 0.95
-    delay_gain_scale: 0.5
-    score: 0.08672
-    distance_m: 0.07703
-    angle_deg: 0.9692
-  - noise_forgetting: 0.97
-    delay_gain_scale: 1.0
-    score: 0.09086
-    distance_m: 0.08151
-    angle_deg: 0.9352
-  - noise_forgetting: 0.97
-    delay_gain_scale: 0.8
-    score: 0.08788
-    distance_m: 0.07854
-    angle_deg: 0.9344
-  - noise_forgetting: 0.97
-    delay_gain_scale: 0.7
-    score: 0.08752
-    distance_m: 0.07814
-    angle_deg: 0.9376
-  - noise_forgetting: 0.97
-    delay_gain_scale: 0.5
-    score: 0.08758
-    distance_m: 0.07786
-    angle_deg: 0.9724
-  best_stage7:
-    noise_forgetting: 0.95
-    delay_gain_scale: 0.7
-    score: 0.08607
-    distance_m: 0.07673
-    angle_deg: 0.9332
-  procedure_stage7: 'repro tune observer-adaptive --schedule-only (0.25.0, issue 39): over the recorded stage-6 winner, the
-    forgetting of the sigma hypothesis'' evidence [None, 0.9, 0.95, 0.97] (summed over the delays; the delay within it on
-    the bank''s own forgetting; None: one forgetting) x the PID''s kp and ki at the longest delay hypothesis [1.0, 0.8, 0.7,
-    0.5] (geometric in the acted-on delay; 1: off), on stage 4''s conditions, x speeds [0.8, 1.5] m/s, tuning seeds [1000,
-    1001, 1002, 1003, 1004]; the choice: the lowest score'
-  git_commit_stage7: 760d213e2aa3fdc164c71de5434460ff768e6355-dirty
-  wall_time_s_stage7: 248.0
 bank:
   delay_s:
     low: 0.0
@@ -1410,5 +1316,3 @@ bank:
     weight_at_loss_high: 0.5
     hold_slot_until_packets: 2
   motion_model: coordinated_turn
-  noise_forgetting: 0.95
-  delay_gain_scale: 0.7

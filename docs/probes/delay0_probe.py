@@ -7,6 +7,8 @@ at 0.033 m. Run from the repository:
                                                             # schedule, on stage 4's conditions (about 6 min)
     .venv/bin/python docs/probes/delay0_probe.py schedule   # stage 7's choice against stage 6's base, condition by
                                                             # condition (0.25.0; about 2 min)
+    .venv/bin/python docs/probes/delay0_probe.py fresh      # stage 6 against stage 7 on the 40 fresh motions (seeds
+                                                            # 2000-2039; writes results/diagnostics/adaptive_stage7_fresh.json)
 
 All on the tuning seeds (1000-), the base built from the nominal figures; the first two on stage 6's base (0.24.0,
 before stage 7's two options). Not part of the package, not a test."""
@@ -25,11 +27,10 @@ from repro.rollout import rollout
 from repro.sim.condition import with_condition
 
 nominal = EnvConfig()
-shipped = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
-# stage 6's base (0.24.0): stage 7's options off
-cfg = shipped.model_copy(
-    update={"bank": shipped.bank.model_copy(update={"noise_forgetting": None, "delay_gain_scale": 1.0})}
-)
+# stage 6's base (0.24.0, shipped again in 0.25.0) and stage 7's choice (0.25.0, not adopted)
+cfg = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
+cfg = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={"noise_forgetting": None, "delay_gain_scale": 1.0})})
+shipped = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={"noise_forgetting": 0.95, "delay_gain_scale": 0.7})})
 
 
 def with_bank(**kw):
@@ -141,3 +142,34 @@ elif sys.argv[1] == "schedule":
     for label, c in [("stage 6 (both off)", cfg), ("stage 7", shipped)]:
         parts = [_score(nominal, lambda: make_adaptive_observer(nominal, c), [x], TUNING_SEEDS, SPEEDS)[1] for x in conds]
         print(f"{label}: " + ", ".join(f"{n} {v:.4f}" for n, v in zip(names, parts)))
+elif sys.argv[1] == "fresh":
+    import json
+
+    from repro.sim.condition import with_link
+
+    conds = {
+        "delay_s 0": with_condition(nominal, delay_s=0.0),
+        "paper": nominal,
+        "delay_s 0.5": with_condition(nominal, delay_s=0.5),
+        "jitter 0.1": with_link(nominal, jitter_s=0.1),
+        "burst 10": with_link(with_condition(nominal, packet_loss=0.3), burst_len=10.0),
+        "step up 0.4": with_link(nominal, delay_step=(10.0, 0.4)),
+    }
+    rows = {}
+    for name, c in conds.items():
+        env = random_motion_env(c, 1.0)
+        for label, bank in (("stage6", cfg), ("stage7", shipped)):
+            d, lost = [], 0
+            for seed in range(2000, 2040):
+                ctrl = SafeController(make_adaptive_observer(nominal, bank), T.normalize_action([0, 0, 0], nominal.robot))
+                e = rollout(env, ctrl, seed).distance_error["follower"]
+                d.append(float(e.mean()))
+                lost += int(e.max() > 1.5)
+            rows[f"{name} {label}"] = {"distance_m": float(np.mean(d)), "lost": lost}
+        print(name, rows[f"{name} stage6"], rows[f"{name} stage7"], flush=True)
+    what = (
+        "pid_observer_adaptive, stage 6 (0.24.0, shipped) against stage 7 (not adopted), 40 fresh motions (seeds "
+        "2000-2039), 1.0 m/s, mean distance [m] and episodes with a lost leader (error above 1.5 m)"
+    )
+    with open("results/diagnostics/adaptive_stage7_fresh.json", "w") as f:
+        json.dump({"what": what, "rows": rows}, f, indent=1)

@@ -131,9 +131,14 @@ def stage6() -> str:
     )
 
 
+def _stage7_rows() -> list[dict]:
+    """Stage 7's grid as 0.25.0's tuning wrote it (kept beside the config, which went back to stage 6)."""
+    return (R.load("adaptive_stage_grid", None, stage=7) or {}).get("stage7") or []
+
+
 def stage7() -> str:
-    """Stage 7's scores (0.25.0): the sigma's forgetting x the delay gain schedule, as recorded in the config."""
-    rows = _tuning().get("stage7") or []
+    """Stage 7's scores (0.25.0): the sigma's forgetting x the delay gain schedule."""
+    rows = _stage7_rows()
     if not rows:
         return "(not tuned yet: repro tune observer-adaptive --schedule-only)"
     scales = sorted({r["delay_gain_scale"] for r in rows}, reverse=True)
@@ -160,6 +165,21 @@ def stage7() -> str:
     return "\n".join(out) + "\n"
 
 
+def stage7_fresh() -> str:
+    """Stage 6's base against stage 7's on 40 fresh motions (R "adaptive_stage_fresh"): distance [m] / lost leaders."""
+    doc = R.load("adaptive_stage_fresh", None, stage=7)
+    if not doc:
+        return R.missing("adaptive_stage_fresh", stage=7) + "\n"
+    rows = ["| condition | stage 6 (shipped) | stage 7 | ratio |", "|---|---|---|---|"]
+    for cond in dict.fromkeys(k.rsplit(" ", 1)[0] for k in doc["rows"]):
+        a, b = doc["rows"][f"{cond} stage6"], doc["rows"][f"{cond} stage7"]
+        rows.append(
+            f"| {cond} | {a['distance_m']:.4f} / {a['lost']} | {b['distance_m']:.4f} / {b['lost']} | "
+            f"{b['distance_m'] / a['distance_m']:.3f} |"
+        )
+    return "\n".join(rows) + "\n"
+
+
 def retrain_outcome(results: Path, name: str) -> str:
     """The outcome of a retrained residual's shipping rule (R ``name``: the 0.24.0 or 0.25.0 choice)."""
     import json
@@ -175,7 +195,9 @@ def retrain_outcome(results: Path, name: str) -> str:
             f"{cand}: {len(net)} network shortfalls ({'; '.join(net) or 'none'}) and {len(r2)} `residual-2` "
             f"shortfalls ({'; '.join(r2) or 'none'})"
         )
-    ships = "the retrained seeds ship" if doc["ships"] == "retrained" else "the earlier seeds stay"
+    ships = (
+        "the rule prefers the retrained seeds" if doc["ships"] == "retrained" else "the rule keeps the earlier seeds"
+    )
     return f"Applied (`docs/probes/startup_choice.py`, `{_shown(name)}`): " + ". ".join(parts) + f". So {ships}."
 
 
@@ -235,6 +257,7 @@ def values(results: Path) -> dict[str, Any]:
         "STARTUP_SHIPS": retrain_ships(results, "residual_startup_choice"),
         "STARTUP_RETRAIN": retrain_outcome(results, "residual_startup_choice"),
         "ADAPTIVE_STAGE7": stage7().strip(),
+        "ADAPTIVE_STAGE7_FRESH": stage7_fresh().strip(),
         "ADAPTIVE_STAGE7_COST": _cost(results, 7, "0.24.0's"),
         "SCHEDULE_SHIPS": retrain_ships(results, "residual_schedule_choice"),
         "SCHEDULE_RETRAIN": retrain_outcome(results, "residual_schedule_choice"),
