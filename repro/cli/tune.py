@@ -49,7 +49,8 @@ def tune_cmd(
         False,
         "--schedule-only",
         help="observer-adaptive: keep the six recorded stages, run only stage 7 (issue 39): the memory of the evidence "
-        "that chooses the sigma hypothesis x a gain schedule on the acted-on delay, on stage 4's conditions.",
+        "that chooses the sigma hypothesis x a gain schedule on the acted-on delay, on stage 4's conditions. Measured "
+        "in 0.25.0 and not adopted (docs/diagnosis.md); like every stage it rewrites the config with its winner.",
     ),
 ):
     """The documented one-time tuning of a classical reference controller (tuning seeds only)."""
