@@ -9,6 +9,9 @@ at 0.033 m. Run from the repository:
                                                             # condition (0.25.0; about 2 min)
     .venv/bin/python docs/probes/delay0_probe.py fresh      # stage 6 against stage 7 on the 40 fresh motions (seeds
                                                             # 2000-2039; writes results/diagnostics/adaptive_stage7_fresh.json)
+    .venv/bin/python docs/probes/delay0_probe.py grid       # stage 7's tuning grid, run on a copy of the config (the
+                                                            # shipped one stays stage 6's; writes
+                                                            # results/diagnostics/adaptive_stage7_grid.json; ~7 min)
 
 All on the tuning seeds (1000-), the base built from the nominal figures; the first two on stage 6's base (0.24.0,
 before stage 7's two options). Not part of the package, not a test."""
@@ -30,7 +33,7 @@ nominal = EnvConfig()
 # stage 6's base (0.24.0, shipped again in 0.25.0) and stage 7's choice (0.25.0, not adopted)
 cfg = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
 cfg = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={"noise_forgetting": None, "delay_gain_scale": 1.0})})
-shipped = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={"noise_forgetting": 0.95, "delay_gain_scale": 0.7})})
+stage7 = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={"noise_forgetting": 0.95, "delay_gain_scale": 0.7})})
 
 
 def with_bank(**kw):
@@ -139,7 +142,7 @@ elif sys.argv[1] == "schedule":
     names = ["delay " + str(x) for x in (0, 0.1, 0.2, 0.3, 0.4, 0.5)] + ["noise 0", "noise 0.025", "noise 0.05"]
     names += ["loss 0.3", "loss 0.5", "step up 0.1 -> 0.35 s", "step down 0.35 -> 0.1 s", "bursts of 5", "jitter 0.07 s"]
     conds = network_conditions(nominal)
-    for label, c in [("stage 6 (both off)", cfg), ("stage 7", shipped)]:
+    for label, c in [("stage 6 (both off)", cfg), ("stage 7", stage7)]:
         parts = [_score(nominal, lambda: make_adaptive_observer(nominal, c), [x], TUNING_SEEDS, SPEEDS)[1] for x in conds]
         print(f"{label}: " + ", ".join(f"{n} {v:.4f}" for n, v in zip(names, parts)))
 elif sys.argv[1] == "fresh":
@@ -158,7 +161,7 @@ elif sys.argv[1] == "fresh":
     rows = {}
     for name, c in conds.items():
         env = random_motion_env(c, 1.0)
-        for label, bank in (("stage6", cfg), ("stage7", shipped)):
+        for label, bank in (("stage6", cfg), ("stage7", stage7)):
             d, lost = [], 0
             for seed in range(2000, 2040):
                 ctrl = SafeController(make_adaptive_observer(nominal, bank), T.normalize_action([0, 0, 0], nominal.robot))
@@ -173,3 +176,21 @@ elif sys.argv[1] == "fresh":
     )
     with open("results/diagnostics/adaptive_stage7_fresh.json", "w") as f:
         json.dump({"what": what, "rows": rows}, f, indent=1)
+elif sys.argv[1] == "grid":
+    import json
+    import shutil
+    import tempfile
+    from pathlib import Path
+
+    import yaml
+
+    from repro.experiments.tune_observer import run_schedule_stage
+
+    with tempfile.TemporaryDirectory() as d:
+        copy = Path(d) / "observer_adaptive.yaml"
+        shutil.copy("configs/pid/observer_adaptive.yaml", copy)
+        run_schedule_stage(nominal, copy)
+        tuning = yaml.safe_load(copy.read_text())["tuning"]
+    grid = {k: v for k, v in tuning.items() if k.endswith("stage7")}
+    grid["note"] = "repro tune observer-adaptive --schedule-only on a copy of the 0.24.0 config; not adopted (docs/diagnosis.md)"
+    Path("results/diagnostics/adaptive_stage7_grid.json").write_text(json.dumps(grid, indent=1))
