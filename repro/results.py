@@ -112,7 +112,7 @@ ARTEFACTS: dict[str, Artefact] = {
     # 0.25.0's stage 7, not adopted: its grid as the tuning wrote it, and the base of both stages on 40 fresh motions
     "adaptive_stage_grid": Artefact(
         "diagnostics/adaptive_stage{stage}_grid.json",
-        "repro tune observer-adaptive --schedule-only (then the grid kept)",
+        "python docs/probes/delay0_probe.py grid",
     ),
     "adaptive_stage_fresh": Artefact(
         "diagnostics/adaptive_stage{stage}_fresh.json", "python docs/probes/delay0_probe.py fresh"

@@ -2,7 +2,10 @@
 adaptive base in ``results/robustness/robustness.json`` at git revision BEFORE beside the same row now, as the JSON
 that RESULTS cites (``results/diagnostics/adaptive_stage5.json`` for 0.21.0's stage 5). Run from the repository:
 
-    .venv/bin/python docs/probes/adaptive_stage_rows.py BEFORE OUT.json "what the two are"
+    .venv/bin/python docs/probes/adaptive_stage_rows.py BEFORE OUT.json "what the two are" [AFTER.json]
+
+AFTER.json: the "after" rows kept elsewhere instead of the committed sweep (0.25.0's stage 7, not adopted:
+results/diagnostics/residual_sweep_schedule.json).
 
 Not part of the package, not a test: it only reads two committed sweeps."""
 
@@ -22,7 +25,7 @@ def rows(doc: dict) -> dict:
 
 
 old = rows(json.loads(subprocess.run(["git", "show", f"{before_rev}:{SWEEP}"], capture_output=True, text=True, check=True).stdout))
-new = rows(json.loads(Path(SWEEP).read_text()))
+new = rows(json.loads(Path(sys.argv[4] if len(sys.argv) > 4 else SWEEP).read_text()))
 points = []
 for key in sorted(set(old) & set(new), key=str):
     o, n = old[key], new[key]

@@ -6,7 +6,10 @@ against the same classical rows, today's. Counted for each: issue 39's per-point
 (``repro.report.network.bar``) and issue 26's residual-2 shortfalls on the stationary axes (the check's own logic).
 The new seeds ship if neither count is higher than the earlier seeds'. Writes OUT.json. Run from the repository:
 
-    .venv/bin/python docs/probes/startup_choice.py BEFORE OUT.json
+    .venv/bin/python docs/probes/startup_choice.py BEFORE OUT.json [NOW.json]
+
+NOW.json: the new seeds' sweep rows kept elsewhere instead of the committed sweep (0.25.0's, whose base was not
+adopted: results/diagnostics/residual_sweep_schedule.json).
 
 Not part of the package, not a test: it only reads two committed sweeps."""
 
@@ -68,7 +71,7 @@ def network_shortfalls(doc: dict) -> list[str]:
         return bar(Path(d))["short"]
 
 
-now = json.loads(Path(SWEEP).read_text())
+now = json.loads(Path(sys.argv[3] if len(sys.argv) > 3 else SWEEP).read_text())
 then = json.loads(
     subprocess.run(["git", "show", f"{before_rev}:{SWEEP}"], capture_output=True, text=True, check=True).stdout
 )

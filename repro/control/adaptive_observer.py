@@ -475,9 +475,8 @@ class AdaptiveObserverPIDController(SlotTracking):
         # filter misses more, and the smoother filters are what hold the leader
         self.hold_released |= bool(self.hyp_delay[self.best] > self.hyp_delay[self.nominal])
         holding = self.scored_periods <= self.noise_hold_periods and not self.hold_released
-        if (
-            self.noise_mad is None and self.noise_forgetting is None and not holding
-        ):  # the most probable (delay, sigma); the log-weights' maximum is 0
+        # no separate sigma choice: the most probable (delay, sigma); the log-weights' maximum is 0
+        if self.noise_mad is None and self.noise_forgetting is None and not holding:
             return int(np.argmax(self.logw)) if -self.logw[self.best] > self.switch_margin else self.best
         # the sigma from the robust estimate (the acted-on one until it has noise_min_samples) or, while holding, the
         # nominal one; the delay from the evidence within that sigma; a new sigma switches at once

@@ -315,7 +315,8 @@ STARTUP_GRID_SIZE = len(STARTUP_HOLD)
 # stage 7 (0.25.0, issue 39): the sigma's memory and a gain schedule on the delay. With no delay the bank, on half a
 # second of memory, read a leader's manoeuvre as sensor noise and acted on its softest gains (seeds 1000-1002: its
 # noisiest sigma in 42-85 % of periods, docs/probes/delay0_probe.py); a slower sigma alone fixed that and cost at the
-# long delays, where the noise hypothesis had doubled as a delay gain schedule. So the two are tuned together
+# long delays, where the noise hypothesis had doubled as a delay gain schedule. So the two are tuned together.
+# Measured in 0.25.0 and not adopted: on fresh motions it left the point with no delay unchanged (docs/diagnosis.md)
 SCHEDULE_NOISE_FORGETTING = (None, 0.9, 0.95, 0.97)  # None: the bank's own forgetting (off)
 SCHEDULE_DELAY_GAIN = (1.0, 0.8, 0.7, 0.5)  # kp and ki at the longest delay hypothesis, as a factor; 1: off
 SCHEDULE_GRID_SIZE = len(SCHEDULE_NOISE_FORGETTING) * len(SCHEDULE_DELAY_GAIN)

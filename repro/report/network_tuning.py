@@ -180,6 +180,15 @@ def stage7_fresh() -> str:
     return "\n".join(rows) + "\n"
 
 
+def stage7_fresh_ratio(condition: str) -> str:
+    """Stage 7's distance over stage 6's at one condition of R "adaptive_stage_fresh" ("1.002x")."""
+    doc = R.load("adaptive_stage_fresh", None, stage=7)
+    if not doc:
+        return R.missing("adaptive_stage_fresh", stage=7)
+    a, b = (doc["rows"][f"{condition} {k}"]["distance_m"] for k in ("stage6", "stage7"))
+    return f"{b / a:.3f}x"
+
+
 def retrain_outcome(results: Path, name: str) -> str:
     """The outcome of a retrained residual's shipping rule (R ``name``: the 0.24.0 or 0.25.0 choice)."""
     import json
@@ -258,6 +267,7 @@ def values(results: Path) -> dict[str, Any]:
         "STARTUP_RETRAIN": retrain_outcome(results, "residual_startup_choice"),
         "ADAPTIVE_STAGE7": stage7().strip(),
         "ADAPTIVE_STAGE7_FRESH": stage7_fresh().strip(),
+        "ADAPTIVE_STAGE7_FRESH_DELAY0": stage7_fresh_ratio("delay_s 0"),
         "ADAPTIVE_STAGE7_COST": _cost(results, 7, "0.24.0's"),
         "SCHEDULE_SHIPS": retrain_ships(results, "residual_schedule_choice"),
         "SCHEDULE_RETRAIN": retrain_outcome(results, "residual_schedule_choice"),
