@@ -1,0 +1,141 @@
+"""Probe behind docs/diagnosis.md's "What the residual does with no delay" (issue 39, 0.26.0). Issue 26's bar
+(regression/residual-2) is short at delay 0: there rsac_residual must gain about 5 % over its base, and on the 40
+fresh motions (seeds 2000-2039) the shipped weights gain nothing (0.999, 1.075, 1.050 of the base). Three
+interventions, each on the 40 fresh motions at 1.0 m/s, paired per episode with the base alone on the same motion:
+
+    .venv/bin/python docs/probes/residual_delay0_probe.py pin delay_s 0      # the actor's delay input (column 12) set
+    .venv/bin/python docs/probes/residual_delay0_probe.py pin delay_s 0.1    # to the run's true delay, not the bank's
+                                                                             # estimate (an oracle input; ~4 min each)
+    .venv/bin/python docs/probes/residual_delay0_probe.py scale delay_s 0    # the residual's reach x 0.5, 1, 1.5, 2
+    .venv/bin/python docs/probes/residual_delay0_probe.py scale jitter_s 0.1 # (~7 min each)
+    .venv/bin/python docs/probes/residual_delay0_probe.py trained RUN [RUN ...]  # runs of
+                                       # configs/ablations/rsac_residual_delay0.yaml (trained with no delay at all):
+                                       # policy_best.pt and policy_final.pt at delay 0 and at the paper's point
+
+Each writes results/diagnostics/residual_delay0_<what>.json (``trained``: residual_delay0_trained.json). Not part of
+the package, not a test."""
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from repro.config import EnvConfig
+from repro.control.factory import make_controller
+from repro.experiments.random_motion import random_motion_env
+from repro.learn.residual import DELAY_SCALE_S
+from repro.rollout import rollout
+from repro.sim.condition import point_setting
+
+torch.set_num_threads(1)
+nominal = EnvConfig()
+SEEDS = range(2000, 2040)
+DELAY_COLUMN = 12  # Eq. (9) 3, previous total 3, base command 3, feedforward 3, then the delay estimate
+OUT = Path("results/diagnostics")
+
+
+def env_at(axis: str, value: float):
+    cfg, speed = point_setting(nominal, {"axis": axis, "value": value})
+    return random_motion_env(cfg, speed)
+
+
+def errors(env, ctrl) -> np.ndarray:
+    return np.array([rollout(env, ctrl, s).distance_error["follower"].mean() for s in SEEDS])
+
+
+def paired(r: np.ndarray, base: np.ndarray) -> dict:
+    d = r - base
+    return {
+        "distance_m": float(r.mean()),
+        "ratio_to_base": float(r.mean() / base.mean()),
+        "paired_diff_m": float(d.mean()),
+        "paired_95_half_width_m": float(1.96 * d.std(ddof=1) / np.sqrt(len(d))),
+    }
+
+
+def residual(checkpoint: Path):
+    return make_controller("rsac_residual", nominal, checkpoint=checkpoint)
+
+
+def composer(ctrl):
+    return ctrl.inner.composer  # make_controller wraps it in a SafeController
+
+
+def pin(axis: str, value: float) -> dict:
+    env = env_at(axis, value)
+    true = float(point_setting(nominal, {"axis": axis, "value": value})[0].sensing.delay_s)
+    base = errors(env, make_controller("pid_observer_adaptive", nominal))
+    rows: dict = {"base_m": float(base.mean())}
+    for k in (0, 1, 2):
+        ck = Path(f"checkpoints/rsac_residual/seed{k}")
+        shipped = errors(env, residual(ck))
+        ctrl = residual(ck)
+        comp = composer(ctrl)
+        features = comp.features
+
+        def pinned(obs, features=features):
+            x = features(obs)
+            x[DELAY_COLUMN] = true / DELAY_SCALE_S
+            return x
+
+        comp.features = pinned
+        rows[f"seed{k}"] = {"shipped": paired(shipped, base), "pinned": paired(errors(env, ctrl), base)}
+        print(k, rows[f"seed{k}"], flush=True)
+    return {"what": f"{axis} {value:g}: the actor's delay input pinned to the true {true:g} s", "rows": rows}
+
+
+def scale(axis: str, value: float) -> dict:
+    env = env_at(axis, value)
+    base = errors(env, make_controller("pid_observer_adaptive", nominal))
+    rows: dict = {"base_m": float(base.mean())}
+    for k in (0, 1, 2):
+        for c in (0.5, 1.0, 1.5, 2.0):
+            ctrl = residual(Path(f"checkpoints/rsac_residual/seed{k}"))
+            comp = composer(ctrl)
+            comp.scale = comp.scale * c  # total = base + c * 0.25 * actor
+            rows[f"seed{k} x{c:g}"] = paired(errors(env, ctrl), base)
+            print(k, c, round(rows[f"seed{k} x{c:g}"]["ratio_to_base"], 4), flush=True)
+    return {"what": f"{axis} {value:g}: the residual's reach scaled by c", "rows": rows}
+
+
+def trained(runs: list[str]) -> dict:
+    rows: dict = {}
+    for axis, value in (("delay_s", 0.0), ("delay_s", 0.1)):
+        env = env_at(axis, value)
+        base = errors(env, make_controller("pid_observer_adaptive", nominal))
+        here: dict = {"base_m": float(base.mean())}
+        for run in runs:
+            for which in ("policy_best.pt", "policy_final.pt"):
+                # the registry entry loads policy_best.pt; policy_final.pt is loaded through a copy of the folder
+                ck = Path(run)
+                if which == "policy_final.pt":
+                    ck = _final_copy(ck)
+                here[f"{Path(run).name} {which}"] = paired(errors(env, residual(ck)), base)
+                print(axis, value, run, which, round(here[f"{Path(run).name} {which}"]["ratio_to_base"], 4), flush=True)
+        rows[f"{axis} {value:g}"] = here
+    return {"what": "configs/ablations/rsac_residual_delay0.yaml's runs (trained with no delay)", "rows": rows}
+
+
+def _final_copy(run: Path) -> Path:
+    import shutil
+    import tempfile
+
+    tmp = Path(tempfile.mkdtemp()) / run.name
+    shutil.copytree(run, tmp)
+    shutil.copy(tmp / "policy_final.pt", tmp / "policy_best.pt")
+    return tmp
+
+
+if __name__ == "__main__":
+    what = sys.argv[1]
+    if what == "trained":
+        doc = trained(sys.argv[2:])
+        name = "residual_delay0_trained.json"
+    else:
+        axis, value = sys.argv[2], float(sys.argv[3])
+        doc = (pin if what == "pin" else scale)(axis, value)
+        name = f"residual_delay0_{what}_{axis}_{value:g}.json"
+    doc["command"] = "docs/probes/residual_delay0_probe.py " + " ".join(sys.argv[1:])
+    (OUT / name).write_text(json.dumps(doc, indent=1) + "\n")
