@@ -607,6 +607,38 @@ runs:
   label: rsac_residual retrained on the stage-7 base (0.25.0, not shipped)
   labels:
     residual-attempt: the same recipe retrained on the stage-7 base (0.25.0, not adopted)
+- id: ablations/rsac_residual_delay0/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_delay0.yaml
+  commit: d22df3dbfb9346fbee95a57dd4ef09fef4aa735e
+  seed: 0
+  tags:
+  - residual-delay0
+  label: rsac_residual trained with no delay in any draw (0.26.0 diagnosis, not shipped)
+- id: ablations/rsac_residual_delay0/seed1
+  role: ablation
+  config: configs/ablations/rsac_residual_delay0.yaml
+  commit: d22df3dbfb9346fbee95a57dd4ef09fef4aa735e
+  seed: 1
+  tags:
+  - residual-delay0
+  label: rsac_residual trained with no delay in any draw (0.26.0 diagnosis, not shipped)
+- id: ablations/rsac_residual_delay0_nopenalty/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_delay0_nopenalty.yaml
+  commit: 5b3c0cba494768412df3baf877abfa8996ddf51d
+  seed: 0
+  tags:
+  - residual-delay0
+  label: the same with the residual penalty off (0.26.0 diagnosis, not shipped)
+- id: ablations/rsac_residual_delay0_nopenalty/seed1
+  role: ablation
+  config: configs/ablations/rsac_residual_delay0_nopenalty.yaml
+  commit: 5b3c0cba494768412df3baf877abfa8996ddf51d
+  seed: 1
+  tags:
+  - residual-delay0
+  label: the same with the residual penalty off (0.26.0 diagnosis, not shipped)
 - id: rsac_residual/seed0
   role: shipped
   config: configs/ablations/rsac_residual_startup.yaml
