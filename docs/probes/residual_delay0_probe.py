@@ -112,8 +112,9 @@ def trained(runs: list[str]) -> dict:
                 ck = Path(run)
                 if which == "policy_final.pt":
                     ck = _final_copy(ck)
-                here[f"{Path(run).name} {which}"] = paired(errors(env, residual(ck)), base)
-                print(axis, value, run, which, round(here[f"{Path(run).name} {which}"]["ratio_to_base"], 4), flush=True)
+                name = f"{Path(run).parent.name}/{Path(run).name} {which}"
+                here[name] = paired(errors(env, residual(ck)), base)
+                print(axis, value, name, round(here[name]["ratio_to_base"], 4), flush=True)
         rows[f"{axis} {value:g}"] = here
     return {"what": "configs/ablations/rsac_residual_delay0.yaml's runs (trained with no delay)", "rows": rows}
 
