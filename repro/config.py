@@ -673,14 +673,20 @@ class HypothesisBank(_Model):
     # 0.25.0: a gain schedule on the acted-on delay d: the PID's kp and ki also times
     # delay_gain_scale ** ((d - shortest) / (longest - shortest)), the role the noise hypothesis played; 1: off
     delay_gain_scale: float = Field(1.0, gt=0, le=1)
+    # 0.26.0 (issue 39): [scored periods] the acted-on delay changes only once another delay has been the choice this
+    # many periods in a row (0: at once). With no delay, at a leader's abrupt change of motion the bank on half a second
+    # of memory jumped to its longest delay hypothesis for up to a second and lost the slot (docs/diagnosis.md)
+    delay_dwell_periods: int = Field(0, ge=0, le=50)
 
     @model_serializer(mode="wrap")
     def _omit_schedule_off(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
-        d = handler(self)  # a bank without the two 0.25.0 options reads (and pins) as before
+        d = handler(self)  # a bank without the 0.25.0 and 0.26.0 options reads (and pins) as before
         if d.get("noise_forgetting") is None:
             d.pop("noise_forgetting", None)
         if d.get("delay_gain_scale") == 1.0:
             d.pop("delay_gain_scale", None)
+        if d.get("delay_dwell_periods") == 0:
+            d.pop("delay_dwell_periods", None)
         return d
 
     def sigmas(self) -> list[float]:

@@ -117,6 +117,11 @@ ARTEFACTS: dict[str, Artefact] = {
     "adaptive_stage_fresh": Artefact(
         "diagnostics/adaptive_stage{stage}_fresh.json", "python docs/probes/delay0_probe.py fresh"
     ),
+    # 0.26.0: the residual with no delay, three interventions on 40 fresh motions (what: pin_<axis>_<value>,
+    # scale_<axis>_<value>, trained)
+    "residual_delay0_probe": Artefact(
+        "diagnostics/residual_delay0_{what}.json", "python docs/probes/residual_delay0_probe.py WHAT ..."
+    ),
     "critic_probe": Artefact(
         "diagnostics/critic_probe_{name}_seed{seed}.json", "python -m repro.experiments.critic_probe"
     ),

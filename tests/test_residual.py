@@ -1100,9 +1100,36 @@ def test_the_two_schedule_options_off_dump_and_pin_as_before():
     assert on["noise_forgetting"] == 0.95 and on["delay_gain_scale"] == 0.7
 
 
+def test_the_delay_dwell_acts_on_a_new_delay_only_after_it_led_that_many_periods_in_a_row(nominal):
+    """delay_dwell_periods N: a choice with the acted-on delay is taken at once (a sigma switch); one with another
+    delay only on the N-th period in a row that this same delay is the choice; an interruption restarts the count.
+    0 (off) is omitted from the dump, so every pinned base reads as before."""
+    from repro.config import HypothesisBank
+    from repro.control.factory import make_adaptive_observer
+
+    c = make_adaptive_observer(nominal, _bank_with(delay_dwell_periods=3))
+    S = len(c.sigmas)
+    c.reset()
+    c.best = 1 * S  # acting on delay hypothesis 1, sigma 0
+    assert c._dwell(1 * S + 2) == 1 * S + 2  # the same delay, another sigma: at once
+    c.best = 1 * S
+    assert [c._dwell(5 * S) for _ in range(2)] == [1 * S, 1 * S]  # the longest delay leads twice: held
+    assert c._dwell(0) == 1 * S  # another delay interrupts...
+    assert [c._dwell(5 * S) for _ in range(3)] == [1 * S, 1 * S, 5 * S]  # ...so three in a row from there
+    off = make_adaptive_observer(nominal, _bank_with(delay_dwell_periods=0))
+    assert off.delay_dwell == 0
+    doc = _bank_with().bank.model_dump()
+    assert "delay_dwell_periods" not in HypothesisBank.model_validate({**doc, "delay_dwell_periods": 0}).model_dump()
+    assert HypothesisBank.model_validate({**doc, "delay_dwell_periods": 3}).model_dump()["delay_dwell_periods"] == 3
+
+
 @pytest.mark.parametrize(
     "run, needs, flag",
-    [("run_startup_stage", "best_stage5", "--startup-only"), ("run_schedule_stage", "best_stage6", "--schedule-only")],
+    [
+        ("run_startup_stage", "best_stage5", "--startup-only"),
+        ("run_schedule_stage", "best_stage6", "--schedule-only"),
+        ("run_dwell_stage", "best_stage6", "--dwell-only"),
+    ],
 )
 def test_a_late_tuning_stage_needs_the_recorded_stage_before_it(tmp_path, run, needs, flag):
     import yaml

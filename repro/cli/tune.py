@@ -52,6 +52,12 @@ def tune_cmd(
         "that chooses the sigma hypothesis x a gain schedule on the acted-on delay, on stage 4's conditions. Measured "
         "in 0.25.0 and not adopted (docs/diagnosis.md); like every stage it rewrites the config with its winner.",
     ),
+    dwell_only: bool = typer.Option(
+        False,
+        "--dwell-only",
+        help="observer-adaptive: keep the six recorded stages, run only stage 8 (issue 39, 0.26.0): the periods "
+        "another delay must be the bank's choice in a row before the acted-on delay changes, on stage 4's conditions.",
+    ),
 ):
     """The documented one-time tuning of a classical reference controller (tuning seeds only)."""
     if what not in ("observer", "observer-adaptive", "string"):
@@ -74,14 +80,15 @@ def tune_cmd(
                 f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}"
             )
             return
-        if what == "observer-adaptive" and (motion_only or network_only or startup_only or schedule_only):
+        if what == "observer-adaptive" and (motion_only or network_only or startup_only or schedule_only or dwell_only):
             out = out or path_of(registry.ADAPTIVE_CLASSICAL)
-            stage = 7 if schedule_only else 6 if startup_only else 5 if motion_only else 4
+            stage = 8 if dwell_only else 7 if schedule_only else 6 if startup_only else 5 if motion_only else 4
             size, run = {
                 4: (TO.NETWORK_GRID_SIZE, TO.run_network_stage),
                 5: (TO.MOTION_GRID_SIZE, TO.run_motion_stage),
                 6: (TO.STARTUP_GRID_SIZE, TO.run_startup_stage),
                 7: (TO.SCHEDULE_GRID_SIZE, TO.run_schedule_stage),
+                8: (TO.DWELL_GRID_SIZE, TO.run_dwell_stage),
             }[stage]
             task = bar.add_task(f"tuning pid_observer_adaptive, stage {stage}", total=size)
             best = run(env_cfg, out, progress=lambda: bar.advance(task))

@@ -349,6 +349,7 @@ class AdaptiveObserverPIDController(SlotTracking):
         motion_model: str = "constant_velocity",
         noise_forgetting: float | None = None,
         delay_gain_scale: float = 1.0,
+        delay_dwell_periods: int = 0,
     ):
         self.cfg, self.params = env_cfg, params
         if motion_model not in ("constant_velocity", "coordinated_turn"):
@@ -369,6 +370,7 @@ class AdaptiveObserverPIDController(SlotTracking):
             if delay_gain_scale == 1.0
             else float(delay_gain_scale) ** ((self.hyp_delay - self.delays.min()) / span)  # per hypothesis
         )
+        self.delay_dwell = int(delay_dwell_periods)  # periods a new delay must be the choice before it is acted on
         self.switch_margin = float(switch_margin)
         self.prior_nats = float(prior_nats)
         self.noise_mad = SecondDifferenceNoise(noise_window) if noise_window > 0 else None
@@ -426,6 +428,7 @@ class AdaptiveObserverPIDController(SlotTracking):
         self.logw[self.best] = self.prior_nats
         self.logw_noise = np.zeros(len(self.hyp_delay))  # the sigma's slower evidence (noise_forgetting), no prior
         self.scored_periods = 0
+        self.pending_delay, self.pending_periods = -1, 0  # delay_dwell: the delay waiting to be acted on, how long
         self.hold_released = False
         self._last_obs = None
         if self.noise_mad is not None:
@@ -454,7 +457,7 @@ class AdaptiveObserverPIDController(SlotTracking):
                 self.logw_noise = self.noise_forgetting * self.logw_noise + score
                 self.logw_noise -= self.logw_noise.max()
             self.scored_periods += 1
-            self.best = self._pick()
+            self.best = self._dwell(self._pick()) if self.delay_dwell else self._pick()
         i, d = self.best, int(self.hyp_delay[self.best])
         self.pid.kp, self.pid.ki = self.kp_of[i % len(self.sigmas)], self.ki_of[i % len(self.sigmas)]
         if self.delay_gain is not None:
@@ -492,6 +495,22 @@ class AdaptiveObserverPIDController(SlotTracking):
         lead = j + S * int(np.argmax(self.logw[j::S]))  # hypotheses are (delay, sigma) flattened, sigma fastest
         if self.best % S != j or self.logw[lead] - self.logw[self.best] > self.switch_margin:
             return lead
+        return self.best
+
+    def _dwell(self, choice: int) -> int:
+        """``delay_dwell_periods``: act on ``choice`` at once if it keeps the acted-on delay; one with another delay
+        only once that delay has been the choice ``delay_dwell_periods`` periods in a row (until then the acted-on
+        hypothesis stays). A true change of delay persists; a leader's manoeuvre makes a wrong delay lead for a few
+        periods, and then another."""
+        d = int(self.hyp_delay[choice])
+        if d == int(self.hyp_delay[self.best]):
+            self.pending_delay, self.pending_periods = -1, 0
+            return choice
+        self.pending_periods = self.pending_periods + 1 if d == self.pending_delay else 1
+        self.pending_delay = d
+        if self.pending_periods >= self.delay_dwell:
+            self.pending_delay, self.pending_periods = -1, 0
+            return choice
         return self.best
 
     def telemetry(self) -> dict[str, float]:

@@ -81,6 +81,7 @@ def make_adaptive_observer(
         b.motion_model,
         b.noise_forgetting,
         b.delay_gain_scale,
+        b.delay_dwell_periods,
     )
 
 

@@ -322,6 +322,14 @@ SCHEDULE_DELAY_GAIN = (1.0, 0.8, 0.7, 0.5)  # kp and ki at the longest delay hyp
 SCHEDULE_GRID_SIZE = len(SCHEDULE_NOISE_FORGETTING) * len(SCHEDULE_DELAY_GAIN)
 
 
+# stage 8 (0.26.0, issue 39): a dwell on the acted-on delay. With no delay, at a leader's abrupt change of motion (the
+# random motions' mixed segments, every 5 s) the bank on half a second of memory acted on its longest delay hypothesis
+# for up to a second, flipping between it and none, and lost the slot by up to 0.5 m where pid_observer kept it within
+# 0.05 m (the committed sweep's delay_s 0 point, episode 7 at t = 15-17 s; docs/diagnosis.md)
+DELAY_DWELL = (0, 2, 3, 5, 8)  # delay_dwell_periods; 0: off
+DWELL_GRID_SIZE = len(DELAY_DWELL)
+
+
 def network_conditions(env_cfg: EnvConfig) -> list[EnvConfig]:
     from repro.sim.condition import with_condition, with_link
 
@@ -426,6 +434,25 @@ def run_schedule_stage(env_cfg: EnvConfig, path, progress=None, workers: int = 2
     )
 
 
+def run_dwell_stage(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> dict:
+    """Stage 8 (issue 39): over the recorded stage-6 winner, the periods a new delay must be the bank's choice before
+    it is acted on, on stage 4's conditions and tuning seeds; rewrite ``path`` with the winner and the grid under
+    ``tuning.stage8``, the earlier stages as recorded."""
+    points: list[dict[str, Any]] = [{"delay_dwell_periods": n} for n in DELAY_DWELL]
+    procedure = (
+        "repro tune observer-adaptive --dwell-only (0.26.0, issue 39): over the recorded stage-6 winner, the periods "
+        f"{list(DELAY_DWELL)} that another delay must be the bank's choice in a row before the acted-on delay changes "
+        f"(0: at once), on stage 4's conditions, x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)}; the "
+        "choice: the lowest score"
+    )
+    return _run_network_grid(env_cfg, path, 8, "best_stage6", points, _apply_dwell_point, procedure, progress, workers)
+
+
+def _apply_dwell_point(doc: dict, pt: dict) -> None:
+    """A stage-8 point (the delay dwell) written into an adaptive observer config."""
+    doc["bank"]["delay_dwell_periods"] = pt["delay_dwell_periods"]
+
+
 def run_motion_stage(env_cfg: EnvConfig, path, progress=None, workers: int = 2) -> dict:
     """Stage 5 (issue 39): over the recorded stage-4 winner, the filters' motion model (a straight line or a
     coordinated turn) x the bank's forgetting, on stage 4's conditions and tuning seeds; rewrite ``path`` with the
@@ -454,7 +481,9 @@ def _run_network_grid(
 
     t0 = time.perf_counter()
     base = load_adaptive_observer_config(path)
-    flag = {4: "--network-only", 5: "--motion-only", 6: "--startup-only", 7: "--schedule-only"}[stage]
+    flag = {4: "--network-only", 5: "--motion-only", 6: "--startup-only", 7: "--schedule-only", 8: "--dwell-only"}[
+        stage
+    ]
     if not base.tuning or needs not in base.tuning:
         raise ReproError(f"{path}: {flag} needs the earlier stages recorded under tuning ({needs})")
     if base.bank.blend is None:

@@ -50,6 +50,9 @@ def results_context(results: Path, checkpoints: Path) -> dict:
     from repro.report import network_tuning
 
     ctx.update(network_tuning.values(results))
+    from repro.report import residual_delay0
+
+    ctx.update(residual_delay0.values())
     from repro.report import topology
 
     ctx.update(topology.values(results))

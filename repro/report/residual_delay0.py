@@ -1,0 +1,99 @@
+"""The residual with no delay (issue 39, 0.26.0) on the pages: three interventions on the 40 fresh motions
+(``docs/probes/residual_delay0_probe.py``, R "residual_delay0_probe"), each a ratio of the residual's mean distance
+error to its base alone's on the same motions, with the paired 95 % interval of the per-episode difference."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from repro import results as R
+
+ART = "residual_delay0_probe"
+SCALES = ("0.5", "1", "1.5", "2")
+
+
+def _cell(x: dict) -> str:
+    """``0.985`` or ``1.075 (above)`` / ``0.964 (below)`` when the paired interval excludes zero."""
+    d, h = x["paired_diff_m"], x["paired_95_half_width_m"]
+    tag = " (above)" if d - h > 0 else " (below)" if d + h < 0 else ""
+    return f"{x['ratio_to_base']:.3f}{tag}"
+
+
+def pin_table() -> str:
+    """The actor's delay input set to the true delay, against the shipped weights as they run (R ``pin_*``)."""
+    rows = [
+        "| condition | base alone [m] | seed | as shipped / base | delay input pinned / base |",
+        "|---|---|---|---|---|",
+    ]
+    for what in ("pin_delay_s_0", "pin_delay_s_0.1"):
+        doc = R.load(ART, None, what=what)
+        if not doc:
+            return R.missing(ART, what=what) + "\n"
+        r = doc["rows"]
+        cond = doc["what"].split(":")[0]
+        for k in (0, 1, 2):
+            s = r[f"seed{k}"]
+            rows.append(f"| {cond} | {r['base_m']:.4f} | {k} | {_cell(s['shipped'])} | {_cell(s['pinned'])} |")
+    return "\n".join(rows) + "\n"
+
+
+def scale_table() -> str:
+    """The residual's reach scaled by c, per weight seed (R ``scale_*``)."""
+    head = "| condition | base alone [m] | seed | " + " | ".join(f"x {c}" for c in SCALES) + " |"
+    rows = [head, "|---|---|---|" + "---|" * len(SCALES)]
+    for what in ("scale_delay_s_0", "scale_jitter_s_0.1"):
+        doc = R.load(ART, None, what=what)
+        if not doc:
+            return R.missing(ART, what=what) + "\n"
+        r = doc["rows"]
+        for k in (0, 1, 2):
+            cells = " | ".join(_cell(r[f"seed{k} x{c}"]) for c in SCALES)
+            rows.append(f"| {doc['what'].split(':')[0]} | {r['base_m']:.4f} | {k} | {cells} |")
+    return "\n".join(rows) + "\n"
+
+
+def trained_table() -> str:
+    """The runs trained with no delay, at delay 0 and at the paper's point (R ``trained``)."""
+    doc = R.load(ART, None, what="trained")
+    if not doc:
+        return R.missing(ART, what="trained") + "\n"
+    conds = list(doc["rows"])
+    names = [k for k in doc["rows"][conds[0]] if k != "base_m"]
+    rows = ["| weights | " + " | ".join(f"{c} / base" for c in conds) + " |", "|---|" + "---|" * len(conds)]
+    rows.append("| base alone [m] | " + " | ".join(f"{doc['rows'][c]['base_m']:.4f}" for c in conds) + " |")
+    for n in names:
+        run, which = n.split(" ")
+        rows.append(
+            f"| `checkpoints/ablations/{run}` {which} | " + " | ".join(_cell(doc["rows"][c][n]) for c in conds) + " |"
+        )
+    return "\n".join(rows) + "\n"
+
+
+def _range(what: str, scale: str) -> str:
+    doc = R.load(ART, None, what=what)
+    if not doc:
+        return R.missing(ART, what=what)
+    v = [doc["rows"][f"seed{k} x{scale}"]["ratio_to_base"] for k in (0, 1, 2)]
+    return f"{min(v):.3f}-{max(v):.3f}"
+
+
+def _trained_range(run: str, which: str = "policy_best.pt", cond: str = "delay_s 0") -> str:
+    doc = R.load(ART, None, what="trained")
+    if not doc:
+        return R.missing(ART, what="trained")
+    v = [x["ratio_to_base"] for k, x in doc["rows"][cond].items() if k.startswith(f"{run}/") and k.endswith(which)]
+    return " and ".join(f"{x:.3f}" for x in v)
+
+
+def values() -> dict[str, Any]:
+    return {
+        "RESIDUAL_DELAY0_PIN": pin_table().strip(),
+        "RESIDUAL_DELAY0_SCALE": scale_table().strip(),
+        "RESIDUAL_DELAY0_TRAINED": trained_table().strip(),
+        # the short forms RESULTS names: the seeds' range at half and at twice the reach, with no delay
+        "RESIDUAL_DELAY0_HALF": _range("scale_delay_s_0", "0.5"),
+        "RESIDUAL_DELAY0_DOUBLE": _range("scale_delay_s_0", "2"),
+        "RESIDUAL_DELAY0_ONLY": _trained_range("rsac_residual_delay0"),
+        "RESIDUAL_DELAY0_ONLY_FINAL_NOPEN": _trained_range("rsac_residual_delay0_nopenalty", "policy_final.pt"),
+        "RESIDUAL_DELAY0_ONLY_FINAL_NOCAPS": _trained_range("rsac_residual_delay0_nocaps", "policy_final.pt"),
+    }
