@@ -11,6 +11,10 @@ interventions, each on the 40 fresh motions at 1.0 m/s, paired per episode with 
     .venv/bin/python docs/probes/residual_delay0_probe.py trained RUN [RUN ...]  # runs of
                                        # configs/ablations/rsac_residual_delay0.yaml (trained with no delay at all):
                                        # policy_best.pt and policy_final.pt at delay 0 and at the paper's point
+    .venv/bin/python docs/probes/residual_delay0_probe.py dwell-grid        # tuning stage 8 (the delay dwell) on a
+                                       # copy of the config (~3 min): results/diagnostics/adaptive_stage8_grid.json
+    .venv/bin/python docs/probes/residual_delay0_probe.py dwell-conditions  # dwell 0 against 2, condition by condition
+                                       # on tuning seeds 1000-1004, 1 m/s, with the delay switches per episode (~2 min)
 
 Each writes results/diagnostics/residual_delay0_<what>.json (``trained``: residual_delay0_trained.json). Not part of
 the package, not a test."""
@@ -119,6 +123,61 @@ def trained(runs: list[str]) -> dict:
     return {"what": "configs/ablations/rsac_residual_delay0.yaml's runs (trained with no delay)", "rows": rows}
 
 
+def dwell_grid() -> dict:
+    """Stage 8 (``repro tune observer-adaptive --dwell-only``) run on a copy of the shipped config."""
+    import shutil
+    import tempfile
+
+    import yaml
+
+    from repro.experiments.tune_observer import run_dwell_stage
+
+    with tempfile.TemporaryDirectory() as d:
+        copy = Path(d) / "observer_adaptive.yaml"
+        shutil.copy("configs/pid/observer_adaptive.yaml", copy)
+        run_dwell_stage(nominal, copy)
+        tuning = yaml.safe_load(copy.read_text())["tuning"]
+    grid = {k: v for k, v in tuning.items() if k.endswith("stage8")}
+    grid["note"] = "repro tune observer-adaptive --dwell-only on a copy of the shipped config; not adopted"
+    return grid
+
+
+def dwell_conditions() -> dict:
+    """The base with delay_dwell_periods 0 and 2 on the tuning seeds, per condition: distance [m] and how often the
+    acted-on delay changes in an episode."""
+    from repro.config import load_adaptive_observer_config
+    from repro.control.base import SafeController
+    from repro.control.factory import make_adaptive_observer
+    from repro.envs import task as T
+    from repro.sim.condition import with_condition, with_link
+
+    cfg = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
+    conds = {
+        "delay 0": with_condition(nominal, delay_s=0.0),
+        "delay 0.1": nominal,
+        "delay 0.3": with_condition(nominal, delay_s=0.3),
+        "delay 0.5": with_condition(nominal, delay_s=0.5),
+        "step up 0.1 -> 0.35 s": with_link(nominal, delay_step=(10.0, 0.35)),
+        "jitter 0.07 s": with_link(nominal, jitter_s=0.07),
+    }
+    rows: dict = {}
+    for name, c in conds.items():
+        env = random_motion_env(c, 1.0)
+        for n in (0, 2):
+            bank = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={"delay_dwell_periods": n})})
+            e, switches = [], []
+            for s in range(1000, 1005):
+                ctrl = SafeController(
+                    make_adaptive_observer(nominal, bank), T.normalize_action([0, 0, 0], nominal.robot)
+                )
+                tr = rollout(env, ctrl, s)
+                e.append(tr.distance_error["follower"].mean())
+                switches.append(int((np.diff(np.asarray(tr.telemetry["follower"]["delay_estimate_s"])) != 0).sum()))
+            rows[f"{name} dwell {n}"] = {"distance_m": float(np.mean(e)), "delay_switches": float(np.mean(switches))}
+            print(name, n, rows[f"{name} dwell {n}"], flush=True)
+    return {"what": "the base, delay_dwell_periods 0 and 2, tuning seeds 1000-1004 at 1.0 m/s", "rows": rows}
+
+
 def _final_copy(run: Path) -> Path:
     import shutil
     import tempfile
@@ -131,6 +190,12 @@ def _final_copy(run: Path) -> Path:
 
 if __name__ == "__main__":
     what = sys.argv[1]
+    if what in ("dwell-grid", "dwell-conditions"):
+        doc = dwell_grid() if what == "dwell-grid" else dwell_conditions()
+        doc["command"] = "docs/probes/residual_delay0_probe.py " + what
+        name = "adaptive_stage8_grid.json" if what == "dwell-grid" else "adaptive_stage8_conditions.json"
+        (OUT / name).write_text(json.dumps(doc, indent=1) + "\n")
+        sys.exit(0)
     if what == "trained":
         doc = trained(sys.argv[2:])
         name = "residual_delay0_trained.json"
