@@ -639,6 +639,22 @@ runs:
   tags:
   - residual-delay0
   label: the same with the residual penalty off (0.26.0 diagnosis, not shipped)
+- id: ablations/rsac_residual_delay0_nocaps/seed0
+  role: ablation
+  config: configs/ablations/rsac_residual_delay0_nocaps.yaml
+  commit: fa2442d60e1bbd8e4b9b03ad10fbb615e5ef891c
+  seed: 0
+  tags:
+  - residual-delay0
+  label: the same without the penalty and without CAPS (0.26.0 diagnosis, not shipped)
+- id: ablations/rsac_residual_delay0_nocaps/seed1
+  role: ablation
+  config: configs/ablations/rsac_residual_delay0_nocaps.yaml
+  commit: fa2442d60e1bbd8e4b9b03ad10fbb615e5ef891c
+  seed: 1
+  tags:
+  - residual-delay0
+  label: the same without the penalty and without CAPS (0.26.0 diagnosis, not shipped)
 - id: rsac_residual/seed0
   role: shipped
   config: configs/ablations/rsac_residual_startup.yaml
