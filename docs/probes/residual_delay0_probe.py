@@ -15,6 +15,9 @@ interventions, each on the 40 fresh motions at 1.0 m/s, paired per episode with 
                                        # copy of the config (~3 min): results/diagnostics/adaptive_stage8_grid.json
     .venv/bin/python docs/probes/residual_delay0_probe.py dwell-conditions  # dwell 0 against 2, condition by condition
                                        # on tuning seeds 1000-1004, 1 m/s, with the delay switches per episode (~2 min)
+    .venv/bin/python docs/probes/residual_delay0_probe.py trace             # the committed sweep's delay_s 0 point,
+                                       # episode 7 (seed 7), base and pid_observer per period: the error and the bank's
+                                       # acted-on delay (seconds): results/diagnostics/residual_delay0_trace.json
 
 Each writes results/diagnostics/residual_delay0_<what>.json (``trained``: residual_delay0_trained.json). Not part of
 the package, not a test."""
@@ -178,6 +181,20 @@ def dwell_conditions() -> dict:
     return {"what": "the base, delay_dwell_periods 0 and 2, tuning seeds 1000-1004 at 1.0 m/s", "rows": rows}
 
 
+def trace(seed: int = 7) -> dict:
+    """One episode of the committed sweep's delay_s 0 point (the sweep's seeds are 0-9), per control period: the
+    distance error of the base and of pid_observer, and the delay the base acts on."""
+    env = env_at("delay_s", 0.0)
+    out: dict = {"what": f"delay_s 0, 1.0 m/s, sweep episode seed {seed}: per control period", "seed": seed}
+    for name in ("pid_observer_adaptive", "pid_observer"):
+        tr = rollout(env, make_controller(name, nominal), seed)
+        out[name] = {"distance_m": [round(float(x), 5) for x in tr.distance_error["follower"]]}
+        if name == "pid_observer_adaptive":
+            out[name]["delay_estimate_s"] = [round(float(x), 3) for x in tr.telemetry["follower"]["delay_estimate_s"]]
+    out["control_dt_s"] = nominal.world.control_dt
+    return out
+
+
 def _final_copy(run: Path) -> Path:
     import shutil
     import tempfile
@@ -190,6 +207,11 @@ def _final_copy(run: Path) -> Path:
 
 if __name__ == "__main__":
     what = sys.argv[1]
+    if what == "trace":
+        doc = trace()
+        doc["command"] = "docs/probes/residual_delay0_probe.py trace"
+        (OUT / "residual_delay0_trace.json").write_text(json.dumps(doc) + "\n")
+        sys.exit(0)
     if what in ("dwell-grid", "dwell-conditions"):
         doc = dwell_grid() if what == "dwell-grid" else dwell_conditions()
         doc["command"] = "docs/probes/residual_delay0_probe.py " + what
