@@ -52,7 +52,7 @@ def results_context(results: Path, checkpoints: Path) -> dict:
     ctx.update(network_tuning.values(results))
     from repro.report import residual_delay0
 
-    ctx.update(residual_delay0.values())
+    ctx.update(residual_delay0.values(results))
     from repro.report import topology
 
     ctx.update(topology.values(results))

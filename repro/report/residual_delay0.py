@@ -4,8 +4,12 @@ error to its base alone's on the same motions, with the paired 95 % interval of 
 
 from __future__ import annotations
 
+import ast
+import json
+from pathlib import Path
 from typing import Any
 
+from repro import registry
 from repro import results as R
 
 ART = "residual_delay0_probe"
@@ -69,6 +73,76 @@ def trained_table() -> str:
     return "\n".join(rows) + "\n"
 
 
+def _episodes(
+    results: Path, controller: str, seed: int | None, key: str = "per_episode_distance_error_mean_m"
+) -> list | None:
+    """One row of the committed sweep's delay_s 0 point, per episode (its job's summary): the mean distance errors, or
+    with ``key`` another per-episode list (``leader_modes``)."""
+    doc = R.load("robustness_sweep", results)
+    if not doc:
+        return None
+    row = next(
+        (
+            r
+            for r in doc["rows"]
+            if r["controller"] == controller
+            and r["axis"] == "delay_s"
+            and r["value"] == 0.0
+            and r.get("weights_seed") == seed
+        ),
+        None,
+    )
+    path = Path(results) / R.ROBUSTNESS / "jobs" / row["job"] / R.SUMMARY if row else None
+    if path is None or not path.is_file():
+        return None
+    v = json.loads(path.read_text())[key]
+    v = ast.literal_eval(v) if isinstance(v, str) else v
+    return [float(x) for x in v] if key.startswith("per_episode") else list(v)
+
+
+def episodes_table(results: Path) -> str:
+    """The committed sweep's delay_s 0 point episode by episode: pid_observer, the base and the residual's seeds."""
+    cols = [(registry.OBSERVER_PID, None), (registry.ADAPTIVE_CLASSICAL, None)] + [
+        (registry.RESIDUAL, k) for k in (0, 1, 2)
+    ]
+    data = [_episodes(results, c, k) for c, k in cols]
+    if any(d is None for d in data):
+        return R.missing("robustness_sweep") + "\n"
+    modes = _episodes(results, registry.ADAPTIVE_CLASSICAL, None, "leader_modes") or []
+    names = [f"`{c}`" + ("" if k is None else f" seed {k}") for c, k in cols]
+    rows = [
+        "| episode (seed): leader | " + " | ".join(names) + " | base / `pid_observer` |",
+        "|---|" + "---|" * (len(cols) + 1),
+    ]
+    for i in range(len(data[0])):
+        cells = " | ".join(f"{d[i]:.4f}" for d in data)
+        mode = f": {modes[i]}" if i < len(modes) else ""
+        rows.append(f"| {i}{mode} | {cells} | {data[1][i] / data[0][i]:.2f} |")
+    means = " | ".join(f"**{sum(d) / len(d):.4f}**" for d in data)
+    rows.append(f"| mean | {means} | {sum(data[1]) / sum(data[0]):.2f} |")
+    return "\n".join(rows) + "\n"
+
+
+def trace_summary() -> str:
+    """Episode 7's seconds 14-19 (R ``trace``): per half second, each controller's mean error and the delays the
+    base acted on."""
+    doc = R.load(ART, None, what="trace")
+    if not doc:
+        return R.missing(ART, what="trace") + "\n"
+    dt = doc["control_dt_s"]
+    base, obs = doc["pid_observer_adaptive"], doc["pid_observer"]
+    n = int(round(0.5 / dt))
+    rows = ["| t [s] | `pid_observer` [m] | base [m] | delays the base acted on [s] |", "|---|---|---|---|"]
+    for k in range(int(14 / dt), int(19 / dt), n):
+        sl = slice(k, k + n)
+        acted = sorted(set(base["delay_estimate_s"][sl]))
+        rows.append(
+            f"| {k * dt:.1f}-{(k + n) * dt:.1f} | {sum(obs['distance_m'][sl]) / n:.3f} | "
+            f"{sum(base['distance_m'][sl]) / n:.3f} | {', '.join(f'{a:g}' for a in acted)} |"
+        )
+    return "\n".join(rows) + "\n"
+
+
 def _range(what: str, scale: str) -> str:
     doc = R.load(ART, None, what=what)
     if not doc:
@@ -85,8 +159,10 @@ def _trained_range(run: str, which: str = "policy_best.pt", cond: str = "delay_s
     return " and ".join(f"{x:.3f}" for x in v)
 
 
-def values() -> dict[str, Any]:
+def values(results: Path) -> dict[str, Any]:
     return {
+        "RESIDUAL_DELAY0_EPISODES": episodes_table(results).strip(),
+        "RESIDUAL_DELAY0_TRACE": trace_summary().strip(),
         "RESIDUAL_DELAY0_PIN": pin_table().strip(),
         "RESIDUAL_DELAY0_SCALE": scale_table().strip(),
         "RESIDUAL_DELAY0_TRAINED": trained_table().strip(),
