@@ -105,8 +105,9 @@ def episodes_table(results: Path) -> str:
     cols = [(registry.OBSERVER_PID, None), (registry.ADAPTIVE_CLASSICAL, None)] + [
         (registry.RESIDUAL, k) for k in (0, 1, 2)
     ]
-    data = [_episodes(results, c, k) for c, k in cols]
-    if any(d is None for d in data):
+    found = [_episodes(results, c, k) for c, k in cols]
+    data = [d for d in found if d is not None]
+    if len(data) < len(found):
         return R.missing("robustness_sweep") + "\n"
     modes = _episodes(results, registry.ADAPTIVE_CLASSICAL, None, "leader_modes") or []
     names = [f"`{c}`" + ("" if k is None else f" seed {k}") for c, k in cols]
