@@ -117,6 +117,10 @@ ARTEFACTS: dict[str, Artefact] = {
     "adaptive_stage_fresh": Artefact(
         "diagnostics/adaptive_stage{stage}_fresh.json", "python docs/probes/delay0_probe.py fresh"
     ),
+    # 0.26.0's stage 8 (the delay dwell, not adopted), condition by condition on the tuning seeds
+    "adaptive_stage8_conditions": Artefact(
+        "diagnostics/adaptive_stage8_conditions.json", "python docs/probes/residual_delay0_probe.py dwell-conditions"
+    ),
     # 0.26.0: the residual with no delay, three interventions on 40 fresh motions (what: pin_<axis>_<value>,
     # scale_<axis>_<value>, trained)
     "residual_delay0_probe": Artefact(

@@ -124,6 +124,16 @@ def episodes_table(results: Path) -> str:
     return "\n".join(rows) + "\n"
 
 
+def base_ratio_without_worst(results: Path, n: int = 2) -> str:
+    """The base over pid_observer at the sweep's delay_s 0 point without its ``n`` worst episodes (by that ratio)."""
+    obs = _episodes(results, registry.OBSERVER_PID, None)
+    base = _episodes(results, registry.ADAPTIVE_CLASSICAL, None)
+    if obs is None or base is None:
+        return R.missing("robustness_sweep")
+    keep = sorted(range(len(obs)), key=lambda i: base[i] / obs[i])[: len(obs) - n]
+    return f"{sum(base[i] for i in keep) / sum(obs[i] for i in keep):.2f}x"
+
+
 def trace_summary() -> str:
     """Episode 7's seconds 14-19 (R ``trace``): per half second, each controller's mean error and the delays the
     base acted on."""
@@ -144,6 +154,36 @@ def trace_summary() -> str:
     return "\n".join(rows) + "\n"
 
 
+def stage8() -> str:
+    """Stage 8's grid as recorded (R "adaptive_stage_grid", stage 8): each dwell's score, the lowest in bold."""
+    doc = R.load("adaptive_stage_grid", None, stage=8)
+    if not doc:
+        return R.missing("adaptive_stage_grid", stage=8)
+    rows = doc["stage8"]
+    best = min(r["score"] for r in rows)
+    cell = lambda r: (
+        f"{r['delay_dwell_periods']}: " + (f"**{r['score']:.5f}**" if r["score"] == best else f"{r['score']:.5f}")
+    )
+    return "score by dwell (periods; 0: off): " + ", ".join(cell(r) for r in rows)
+
+
+def stage8_conditions() -> str:
+    """Dwell 2 against none per tuning condition (R "adaptive_stage8_conditions"): distance [m], delay switches."""
+    doc = R.load("adaptive_stage8_conditions")
+    if not doc:
+        return R.missing("adaptive_stage8_conditions") + "\n"
+    r = doc["rows"]
+    names = dict.fromkeys(k.rsplit(" dwell ", 1)[0] for k in r)
+    out = ["| condition | no dwell [m] / delay switches an episode | dwell 2 | ratio |", "|---|---|---|---|"]
+    for n in names:
+        a, b = r[f"{n} dwell 0"], r[f"{n} dwell 2"]
+        out.append(
+            f"| {n} | {a['distance_m']:.4f} / {a['delay_switches']:.0f} | {b['distance_m']:.4f} / "
+            f"{b['delay_switches']:.0f} | {b['distance_m'] / a['distance_m']:.3f} |"
+        )
+    return "\n".join(out) + "\n"
+
+
 def _range(what: str, scale: str) -> str:
     doc = R.load(ART, None, what=what)
     if not doc:
@@ -152,18 +192,23 @@ def _range(what: str, scale: str) -> str:
     return f"{min(v):.3f}-{max(v):.3f}"
 
 
-def _trained_range(run: str, which: str = "policy_best.pt", cond: str = "delay_s 0") -> str:
+def _trained_range(run: str, which: str = "best", cond: str = "delay_s 0") -> str:
+    """The ratios to the base of a run's seeds' ``policy_<which>`` weights at ``cond`` (R ``trained``)."""
     doc = R.load(ART, None, what="trained")
     if not doc:
         return R.missing(ART, what="trained")
-    v = [x["ratio_to_base"] for k, x in doc["rows"][cond].items() if k.startswith(f"{run}/") and k.endswith(which)]
-    return " and ".join(f"{x:.3f}" for x in v)
+    rows = doc["rows"][cond].items()
+    v = [x for k, x in rows if k.startswith(f"{run}/") and k.split(" ")[1].startswith(f"policy_{which}")]
+    return " and ".join(_cell(x) for x in v)
 
 
 def values(results: Path) -> dict[str, Any]:
     return {
         "RESIDUAL_DELAY0_EPISODES": episodes_table(results).strip(),
         "RESIDUAL_DELAY0_TRACE": trace_summary().strip(),
+        "RESIDUAL_DELAY0_BASE_REST": base_ratio_without_worst(results),
+        "ADAPTIVE_STAGE8": stage8(),
+        "ADAPTIVE_STAGE8_CONDITIONS": stage8_conditions().strip(),
         "RESIDUAL_DELAY0_PIN": pin_table().strip(),
         "RESIDUAL_DELAY0_SCALE": scale_table().strip(),
         "RESIDUAL_DELAY0_TRAINED": trained_table().strip(),
@@ -171,6 +216,6 @@ def values(results: Path) -> dict[str, Any]:
         "RESIDUAL_DELAY0_HALF": _range("scale_delay_s_0", "0.5"),
         "RESIDUAL_DELAY0_DOUBLE": _range("scale_delay_s_0", "2"),
         "RESIDUAL_DELAY0_ONLY": _trained_range("rsac_residual_delay0"),
-        "RESIDUAL_DELAY0_ONLY_FINAL_NOPEN": _trained_range("rsac_residual_delay0_nopenalty", "policy_final.pt"),
-        "RESIDUAL_DELAY0_ONLY_FINAL_NOCAPS": _trained_range("rsac_residual_delay0_nocaps", "policy_final.pt"),
+        "RESIDUAL_DELAY0_ONLY_FINAL_NOPEN": _trained_range("rsac_residual_delay0_nopenalty", "final"),
+        "RESIDUAL_DELAY0_ONLY_FINAL_NOCAPS": _trained_range("rsac_residual_delay0_nocaps", "final"),
     }
