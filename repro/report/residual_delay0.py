@@ -141,7 +141,7 @@ def trace_summary() -> str:
     if not doc:
         return R.missing(ART, what="trace") + "\n"
     dt = doc["control_dt_s"]
-    base, obs = doc["pid_observer_adaptive"], doc["pid_observer"]
+    base, obs = doc[registry.ADAPTIVE_CLASSICAL], doc[registry.OBSERVER_PID]
     n = int(round(0.5 / dt))
     rows = ["| t [s] | `pid_observer` [m] | base [m] | delays the base acted on [s] |", "|---|---|---|---|"]
     for k in range(int(14 / dt), int(19 / dt), n):
