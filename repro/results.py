@@ -50,6 +50,8 @@ ARTEFACTS: dict[str, Artefact] = {
     "ablation_summary": Artefact("ablations/{name}/summary.json", "./reproduce.sh ablations"),
     "robustness_sweep": Artefact("robustness/robustness.json", "./reproduce.sh robustness"),
     "robustness_md": Artefact("robustness/robustness.md", "./reproduce.sh robustness"),
+    # one job of the committed sweep (its key: a row's ``job``), with its per-episode lists
+    "robustness_job_summary": Artefact("robustness/jobs/{job}/summary.json", "./reproduce.sh robustness"),
     "diagnosis_summary": Artefact(
         "diagnostics/{name}/{point}/summary.json", "repro sweep robustness (a diagnosis run)"
     ),

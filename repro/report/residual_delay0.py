@@ -4,8 +4,6 @@ error to its base alone's on the same motions, with the paired 95 % interval of 
 
 from __future__ import annotations
 
-import ast
-import json
 from pathlib import Path
 from typing import Any
 
@@ -73,31 +71,17 @@ def trained_table() -> str:
     return "\n".join(rows) + "\n"
 
 
-def _episodes(
-    results: Path, controller: str, seed: int | None, key: str = "per_episode_distance_error_mean_m"
-) -> list | None:
-    """One row of the committed sweep's delay_s 0 point, per episode (its job's summary): the mean distance errors, or
-    with ``key`` another per-episode list (``leader_modes``)."""
+def _summary(results: Path, controller: str, seed: int | None = None) -> dict | None:
+    """The job summary of one row of the committed sweep's delay_s 0 point (its per-episode lists)."""
     doc = R.load("robustness_sweep", results)
-    if not doc:
-        return None
-    row = next(
-        (
-            r
-            for r in doc["rows"]
-            if r["controller"] == controller
-            and r["axis"] == "delay_s"
-            and r["value"] == 0.0
-            and r.get("weights_seed") == seed
-        ),
-        None,
+    rows = doc["rows"] if doc else []
+    match = (
+        r
+        for r in rows
+        if (r["controller"], r["axis"], r["value"], r.get("weights_seed")) == (controller, "delay_s", 0.0, seed)
     )
-    path = Path(results) / R.ROBUSTNESS / "jobs" / row["job"] / R.SUMMARY if row else None
-    if path is None or not path.is_file():
-        return None
-    v = json.loads(path.read_text())[key]
-    v = ast.literal_eval(v) if isinstance(v, str) else v
-    return [float(x) for x in v] if key.startswith("per_episode") else list(v)
+    row = next(match, None)
+    return R.load("robustness_job_summary", results, job=row["job"]) if row else None
 
 
 def episodes_table(results: Path) -> str:
@@ -105,11 +89,12 @@ def episodes_table(results: Path) -> str:
     cols = [(registry.OBSERVER_PID, None), (registry.ADAPTIVE_CLASSICAL, None)] + [
         (registry.RESIDUAL, k) for k in (0, 1, 2)
     ]
-    found = [_episodes(results, c, k) for c, k in cols]
-    data = [d for d in found if d is not None]
-    if len(data) < len(found):
+    found = [_summary(results, c, k) for c, k in cols]
+    summaries = [s for s in found if s is not None]
+    if len(summaries) < len(found):
         return R.missing("robustness_sweep") + "\n"
-    modes = _episodes(results, registry.ADAPTIVE_CLASSICAL, None, "leader_modes") or []
+    data = [s["per_episode_distance_error_mean_m"] for s in summaries]
+    modes = summaries[1]["leader_modes"]
     names = [f"`{c}`" + ("" if k is None else f" seed {k}") for c, k in cols]
     rows = [
         "| episode (seed): leader | " + " | ".join(names) + " | base / `pid_observer` |",
@@ -117,8 +102,7 @@ def episodes_table(results: Path) -> str:
     ]
     for i in range(len(data[0])):
         cells = " | ".join(f"{d[i]:.4f}" for d in data)
-        mode = f": {modes[i]}" if i < len(modes) else ""
-        rows.append(f"| {i}{mode} | {cells} | {data[1][i] / data[0][i]:.2f} |")
+        rows.append(f"| {i}: {modes[i]} | {cells} | {data[1][i] / data[0][i]:.2f} |")
     means = " | ".join(f"**{sum(d) / len(d):.4f}**" for d in data)
     rows.append(f"| mean | {means} | {sum(data[1]) / sum(data[0]):.2f} |")
     return "\n".join(rows) + "\n"
@@ -126,12 +110,12 @@ def episodes_table(results: Path) -> str:
 
 def base_ratio_without_worst(results: Path, n: int = 2) -> str:
     """The base over pid_observer at the sweep's delay_s 0 point without its ``n`` worst episodes (by that ratio)."""
-    obs = _episodes(results, registry.OBSERVER_PID, None)
-    base = _episodes(results, registry.ADAPTIVE_CLASSICAL, None)
+    obs, base = (_summary(results, c) for c in (registry.OBSERVER_PID, registry.ADAPTIVE_CLASSICAL))
     if obs is None or base is None:
         return R.missing("robustness_sweep")
-    keep = sorted(range(len(obs)), key=lambda i: base[i] / obs[i])[: len(obs) - n]
-    return f"{sum(base[i] for i in keep) / sum(obs[i] for i in keep):.2f}x"
+    o, b = obs["per_episode_distance_error_mean_m"], base["per_episode_distance_error_mean_m"]
+    keep = sorted(range(len(o)), key=lambda i: b[i] / o[i])[: len(o) - n]
+    return f"{sum(b[i] for i in keep) / sum(o[i] for i in keep):.2f}x"
 
 
 def trace_summary() -> str:
