@@ -1167,3 +1167,24 @@ def test_the_sigma_on_slower_evidence_keeps_the_nominal_loop_through_manoeuvres_
         error[nf] = tr.distance_error["follower"].mean()
     assert noisiest[None] > 0.3 and noisiest[0.95] < 0.15
     assert error[0.95] < 0.95 * error[None]
+
+
+def test_a_stage_on_a_copy_leaves_the_config_and_returns_that_stage_only(tmp_path):
+    """``stage_on_copy`` (the probes' way to rerun a late stage that was not adopted): the stage rewrites a copy, the
+    config on disk is byte for byte as before, and what comes back is that stage's record under ``tuning``."""
+    import yaml
+
+    from repro.experiments.tune_observer import stage_on_copy
+
+    path = tmp_path / "observer_adaptive.yaml"
+    path.write_text(Path("configs/pid/observer_adaptive.yaml").read_text())
+    before = path.read_bytes()
+
+    def fake_stage(env_cfg, copy):
+        doc = yaml.safe_load(Path(copy).read_text())
+        doc["tuning"].update({"stage9": [{"score": 1.0}], "best_stage9": {"score": 1.0}})
+        Path(copy).write_text(yaml.safe_dump(doc))
+
+    got = stage_on_copy(load_env_config("configs/env.yaml"), path, fake_stage, 9)
+    assert got == {"stage9": [{"score": 1.0}], "best_stage9": {"score": 1.0}}
+    assert path.read_bytes() == before

@@ -178,19 +178,10 @@ elif sys.argv[1] == "fresh":
         json.dump({"what": what, "rows": rows}, f, indent=1)
 elif sys.argv[1] == "grid":
     import json
-    import shutil
-    import tempfile
     from pathlib import Path
 
-    import yaml
+    from repro.experiments.tune_observer import run_schedule_stage, stage_on_copy
 
-    from repro.experiments.tune_observer import run_schedule_stage
-
-    with tempfile.TemporaryDirectory() as d:
-        copy = Path(d) / "observer_adaptive.yaml"
-        shutil.copy("configs/pid/observer_adaptive.yaml", copy)
-        run_schedule_stage(nominal, copy)
-        tuning = yaml.safe_load(copy.read_text())["tuning"]
-    grid = {k: v for k, v in tuning.items() if k.endswith("stage7")}
+    grid = stage_on_copy(nominal, "configs/pid/observer_adaptive.yaml", run_schedule_stage, 7)
     grid["note"] = "repro tune observer-adaptive --schedule-only on a copy of the 0.24.0 config; not adopted (docs/diagnosis.md)"
     Path("results/diagnostics/adaptive_stage7_grid.json").write_text(json.dumps(grid, indent=1))

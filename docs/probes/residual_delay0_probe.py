@@ -128,19 +128,9 @@ def trained(runs: list[str]) -> dict:
 
 def dwell_grid() -> dict:
     """Stage 8 (``repro tune observer-adaptive --dwell-only``) run on a copy of the shipped config."""
-    import shutil
-    import tempfile
+    from repro.experiments.tune_observer import run_dwell_stage, stage_on_copy
 
-    import yaml
-
-    from repro.experiments.tune_observer import run_dwell_stage
-
-    with tempfile.TemporaryDirectory() as d:
-        copy = Path(d) / "observer_adaptive.yaml"
-        shutil.copy("configs/pid/observer_adaptive.yaml", copy)
-        run_dwell_stage(nominal, copy)
-        tuning = yaml.safe_load(copy.read_text())["tuning"]
-    grid = {k: v for k, v in tuning.items() if k.endswith("stage8")}
+    grid = stage_on_copy(nominal, "configs/pid/observer_adaptive.yaml", run_dwell_stage, 8)
     grid["note"] = "repro tune observer-adaptive --dwell-only on a copy of the shipped config; not adopted"
     return grid
 

@@ -80,9 +80,11 @@ def tune_cmd(
                 f"({best['distance_m']:.3f} m, {best['angle_deg']:.2f} deg on the tuning seeds); wrote {out}"
             )
             return
-        if what == "observer-adaptive" and (motion_only or network_only or startup_only or schedule_only or dwell_only):
+        # the later tuning stages, each alone over the ones recorded (the highest asked for wins)
+        late = {4: network_only, 5: motion_only, 6: startup_only, 7: schedule_only, 8: dwell_only}
+        if what == "observer-adaptive" and any(late.values()):
             out = out or path_of(registry.ADAPTIVE_CLASSICAL)
-            stage = 8 if dwell_only else 7 if schedule_only else 6 if startup_only else 5 if motion_only else 4
+            stage = max(k for k, on in late.items() if on)
             size, run = {
                 4: (TO.NETWORK_GRID_SIZE, TO.run_network_stage),
                 5: (TO.MOTION_GRID_SIZE, TO.run_motion_stage),

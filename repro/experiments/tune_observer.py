@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import itertools
 import time
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -466,6 +467,22 @@ def run_motion_stage(env_cfg: EnvConfig, path, progress=None, workers: int = 2) 
         f"4's conditions, x speeds {list(SPEEDS)} m/s, tuning seeds {list(TUNING_SEEDS)}; the choice: the lowest score"
     )
     return _run_network_grid(env_cfg, path, 5, "best_stage4", points, _apply_motion_point, procedure, progress, workers)
+
+
+def stage_on_copy(env_cfg: EnvConfig, path, run, stage: int) -> dict:
+    """Run a late stage (``run``: e.g. :func:`run_dwell_stage`) on a temporary copy of the config at ``path``, which
+    stays as it is; return what the stage recorded under ``tuning`` (its grid, winner, procedure, commit, wall time)."""
+    import shutil
+    import tempfile
+
+    import yaml
+
+    with tempfile.TemporaryDirectory() as d:
+        copy = Path(d) / Path(path).name
+        shutil.copy(path, copy)
+        run(env_cfg, copy)
+        tuning = yaml.safe_load(copy.read_text())["tuning"]
+    return {k: v for k, v in tuning.items() if k.endswith(f"stage{stage}")}
 
 
 def _run_network_grid(
