@@ -15,6 +15,7 @@ at 0.033 m. Run from the repository:
 
 All on the tuning seeds (1000-), the base built from the nominal figures; the first two on stage 6's base (0.24.0,
 before stage 7's two options). Not part of the package, not a test."""
+
 import sys
 
 import numpy as np
@@ -33,7 +34,9 @@ nominal = EnvConfig()
 # stage 6's base (0.24.0, shipped again in 0.25.0) and stage 7's choice (0.25.0, not adopted)
 cfg = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
 cfg = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={"noise_forgetting": None, "delay_gain_scale": 1.0})})
-stage7 = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={"noise_forgetting": 0.95, "delay_gain_scale": 0.7})})
+stage7 = cfg.model_copy(
+    update={"bank": cfg.bank.model_copy(update={"noise_forgetting": 0.95, "delay_gain_scale": 0.7})}
+)
 
 
 def with_bank(**kw):
@@ -75,7 +78,9 @@ class DelayGain(AdaptiveObserverPIDController):
     scale = 0.7
 
     def track(self, x, send=True):
-        g = self.scale ** ((self.hyp_delay[self.best] - self.delays.min()) / max(self.delays.max() - self.delays.min(), 1))
+        g = self.scale ** (
+            (self.hyp_delay[self.best] - self.delays.min()) / max(self.delays.max() - self.delays.min(), 1)
+        )
         kp, ki = self.pid.kp, self.pid.ki
         self.pid.kp, self.pid.ki = kp * g, ki * g
         try:
@@ -105,83 +110,99 @@ def two_rate(nf):
     return make
 
 
-if sys.argv[1] == "picks":
-    env = random_motion_env(with_condition(nominal, delay_s=0.0), 1.0)
-    for f in (0.8, 0.99):
-        inner = make_adaptive_observer(nominal, with_bank(forgetting=f))
-        picks = []
-        orig = inner.command
+if __name__ == "__main__":  # the grid runs its conditions in spawned workers, which import this file
+    if sys.argv[1] == "picks":
+        env = random_motion_env(with_condition(nominal, delay_s=0.0), 1.0)
+        for f in (0.8, 0.99):
+            inner = make_adaptive_observer(nominal, with_bank(forgetting=f))
+            picks = []
+            orig = inner.command
 
-        def command(e, fresh=True, _o=orig, _i=inner):
-            u = _o(e, fresh)
-            picks.append((int(_i.hyp_delay[_i.best]), int(np.argmin(np.abs(_i.sigmas - _i.hyp_sigma[_i.best])))))
-            return u
+            def command(e, fresh=True, _o=orig, _i=inner):
+                u = _o(e, fresh)
+                picks.append((int(_i.hyp_delay[_i.best]), int(np.argmin(np.abs(_i.sigmas - _i.hyp_sigma[_i.best])))))
+                return u
 
-        inner.command = command
-        ctrl = SafeController(inner, T.normalize_action([0.0, 0.0, 0.0], nominal.robot))
-        for s in TUNING_SEEDS[:3]:
-            picks.clear()
-            tr = rollout(env, ctrl, s)
-            p = np.array(picks)
-            print(
-                f"forgetting {f} seed {s}: {tr.distance_error['follower'].mean():.4f} m; acted-on delay 0 / 0.1 s "
-                f"{np.mean(p[:, 0] == 0):.2f} / {np.mean(p[:, 0] == 1):.2f} of periods, {int(np.sum(p[1:, 0] != p[:-1, 0]))}"
-                f" delay switches; sigma levels (low..high) {np.bincount(p[:, 1], minlength=3) / len(p)}"
-            )
-elif sys.argv[1] == "two-rate":
-    names = ["delay 0", "delay 0.5", "step up", "all 15 (score)"]
-    conds = network_conditions(nominal)
-    pick = [conds[0], conds[5], conds[11]]
-    for label, make in [("shipped (one rate 0.8)", lambda: make_adaptive_observer(nominal, cfg))] + [
-        (f"two rates, sigma at {nf}", two_rate(nf)) for nf in (0.9, 0.95, 0.99)
-    ] + [("delay gain schedule 0.7", delay_gain(0.7))]:
-        parts = [_score(nominal, make, [c], TUNING_SEEDS, SPEEDS)[1] for c in pick]
-        total = np.mean([_score(nominal, make, [c], TUNING_SEEDS, SPEEDS)[0] for c in conds])
-        print(f"{label:26s}: " + ", ".join(f"{n} {v:.4f} m" for n, v in zip(names, parts)) + f", score {total:.5f}")
-elif sys.argv[1] == "schedule":
-    names = ["delay " + str(x) for x in (0, 0.1, 0.2, 0.3, 0.4, 0.5)] + ["noise 0", "noise 0.025", "noise 0.05"]
-    names += ["loss 0.3", "loss 0.5", "step up 0.1 -> 0.35 s", "step down 0.35 -> 0.1 s", "bursts of 5", "jitter 0.07 s"]
-    conds = network_conditions(nominal)
-    for label, c in [("stage 6 (both off)", cfg), ("stage 7", stage7)]:
-        parts = [_score(nominal, lambda: make_adaptive_observer(nominal, c), [x], TUNING_SEEDS, SPEEDS)[1] for x in conds]
-        print(f"{label}: " + ", ".join(f"{n} {v:.4f}" for n, v in zip(names, parts)))
-elif sys.argv[1] == "fresh":
-    import json
+            inner.command = command
+            ctrl = SafeController(inner, T.normalize_action([0.0, 0.0, 0.0], nominal.robot))
+            for s in TUNING_SEEDS[:3]:
+                picks.clear()
+                tr = rollout(env, ctrl, s)
+                p = np.array(picks)
+                print(
+                    f"forgetting {f} seed {s}: {tr.distance_error['follower'].mean():.4f} m; acted-on delay 0 / 0.1 s "
+                    f"{np.mean(p[:, 0] == 0):.2f} / {np.mean(p[:, 0] == 1):.2f} of periods, {int(np.sum(p[1:, 0] != p[:-1, 0]))}"
+                    f" delay switches; sigma levels (low..high) {np.bincount(p[:, 1], minlength=3) / len(p)}"
+                )
+    elif sys.argv[1] == "two-rate":
+        names = ["delay 0", "delay 0.5", "step up", "all 15 (score)"]
+        conds = network_conditions(nominal)
+        pick = [conds[0], conds[5], conds[11]]
+        for label, make in (
+            [("shipped (one rate 0.8)", lambda: make_adaptive_observer(nominal, cfg))]
+            + [(f"two rates, sigma at {nf}", two_rate(nf)) for nf in (0.9, 0.95, 0.99)]
+            + [("delay gain schedule 0.7", delay_gain(0.7))]
+        ):
+            parts = [_score(nominal, make, [c], TUNING_SEEDS, SPEEDS)[1] for c in pick]
+            total = np.mean([_score(nominal, make, [c], TUNING_SEEDS, SPEEDS)[0] for c in conds])
+            print(f"{label:26s}: " + ", ".join(f"{n} {v:.4f} m" for n, v in zip(names, parts)) + f", score {total:.5f}")
+    elif sys.argv[1] == "schedule":
+        names = ["delay " + str(x) for x in (0, 0.1, 0.2, 0.3, 0.4, 0.5)] + ["noise 0", "noise 0.025", "noise 0.05"]
+        names += [
+            "loss 0.3",
+            "loss 0.5",
+            "step up 0.1 -> 0.35 s",
+            "step down 0.35 -> 0.1 s",
+            "bursts of 5",
+            "jitter 0.07 s",
+        ]
+        conds = network_conditions(nominal)
+        for label, c in [("stage 6 (both off)", cfg), ("stage 7", stage7)]:
+            parts = [
+                _score(nominal, lambda: make_adaptive_observer(nominal, c), [x], TUNING_SEEDS, SPEEDS)[1] for x in conds
+            ]
+            print(f"{label}: " + ", ".join(f"{n} {v:.4f}" for n, v in zip(names, parts)))
+    elif sys.argv[1] == "fresh":
+        import json
 
-    from repro.sim.condition import with_link
+        from repro.sim.condition import with_link
 
-    conds = {
-        "delay_s 0": with_condition(nominal, delay_s=0.0),
-        "paper": nominal,
-        "delay_s 0.5": with_condition(nominal, delay_s=0.5),
-        "jitter 0.1": with_link(nominal, jitter_s=0.1),
-        "burst 10": with_link(with_condition(nominal, packet_loss=0.3), burst_len=10.0),
-        "step up 0.4": with_link(nominal, delay_step=(10.0, 0.4)),
-    }
-    rows = {}
-    for name, c in conds.items():
-        env = random_motion_env(c, 1.0)
-        for label, bank in (("stage6", cfg), ("stage7", stage7)):
-            d, lost = [], 0
-            for seed in range(2000, 2040):
-                ctrl = SafeController(make_adaptive_observer(nominal, bank), T.normalize_action([0, 0, 0], nominal.robot))
-                e = rollout(env, ctrl, seed).distance_error["follower"]
-                d.append(float(e.mean()))
-                lost += int(e.max() > 1.5)
-            rows[f"{name} {label}"] = {"distance_m": float(np.mean(d)), "lost": lost}
-        print(name, rows[f"{name} stage6"], rows[f"{name} stage7"], flush=True)
-    what = (
-        "pid_observer_adaptive, stage 6 (0.24.0, shipped) against stage 7 (not adopted), 40 fresh motions (seeds "
-        "2000-2039), 1.0 m/s, mean distance [m] and episodes with a lost leader (error above 1.5 m)"
-    )
-    with open("results/diagnostics/adaptive_stage7_fresh.json", "w") as f:
-        json.dump({"what": what, "rows": rows}, f, indent=1)
-elif sys.argv[1] == "grid":
-    import json
-    from pathlib import Path
+        conds = {
+            "delay_s 0": with_condition(nominal, delay_s=0.0),
+            "paper": nominal,
+            "delay_s 0.5": with_condition(nominal, delay_s=0.5),
+            "jitter 0.1": with_link(nominal, jitter_s=0.1),
+            "burst 10": with_link(with_condition(nominal, packet_loss=0.3), burst_len=10.0),
+            "step up 0.4": with_link(nominal, delay_step=(10.0, 0.4)),
+        }
+        rows = {}
+        for name, c in conds.items():
+            env = random_motion_env(c, 1.0)
+            for label, bank in (("stage6", cfg), ("stage7", stage7)):
+                d, lost = [], 0
+                for seed in range(2000, 2040):
+                    ctrl = SafeController(
+                        make_adaptive_observer(nominal, bank), T.normalize_action([0, 0, 0], nominal.robot)
+                    )
+                    e = rollout(env, ctrl, seed).distance_error["follower"]
+                    d.append(float(e.mean()))
+                    lost += int(e.max() > 1.5)
+                rows[f"{name} {label}"] = {"distance_m": float(np.mean(d)), "lost": lost}
+            print(name, rows[f"{name} stage6"], rows[f"{name} stage7"], flush=True)
+        what = (
+            "pid_observer_adaptive, stage 6 (0.24.0, shipped) against stage 7 (not adopted), 40 fresh motions (seeds "
+            "2000-2039), 1.0 m/s, mean distance [m] and episodes with a lost leader (error above 1.5 m)"
+        )
+        with open("results/diagnostics/adaptive_stage7_fresh.json", "w") as f:
+            json.dump({"what": what, "rows": rows}, f, indent=1)
+    elif sys.argv[1] == "grid":
+        import json
+        from pathlib import Path
 
-    from repro.experiments.tune_observer import run_schedule_stage, stage_on_copy
+        from repro.experiments.tune_observer import run_schedule_stage, stage_on_copy
 
-    grid = stage_on_copy(nominal, "configs/pid/observer_adaptive.yaml", run_schedule_stage, 7)
-    grid["note"] = "repro tune observer-adaptive --schedule-only on a copy of the 0.24.0 config; not adopted (docs/diagnosis.md)"
-    Path("results/diagnostics/adaptive_stage7_grid.json").write_text(json.dumps(grid, indent=1))
+        grid = stage_on_copy(nominal, "configs/pid/observer_adaptive.yaml", run_schedule_stage, 7)
+        grid["note"] = (
+            "repro tune observer-adaptive --schedule-only on a copy of the 0.24.0 config; not adopted (docs/diagnosis.md)"
+        )
+        Path("results/diagnostics/adaptive_stage7_grid.json").write_text(json.dumps(grid, indent=1))
