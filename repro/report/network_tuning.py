@@ -191,12 +191,9 @@ def stage7_fresh_ratio(condition: str) -> str:
 
 def retrain_outcome(results: Path, name: str) -> str:
     """The outcome of a retrained residual's shipping rule (R ``name``: the 0.24.0 or 0.25.0 choice)."""
-    import json
-
-    path = R.path(name, Path(results))
-    if not path.is_file():
+    doc = R.load(name, Path(results))
+    if doc is None:
         return "(not applied yet: `docs/probes/startup_choice.py`)"
-    doc = json.loads(path.read_text())
     parts = []
     for cand, c in doc["candidates"].items():
         net, r2 = c["network_shortfalls"], c["residual2_shortfalls"]
@@ -212,12 +209,9 @@ def retrain_outcome(results: Path, name: str) -> str:
 
 def retrain_ships(results: Path, name: str) -> str:
     """One line: which seeds a retrained residual's rule ships, with each candidate's shortfall counts."""
-    import json
-
-    path = R.path(name, Path(results))
-    if not path.is_file():
+    doc = R.load(name, Path(results))
+    if doc is None:
         return "not applied yet"
-    doc = json.loads(path.read_text())
     counts = ", ".join(
         f"{cand} {len(c['network_shortfalls'])} network and {len(c['residual2_shortfalls'])} `residual-2` shortfalls"
         for cand, c in doc["candidates"].items()
