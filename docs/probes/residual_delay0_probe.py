@@ -15,6 +15,10 @@ interventions, each on the 40 fresh motions at 1.0 m/s, paired per episode with 
                                        # copy of the config (~3 min): results/diagnostics/adaptive_stage8_grid.json
     .venv/bin/python docs/probes/residual_delay0_probe.py dwell-conditions  # dwell 0 against 2, condition by condition
                                        # on tuning seeds 1000-1004, 1 m/s, with the delay switches per episode (~2 min)
+    .venv/bin/python docs/probes/residual_delay0_probe.py evidence-variants # two more ways past the manoeuvre's
+                                       # wrong delay, on stage 4's conditions and tuning seeds (~2 min): a slew limit on
+                                       # the acted-on delay, and the evidence aligned in capture time
+                                       # (results/diagnostics/adaptive_evidence_variants.json)
     .venv/bin/python docs/probes/residual_delay0_probe.py trace             # the committed sweep's delay_s 0 point,
                                        # episode 7 (seed 7), base and pid_observer per period: the error and the bank's
                                        # acted-on delay (seconds): results/diagnostics/residual_delay0_trace.json
@@ -171,6 +175,107 @@ def dwell_conditions() -> dict:
     return {"what": "the base, delay_dwell_periods 0 and 2, tuning seeds 1000-1004 at 1.0 m/s", "rows": rows}
 
 
+class CaptureAlignedBank:
+    """The bank's filters as they are, but the prediction misses it reports are aligned in capture time: hypothesis d's
+    miss from ``dmax - d`` periods ago, so that every hypothesis is scored on the same capture instant (under d the
+    packet at tick k was taken at k - d). A period with a lost packet in that window reports no evidence (zeros)."""
+
+    def __init__(self, inner, hyp_delay: np.ndarray):
+        self.__dict__.update(inner=inner, lag=int(hyp_delay.max()) - hyp_delay, hist=[])
+
+    def __getattr__(self, name):
+        return getattr(self.inner, name)
+
+    def reset(self) -> None:
+        self.inner.reset()
+        self.hist.clear()
+
+    def step(self, z):
+        was = self.inner.initialised
+        out = self.inner.step(z)
+        self.hist = [*self.hist, self.inner.prediction_sq.reshape(-1).copy() if z is not None and was else None][
+            -(int(self.lag.max()) + 1) :
+        ]
+        return out
+
+    @property
+    def prediction_sq(self) -> np.ndarray:
+        shape = self.inner.prediction_sq.shape
+        if len(self.hist) <= int(self.lag.max()):
+            return np.zeros(shape)
+        rows = [self.hist[-1 - int(k)] for k in self.lag]
+        if any(r is None for r in rows):
+            return np.zeros(shape)
+        return np.array([r[h] for h, r in enumerate(rows)]).reshape(shape)
+
+
+def _variant(name: str):
+    """The shipped base with one change (name: "shipped", "slew N" or "aligned F", F the forgetting)."""
+    from repro.config import load_adaptive_observer_config
+    from repro.control.adaptive_observer import AdaptiveObserverPIDController
+    from repro.control.factory import make_adaptive_observer
+
+    cfg = load_adaptive_observer_config("configs/pid/observer_adaptive.yaml")
+    kind, _, arg = name.partition(" ")
+    if kind == "aligned":
+        cfg = cfg.model_copy(update={"bank": cfg.bank.model_copy(update={"forgetting": float(arg)})})
+    ctrl = make_adaptive_observer(nominal, cfg)
+    if kind == "aligned":
+        ctrl.bank = CaptureAlignedBank(ctrl.bank, ctrl.hyp_delay)
+    elif kind == "slew":
+        step = int(arg)
+
+        class Slew(AdaptiveObserverPIDController):
+            def _pick(self) -> int:  # the acted-on delay moves at most `step` periods toward the bank's choice
+                choice, S = super()._pick(), len(self.sigmas)
+                di, dc = self.best // S, choice // S
+                return choice if abs(dc - di) <= step else (di + step * int(np.sign(dc - di))) * S + choice % S
+
+        ctrl.__class__ = Slew
+    ctrl.reset()
+    return ctrl
+
+
+EVIDENCE_VARIANTS = ("shipped", "slew 1", "slew 2", "aligned 0.8", "aligned 0.95")
+TUNING_CONDITION_NAMES = [f"delay {x}" for x in (0, 0.1, 0.2, 0.3, 0.4, 0.5)] + [
+    *("noise 0", "noise 0.025", "noise 0.05", "loss 0.3", "loss 0.5"),
+    *("step up 0.1 -> 0.35 s", "step down 0.35 -> 0.1 s", "bursts of 5", "jitter 0.07 s"),
+]
+
+
+def _variant_job(args) -> tuple[str, int, tuple[float, float, float]]:
+    from repro.experiments.tune_observer import SPEEDS, TUNING_SEEDS, _score, network_conditions
+
+    name, ci = args
+    cond = network_conditions(nominal)[ci]
+    return name, ci, _score(nominal, lambda: _variant(name), [cond], TUNING_SEEDS, SPEEDS)
+
+
+def evidence_variants() -> dict:
+    """Each variant on stage 4's conditions (the tuning's score: mean distance + 0.01 m/deg x heading, tuning seeds
+    1000-1004 x 0.8 and 1.5 m/s), per condition and over all."""
+    import multiprocessing as mp
+
+    jobs = [(v, ci) for v in EVIDENCE_VARIANTS for ci in range(len(TUNING_CONDITION_NAMES))]
+    with mp.get_context("spawn").Pool(2) as pool:
+        out = pool.map(_variant_job, jobs)
+    rows: dict = {}
+    for v in EVIDENCE_VARIANTS:
+        mine = sorted((ci, sc) for name, ci, sc in out if name == v)
+        rows[v] = {
+            "score": round(float(np.mean([sc[0] for _, sc in mine])), 5),
+            "distance_m": {TUNING_CONDITION_NAMES[ci]: round(sc[1], 5) for ci, sc in mine},
+        }
+        print(v, rows[v]["score"], flush=True)
+    what = (
+        "pid_observer_adaptive as shipped and with one change each: 'slew N', the acted-on delay moves at most N "
+        "periods per scored period toward the bank's choice; 'aligned F', each hypothesis scored on the same capture "
+        "instant (hypothesis d's prediction miss from dmax - d periods ago), forgetting F; on stage 4's conditions, "
+        "tuning seeds 1000-1004 x 0.8 and 1.5 m/s"
+    )
+    return {"what": what, "rows": rows}
+
+
 def trace(seed: int = 7) -> dict:
     """One episode of the committed sweep's delay_s 0 point (the sweep's seeds are 0-9), per control period: the
     distance error of the base and of pid_observer, and the delay the base acts on."""
@@ -207,6 +312,11 @@ if __name__ == "__main__":
         doc["command"] = "docs/probes/residual_delay0_probe.py " + what
         name = "adaptive_stage8_grid.json" if what == "dwell-grid" else "adaptive_stage8_conditions.json"
         (OUT / name).write_text(json.dumps(doc, indent=1) + "\n")
+        sys.exit(0)
+    if what == "evidence-variants":
+        doc = evidence_variants()
+        doc["command"] = "docs/probes/residual_delay0_probe.py evidence-variants"
+        (OUT / "adaptive_evidence_variants.json").write_text(json.dumps(doc, indent=1) + "\n")
         sys.exit(0)
     if what == "trained":
         doc = trained(sys.argv[2:])
