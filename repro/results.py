@@ -123,6 +123,10 @@ ARTEFACTS: dict[str, Artefact] = {
     "adaptive_stage8_conditions": Artefact(
         "diagnostics/adaptive_stage8_conditions.json", "python docs/probes/residual_delay0_probe.py dwell-conditions"
     ),
+    # 0.26.0: two more ways past a manoeuvre's wrong delay (a slew limit, capture-time evidence), not adopted
+    "adaptive_evidence_variants": Artefact(
+        "diagnostics/adaptive_evidence_variants.json", "python docs/probes/residual_delay0_probe.py evidence-variants"
+    ),
     # 0.26.0: the residual with no delay, three interventions on 40 fresh motions (what: pin_<axis>_<value>,
     # scale_<axis>_<value>, trained)
     "residual_delay0_probe": Artefact(

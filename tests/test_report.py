@@ -246,3 +246,25 @@ def test_results_name_each_artefact_and_a_missing_one_renders_as_its_command(tmp
     table = headline.headline_table(tmp_path, tmp_path)
     assert "run `./reproduce.sh fig8`" in table and "run `./reproduce.sh robustness`" in table
     assert headline.controller_table(tmp_path).count("| - |") >= 1  # no sweep: no paper-point error, no crash
+
+
+def test_the_evidence_variants_table_reads_each_variant_and_names_its_command_when_missing(tmp_path):
+    """docs/diagnosis.md's table of the base's evidence variants: one row per variant, in the file's order, with its
+    score and distances as recorded; no file, the command that makes it."""
+    from repro.report import residual_delay0
+
+    assert "residual_delay0_probe.py evidence-variants" in residual_delay0.evidence_variants(tmp_path)
+    cols = residual_delay0.EVIDENCE_COLUMNS
+    rows = {
+        name: {"score": sc, "distance_m": {c: sc + k / 1000 for k, c in enumerate(cols)}}
+        for name, sc in (("shipped", 0.08693), ("slew 1", 0.0882), ("aligned 0.95", 0.11291))
+    }
+    p = tmp_path / "diagnostics" / "adaptive_evidence_variants.json"
+    p.parent.mkdir()
+    p.write_text(json.dumps({"rows": rows}))
+    lines = residual_delay0.evidence_variants(tmp_path).strip().split("\n")
+    assert len(lines) == 2 + 3
+    assert lines[2].startswith("| as shipped | 0.08693 | 0.0869 | 0.0879 |")
+    assert lines[3].startswith("| acted-on delay moves <= 1 period(s) a period | 0.08820 |")
+    assert lines[4].startswith("| capture-time evidence, forgetting 0.95 | 0.11291 |")
+    assert all(line.count("|") == len(cols) + 3 for line in lines)

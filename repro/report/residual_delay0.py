@@ -168,6 +168,31 @@ def stage8_conditions() -> str:
     return "\n".join(out) + "\n"
 
 
+EVIDENCE_COLUMNS = ("delay 0", "delay 0.1", "delay 0.5", "noise 0", "step down 0.35 -> 0.1 s", "jitter 0.07 s")
+
+
+def evidence_variants(results: Path | None = None) -> str:
+    """The slew limit and the capture-time evidence against the base as shipped (R "adaptive_evidence_variants"):
+    the tuning's score over stage 4's conditions and the distance [m] at the conditions where they differ most."""
+    doc = R.load("adaptive_evidence_variants", results)
+    if not doc:
+        return R.missing("adaptive_evidence_variants") + "\n"
+    out = [
+        "| base | score (all 15) | " + " | ".join(EVIDENCE_COLUMNS) + " |",
+        "|---" * (len(EVIDENCE_COLUMNS) + 2) + "|",
+    ]
+    for name, r in doc["rows"].items():
+        kind, _, arg = name.partition(" ")
+        label = {
+            "shipped": "as shipped",
+            "slew": f"acted-on delay moves <= {arg} period(s) a period",
+            "aligned": f"capture-time evidence, forgetting {arg}",
+        }[kind]
+        cells = " | ".join(f"{r['distance_m'][c]:.4f}" for c in EVIDENCE_COLUMNS)
+        out.append(f"| {label} | {r['score']:.5f} | {cells} |")
+    return "\n".join(out) + "\n"
+
+
 def _range(what: str, scale: str) -> str:
     doc = R.load(ART, None, what=what)
     if not doc:
@@ -193,6 +218,7 @@ def values(results: Path) -> dict[str, Any]:
         "RESIDUAL_DELAY0_BASE_REST": base_ratio_without_worst(results),
         "ADAPTIVE_STAGE8": stage8(),
         "ADAPTIVE_STAGE8_CONDITIONS": stage8_conditions().strip(),
+        "ADAPTIVE_EVIDENCE_VARIANTS": evidence_variants(results).strip(),
         "RESIDUAL_DELAY0_PIN": pin_table().strip(),
         "RESIDUAL_DELAY0_SCALE": scale_table().strip(),
         "RESIDUAL_DELAY0_TRAINED": trained_table().strip(),
