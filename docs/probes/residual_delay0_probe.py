@@ -210,7 +210,7 @@ class CaptureAlignedBank:
 
 
 def _variant(name: str):
-    """The shipped base with one change (name: "shipped", "slew N" or "aligned F", F the forgetting)."""
+    """The shipped base with one change (name: "shipped", "slew N", "slewup N" or "aligned F", F the forgetting)."""
     from repro.config import load_adaptive_observer_config
     from repro.control.adaptive_observer import AdaptiveObserverPIDController
     from repro.control.factory import make_adaptive_observer
@@ -222,21 +222,23 @@ def _variant(name: str):
     ctrl = make_adaptive_observer(nominal, cfg)
     if kind == "aligned":
         ctrl.bank = CaptureAlignedBank(ctrl.bank, ctrl.hyp_delay)
-    elif kind == "slew":
-        step = int(arg)
+    elif kind in ("slew", "slewup"):
+        step, up_only = int(arg), kind == "slewup"
 
         class Slew(AdaptiveObserverPIDController):
             def _pick(self) -> int:  # the acted-on delay moves at most `step` periods toward the bank's choice
-                choice, S = super()._pick(), len(self.sigmas)
+                choice, S = super()._pick(), len(self.sigmas)  # (slewup: a shorter delay is taken at once)
                 di, dc = self.best // S, choice // S
-                return choice if abs(dc - di) <= step else (di + step * int(np.sign(dc - di))) * S + choice % S
+                if abs(dc - di) <= step or (up_only and dc < di):
+                    return choice
+                return (di + step * int(np.sign(dc - di))) * S + choice % S
 
         ctrl.__class__ = Slew
     ctrl.reset()
     return ctrl
 
 
-EVIDENCE_VARIANTS = ("shipped", "slew 1", "slew 2", "aligned 0.8", "aligned 0.95")
+EVIDENCE_VARIANTS = ("shipped", "slew 1", "slew 2", "slewup 1", "slewup 2", "aligned 0.8", "aligned 0.95")
 TUNING_CONDITION_NAMES = [f"delay {x}" for x in (0, 0.1, 0.2, 0.3, 0.4, 0.5)] + [
     *("noise 0", "noise 0.025", "noise 0.05", "loss 0.3", "loss 0.5"),
     *("step up 0.1 -> 0.35 s", "step down 0.35 -> 0.1 s", "bursts of 5", "jitter 0.07 s"),
@@ -269,8 +271,8 @@ def evidence_variants() -> dict:
         print(v, rows[v]["score"], flush=True)
     what = (
         "pid_observer_adaptive as shipped and with one change each: 'slew N', the acted-on delay moves at most N "
-        "periods per scored period toward the bank's choice; 'aligned F', each hypothesis scored on the same capture "
-        "instant (hypothesis d's prediction miss from dmax - d periods ago), forgetting F; on stage 4's conditions, "
+        "periods per scored period toward the bank's choice ('slewup N': toward a longer delay only); 'aligned F', "
+        "each hypothesis scored on the same capture instant (hypothesis d's prediction miss from dmax - d periods ago), forgetting F; on stage 4's conditions, "
         "tuning seeds 1000-1004 x 0.8 and 1.5 m/s"
     )
     return {"what": what, "rows": rows}
