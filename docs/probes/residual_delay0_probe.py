@@ -272,8 +272,8 @@ def evidence_variants() -> dict:
     what = (
         "pid_observer_adaptive as shipped and with one change each: 'slew N', the acted-on delay moves at most N "
         "periods per scored period toward the bank's choice ('slewup N': toward a longer delay only); 'aligned F', "
-        "each hypothesis scored on the same capture instant (hypothesis d's prediction miss from dmax - d periods ago), forgetting F; on stage 4's conditions, "
-        "tuning seeds 1000-1004 x 0.8 and 1.5 m/s"
+        "each hypothesis scored on the same capture instant (hypothesis d's prediction miss from dmax - d periods "
+        "ago), forgetting F; on stage 4's conditions, tuning seeds 1000-1004 x 0.8 and 1.5 m/s"
     )
     return {"what": what, "rows": rows}
 

@@ -186,7 +186,7 @@ def evidence_variants(results: Path | None = None) -> str:
         label = {
             "shipped": "as shipped",
             "slew": f"acted-on delay moves <= {arg} period(s) a period",
-            "slewup": f"... toward a longer delay only, <= {arg}",
+            "slewup": f"the same, toward a longer delay only, <= {arg}",
             "aligned": f"capture-time evidence, forgetting {arg}",
         }[kind]
         cells = " | ".join(f"{r['distance_m'][c]:.4f}" for c in EVIDENCE_COLUMNS)
