@@ -131,14 +131,14 @@ def stage6() -> str:
     )
 
 
-def _stage7_rows() -> list[dict]:
+def _stage7_rows(results: Path) -> list[dict]:
     """Stage 7's grid as 0.25.0's tuning wrote it (kept beside the config, which went back to stage 6)."""
-    return (R.load("adaptive_stage_grid", None, stage=7) or {}).get("stage7") or []
+    return (R.load("adaptive_stage_grid", Path(results), stage=7) or {}).get("stage7") or []
 
 
-def stage7() -> str:
+def stage7(results: Path) -> str:
     """Stage 7's scores (0.25.0): the sigma's forgetting x the delay gain schedule."""
-    rows = _stage7_rows()
+    rows = _stage7_rows(results)
     if not rows:
         return "(not tuned yet: repro tune observer-adaptive --schedule-only)"
     scales = sorted({r["delay_gain_scale"] for r in rows}, reverse=True)
@@ -165,9 +165,9 @@ def stage7() -> str:
     return "\n".join(out) + "\n"
 
 
-def stage7_fresh() -> str:
+def stage7_fresh(results: Path) -> str:
     """Stage 6's base against stage 7's on 40 fresh motions (R "adaptive_stage_fresh"): distance [m] / lost leaders."""
-    doc = R.load("adaptive_stage_fresh", None, stage=7)
+    doc = R.load("adaptive_stage_fresh", Path(results), stage=7)
     if not doc:
         return R.missing("adaptive_stage_fresh", stage=7) + "\n"
     rows = ["| condition | stage 6 (shipped) | stage 7 | ratio |", "|---|---|---|---|"]
@@ -180,9 +180,9 @@ def stage7_fresh() -> str:
     return "\n".join(rows) + "\n"
 
 
-def stage7_fresh_ratio(condition: str) -> str:
+def stage7_fresh_ratio(results: Path, condition: str) -> str:
     """Stage 7's distance over stage 6's at one condition of R "adaptive_stage_fresh" ("1.002x")."""
-    doc = R.load("adaptive_stage_fresh", None, stage=7)
+    doc = R.load("adaptive_stage_fresh", Path(results), stage=7)
     if not doc:
         return R.missing("adaptive_stage_fresh", stage=7)
     a, b = (doc["rows"][f"{condition} {k}"]["distance_m"] for k in ("stage6", "stage7"))
@@ -259,9 +259,9 @@ def values(results: Path) -> dict[str, Any]:
         "ADAPTIVE_STAGE6_COST": _cost(results, 6, "0.23.0's"),
         "STARTUP_SHIPS": retrain_ships(results, "residual_startup_choice"),
         "STARTUP_RETRAIN": retrain_outcome(results, "residual_startup_choice"),
-        "ADAPTIVE_STAGE7": stage7().strip(),
-        "ADAPTIVE_STAGE7_FRESH": stage7_fresh().strip(),
-        "ADAPTIVE_STAGE7_FRESH_DELAY0": stage7_fresh_ratio("delay_s 0"),
+        "ADAPTIVE_STAGE7": stage7(results).strip(),
+        "ADAPTIVE_STAGE7_FRESH": stage7_fresh(results).strip(),
+        "ADAPTIVE_STAGE7_FRESH_DELAY0": stage7_fresh_ratio(results, "delay_s 0"),
         "ADAPTIVE_STAGE7_COST": _cost(results, 7, "0.24.0's"),
         "SCHEDULE_SHIPS": retrain_ships(results, "residual_schedule_choice"),
         "SCHEDULE_RETRAIN": retrain_outcome(results, "residual_schedule_choice"),

@@ -21,14 +21,14 @@ def _cell(x: dict) -> str:
     return f"{x['ratio_to_base']:.3f}{tag}"
 
 
-def pin_table() -> str:
+def pin_table(results: Path) -> str:
     """The actor's delay input set to the true delay, against the shipped weights as they run (R ``pin_*``)."""
     rows = [
         "| condition | base alone [m] | seed | as shipped / base | delay input pinned / base |",
         "|---|---|---|---|---|",
     ]
     for what in ("pin_delay_s_0", "pin_delay_s_0.1"):
-        doc = R.load(ART, None, what=what)
+        doc = R.load(ART, results, what=what)
         if not doc:
             return R.missing(ART, what=what) + "\n"
         r = doc["rows"]
@@ -39,12 +39,12 @@ def pin_table() -> str:
     return "\n".join(rows) + "\n"
 
 
-def scale_table() -> str:
+def scale_table(results: Path) -> str:
     """The residual's reach scaled by c, per weight seed (R ``scale_*``)."""
     head = "| condition | base alone [m] | seed | " + " | ".join(f"x {c}" for c in SCALES) + " |"
     rows = [head, "|---|---|---|" + "---|" * len(SCALES)]
     for what in ("scale_delay_s_0", "scale_jitter_s_0.1"):
-        doc = R.load(ART, None, what=what)
+        doc = R.load(ART, results, what=what)
         if not doc:
             return R.missing(ART, what=what) + "\n"
         r = doc["rows"]
@@ -54,9 +54,9 @@ def scale_table() -> str:
     return "\n".join(rows) + "\n"
 
 
-def trained_table() -> str:
+def trained_table(results: Path) -> str:
     """The runs trained with no delay, at delay 0 and at the paper's point (R ``trained``)."""
-    doc = R.load(ART, None, what="trained")
+    doc = R.load(ART, results, what="trained")
     if not doc:
         return R.missing(ART, what="trained") + "\n"
     conds = list(doc["rows"])
@@ -118,10 +118,10 @@ def base_ratio_without_worst(results: Path, n: int = 2) -> str:
     return f"{sum(b[i] for i in keep) / sum(o[i] for i in keep):.2f}x"
 
 
-def trace_summary() -> str:
+def trace_summary(results: Path) -> str:
     """Episode 7's seconds 14-19 (R ``trace``): per half second, each controller's mean error and the delays the
     base acted on."""
-    doc = R.load(ART, None, what="trace")
+    doc = R.load(ART, results, what="trace")
     if not doc:
         return R.missing(ART, what="trace") + "\n"
     dt = doc["control_dt_s"]
@@ -138,9 +138,9 @@ def trace_summary() -> str:
     return "\n".join(rows) + "\n"
 
 
-def stage8() -> str:
+def stage8(results: Path) -> str:
     """Stage 8's grid as recorded (R "adaptive_stage_grid", stage 8): each dwell's score, the lowest in bold."""
-    doc = R.load("adaptive_stage_grid", None, stage=8)
+    doc = R.load("adaptive_stage_grid", results, stage=8)
     if not doc:
         return R.missing("adaptive_stage_grid", stage=8)
     rows = doc["stage8"]
@@ -151,9 +151,9 @@ def stage8() -> str:
     return "score by dwell (periods; 0: off): " + ", ".join(cell(r) for r in rows)
 
 
-def stage8_conditions() -> str:
+def stage8_conditions(results: Path) -> str:
     """Dwell 2 against none per tuning condition (R "adaptive_stage8_conditions"): distance [m], delay switches."""
-    doc = R.load("adaptive_stage8_conditions")
+    doc = R.load("adaptive_stage8_conditions", results)
     if not doc:
         return R.missing("adaptive_stage8_conditions") + "\n"
     r = doc["rows"]
@@ -171,7 +171,7 @@ def stage8_conditions() -> str:
 EVIDENCE_COLUMNS = ("delay 0", "delay 0.1", "delay 0.5", "noise 0", "step down 0.35 -> 0.1 s", "jitter 0.07 s")
 
 
-def evidence_variants(results: Path | None = None) -> str:
+def evidence_variants(results: Path) -> str:
     """The slew limit and the capture-time evidence against the base as shipped (R "adaptive_evidence_variants"):
     the tuning's score over stage 4's conditions and the distance [m] at the conditions where they differ most."""
     doc = R.load("adaptive_evidence_variants", results)
@@ -194,17 +194,17 @@ def evidence_variants(results: Path | None = None) -> str:
     return "\n".join(out) + "\n"
 
 
-def _range(what: str, scale: str) -> str:
-    doc = R.load(ART, None, what=what)
+def _range(results: Path, what: str, scale: str) -> str:
+    doc = R.load(ART, results, what=what)
     if not doc:
         return R.missing(ART, what=what)
     v = [doc["rows"][f"seed{k} x{scale}"]["ratio_to_base"] for k in (0, 1, 2)]
     return f"{min(v):.3f}-{max(v):.3f}"
 
 
-def _trained_range(run: str, which: str = "best", cond: str = "delay_s 0") -> str:
+def _trained_range(results: Path, run: str, which: str = "best", cond: str = "delay_s 0") -> str:
     """The ratios to the base of a run's seeds' ``policy_<which>`` weights at ``cond`` (R ``trained``)."""
-    doc = R.load(ART, None, what="trained")
+    doc = R.load(ART, results, what="trained")
     if not doc:
         return R.missing(ART, what="trained")
     rows = doc["rows"][cond].items()
@@ -215,18 +215,18 @@ def _trained_range(run: str, which: str = "best", cond: str = "delay_s 0") -> st
 def values(results: Path) -> dict[str, Any]:
     return {
         "RESIDUAL_DELAY0_EPISODES": episodes_table(results).strip(),
-        "RESIDUAL_DELAY0_TRACE": trace_summary().strip(),
+        "RESIDUAL_DELAY0_TRACE": trace_summary(results).strip(),
         "RESIDUAL_DELAY0_BASE_REST": base_ratio_without_worst(results),
-        "ADAPTIVE_STAGE8": stage8(),
-        "ADAPTIVE_STAGE8_CONDITIONS": stage8_conditions().strip(),
+        "ADAPTIVE_STAGE8": stage8(results),
+        "ADAPTIVE_STAGE8_CONDITIONS": stage8_conditions(results).strip(),
         "ADAPTIVE_EVIDENCE_VARIANTS": evidence_variants(results).strip(),
-        "RESIDUAL_DELAY0_PIN": pin_table().strip(),
-        "RESIDUAL_DELAY0_SCALE": scale_table().strip(),
-        "RESIDUAL_DELAY0_TRAINED": trained_table().strip(),
+        "RESIDUAL_DELAY0_PIN": pin_table(results).strip(),
+        "RESIDUAL_DELAY0_SCALE": scale_table(results).strip(),
+        "RESIDUAL_DELAY0_TRAINED": trained_table(results).strip(),
         # the short forms RESULTS names: the seeds' range at half and at twice the reach, with no delay
-        "RESIDUAL_DELAY0_HALF": _range("scale_delay_s_0", "0.5"),
-        "RESIDUAL_DELAY0_DOUBLE": _range("scale_delay_s_0", "2"),
-        "RESIDUAL_DELAY0_ONLY": _trained_range("rsac_residual_delay0"),
-        "RESIDUAL_DELAY0_ONLY_FINAL_NOPEN": _trained_range("rsac_residual_delay0_nopenalty", "final"),
-        "RESIDUAL_DELAY0_ONLY_FINAL_NOCAPS": _trained_range("rsac_residual_delay0_nocaps", "final"),
+        "RESIDUAL_DELAY0_HALF": _range(results, "scale_delay_s_0", "0.5"),
+        "RESIDUAL_DELAY0_DOUBLE": _range(results, "scale_delay_s_0", "2"),
+        "RESIDUAL_DELAY0_ONLY": _trained_range(results, "rsac_residual_delay0"),
+        "RESIDUAL_DELAY0_ONLY_FINAL_NOPEN": _trained_range(results, "rsac_residual_delay0_nopenalty", "final"),
+        "RESIDUAL_DELAY0_ONLY_FINAL_NOCAPS": _trained_range(results, "rsac_residual_delay0_nocaps", "final"),
     }
