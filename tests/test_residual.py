@@ -1188,3 +1188,19 @@ def test_a_stage_on_a_copy_leaves_the_config_and_returns_that_stage_only(tmp_pat
     got = stage_on_copy(load_env_config("configs/env.yaml"), path, fake_stage, 9)
     assert got == {"stage9": [{"score": 1.0}], "best_stage9": {"score": 1.0}}
     assert path.read_bytes() == before
+
+
+def test_the_network_conditions_labels_name_each_condition_in_order():
+    """``network_condition_names`` (the probes' table labels) has one label per tuning condition of stage 4, and each
+    label says what that condition runs: the delay, noise or loss, the step's delays, the burst length, the jitter."""
+    from repro.experiments.tune_observer import network_condition_names, network_conditions
+
+    env = load_env_config("configs/env.yaml")
+    names, conds = network_condition_names(env), network_conditions(env)
+    assert len(names) == len(conds) == 15 and len(set(names)) == 15
+    for name, c in zip(names[:6], conds[:6], strict=True):
+        assert name == f"delay {c.sensing.delay_s:g}"
+    assert names[6:9] == [f"noise {c.sensing.position_noise_std:g}" for c in conds[6:9]]
+    assert names[9:11] == [f"loss {c.sensing.packet_loss:g}" for c in conds[9:11]]
+    assert names[11:] == ["step up 0.1 -> 0.35 s", "step down 0.35 -> 0.1 s", "bursts of 5", "jitter 0.07 s"]
+    assert conds[12].sensing.delay_s == 0.35 and conds[10 + 3].sensing.packet_loss == 0.3

@@ -26,7 +26,13 @@ from repro.control.base import SafeController
 from repro.control.factory import make_adaptive_observer
 from repro.envs import task as T
 from repro.experiments.random_motion import random_motion_env
-from repro.experiments.tune_observer import SPEEDS, TUNING_SEEDS, _score, network_conditions
+from repro.experiments.tune_observer import (
+    SPEEDS,
+    TUNING_SEEDS,
+    _score,
+    network_condition_names,
+    network_conditions,
+)
 from repro.rollout import rollout
 from repro.sim.condition import with_condition
 
@@ -147,15 +153,7 @@ if __name__ == "__main__":  # the grid runs its conditions in spawned workers, w
             total = np.mean([_score(nominal, make, [c], TUNING_SEEDS, SPEEDS)[0] for c in conds])
             print(f"{label:26s}: " + ", ".join(f"{n} {v:.4f} m" for n, v in zip(names, parts)) + f", score {total:.5f}")
     elif sys.argv[1] == "schedule":
-        names = ["delay " + str(x) for x in (0, 0.1, 0.2, 0.3, 0.4, 0.5)] + ["noise 0", "noise 0.025", "noise 0.05"]
-        names += [
-            "loss 0.3",
-            "loss 0.5",
-            "step up 0.1 -> 0.35 s",
-            "step down 0.35 -> 0.1 s",
-            "bursts of 5",
-            "jitter 0.07 s",
-        ]
+        names = network_condition_names(nominal)
         conds = network_conditions(nominal)
         for label, c in [("stage 6 (both off)", cfg), ("stage 7", stage7)]:
             parts = [

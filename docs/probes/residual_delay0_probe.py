@@ -28,6 +28,7 @@ the package, not a test."""
 
 import json
 import sys
+from collections import deque
 from pathlib import Path
 
 import numpy as np
@@ -181,7 +182,8 @@ class CaptureAlignedBank:
     packet at tick k was taken at k - d). A period with a lost packet in that window reports no evidence (zeros)."""
 
     def __init__(self, inner, hyp_delay: np.ndarray):
-        self.__dict__.update(inner=inner, lag=int(hyp_delay.max()) - hyp_delay, hist=[])
+        lag = int(hyp_delay.max()) - hyp_delay  # (set through __dict__: __getattr__ forwards what is not here)
+        self.__dict__.update(inner=inner, lag=lag, hist=deque(maxlen=int(lag.max()) + 1))
 
     def __getattr__(self, name):
         return getattr(self.inner, name)
@@ -193,15 +195,13 @@ class CaptureAlignedBank:
     def step(self, z):
         was = self.inner.initialised
         out = self.inner.step(z)
-        self.hist = [*self.hist, self.inner.prediction_sq.reshape(-1).copy() if z is not None and was else None][
-            -(int(self.lag.max()) + 1) :
-        ]
+        self.hist.append(self.inner.prediction_sq.reshape(-1).copy() if z is not None and was else None)
         return out
 
     @property
     def prediction_sq(self) -> np.ndarray:
         shape = self.inner.prediction_sq.shape
-        if len(self.hist) <= int(self.lag.max()):
+        if len(self.hist) < self.hist.maxlen:
             return np.zeros(shape)
         rows = [self.hist[-1 - int(k)] for k in self.lag]
         if any(r is None for r in rows):
@@ -239,10 +239,6 @@ def _variant(name: str):
 
 
 EVIDENCE_VARIANTS = ("shipped", "slew 1", "slew 2", "slewup 1", "slewup 2", "aligned 0.8", "aligned 0.95")
-TUNING_CONDITION_NAMES = [f"delay {x}" for x in (0, 0.1, 0.2, 0.3, 0.4, 0.5)] + [
-    *("noise 0", "noise 0.025", "noise 0.05", "loss 0.3", "loss 0.5"),
-    *("step up 0.1 -> 0.35 s", "step down 0.35 -> 0.1 s", "bursts of 5", "jitter 0.07 s"),
-]
 
 
 def _variant_job(args) -> tuple[str, int, tuple[float, float, float]]:
@@ -258,7 +254,10 @@ def evidence_variants() -> dict:
     1000-1004 x 0.8 and 1.5 m/s), per condition and over all."""
     import multiprocessing as mp
 
-    jobs = [(v, ci) for v in EVIDENCE_VARIANTS for ci in range(len(TUNING_CONDITION_NAMES))]
+    from repro.experiments.tune_observer import network_condition_names
+
+    names = network_condition_names(nominal)
+    jobs = [(v, ci) for v in EVIDENCE_VARIANTS for ci in range(len(names))]
     with mp.get_context("spawn").Pool(2) as pool:
         out = pool.map(_variant_job, jobs)
     rows: dict = {}
@@ -266,7 +265,7 @@ def evidence_variants() -> dict:
         mine = sorted((ci, sc) for name, ci, sc in out if name == v)
         rows[v] = {
             "score": round(float(np.mean([sc[0] for _, sc in mine])), 5),
-            "distance_m": {TUNING_CONDITION_NAMES[ci]: round(sc[1], 5) for ci, sc in mine},
+            "distance_m": {names[ci]: round(sc[1], 5) for ci, sc in mine},
         }
         print(v, rows[v]["score"], flush=True)
     what = (

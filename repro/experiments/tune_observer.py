@@ -331,15 +331,32 @@ DELAY_DWELL = (0, 2, 3, 5, 8)  # delay_dwell_periods; 0: off
 DWELL_GRID_SIZE = len(DELAY_DWELL)
 
 
+NETWORK_STEP_S, NETWORK_BURST_LEN, NETWORK_JITTER_S = 0.35, 5.0, 0.07  # stage 4's time-varying conditions
+
+
 def network_conditions(env_cfg: EnvConfig) -> list[EnvConfig]:
     from repro.sim.condition import with_condition, with_link
 
     return [
         *tune_conditions(env_cfg, losses=True),
-        with_link(env_cfg, delay_step=(10.0, 0.35)),
-        with_link(with_condition(env_cfg, delay_s=0.35), delay_step=(10.0, env_cfg.sensing.delay_s)),
-        with_link(with_condition(env_cfg, packet_loss=0.3), burst_len=5.0),
-        with_link(env_cfg, jitter_s=0.07),
+        with_link(env_cfg, delay_step=(10.0, NETWORK_STEP_S)),
+        with_link(with_condition(env_cfg, delay_s=NETWORK_STEP_S), delay_step=(10.0, env_cfg.sensing.delay_s)),
+        with_link(with_condition(env_cfg, packet_loss=0.3), burst_len=NETWORK_BURST_LEN),
+        with_link(env_cfg, jitter_s=NETWORK_JITTER_S),
+    ]
+
+
+def network_condition_names(env_cfg: EnvConfig) -> list[str]:
+    """:func:`network_conditions`' labels, in order ("delay 0", ..., "jitter 0.07 s"), for the probes' tables."""
+    d = env_cfg.sensing.delay_s
+    return [
+        *(f"delay {x:g}" for x in TUNE_DELAYS),
+        *(f"noise {x:g}" for x in TUNE_NOISES),
+        *(f"loss {x:g}" for x in TUNE_LOSSES),
+        f"step up {d:g} -> {NETWORK_STEP_S:g} s",
+        f"step down {NETWORK_STEP_S:g} -> {d:g} s",
+        f"bursts of {NETWORK_BURST_LEN:g}",
+        f"jitter {NETWORK_JITTER_S:g} s",
     ]
 
 
